@@ -1,0 +1,411 @@
+"""Current profiles U(z) for waves travelling along +x.
+
+Conventions (see ``docs/conventions.md``): ``z`` is upward with ``z = 0`` at the
+still surface and ``z <= 0`` in the water; ``U(z)`` is the current component
+along the wave direction.  In the surface-following frame ``U(0) = 0``;
+``U'(z) < 0`` is a *following* shear, ``U'(z) > 0`` an *opposing* shear.
+
+Every profile object exposes ``U(z)``, ``dU(z)`` and ``d2U(z)`` vectorised over
+``z`` (any array shape in, the same shape out), and ``z_min``: the depth below
+which the profile is uniform (``U' = U'' = 0``).  Analytic profiles have
+``z_min = -inf``.
+
+Units are those of the caller: ``z`` in metres and ``U`` in m/s for field data,
+or nondimensional (length g/ωp², time 1/ωp) for the paper's cases.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import integrate, interpolate
+
+__all__ = [
+    "Profile",
+    "LinearProfile",
+    "ExponentialProfile",
+    "SampledProfile",
+    "ShiftedProfile",
+    "linear",
+    "exponential",
+    "sampled",
+    "uniform",
+    "to_surface_frame",
+    "require_surface_frame",
+    "weak_shear_delta",
+    "weak_shear_delta_omega",
+]
+
+
+class Profile:
+    """Base class of a current profile ``U(z)`` along the wave direction.
+
+    Subclasses implement ``U``, ``dU`` and ``d2U``.  ``z_min`` is the level
+    below which ``U`` is constant (``-inf`` when it never is exactly).
+    """
+
+    z_min: float = -np.inf
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        raise NotImplementedError
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        raise NotImplementedError
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        raise NotImplementedError
+
+    @property
+    def is_linear(self) -> bool:
+        """True when ``U'' = 0`` everywhere (no critical-layer singularity)."""
+        return False
+
+    @property
+    def surface_value(self) -> float:
+        """``U(0)``."""
+        return float(self.U(np.array(0.0)))
+
+
+@dataclass(frozen=True)
+class LinearProfile(Profile):
+    """Uniform shear ``U(z) = shear * z`` (``U(0) = 0``).
+
+    Parameters
+    ----------
+    shear : float
+        ``U'`` in 1/s (or nondimensional ``S/ωp``).  Positive is opposing shear.
+    """
+
+    shear: float
+
+    def __post_init__(self) -> None:
+        if not np.isfinite(self.shear):
+            raise ValueError(f"linear profile: shear must be finite, got {self.shear!r}")
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self.shear * np.asarray(z, dtype=float)
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return np.full(np.shape(z), float(self.shear))
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return np.zeros(np.shape(z))
+
+    @property
+    def is_linear(self) -> bool:
+        return True
+
+
+@dataclass(frozen=True)
+class ExponentialProfile(Profile):
+    """Exponential profile ``U(z) = beta * (exp(alpha * z) - 1)``.
+
+    ``U(0) = 0``, ``U'(0) = alpha * beta``; the current at depth tends to
+    ``-beta``.  ``beta > 0`` is opposing shear (``U' > 0``), ``beta < 0``
+    following shear.
+
+    Parameters
+    ----------
+    alpha : float
+        Inverse decay length, 1/m (nondimensional ``α`` scaled by ``ωp²/g``); > 0.
+    beta : float
+        Velocity scale, m/s.
+    """
+
+    alpha: float
+    beta: float
+
+    def __post_init__(self) -> None:
+        if not (np.isfinite(self.alpha) and self.alpha > 0):
+            raise ValueError(f"exponential profile: alpha must be > 0, got {self.alpha!r}")
+        if not np.isfinite(self.beta):
+            raise ValueError(f"exponential profile: beta must be finite, got {self.beta!r}")
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.beta * np.expm1(self.alpha * z)
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.alpha * self.beta * np.exp(self.alpha * z)
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.alpha**2 * self.beta * np.exp(self.alpha * z)
+
+    @property
+    def is_linear(self) -> bool:
+        return self.beta == 0.0
+
+
+@dataclass(frozen=True)
+class ShiftedProfile(Profile):
+    """A profile with a constant added: ``U(z) = base.U(z) + offset``."""
+
+    base: Profile
+    offset: float
+
+    @property
+    def z_min(self) -> float:  # type: ignore[override]
+        return self.base.z_min
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self.base.U(z) + self.offset
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self.base.dU(z)
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self.base.d2U(z)
+
+    @property
+    def is_linear(self) -> bool:
+        return self.base.is_linear
+
+
+@dataclass(frozen=True, eq=False)
+class SampledProfile(Profile):
+    """A measured profile represented by a smooth fit of its samples.
+
+    Build it with :func:`sampled`.  Between the deepest and the shallowest
+    sample (and up to ``z = 0``) ``U`` is the fit; below the deepest sample
+    ``z_min`` the profile is held constant at ``U(z_min)`` with ``U' = U'' = 0``
+    (a uniform current at depth).  The derivative jump this makes at ``z_min``
+    is treated exactly by the wave solvers (see :mod:`estuarywaves.dispersion`).
+    """
+
+    z: NDArray[np.float64]
+    u: NDArray[np.float64]
+    method: str
+    degree: int
+    smoothing: float
+    _fit: object = field(repr=False, compare=False)
+    z_min: float = field(default=-np.inf)  # type: ignore[assignment]
+
+    def _eval(self, z: ArrayLike, nu: int) -> NDArray[np.float64]:
+        z = np.asarray(z, dtype=float)
+        zc = np.maximum(z, self.z_min)
+        if self.method == "polynomial":
+            poly = self._fit if nu == 0 else self._fit.deriv(nu)  # type: ignore[attr-defined]
+            out = poly(zc)
+        else:
+            out = self._fit(zc, nu=nu)  # type: ignore[operator]
+        out = np.asarray(out, dtype=float)
+        if nu > 0:
+            out = np.where(z < self.z_min, 0.0, out)
+        return out
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self._eval(z, 0)
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self._eval(z, 1)
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self._eval(z, 2)
+
+    @property
+    def is_linear(self) -> bool:
+        zz = np.linspace(self.z_min, 0.0, 201)
+        scale = max(np.max(np.abs(self.dU(zz))), 1e-300) / max(abs(self.z_min), 1e-300)
+        return bool(np.max(np.abs(self.d2U(zz))) <= 1e-12 * scale)
+
+
+def linear(shear: float) -> LinearProfile:
+    """Uniform shear ``U(z) = shear * z``; see :class:`LinearProfile`."""
+    return LinearProfile(float(shear))
+
+
+def exponential(alpha: float, beta: float) -> ExponentialProfile:
+    """``U(z) = beta * (exp(alpha * z) - 1)``; see :class:`ExponentialProfile`."""
+    return ExponentialProfile(float(alpha), float(beta))
+
+
+def uniform() -> LinearProfile:
+    """No current (``U = 0``)."""
+    return LinearProfile(0.0)
+
+
+def sampled(
+    z: ArrayLike,
+    u: ArrayLike,
+    *,
+    method: str = "spline",
+    degree: int | None = None,
+    smoothing: float = 0.0,
+    surface_frame: bool = False,
+    name: str = "u",
+) -> SampledProfile:
+    """A profile from samples ``u(z)``, with smooth first and second derivatives.
+
+    Parameters
+    ----------
+    z : array_like, shape (n,)
+        Sample depths, ``z <= 0`` (upward coordinate, still surface at 0),
+        strictly monotonic (increasing or decreasing).
+    u : array_like, shape (n,)
+        Current along the wave direction at ``z`` (m/s or nondimensional).
+    method : {"spline", "polynomial"}
+        ``"spline"`` (default): a quintic spline, interpolating when
+        ``smoothing == 0`` (``scipy.interpolate.make_interp_spline``, C⁴, error
+        O(h⁶) on smooth data) or smoothing (``scipy.interpolate.UnivariateSpline``
+        with ``s = smoothing``) for noisy data.  ``"polynomial"``: a least-squares
+        polynomial of ``degree`` (default 7, as the paper) in ``z``; it needs at
+        least ``degree + 2`` samples so that the fit is overdetermined.
+    degree : int, optional
+        Spline order (default 5) or polynomial degree (default 7).
+    smoothing : float
+        Smoothing factor ``s`` of the smoothing spline (sum of squared residuals
+        allowed, in units of ``u²``); 0 interpolates.
+    surface_frame : bool
+        If True, subtract the fitted ``U(0)`` so that ``U(0) = 0``.
+    name : str
+        Name of the velocity variable, used in error messages.
+
+    Returns
+    -------
+    SampledProfile
+        ``U`` is the fit above the deepest sample, constant below it.
+
+    Raises
+    ------
+    ValueError
+        NaN or infinite samples, ``z > 0``, non-monotonic or repeated ``z``,
+        mismatched lengths, or fewer samples than the fit needs.
+    """
+    z = np.asarray(z, dtype=float)
+    u = np.asarray(u, dtype=float)
+    if z.ndim != 1 or u.ndim != 1:
+        raise ValueError(f"sampled profile: z and {name} must be 1-D, got shapes {z.shape}, {u.shape}")
+    if z.shape != u.shape:
+        raise ValueError(
+            f"sampled profile: z has {z.size} samples but {name} has {u.size}; they must match"
+        )
+    for label, arr in (("z", z), (name, u)):
+        bad = ~np.isfinite(arr)
+        if bad.any():
+            idx = np.flatnonzero(bad)[:5].tolist()
+            raise ValueError(
+                f"sampled profile: {label} has {bad.sum()} NaN/inf value(s) at index {idx}; "
+                "remove invalid bins before fitting"
+            )
+    if np.any(z > 0):
+        raise ValueError(
+            f"sampled profile: z must be <= 0 (upward, surface at 0); max z = {z.max():g}"
+        )
+    dz = np.diff(z)
+    if z.size > 1 and not (np.all(dz > 0) or np.all(dz < 0)):
+        raise ValueError("sampled profile: z must be strictly monotonic (no repeats, no reversals)")
+    order = np.argsort(z)
+    z, u = z[order], u[order]
+    if method == "polynomial":
+        deg = 7 if degree is None else int(degree)
+        need = deg + 2
+        if z.size < need:
+            raise ValueError(
+                f"sampled profile: a degree-{deg} polynomial needs at least {need} samples, "
+                f"got {z.size}; lower `degree` or use method='spline'"
+            )
+        fit = np.polynomial.Polynomial.fit(z, u, deg)
+    elif method == "spline":
+        k = 5 if degree is None else int(degree)
+        if k not in (3, 5):
+            raise ValueError(f"sampled profile: spline degree must be 3 or 5, got {k}")
+        need = k + 1
+        if z.size < need:
+            raise ValueError(
+                f"sampled profile: a degree-{k} spline needs at least {need} samples, got {z.size}"
+            )
+        if smoothing == 0:
+            fit = interpolate.make_interp_spline(z, u, k=k)
+        else:
+            fit = interpolate.UnivariateSpline(z, u, k=k, s=float(smoothing), ext=0)
+        deg = k
+    else:
+        raise ValueError(f"sampled profile: method must be 'spline' or 'polynomial', got {method!r}")
+    prof = SampledProfile(z, u, method, deg, float(smoothing), fit, float(z[0]))
+    if surface_frame:
+        return to_surface_frame(prof)  # type: ignore[return-value]
+    return prof
+
+
+def to_surface_frame(profile: Profile) -> Profile:
+    """Shift ``profile`` by a constant so that ``U(0) = 0`` (removes the Doppler shift)."""
+    u0 = profile.surface_value
+    if u0 == 0.0:
+        return profile
+    return ShiftedProfile(profile, -u0)
+
+
+def require_surface_frame(profile: Profile, *, rtol: float = 1e-10) -> None:
+    """Raise ``ValueError`` unless ``U(0) = 0`` (relative to the profile's velocity scale)."""
+    u0 = profile.surface_value
+    zz = np.linspace(max(profile.z_min, -50.0), 0.0, 101)
+    scale = max(float(np.max(np.abs(profile.U(zz)))), 1e-300)
+    if abs(u0) > rtol * scale and abs(u0) > 1e-300:
+        raise ValueError(
+            f"profile is not in the surface frame: U(0) = {u0:g}, expected 0; "
+            "use estuarywaves.profiles.to_surface_frame(profile)"
+        )
+
+
+def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray[np.float64]:
+    """Weak-shear parameter ``δ(k)``.
+
+    Dimensional form (``U`` in m/s, ``k`` in 1/m)::
+
+        δ(k) = sqrt(k / g) ∫_{-∞}^{0} U'(z) exp(2 k z) dz
+
+    which for ``g = 1`` is the paper's ``δ(k) = sqrt(k) ∫ U'(z) e^{2kz} dz``.
+    To first order in ``δ``, the phase velocity relative to the surface is
+    ``c ≈ c₀ (1 − δ)`` with ``c₀ = sqrt(g/k)``.
+
+    Parameters
+    ----------
+    k : array_like
+        Wavenumbers (> 0).
+    profile : Profile
+        Current profile (surface frame).
+    g : float
+        Gravitational acceleration.
+
+    Returns
+    -------
+    ndarray
+        ``δ`` (nondimensional), same shape as ``k``.
+    """
+    k = np.asarray(k, dtype=float)
+    if np.any(~(k > 0)):
+        raise ValueError("weak_shear_delta: k must be > 0")
+    flat = k.ravel()
+    out = np.empty_like(flat)
+    # Gauss-Laguerre in s = -2 k z: ∫ U'(z) e^{2kz} dz = (1/2k) ∫_0^∞ U'(-s/2k) e^{-s} ds,
+    # split at the profile's uniform level so that a derivative jump is not smoothed over.
+    for i, kk in enumerate(flat):
+        lo = max(profile.z_min, -40.0 / kk)
+        val, _ = integrate.quad(
+            lambda z, kk=kk: float(profile.dU(np.array(z))) * np.exp(2 * kk * z),
+            lo,
+            0.0,
+            epsabs=0.0,
+            epsrel=1e-12,
+            limit=200,
+        )
+        out[i] = np.sqrt(kk / g) * val
+    return out.reshape(k.shape)
+
+
+def weak_shear_delta_omega(
+    omega: ArrayLike, profile: Profile, g: float = 9.81
+) -> NDArray[np.float64]:
+    """Frequency form ``δ_ω(ω) = 2 δ(ω²/g)``.
+
+    To first order, ``k(ω) ≈ k₀ (1 + δ_ω)`` with ``k₀ = ω²/g`` (paper appendix D):
+    opposing shear (``U' > 0``) gives ``δ_ω > 0`` and a shorter wave.
+    """
+    omega = np.asarray(omega, dtype=float)
+    if np.any(~(omega > 0)):
+        raise ValueError("weak_shear_delta_omega: omega must be > 0")
+    return 2.0 * weak_shear_delta(omega**2 / g, profile, g)
