@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import integrate, interpolate
+from scipy import interpolate
 
 __all__ = [
     "Profile",
@@ -380,20 +380,22 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
     if np.any(~(k > 0)):
         raise ValueError("weak_shear_delta: k must be > 0")
     flat = k.ravel()
-    out = np.empty_like(flat)
-    # Gauss-Laguerre in s = -2 k z: ∫ U'(z) e^{2kz} dz = (1/2k) ∫_0^∞ U'(-s/2k) e^{-s} ds,
-    # split at the profile's uniform level so that a derivative jump is not smoothed over.
-    for i, kk in enumerate(flat):
-        lo = max(profile.z_min, -40.0 / kk)
-        val, _ = integrate.quad(
-            lambda z, kk=kk: float(profile.dU(np.array(z))) * np.exp(2 * kk * z),
-            lo,
-            0.0,
-            epsabs=0.0,
-            epsrel=1e-12,
-            limit=200,
-        )
-        out[i] = np.sqrt(kk / g) * val
+    # s = -2kz maps the column onto [0, s_max]; e^{-s} is integrated on geometric
+    # Gauss-Legendre panels, vectorised over k (about 1e-14 relative for smooth U').
+    s_max = np.minimum(80.0, -2.0 * flat * profile.z_min) if np.isfinite(profile.z_min) else (
+        np.full(flat.shape, 80.0)
+    )
+    nodes, weights = np.polynomial.legendre.leggauss(16)
+    edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(9), [80.0]])  # 0 .. 64, 80
+    total = np.zeros_like(flat)
+    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
+        a = np.minimum(lo, s_max)
+        b = np.minimum(hi, s_max)
+        half = 0.5 * (b - a)
+        s = (0.5 * (a + b))[:, None] + half[:, None] * nodes[None, :]
+        z = -s / (2.0 * flat[:, None])
+        total += half * np.sum(weights * profile.dU(z) * np.exp(-s), axis=1)
+    out = np.sqrt(flat / g) * total / (2.0 * flat)
     return out.reshape(k.shape)
 
 

@@ -1,0 +1,545 @@
+r"""Linear waves on a depth-varying current: dispersion relation and eigenfunctions.
+
+Waves ``∝ exp(i(kx − ωt))`` travel along +x on a current ``U(z)`` (surface
+frame, ``U(0) = 0``) in deep water.  The vertical velocity amplitude ``ŵ(z)``
+obeys the Rayleigh equation
+
+.. math::
+
+    (kU - ω)(ŵ'' - k^2 ŵ) - k U'' ŵ = 0, \qquad ŵ \to 0 \ (z \to -∞),
+
+with the combined kinematic-dynamic surface condition
+
+.. math::
+
+    ω^2 ŵ'(0) = (g k^2 - ω k U'(0))\, ŵ(0).
+
+For ``U = S z`` this gives ``ω² + Sω − gk = 0``.
+
+Method (direct integration, Li & Ellingsen 2019)
+------------------------------------------------
+For each ω the Rayleigh equation, written as the first-order system
+``y = (ŵ, ŵ')``, ``y' = [[0, 1], [k² + kU''/(kU − ω), 0]] y``, is integrated
+upward with the classical fourth-order Runge-Kutta scheme from a level ``z_b``
+where the solution is known, ``ŵ = exp(kz)``:
+
+* ``z_b = max(z_u, −L/k)`` with ``L = 20`` (truncation weight ``e^{−2L}``), and
+  ``z_u`` the level below which the profile is uniform (``U'' = 0``) to
+  round-off: ``z_u = ln(1e-17)/α`` for an exponential profile, the deepest
+  sample for a sampled profile (whose derivative jump there is applied exactly:
+  ``[ŵ'] = k [U'] ŵ / (kU − ω)``), ``−∞`` for a linear profile.
+* The grid is geometric, ``z(t) = z_b (e^{γt} − 1)/(e^{γ} − 1)`` with
+  uniform ``t``: spacing ``≈ γ(|z| + ℓ)/n`` with ``ℓ = min(1/k, profile length
+  scale)``, so that waves and profile are resolved near the surface where
+  they matter.
+* The surface condition is solved for ``ln k`` by a vectorised secant
+  iteration started from the weak-shear estimate ``k₀(1 + δ_ω)``.
+
+The scheme converges as ``n⁻⁴``.  Each ω is solved on ``n`` and ``n/2``
+steps; the Richardson estimate ``|k_n − k_{n/2}| / (2⁴ − 1)`` of the error of
+``k_n``, multiplied by a safety factor 2, is returned as ``error``.
+
+Critical layers
+---------------
+Where ``ω − kU(z) = 0`` inside the water column and ``U'' ≠ 0`` there, the
+Rayleigh equation is singular and the inviscid neutral mode does not exist.
+Such ω are detected on the grid; :func:`wavenumber` raises
+:class:`CriticalLayerError` (or returns NaN with a warning if
+``on_critical="nan"``).  A linear profile has no singular term and never
+triggers this.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .profiles import ExponentialProfile, LinearProfile, Profile, SampledProfile, ShiftedProfile
+
+__all__ = [
+    "CriticalLayerError",
+    "CriticalLayerWarning",
+    "DispersionResult",
+    "LinearModes",
+    "solve",
+    "wavenumber",
+    "linear_modes",
+    "uniform_level",
+    "profile_length_scale",
+]
+
+DEPTH_FACTOR = 20.0
+DEFAULT_STEPS = 400
+_UNIFORM_TOL = 1e-17
+
+
+class CriticalLayerError(ValueError):
+    """A critical level ``ω = kU(z)`` with ``U'' ≠ 0`` lies in the water column."""
+
+
+class CriticalLayerWarning(RuntimeWarning):
+    """Critical levels were found and treated as documented."""
+
+
+def _base(profile: Profile) -> Profile:
+    while isinstance(profile, ShiftedProfile):
+        profile = profile.base
+    return profile
+
+
+def uniform_level(profile: Profile) -> float:
+    """Level ``z_u`` below which ``U'' = 0`` to round-off (``-inf`` if never).
+
+    Exponential: ``ln(1e-17)/α``; sampled: the deepest sample; linear: ``-inf``
+    (no curvature anywhere, so the solution ``e^{kz}`` is exact at any depth).
+    """
+    base = _base(profile)
+    if isinstance(base, ExponentialProfile):
+        return float(np.log(_UNIFORM_TOL) / base.alpha)
+    if isinstance(base, LinearProfile):
+        return -np.inf
+    if np.isfinite(profile.z_min):
+        return float(profile.z_min)
+    return -np.inf
+
+
+def profile_length_scale(profile: Profile) -> float:
+    """Length over which the profile's curvature changes (``inf`` for linear)."""
+    base = _base(profile)
+    if isinstance(base, ExponentialProfile):
+        return 1.0 / base.alpha
+    if isinstance(base, LinearProfile):
+        return np.inf
+    if isinstance(base, SampledProfile):
+        return float(np.median(np.diff(base.z))) * 2.0
+    return 1.0
+
+
+def _grid(z_b: NDArray, ell: NDArray, n: int) -> NDArray:
+    """Geometric grids, shape (n + 1, m), from ``z_b`` (row 0) up to 0 (row n)."""
+    gamma = np.log1p(np.abs(z_b) / ell)
+    t = np.linspace(1.0, 0.0, n + 1)[:, None]
+    with np.errstate(invalid="ignore"):
+        z = z_b * np.expm1(gamma * t) / np.expm1(gamma)
+    z[-1] = 0.0
+    return z
+
+
+def _bottom(k: NDArray, profile: Profile) -> NDArray:
+    return np.maximum(uniform_level(profile), -DEPTH_FACTOR / k)
+
+
+@dataclass(frozen=True)
+class _Column:
+    """Profile sampled on the integration grids (nodes and midpoints)."""
+
+    z: NDArray
+    U0: NDArray
+    d2U0: NDArray
+    Um: NDArray
+    d2Um: NDArray
+    h: NDArray
+    flat: bool
+
+
+def _column(profile: Profile, z: NDArray) -> _Column:
+    zm = 0.5 * (z[1:] + z[:-1])
+    d20 = profile.d2U(z)
+    d2m = profile.d2U(zm)
+    flat = bool(np.all(d20 == 0) and np.all(d2m == 0))
+    return _Column(z, profile.U(z), d20, profile.U(zm), d2m, np.diff(z, axis=0), flat)
+
+
+def _rayleigh_coefficient(k, omega, U, d2U):
+    """``k² + kU''/(kU − ω)``."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return k**2 + k * d2U / (k * U - omega)
+
+
+def _initial_state(k, omega, profile, z_b):
+    """``(ŵ, ŵ')`` at ``z_b`` for the decaying solution, ``ŵ(z_b) = 1``."""
+    w = np.ones_like(k)
+    dw = k.copy()
+    if np.isfinite(profile.z_min):
+        at_kink = np.isclose(z_b, profile.z_min, rtol=0, atol=1e-12 * max(1.0, abs(profile.z_min)))
+        if np.any(at_kink):
+            jump = profile.dU(z_b) * k / (k * profile.U(z_b) - omega)
+            dw = np.where(at_kink, dw + jump, dw)
+    return w, dw
+
+
+def _propagate(k, omega, profile, col: _Column, *, keep=False):
+    """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m)."""
+    z, h = col.z, col.h
+    w, dw = _initial_state(k, omega, profile, z[0])
+    if col.flat and not keep:
+        # U'' = 0: the Rayleigh equation is ŵ'' = k² ŵ and (1, k) is an exact eigenvector
+        return w, dw
+    c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
+    cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
+    if keep:
+        W = np.empty(z.shape)
+        D = np.empty(z.shape)
+        logs = np.zeros(z.shape)
+        W[0], D[0] = w, dw
+    for i in range(h.shape[0]):
+        hi = h[i]
+        a0, am, a1 = c0[i], cm[i], c0[i + 1]
+        k1w, k1d = dw, a0 * w
+        k2w, k2d = dw + 0.5 * hi * k1d, am * (w + 0.5 * hi * k1w)
+        k3w, k3d = dw + 0.5 * hi * k2d, am * (w + 0.5 * hi * k2w)
+        k4w, k4d = dw + hi * k3d, a1 * (w + hi * k3w)
+        w = w + hi / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w)
+        dw = dw + hi / 6.0 * (k1d + 2 * k2d + 2 * k3d + k4d)
+        # rescale to keep the decaying solution O(1)
+        s = np.abs(w) + np.abs(dw) / np.maximum(k, 1e-300)
+        w, dw = w / s, dw / s
+        if keep:
+            W[i + 1], D[i + 1] = w, dw
+            logs[i + 1] = logs[i] + np.log(s)
+    if keep:
+        # stored values are the solution divided by exp(logs); undo relative to the top
+        fac = np.exp(logs - logs[-1])
+        return W * fac, D * fac
+    return w, dw
+
+
+def _surface_residual(k, omega, profile, col, g, du0):
+    w, dw = _propagate(k, omega, profile, col)
+    num = omega**2 * dw - (g * k**2 - omega * k * du0) * w
+    den = omega**2 * np.abs(dw) + g * k**2 * np.abs(w)
+    return num / den
+
+
+def _secant(omega, profile, g, k_guess, col, tol=1e-14, maxiter=60):
+    du0 = profile.dU(np.zeros_like(k_guess))
+    x0 = np.log(k_guess)
+    x1 = x0 + 1e-3
+    f0 = _surface_residual(np.exp(x0), omega, profile, col, g, du0)
+    f1 = _surface_residual(np.exp(x1), omega, profile, col, g, du0)
+    done = np.zeros(omega.shape, bool)
+    for _ in range(maxiter):
+        denom = f1 - f0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(done | (denom == 0), 0.0, -f1 * (x1 - x0) / denom)
+        step = np.clip(step, -0.5, 0.5)
+        x0, f0 = x1, f1
+        x1 = x1 + step
+        f1 = _surface_residual(np.exp(x1), omega, profile, col, g, du0)
+        done |= np.abs(step) < tol
+        if done.all():
+            break
+    ok = done & np.isfinite(x1) & (np.abs(f1) < 1e-9)
+    return np.exp(x1), ok
+
+
+@dataclass(frozen=True)
+class DispersionResult:
+    """Solution of the dispersion problem for an array of frequencies.
+
+    Attributes
+    ----------
+    omega : ndarray
+        Angular frequencies (rad/s or nondimensional), shape (m,).
+    k : ndarray
+        Wavenumbers (1/m), shape (m,); NaN where no mode was found.
+    error : ndarray
+        Estimated absolute error of ``k`` (Richardson, two resolutions).
+    critical : ndarray of bool
+        True where a critical level ``ω = kU(z)`` with ``U'' ≠ 0`` lies in
+        the column.
+    z_critical : ndarray
+        Depth of the (highest) critical level, NaN where none.
+    converged : ndarray of bool
+        True where the root finder converged to ``k > 0``.
+    """
+
+    omega: NDArray[np.float64]
+    k: NDArray[np.float64]
+    error: NDArray[np.float64]
+    critical: NDArray[np.bool_]
+    z_critical: NDArray[np.float64]
+    converged: NDArray[np.bool_]
+
+
+def _check_omega(omega: ArrayLike) -> NDArray[np.float64]:
+    om = np.asarray(omega, dtype=float)
+    if om.size == 0:
+        raise ValueError("omega is empty; expected at least one frequency")
+    bad = ~np.isfinite(om) | (om <= 0)
+    if bad.any():
+        raise ValueError(
+            f"omega must be finite and > 0; got {np.asarray(om)[bad].ravel()[:5].tolist()} "
+            f"({bad.sum()} bad value(s))"
+        )
+    return om
+
+
+def _check_profile(profile: Profile) -> None:
+    for name in ("U", "dU", "d2U"):
+        if not callable(getattr(profile, name, None)):
+            raise TypeError(f"profile must provide {name}(z); got {type(profile).__name__}")
+
+
+def _critical_levels(k, omega, profile, z):
+    """Highest depth where ``ω − kU`` changes sign with ``U'' ≠ 0`` (NaN if none)."""
+    omz = omega - k * profile.U(z)
+    d2 = np.abs(profile.d2U(z))
+    scale = np.max(np.abs(profile.dU(z)), axis=0) / np.maximum(np.abs(z[0]), 1e-300)
+    curved = d2 > 1e-10 * np.maximum(scale, 1e-300)
+    change = (np.sign(omz[1:]) != np.sign(omz[:-1])) & (curved[1:] | curved[:-1])
+    change |= (omz[1:] == 0) & curved[1:]
+    zc = np.full(omega.shape, np.nan)
+    has = change.any(axis=0)
+    if has.any():
+        idx = change.shape[0] - 1 - np.argmax(change[::-1], axis=0)
+        cols = np.flatnonzero(has)
+        zc[cols] = z[idx[cols] + 1, cols]
+    return zc
+
+
+def solve(
+    omega: ArrayLike,
+    profile: Profile,
+    g: float = 9.81,
+    *,
+    n_steps: int = DEFAULT_STEPS,
+) -> DispersionResult:
+    """Solve the Rayleigh dispersion problem for every ω (no exceptions on failure).
+
+    Parameters
+    ----------
+    omega : array_like, shape (m,)
+        Angular frequencies, > 0 (rad/s, or nondimensional with ``g = 1``).
+    profile : Profile
+        Current along the wave direction, surface frame (``U(0) = 0``).
+    g : float
+        Gravitational acceleration.
+    n_steps : int
+        RK4 steps on the geometric grid (even, ≥ 16).
+
+    Returns
+    -------
+    DispersionResult
+        ``k`` is NaN where no wave along +x exists or a critical level was found.
+    """
+    from .profiles import require_surface_frame, weak_shear_delta_omega
+
+    om = _check_omega(omega)
+    _check_profile(profile)
+    require_surface_frame(profile)
+    if n_steps < 16 or n_steps % 2:
+        raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
+    shape = om.shape
+    om = om.ravel()
+    k0 = om**2 / g
+    try:
+        dw = weak_shear_delta_omega(om, profile, g)
+        guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
+    except Exception:  # pragma: no cover - exotic user profiles
+        guess = k0
+    ell = np.minimum(1.0 / guess, profile_length_scale(profile))
+    z_b = _bottom(guess, profile)
+    zf = _grid(z_b, ell, n_steps)
+    k_f, ok_f = _secant(om, profile, g, guess, _column(profile, zf))
+    k_c, ok_c = _secant(om, profile, g, np.where(ok_f, k_f, guess), _column(profile, zf[::2]))
+    ok = ok_f & ok_c & (k_f > 0)
+    err = 2.0 * np.abs(k_f - k_c) / 15.0
+    zcrit = _critical_levels(np.where(ok, k_f, guess), om, profile, zf)
+    crit = np.isfinite(zcrit)
+    k = np.where(ok & ~crit, k_f, np.nan)
+    return DispersionResult(
+        omega=om.reshape(shape),
+        k=k.reshape(shape),
+        error=np.where(ok, err, np.nan).reshape(shape),
+        critical=crit.reshape(shape),
+        z_critical=zcrit.reshape(shape),
+        converged=ok.reshape(shape),
+    )
+
+
+def wavenumber(
+    omega: ArrayLike,
+    profile: Profile,
+    g: float = 9.81,
+    *,
+    n_steps: int = DEFAULT_STEPS,
+    on_critical: str = "raise",
+    return_error: bool = False,
+):
+    """Wavenumber ``k(ω)`` of waves travelling along +x on ``profile``.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies, > 0, any shape (rad/s; nondimensional if ``g = 1``).
+    profile : Profile
+        Current along the wave direction in the surface frame (``U(0) = 0``).
+    g : float
+        Gravitational acceleration (m/s²).
+    n_steps : int
+        RK4 steps of the direct integration (convergence ``n⁻⁴``).
+    on_critical : {"raise", "nan"}
+        What to do where a critical level lies in the column.
+    return_error : bool
+        Also return the per-ω error estimate.
+
+    Returns
+    -------
+    k : ndarray
+        Same shape as ``omega`` (1/m).
+    error : ndarray, optional
+        Estimated absolute error of ``k``.
+
+    Raises
+    ------
+    ValueError
+        Where no wave along +x exists (e.g. ``ω ≤ −S`` on a following linear
+        shear ``U = S z``, ``S < 0``), or for invalid input.
+    CriticalLayerError
+        Where a critical level exists and ``on_critical="raise"``.
+    """
+    if on_critical not in ("raise", "nan"):
+        raise ValueError(f"on_critical must be 'raise' or 'nan', got {on_critical!r}")
+    res = solve(omega, profile, g, n_steps=n_steps)
+    om = np.asarray(res.omega)
+    if res.critical.any():
+        bad = om[res.critical].ravel()
+        msg = (
+            f"critical layer: ω − kU(z) = 0 with U'' ≠ 0 inside the water column for "
+            f"{bad.size} frequency(ies), e.g. ω = {bad[:5].tolist()} at z = "
+            f"{res.z_critical[res.critical].ravel()[:5].tolist()}; the Rayleigh equation "
+            "is singular there and no neutral wave mode exists"
+        )
+        if on_critical == "raise":
+            raise CriticalLayerError(msg)
+        warnings.warn(msg + "; k set to NaN", CriticalLayerWarning, stacklevel=2)
+    missing = ~res.converged & ~res.critical
+    if missing.any():
+        bad = om[missing].ravel()
+        du0 = float(profile.dU(np.array(0.0)))
+        hint = ""
+        if du0 < 0:
+            hint = (
+                f" (on a following shear a wave along +x needs roughly ω > |U'(0)| = "
+                f"{abs(du0):g})"
+            )
+        raise ValueError(
+            f"no wave travelling along +x with k > 0 exists for {bad.size} frequency(ies), "
+            f"e.g. ω = {bad[:5].tolist()}{hint}"
+        )
+    if return_error:
+        return res.k, res.error
+    return res.k
+
+
+@dataclass(frozen=True)
+class LinearModes:
+    r"""Linear eigenfunctions on a grid, normalised to a unit surface elevation.
+
+    For a wave ``ζ₁ = Re[ζ̂ e^{iψ}]`` with ``ζ̂ = 1`` the fields are
+    ``Re[f̂(z) e^{iψ}]`` with
+
+    * ``w_hat = −iω φ`` (vertical velocity), ``dw_hat = −iω φ'``
+    * ``u_hat = ω φ'/k`` (horizontal velocity, from continuity),
+      ``du_hat = ω φ''/k`` with ``φ'' = (k² + kU''/(kU − ω)) φ``
+    * ``p_hat = (ω/k²)(Ωφ' + kU'φ)`` (dynamic pressure ``p/ρ + gz``),
+      ``dp_hat = Ω ω φ``, with ``Ω = ω − kU``
+
+    where ``φ(z) = ŵ(z)/ŵ(0)`` is real.  Arrays have shape (len(z), m).
+    """
+
+    z: NDArray[np.float64]
+    omega: NDArray[np.float64]
+    k: NDArray[np.float64]
+    phi: NDArray[np.float64]
+    dphi: NDArray[np.float64]
+    d2phi: NDArray[np.float64]
+    U: NDArray[np.float64]
+    dU: NDArray[np.float64]
+    d2U: NDArray[np.float64]
+
+    @property
+    def intrinsic(self) -> NDArray[np.float64]:
+        """``Ω = ω − kU(z)``."""
+        return self.omega - self.k * self.U
+
+    @property
+    def w_hat(self) -> NDArray[np.complex128]:
+        return -1j * self.omega * self.phi
+
+    @property
+    def dw_hat(self) -> NDArray[np.complex128]:
+        return -1j * self.omega * self.dphi
+
+    @property
+    def u_hat(self) -> NDArray[np.float64]:
+        return self.omega * self.dphi / self.k
+
+    @property
+    def du_hat(self) -> NDArray[np.float64]:
+        return self.omega * self.d2phi / self.k
+
+    @property
+    def p_hat(self) -> NDArray[np.float64]:
+        return self.omega / self.k**2 * (self.intrinsic * self.dphi + self.k * self.dU * self.phi)
+
+    @property
+    def dp_hat(self) -> NDArray[np.float64]:
+        return self.intrinsic * self.omega * self.phi
+
+
+def linear_modes(
+    omega: ArrayLike,
+    k: ArrayLike,
+    profile: Profile,
+    z: ArrayLike,
+) -> LinearModes:
+    """Integrate the Rayleigh equation on a given grid and normalise to ``ζ̂ = 1``.
+
+    Parameters
+    ----------
+    omega, k : array_like, shape (m,)
+        Frequencies and their wavenumbers (from :func:`wavenumber`).
+    profile : Profile
+        The current profile used to compute ``k``.
+    z : array_like, shape (nz,) or (nz, m)
+        Strictly increasing levels ending at ``z = 0``; the integration starts
+        at ``z[0]`` from the decaying solution, so ``z[0]`` must be deep enough
+        (``e^{2k z[0]}`` negligible) or at the profile's uniform level.  The
+        RK4 step is the grid spacing: the grid must resolve ``1/k``.
+
+    Returns
+    -------
+    LinearModes
+    """
+    om = np.atleast_1d(np.asarray(omega, dtype=float))
+    kk = np.atleast_1d(np.asarray(k, dtype=float))
+    zz = np.asarray(z, dtype=float)
+    if zz.ndim == 1:
+        zz = np.repeat(zz[:, None], om.size, axis=1)
+    if zz.shape[1] != om.size or kk.shape != om.shape:
+        raise ValueError("linear_modes: omega, k and the columns of z must match")
+    if np.any(np.diff(zz, axis=0) <= 0) or np.any(zz[-1] != 0):
+        raise ValueError("linear_modes: z must increase strictly and end at 0")
+    col = _column(profile, zz)
+    W, D = _propagate(kk, om, profile, col, keep=True)
+    phi = W / W[-1]
+    dphi = D / W[-1]
+    U = col.U0
+    d2U = col.d2U0
+    coef = _rayleigh_coefficient(kk, om, U, d2U)
+    return LinearModes(
+        z=zz,
+        omega=om,
+        k=kk,
+        phi=phi,
+        dphi=dphi,
+        d2phi=coef * phi,
+        U=U,
+        dU=profile.dU(zz),
+        d2U=d2U,
+    )
