@@ -1,0 +1,273 @@
+"""Ensembles of random realisations with streamed statistics.
+
+Realisation ``r`` is generated from ``SeedSequence(seed, spawn_key=(r,))``
+(:func:`estuarywaves.simulate.random_components`), summarised where it is
+computed (:func:`estuarywaves.statistics.summarise_record`) and the small
+summaries are reduced **in realisation order** in the calling process, so the
+numbers are identical whatever the number of workers or the chunk size.
+Memory is constant in the number of realisations: at most ``2 × workers``
+chunks are in flight and only fixed-size accumulators are kept.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import time
+from collections import deque
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from estuarywaves import statistics as st
+from estuarywaves.simulate import SeaState, check_sampling, random_components, time_axis
+from estuarywaves.synthesis import Synthesizer
+
+__all__ = ["StatisticsOptions", "EnsembleResult", "run_ensemble", "default_workers"]
+
+
+def default_workers() -> int:
+    """Number of local cores available to this process."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - non-Linux
+        return max(1, os.cpu_count() or 1)
+
+
+@dataclass(frozen=True)
+class StatisticsOptions:
+    """Bins and settings of the ensemble statistics.
+
+    Attributes
+    ----------
+    elevation_edges, maxima_edges : sequence of float
+        Histogram edges in units of ``σ = sqrt(m₀)``.
+    crest_edges : sequence of float
+        Histogram edges of crest height in units of ``Hs`` (exceedance is exact at the edges).
+    largest_n : sequence of int
+        The ``N`` of the largest-crest-among-N estimate.
+    n_segments : int
+        Target number of segments of the largest-crest procedure (the paper: 160);
+        the segment length in maxima is set from the expected number of linear
+        maxima, ``R · T · sqrt(m₄/m₂)/(2π)``, and shared by both series.
+    windows_per_segment : int
+        Random windows per segment and ``N`` (the paper: 1).
+    alpha, ci_method : float, str
+        Rogue-probability confidence interval (see :func:`statistics.rogue_probability`).
+    """
+
+    elevation_edges: Sequence[float] = field(
+        default_factory=lambda: tuple(np.linspace(-6.0, 6.0, 241))
+    )
+    maxima_edges: Sequence[float] = field(
+        default_factory=lambda: tuple(np.linspace(-4.0, 6.0, 201))
+    )
+    crest_edges: Sequence[float] = field(default_factory=lambda: tuple(np.linspace(0.0, 2.0, 801)))
+    largest_n: Sequence[int] = (1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000)
+    n_segments: int = 160
+    windows_per_segment: int = 1
+    alpha: float = 0.05
+    ci_method: str = "wilson"
+
+
+@dataclass
+class EnsembleResult:
+    """Statistics of an ensemble.
+
+    Attributes
+    ----------
+    linear : statistics.SeriesResult
+        Of ``ζ₁``.
+    nonlinear : statistics.SeriesResult or None
+        Of ``ζ₁ + ζ₂`` (None for a linear-only run).
+    n_realisations, duration, dt, seed : as run
+    segment_length : int
+        Maxima per segment of the largest-crest procedure.
+    elapsed : float
+        Wall time, s.
+    """
+
+    linear: st.SeriesResult
+    nonlinear: st.SeriesResult | None
+    n_realisations: int
+    duration: float
+    dt: float
+    seed: int
+    segment_length: int
+    elapsed: float
+    workers: int
+
+
+_STATE: dict = {}
+
+
+def _init_worker(
+    sea: SeaState,
+    t: NDArray,
+    seed: int,
+    random_amplitudes: bool,
+    opts: StatisticsOptions,
+    linear_only: bool,
+) -> None:
+    _STATE.clear()
+    _STATE.update(
+        sea=sea,
+        seed=seed,
+        random_amplitudes=random_amplitudes,
+        opts=opts,
+        linear_only=linear_only,
+        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus),
+    )
+
+
+def _summarise(z: NDArray, sea: SeaState, opts: StatisticsOptions) -> st.RecordSummary:
+    return st.summarise_record(
+        z, sea.sigma, sea.hs, opts.elevation_edges, opts.maxima_edges, opts.crest_edges
+    )
+
+
+def _run_chunk(indices: range) -> list:
+    sea, opts, synth = _STATE["sea"], _STATE["opts"], _STATE["synth"]
+    out = []
+    for r in indices:
+        a, th = random_components(sea, _STATE["seed"], r, _STATE["random_amplitudes"])
+        z1 = synth.linear(a, th)
+        s1 = _summarise(z1, sea, opts)
+        s2 = None
+        if not _STATE["linear_only"]:
+            s2 = _summarise(z1 + synth.second_order(a, th), sea, opts)
+        out.append((r, s1, s2))
+    return out
+
+
+def run_ensemble(
+    sea: SeaState,
+    n_realisations: int,
+    duration: float,
+    dt: float,
+    seed: int = 0,
+    *,
+    workers: int | None = None,
+    chunk_size: int = 8,
+    random_amplitudes: bool = True,
+    options: StatisticsOptions | None = None,
+    linear_only: bool = False,
+    progress: Callable[[int, int], None] | None = None,
+) -> EnsembleResult:
+    """Simulate ``n_realisations`` records of ``0 <= t <= duration`` and stream their statistics.
+
+    Parameters
+    ----------
+    sea : SeaState
+        Components and kernels (:func:`estuarywaves.simulate.sea_state`).
+    n_realisations : int
+        Number of independent records ``R``.
+    duration, dt : float
+        Record length and time step, s (checked by :func:`simulate.check_sampling`).
+    seed : int
+        Ensemble seed; realisation ``r`` uses ``SeedSequence(seed, spawn_key=(r,))``.
+    workers : int, optional
+        Processes (default: all local cores); 1 runs in this process.
+    chunk_size : int
+        Realisations per task.
+    random_amplitudes : bool
+        Rayleigh amplitudes (default) or deterministic ``sqrt(2E_i)``.
+    options : StatisticsOptions, optional
+        Bins and largest-crest settings.
+    linear_only : bool
+        Skip the second-order part.
+    progress : callable, optional
+        Called as ``progress(done, total)`` after each chunk.
+
+    Returns
+    -------
+    EnsembleResult
+    """
+    t_start = time.perf_counter()
+    if int(n_realisations) < 1:
+        raise ValueError(f"run_ensemble: n_realisations must be >= 1, got {n_realisations}")
+    if int(chunk_size) < 1:
+        raise ValueError(f"run_ensemble: chunk_size must be >= 1, got {chunk_size}")
+    check_sampling(sea, duration, dt)
+    opts = options or StatisticsOptions()
+    t = time_axis(duration, dt)
+    n_real = int(n_realisations)
+    workers = default_workers() if workers is None else int(workers)
+    workers = max(1, min(workers, -(-n_real // int(chunk_size))))
+
+    p = sea.params
+    expected_maxima = n_real * duration * np.sqrt(p.m4 / p.m2) / (2.0 * np.pi)
+    seg_len = max(1, int(expected_maxima / opts.n_segments))
+    n_values = [n for n in opts.largest_n if n <= seg_len]
+
+    def make_series() -> st.SeriesStatistics:
+        largest = (
+            st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
+            if n_values
+            else None
+        )
+        return st.SeriesStatistics(
+            opts.elevation_edges,
+            opts.maxima_edges,
+            opts.crest_edges,
+            largest,
+            opts.alpha,
+            opts.ci_method,
+        )
+
+    lin = make_series()
+    nl = None if linear_only else make_series()
+    chunks = [range(s, min(s + int(chunk_size), n_real)) for s in range(0, n_real, int(chunk_size))]
+    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only))
+    done = 0
+
+    def reduce(results: list) -> None:
+        nonlocal done
+        for _, s1, s2 in results:
+            lin.add(s1)
+            if nl is not None:
+                nl.add(s2)
+        done += len(results)
+        if progress is not None:
+            progress(done, n_real)
+
+    if workers == 1:
+        saved = dict(_STATE)
+        try:
+            _init_worker(*initargs)
+            for ch in chunks:
+                reduce(_run_chunk(ch))
+        finally:
+            _STATE.clear()
+            _STATE.update(saved)
+    else:
+        ctx = multiprocessing.get_context("forkserver")
+        with ProcessPoolExecutor(
+            workers, mp_context=ctx, initializer=_init_worker, initargs=initargs
+        ) as ex:
+            pending: deque = deque()
+            it = iter(chunks)
+            for ch in it:
+                pending.append(ex.submit(_run_chunk, ch))
+                if len(pending) >= 2 * workers:
+                    break
+            while pending:
+                reduce(pending.popleft().result())
+                nxt = next(it, None)
+                if nxt is not None:
+                    pending.append(ex.submit(_run_chunk, nxt))
+
+    return EnsembleResult(
+        linear=lin.result(),
+        nonlinear=None if nl is None else nl.result(),
+        n_realisations=n_real,
+        duration=float(duration),
+        dt=float(dt),
+        seed=int(seed),
+        segment_length=seg_len,
+        elapsed=time.perf_counter() - t_start,
+        workers=workers,
+    )

@@ -1,0 +1,509 @@
+"""Wave statistics of elevation records, as the paper defines them (§5).
+
+* **Maxima**: every local maximum of the record (may be negative), located on
+  the samples (``ζ[n−1] < ζ[n] >= ζ[n+1]``) and refined by the vertex of the
+  parabola through the three samples.
+* **Crests**: the highest point between a zero up-crossing and the next zero
+  down-crossing (a run of samples with ``ζ >= 0``), i.e. the largest refined
+  maximum inside the run.  Only complete runs count.
+* **Skewness** ``λ₃ = ⟨(ζ−μ)³⟩/σ³`` and **kurtosis** ``λ₄ = ⟨(ζ−μ)⁴⟩/σ⁴``
+  (non-excess) from pooled power sums; their standard errors come from the
+  spread of the per-record values, ``SE = std_r / sqrt(R)``, which accounts
+  for the correlation of samples within a record.
+* **Crest exceedance** ``P(ζ_c > x·Hs)`` from crest counts.
+* **Rogue probability** ``P(ζ_c > 1.25 Hs)`` with a binomial confidence
+  interval (:func:`statsmodels.stats.proportion.proportion_confint`, Wilson
+  score by default; it treats crests as independent).
+* **Largest crest among N waves** (paper §5.3): the sequence of maxima (one
+  per "wave", a time interval with one maximum and one minimum) is cut into
+  consecutive segments of ``segment_length`` maxima; from each segment and
+  for each ``N`` one window of ``N`` consecutive maxima is chosen at random
+  and its highest value kept; the mean over segments is the estimate.
+
+Accumulators consume per-record summaries in a fixed order and keep constant
+memory; :class:`SeriesStatistics` bundles them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "ROGUE_THRESHOLD",
+    "maxima",
+    "crests",
+    "skewness_kurtosis",
+    "exceedance",
+    "rogue_probability",
+    "Histogram",
+    "MomentAccumulator",
+    "LargestAmongN",
+    "RecordSummary",
+    "summarise_record",
+    "SeriesStatistics",
+    "SeriesResult",
+    "largest_crest_among_n",
+]
+
+#: Rogue-wave criterion, crest / Hs.
+ROGUE_THRESHOLD = 1.25
+
+
+def _as_record(zeta: ArrayLike) -> NDArray[np.float64]:
+    z = np.asarray(zeta, dtype=float)
+    if z.ndim != 1:
+        raise ValueError(f"record must be 1-D, got shape {z.shape}")
+    if not np.all(np.isfinite(z)):
+        raise ValueError("record has NaN/inf values")
+    return z
+
+
+def maxima(zeta: ArrayLike, refine: bool = True) -> tuple[NDArray[np.intp], NDArray[np.float64]]:
+    """All local maxima of a record.
+
+    Parameters
+    ----------
+    zeta : array_like, shape (Nt,)
+        Elevation record on a uniform time grid.
+    refine : bool
+        Refine each maximum by the vertex of the parabola through
+        ``ζ[n−1], ζ[n], ζ[n+1]``: ``ζ_max = ζ[n] + (ζ[n+1]−ζ[n−1])² / (8 (2ζ[n]−ζ[n−1]−ζ[n+1]))``.
+
+    Returns
+    -------
+    index : ndarray of int, shape (M,)
+        Sample index of each maximum.
+    value : ndarray, shape (M,)
+        Its (refined) elevation, same units as ``zeta``.
+    """
+    z = _as_record(zeta)
+    if z.size < 3:
+        return np.empty(0, dtype=np.intp), np.empty(0)
+    left, mid, right = z[:-2], z[1:-1], z[2:]
+    idx = np.flatnonzero((mid > left) & (mid >= right)) + 1
+    val = z[idx]
+    if refine and idx.size:
+        ym, y0, yp = z[idx - 1], z[idx], z[idx + 1]
+        curv = 2.0 * y0 - ym - yp
+        with np.errstate(divide="ignore", invalid="ignore"):
+            corr = np.where(curv > 0, (yp - ym) ** 2 / (8.0 * curv), 0.0)
+        val = y0 + corr
+    return idx, val
+
+
+def crests(zeta: ArrayLike, refine: bool = True) -> NDArray[np.float64]:
+    """Crest heights: the highest point between a zero up-crossing and the next down-crossing.
+
+    Parameters
+    ----------
+    zeta : array_like, shape (Nt,)
+        Elevation record (zero mean level), uniform time grid.
+    refine : bool
+        Use parabola-refined maxima (see :func:`maxima`).
+
+    Returns
+    -------
+    ndarray, shape (n_crests,)
+        Crest heights of the complete positive runs, in order.
+    """
+    z = _as_record(zeta)
+    mi, mv = maxima(z, refine)
+    pos = z >= 0
+    up = np.flatnonzero(~pos[:-1] & pos[1:]) + 1
+    down = np.flatnonzero(pos[:-1] & ~pos[1:]) + 1
+    if up.size == 0 or down.size == 0:
+        return np.empty(0)
+    down = down[down > up[0]]
+    n = min(up.size, down.size)
+    up, down = up[:n], down[:n]
+    if n == 0 or mi.size == 0:
+        return np.empty(0)
+    start = np.searchsorted(mi, up, side="left")
+    stop = np.searchsorted(mi, down, side="left")
+    ok = stop > start
+    start, stop = start[ok], stop[ok]
+    if start.size == 0:
+        return np.empty(0)
+    idx = np.empty(2 * start.size, dtype=np.intp)
+    idx[0::2] = start
+    idx[1::2] = stop
+    return np.maximum.reduceat(np.append(mv, -np.inf), idx)[0::2]
+
+
+def skewness_kurtosis(zeta: ArrayLike) -> tuple[float, float]:
+    """Sample skewness ``λ₃ = m₃/m₂^{3/2}`` and kurtosis ``λ₄ = m₄/m₂²`` (central moments)."""
+    z = _as_record(zeta)
+    d = z - z.mean()
+    d2 = d * d
+    m2 = d2.mean()
+    return float(np.dot(d2, d) / z.size / m2**1.5), float(np.dot(d2, d2) / z.size / m2**2)
+
+
+def exceedance(values: ArrayLike, thresholds: ArrayLike) -> NDArray[np.float64]:
+    """Empirical exceedance probability ``P(X > x)`` at each threshold ``x``."""
+    v = np.sort(np.asarray(values, dtype=float))
+    x = np.asarray(thresholds, dtype=float)
+    if v.size == 0:
+        return np.full(x.shape, np.nan)
+    return (v.size - np.searchsorted(v, x, side="right")) / v.size
+
+
+def rogue_probability(
+    n_exceed: int, n_total: int, alpha: float = 0.05, method: str = "wilson"
+) -> tuple[float, float, float]:
+    """Proportion with a binomial confidence interval.
+
+    Parameters
+    ----------
+    n_exceed : int
+        Number of crests above the threshold.
+    n_total : int
+        Number of crests.
+    alpha : float
+        ``1 − confidence``.
+    method : str
+        Any method of ``statsmodels.stats.proportion.proportion_confint``;
+        ``"wilson"`` (default) or ``"beta"`` (Clopper-Pearson).
+
+    Returns
+    -------
+    p, low, high : float
+    """
+    from statsmodels.stats.proportion import proportion_confint
+
+    if n_total <= 0:
+        return float("nan"), float("nan"), float("nan")
+    lo, hi = proportion_confint(int(n_exceed), int(n_total), alpha=alpha, method=method)
+    return n_exceed / n_total, float(lo), float(hi)
+
+
+@dataclass
+class Histogram:
+    """Counts of values in fixed bins (constant memory).
+
+    Attributes
+    ----------
+    edges : ndarray, shape (nb + 1,)
+        Bin edges (increasing).
+    counts : ndarray of int, shape (nb,)
+    below, above : int
+        Values below the first or at/above the last edge.
+    """
+
+    edges: NDArray[np.float64]
+    counts: NDArray[np.int64] = field(default=None)  # type: ignore[assignment]
+    below: int = 0
+    above: int = 0
+
+    def __post_init__(self) -> None:
+        self.edges = np.asarray(self.edges, dtype=float)
+        if self.counts is None:
+            self.counts = np.zeros(self.edges.size - 1, dtype=np.int64)
+
+    def add(self, values: ArrayLike) -> None:
+        """Count ``values`` (bins closed on the left, the last also on the right)."""
+        v = np.asarray(values, dtype=float).ravel()
+        e = self.edges
+        nb = e.size - 1
+        width = (e[-1] - e[0]) / nb
+        if np.allclose(np.diff(e), width, rtol=1e-9, atol=0.0):
+            idx = np.floor((v - e[0]) / width)
+            # guard the uniform-index shortcut against round-off at the edges
+            idx = np.where(
+                (idx >= 0) & (idx < nb) & (v < e[np.clip(idx, 0, nb - 1).astype(int)]), idx - 1, idx
+            )
+            idx = np.where(
+                (idx >= 0) & (idx < nb - 1) & (v >= e[np.clip(idx + 1, 0, nb).astype(int)]),
+                idx + 1,
+                idx,
+            )
+            idx = np.where(v == e[-1], nb - 1, idx)
+            inside = (idx >= 0) & (idx < nb)
+            self.counts += np.bincount(idx[inside].astype(np.intp), minlength=nb)
+        else:
+            c, _ = np.histogram(v, e)
+            self.counts += c
+        self.below += int(np.count_nonzero(v < e[0]))
+        self.above += int(np.count_nonzero(v > e[-1]))
+
+    def merge(self, other: Histogram) -> None:
+        self.counts += other.counts
+        self.below += other.below
+        self.above += other.above
+
+    @property
+    def total(self) -> int:
+        return int(self.counts.sum()) + self.below + self.above
+
+    @property
+    def centres(self) -> NDArray[np.float64]:
+        return 0.5 * (self.edges[1:] + self.edges[:-1])
+
+    def density(self) -> NDArray[np.float64]:
+        """Probability density per bin (normalised by all values, including out of range)."""
+        n = self.total
+        return self.counts / (max(n, 1) * np.diff(self.edges))
+
+    def exceedance(self) -> NDArray[np.float64]:
+        """``P(X > edge)`` at every edge, shape (nb + 1,) (exact up to values on edges)."""
+        n = self.total
+        above_edge = np.concatenate([np.cumsum(self.counts[::-1])[::-1], [0]]) + self.above
+        return above_edge / max(n, 1)
+
+
+@dataclass
+class MomentAccumulator:
+    """Pooled moments with between-record standard errors.
+
+    ``add`` takes the power sums of one record; skewness and kurtosis are
+    computed from the pooled sums, their standard errors from the spread of
+    the per-record values (Welford's algorithm over records).
+    """
+
+    n: int = 0
+    sums: NDArray[np.float64] = field(default_factory=lambda: np.zeros(4))
+    records: int = 0
+    _mean: NDArray[np.float64] = field(default_factory=lambda: np.zeros(2))
+    _m2: NDArray[np.float64] = field(default_factory=lambda: np.zeros(2))
+
+    def add(self, n: int, sums: ArrayLike, skew_kurt: ArrayLike) -> None:
+        self.n += int(n)
+        self.sums += np.asarray(sums, dtype=float)
+        x = np.asarray(skew_kurt, dtype=float)
+        self.records += 1
+        delta = x - self._mean
+        self._mean += delta / self.records
+        self._m2 += delta * (x - self._mean)
+
+    def result(self) -> dict[str, float]:
+        """Mean, standard deviation, skewness, kurtosis (non-excess) and their SEs."""
+        if self.n == 0:
+            return {}
+        s1, s2, s3, s4 = self.sums / self.n
+        mu = s1
+        c2 = s2 - mu**2
+        c3 = s3 - 3 * mu * s2 + 2 * mu**3
+        c4 = s4 - 4 * mu * s3 + 6 * mu**2 * s2 - 3 * mu**4
+        if self.records > 1:
+            se = np.sqrt(self._m2 / (self.records - 1) / self.records)
+        else:
+            se = np.full(2, np.nan)
+        return {
+            "mean": float(mu),
+            "std": float(np.sqrt(c2)),
+            "skewness": float(c3 / c2**1.5),
+            "kurtosis": float(c4 / c2**2),
+            "skewness_se": float(se[0]),
+            "kurtosis_se": float(se[1]),
+            "records": self.records,
+            "samples": self.n,
+        }
+
+
+class LargestAmongN:
+    """Streaming estimate of the mean largest maximum among ``N`` consecutive waves.
+
+    Parameters
+    ----------
+    n_values : array_like of int
+        The ``N`` (each <= ``segment_length``).
+    segment_length : int
+        Maxima per segment.
+    seed : int
+        Seed of the window positions.
+    windows_per_segment : int
+        Random windows per segment and ``N`` (the paper: 1).
+    """
+
+    def __init__(
+        self, n_values: ArrayLike, segment_length: int, seed: int = 0, windows_per_segment: int = 1
+    ) -> None:
+        self.n_values = np.asarray(n_values, dtype=int)
+        self.segment_length = int(segment_length)
+        if np.any(self.n_values < 1) or np.any(self.n_values > self.segment_length):
+            raise ValueError(
+                f"LargestAmongN: every N must be in [1, segment_length={self.segment_length}]"
+            )
+        self.windows = int(windows_per_segment)
+        self._rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(2**31,)))
+        self._buffer = np.empty(0)
+        self.segments = 0
+        self._sum = np.zeros(self.n_values.size)
+        self._sumsq = np.zeros(self.n_values.size)
+
+    def add(self, maxima_values: ArrayLike) -> None:
+        """Append the maxima of the next record (in order)."""
+        buf = np.concatenate([self._buffer, np.asarray(maxima_values, dtype=float)])
+        L = self.segment_length
+        n_full = buf.size // L
+        for s in range(n_full):
+            seg = buf[s * L : (s + 1) * L]
+            for j, n in enumerate(self.n_values):
+                starts = self._rng.integers(0, L - n + 1, self.windows)
+                best = np.array([seg[a : a + n].max() for a in starts])
+                self._sum[j] += best.mean()
+                self._sumsq[j] += best.mean() ** 2
+            self.segments += 1
+        self._buffer = buf[n_full * L :].copy()
+
+    def result(self) -> dict[str, NDArray[np.float64]]:
+        """``n``, ``mean`` and its standard error ``se`` over segments, per ``N``."""
+        s = max(self.segments, 1)
+        mean = self._sum / s
+        var = (self._sumsq / s - mean**2) * s / max(s - 1, 1)
+        return {
+            "n": self.n_values.copy(),
+            "mean": mean if self.segments else np.full(mean.shape, np.nan),
+            "se": np.sqrt(np.maximum(var, 0.0) / s)
+            if self.segments > 1
+            else np.full(mean.shape, np.nan),
+            "segments": np.array(self.segments),
+        }
+
+
+def largest_crest_among_n(
+    maxima_values: ArrayLike,
+    n_values: ArrayLike,
+    n_segments: int = 160,
+    seed: int = 0,
+    windows_per_segment: int = 1,
+) -> dict[str, NDArray[np.float64]]:
+    """The paper's largest-crest procedure on one long sequence of maxima.
+
+    The sequence is cut into ``n_segments`` equal segments; see
+    :class:`LargestAmongN`.  Values keep the units of ``maxima_values``.
+    """
+    v = np.asarray(maxima_values, dtype=float)
+    acc = LargestAmongN(n_values, v.size // int(n_segments), seed, windows_per_segment)
+    acc.add(v)
+    return acc.result()
+
+
+@dataclass
+class RecordSummary:
+    """Everything the ensemble statistics need from one record (small)."""
+
+    n: int
+    sums: NDArray[np.float64]
+    skew_kurt: NDArray[np.float64]
+    elevation_counts: Histogram
+    maxima_counts: Histogram
+    crest_counts: Histogram
+    n_crests: int
+    n_rogue: int
+    maxima: NDArray[np.float64]
+
+
+def summarise_record(
+    zeta: ArrayLike,
+    sigma: float,
+    hs: float,
+    elevation_edges: ArrayLike,
+    maxima_edges: ArrayLike,
+    crest_edges: ArrayLike,
+) -> RecordSummary:
+    """Summarise one record.
+
+    Elevations and maxima are binned in units of ``sigma``, crests in units
+    of ``hs``; the maxima sequence is kept in units of ``sigma``.
+    """
+    z = _as_record(zeta)
+    zn = z / sigma
+    _, mv = maxima(z)
+    c = crests(z)
+    z2 = zn * zn
+    sums = np.array([zn.sum(), z2.sum(), np.dot(z2, zn), np.dot(z2, z2)])
+    mom = MomentAccumulator()
+    mom.add(z.size, sums, np.zeros(2))
+    r = mom.result()
+    hist_e = Histogram(np.asarray(elevation_edges, dtype=float))
+    hist_e.add(zn)
+    hist_m = Histogram(np.asarray(maxima_edges, dtype=float))
+    hist_m.add(mv / sigma)
+    hist_c = Histogram(np.asarray(crest_edges, dtype=float))
+    hist_c.add(c / hs)
+    return RecordSummary(
+        n=z.size,
+        sums=sums,
+        skew_kurt=np.array([r["skewness"], r["kurtosis"]]),
+        elevation_counts=hist_e,
+        maxima_counts=hist_m,
+        crest_counts=hist_c,
+        n_crests=int(c.size),
+        n_rogue=int(np.sum(c > ROGUE_THRESHOLD * hs)),
+        maxima=mv / sigma,
+    )
+
+
+@dataclass
+class SeriesResult:
+    """Ensemble statistics of one kind of elevation (linear or second-order)."""
+
+    moments: dict[str, float]
+    elevation: Histogram
+    maxima: Histogram
+    crests: Histogram
+    n_crests: int
+    n_rogue: int
+    rogue: tuple[float, float, float]
+    largest: dict[str, NDArray[np.float64]] | None
+
+
+class SeriesStatistics:
+    """Accumulates :class:`RecordSummary` objects in order (constant memory).
+
+    Parameters
+    ----------
+    elevation_edges, maxima_edges : array_like
+        Bin edges in units of ``σ``.
+    crest_edges : array_like
+        Bin edges in units of ``Hs``.
+    largest : LargestAmongN, optional
+        Largest-among-N accumulator fed with each record's maxima (units of ``σ``).
+    alpha, ci_method : float, str
+        Confidence level and method of the rogue-probability interval.
+    """
+
+    def __init__(
+        self,
+        elevation_edges: ArrayLike,
+        maxima_edges: ArrayLike,
+        crest_edges: ArrayLike,
+        largest: LargestAmongN | None = None,
+        alpha: float = 0.05,
+        ci_method: str = "wilson",
+    ) -> None:
+        self.elevation = Histogram(np.asarray(elevation_edges, dtype=float))
+        self.maxima = Histogram(np.asarray(maxima_edges, dtype=float))
+        self.crests = Histogram(np.asarray(crest_edges, dtype=float))
+        self.moments = MomentAccumulator()
+        self.largest = largest
+        self.n_crests = 0
+        self.n_rogue = 0
+        self.alpha = alpha
+        self.ci_method = ci_method
+
+    def add(self, summary: RecordSummary) -> None:
+        self.moments.add(summary.n, summary.sums, summary.skew_kurt)
+        self.elevation.merge(summary.elevation_counts)
+        self.maxima.merge(summary.maxima_counts)
+        self.crests.merge(summary.crest_counts)
+        self.n_crests += summary.n_crests
+        self.n_rogue += summary.n_rogue
+        if self.largest is not None:
+            self.largest.add(summary.maxima)
+
+    def result(self) -> SeriesResult:
+        return SeriesResult(
+            moments=self.moments.result(),
+            elevation=self.elevation,
+            maxima=self.maxima,
+            crests=self.crests,
+            n_crests=self.n_crests,
+            n_rogue=self.n_rogue,
+            rogue=rogue_probability(self.n_rogue, self.n_crests, self.alpha, self.ci_method),
+            largest=None if self.largest is None else self.largest.result(),
+        )

@@ -1,0 +1,243 @@
+"""Exact synthesis of linear and second-order elevation time series at x = 0.
+
+For components ``i = 1..N`` with amplitudes ``a_i``, phases ``θ_i`` and
+angular frequencies ``ω_i`` (``ψ_i = −ω_i t + θ_i`` at x = 0)::
+
+    ζ₁(t) = Σ_i a_i cos ψ_i
+    ζ₂(t) = Σ_i Σ_j a_i a_j [A⁺_ij cos(ψ_i + ψ_j) + A⁻_ij cos(ψ_i − ψ_j)]
+
+with real symmetric kernels ``A⁺``, ``A⁻`` (diagonal of ``A⁻`` ignored).  With
+``c_i = a_i e^{iθ_i}`` the double sum is a sum of ``N(N+1)/2`` sum-frequency
+and ``N(N−1)/2`` difference-frequency exponentials::
+
+    ζ₂(t) = Re Σ_{i≤j} w_ij A⁺_ij c_i c_j e^{−i(ω_i+ω_j)t}
+          + Re Σ_{i<j} 2 A⁻_ij c_i c̄_j e^{−i(ω_i−ω_j)t},      w_ii = 1, w_ij = 2.
+
+Two evaluations are provided:
+
+* :func:`elevation_direct` — the reference: at every time step the two
+  quadratic forms ``Re(uᵀA⁺u) + uᴴA⁻u`` with ``u_i = c_i e^{−iω_i t}``
+  (matrix products on BLAS, ``O(N² N_t)``).
+* :class:`Synthesizer` — production: on a uniform time grid
+  ``t_n = t₀ + n Δt`` every exponential is ``e^{−i n x_p}`` with
+  ``x_p = Ω_p Δt`` wrapped to ``[−π, π)`` (exact, because ``n`` is an
+  integer), so the whole record is one type-1 non-uniform FFT
+  (``finufft``, requested relative tolerance 1e-13) of the ``N²`` pair
+  strengths: ``O(N² + N_t log N_t)`` per realisation.  The points are set
+  once per frequency set and grid and reused for every realisation.  The
+  NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for the paper's sea
+  states this is ~1e-14 of Hs (tested against the direct sum to 1e-9 Hs).
+  Non-uniform times use a type-3 transform.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+__all__ = [
+    "NUFFT_TOLERANCE",
+    "check_components",
+    "check_kernels",
+    "elevation_direct",
+    "Synthesizer",
+    "uniform_step",
+]
+
+#: Requested relative tolerance of the non-uniform FFTs.
+NUFFT_TOLERANCE = 1e-13
+
+
+def check_components(
+    omega: ArrayLike, amplitude: ArrayLike, phase: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Validate component arrays (each shape (N,), finite; ``omega > 0``, ``amplitude >= 0``)."""
+    omega = np.asarray(omega, dtype=float)
+    amplitude = np.asarray(amplitude, dtype=float)
+    phase = np.asarray(phase, dtype=float)
+    if omega.ndim != 1 or amplitude.shape != omega.shape or phase.shape != omega.shape:
+        raise ValueError(
+            "components: omega, amplitude and phase must be 1-D of equal length, got shapes "
+            f"{omega.shape}, {amplitude.shape}, {phase.shape}"
+        )
+    for name, arr in (("omega", omega), ("amplitude", amplitude), ("phase", phase)):
+        if not np.all(np.isfinite(arr)):
+            raise ValueError(f"components: {name} has NaN/inf values")
+    if np.any(omega <= 0):
+        raise ValueError("components: omega must be > 0")
+    if np.any(amplitude < 0):
+        raise ValueError("components: amplitude must be >= 0")
+    return omega, amplitude, phase
+
+
+def check_kernels(
+    a_plus: ArrayLike, a_minus: ArrayLike, n: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Validate kernel matrices: real, finite, shape (n, n), symmetric."""
+    out = []
+    for name, a in (("A_plus", a_plus), ("A_minus", a_minus)):
+        a = np.asarray(a)
+        if np.iscomplexobj(a):
+            raise ValueError(f"kernels: {name} must be real (signed amplitudes), got complex")
+        a = a.astype(float)
+        if a.shape != (n, n):
+            raise ValueError(f"kernels: {name} must have shape ({n}, {n}), got {a.shape}")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"kernels: {name} has NaN/inf entries")
+        scale = max(float(np.max(np.abs(a))), 1e-300)
+        if np.max(np.abs(a - a.T)) > 1e-10 * scale:
+            raise ValueError(f"kernels: {name} must be symmetric")
+        out.append(a)
+    return out[0], out[1]
+
+
+def uniform_step(t: NDArray[np.float64], rtol: float = 1e-12) -> float | None:
+    """``Δt`` if ``t`` is an increasing uniform grid (to ``rtol`` of its span), else None."""
+    if t.ndim != 1 or t.size < 2:
+        return None
+    dt = (t[-1] - t[0]) / (t.size - 1)
+    if not dt > 0:
+        return None
+    grid = t[0] + dt * np.arange(t.size)
+    span = max(abs(t[0]), abs(t[-1]), dt)
+    if np.max(np.abs(grid - t)) <= rtol * span:
+        return float(dt)
+    return None
+
+
+def elevation_direct(
+    t: ArrayLike,
+    omega: ArrayLike,
+    amplitude: ArrayLike,
+    phase: ArrayLike,
+    a_plus: ArrayLike,
+    a_minus: ArrayLike,
+    block: int = 4096,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Reference synthesis by the direct double sum (two quadratic forms per time step).
+
+    Parameters
+    ----------
+    t : array_like, shape (Nt,)
+        Times, s.
+    omega, amplitude, phase : array_like, shape (N,)
+        Angular frequencies (rad/s), amplitudes (m), phases (rad).
+    a_plus, a_minus : array_like, shape (N, N)
+        Second-order kernels, 1/m (real, symmetric; the diagonal of ``a_minus`` is ignored).
+    block : int
+        Time steps per BLAS block (memory ``16·block·N`` bytes).
+
+    Returns
+    -------
+    zeta1, zeta2 : ndarray, shape (Nt,)
+        Linear and second-order elevation, m.
+    """
+    omega, amplitude, phase = check_components(omega, amplitude, phase)
+    a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
+    a_minus = a_minus.copy()
+    np.fill_diagonal(a_minus, 0.0)
+    t = np.asarray(t, dtype=float)
+    c = amplitude * np.exp(1j * phase)
+    z1 = np.empty(t.shape)
+    z2 = np.empty(t.shape)
+    ap = a_plus.astype(complex)
+    am = a_minus.astype(complex)
+    for s in range(0, t.size, block):
+        u = c * np.exp(-1j * np.outer(t[s : s + block], omega))
+        z1[s : s + block] = u.real.sum(axis=1)
+        z2[s : s + block] = (
+            np.einsum("ij,ij->i", u @ ap, u).real + np.einsum("ij,ij->i", u @ am, u.conj()).real
+        )
+    return z1, z2
+
+
+class Synthesizer:
+    """Fast exact synthesis for a fixed set of frequencies, kernels and times.
+
+    Build once per sea state and time grid; call :meth:`__call__` for every
+    realisation (amplitudes and phases).  Not picklable (it holds NUFFT plans):
+    build it inside each worker process.
+
+    Parameters
+    ----------
+    t : array_like, shape (Nt,)
+        Times, s.  A uniform grid uses type-1 NUFFTs, otherwise type 3.
+    omega : array_like, shape (N,)
+        Angular frequencies, rad/s.
+    a_plus, a_minus : array_like, shape (N, N)
+        Kernels as in :func:`elevation_direct`.
+    tol : float
+        Requested NUFFT relative tolerance.
+    """
+
+    def __init__(
+        self,
+        t: ArrayLike,
+        omega: ArrayLike,
+        a_plus: ArrayLike,
+        a_minus: ArrayLike,
+        tol: float = NUFFT_TOLERANCE,
+    ) -> None:
+        import finufft
+
+        self._finufft = finufft
+        omega = np.asarray(omega, dtype=float)
+        check_components(omega, np.zeros_like(omega), np.zeros_like(omega))
+        a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
+        self.t = np.asarray(t, dtype=float)
+        if self.t.ndim != 1 or self.t.size < 1:
+            raise ValueError("Synthesizer: t must be a non-empty 1-D array")
+        self.omega = omega
+        self.tol = float(tol)
+        n = omega.size
+        iu, ju = np.triu_indices(n)
+        di, dj = np.triu_indices(n, 1)
+        self._iu, self._ju, self._di, self._dj = iu, ju, di, dj
+        freq2 = np.concatenate([omega[iu] + omega[ju], omega[di] - omega[dj]])
+        weight2 = np.concatenate(
+            [np.where(iu == ju, 1.0, 2.0) * a_plus[iu, ju], 2.0 * a_minus[di, dj]]
+        )
+        self._n_sum = iu.size
+        self.dt = uniform_step(self.t) if self.t.size > 1 else None
+        self._plans = []
+        self._pre = []
+        for freq, weight in ((omega, np.ones(n)), (freq2, weight2)):
+            if self.dt is not None:
+                nt = self.t.size
+                x = np.mod(freq * self.dt + np.pi, 2.0 * np.pi) - np.pi
+                # e^{-iΩ(t0 + nΔt)} = e^{-iΩt0} e^{-i(k + nt//2)x}, k = n − nt//2 (finufft modes)
+                pre = weight * np.exp(-1j * freq * self.t[0]) * np.exp(-1j * (nt // 2) * x)
+                plan = finufft.Plan(1, (nt,), eps=self.tol, isign=-1, nthreads=1)
+                plan.setpts(x)
+            else:
+                pre = weight.astype(complex)
+                plan = finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
+                plan.setpts(freq, s=self.t)
+            self._plans.append(plan)
+            self._pre.append(pre)
+
+    @property
+    def n_points(self) -> int:
+        """Number of sum and difference exponentials in ``ζ₂``."""
+        return int(self._pre[1].size)
+
+    def linear(self, amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.float64]:
+        """``ζ₁(t)``, shape (Nt,)."""
+        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
+        return self._run(0, self._pre[0] * c)
+
+    def second_order(self, amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.float64]:
+        """``ζ₂(t)``, shape (Nt,)."""
+        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
+        s = np.concatenate([c[self._iu] * c[self._ju], c[self._di] * c[self._dj].conj()])
+        return self._run(1, self._pre[1] * s)
+
+    def __call__(
+        self, amplitude: ArrayLike, phase: ArrayLike
+    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """``(ζ₁, ζ₂)`` for one realisation; each shape (Nt,), m."""
+        return self.linear(amplitude, phase), self.second_order(amplitude, phase)
+
+    def _run(self, which: int, strengths: NDArray[np.complex128]) -> NDArray[np.float64]:
+        out = self._plans[which].execute(np.ascontiguousarray(strengths))
+        return np.ascontiguousarray(out.real)
