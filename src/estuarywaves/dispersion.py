@@ -25,9 +25,9 @@ where the solution is known, ``ŵ = exp(kz)``:
 
 * ``z_b = max(z_u, −L/k)`` with ``L = 20`` (truncation weight ``e^{−2L}``), and
   ``z_u`` the level below which the profile is uniform (``U'' = 0``) to
-  round-off: ``z_u = ln(1e-17)/α`` for an exponential profile, the deepest
-  sample for a sampled profile (whose derivative jump there is applied exactly:
-  ``[ŵ'] = k [U'] ŵ / (kU − ω)``), ``−∞`` for a linear profile.
+  round-off: ``z_u = ln(1e-17)/α`` for an exponential profile, ``z_min`` of a
+  sampled profile (40 taper lengths below its deepest sample), ``−∞`` for a
+  linear profile.
 * The grid is geometric, ``z(t) = z_b (e^{γt} − 1)/(e^{γ} − 1)`` with
   uniform ``t``: spacing ``≈ γ(|z| + ℓ)/n`` with ``ℓ = min(1/k, profile length
   scale)``, so that waves and profile are resolved near the surface where
@@ -93,8 +93,10 @@ def _base(profile: Profile) -> Profile:
 def uniform_level(profile: Profile) -> float:
     """Level ``z_u`` below which ``U'' = 0`` to round-off (``-inf`` if never).
 
-    Exponential: ``ln(1e-17)/α``; sampled: the deepest sample; linear: ``-inf``
+    Exponential: ``ln(1e-17)/α``; sampled: its ``z_min``; linear: ``-inf``
     (no curvature anywhere, so the solution ``e^{kz}`` is exact at any depth).
+    Other profiles: the deepest level of a logarithmic scan down to 10⁴ below
+    which ``|U''|`` stays under 1e-17 of its maximum.
     """
     base = _base(profile)
     if isinstance(base, ExponentialProfile):
@@ -103,7 +105,12 @@ def uniform_level(profile: Profile) -> float:
         return -np.inf
     if np.isfinite(profile.z_min):
         return float(profile.z_min)
-    return -np.inf
+    zz = -np.logspace(-4, 4, 801)
+    d2 = np.abs(profile.d2U(zz))
+    big = d2 > _UNIFORM_TOL * max(float(d2.max()), 1e-300)
+    if not big.any():
+        return -np.inf
+    return float(zz[np.flatnonzero(big).max()])
 
 
 def profile_length_scale(profile: Profile) -> float:
@@ -114,7 +121,7 @@ def profile_length_scale(profile: Profile) -> float:
     if isinstance(base, LinearProfile):
         return np.inf
     if isinstance(base, SampledProfile):
-        return float(np.median(np.diff(base.z))) * 2.0
+        return min(float(np.median(np.diff(base.z))) * 2.0, base.taper)
     return 1.0
 
 
@@ -159,22 +166,15 @@ def _rayleigh_coefficient(k, omega, U, d2U):
         return k**2 + k * d2U / (k * U - omega)
 
 
-def _initial_state(k, omega, profile, z_b):
-    """``(ŵ, ŵ')`` at ``z_b`` for the decaying solution, ``ŵ(z_b) = 1``."""
-    w = np.ones_like(k)
-    dw = k.copy()
-    if np.isfinite(profile.z_min):
-        at_kink = np.isclose(z_b, profile.z_min, rtol=0, atol=1e-12 * max(1.0, abs(profile.z_min)))
-        if np.any(at_kink):
-            jump = profile.dU(z_b) * k / (k * profile.U(z_b) - omega)
-            dw = np.where(at_kink, dw + jump, dw)
-    return w, dw
+def _initial_state(k):
+    """``(ŵ, ŵ')`` at the bottom of the grid for the decaying solution ``e^{kz}``."""
+    return np.ones_like(k), k.copy()
 
 
 def _propagate(k, omega, profile, col: _Column, *, keep=False):
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m)."""
     z, h = col.z, col.h
-    w, dw = _initial_state(k, omega, profile, z[0])
+    w, dw = _initial_state(k)
     if col.flat and not keep:
         # U'' = 0: the Rayleigh equation is ŵ'' = k² ŵ and (1, k) is an exact eigenvector
         return w, dw

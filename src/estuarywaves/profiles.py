@@ -169,11 +169,17 @@ class ShiftedProfile(Profile):
 class SampledProfile(Profile):
     """A measured profile represented by a smooth fit of its samples.
 
-    Build it with :func:`sampled`.  Between the deepest and the shallowest
-    sample (and up to ``z = 0``) ``U`` is the fit; below the deepest sample
-    ``z_min`` the profile is held constant at ``U(z_min)`` with ``U' = U'' = 0``
-    (a uniform current at depth).  The derivative jump this makes at ``z_min``
-    is treated exactly by the wave solvers (see :mod:`estuarywaves.dispersion`).
+    Build it with :func:`sampled`.  Between the deepest sample ``z_b`` and the
+    surface ``U`` is the fit.  Below ``z_b`` the shear decays exponentially over
+    the length ``taper`` so that ``U`` and ``U'`` stay continuous and the
+    current becomes uniform at depth::
+
+        U(z)   = U(z_b) − U'(z_b) ℓ (1 − e^{−(z_b − z)/ℓ})
+        U'(z)  = U'(z_b) e^{−(z_b − z)/ℓ}
+        U''(z) = U'(z_b) e^{−(z_b − z)/ℓ} / ℓ
+
+    (``ℓ = taper``; ``U''`` jumps at ``z_b``, ``U'`` does not).  ``z_min`` is
+    the level ``z_b − 40 ℓ`` below which the profile is uniform to round-off.
     """
 
     z: NDArray[np.float64]
@@ -182,19 +188,41 @@ class SampledProfile(Profile):
     degree: int
     smoothing: float
     _fit: object = field(repr=False, compare=False)
-    z_min: float = field(default=-np.inf)  # type: ignore[assignment]
+    taper: float = 1.0
+
+    @property
+    def z_bottom(self) -> float:
+        """Deepest sample ``z_b``."""
+        return float(self.z[0])
+
+    @property
+    def z_min(self) -> float:  # type: ignore[override]
+        return self.z_bottom - 40.0 * self.taper
+
+    def _fitted(self, z: NDArray, nu: int) -> NDArray[np.float64]:
+        if self.method == "polynomial":
+            poly = self._fit if nu == 0 else self._fit.deriv(nu)  # type: ignore[attr-defined]
+            return np.asarray(poly(z), dtype=float)
+        return np.asarray(self._fit(z, nu=nu), dtype=float)  # type: ignore[operator]
 
     def _eval(self, z: ArrayLike, nu: int) -> NDArray[np.float64]:
         z = np.asarray(z, dtype=float)
-        zc = np.maximum(z, self.z_min)
-        if self.method == "polynomial":
-            poly = self._fit if nu == 0 else self._fit.deriv(nu)  # type: ignore[attr-defined]
-            out = poly(zc)
-        else:
-            out = self._fit(zc, nu=nu)  # type: ignore[operator]
-        out = np.asarray(out, dtype=float)
-        if nu > 0:
-            out = np.where(z < self.z_min, 0.0, out)
+        zb = self.z_bottom
+        out = self._fitted(np.maximum(z, zb), nu)
+        below = z < zb
+        if np.any(below):
+            ell = self.taper
+            u_b = float(self._fitted(np.array(zb), 0))
+            du_b = float(self._fitted(np.array(zb), 1))
+            decay = np.exp(-(zb - z[below]) / ell)
+            if nu == 0:
+                tail = u_b - du_b * ell * (1.0 - decay)
+            elif nu == 1:
+                tail = du_b * decay
+            else:
+                tail = du_b * decay / ell
+            out = np.array(out, dtype=float, copy=True)
+            out[below] = tail
         return out
 
     def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
@@ -235,6 +263,7 @@ def sampled(
     method: str = "spline",
     degree: int | None = None,
     smoothing: float = 0.0,
+    taper: float | None = None,
     surface_frame: bool = False,
     name: str = "u",
 ) -> SampledProfile:
@@ -259,6 +288,9 @@ def sampled(
     smoothing : float
         Smoothing factor ``s`` of the smoothing spline (sum of squared residuals
         allowed, in units of ``u²``); 0 interpolates.
+    taper : float, optional
+        Length over which the shear decays below the deepest sample (same
+        units as ``z``); default: the median sample spacing.
     surface_frame : bool
         If True, subtract the fitted ``U(0)`` so that ``U(0) = 0``.
     name : str
@@ -278,7 +310,9 @@ def sampled(
     z = np.asarray(z, dtype=float)
     u = np.asarray(u, dtype=float)
     if z.ndim != 1 or u.ndim != 1:
-        raise ValueError(f"sampled profile: z and {name} must be 1-D, got shapes {z.shape}, {u.shape}")
+        raise ValueError(
+            f"sampled profile: z and {name} must be 1-D, got shapes {z.shape}, {u.shape}"
+        )
     if z.shape != u.shape:
         raise ValueError(
             f"sampled profile: z has {z.size} samples but {name} has {u.size}; they must match"
@@ -324,8 +358,13 @@ def sampled(
             fit = interpolate.UnivariateSpline(z, u, k=k, s=float(smoothing), ext=0)
         deg = k
     else:
-        raise ValueError(f"sampled profile: method must be 'spline' or 'polynomial', got {method!r}")
-    prof = SampledProfile(z, u, method, deg, float(smoothing), fit, float(z[0]))
+        raise ValueError(
+            f"sampled profile: method must be 'spline' or 'polynomial', got {method!r}"
+        )
+    ell = float(np.median(np.diff(z))) if taper is None else float(taper)
+    if not (np.isfinite(ell) and ell > 0):
+        raise ValueError(f"sampled profile: taper must be > 0, got {taper!r}")
+    prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell)
     if surface_frame:
         return to_surface_frame(prof)  # type: ignore[return-value]
     return prof
@@ -382,11 +421,13 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
     flat = k.ravel()
     # s = -2kz maps the column onto [0, s_max]; e^{-s} is integrated on geometric
     # Gauss-Legendre panels, vectorised over k (about 1e-14 relative for smooth U').
+    # The panels start at s = 0.25 * 2^-20 so that a profile whose shear is confined
+    # to a layer much thinner than the wavelength (2k/α up to ~1e-6) is resolved.
     s_max = np.minimum(80.0, -2.0 * flat * profile.z_min) if np.isfinite(profile.z_min) else (
         np.full(flat.shape, 80.0)
     )
     nodes, weights = np.polynomial.legendre.leggauss(16)
-    edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(9), [80.0]])  # 0 .. 64, 80
+    edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
     total = np.zeros_like(flat)
     for lo, hi in zip(edges[:-1], edges[1:], strict=True):
         a = np.minimum(lo, s_max)
