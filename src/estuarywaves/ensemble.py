@@ -156,6 +156,7 @@ def run_ensemble(
     options: StatisticsOptions | None = None,
     linear_only: bool = False,
     progress: Callable[[int, int], None] | None = None,
+    start_method: str | None = None,
 ) -> EnsembleResult:
     """Simulate ``n_realisations`` records of ``0 <= t <= duration`` and stream their statistics.
 
@@ -181,6 +182,10 @@ def run_ensemble(
         Skip the second-order part.
     progress : callable, optional
         Called as ``progress(done, total)`` after each chunk.
+    start_method : str, optional
+        ``multiprocessing`` start method of the worker pool (default ``"fork"``
+        where available; ``"spawn"``/``"forkserver"`` need the caller's script
+        to be import-safe, ``if __name__ == "__main__":``).
 
     Returns
     -------
@@ -244,7 +249,10 @@ def run_ensemble(
             _STATE.clear()
             _STATE.update(saved)
     else:
-        ctx = multiprocessing.get_context("forkserver")
+        method = start_method or (
+            "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+        )
+        ctx = multiprocessing.get_context(method)
         with ProcessPoolExecutor(
             workers, mp_context=ctx, initializer=_init_worker, initargs=initargs
         ) as ex:
