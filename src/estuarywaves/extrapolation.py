@@ -1,0 +1,388 @@
+"""Continue a measured current profile from its shallowest valid bin to the surface.
+
+An ADCP sees the current only below some depth ``z_top < 0`` (side-lobe
+contamination and the blanking distance hide the top 1-7 m), but the wave
+engine needs ``U(z)`` up to ``z = 0``.  Three continuations are offered (Zheng,
+Li & Ellingsen 2023, §4.3 and appendix C):
+
+``polynomial``
+    A least-squares polynomial in ``z`` through the valid bins, evaluated up to
+    the surface (the paper fits degree 7).  To guard against over-fitting a
+    short profile the degree is lowered to ``min(degree, n // 2 − 1)`` for
+    ``n`` bins, i.e. at least two samples per coefficient; this is reported
+    in ``degree`` and warned about.
+``shifted``
+    The measured profile moved up by ``|z_top|`` so that the shallowest bin
+    sits at ``z = 0`` (an interpolating quintic spline of the samples).
+``zero_shear``
+    The measured profile (spline) below ``z_top`` and a constant above it:
+    zero surface shear.  The shear is tapered to zero over a layer of thickness
+    ``taper`` just above ``z_top`` with ``U'(z) = U'(z_top)·(1 − 3ξ² + 2ξ³)``,
+    ``ξ = (z − z_top)/taper``, so that ``U`` stays C¹ and ``U''`` bounded (a
+    kink would put a delta function in ``U''`` that the Rayleigh equation feels
+    but a pointwise ``U''`` misses).  ``taper = 0`` gives the exact kink.
+
+Every method returns the profile in the surface frame (``U(0) = 0``; the
+surface current removed) as an :mod:`estuarywaves.profiles` object, with the
+diagnostics of :class:`Extrapolation`:
+
+* ``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` and ``δ_ω(ω) = 2 δ(ω²/g)`` on the given ω;
+* the fraction of the wave-weighted shear above the shallowest bin,
+  ``F(k) = ∫_{z_top}^0 U' e^{2kz} dz / ∫_{−∞}^0 U' e^{2kz} dz`` at ``k = ω²/g``
+  (how much of what the waves feel is extrapolated rather than measured).
+
+Inputs are the along-wave component ``u`` (m/s) at heights ``z`` (m, < 0,
+upward); see :func:`estuarywaves.pairing.along_wave_profile` to get them
+from an ADCP Dataset.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import integrate
+
+from . import profiles
+from .profiles import Profile
+
+__all__ = [
+    "METHODS",
+    "Extrapolation",
+    "ZeroSurfaceShearProfile",
+    "polynomial",
+    "shifted",
+    "zero_shear",
+    "extrapolate",
+    "compare_methods",
+    "surface_shear_fraction",
+]
+
+#: Names of the continuation methods.
+METHODS: tuple[str, ...] = ("polynomial", "shifted", "zero_shear")
+
+#: Default angular frequencies for the diagnostics, rad/s (periods 2.5-25 s).
+DEFAULT_OMEGA = 2 * np.pi * np.linspace(0.04, 0.4, 19)
+
+
+@dataclass(frozen=True)
+class Extrapolation:
+    """A continued profile and its diagnostics.
+
+    Attributes
+    ----------
+    profile : Profile
+        Surface-frame profile (``U(0) = 0``), along the wave direction.
+    method : str
+        One of :data:`METHODS`.
+    z_top : float
+        Height of the shallowest valid bin, m (< 0).
+    surface_current : float
+        ``U(0)`` of the continued profile before the surface frame was taken, m/s.
+    degree : int
+        Polynomial degree used (``polynomial``) or spline order.
+    omega : ndarray, shape (m,)
+        Angular frequencies of the diagnostics, rad/s.
+    delta_k : ndarray, shape (m,)
+        ``δ(k)`` at ``k = ω²/g``.
+    delta_omega : ndarray, shape (m,)
+        ``δ_ω(ω)``.
+    shear_fraction_above : ndarray, shape (m,)
+        ``F(k)`` at ``k = ω²/g`` (NaN where the total weighted shear is zero).
+    """
+
+    profile: Profile
+    method: str
+    z_top: float
+    surface_current: float
+    degree: int
+    omega: NDArray[np.float64]
+    delta_k: NDArray[np.float64]
+    delta_omega: NDArray[np.float64]
+    shear_fraction_above: NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class ZeroSurfaceShearProfile(Profile):
+    """``base`` below ``z_top``; above, the shear tapers to 0 over ``taper`` m, then U is constant.
+
+    With ``s = U'_base(z_top)`` and ``ξ = (z − z_top)/taper`` in [0, 1]::
+
+        U(z) = U_base(z_top) + s·taper·(ξ − ξ³ + ξ⁴/2)     (z_top < z < z_top + taper)
+        U(z) = U_base(z_top) + s·taper/2                   (z ≥ z_top + taper)
+    """
+
+    base: Profile
+    z_top: float
+    taper: float
+
+    @property
+    def z_min(self) -> float:  # type: ignore[override]
+        return self.base.z_min
+
+    def _parts(self, z: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], float, float]:
+        z = np.asarray(z, dtype=float)
+        if self.taper > 0:
+            xi = np.clip((z - self.z_top) / self.taper, 0.0, 1.0)
+        else:
+            xi = np.where(z > self.z_top, 1.0, 0.0)
+        s = float(self.base.dU(np.array(self.z_top)))
+        u0 = float(self.base.U(np.array(self.z_top)))
+        return z, xi, s, u0
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z, xi, s, u0 = self._parts(z)
+        above = u0 + s * self.taper * (xi - xi**3 + 0.5 * xi**4)
+        return np.where(z <= self.z_top, self.base.U(np.minimum(z, self.z_top)), above)
+
+    def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z, xi, s, _ = self._parts(z)
+        above = s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) if self.taper > 0 else np.zeros_like(z)
+        return np.where(z <= self.z_top, self.base.dU(np.minimum(z, self.z_top)), above)
+
+    def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        z, xi, s, _ = self._parts(z)
+        if self.taper > 0:
+            above = s * (-6.0 * xi + 6.0 * xi**2) / self.taper
+        else:
+            above = np.zeros_like(z)
+        return np.where(z <= self.z_top, self.base.d2U(np.minimum(z, self.z_top)), above)
+
+
+def _clean(z: ArrayLike, u: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    z = np.asarray(z, dtype=float).ravel()
+    u = np.asarray(u, dtype=float).ravel()
+    if z.shape != u.shape:
+        raise ValueError(f"extrapolation: z has {z.size} values but u has {u.size}")
+    ok = np.isfinite(z) & np.isfinite(u)
+    if not ok.any():
+        raise ValueError("extrapolation: the profile has no valid (finite) bin; all NaN")
+    if (~ok).any():
+        warnings.warn(
+            f"extrapolation: {int((~ok).sum())} of {z.size} bins are NaN and were left out",
+            RuntimeWarning,
+            stacklevel=3,
+        )
+    z, u = z[ok], u[ok]
+    if np.any(z >= 0):
+        raise ValueError(
+            f"extrapolation: bins must lie below the surface (z < 0); max z = {z.max():g} m"
+        )
+    order = np.argsort(z)
+    z, u = z[order], u[order]
+    if np.any(np.diff(z) <= 0):
+        raise ValueError("extrapolation: repeated bin heights")
+    return z, u
+
+
+def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDArray[np.float64]:
+    """``F(k) = ∫_{z_top}^0 U' e^{2kz} dz / ∫_{−∞}^0 U' e^{2kz} dz``.
+
+    Parameters
+    ----------
+    profile : Profile
+        Any profile.
+    k : array_like
+        Wavenumbers, 1/m (> 0).
+    z_top : float
+        Height of the shallowest measured bin, m (< 0).
+
+    Returns
+    -------
+    ndarray
+        Same shape as ``k``; NaN where the denominator vanishes.  Values
+        outside [0, 1] mean the shear changes sign over the column.
+    """
+    k = np.asarray(k, dtype=float)
+    out = np.empty(k.size)
+    for i, kk in enumerate(k.ravel()):
+
+        def w(z: float, kk: float = kk) -> float:
+            return float(profile.dU(np.array(z))) * np.exp(2 * kk * z)
+
+        top, _ = integrate.quad(w, z_top, 0.0, limit=200)
+        lo = max(profile.z_min, -40.0 / kk)
+        pts = [p for p in (z_top,) if lo < p < 0]
+        tot, _ = integrate.quad(w, lo, 0.0, points=pts or None, limit=400)
+        out[i] = top / tot if abs(tot) > 1e-14 * max(abs(top), 1e-300) else np.nan
+    return out.reshape(k.shape)
+
+
+def _diagnose(
+    profile: Profile,
+    method: str,
+    z_top: float,
+    u0: float,
+    degree: int,
+    omega: ArrayLike | None,
+    g: float,
+) -> Extrapolation:
+    om = DEFAULT_OMEGA if omega is None else np.asarray(omega, dtype=float)
+    k = om**2 / g
+    return Extrapolation(
+        profile=profile,
+        method=method,
+        z_top=float(z_top),
+        surface_current=float(u0),
+        degree=int(degree),
+        omega=om,
+        delta_k=profiles.weak_shear_delta(k, profile, g),
+        delta_omega=profiles.weak_shear_delta_omega(om, profile, g),
+        shear_fraction_above=surface_shear_fraction(profile, k, z_top),
+    )
+
+
+def polynomial(
+    z: ArrayLike,
+    u: ArrayLike,
+    *,
+    degree: int = 7,
+    omega: ArrayLike | None = None,
+    g: float = 9.81,
+) -> Extrapolation:
+    """Polynomial continuation: least-squares degree-``degree`` fit, evaluated up to ``z = 0``.
+
+    Parameters
+    ----------
+    z : array_like, shape (n,)
+        Bin heights, m (< 0, upward); NaN bins are dropped with a warning.
+    u : array_like, shape (n,)
+        Along-wave current at ``z``, m/s.
+    degree : int
+        Requested degree (paper: 7).  Lowered to ``min(degree, n // 2 − 1)``
+        (at least two bins per coefficient) with a warning.
+    omega : array_like, optional
+        Angular frequencies (rad/s) for the diagnostics.
+    g : float
+        Gravitational acceleration, m/s².
+
+    Returns
+    -------
+    Extrapolation
+    """
+    z, u = _clean(z, u)
+    deg = min(int(degree), z.size // 2 - 1)
+    if deg < 1:
+        raise ValueError(
+            f"extrapolation: a polynomial continuation needs at least 4 valid bins, got {z.size}"
+        )
+    if deg < degree:
+        warnings.warn(
+            f"extrapolation: polynomial degree lowered from {degree} to {deg} for "
+            f"{z.size} bins (at least two bins per coefficient)",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    raw = profiles.sampled(z, u, method="polynomial", degree=deg)
+    u0 = raw.surface_value
+    prof = profiles.to_surface_frame(raw)
+    return _diagnose(prof, "polynomial", z[-1], u0, deg, omega, g)
+
+
+def shifted(
+    z: ArrayLike,
+    u: ArrayLike,
+    *,
+    omega: ArrayLike | None = None,
+    g: float = 9.81,
+    smoothing: float = 0.0,
+) -> Extrapolation:
+    """Shifted profile: move the samples up by ``|z_top|`` so the shallowest bin is at ``z = 0``.
+
+    ``U_new(z) = U_meas(z + z_top)``; represented by a quintic spline
+    (``smoothing`` as in :func:`estuarywaves.profiles.sampled`; a cubic when
+    there are fewer than 6 bins).
+
+    Parameters
+    ----------
+    z, u : array_like, shape (n,)
+        Bin heights (m, < 0) and along-wave current (m/s).
+    omega : array_like, optional
+        Angular frequencies (rad/s) for the diagnostics.
+    g : float
+        Gravitational acceleration, m/s².
+    smoothing : float
+        Spline smoothing factor (m²/s² summed); 0 interpolates.
+
+    Returns
+    -------
+    Extrapolation
+        ``z_top`` is the original height of the shallowest bin.
+    """
+    z, u = _clean(z, u)
+    z_top = float(z[-1])
+    zs = z - z_top
+    zs[-1] = 0.0
+    k = 5 if z.size >= 6 else 3
+    if z.size < 4:
+        raise ValueError(
+            f"extrapolation: the shifted profile needs at least 4 valid bins, got {z.size}"
+        )
+    raw = profiles.sampled(zs, u, method="spline", degree=k, smoothing=smoothing)
+    u0 = raw.surface_value
+    return _diagnose(profiles.to_surface_frame(raw), "shifted", z_top, u0, k, omega, g)
+
+
+def zero_shear(
+    z: ArrayLike,
+    u: ArrayLike,
+    *,
+    taper: float | None = None,
+    omega: ArrayLike | None = None,
+    g: float = 9.81,
+    smoothing: float = 0.0,
+) -> Extrapolation:
+    """Zero surface shear: the measured profile below ``z_top``, constant above.
+
+    Parameters
+    ----------
+    z, u : array_like, shape (n,)
+        Bin heights (m, < 0) and along-wave current (m/s).
+    taper : float, optional
+        Thickness (m) of the layer above ``z_top`` over which the shear goes
+        smoothly to zero (see the module docstring).  Default: half the bin
+        spacing, at most ``|z_top|``; 0 for an exact kink.
+    omega : array_like, optional
+        Angular frequencies (rad/s) for the diagnostics.
+    g : float
+        Gravitational acceleration, m/s².
+    smoothing : float
+        Spline smoothing of the measured part; 0 interpolates.
+
+    Returns
+    -------
+    Extrapolation
+    """
+    z, u = _clean(z, u)
+    if z.size < 4:
+        raise ValueError(
+            f"extrapolation: the zero-shear profile needs at least 4 valid bins, got {z.size}"
+        )
+    z_top = float(z[-1])
+    if taper is None:
+        taper = 0.5 * float(np.median(np.diff(z))) if z.size > 1 else 0.0
+    taper = float(min(max(taper, 0.0), abs(z_top)))
+    k = 5 if z.size >= 6 else 3
+    base = profiles.sampled(z, u, method="spline", degree=k, smoothing=smoothing)
+    raw = ZeroSurfaceShearProfile(base, z_top, taper)
+    u0 = raw.surface_value
+    return _diagnose(profiles.to_surface_frame(raw), "zero_shear", z_top, u0, k, omega, g)
+
+
+def extrapolate(
+    z: ArrayLike, u: ArrayLike, method: str = "polynomial", **kwargs: object
+) -> Extrapolation:
+    """Dispatch to :func:`polynomial`, :func:`shifted` or :func:`zero_shear` by name."""
+    funcs = {"polynomial": polynomial, "shifted": shifted, "zero_shear": zero_shear}
+    if method not in funcs:
+        raise ValueError(
+            f"extrapolation: method must be one of {', '.join(METHODS)}, got {method!r}"
+        )
+    return funcs[method](z, u, **kwargs)  # type: ignore[operator]
+
+
+def compare_methods(z: ArrayLike, u: ArrayLike, **kwargs: object) -> dict[str, Extrapolation]:
+    """All three continuations of one profile, keyed by method name."""
+    return {m: extrapolate(z, u, m, **kwargs) for m in METHODS}

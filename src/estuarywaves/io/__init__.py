@@ -1,0 +1,158 @@
+"""Readers for wave-buoy spectra and ADCP current profiles.
+
+Every reader returns an :class:`xarray.Dataset` with CF-style attributes and
+raises :class:`ReadError` (a ``ValueError``) naming the file, and the line or
+variable, when the input is not what it expects.  Data that are replaced or
+skipped are counted in the result's ``attrs`` and reported by a
+:class:`ReadWarning`.
+
+Spectra (:func:`read_spectra`): dims ``(time, freq)``; ``efth`` in m²/Hz,
+``freq`` in Hz, coordinate ``df`` (band width, Hz), ``dir`` (mean wave
+direction per frequency, degrees clockwise from true north, coming **from**)
+where the file has it.
+
+ADCP (:func:`read_adcp`): dims ``(time, bin)``; ``u_east``, ``u_north`` in m/s
+(the direction the water goes **to**); 2-D coordinate ``z(time, bin)`` in m,
+upward, relative to the instantaneous surface (``z < 0`` in the water); QC
+flags ``qc_flag(time, bin)`` and the boolean ``good(time, bin)``.  See
+:mod:`estuarywaves.io.adcp_common`.
+"""
+
+from __future__ import annotations
+
+import xarray as xr
+
+from ._common import PathLike, ReadError, ReadWarning, band_widths, hm0
+from .adcp_common import adcp_dataset
+from .adcp_netcdf import read_adcp_netcdf
+from .cdip import read_cdip
+from .cmar import read_cmar
+from .csv_spectra import read_csv
+from .detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
+from .dolfyn_binary import read_dolfyn
+from .ndbc_netcdf import read_ndbc_netcdf
+from .ndbc_text import read_ndbc_directional_companion, read_ndbc_realtime, read_ndbc_swden
+
+__all__ = [
+    "ReadError",
+    "ReadWarning",
+    "read_spectra",
+    "read_adcp",
+    "read_ndbc_swden",
+    "read_ndbc_realtime",
+    "read_ndbc_directional_companion",
+    "read_ndbc_netcdf",
+    "read_cdip",
+    "read_csv",
+    "read_cmar",
+    "read_adcp_netcdf",
+    "read_dolfyn",
+    "adcp_dataset",
+    "sniff",
+    "hm0",
+    "band_widths",
+    "SPECTRA_FORMATS",
+    "ADCP_FORMATS",
+]
+
+_SPECTRA_READERS = {
+    "ndbc_swden": read_ndbc_swden,
+    "ndbc_realtime": read_ndbc_realtime,
+    "ndbc_netcdf": read_ndbc_netcdf,
+    "cdip": read_cdip,
+    "csv": read_csv,
+}
+
+
+def _known(formats: dict[str, str]) -> str:
+    return "; ".join(f"{k}: {v}" for k, v in formats.items())
+
+
+def read_spectra(path: PathLike) -> xr.Dataset:
+    """Read any supported spectra file; the format is detected from the content.
+
+    Parameters
+    ----------
+    path : path
+        NDBC swden text (gzip or not), NDBC realtime ``.data_spec``, NDBC
+        netCDF, CDIP netCDF, or CSV (time, frequency, density).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``efth(time, freq)`` m²/Hz, ``freq`` Hz (see the module docstring).
+
+    Raises
+    ------
+    ReadError
+        The format is not recognised (the message lists the known formats),
+        or the chosen reader rejects the file.
+    """
+    kind = sniff(path)
+    reader = _SPECTRA_READERS.get(kind)
+    if reader is not None:
+        return reader(path)
+    if kind == "empty":
+        raise ReadError(path, "empty file")
+    if kind == "ndbc_companion":
+        raise ReadError(
+            path,
+            "an NDBC directional companion file (.swdir/.swdir2/.swr1/.swr2) "
+            "holds no spectral density; read the station's .data_spec file, which "
+            "picks up this file when it lies next to it",
+        )
+    if kind in ADCP_FORMATS:
+        raise ReadError(
+            path, f"this is an ADCP file ({ADCP_FORMATS[kind]}); use estuarywaves.io.read_adcp"
+        )
+    raise ReadError(
+        path, f"unrecognised spectra format ({kind}); known formats: {_known(SPECTRA_FORMATS)}"
+    )
+
+
+def read_adcp(path: PathLike, **geometry: object) -> xr.Dataset:
+    """Read any supported ADCP file; the format is detected from the content.
+
+    Parameters
+    ----------
+    path : path
+        CMAR text export, netCDF profile file (dolfyn layout), TRDI PD0, Nortek
+        AD2CP or AWAC binary (the binaries need ``pip install estuarywaves[adcp]``).
+    **geometry
+        Keywords passed to the reader: for CMAR ``instrument_height``,
+        ``first_bin_range``, ``bin_size`` (required: the export does not carry
+        them), ``beam_angle``, ``utc_offset_hours``; for the others
+        ``orientation``, ``transducer_depth``, ``beam_angle``, ... (see
+        :func:`read_cmar`, :func:`read_adcp_netcdf`, :func:`read_dolfyn`).
+
+    Returns
+    -------
+    xarray.Dataset
+        dims ``(time, bin)``, ``u_east``, ``u_north`` (m/s), coordinate
+        ``z(time, bin)`` (m, ≤ 0 in the water), ``qc_flag`` and ``good``.
+
+    Raises
+    ------
+    ReadError
+        Unrecognised format (lists the known ones) or the reader rejects the file.
+    ImportError
+        A binary format and ``mhkit`` is not installed.
+    """
+    kind = sniff(path)
+    if kind == "cmar":
+        return read_cmar(path, **geometry)  # type: ignore[arg-type]
+    if kind == "adcp_netcdf":
+        return read_adcp_netcdf(path, **geometry)  # type: ignore[arg-type]
+    if kind in ("trdi_pd0", "nortek_ad2cp", "nortek_awac"):
+        return read_dolfyn(path, **geometry)  # type: ignore[arg-type]
+    if kind == "empty":
+        raise ReadError(path, "empty file")
+    if kind in SPECTRA_FORMATS:
+        raise ReadError(
+            path,
+            f"this is a wave spectra file ({SPECTRA_FORMATS[kind]}); "
+            "use estuarywaves.io.read_spectra",
+        )
+    raise ReadError(
+        path, f"unrecognised ADCP format ({kind}); known formats: {_known(ADCP_FORMATS)}"
+    )

@@ -1,0 +1,272 @@
+"""The common ADCP Dataset: bin geometry relative to the surface and QC flags.
+
+Layout
+------
+dims ``(time, bin)``:
+
+* ``u_east``, ``u_north`` (m/s): velocity components, the direction the water
+  goes **to** (east, north positive).  Flagged values are kept (use ``good``).
+* ``z(time, bin)`` (m, 2-D coordinate): height of the bin centre relative to
+  the instantaneous surface, upward, so ``z < 0`` in the water.  It changes
+  with time as the tide moves the surface over a moored instrument:
+  up-looking ``z = −(D − r)``, down-looking ``z = −(D + r)``, with ``D(t)``
+  the transducer depth (coordinate ``transducer_depth``) and ``r`` the
+  vertical distance of the bin centre from the transducer (coordinate ``range``).
+* ``qc_flag(time, bin)``: bit mask (CF ``flag_masks``), 0 = good:
+
+  ====  ==================================================================
+  1     surface side-lobe contamination, up-looking:
+        ``r > D·cos(θ) − Δ`` (θ beam angle from vertical, Δ cell size)
+  2     out of water: ``D`` below ``min_depth`` or unknown (up-looking)
+  4     bad velocity: NaN in the file, ``|u| > max_speed``, or flagged bad
+        by the instrument file
+  8     bin centre at or above the surface (``z ≥ 0``)
+  16    bed side-lobe contamination, down-looking with bottom track:
+        ``r > B·cos(θ) − Δ`` (B the bottom-track range)
+  ====  ==================================================================
+
+* ``good(time, bin)``: ``qc_flag == 0``.
+
+Per-flag counts are in ``attrs`` (``qc_count_<name>``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+from numpy.typing import ArrayLike
+
+from ._common import PathLike, ReadError, warn
+
+__all__ = ["adcp_dataset", "depth_from_pressure", "QC_FLAGS"]
+
+#: QC bit values and names.
+QC_FLAGS: dict[str, int] = {
+    "surface_sidelobe": 1,
+    "out_of_water": 2,
+    "bad_velocity": 4,
+    "above_surface": 8,
+    "bed_sidelobe": 16,
+}
+
+
+def depth_from_pressure(
+    pressure_dbar: ArrayLike, rho: float = 1025.0, g: float = 9.81, atmospheric_dbar: float = 0.0
+) -> np.ndarray:
+    """Depth below the surface (m) from gauge pressure (dbar): ``D = (p − p_atm)·10⁴ / (ρ g)``."""
+    p = np.asarray(pressure_dbar, dtype=float)
+    return (p - atmospheric_dbar) * 1.0e4 / (rho * g)
+
+
+def adcp_dataset(
+    path: PathLike,
+    time: ArrayLike,
+    distance: ArrayLike,
+    u_east: ArrayLike,
+    u_north: ArrayLike,
+    *,
+    transducer_depth: ArrayLike,
+    orientation: str,
+    beam_angle: float,
+    cell_size: float,
+    fmt: str,
+    bad: ArrayLike | None = None,
+    bottom_range: ArrayLike | None = None,
+    instrument_height: float | None = None,
+    min_depth: float = 1.0,
+    max_speed: float = 4.0,
+    u_up: ArrayLike | None = None,
+    attrs: Mapping[str, object] | None = None,
+) -> xr.Dataset:
+    """Assemble the common ADCP Dataset and its QC flags.
+
+    Parameters
+    ----------
+    path : path
+        Source file, for messages and ``attrs``.
+    time : array_like of datetime64, shape (nt,)
+        Ensemble times (UTC where the file says so; see ``attrs["time_zone"]``).
+    distance : array_like, shape (nb,)
+        Vertical distance of each bin centre from the transducer, m (> 0).
+    u_east, u_north : array_like, shape (nt, nb)
+        Velocity components, m/s (going to).
+    transducer_depth : array_like, shape (nt,) or scalar
+        Depth of the transducer below the surface, m (≥ 0); NaN when unknown.
+    orientation : {"up", "down"}
+        Beam direction.
+    beam_angle : float
+        Beam angle from the vertical, degrees.
+    cell_size : float
+        Bin (cell) size, m.
+    fmt : str
+        Format name (``attrs["source_format"]``).
+    bad : array_like of bool, shape (nt, nb), optional
+        Bins the instrument file marks bad (correlation, percent good...).
+    bottom_range : array_like, shape (nt,), optional
+        Vertical distance to the bed from bottom track (down-looking), m.
+    instrument_height : float, optional
+        Height of the transducer above the bed, m (up-looking moorings): adds
+        ``height_above_bed(bin)`` and ``water_depth(time)``.
+    min_depth : float
+        An up-looking instrument shallower than this (m) is out of the water.
+    max_speed : float
+        Horizontal speeds above this (m/s) are flagged bad.
+    u_up : array_like, shape (nt, nb), optional
+        Vertical velocity, m/s.
+    attrs : mapping, optional
+        Instrument metadata.
+
+    Returns
+    -------
+    xarray.Dataset
+        The layout in the module docstring.
+    """
+    t = pd.to_datetime(np.asarray(time)).values.astype("datetime64[ns]")
+    r = np.asarray(distance, dtype=float)
+    ue = np.asarray(u_east, dtype=float)
+    un = np.asarray(u_north, dtype=float)
+    nt, nb = t.size, r.size
+    for name, arr in (("u_east", ue), ("u_north", un)):
+        if arr.shape != (nt, nb):
+            raise ReadError(
+                path, f"{name} has shape {arr.shape}, expected (time, bin) = {(nt, nb)}"
+            )
+    if nt == 0 or nb == 0:
+        raise ReadError(path, "no ensembles or no bins")
+    if orientation not in ("up", "down"):
+        raise ReadError(path, f"orientation must be 'up' or 'down', got {orientation!r}")
+    if not np.all(np.isfinite(r)) or np.any(r <= 0) or np.any(np.diff(r) <= 0):
+        raise ReadError(
+            path,
+            "bin distances must be finite, > 0 and increasing; check first_bin_range and bin_size",
+        )
+    if not (0 <= beam_angle < 90) or not cell_size > 0:
+        raise ReadError(
+            path,
+            f"beam_angle must be in [0, 90) degrees and cell_size > 0 m, got "
+            f"{beam_angle}, {cell_size}",
+        )
+    depth = np.broadcast_to(np.asarray(transducer_depth, dtype=float), (nt,)).copy()
+    depth[depth < 0] = np.where(depth[depth < 0] > -0.5, 0.0, np.nan)
+    sign = -1.0 if orientation == "up" else 1.0
+    z = -(depth[:, None] + sign * r[None, :])
+    flag = np.zeros((nt, nb), dtype=np.int16)
+    cos = np.cos(np.deg2rad(beam_angle))
+    if orientation == "up":
+        flag[r[None, :] > depth[:, None] * cos - cell_size] |= QC_FLAGS["surface_sidelobe"]
+        oow = ~(depth >= min_depth)
+        flag[oow, :] |= QC_FLAGS["out_of_water"]
+    else:
+        oow = ~np.isfinite(depth)
+        flag[oow, :] |= QC_FLAGS["out_of_water"]
+    speed = np.hypot(ue, un)
+    badv = ~np.isfinite(speed) | (speed > max_speed)
+    if bad is not None:
+        badv |= np.asarray(bad, dtype=bool)
+    flag[badv] |= QC_FLAGS["bad_velocity"]
+    flag[~(z < 0)] |= QC_FLAGS["above_surface"]
+    if bottom_range is not None:
+        b = np.broadcast_to(np.asarray(bottom_range, dtype=float), (nt,))
+        with np.errstate(invalid="ignore"):
+            bed = r[None, :] > (b[:, None] * cos - cell_size)
+        flag[bed & np.isfinite(b)[:, None]] |= QC_FLAGS["bed_sidelobe"]
+    coords: dict[str, object] = {
+        "time": ("time", t, {"standard_name": "time"}),
+        "bin": (
+            "bin",
+            np.arange(1, nb + 1),
+            {"long_name": "bin number (1 = nearest the transducer)"},
+        ),
+        "range": (
+            "bin",
+            r,
+            {"units": "m", "long_name": "vertical distance of the bin centre from the transducer"},
+        ),
+        "z": (
+            ("time", "bin"),
+            z,
+            {
+                "units": "m",
+                "positive": "up",
+                "standard_name": "height",
+                "long_name": "height of the bin centre relative to the "
+                "instantaneous surface (negative below it)",
+            },
+        ),
+        "transducer_depth": (
+            "time",
+            depth,
+            {
+                "units": "m",
+                "positive": "down",
+                "long_name": "depth of the transducer below the surface",
+            },
+        ),
+    }
+    if instrument_height is not None:
+        coords["height_above_bed"] = (
+            "bin",
+            instrument_height - sign * r,
+            {"units": "m", "long_name": "height of the bin centre above the bed"},
+        )
+        coords["water_depth"] = (
+            "time",
+            depth + instrument_height,
+            {"units": "m", "long_name": "total water depth"},
+        )
+    ds = xr.Dataset(coords=coords)
+    vel_attrs = {"units": "m s-1"}
+    ds["u_east"] = (
+        ("time", "bin"),
+        ue,
+        {**vel_attrs, "standard_name": "eastward_sea_water_velocity"},
+    )
+    ds["u_north"] = (
+        ("time", "bin"),
+        un,
+        {**vel_attrs, "standard_name": "northward_sea_water_velocity"},
+    )
+    if u_up is not None:
+        ds["u_up"] = (
+            ("time", "bin"),
+            np.asarray(u_up, dtype=float),
+            {**vel_attrs, "standard_name": "upward_sea_water_velocity"},
+        )
+    ds["qc_flag"] = (
+        ("time", "bin"),
+        flag,
+        {
+            "long_name": "ADCP quality flags (0 = good)",
+            "flag_masks": np.array(list(QC_FLAGS.values()), dtype=np.int16),
+            "flag_meanings": " ".join(QC_FLAGS),
+        },
+    )
+    ds["good"] = (("time", "bin"), flag == 0, {"long_name": "bin passes all QC checks"})
+    counts = {f"qc_count_{k}": int(np.count_nonzero(flag & v)) for k, v in QC_FLAGS.items()}
+    ds.attrs = {
+        "source_file": str(path),
+        "source_format": fmt,
+        "orientation": orientation,
+        "beam_angle_deg": float(beam_angle),
+        "cell_size_m": float(cell_size),
+        "min_depth_m": float(min_depth),
+        "max_speed_m_s": float(max_speed),
+        "n_out_of_water_ensembles": int(np.count_nonzero(oow)),
+        "n_good_bins": int(np.count_nonzero(flag == 0)),
+        "Conventions": "CF-1.8",
+        "velocity_convention": "components of the direction the water goes to",
+        **counts,
+    }
+    ds.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
+    if np.count_nonzero(oow):
+        warn(
+            path,
+            f"{int(np.count_nonzero(oow))} of {nt} ensembles out of the water or with "
+            "unknown depth (flagged, not removed)",
+        )
+    if not np.any(flag == 0):
+        warn(path, "no bin passes QC")
+    return ds

@@ -1,0 +1,198 @@
+"""netCDF ADCP profile files in the dolfyn layout (as written by ``dolfyn.save``).
+
+Variables used: ``vel(dir, range, time)`` in m/s with ``dir`` labels
+``E, N, U...`` (earth coordinates), ``range`` (m from the transducer, vertical),
+``pressure(time)`` (dbar), optionally ``corr(beam, range, time)``,
+``dist_bt(beam, time)`` and ``orientmat``; attributes ``beam_angle``,
+``cell_size``, ``orientation`` (``up``/``down``/``AHRS``), ``coord_sys``.
+The same conversion serves the instrument binaries read through
+``mhkit.dolfyn`` (:mod:`estuarywaves.io.dolfyn_binary`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+
+from ._common import PathLike, ReadError, warn
+from .adcp_common import adcp_dataset, depth_from_pressure
+from .netcdf_util import open_netcdf
+
+__all__ = ["read_adcp_netcdf", "from_dolfyn_dataset"]
+
+
+def _orientation(path: PathLike, ds: xr.Dataset, given: str | None) -> str:
+    if given is not None:
+        if given not in ("up", "down"):
+            raise ReadError(path, f"orientation must be 'up' or 'down', got {given!r}")
+        return given
+    o = ds.attrs.get("orientation")
+    if isinstance(o, str) and o.lower() in ("up", "down"):
+        return o.lower()
+    if "orientation_down" in ds.attrs:
+        return "down" if bool(ds.attrs["orientation_down"]) else "up"
+    if "orientmat" in ds.variables and ds["orientmat"].ndim == 3:
+        # AHRS instruments: the instrument z axis in earth coordinates.
+        zz = float(np.nanmedian(ds["orientmat"].values[2, 2, :]))
+        if np.isfinite(zz) and abs(zz) > 0.5:
+            return "up" if zz > 0 else "down"
+    raise ReadError(
+        path,
+        "cannot tell whether the ADCP looks up or down; pass "
+        "orientation='up' or orientation='down'",
+    )
+
+
+def _velocity(path: PathLike, ds: xr.Dataset) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+    if "vel" not in ds.variables:
+        raise ReadError(path, "no velocity variable 'vel' (dir, range, time)")
+    vel = ds["vel"]
+    if set(vel.dims) != {"dir", "range", "time"}:
+        raise ReadError(path, f"variable vel: dims {vel.dims}, expected (dir, range, time)")
+    cs = str(ds.attrs.get("coord_sys", "earth")).lower()
+    if cs not in ("earth", "enu"):
+        raise ReadError(
+            path,
+            f"velocities are in {cs!r} coordinates; earth (ENU) coordinates are "
+            "needed (rotate with mhkit.dolfyn.rotate2(ds, 'earth') first)",
+        )
+    labels = [str(x).upper() for x in ds["dir"].values] if "dir" in ds.coords else []
+    if len(labels) < 2 or labels[0] != "E" or labels[1] != "N":
+        raise ReadError(path, f"variable vel: dir labels {labels}, expected E, N, U...")
+    v = vel.transpose("dir", "time", "range").values.astype(float)
+    up = v[2] if len(labels) > 2 else None
+    return v[0], v[1], up
+
+
+def from_dolfyn_dataset(
+    path: PathLike,
+    ds: xr.Dataset,
+    *,
+    fmt: str,
+    orientation: str | None = None,
+    transducer_depth: float | None = None,
+    beam_angle: float | None = None,
+    cell_size: float | None = None,
+    instrument_height: float | None = None,
+    atmospheric_pressure: float = 0.0,
+    min_corr: float | None = None,
+    min_depth: float = 1.0,
+    max_speed: float = 4.0,
+) -> xr.Dataset:
+    """Convert a dolfyn-layout Dataset to the common ADCP Dataset.
+
+    Parameters
+    ----------
+    path : path
+        Source file.
+    ds : xarray.Dataset
+        Dataset in the dolfyn layout (see the module docstring).
+    fmt : str
+        Format name for ``attrs``.
+    orientation : {"up", "down"}, optional
+        Overrides the file's orientation.
+    transducer_depth : float, optional
+        Depth of the transducer below the surface, m; by default from
+        ``pressure`` (dbar) as ``(p − atmospheric_pressure)·10⁴/(ρ g)``.
+    beam_angle : float, optional
+        Degrees from vertical; default ``attrs["beam_angle"]`` (25 for Nortek
+        Signature, 20 for RDI, 25 assumed for AWAC when absent).
+    cell_size : float, optional
+        m; default ``attrs["cell_size"]``.
+    instrument_height : float, optional
+        Transducer height above the bed (up-looking), m.
+    atmospheric_pressure : float
+        Offset subtracted from the pressure record, dbar.
+    min_corr : float, optional
+        Bins whose beam-minimum correlation is below this are flagged bad
+        (same units as the file's ``corr``: % for Nortek, counts for RDI).
+    min_depth, max_speed : float
+        QC thresholds, see :func:`estuarywaves.io.adcp_common.adcp_dataset`.
+    """
+    if "time" not in ds.coords or "range" not in ds.coords:
+        raise ReadError(path, "expected coordinates 'time' and 'range'")
+    orient = _orientation(path, ds, orientation)
+    ue, un, uu = _velocity(path, ds)
+    r = np.asarray(ds["range"].values, dtype=float)
+    if beam_angle is None:
+        ba = ds.attrs.get("beam_angle")
+        if ba is None and str(ds.attrs.get("inst_model", "")).upper().startswith("AWAC"):
+            ba = 25.0
+        if ba is None:
+            raise ReadError(path, "the file gives no beam angle; pass beam_angle=<degrees>")
+        beam_angle = float(ba)
+    if cell_size is None:
+        cs = ds.attrs.get("cell_size")
+        cell_size = float(cs) if cs is not None else float(np.median(np.diff(r)))
+    if transducer_depth is not None:
+        depth = np.full(ds.sizes["time"], float(transducer_depth))
+    elif "pressure" in ds.variables:
+        p = np.asarray(ds["pressure"].values, dtype=float)
+        bad = ~np.isfinite(p) | (p < -1.0) | (p > 12000.0)
+        if bad.any():
+            warn(
+                path,
+                f"{int(bad.sum())} invalid pressure value(s) (outside -1..12000 dbar) "
+                "treated as unknown depth",
+            )
+        p = np.where(bad, np.nan, p)
+        depth = np.maximum(depth_from_pressure(p, atmospheric_dbar=atmospheric_pressure), 0.0)
+        depth = np.where(np.isnan(p), np.nan, depth)
+    else:
+        raise ReadError(path, "no pressure record; pass transducer_depth=<metres>")
+    bad_bins = None
+    if min_corr is not None and "corr" in ds.variables and "beam" in ds["corr"].dims:
+        corr = ds["corr"].transpose("beam", "time", "range").values.astype(float)
+        bad_bins = np.nanmin(corr, axis=0) < min_corr
+    bottom = None
+    if orient == "down" and "dist_bt" in ds.variables:
+        bt = np.asarray(ds["dist_bt"].transpose(..., "time").values, dtype=float)
+        bt = np.where(bt > 0, bt, np.nan)
+        with np.errstate(all="ignore"):
+            bottom = np.nanmin(bt, axis=0) if bt.ndim == 2 else bt
+    attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
+    attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
+    attrs["time_zone"] = "as in the file (dolfyn stores the instrument clock)"
+    attrs["depth_source"] = (
+        "transducer_depth keyword" if transducer_depth is not None else "pressure record"
+    )
+    return adcp_dataset(
+        path,
+        ds["time"].values,
+        r,
+        ue,
+        un,
+        transducer_depth=depth,
+        orientation=orient,
+        beam_angle=beam_angle,
+        cell_size=cell_size,
+        fmt=fmt,
+        bad=bad_bins,
+        bottom_range=bottom,
+        instrument_height=instrument_height,
+        min_depth=min_depth,
+        max_speed=max_speed,
+        u_up=uu,
+        attrs=attrs,
+    )
+
+
+def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
+    """Read a netCDF ADCP profile file in the dolfyn layout.
+
+    Parameters
+    ----------
+    path : path
+        The file (e.g. written by ``dolfyn.save``).
+    **geometry
+        ``orientation``, ``transducer_depth``, ``beam_angle``, ``cell_size``,
+        ``instrument_height``, ``atmospheric_pressure``, ``min_corr``,
+        ``min_depth``, ``max_speed``: see :func:`from_dolfyn_dataset`.
+
+    Returns
+    -------
+    xarray.Dataset
+        See :mod:`estuarywaves.io.adcp_common`.
+    """
+    ds = open_netcdf(path)
+    return from_dolfyn_dataset(path, ds, fmt="adcp_netcdf", **geometry)  # type: ignore[arg-type]

@@ -1,0 +1,199 @@
+"""CDIP netCDF wave files: flat files and the grouped realtime/OPeNDAP product.
+
+Three layouts are recognised:
+
+* grouped (netCDF-4 groups ``Wave``, ``Meta``, ...): ``Wave/EnergyDensity(t, f)``,
+  ``Wave/Bandwidth(f)``, ``Wave/MeanDirection``, ``Wave/Hs``; station metadata
+  in ``Meta`` (name, deploy latitude/longitude, water depth);
+* CDIP archive flat files: ``waveEnergyDensity(waveTime, waveFrequency)``,
+  ``waveBandwidth``, ``waveMeanDirection``, ``waveHs``, ``metaStationName``...;
+* tsdat-style flat files (PNNL/MHKiT pipelines): ``wave_energy_density(time,
+  frequency)``, ``wave_mean_direction``, ``wave_hs``, attribute ``cdip_station_id``.
+
+Energy density is m²/Hz (the tsdat file labels it "m^2 s", the same thing);
+directions are degrees true, coming from.  The file's own ``Hs`` is kept as
+variable ``hs_file`` so that ``4 sqrt(Σ efth·df)`` can be checked against it;
+``df`` (band width, Hz) is a coordinate, from the file when it has one.
+Fill values (−999.99, −9999) become NaN and are counted.
+"""
+
+from __future__ import annotations
+
+import xarray as xr
+
+from ._common import PathLike, ReadError, band_widths, count_missing, spectra_dataset, warn
+from .netcdf_util import as_float, netcdf_groups, open_netcdf, require
+
+__all__ = ["read_cdip"]
+
+_SENTINELS = (-999.99, -999.0, -9999.0, 9999.0)
+
+
+def _layout(path: PathLike) -> tuple[str, xr.Dataset, xr.Dataset | None]:
+    groups = netcdf_groups(path)
+    if "Wave" in groups:
+        wave = open_netcdf(path, group="Wave")
+        meta = open_netcdf(path, group="Meta") if "Meta" in groups else None
+        return "cdip_grouped", wave, meta
+    ds = open_netcdf(path)
+    if "waveEnergyDensity" in ds.variables:
+        return "cdip_archive", ds, None
+    if "wave_energy_density" in ds.variables:
+        return "cdip_tsdat", ds, None
+    raise ReadError(
+        path,
+        "not a CDIP wave file: expected group 'Wave' or variable "
+        "'waveEnergyDensity' or 'wave_energy_density'",
+    )
+
+
+def read_cdip(path: PathLike) -> xr.Dataset:
+    """Read a CDIP netCDF wave file (grouped or flat).
+
+    Parameters
+    ----------
+    path : path
+        The file.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``efth(time, freq)`` m²/Hz; ``dir(time, freq)`` degrees (coming from);
+        ``hs_file(time)`` m, the file's significant wave height; coordinate
+        ``df(freq)`` Hz; station metadata in ``attrs``.
+
+    Raises
+    ------
+    ReadError
+        Not a CDIP layout, missing variables, or bad frequency axis.
+    """
+    layout, ds, meta = _layout(path)
+    names = {
+        "cdip_grouped": ("EnergyDensity", "f", "t", "Bandwidth", "MeanDirection", "Hs"),
+        "cdip_archive": (
+            "waveEnergyDensity",
+            "waveFrequency",
+            "waveTime",
+            "waveBandwidth",
+            "waveMeanDirection",
+            "waveHs",
+        ),
+        "cdip_tsdat": (
+            "wave_energy_density",
+            "frequency",
+            "time",
+            "wave_bandwidth",
+            "wave_mean_direction",
+            "wave_hs",
+        ),
+    }[layout]
+    v_e, v_f, v_t, v_bw, v_dir, v_hs = names
+    dens = require(path, ds, (v_e,), "energy density")
+    freq = as_float(require(path, ds, (v_f,), "frequency"))
+    time = require(path, ds, (v_t,), "time").values
+    if dens.ndim != 2 or dens.shape != (time.size, freq.size):
+        raise ReadError(
+            path,
+            f"variable {v_e}: shape {dens.shape}, expected (time, frequency) "
+            f"= {(time.size, freq.size)}",
+        )
+    efth, n_missing = count_missing(as_float(dens), _SENTINELS)
+    if n_missing:
+        warn(path, f"variable {v_e}: {n_missing} fill value(s) set to NaN")
+    direction = None
+    if v_dir in ds.variables and ds[v_dir].shape == dens.shape:
+        direction, n = count_missing(as_float(ds[v_dir]), _SENTINELS)
+        n_missing += n
+    extra: dict[str, xr.DataArray] = {}
+    if v_hs in ds.variables and ds[v_hs].shape == (time.size,):
+        hs, n = count_missing(as_float(ds[v_hs]), _SENTINELS)
+        n_missing += n
+        extra["hs_file"] = xr.DataArray(
+            hs,
+            dims=("time",),
+            attrs={
+                "units": "m",
+                "standard_name": "sea_surface_wave_significant_height",
+                "long_name": f"significant wave height reported in the file ({v_hs})",
+            },
+        )
+    for flag in ("FlagPrimary", "waveFlagPrimary", "wave_flag_primary"):
+        if flag in ds.variables and ds[flag].shape == (time.size,):
+            extra["flag_primary"] = xr.DataArray(
+                as_float(ds[flag]),
+                dims=("time",),
+                attrs={
+                    "long_name": "CDIP primary wave QC flag",
+                    "flag_values": "1 2 3 4 9",
+                    "flag_meanings": "good not_evaluated questionable bad missing",
+                },
+            )
+    if v_bw in ds.variables and ds[v_bw].shape == (freq.size,):
+        df = as_float(ds[v_bw])
+        df_source = v_bw
+    else:
+        df = band_widths(freq)
+        df_source = "midpoint rule on the centre frequencies"
+    attrs: dict[str, object] = {}
+    if layout == "cdip_grouped" and meta is not None:
+        for src, key in (
+            ("name", "station_name"),
+            ("DeployLatitude", "latitude"),
+            ("DeployLongitude", "longitude"),
+            ("WaterDepth", "water_depth"),
+        ):
+            if src in meta.variables:
+                val = meta[src].values
+                attrs[key] = str(val) if key == "station_name" else float(val)
+    elif layout == "cdip_archive":
+        for src, key in (
+            ("metaStationName", "station_name"),
+            ("metaDeployLatitude", "latitude"),
+            ("metaDeployLongitude", "longitude"),
+            ("metaWaterDepth", "water_depth"),
+        ):
+            if src in ds.variables:
+                val = ds[src].values
+                attrs[key] = (
+                    val.tobytes().decode(errors="ignore").strip("\x00 ")
+                    if key == "station_name" and val.dtype.kind == "S"
+                    else str(val)
+                    if key == "station_name"
+                    else float(val)
+                )
+    else:
+        for src, key in (("geospatial_lat_min", "latitude"), ("geospatial_lon_min", "longitude")):
+            if src in ds.attrs:
+                attrs[key] = float(ds.attrs[src])
+    sid = ds.attrs.get("cdip_station_id") or (meta.attrs.get("cdip_station_id") if meta else None)
+    if sid is None:
+        try:
+            import netCDF4
+
+            with netCDF4.Dataset(path) as nc:
+                sid = getattr(nc, "cdip_station_id", None)
+                attrs["wmo_id"] = getattr(nc, "wmo_id", None)
+                attrs["title"] = getattr(nc, "title", None)
+        except (OSError, RuntimeError):
+            pass
+    else:
+        attrs["title"] = ds.attrs.get("title")
+    attrs["station_id"] = f"CDIP {sid}" if sid else None
+    attrs["institution"] = "Coastal Data Information Program (CDIP), SIO/UCSD"
+    attrs["cdip_layout"] = layout
+    attrs["df_source"] = df_source
+    out = spectra_dataset(
+        path,
+        time,
+        freq,
+        efth,
+        fmt=layout,
+        direction=direction,
+        n_missing=n_missing,
+        attrs=attrs,
+        extra=extra,
+    )
+    out = out.assign_coords(
+        df=("freq", df, {"units": "Hz", "long_name": f"band width ({df_source})"})
+    )
+    return out

@@ -1,0 +1,231 @@
+"""CMAR (Centre for Marine Applied Research, Nova Scotia) ADCP text export.
+
+Three header lines ``Num,Year,Month,Day,Hour,Min,Sec,<name>`` with names
+``SensorDepth``, ``WaterSpeed``, ``WaterDirection``, then a triplet of rows
+per ensemble, each starting with the ensemble number and time:
+
+1. sensor depth (m, depth of the transducer below the surface);
+2. water speed per bin (m/s);
+3. water direction per bin (degrees clockwise from true north, **going to**).
+
+``NaN`` marks missing bins.  Timestamps are local time (AST, UTC−4, for the
+CMAR Coastal Monitoring Program); they are converted to UTC with
+``utc_offset_hours``.  The export carries no bin geometry, so the instrument
+height above the bed, the range of the first bin and the bin size must be
+passed (for the CMAR deployments of Teledyne RDI Workhorse Sentinels these
+are documented with each data set).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from ._common import PathLike, ReadError, open_text, warn
+from .adcp_common import adcp_dataset
+
+__all__ = ["read_cmar"]
+
+_HEAD = ("Num", "Year", "Month", "Day", "Hour", "Min", "Sec")
+_KINDS = ("SensorDepth", "WaterSpeed", "WaterDirection")
+
+
+def _float(path: PathLike, tok: str, line: int, what: str) -> float:
+    try:
+        return float(tok)
+    except ValueError:
+        raise ReadError(path, f"{what}: expected a number or NaN, got {tok!r}", line) from None
+
+
+def read_cmar(
+    path: PathLike,
+    *,
+    instrument_height: float | None = None,
+    first_bin_range: float | None = None,
+    bin_size: float | None = None,
+    beam_angle: float = 20.0,
+    utc_offset_hours: float = -4.0,
+    min_depth: float = 1.0,
+    max_speed: float = 4.0,
+) -> xr.Dataset:
+    """Read a CMAR ADCP text export (moored, up-looking).
+
+    Parameters
+    ----------
+    path : path
+        The export.
+    instrument_height : float
+        Height of the transducer above the bed, m.
+    first_bin_range : float
+        Vertical distance from the transducer to the centre of bin 1, m.
+    bin_size : float
+        Bin size, m.  Bin ``k`` (1-based) is centred ``first_bin_range +
+        (k − 1)·bin_size`` above the transducer, so
+        ``z_k(t) = −SensorDepth(t) + first_bin_range + (k − 1)·bin_size``.
+    beam_angle : float
+        Beam angle from the vertical, degrees (20 for RDI Workhorse), for the
+        side-lobe criterion ``r > D cos θ − bin_size``.
+    utc_offset_hours : float
+        Offset of the file's clock from UTC (−4 for AST); times are returned in UTC.
+    min_depth, max_speed : float
+        QC thresholds, see :func:`estuarywaves.io.adcp_common.adcp_dataset`.
+
+    Returns
+    -------
+    xarray.Dataset
+        See :mod:`estuarywaves.io.adcp_common`; ``u_east = s·sin(d)``,
+        ``u_north = s·cos(d)`` from speed ``s`` and going-to direction ``d``.
+
+    Raises
+    ------
+    ReadError
+        Missing geometry (names the keyword), bad header, broken triplets,
+        inconsistent bin counts, or text in numeric fields (names the line).
+    """
+    missing = [
+        k
+        for k, v in (
+            ("instrument_height", instrument_height),
+            ("first_bin_range", first_bin_range),
+            ("bin_size", bin_size),
+        )
+        if v is None
+    ]
+    if missing:
+        raise ReadError(
+            path,
+            "the CMAR export carries no bin geometry; pass "
+            + ", ".join(f"{k}=<metres>" for k in missing)
+            + " (e.g. read_adcp(path, instrument_height=0.5, first_bin_range=1.0, "
+            "bin_size=1.0))",
+        )
+    assert instrument_height is not None and first_bin_range is not None and bin_size is not None
+    lines = open_text(path)
+    if not lines or not any(ln.strip() for ln in lines):
+        raise ReadError(path, "empty file")
+    for i, kind in enumerate(_KINDS):
+        if i >= len(lines):
+            raise ReadError(path, f"truncated header: expected 3 lines, got {len(lines)}", i + 1)
+        cols = [c.strip() for c in lines[i].split(",")]
+        if tuple(cols[:7]) != _HEAD or len(cols) < 8 or cols[7] != kind:
+            raise ReadError(
+                path,
+                f"expected header 'Num,Year,Month,Day,Hour,Min,Sec,{kind}', got {lines[i][:60]!r}",
+                i + 1,
+            )
+    body = [(i, ln) for i, ln in enumerate(lines[3:], start=4) if ln.strip()]
+    n_full = len(body) // 3
+    skipped = 0
+    if len(body) % 3:
+        skipped = 1
+        warn(
+            path,
+            f"line {body[-1][0]}: incomplete last ensemble ({len(body) % 3} of 3 rows) "
+            "skipped; 1 ensemble dropped",
+        )
+    nb: int | None = None
+    times: list[pd.Timestamp] = []
+    depth = np.empty(n_full)
+    speed: list[list[float]] = []
+    direc: list[list[float]] = []
+    for e in range(n_full):
+        rows = body[3 * e : 3 * e + 3]
+        parts = [ln.split(",") for _, ln in rows]
+        stamp = None
+        for (ln, _), p, kind in zip(rows, parts, _KINDS, strict=True):
+            if len(p) < 8:
+                raise ReadError(
+                    path,
+                    f"{kind} row: expected 7 time fields and values, got {len(p)} field(s)",
+                    ln,
+                )
+            s = tuple(x.strip() for x in p[:7])
+            if stamp is None:
+                stamp = s
+            elif s != stamp:
+                raise ReadError(
+                    path,
+                    f"{kind} row: ensemble/time {','.join(s)} differs from the "
+                    f"SensorDepth row's {','.join(stamp)} (rows must come in "
+                    "SensorDepth/WaterSpeed/WaterDirection triplets)",
+                    ln,
+                )
+        assert stamp is not None
+        ln0 = rows[0][0]
+        try:
+            y, mo, d, h, mi = (int(x) for x in stamp[1:6])
+            sec = float(stamp[6])
+            times.append(
+                pd.Timestamp(year=y, month=mo, day=d, hour=h, minute=mi) + pd.Timedelta(seconds=sec)
+            )
+        except ValueError as exc:
+            raise ReadError(path, f"invalid time {','.join(stamp[1:])} ({exc})", ln0) from None
+        if len(parts[0]) != 8:
+            raise ReadError(path, f"SensorDepth row: expected 8 fields, got {len(parts[0])}", ln0)
+        depth[e] = _float(path, parts[0][7], ln0, "SensorDepth")
+        for (ln, _), p, kind in zip(rows[1:], parts[1:], _KINDS[1:], strict=True):
+            if nb is None:
+                nb = len(p) - 7
+            if len(p) - 7 != nb:
+                raise ReadError(
+                    path,
+                    f"{kind} row: {len(p) - 7} bins, expected {nb} as in the first ensemble",
+                    ln,
+                )
+        speed.append([_float(path, x, rows[1][0], "WaterSpeed") for x in parts[1][7:]])
+        direc.append([_float(path, x, rows[2][0], "WaterDirection") for x in parts[2][7:]])
+    if n_full == 0 or nb is None:
+        raise ReadError(path, "no complete ensemble after the header")
+    s = np.asarray(speed)
+    dd = np.asarray(direc)
+    bad_dir = np.isfinite(dd) & ((dd < -360) | (dd > 720))
+    bad_speed = np.isfinite(s) & (s < 0)
+    if bad_dir.any() or bad_speed.any():
+        warn(
+            path,
+            f"{int(bad_dir.sum())} direction(s) outside [-360, 720] and "
+            f"{int(bad_speed.sum())} negative speed(s) set to NaN",
+        )
+        dd[bad_dir] = np.nan
+        s[bad_speed] = np.nan
+    rad = np.deg2rad(dd)
+    ue, un = s * np.sin(rad), s * np.cos(rad)
+    t = (pd.DatetimeIndex(times) - pd.Timedelta(hours=utc_offset_hours)).values
+    r = first_bin_range + bin_size * np.arange(nb)
+    ds = adcp_dataset(
+        path,
+        t,
+        r,
+        ue,
+        un,
+        transducer_depth=depth,
+        orientation="up",
+        beam_angle=beam_angle,
+        cell_size=bin_size,
+        fmt="cmar",
+        instrument_height=instrument_height,
+        min_depth=min_depth,
+        max_speed=max_speed,
+        attrs={
+            "time_zone": "UTC",
+            "file_time_offset_hours": float(utc_offset_hours),
+            "instrument_height_m": float(instrument_height),
+            "first_bin_range_m": float(first_bin_range),
+            "records_skipped": skipped,
+            "institution": "Centre for Marine Applied Research (CMAR), Nova Scotia",
+        },
+    )
+    ds["ensemble"] = (
+        "time",
+        np.array([_ensemble_number(body[3 * e][1]) for e in range(n_full)]),
+        {"long_name": "ensemble number in the file (-1 if not a number)"},
+    )
+    return ds
+
+
+def _ensemble_number(line: str) -> int:
+    try:
+        return int(float(line.split(",", 1)[0]))
+    except (ValueError, OverflowError):
+        return -1

@@ -1,0 +1,150 @@
+"""Plain CSV spectra in long form: one row per (time, frequency, density).
+
+The first non-comment line is a header naming the three columns (any order,
+case-insensitive; extra columns are ignored):
+
+* time: ``time``, ``datetime``, ``date`` — ISO 8601, UTC unless an offset is given;
+* frequency: ``frequency``, ``freq``, ``f`` — Hz;
+* density: ``density``, ``efth``, ``energy_density``, ``spectral_density``, ``s`` — m²/Hz.
+
+Lines starting with ``#`` are comments.  Every time must list the same
+strictly increasing frequencies; empty density fields and the sentinels
+``99.00``/``999``/``-999.99`` become NaN and are counted.
+"""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from ._common import (
+    MISSING_SENTINELS,
+    PathLike,
+    ReadError,
+    check_frequencies,
+    count_missing,
+    open_text,
+    spectra_dataset,
+    warn,
+)
+
+__all__ = ["read_csv", "TIME_NAMES", "FREQ_NAMES", "DENSITY_NAMES"]
+
+TIME_NAMES = ("time", "datetime", "date")
+FREQ_NAMES = ("frequency", "freq", "f", "frequency_hz")
+DENSITY_NAMES = ("density", "efth", "energy_density", "spectral_density", "s", "efth_m2_hz")
+
+
+def _column(path: PathLike, header: list[str], names: tuple[str, ...], what: str, line: int) -> int:
+    low = [h.strip().lower() for h in header]
+    for n in names:
+        if n in low:
+            return low.index(n)
+    raise ReadError(
+        path, f"header has no {what} column: expected one of {', '.join(names)}, got {header}", line
+    )
+
+
+def read_csv(path: PathLike) -> xr.Dataset:
+    """Read a long-form CSV of spectra (time, frequency, density).
+
+    Parameters
+    ----------
+    path : path
+        The file (gzip detected from its content).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``efth(time, freq)`` m²/Hz.
+
+    Raises
+    ------
+    ReadError
+        Empty file, missing columns, wrong number of fields, text in numeric
+        fields, unparsable times, or frequencies that differ between times or
+        do not increase; the message names the file and line.
+    """
+    lines = open_text(path)
+    rows = [
+        (i, ln)
+        for i, ln in enumerate(lines, start=1)
+        if ln.strip() and not ln.lstrip().startswith("#")
+    ]
+    if not rows:
+        raise ReadError(path, "empty file: no header")
+    hline, htext = rows[0]
+    header = next(csv.reader([htext]))
+    it = _column(path, header, TIME_NAMES, "time", hline)
+    ifr = _column(path, header, FREQ_NAMES, "frequency", hline)
+    ide = _column(path, header, DENSITY_NAMES, "density", hline)
+    ncol = len(header)
+    t_raw: list[str] = []
+    f_val: list[float] = []
+    e_val: list[float] = []
+    n_empty = 0
+    for ln, text in rows[1:]:
+        fields = next(csv.reader([text]))
+        if len(fields) != ncol:
+            raise ReadError(path, f"expected {ncol} fields as in the header, got {len(fields)}", ln)
+        try:
+            f = float(fields[ifr])
+        except ValueError:
+            raise ReadError(
+                path, f"frequency: expected a number, got {fields[ifr]!r}", ln
+            ) from None
+        dens = fields[ide].strip()
+        if dens == "":
+            e = np.nan
+            n_empty += 1
+        else:
+            try:
+                e = float(dens)
+            except ValueError:
+                raise ReadError(path, f"density: expected a number, got {dens!r}", ln) from None
+        t_raw.append(fields[it].strip())
+        f_val.append(f)
+        e_val.append(e)
+    if not t_raw:
+        raise ReadError(path, "no data rows after the header", hline)
+    times = pd.to_datetime(pd.Series(t_raw), errors="coerce", utc=True, format="ISO8601")
+    if times.isna().any():
+        k = int(np.flatnonzero(times.isna().to_numpy())[0])
+        raise ReadError(path, f"time: cannot parse {t_raw[k]!r} as ISO 8601", rows[1 + k][0])
+    t = times.dt.tz_convert(None).to_numpy(dtype="datetime64[ns]")
+    f_arr = np.asarray(f_val)
+    uniq_t, inv = np.unique(t, return_inverse=True)
+    freq: np.ndarray | None = None
+    efth = np.full((uniq_t.size, 0), np.nan)
+    for j in range(uniq_t.size):
+        sel = np.flatnonzero(inv == j)
+        fj = f_arr[sel]
+        try:
+            check_frequencies(path, fj, f"frequencies at time {uniq_t[j]}")
+        except ReadError as exc:
+            bad = np.flatnonzero(np.diff(fj) <= 0)
+            line = rows[1 + sel[bad[0] + 1]][0] if bad.size else rows[1 + sel[0]][0]
+            raise ReadError(path, str(exc).split(": ", 1)[1], line) from None
+        if freq is None:
+            freq = fj
+            efth = np.full((uniq_t.size, fj.size), np.nan)
+        elif fj.shape != freq.shape or not np.allclose(fj, freq):
+            raise ReadError(
+                path,
+                f"frequencies at time {uniq_t[j]} differ from those at the first "
+                "time; every time must list the same frequencies",
+                rows[1 + sel[0]][0],
+            )
+        efth[j] = np.asarray(e_val)[sel]
+    assert freq is not None
+    efth, n_missing = count_missing(efth, MISSING_SENTINELS)
+    if n_missing or n_empty:
+        warn(
+            path,
+            f"{n_missing} missing-value sentinel(s) and {n_empty} empty density field(s) "
+            "set to NaN",
+        )
+    return spectra_dataset(path, uniq_t, freq, efth, fmt="csv", n_missing=n_missing + n_empty)

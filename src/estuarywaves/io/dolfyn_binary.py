@@ -1,0 +1,91 @@
+"""Instrument binaries (TRDI PD0, Nortek AD2CP, Nortek AWAC) through ``mhkit.dolfyn``.
+
+``mhkit`` is an optional dependency: ``pip install estuarywaves[adcp]``.
+Velocities in beam or instrument coordinates are rotated to earth
+coordinates with ``dolfyn.rotate2`` when the file holds the attitude data.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io as _io
+import warnings
+
+import xarray as xr
+
+from ._common import PathLike, ReadError
+from .adcp_netcdf import from_dolfyn_dataset
+
+__all__ = ["read_dolfyn", "have_dolfyn"]
+
+_MISSING = (
+    "reading ADCP instrument binaries (TRDI PD0, Nortek AD2CP/AWAC) needs mhkit.dolfyn: "
+    "pip install 'estuarywaves[adcp]' (or pip install mhkit)"
+)
+
+
+def have_dolfyn() -> bool:
+    """True when ``mhkit.dolfyn`` can be imported."""
+    try:
+        from mhkit import dolfyn  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def _dolfyn():  # type: ignore[no-untyped-def]
+    try:
+        from mhkit import dolfyn
+    except ImportError as exc:
+        raise ImportError(_MISSING) from exc
+    return dolfyn
+
+
+def read_dolfyn(path: PathLike, **geometry: object) -> xr.Dataset:
+    """Read a TRDI PD0, Nortek AD2CP or Nortek AWAC binary with ``mhkit.dolfyn``.
+
+    Parameters
+    ----------
+    path : path
+        The binary file.  Reading an ``.ad2cp`` file writes an index file next to it.
+    **geometry
+        As for :func:`estuarywaves.io.adcp_netcdf.from_dolfyn_dataset`
+        (``orientation``, ``transducer_depth``, ``beam_angle``, ...).
+
+    Returns
+    -------
+    xarray.Dataset
+        See :mod:`estuarywaves.io.adcp_common`.
+
+    Raises
+    ------
+    ImportError
+        ``mhkit`` is not installed (the message says how to install it).
+    ReadError
+        dolfyn cannot parse the file, or the velocities cannot be put in
+        earth coordinates.
+    """
+    dolfyn = _dolfyn()
+    try:
+        with warnings.catch_warnings(), contextlib.redirect_stdout(_io.StringIO()):
+            warnings.simplefilter("ignore")
+            ds = dolfyn.read(str(path))
+    except Exception as exc:  # dolfyn raises many exception types on bad input
+        raise ReadError(
+            path, f"dolfyn could not read the file ({type(exc).__name__}: {exc})"
+        ) from exc
+    cs = str(ds.attrs.get("coord_sys", "")).lower()
+    if cs not in ("earth", "enu"):
+        try:
+            with warnings.catch_warnings(), contextlib.redirect_stdout(_io.StringIO()):
+                warnings.simplefilter("ignore")
+                out = dolfyn.rotate2(ds, "earth", inplace=True)
+            ds = out if out is not None else ds
+        except Exception as exc:  # rotation needs heading/pitch/roll
+            raise ReadError(
+                path,
+                f"velocities are in {cs!r} coordinates and could not be rotated "
+                f"to earth coordinates ({type(exc).__name__}: {exc})",
+            ) from exc
+    kind = {"Nortek": "nortek", "TRDI": "trdi"}.get(str(ds.attrs.get("inst_make")), "dolfyn")
+    return from_dolfyn_dataset(path, ds, fmt=f"{kind}_binary", **geometry)  # type: ignore[arg-type]
