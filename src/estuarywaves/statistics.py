@@ -415,7 +415,10 @@ def summarise_record(
     _, mv = maxima(z)
     c = crests(z)
     z2 = zn * zn
-    sums = np.array([zn.sum(), z2.sum(), np.dot(z2, zn), np.dot(z2, z2)])
+    # einsum, not BLAS dot: BLAS threads would oversubscribe the cores of parallel workers
+    sums = np.array(
+        [zn.sum(), z2.sum(), np.einsum("i,i->", z2, zn), np.einsum("i,i->", z2, z2)]
+    )
     mom = MomentAccumulator()
     mom.add(z.size, sums, np.zeros(2))
     r = mom.result()
