@@ -1,0 +1,440 @@
+r"""Second-order bound waves on a depth-varying current: the kernels A⁺ and A⁻.
+
+For linear components ``ζ₁ = Σ_i a_i cos ψ_i`` (``ψ_i = k_i x − ω_i t + θ_i``)
+the second-order elevation is
+
+.. math::
+
+    ζ_2 = Σ_i Σ_j a_i a_j [A^+_{ij} \cos(ψ_i + ψ_j) + A^-_{ij} \cos(ψ_i − ψ_j)],
+
+with real, signed, symmetric kernels and ``A⁻_ii = 0`` (the mean level is not
+modelled).  Without current, ``A⁺_ij = (k_i + k_j)/4`` and
+``A⁻_ij = −|k_i − k_j|/4`` (Longuet-Higgins 1963).
+
+The derivation (two dimensions, deep water, surface frame ``U(0) = 0``) is
+written out step by step in ``docs/second_order.md``; in short, for the
+component ``e^{i(Kx − Wt)}`` with ``K = k_i ± k_j``, ``W = ω_i ± ω_j`` and
+``ŵ₂ = −i Y(z)``:
+
+* Interior (vorticity equation, with ``Ω₂ = W − KU``)::
+
+      Ω₂ (Y'' − K² Y) + K U'' Y = K R,   R = −(u₁ q₁ₓ + w₁ q₁_z)^
+
+  where ``q₁ = −U'' ω φ / Ω`` is the linear perturbation vorticity.  Written
+  in divergence form ``R = −[iK (u₁q₁)^ + ((w₁q₁)^)']`` and with
+  ``V = Y' + K G/Ω₂`` it becomes the first-order system without derivatives of
+  the forcing::
+
+      Y' = V − K G / Ω₂
+      V' = (K² − K U''/Ω₂) Y + K² H / Ω₂ + K² U' G / Ω₂²
+
+  with the real products ``H = ¼(û_a q̂_b + û_b q̂_a)`` and
+  ``G = ¼(w̃_a q̂_b ± w̃_b q̂_a)`` (``w̃ = ωφ``).
+* Surface (kinematic and dynamic conditions expanded about ``z = 0``)::
+
+      W² Y'(0) − (g K² − W K U'(0)) Y(0) = g K² c_k + W K n_x − W K² c_d
+      A = (Y(0) + c_k) / W
+
+  with ``c_k, n_x, c_d`` the quadratic surface terms listed in the docs.
+* ``Y → 0`` at depth.
+
+Numerical method
+----------------
+All pairs share one geometric vertical grid from ``z_b`` to 0 (spacing
+``≈ γ(|z| + ℓ)/n``, ``ℓ = min(1/(2 k_max), profile length scale)``), with
+``z_b`` the level below which the profile is uniform (there the forcing
+vanishes and the homogeneous solution is ``e^{Kz}``).  The linear modes are
+computed on the grid and its midpoints; for each pair the particular solution
+(started at rest at ``z_b``) and the decaying homogeneous solution are
+integrated upward by RK4, vectorised over pairs; the surface condition fixes
+the homogeneous amplitude.  Convergence is ``O(n⁻⁴)``; the solution on
+``n/2`` steps gives the Richardson error estimate ``2|A_n − A_{n/2}|/15``.
+Profiles without curvature (uniform, linear) have no interior forcing and
+``Y = B e^{Kz}`` exactly, so no integration is needed.
+
+Critical layers
+---------------
+A component whose phase speed ``W/K`` equals ``U(z)`` somewhere in the column
+where ``U'' ≠ 0`` makes the interior equation singular.  Such pairs are
+detected on the grid (a sign change of ``Ω₂`` at a level where
+``|U''| > 1e-8 max|U''|``).  With ``on_critical="omit"`` (default) their
+kernel entries are set to 0 (the bound component is left out of ζ₂), a
+:class:`~estuarywaves.dispersion.CriticalLayerWarning` is issued, and the
+affected pairs are returned in :class:`KernelInfo`;
+:func:`critical_energy_fraction` tells how much of the spectrum's pair energy
+they carry.  ``on_critical="raise"`` raises instead.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from . import dispersion
+from .dispersion import CriticalLayerError, CriticalLayerWarning
+from .profiles import Profile
+
+__all__ = [
+    "KernelInfo",
+    "kernels",
+    "narrowband_coefficient",
+    "stokes_coefficient",
+    "critical_energy_fraction",
+    "check_frequencies",
+]
+
+DEFAULT_STEPS = 256
+_BLOCK = 2048
+_CURVED_TOL = 1e-8
+
+
+@dataclass(frozen=True)
+class KernelInfo:
+    """Diagnostics of a kernel computation.
+
+    Attributes
+    ----------
+    omega, k : ndarray, shape (N,)
+        Frequencies and their linear wavenumbers.
+    error_plus, error_minus : ndarray, shape (N, N)
+        Richardson estimates of the absolute discretisation error.
+    critical_plus, critical_minus : ndarray of bool, shape (N, N)
+        Pairs whose sum / difference component has a critical level.
+    z_critical_plus, z_critical_minus : ndarray, shape (N, N)
+        Depth of that critical level (NaN where none).
+    n_steps : int
+        RK4 steps of the vertical integration (0 for uncurved profiles).
+    """
+
+    omega: NDArray[np.float64]
+    k: NDArray[np.float64]
+    error_plus: NDArray[np.float64]
+    error_minus: NDArray[np.float64]
+    critical_plus: NDArray[np.bool_]
+    critical_minus: NDArray[np.bool_]
+    z_critical_plus: NDArray[np.float64]
+    z_critical_minus: NDArray[np.float64]
+    n_steps: int
+
+    @property
+    def n_critical(self) -> int:
+        """Number of unordered pairs with a critical layer (sum or difference)."""
+        both = np.triu(self.critical_plus) | np.triu(self.critical_minus, 1)
+        return int(both.sum())
+
+
+def check_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
+    """Validate component frequencies: 1-D, finite, > 0, strictly increasing."""
+    om = np.asarray(omega, dtype=float)
+    if om.ndim != 1 or om.size == 0:
+        raise ValueError(f"{name} must be a non-empty 1-D array, got shape {om.shape}")
+    bad = ~np.isfinite(om) | (om <= 0)
+    if bad.any():
+        raise ValueError(
+            f"{name} must be finite and > 0; bad value(s) at index {np.flatnonzero(bad)[:5].tolist()}"
+        )
+    d = np.diff(om)
+    if np.any(d == 0):
+        raise ValueError(
+            f"{name} has repeated frequencies at index {np.flatnonzero(d == 0)[:5].tolist()}; "
+            "components must have distinct frequencies"
+        )
+    if np.any(d < 0):
+        raise ValueError(
+            f"{name} must be sorted in increasing order (first decrease at index "
+            f"{int(np.flatnonzero(d < 0)[0]) + 1})"
+        )
+    return om
+
+
+def _is_curved(profile: Profile) -> bool:
+    return not profile.is_linear
+
+
+def _surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign):
+    """Quadratic surface terms ``c_k``, ``n_x``, ``c_d`` for the pairs (a, b)."""
+    oa, ob, ka, kb = om[ia], om[ib], k[ia], k[ib]
+    ur_a, ur_b = oa * dphi0[ia] / ka, ob * dphi0[ib] / kb
+    wr_a, wr_b = oa * phi0[ia], ob * phi0[ib]
+    wz_a, wz_b = oa * dphi0[ia], ob * dphi0[ib]
+    uz_a, uz_b = oa * d2phi0[ia] / ka, ob * d2phi0[ib] / kb
+    pz_a, pz_b = oa**2 * phi0[ia], ob**2 * phi0[ib]
+    ck = 0.25 * ((wz_a + sign * wz_b) + du0 * (ka + sign * kb) + (ur_b * ka + sign * ur_a * kb))
+    nx = 0.25 * (ur_a * ur_b * (ka + sign * kb) - (wr_a * uz_b + sign * wr_b * uz_a))
+    cd = 0.25 * (pz_a + pz_b)
+    return ck, nx, cd
+
+
+def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
+    """Levels for RK4 on ``n`` and ``n/2`` steps, shape (2n + 1,).
+
+    Coarse nodes (``n/2`` steps) are geometric; the fine nodes add the
+    arithmetic midpoints of the coarse cells, and the levels add those of the
+    fine cells, so that each solve finds its RK4 midpoints among the levels.
+    """
+    z_u = dispersion.uniform_level(profile)
+    z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
+    ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(profile))
+    gamma = np.log1p(abs(z_b) / ell)
+    t = np.linspace(1.0, 0.0, n // 2 + 1)
+    coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
+    coarse[-1] = 0.0
+    fine = np.empty(n + 1)
+    fine[::2] = coarse
+    fine[1::2] = 0.5 * (coarse[1:] + coarse[:-1])
+    levels = np.empty(2 * n + 1)
+    levels[::2] = fine
+    levels[1::2] = 0.5 * (fine[1:] + fine[:-1])
+    return levels
+
+
+def _integrate(c, s1, s2, h, K):
+    """RK4 for ``Y' = V − s1, V' = cY + s2`` (particular, from rest) and
+    ``Yh' = Vh, Vh' = c Yh`` (homogeneous, from ``e^{Kz}``).
+
+    ``c, s1, s2`` are given on the levels: RK4 nodes at even, midpoints at odd
+    indices; ``h`` are the node spacings.  Returns the surface values
+    ``Y, Y', Yh, Yh'``.
+    """
+    Y = np.zeros(K.shape)
+    V = np.zeros(K.shape)
+    Yh = np.ones(K.shape)
+    Vh = K.copy()
+    for i, hh in enumerate(h):
+        j, m, e = 2 * i, 2 * i + 1, 2 * i + 2
+        c0, cm, c1 = c[j], c[m], c[e]
+        s10, s1m, s11 = s1[j], s1[m], s1[e]
+        s20, s2m, s21 = s2[j], s2[m], s2[e]
+        half = 0.5 * hh
+        # particular solution
+        k1y, k1v = V - s10, c0 * Y + s20
+        y2, v2 = Y + half * k1y, V + half * k1v
+        k2y, k2v = v2 - s1m, cm * y2 + s2m
+        y3, v3 = Y + half * k2y, V + half * k2v
+        k3y, k3v = v3 - s1m, cm * y3 + s2m
+        y4, v4 = Y + hh * k3y, V + hh * k3v
+        k4y, k4v = v4 - s11, c1 * y4 + s21
+        Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
+        V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+        # homogeneous solution
+        a1y, a1v = Vh, c0 * Yh
+        a2y, a2v = Vh + half * a1v, cm * (Yh + half * a1y)
+        a3y, a3v = Vh + half * a2v, cm * (Yh + half * a2y)
+        a4y, a4v = Vh + hh * a3v, c1 * (Yh + hh * a3y)
+        Yh = Yh + hh / 6.0 * (a1y + 2.0 * (a2y + a3y) + a4y)
+        Vh = Vh + hh / 6.0 * (a1v + 2.0 * (a2v + a3v) + a4v)
+        scale = np.abs(Yh) + np.abs(Vh) / K
+        Yh = Yh / scale
+        Vh = Vh / scale
+    return Y, V - s1[-1], Yh, Vh
+
+
+def _solve_pairs(om, k, modes, profile, g, z, ia, ib, sign, curved):
+    """Kernel values for the pairs (ia, ib) with the given sign, and critical levels."""
+    K = k[ia] + sign * k[ib]
+    W = om[ia] + sign * om[ib]
+    du0 = float(profile.dU(np.array(0.0)))
+    phi0, dphi0, d2phi0 = modes.phi[-1], modes.dphi[-1], modes.d2phi[-1]
+    ck, nx, cd = _surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign)
+    rhs = g * K**2 * ck + W * K * nx - W * K**2 * cd
+    beta0 = g * K**2 - W * K * du0
+    zc = np.full(K.shape, np.nan)
+    if not curved:
+        # Y = B e^{Kz}: W² K B − (gK² − WKU'₀) B = rhs
+        B = rhs / (W**2 * K - beta0)
+        A = (B + ck) / W
+        return A, zc
+    U = modes.U[:, 0]
+    dU = modes.dU[:, 0]
+    d2U = modes.d2U[:, 0]
+    Om = W[None, :] - K[None, :] * U[:, None]
+    curved_level = np.abs(d2U) > _CURVED_TOL * np.max(np.abs(d2U))
+    sgn = np.sign(Om)
+    change = (sgn[1:] != sgn[:-1]) & (curved_level[1:] | curved_level[:-1])[:, None]
+    crit = change.any(axis=0)
+    if crit.any():
+        idx = change.shape[0] - 1 - np.argmax(change[::-1], axis=0)
+        zc = np.where(crit, z[idx + 1], np.nan)
+    Om_safe = np.where(crit[None, :], 1.0, Om)
+    wr = modes.omega * modes.phi
+    ur = modes.omega * modes.dphi / modes.k
+    qr = -d2U[:, None] * modes.omega * modes.phi / (modes.omega - modes.k * U[:, None])
+    H = 0.25 * (ur[:, ia] * qr[:, ib] + ur[:, ib] * qr[:, ia])
+    G = 0.25 * (wr[:, ia] * qr[:, ib] + sign * wr[:, ib] * qr[:, ia])
+    c = K**2 - K * d2U[:, None] / Om_safe
+    s1 = K * G / Om_safe
+    s2 = K**2 * H / Om_safe + K**2 * dU[:, None] * G / Om_safe**2
+    Yp, dYp, Yh, dYh = _integrate(c, s1, s2, np.diff(z[::2]), K)
+    B = (rhs - W**2 * dYp + beta0 * Yp) / (W**2 * dYh - beta0 * Yh)
+    A = (Yp + B * Yh + ck) / W
+    return np.where(crit, 0.0, A), zc
+
+
+def kernels(
+    omega: ArrayLike,
+    profile: Profile,
+    g: float = 9.81,
+    *,
+    n_steps: int = DEFAULT_STEPS,
+    on_critical: str = "omit",
+    return_info: bool = False,
+):
+    """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
+
+    Parameters
+    ----------
+    omega : array_like, shape (N,)
+        Component angular frequencies, strictly increasing, > 0 (rad/s; or
+        nondimensional with ``g = 1``).
+    profile : Profile
+        Current along the wave direction, surface frame (``U(0) = 0``), with
+        ``U``, ``dU``, ``d2U``.
+    g : float
+        Gravitational acceleration.
+    n_steps : int
+        RK4 steps of the vertical integration (even, ≥ 16).
+    on_critical : {"omit", "raise"}
+        Treatment of pairs with a critical layer (see module docstring).
+    return_info : bool
+        Also return a :class:`KernelInfo`.
+
+    Returns
+    -------
+    A_plus, A_minus : ndarray, shape (N, N)
+        Real symmetric kernels (1/m) in the convention of the module
+        docstring; ``A_minus`` has a zero diagonal.
+    info : KernelInfo, optional
+    """
+    if on_critical not in ("omit", "raise"):
+        raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
+    if n_steps < 16 or n_steps % 2:
+        raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
+    for name in ("U", "dU", "d2U"):
+        if not callable(getattr(profile, name, None)):
+            raise TypeError(
+                f"profile must provide {name}(z) (U, dU and d2U are all needed); "
+                f"got {type(profile).__name__}"
+            )
+    om = check_frequencies(omega)
+    k = np.asarray(dispersion.wavenumber(om, profile, g), dtype=float)
+    n = om.size
+    curved = _is_curved(profile)
+    if curved:
+        # fine solve on all levels; coarse solve (half the steps, its own linear
+        # modes) on every other level, for the Richardson error estimate
+        z = _grid(profile, k, n_steps)
+        grids = [(z, dispersion.linear_modes(om, k, profile, z))]
+        grids.append((z[::2], dispersion.linear_modes(om, k, profile, z[::2])))
+    else:
+        z = np.array([-dispersion.DEPTH_FACTOR / k.min(), 0.0])
+        grids = [(z, dispersion.linear_modes(om, k, profile, z))]
+    a_plus = np.zeros((n, n))
+    a_minus = np.zeros((n, n))
+    e_plus = np.zeros((n, n))
+    e_minus = np.zeros((n, n))
+    zc_plus = np.full((n, n), np.nan)
+    zc_minus = np.full((n, n), np.nan)
+    iu, ju = np.triu_indices(n)
+    for sign, A, E, ZC in ((1, a_plus, e_plus, zc_plus), (-1, a_minus, e_minus, zc_minus)):
+        # for the difference use a = higher frequency so that K, W > 0
+        if sign == 1:
+            ia, ib = iu, ju
+        else:
+            off = iu != ju
+            ia, ib = ju[off], iu[off]
+        for s in range(0, ia.size, _BLOCK):
+            sl = slice(s, s + _BLOCK)
+            vals = []
+            for zz, modes in grids:
+                val, zc_g = _solve_pairs(om, k, modes, profile, g, zz, ia[sl], ib[sl], sign, curved)
+                vals.append(val)
+                if len(vals) == 1:
+                    zc = zc_g
+            A[ia[sl], ib[sl]] = vals[0]
+            A[ib[sl], ia[sl]] = vals[0]
+            if len(vals) > 1:
+                err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
+                E[ia[sl], ib[sl]] = err
+                E[ib[sl], ia[sl]] = err
+            ZC[ia[sl], ib[sl]] = zc
+            ZC[ib[sl], ia[sl]] = zc
+    crit_p = np.isfinite(zc_plus)
+    crit_m = np.isfinite(zc_minus)
+    info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
+                      n_steps if curved else 0)
+    if info.n_critical:
+        pairs = np.argwhere(np.triu(crit_p) | np.triu(crit_m, 1))
+        msg = (
+            f"{info.n_critical} frequency pair(s) have a critical layer (W/K = U(z) where "
+            f"U'' ≠ 0): {int(np.triu(crit_p).sum())} sum and {int(np.triu(crit_m, 1).sum())} "
+            f"difference component(s), e.g. (ω_i, ω_j) = "
+            f"{[(float(om[i]), float(om[j])) for i, j in pairs[:3]]}"
+        )
+        if on_critical == "raise":
+            raise CriticalLayerError(msg)
+        warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
+                      stacklevel=2)
+    if return_info:
+        return a_plus, a_minus, info
+    return a_plus, a_minus
+
+
+def critical_energy_fraction(info: KernelInfo, amplitude: ArrayLike) -> dict[str, float]:
+    """Share of the pair energy carried by pairs with a critical layer.
+
+    With component energies ``E_i = a_i²/2`` the pair energy of (i, j) is
+    ``E_i E_j``; the shares are ``Σ_crit E_i E_j / Σ_all E_i E_j`` over
+    unordered pairs (``i ≤ j`` for sums, ``i < j`` for differences).
+
+    Returns
+    -------
+    dict
+        ``{"sum": share, "difference": share, "pairs": count}``.
+    """
+    a = np.asarray(amplitude, dtype=float)
+    if a.shape != info.omega.shape:
+        raise ValueError(f"amplitude must have shape {info.omega.shape}, got {a.shape}")
+    e = 0.5 * a**2
+    ee = np.outer(e, e)
+    tp = np.triu(np.ones_like(ee, bool))
+    tm = np.triu(np.ones_like(ee, bool), 1)
+    sp = float(ee[tp & info.critical_plus].sum() / ee[tp].sum())
+    sm = float(ee[tm & info.critical_minus].sum() / max(ee[tm].sum(), 1e-300))
+    return {"sum": sp, "difference": sm, "pairs": info.n_critical}
+
+
+def stokes_coefficient(
+    omega: ArrayLike, profile: Profile, g: float = 9.81, *, n_steps: int = DEFAULT_STEPS
+) -> NDArray[np.float64]:
+    """Second-order Stokes coefficient ``A⁺(ω, ω)`` for each ω (any order).
+
+    ``ζ = a cos ψ + A⁺ a² cos 2ψ``; without current ``A⁺ = k/2``.  This solves
+    the monochromatic problem for every ω independently (the diagonal of
+    :func:`kernels`), so ω need not be sorted or distinct.
+
+    Returns
+    -------
+    ndarray
+        Same shape as ``omega`` (1/m).
+    """
+    om = np.asarray(omega, dtype=float)
+    flat = om.ravel()
+    out = np.empty_like(flat)
+    for i, w in enumerate(flat):
+        ap, _ = kernels(np.array([w]), profile, g, n_steps=n_steps)
+        out[i] = ap[0, 0]
+    return out.reshape(om.shape)
+
+
+def narrowband_coefficient(
+    omega_m: float, profile: Profile, g: float = 9.81, *, n_steps: int = DEFAULT_STEPS
+) -> float:
+    """``A⁺(ω_m, ω_m)``, the superharmonic coefficient of the spectral mean wave.
+
+    Enters the narrow-band skewness ``λ₃ = 6 σ A⁺(ω_m, ω_m)`` and the
+    shear-modified Tayfun/Forristall crest distribution.
+    """
+    return float(stokes_coefficient(np.array([float(omega_m)]), profile, g, n_steps=n_steps)[0])
