@@ -81,7 +81,7 @@ def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
     k = dispersion.wavenumber(om, profile, g)
     z, Dz = _cheb(n, z_b)
     D2 = Dz @ Dz
-    U, dU, d2U = profile.U(z), profile.dU(z), profile.d2U(z)
+    U, d2U = profile.U(z), profile.d2U(z)
     du0 = float(profile.dU(np.array(0.0)))
     nz = z.size
     phi = np.empty((nz, om.size))
@@ -113,7 +113,9 @@ def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
                 def P(f, gg, s=sign, a=a, b=b):
                     if s > 0:
                         return 0.25 * (f[..., a] * gg[..., b] + f[..., b] * gg[..., a])
-                    return 0.25 * (f[..., a] * np.conj(gg[..., b]) + np.conj(f[..., b]) * gg[..., a])
+                    return 0.25 * (
+                        f[..., a] * np.conj(gg[..., b]) + np.conj(f[..., b]) * gg[..., a]
+                    )
 
                 K, W = k[a] + sign * k[b], om[a] + sign * om[b]
                 R = -(P(u, 1j * k * q) + P(w, dq))

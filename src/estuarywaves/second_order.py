@@ -133,9 +133,8 @@ def check_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float
         raise ValueError(f"{name} must be a non-empty 1-D array, got shape {om.shape}")
     bad = ~np.isfinite(om) | (om <= 0)
     if bad.any():
-        raise ValueError(
-            f"{name} must be finite and > 0; bad value(s) at index {np.flatnonzero(bad)[:5].tolist()}"
-        )
+        idx = np.flatnonzero(bad)[:5].tolist()
+        raise ValueError(f"{name} must be finite and > 0; bad value(s) at index {idx}")
     d = np.diff(om)
     if np.any(d == 0):
         raise ValueError(
