@@ -217,6 +217,15 @@ def adcp_dataset(
             depth + instrument_height,
             {"units": "m", "long_name": "total water depth"},
         )
+    if bottom_range is not None:
+        coords["bottom_range"] = (
+            "time",
+            np.broadcast_to(np.asarray(bottom_range, float), (nt,)),
+            {
+                "units": "m",
+                "long_name": "vertical distance from the transducer to the bed (bottom track)",
+            },
+        )
     ds = xr.Dataset(coords=coords)
     vel_attrs = {"units": "m s-1"}
     ds["u_east"] = (

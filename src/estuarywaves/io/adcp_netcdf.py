@@ -148,8 +148,13 @@ def from_dolfyn_dataset(
     if orient == "down" and "dist_bt" in ds.variables:
         bt = np.asarray(ds["dist_bt"].transpose(..., "time").values, dtype=float)
         bt = np.where(bt > 0, bt, np.nan)
-        with np.errstate(all="ignore"):
-            bottom = np.nanmin(bt, axis=0) if bt.ndim == 2 else bt
+        if bt.ndim == 2:
+            allnan = ~np.isfinite(bt).any(axis=0)
+            # median over the beams: a single beam's bad bottom track does not flag the column
+            bottom = np.nanmedian(np.where(allnan[None, :], 0.0, bt), axis=0)
+            bottom[allnan] = np.nan
+        else:
+            bottom = bt
     attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
     attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
     attrs["time_zone"] = "as in the file (dolfyn stores the instrument clock)"

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 from ._common import PathLike, ReadError, is_gzip, read_head
 
 __all__ = ["sniff", "SPECTRA_FORMATS", "ADCP_FORMATS"]
@@ -84,6 +86,8 @@ def sniff(path: PathLike) -> str:
     ``"ndbc_companion"``, ``"empty"``, ``"netcdf_unknown"``, ``"text_unknown"``,
     ``"binary_unknown"``.
     """
+    if not Path(path).is_file():
+        raise ReadError(path, "no such file")
     with open(path, "rb") as fh:
         raw = fh.read(8)
     if not raw:

@@ -1,0 +1,185 @@
+"""ADCP readers: CMAR text export, dolfyn netCDF, and instrument binaries through mhkit."""
+
+from __future__ import annotations
+
+import importlib.util
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import estuarywaves.io as eio
+from estuarywaves.io import ReadError, ReadWarning
+
+SAMPLE = Path(__file__).resolve().parents[1] / "sample_data"
+CMAR = SAMPLE / "2019-01-17_Long_Beach.txt"
+GEOM = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1.0}
+HAVE_MHKIT = importlib.util.find_spec("mhkit") is not None
+needs_mhkit = pytest.mark.skipif(not HAVE_MHKIT, reason="mhkit not installed (estuarywaves[adcp])")
+
+
+@pytest.fixture(scope="module")
+def cmar():
+    with pytest.warns(ReadWarning, match="3 of 2096 ensembles out of the water"):
+        return eio.read_adcp(CMAR, **GEOM)
+
+
+def test_cmar_shape_time_and_geometry(cmar):
+    ds = cmar
+    assert ds.attrs["source_format"] == "cmar"
+    assert ds.sizes == {"time": 2096, "bin": 59}
+    assert ds["z"].dims == ("time", "bin")
+    # local AST + 4 h = UTC
+    assert str(ds.time.values[0])[:16] == "2019-01-17T14:40"
+    assert str(ds.time.values[-1])[:16] == "2019-02-01T03:50"
+    assert np.all(np.diff(ds.time.values) == np.timedelta64(10, "m"))
+    # geometry of the field-data README: bin k centred 1.5 + (k - 1) m above the bed
+    np.testing.assert_allclose(ds["height_above_bed"].values, 1.5 + np.arange(59))
+    depth = ds["transducer_depth"].values
+    np.testing.assert_allclose(ds["z"].values, -depth[:, None] + 1.0 + np.arange(59)[None, :])
+    np.testing.assert_allclose(ds["water_depth"].values, depth + 0.5)
+    wet = depth > 1
+    assert depth[wet].min() == pytest.approx(26.2, abs=0.05)
+    assert depth[wet].max() == pytest.approx(32.8, abs=0.05)
+    assert ds["u_east"].attrs["units"] == "m s-1"
+
+
+def test_cmar_qc(cmar):
+    ds = cmar
+    good = ds["good"].values
+    wet = ds["transducer_depth"].values > 1
+    assert ds.attrs["n_out_of_water_ensembles"] == 3
+    assert not good[~wet].any()
+    assert good[wet, :20].all()  # bins 1-20 valid in every in-water ensemble
+    assert not good[:, 26:].any()  # nothing valid above bin 26
+    z = np.where(good, ds["z"].values, np.nan)
+    top = np.nanmax(z[wet], axis=1)
+    assert top.min() >= -7.5 and top.max() <= -5.8  # README: 5.9-7.4 m below the surface
+    # side-lobe rule r > D cos(20°) - Δ flags everything it should
+    r = ds["range"].values
+    d = ds["transducer_depth"].values[:, None]
+    side = r[None, :] > d * np.cos(np.deg2rad(20)) - 1.0
+    assert np.all((ds["qc_flag"].values & 1 > 0) == side)
+    speed = np.hypot(ds.u_east, ds.u_north).where(ds.good)
+    assert float(speed.median()) == pytest.approx(0.26, abs=0.03)
+    assert float(speed.max()) == pytest.approx(0.94, abs=0.02)
+
+
+def test_cmar_missing_geometry_names_keyword():
+    with pytest.raises(ReadError, match="first_bin_range=<metres>, bin_size=<metres>"):
+        eio.read_adcp(CMAR, instrument_height=0.5)
+    with pytest.raises(ReadError, match="instrument_height"):
+        eio.read_cmar(CMAR)
+
+
+def _cmar_head(n_ens: int) -> list[str]:
+    return CMAR.read_text().splitlines()[: 3 + 3 * n_ens]
+
+
+@pytest.mark.parametrize(
+    ("edit", "match"),
+    [
+        (lambda ls: ls[:40] + [ls[40].replace("NaN", "fish", 1)] + ls[41:], r"line 41: .*'fish'"),
+        (lambda ls: ls[:44] + [ls[44] + ",0.1"] + ls[45:], r"line 45: .*bins, expected 59"),
+        (lambda ls: ls[:30] + ls[31:], r"line \d+: .*triplets"),
+        (lambda ls: ["Num,Year,Month,Day,Hour,Min,Sec,Depth"] + ls[1:], r"line 1: expected header"),
+        (lambda ls: ls[:3], r"no complete ensemble"),
+    ],
+    ids=["text-in-number", "wrong-columns", "broken-triplet", "bad-header", "header-only"],
+)
+def test_cmar_bad_input(tmp_path, edit, match):
+    p = tmp_path / "bad.txt"
+    p.write_text("\n".join(edit(_cmar_head(30))) + "\n")
+    with pytest.raises(ReadError, match=match) as exc:
+        eio.read_cmar(p, **GEOM)
+    assert str(p) in str(exc.value)
+
+
+def test_cmar_truncated_warns(tmp_path):
+    p = tmp_path / "cut.txt"
+    p.write_text("\n".join(_cmar_head(30)[:-2]) + "\n")
+    with pytest.warns(ReadWarning, match="1 ensemble dropped"):
+        ds = eio.read_adcp(p, **GEOM)
+    assert ds.sizes["time"] == 29
+
+
+def test_cmar_all_nan_profiles_flagged(tmp_path):
+    lines = _cmar_head(30)
+    for i in range(3, len(lines)):
+        if (i - 3) % 3:
+            head = lines[i].split(",")[:7]
+            lines[i] = ",".join(head + ["NaN"] * 59)
+    p = tmp_path / "nan.txt"
+    p.write_text("\n".join(lines) + "\n")
+    with pytest.warns(ReadWarning, match="no bin passes QC"):
+        ds = eio.read_adcp(p, **GEOM)
+    assert ds.attrs["n_good_bins"] == 0
+    assert ds.attrs["qc_count_bad_velocity"] == 30 * 59
+
+
+def test_dolfyn_netcdf():
+    ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc")
+    assert ds.attrs["source_format"] == "adcp_netcdf"
+    assert ds.sizes == {"time": 100, "bin": 28}
+    assert ds.attrs["orientation"] == "up"
+    r = ds["range"].values
+    assert r[0] == pytest.approx(0.6) and r[-1] == pytest.approx(14.1)
+    d = ds["transducer_depth"].values
+    assert np.median(d) == pytest.approx(9.72 * 1e4 / (1025 * 9.81), abs=0.02)
+    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    good = ds["good"].values
+    limit = d[:, None] * np.cos(np.deg2rad(25)) - 0.5
+    assert np.array_equal(good, r[None, :] <= limit)
+    assert good.sum(axis=1).min() == 16
+    speed = np.hypot(ds.u_east, ds.u_north)
+    assert 0.2 < float(speed.median()) < 0.5
+
+
+def test_dolfyn_netcdf_orientation_override():
+    ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
+    d = ds["transducer_depth"].values
+    np.testing.assert_allclose(ds["z"].values, -(d[:, None] + ds["range"].values[None, :]))
+
+
+def test_binaries_need_mhkit(monkeypatch):
+    monkeypatch.setitem(sys.modules, "mhkit", None)
+    with pytest.raises(ImportError, match=r"estuarywaves\[adcp\]"):
+        eio.read_adcp(SAMPLE / "RDI_test01.000")
+
+
+@needs_mhkit
+def test_trdi_up_looking_beam_coordinates():
+    ds = eio.read_adcp(SAMPLE / "RDI_test01.000")
+    assert ds.sizes == {"time": 22, "bin": 36}
+    assert ds.attrs["orientation"] == "up"
+    r = ds["range"].values
+    assert r[0] == pytest.approx(2.0) and r[-1] == pytest.approx(19.5)
+    d = ds["transducer_depth"].values
+    assert np.median(d) == pytest.approx(215.5 * 1e4 / (1025 * 9.81), abs=0.1)
+    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    assert str(ds.time.values[0])[:19] == "2011-02-10T18:00:00"
+
+
+@needs_mhkit
+def test_trdi_down_looking_bottom_track():
+    with pytest.warns(ReadWarning, match="31 invalid pressure"):
+        eio.read_adcp(SAMPLE / "RDI_withBT.000")
+    ds = eio.read_adcp(SAMPLE / "RDI_withBT.000", transducer_depth=0.3)
+    assert ds.sizes == {"time": 1721, "bin": 17}
+    assert ds.attrs["orientation"] == "down"
+    r = ds["range"].values
+    np.testing.assert_allclose(ds["z"].values, -(0.3 + r)[None, :].repeat(1721, 0))
+    bed = (ds["qc_flag"].values & 16) > 0
+    bt = ds["bottom_range"].values
+    has_bt = np.isfinite(bt)
+    assert 0.5 < has_bt.mean() < 0.8  # about a third of the ensembles lack bottom track
+    assert 7.0 < np.median(bt[has_bt]) < 10.5
+    # the bed is mostly 7.6-10.2 m away, so the far cells are flagged and the near ones not
+    # (about 17 % of the bottom-track ensembles report the bed ~1 m away: flagged throughout)
+    assert bed[has_bt, -1].all()
+    assert bed[has_bt, 9:].mean() > 0.99
+    assert bed[has_bt, :4].mean() < 0.2
+    assert not bed[~has_bt].any()
+    lim = bt[:, None] * np.cos(np.deg2rad(20)) - 1.0
+    assert np.array_equal(bed, has_bt[:, None] & (r[None, :] > lim))
