@@ -1,0 +1,625 @@
+"""The paper's model-current study (Zheng, Li & Ellingsen 2023, §4-5).
+
+JONSWAP spectrum (γ = 3.3, ω_p = 1, Hs = 0.28 so that ε = k_p Hs/2 = 0.14
+without current, truncated at 0.01-2.6 ω_p), g = 1, surface frame; exponential
+profiles U = β(e^{αz} − 1) with α = 2.5, β = −0.3 … 0.3, and linear profiles
+U = S z with S = −0.4 … 0.4.  Each case: 2000 realisations of 128 components
+over 0 <= t <= 5638 (time step 0.1) by default.
+
+Writes into the output folder (default ``output/model_currents``): PNG figures
+of the paper's results section, a CSV table of every figure's numbers, a
+Markdown summary and a JSON provenance file; prints a comparison with the
+paper's statements.
+
+Usage::
+
+    python examples/model_currents.py [--quick] [--output DIR] [--realisations R] ...
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import platform
+import sys
+import tempfile
+import time
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from scipy import optimize
+
+import estuarywaves
+from estuarywaves import ensemble, profiles, second_order, simulate, spectra, theory
+
+G = 1.0
+OMEGA_P = 1.0
+HS = 0.28
+ALPHA = 2.5
+PAPER = {
+    "nu": 0.5284,
+    "nu_l": 0.2689,
+    "skewness_increase": 0.86,
+    "largest_opposing": 0.18,
+    "largest_following": -0.08,
+}
+
+
+@dataclass
+class Case:
+    name: str
+    family: str  # "exponential" or "linear"
+    value: float  # beta or S
+    profile: profiles.Profile
+
+
+def cases(quick: bool) -> list[Case]:
+    betas = [-0.3, 0.0, 0.3] if quick else [-0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3]
+    shears = [-0.4, 0.0, 0.4] if quick else [-0.4, -0.3, -0.2, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4]
+    out = [Case("no current", "none", 0.0, profiles.uniform())]
+    out += [
+        Case(f"exp beta={b:+.1f}", "exponential", b, profiles.exponential(ALPHA, b))
+        for b in betas
+        if b != 0
+    ]
+    out += [Case(f"linear S={s:+.1f}", "linear", s, profiles.linear(s)) for s in shears if s != 0]
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# atomic output
+
+
+def _atomic_write(path: pathlib.Path, write) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+
+
+def write_text(path: pathlib.Path, text: str) -> None:
+    def w(tmp):
+        with open(tmp, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    _atomic_write(path, w)
+
+
+def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
+    names = list(columns)
+    n = max(len(np.atleast_1d(v)) for v in columns.values())
+    rows = [",".join(names)]
+    for i in range(n):
+        cells = []
+        for k in names:
+            v = np.atleast_1d(columns[k])
+            x = v[i] if i < len(v) else ""
+            cells.append(f"{x:.8g}" if isinstance(x, float | np.floating) else str(x))
+        rows.append(",".join(cells))
+    write_text(path, "\n".join(rows) + "\n")
+
+
+def save_figure(fig, path: pathlib.Path) -> None:
+    _atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=130, format="png"))
+
+
+def markdown_table(header: list[str], rows: list[list]) -> str:
+    def fmt(x):
+        return f"{x:.4g}" if isinstance(x, float | np.floating) else str(x)
+
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(fmt(x) for x in r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+# ---------------------------------------------------------------------------------------------
+# computation
+
+
+def run_case(case: Case, omega, density, args) -> dict:
+    t0 = time.perf_counter()
+    wi, energy, _ = simulate.equal_energy_components(omega, density, args.components)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ap, am, info = second_order.kernels(wi, case.profile, G, return_info=True)
+    crit = second_order.critical_energy_fraction(info, np.sqrt(2 * energy))
+    sea = simulate.sea_state(omega, density, case.profile, args.components, G, kernels=(ap, am))
+    t_kernels = time.perf_counter() - t0
+    res = ensemble.run_ensemble(
+        sea, args.realisations, args.duration, args.dt, seed=args.seed, workers=args.workers
+    )
+    p = sea.params
+    a_mm = second_order.narrowband_coefficient(p.omega_m, case.profile, G)
+    k_p = float(np.interp(OMEGA_P, sea.omega, sea.k))
+    return dict(
+        case=case,
+        sea=sea,
+        result=res,
+        a_mm=a_mm,
+        k_p=k_p,
+        eps=spectra.bulk_steepness(p.hs, OMEGA_P, k_p=k_p),
+        nb_skewness=theory.narrowband_skewness(p.sigma, a_mm),
+        critical=crit,
+        warnings=[str(w.message) for w in caught],
+        seconds=time.perf_counter() - t0,
+        kernel_seconds=t_kernels,
+    )
+
+
+def cutoff_for_nu(target: float, key: str) -> float:
+    def f(hi):
+        w = spectra.omega_grid(OMEGA_P, 20001, (0.01, hi))
+        return (
+            getattr(spectra.spectral_parameters(w, spectra.jonswap(w, HS, OMEGA_P)), key) - target
+        )
+
+    return float(optimize.brentq(f, 2.0, 3.0, xtol=1e-5))
+
+
+# ---------------------------------------------------------------------------------------------
+# figures and tables
+
+
+def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    by_name = {r["case"].name: r for r in runs}
+    base = by_name["no current"]
+    exp_runs = sorted(
+        [r for r in runs if r["case"].family in ("exponential", "none")],
+        key=lambda r: r["case"].value,
+    )
+    lin_runs = sorted(
+        [r for r in runs if r["case"].family in ("linear", "none")], key=lambda r: r["case"].value
+    )
+    strong = [
+        r for r in exp_runs if abs(r["case"].value) == max(abs(x["case"].value) for x in exp_runs)
+    ]
+    sel = [base] + strong
+    nu = params.nu
+    numbers = {}
+
+    # -- elevation PDF
+    h = base["result"].linear.elevation
+    x = h.centres
+    cols = {
+        "zeta_over_sigma": x,
+        "linear_no_current": h.density(),
+        "gaussian": theory.gaussian_pdf(x),
+    }
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    ax[0].semilogy(x, h.density(), "kd", ms=3, label="linear, no current")
+    ax[0].semilogy(x, theory.gaussian_pdf(x), "k-", lw=1, label="Gaussian")
+    for r in sel:
+        d = r["result"].nonlinear.elevation.density()
+        cols[f"2nd_order {r['case'].name}"] = d
+        ax[0].semilogy(x, d, ".", ms=4, label=f"2nd order, {r['case'].name}")
+    for r in strong:
+        lam = r["nb_skewness"]
+        gc = theory.gram_charlier_pdf(x, lam)
+        cols[f"gram_charlier {r['case'].name}"] = gc
+        ax[1].semilogy(
+            x, r["result"].nonlinear.elevation.density(), ".", ms=4, label=f"sim. {r['case'].name}"
+        )
+        ax[1].semilogy(
+            x, np.where(gc > 0, gc, np.nan), "-", lw=1, label=f"N.B. Gram-Charlier λ₃={lam:.3f}"
+        )
+    for a in ax:
+        a.set_xlabel("ζ/σ")
+        a.set_ylabel("PDF")
+        a.set_ylim(1e-6, 1)
+        a.set_xlim(-5, 6)
+        a.legend(fontsize=7)
+    ax[0].set_title("(a) elevation")
+    ax[1].set_title("(b) narrow-band theory")
+    fig.tight_layout()
+    save_figure(fig, out / "fig_elevation_pdf.png")
+    plt.close(fig)
+    write_csv(out / "fig_elevation_pdf.csv", cols)
+
+    # -- maxima PDF
+    h = base["result"].linear.maxima
+    x = h.centres
+    clh = theory.cartwright_longuet_higgins_pdf(x, nu)
+    cols = {"maxima_over_sigma": x, "linear_no_current": h.density(), "clh_theory": clh}
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.plot(x, h.density(), "kd", ms=3, label="linear, no current")
+    ax.plot(x, clh, "k-", lw=1, label=f"Cartwright & Longuet-Higgins, ν={nu:.4f}")
+    for r in sel:
+        d = r["result"].nonlinear.maxima.density()
+        cols[f"2nd_order {r['case'].name}"] = d
+        ax.plot(x, d, ".-", ms=3, lw=0.6, label=f"2nd order, {r['case'].name}")
+    ax.set_xlabel("ξ = ζ_m/σ")
+    ax.set_ylabel("PDF")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_maxima_pdf.png")
+    plt.close(fig)
+    write_csv(out / "fig_maxima_pdf.csv", cols)
+    numbers["clh_max_abs_diff"] = float(np.max(np.abs(h.density() - clh)))
+
+    # -- crests: PDF, exceedance, narrow band, rogue probability
+    hc = base["result"].linear.crests
+    xe = hc.edges
+    fig, ax = plt.subplots(2, 2, figsize=(11, 8))
+    xc = hc.centres
+    ax[0, 0].plot(xc, hc.density(), "kd", ms=2, label="linear, no current")
+    ax[0, 0].plot(xc, theory.rayleigh_crest_pdf(xc), "k-", lw=1, label="Rayleigh")
+    ax[0, 0].set_xlim(0, 1.0)
+    ax[0, 0].set_xlabel("ζ_c/Hs")
+    ax[0, 0].set_ylabel("PDF")
+    ax[0, 0].legend(fontsize=7)
+    ax[0, 0].set_title("(a) crest PDF, linear")
+    cols = {
+        "crest_over_hs": xe,
+        "rayleigh": theory.rayleigh_crest_exceedance(xe),
+        "linear_no_current": hc.exceedance(),
+        "tayfun_no_current": theory.crest_exceedance(xe, base["a_mm"] * params.sigma),
+    }
+    ax[0, 1].semilogy(xe, cols["rayleigh"], "k-", lw=1, label="Rayleigh")
+    ax[0, 1].semilogy(xe, cols["tayfun_no_current"], "k--", lw=1, label="Tayfun (no current)")
+    for r in exp_runs:
+        ex = r["result"].nonlinear.crests.exceedance()
+        cols[f"2nd_order {r['case'].name}"] = ex
+        ax[0, 1].semilogy(xe, np.where(ex > 0, ex, np.nan), lw=1, label=r["case"].name)
+    for r in strong:
+        nb = theory.crest_exceedance(xe, r["a_mm"] * params.sigma)
+        cols[f"narrow_band {r['case'].name}"] = nb
+        ex = r["result"].nonlinear.crests.exceedance()
+        ax[1, 0].semilogy(xe, np.where(ex > 0, ex, np.nan), lw=1, label=f"sim. {r['case'].name}")
+        ax[1, 0].semilogy(xe, nb, "--", lw=1, label=f"N.B. {r['case'].name}")
+    for a in (ax[0, 1], ax[1, 0]):
+        a.axvline(1.25, color="gray", ls=":")
+        a.set_xlim(0, 1.6)
+        a.set_ylim(1e-7, 1)
+        a.set_xlabel("ζ_c/Hs")
+        a.set_ylabel("P(crest > ζ_c)")
+        a.legend(fontsize=6)
+    ax[0, 1].set_title("(b) crest exceedance, exponential profiles")
+    ax[1, 0].set_title("(c) narrow band vs simulation")
+    write_csv(out / "fig_crest_exceedance.csv", cols)
+    betas = np.array([r["case"].value for r in exp_runs])
+    rog = np.array([r["result"].nonlinear.rogue for r in exp_runs])
+    ax[1, 1].errorbar(
+        betas, rog[:, 0], yerr=[rog[:, 0] - rog[:, 1], rog[:, 2] - rog[:, 0]], fmt="o", capsize=3
+    )
+    ax[1, 1].set_xlabel("β")
+    ax[1, 1].set_ylabel("P(crest > 1.25 Hs)")
+    ax[1, 1].set_title("(d) rogue-wave probability (95 % Wilson CI)")
+    fig.tight_layout()
+    save_figure(fig, out / "fig_crests.png")
+    plt.close(fig)
+    write_csv(
+        out / "fig_rogue_probability.csv",
+        {
+            "beta": betas,
+            "p": rog[:, 0],
+            "ci_low": rog[:, 1],
+            "ci_high": rog[:, 2],
+            "n_rogue": np.array([r["result"].nonlinear.n_rogue for r in exp_runs]),
+            "n_crests": np.array([r["result"].nonlinear.n_crests for r in exp_runs]),
+        },
+    )
+
+    # -- largest crest among N
+    lg = base["result"].linear.largest
+    n = lg["n"]
+    cols = {
+        "N": n,
+        "formula": theory.expected_largest_crest(n, nu),
+        "linear_no_current": lg["mean"],
+        "linear_no_current_se": lg["se"],
+    }
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.semilogx(n, cols["formula"], "k-", label="Cartwright & Longuet-Higgins (linear)")
+    ax.errorbar(n, lg["mean"], lg["se"], fmt="kd", ms=3, label="linear, no current")
+    for r in sel:
+        lr = r["result"].nonlinear.largest
+        m = min(len(lr["mean"]), len(n))
+        cols[f"2nd_order {r['case'].name}"] = lr["mean"][:m]
+        cols[f"2nd_order {r['case'].name} se"] = lr["se"][:m]
+        ax.errorbar(
+            n[:m],
+            lr["mean"][:m],
+            lr["se"][:m],
+            fmt="o-",
+            ms=3,
+            lw=0.8,
+            label=f"2nd order, {r['case'].name}",
+        )
+    ax.set_xlabel("N waves")
+    ax.set_ylabel("mean largest crest / σ")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_largest_crest.png")
+    plt.close(fig)
+    write_csv(out / "fig_largest_crest.csv", cols)
+
+    # -- skewness vs S and beta
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    sk_cols = {}
+    for a, runs_f, label in ((ax[0], lin_runs, "S"), (ax[1], exp_runs, "β")):
+        v = np.array([r["case"].value for r in runs_f])
+        sk = np.array([r["result"].nonlinear.moments["skewness"] for r in runs_f])
+        se = np.array([r["result"].nonlinear.moments["skewness_se"] for r in runs_f])
+        nb = np.array([r["nb_skewness"] for r in runs_f])
+        a.errorbar(v, sk, 2 * se, fmt="o", capsize=3, label="simulation (±2 SE)")
+        a.plot(v, nb, "k-", label="narrow band 6σA⁺(ω_m,ω_m)")
+        a.axhline(
+            base["result"].nonlinear.moments["skewness"], color="gray", ls="--", label="no shear"
+        )
+        a.set_xlabel(label)
+        a.set_ylabel("skewness λ₃")
+        a.legend(fontsize=7)
+        key = "linear" if label == "S" else "exponential"
+        sk_cols.update(
+            {
+                f"{key}_param": v,
+                f"{key}_skewness": sk,
+                f"{key}_skewness_se": se,
+                f"{key}_narrow_band": nb,
+            }
+        )
+    ax[0].set_title("(a) linear profiles")
+    ax[1].set_title(f"(b) exponential, α = {ALPHA}")
+    fig.tight_layout()
+    save_figure(fig, out / "fig_skewness.png")
+    plt.close(fig)
+    write_csv(out / "fig_skewness.csv", sk_cols)
+    return numbers
+
+
+def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
+    header = [
+        "case",
+        "k_p",
+        "eps",
+        "A+(w_m,w_m)",
+        "skewness",
+        "skew SE",
+        "N.B. skewness",
+        "kurtosis",
+        "kurt SE",
+        "P(crest>1.25Hs)",
+        "CI low",
+        "CI high",
+        "crests",
+        "critical pairs",
+        "time s",
+    ]
+    rows = []
+    for r in runs:
+        m = r["result"].nonlinear.moments
+        p, lo, hi = r["result"].nonlinear.rogue
+        rows.append(
+            [
+                r["case"].name,
+                r["k_p"],
+                r["eps"],
+                r["a_mm"],
+                m["skewness"],
+                m["skewness_se"],
+                r["nb_skewness"],
+                m["kurtosis"],
+                m["kurtosis_se"],
+                p,
+                lo,
+                hi,
+                r["result"].nonlinear.n_crests,
+                r["critical"]["pairs"],
+                round(r["seconds"], 1),
+            ]
+        )
+    return header, rows
+
+
+def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
+    by = {r["case"].name: r for r in runs}
+    base = by["no current"]
+    sk0 = base["result"].nonlinear.moments["skewness"]
+    rows = []
+    hi_nu = cutoff_for_nu(PAPER["nu"], "nu")
+    hi_nul = cutoff_for_nu(PAPER["nu_l"], "nu_l")
+    rows.append(
+        [
+            "ν",
+            PAPER["nu"],
+            params.nu,
+            f"0.01-2.6 ω_p as stated; the paper's value needs an upper cut-off {hi_nu:.3f} ω_p",
+        ]
+    )
+    rows.append(
+        ["ν_L", PAPER["nu_l"], f"{params.nu_l:.4f}", f"needs an upper cut-off {hi_nul:.3f} ω_p"]
+    )
+    incr = {r["case"].name: r["result"].nonlinear.moments["skewness"] / sk0 - 1 for r in runs}
+    top = max(incr, key=lambda k: incr[k])
+    rows.append(
+        [
+            "max skewness increase vs no shear",
+            f"+{100 * PAPER['skewness_increase']:.0f}%",
+            f"{100 * incr[top]:+.0f}%",
+            f"({top})",
+        ]
+    )
+    lg0 = base["result"].nonlinear.largest["mean"]
+    for key, name in (
+        ("largest_opposing", "exp beta=+0.3"),
+        ("largest_following", "exp beta=-0.3"),
+    ):
+        if name in by:
+            lr = by[name]["result"].nonlinear.largest["mean"]
+            m = min(lr.size, lg0.size)
+            nn = base["result"].nonlinear.largest["n"][:m]
+            ratio = (lr[:m] / lg0[:m] - 1)[nn >= 10]
+            rows.append(
+                [
+                    f"largest crest, {name} vs no shear",
+                    f"{100 * PAPER[key]:+.0f}%",
+                    f"{100 * np.mean(ratio):+.1f}% (mean over N >= 10)",
+                    f"range {100 * ratio.min():+.1f}% to {100 * ratio.max():+.1f}%",
+                ]
+            )
+    exp_runs = [r for r in runs if r["case"].family == "exponential"]
+    over = [r["nb_skewness"] > r["result"].nonlinear.moments["skewness"] for r in exp_runs]
+    rows.append(
+        [
+            "narrow band overestimates skewness, exponential",
+            "always",
+            f"{sum(over)}/{len(over)} cases",
+            "",
+        ]
+    )
+    lin_f = [r for r in runs if r["case"].family == "linear" and r["case"].value <= -0.2]
+    under = [r["nb_skewness"] < r["result"].nonlinear.moments["skewness"] for r in lin_f]
+    rows.append(
+        [
+            "narrow band underestimates, linear S <= -0.2",
+            "may",
+            f"{sum(under)}/{len(under)} cases",
+            "",
+        ]
+    )
+    lin = base["result"].linear
+    rows.append(
+        [
+            "linear: skewness, kurtosis",
+            "0, 3",
+            f"{lin.moments['skewness']:.4f} ± {lin.moments['skewness_se']:.4f}, "
+            f"{lin.moments['kurtosis']:.4f} ± {lin.moments['kurtosis_se']:.4f}",
+            "",
+        ]
+    )
+    rows.append(
+        [
+            "linear: maxima vs Cartwright & Longuet-Higgins",
+            "coincide",
+            f"max |PDF diff| {numbers['clh_max_abs_diff']:.4f}",
+            "",
+        ]
+    )
+    ex = lin.crests.exceedance()
+    edges = lin.crests.edges
+    i = np.searchsorted(edges, [0.5, 0.75, 1.0])
+    ray = theory.rayleigh_crest_exceedance(edges[i])
+    rows.append(
+        [
+            "linear: crest tail vs Rayleigh at 0.5/0.75/1.0 Hs",
+            "agree",
+            " / ".join(f"{a:.3g} vs {b:.3g}" for a, b in zip(ex[i], ray, strict=True)),
+            "",
+        ]
+    )
+    lg = lin.largest
+    f = theory.expected_largest_crest(lg["n"], params.nu)
+    rows.append(
+        [
+            "linear: largest crest vs formula (N >= 100)",
+            "agree",
+            f"max |diff| {np.nanmax(np.abs(lg['mean'] - f)[lg['n'] >= 100]):.3f} σ",
+            "",
+        ]
+    )
+    return rows
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description="The paper's model-current study")
+    ap.add_argument("--quick", action="store_true", help="3+3 cases, 40 realisations, t <= 2000")
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"))
+    ap.add_argument("--realisations", type=int, default=None)
+    ap.add_argument("--components", type=int, default=128)
+    ap.add_argument("--duration", type=float, default=None)
+    ap.add_argument("--dt", type=float, default=0.1)
+    ap.add_argument("--seed", type=int, default=2023)
+    ap.add_argument("--workers", type=int, default=None)
+    args = ap.parse_args(argv)
+    if args.realisations is None:
+        args.realisations = 40 if args.quick else 2000
+    if args.duration is None:
+        args.duration = 2000.0 if args.quick else 5638.0
+
+    omega = spectra.omega_grid(OMEGA_P, 20001)
+    density = spectra.jonswap(omega, HS, OMEGA_P)
+    params = spectra.spectral_parameters(omega, density)
+    print(
+        f"JONSWAP γ=3.3, Hs={HS}, ν={params.nu:.4f}, ν_L={params.nu_l:.4f}, "
+        f"ω_m={params.omega_m:.4f}; {args.realisations} realisations × {args.components} "
+        f"components, t ≤ {args.duration:g}, dt = {args.dt}"
+    )
+    runs = []
+    t0 = time.perf_counter()
+    for case in cases(args.quick):
+        r = run_case(case, omega, density, args)
+        runs.append(r)
+        m = r["result"].nonlinear.moments
+        crit = (
+            f", {r['critical']['pairs']} critical-layer pairs omitted "
+            f"({100 * r['critical']['difference']:.2g}% of difference-pair energy)"
+            if r["critical"]["pairs"]
+            else ""
+        )
+        print(
+            f"  {case.name:16s} skewness {m['skewness']:.4f} ± {m['skewness_se']:.4f} "
+            f"(N.B. {r['nb_skewness']:.4f}), P(>1.25Hs) {r['result'].nonlinear.rogue[0]:.2e}, "
+            f"{r['seconds']:.1f} s{crit}",
+            flush=True,
+        )
+    out = args.output
+    numbers = figures_and_tables(runs, out, params)
+    header, rows = summary_rows(runs)
+    write_csv(
+        out / "summary.csv",
+        {h: np.array([r[i] for r in rows], dtype=object) for i, h in enumerate(header)},
+    )
+    comp = comparison(runs, params, numbers)
+    md = [
+        "# Model-current study",
+        "",
+        markdown_table(header, rows),
+        "",
+        "## Comparison with the paper",
+        "",
+        markdown_table(["quantity", "paper", "this run", "note"], comp),
+        "",
+    ]
+    write_text(out / "summary.md", "\n".join(md))
+    prov = dict(
+        package="estuarywaves",
+        version=estuarywaves.__version__,
+        python=platform.python_version(),
+        numpy=np.__version__,
+        command=" ".join([pathlib.Path(sys.argv[0]).name, *(argv or sys.argv[1:])]),
+        parameters=dict(
+            g=G,
+            omega_p=OMEGA_P,
+            hs=HS,
+            gamma=3.3,
+            alpha=ALPHA,
+            truncation=list(spectra.TRUNCATION),
+            **{k: (str(v) if isinstance(v, pathlib.Path) else v) for k, v in vars(args).items()},
+        ),
+        seed=args.seed,
+        elapsed_s=time.perf_counter() - t0,
+        warnings={r["case"].name: r["warnings"] for r in runs if r["warnings"]},
+    )
+    write_text(out / "provenance.json", json.dumps(prov, indent=2, default=str))
+    print("\nComparison with the paper")
+    for q, p, ours, note in comp:
+        print(f"  {q:52s} paper {str(p):>8s}   here {ours}  {note}")
+    print(f"\nwrote figures, tables and provenance to {out}/ in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
