@@ -138,6 +138,62 @@ def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
     return ap, am
 
 
+def stream_function_stokes(omega, alpha, beta, g=1.0, n=260, z_b=-12.0):
+    """Stokes coefficient of a steady wave on U = β(e^{αz} − 1), independently.
+
+    In the frame moving with the phase speed c the flow is steady; the total
+    stream function obeys ``∇²Ψ = Q(Ψ)`` with ``Q(Ψ₀(z)) = U'(z)``, the surface
+    is a streamline and Bernoulli holds on it.  With ``η = cos kx + A cos 2kx``
+    and ``ψ₁ = f(z) cos kx``, ``ψ₂ = F(z) cos 2kx``:
+
+    * ``f'' − (k² + U''/(U − c)) f = 0``, ``f(0) = c``
+    * ``F'' − (4k² + U''/(U − c)) F = ¼ Q₂ f²`` with the second derivative of
+      the vorticity function ``Q₂ = [U₃(U − c) − U₂U₁] / (U − c)³``
+      (``U₁, U₂, U₃`` the first three derivatives of U)
+    * streamline: ``−cA + ¼U₁(0) + F(0) + ½f'(0) = 0``
+    * Bernoulli: ``−c[U₁(0)A + ¼U₂(0) + F'(0) + ½f''(0)] + ¼(U₁(0) + f'(0))²
+      − ¼k²c² + gA = 0``
+    """
+    prof = profiles.exponential(alpha, beta)
+    k = float(dispersion.wavenumber(np.array([omega]), prof, g)[0])
+    c = omega / k
+    z, Dz = _cheb(n, z_b)
+    D2 = Dz @ Dz
+    U, dU, d2U = prof.U(z), prof.dU(z), prof.d2U(z)
+    d3U = alpha * d2U
+    eye = np.eye(z.size)
+
+    def solve(coef, rhs, top):
+        M = D2 - np.diag(coef)
+        b = rhs.copy()
+        M[-1] = eye[-1]
+        b[-1] = top
+        M[0] = Dz[0] - np.sqrt(coef[0]) * eye[0]
+        b[0] = 0.0
+        return np.linalg.solve(M, b)
+
+    f = solve(k**2 + d2U / (U - c), np.zeros(z.size), c)
+    q2 = (d3U * (U - c) - d2U * dU) / (U - c) ** 3
+    coef2 = 4 * k**2 + d2U / (U - c)
+    Fp = solve(coef2, 0.25 * q2 * f**2, 0.0)
+    Fh = solve(coef2, np.zeros(z.size), 1.0)
+    df, d2f = Dz @ f, D2 @ f
+    dFp, dFh = Dz @ Fp, Dz @ Fh
+    du0, d2u0 = dU[-1], d2U[-1]
+    # unknowns (A, λ) with F = Fp + λ Fh
+    M = np.array([[-c, Fh[-1]], [-c * du0 + g, -c * dFh[-1]]])
+    rhs = np.array(
+        [
+            -(0.25 * du0 + Fp[-1] + 0.5 * df[-1]),
+            c * (0.25 * d2u0 + dFp[-1] + 0.5 * d2f[-1])
+            - 0.25 * (du0 + df[-1]) ** 2
+            + 0.25 * k**2 * c**2,
+        ]
+    )
+    A, _ = np.linalg.solve(M, rhs)
+    return A
+
+
 # ---------------------------------------------------------------- closed forms
 
 
@@ -262,6 +318,17 @@ def test_sampled_profile_matches_analytic():
     scale = np.abs(ap).max()
     assert np.max(np.abs(sp - ap)) < 1e-4 * scale
     assert np.max(np.abs(sm - am)) < 1e-4 * scale
+
+
+@pytest.mark.parametrize("beta", [0.3, -0.3])
+@pytest.mark.parametrize("omega", [0.8, 1.0, 1.6])
+def test_stokes_coefficient_matches_steady_stream_function(beta, omega):
+    prof = profiles.exponential(2.5, beta)
+    ours = second_order.stokes_coefficient(np.array([omega]), prof, 1.0)
+    ref = stream_function_stokes(omega, 2.5, beta)
+    assert ours[0] == pytest.approx(ref, rel=1e-7)
+    # the shear matters: the shear-free value is far off
+    assert abs(ref - omega**2 / 2) > 1e-2 * ref
 
 
 def test_shear_trend_of_narrowband_coefficient():
