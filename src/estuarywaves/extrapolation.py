@@ -26,7 +26,9 @@ Every method returns the profile in the surface frame (``U(0) = 0``; the
 surface current removed) as an :mod:`estuarywaves.profiles` object, with the
 diagnostics of :class:`Extrapolation`:
 
-* ``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` and ``δ_ω(ω) = 2 δ(ω²/g)`` on the given ω;
+* ``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` at ``k = ω²/g`` and ``δ_ω(ω) = 2 δ(ω²/g)``
+  on the given ω (as :func:`estuarywaves.profiles.weak_shear_delta`, integrated
+  piecewise across the joins of the continued profile);
 * the fraction of the wave-weighted shear above the shallowest bin,
   ``F(k) = ∫_{z_top}^0 U' e^{2kz} dz / ∫_{−∞}^0 U' e^{2kz} dz`` at ``k = ω²/g``
   (how much of what the waves feel is extrapolated rather than measured).
@@ -177,6 +179,37 @@ def _clean(z: ArrayLike, u: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.
     return z, u
 
 
+def _weighted_shear(
+    profile: Profile, k: float, lo: float, hi: float, points: tuple[float, ...]
+) -> float:
+    """``∫_lo^hi U'(z) e^{2kz} dz`` by adaptive quadrature, split at ``points``."""
+
+    def w(z: float) -> float:
+        return float(profile.dU(np.array(z))) * np.exp(2 * k * z)
+
+    pts = sorted(p for p in points if lo < p < hi)
+    val, _ = integrate.quad(w, lo, hi, points=pts or None, limit=400, epsabs=0.0, epsrel=1e-10)
+    return float(val)
+
+
+def _breaks(profile: Profile, z_top: float) -> tuple[float, ...]:
+    """Levels where a continued profile joins its pieces (U' or U'' may jump there)."""
+    pts = [z_top]
+    obj: object = profile
+    while obj is not None:
+        if isinstance(obj, ZeroSurfaceShearProfile):
+            pts.append(obj.z_top + obj.taper)
+        zb = getattr(obj, "z_bottom", None)
+        if zb is not None:
+            pts.append(float(zb))
+        obj = getattr(obj, "base", None)
+    return tuple(pts)
+
+
+def _lowest(profile: Profile, k: float) -> float:
+    return max(profile.z_min, -40.0 / k) if np.isfinite(profile.z_min) else -40.0 / k
+
+
 def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDArray[np.float64]:
     """``F(k) = ∫_{z_top}^0 U' e^{2kz} dz / ∫_{−∞}^0 U' e^{2kz} dz``.
 
@@ -196,17 +229,32 @@ def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDAr
         outside [0, 1] mean the shear changes sign over the column.
     """
     k = np.asarray(k, dtype=float)
+    pts = _breaks(profile, z_top)
     out = np.empty(k.size)
     for i, kk in enumerate(k.ravel()):
-
-        def w(z: float, kk: float = kk) -> float:
-            return float(profile.dU(np.array(z))) * np.exp(2 * kk * z)
-
-        top, _ = integrate.quad(w, z_top, 0.0, limit=200)
-        lo = max(profile.z_min, -40.0 / kk)
-        pts = [p for p in (z_top,) if lo < p < 0]
-        tot, _ = integrate.quad(w, lo, 0.0, points=pts or None, limit=400)
+        top = _weighted_shear(profile, kk, z_top, 0.0, pts)
+        tot = _weighted_shear(profile, kk, _lowest(profile, kk), 0.0, pts)
         out[i] = top / tot if abs(tot) > 1e-14 * max(abs(top), 1e-300) else np.nan
+    return out.reshape(k.shape)
+
+
+def weak_shear_delta(
+    profile: Profile, k: ArrayLike, z_top: float, g: float = 9.81
+) -> NDArray[np.float64]:
+    """``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` by adaptive quadrature split at the profile's joins.
+
+    Same quantity as :func:`estuarywaves.profiles.weak_shear_delta`, integrated
+    piecewise so that the kinks of a continued profile (at the shallowest bin,
+    the top of the taper layer and the deepest bin) cost no accuracy.
+    """
+    k = np.asarray(k, dtype=float)
+    pts = _breaks(profile, z_top)
+    out = np.array(
+        [
+            np.sqrt(kk / g) * _weighted_shear(profile, kk, _lowest(profile, kk), 0.0, pts)
+            for kk in k.ravel()
+        ]
+    )
     return out.reshape(k.shape)
 
 
@@ -228,8 +276,8 @@ def _diagnose(
         surface_current=float(u0),
         degree=int(degree),
         omega=om,
-        delta_k=profiles.weak_shear_delta(k, profile, g),
-        delta_omega=profiles.weak_shear_delta_omega(om, profile, g),
+        delta_k=(dk := weak_shear_delta(profile, k, z_top, g)),
+        delta_omega=2.0 * dk,
         shear_fraction_above=surface_shear_fraction(profile, k, z_top),
     )
 

@@ -165,6 +165,7 @@ def fit_jonswap_1d(
     gamma_bounds: tuple[float, float] = (1.0, 20.0),
     sigma_bounds: tuple[float, float] = (0.01, 0.5),
     p0: dict[str, float] | None = None,
+    gamma_starts: tuple[float, ...] = (3.3, 1.5, 7.0),
 ) -> JonswapFit:
     """Fit a JONSWAP spectrum to one measured spectrum.
 
@@ -187,7 +188,11 @@ def fit_jonswap_1d(
         ``(0, ∞)`` and ``fp`` by the band.
     p0 : dict, optional
         Starting values (default: ``hs`` from the band's ``m₀``, ``fp`` at the
-        maximum, ``γ = 3.3``, ``σ_a = 0.07``, ``σ_b = 0.09``).
+        maximum, ``γ`` from ``gamma_starts``, ``σ_a = 0.07``, ``σ_b = 0.09``).
+    gamma_starts : tuple of float
+        Starting values of ``γ`` tried in turn (multi-start against local
+        minima); the fit with the smallest residual is kept, and the search
+        stops early once ``r2 > 0.95``.
 
     Returns
     -------
@@ -232,18 +237,13 @@ def fit_jonswap_1d(
     start = {
         "hs": 4.0 * np.sqrt(max(m0_obs, 1e-300)),
         "fp": float(fv[np.argmax(ev)]),
-        "gamma": 3.3,
+        "gamma": gamma_starts[0] if gamma_starts else 3.3,
         "sigma_a": 0.07,
         "sigma_b": 0.09,
     }
     start.update(p0 or {})
     lower = np.array([1e-6 * start["hs"], fb[0], gamma_bounds[0], sigma_bounds[0], sigma_bounds[0]])
     upper = np.array([1e3 * start["hs"], fb[-1], gamma_bounds[1], sigma_bounds[1], sigma_bounds[1]])
-    x0 = np.clip(
-        [start[p] for p in PARAMETERS],
-        lower + 1e-9 * (upper - lower),
-        upper - 1e-9 * (upper - lower),
-    )
     sigma = None
     if weighting == "relative":
         sigma = np.maximum(ev, 1e-3 * ev.max())
@@ -252,27 +252,47 @@ def fit_jonswap_1d(
         # the model is normalised on the full band grid, then sampled at the valid bins
         return jonswap_f(fb, *p)[valid]
 
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", optimize.OptimizeWarning)
-            popt, pcov = optimize.curve_fit(
-                model,
-                fv,
-                ev,
-                p0=x0,
-                sigma=sigma,
-                bounds=(lower, upper),
-                method="trf",
-                x_scale="jac",
-                max_nfev=2000,
-            )
-    except (RuntimeError, ValueError) as exc:
-        return _failed(FIT_FLAGS["no_convergence"], bnd, n, str(exc))
+    ss_tot = float(np.sum((ev - ev.mean()) ** 2))
+    gammas = [start["gamma"]] if p0 and "gamma" in p0 else list(gamma_starts or (3.3,))
+    best: tuple[float, NDArray[np.float64], NDArray[np.float64]] | None = None
+    error = ""
+    for g0 in gammas:
+        trial = dict(start, gamma=g0)
+        x0 = np.clip(
+            [trial[p] for p in PARAMETERS],
+            lower + 1e-9 * (upper - lower),
+            upper - 1e-9 * (upper - lower),
+        )
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optimize.OptimizeWarning)
+                popt, pcov = optimize.curve_fit(
+                    model,
+                    fv,
+                    ev,
+                    p0=x0,
+                    sigma=sigma,
+                    bounds=(lower, upper),
+                    method="trf",
+                    x_scale="jac",
+                    max_nfev=2000,
+                )
+        except (RuntimeError, ValueError) as exc:
+            error = str(exc)
+            continue
+        resid = ev - model(fv, *popt)
+        ss = float(np.sum((resid / (1.0 if sigma is None else sigma)) ** 2))
+        if best is None or ss < best[0]:
+            best = (ss, popt, pcov)
+        if ss_tot > 0 and 1.0 - float(np.sum(resid**2)) / ss_tot > 0.95:
+            break
+    if best is None:
+        return _failed(FIT_FLAGS["no_convergence"], bnd, n, error)
+    _, popt, pcov = best
     flag = 0
     msgs: list[str] = []
     fit = model(fv, *popt)
     res = ev - fit
-    ss_tot = float(np.sum((ev - ev.mean()) ** 2))
     r2 = 1.0 - float(np.sum(res**2)) / ss_tot if ss_tot > 0 else np.nan
     nrmse = float(np.sqrt(np.mean(res**2)) / ev.max())
     m0_fit = (popt[0] / 4.0) ** 2

@@ -48,9 +48,9 @@ def depth_mean_current(
     ue = np.where(good, adcp["u_east"].transpose("time", "bin").values, np.nan)
     un = np.where(good, adcp["u_north"].transpose("time", "bin").values, np.nan)
     n = good.sum(axis=1)
-    with np.errstate(invalid="ignore"), np.testing.suppress_warnings() as sup:
-        sup.filter(RuntimeWarning)
-        me, mn = np.nanmean(ue, axis=1), np.nanmean(un, axis=1)
+    cnt = np.maximum(n, 1)
+    me = np.where(n > 0, np.nansum(ue, axis=1) / cnt, np.nan)
+    mn = np.where(n > 0, np.nansum(un, axis=1) / cnt, np.nan)
     few = n < min_good_bins
     me[few] = np.nan
     mn[few] = np.nan
