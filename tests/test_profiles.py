@@ -49,22 +49,30 @@ def test_sampled_spline_reproduces_analytic_profile(beta: float) -> None:
 
 
 def test_sampled_below_deepest_sample_tapers_the_shear() -> None:
-    # below the deepest sample z_b the shear decays as U'(z_b) e^{-(z_b - z)/taper}:
-    # U and U' continuous, the current uniform at depth
+    # below the deepest sample z_b the shear decays over `taper` to a uniform current:
+    # U, U' (and U'') continuous at z_b, U, U', U'' mutually consistent in the taper
     z = np.linspace(-5.0, 0.0, 26)
     s = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.7)
-    zb, du_b, u_b = -5.0, 0.1 - 0.2, 0.1 * -5.0 + 0.02 * 25.0
-    deep = np.array([-5.0 - 1e-9, -5.5, -7.0, -12.0])
-    decay = np.exp(-(zb - deep) / 0.7)
-    np.testing.assert_allclose(s.dU(deep), du_b * decay, rtol=1e-7)
-    np.testing.assert_allclose(s.d2U(deep), du_b * decay / 0.7, rtol=1e-7)
-    np.testing.assert_allclose(s.U(deep), u_b - du_b * 0.7 * (1 - decay), rtol=1e-9)
+    zb, eps = -5.0, 1e-9
+    for f, exact in ((s.U, 0.1 * zb + 0.02 * zb**2), (s.dU, 0.1 + 0.04 * zb), (s.d2U, 0.04)):
+        assert np.isclose(float(f(zb - eps)), exact, rtol=1e-6, atol=1e-9)
+        assert np.isclose(float(f(zb + eps)), exact, rtol=1e-6, atol=1e-9)
+    zt = np.linspace(zb - 6.0, zb - 0.01, 200)
+    h = 1e-6
+    np.testing.assert_allclose((s.U(zt + h) - s.U(zt - h)) / (2 * h), s.dU(zt), atol=1e-8)
+    np.testing.assert_allclose((s.dU(zt + h) - s.dU(zt - h)) / (2 * h), s.d2U(zt), atol=1e-7)
+    # uniform current at depth
     assert s.z_min <= zb - 20 * 0.7
-    far = np.array([s.z_min, s.z_min - 100.0])
-    assert np.all(np.abs(s.dU(far)) < 1e-15)
-    np.testing.assert_allclose(s.U(far), u_b - du_b * 0.7, rtol=1e-12)
-    # default taper: the median sample spacing
-    assert np.isclose(P.sampled(z, 0.1 * z).dU(-5.2) / 0.1, np.exp(-0.2 / 0.2))
+    far = np.array([s.z_min, s.z_min - 100.0, -1e6])
+    du_b = abs(0.1 + 0.04 * zb)
+    assert np.all(np.abs(s.dU(far)) < 1e-12 * du_b)
+    assert np.all(np.abs(s.d2U(far)) < 1e-12 * du_b)
+    assert np.ptp(s.U(far)) < 1e-12
+    # the shear has decayed to 1 % within a few taper lengths
+    assert abs(float(s.dU(zb - 5 * 0.7))) < 0.01 * du_b
+    # the taper length sets how far the tail reaches
+    short = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.2)
+    assert abs(float(short.dU(zb - 1.0))) < abs(float(s.dU(zb - 1.0)))
 
 
 def test_sampled_accepts_decreasing_or_increasing_z() -> None:

@@ -69,6 +69,7 @@ __all__ = [
     "linear_modes",
     "uniform_level",
     "profile_length_scale",
+    "sample_nodes",
 ]
 
 DEPTH_FACTOR = 20.0
@@ -125,13 +126,44 @@ def profile_length_scale(profile: Profile) -> float:
     return 1.0
 
 
-def _grid(z_b: NDArray, ell: NDArray, n: int) -> NDArray:
-    """Geometric grids, shape (n + 1, m), from ``z_b`` (row 0) up to 0 (row n)."""
+def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
+    """Levels that resolve a sampled profile wherever it was sampled.
+
+    A measured profile can bend at any sampled depth, not only near the
+    surface, so the geometric grids are merged with these levels: every
+    sample depth, ``per_spacing`` equal sub-steps between consecutive samples
+    and between the shallowest sample and the surface, and steps of
+    ``ℓ / per_spacing`` over the 10 taper lengths ``ℓ`` below the deepest
+    sample.  Empty for analytic profiles.
+    """
+    base = _base(profile)
+    if not isinstance(base, SampledProfile):
+        return np.empty(0)
+    zs = np.asarray(base.z, dtype=float)
+    if zs[-1] < 0:
+        zs = np.append(zs, 0.0)
+    t = np.arange(per_spacing)[None, :] / per_spacing
+    inner = (zs[:-1, None] + t * np.diff(zs)[:, None]).ravel()
+    ell = base.taper
+    tail = base.z_bottom - ell * np.arange(10 * per_spacing, 0, -1) / per_spacing
+    nodes = np.concatenate([tail, inner])
+    return nodes[nodes < 0]
+
+
+def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> NDArray:
+    """Geometric grids from ``z_b`` (row 0) up to 0 (last row), one column per ``z_b``.
+
+    Shape (n + 1 + len(extra), m): ``extra`` levels (clipped to ``z_b``; a
+    clipped level makes a zero-length step) are merged into every column.
+    """
     gamma = np.log1p(np.abs(z_b) / ell)
     t = np.linspace(1.0, 0.0, n + 1)[:, None]
     with np.errstate(invalid="ignore"):
         z = z_b * np.expm1(gamma * t) / np.expm1(gamma)
     z[-1] = 0.0
+    if extra is not None and extra.size:
+        more = np.maximum(extra[:, None], z_b[None, :])
+        z = np.sort(np.concatenate([z, more], axis=0), axis=0)
     return z
 
 
@@ -343,9 +375,10 @@ def solve(
         guess = k0
     ell = np.minimum(1.0 / guess, profile_length_scale(profile))
     z_b = _bottom(guess, profile)
-    zf = _grid(z_b, ell, n_steps)
+    zf = _grid(z_b, ell, n_steps, sample_nodes(profile, 4))
     k_f, ok_f = _secant(om, profile, g, guess, _column(profile, zf))
-    k_c, ok_c = _secant(om, profile, g, np.where(ok_f, k_f, guess), _column(profile, zf[::2]))
+    zc = _grid(z_b, ell, n_steps // 2, sample_nodes(profile, 2))
+    k_c, ok_c = _secant(om, profile, g, np.where(ok_f, k_f, guess), _column(profile, zc))
     ok = ok_f & ok_c & (k_f > 0)
     err = 2.0 * np.abs(k_f - k_c) / 15.0
     zcrit = _critical_levels(np.where(ok, k_f, guess), om, profile, zf)

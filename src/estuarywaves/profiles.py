@@ -171,15 +171,16 @@ class SampledProfile(Profile):
 
     Build it with :func:`sampled`.  Between the deepest sample ``z_b`` and the
     surface ``U`` is the fit.  Below ``z_b`` the shear decays exponentially over
-    the length ``taper`` so that ``U`` and ``U'`` stay continuous and the
-    current becomes uniform at depth::
+    the length ``ℓ = taper`` so that ``U``, ``U'`` and ``U''`` stay continuous
+    and the current becomes uniform at depth; with ``s = z_b − z ≥ 0`` and
+    ``c = U''(z_b) − U'(z_b)/ℓ``::
 
-        U(z)   = U(z_b) − U'(z_b) ℓ (1 − e^{−(z_b − z)/ℓ})
-        U'(z)  = U'(z_b) e^{−(z_b − z)/ℓ}
-        U''(z) = U'(z_b) e^{−(z_b − z)/ℓ} / ℓ
+        U'(z)  = (U'(z_b) − c s) e^{−s/ℓ}
+        U''(z) = (c + (U'(z_b) − c s)/ℓ) e^{−s/ℓ}
+        U(z)   = U(z_b) − U'(z_b) ℓ (1 − e^{−s/ℓ}) + c (ℓ² − ℓ (s + ℓ) e^{−s/ℓ})
 
-    (``ℓ = taper``; ``U''`` jumps at ``z_b``, ``U'`` does not).  ``z_min`` is
-    the level ``z_b − 40 ℓ`` below which the profile is uniform to round-off.
+    ``z_min`` is the level ``z_b − 40 ℓ`` below which the profile is uniform
+    to round-off.
     """
 
     z: NDArray[np.float64]
@@ -212,15 +213,18 @@ class SampledProfile(Profile):
         below = z < zb
         if np.any(below):
             ell = self.taper
-            u_b = float(self._fitted(np.array(zb), 0))
-            du_b = float(self._fitted(np.array(zb), 1))
-            decay = np.exp(-(zb - z[below]) / ell)
+            zb_arr = np.array(zb)
+            u_b = float(self._fitted(zb_arr, 0))
+            du_b = float(self._fitted(zb_arr, 1))
+            c = float(self._fitted(zb_arr, 2)) - du_b / ell
+            sd = zb - z[below]
+            decay = np.exp(-sd / ell)
             if nu == 0:
-                tail = u_b - du_b * ell * (1.0 - decay)
+                tail = u_b - du_b * ell * (1.0 - decay) + c * (ell**2 - ell * (sd + ell) * decay)
             elif nu == 1:
-                tail = du_b * decay
+                tail = (du_b - c * sd) * decay
             else:
-                tail = du_b * decay / ell
+                tail = (c + (du_b - c * sd) / ell) * decay
             out = np.array(out, dtype=float, copy=True)
             out[below] = tail
         return out

@@ -168,11 +168,13 @@ def _surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign):
 
 
 def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
-    """Levels for RK4 on ``n`` and ``n/2`` steps, shape (2n + 1,).
+    """Levels for RK4 on the fine and the coarse grid, ascending, ending at 0.
 
-    Coarse nodes (``n/2`` steps) are geometric; the fine nodes add the
-    arithmetic midpoints of the coarse cells, and the levels add those of the
-    fine cells, so that each solve finds its RK4 midpoints among the levels.
+    Coarse nodes are ``n/2`` geometric steps merged with the levels that
+    resolve a sampled profile (:func:`~estuarywaves.dispersion.sample_nodes`);
+    the fine nodes add the arithmetic midpoints of the coarse cells, and the
+    levels add those of the fine cells, so that each solve finds its RK4
+    midpoints among the levels.
     """
     z_u = dispersion.uniform_level(profile)
     z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
@@ -181,10 +183,12 @@ def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
     t = np.linspace(1.0, 0.0, n // 2 + 1)
     coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
     coarse[-1] = 0.0
-    fine = np.empty(n + 1)
+    extra = dispersion.sample_nodes(profile, 2)
+    coarse = np.unique(np.concatenate([coarse, extra[extra > z_b]]))
+    fine = np.empty(2 * coarse.size - 1)
     fine[::2] = coarse
     fine[1::2] = 0.5 * (coarse[1:] + coarse[:-1])
-    levels = np.empty(2 * n + 1)
+    levels = np.empty(2 * fine.size - 1)
     levels[::2] = fine
     levels[1::2] = 0.5 * (fine[1:] + fine[:-1])
     return levels

@@ -1,0 +1,50 @@
+"""Second-order kernels: time to build the 128 × 128 A± on a measured-like profile."""
+
+from __future__ import annotations
+
+import time
+import warnings
+
+import numpy as np
+
+from estuarywaves import profiles, second_order
+from estuarywaves.dispersion import CriticalLayerWarning
+
+
+def _measured_like_profile() -> profiles.Profile:
+    """A sampled ebb-like profile: 0.5 m bins from 1.35 m to 25 m, nondimensionalised.
+
+    ``U`` follows an exponential with a small measurement-like ripple, in the
+    units of an 8 s peak period (length g/ωp² ≈ 15.9 m).
+    """
+    length = 9.81 / (2 * np.pi / 8.0) ** 2
+    z = -np.arange(1.35, 25.0, 0.5)[::-1] / length
+    z = np.append(z, 0.0)
+    u = -0.2 * np.expm1(3.0 * z) + 0.003 * np.sin(40 * z)
+    return profiles.sampled(z, u, surface_frame=True)
+
+
+def bench_kernels_128(quick: bool) -> None:
+    n = 32 if quick else 128
+    omega = np.linspace(0.45, 2.6, n)
+    prof = _measured_like_profile()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        t0 = time.perf_counter()
+        ap, am, info = second_order.kernels(omega, prof, g=1.0, return_info=True)
+        dt = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        second_order.kernels(omega, profiles.exponential(2.5, 0.3), g=1.0)
+        dt_exp = time.perf_counter() - t0
+        t0 = time.perf_counter()
+        second_order.kernels(omega, profiles.linear(0.3), g=1.0)
+        dt_lin = time.perf_counter() - t0
+    print(f"   kernels {n}x{n}, sampled profile ({prof.z.size} samples): {dt:.2f} s "
+          f"(n_steps = {info.n_steps}, max error estimate "
+          f"{max(info.error_plus.max(), info.error_minus.max()) / np.abs(ap).max():.1e} "
+          f"of the largest entry, {info.n_critical} critical pairs)")
+    print(f"   kernels {n}x{n}, exponential(2.5, 0.3): {dt_exp:.2f} s")
+    print(f"   kernels {n}x{n}, linear shear (no interior forcing): {dt_lin:.3f} s")
+
+
+BENCHMARKS = [bench_kernels_128]
