@@ -352,7 +352,8 @@ def read_ndbc_realtime(path: PathLike, *, companions: bool = True) -> xr.Dataset
         Also read ``<station>.swdir``, ``.swdir2``, ``.swr1``, ``.swr2`` next to it when
         present: ``dir`` (α1, mean direction, coming from), ``dir2`` (α2), ``r1``, ``r2``.
         Records are matched by time; companion records without a spectrum are
-        dropped and counted in ``attrs``.
+        dropped with a warning.  A companion that cannot be read is left out
+        with a warning that gives its error.
 
     Returns
     -------
@@ -387,7 +388,11 @@ def read_ndbc_realtime(path: PathLike, *, companions: bool = True) -> xr.Dataset
             cp = p.with_suffix("." + kind)
             if not cp.is_file():
                 continue
-            da = read_ndbc_directional_companion(cp)
+            try:
+                da = read_ndbc_directional_companion(cp)
+            except ReadError as exc:
+                warn(path, f"companion file not used: {exc}")
+                continue
             if da.sizes["freq"] != ds.sizes["freq"] or not np.allclose(da.freq, ds.freq, atol=1e-4):
                 warn(cp, f"frequencies differ from {p.name}; companion not used")
                 continue
