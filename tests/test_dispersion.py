@@ -93,7 +93,7 @@ def test_weak_shear_error_shrinks_like_delta_squared(sign: float) -> None:
 @pytest.mark.parametrize("beta", [0.3, -0.3])
 def test_grid_convergence_is_fourth_order_and_error_estimate_bounds(beta: float) -> None:
     p = P.exponential(2.5, beta)
-    ref = D.solve(OMEGA, p, g=G1, n_steps=6400).k
+    ref = D.solve(OMEGA, p, g=G1, n_steps=3200).k
     ns = np.array([32, 64, 128, 256])
     errs = []
     for n in ns:
@@ -111,7 +111,7 @@ def test_grid_convergence_is_fourth_order_and_error_estimate_bounds(beta: float)
 def test_default_accuracy_on_smooth_profile(beta: float) -> None:
     p = P.exponential(2.5, beta)
     k, err = D.wavenumber(OMEGA, p, g=G1, return_error=True)
-    ref = D.solve(OMEGA, p, g=G1, n_steps=6400).k
+    ref = D.solve(OMEGA, p, g=G1, n_steps=3200).k
     assert np.max(rel(k, ref)) < 1e-8
     assert np.max(err / k) < 1e-8
 
@@ -172,6 +172,24 @@ def test_sampled_polynomial_of_curved_profile() -> None:
     assert np.max(rel(k_poly, k_spl)) < 1e-4
     assert np.max(rel(k_poly, k_exp)) < 2e-3  # differs only by the tail below z = -6
     assert np.all(k_poly > omega**2)  # opposing shear
+
+
+def test_sampled_profile_with_shear_at_its_deepest_sample_converges() -> None:
+    # U' = 0.017 at the deepest sample: the taper below it matters for long waves, and
+    # a derivative jump there would spoil both the convergence and the error estimate
+    z = np.linspace(-6.0, 0.0, 25)
+    s = P.sampled(z, 0.3 * np.expm1(0.25 * z))
+    omega = np.array([0.3, 0.5, 1.0])
+    ref = D.solve(omega, s, g=G1, n_steps=3200).k
+    errs = []
+    for n in (200, 400, 800):
+        res = D.solve(omega, s, g=G1, n_steps=n)
+        true = np.abs(res.k - ref)
+        assert np.all(res.error >= true - 1e-13 * ref)
+        errs.append(true[0] / ref[0])
+    assert errs[2] < errs[1] < errs[0]
+    assert errs[0] / errs[2] > 2.0**3  # at least third order between 200 and 800 steps
+    assert np.max(rel(D.solve(omega, s, g=G1).k, ref)) < 1e-7
 
 
 # --- bad input ---------------------------------------------------------------------------

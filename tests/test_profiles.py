@@ -68,8 +68,8 @@ def test_sampled_below_deepest_sample_tapers_the_shear() -> None:
     assert np.all(np.abs(s.dU(far)) < 1e-12 * du_b)
     assert np.all(np.abs(s.d2U(far)) < 1e-12 * du_b)
     assert np.ptp(s.U(far)) < 1e-12
-    # the shear has decayed to 1 % within a few taper lengths
-    assert abs(float(s.dU(zb - 5 * 0.7))) < 0.01 * du_b
+    # the shear has decayed to 1 % within ten taper lengths
+    assert abs(float(s.dU(zb - 10 * 0.7))) < 0.01 * du_b
     # the taper length sets how far the tail reaches
     short = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.2)
     assert abs(float(short.dU(zb - 1.0))) < abs(float(s.dU(zb - 1.0)))

@@ -1,0 +1,337 @@
+"""The ``estuarywaves`` command line.
+
+Subcommands are registered in :data:`SUBCOMMANDS`, a mapping from the name to a
+builder ``build(parser) -> run``: the builder adds the subcommand's options to
+its own :class:`argparse.ArgumentParser` and returns the function
+``run(args) -> int`` that executes it.  ``main(argv)`` dispatches.
+
+``estuarywaves demo``
+    Linear dispersion and weak-shear diagnostics for the model profiles of the
+    paper (exponential ``α = 2.5`` with ``β ∈ {−0.3, 0, 0.3}``, linear
+    ``S = ±0.4``; nondimensional, ``g = 1``, ``ω_p = 1``) and, when the sample
+    data and the ADCP reader are available, for one ebb and one flood profile
+    of the CMAR ADCP record ``2019-01-17_Long_Beach.txt`` (dimensional,
+    ``g = 9.81``).  Prints a table and writes to the output folder, each file
+    atomically: ``shear_diagnostics.csv``, ``shear_diagnostics.txt``,
+    ``dispersion.png`` and ``provenance.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime as _dt
+import hashlib
+import json
+import sys
+import warnings
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import __version__
+from .diagnostics import (
+    DELTA_BAND,
+    SCAN_BAND,
+    ShearCase,
+    ShearDiagnostics,
+    diagnostics_table,
+    format_table,
+    shear_diagnostics,
+)
+from .profiles import exponential, linear
+
+__all__ = [
+    "SUBCOMMANDS",
+    "DemoResult",
+    "build_parser",
+    "main",
+    "model_cases",
+    "measured_cases",
+    "run_demo",
+]
+
+Runner = Callable[[argparse.Namespace], int]
+Builder = Callable[[argparse.ArgumentParser], Runner]
+
+#: CMAR ADCP record used by the demo and its bin geometry (sample_data/README.md).
+ADCP_FILE = "2019-01-17_Long_Beach.txt"
+ADCP_GEOMETRY = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1.0}
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def _write_text(path: Path, text: str) -> Path:
+    from .plotting.common import atomic_write_bytes
+
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def model_cases() -> list[ShearCase]:
+    """The paper's nondimensional model profiles (``g = 1``, ``ω_p = 1``)."""
+    cases = [
+        ShearCase(f"exponential α=2.5 β={b:+.1f}", exponential(2.5, b), source="model")
+        for b in (-0.3, 0.0, 0.3)
+    ]
+    cases += [ShearCase(f"linear S={s:+.1f}", linear(s), source="model") for s in (-0.4, 0.4)]
+    return cases
+
+
+def measured_cases(
+    sample_dir: Path,
+    *,
+    peak_period: float = 8.0,
+    method: str = "shifted",
+    wave_from: float | None = None,
+    g: float = 9.81,
+) -> tuple[list[ShearCase], list[str], dict[str, str]]:
+    """One ebb and one flood profile of the CMAR sample record, along the wave direction.
+
+    The ensembles with the strongest depth-mean flood and ebb current
+    (:func:`estuarywaves.tidal.tidal_phase`) are projected on the wave
+    direction (:func:`estuarywaves.pairing.along_wave_profile`) and continued to
+    the surface (:func:`estuarywaves.extrapolation.extrapolate`, surface frame).
+
+    Parameters
+    ----------
+    sample_dir : Path
+        Folder holding :data:`ADCP_FILE`.
+    peak_period : float
+        Peak period ``T_p`` (s) of the sea state assumed for the diagnostics.
+    method : str
+        Surface continuation (``"polynomial"``, ``"shifted"``, ``"zero_shear"``).
+    wave_from : float, optional
+        Wave direction, degrees clockwise from north, coming from; default: the
+        waves travel along the flood axis.
+    g : float
+        Gravitational acceleration, m/s².
+
+    Returns
+    -------
+    cases : list of ShearCase
+        Empty when the data or the reader are not available.
+    notes : list of str
+        What was done or why the measured rows were skipped.
+    inputs : dict
+        Input file name → SHA-256, for provenance.
+    """
+    path = Path(sample_dir) / ADCP_FILE
+    if not path.is_file():
+        return [], [f"measured profiles skipped: {path} not found"], {}
+    try:
+        from . import extrapolation, pairing, tidal
+        from .io import read_adcp
+    except ImportError as exc:
+        return [], [f"measured profiles skipped: ADCP reader not available ({exc})"], {}
+    notes: list[str] = []
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            ds = read_adcp(path, **ADCP_GEOMETRY)
+            phase = tidal.tidal_phase(ds)
+        notes += [f"{path.name}: {w.message}" for w in caught
+                  if not issubclass(w.category, DeprecationWarning)]
+    except (ValueError, OSError) as exc:
+        return [], [f"measured profiles skipped: {exc}"], {}
+    flood_to = float(phase.attrs["flood_axis_direction_deg"])
+    wdir = (flood_to + 180.0) % 360.0 if wave_from is None else float(wave_from)
+    omega_p = 2.0 * np.pi / float(peak_period)
+    u_major = np.asarray(phase["u_major"].values, dtype=float)
+    cases: list[ShearCase] = []
+    for label, idx in (("ebb", int(np.nanargmin(u_major))), ("flood", int(np.nanargmax(u_major)))):
+        when = np.datetime_as_string(ds["time"].values[idx], unit="m")
+        z, u = pairing.along_wave_profile(ds, idx, wdir)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            ext = extrapolation.extrapolate(z, u, method=method, g=g, omega=np.array([omega_p]))
+        notes += [f"{label} {when}: {w.message}" for w in caught
+                  if not issubclass(w.category, DeprecationWarning)]
+        src = (
+            f"{path.name} ensemble {idx} ({when} UTC, depth-mean {u_major[idx]:+.2f} m/s "
+            f"along the flood axis), {z.size} bins from z = {z[0]:.1f} to {z[-1]:.1f} m, "
+            f"'{method}' continuation to the surface"
+        )
+        cases.append(
+            ShearCase(f"ADCP {label} {when[5:]}", ext.profile, g=g, omega_p=omega_p, source=src)
+        )
+    notes.append(
+        f"measured rows: waves from {wdir:.0f}° (travelling along the flood axis, "
+        f"{flood_to:.0f}°), Tp = {peak_period:g} s, g = {g:g} m/s², U'(0) in 1/s"
+    )
+    return cases, notes, {path.name: _sha256(path)}
+
+
+def _build_demo(parser: argparse.ArgumentParser) -> Runner:
+    parser.description = (
+        "Linear dispersion and weak-shear diagnostics on sample current profiles: "
+        "k(ωp)/k0 from the Rayleigh equation, the first-order estimate δω(ωp), max|δ| over "
+        f"{DELTA_BAND[0]:g} ≤ ω/ωp ≤ {DELTA_BAND[1]:g}, the surface shear U'(0) and the "
+        f"critical layers found for {SCAN_BAND[0]:g} ≤ ω/ωp ≤ {SCAN_BAND[1]:g}.  Model "
+        "profiles are nondimensional (g = 1, ωp = 1); ADCP profiles (from the sample data, "
+        "when present) are in SI units.  Writes a CSV and text table, a PNG figure and a "
+        "provenance JSON to the output folder."
+    )
+    parser.add_argument(
+        "--output", "-o", type=Path, default=Path("output/demo"),
+        help="output folder (created if needed; default: %(default)s)",
+    )
+    parser.add_argument(
+        "--sample-data", type=Path, default=Path("sample_data"),
+        help="folder with the sample data files (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--peak-period", type=float, default=8.0,
+        help="peak period Tp in s assumed for the ADCP profiles (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--extrapolation", choices=("polynomial", "shifted", "zero_shear"), default="shifted",
+        help="continuation of the ADCP profiles to the surface (default: %(default)s)",
+    )
+    parser.add_argument(
+        "--wave-from", type=float, default=None,
+        help="wave direction for the ADCP profiles, degrees from north, coming from "
+        "(default: waves travel along the flood axis)",
+    )
+    parser.add_argument(
+        "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
+    )
+    parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
+    return _run_demo
+
+
+@dataclass(frozen=True)
+class DemoResult:
+    """What :func:`run_demo` computed and wrote."""
+
+    cases: list[ShearCase]
+    diagnostics: list[ShearDiagnostics]
+    table: pd.DataFrame
+    text: str
+    notes: list[str]
+    written: list[Path]
+
+
+def run_demo(
+    output: Path,
+    *,
+    sample_data: Path = Path("sample_data"),
+    peak_period: float = 8.0,
+    extrapolation: str = "shifted",
+    wave_from: float | None = None,
+    measured: bool = True,
+    figure: bool = True,
+) -> DemoResult:
+    """Diagnostics of the model (and sample ADCP) profiles, written atomically to ``output``.
+
+    See the module docstring for the files; the options are those of
+    ``estuarywaves demo --help``.
+    """
+    if not (peak_period > 0):
+        raise ValueError(f"demo: peak_period must be > 0 s, got {peak_period}")
+    out = Path(output)
+    cases = model_cases()
+    notes: list[str] = []
+    inputs: dict[str, str] = {}
+    if not measured:
+        notes.append("measured profiles skipped: --no-measured")
+    else:
+        more, notes, inputs = measured_cases(
+            sample_data, peak_period=peak_period, method=extrapolation, wave_from=wave_from
+        )
+        cases += more
+    diags = [shear_diagnostics(c) for c in cases]
+    table = diagnostics_table(diags)
+    text = format_table(table)
+    written = [
+        _write_text(out / "shear_diagnostics.csv", table.to_csv(index=False)),
+        _write_text(out / "shear_diagnostics.txt", text + "\n"),
+    ]
+    if figure:
+        from .plotting import plot_profiles_and_dispersion, save_figure
+
+        fig = plot_profiles_and_dispersion(cases, diags)
+        written.append(save_figure(fig, out / "dispersion.png"))
+    prov = {
+        "command": "estuarywaves demo",
+        "package_version": __version__,
+        "numpy_version": np.__version__,
+        "created_utc": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
+        "parameters": {
+            "peak_period_s": peak_period,
+            "extrapolation": extrapolation,
+            "wave_from_deg": wave_from,
+            "measured": measured,
+            "delta_band_omega_over_omega_p": list(DELTA_BAND),
+            "scan_band_omega_over_omega_p": list(SCAN_BAND),
+        },
+        "cases": [{"name": c.name, "source": c.source, "g": c.g, "omega_p": c.omega_p}
+                  for c in cases],
+        "input_sha256": inputs,
+        "notes": notes,
+    }
+    written.append(_write_text(out / "provenance.json", json.dumps(prov, indent=2) + "\n"))
+    return DemoResult(cases, diags, table, text, notes, written)
+
+
+def _run_demo(args: argparse.Namespace) -> int:
+    if not (args.peak_period > 0):
+        raise SystemExit(f"estuarywaves demo: --peak-period must be > 0, got {args.peak_period}")
+    res = run_demo(
+        args.output,
+        sample_data=args.sample_data,
+        peak_period=args.peak_period,
+        extrapolation=args.extrapolation,
+        wave_from=args.wave_from,
+        measured=not args.no_measured,
+        figure=not args.no_figure,
+    )
+    print("Linear dispersion and weak-shear diagnostics (model rows: g = 1, ωp = 1)")
+    print(res.text)
+    for n in res.notes:
+        print(f"note: {n}")
+    for p in res.written:
+        print(f"wrote {p}")
+    return 0
+
+
+#: Subcommand name → builder; add entries here to add subcommands.
+SUBCOMMANDS: dict[str, tuple[str, Builder]] = {
+    "demo": ("dispersion and weak-shear diagnostics on the sample profiles", _build_demo),
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The top-level parser with one sub-parser per entry of :data:`SUBCOMMANDS`."""
+    parser = argparse.ArgumentParser(
+        prog="estuarywaves",
+        description="Second-order wave statistics on vertically sheared currents, from "
+        "wave-buoy spectra and ADCP profiles.",
+    )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name, (summary, build) in SUBCOMMANDS.items():
+        p = sub.add_parser(name, help=summary, description=summary)
+        p.set_defaults(run=build(p))
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``estuarywaves`` command; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(list(argv) if argv is not None else None)
+    if getattr(args, "run", None) is None:
+        parser.print_help()
+        return 2
+    return int(args.run(args))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

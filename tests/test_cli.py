@@ -1,0 +1,134 @@
+"""The ``estuarywaves`` command line: the demo's table against direct calls."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from estuarywaves import cli
+from estuarywaves import dispersion as D
+from estuarywaves import profiles as P
+
+SAMPLE = Path(__file__).resolve().parents[1] / "sample_data"
+
+
+@pytest.fixture(scope="module")
+def demo_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, cli.DemoResult]:
+    out = tmp_path_factory.mktemp("demo")
+    return out, cli.run_demo(out, sample_data=SAMPLE)
+
+
+def test_demo_writes_all_files_and_no_temporaries(demo_run: tuple[Path, cli.DemoResult]) -> None:
+    out, _ = demo_run
+    names = sorted(p.name for p in out.iterdir())
+    assert names == [
+        "dispersion.png",
+        "provenance.json",
+        "shear_diagnostics.csv",
+        "shear_diagnostics.txt",
+    ]
+    assert (out / "dispersion.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    prov = json.loads((out / "provenance.json").read_text())
+    assert prov["package_version"] and prov["parameters"]["extrapolation"] == "shifted"
+
+
+def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult]) -> None:
+    out, result = demo_run
+    printed = result.text
+    table = pd.read_csv(out / "shear_diagnostics.csv").set_index("case")
+    for beta in (-0.3, 0.0, 0.3):
+        row = table.loc[f"exponential α=2.5 β={beta:+.1f}"]
+        p = P.exponential(2.5, beta)
+        assert row["k_ratio_peak"] == pytest.approx(D.wavenumber([1.0], p, g=1.0)[0], rel=1e-12)
+        assert row["delta_omega_peak"] == pytest.approx(
+            P.weak_shear_delta_omega([1.0], p, g=1.0)[0], rel=1e-12, abs=1e-15
+        )
+        k = np.linspace(0.25, 9.0, 101)  # k0 over 0.5 ≤ ω ≤ 3: |δ| ≤ max|δ|
+        assert np.all(np.abs(P.weak_shear_delta(k, p, g=1.0)) <= row["max_abs_delta"] * 1.001)
+        assert row["dU0"] == pytest.approx(2.5 * beta)
+    for s in (-0.4, 0.4):
+        row = table.loc[f"linear S={s:+.1f}"]
+        assert row["k_ratio_peak"] == pytest.approx(1.0 + s, rel=1e-10)
+        assert row["delta_omega_peak"] == pytest.approx(s, rel=1e-12)
+        assert row["max_abs_delta"] == pytest.approx(abs(s) / (2 * 0.5), rel=1e-10)
+    assert table.loc["linear S=-0.4", "flags"] == "no +x wave for ω/ωp ≤ 0.40"
+    assert table.loc["linear S=+0.4", "flags"] == "none"
+    flag = table.loc["exponential α=2.5 β=-0.3", "flags"]
+    assert flag.startswith("critical layer for ω/ωp ≥ ")
+    onset = float(flag.rsplit(" ", 1)[1])
+    assert D.solve([onset], P.exponential(2.5, -0.3), g=1.0).critical[0]
+    assert not D.solve([onset - 0.06], P.exponential(2.5, -0.3), g=1.0).critical[0]
+    assert table.loc["exponential α=2.5 β=+0.3", "flags"] == "none"
+    # the text table carries the same numbers
+    assert "1.4221" in printed and "0.737402" in printed
+    assert (out / "shear_diagnostics.txt").read_text().strip() == printed.strip()
+
+
+def test_demo_measured_rows(demo_run: tuple[Path, cli.DemoResult]) -> None:
+    out, result = demo_run
+    if not (SAMPLE / cli.ADCP_FILE).is_file():
+        pytest.skip("sample ADCP record not shipped")
+    table = pd.read_csv(out / "shear_diagnostics.csv")
+    adcp = table[table["case"].str.startswith("ADCP")]
+    assert sorted(c.split()[1] for c in adcp["case"]) == ["ebb", "flood"]
+    assert np.allclose(adcp["g"], 9.81) and np.allclose(adcp["omega_p"], 2 * np.pi / 8)
+    prov = json.loads((out / "provenance.json").read_text())
+    assert list(prov["input_sha256"]) == [cli.ADCP_FILE]
+    for case in result.cases[5:]:
+        row = adcp[adcp["case"] == case.name].iloc[0]
+        k = D.wavenumber([case.omega_p], case.profile, g=9.81)[0]
+        assert row["k_ratio_peak"] == pytest.approx(k / (case.omega_p**2 / 9.81), rel=1e-12)
+        assert row["dU0"] == pytest.approx(float(case.profile.dU(0.0)), rel=1e-12)
+        # field shear is weak: the first-order estimate is close to the Rayleigh solution
+        assert (
+            abs(row["k_ratio_peak"] - 1 - row["delta_omega_peak"])
+            < 0.1 * abs(row["delta_omega_peak"]) + 1e-3
+        )
+
+
+def test_demo_skips_measured_rows_without_data(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    status = cli.main(
+        [
+            "demo",
+            "--output",
+            str(tmp_path / "o"),
+            "--sample-data",
+            str(tmp_path / "nothing"),
+            "--no-figure",
+        ]
+    )
+    assert status == 0
+    printed = capsys.readouterr().out
+    assert "note: measured profiles skipped" in printed and "not found" in printed
+    table = pd.read_csv(tmp_path / "o" / "shear_diagnostics.csv")
+    assert len(table) == 5 and not (tmp_path / "o" / "dispersion.png").exists()
+
+
+def test_help_lists_subcommands_and_options(capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as info:
+        cli.main(["--help"])
+    assert info.value.code == 0
+    assert "demo" in capsys.readouterr().out
+    with pytest.raises(SystemExit):
+        cli.main(["demo", "--help"])
+    text = capsys.readouterr().out
+    for opt in ("--output", "--sample-data", "--peak-period", "--extrapolation"):
+        assert opt in text
+    assert cli.main([]) == 2
+    assert set(cli.SUBCOMMANDS) >= {"demo"}
+
+
+def test_atomic_write_replaces_whole_file(tmp_path: Path) -> None:
+    from estuarywaves.plotting.common import atomic_write_bytes
+
+    target = tmp_path / "sub" / "table.csv"
+    atomic_write_bytes(target, b"old")
+    atomic_write_bytes(target, b"new content")
+    assert target.read_bytes() == b"new content"
+    assert [p.name for p in target.parent.iterdir()] == ["table.csv"]
