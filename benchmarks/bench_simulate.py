@@ -85,6 +85,20 @@ def bench_full_ensemble(quick: bool) -> None:
         f"   total {big['total']:.1f} s  (kernels {big['kernels']:.2f} s, "
         f"ensemble {big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.1f} ms/realisation)"
     )
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import elevation_direct
+
+    sea = _sea()
+    a, th = simulate.random_components(sea, 0, 0)
+    t_short = simulate.time_axis(564.0, DT)
+    t0 = time.perf_counter()
+    elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
+    direct_full = (time.perf_counter() - t0) * (DURATION / DT + 1) / t_short.size
+    print(
+        f"   direct double sum, synthesis only: {direct_full:.2f} s/realisation -> "
+        f"{n_real * direct_full:.0f} s for the ensemble on one core; the full pipeline above "
+        f"is {n_real * direct_full / big['total']:.0f}x faster"
+    )
     print(
         f"   peak RSS main/worker: {big['rss_main']:.0f}/{big['rss_worker']:.0f} MB with "
         f"{n_real} realisations vs {ref['rss_main']:.0f}/{ref['rss_worker']:.0f} MB with {small}"

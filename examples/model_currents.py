@@ -435,7 +435,7 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
         [
             "ν",
             PAPER["nu"],
-            params.nu,
+            f"{params.nu:.4f}",
             f"0.01-2.6 ω_p as stated; the paper's value needs an upper cut-off {hi_nu:.3f} ω_p",
         ]
     )
