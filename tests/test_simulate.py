@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
+import estuarywaves
 from estuarywaves import ensemble, simulate, spectra
 from estuarywaves import statistics as st
 from estuarywaves.synthesis import Synthesizer, elevation_direct
@@ -105,8 +106,9 @@ def test_kernels_computed_once_per_frequency_set(monkeypatch):
         calls.append(omega.size)
         return deep_water_kernels(omega, g)
 
-    monkeypatch.setitem(sys.modules, "estuarywaves.second_order", types.SimpleNamespace(
-        kernels=kernels))
+    fake = types.SimpleNamespace(kernels=kernels)
+    monkeypatch.setitem(sys.modules, "estuarywaves.second_order", fake)
+    monkeypatch.setattr(estuarywaves, "second_order", fake, raising=False)
     simulate.clear_cache()
     w = np.linspace(0.8, 1.5, 16)
     t = np.arange(200) * 0.1
