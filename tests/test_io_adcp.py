@@ -183,3 +183,21 @@ def test_trdi_down_looking_bottom_track():
     assert not bed[~has_bt].any()
     lim = bt[:, None] * np.cos(np.deg2rad(20)) - 1.0
     assert np.array_equal(bed, has_bt[:, None] & (r[None, :] > lim))
+
+
+@needs_mhkit
+def test_nortek_awac_up_looking_mooring():
+    ds = eio.read_adcp(SAMPLE / "AWAC_test01_first450kB.wpr")
+    assert ds.attrs["source_format"] == "nortek_binary"
+    assert ds.sizes == {"time": 1497, "bin": 20}
+    assert ds.attrs["orientation"] == "up"  # status bit 0 of every ensemble
+    r = ds["range"].values
+    assert r[0] == pytest.approx(1.4) and r[-1] == pytest.approx(20.4)
+    d = ds["transducer_depth"].values
+    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    wet = d > 50
+    assert str(ds.time.values[wet][0])[:19] == "2012-06-12T12:07:27"
+    assert np.median(d[wet]) == pytest.approx(57.3 * 1e4 / (1025 * 9.81), abs=0.3)
+    assert ds["good"].values[wet].mean() > 0.99  # 20 m of profile, far below the surface
+    speed = np.hypot(ds.u_east, ds.u_north).where(ds.good).mean("bin").values[wet]
+    assert 0.6 < np.median(speed) < 1.0  # README: depth-mean median 0.76 m/s (whole dive)

@@ -87,6 +87,7 @@ def test_csv_missing_counted(tmp_path):
         ("2019-01-17_Long_Beach.txt", "cmar"),
         ("Sig1000_tidal.nc", "adcp_netcdf"),
         ("RDI_test01.000", "trdi_pd0"),
+        ("AWAC_test01_first450kB.wpr", "nortek_awac"),
     ],
 )
 def test_detection_uses_content_not_name(tmp_path, name, fmt):

@@ -5,6 +5,11 @@ Variables used: ``vel(dir, range, time)`` in m/s with ``dir`` labels
 ``pressure(time)`` (dbar), optionally ``corr(beam, range, time)``,
 ``dist_bt(beam, time)`` and ``orientmat``; attributes ``beam_angle``,
 ``cell_size``, ``orientation`` (``up``/``down``/``AHRS``), ``coord_sys``.
+The beam direction is taken from ``orientation`` when it says ``up``/``down``;
+for classic Nortek profilers (AWAC, Aquadopp) from bit 0 of the per-ensemble
+``status`` byte (the header flag can disagree with it); for AHRS instruments
+from the sign of the instrument z axis in ``orientmat``.  Pass
+``orientation=`` to override.
 The same conversion serves the instrument binaries read through
 ``mhkit.dolfyn`` (:mod:`estuarywaves.io.dolfyn_binary`).
 """
@@ -29,6 +34,11 @@ def _orientation(path: PathLike, ds: xr.Dataset, given: str | None) -> str:
     o = ds.attrs.get("orientation")
     if isinstance(o, str) and o.lower() in ("up", "down"):
         return o.lower()
+    model = str(ds.attrs.get("inst_model", "")).upper()
+    if "status" in ds.variables and model.startswith(("AWAC", "AQUADOPP")):
+        # classic Nortek instruments: bit 0 of each ensemble's status byte, 1 = down
+        bit = np.asarray(ds["status"].values).astype(np.int64) & 1
+        return "down" if bit.mean() > 0.5 else "up"
     if "orientation_down" in ds.attrs:
         return "down" if bool(ds.attrs["orientation_down"]) else "up"
     if "orientmat" in ds.variables and ds["orientmat"].ndim == 3:
