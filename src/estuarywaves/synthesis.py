@@ -26,7 +26,7 @@ Two evaluations are provided:
   strengths: ``O(N² + N_t log N_t)`` per realisation.  The points are set
   once per frequency set and grid and reused for every realisation.  The
   NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for the paper's sea
-  states this is ~1e-14 of Hs (tested against the direct sum to 1e-9 Hs).
+  states the measured error is below 1e-12 Hs (tested to 1e-9 Hs against the direct sum).
   Non-uniform times use a type-3 transform.
 """
 
