@@ -77,6 +77,7 @@ def _cmar_head(n_ens: int) -> list[str]:
     return CMAR.read_text().splitlines()[: 3 + 3 * n_ens]
 
 
+@pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
 @pytest.mark.parametrize(
     ("edit", "match"),
     [
@@ -96,6 +97,7 @@ def test_cmar_bad_input(tmp_path, edit, match):
     assert str(p) in str(exc.value)
 
 
+@pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
 def test_cmar_truncated_warns(tmp_path):
     p = tmp_path / "cut.txt"
     p.write_text("\n".join(_cmar_head(30)[:-2]) + "\n")
@@ -104,6 +106,7 @@ def test_cmar_truncated_warns(tmp_path):
     assert ds.sizes["time"] == 29
 
 
+@pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
 def test_cmar_all_nan_profiles_flagged(tmp_path):
     lines = _cmar_head(30)
     for i in range(3, len(lines)):
@@ -161,6 +164,7 @@ def test_trdi_up_looking_beam_coordinates():
     assert str(ds.time.values[0])[:19] == "2011-02-10T18:00:00"
 
 
+@pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
 @needs_mhkit
 def test_trdi_down_looking_bottom_track():
     with pytest.warns(ReadWarning, match="31 invalid pressure"):
