@@ -205,3 +205,15 @@ def test_nortek_awac_up_looking_mooring():
     assert ds["good"].values[wet].mean() > 0.99  # 20 m of profile, far below the surface
     speed = np.hypot(ds.u_east, ds.u_north).where(ds.good).mean("bin").values[wet]
     assert 0.6 < np.median(speed) < 1.0  # README: depth-mean median 0.76 m/s (whole dive)
+
+
+def test_own_layout_roundtrip(tmp_path, cmar):
+    p = tmp_path / "cmar.nc"
+    cmar.isel(time=slice(0, 50)).to_netcdf(p)
+    back = eio.read_adcp(p)
+    assert back.attrs["source_format"] == "adcp_netcdf"
+    np.testing.assert_allclose(back["z"].values, cmar["z"].values[:50])
+    np.testing.assert_array_equal(back["good"].values, cmar["good"].values[:50])
+    np.testing.assert_allclose(back["u_east"].values, cmar["u_east"].values[:50])
+    with pytest.raises(ReadError, match="bin_size"):
+        eio.read_adcp(p, bin_size=1.0)

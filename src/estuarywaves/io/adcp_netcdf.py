@@ -1,4 +1,7 @@
-"""netCDF ADCP profile files in the dolfyn layout (as written by ``dolfyn.save``).
+"""netCDF ADCP profile files: the dolfyn layout (``dolfyn.save``) or this package's own.
+
+A file written from a Dataset returned by :func:`estuarywaves.io.read_adcp`
+(``ds.to_netcdf(path)``) is read back as it is (``good`` recomputed from ``qc_flag``).
 
 Variables used: ``vel(dir, range, time)`` in m/s with ``dir`` labels
 ``E, N, U...`` (earth coordinates), ``range`` (m from the transducer, vertical),
@@ -210,4 +213,30 @@ def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
         See :mod:`estuarywaves.io.adcp_common`.
     """
     ds = open_netcdf(path)
+    if "vel" not in ds.variables and {"u_east", "u_north"} <= set(ds.variables):
+        return _from_common_layout(path, ds, geometry)
     return from_dolfyn_dataset(path, ds, fmt="adcp_netcdf", **geometry)  # type: ignore[arg-type]
+
+
+def _from_common_layout(path: PathLike, ds: xr.Dataset, geometry: dict[str, object]) -> xr.Dataset:
+    """A file written from this package's own ADCP Dataset (``ds.to_netcdf``): validate it."""
+    if geometry:
+        raise ReadError(
+            path,
+            f"the file already holds the bin geometry; keywords "
+            f"{', '.join(sorted(geometry))} are not used for this layout",
+        )
+    for name in ("u_east", "u_north", "z", "qc_flag"):
+        if name not in ds.variables:
+            raise ReadError(path, f"variable {name!r} missing from the (time, bin) ADCP layout")
+        if ds[name].dims != ("time", "bin"):
+            raise ReadError(path, f"variable {name}: dims {ds[name].dims}, expected (time, bin)")
+    out = ds.copy()
+    out["good"] = (
+        ("time", "bin"),
+        np.asarray(ds["qc_flag"].values) == 0,
+        {"long_name": "bin passes all QC checks"},
+    )
+    out.attrs["source_file"] = str(path)
+    out.attrs["source_format"] = "adcp_netcdf"
+    return out
