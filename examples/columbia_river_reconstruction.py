@@ -1,0 +1,621 @@
+"""RECONSTRUCTION of the Mouth of the Columbia River case (Zheng, Li & Ellingsen 2023, §5.5).
+
+This is *not* the measured data.  The paper used a wave spectrum and two
+drifter-ADCP current profiles measured by Zippel & Thomson (2017); neither is
+tabulated in the paper.  This script rebuilds the case from what the paper
+states and nothing else, then compares with the paper's quoted results:
+
+Spectrum
+    JONSWAP, ``γ = 3.3``, ``σ_a = 0.07``, ``σ_b = 0.09`` (the fitted γ is not
+    given), lower truncation ``0.01 ω_p`` (§4.1) and an upper truncation
+    solved so that ``ν = sqrt(1 − m₂²/(m₀m₄)) = 0.6618`` (§5.5): about
+    ``4.06 ω_p``, i.e. 0.51 Hz for the chosen peak period — close to the usual
+    0.5 Hz upper limit of a wave buoy.  (With the paper's model-current cut-off
+    2.6 ω_p no γ in [1, 3.3] gives more than ν ≈ 0.55.)  Peak period
+    ``T_p = 8 s`` (a choice: the paper states none), deep water, and
+    ``Hs = 2ε/k₀(ω_p)`` with ``ε = 0.14``: the paper uses ``ε = 0.14`` "in all
+    cases" and gives no other value for this one.  Hs ≈ 4.45 m.
+"Measured" profiles
+    48 bins from 1.35 m to 25 m depth (≈ 0.5 m spacing, as an ADCP) of smooth
+    synthetic profiles in the surface frame (surface current removed):
+
+    * ebb (following shear): ``U(z) = ΔU (1 − e^{z/h})``, with ``ΔU`` and ``h``
+      tuned so that, after the 7th-order polynomial continuation, the peak over
+      ``k`` of ``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` is 0.095 and
+      ``U_max/c_p = 0.2`` (``U_max = max |U|`` over the column, ``c_p = ω_p/k_p``
+      the surface-frame phase speed of the peak wave on that profile): the two
+      numbers the paper gives (§4.3).
+    * flood (mostly opposing shear): the mirror image of the ebb shape at half
+      its velocity difference (the paper gives no number for the flood
+      profile; flood currents at the river mouth are weaker and less sheared
+      than ebb currents), plus a weak jet at 18 m depth that reverses the
+      shear below it, so that the shear is opposing over most but not all of
+      the column.
+
+    Each is continued to the surface by a 7th-order least-squares polynomial
+    (the paper), and for appendix C also by the shifted and the zero-surface-
+    shear continuations.
+
+For each profile and the shear-free reference, on the same random components
+(common random numbers): narrow-band skewness ``6σA⁺(ω_m, ω_m)`` and rogue
+probability ``P(crest > 1.25 Hs)`` (shear-modified Tayfun), and a Monte Carlo
+ensemble of second-order records (skewness ± SE, rogue probability with a 95 %
+Wilson interval, crest exceedance).
+
+Writes into ``--output`` (default ``output/columbia_river``), atomically:
+``fig_profiles.png``, ``fig_delta.png``, ``fig_skewness.png``,
+``fig_crest_exceedance.png``, ``results.csv``, ``comparison.csv``,
+``summary.md`` and ``provenance.json``.
+
+Usage::
+
+    python examples/columbia_river_reconstruction.py [--quick] [--output DIR]
+        [--realisations R] [--continuation-realisations R] [--seed S] [--workers W]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import pathlib
+import platform
+import sys
+import time
+import warnings
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import optimize
+
+import estuarywaves
+from estuarywaves import dispersion, ensemble, extrapolation, profiles, seastate, spectra, theory
+from estuarywaves.plotting.common import atomic_write_bytes, save_figure
+from estuarywaves.profiles import Profile
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from model_currents import markdown_table  # noqa: E402
+
+LABEL = "RECONSTRUCTION (synthetic profiles and spectrum, not the measured data)"
+
+G = 9.81
+TP = 8.0
+OMEGA_P = 2.0 * np.pi / TP
+K0 = OMEGA_P**2 / G
+EPSILON = 0.14
+HS = 2.0 * EPSILON / K0
+GAMMA = 3.3
+LOWER_CUTOFF = 0.01
+NU_TARGET = 0.6618
+DELTA_PEAK_TARGET = 0.095
+UMAX_OVER_C_TARGET = 0.2
+FLOOD_SCALE = 0.5
+FLOOD_JET = 0.15
+FLOOD_JET_DEPTH = 18.0
+FLOOD_JET_WIDTH = 4.0
+BIN_TOP, BIN_BOTTOM, N_BINS = 1.35, 25.0, 48
+POLY_DEGREE = 7
+
+#: The paper's numbers (§4.3, §5.5, appendix C).
+PAPER = {
+    "nu": 0.6618,
+    "epsilon": 0.14,
+    "delta_peak_ebb": 0.095,
+    "umax_over_c": 0.2,
+    "skew_overprediction_ebb": 0.24,
+    "skew_overprediction_flood": -0.13,
+    "rogue_no_shear": 1.12e-4,
+    "rogue_ebb": 6.20e-5,
+    "rogue_flood": 1.52e-4,
+}
+
+#: Wavenumbers (units of k₀) on which the δ(k) peak is sought.
+K_SCAN = np.geomspace(0.02, 20.0, 400)
+#: Depths on which U_max is taken.
+Z_SCAN = np.linspace(-BIN_BOTTOM, 0.0, 1001)
+
+
+@dataclass(frozen=True)
+class Reconstruction:
+    """The reconstructed case: spectrum, bins and tuned profile parameters."""
+
+    omega: NDArray[np.float64]
+    density: NDArray[np.float64]
+    params: spectra.SpectralParameters
+    upper_cutoff: float
+    z_bins: NDArray[np.float64]
+    ebb_du: float
+    ebb_h: float
+    u_ebb: NDArray[np.float64]
+    u_flood: NDArray[np.float64]
+
+
+def bin_heights() -> NDArray[np.float64]:
+    """ADCP-like bin heights, m (< 0): ``N_BINS`` from 25 m to 1.35 m depth."""
+    return np.linspace(-BIN_BOTTOM, -BIN_TOP, N_BINS)
+
+
+def spectrum_nu(upper: float, gamma: float = GAMMA) -> float:
+    """Bandwidth ν of the JONSWAP spectrum truncated at ``[0.01, upper] ω_p``."""
+    w = spectra.omega_grid(OMEGA_P, 20001, (LOWER_CUTOFF, upper))
+    return spectra.spectral_parameters(w, spectra.jonswap(w, HS, OMEGA_P, gamma)).nu
+
+
+def build_spectrum(
+    nu: float = NU_TARGET,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], spectra.SpectralParameters, float]:
+    """JONSWAP ``S(ω)`` (m²·s on rad/s) of bandwidth ``nu``: ``(ω, S, params, upper cut-off)``."""
+    upper = float(optimize.brentq(lambda u: spectrum_nu(u) - nu, 3.0, 6.0, xtol=1e-6))
+    w = spectra.omega_grid(OMEGA_P, 20001, (LOWER_CUTOFF, upper))
+    s = spectra.jonswap(w, HS, OMEGA_P, GAMMA)
+    return w, s, spectra.spectral_parameters(w, s), upper
+
+
+def ebb_profile(z: NDArray[np.float64], du: float, h: float) -> NDArray[np.float64]:
+    """Ebb (following shear), surface frame: ``ΔU (1 − e^{z/h})``, m/s."""
+    return du * (1.0 - np.exp(z / h))
+
+
+def flood_profile(z: NDArray[np.float64], du: float, h: float) -> NDArray[np.float64]:
+    """Flood (mostly opposing shear), surface frame, m/s.
+
+    ``−s ΔU (1 − e^{z/h}) − j s ΔU exp(−((z + z_j)/w)²)`` with ``s = FLOOD_SCALE``,
+    ``j = FLOOD_JET``, ``z_j = FLOOD_JET_DEPTH``, ``w = FLOOD_JET_WIDTH``.
+    """
+    a = FLOOD_SCALE * du
+    jet = FLOOD_JET * a * np.exp(-(((z + FLOOD_JET_DEPTH) / FLOOD_JET_WIDTH) ** 2))
+    return -a * (1.0 - np.exp(z / h)) - jet
+
+
+def delta_peak(profile: Profile) -> float:
+    """Signed ``δ(k)`` of largest magnitude over ``K_SCAN · k₀``."""
+    d = profiles.weak_shear_delta(K_SCAN * K0, profile, G)
+    return float(d[int(np.argmax(np.abs(d)))])
+
+
+def umax_over_c(profile: Profile) -> float:
+    """``max |U(z)|`` over the column divided by ``c_p = ω_p / k(ω_p)``."""
+    kp = float(dispersion.wavenumber(np.array([OMEGA_P]), profile, G)[0])
+    return float(np.max(np.abs(profile.U(Z_SCAN))) / (OMEGA_P / kp))
+
+
+def continue_profile(z: NDArray[np.float64], u: NDArray[np.float64], method: str) -> Profile:
+    """Surface-frame continuation of the bins by ``method`` (7th-order for the polynomial)."""
+    kw: dict[str, object] = {"omega": np.array([OMEGA_P]), "g": G}
+    if method == "polynomial":
+        kw["degree"] = POLY_DEGREE
+    return extrapolation.extrapolate(z, u, method, **kw).profile
+
+
+def tune_ebb(z: NDArray[np.float64]) -> tuple[float, float]:
+    """``(ΔU, h)`` of the ebb profile giving the paper's δ peak and ``U_max/c_p``."""
+
+    def resid(x: NDArray[np.float64]) -> list[float]:
+        p = continue_profile(z, ebb_profile(z, x[0], x[1]), "polynomial")
+        return [abs(delta_peak(p)) - DELTA_PEAK_TARGET, umax_over_c(p) - UMAX_OVER_C_TARGET]
+
+    sol, info, ier, msg = optimize.fsolve(resid, [2.5, 9.0], xtol=1e-8, full_output=True)
+    if ier != 1 or np.max(np.abs(info["fvec"])) > 1e-6:
+        raise RuntimeError(f"ebb profile tuning did not converge: {msg}")
+    return float(sol[0]), float(sol[1])
+
+
+def reconstruct() -> Reconstruction:
+    """Build the spectrum and the two sampled profiles."""
+    w, s, params, upper = build_spectrum()
+    z = bin_heights()
+    du, h = tune_ebb(z)
+    return Reconstruction(
+        w, s, params, upper, z, du, h, ebb_profile(z, du, h), flood_profile(z, du, h)
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+# analysis
+
+
+def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
+    """Narrow-band and Monte Carlo statistics of every case; keyed by case name."""
+    main = seastate.SimulationSettings(
+        n_components=args.components,
+        realisations=args.realisations,
+        duration_peak_periods=args.duration,
+        seed=args.seed,
+        workers=args.workers,
+    )
+    cont = seastate.SimulationSettings(
+        n_components=args.components,
+        realisations=args.continuation_realisations,
+        duration_peak_periods=args.duration,
+        seed=args.seed,
+        workers=args.workers,
+    )
+    cases: list[tuple[str, str, str, Profile, seastate.SimulationSettings]] = [
+        ("no_shear", "none", "none", profiles.uniform(), main)
+    ]
+    for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
+        for method in extrapolation.METHODS:
+            prof = continue_profile(rec.z_bins, u, method)
+            settings = main if method == "polynomial" else cont
+            cases.append((f"{tide}_{method}", tide, method, prof, settings))
+    out = {}
+    for name, tide, method, prof, settings in cases:
+        t0 = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            res = seastate.analyse_profile(rec.omega, rec.density, prof, name, settings, g=G)
+        out[name] = dict(
+            tide=tide,
+            method=method,
+            profile=prof,
+            result=res,
+            delta_peak=delta_peak(prof) if tide != "none" else 0.0,
+            umax_over_c=umax_over_c(prof) if tide != "none" else 0.0,
+            seconds=time.perf_counter() - t0,
+        )
+        r, o = res, out[name]
+        print(
+            f"  {name:18s} δ peak {o['delta_peak']:+.4f}  U_max/c {o['umax_over_c']:.3f}"
+            f"  skewness N.B. {r.nb_skewness:.4f}  MC {r.mc_skewness:.4f} ± {r.mc_skewness_se:.4f}"
+            f"  P(>1.25Hs) N.B. {r.nb_rogue:.3g}  MC {r.mc_rogue:.3g} [{r.mc_rogue_lo:.2g}, "
+            f"{r.mc_rogue_hi:.2g}] ({r.mc_rogue_count}/{r.mc_crests} crests)  "
+            f"{o['seconds']:.0f} s",
+            flush=True,
+        )
+    return out
+
+
+def overprediction(free: float, sheared: float) -> float:
+    """Relative error of the shear-free value: ``free / sheared − 1``."""
+    return free / sheared - 1.0
+
+
+def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[object]]:
+    """Rows ``[quantity, paper, reconstruction N.B., reconstruction MC, note]``."""
+    r0 = runs["no_shear"]["result"]
+    eb = runs["ebb_polynomial"]["result"]
+    fl = runs["flood_polynomial"]["result"]
+
+    def pct(x: float) -> str:
+        return f"{100 * x:+.1f}%"
+
+    def se_over(free_sk: float, free_se: float, sk: float, se: float) -> float:
+        ratio = free_sk / sk
+        return ratio * float(np.hypot(free_se / free_sk, se / sk))
+
+    rows: list[list[object]] = [
+        ["bandwidth ν", f"{PAPER['nu']:.4f}", f"{rec.params.nu:.4f}", "", "input (tuned)"],
+        [
+            "bulk steepness ε = k_p Hs/2 (shear-free k_p)",
+            "0.14",
+            f"{0.5 * K0 * rec.params.hs:.3f}",
+            "",
+            "input",
+        ],
+        [
+            "ebb δ(k) peak",
+            f"{PAPER['delta_peak_ebb']:.3f}",
+            f"{abs(runs['ebb_polynomial']['delta_peak']):.4f}",
+            "",
+            "input (tuned)",
+        ],
+        [
+            "U_max/c_p (ebb, flood)",
+            "up to 0.2",
+            f"{runs['ebb_polynomial']['umax_over_c']:.3f}, "
+            f"{runs['flood_polynomial']['umax_over_c']:.3f}",
+            "",
+            "input (ebb tuned; flood half the ebb velocity difference)",
+        ],
+    ]
+    for tide, r, key in ((
+        "ebb", eb, "skew_overprediction_ebb"), ("flood", fl, "skew_overprediction_flood")
+    ):
+        mc = overprediction(r0.mc_skewness, r.mc_skewness)
+        se = se_over(r0.mc_skewness, r0.mc_skewness_se, r.mc_skewness, r.mc_skewness_se)
+        rows.append(
+            [
+                f"shear-free skewness vs {tide} (λ₀/λ − 1)",
+                pct(PAPER[key]),
+                pct(overprediction(r0.nb_skewness, r.nb_skewness)),
+                f"{pct(mc)} ± {100 * se:.1f}% (1 SE, upper bound)",
+                "",
+            ]
+        )
+    for label, r, key in (
+        ("no shear", r0, "rogue_no_shear"),
+        ("ebb", eb, "rogue_ebb"),
+        ("flood", fl, "rogue_flood"),
+    ):
+        rows.append(
+            [
+                f"P(crest > 1.25 Hs), {label}",
+                f"{PAPER[key]:.3g}",
+                f"{r.nb_rogue:.3g}",
+                f"{r.mc_rogue:.3g} [{r.mc_rogue_lo:.3g}, {r.mc_rogue_hi:.3g}]",
+                f"{r.mc_rogue_count} of {r.mc_crests} crests",
+            ]
+        )
+    for label, r, key in (("ebb", eb, "rogue_ebb"), ("flood", fl, "rogue_flood")):
+        paper = PAPER[key] / PAPER["rogue_no_shear"] - 1
+        mc = r.mc_rogue / r0.mc_rogue - 1 if r0.mc_rogue > 0 else float("nan")
+        rows.append(
+            [
+                f"rogue probability change, {label} vs no shear",
+                pct(paper),
+                pct(r.nb_rogue / r0.nb_rogue - 1),
+                pct(mc),
+                "",
+            ]
+        )
+    for tide in ("ebb", "flood"):
+        sk = {m: runs[f"{tide}_{m}"]["result"] for m in extrapolation.METHODS}
+        nb = [sk[m].nb_skewness for m in extrapolation.METHODS]
+        mc = [sk[m].mc_skewness for m in extrapolation.METHODS]
+        effect = abs(sk["polynomial"].mc_skewness - r0.mc_skewness)
+        spread = max(mc) - min(mc)
+        rows.append(
+            [
+                f"{tide}: skewness, polynomial / shifted / zero shear",
+                "hardly discernible differences",
+                " / ".join(f"{x:.4f}" for x in nb),
+                " / ".join(f"{x:.4f}" for x in mc),
+                f"MC spread {spread:.4f} = {100 * spread / effect:.0f}% of the shear effect "
+                f"{effect:.4f}",
+            ]
+        )
+    return rows
+
+
+# ---------------------------------------------------------------------------------------------
+# outputs
+
+
+def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> None:
+    """The four PNG figures."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    colours = {"ebb": "tab:red", "flood": "tab:blue", "none": "k"}
+    styles = {"polynomial": "-", "shifted": "--", "zero_shear": ":"}
+    tag = "Columbia River RECONSTRUCTION (synthetic, not measured)"
+
+    # profiles and continuations
+    fig, ax = plt.subplots(figsize=(6, 5.5))
+    zz = np.linspace(-BIN_BOTTOM - 2, 0, 600)
+    for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
+        poly = runs[f"{tide}_polynomial"]
+        base = extrapolation.polynomial(rec.z_bins, u, degree=POLY_DEGREE, omega=[OMEGA_P], g=G)
+        ax.plot(u - base.surface_current, rec.z_bins, "o", ms=3, color=colours[tide],
+                mfc="none", label=f"{tide}: 'ADCP' bins (surface frame)")
+        for m in extrapolation.METHODS:
+            p = runs[f"{tide}_{m}"]["profile"]
+            # each continuation is in its own surface frame; draw it against the bins' frame
+            shift = float(p.U(np.array(rec.z_bins[-1]))) - float(u[-1] - base.surface_current)
+            ax.plot(p.U(zz) - shift, zz, styles[m], color=colours[tide], lw=1,
+                    label=f"{tide}: {m.replace('_', ' ')}")
+        del poly
+    ax.axhline(-BIN_TOP, color="gray", lw=0.5)
+    ax.set_xlabel("U(z) − U_poly(0)  [m/s]  (along the waves)")
+    ax.set_ylabel("z [m]")
+    ax.set_title(f"{tag}\nprofiles and continuations above 1.35 m", fontsize=9)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_profiles.png")
+    plt.close(fig)
+
+    # delta(k)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    for tide in ("ebb", "flood"):
+        for m in extrapolation.METHODS:
+            p = runs[f"{tide}_{m}"]["profile"]
+            d = profiles.weak_shear_delta(K_SCAN * K0, p, G)
+            ax.semilogx(K_SCAN, np.abs(d), styles[m], color=colours[tide], lw=1,
+                        label=f"{tide}: {m.replace('_', ' ')}")
+    ax.axhline(DELTA_PEAK_TARGET, color="gray", ls="-.", lw=0.8, label="paper: ebb peak ≈ 0.095")
+    ax.set_xlabel("k / k₀(ω_p)")
+    ax.set_ylabel("|δ(k)|")
+    ax.set_title(f"{tag}\nwave-weighted shear δ(k)", fontsize=9)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_delta.png")
+    plt.close(fig)
+
+    # skewness
+    fig, ax = plt.subplots(figsize=(7, 4.2))
+    names = list(runs)
+    x = np.arange(len(names))
+    mc = np.array([runs[n]["result"].mc_skewness for n in names])
+    se = np.array([runs[n]["result"].mc_skewness_se for n in names])
+    nb = np.array([runs[n]["result"].nb_skewness for n in names])
+    ax.errorbar(x, mc, 2 * se, fmt="o", capsize=3, label="Monte Carlo (±2 SE)")
+    ax.plot(x, nb, "k_", ms=14, label="narrow band 6σA⁺(ω_m, ω_m)")
+    r0 = runs["no_shear"]["result"].mc_skewness
+    for tide, key in (("ebb", "skew_overprediction_ebb"), ("flood", "skew_overprediction_flood")):
+        i = names.index(f"{tide}_polynomial")
+        ax.plot(i, r0 / (1 + PAPER[key]), "s", mfc="none", color=colours[tide], ms=9,
+                label=f"paper's {tide} ratio applied to this no-shear MC")
+    ax.set_xticks(x, [n.replace("_", "\n") for n in names], fontsize=7)
+    ax.set_ylabel("skewness λ₃")
+    ax.set_title(f"{tag}\nskewness with and without shear", fontsize=9)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_skewness.png")
+    plt.close(fig)
+
+    # crest exceedance
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    xs = np.linspace(0, 1.6, 161)
+    sigma = rec.params.sigma
+    ax.semilogy(xs, theory.rayleigh_crest_exceedance(xs), color="gray", lw=0.8, label="Rayleigh")
+    for name, tide in (("no_shear", "none"), ("ebb_polynomial", "ebb"),
+                       ("flood_polynomial", "flood")):
+        r = runs[name]["result"]
+        ex = np.asarray(r.crest_exceedance)
+        ax.semilogy(r.crest_levels, np.where(ex > 0, ex, np.nan), "o", ms=3,
+                    color=colours[tide], label=f"MC, {name.replace('_', ' ')}")
+        ax.semilogy(xs, theory.crest_exceedance(xs, r.a_plus_mm * sigma), "--",
+                    color=colours[tide], lw=1, label=f"narrow band, {name.replace('_', ' ')}")
+    for key, tide in (("rogue_no_shear", "none"), ("rogue_ebb", "ebb"), ("rogue_flood", "flood")):
+        ax.plot(1.25, PAPER[key], "*", color=colours[tide], ms=9)
+    ax.plot([], [], "k*", label="paper's P(>1.25 Hs)")
+    ax.axvline(1.25, color="gray", ls=":")
+    ax.set_xlim(0, 1.6)
+    ax.set_ylim(1e-6, 1)
+    ax.set_xlabel("ζ_c / Hs")
+    ax.set_ylabel("P(crest > ζ_c)")
+    ax.set_title(f"{tag}\ncrest exceedance", fontsize=9)
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    save_figure(fig, out / "fig_crest_exceedance.png")
+    plt.close(fig)
+
+
+RESULT_COLUMNS = [
+    "profile", "tide", "method", "delta_peak", "umax_over_c", "kp_shift", "a_plus_mm",
+    "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo",
+    "mc_rogue_hi", "mc_rogue_count", "mc_crests", "mc_realisations", "critical_pairs",
+    "critical_energy", "seconds",
+]
+
+
+def result_rows(runs: dict[str, dict]) -> list[list[object]]:
+    """One row per case with :data:`RESULT_COLUMNS`."""
+    rows = []
+    for name, r in runs.items():
+        row = r["result"].as_row()
+        row.update(tide=r["tide"], method=r["method"], delta_peak=r["delta_peak"],
+                   umax_over_c=r["umax_over_c"], seconds=round(r["seconds"], 1), profile=name)
+        rows.append([row[c] for c in RESULT_COLUMNS])
+    return rows
+
+
+def csv_text(header: list[str], rows: list[list[object]]) -> str:
+    """Comma-separated text; cells with commas are quoted."""
+    import csv
+    import io
+
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for r in rows:
+        w.writerow([f"{x:.6g}" if isinstance(x, float) else x for x in r])
+    return buf.getvalue()
+
+
+def write_text(path: pathlib.Path, text: str) -> None:
+    """Atomic UTF-8 text write."""
+    atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(
+        description="Reconstruction (not the measured data) of the paper's Columbia River case"
+    )
+    ap.add_argument("--quick", action="store_true",
+                    help="a ~1 min run: 64 components, 60 + 20 realisations of 300 T_p")
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"))
+    ap.add_argument("--realisations", type=int, default=None,
+                    help="records per main case (no shear, ebb, flood); default 1500")
+    ap.add_argument("--continuation-realisations", type=int, default=None,
+                    help="records per appendix-C case (shifted, zero shear); default 200")
+    ap.add_argument("--components", type=int, default=None, help="default 128")
+    ap.add_argument("--duration", type=float, default=None,
+                    help="record length in peak periods; default 897 (the paper's t ≤ 5638)")
+    ap.add_argument("--seed", type=int, default=2017)
+    ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    args = ap.parse_args(argv)
+    if args.realisations is None:
+        args.realisations = 60 if args.quick else 1500
+    if args.continuation_realisations is None:
+        args.continuation_realisations = 20 if args.quick else 200
+    if args.components is None:
+        args.components = 64 if args.quick else 128
+    if args.duration is None:
+        args.duration = 300.0 if args.quick else 897.0
+    if args.workers is None:
+        args.workers = ensemble.default_workers()
+    return args
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the reconstruction; returns the exit code."""
+    args = parse_args(argv)
+    t0 = time.perf_counter()
+    print(f"Columbia River case — {LABEL}")
+    rec = reconstruct()
+    p = rec.params
+    print(
+        f"spectrum: JONSWAP γ={GAMMA}, T_p={TP:g} s, Hs={p.hs:.3f} m (ε={EPSILON}), truncated "
+        f"{LOWER_CUTOFF}-{rec.upper_cutoff:.4f} ω_p, ν={p.nu:.4f}, ν_L={p.nu_l:.4f}, "
+        f"ω_m/ω_p={p.omega_m / OMEGA_P:.4f}"
+    )
+    print(
+        f"bins: {N_BINS} from {BIN_TOP} to {BIN_BOTTOM} m depth; ebb U = ΔU(1 − e^(z/h)) with "
+        f"ΔU={rec.ebb_du:.3f} m/s, h={rec.ebb_h:.2f} m; flood = −{FLOOD_SCALE}× mirror + jet"
+    )
+    print(
+        f"{args.realisations} realisations (main), {args.continuation_realisations} "
+        f"(continuations) × {args.components} components × {args.duration:g} T_p, seed "
+        f"{args.seed}, {args.workers} worker(s)"
+    )
+    runs = analyse(rec, args)
+    out = args.output
+    figures(runs, rec, out)
+    rows = result_rows(runs)
+    write_text(out / "results.csv", csv_text(RESULT_COLUMNS, rows))
+    comp = comparison_rows(runs, rec)
+    comp_header = ["quantity", "paper", "reconstruction, narrow band", "reconstruction, MC",
+                   "note"]
+    write_text(out / "comparison.csv", csv_text(comp_header, comp))
+    md = [
+        f"# Columbia River case — {LABEL}",
+        "",
+        f"JONSWAP γ = {GAMMA}, T_p = {TP:g} s, Hs = {p.hs:.3f} m, ν = {p.nu:.4f}; "
+        f"{args.realisations} realisations per main case, seed {args.seed}.",
+        "",
+        "## Comparison with the paper",
+        "",
+        markdown_table(comp_header, comp),
+        "",
+        "## All cases",
+        "",
+        markdown_table(RESULT_COLUMNS, rows),
+        "",
+    ]
+    write_text(out / "summary.md", "\n".join(md))
+    prov = dict(
+        label=LABEL,
+        package="estuarywaves",
+        version=estuarywaves.__version__,
+        python=platform.python_version(),
+        numpy=np.__version__,
+        command=" ".join([pathlib.Path(sys.argv[0]).name, *(argv or sys.argv[1:])]),
+        seed=args.seed,
+        parameters=dict(
+            g=G, peak_period_s=TP, omega_p=OMEGA_P, hs_m=p.hs, epsilon=EPSILON, gamma=GAMMA,
+            truncation_omega_p=[LOWER_CUTOFF, rec.upper_cutoff], nu=p.nu, nu_l=p.nu_l,
+            bins_m=[float(x) for x in rec.z_bins], ebb_delta_u=rec.ebb_du, ebb_h=rec.ebb_h,
+            flood_scale=FLOOD_SCALE, flood_jet=FLOOD_JET, flood_jet_depth=FLOOD_JET_DEPTH,
+            flood_jet_width=FLOOD_JET_WIDTH, polynomial_degree=POLY_DEGREE,
+            u_ebb=[float(x) for x in rec.u_ebb], u_flood=[float(x) for x in rec.u_flood],
+            realisations=args.realisations,
+            continuation_realisations=args.continuation_realisations,
+            components=args.components, duration_peak_periods=args.duration,
+            workers=args.workers, quick=args.quick,
+        ),
+        paper=PAPER,
+        elapsed_s=time.perf_counter() - t0,
+    )
+    write_text(out / "provenance.json", json.dumps(prov, indent=2))
+    print(f"\nComparison with the paper ({LABEL})")
+    for q, pa, nb, mc, note in comp:
+        print(f"  {q:50s} paper {pa:>12s} | N.B. {nb:>14s} | MC {mc:>24s}  {note}")
+    print(f"\nwrote figures, tables and provenance to {out}/ in {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
