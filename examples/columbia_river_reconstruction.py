@@ -318,7 +318,7 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
                 f"shear-free skewness vs {tide} (λ₀/λ − 1)",
                 pct(PAPER[key]),
                 pct(overprediction(r0.nb_skewness, r.nb_skewness)),
-                f"{pct(mc)} ± {100 * se:.1f}% (1 SE, upper bound)",
+                f"{pct(mc)} ± {100 * se:.1f}% (1 SE)",
                 "",
             ]
         )
@@ -386,17 +386,13 @@ def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> No
     fig, ax = plt.subplots(figsize=(6, 5.5))
     zz = np.linspace(-BIN_BOTTOM - 2, 0, 600)
     for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
-        poly = runs[f"{tide}_polynomial"]
         base = extrapolation.polynomial(rec.z_bins, u, degree=POLY_DEGREE, omega=[OMEGA_P], g=G)
         ax.plot(u - base.surface_current, rec.z_bins, "o", ms=3, color=colours[tide],
-                mfc="none", label=f"{tide}: 'ADCP' bins (surface frame)")
+                mfc="none", label=f"{tide}: 'ADCP' bins (polynomial's surface frame)")
         for m in extrapolation.METHODS:
             p = runs[f"{tide}_{m}"]["profile"]
-            # each continuation is in its own surface frame; draw it against the bins' frame
-            shift = float(p.U(np.array(rec.z_bins[-1]))) - float(u[-1] - base.surface_current)
-            ax.plot(p.U(zz) - shift, zz, styles[m], color=colours[tide], lw=1,
-                    label=f"{tide}: {m.replace('_', ' ')}")
-        del poly
+            ax.plot(p.U(zz), zz, styles[m], color=colours[tide], lw=1,
+                    label=f"{tide}: {m.replace('_', ' ')} (U(0) = 0)")
     ax.axhline(-BIN_TOP, color="gray", lw=0.5)
     ax.set_xlabel("U(z) − U_poly(0)  [m/s]  (along the waves)")
     ax.set_ylabel("z [m]")
@@ -430,7 +426,9 @@ def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> No
     mc = np.array([runs[n]["result"].mc_skewness for n in names])
     se = np.array([runs[n]["result"].mc_skewness_se for n in names])
     nb = np.array([runs[n]["result"].nb_skewness for n in names])
-    ax.errorbar(x, mc, 2 * se, fmt="o", capsize=3, label="Monte Carlo (±2 SE)")
+    for i, n in enumerate(names):
+        ax.errorbar(x[i], mc[i], 2 * se[i], fmt="o", capsize=3, color=colours[runs[n]["tide"]],
+                    label="Monte Carlo (±2 SE)" if i == 0 else None)
     ax.plot(x, nb, "k_", ms=14, label="narrow band 6σA⁺(ω_m, ω_m)")
     r0 = runs["no_shear"]["result"].mc_skewness
     for tide, key in (("ebb", "skew_overprediction_ebb"), ("flood", "skew_overprediction_flood")):
@@ -518,9 +516,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                     help="a ~1 min run: 64 components, 60 + 20 realisations of 300 T_p")
     ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"))
     ap.add_argument("--realisations", type=int, default=None,
-                    help="records per main case (no shear, ebb, flood); default 1500")
+                    help="records per main case (no shear, ebb, flood); default 10000")
     ap.add_argument("--continuation-realisations", type=int, default=None,
-                    help="records per appendix-C case (shifted, zero shear); default 200")
+                    help="records per appendix-C case (shifted, zero shear); default 2000")
     ap.add_argument("--components", type=int, default=None, help="default 128")
     ap.add_argument("--duration", type=float, default=None,
                     help="record length in peak periods; default 897 (the paper's t ≤ 5638)")
@@ -528,9 +526,9 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     args = ap.parse_args(argv)
     if args.realisations is None:
-        args.realisations = 60 if args.quick else 1500
+        args.realisations = 60 if args.quick else 10000
     if args.continuation_realisations is None:
-        args.continuation_realisations = 20 if args.quick else 200
+        args.continuation_realisations = 20 if args.quick else 2000
     if args.components is None:
         args.components = 64 if args.quick else 128
     if args.duration is None:
