@@ -176,7 +176,10 @@ def main(argv: list[str] | None = None) -> dict[str, object]:
     # %% [markdown]
     # ## 8. Dispersion: how much does the shear change the peak wavelength?
     # `wavenumber` solves the Rayleigh equation for k(ω) on the profile; the
-    # weak-shear estimate is `k ≈ k₀(1 + 2δ)`.
+    # weak-shear estimate is `k ≈ k₀(1 + 2δ)`.  The estimate is first order in
+    # the shear and blind to curvature; where the two disagree (here for the
+    # zero-shear continuations, whose shear changes sharply just above the top
+    # bin), the Rayleigh-equation value is the one the engine uses.
 
     # %%
     k0 = omega_p**2 / G

@@ -322,6 +322,17 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
                 "",
             ]
         )
+    rows.append(
+        [
+            "skewness change with shear, ebb / flood (λ/λ₀ − 1)",
+            "−24% / +13% (the same words read as a change relative to the shear-free value)",
+            f"{pct(eb.nb_skewness / r0.nb_skewness - 1)} / "
+            f"{pct(fl.nb_skewness / r0.nb_skewness - 1)}",
+            f"{pct(eb.mc_skewness / r0.mc_skewness - 1)} / "
+            f"{pct(fl.mc_skewness / r0.mc_skewness - 1)}",
+            "",
+        ]
+    )
     for label, r, key in (
         ("no shear", r0, "rogue_no_shear"),
         ("ebb", eb, "rogue_ebb"),
