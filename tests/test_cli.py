@@ -95,7 +95,7 @@ def test_demo_skips_measured_rows_without_data(
 ) -> None:
     status = cli.main(
         [
-            "demo",
+            "diagnose",
             "--output",
             str(tmp_path / "o"),
             "--sample-data",
@@ -114,14 +114,16 @@ def test_help_lists_subcommands_and_options(capsys: pytest.CaptureFixture[str]) 
     with pytest.raises(SystemExit) as info:
         cli.main(["--help"])
     assert info.value.code == 0
-    assert "demo" in capsys.readouterr().out
+    listing = capsys.readouterr().out
+    for name in ("demo", "analyze", "read", "fit", "kernels", "simulate", "diagnose"):
+        assert name in listing
     with pytest.raises(SystemExit):
-        cli.main(["demo", "--help"])
+        cli.main(["diagnose", "--help"])
     text = capsys.readouterr().out
     for opt in ("--output", "--sample-data", "--peak-period", "--extrapolation"):
         assert opt in text
     assert cli.main([]) == 2
-    assert set(cli.SUBCOMMANDS) >= {"demo"}
+    assert set(cli.SUBCOMMANDS) >= {"demo", "analyze", "diagnose"}
 
 
 def test_atomic_write_replaces_whole_file(tmp_path: Path) -> None:

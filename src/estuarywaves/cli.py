@@ -5,7 +5,10 @@ builder ``build(parser) -> run``: the builder adds the subcommand's options to
 its own :class:`argparse.ArgumentParser` and returns the function
 ``run(args) -> int`` that executes it.  ``main(argv)`` dispatches.
 
-``estuarywaves demo``
+``estuarywaves demo``, ``analyze``, ``read``, ``fit``, ``kernels``, ``simulate``
+    See :mod:`estuarywaves.commands`.
+
+``estuarywaves diagnose``
     Linear dispersion and weak-shear diagnostics for the model profiles of the
     paper (exponential ``α = 2.5`` with ``β ∈ {−0.3, 0, 0.3}``, linear
     ``S = ±0.4``; nondimensional, ``g = 1``, ``ω_p = 1``) and, when the sample
@@ -31,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from . import __version__
+from . import __version__, commands
 from .diagnostics import (
     DELTA_BAND,
     SCAN_BAND,
@@ -260,7 +263,7 @@ def run_demo(
         fig = plot_profiles_and_dispersion(cases, diags)
         written.append(save_figure(fig, out / "dispersion.png"))
     prov = {
-        "command": "estuarywaves demo",
+        "command": "estuarywaves diagnose",
         "package_version": __version__,
         "numpy_version": np.__version__,
         "created_utc": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
@@ -304,7 +307,16 @@ def _run_demo(args: argparse.Namespace) -> int:
 
 #: Subcommand name → builder; add entries here to add subcommands.
 SUBCOMMANDS: dict[str, tuple[str, Builder]] = {
-    "demo": ("dispersion and weak-shear diagnostics on the sample profiles", _build_demo),
+    "demo": ("the sample campaign: ebb/flood risk tables, figures and provenance",
+             commands.build_demo),
+    "analyze": ("a field campaign described by a TOML config file", commands.build_analyze),
+    "read": ("read a spectra or ADCP file and print a summary", commands.build_read),
+    "fit": ("JONSWAP fits of every spectrum of a file", commands.build_fit),
+    "kernels": ("second-order kernels of a JONSWAP sea on a current profile",
+                commands.build_kernels),
+    "simulate": ("a Monte Carlo ensemble with and without shear", commands.build_simulate),
+    "diagnose": ("dispersion and weak-shear diagnostics on model and sample profiles",
+                 _build_demo),
 }
 
 

@@ -10,6 +10,8 @@ Example (every key but the two file lists has a default)::
     [spectra]
     files = ["waves.nc"]             # any format estuarywaves.io.read_spectra knows
     time_offset = "0s"               # added to the spectra's times (clock corrections)
+    start = "2020-02-12"             # optional window on the (offset) spectra times
+    end = "2020-02-14"
     band_hz = [0.04, 0.45]           # frequency band used, Hz
 
     [adcp]
@@ -32,7 +34,7 @@ Example (every key but the two file lists has a default)::
     n_components = 128
     realisations = 100
     duration_peak_periods = 897
-    steps_per_peak_period = 62.8
+    steps_per_peak_period = 40       # optional; default: 8 samples per period of 2 ω_max
     max_ensembles = 12               # sea states given a Monte Carlo ensemble
 
     [run]
@@ -67,6 +69,8 @@ class CampaignConfig:
     spectra_files: tuple[Path, ...]
     adcp_files: tuple[Path, ...]
     time_offset: pd.Timedelta = pd.Timedelta(0)
+    start: pd.Timestamp | None = None
+    end: pd.Timestamp | None = None
     band_hz: tuple[float, float] = (0.04, 0.45)
     geometry: dict = field(default_factory=dict)
     flood_direction: float | None = None
@@ -80,7 +84,7 @@ class CampaignConfig:
     n_components: int = 128
     realisations: int = 100
     duration_peak_periods: float = 897.0
-    steps_per_peak_period: float = 62.8
+    steps_per_peak_period: float | None = None
     max_ensembles: int = 12
     workers: int = 1
     scheduler: str = ""
@@ -94,7 +98,7 @@ class CampaignConfig:
                 value = str(value)
             elif isinstance(value, tuple) and value and isinstance(value[0], Path):
                 value = [str(v) for v in value]
-            elif isinstance(value, pd.Timedelta):
+            elif isinstance(value, pd.Timedelta | pd.Timestamp):
                 value = str(value)
             elif isinstance(value, tuple):
                 value = list(value)
@@ -104,7 +108,7 @@ class CampaignConfig:
 
 _SECTIONS = {
     "campaign": {"name", "output", "seed"},
-    "spectra": {"files", "time_offset", "band_hz"},
+    "spectra": {"files", "time_offset", "band_hz", "start", "end"},
     "adcp": {"files", "geometry", "flood_direction", "slack_speed"},
     "pairing": {"tolerance", "wave_direction"},
     "profiles": {"methods", "primary", "polynomial_degree"},
@@ -127,6 +131,16 @@ def _timedelta(value, where: str) -> pd.Timedelta:
         return pd.Timedelta(str(value))
     except ValueError as exc:
         raise ConfigError(f"{where}: expected a duration such as '30min', got {value!r}") from exc
+
+
+def _timestamp(value, where: str) -> pd.Timestamp | None:
+    if value is None:
+        return None
+    try:
+        return pd.Timestamp(str(value))
+    except ValueError as exc:
+        raise ConfigError(f"{where}: expected a date/time such as '2020-02-12T06:00', "
+                          f"got {value!r}") from exc
 
 
 def _number(section: dict, key: str, where: str, default, kind=float, low=None):
@@ -233,6 +247,8 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
         adcp_files=_files(adcp, "adcp", base),
         time_offset=_timedelta(spec.get("time_offset", "0s"), f"{where}[spectra] time_offset"),
         band_hz=band,
+        start=_timestamp(spec.get("start"), f"{where}[spectra] start"),
+        end=_timestamp(spec.get("end"), f"{where}[spectra] end"),
         geometry=dict(geometry),
         flood_direction=_number(adcp, "flood_direction", "[adcp]", None),
         slack_speed=_number(adcp, "slack_speed", "[adcp]", 0.05, float, 0.0),
@@ -246,7 +262,7 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
         realisations=_number(sim, "realisations", "[simulation]", 100, int, 0),
         duration_peak_periods=_number(sim, "duration_peak_periods", "[simulation]", 897.0,
                                       float, 10.0),
-        steps_per_peak_period=_number(sim, "steps_per_peak_period", "[simulation]", 62.8,
+        steps_per_peak_period=_number(sim, "steps_per_peak_period", "[simulation]", None,
                                       float, 8.0),
         max_ensembles=_number(sim, "max_ensembles", "[simulation]", 12, int, 0),
         workers=_number(run, "workers", "[run]", 1, int, 1),

@@ -20,24 +20,33 @@ __all__ = ["map_tasks", "Progress"]
 
 
 class Progress:
-    """A one-line progress bar on stderr (silent when ``enabled`` is False)."""
+    """Progress on stderr: a redrawn bar on a terminal, a line per 10 % otherwise."""
 
     def __init__(self, total: int, label: str, enabled: bool = True) -> None:
         self.total = max(int(total), 0)
         self.label = label
         self.done = 0
         self.enabled = enabled and self.total > 0
+        self.tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
+        self._last_decile = -1
         self._draw()
 
     def _draw(self) -> None:
         if not self.enabled:
             return
-        width = 30
-        frac = self.done / self.total if self.total else 1.0
-        bar = "#" * int(round(width * frac))
-        sys.stderr.write(f"\r{self.label}: [{bar:<{width}}] {self.done}/{self.total}")
-        if self.done >= self.total:
-            sys.stderr.write("\n")
+        frac = self.done / self.total
+        if self.tty:
+            width = 30
+            bar = "#" * int(round(width * frac))
+            sys.stderr.write(f"\r{self.label}: [{bar:<{width}}] {self.done}/{self.total}")
+            if self.done >= self.total:
+                sys.stderr.write("\n")
+        else:
+            decile = int(10 * frac)
+            if decile == self._last_decile:
+                return
+            self._last_decile = decile
+            sys.stderr.write(f"{self.label}: {self.done}/{self.total}\n")
         sys.stderr.flush()
 
     def update(self, n: int = 1) -> None:

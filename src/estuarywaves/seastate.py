@@ -63,8 +63,9 @@ class SimulationSettings:
         Records per profile; 0 skips the Monte Carlo ensemble.
     duration_peak_periods : float
         Record length in peak periods (the paper: 5638/(2π) ≈ 897).
-    steps_per_peak_period : float
-        Time step ``T_p / steps``; must resolve the sum frequencies.
+    steps_per_peak_period : float or None
+        Time step ``T_p / steps``.  None (default): 8 samples per period of the
+        highest sum frequency ``2 ω_max`` of the components.
     seed : int
         Ensemble seed (shared by all profiles of the sea state).
     workers : int
@@ -76,7 +77,7 @@ class SimulationSettings:
     n_components: int = 128
     realisations: int = 100
     duration_peak_periods: float = 897.0
-    steps_per_peak_period: float = 62.8
+    steps_per_peak_period: float | None = None
     seed: int = 0
     workers: int = 1
     largest_n: tuple[int, ...] = (10, 100, 1000)
@@ -88,7 +89,7 @@ class SimulationSettings:
             raise ValueError(f"realisations must be >= 0, got {self.realisations}")
         if not self.duration_peak_periods > 0:
             raise ValueError("duration_peak_periods must be > 0")
-        if not self.steps_per_peak_period > 0:
+        if self.steps_per_peak_period is not None and not self.steps_per_peak_period > 0:
             raise ValueError("steps_per_peak_period must be > 0")
 
 
@@ -121,6 +122,7 @@ class ProfileResult:
     crest_exceedance: list[float] = field(default_factory=list)
     largest_n: list[int] = field(default_factory=list)
     largest_crest: list[float] = field(default_factory=list)
+    error: str = ""
 
     def as_row(self) -> dict[str, object]:
         """Scalar fields only (for tables)."""
@@ -265,7 +267,10 @@ def analyse_profile(
         out.critical_energy = share["difference"] + share["sum"]
     tp = 2.0 * np.pi / params.omega_peak
     duration = settings.duration_peak_periods * tp
-    dt = tp / settings.steps_per_peak_period
+    if settings.steps_per_peak_period is None:
+        dt = 2.0 * np.pi / (2.0 * float(sea.omega.max())) / 8.0
+    else:
+        dt = tp / settings.steps_per_peak_period
     opts = StatisticsOptions(largest_n=settings.largest_n)
     res = run_ensemble(
         sea, settings.realisations, duration, dt, settings.seed,
@@ -287,8 +292,20 @@ def analyse_sea_state(
     """:func:`analyse_profile` for the shear-free reference and every profile.
 
     The shear-free reference (``U = 0``) is always first and named ``"no_shear"``.
+    A profile on which the analysis is impossible (no wave mode along +x, a
+    critical layer of the linear waves) gives a result whose numbers are NaN
+    and whose ``error`` says why; it is not left out.
     """
     results = [analyse_profile(omega, density, uniform(), "no_shear", settings, band, g)]
     for name, prof in profiles.items():
-        results.append(analyse_profile(omega, density, prof, name, settings, band, g))
+        try:
+            results.append(analyse_profile(omega, density, prof, name, settings, band, g))
+        except ValueError as exc:
+            results.append(
+                ProfileResult(
+                    profile=name, kp_shift=np.nan, delta_max=np.nan,
+                    surface_shear=float(prof.dU(np.array(0.0))), a_plus_mm=np.nan,
+                    nb_skewness=np.nan, nb_rogue=np.nan, error=str(exc),
+                )
+            )
     return results

@@ -185,6 +185,12 @@ def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
     coarse[-1] = 0.0
     extra = dispersion.sample_nodes(profile, 2)
     coarse = np.unique(np.concatenate([coarse, extra[extra > z_b]]))
+    # drop nodes closer than round-off to their neighbour (bisection must stay strict)
+    keep = np.concatenate([[True], np.diff(coarse) > 1e-9 * abs(z_b)])
+    keep[-1] = True
+    coarse = coarse[keep]
+    if coarse.size > 1 and coarse[-2] >= coarse[-1]:
+        coarse = np.delete(coarse, -2)
     fine = np.empty(2 * coarse.size - 1)
     fine[::2] = coarse
     fine[1::2] = 0.5 * (coarse[1:] + coarse[:-1])

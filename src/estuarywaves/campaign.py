@@ -1,0 +1,491 @@
+"""A field campaign: every paired spectrum and profile, with and without shear.
+
+Steps (each a plain function; :func:`run_campaign` chains them):
+
+1. :func:`load_inputs` reads the spectra and ADCP files, classifies every
+   ADCP ensemble as ebb / flood / slack (:func:`estuarywaves.tidal.tidal_phase`)
+   and pairs every spectrum with the nearest ensemble in time
+   (:func:`estuarywaves.pairing.pair`).  A campaign whose records overlap
+   nowhere in time is an error, raised before any computation.
+2. :func:`build_sea_states` makes one :class:`SeaStateInput` per pair: the
+   spectrum in the chosen band, its JONSWAP fit, the mean wave direction, and
+   the ADCP profile projected on the wave propagation direction.  Pairs that
+   cannot be used (no good bin, no energy in the band) are listed with the
+   reason, never dropped silently.
+3. :func:`screen` runs the narrow-band theory for every sea state and every
+   surface continuation (fast), and :func:`select_for_ensembles` picks the sea
+   states where the shear changes the narrow-band skewness most, phase by
+   phase, for the Monte Carlo ensembles.
+4. :func:`simulate_selected` runs the ensembles (every profile of a sea state
+   on the same random components), in this process or on dask.
+5. :func:`summarise` builds the tables: per sea state, per tidal phase (the
+   risk table, against the shear-free prediction, with confidence intervals),
+   and the comparison of the continuations.
+
+Seeds: sea state ``i`` uses ``SeedSequence(seed, spawn_key=(i,))``, so its
+numbers do not depend on which other sea states are run, on the number of
+workers, or on the order of execution.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass, field
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+from numpy.typing import NDArray
+
+from . import extrapolation, fitting, pairing, seastate, spectra, tidal
+from .config import CampaignConfig, ConfigError
+from .scaleout import map_tasks
+
+__all__ = [
+    "CampaignInputs",
+    "SeaStateInput",
+    "CampaignResult",
+    "load_inputs",
+    "build_sea_states",
+    "sea_state_seed",
+    "screen",
+    "select_for_ensembles",
+    "simulate_selected",
+    "summarise",
+    "run_campaign",
+]
+
+G = 9.81
+
+
+@dataclass
+class CampaignInputs:
+    """Everything read from the campaign's files."""
+
+    spectra: xr.Dataset
+    adcp: list[xr.Dataset]
+    phases: list[xr.Dataset]
+    pairs: list[xr.Dataset]
+    notes: list[str] = field(default_factory=list)
+
+
+@dataclass
+class SeaStateInput:
+    """One paired spectrum and profile.
+
+    Attributes
+    ----------
+    index : int
+        Position of the spectrum in the campaign's spectra.
+    time : numpy.datetime64
+        Spectrum time (after the configured offset).
+    phase : str
+        ``ebb``, ``flood``, ``slack`` or ``unknown`` of the paired ensemble.
+    omega, density : ndarray
+        ``S(ω)`` in the band (rad/s, m²·s) used by the simulation: the measured
+        spectrum or its JONSWAP fit.
+    hs, tp : float
+        ``4 sqrt(m₀)`` of the measured band (m) and the peak period (s).
+    fit : dict
+        JONSWAP fit parameters, ``r2`` and ``ok``.
+    wave_dir_from : float
+        Mean wave direction, degrees, coming from.
+    z, u : ndarray
+        Good ADCP bins (m, < 0) and the along-wave current (m/s, Earth frame).
+    adcp_file, ensemble : int
+        Which ADCP record and ensemble.
+    dt_pair : float
+        Profile time − spectrum time, s.
+    """
+
+    index: int
+    time: np.datetime64
+    phase: str
+    omega: NDArray[np.float64]
+    density: NDArray[np.float64]
+    hs: float
+    tp: float
+    fit: dict
+    wave_dir_from: float
+    z: NDArray[np.float64]
+    u: NDArray[np.float64]
+    adcp_file: int
+    ensemble: int
+    dt_pair: float
+
+
+@dataclass
+class CampaignResult:
+    """Tables (pandas DataFrames) and the inputs behind them."""
+
+    config: CampaignConfig
+    sea_states: list[SeaStateInput]
+    skipped: pd.DataFrame
+    per_sea_state: pd.DataFrame
+    per_phase: pd.DataFrame
+    extrapolation: pd.DataFrame
+    curves: dict[int, list[seastate.ProfileResult]]
+    profiles: dict[int, dict[str, extrapolation.Extrapolation]]
+    inputs: CampaignInputs
+
+
+# ---------------------------------------------------------------- 1. inputs
+
+
+def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
+    """Read, classify and pair; raise :class:`ConfigError` if nothing pairs."""
+    from . import io
+
+    notes = []
+    parts = []
+    for path in cfg.spectra_files:
+        ds = io.read_spectra(path)
+        parts.append(ds)
+    if len(parts) > 1:
+        freqs = [p["freq"].values for p in parts]
+        if any(f.shape != freqs[0].shape or not np.allclose(f, freqs[0]) for f in freqs):
+            raise ConfigError(
+                "spectra files have different frequency grids; analyse them as separate campaigns"
+            )
+        spec = xr.concat(parts, dim="time", data_vars="minimal", coords="minimal",
+                         compat="override", join="override").sortby("time")
+    else:
+        spec = parts[0].sortby("time")
+    if cfg.time_offset != pd.Timedelta(0):
+        spec = spec.assign_coords(time=spec["time"].values + cfg.time_offset.to_timedelta64())
+        notes.append(f"spectra times shifted by {cfg.time_offset} (configured time_offset)")
+    if cfg.start is not None or cfg.end is not None:
+        t = pd.DatetimeIndex(spec["time"].values)
+        keep = np.ones(t.size, bool)
+        if cfg.start is not None:
+            keep &= t >= cfg.start
+        if cfg.end is not None:
+            keep &= t <= cfg.end
+        notes.append(f"{int(keep.sum())} of {t.size} spectra inside the window "
+                     f"{cfg.start} - {cfg.end}")
+        spec = spec.isel(time=np.flatnonzero(keep))
+        if spec.sizes["time"] == 0:
+            raise ConfigError(f"no spectrum lies in the window {cfg.start} - {cfg.end}")
+    adcps, phases, pairs = [], [], []
+    for path in cfg.adcp_files:
+        ds = io.read_adcp(path, **cfg.geometry)
+        adcps.append(ds)
+        phases.append(
+            tidal.tidal_phase(ds, flood_direction=cfg.flood_direction, slack_speed=cfg.slack_speed)
+        )
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            pairs.append(pairing.pair(spec, ds, tolerance=cfg.tolerance.to_timedelta64()))
+    n_paired = sum(int(p["paired"].sum()) for p in pairs)
+    if n_paired == 0:
+        t_s = (spec["time"].values.min(), spec["time"].values.max())
+        spans = [(str(a["time"].values.min()), str(a["time"].values.max())) for a in adcps]
+        raise ConfigError(
+            f"no spectrum lies within {cfg.tolerance} of an ADCP ensemble: spectra span "
+            f"{t_s[0]} - {t_s[1]}, ADCP files span {spans}; check the files or time_offset"
+        )
+    return CampaignInputs(spec, adcps, phases, pairs, notes)
+
+
+# ---------------------------------------------------------------- 2. sea states
+
+
+def _band(ds: xr.Dataset, i: int, band_hz: tuple[float, float]):
+    f = ds["freq"].values
+    e = ds["efth"].isel(time=i).values
+    keep = (f >= band_hz[0]) & (f <= band_hz[1]) & np.isfinite(e)
+    return f[keep], np.maximum(e[keep], 0.0)
+
+
+def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
+    """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs."""
+    spec = inputs.spectra
+    if cfg.wave_direction is None and "dir" not in spec:
+        raise ConfigError(
+            "the spectra carry no wave direction; set [pairing] wave_direction = <degrees from>"
+        )
+    mean_dir = None
+    if cfg.wave_direction is None:
+        mean_dir = pairing.mean_wave_direction(spec, band=cfg.band_hz).values
+    times = spec["time"].values
+    states, skipped = [], []
+    for i in range(times.size):
+        best = None
+        for j, pr in enumerate(inputs.pairs):
+            if bool(pr["paired"].values[i]):
+                dt = abs(float(pr["dt"].values[i]))
+                if best is None or dt < best[0]:
+                    best = (dt, j, int(pr["profile_index"].values[i]), float(pr["dt"].values[i]))
+        if best is None:
+            skipped.append(
+                {"index": i, "time": times[i], "reason": "no ADCP ensemble in tolerance"}
+            )
+            continue
+        _, j, ens, dt_pair = best
+        f, e = _band(spec, i, cfg.band_hz)
+        if f.size < 8 or not np.any(e > 0):
+            skipped.append({"index": i, "time": times[i],
+                            "reason": f"fewer than 8 valid bins or no energy in {cfg.band_hz} Hz"})
+            continue
+        wdir = cfg.wave_direction if cfg.wave_direction is not None else float(mean_dir[i])
+        if not np.isfinite(wdir):
+            skipped.append({"index": i, "time": times[i], "reason": "no mean wave direction"})
+            continue
+        try:
+            z, u = pairing.along_wave_profile(inputs.adcp[j], ens, wdir)
+        except ValueError as exc:
+            skipped.append({"index": i, "time": times[i], "reason": str(exc)})
+            continue
+        if z.size < 4:
+            skipped.append({"index": i, "time": times[i],
+                            "reason": f"only {z.size} good ADCP bins (need 4)"})
+            continue
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            fit = fitting.fit_jonswap_1d(f, e, band=cfg.band_hz)
+        fp = fit.params
+        fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
+                 "ok": bool(fit.ok)}
+        omega = 2 * np.pi * f
+        if cfg.spectrum == "jonswap":
+            if not fit.ok:
+                skipped.append({"index": i, "time": times[i],
+                                "reason": "JONSWAP fit flagged (spectrum = 'jonswap')"})
+                continue
+            om = np.linspace(omega[0], omega[-1], 512)
+            dens = spectra.jonswap(om, fp["hs"], 2 * np.pi * fp["fp"], fp["gamma"],
+                                   fp["sigma_a"], fp["sigma_b"])
+        else:
+            om, dens = omega, e / (2 * np.pi)
+        params = spectra.spectral_parameters(om, dens)
+        phase = str(inputs.phases[j]["phase"].values[ens])
+        states.append(
+            SeaStateInput(
+                index=i, time=times[i], phase=phase, omega=om, density=dens, hs=params.hs,
+                tp=2 * np.pi / params.omega_peak, fit=fit_d, wave_dir_from=wdir, z=z, u=u,
+                adcp_file=j, ensemble=ens, dt_pair=dt_pair,
+            )
+        )
+    return states, pd.DataFrame(skipped, columns=["index", "time", "reason"])
+
+
+def continuations(
+    cfg: CampaignConfig, state: SeaStateInput
+) -> dict[str, extrapolation.Extrapolation]:
+    """The configured surface continuations of the sea state's profile."""
+    wp = 2 * np.pi / state.tp
+    out = {}
+    for m in cfg.methods:
+        kw = {"degree": cfg.polynomial_degree} if m == "polynomial" else {}
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            out[m] = extrapolation.extrapolate(state.z, state.u, m, omega=np.array([wp]), g=G,
+                                               **kw)
+    return out
+
+
+def sea_state_seed(seed: int, index: int) -> int:
+    """Ensemble seed of sea state ``index``: ``SeedSequence(seed, spawn_key=(index,))``."""
+    ss = np.random.SeedSequence(int(seed), spawn_key=(int(index),))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])
+
+
+# ---------------------------------------------------------------- 3. screening
+
+
+def _screen_task(payload):
+    omega, density, profs = payload
+    settings = seastate.SimulationSettings(realisations=0)
+    return seastate.analyse_sea_state(omega, density, profs, settings, g=G)
+
+
+def _simulate_task(payload):
+    omega, density, profs, settings = payload
+    return seastate.analyse_sea_state(omega, density, profs, settings, g=G)
+
+
+def screen(cfg, states, extraps, *, progress=True):
+    """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
+    payloads = [
+        (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}) for s in states
+    ]
+    out = map_tasks(_screen_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
+                    label="screening", progress=progress)
+    return {s.index: r for s, r in zip(states, out, strict=True)}
+
+
+def select_for_ensembles(cfg, states, screened) -> list[int]:
+    """Sea states for the Monte Carlo ensembles (at most ``max_ensembles``).
+
+    Within each tidal phase the sea states are ranked by the narrow-band
+    ``|λ₃(primary)/λ₃(no shear) − 1|``; phases take turns (ebb, flood, slack,
+    unknown) until the budget is spent.  Returns spectrum indices, sorted.
+    """
+    budget = cfg.max_ensembles if cfg.realisations > 0 else 0
+    ranked: dict[str, list[tuple[float, int]]] = {}
+    for s in states:
+        res = {r.profile: r for r in screened[s.index]}
+        change = abs(res[cfg.primary].nb_skewness / res["no_shear"].nb_skewness - 1.0)
+        ranked.setdefault(s.phase, []).append((change, s.index))
+    for v in ranked.values():
+        v.sort(key=lambda x: (-x[0], x[1]))
+    order = [p for p in ("ebb", "flood", "slack", "unknown") if p in ranked]
+    chosen: list[int] = []
+    while len(chosen) < budget and any(ranked[p] for p in order):
+        for p in order:
+            if ranked[p] and len(chosen) < budget:
+                chosen.append(ranked[p].pop(0)[1])
+    return sorted(chosen)
+
+
+def simulate_selected(cfg, states, extraps, selected, *, progress=True):
+    """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
+    by_index = {s.index: s for s in states}
+    payloads = []
+    for i in selected:
+        s = by_index[i]
+        settings = seastate.SimulationSettings(
+            n_components=cfg.n_components,
+            realisations=cfg.realisations,
+            duration_peak_periods=cfg.duration_peak_periods,
+            steps_per_peak_period=cfg.steps_per_peak_period,
+            seed=sea_state_seed(cfg.seed, i),
+            workers=1,
+        )
+        profs = {m: e.profile for m, e in extraps[i].items()}
+        payloads.append((s.omega, s.density, profs, settings))
+    out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
+                    label="ensembles", progress=progress)
+    return dict(zip(selected, out, strict=True))
+
+
+# ---------------------------------------------------------------- 5. tables
+
+
+def _mean_ci(values: NDArray[np.float64], alpha: float = 0.05) -> tuple[float, float, float]:
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (np.nan, np.nan, np.nan)
+    if v.size == 1:
+        return (float(v[0]), np.nan, np.nan)
+    from statsmodels.stats.weightstats import DescrStatsW
+
+    d = DescrStatsW(v)
+    lo, hi = d.tconfint_mean(alpha)
+    return (float(d.mean), float(lo), float(hi))
+
+
+def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
+    from statsmodels.stats.proportion import proportion_confint
+
+    k = sum(c for c, _ in counts)
+    n = sum(m for _, m in counts)
+    if n == 0:
+        return (np.nan, np.nan, np.nan, 0, 0)
+    lo, hi = proportion_confint(k, n, alpha=alpha, method="wilson")
+    return (k / n, float(lo), float(hi), k, n)
+
+
+def summarise(cfg, states, extraps, screened, simulated):
+    """Per-sea-state, per-phase and continuation-comparison tables."""
+    rows = []
+    for s in states:
+        results = simulated.get(s.index, screened[s.index])
+        ext = extraps[s.index]
+        for r in results:
+            row = {
+                "index": s.index,
+                "time": pd.Timestamp(s.time),
+                "phase": s.phase,
+                "hs_m": s.hs,
+                "tp_s": s.tp,
+                "wave_dir_from_deg": s.wave_dir_from,
+                "jonswap_gamma": s.fit["gamma"],
+                "jonswap_r2": s.fit["r2"],
+                "jonswap_ok": s.fit["ok"],
+                "z_top_m": float(s.z[-1]),
+                "ensemble": s.index in simulated,
+            }
+            row.update(r.as_row())
+            if r.profile in ext:
+                row["surface_current_m_s"] = ext[r.profile].surface_current
+                row["shear_fraction_above"] = float(ext[r.profile].shear_fraction_above[0])
+            rows.append(row)
+    per = pd.DataFrame(rows)
+    if per.empty:
+        return per, pd.DataFrame(), pd.DataFrame()
+    free = per[per["profile"] == "no_shear"].set_index("index")
+    per["nb_skewness_change"] = per["nb_skewness"] / per["index"].map(free["nb_skewness"]) - 1.0
+    per["nb_rogue_ratio"] = per["nb_rogue"] / per["index"].map(free["nb_rogue"])
+    per["mc_skewness_change"] = per["mc_skewness"] / per["index"].map(free["mc_skewness"]) - 1.0
+    per["mc_rogue_ratio"] = per["mc_rogue"] / per["index"].map(free["mc_rogue"])
+    # per-phase risk table for the primary continuation
+    phase_rows = []
+    for phase in ("ebb", "flood", "slack", "unknown"):
+        sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
+        if sel.empty:
+            continue
+        fsel = per[(per["phase"] == phase) & (per["profile"] == "no_shear")]
+        nb = _mean_ci(sel["nb_skewness_change"].values)
+        mc = _mean_ci(sel.loc[sel["ensemble"], "mc_skewness_change"].values)
+        ens = sel["ensemble"].values
+        rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
+                                    strict=True)))
+        rf = _pooled_rogue(list(zip(fsel.loc[fsel["ensemble"].values, "mc_rogue_count"],
+                                    fsel.loc[fsel["ensemble"].values, "mc_crests"], strict=True)))
+        phase_rows.append({
+            "phase": phase,
+            "sea_states": int(len(sel)),
+            "ensembles": int(ens.sum()),
+            "hs_mean_m": float(sel["hs_m"].mean()),
+            "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
+            "kp_shift_mean": float(sel["kp_shift"].mean()),
+            "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
+            "nb_skewness_change_hi": nb[2],
+            "nb_rogue_no_shear": float(fsel["nb_rogue"].mean()),
+            "nb_rogue_shear": float(sel["nb_rogue"].mean()),
+            "mc_skewness_change": mc[0], "mc_skewness_change_lo": mc[1],
+            "mc_skewness_change_hi": mc[2],
+            "mc_rogue_no_shear": rf[0], "mc_rogue_no_shear_lo": rf[1],
+            "mc_rogue_no_shear_hi": rf[2],
+            "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
+            "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
+            "mc_crests": int(rs[4]),
+        })
+    per_phase = pd.DataFrame(phase_rows)
+    # continuation comparison
+    comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
+                 "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
+                 "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
+    comp = per[per["profile"] != "no_shear"][comp_cols].reset_index(drop=True)
+    return per, per_phase, comp
+
+
+def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
+    """Load, pair, screen, simulate and summarise (see the module docstring)."""
+    inputs = load_inputs(cfg)
+    states, skipped = build_sea_states(cfg, inputs)
+    if not states:
+        raise ConfigError(
+            f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
+            f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
+        )
+    extraps, usable = {}, []
+    extra_skips = []
+    for s in states:
+        try:
+            extraps[s.index] = continuations(cfg, s)
+            usable.append(s)
+        except ValueError as exc:
+            extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
+    if extra_skips:
+        skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
+    states = usable
+    if not states:
+        raise ConfigError(f"no profile could be continued to the surface: {extra_skips[:3]}")
+    screened = screen(cfg, states, extraps, progress=progress)
+    selected = select_for_ensembles(cfg, states, screened)
+    simulated = simulate_selected(cfg, states, extraps, selected, progress=progress)
+    per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
+    return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)

@@ -1,0 +1,123 @@
+"""Figures of a campaign: time series, exceedance per tidal phase, profiles."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from .common import save_figure  # noqa: E402
+
+__all__ = ["timeseries_figure", "exceedance_figure", "profiles_figure", "save_campaign_figures"]
+
+PHASE_COLOURS = {"ebb": "tab:red", "flood": "tab:blue", "slack": "tab:gray", "unknown": "k"}
+
+
+def timeseries_figure(result):
+    """Hs, tidal phase and the predicted change of skewness against time."""
+    per = result.per_sea_state
+    cfg = result.config
+    prim = per[per["profile"] == cfg.primary].sort_values("time")
+    fig, axes = plt.subplots(3, 1, figsize=(10, 8), sharex=True)
+    for phase, grp in prim.groupby("phase"):
+        c = PHASE_COLOURS.get(phase, "k")
+        axes[0].plot(grp["time"], grp["hs_m"], ".", color=c, label=phase)
+        axes[1].plot(grp["time"], 100 * grp["nb_skewness_change"], ".", color=c)
+        axes[2].plot(grp["time"], grp["surface_shear"], ".", color=c)
+    ens = prim[prim["ensemble"]]
+    if len(ens):
+        se = 100 * ens["mc_skewness_se"] / ens["index"].map(
+            per[per["profile"] == "no_shear"].set_index("index")["mc_skewness"]
+        )
+        axes[1].errorbar(ens["time"], 100 * ens["mc_skewness_change"], yerr=se, fmt="o",
+                         mfc="none", color="k", label="Monte Carlo (± 1 s.e.)")
+        axes[1].legend(loc="best", fontsize=8)
+    axes[0].set_ylabel("Hs (m)")
+    axes[0].legend(loc="best", fontsize=8, ncol=4)
+    axes[1].set_ylabel("skewness change vs\nno shear (%)")
+    axes[1].axhline(0, color="k", lw=0.5)
+    axes[2].set_ylabel("U'(0) (1/s)")
+    axes[2].axhline(0, color="k", lw=0.5)
+    axes[0].set_title(f"{cfg.name}: sea states and shear effects ({cfg.primary} continuation)")
+    fig.autofmt_xdate()
+    fig.tight_layout()
+    return fig
+
+
+def exceedance_figure(result):
+    """Mean Monte Carlo crest exceedance per tidal phase, with and without shear."""
+    cfg = result.config
+    phases = sorted({s.phase for s in result.sea_states if s.index in result.curves})
+    fig, axes = plt.subplots(1, max(len(phases), 1), figsize=(4.5 * max(len(phases), 1), 4),
+                             squeeze=False)
+    phase_of = {s.index: s.phase for s in result.sea_states}
+    for ax, phase in zip(axes[0], phases, strict=False):
+        for name, style in (("no_shear", "k--"), (cfg.primary, "-")):
+            curves = [
+                np.asarray(r.crest_exceedance)
+                for i, res in result.curves.items() if phase_of[i] == phase
+                for r in res if r.profile == name and r.crest_exceedance
+            ]
+            levels = [
+                np.asarray(r.crest_levels)
+                for i, res in result.curves.items() if phase_of[i] == phase
+                for r in res if r.profile == name and r.crest_levels
+            ]
+            if not curves:
+                continue
+            mean = np.mean(curves, axis=0)
+            ax.semilogy(levels[0], np.where(mean > 0, mean, np.nan), style,
+                        color=None if name == "no_shear" else PHASE_COLOURS.get(phase),
+                        label=name.replace("_", " "))
+        x = np.linspace(0, 1.6, 100)
+        ax.semilogy(x, np.exp(-8 * x**2), ":", color="gray", label="Rayleigh")
+        ax.axvline(1.25, color="gray", lw=0.5)
+        ax.set_ylim(1e-6, 1.5)
+        ax.set_xlabel("crest height / Hs")
+        ax.set_title(phase)
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("P(crest > x)")
+    fig.tight_layout()
+    return fig
+
+
+def profiles_figure(result, max_profiles: int = 2):
+    """Measured along-wave profiles and their surface continuations (Earth frame)."""
+    picks = []
+    for phase in ("ebb", "flood", "slack"):
+        for s in result.sea_states:
+            if s.phase == phase and (s.index in result.curves or not result.curves):
+                picks.append(s)
+                break
+    picks = picks[:max_profiles] or result.sea_states[:1]
+    fig, axes = plt.subplots(1, len(picks), figsize=(4.5 * len(picks), 5), squeeze=False)
+    for ax, s in zip(axes[0], picks, strict=True):
+        ax.plot(s.u, s.z, "ko", ms=3, label="ADCP bins")
+        zz = np.linspace(min(s.z.min(), -1.0), 0.0, 300)
+        for name, ext in result.profiles[s.index].items():
+            ax.plot(ext.profile.U(zz) + ext.surface_current, zz, label=name.replace("_", " "))
+        ax.axhline(s.z[-1], color="gray", lw=0.5, ls=":")
+        ax.set_xlabel("current along the waves (m/s)")
+        ax.set_title(f"{pd.Timestamp(s.time):%Y-%m-%d %H:%M} ({s.phase})")
+        ax.legend(fontsize=8)
+    axes[0][0].set_ylabel("z (m)")
+    fig.tight_layout()
+    return fig
+
+
+def save_campaign_figures(result, folder: str | Path) -> list[Path]:
+    """Save the three figures as PNG (atomically) and return their paths."""
+    folder = Path(folder)
+    out = []
+    for name, make in (("timeseries", timeseries_figure), ("exceedance_by_phase",
+                                                           exceedance_figure),
+                       ("profiles", profiles_figure)):
+        fig = make(result)
+        out.append(save_figure(fig, folder / f"{name}.png"))
+        plt.close(fig)
+    return out

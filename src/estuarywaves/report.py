@@ -1,0 +1,199 @@
+"""Campaign reports: CSV and Markdown tables, PNG figures and a provenance record.
+
+Every file is written atomically (a temporary file in the same folder, then a
+rename), so an interrupted run leaves either the previous file or the complete
+new one, never a partial table.  ``provenance.json`` records the SHA-256 of
+every input file, the full configuration, the seed, the package and library
+versions and the time of the run.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import platform
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from . import __version__
+from .plotting.common import atomic_write_bytes
+
+__all__ = [
+    "file_sha256",
+    "provenance",
+    "write_text",
+    "write_table",
+    "write_json",
+    "write_campaign",
+    "risk_table_markdown",
+]
+
+
+def file_sha256(path: str | Path) -> str:
+    """SHA-256 of a file's bytes (hex)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    """Write UTF-8 text atomically."""
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def write_json(path: str | Path, data: dict) -> Path:
+    """Write JSON atomically (NumPy scalars and NaN handled)."""
+
+    def default(o):
+        if isinstance(o, np.integer):
+            return int(o)
+        if isinstance(o, np.floating):
+            return None if not np.isfinite(o) else float(o)
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, pd.Timestamp | np.datetime64 | _dt.datetime):
+            return str(o)
+        raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+    return write_text(path, json.dumps(data, indent=2, default=default, allow_nan=True) + "\n")
+
+
+def _markdown(df: pd.DataFrame, floatfmt: str = ".4g") -> str:
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for _, row in df.iterrows():
+        cells = []
+        for v in row:
+            if isinstance(v, float | np.floating):
+                cells.append("" if not np.isfinite(v) else format(float(v), floatfmt))
+            else:
+                cells.append(str(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_table(df: pd.DataFrame, folder: str | Path, name: str) -> list[Path]:
+    """``name.csv`` and ``name.md`` in ``folder``, both atomic."""
+    folder = Path(folder)
+    csv = df.to_csv(index=False)
+    return [write_text(folder / f"{name}.csv", csv), write_text(folder / f"{name}.md",
+                                                                 _markdown(df))]
+
+
+def provenance(config, inputs: list[Path], extra: dict | None = None) -> dict:
+    """The provenance record of a run."""
+    import scipy
+    import xarray
+
+    return {
+        "package": "estuarywaves",
+        "version": __version__,
+        "created": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "xarray": xarray.__version__,
+        "inputs": [{"path": str(p), "sha256": file_sha256(p), "bytes": Path(p).stat().st_size}
+                   for p in inputs],
+        "config": config.as_dict() if hasattr(config, "as_dict") else dict(config),
+        **(extra or {}),
+    }
+
+
+def risk_table_markdown(per_phase: pd.DataFrame) -> str:
+    """The ebb / flood / slack risk table in words and numbers (Markdown)."""
+    if per_phase.empty:
+        return "No sea state was analysed.\n"
+
+    def pct(v, lo=np.nan, hi=np.nan):
+        if not np.isfinite(v):
+            return "n/a"
+        s = f"{100 * v:+.1f}%"
+        if np.isfinite(lo) and np.isfinite(hi):
+            s += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+        return s
+
+    def prob(v, lo=np.nan, hi=np.nan):
+        if not np.isfinite(v):
+            return "n/a"
+        s = f"{v:.2e}"
+        if np.isfinite(lo) and np.isfinite(hi):
+            s += f" [{lo:.1e}, {hi:.1e}]"
+        return s
+
+    lines = [
+        "| phase | sea states (ensembles) | mean Hs (m) | skewness change, narrow band | "
+        "skewness change, Monte Carlo | P(crest > 1.25 Hs), no shear | "
+        "P(crest > 1.25 Hs), shear |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        nb = pct(r["nb_skewness_change"], r["nb_skewness_change_lo"], r["nb_skewness_change_hi"])
+        mc = pct(r["mc_skewness_change"], r["mc_skewness_change_lo"], r["mc_skewness_change_hi"])
+        p0 = prob(r["mc_rogue_no_shear"], r["mc_rogue_no_shear_lo"], r["mc_rogue_no_shear_hi"])
+        p1 = prob(r["mc_rogue_shear"], r["mc_rogue_shear_lo"], r["mc_rogue_shear_hi"])
+        lines.append(
+            f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
+            f"{nb} | {mc} | {p0} | {p1} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
+    """Write every table, figure and the provenance of a campaign to ``config.output``.
+
+    Returns
+    -------
+    dict
+        ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
+    """
+    cfg = result.config
+    out = Path(cfg.output)
+    written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
+    written["tables"] += write_table(result.per_sea_state, out, "per_sea_state")
+    written["tables"] += write_table(result.per_phase, out, "per_phase")
+    written["tables"] += write_table(result.extrapolation, out, "extrapolation_comparison")
+    written["tables"] += write_table(result.skipped, out, "skipped")
+    summary = [
+        f"# {cfg.name}: shear effects on second-order wave statistics",
+        "",
+        f"Primary surface continuation: `{cfg.primary}`. Changes are relative to the "
+        "shear-free prediction from the same spectrum; brackets are 95% confidence intervals "
+        "(t-interval over sea states for skewness changes, Wilson interval for pooled rogue "
+        "probabilities).",
+        "",
+        risk_table_markdown(result.per_phase),
+    ]
+    if result.inputs.notes:
+        summary += ["Notes:", ""] + [f"- {n}" for n in result.inputs.notes] + [""]
+    if len(result.skipped):
+        counts = result.skipped["reason"].value_counts()
+        summary += [f"Skipped spectra: {len(result.skipped)}", ""]
+        summary += [f"- {n} × {reason}" for reason, n in counts.items()] + [""]
+    written["tables"].append(write_text(out / "summary.md", "\n".join(summary)))
+    if figures:
+        from .plotting import campaign as campaign_plots
+
+        written["figures"] = campaign_plots.save_campaign_figures(result, out)
+    inputs = list(cfg.spectra_files) + list(cfg.adcp_files)
+    if cfg.source is not None:
+        inputs.append(Path(cfg.source))
+    prov = provenance(
+        cfg,
+        inputs,
+        {
+            "seed": cfg.seed,
+            "sea_states": len(result.sea_states),
+            "ensembles": sorted(int(i) for i in result.curves),
+            "skipped": int(len(result.skipped)),
+            "notes": list(result.inputs.notes),
+            "outputs": [str(p.name) for v in written.values() for p in v],
+        },
+    )
+    written["provenance"].append(write_json(out / "provenance.json", prov))
+    return written
