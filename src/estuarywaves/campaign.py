@@ -197,8 +197,19 @@ def _band(ds: xr.Dataset, i: int, band_hz: tuple[float, float]):
     return f[keep], np.maximum(e[keep], 0.0)
 
 
-def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
-    """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs."""
+def _fit_task(payload):
+    f, e, band = payload
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return fitting.fit_jonswap_1d(f, e, band=band)
+
+
+def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False):
+    """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs.
+
+    The JONSWAP fits run through :func:`~estuarywaves.scaleout.map_tasks`
+    (on dask when ``workers > 1``).
+    """
     spec = inputs.spectra
     if cfg.wave_direction is None and "dir" not in spec:
         raise ConfigError(
@@ -208,7 +219,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
     if cfg.wave_direction is None:
         mean_dir = pairing.mean_wave_direction(spec, band=cfg.band_hz).values
     times = spec["time"].values
-    states, skipped = [], []
+    states, skipped, candidates = [], [], []
     for i in range(times.size):
         best = None
         for j, pr in enumerate(inputs.pairs):
@@ -236,13 +247,18 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
         except ValueError as exc:
             skipped.append({"index": i, "time": times[i], "reason": str(exc)})
             continue
+        if cfg.drop_top_bins:
+            z, u = z[: -cfg.drop_top_bins], u[: -cfg.drop_top_bins]
         if z.size < 4:
             skipped.append({"index": i, "time": times[i],
                             "reason": f"only {z.size} good ADCP bins (need 4)"})
             continue
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            fit = fitting.fit_jonswap_1d(f, e, band=cfg.band_hz)
+        phase = str(inputs.phases[j]["phase"].values[ens])
+        candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase))
+    fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
+                     workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
+                     progress=progress)
+    for (i, f, e, wdir, z, u, j, ens, dt_pair, phase), fit in zip(candidates, fits, strict=True):
         fp = fit.params
         fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
                  "ok": bool(fit.ok)}
@@ -258,7 +274,6 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
         else:
             om, dens = omega, e / (2 * np.pi)
         params = spectra.spectral_parameters(om, dens)
-        phase = str(inputs.phases[j]["phase"].values[ens])
         states.append(
             SeaStateInput(
                 index=i, time=times[i], phase=phase, omega=om, density=dens, hs=params.hs,
@@ -266,17 +281,24 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs):
                 adcp_file=j, ensemble=ens, dt_pair=dt_pair,
             )
         )
+    skipped.sort(key=lambda r: r["index"])
     return states, pd.DataFrame(skipped, columns=["index", "time", "reason"])
 
 
 def continuations(
     cfg: CampaignConfig, state: SeaStateInput
 ) -> dict[str, extrapolation.Extrapolation]:
-    """The configured surface continuations of the sea state's profile."""
+    """The configured surface continuations of the sea state's profile.
+
+    The shifted and zero-shear continuations represent the bins by a smoothing
+    spline with ``s = n σ²`` (``σ = noise_m_s``, ``n`` bins): measured profiles are
+    noisy and an interpolating spline turns noise into spurious shear.
+    """
     wp = 2 * np.pi / state.tp
     out = {}
+    smoothing = state.z.size * cfg.noise_m_s**2
     for m in cfg.methods:
-        kw = {"degree": cfg.polynomial_degree} if m == "polynomial" else {}
+        kw = {"degree": cfg.polynomial_degree} if m == "polynomial" else {"smoothing": smoothing}
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
             out[m] = extrapolation.extrapolate(state.z, state.u, m, omega=np.array([wp]), g=G,
@@ -408,9 +430,18 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "ensemble": s.index in simulated,
             }
             row.update(r.as_row())
+            row["continuation_note"] = ""
             if r.profile in ext:
-                row["surface_current_m_s"] = ext[r.profile].surface_current
-                row["shear_fraction_above"] = float(ext[r.profile].shear_fraction_above[0])
+                e = ext[r.profile]
+                row["surface_current_m_s"] = e.surface_current
+                row["shear_fraction_above"] = float(e.shear_fraction_above[0])
+                span = float(np.ptp(s.u))
+                jump = abs(e.surface_current - float(s.u[-1]))
+                if jump > max(span, 0.05):
+                    row["continuation_note"] = (
+                        f"continued surface current differs from the top bin by {jump:.2g} m/s, "
+                        f"more than the measured range {span:.2g} m/s: unreliable"
+                    )
             rows.append(row)
     per = pd.DataFrame(rows)
     if per.empty:
@@ -465,7 +496,7 @@ def summarise(cfg, states, extraps, screened, simulated):
 def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
     """Load, pair, screen, simulate and summarise (see the module docstring)."""
     inputs = load_inputs(cfg)
-    states, skipped = build_sea_states(cfg, inputs)
+    states, skipped = build_sea_states(cfg, inputs, progress=progress)
     if not states:
         raise ConfigError(
             f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "

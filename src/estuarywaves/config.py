@@ -19,6 +19,7 @@ Example (every key but the two file lists has a default)::
     geometry = { instrument_height = 0.5, first_bin_range = 1.0, bin_size = 1.0 }
     flood_direction = 45.0           # degrees the flood goes to (optional)
     slack_speed = 0.05               # m/s
+    drop_top_bins = 0                # good bins to discard at the top (surface contamination)
 
     [pairing]
     tolerance = "30min"
@@ -28,6 +29,7 @@ Example (every key but the two file lists has a default)::
     methods = ["polynomial", "shifted", "zero_shear"]
     primary = "polynomial"           # the method of the per-phase risk table
     polynomial_degree = 7
+    noise_m_s = 0.01                 # velocity noise: smoothing spline s = n σ² (0: interpolate)
 
     [simulation]
     spectrum = "measured"            # or "jonswap" (the fit)
@@ -75,11 +77,13 @@ class CampaignConfig:
     geometry: dict = field(default_factory=dict)
     flood_direction: float | None = None
     slack_speed: float = 0.05
+    drop_top_bins: int = 0
     tolerance: pd.Timedelta = pd.Timedelta("30min")
     wave_direction: float | None = None
     methods: tuple[str, ...] = METHODS
     primary: str = "polynomial"
     polynomial_degree: int = 7
+    noise_m_s: float = 0.01
     spectrum: str = "measured"
     n_components: int = 128
     realisations: int = 100
@@ -109,9 +113,9 @@ class CampaignConfig:
 _SECTIONS = {
     "campaign": {"name", "output", "seed"},
     "spectra": {"files", "time_offset", "band_hz", "start", "end"},
-    "adcp": {"files", "geometry", "flood_direction", "slack_speed"},
+    "adcp": {"files", "geometry", "flood_direction", "slack_speed", "drop_top_bins"},
     "pairing": {"tolerance", "wave_direction"},
-    "profiles": {"methods", "primary", "polynomial_degree"},
+    "profiles": {"methods", "primary", "polynomial_degree", "noise_m_s"},
     "simulation": {
         "spectrum",
         "n_components",
@@ -252,11 +256,13 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
         geometry=dict(geometry),
         flood_direction=_number(adcp, "flood_direction", "[adcp]", None),
         slack_speed=_number(adcp, "slack_speed", "[adcp]", 0.05, float, 0.0),
+        drop_top_bins=_number(adcp, "drop_top_bins", "[adcp]", 0, int, 0),
         tolerance=_timedelta(pair.get("tolerance", "30min"), f"{where}[pairing] tolerance"),
         wave_direction=wave_dir,
         methods=methods,
         primary=primary,
         polynomial_degree=_number(prof, "polynomial_degree", "[profiles]", 7, int, 1),
+        noise_m_s=_number(prof, "noise_m_s", "[profiles]", 0.01, float, 0.0),
         spectrum=spectrum,
         n_components=_number(sim, "n_components", "[simulation]", 128, int, 8),
         realisations=_number(sim, "realisations", "[simulation]", 100, int, 0),

@@ -45,7 +45,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import integrate
 
 from . import profiles
 from .profiles import Profile
@@ -179,17 +178,38 @@ def _clean(z: ArrayLike, u: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.
     return z, u
 
 
+def _sample_levels(profile: Profile) -> list[float]:
+    out: list[float] = []
+    obj: object = profile
+    while obj is not None:
+        zs = getattr(obj, "z", None)
+        if isinstance(zs, np.ndarray):
+            out.extend(float(v) for v in zs)
+        obj = getattr(obj, "base", None)
+    return out
+
+
 def _weighted_shear(
     profile: Profile, k: float, lo: float, hi: float, points: tuple[float, ...]
 ) -> float:
-    """``∫_lo^hi U'(z) e^{2kz} dz`` by adaptive quadrature, split at ``points``."""
+    """``∫_lo^hi U'(z) e^{2kz} dz`` by composite Gauss-Legendre quadrature.
 
-    def w(z: float) -> float:
-        return float(profile.dU(np.array(z))) * np.exp(2 * k * z)
-
-    pts = sorted(p for p in points if lo < p < hi)
-    val, _ = integrate.quad(w, lo, hi, points=pts or None, limit=400, epsabs=0.0, epsrel=1e-10)
-    return float(val)
+    Panels end at ``points`` (joins of a continued profile), at every sample
+    depth (spline knots) and at geometric levels resolving ``e^{2kz}``; eight
+    nodes per panel integrate a piecewise quintic times the exponential to
+    round-off, with one vectorised evaluation of ``U'``.
+    """
+    if not hi > lo:
+        return 0.0
+    geo = hi - (hi - lo) * (np.geomspace(1.0, 1e4, 40) - 1.0) / (1e4 - 1.0)
+    cuts = np.concatenate([[lo, hi], geo, [p for p in points if lo < p < hi],
+                           [p for p in _sample_levels(profile) if lo < p < hi]])
+    edges = np.unique(cuts)
+    x, wts = np.polynomial.legendre.leggauss(8)
+    a, b = edges[:-1, None], edges[1:, None]
+    zq = 0.5 * (a + b) + 0.5 * (b - a) * x[None, :]
+    vals = profile.dU(zq) * np.exp(2.0 * k * zq)
+    return float(np.sum(0.5 * (b - a) * wts[None, :] * vals))
 
 
 def _breaks(profile: Profile, z_top: float) -> tuple[float, ...]:
@@ -241,7 +261,7 @@ def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDAr
 def weak_shear_delta(
     profile: Profile, k: ArrayLike, z_top: float, g: float = 9.81
 ) -> NDArray[np.float64]:
-    """``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` by adaptive quadrature split at the profile's joins.
+    """``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` by quadrature split at the profile's joins.
 
     Same quantity as :func:`estuarywaves.profiles.weak_shear_delta`, integrated
     piecewise so that the kinks of a continued profile (at the shallowest bin,

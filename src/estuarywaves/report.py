@@ -169,8 +169,19 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         "",
         risk_table_markdown(result.per_phase),
     ]
-    if result.inputs.notes:
-        summary += ["Notes:", ""] + [f"- {n}" for n in result.inputs.notes] + [""]
+    notes = list(result.inputs.notes)
+    per = result.per_sea_state
+    if "continuation_note" in per:
+        flagged = per[per["continuation_note"].fillna("") != ""]
+        for name, grp in flagged.groupby("profile"):
+            total = int((per["profile"] == name).sum())
+            notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
+                         "range by more than its width (flagged unreliable in per_sea_state)")
+        failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
+        for name, grp in failed.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")
+    if notes:
+        summary += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]
     if len(result.skipped):
         counts = result.skipped["reason"].value_counts()
         summary += [f"Skipped spectra: {len(result.skipped)}", ""]

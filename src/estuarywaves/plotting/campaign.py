@@ -28,7 +28,7 @@ def timeseries_figure(result):
         c = PHASE_COLOURS.get(phase, "k")
         axes[0].plot(grp["time"], grp["hs_m"], ".", color=c, label=phase)
         axes[1].plot(grp["time"], 100 * grp["nb_skewness_change"], ".", color=c)
-        axes[2].plot(grp["time"], grp["surface_shear"], ".", color=c)
+        axes[2].plot(grp["time"], 100 * grp["kp_shift"], ".", color=c)
     ens = prim[prim["ensemble"]]
     if len(ens):
         se = 100 * ens["mc_skewness_se"] / ens["index"].map(
@@ -41,7 +41,7 @@ def timeseries_figure(result):
     axes[0].legend(loc="best", fontsize=8, ncol=4)
     axes[1].set_ylabel("skewness change vs\nno shear (%)")
     axes[1].axhline(0, color="k", lw=0.5)
-    axes[2].set_ylabel("U'(0) (1/s)")
+    axes[2].set_ylabel("k(ωp)/k0 − 1 (%)")
     axes[2].axhline(0, color="k", lw=0.5)
     axes[0].set_title(f"{cfg.name}: sea states and shear effects ({cfg.primary} continuation)")
     fig.autofmt_xdate()
@@ -72,7 +72,7 @@ def exceedance_figure(result):
                 continue
             mean = np.mean(curves, axis=0)
             ax.semilogy(levels[0], np.where(mean > 0, mean, np.nan), style,
-                        color=None if name == "no_shear" else PHASE_COLOURS.get(phase),
+                        color="k" if name == "no_shear" else PHASE_COLOURS.get(phase),
                         label=name.replace("_", " "))
         x = np.linspace(0, 1.6, 100)
         ax.semilogy(x, np.exp(-8 * x**2), ":", color="gray", label="Rayleigh")
@@ -87,7 +87,11 @@ def exceedance_figure(result):
 
 
 def profiles_figure(result, max_profiles: int = 2):
-    """Measured along-wave profiles and their surface continuations (Earth frame)."""
+    """Measured along-wave profiles and their surface continuations (Earth frame).
+
+    The horizontal axis spans the measured range widened by that range on each
+    side; a continuation that leaves it is cut at the frame.
+    """
     picks = []
     for phase in ("ebb", "flood", "slack"):
         for s in result.sea_states:
@@ -102,6 +106,8 @@ def profiles_figure(result, max_profiles: int = 2):
         for name, ext in result.profiles[s.index].items():
             ax.plot(ext.profile.U(zz) + ext.surface_current, zz, label=name.replace("_", " "))
         ax.axhline(s.z[-1], color="gray", lw=0.5, ls=":")
+        span = max(float(np.ptp(s.u)), 0.1)
+        ax.set_xlim(float(s.u.min()) - span, float(s.u.max()) + span)
         ax.set_xlabel("current along the waves (m/s)")
         ax.set_title(f"{pd.Timestamp(s.time):%Y-%m-%d %H:%M} ({s.phase})")
         ax.legend(fontsize=8)

@@ -1,0 +1,76 @@
+"""Campaign: demo wall time, a 1000-sea-state narrow-band screening pass, 1 vs 2 workers."""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+import time
+import warnings
+
+import numpy as np
+
+from estuarywaves import campaign, config, profiles, spectra
+from estuarywaves.scaleout import map_tasks
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _synthetic_payloads(n: int):
+    """``n`` sea states: JONSWAP spectra and sampled, measured-like profiles (SI units)."""
+    rng = np.random.default_rng(11)
+    z = -np.arange(1.35, 25.0, 0.5)[::-1]
+    out = []
+    for _ in range(n):
+        tp = rng.uniform(6.0, 12.0)
+        wp = 2 * np.pi / tp
+        om = np.linspace(0.6 * wp, 2.6 * wp, 64)
+        dens = spectra.jonswap(om, rng.uniform(0.5, 3.0), wp, 3.3)
+        amp = rng.uniform(-0.8, 0.8)
+        u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
+        prof = profiles.sampled(z, u, smoothing=z.size * 0.01**2)
+        prof = profiles.to_surface_frame(prof)
+        out.append((om, dens, {"shifted_like": prof}))
+    return out
+
+
+def bench_screening(quick: bool) -> None:
+    n = 40 if quick else 1000
+    payloads = _synthetic_payloads(n)
+    times = {}
+    results = {}
+    for workers in (1, 2):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            t0 = time.perf_counter()
+            results[workers] = map_tasks(campaign._screen_task, payloads, workers=workers,
+                                         progress=False)
+            times[workers] = time.perf_counter() - t0
+    same = all(
+        a.nb_skewness == b.nb_skewness or (np.isnan(a.nb_skewness) and np.isnan(b.nb_skewness))
+        for ra, rb in zip(results[1], results[2], strict=True)
+        for a, b in zip(ra, rb, strict=True)
+    )
+    print(f"   narrow-band screening of {n} sea states (shear-free + one sampled profile each):")
+    print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state)")
+    print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, dask local "
+          f"cluster start-up included); identical numbers: {same}")
+
+
+def bench_demo(quick: bool) -> None:
+    cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
+    if quick:
+        cfg = dataclasses.replace(cfg, realisations=4, max_ensembles=3)
+    for workers in (1, 2):
+        c = dataclasses.replace(cfg, workers=workers,
+                                output=ROOT / "output" / f"bench_demo_{workers}")
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            t0 = time.perf_counter()
+            res = campaign.run_campaign(c, progress=False)
+            dt = time.perf_counter() - t0
+        print(f"   demo campaign ({len(res.sea_states)} sea states, {len(res.curves)} "
+              f"ensembles of {c.realisations} records x {1 + len(c.methods)} profiles), "
+              f"{workers} worker(s): {dt:.1f} s")
+
+
+BENCHMARKS = [bench_screening, bench_demo]
