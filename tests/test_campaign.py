@@ -207,3 +207,18 @@ def test_interrupted_report_leaves_no_partial_table(analysed, monkeypatch) -> No
         common.atomic_write_bytes(out / "per_phase.csv", b"partial")
     assert (out / "per_phase.csv").read_bytes() == before
     assert not list(out.glob(".*.tmp"))
+
+
+def test_table_matches_the_single_step_commands(analysed, campaign_files, capsys) -> None:
+    """The per-sea-state JONSWAP columns equal what ``estuarywaves fit`` prints."""
+    _, out = analysed
+    per = pd.read_csv(out / "per_sea_state.csv", parse_dates=["time"])
+    csv = campaign_files / "fits.csv"
+    assert cli.main(["fit", str(campaign_files / "spectra.csv"), "--band", "0.04", "0.45",
+                     "--csv", str(csv)]) == 0
+    fits = pd.read_csv(csv, parse_dates=["time"]).set_index("time")
+    rows = per[per["profile"] == "no_shear"].set_index("time")
+    common = rows.index.intersection(fits.index)
+    assert len(common) >= 5
+    np.testing.assert_allclose(rows.loc[common, "jonswap_gamma"], fits.loc[common, "gamma"],
+                               rtol=1e-12)

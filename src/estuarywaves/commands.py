@@ -209,8 +209,8 @@ def build_fit(parser: argparse.ArgumentParser):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             fits = fitting.fit_jonswap(ds, band=tuple(args.band) if args.band else None)
-        df = fits.drop_vars("efth_fit").to_dataframe().reset_index()
-        text = df.to_csv(index=False, float_format="%.6g")
+        df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
+        text = df.to_csv(index=False)
         if args.csv:
             write_text(args.csv, text)
             print(f"wrote {args.csv}")
