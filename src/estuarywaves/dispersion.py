@@ -57,7 +57,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .profiles import ExponentialProfile, LinearProfile, Profile, SampledProfile, ShiftedProfile
+from .profiles import ExponentialProfile, LinearProfile, Profile, SampledProfile
 
 __all__ = [
     "CriticalLayerError",
@@ -86,10 +86,16 @@ class CriticalLayerWarning(RuntimeWarning):
     """Critical levels were found and treated as documented."""
 
 
+def _chain(profile: Profile) -> list[Profile]:
+    """The profile and the profiles it wraps (``.base``), outermost first."""
+    out = [profile]
+    while isinstance(getattr(out[-1], "base", None), Profile):
+        out.append(out[-1].base)
+    return out
+
+
 def _base(profile: Profile) -> Profile:
-    while isinstance(profile, ShiftedProfile):
-        profile = profile.base
-    return profile
+    return _chain(profile)[-1]
 
 
 def uniform_level(profile: Profile) -> float:
@@ -133,9 +139,10 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     A measured profile can bend at any sampled depth, not only near the
     surface, so the geometric grids are merged with these levels: every
     sample depth, ``per_spacing`` equal sub-steps between consecutive samples
-    and between the shallowest sample and the surface, and steps of
+    and between the shallowest sample and the surface, steps of
     ``ℓ / per_spacing`` over the 10 taper lengths ``ℓ`` below the deepest
-    sample.  Empty for analytic profiles.
+    sample, and the joins of a continued profile (the bottom and top of a
+    zero-shear taper layer).  Empty for analytic profiles.
     """
     base = _base(profile)
     if not isinstance(base, SampledProfile):
@@ -147,8 +154,12 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     inner = (zs[:-1, None] + t * np.diff(zs)[:, None]).ravel()
     ell = base.taper
     tail = base.z_bottom - ell * np.arange(10 * per_spacing, 0, -1) / per_spacing
-    nodes = np.concatenate([tail, inner])
-    return nodes[nodes < 0]
+    joins = [
+        z for p in _chain(profile) if hasattr(p, "z_top") and hasattr(p, "taper")
+        for z in (p.z_top, p.z_top + p.taper)
+    ]
+    nodes = np.concatenate([tail, inner, np.asarray(joins, dtype=float)])
+    return np.unique(nodes[nodes < 0])
 
 
 def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> NDArray:
@@ -239,7 +250,7 @@ def _rk4_step_matrices(c0: NDArray, cm: NDArray, h: NDArray):
     )
 
 
-def _chain(M):
+def _chain_product(M):
     """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor."""
     M = tuple(np.asarray(x) for x in M)
     while M[0].shape[0] > 1:
@@ -270,7 +281,7 @@ def _propagate(k, omega, profile, col: _Column, *, keep=False):
     c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
     cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
     if not keep and k.size < _TREE_MAX_COLUMNS:
-        pa, pb, pc, pd = _chain(_rk4_step_matrices(c0, cm, h))
+        pa, pb, pc, pd = _chain_product(_rk4_step_matrices(c0, cm, h))
         return pa * w + pb * dw, pc * w + pd * dw
     if keep:
         W = np.empty(z.shape)

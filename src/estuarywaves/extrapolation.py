@@ -17,8 +17,9 @@ Li & Ellingsen 2023, §4.3 and appendix C):
 ``zero_shear``
     The measured profile (spline) below ``z_top`` and a constant above it:
     zero surface shear.  The shear is tapered to zero over a layer of thickness
-    ``taper`` just above ``z_top`` with ``U'(z) = U'(z_top)·(1 − 3ξ² + 2ξ³)``,
-    ``ξ = (z − z_top)/taper``, so that ``U`` stays C¹ and ``U''`` bounded (a
+    ``taper`` just above ``z_top`` by the cubic Hermite blend
+    ``U'(z) = U'(z_top)·(1 − 3ξ² + 2ξ³) + U''(z_top)·taper·(ξ − 2ξ² + ξ³)``,
+    ``ξ = (z − z_top)/taper``, so that ``U`` stays C² (a
     kink would put a delta function in ``U''`` that the Rayleigh equation feels
     but a pointwise ``U''`` misses).  ``taper = 0`` gives the exact kink.
 
@@ -109,10 +110,16 @@ class Extrapolation:
 class ZeroSurfaceShearProfile(Profile):
     """``base`` below ``z_top``; above, the shear tapers to 0 over ``taper`` m, then U is constant.
 
-    With ``s = U'_base(z_top)`` and ``ξ = (z − z_top)/taper`` in [0, 1]::
+    With ``s = U'_base(z_top)``, ``q = U''_base(z_top)``, ``τ = taper`` and
+    ``ξ = (z − z_top)/τ`` in [0, 1] (a cubic Hermite blend of ``U'``, so that
+    ``U``, ``U'`` and ``U''`` are continuous at both ends of the layer)::
 
-        U(z) = U_base(z_top) + s·taper·(ξ − ξ³ + ξ⁴/2)     (z_top < z < z_top + taper)
-        U(z) = U_base(z_top) + s·taper/2                   (z ≥ z_top + taper)
+        U'(z)  = s (1 − 3ξ² + 2ξ³) + q τ (ξ − 2ξ² + ξ³)
+        U''(z) = [s (6ξ² − 6ξ) + q τ (1 − 4ξ + 3ξ²)] / τ
+        U(z)   = U_base(z_top) + τ [s (ξ − ξ³ + ξ⁴/2) + q τ (ξ²/2 − 2ξ³/3 + ξ⁴/4)]
+
+    and ``U`` is constant above the layer (``ξ = 1``).  ``τ = 0`` is the exact
+    kink: ``U`` constant from ``z_top`` up.
     """
 
     base: Profile
@@ -123,30 +130,42 @@ class ZeroSurfaceShearProfile(Profile):
     def z_min(self) -> float:  # type: ignore[override]
         return self.base.z_min
 
-    def _parts(self, z: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64], float, float]:
+    def _parts(self, z: ArrayLike):
         z = np.asarray(z, dtype=float)
         if self.taper > 0:
             xi = np.clip((z - self.z_top) / self.taper, 0.0, 1.0)
         else:
             xi = np.where(z > self.z_top, 1.0, 0.0)
-        s = float(self.base.dU(np.array(self.z_top)))
-        u0 = float(self.base.U(np.array(self.z_top)))
-        return z, xi, s, u0
+        zt = np.array(self.z_top)
+        s = float(self.base.dU(zt))
+        q = float(self.base.d2U(zt)) if self.taper > 0 else 0.0
+        u0 = float(self.base.U(zt))
+        return z, xi, s, q, u0
 
     def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, u0 = self._parts(z)
-        above = u0 + s * self.taper * (xi - xi**3 + 0.5 * xi**4)
+        z, xi, s, q, u0 = self._parts(z)
+        tau = self.taper
+        above = u0 + tau * (
+            s * (xi - xi**3 + 0.5 * xi**4) + q * tau * (0.5 * xi**2 - 2.0 * xi**3 / 3.0
+                                                         + 0.25 * xi**4)
+        )
         return np.where(z <= self.z_top, self.base.U(np.minimum(z, self.z_top)), above)
 
     def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, _ = self._parts(z)
-        above = s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) if self.taper > 0 else np.zeros_like(z)
+        z, xi, s, q, _ = self._parts(z)
+        if self.taper > 0:
+            above = s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) + q * self.taper * (
+                xi - 2.0 * xi**2 + xi**3
+            )
+        else:
+            above = np.zeros_like(z)
         return np.where(z <= self.z_top, self.base.dU(np.minimum(z, self.z_top)), above)
 
     def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, _ = self._parts(z)
+        z, xi, s, q, _ = self._parts(z)
         if self.taper > 0:
-            above = s * (-6.0 * xi + 6.0 * xi**2) / self.taper
+            above = (s * (6.0 * xi**2 - 6.0 * xi) + q * self.taper * (1.0 - 4.0 * xi
+                                                                       + 3.0 * xi**2)) / self.taper
         else:
             above = np.zeros_like(z)
         return np.where(z <= self.z_top, self.base.d2U(np.minimum(z, self.z_top)), above)
