@@ -19,6 +19,12 @@ HAVE_MHKIT = importlib.util.find_spec("mhkit") is not None
 needs_mhkit = pytest.mark.skipif(not HAVE_MHKIT, reason="mhkit not installed (estuarywaves[adcp])")
 
 
+def _below_surface(z):
+    """Expected heights: NaN for bins above the instantaneous surface."""
+    z = np.asarray(z, dtype=float)
+    return np.where(z <= 0, z, np.nan)
+
+
 @pytest.fixture(scope="module")
 def cmar():
     with pytest.warns(ReadWarning, match="3 of 2096 ensembles out of the water"):
@@ -37,7 +43,9 @@ def test_cmar_shape_time_and_geometry(cmar):
     # geometry of the field-data README: bin k centred 1.5 + (k - 1) m above the bed
     np.testing.assert_allclose(ds["height_above_bed"].values, 1.5 + np.arange(59))
     depth = ds["transducer_depth"].values
-    np.testing.assert_allclose(ds["z"].values, -depth[:, None] + 1.0 + np.arange(59)[None, :])
+    np.testing.assert_allclose(
+        ds["z"].values, _below_surface(-depth[:, None] + 1.0 + np.arange(59)[None, :])
+    )
     np.testing.assert_allclose(ds["water_depth"].values, depth + 0.5)
     wet = depth > 1
     assert depth[wet].min() == pytest.approx(26.2, abs=0.05)
@@ -130,7 +138,7 @@ def test_dolfyn_netcdf():
     assert r[0] == pytest.approx(0.6) and r[-1] == pytest.approx(14.1)
     d = ds["transducer_depth"].values
     assert np.median(d) == pytest.approx(9.72 * 1e4 / (1025 * 9.81), abs=0.02)
-    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
     good = ds["good"].values
     limit = d[:, None] * np.cos(np.deg2rad(25)) - 0.5
     assert np.array_equal(good, r[None, :] <= limit)
@@ -142,7 +150,9 @@ def test_dolfyn_netcdf():
 def test_dolfyn_netcdf_orientation_override():
     ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
     d = ds["transducer_depth"].values
-    np.testing.assert_allclose(ds["z"].values, -(d[:, None] + ds["range"].values[None, :]))
+    np.testing.assert_allclose(
+        ds["z"].values, _below_surface(-(d[:, None] + ds["range"].values[None, :]))
+    )
 
 
 def test_binaries_need_mhkit(monkeypatch):
@@ -160,7 +170,7 @@ def test_trdi_up_looking_beam_coordinates():
     assert r[0] == pytest.approx(2.0) and r[-1] == pytest.approx(19.5)
     d = ds["transducer_depth"].values
     assert np.median(d) == pytest.approx(215.5 * 1e4 / (1025 * 9.81), abs=0.1)
-    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
     assert str(ds.time.values[0])[:19] == "2011-02-10T18:00:00"
 
 
@@ -173,7 +183,7 @@ def test_trdi_down_looking_bottom_track():
     assert ds.sizes == {"time": 1721, "bin": 17}
     assert ds.attrs["orientation"] == "down"
     r = ds["range"].values
-    np.testing.assert_allclose(ds["z"].values, -(0.3 + r)[None, :].repeat(1721, 0))
+    np.testing.assert_allclose(ds["z"].values, _below_surface(-(0.3 + r)[None, :].repeat(1721, 0)))
     bed = (ds["qc_flag"].values & 16) > 0
     bt = ds["bottom_range"].values
     has_bt = np.isfinite(bt)
@@ -198,7 +208,7 @@ def test_nortek_awac_up_looking_mooring():
     r = ds["range"].values
     assert r[0] == pytest.approx(1.4) and r[-1] == pytest.approx(20.4)
     d = ds["transducer_depth"].values
-    np.testing.assert_allclose(ds["z"].values, -(d[:, None] - r[None, :]))
+    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
     wet = d > 50
     assert str(ds.time.values[wet][0])[:19] == "2012-06-12T12:07:27"
     assert np.median(d[wet]) == pytest.approx(57.3 * 1e4 / (1025 * 9.81), abs=0.3)

@@ -7,7 +7,8 @@ dims ``(time, bin)``:
 * ``u_east``, ``u_north`` (m/s): velocity components, the direction the water
   goes **to** (east, north positive).  Flagged values are kept (use ``good``).
 * ``z(time, bin)`` (m, 2-D coordinate): height of the bin centre relative to
-  the instantaneous surface, upward, so ``z < 0`` in the water.  It changes
+  the instantaneous surface, upward, so ``z < 0`` in the water (NaN for a bin
+  above the surface or of unknown height; ``qc_flag`` says which).  It changes
   with time as the tide moves the surface over a moored instrument:
   up-looking ``z = −(D − r)``, down-looking ``z = −(D + r)``, with ``D(t)``
   the transducer depth (coordinate ``transducer_depth``) and ``r`` the
@@ -168,6 +169,10 @@ def adcp_dataset(
         badv |= np.asarray(bad, dtype=bool)
     flag[badv] |= QC_FLAGS["bad_velocity"]
     flag[~(z < 0)] |= QC_FLAGS["above_surface"]
+    # the contract: z <= 0 in the water; bins above the instantaneous surface (or of
+    # unknown height) have no height below it and get NaN (their flag says why)
+    with np.errstate(invalid="ignore"):
+        z = np.where(z <= 0, z, np.nan)
     if bottom_range is not None:
         b = np.broadcast_to(np.asarray(bottom_range, dtype=float), (nt,))
         with np.errstate(invalid="ignore"):
@@ -193,7 +198,7 @@ def adcp_dataset(
                 "positive": "up",
                 "standard_name": "height",
                 "long_name": "height of the bin centre relative to the "
-                "instantaneous surface (negative below it)",
+                "instantaneous surface (negative below it; NaN above it)",
             },
         ),
         "transducer_depth": (
