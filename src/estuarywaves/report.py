@@ -177,6 +177,10 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
             total = int((per["profile"] == name).sum())
             notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
                          "range by more than its width (flagged unreliable in per_sea_state)")
+        steep = per[per["steepness"] > 0.3] if "steepness" in per else per.iloc[:0]
+        for name, grp in steep.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
+                         "far outside second-order theory (the paper uses 0.14)")
         failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
         for name, grp in failed.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")

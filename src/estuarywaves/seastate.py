@@ -102,6 +102,7 @@ class ProfileResult:
 
     profile: str
     kp_shift: float
+    steepness: float
     delta_max: float
     surface_shear: float
     a_plus_mm: float
@@ -154,7 +155,8 @@ def shear_diagnostics(
     profile: Profile,
     g: float = 9.81,
 ) -> dict[str, float]:
-    """``k(ω_p)/k₀ − 1``, ``max |δ_ω|`` over the band (signed value), and ``U'(0)``."""
+    """``k(ω_p)/k₀ − 1``, bulk steepness ``ε = k_p Hs/2`` (k_p on the profile),
+    ``max |δ_ω|`` over the band (signed value), and ``U'(0)``."""
     wp = params.omega_peak
     kp = float(dispersion.wavenumber(np.array([wp]), profile, g)[0])
     om = np.linspace(band[0], band[1], 64)
@@ -162,6 +164,7 @@ def shear_diagnostics(
     i = int(np.argmax(np.abs(d)))
     return {
         "kp_shift": kp / (wp**2 / g) - 1.0,
+        "steepness": 0.5 * kp * params.hs,
         "delta_max": float(d[i]),
         "surface_shear": float(profile.dU(np.array(0.0))),
     }
@@ -244,6 +247,7 @@ def analyse_profile(
     out = ProfileResult(
         profile=name,
         kp_shift=diag["kp_shift"],
+        steepness=diag["steepness"],
         delta_max=diag["delta_max"],
         surface_shear=diag["surface_shear"],
         a_plus_mm=float(a_mm),
@@ -303,7 +307,7 @@ def analyse_sea_state(
         except ValueError as exc:
             results.append(
                 ProfileResult(
-                    profile=name, kp_shift=np.nan, delta_max=np.nan,
+                    profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
                     surface_shear=float(prof.dU(np.array(0.0))), a_plus_mm=np.nan,
                     nb_skewness=np.nan, nb_rogue=np.nan, error=str(exc),
                 )
