@@ -70,6 +70,8 @@ __all__ = [
     "uniform_level",
     "profile_length_scale",
     "sample_nodes",
+    "check_profile",
+    "highest_sign_change",
 ]
 
 DEPTH_FACTOR = 20.0
@@ -381,10 +383,47 @@ def _check_omega(omega: ArrayLike) -> NDArray[np.float64]:
     return om
 
 
-def _check_profile(profile: Profile) -> None:
+def check_profile(profile: Profile) -> None:
+    """Raise ``TypeError`` unless ``profile`` provides ``U``, ``dU`` and ``d2U``."""
     for name in ("U", "dU", "d2U"):
         if not callable(getattr(profile, name, None)):
-            raise TypeError(f"profile must provide {name}(z); got {type(profile).__name__}")
+            raise TypeError(
+                f"profile must provide {name}(z) (U, dU and d2U are all needed); "
+                f"got {type(profile).__name__}"
+            )
+
+
+def highest_sign_change(values: NDArray, curved: NDArray, z: NDArray) -> NDArray:
+    """Highest level where ``values`` changes sign between levels with ``U'' ≠ 0``.
+
+    Parameters
+    ----------
+    values : ndarray, shape (n, m)
+        An intrinsic frequency ``ω − kU(z)`` per level (rows, ascending ``z``)
+        and column.
+    curved : ndarray of bool, shape (n,) or (n, m)
+        Levels where ``|U''|`` is not negligible.
+    z : ndarray, shape (n,) or (n, m)
+        The levels.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        The upper level of the highest sign change, NaN where there is none.
+    """
+    if curved.ndim == 1:
+        curved = curved[:, None]
+    sgn = np.sign(values)
+    change = (sgn[1:] != sgn[:-1]) & (curved[1:] | curved[:-1])
+    change |= (values[1:] == 0) & curved[1:]
+    out = np.full(values.shape[1], np.nan)
+    has = change.any(axis=0)
+    if has.any():
+        idx = change.shape[0] - 1 - np.argmax(change[::-1], axis=0)
+        cols = np.flatnonzero(has)
+        zz = z if z.ndim == 2 else np.broadcast_to(z[:, None], values.shape)
+        out[cols] = zz[idx[cols] + 1, cols]
+    return out
 
 
 def _critical_levels(k, omega, profile, z):
@@ -393,15 +432,7 @@ def _critical_levels(k, omega, profile, z):
     d2 = np.abs(profile.d2U(z))
     scale = np.max(np.abs(profile.dU(z)), axis=0) / np.maximum(np.abs(z[0]), 1e-300)
     curved = d2 > 1e-10 * np.maximum(scale, 1e-300)
-    change = (np.sign(omz[1:]) != np.sign(omz[:-1])) & (curved[1:] | curved[:-1])
-    change |= (omz[1:] == 0) & curved[1:]
-    zc = np.full(omega.shape, np.nan)
-    has = change.any(axis=0)
-    if has.any():
-        idx = change.shape[0] - 1 - np.argmax(change[::-1], axis=0)
-        cols = np.flatnonzero(has)
-        zc[cols] = z[idx[cols] + 1, cols]
-    return zc
+    return highest_sign_change(omz, curved, z)
 
 
 def solve(
@@ -432,7 +463,7 @@ def solve(
     from .profiles import require_surface_frame, weak_shear_delta_omega
 
     om = _check_omega(omega)
-    _check_profile(profile)
+    check_profile(profile)
     require_surface_frame(profile)
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")

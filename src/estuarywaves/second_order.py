@@ -261,12 +261,8 @@ def _solve_pairs(om, k, modes, profile, g, z, ia, ib, sign, curved):
     d2U = modes.d2U[:, 0]
     Om = W[None, :] - K[None, :] * U[:, None]
     curved_level = np.abs(d2U) > _CURVED_TOL * np.max(np.abs(d2U))
-    sgn = np.sign(Om)
-    change = (sgn[1:] != sgn[:-1]) & (curved_level[1:] | curved_level[:-1])[:, None]
-    crit = change.any(axis=0)
-    if crit.any():
-        idx = change.shape[0] - 1 - np.argmax(change[::-1], axis=0)
-        zc = np.where(crit, z[idx + 1], np.nan)
+    zc = dispersion.highest_sign_change(Om, curved_level, z)
+    crit = np.isfinite(zc)
     Om_safe = np.where(crit[None, :], 1.0, Om)
     wr = modes.omega * modes.phi
     ur = modes.omega * modes.dphi / modes.k
@@ -321,12 +317,7 @@ def kernels(
         raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
-    for name in ("U", "dU", "d2U"):
-        if not callable(getattr(profile, name, None)):
-            raise TypeError(
-                f"profile must provide {name}(z) (U, dU and d2U are all needed); "
-                f"got {type(profile).__name__}"
-            )
+    dispersion.check_profile(profile)
     om = check_frequencies(omega)
     k = np.asarray(dispersion.wavenumber(om, profile, g), dtype=float)
     n = om.size
