@@ -219,3 +219,24 @@ def test_ensemble_skewness_matches_summary_of_records(sea):
     assert res.nonlinear.moments["kurtosis"] == pytest.approx(stats.kurtosis(z, fisher=False),
                                                               rel=1e-9)
     assert res.nonlinear.n_crests == sum(st.crests(zz).size for zz in zs)
+
+
+def test_elevation_accepts_components_in_any_order() -> None:
+    """Kernels follow the order of the given components; the elevation does not change."""
+    from estuarywaves import profiles
+
+    rng = np.random.default_rng(0)
+    om = rng.uniform(0.5, 2.5, 20)
+    amp = rng.uniform(0.0, 0.01, 20)
+    th = rng.uniform(0.0, 2 * np.pi, 20)
+    t = np.linspace(0.0, 100.0, 2001)
+    prof = profiles.exponential(2.5, 0.3)
+    z1, z2 = simulate.elevation(t, om, amp, th, prof, g=1.0)
+    o = np.argsort(om)
+    y1, y2 = simulate.elevation(t, om[o], amp[o], th[o], prof, g=1.0)
+    d1, d2 = simulate.elevation(t, om, amp, th, prof, g=1.0, method="direct")
+    scale = np.abs(z2).max()
+    assert scale > 1e-3
+    np.testing.assert_allclose(z1, y1, atol=1e-14)
+    np.testing.assert_allclose(z2, y2, atol=1e-12 * scale)
+    np.testing.assert_allclose(z2, d2, atol=1e-9 * scale)

@@ -124,7 +124,9 @@ def compute_kernels(
     """Second-order kernels ``(A⁺, A⁻)`` for ``omega`` on ``profile``, cached.
 
     Calls :func:`estuarywaves.second_order.kernels` once per distinct
-    ``(omega, profile, g)``; later calls return the cached matrices.
+    ``(omega, profile, g)``; later calls return the cached matrices.  The
+    frequencies may come in any order (the matrices follow it); repeated
+    frequencies are an error.
     """
     omega = np.ascontiguousarray(omega, dtype=float)
     key = (omega.tobytes(), float(g))
@@ -134,7 +136,12 @@ def compute_kernels(
             return a_plus, a_minus
     from estuarywaves import second_order
 
-    a_plus, a_minus = second_order.kernels(omega, profile, g=g)
+    # the kernels are computed for increasing frequencies; components may come in any order
+    order = np.argsort(omega, kind="stable")
+    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g)
+    inverse = np.empty_like(order)
+    inverse[order] = np.arange(order.size)
+    a_plus, a_minus = a_plus[np.ix_(inverse, inverse)], a_minus[np.ix_(inverse, inverse)]
     a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
     a_minus = a_minus.copy()
     np.fill_diagonal(a_minus, 0.0)
