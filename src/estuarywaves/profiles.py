@@ -303,7 +303,11 @@ def sampled(
     Returns
     -------
     SampledProfile
-        ``U`` is the fit above the deepest sample, constant below it.
+        ``U`` is the fit above the deepest sample and tapers to a uniform
+        current below it (see :class:`SampledProfile`).  Above the shallowest
+        sample (when it is below ``z = 0``) the fit simply continues; to choose
+        how a measured profile reaches the surface use
+        :mod:`estuarywaves.extrapolation`.
 
     Raises
     ------
