@@ -20,11 +20,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import pathlib
 import platform
 import sys
-import tempfile
 import time
 import warnings
 from dataclasses import dataclass
@@ -34,6 +32,7 @@ from scipy import optimize
 
 import estuarywaves
 from estuarywaves import ensemble, profiles, second_order, simulate, spectra, theory
+from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
 
 G = 1.0
 OMEGA_P = 1.0
@@ -73,24 +72,8 @@ def cases(quick: bool) -> list[Case]:
 # atomic output
 
 
-def _atomic_write(path: pathlib.Path, write) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-
-
 def write_text(path: pathlib.Path, text: str) -> None:
-    def w(tmp):
-        with open(tmp, "w", encoding="utf-8") as f:
-            f.write(text)
-
-    _atomic_write(path, w)
+    atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
@@ -108,7 +91,7 @@ def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
 
 
 def save_figure(fig, path: pathlib.Path) -> None:
-    _atomic_write(path, lambda tmp: fig.savefig(tmp, dpi=130, format="png"))
+    atomic_write_bytes(path, figure_png_bytes(fig, dpi=130))
 
 
 def markdown_table(header: list[str], rows: list[list]) -> str:

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import datetime as _dt
-import hashlib
 import json
 import sys
 import warnings
@@ -45,6 +44,7 @@ from .diagnostics import (
     shear_diagnostics,
 )
 from .profiles import exponential, linear
+from .report import file_sha256, write_text
 
 __all__ = [
     "SUBCOMMANDS",
@@ -62,20 +62,6 @@ Builder = Callable[[argparse.ArgumentParser], Runner]
 #: CMAR ADCP record used by the demo and its bin geometry (sample_data/README.md).
 ADCP_FILE = "2019-01-17_Long_Beach.txt"
 ADCP_GEOMETRY = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1.0}
-
-
-def _sha256(path: Path) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as fh:
-        for chunk in iter(lambda: fh.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
-def _write_text(path: Path, text: str) -> Path:
-    from .plotting.common import atomic_write_bytes
-
-    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def model_cases() -> list[ShearCase]:
@@ -169,7 +155,7 @@ def measured_cases(
         f"measured rows: waves from {wdir:.0f}° (travelling along the flood axis, "
         f"{flood_to:.0f}°), Tp = {peak_period:g} s, g = {g:g} m/s², U'(0) in 1/s"
     )
-    return cases, notes, {path.name: _sha256(path)}
+    return cases, notes, {path.name: file_sha256(path)}
 
 
 def _build_demo(parser: argparse.ArgumentParser) -> Runner:
@@ -254,8 +240,8 @@ def run_demo(
     table = diagnostics_table(diags)
     text = format_table(table)
     written = [
-        _write_text(out / "shear_diagnostics.csv", table.to_csv(index=False)),
-        _write_text(out / "shear_diagnostics.txt", text + "\n"),
+        write_text(out / "shear_diagnostics.csv", table.to_csv(index=False)),
+        write_text(out / "shear_diagnostics.txt", text + "\n"),
     ]
     if figure:
         from .plotting import plot_profiles_and_dispersion, save_figure
@@ -280,7 +266,7 @@ def run_demo(
         "input_sha256": inputs,
         "notes": notes,
     }
-    written.append(_write_text(out / "provenance.json", json.dumps(prov, indent=2) + "\n"))
+    written.append(write_text(out / "provenance.json", json.dumps(prov, indent=2) + "\n"))
     return DemoResult(cases, diags, table, text, notes, written)
 
 

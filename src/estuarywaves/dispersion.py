@@ -57,7 +57,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .profiles import ExponentialProfile, LinearProfile, Profile, SampledProfile
+from .profiles import (
+    ExponentialProfile,
+    LinearProfile,
+    Profile,
+    SampledProfile,
+    breakpoints,
+    profile_chain,
+)
 
 __all__ = [
     "CriticalLayerError",
@@ -88,16 +95,8 @@ class CriticalLayerWarning(RuntimeWarning):
     """Critical levels were found and treated as documented."""
 
 
-def _chain(profile: Profile) -> list[Profile]:
-    """The profile and the profiles it wraps (``.base``), outermost first."""
-    out = [profile]
-    while isinstance(getattr(out[-1], "base", None), Profile):
-        out.append(out[-1].base)
-    return out
-
-
 def _base(profile: Profile) -> Profile:
-    return _chain(profile)[-1]
+    return profile_chain(profile)[-1]
 
 
 def uniform_level(profile: Profile) -> float:
@@ -156,11 +155,7 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     inner = (zs[:-1, None] + t * np.diff(zs)[:, None]).ravel()
     ell = base.taper
     tail = base.z_bottom - ell * np.arange(10 * per_spacing, 0, -1) / per_spacing
-    joins = [
-        z for p in _chain(profile) if hasattr(p, "z_top") and hasattr(p, "taper")
-        for z in (p.z_top, p.z_top + p.taper)
-    ]
-    nodes = np.concatenate([tail, inner, np.asarray(joins, dtype=float)])
+    nodes = np.concatenate([tail, inner, breakpoints(profile)])
     return np.unique(nodes[nodes < 0])
 
 

@@ -197,58 +197,6 @@ def _clean(z: ArrayLike, u: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.
     return z, u
 
 
-def _sample_levels(profile: Profile) -> list[float]:
-    out: list[float] = []
-    obj: object = profile
-    while obj is not None:
-        zs = getattr(obj, "z", None)
-        if isinstance(zs, np.ndarray):
-            out.extend(float(v) for v in zs)
-        obj = getattr(obj, "base", None)
-    return out
-
-
-def _weighted_shear(
-    profile: Profile, k: float, lo: float, hi: float, points: tuple[float, ...]
-) -> float:
-    """``∫_lo^hi U'(z) e^{2kz} dz`` by composite Gauss-Legendre quadrature.
-
-    Panels end at ``points`` (joins of a continued profile), at every sample
-    depth (spline knots) and at geometric levels resolving ``e^{2kz}``; eight
-    nodes per panel integrate a piecewise quintic times the exponential to
-    round-off, with one vectorised evaluation of ``U'``.
-    """
-    if not hi > lo:
-        return 0.0
-    geo = hi - (hi - lo) * (np.geomspace(1.0, 1e4, 40) - 1.0) / (1e4 - 1.0)
-    cuts = np.concatenate([[lo, hi], geo, [p for p in points if lo < p < hi],
-                           [p for p in _sample_levels(profile) if lo < p < hi]])
-    edges = np.unique(cuts)
-    x, wts = np.polynomial.legendre.leggauss(8)
-    a, b = edges[:-1, None], edges[1:, None]
-    zq = 0.5 * (a + b) + 0.5 * (b - a) * x[None, :]
-    vals = profile.dU(zq) * np.exp(2.0 * k * zq)
-    return float(np.sum(0.5 * (b - a) * wts[None, :] * vals))
-
-
-def _breaks(profile: Profile, z_top: float) -> tuple[float, ...]:
-    """Levels where a continued profile joins its pieces (U' or U'' may jump there)."""
-    pts = [z_top]
-    obj: object = profile
-    while obj is not None:
-        if isinstance(obj, ZeroSurfaceShearProfile):
-            pts.append(obj.z_top + obj.taper)
-        zb = getattr(obj, "z_bottom", None)
-        if zb is not None:
-            pts.append(float(zb))
-        obj = getattr(obj, "base", None)
-    return tuple(pts)
-
-
-def _lowest(profile: Profile, k: float) -> float:
-    return max(profile.z_min, -40.0 / k) if np.isfinite(profile.z_min) else -40.0 / k
-
-
 def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDArray[np.float64]:
     """``F(k) = ∫_{z_top}^0 U' e^{2kz} dz / ∫_{−∞}^0 U' e^{2kz} dz``.
 
@@ -268,13 +216,10 @@ def surface_shear_fraction(profile: Profile, k: ArrayLike, z_top: float) -> NDAr
         outside [0, 1] mean the shear changes sign over the column.
     """
     k = np.asarray(k, dtype=float)
-    pts = _breaks(profile, z_top)
-    out = np.empty(k.size)
-    for i, kk in enumerate(k.ravel()):
-        top = _weighted_shear(profile, kk, z_top, 0.0, pts)
-        tot = _weighted_shear(profile, kk, _lowest(profile, kk), 0.0, pts)
-        out[i] = top / tot if abs(tot) > 1e-14 * max(abs(top), 1e-300) else np.nan
-    return out.reshape(k.shape)
+    top = profiles.weighted_shear(k, profile, lower=z_top)
+    tot = profiles.weighted_shear(k, profile)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.abs(tot) > 1e-14 * np.maximum(np.abs(top), 1e-300), top / tot, np.nan)
 
 
 def weak_shear_delta(
@@ -282,19 +227,11 @@ def weak_shear_delta(
 ) -> NDArray[np.float64]:
     """``δ(k) = sqrt(k/g) ∫ U' e^{2kz} dz`` by quadrature split at the profile's joins.
 
-    Same quantity as :func:`estuarywaves.profiles.weak_shear_delta`, integrated
-    piecewise so that the kinks of a continued profile (at the shallowest bin,
-    the top of the taper layer and the deepest bin) cost no accuracy.
+    The same quantity as :func:`estuarywaves.profiles.weak_shear_delta`, whose
+    quadrature already splits at the joins and knots of a continued profile;
+    ``z_top`` is accepted for symmetry with :func:`surface_shear_fraction`.
     """
-    k = np.asarray(k, dtype=float)
-    pts = _breaks(profile, z_top)
-    out = np.array(
-        [
-            np.sqrt(kk / g) * _weighted_shear(profile, kk, _lowest(profile, kk), 0.0, pts)
-            for kk in k.ravel()
-        ]
-    )
-    return out.reshape(k.shape)
+    return profiles.weak_shear_delta(k, profile, g)
 
 
 def _diagnose(

@@ -36,6 +36,9 @@ __all__ = [
     "require_surface_frame",
     "weak_shear_delta",
     "weak_shear_delta_omega",
+    "weighted_shear",
+    "breakpoints",
+    "profile_chain",
 ]
 
 
@@ -398,6 +401,80 @@ def require_surface_frame(profile: Profile, *, rtol: float = 1e-10) -> None:
         )
 
 
+def profile_chain(profile: Profile) -> list[Profile]:
+    """The profile and the profiles it wraps (their ``base``), outermost first."""
+    out = [profile]
+    while isinstance(getattr(out[-1], "base", None), Profile):
+        out.append(out[-1].base)
+    return out
+
+
+def breakpoints(profile: Profile) -> NDArray[np.float64]:
+    """Levels where a profile may change character: samples and joins, ascending.
+
+    The sample depths of every sampled profile in the chain (spline knots), the
+    deepest sample, and the bottom and top of a zero-shear taper layer
+    (``z_top``, ``z_top + taper``).  Empty for analytic profiles.
+    """
+    pts: list[float] = []
+    for p in profile_chain(profile):
+        zs = getattr(p, "z", None)
+        if isinstance(zs, np.ndarray):
+            pts.extend(np.asarray(zs, dtype=float).tolist())
+        if hasattr(p, "z_top") and hasattr(p, "taper"):
+            pts.extend([float(p.z_top), float(p.z_top + p.taper)])
+    return np.unique(np.asarray(pts, dtype=float))
+
+
+def weighted_shear(
+    k: ArrayLike, profile: Profile, lower: float = -np.inf, upper: float = 0.0
+) -> NDArray[np.float64]:
+    """``∫_lower^upper U'(z) e^{2kz} dz`` for each ``k`` (the wave-weighted shear).
+
+    In ``s = −2kz`` the weight is ``e^{−s}``; the integral is taken on
+    Gauss-Legendre panels (16 nodes) with edges at ``s = 0.25·2^j``,
+    ``j = −20 … 8`` (resolving shear confined to a layer much thinner than the
+    wavelength) and at the profile's :func:`breakpoints` (spline knots and
+    joins, where ``U''`` may be rough), truncated at ``s = 80`` and at the
+    profile's uniform level ``z_min``.  About 1e-14 relative for smooth ``U'``.
+
+    Parameters
+    ----------
+    k : array_like
+        Wavenumbers (> 0).
+    profile : Profile
+    lower, upper : float
+        Integration limits in ``z`` (``lower`` is raised to
+        ``max(z_min, −40/k)``).
+
+    Returns
+    -------
+    ndarray
+        Same shape as ``k`` (units of ``U``).
+    """
+    k = np.asarray(k, dtype=float)
+    if np.any(~(k > 0)):
+        raise ValueError("weighted_shear: k must be > 0")
+    nodes, weights = np.polynomial.legendre.leggauss(16)
+    base_edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
+    breaks = breakpoints(profile)
+    z_lo = max(float(lower), float(profile.z_min)) if np.isfinite(profile.z_min) else lower
+    out = np.empty(k.size)
+    for i, kk in enumerate(k.ravel()):
+        s_top = -2.0 * kk * min(float(upper), 0.0)
+        s_bot = 80.0 if not np.isfinite(z_lo) else min(80.0, -2.0 * kk * z_lo)
+        if not s_bot > s_top:
+            out[i] = 0.0
+            continue
+        cuts = np.concatenate([base_edges, -2.0 * kk * breaks, [s_top, s_bot]])
+        edges = np.unique(cuts[(cuts >= s_top) & (cuts <= s_bot)])
+        a, b = edges[:-1, None], edges[1:, None]
+        sq = 0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]
+        vals = profile.dU(-sq / (2.0 * kk)) * np.exp(-sq)
+        out[i] = float(np.sum(0.5 * (b - a) * weights[None, :] * vals)) / (2.0 * kk)
+    return out.reshape(k.shape)
+
+
 def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray[np.float64]:
     """Weak-shear parameter ``δ(k)``.
 
@@ -407,7 +484,8 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
 
     which for ``g = 1`` is the paper's ``δ(k) = sqrt(k) ∫ U'(z) e^{2kz} dz``.
     To first order in ``δ``, the phase velocity relative to the surface is
-    ``c ≈ c₀ (1 − δ)`` with ``c₀ = sqrt(g/k)``.
+    ``c ≈ c₀ (1 − δ)`` with ``c₀ = sqrt(g/k)``.  The integral is
+    :func:`weighted_shear`.
 
     Parameters
     ----------
@@ -426,26 +504,7 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
     k = np.asarray(k, dtype=float)
     if np.any(~(k > 0)):
         raise ValueError("weak_shear_delta: k must be > 0")
-    flat = k.ravel()
-    # s = -2kz maps the column onto [0, s_max]; e^{-s} is integrated on geometric
-    # Gauss-Legendre panels, vectorised over k (about 1e-14 relative for smooth U').
-    # The panels start at s = 0.25 * 2^-20 so that a profile whose shear is confined
-    # to a layer much thinner than the wavelength (2k/α up to ~1e-6) is resolved.
-    s_max = np.minimum(80.0, -2.0 * flat * profile.z_min) if np.isfinite(profile.z_min) else (
-        np.full(flat.shape, 80.0)
-    )
-    nodes, weights = np.polynomial.legendre.leggauss(16)
-    edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
-    total = np.zeros_like(flat)
-    for lo, hi in zip(edges[:-1], edges[1:], strict=True):
-        a = np.minimum(lo, s_max)
-        b = np.minimum(hi, s_max)
-        half = 0.5 * (b - a)
-        s = (0.5 * (a + b))[:, None] + half[:, None] * nodes[None, :]
-        z = -s / (2.0 * flat[:, None])
-        total += half * np.sum(weights * profile.dU(z) * np.exp(-s), axis=1)
-    out = np.sqrt(flat / g) * total / (2.0 * flat)
-    return out.reshape(k.shape)
+    return np.sqrt(k / g) * weighted_shear(k, profile)
 
 
 def weak_shear_delta_omega(

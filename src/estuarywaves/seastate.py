@@ -170,7 +170,7 @@ def shear_diagnostics(
     }
 
 
-def _ensemble_stats(res, sea, settings: SimulationSettings) -> dict[str, object]:
+def _ensemble_stats(res) -> dict[str, object]:
     nl = res.nonlinear
     mom = nl.moments
     levels = np.linspace(0.0, 1.6, 33)
@@ -280,7 +280,7 @@ def analyse_profile(
         sea, settings.realisations, duration, dt, settings.seed,
         workers=settings.workers, options=opts,
     )
-    for key, value in _ensemble_stats(res, sea, settings).items():
+    for key, value in _ensemble_stats(res).items():
         setattr(out, key, value)
     return out
 
