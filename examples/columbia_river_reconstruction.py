@@ -69,7 +69,15 @@ from numpy.typing import NDArray
 from scipy import optimize
 
 import estuarywaves
-from estuarywaves import dispersion, ensemble, extrapolation, profiles, seastate, spectra, theory
+from estuarywaves import (
+    dispersion,
+    ensemble,
+    extrapolation,
+    profiles,
+    shear_comparison,
+    spectra,
+    theory,
+)
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.profiles import Profile
 
@@ -216,21 +224,21 @@ def reconstruct() -> Reconstruction:
 
 def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
     """Narrow-band and Monte Carlo statistics of every case; keyed by case name."""
-    main = seastate.SimulationSettings(
+    main = shear_comparison.SimulationSettings(
         n_components=args.components,
         realisations=args.realisations,
         duration_peak_periods=args.duration,
         seed=args.seed,
         workers=args.workers,
     )
-    cont = seastate.SimulationSettings(
+    cont = shear_comparison.SimulationSettings(
         n_components=args.components,
         realisations=args.continuation_realisations,
         duration_peak_periods=args.duration,
         seed=args.seed,
         workers=args.workers,
     )
-    cases: list[tuple[str, str, str, Profile, seastate.SimulationSettings]] = [
+    cases: list[tuple[str, str, str, Profile, shear_comparison.SimulationSettings]] = [
         ("no_shear", "none", "none", profiles.uniform(), main)
     ]
     for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
@@ -243,7 +251,9 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         t0 = time.perf_counter()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
-            res = seastate.analyse_profile(rec.omega, rec.density, prof, name, settings, g=G)
+            res = shear_comparison.analyse_profile(
+                rec.omega, rec.density, prof, name, settings, g=G
+            )
         out[name] = dict(
             tide=tide,
             method=method,

@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import campaign, cli, config, profiles, seastate, spectra
+from estuarywaves import campaign, cli, config, profiles, shear_comparison, spectra
 from estuarywaves.io.adcp_common import adcp_dataset
 
 M2 = 12.42 * 3600.0  # s
@@ -129,18 +129,18 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     inputs = campaign.load_inputs(cfg)
     states, _ = campaign.build_sea_states(cfg, inputs)
     s = states[2]
-    settings = seastate.SimulationSettings(
+    settings = shear_comparison.SimulationSettings(
         n_components=cfg.n_components, realisations=cfg.realisations,
         duration_peak_periods=cfg.duration_peak_periods,
         seed=campaign.sea_state_seed(cfg.seed, s.index),
     )
-    direct = seastate.analyse_profile(s.omega, s.density, profiles.uniform(), "x", settings)
+    direct = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x", settings)
     row = per[(per["index"] == s.index) & (per["profile"] == "no_shear")].iloc[0]
     assert row["mc_skewness"] == pytest.approx(direct.mc_skewness, rel=1e-12)
     assert row["mc_crests"] == direct.mc_crests
     assert row["nb_skewness"] == pytest.approx(direct.nb_skewness, rel=1e-12)
     # the shear-free narrow-band skewness is 3 k_m σ (deep water, no current)
-    om, dens = seastate.resample(s.omega, s.density, 16 * cfg.n_components)
+    om, dens = shear_comparison.resample(s.omega, s.density, 16 * cfg.n_components)
     p = spectra.spectral_parameters(om, dens)
     assert row["nb_skewness"] == pytest.approx(3 * p.omega_m**2 / 9.81 * p.sigma, rel=1e-9)
 

@@ -37,7 +37,7 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import NDArray
 
-from . import extrapolation, fitting, pairing, seastate, spectra, tidal
+from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal
 from .config import CampaignConfig, ConfigError
 from .scaleout import map_tasks
 
@@ -124,7 +124,7 @@ class CampaignResult:
     per_sea_state: pd.DataFrame
     per_phase: pd.DataFrame
     extrapolation: pd.DataFrame
-    curves: dict[int, list[seastate.ProfileResult]]
+    curves: dict[int, list[shear_comparison.ProfileResult]]
     profiles: dict[int, dict[str, extrapolation.Extrapolation]]
     inputs: CampaignInputs
 
@@ -317,13 +317,13 @@ def sea_state_seed(seed: int, index: int) -> int:
 
 def _screen_task(payload):
     omega, density, profs = payload
-    settings = seastate.SimulationSettings(realisations=0)
-    return seastate.analyse_sea_state(omega, density, profs, settings, g=G)
+    settings = shear_comparison.SimulationSettings(realisations=0)
+    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G)
 
 
 def _simulate_task(payload):
     omega, density, profs, settings = payload
-    return seastate.analyse_sea_state(omega, density, profs, settings, g=G)
+    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G)
 
 
 def screen(cfg, states, extraps, *, progress=True):
@@ -366,7 +366,7 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=True):
     payloads = []
     for i in selected:
         s = by_index[i]
-        settings = seastate.SimulationSettings(
+        settings = shear_comparison.SimulationSettings(
             n_components=cfg.n_components,
             realisations=cfg.realisations,
             duration_peak_periods=cfg.duration_peak_periods,

@@ -303,20 +303,22 @@ def build_simulate(parser: argparse.ArgumentParser):
     parser.add_argument("--workers", type=int, default=None)
 
     def run(args):
-        from . import seastate, spectra
+        from . import shear_comparison, spectra
         from .ensemble import default_workers
 
         prof = _profile_from_args(args)
         om = spectra.omega_grid(args.omega_p)
         dens = spectra.jonswap(om, args.hs, args.omega_p, args.gamma)
-        settings = seastate.SimulationSettings(
+        settings = shear_comparison.SimulationSettings(
             n_components=args.components, realisations=args.realisations,
             duration_peak_periods=args.duration, seed=args.seed,
             workers=args.workers or default_workers(),
         )
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            res = seastate.analyse_sea_state(om, dens, {args.profile: prof}, settings, g=args.g)
+            res = shear_comparison.analyse_sea_state(
+                om, dens, {args.profile: prof}, settings, g=args.g
+            )
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "kp_shift", "a_plus_mm", "nb_skewness", "mc_skewness",
                 "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo", "mc_rogue_hi",
