@@ -1,12 +1,13 @@
 r"""Linear waves on a depth-varying current: dispersion relation and eigenfunctions.
 
 Waves ``∝ exp(i(kx − ωt))`` travel along +x on a current ``U(z)`` (surface
-frame, ``U(0) = 0``) in deep water.  The vertical velocity amplitude ``ŵ(z)``
-obeys the Rayleigh equation
+frame, ``U(0) = 0``) over a flat bed at ``z = −h`` (``depth=h``) or in deep
+water (``depth=None``).  The vertical velocity amplitude ``ŵ(z)`` obeys the
+Rayleigh equation
 
 .. math::
 
-    (kU - ω)(ŵ'' - k^2 ŵ) - k U'' ŵ = 0, \qquad ŵ \to 0 \ (z \to -∞),
+    (kU - ω)(ŵ'' - k^2 ŵ) - k U'' ŵ = 0, \qquad ŵ(−h) = 0 \ (ŵ \to 0 \ \text{as}\ z \to -∞),
 
 with the combined kinematic-dynamic surface condition
 
@@ -14,26 +15,32 @@ with the combined kinematic-dynamic surface condition
 
     ω^2 ŵ'(0) = (g k^2 - ω k U'(0))\, ŵ(0).
 
-For ``U = S z`` this gives ``ω² + Sω − gk = 0``.
+For ``U = S z`` this gives ``ω² + Sω − gk = 0`` in deep water and
+``ω² + Sω tanh kh − gk tanh kh = 0`` on depth ``h``; without current
+``ω² = gk tanh kh``.
 
 Method (direct integration, Li & Ellingsen 2019)
 ------------------------------------------------
 For each ω the Rayleigh equation, written as the first-order system
 ``y = (ŵ, ŵ')``, ``y' = [[0, 1], [k² + kU''/(kU − ω), 0]] y``, is integrated
 upward with the classical fourth-order Runge-Kutta scheme from a level ``z_b``
-where the solution is known, ``ŵ = exp(kz)``:
+where the solution is known, the bed solution ``ŵ ∝ sinh k(z + h)`` of
+``ŵ'' = k²ŵ`` (``e^{kz}`` in deep water; see
+:mod:`estuarywaves.water_column`):
 
-* ``z_b = max(z_u, −L/k)`` with ``L = 20`` (truncation weight ``e^{−2L}``), and
-  ``z_u`` the level below which the profile is uniform (``U'' = 0``) to
-  round-off: ``z_u = ln(1e-17)/α`` for an exponential profile, ``z_min`` of a
-  sampled profile (40 taper lengths below its deepest sample), ``−∞`` for a
-  linear profile.
+* ``z_b = max(z_u, −L/k, −h)`` with ``L = 20`` (truncation weight
+  ``e^{−2L}``), and ``z_u`` the level below which the profile is uniform
+  (``U'' = 0``) to round-off: ``z_u = ln(1e-17)/α`` for an exponential
+  profile, ``z_min`` of a sampled profile (40 taper lengths below its deepest
+  sample), ``−∞`` for a linear profile.  Below ``max(z_u, −h)`` the bed
+  solution is exact; a profile without curvature needs no integration at all.
 * The grid is geometric, ``z(t) = z_b (e^{γt} − 1)/(e^{γ} − 1)`` with
   uniform ``t``: spacing ``≈ γ(|z| + ℓ)/n`` with ``ℓ = min(1/k, profile length
   scale)``, so that waves and profile are resolved near the surface where
   they matter.
 * The surface condition is solved for ``ln k`` by a vectorised secant
-  iteration started from the weak-shear estimate ``k₀(1 + δ_ω)``.
+  iteration started from the weak-shear estimate ``k₀(1 + δ_ω)``, with ``k₀``
+  the no-current wavenumber on the same depth.
 
 The scheme converges as ``n⁻⁴``.  Each ω is solved on ``n`` and ``n/2``
 steps; the Richardson estimate ``|k_n − k_{n/2}| / (2⁴ − 1)`` of the error of
@@ -65,6 +72,7 @@ from .profiles import (
     breakpoints,
     profile_chain,
 )
+from .water_column import WaterColumn, uniform_level, water_column
 
 __all__ = [
     "CriticalLayerError",
@@ -74,6 +82,7 @@ __all__ = [
     "solve",
     "wavenumber",
     "linear_modes",
+    "no_current_wavenumber",
     "uniform_level",
     "profile_length_scale",
     "sample_nodes",
@@ -83,7 +92,6 @@ __all__ = [
 
 DEPTH_FACTOR = 20.0
 DEFAULT_STEPS = 400
-_UNIFORM_TOL = 1e-17
 _TREE_MAX_COLUMNS = 48
 
 
@@ -97,29 +105,6 @@ class CriticalLayerWarning(RuntimeWarning):
 
 def _base(profile: Profile) -> Profile:
     return profile_chain(profile)[-1]
-
-
-def uniform_level(profile: Profile) -> float:
-    """Level ``z_u`` below which ``U'' = 0`` to round-off (``-inf`` if never).
-
-    Exponential: ``ln(1e-17)/α``; sampled: its ``z_min``; linear: ``-inf``
-    (no curvature anywhere, so the solution ``e^{kz}`` is exact at any depth).
-    Other profiles: the deepest level of a logarithmic scan down to 10⁴ below
-    which ``|U''|`` stays under 1e-17 of its maximum.
-    """
-    base = _base(profile)
-    if isinstance(base, ExponentialProfile):
-        return float(np.log(_UNIFORM_TOL) / base.alpha)
-    if isinstance(base, LinearProfile):
-        return -np.inf
-    if np.isfinite(profile.z_min):
-        return float(profile.z_min)
-    zz = -np.logspace(-4, 4, 801)
-    d2 = np.abs(profile.d2U(zz))
-    big = d2 > _UNIFORM_TOL * max(float(d2.max()), 1e-300)
-    if not big.any():
-        return -np.inf
-    return float(zz[np.flatnonzero(big).max()])
 
 
 def profile_length_scale(profile: Profile) -> float:
@@ -169,6 +154,7 @@ def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> N
     t = np.linspace(1.0, 0.0, n + 1)[:, None]
     with np.errstate(invalid="ignore"):
         z = z_b * np.expm1(gamma * t) / np.expm1(gamma)
+    z[0] = z_b
     z[-1] = 0.0
     if extra is not None and extra.size:
         more = np.maximum(extra[:, None], z_b[None, :])
@@ -176,8 +162,13 @@ def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> N
     return z
 
 
-def _bottom(k: NDArray, profile: Profile) -> NDArray:
-    return np.maximum(uniform_level(profile), -DEPTH_FACTOR / k)
+def _nodes_above(nodes: NDArray, column: WaterColumn) -> NDArray:
+    """The levels of ``nodes`` inside the column (above the bed)."""
+    return nodes[nodes > column.bed]
+
+
+def _bottom(k: NDArray, column: WaterColumn) -> NDArray:
+    return column.start_level(-DEPTH_FACTOR / k)
 
 
 @dataclass(frozen=True)
@@ -207,9 +198,6 @@ def _rayleigh_coefficient(k, omega, U, d2U):
         return k**2 + k * d2U / (k * U - omega)
 
 
-def _initial_state(k):
-    """``(ŵ, ŵ')`` at the bottom of the grid for the decaying solution ``e^{kz}``."""
-    return np.ones_like(k), k.copy()
 
 
 def _mul(x, y):
@@ -261,7 +249,7 @@ def _chain_product(M):
     return tuple(x[0] for x in M)
 
 
-def _propagate(k, omega, profile, col: _Column, *, keep=False):
+def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m).
 
     Without ``keep`` and for few columns only the surface values are needed:
@@ -271,10 +259,12 @@ def _propagate(k, omega, profile, col: _Column, *, keep=False):
     solution is stepped level by level, vectorised over columns.
     """
     z, h = col.z, col.h
-    w, dw = _initial_state(k)
-    if col.flat and not keep:
-        # U'' = 0: the Rayleigh equation is ŵ'' = k² ŵ and (1, k) is an exact eigenvector
-        return w, dw
+    if col.flat:
+        # U'' = 0: ŵ'' = k² ŵ, solved exactly by the bed solution
+        if keep:
+            return column.flat_modes(k, z)
+        return column.bed_state(k, np.zeros_like(k))
+    w, dw = column.bed_state(k, z[0])
     c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
     cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
     if not keep and k.size < _TREE_MAX_COLUMNS:
@@ -307,19 +297,19 @@ def _propagate(k, omega, profile, col: _Column, *, keep=False):
     return w, dw
 
 
-def _surface_residual(k, omega, profile, col, g, du0):
-    w, dw = _propagate(k, omega, profile, col)
+def _surface_residual(k, omega, column, col, g, du0):
+    w, dw = _propagate(k, omega, column, col)
     num = omega**2 * dw - (g * k**2 - omega * k * du0) * w
     den = omega**2 * np.abs(dw) + g * k**2 * np.abs(w)
     return num / den
 
 
-def _secant(omega, profile, g, k_guess, col, tol=1e-14, maxiter=60):
-    du0 = profile.dU(np.zeros_like(k_guess))
+def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60):
+    du0 = column.profile.dU(np.zeros_like(k_guess))
     x0 = np.log(k_guess)
     x1 = x0 + 1e-3
-    f0 = _surface_residual(np.exp(x0), omega, profile, col, g, du0)
-    f1 = _surface_residual(np.exp(x1), omega, profile, col, g, du0)
+    f0 = _surface_residual(np.exp(x0), omega, column, col, g, du0)
+    f1 = _surface_residual(np.exp(x1), omega, column, col, g, du0)
     done = np.zeros(omega.shape, bool)
     for _ in range(maxiter):
         denom = f1 - f0
@@ -328,7 +318,7 @@ def _secant(omega, profile, g, k_guess, col, tol=1e-14, maxiter=60):
         step = np.clip(step, -0.5, 0.5)
         x0, f0 = x1, f1
         x1 = x1 + step
-        f1 = _surface_residual(np.exp(x1), omega, profile, col, g, du0)
+        f1 = _surface_residual(np.exp(x1), omega, column, col, g, du0)
         done |= np.abs(step) < tol
         if done.all():
             break
@@ -430,11 +420,53 @@ def _critical_levels(k, omega, profile, z):
     return highest_sign_change(omz, curved, z)
 
 
+def no_current_wavenumber(
+    omega: ArrayLike, g: float = 9.81, depth: float | None = None
+) -> NDArray[np.float64]:
+    """Wavenumber of ``ω² = g k tanh kh`` (``k = ω²/g`` in deep water).
+
+    Newton's method from the explicit approximation of Fenton & McKee (1990),
+    ``kh ≈ x / tanh(x^{3/4})^{2/3}`` with ``x = ω²h/g``, to round-off
+    (relative change < 1e-15, at most 50 iterations); vectorised.
+
+    Parameters
+    ----------
+    omega : array_like
+        Angular frequencies, > 0 (rad/s).
+    g : float
+        Gravitational acceleration (m/s²).
+    depth : float or None
+        Water depth ``h`` (m); ``None`` for deep water.
+
+    Returns
+    -------
+    ndarray
+        ``k`` (1/m), same shape as ``omega``.
+    """
+    om = _check_omega(omega)
+    k_deep = om**2 / g
+    if depth is None:
+        return k_deep
+    h = float(depth)
+    x = k_deep * h
+    kh = x / np.tanh(x**0.75) ** (2.0 / 3.0)
+    for _ in range(50):
+        t = np.tanh(kh)
+        f = kh * t - x
+        df = t + kh * (1.0 - t * t)
+        step = f / df
+        kh = kh - step
+        if np.all(np.abs(step) <= 1e-15 * kh):
+            break
+    return kh / h
+
+
 def solve(
     omega: ArrayLike,
     profile: Profile,
     g: float = 9.81,
     *,
+    depth: float | None = None,
     n_steps: int = DEFAULT_STEPS,
 ) -> DispersionResult:
     """Solve the Rayleigh dispersion problem for every ω (no exceptions on failure).
@@ -447,6 +479,8 @@ def solve(
         Current along the wave direction, surface frame (``U(0) = 0``).
     g : float
         Gravitational acceleration.
+    depth : float or None
+        Still-water depth ``h`` (flat bed at ``z = −h``), ``None`` for deep water.
     n_steps : int
         RK4 steps on the geometric grid (even, ≥ 16).
 
@@ -460,22 +494,23 @@ def solve(
     om = _check_omega(omega)
     check_profile(profile)
     require_surface_frame(profile)
+    column = water_column(profile, depth)
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     shape = om.shape
     om = om.ravel()
-    k0 = om**2 / g
+    k0 = no_current_wavenumber(om, g, column.depth)
     try:
         dw = weak_shear_delta_omega(om, profile, g)
         guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
     except Exception:  # pragma: no cover - exotic user profiles
         guess = k0
     ell = np.minimum(1.0 / guess, profile_length_scale(profile))
-    z_b = _bottom(guess, profile)
-    zf = _grid(z_b, ell, n_steps, sample_nodes(profile, 4))
-    k_f, ok_f = _secant(om, profile, g, guess, _column(profile, zf))
-    zc = _grid(z_b, ell, n_steps // 2, sample_nodes(profile, 2))
-    k_c, ok_c = _secant(om, profile, g, np.where(ok_f, k_f, guess), _column(profile, zc))
+    z_b = _bottom(guess, column)
+    zf = _grid(z_b, ell, n_steps, _nodes_above(sample_nodes(profile, 4), column))
+    k_f, ok_f = _secant(om, column, g, guess, _column(profile, zf))
+    zc = _grid(z_b, ell, n_steps // 2, _nodes_above(sample_nodes(profile, 2), column))
+    k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), _column(profile, zc))
     ok = ok_f & ok_c & (k_f > 0)
     err = 2.0 * np.abs(k_f - k_c) / 15.0
     zcrit = _critical_levels(np.where(ok, k_f, guess), om, profile, zf)
@@ -495,6 +530,7 @@ def wavenumber(
     omega: ArrayLike,
     profile: Profile,
     g: float = 9.81,
+    depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
     on_critical: str = "raise",
@@ -510,6 +546,9 @@ def wavenumber(
         Current along the wave direction in the surface frame (``U(0) = 0``).
     g : float
         Gravitational acceleration (m/s²).
+    depth : float or None
+        Still-water depth ``h`` (m): flat bed at ``z = −h`` where ``ŵ = 0``.
+        ``None`` (default) is deep water, the limit ``h → ∞``.
     n_steps : int
         RK4 steps of the direct integration (convergence ``n⁻⁴``).
     on_critical : {"raise", "nan"}
@@ -534,7 +573,7 @@ def wavenumber(
     """
     if on_critical not in ("raise", "nan"):
         raise ValueError(f"on_critical must be 'raise' or 'nan', got {on_critical!r}")
-    res = solve(omega, profile, g, n_steps=n_steps)
+    res = solve(omega, profile, g, depth=depth, n_steps=n_steps)
     om = np.asarray(res.omega)
     if res.critical.any():
         bad = om[res.critical].ravel()
@@ -627,6 +666,7 @@ def linear_modes(
     k: ArrayLike,
     profile: Profile,
     z: ArrayLike,
+    depth: float | None = None,
 ) -> LinearModes:
     """Integrate the Rayleigh equation on a given grid and normalise to ``ζ̂ = 1``.
 
@@ -637,10 +677,14 @@ def linear_modes(
     profile : Profile
         The current profile used to compute ``k``.
     z : array_like, shape (nz,) or (nz, m)
-        Strictly increasing levels ending at ``z = 0``; the integration starts
-        at ``z[0]`` from the decaying solution, so ``z[0]`` must be deep enough
-        (``e^{2k z[0]}`` negligible) or at the profile's uniform level.  The
-        RK4 step is the grid spacing: the grid must resolve ``1/k``.
+        Strictly increasing levels ending at ``z = 0``, inside the column
+        (``z[0] ≥ −h``); the integration starts at ``z[0]`` from the bed
+        solution ``ŵ ∝ sinh k(z + h)`` (``e^{kz}`` in deep water), so ``z[0]``
+        must be at the bed, at the profile's uniform level, or deep enough
+        (``e^{2k z[0]}`` negligible).  The RK4 step is the grid spacing: the
+        grid must resolve ``1/k``.  Uncurved profiles are solved exactly.
+    depth : float or None
+        Still-water depth ``h``; ``None`` for deep water.
 
     Returns
     -------
@@ -655,8 +699,13 @@ def linear_modes(
         raise ValueError("linear_modes: omega, k and the columns of z must match")
     if np.any(np.diff(zz, axis=0) <= 0) or np.any(zz[-1] != 0):
         raise ValueError("linear_modes: z must increase strictly and end at 0")
+    column = water_column(profile, depth)
+    if np.any(zz[0] < column.bed * (1.0 + 1e-12)):
+        raise ValueError(
+            f"linear_modes: z[0] = {zz[0].min():g} lies below the bed at {column.bed:g}"
+        )
     col = _column(profile, zz)
-    W, D = _propagate(kk, om, profile, col, keep=True)
+    W, D = _propagate(kk, om, column, col, keep=True)
     phi = W / W[-1]
     dphi = D / W[-1]
     U = col.U0

@@ -11,8 +11,12 @@ with real, signed, symmetric kernels and ``A⁻_ii = 0`` (the mean level is not
 modelled).  Without current, ``A⁺_ij = (k_i + k_j)/4`` and
 ``A⁻_ij = −|k_i − k_j|/4`` (Longuet-Higgins 1963).
 
-The derivation (two dimensions, deep water, surface frame ``U(0) = 0``) is
-written out step by step in ``docs/second_order.md``; in short, for the
+On a flat bed at ``z = −h`` (``depth=h``) the same kernels hold with the
+finite-depth linear modes and the bed condition ``w₂(−h) = 0``; without
+current they are the unidirectional kernels of Sharma & Dean (1981), and
+``A⁻`` no longer vanishes as ``ω_j → ω_i`` (the set-down under a wave group).
+The derivation (two dimensions, surface frame ``U(0) = 0``) is written out
+step by step in ``docs/second_order.md``; in short, for the
 component ``e^{i(Kx − Wt)}`` with ``K = k_i ± k_j``, ``W = ω_i ± ω_j`` and
 ``ŵ₂ = −i Y(z)``:
 
@@ -36,21 +40,39 @@ component ``e^{i(Kx − Wt)}`` with ``K = k_i ± k_j``, ``W = ω_i ± ω_j`` and
       A = (Y(0) + c_k) / W
 
   with ``c_k, n_x, c_d`` the quadratic surface terms listed in the docs.
-* ``Y → 0`` at depth.
+* ``Y(−h) = 0`` on the bed (``Y → 0`` at depth in deep water).
 
 Numerical method
 ----------------
 All pairs share one geometric vertical grid from ``z_b`` to 0 (spacing
 ``≈ γ(|z| + ℓ)/n``, ``ℓ = min(1/(2 k_max), profile length scale)``), with
-``z_b`` the level below which the profile is uniform (there the forcing
-vanishes and the homogeneous solution is ``e^{Kz}``).  The linear modes are
+``z_b = max(z_u, −h)`` and ``z_u`` the level below which the profile is
+uniform (there the forcing vanishes and the homogeneous solution is the bed
+solution ``sinh K(z + h)``, ``e^{Kz}`` in deep water; see
+:mod:`estuarywaves.water_column`).  The linear modes are
 computed on the grid and its midpoints; for each pair the particular solution
 (started at rest at ``z_b``) and the decaying homogeneous solution are
 integrated upward by RK4, vectorised over pairs; the surface condition fixes
 the homogeneous amplitude.  Convergence is ``O(n⁻⁴)``; the solution on
 ``n/2`` steps gives the Richardson error estimate ``2|A_n − A_{n/2}|/15``.
 Profiles without curvature (uniform, linear) have no interior forcing and
-``Y = B e^{Kz}`` exactly, so no integration is needed.
+``Y = B sinh K(z + h)/sinh Kh`` (``B e^{Kz}``) exactly, so no integration is
+needed.
+
+Long-wave resonance
+-------------------
+The homogeneous amplitude is ``B = (rhs − ...)/D`` with
+``D = W² Yh'(0) − (gK² − WKU'(0)) Yh(0)``: the linear surface condition of a
+free wave evaluated at the bound component's ``(K, W)``.  On finite depth a
+difference component of long waves travels at nearly the shallow-water speed
+(``W/K → sqrt(gh)`` as ``kh → 0``), ``D → 0`` and the bound response grows
+without bound.  The relative residual
+``|D| / (W²|Yh'(0)| + |gK² − WKU'(0)||Yh(0)|)`` is computed for every pair;
+pairs where it is below ``RESONANCE_TOL = 0.05`` (a response amplified more
+than about twentyfold over its non-resonant size; without current
+``(W/K)/sqrt(gh) ≳ 0.95``) are treated like critical layers: omitted with a
+warning (``on_critical="omit"``) or an error (``"raise"``), and listed in
+:class:`KernelInfo`.
 
 Critical layers
 ---------------
@@ -76,12 +98,14 @@ from numpy.typing import ArrayLike, NDArray
 from . import dispersion
 from .dispersion import CriticalLayerError, CriticalLayerWarning
 from .profiles import Profile
+from .water_column import WaterColumn, water_column
 
 __all__ = [
     "KernelInfo",
     "kernels",
     "narrowband_coefficient",
     "stokes_coefficient",
+    "setdown_coefficient",
     "critical_energy_fraction",
     "check_frequencies",
 ]
@@ -89,6 +113,7 @@ __all__ = [
 DEFAULT_STEPS = 256
 _BLOCK = 2048
 _CURVED_TOL = 1e-8
+RESONANCE_TOL = 0.05
 
 
 @dataclass(frozen=True)
@@ -107,6 +132,13 @@ class KernelInfo:
         Depth of that critical level (NaN where none).
     n_steps : int
         RK4 steps of the vertical integration (0 for uncurved profiles).
+    depth : float or None
+        Water depth of the column (``None``: deep water).
+    resonance_plus, resonance_minus : ndarray, shape (N, N)
+        Relative free-wave residual ``|D|/scale`` of each bound component
+        (small: near a free wave, see module docstring).
+    resonant_plus, resonant_minus : ndarray of bool, shape (N, N)
+        Pairs with ``resonance < RESONANCE_TOL``, omitted like critical layers.
     """
 
     omega: NDArray[np.float64]
@@ -118,12 +150,45 @@ class KernelInfo:
     z_critical_plus: NDArray[np.float64]
     z_critical_minus: NDArray[np.float64]
     n_steps: int
+    depth: float | None = None
+    resonance_plus: NDArray[np.float64] | None = None
+    resonance_minus: NDArray[np.float64] | None = None
+
+    @property
+    def resonant_plus(self) -> NDArray[np.bool_]:
+        if self.resonance_plus is None:
+            return np.zeros_like(self.critical_plus)
+        return self.resonance_plus < RESONANCE_TOL
+
+    @property
+    def resonant_minus(self) -> NDArray[np.bool_]:
+        if self.resonance_minus is None:
+            return np.zeros_like(self.critical_minus)
+        m = self.resonance_minus < RESONANCE_TOL
+        np.fill_diagonal(m, False)
+        return m
 
     @property
     def n_critical(self) -> int:
         """Number of unordered pairs with a critical layer (sum or difference)."""
         both = np.triu(self.critical_plus) | np.triu(self.critical_minus, 1)
         return int(both.sum())
+
+    @property
+    def n_resonant(self) -> int:
+        """Number of unordered pairs near the free-wave resonance (sum or difference)."""
+        both = np.triu(self.resonant_plus) | np.triu(self.resonant_minus, 1)
+        return int(both.sum())
+
+    @property
+    def omitted_plus(self) -> NDArray[np.bool_]:
+        """Sum components set to 0 (critical layer or resonance)."""
+        return self.critical_plus | self.resonant_plus
+
+    @property
+    def omitted_minus(self) -> NDArray[np.bool_]:
+        """Difference components set to 0 (critical layer or resonance)."""
+        return self.critical_minus | self.resonant_minus
 
 
 def check_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
@@ -167,7 +232,7 @@ def _surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign):
     return ck, nx, cd
 
 
-def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
+def _grid(column: WaterColumn, k: NDArray, n: int) -> NDArray:
     """Levels for RK4 on the fine and the coarse grid, ascending, ending at 0.
 
     Coarse nodes are ``n/2`` geometric steps merged with the levels that
@@ -176,12 +241,14 @@ def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
     levels add those of the fine cells, so that each solve finds its RK4
     midpoints among the levels.
     """
-    z_u = dispersion.uniform_level(profile)
+    profile = column.profile
+    z_u = column.uniform_level
     z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
     ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(profile))
     gamma = np.log1p(abs(z_b) / ell)
     t = np.linspace(1.0, 0.0, n // 2 + 1)
     coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
+    coarse[0] = z_b
     coarse[-1] = 0.0
     extra = dispersion.sample_nodes(profile, 2)
     coarse = np.unique(np.concatenate([coarse, extra[extra > z_b]]))
@@ -200,9 +267,9 @@ def _grid(profile: Profile, k: NDArray, n: int) -> NDArray:
     return levels
 
 
-def _integrate(c, s1, s2, h, K):
+def _integrate(c, s1, s2, h, K, Yh, Vh):
     """RK4 for ``Y' = V − s1, V' = cY + s2`` (particular, from rest) and
-    ``Yh' = Vh, Vh' = c Yh`` (homogeneous, from ``e^{Kz}``).
+    ``Yh' = Vh, Vh' = c Yh`` (homogeneous, from the bed state ``(Yh, Vh)``).
 
     ``c, s1, s2`` are given on the levels: RK4 nodes at even, midpoints at odd
     indices; ``h`` are the node spacings.  Returns the surface values
@@ -210,8 +277,6 @@ def _integrate(c, s1, s2, h, K):
     """
     Y = np.zeros(K.shape)
     V = np.zeros(K.shape)
-    Yh = np.ones(K.shape)
-    Vh = K.copy()
     for i, hh in enumerate(h):
         j, m, e = 2 * i, 2 * i + 1, 2 * i + 2
         c0, cm, c1 = c[j], c[m], c[e]
@@ -241,8 +306,9 @@ def _integrate(c, s1, s2, h, K):
     return Y, V - s1[-1], Yh, Vh
 
 
-def _solve_pairs(om, k, modes, profile, g, z, ia, ib, sign, curved):
-    """Kernel values for the pairs (ia, ib) with the given sign, and critical levels."""
+def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
+    """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
+    profile = column.profile
     K = k[ia] + sign * k[ib]
     W = om[ia] + sign * om[ib]
     du0 = float(profile.dU(np.array(0.0)))
@@ -252,10 +318,13 @@ def _solve_pairs(om, k, modes, profile, g, z, ia, ib, sign, curved):
     beta0 = g * K**2 - W * K * du0
     zc = np.full(K.shape, np.nan)
     if not curved:
-        # Y = B e^{Kz}: W² K B − (gK² − WKU'₀) B = rhs
-        B = rhs / (W**2 * K - beta0)
+        # Y = B φ_K(z) with φ_K'(0) = K coth Kh: (W² K coth Kh − gK² + WKU'₀) B = rhs
+        adm = column.admittance(K)
+        den = W**2 * adm - beta0
+        res = np.abs(den) / (W**2 * np.abs(adm) + np.abs(beta0))
+        B = rhs / den
         A = (B + ck) / W
-        return A, zc
+        return np.where(res < RESONANCE_TOL, 0.0, A), zc, res
     U = modes.U[:, 0]
     dU = modes.dU[:, 0]
     d2U = modes.d2U[:, 0]
@@ -272,16 +341,20 @@ def _solve_pairs(om, k, modes, profile, g, z, ia, ib, sign, curved):
     c = K**2 - K * d2U[:, None] / Om_safe
     s1 = K * G / Om_safe
     s2 = K**2 * H / Om_safe + K**2 * dU[:, None] * G / Om_safe**2
-    Yp, dYp, Yh, dYh = _integrate(c, s1, s2, np.diff(z[::2]), K)
-    B = (rhs - W**2 * dYp + beta0 * Yp) / (W**2 * dYh - beta0 * Yh)
+    Yh0, Vh0 = column.bed_state(K, z[0])
+    Yp, dYp, Yh, dYh = _integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
+    den = W**2 * dYh - beta0 * Yh
+    res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+    B = (rhs - W**2 * dYp + beta0 * Yp) / den
     A = (Yp + B * Yh + ck) / W
-    return np.where(crit, 0.0, A), zc
+    return np.where(crit | (res < RESONANCE_TOL), 0.0, A), zc, res
 
 
 def kernels(
     omega: ArrayLike,
     profile: Profile,
     g: float = 9.81,
+    depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
     on_critical: str = "omit",
@@ -299,10 +372,14 @@ def kernels(
         ``U``, ``dU``, ``d2U``.
     g : float
         Gravitational acceleration.
+    depth : float or None
+        Still-water depth ``h`` (flat bed at ``z = −h``, ``w₂(−h) = 0``);
+        ``None`` (default) is deep water, the limit ``h → ∞``.
     n_steps : int
         RK4 steps of the vertical integration (even, ≥ 16).
     on_critical : {"omit", "raise"}
-        Treatment of pairs with a critical layer (see module docstring).
+        Treatment of pairs with a critical layer or near the free long-wave
+        resonance (see module docstring).
     return_info : bool
         Also return a :class:`KernelInfo`.
 
@@ -319,26 +396,33 @@ def kernels(
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     dispersion.check_profile(profile)
     om = check_frequencies(omega)
-    k = np.asarray(dispersion.wavenumber(om, profile, g), dtype=float)
+    column = water_column(profile, depth)
+    h = column.depth
+    k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
     n = om.size
     curved = _is_curved(profile)
     if curved:
         # fine solve on all levels; coarse solve (half the steps, its own linear
         # modes) on every other level, for the Richardson error estimate
-        z = _grid(profile, k, n_steps)
-        grids = [(z, dispersion.linear_modes(om, k, profile, z))]
-        grids.append((z[::2], dispersion.linear_modes(om, k, profile, z[::2])))
+        z = _grid(column, k, n_steps)
+        grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
+        grids.append((z[::2], dispersion.linear_modes(om, k, profile, z[::2], h)))
     else:
-        z = np.array([-dispersion.DEPTH_FACTOR / k.min(), 0.0])
-        grids = [(z, dispersion.linear_modes(om, k, profile, z))]
+        z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
+        grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
     a_plus = np.zeros((n, n))
     a_minus = np.zeros((n, n))
     e_plus = np.zeros((n, n))
     e_minus = np.zeros((n, n))
     zc_plus = np.full((n, n), np.nan)
     zc_minus = np.full((n, n), np.nan)
+    r_plus = np.full((n, n), np.inf)
+    r_minus = np.full((n, n), np.inf)
     iu, ju = np.triu_indices(n)
-    for sign, A, E, ZC in ((1, a_plus, e_plus, zc_plus), (-1, a_minus, e_minus, zc_minus)):
+    for sign, A, E, ZC, R in (
+        (1, a_plus, e_plus, zc_plus, r_plus),
+        (-1, a_minus, e_minus, zc_minus, r_minus),
+    ):
         # for the difference use a = higher frequency so that K, W > 0
         if sign == 1:
             ia, ib = iu, ju
@@ -349,10 +433,12 @@ def kernels(
             sl = slice(s, s + _BLOCK)
             vals = []
             for zz, modes in grids:
-                val, zc_g = _solve_pairs(om, k, modes, profile, g, zz, ia[sl], ib[sl], sign, curved)
+                val, zc_g, res_g = _solve_pairs(
+                    om, k, modes, column, g, zz, ia[sl], ib[sl], sign, curved
+                )
                 vals.append(val)
                 if len(vals) == 1:
-                    zc = zc_g
+                    zc, res = zc_g, res_g
             A[ia[sl], ib[sl]] = vals[0]
             A[ib[sl], ia[sl]] = vals[0]
             if len(vals) > 1:
@@ -361,10 +447,15 @@ def kernels(
                 E[ib[sl], ia[sl]] = err
             ZC[ia[sl], ib[sl]] = zc
             ZC[ib[sl], ia[sl]] = zc
+            R[ia[sl], ib[sl]] = res
+            R[ib[sl], ia[sl]] = res
     crit_p = np.isfinite(zc_plus)
     crit_m = np.isfinite(zc_minus)
     info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
-                      n_steps if curved else 0)
+                      n_steps if curved else 0, h, r_plus, r_minus)
+    # a pair omitted on the fine grid has no meaningful error estimate
+    e_plus[info.omitted_plus] = 0.0
+    e_minus[info.omitted_minus] = 0.0
     if info.n_critical:
         pairs = np.argwhere(np.triu(crit_p) | np.triu(crit_m, 1))
         msg = (
@@ -377,22 +468,37 @@ def kernels(
             raise CriticalLayerError(msg)
         warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
                       stacklevel=2)
+    if info.n_resonant:
+        pairs = np.argwhere(np.triu(info.resonant_plus) | np.triu(info.resonant_minus, 1))
+        msg = (
+            f"{info.n_resonant} frequency pair(s) force a bound component near the free-wave "
+            f"resonance (relative residual < {RESONANCE_TOL:g}; on depth {h:g} this is the "
+            "long-wave resonance W/K → sqrt(gh)), e.g. (ω_i, ω_j) = "
+            f"{[(float(om[i]), float(om[j])) for i, j in pairs[:3]]}"
+        )
+        if on_critical == "raise":
+            raise CriticalLayerError(msg)
+        warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
+                      stacklevel=2)
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
 
 
 def critical_energy_fraction(info: KernelInfo, amplitude: ArrayLike) -> dict[str, float]:
-    """Share of the pair energy carried by pairs with a critical layer.
+    """Share of the pair energy carried by omitted pairs (critical layers, resonance).
 
     With component energies ``E_i = a_i²/2`` the pair energy of (i, j) is
-    ``E_i E_j``; the shares are ``Σ_crit E_i E_j / Σ_all E_i E_j`` over
+    ``E_i E_j``; the shares are ``Σ_omitted E_i E_j / Σ_all E_i E_j`` over
     unordered pairs (``i ≤ j`` for sums, ``i < j`` for differences).
 
     Returns
     -------
     dict
-        ``{"sum": share, "difference": share, "pairs": count}``.
+        ``{"sum": share, "difference": share, "pairs": count,
+        "resonant_difference": share, "resonant_pairs": count}``: ``sum``,
+        ``difference`` and ``pairs`` count critical layers, the ``resonant_``
+        entries the pairs near the free-wave resonance.
     """
     a = np.asarray(amplitude, dtype=float)
     if a.shape != info.omega.shape:
@@ -401,17 +507,31 @@ def critical_energy_fraction(info: KernelInfo, amplitude: ArrayLike) -> dict[str
     ee = np.outer(e, e)
     tp = np.triu(np.ones_like(ee, bool))
     tm = np.triu(np.ones_like(ee, bool), 1)
+    norm_m = max(ee[tm].sum(), 1e-300)
     sp = float(ee[tp & info.critical_plus].sum() / ee[tp].sum())
-    sm = float(ee[tm & info.critical_minus].sum() / max(ee[tm].sum(), 1e-300))
-    return {"sum": sp, "difference": sm, "pairs": info.n_critical}
+    sm = float(ee[tm & info.critical_minus].sum() / norm_m)
+    rm = float(ee[tm & info.resonant_minus].sum() / norm_m)
+    return {
+        "sum": sp,
+        "difference": sm,
+        "pairs": info.n_critical,
+        "resonant_difference": rm,
+        "resonant_pairs": info.n_resonant,
+    }
 
 
 def stokes_coefficient(
-    omega: ArrayLike, profile: Profile, g: float = 9.81, *, n_steps: int = DEFAULT_STEPS
+    omega: ArrayLike,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+    *,
+    n_steps: int = DEFAULT_STEPS,
 ) -> NDArray[np.float64]:
     """Second-order Stokes coefficient ``A⁺(ω, ω)`` for each ω (any order).
 
-    ``ζ = a cos ψ + A⁺ a² cos 2ψ``; without current ``A⁺ = k/2``.  This solves
+    ``ζ = a cos ψ + A⁺ a² cos 2ψ``; without current ``A⁺ = k/2`` in deep water
+    and ``(k/4) cosh kh (2 + cosh 2kh)/sinh³ kh`` on depth ``h``.  This solves
     the monochromatic problem for every ω independently (the diagonal of
     :func:`kernels`), so ω need not be sorted or distinct.
 
@@ -424,17 +544,60 @@ def stokes_coefficient(
     flat = om.ravel()
     out = np.empty_like(flat)
     for i, w in enumerate(flat):
-        ap, _ = kernels(np.array([w]), profile, g, n_steps=n_steps)
+        ap, _ = kernels(np.array([w]), profile, g, depth, n_steps=n_steps)
         out[i] = ap[0, 0]
     return out.reshape(om.shape)
 
 
+SETDOWN_STEP = 1e-3
+
+
+def setdown_coefficient(
+    omega: float,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+    *,
+    n_steps: int = DEFAULT_STEPS,
+) -> float:
+    """Near-diagonal limit ``A⁻₀(ω) = lim_{ω_j → ω_i = ω} A⁻_ij`` (the group set-down).
+
+    ``A⁻_ij`` is a smooth, even function of ``δ = (ω_i − ω_j)/2`` on finite
+    depth (the bed solution ``sinh K(z + h)`` is analytic in ``K``), so the
+    limit is extrapolated from the pairs ``ω(1 ± ε)`` and ``ω(1 ± 2ε)``,
+    ``ε = SETDOWN_STEP``: ``A⁻₀ ≈ (4 A⁻(ε) − A⁻(2ε))/3``, error ``O(ε⁴)``.
+    In deep water without current ``A⁻_ij = −|k_i − k_j|/4 → 0`` (error
+    ``O(ε)``, a few 1e-4 of ``k``).  Without current on depth ``h`` it is the
+    classical set-down coefficient (Longuet-Higgins & Stewart 1962), negative.
+
+    Returns
+    -------
+    float
+        ``A⁻₀`` (1/m); the set-down under a group of envelope ``|B|`` is
+        ``A⁻₀ (|B|² − ⟨|B|²⟩)``.
+    """
+    w = float(omega)
+    eps = SETDOWN_STEP
+    om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0 + eps, 1.0 + 2.0 * eps])
+    _, am = kernels(om, profile, g, depth, n_steps=n_steps)
+    a1, a2 = am[1, 2], am[0, 3]
+    return float((4.0 * a1 - a2) / 3.0)
+
+
 def narrowband_coefficient(
-    omega_m: float, profile: Profile, g: float = 9.81, *, n_steps: int = DEFAULT_STEPS
+    omega_m: float,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+    *,
+    n_steps: int = DEFAULT_STEPS,
 ) -> float:
     """``A⁺(ω_m, ω_m)``, the superharmonic coefficient of the spectral mean wave.
 
-    Enters the narrow-band skewness ``λ₃ = 6 σ A⁺(ω_m, ω_m)`` and the
-    shear-modified Tayfun/Forristall crest distribution.
+    Enters the narrow-band skewness ``λ₃ = 6 σ (A⁺(ω_m, ω_m) + A⁻₀(ω_m))``
+    (with :func:`setdown_coefficient`) and the shear-modified
+    Tayfun/Forristall crest distribution.
     """
-    return float(stokes_coefficient(np.array([float(omega_m)]), profile, g, n_steps=n_steps)[0])
+    return float(
+        stokes_coefficient(np.array([float(omega_m)]), profile, g, depth, n_steps=n_steps)[0]
+    )
