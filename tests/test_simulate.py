@@ -102,7 +102,7 @@ def test_single_component_is_second_order_stokes():
 def test_kernels_computed_once_per_frequency_set(monkeypatch):
     calls = []
 
-    def kernels(omega, profile, g=9.81):
+    def kernels(omega, profile, g=9.81, depth=None):
         calls.append(omega.size)
         return deep_water_kernels(omega, g)
 
@@ -119,6 +119,10 @@ def test_kernels_computed_once_per_frequency_set(monkeypatch):
     assert calls == [16]
     simulate.elevation(t, w * 1.01, np.ones(16), np.zeros(16), prof, g=G)
     assert calls == [16, 16]
+    # a different water depth is a different set of kernels; the same depth is cached
+    for _ in range(2):
+        simulate.elevation(t, w, np.ones(16), np.zeros(16), prof, g=G, depth=20.0)
+    assert calls == [16, 16, 16]
     simulate.clear_cache()
 
 

@@ -106,6 +106,7 @@ __all__ = [
     "narrowband_coefficient",
     "stokes_coefficient",
     "setdown_coefficient",
+    "narrowband_coefficients",
     "critical_energy_fraction",
     "check_frequencies",
 ]
@@ -566,9 +567,12 @@ def setdown_coefficient(
     depth (the bed solution ``sinh K(z + h)`` is analytic in ``K``), so the
     limit is extrapolated from the pairs ``ω(1 ± ε)`` and ``ω(1 ± 2ε)``,
     ``ε = SETDOWN_STEP``: ``A⁻₀ ≈ (4 A⁻(ε) − A⁻(2ε))/3``, error ``O(ε⁴)``.
-    In deep water without current ``A⁻_ij = −|k_i − k_j|/4 → 0`` (error
-    ``O(ε)``, a few 1e-4 of ``k``).  Without current on depth ``h`` it is the
-    classical set-down coefficient (Longuet-Higgins & Stewart 1962), negative.
+    In deep water ``A⁻_ij`` vanishes linearly in ``|δ|`` (``−|k_i − k_j|/4``
+    without current, and likewise on the exponential profiles of the
+    paper), so the extrapolation returns ``O(ε)`` there (a few 1e-4 of
+    ``k``); the narrow-band theory takes ``A⁻₀ = 0`` in deep water.  Without
+    current on depth ``h`` it is the classical set-down coefficient
+    ``−g (2c_g/c − ½)/(2(gh − c_g²))`` (Longuet-Higgins & Stewart 1962).
 
     Returns
     -------
@@ -576,12 +580,28 @@ def setdown_coefficient(
         ``A⁻₀`` (1/m); the set-down under a group of envelope ``|B|`` is
         ``A⁻₀ (|B|² − ⟨|B|²⟩)``.
     """
+    return narrowband_coefficients(omega, profile, g, depth, n_steps=n_steps)[1]
+
+
+def narrowband_coefficients(
+    omega: float,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+    *,
+    n_steps: int = DEFAULT_STEPS,
+) -> tuple[float, float]:
+    """``(A⁺(ω, ω), A⁻₀(ω))`` from one kernel computation.
+
+    The kernels of ``ω·(1 − 2ε, 1 − ε, 1, 1 + ε, 1 + 2ε)`` (``ε =
+    SETDOWN_STEP``) give the Stokes coefficient on the diagonal and the
+    set-down limit of :func:`setdown_coefficient` from the symmetric pairs.
+    """
     w = float(omega)
     eps = SETDOWN_STEP
-    om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0 + eps, 1.0 + 2.0 * eps])
-    _, am = kernels(om, profile, g, depth, n_steps=n_steps)
-    a1, a2 = am[1, 2], am[0, 3]
-    return float((4.0 * a1 - a2) / 3.0)
+    om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
+    ap, am = kernels(om, profile, g, depth, n_steps=n_steps)
+    return float(ap[2, 2]), float((4.0 * am[1, 3] - am[0, 4]) / 3.0)
 
 
 def narrowband_coefficient(

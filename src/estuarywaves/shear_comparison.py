@@ -39,6 +39,7 @@ from .profiles import Profile, uniform, weak_shear_delta_omega
 
 __all__ = [
     "ROGUE_THRESHOLD",
+    "DEEP_SUFFIX",
     "SimulationSettings",
     "ProfileResult",
     "narrowband",
@@ -49,6 +50,9 @@ __all__ = [
 
 #: Rogue-wave criterion: crest height above this multiple of Hs.
 ROGUE_THRESHOLD = 1.25
+
+#: Suffix of the deep-water reference results of a finite-depth sea state.
+DEEP_SUFFIX = "@deep"
 
 
 @dataclass(frozen=True)
@@ -97,7 +101,10 @@ class SimulationSettings:
 class ProfileResult:
     """Statistics of one sea state on one profile (all dimensionless).
 
-    ``mc_*`` fields are NaN when no ensemble was run.
+    ``mc_*`` fields are NaN when no ensemble was run.  ``depth`` is the water
+    depth in m (NaN: deep water), ``kp_h`` the peak wavenumber times depth
+    (``inf`` in deep water), ``a_minus_mm`` the group set-down coefficient
+    ``A⁻₀(ω_m)`` (1/m, 0 in deep water without current).
     """
 
     profile: str
@@ -108,8 +115,13 @@ class ProfileResult:
     a_plus_mm: float
     nb_skewness: float
     nb_rogue: float
+    depth: float = np.nan
+    kp_h: float = np.inf
+    a_minus_mm: float = 0.0
     critical_pairs: int = 0
     critical_energy: float = 0.0
+    resonant_pairs: int = 0
+    resonant_energy: float = 0.0
     mc_skewness: float = np.nan
     mc_skewness_se: float = np.nan
     mc_kurtosis: float = np.nan
@@ -133,20 +145,31 @@ class ProfileResult:
         return d
 
 
-def narrowband(params: spectra.SpectralParameters, profile: Profile, g: float = 9.81):
+def narrowband(
+    params: spectra.SpectralParameters,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+):
     """Narrow-band skewness and rogue probability on ``profile``.
 
-    ``A = A⁺(ω_m, ω_m)``; ``λ₃ = 6σA``;
-    ``P(ζ_c > 1.25 Hs) = exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``.
+    ``A = A⁺(ω_m, ω_m)``, ``A⁻₀ = lim A⁻(ω_m ± δ)`` (the group set-down, 0 in
+    deep water without current); ``λ₃ = 6σ(A + A⁻₀)``; ``P(ζ_c > 1.25 Hs)``
+    from :func:`estuarywaves.theory.crest_exceedance` with both terms (in deep
+    water ``exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``).
 
     Returns
     -------
-    (A, λ₃, P)
+    (A, A⁻₀, λ₃, P)
     """
-    a = second_order.narrowband_coefficient(params.omega_m, profile, g)
-    lam = theory.narrowband_skewness(params.sigma, a)
-    rogue = float(theory.crest_exceedance(np.array(ROGUE_THRESHOLD), a * params.sigma))
-    return a, lam, rogue
+    if depth is None:
+        a, a0 = second_order.narrowband_coefficient(params.omega_m, profile, g), 0.0
+    else:
+        a, a0 = second_order.narrowband_coefficients(params.omega_m, profile, g, depth)
+    lam = theory.narrowband_skewness(params.sigma, a + a0)
+    rogue = float(theory.crest_exceedance(np.array(ROGUE_THRESHOLD), a * params.sigma,
+                                          a0 * params.sigma))
+    return a, a0, lam, rogue
 
 
 def shear_diagnostics(
@@ -154,17 +177,22 @@ def shear_diagnostics(
     band: tuple[float, float],
     profile: Profile,
     g: float = 9.81,
+    depth: float | None = None,
 ) -> dict[str, float]:
-    """``k(ω_p)/k₀ − 1``, bulk steepness ``ε = k_p Hs/2`` (k_p on the profile),
-    ``max |δ_ω|`` over the band (signed value), and ``U'(0)``."""
+    """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
+    steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
+    over the band (signed value; the deep-water weak-shear measure), and
+    ``U'(0)``."""
     wp = params.omega_peak
-    kp = float(dispersion.wavenumber(np.array([wp]), profile, g)[0])
+    kp = float(dispersion.wavenumber(np.array([wp]), profile, g, depth)[0])
+    k0 = float(dispersion.no_current_wavenumber(np.array([wp]), g, depth)[0])
     om = np.linspace(band[0], band[1], 64)
     d = weak_shear_delta_omega(om, profile, g)
     i = int(np.argmax(np.abs(d)))
     return {
-        "kp_shift": kp / (wp**2 / g) - 1.0,
+        "kp_shift": kp / k0 - 1.0,
         "steepness": 0.5 * kp * params.hs,
+        "kp_h": np.inf if depth is None else kp * float(depth),
         "delta_max": float(d[i]),
         "surface_shear": float(profile.dU(np.array(0.0))),
     }
@@ -222,6 +250,7 @@ def analyse_profile(
     settings: SimulationSettings,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
+    depth: float | None = None,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -237,13 +266,15 @@ def analyse_profile(
     band : (float, float), optional
         Frequency band (rad/s) of the δ diagnostic (default: the spectrum's).
     g : float
+    depth : float or None
+        Water depth, m (``None``: deep water).
     """
     om, dens = spectra.check_density(omega, density)
     om, dens = resample(om, dens, 16 * settings.n_components)
     params = spectra.spectral_parameters(om, dens)
     band = band or (float(om[0]), float(om[-1]))
-    diag = shear_diagnostics(params, band, profile, g)
-    a_mm, lam_nb, rogue_nb = narrowband(params, profile, g)
+    diag = shear_diagnostics(params, band, profile, g, depth)
+    a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth)
     out = ProfileResult(
         profile=name,
         kp_shift=diag["kp_shift"],
@@ -253,22 +284,27 @@ def analyse_profile(
         a_plus_mm=float(a_mm),
         nb_skewness=float(lam_nb),
         nb_rogue=float(rogue_nb),
+        depth=np.nan if depth is None else float(depth),
+        kp_h=diag["kp_h"],
+        a_minus_mm=float(a0_mm),
     )
     if settings.realisations == 0:
         return out
     w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
-        a_plus, a_minus, info = second_order.kernels(w, profile, g, return_info=True)
+        a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True)
     sea = simulate.sea_state(
-        om, dens, profile, settings.n_components, g, kernels=(a_plus, a_minus),
+        om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
-    if info.n_critical:
+    if info.n_critical or info.n_resonant:
         amp = np.sqrt(2.0 * sea.energy)
         share = second_order.critical_energy_fraction(info, amp)
         out.critical_pairs = info.n_critical
         out.critical_energy = share["difference"] + share["sum"]
+        out.resonant_pairs = info.n_resonant
+        out.resonant_energy = share["resonant_difference"]
     tp = 2.0 * np.pi / params.omega_peak
     duration = settings.duration_peak_periods * tp
     if settings.steps_per_peak_period is None:
@@ -292,6 +328,8 @@ def analyse_sea_state(
     settings: SimulationSettings,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
+    depth: float | None = None,
+    deep_reference: tuple[str, ...] = (),
 ) -> list[ProfileResult]:
     """:func:`analyse_profile` for the shear-free reference and every profile.
 
@@ -299,17 +337,35 @@ def analyse_sea_state(
     A profile on which the analysis is impossible (no wave mode along +x, a
     critical layer of the linear waves) gives a result whose numbers are NaN
     and whose ``error`` says why; it is not left out.
+
+    On finite depth, ``deep_reference`` names profiles (``"no_shear"`` or keys
+    of ``profiles``) that are also analysed in deep water, as
+    ``"<name>" + DEEP_SUFFIX``: what the deep-water assumption would have
+    predicted for the same sea state, on the same random components.
     """
-    results = [analyse_profile(omega, density, uniform(), "no_shear", settings, band, g)]
-    for name, prof in profiles.items():
+    jobs: list[tuple[str, Profile, float | None]] = [("no_shear", uniform(), depth)]
+    jobs += [(name, prof, depth) for name, prof in profiles.items()]
+    if depth is not None:
+        known = {"no_shear": uniform(), **profiles}
+        for name in deep_reference:
+            if name not in known:
+                raise ValueError(
+                    f"deep_reference: unknown profile {name!r}; expected one of {sorted(known)}"
+                )
+            jobs.append((name + DEEP_SUFFIX, known[name], None))
+    results = []
+    for name, prof, h in jobs:
         try:
-            results.append(analyse_profile(omega, density, prof, name, settings, band, g))
+            results.append(analyse_profile(omega, density, prof, name, settings, band, g, h))
         except ValueError as exc:
+            if name == "no_shear":
+                raise
             results.append(
                 ProfileResult(
                     profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
                     surface_shear=float(prof.dU(np.array(0.0))), a_plus_mm=np.nan,
-                    nb_skewness=np.nan, nb_rogue=np.nan, error=str(exc),
+                    nb_skewness=np.nan, nb_rogue=np.nan,
+                    depth=np.nan if h is None else float(h), error=str(exc),
                 )
             )
     return results

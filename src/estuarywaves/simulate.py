@@ -119,17 +119,17 @@ def equal_energy_components(
 
 
 def compute_kernels(
-    omega: NDArray[np.float64], profile: object, g: float = 9.81
+    omega: NDArray[np.float64], profile: object, g: float = 9.81, depth: float | None = None
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Second-order kernels ``(A⁺, A⁻)`` for ``omega`` on ``profile``, cached.
 
     Calls :func:`estuarywaves.second_order.kernels` once per distinct
-    ``(omega, profile, g)``; later calls return the cached matrices.  The
+    ``(omega, profile, g, depth)``; later calls return the cached matrices.  The
     frequencies may come in any order (the matrices follow it); repeated
     frequencies are an error.
     """
     omega = np.ascontiguousarray(omega, dtype=float)
-    key = (omega.tobytes(), float(g))
+    key = (omega.tobytes(), float(g), None if depth is None else float(depth))
     for entry_key, (prof, a_plus, a_minus) in _KERNEL_CACHE.items():
         if entry_key[0] == key and _same_profile(prof, profile):
             _KERNEL_CACHE.move_to_end(entry_key)
@@ -138,7 +138,7 @@ def compute_kernels(
 
     # the kernels are computed for increasing frequencies; components may come in any order
     order = np.argsort(omega, kind="stable")
-    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g)
+    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g, depth=depth)
     inverse = np.empty_like(order)
     inverse[order] = np.arange(order.size)
     a_plus, a_minus = a_plus[np.ix_(inverse, inverse)], a_minus[np.ix_(inverse, inverse)]
@@ -184,6 +184,8 @@ class SeaState:
         Gravitational acceleration.
     edges : ndarray, shape (N + 1,) or None
         Bin edges, rad/s.
+    depth : float or None
+        Water depth the kernels were computed for, m (``None``: deep water).
     """
 
     omega: NDArray[np.float64]
@@ -195,6 +197,7 @@ class SeaState:
     profile: object | None = None
     g: float = 9.81
     edges: NDArray[np.float64] | None = field(default=None, repr=False)
+    depth: float | None = None
 
     @property
     def n_components(self) -> int:
@@ -217,6 +220,7 @@ def sea_state(
     profile: object | None = None,
     n_components: int = 128,
     g: float = 9.81,
+    depth: float | None = None,
     *,
     kernels: tuple[ArrayLike, ArrayLike] | None = None,
     wavenumbers: ArrayLike | None = None,
@@ -235,6 +239,8 @@ def sea_state(
         fewer than :data:`MIN_COMPONENTS` a warning.
     g : float
         Gravitational acceleration.
+    depth : float or None
+        Water depth, m (``None``: deep water).
     kernels : (A_plus, A_minus), optional
         Precomputed kernels for the component frequencies (each (N, N)); use
         :func:`equal_energy_components` to get those frequencies first.
@@ -263,7 +269,7 @@ def sea_state(
     if kernels is None:
         if profile is None:
             raise ValueError("sea_state: give a profile or explicit kernels")
-        a_plus, a_minus = compute_kernels(w, profile, g)
+        a_plus, a_minus = compute_kernels(w, profile, g, depth)
     else:
         a_plus, a_minus = check_kernels(kernels[0], kernels[1], w.size)
         a_minus = a_minus.copy()
@@ -276,7 +282,7 @@ def sea_state(
     elif profile is not None:
         from estuarywaves.dispersion import wavenumber
 
-        k = np.asarray(wavenumber(w, profile, g=g), dtype=float)
+        k = np.asarray(wavenumber(w, profile, g=g, depth=depth), dtype=float)
     if k is not None:
         k_p = float(np.interp(params.omega_peak, w, k))
         eps = spectra.bulk_steepness(params.hs, params.omega_peak, k_p=k_p)
@@ -297,6 +303,7 @@ def sea_state(
         profile=profile,
         g=float(g),
         edges=edges,
+        depth=None if depth is None else float(depth),
     )
 
 
@@ -396,6 +403,7 @@ def elevation(
     phase: ArrayLike,
     profile: object | None = None,
     g: float = 9.81,
+    depth: float | None = None,
     *,
     kernels: tuple[ArrayLike, ArrayLike] | None = None,
     method: str = "fast",
@@ -404,8 +412,8 @@ def elevation(
 
     Implements ``ζ₁ = Σ a_i cos ψ_i`` and
     ``ζ₂ = Σ_i Σ_j a_i a_j [A⁺_ij cos(ψ_i+ψ_j) + A⁻_ij cos(ψ_i−ψ_j)]`` with
-    ``ψ_i = −ω_i t + θ_i``.  The kernels for the same ``omega``, ``profile``
-    and ``g`` are computed once (:func:`compute_kernels`) and reused, as is
+    ``ψ_i = −ω_i t + θ_i``.  The kernels for the same ``omega``, ``profile``,
+    ``g`` and ``depth`` are computed once (:func:`compute_kernels`) and reused, as is
     the NUFFT set-up for the same times.
 
     Parameters
@@ -418,6 +426,8 @@ def elevation(
         Current profile (surface frame); needed unless ``kernels`` is given.
     g : float
         Gravitational acceleration.
+    depth : float or None
+        Water depth, m (flat bed at ``z = −depth``); ``None``: deep water.
     kernels : (A_plus, A_minus), optional
         Explicit kernels, each (N, N), 1/m.
     method : {"fast", "direct"}
@@ -433,7 +443,7 @@ def elevation(
     if kernels is None:
         if profile is None:
             raise ValueError("elevation: give a profile or explicit kernels")
-        a_plus, a_minus = compute_kernels(omega, profile, g)
+        a_plus, a_minus = compute_kernels(omega, profile, g, depth)
     else:
         a_plus, a_minus = check_kernels(kernels[0], kernels[1], omega.size)
     if method == "direct":

@@ -79,7 +79,9 @@ def _crest_eta(x: NDArray[np.float64], a_sigma: float) -> NDArray[np.float64]:
     return (np.sqrt(arg) - 1.0) / (8.0 * a_sigma)
 
 
-def crest_exceedance(x: ArrayLike, a_sigma: float) -> NDArray[np.float64]:
+def crest_exceedance(
+    x: ArrayLike, a_sigma: float, setdown_sigma: float = 0.0
+) -> NDArray[np.float64]:
     """Second-order narrow-band (Tayfun/Forristall) crest exceedance with shear (paper eq. 3.5).
 
     ``P(ζ_c > x·Hs) = exp[−(sqrt(1 + 16 Aσ x) − 1)² / (8 (Aσ)²)]``.
@@ -88,16 +90,27 @@ def crest_exceedance(x: ArrayLike, a_sigma: float) -> NDArray[np.float64]:
     and the narrow-band crest ``ζ_c = η + A⁺(ω_m, ω_m) η²``; as ``Aσ → 0`` it
     tends to ``exp(−8x²)``.
 
+    On finite depth the group set-down adds ``A⁻₀ (η² − 2σ²)`` under a crest
+    of envelope ``η`` (``A⁻₀ < 0`` the near-diagonal limit of ``A⁻``,
+    :func:`estuarywaves.second_order.setdown_coefficient`), so that
+    ``ζ_c = η + (A⁺ + A⁻₀) η² − 2σ² A⁻₀`` and, with ``B = (A⁺ + A⁻₀)σ``,
+    ``P = exp[−(sqrt(1 + 16 B (x + A⁻₀σ/2)) − 1)² / (8 B²)]`` (1 where
+    ``x + A⁻₀σ/2 ≤ 0``).  ``setdown_sigma = 0`` gives the form above.
+
     Parameters
     ----------
     x : array_like
         ``ζ_c/Hs`` (>= 0).
     a_sigma : float
         ``A⁺(ω_m, ω_m) σ`` (nondimensional; ``k_m σ/2`` without current).
+    setdown_sigma : float
+        ``A⁻₀(ω_m) σ`` (nondimensional; 0 in deep water without current).
     """
     x = np.asarray(x, dtype=float)
-    eta = _crest_eta(np.maximum(x, 0.0), float(a_sigma))
-    return np.where(x > 0, np.exp(-8.0 * eta**2), 1.0)
+    b = float(a_sigma) + float(setdown_sigma)
+    shifted = x + 0.5 * float(setdown_sigma)
+    eta = _crest_eta(np.maximum(shifted, 0.0), b)
+    return np.where((x > 0) & (shifted > 0), np.exp(-8.0 * eta**2), 1.0)
 
 
 def crest_pdf(x: ArrayLike, a_sigma: float) -> NDArray[np.float64]:
