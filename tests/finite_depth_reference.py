@@ -88,7 +88,7 @@ def wavenumber_no_current(omega: ArrayLike, h: float, g: float = 9.81) -> NDArra
         def f(k: float, w: float = w) -> float:
             return g * k * np.tanh(k * h) - w**2
 
-        out[i] = lo if f(lo) == 0.0 else _solve_increasing(f, lo, 2.0 * lo)
+        out[i] = lo if f(lo) >= 0.0 else _solve_increasing(f, lo, 2.0 * lo)
     return out.reshape(om.shape)
 
 

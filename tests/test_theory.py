@@ -101,3 +101,223 @@ def test_narrowband_coefficient_without_current_if_available():
     if fn is None:
         pytest.skip("no narrow-band helper")
     assert fn(1.2, profiles.uniform(), 9.81) == pytest.approx(1.2**2 / (2 * 9.81), rel=1e-6)
+
+
+# ---------------------------------------------------------------- finite depth
+
+
+def test_narrowband_skewness_old_call_and_setdown_argument():
+    assert theory.narrowband_skewness(0.07, 0.6) == theory.narrowband_skewness(0.07, 0.6, 0.0)
+    assert theory.narrowband_skewness(0.07, 0.6, -0.2) == pytest.approx(6 * 0.07 * 0.4)
+
+
+def _batch_skewness(x, n_batches=20):
+    sk = []
+    for b in np.array_split(x, n_batches):
+        d = b - b.mean()
+        sk.append(np.mean(d**3) / np.mean(d**2) ** 1.5)
+    sk = np.array(sk)
+    return sk.mean(), sk.std(ddof=1) / np.sqrt(n_batches)
+
+
+def test_narrowband_skewness_with_setdown_monte_carlo_envelope():
+    """ζ = Re z + A⁺ Re z² + A⁻₀(|z|² − 2σ²), z a circular complex Gaussian envelope."""
+    rng = np.random.default_rng(11)
+    sigma, a_plus, a_minus = 1.0, 0.03, -0.015
+    n = 2_000_000
+    z = sigma * (rng.standard_normal(n) + 1j * rng.standard_normal(n))
+    zeta = z.real + a_plus * (z**2).real + a_minus * (np.abs(z) ** 2 - 2 * sigma**2)
+    mc, se = _batch_skewness(zeta)
+    lam = theory.narrowband_skewness(sigma, a_plus, a_minus)
+    assert lam == pytest.approx(0.09)
+    # neglected terms are O((Aσ)²) relative: below 1e-3 · λ here
+    assert abs(mc - lam) < 4 * se + 1e-3 * lam
+    # without the set-down term the prediction is rejected
+    assert abs(mc - theory.narrowband_skewness(sigma, a_plus)) > 10 * se
+
+
+def test_finite_depth_skewness_monte_carlo_with_sharma_dean_kernels():
+    """A narrow sea at kh = 1 summed with the finite-depth double-sum kernels.
+
+    The Monte Carlo skewness of ζ₁ + ζ₂ (independent realisations at one
+    instant) matches the any-bandwidth first-order formula, which tends to
+    6σ(A⁺ + A⁻₀) with the diagonal-removal factor (1 − ΣE²/σ⁴) on A⁻₀.
+    """
+    from finite_depth_reference import kernels_no_current
+
+    g, h = 1.0, float(np.tanh(1.0))  # ω = 1 has k h = 1
+    w = np.linspace(0.985, 1.015, 64)
+    e = np.exp(-0.5 * ((w - 1.0) / 0.005) ** 2)
+    sigma = 0.0167
+    e *= sigma**2 / e.sum()
+    ap, am = kernels_no_current(w, h, g)
+    a_plus = float(theory.stokes_coefficient_no_current(1.0, h, g))
+    a_minus = float(theory.setdown_coefficient_no_current(1.0, h, g))
+    assert a_minus < -0.5 * a_plus  # the set-down is a large correction at kh = 1
+    lam = theory.second_order_skewness(e, ap, am)
+    diag = float((e**2).sum() / sigma**4)
+    lam_nb = theory.narrowband_skewness(sigma, a_plus, a_minus * (1 - diag))
+    assert lam == pytest.approx(lam_nb, rel=1e-4)
+    rng = np.random.default_rng(5)
+    samples = []
+    for _ in range(10):
+        c = np.sqrt(e) * (rng.standard_normal((40_000, w.size))
+                          + 1j * rng.standard_normal((40_000, w.size)))
+        z2 = ((c @ ap) * c).sum(axis=1).real + ((c.conj() @ am) * c).sum(axis=1).real
+        samples.append(c.sum(axis=1).real + z2)
+    mc, se = _batch_skewness(np.concatenate(samples))
+    assert abs(mc - lam) < 4 * se + 2e-3 * lam
+    assert abs(mc - theory.narrowband_skewness(sigma, a_plus)) > 10 * se
+
+
+def test_shear_free_coefficients_match_references():
+    from finite_depth_reference import (
+        setdown_coefficient,
+        stokes_coefficient_no_current,
+        wavenumber_no_current,
+    )
+
+    om = 2 * np.pi / np.linspace(3.0, 20.0, 18)
+    for d in (1.0, 8.0, 40.0, 1e4):
+        np.testing.assert_allclose(theory._wavenumber_no_current(om, d, 9.81),
+                                   wavenumber_no_current(om, d, 9.81), rtol=2e-15)
+        np.testing.assert_allclose(theory.stokes_coefficient_no_current(om, d),
+                                   stokes_coefficient_no_current(om, d, 9.81), rtol=1e-13)
+        np.testing.assert_allclose(theory.setdown_coefficient_no_current(om, d),
+                                   setdown_coefficient(om, d, 9.81), rtol=1e-12)
+    np.testing.assert_allclose(theory.stokes_coefficient_no_current(om), om**2 / (2 * 9.81))
+    assert np.all(theory.setdown_coefficient_no_current(om) == 0)
+
+
+def test_shallow_water_skewness_cancels():
+    """kd → 0: A⁻₀ → −3/(4k²d³) = −A⁺, so 6σ(A⁺ + A⁻₀) ≪ 6σA⁺."""
+    d, om = 1e-3, 0.01
+    ap = float(theory.stokes_coefficient_no_current(om, d, 1.0))
+    am = float(theory.setdown_coefficient_no_current(om, d, 1.0))
+    assert am == pytest.approx(-ap, rel=1e-5)
+
+
+# ---------------------------------------------------------------- Forristall
+
+
+def test_forristall_is_rayleigh_at_zero_steepness_and_ursell():
+    x = np.linspace(0.0, 1.6, 33)
+    for kind in ("2d", "3d"):
+        alpha, beta = theory.forristall_weibull(0.0, 0.0, kind)
+        assert alpha == pytest.approx(0.3536, abs=1e-4) and beta == 2.0
+        np.testing.assert_allclose(theory.forristall_crest_exceedance(x, 0.0, 0.0, kind),
+                                   theory.rayleigh_crest_exceedance(x), rtol=1e-14)
+        assert theory.forristall_rogue_probability(0.0, 0.0, kind) == pytest.approx(
+            np.exp(-12.5), rel=1e-13)
+
+
+def test_forristall_hand_computed_values():
+    # 2-D, S1 = 0.05, Ur = 0.1: α = 1/√8 + 0.01446 + 0.0106 = 0.378613,
+    # β = 2 − 0.107985 + 0.000968 = 1.892983, P(C > 1.25 Hs) = exp(−(1.25/α)^β) = 6.826e-5
+    alpha, beta = theory.forristall_weibull(0.05, 0.1, "2d")
+    assert alpha == pytest.approx(0.378613, abs=1e-6)
+    assert beta == pytest.approx(1.892983, abs=1e-6)
+    assert theory.forristall_rogue_probability(0.05, 0.1, "2d") == pytest.approx(6.826e-5, rel=1e-3)
+    # 3-D: α = 1/√8 + 0.01284 + 0.008 = 0.374393, β = 2 − 0.08956 − 0.05302 + 0.00284 = 1.86026
+    alpha, beta = theory.forristall_weibull(0.05, 0.1, "3d")
+    assert alpha == pytest.approx(0.374393, abs=1e-6)
+    assert beta == pytest.approx(1.86026, abs=1e-6)
+    # Hs = 2 m, T1 = 8 s, d = 10 m: S1 = 4π/(9.81·64) = 0.020016; k1 d ≈ 0.8863, Ur ≈ 0.2546
+    p = theory.forristall_parameters(2.0, 8.0, 10.0)
+    assert p.steepness == pytest.approx(0.020016, rel=1e-4)
+    assert p.k1 * 10 == pytest.approx(0.8863, rel=2e-4)
+    assert p.ursell == pytest.approx(0.2546, rel=1e-3)
+    assert theory.forristall_parameters(2.0, 8.0).ursell == 0.0
+
+
+def test_forristall_monotone():
+    x = np.linspace(0.2, 1.6, 50)
+    for kind in ("2d", "3d"):
+        p = theory.forristall_crest_exceedance(x, 0.04, 0.1, kind)
+        assert np.all(np.diff(p) < 0)
+        s1 = np.linspace(0.0, 0.1, 21)
+        rog = [theory.forristall_rogue_probability(s, 0.0, kind) for s in s1]
+        assert np.all(np.diff(rog) > 0)  # steeper seas: higher crests
+    ur = np.linspace(0.0, 0.5, 21)
+    rog = [theory.forristall_rogue_probability(0.03, u, "2d") for u in ur]
+    assert np.all(np.diff(rog) > 0)  # shallower (long-crested): higher crests
+    # Forristall's 2-D crests exceed the narrow-band Tayfun form at moderate steepness? Both
+    # exceed Rayleigh.
+    assert theory.forristall_rogue_probability(0.05, 0.0) > np.exp(-12.5)
+    with pytest.raises(ValueError, match="kind"):
+        theory.forristall_weibull(0.05, 0.0, "4d")
+
+
+# ---------------------------------------------------------------- validity, resonance
+
+
+def test_ursell_and_stokes_ratio_definitions():
+    assert theory.ursell_number(2.0, 0.1, 10.0) == pytest.approx(2.0 / (0.01 * 1000))
+    assert theory.ursell_number(2.0, 0.1, None) == 0.0
+    k, hs = 0.05, 3.0
+    assert theory.stokes_ratio(k / 2, hs) == pytest.approx(k * hs / 4)  # deep: ε/2
+
+
+def test_secondary_crest_criterion_is_exact():
+    """a cos ψ + r a cos 2ψ has a second maximum exactly when r > 1/4."""
+    psi = np.linspace(0, 2 * np.pi, 200001)
+    for r, n_max in ((0.24, 1), (0.26, 2)):
+        z = np.cos(psi) + r * np.cos(2 * psi)
+        interior = (z[1:-1] > z[:-2]) & (z[1:-1] > z[2:])
+        assert interior.sum() + 1 == n_max  # ψ = 0 is the end point
+    # the shallow-water Stokes coefficient turns r = 1/4 into Hs L²/d³ = 8π²/3
+    d, k = 1.0, 0.05
+    hs = 2 / 3 * k**2 * d**3
+    assert 4 * np.pi**2 * theory.ursell_number(hs, k, d) == pytest.approx(theory.URSELL_HL2_LIMIT)
+    assert theory.stokes_ratio(3 / (4 * k**2 * d**3), hs) == pytest.approx(0.25)
+
+
+def test_second_order_validity_flags():
+    g = 9.81
+    # the paper's deep sea: ε = 0.14, Stokes ratio 0.07 -> valid
+    kp = 1.0
+    v = theory.second_order_validity(0.28, kp, kp / 2)
+    assert v.steepness == pytest.approx(0.14) and v.stokes_ratio == pytest.approx(0.07)
+    assert v.valid and v.reasons == () and v.ursell == 0.0 and v.kd == np.inf
+    # a steep deep sea: ε = 0.3 -> not weakly nonlinear, still no secondary crest
+    v = theory.second_order_validity(0.6, kp, kp / 2)
+    assert not v.weakly_nonlinear and v.no_secondary_crest and not v.valid
+    # shallow: Hs = 1 m, T = 12 s, d = 3 m
+    k = float(theory._wavenumber_no_current(2 * np.pi / 12, 3.0, g))
+    a = float(theory.stokes_coefficient_no_current(2 * np.pi / 12, 3.0, g))
+    v = theory.second_order_validity(1.0, k, a, depth=3.0)
+    assert v.ursell_hl2 > theory.URSELL_HL2_LIMIT and not v.stokes_regime
+    assert not v.no_secondary_crest and len(v.reasons) == 3
+
+
+def test_long_wave_resonance_ratio():
+    from finite_depth_reference import (
+        group_velocity_linear_shear,
+        kernels_no_current,
+        wavenumber_no_current,
+    )
+
+    g, d = 9.81, 5.0
+    om = np.array([0.6, 0.62])
+    k = wavenumber_no_current(om, d, g)
+    big_k, big_w = k[0] - k[1], om[0] - om[1]
+    res = theory.long_wave_resonance(big_k, big_w, d, g)
+    cg = group_velocity_linear_shear(om.mean(), k.mean(), 0.0, d, g)
+    assert res.ratio == pytest.approx(cg / np.sqrt(g * d), rel=1e-3)
+    assert res.ratio <= res.ratio_free
+    # the bound-wave denominator g K tanh(Kd) − W² is K² c_K² (1 − ratio_free²)
+    kk, ww = abs(big_k), abs(big_w)
+    c_k2 = g * np.tanh(kk * d) / kk
+    assert g * kk * np.tanh(kk * d) - ww**2 == pytest.approx(
+        kk**2 * c_k2 * (1 - res.ratio_free**2), rel=1e-12)
+    # the close pair's set-down carries the long-wave amplification 1/(1 − ratio²):
+    # A⁻ (1 − ratio²) ≈ −(4 c_g/c − 1)/(4d)
+    _, am = kernels_no_current(om, d, g)
+    c = om.mean() / k.mean()
+    assert am[0, 1] * (1 - res.ratio**2) == pytest.approx(-(4 * cg / c - 1) / (4 * d), rel=3e-2)
+    # long waves on shallow water approach resonance, deep-water groups do not
+    assert theory.long_wave_resonance(big_k, big_w, 0.5, g).ratio > 0.9
+    shallow = theory.long_wave_resonance(np.array([1e-3, 0.05]), np.array([1e-3, 0.05]) *
+                                         np.sqrt(g * 2.0) * 0.97, 2.0, g)
+    assert shallow.near_resonance.tolist() == [True, True]
+    assert not theory.long_wave_resonance(big_k, big_w, None, g).near_resonance
