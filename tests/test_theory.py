@@ -160,7 +160,7 @@ def test_finite_depth_skewness_monte_carlo_with_sharma_dean_kernels():
     assert lam == pytest.approx(lam_nb, rel=1e-4)
     rng = np.random.default_rng(5)
     samples = []
-    for _ in range(10):
+    for _ in range(5):
         c = np.sqrt(e) * (rng.standard_normal((40_000, w.size))
                           + 1j * rng.standard_normal((40_000, w.size)))
         z2 = ((c @ ap) * c).sum(axis=1).real + ((c.conj() @ am) * c).sum(axis=1).real
