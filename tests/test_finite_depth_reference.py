@@ -278,3 +278,29 @@ def test_collocation_on_deep_bed_matches_deep_engine(beta):
     scale = np.abs(ep).max()
     assert np.max(np.abs(cp - ep)) < 1e-7 * scale
     assert np.max(np.abs(cm - em)) < 1e-7 * scale
+
+
+def test_collocation_curved_profile_on_finite_depth_is_converged():
+    """exponential(2.5, 0.3) on h = 2: spectral convergence of the reference itself."""
+    om = np.array([0.7, 1.0, 1.4])
+    prof = profiles.exponential(2.5, 0.3)
+    ap, am = collocation_kernels(om, prof, 2.0, 1.0, n=48)
+    bp, bm = collocation_kernels(om, prof, 2.0, 1.0, n=80)
+    scale = np.abs(bp).max()
+    assert max(np.abs(ap - bp).max(), np.abs(am - bm).max()) < 1e-8 * scale
+    # the depth matters: the deep-bed kernels differ at the percent level
+    dp, _ = collocation_kernels(om, prof, 30.0, 1.0, n=160)
+    assert np.abs(dp - bp).max() > 1e-2 * scale
+
+
+def test_collocation_exponential_tends_to_linear_shear_on_finite_depth():
+    """U = (S/α)(e^{αz} − 1) → S z as α → 0 at first order, on a bed at h = 2."""
+    om = np.array([0.7, 1.4])
+    shear, h = 0.3, 2.0
+    rp, rm = kernels_linear_shear(om, shear, h, 1.0)
+    errs = []
+    for alpha in (0.2, 0.1, 0.05):
+        cp, cm = collocation_kernels(om, profiles.exponential(alpha, shear / alpha), h, 1.0, n=40)
+        errs.append(max(np.abs(cp - rp).max(), np.abs(cm - rm).max()))
+    ratios = np.array(errs[:-1]) / np.array(errs[1:])
+    np.testing.assert_allclose(ratios, 2.0, rtol=0.06)
