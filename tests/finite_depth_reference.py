@@ -191,7 +191,7 @@ def _kernels_closed_form(
             a = 0.25 * kk * num / den
         if s < 0:
             np.fill_diagonal(a, 0.0)
-        out.append(0.5 * (a + a.T))
+        out.append(a)
     return out[0], out[1]
 
 
@@ -442,8 +442,12 @@ def collocation_wavenumber(
             return (w**2 * (d1[-1] @ phi) - (g * k**2 - w * k * du0)) / (g * k**2)
 
         lo, hi = 0.5 * k0[i], 2.0 * k0[i]
-        while res(lo) * res(hi) > 0:
+        for _ in range(40):
+            if res(lo) * res(hi) <= 0:
+                break
             lo, hi = 0.5 * lo, 2.0 * hi
+        else:
+            raise ValueError(f"collocation_wavenumber: no root bracketed at omega = {w}")
         out[i] = optimize.brentq(res, lo, hi, xtol=1e-300, rtol=1e-14)
     return out
 

@@ -145,8 +145,9 @@ def test_no_current_matches_published_sharma_dean(h):
 def test_no_current_kernels_symmetric_and_signed():
     om = np.linspace(0.4, 2.4, 11)
     ap, am = kernels_no_current(om, 1.2, G)
-    np.testing.assert_array_equal(ap, ap.T)
-    np.testing.assert_array_equal(am, am.T)
+    # the closed form is evaluated for both orders of each pair: symmetric to round-off
+    np.testing.assert_allclose(ap, ap.T, rtol=1e-14)
+    np.testing.assert_allclose(am, am.T, rtol=1e-13)
     assert np.all(ap > 0)
     off = ~np.eye(om.size, dtype=bool)
     assert np.all(am[off] < 0)  # set-down
@@ -254,8 +255,12 @@ def test_linear_shear_matches_rotational_collocation(shear, h):
 def test_linear_shear_kernels_symmetric_and_diagonal():
     om = np.linspace(0.5, 2.5, 9)
     ap, am = kernels_linear_shear(om, 0.35, 0.8, 1.0)
-    np.testing.assert_array_equal(ap, ap.T)
-    np.testing.assert_array_equal(am, am.T)
+    np.testing.assert_allclose(ap, ap.T, rtol=1e-14)
+    np.testing.assert_allclose(am, am.T, rtol=1e-13)
+    # reordering the frequencies permutes the kernels
+    rp, rm = kernels_linear_shear(om[::-1], 0.35, 0.8, 1.0)
+    np.testing.assert_allclose(rp, ap[::-1, ::-1], rtol=1e-15)
+    np.testing.assert_allclose(rm, am[::-1, ::-1], rtol=1e-15)
     assert np.all(np.diag(am) == 0)
     # the sum kernel is continuous towards the diagonal
     a2, _ = kernels_linear_shear(np.array([1.0, 1.0 + 1e-6]), 0.35, 0.8, 1.0)
