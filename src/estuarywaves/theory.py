@@ -475,8 +475,8 @@ def second_order_validity(
       the trough when ``r ≥ 1/4`` (``dζ/dψ = −sin ψ (a + 4 r a cos ψ)``); there
       the second-order wave profile is qualitatively wrong.  Derived.
     * **Ursell**: with the shallow-water Stokes coefficient ``3/(4k²d³)`` the
-      condition ``r < 1/4`` reads ``Hs L²/d³ < 8π²/3 ≈ 26.3``; the classical
-      Stokes/cnoidal boundary ``U_R ≈ 26`` has this origin.  It is the
+      condition ``r < 1/4`` reads ``Hs L²/d³ < 8π²/3 ≈ 26.3``, the frequently
+      quoted bound ``U_R ≈ 26`` for second-order Stokes theory.  It is the
       shallow-water form of the previous criterion and is always met in deep
       water.  (Le Méhauté's (1976) diagram draws the same regions in
       ``H/(gT²)`` and ``d/(gT²)``.)
