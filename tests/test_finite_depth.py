@@ -28,6 +28,13 @@ from estuarywaves import profiles as P
 from estuarywaves import second_order as S
 from estuarywaves import water_column as WC
 from estuarywaves.dispersion import CriticalLayerError, CriticalLayerWarning
+from finite_depth_reference import (
+    collocation_kernels,
+    collocation_wavenumber,
+    kernels_linear_shear,
+    kernels_no_current,
+    setdown_coefficient,
+)
 
 G1 = 1.0
 
@@ -305,3 +312,46 @@ def test_intermediate_depth_has_no_resonance():
         _, _, info = S.kernels(np.linspace(0.6, 2.0, 12), P.uniform(), G1, 1.0,
                                return_info=True)
     assert info.n_resonant == 0
+
+
+# ------------------------------------------- kernels against independent references
+# tests/finite_depth_reference.py: the potential-route closed forms (no current:
+# Sharma & Dean 1981 in this convention; linear shear) and a Chebyshev
+# collocation of the rotational problem with its own wavenumbers.
+
+
+@pytest.mark.parametrize("h", [0.4, 1.0, 3.0])
+def test_kernels_no_current_against_sharma_dean(h):
+    om = np.linspace(0.6, 2.4, 12)
+    ap, am = S.kernels(om, P.uniform(), G1, h)
+    rp, rm = kernels_no_current(om, h, G1)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-12 * scale
+    assert np.max(np.abs(am - rm)) < 1e-12 * scale
+
+
+@pytest.mark.parametrize("shear", [-0.3, 0.25])
+@pytest.mark.parametrize("h", [0.5, 2.0])
+def test_kernels_linear_shear_against_potential_route(shear, h):
+    om = np.linspace(0.7, 2.2, 10)
+    ap, am = S.kernels(om, P.linear(shear), G1, h)
+    rp, rm = kernels_linear_shear(om, shear, h, G1)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-11 * scale
+    assert np.max(np.abs(am - rm)) < 1e-11 * scale
+    a0 = S.setdown_coefficient(1.0, P.linear(shear), G1, h)
+    assert abs(a0 / setdown_coefficient(1.0, h, G1, shear=shear) - 1) < 1e-7
+
+
+@pytest.mark.parametrize("beta", [0.3, -0.3])
+def test_kernels_curved_against_collocation(beta):
+    h = 1.0
+    prof = P.exponential(2.5, beta)
+    om = np.linspace(0.7, 1.9, 8)
+    k_ref = collocation_wavenumber(om, prof, h, G1, n=64)
+    assert np.max(rel(D.wavenumber(om, prof, G1, h), k_ref)) < 1e-10
+    ap, am = S.kernels(om, prof, G1, h)
+    rp, rm = collocation_kernels(om, prof, h, G1, n=64, k=k_ref)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-8 * scale
+    assert np.max(np.abs(am - rm)) < 1e-8 * scale

@@ -21,6 +21,9 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
+from .dispersion import no_current_wavenumber
+from .water_column import check_depth
+
 __all__ = [
     "EULER_GAMMA",
     "gaussian_pdf",
@@ -230,23 +233,10 @@ def expected_largest_crest(n: ArrayLike, nu: float) -> NDArray[np.float64]:
 def _wavenumber_no_current(
     omega: ArrayLike, depth: float | None, g: float
 ) -> NDArray[np.float64]:
-    """``k`` of ``ω² = g k tanh(k d)`` by Newton's method on ``x = kd`` (``x tanh x = ω²d/g``)."""
-    om = np.asarray(omega, dtype=float)
-    if depth is None or np.isinf(depth):
-        return om**2 / g
-    d = float(depth)
-    if d <= 0.0:
-        raise ValueError(f"depth must be positive, got {depth}")
-    y = om**2 * d / g
-    # x > y (tanh x < 1) and x > sqrt(y) (tanh x < x): start above both roots of the bound
-    x = np.maximum(y, np.sqrt(y)) * 1.2 + 1e-300
-    for _ in range(60):
-        t = np.tanh(x)
-        dx = (x * t - y) / (t + x * (1.0 - t**2))
-        x = x - dx
-        if np.all(np.abs(dx) <= 1e-15 * x):
-            break
-    return x / d
+    """``k`` of ``ω² = g k tanh(k d)`` (:func:`estuarywaves.dispersion.no_current_wavenumber`)."""
+    if depth is not None and np.isinf(depth):
+        depth = None
+    return no_current_wavenumber(omega, g, check_depth(depth))
 
 
 def stokes_coefficient_no_current(
