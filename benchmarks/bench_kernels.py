@@ -1,4 +1,9 @@
-"""Second-order kernels: time to build the 128 × 128 A± on a measured-like profile."""
+"""Second-order kernels: time to build the 128 × 128 A± on a measured-like profile.
+
+Each case is timed in deep water and on a finite depth (the profile's 25 m
+column, nondimensional ``h = 25/15.9``; ``h = 1`` for the analytic profiles),
+in the same run.
+"""
 
 from __future__ import annotations
 
@@ -24,27 +29,34 @@ def _measured_like_profile() -> profiles.Profile:
     return profiles.sampled(z, u, surface_frame=True)
 
 
+def _timed(fn):
+    t0 = time.perf_counter()
+    out = fn()
+    return out, time.perf_counter() - t0
+
+
 def bench_kernels_128(quick: bool) -> None:
     n = 32 if quick else 128
     omega = np.linspace(0.45, 2.6, n)
     prof = _measured_like_profile()
+    h_sampled = 25.0 / (9.81 / (2 * np.pi / 8.0) ** 2)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
-        t0 = time.perf_counter()
-        ap, am, info = second_order.kernels(omega, prof, g=1.0, return_info=True)
-        dt = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        second_order.kernels(omega, profiles.exponential(2.5, 0.3), g=1.0)
-        dt_exp = time.perf_counter() - t0
-        t0 = time.perf_counter()
-        second_order.kernels(omega, profiles.linear(0.3), g=1.0)
-        dt_lin = time.perf_counter() - t0
-    print(f"   kernels {n}x{n}, sampled profile ({prof.z.size} samples): {dt:.2f} s "
-          f"(n_steps = {info.n_steps}, max error estimate "
-          f"{max(info.error_plus.max(), info.error_minus.max()) / np.abs(ap).max():.1e} "
-          f"of the largest entry, {info.n_critical} critical pairs)")
-    print(f"   kernels {n}x{n}, exponential(2.5, 0.3): {dt_exp:.2f} s")
-    print(f"   kernels {n}x{n}, linear shear (no interior forcing): {dt_lin:.3f} s")
+        for label, depth in (("deep water", None), (f"depth {h_sampled:.3g}", h_sampled)):
+            (ap, am, info), dt = _timed(lambda d=depth: second_order.kernels(
+                omega, prof, g=1.0, depth=d, return_info=True))
+            err = max(info.error_plus.max(), info.error_minus.max()) / np.abs(ap).max()
+            print(f"   kernels {n}x{n}, sampled profile ({prof.z.size} samples), {label}: "
+                  f"{dt:.2f} s (n_steps = {info.n_steps}, max error estimate {err:.1e} of the "
+                  f"largest entry, {info.n_critical} critical, {info.n_resonant} resonant pairs)")
+        for label, depth in (("deep water", None), ("depth 1", 1.0)):
+            _, dt_exp = _timed(lambda d=depth: second_order.kernels(
+                omega, profiles.exponential(2.5, 0.3), g=1.0, depth=d))
+            _, dt_lin = _timed(lambda d=depth: second_order.kernels(
+                omega, profiles.linear(0.3), g=1.0, depth=d))
+            print(f"   kernels {n}x{n}, exponential(2.5, 0.3), {label}: {dt_exp:.2f} s")
+            print(f"   kernels {n}x{n}, linear shear (no interior forcing), {label}: "
+                  f"{dt_lin:.3f} s")
 
 
 BENCHMARKS = [bench_kernels_128]
