@@ -355,3 +355,17 @@ def test_kernels_curved_against_collocation(beta):
     scale = np.max(np.abs(rp))
     assert np.max(np.abs(ap - rp)) < 1e-8 * scale
     assert np.max(np.abs(am - rm)) < 1e-8 * scale
+
+
+def test_resonance_flags_match_the_shear_free_diagnostic():
+    from estuarywaves import theory
+
+    h = 1.0
+    om = np.linspace(0.08, 0.6, 14)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        _, _, info = S.kernels(om, P.uniform(), G1, h, return_info=True)
+    i, j = np.triu_indices(om.size, 1)
+    diag = theory.long_wave_resonance(info.k[j] - info.k[i], om[j] - om[i], h, G1)
+    assert 0 < diag.near_resonance.sum() < i.size
+    assert np.array_equal(diag.near_resonance, info.resonant_minus[i, j])

@@ -68,9 +68,11 @@ difference component of long waves travels at nearly the shallow-water speed
 (``W/K → sqrt(gh)`` as ``kh → 0``), ``D → 0`` and the bound response grows
 without bound.  The relative residual
 ``|D| / (W²|Yh'(0)| + |gK² − WKU'(0)||Yh(0)|)`` is computed for every pair;
-pairs where it is below ``RESONANCE_TOL = 0.05`` (a response amplified more
-than about twentyfold over its non-resonant size; without current
-``(W/K)/sqrt(gh) ≳ 0.95``) are treated like critical layers: omitted with a
+pairs where it is below ``RESONANCE_TOL = 0.05`` are treated like critical
+layers.  Without current the residual is ``(1 − r²)/(1 + r²)`` with
+``r = W/sqrt(gK tanh Kh)`` the phase speed over the free-wave speed, so the
+flag is ``r > 0.951``, a response amplified more than ``1/(1 − r²) = 10.5``
+times (:func:`estuarywaves.theory.long_wave_resonance`); these pairs are omitted with a
 warning (``on_critical="omit"``) or an error (``"raise"``), and listed in
 :class:`KernelInfo`.
 

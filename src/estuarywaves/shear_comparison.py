@@ -43,6 +43,7 @@ __all__ = [
     "SimulationSettings",
     "ProfileResult",
     "narrowband",
+    "forristall_rogue",
     "shear_diagnostics",
     "analyse_profile",
     "analyse_sea_state",
@@ -104,7 +105,13 @@ class ProfileResult:
     ``mc_*`` fields are NaN when no ensemble was run.  ``depth`` is the water
     depth in m (NaN: deep water), ``kp_h`` the peak wavenumber times depth
     (``inf`` in deep water), ``a_minus_mm`` the group set-down coefficient
-    ``A⁻₀(ω_m)`` (1/m, 0 in deep water without current).
+    ``A⁻₀(ω_m)`` (1/m, 0 in deep water without current).  ``ursell``
+    (``Hs/(k_m² h³)``), ``stokes_ratio`` (``A⁺(ω_m, ω_m) Hs/2``), ``valid`` and
+    ``validity_note`` are the second-order validity diagnostics of
+    :func:`estuarywaves.theory.second_order_validity` for the spectral-mean
+    wave on this profile; ``forristall_rogue`` is the shear-free
+    ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested distribution
+    (on the ``no_shear`` rows only; NaN elsewhere).
     """
 
     profile: str
@@ -118,6 +125,11 @@ class ProfileResult:
     depth: float = np.nan
     kp_h: float = np.inf
     a_minus_mm: float = 0.0
+    ursell: float = 0.0
+    stokes_ratio: float = np.nan
+    valid: bool = True
+    validity_note: str = ""
+    forristall_rogue: float = np.nan
     critical_pairs: int = 0
     critical_energy: float = 0.0
     resonant_pairs: int = 0
@@ -172,6 +184,19 @@ def narrowband(
     return a, a0, lam, rogue
 
 
+def forristall_rogue(
+    params: spectra.SpectralParameters, g: float = 9.81, depth: float | None = None
+) -> float:
+    """Shear-free ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested Weibull fit.
+
+    Steepness ``S₁ = 2π Hs/(g T₁²)`` and Ursell number ``Hs/(k₁² h³)`` at the
+    mean period ``T₁ = 2π/ω_m`` (:func:`estuarywaves.theory.forristall_parameters`).
+    """
+    fp = theory.forristall_parameters(params.hs, 2.0 * np.pi / params.omega_m, depth, g)
+    return theory.forristall_rogue_probability(fp.steepness, fp.ursell,
+                                               threshold=ROGUE_THRESHOLD)
+
+
 def shear_diagnostics(
     params: spectra.SpectralParameters,
     band: tuple[float, float],
@@ -182,9 +207,10 @@ def shear_diagnostics(
     """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
     steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
     over the band (signed value; the deep-water weak-shear measure), and
-    ``U'(0)``."""
+    ``U'(0)``; ``km`` is ``k(ω_m)`` on the profile."""
     wp = params.omega_peak
-    kp = float(dispersion.wavenumber(np.array([wp]), profile, g, depth)[0])
+    kp, km = (float(x) for x in dispersion.wavenumber(
+        np.array([wp, params.omega_m]), profile, g, depth))
     k0 = float(dispersion.no_current_wavenumber(np.array([wp]), g, depth)[0])
     om = np.linspace(band[0], band[1], 64)
     d = weak_shear_delta_omega(om, profile, g)
@@ -193,6 +219,7 @@ def shear_diagnostics(
         "kp_shift": kp / k0 - 1.0,
         "steepness": 0.5 * kp * params.hs,
         "kp_h": np.inf if depth is None else kp * float(depth),
+        "km": km,
         "delta_max": float(d[i]),
         "surface_shear": float(profile.dU(np.array(0.0))),
     }
@@ -288,6 +315,11 @@ def analyse_profile(
         kp_h=diag["kp_h"],
         a_minus_mm=float(a0_mm),
     )
+    validity = theory.second_order_validity(params.hs, diag["km"], a_mm, depth)
+    out.ursell = validity.ursell
+    out.stokes_ratio = validity.stokes_ratio
+    out.valid = bool(validity.valid)
+    out.validity_note = "; ".join(validity.reasons)
     if settings.realisations == 0:
         return out
     w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
@@ -354,12 +386,16 @@ def analyse_sea_state(
                 )
             jobs.append((name + DEEP_SUFFIX, known[name], None))
     results = []
+    params = spectra.spectral_parameters(*spectra.check_density(omega, density))
     for name, prof, h in jobs:
+        if name.split(DEEP_SUFFIX)[0] == "no_shear":
+            res = analyse_profile(omega, density, prof, name, settings, band, g, h)
+            res.forristall_rogue = forristall_rogue(params, g, h)
+            results.append(res)
+            continue
         try:
             results.append(analyse_profile(omega, density, prof, name, settings, band, g, h))
         except ValueError as exc:
-            if name == "no_shear":
-                raise
             results.append(
                 ProfileResult(
                     profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,

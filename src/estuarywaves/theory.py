@@ -22,6 +22,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
 from .dispersion import no_current_wavenumber
+from .second_order import RESONANCE_TOL
 from .water_column import check_depth
 
 __all__ = [
@@ -402,8 +403,11 @@ URSELL_HL2_LIMIT = 8.0 * np.pi**2 / 3.0
 """``H L²/d³`` at which the shallow-water Stokes ratio reaches 1/4 (≈ 26.3)."""
 PAPER_STEEPNESS = 0.14
 """``ε = k_p Hs/2`` of the paper's model sea state."""
-LONG_WAVE_RESONANCE_THRESHOLD = 0.9
-"""Phase speed of a difference component over the free-wave speed, flagged as near resonance."""
+LONG_WAVE_RESONANCE_THRESHOLD = float(np.sqrt((1.0 - RESONANCE_TOL) / (1.0 + RESONANCE_TOL)))
+"""Phase speed of a difference component over the free-wave speed, flagged as near resonance.
+
+``sqrt((1 − tol)/(1 + tol)) ≈ 0.951`` with the kernels' ``RESONANCE_TOL = 0.05``: without
+current the two criteria flag the same pairs."""
 
 
 def ursell_number(hs: ArrayLike, k: ArrayLike, depth: float | None) -> NDArray[np.float64]:
@@ -547,9 +551,12 @@ def long_wave_resonance(
     speed ``c_K`` (which tends to ``sqrt(g d)`` as ``Kd → 0``), and the
     response is amplified by ``1/(1 − ratio_free²)`` over the quasi-static
     value.  For a narrow-band group ``W/K → c_g`` and the set-down carries
-    ``1/(g d − c_g²)``.  The default threshold 0.9 (amplification ≥ 5.3) is a
-    choice: beyond it the second-order bound wave grows fast and is sensitive
-    to depth, dissipation and the neglected free long waves.  On a sheared
+    ``1/(g d − c_g²)``.  The default threshold ≈ 0.951 (amplification ≥ 10.5)
+    is a choice, the one the kernels use to omit such pairs
+    (:data:`estuarywaves.second_order.RESONANCE_TOL`: the relative free-wave
+    residual ``(1 − r²)/(1 + r²)`` below 0.05): beyond it the second-order
+    bound wave grows fast and is sensitive to depth, dissipation and the
+    neglected free long waves.  On a sheared
     current the long-wave speed changes (on ``U = S z``:
     ``c² + S d c = g d``); this diagnostic is shear-free.
 
