@@ -64,6 +64,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import vertical
 from .profiles import (
     ExponentialProfile,
     LinearProfile,
@@ -200,63 +201,16 @@ def _rayleigh_coefficient(k, omega, U, d2U):
 
 
 
-def _mul(x, y):
-    """Product of 2 × 2 matrices stored as tuples of arrays ``(a, b, c, d)``."""
-    a1, b1, c1, d1 = x
-    a2, b2, c2, d2 = y
-    return (a1 * a2 + b1 * c2, a1 * b2 + b1 * d2, c1 * a2 + d1 * c2, c1 * b2 + d1 * d2)
-
-
-def _rk4_step_matrices(c0: NDArray, cm: NDArray, h: NDArray):
-    """RK4 propagators of ``y' = [[0, 1], [c, 0]] y`` for every step, as ``(a, b, c, d)``.
-
-    With ``A(c)`` the system matrix at the start, middle and end of a step:
-    ``K₁ = A₀``, ``K₂ = A_½(I + h/2 K₁)``, ``K₃ = A_½(I + h/2 K₂)``,
-    ``K₄ = A₁(I + h K₃)``, ``M = I + h/6 (K₁ + 2K₂ + 2K₃ + K₄)``; each entry
-    has shape (n, m).
-    """
-    zero = np.zeros_like(cm)
-    one = np.ones_like(cm)
-    A0 = (zero, one, c0[:-1], zero)
-    Am = (zero, one, cm, zero)
-    A1 = (zero, one, c0[1:], zero)
-
-    def shifted(K, f):  # I + f K
-        return (1.0 + f * K[0], f * K[1], f * K[2], 1.0 + f * K[3])
-
-    K1 = A0
-    K2 = _mul(Am, shifted(K1, 0.5 * h))
-    K3 = _mul(Am, shifted(K2, 0.5 * h))
-    K4 = _mul(A1, shifted(K3, h))
-    f = h / 6.0
-    return tuple(
-        (1.0 if i in (0, 3) else 0.0) + f * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
-        for i in range(4)
-    )
-
-
-def _chain_product(M):
-    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor."""
-    M = tuple(np.asarray(x) for x in M)
-    while M[0].shape[0] > 1:
-        if M[0].shape[0] % 2:
-            pad = [np.ones((1,) + M[0].shape[1:]), np.zeros((1,) + M[0].shape[1:])]
-            M = tuple(np.concatenate([x, pad[0] if i in (0, 3) else pad[1]], axis=0)
-                      for i, x in enumerate(M))
-        M = _mul(tuple(x[1::2] for x in M), tuple(x[0::2] for x in M))
-        scale = np.maximum.reduce([np.abs(x) for x in M])
-        M = tuple(x / scale for x in M)
-    return tuple(x[0] for x in M)
-
-
 def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m).
 
     Without ``keep`` and for few columns only the surface values are needed:
-    the step propagators are formed for all steps at once and multiplied
-    pairwise (the same RK4 solution up to a positive factor, which the surface
-    condition does not see), avoiding a Python loop over steps.  Otherwise the
-    solution is stepped level by level, vectorised over columns.
+    :func:`estuarywaves.vertical.homogeneous_by_propagators` forms the step
+    propagators for all steps at once and multiplies them pairwise (the same
+    RK4 solution up to a positive factor, which the surface condition does not
+    see), avoiding a Python loop over steps.  Otherwise
+    :func:`estuarywaves.vertical.homogeneous` steps level by level, vectorised
+    over columns.
     """
     z, h = col.z, col.h
     if col.flat:
@@ -268,33 +222,14 @@ def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
     c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
     cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
     if not keep and k.size < _TREE_MAX_COLUMNS:
-        pa, pb, pc, pd = _chain_product(_rk4_step_matrices(c0, cm, h))
-        return pa * w + pb * dw, pc * w + pd * dw
+        return vertical.homogeneous_by_propagators(c0, cm, h, w, dw)
+    out = vertical.homogeneous(c0, cm, h, w, dw, np.maximum(k, 1e-300), keep=keep)
     if keep:
-        W = np.empty(z.shape)
-        D = np.empty(z.shape)
-        logs = np.zeros(z.shape)
-        W[0], D[0] = w, dw
-    for i in range(h.shape[0]):
-        hi = h[i]
-        a0, am, a1 = c0[i], cm[i], c0[i + 1]
-        k1w, k1d = dw, a0 * w
-        k2w, k2d = dw + 0.5 * hi * k1d, am * (w + 0.5 * hi * k1w)
-        k3w, k3d = dw + 0.5 * hi * k2d, am * (w + 0.5 * hi * k2w)
-        k4w, k4d = dw + hi * k3d, a1 * (w + hi * k3w)
-        w = w + hi / 6.0 * (k1w + 2 * k2w + 2 * k3w + k4w)
-        dw = dw + hi / 6.0 * (k1d + 2 * k2d + 2 * k3d + k4d)
-        # rescale to keep the decaying solution O(1)
-        s = np.abs(w) + np.abs(dw) / np.maximum(k, 1e-300)
-        w, dw = w / s, dw / s
-        if keep:
-            W[i + 1], D[i + 1] = w, dw
-            logs[i + 1] = logs[i] + np.log(s)
-    if keep:
+        W, D, logs = out
         # stored values are the solution divided by exp(logs); undo relative to the top
         fac = np.exp(logs - logs[-1])
         return W * fac, D * fac
-    return w, dw
+    return out
 
 
 def _surface_residual(k, omega, column, col, g, du0):

@@ -97,7 +97,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import dispersion
+from . import dispersion, vertical
 from .dispersion import CriticalLayerError, CriticalLayerWarning
 from .profiles import Profile
 from .water_column import WaterColumn, water_column
@@ -271,42 +271,16 @@ def _grid(column: WaterColumn, k: NDArray, n: int) -> NDArray:
 
 
 def _integrate(c, s1, s2, h, K, Yh, Vh):
-    """RK4 for ``Y' = V − s1, V' = cY + s2`` (particular, from rest) and
-    ``Yh' = Vh, Vh' = c Yh`` (homogeneous, from the bed state ``(Yh, Vh)``).
+    """Particular (from rest) and homogeneous (from the bed state) solutions at the top.
 
-    ``c, s1, s2`` are given on the levels: RK4 nodes at even, midpoints at odd
-    indices; ``h`` are the node spacings.  Returns the surface values
-    ``Y, Y', Yh, Yh'``.
+    ``Y' = V − s1, V' = cY + s2`` and ``Yh' = Vh, Vh' = c Yh`` by
+    :mod:`estuarywaves.vertical`; ``c, s1, s2`` are given on the levels (RK4
+    nodes at even, midpoints at odd indices), ``h`` are the node spacings.
+    Returns ``Y, Y', Yh, Yh'``.
     """
-    Y = np.zeros(K.shape)
-    V = np.zeros(K.shape)
-    for i, hh in enumerate(h):
-        j, m, e = 2 * i, 2 * i + 1, 2 * i + 2
-        c0, cm, c1 = c[j], c[m], c[e]
-        s10, s1m, s11 = s1[j], s1[m], s1[e]
-        s20, s2m, s21 = s2[j], s2[m], s2[e]
-        half = 0.5 * hh
-        # particular solution
-        k1y, k1v = V - s10, c0 * Y + s20
-        y2, v2 = Y + half * k1y, V + half * k1v
-        k2y, k2v = v2 - s1m, cm * y2 + s2m
-        y3, v3 = Y + half * k2y, V + half * k2v
-        k3y, k3v = v3 - s1m, cm * y3 + s2m
-        y4, v4 = Y + hh * k3y, V + hh * k3v
-        k4y, k4v = v4 - s11, c1 * y4 + s21
-        Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
-        V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
-        # homogeneous solution
-        a1y, a1v = Vh, c0 * Yh
-        a2y, a2v = Vh + half * a1v, cm * (Yh + half * a1y)
-        a3y, a3v = Vh + half * a2v, cm * (Yh + half * a2y)
-        a4y, a4v = Vh + hh * a3v, c1 * (Yh + hh * a3y)
-        Yh = Yh + hh / 6.0 * (a1y + 2.0 * (a2y + a3y) + a4y)
-        Vh = Vh + hh / 6.0 * (a1v + 2.0 * (a2v + a3v) + a4v)
-        scale = np.abs(Yh) + np.abs(Vh) / K
-        Yh = Yh / scale
-        Vh = Vh / scale
-    return Y, V - s1[-1], Yh, Vh
+    Y, dY = vertical.forced(c[0::2], c[1::2], s1[0::2], s1[1::2], s2[0::2], s2[1::2], h)
+    Yh, Vh = vertical.homogeneous(c[0::2], c[1::2], h, Yh, Vh, K)
+    return Y, dY, Yh, Vh
 
 
 def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):

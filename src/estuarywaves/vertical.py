@@ -1,0 +1,200 @@
+r"""The vertical integrator shared by the linear and second-order solvers.
+
+Every vertical problem of the engine is a Rayleigh-type system for a state
+``(Y, V)`` on levels ``z_0 < z_1 < … < z_n = 0`` of a water column,
+
+.. math::
+
+    Y' = V - s_1(z), \qquad V' = c(z)\, Y + s_2(z),
+
+with the coefficient ``c = K² − K U''/Ω`` (``Ω`` the intrinsic frequency of
+the component) and, for a forced (second-order) problem, the forcing terms
+``s_1, s_2``.  The homogeneous problem (``s_1 = s_2 = 0``) gives the linear
+modes and the homogeneous part of a bound component; the forced one, started
+at rest, its particular part.
+
+Both are integrated with the classical fourth-order Runge-Kutta scheme on
+the given levels.  Coefficients are needed at every node and at every step
+midpoint: arrays ``*_nodes`` of shape ``(n + 1, m)`` and ``*_mid`` of shape
+``(n, m)`` for ``m`` independent columns (frequencies or pairs), steps ``h``
+of shape ``(n,)`` or ``(n, m)``.  The homogeneous solution is rescaled at
+every step to stay O(1) (``|Y| + |V|/scale``); the surface condition only
+needs it up to a positive factor, and :func:`homogeneous` can return the
+logarithms of the factors to undo it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["homogeneous", "homogeneous_by_propagators", "forced"]
+
+
+def _step_sizes(h: NDArray, n: int) -> NDArray:
+    h = np.asarray(h, dtype=float)
+    if h.shape[0] != n:
+        raise ValueError(f"vertical: {h.shape[0]} steps given for {n} intervals")
+    return h
+
+
+def homogeneous(
+    c_nodes: NDArray,
+    c_mid: NDArray,
+    h: NDArray,
+    y0: NDArray,
+    v0: NDArray,
+    scale: NDArray,
+    *,
+    keep: bool = False,
+):
+    """RK4 for ``Y' = V, V' = c Y`` from ``(y0, v0)`` at the lowest level.
+
+    Parameters
+    ----------
+    c_nodes, c_mid : ndarray, shapes (n + 1, m) and (n, m)
+        The coefficient at the levels and at the step midpoints.
+    h : ndarray, shape (n,) or (n, m)
+        Step lengths.
+    y0, v0 : ndarray, shape (m,)
+        Initial state.
+    scale : ndarray, shape (m,)
+        Wavenumber scale of the rescaling norm ``|Y| + |V|/scale`` (> 0).
+    keep : bool
+        Also return the solution at every level.
+
+    Returns
+    -------
+    (Y, V) at the top, each (m,); with ``keep``, ``(Y, V, log_factor)`` of
+    shape (n + 1, m), where the true solution is ``(Y, V)·exp(log_factor)``.
+    """
+    n = c_mid.shape[0]
+    h = _step_sizes(h, n)
+    w, dw = y0, v0
+    if keep:
+        W = np.empty(c_nodes.shape)
+        D = np.empty(c_nodes.shape)
+        logs = np.zeros(c_nodes.shape)
+        W[0], D[0] = w, dw
+    for i in range(n):
+        hi = h[i]
+        a0, am, a1 = c_nodes[i], c_mid[i], c_nodes[i + 1]
+        half = 0.5 * hi
+        k1w, k1d = dw, a0 * w
+        k2w, k2d = dw + half * k1d, am * (w + half * k1w)
+        k3w, k3d = dw + half * k2d, am * (w + half * k2w)
+        k4w, k4d = dw + hi * k3d, a1 * (w + hi * k3w)
+        w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
+        dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
+        s = np.abs(w) + np.abs(dw) / scale
+        w, dw = w / s, dw / s
+        if keep:
+            W[i + 1], D[i + 1] = w, dw
+            logs[i + 1] = logs[i] + np.log(s)
+    if keep:
+        return W, D, logs
+    return w, dw
+
+
+def _mul(x, y):
+    """Product of 2 × 2 matrices stored as tuples of arrays ``(a, b, c, d)``."""
+    a1, b1, c1, d1 = x
+    a2, b2, c2, d2 = y
+    return (a1 * a2 + b1 * c2, a1 * b2 + b1 * d2, c1 * a2 + d1 * c2, c1 * b2 + d1 * d2)
+
+
+def _rk4_step_matrices(c0: NDArray, cm: NDArray, h: NDArray):
+    """RK4 propagators of ``y' = [[0, 1], [c, 0]] y`` for every step, as ``(a, b, c, d)``.
+
+    With ``A(c)`` the system matrix at the start, middle and end of a step:
+    ``K₁ = A₀``, ``K₂ = A_½(I + h/2 K₁)``, ``K₃ = A_½(I + h/2 K₂)``,
+    ``K₄ = A₁(I + h K₃)``, ``M = I + h/6 (K₁ + 2K₂ + 2K₃ + K₄)``; each entry
+    has shape (n, m).
+    """
+    zero = np.zeros_like(cm)
+    one = np.ones_like(cm)
+    A0 = (zero, one, c0[:-1], zero)
+    Am = (zero, one, cm, zero)
+    A1 = (zero, one, c0[1:], zero)
+
+    def shifted(K, f):  # I + f K
+        return (1.0 + f * K[0], f * K[1], f * K[2], 1.0 + f * K[3])
+
+    K1 = A0
+    K2 = _mul(Am, shifted(K1, 0.5 * h))
+    K3 = _mul(Am, shifted(K2, 0.5 * h))
+    K4 = _mul(A1, shifted(K3, h))
+    f = h / 6.0
+    return tuple(
+        (1.0 if i in (0, 3) else 0.0) + f * (K1[i] + 2.0 * K2[i] + 2.0 * K3[i] + K4[i])
+        for i in range(4)
+    )
+
+
+def _chain_product(M):
+    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor."""
+    M = tuple(np.asarray(x) for x in M)
+    while M[0].shape[0] > 1:
+        if M[0].shape[0] % 2:
+            pad = [np.ones((1,) + M[0].shape[1:]), np.zeros((1,) + M[0].shape[1:])]
+            M = tuple(np.concatenate([x, pad[0] if i in (0, 3) else pad[1]], axis=0)
+                      for i, x in enumerate(M))
+        M = _mul(tuple(x[1::2] for x in M), tuple(x[0::2] for x in M))
+        scale = np.maximum.reduce([np.abs(x) for x in M])
+        M = tuple(x / scale for x in M)
+    return tuple(x[0] for x in M)
+
+
+def homogeneous_by_propagators(
+    c_nodes: NDArray, c_mid: NDArray, h: NDArray, y0: NDArray, v0: NDArray
+) -> tuple[NDArray, NDArray]:
+    """The top state of :func:`homogeneous`, up to a positive factor, without a step loop.
+
+    The RK4 propagator of every step is formed at once and the propagators
+    are multiplied pairwise (``log₂ n`` vectorised products, each rescaled):
+    the same RK4 solution, faster when there are few columns ``m``.
+    """
+    h = _step_sizes(h, c_mid.shape[0])
+    pa, pb, pc, pd = _chain_product(_rk4_step_matrices(c_nodes, c_mid, h))
+    return pa * y0 + pb * v0, pc * y0 + pd * v0
+
+
+def forced(
+    c_nodes: NDArray,
+    c_mid: NDArray,
+    s1_nodes: NDArray,
+    s1_mid: NDArray,
+    s2_nodes: NDArray,
+    s2_mid: NDArray,
+    h: NDArray,
+):
+    """RK4 for ``Y' = V − s₁, V' = c Y + s₂`` started at rest at the lowest level.
+
+    Shapes as in :func:`homogeneous` (``s₁``, ``s₂`` like ``c``).  No
+    rescaling: the particular solution grows like the forcing.
+
+    Returns
+    -------
+    (Y, Y') at the top, each (m,), with ``Y' = V − s₁(0)``.
+    """
+    n = c_mid.shape[0]
+    h = _step_sizes(h, n)
+    shape = c_nodes.shape[1:]
+    Y = np.zeros(shape)
+    V = np.zeros(shape)
+    for i in range(n):
+        hh = h[i]
+        half = 0.5 * hh
+        c0, cm, c1 = c_nodes[i], c_mid[i], c_nodes[i + 1]
+        a0, am, a1 = s1_nodes[i], s1_mid[i], s1_nodes[i + 1]
+        b0, bm, b1 = s2_nodes[i], s2_mid[i], s2_nodes[i + 1]
+        k1y, k1v = V - a0, c0 * Y + b0
+        y2, v2 = Y + half * k1y, V + half * k1v
+        k2y, k2v = v2 - am, cm * y2 + bm
+        y3, v3 = Y + half * k2y, V + half * k2v
+        k3y, k3v = v3 - am, cm * y3 + bm
+        y4, v4 = Y + hh * k3y, V + hh * k3v
+        k4y, k4v = v4 - a1, c1 * y4 + b1
+        Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
+        V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+    return Y, V - s1_nodes[-1]
