@@ -3,8 +3,9 @@ r"""Shear diagnostics of a current profile: how strongly the waves feel it.
 For a profile ``U(z)`` (surface frame, along the wave direction) and a peak
 frequency ``ω_p`` this module tabulates
 
-* ``k(ω_p)/k₀`` with ``k₀ = ω_p²/g``: the wavenumber from the Rayleigh
-  equation (:func:`estuarywaves.dispersion.solve`) relative to still water;
+* ``k(ω_p)/k₀`` with ``k₀`` the still-water wavenumber on the same depth
+  (``ω_p²/g`` in deep water): the wavenumber from the Rayleigh equation
+  (:func:`estuarywaves.dispersion.solve`) relative to still water;
   ``> 1`` for opposing shear (``U' > 0``), ``< 1`` for following shear;
 * ``δ_ω(ω_p) = 2 δ(ω_p²/g)``, the first-order prediction ``k ≈ k₀(1 + δ_ω)``
   (:func:`estuarywaves.profiles.weak_shear_delta_omega`);
@@ -65,6 +66,8 @@ class ShearCase:
         Peak angular frequency (rad/s, or 1 when nondimensional).
     source : str
         Where the profile comes from (free text, for provenance).
+    depth : float or None
+        Water depth in the profile's length unit (``None``: deep water).
     """
 
     name: str
@@ -72,6 +75,7 @@ class ShearCase:
     g: float = 1.0
     omega_p: float = 1.0
     source: str = "analytic"
+    depth: float | None = None
 
 
 @dataclass(frozen=True)
@@ -152,12 +156,12 @@ def shear_diagnostics(case: ShearCase, *, n_scan: int = 95) -> ShearDiagnostics:
     -------
     ShearDiagnostics
     """
-    g, wp, prof = float(case.g), float(case.omega_p), case.profile
+    g, wp, prof, h = float(case.g), float(case.omega_p), case.profile, case.depth
     ratio = np.linspace(SCAN_BAND[0], SCAN_BAND[1], int(n_scan))
-    res = dispersion.solve(ratio * wp, prof, g)
-    k0 = (ratio * wp) ** 2 / g
-    peak = dispersion.solve(np.array([wp]), prof, g)
-    k0p = wp**2 / g
+    res = dispersion.solve(ratio * wp, prof, g, depth=h)
+    k0 = dispersion.no_current_wavenumber(ratio * wp, g, h)
+    peak = dispersion.solve(np.array([wp]), prof, g, depth=h)
+    k0p = float(dispersion.no_current_wavenumber(np.array([wp]), g, h)[0])
     kp = float(peak.k[0])
     band = np.linspace(DELTA_BAND[0], DELTA_BAND[1], 101) * wp
     delta = weak_shear_delta(band**2 / g, prof, g)
