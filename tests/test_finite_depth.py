@@ -369,3 +369,55 @@ def test_resonance_flags_match_the_shear_free_diagnostic():
     diag = theory.long_wave_resonance(info.k[j] - info.k[i], om[j] - om[i], h, G1)
     assert 0 < diag.near_resonance.sum() < i.size
     assert np.array_equal(diag.near_resonance, info.resonant_minus[i, j])
+
+
+class _GuardedProfile(P.Profile):
+    """An exponential profile that fails if evaluated below a level."""
+
+    def __init__(self, floor):
+        self.base_profile = P.exponential(0.5, 0.3)
+        self.floor = floor
+
+    def _check(self, z):
+        z = np.asarray(z, dtype=float)
+        if np.any(z < self.floor * (1 + 1e-12)):
+            raise AssertionError(f"profile evaluated at z = {z.min():g}, below the bed")
+        return z
+
+    def U(self, z):  # noqa: N802
+        return self.base_profile.U(self._check(z))
+
+    def dU(self, z):  # noqa: N802
+        return self.base_profile.dU(self._check(z))
+
+    def d2U(self, z):  # noqa: N802
+        return self.base_profile.d2U(self._check(z))
+
+
+def test_solvers_never_look_below_the_bed():
+    # the surface-frame check samples the profile over its own range: give it one
+    h = 3.0
+    prof = _GuardedProfile(-h)
+    prof.z_min = -h
+    om = np.linspace(0.8, 1.6, 5)
+    k = D.wavenumber(om, prof, G1, depth=h)
+    assert np.all(np.isfinite(k))
+    ap, am = S.kernels(om, prof, G1, h)
+    assert np.all(np.isfinite(ap)) and np.all(np.isfinite(am))
+
+
+def test_sampled_profile_continued_to_the_bed():
+    # ADCP bins from 2 m to 14 m on a 20 m column: the profile between the deepest
+    # bin and the bed is the profile's own bounded continuation, cut by the bed
+    z = -np.linspace(14.0, 2.0, 13)
+    u = 0.5 * np.exp(z / 5.0)
+    prof = P.to_surface_frame(P.sampled(z, u))
+    zz = np.linspace(-20.0, -14.0, 61)
+    span = np.ptp(prof.U(z))
+    assert np.all(np.abs(prof.U(zz) - prof.U(-14.0)) <= span)
+    # short waves do not feel the last metres, long waves do
+    short, long_ = 2 * np.pi / 4.0, 2 * np.pi / 14.0
+    k20 = D.wavenumber([short, long_], prof, 9.81, depth=20.0)
+    k25 = D.wavenumber([short, long_], prof, 9.81, depth=25.0)
+    assert abs(k25[0] / k20[0] - 1) < 1e-4
+    assert abs(k25[1] / k20[1] - 1) > 0.02
