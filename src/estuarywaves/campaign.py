@@ -37,7 +37,7 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import NDArray
 
-from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal
+from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal, water_depth
 from .config import CampaignConfig, ConfigError
 from .scaleout import map_tasks
 
@@ -96,6 +96,10 @@ class SeaStateInput:
         Which ADCP record and ensemble.
     dt_pair : float
         Profile time − spectrum time, s.
+    depth : float or None
+        Water depth, m; None for deep water (:mod:`estuarywaves.water_depth`).
+    depth_source : str
+        ``adcp``, ``buoy``, ``config`` or ``deep``.
     """
 
     index: int
@@ -112,6 +116,8 @@ class SeaStateInput:
     adcp_file: int
     ensemble: int
     dt_pair: float
+    depth: float | None = None
+    depth_source: str = "deep"
 
 
 @dataclass
@@ -139,7 +145,8 @@ def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
     notes = []
     parts = []
     for path in cfg.spectra_files:
-        ds = io.read_spectra(path)
+        ds = io.read_spectra(path, timezone=cfg.spectra_timezone)
+        _require_utc(ds, "spectra")
         parts.append(ds)
     if len(parts) > 1:
         freqs = [p["freq"].values for p in parts]
@@ -168,7 +175,8 @@ def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
             raise ConfigError(f"no spectrum lies in the window {cfg.start} - {cfg.end}")
     adcps, phases, pairs = [], [], []
     for path in cfg.adcp_files:
-        ds = io.read_adcp(path, **cfg.geometry)
+        ds = io.read_adcp(path, timezone=cfg.adcp_timezone, **cfg.geometry)
+        _require_utc(ds, "adcp")
         adcps.append(ds)
         phases.append(
             tidal.tidal_phase(ds, flood_direction=cfg.flood_direction, slack_speed=cfg.slack_speed)
@@ -185,6 +193,13 @@ def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
             f"{t_s[0]} - {t_s[1]}, ADCP files span {spans}; check the files or time_offset"
         )
     return CampaignInputs(spec, adcps, phases, pairs, notes)
+
+
+def _require_utc(ds: xr.Dataset, what: str) -> None:
+    try:
+        pairing.require_utc(ds, what)
+    except ValueError as exc:
+        raise ConfigError(str(exc).removeprefix("pair: ")) from None
 
 
 # ---------------------------------------------------------------- 2. sea states
@@ -208,7 +223,10 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
     """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs.
 
     The JONSWAP fits run through :func:`~estuarywaves.scaleout.map_tasks`
-    (on dask when ``workers > 1``).
+    (on dask when ``workers > 1``).  Each sea state's water depth comes from
+    :func:`estuarywaves.water_depth.sea_state_depth` (the ADCP ensemble, then
+    the spectra file, then ``[pairing] depth``); a sea state without a valid
+    depth is skipped with the reason.
     """
     spec = inputs.spectra
     if cfg.wave_direction is None and "dir" not in spec:
@@ -253,12 +271,19 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
             skipped.append({"index": i, "time": times[i],
                             "reason": f"only {z.size} good ADCP bins (need 4)"})
             continue
+        try:
+            depth = water_depth.sea_state_depth(inputs.adcp[j], ens, spec, i, cfg.depth,
+                                                depth_source=cfg.depth_source, z_good=z)
+        except ValueError as exc:
+            skipped.append({"index": i, "time": times[i], "reason": str(exc)})
+            continue
         phase = str(inputs.phases[j]["phase"].values[ens])
-        candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase))
+        candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth))
     fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
                      workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
                      progress=progress)
-    for (i, f, e, wdir, z, u, j, ens, dt_pair, phase), fit in zip(candidates, fits, strict=True):
+    for (i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth), fit in zip(candidates, fits,
+                                                                        strict=True):
         fp = fit.params
         fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
                  "ok": bool(fit.ok)}
@@ -278,7 +303,8 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
             SeaStateInput(
                 index=i, time=times[i], phase=phase, omega=om, density=dens, hs=params.hs,
                 tp=2 * np.pi / params.omega_peak, fit=fit_d, wave_dir_from=wdir, z=z, u=u,
-                adcp_file=j, ensemble=ens, dt_pair=dt_pair,
+                adcp_file=j, ensemble=ens, dt_pair=dt_pair, depth=depth.depth,
+                depth_source=depth.source,
             )
         )
     skipped.sort(key=lambda r: r["index"])
@@ -423,6 +449,8 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "hs_m": s.hs,
                 "tp_s": s.tp,
                 "wave_dir_from_deg": s.wave_dir_from,
+                "depth_m": np.nan if s.depth is None else s.depth,
+                "depth_source": s.depth_source,
                 "jonswap_gamma": s.fit["gamma"],
                 "jonswap_r2": s.fit["r2"],
                 "jonswap_ok": s.fit["ok"],

@@ -10,6 +10,7 @@ Example (every key but the two file lists has a default)::
     [spectra]
     files = ["waves.nc"]             # any format estuarywaves.io.read_spectra knows
     time_offset = "0s"               # added to the spectra's times (clock corrections)
+    timezone = "UTC"                 # zone of the file's clock where the file does not say
     start = "2020-02-12"             # optional window on the (offset) spectra times
     end = "2020-02-14"
     band_hz = [0.04, 0.45]           # frequency band used, Hz
@@ -20,10 +21,14 @@ Example (every key but the two file lists has a default)::
     flood_direction = 45.0           # degrees the flood goes to (optional)
     slack_speed = 0.05               # m/s
     drop_top_bins = 0                # good bins to discard at the top (surface contamination)
+    timezone = "UTC-04:00"           # zone of the ADCP clock where the file does not say
 
     [pairing]
     tolerance = "30min"
     wave_direction = "measured"      # or a number: degrees the waves come from
+    depth = 20.0                     # m, used when neither the ADCP nor the buoy file gives
+                                     # one; "deep": deep water for every sea state
+    depth_source = "data"            # "config": the numeric depth overrides the data
 
     [profiles]
     methods = ["polynomial", "shifted", "zero_shear"]
@@ -80,6 +85,10 @@ class CampaignConfig:
     drop_top_bins: int = 0
     tolerance: pd.Timedelta = pd.Timedelta("30min")
     wave_direction: float | None = None
+    spectra_timezone: str | None = None
+    adcp_timezone: str | None = None
+    depth: float | str | None = None
+    depth_source: str = "data"
     methods: tuple[str, ...] = METHODS
     primary: str = "polynomial"
     polynomial_degree: int = 7
@@ -112,9 +121,9 @@ class CampaignConfig:
 
 _SECTIONS = {
     "campaign": {"name", "output", "seed"},
-    "spectra": {"files", "time_offset", "band_hz", "start", "end"},
-    "adcp": {"files", "geometry", "flood_direction", "slack_speed", "drop_top_bins"},
-    "pairing": {"tolerance", "wave_direction"},
+    "spectra": {"files", "time_offset", "band_hz", "start", "end", "timezone"},
+    "adcp": {"files", "geometry", "flood_direction", "slack_speed", "drop_top_bins", "timezone"},
+    "pairing": {"tolerance", "wave_direction", "depth", "depth_source"},
     "profiles": {"methods", "primary", "polynomial_degree", "noise_m_s"},
     "simulation": {
         "spectrum",
@@ -158,6 +167,28 @@ def _number(section: dict, key: str, where: str, default, kind=float, low=None):
     if low is not None and out < low:
         raise ConfigError(f"{where}.{key}: must be >= {low}, got {out}")
     return out
+
+
+def _timezone(section: dict, where: str) -> str | None:
+    from .io.timezones import parse_timezone
+
+    value = section.get("timezone")
+    if value is None:
+        return None
+    try:
+        parse_timezone(value)
+    except ValueError as exc:
+        raise ConfigError(f"{where} {exc}") from None
+    return str(value)
+
+
+def _depth(section: dict, where: str) -> tuple[float | str | None, str]:
+    from .water_depth import check_depth_setting
+
+    try:
+        return check_depth_setting(section.get("depth"), section.get("depth_source", "data"))
+    except ValueError as exc:
+        raise ConfigError(f"{where} {exc}") from None
 
 
 def _files(section: dict, where: str, base: Path) -> tuple[Path, ...]:
@@ -243,6 +274,7 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
     if not isinstance(geometry, dict):
         raise ConfigError(f"{where}[adcp] geometry: expected a table of keywords")
     output = Path(camp.get("output", "output/campaign"))
+    depth, depth_source = _depth(pair, f"{where}[pairing]")
     return CampaignConfig(
         name=str(camp.get("name", "campaign")),
         output=output if output.is_absolute() else base / output,
@@ -259,6 +291,10 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
         drop_top_bins=_number(adcp, "drop_top_bins", "[adcp]", 0, int, 0),
         tolerance=_timedelta(pair.get("tolerance", "30min"), f"{where}[pairing] tolerance"),
         wave_direction=wave_dir,
+        spectra_timezone=_timezone(spec, f"{where}[spectra]"),
+        adcp_timezone=_timezone(adcp, f"{where}[adcp]"),
+        depth=depth,
+        depth_source=depth_source,
         methods=methods,
         primary=primary,
         polynomial_degree=_number(prof, "polynomial_degree", "[profiles]", 7, int, 1),

@@ -13,7 +13,9 @@ So the current component along the wave propagation direction is::
 
 positive when the current goes with the waves.
 
-Pairing in time: each spectrum gets the nearest profile within ``tolerance``,
+Pairing in time needs both records in UTC: :func:`pair` refuses a Dataset
+whose ``attrs["time_zone"]`` is not ``"UTC"`` (the readers set it; see
+:mod:`estuarywaves.io.timezones`).  Each spectrum gets the nearest profile within ``tolerance``,
 but never across a gap in the profile record: when the spectrum's time lies
 between two profiles more than ``max_gap`` apart it is paired only if it is
 within half the nominal profile spacing of one of them.  Unpaired spectra are
@@ -34,6 +36,7 @@ __all__ = [
     "along_wave_component",
     "mean_wave_direction",
     "pair_indices",
+    "require_utc",
     "pair",
     "along_wave_profile",
 ]
@@ -160,6 +163,29 @@ def pair_indices(
     return np.where(ok, idx, -1).astype(np.int64)
 
 
+def require_utc(ds: xr.Dataset, what: str) -> None:
+    """Raise ``ValueError`` unless ``ds.attrs["time_zone"] == "UTC"``.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Spectra or ADCP Dataset from :mod:`estuarywaves.io`.
+    what : {"spectra", "adcp"}
+        Which input, for the message (it names the keyword and config key to set).
+    """
+    zone = str(ds.attrs.get("time_zone", "unknown"))
+    if zone == "UTC":
+        return
+    reader = "read_spectra" if what == "spectra" else "read_adcp"
+    src = ds.attrs.get("source_file", f"the {what} Dataset")
+    raise ValueError(
+        f"pair: the {what} times ({src}) are in an unknown time zone "
+        f"(attrs['time_zone'] = {zone!r}); state the zone of the file's clock with "
+        f"estuarywaves.io.{reader}(..., timezone='UTC-04:00' or an IANA name such as "
+        f"'America/Halifax'), or [{what}] timezone = \"...\" in the campaign config"
+    )
+
+
 def pair(
     spectra: xr.Dataset,
     adcp: xr.Dataset,
@@ -171,9 +197,9 @@ def pair(
     Parameters
     ----------
     spectra : xarray.Dataset
-        With a ``time`` coordinate.
+        With a ``time`` coordinate in UTC (``attrs["time_zone"] == "UTC"``).
     adcp : xarray.Dataset
-        With a sorted ``time`` coordinate.
+        With a sorted ``time`` coordinate in UTC (likewise).
     tolerance, max_gap
         See :func:`pair_indices`.
 
@@ -184,7 +210,14 @@ def pair(
         ``profile_time`` (NaT if unpaired), ``dt`` (profile − spectrum time,
         s) and ``paired`` (bool).  ``attrs`` counts the unpaired spectra
         (also warned about).
+
+    Raises
+    ------
+    ValueError
+        Either Dataset's time zone is not known to be UTC (see :func:`require_utc`).
     """
+    require_utc(spectra, "spectra")
+    require_utc(adcp, "adcp")
     idx = pair_indices(spectra["time"].values, adcp["time"].values, tolerance, max_gap)
     ok = idx >= 0
     pt = np.where(ok, adcp["time"].values[np.clip(idx, 0, None)], np.datetime64("NaT", "ns"))

@@ -14,8 +14,13 @@ where the file has it.
 ADCP (:func:`read_adcp`): dims ``(time, bin)``; ``u_east``, ``u_north`` in m/s
 (the direction the water goes **to**); 2-D coordinate ``z(time, bin)`` in m,
 upward, relative to the instantaneous surface (``z < 0`` in the water); QC
-flags ``qc_flag(time, bin)`` and the boolean ``good(time, bin)``.  See
+flags ``qc_flag(time, bin)`` and the boolean ``good(time, bin)``;
+``water_depth(time)`` in m where the file allows it.  See
 :mod:`estuarywaves.io.adcp_common`.
+
+Times are UTC, and ``attrs["time_zone"]`` says ``"UTC"``, when the file or its
+format's documentation states the zone or the user gives it (``timezone=``);
+otherwise ``"unknown"`` (see :mod:`estuarywaves.io.timezones`).
 """
 
 from __future__ import annotations
@@ -32,6 +37,7 @@ from .detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from .dolfyn_binary import read_dolfyn
 from .ndbc_netcdf import read_ndbc_netcdf
 from .ndbc_text import read_ndbc_directional_companion, read_ndbc_realtime, read_ndbc_swden
+from .timezones import parse_timezone
 
 __all__ = [
     "ReadError",
@@ -51,6 +57,7 @@ __all__ = [
     "sniff",
     "hm0",
     "band_widths",
+    "parse_timezone",
     "SPECTRA_FORMATS",
     "ADCP_FORMATS",
 ]
@@ -68,7 +75,7 @@ def _known(formats: dict[str, str]) -> str:
     return "; ".join(f"{k}: {v}" for k, v in formats.items())
 
 
-def read_spectra(path: PathLike) -> xr.Dataset:
+def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read any supported spectra file; the format is detected from the content.
 
     Parameters
@@ -76,11 +83,16 @@ def read_spectra(path: PathLike) -> xr.Dataset:
     path : path
         NDBC swden text (gzip or not), NDBC realtime ``.data_spec``, NDBC
         netCDF, CDIP netCDF, or CSV (time, frequency, density).
+    timezone : str, optional
+        Zone of the file's times where the file does not state it (a CSV
+        without UTC offsets): ``"UTC"``, ``"UTC-04:00"`` or an IANA name.  NDBC
+        and CDIP times are UTC; a different zone given for them is an error.
 
     Returns
     -------
     xarray.Dataset
-        ``efth(time, freq)`` m²/Hz, ``freq`` Hz (see the module docstring).
+        ``efth(time, freq)`` m²/Hz, ``freq`` Hz (see the module docstring);
+        ``water_depth`` (m) where the file carries it (CDIP).
 
     Raises
     ------
@@ -91,7 +103,7 @@ def read_spectra(path: PathLike) -> xr.Dataset:
     kind = sniff(path)
     reader = _SPECTRA_READERS.get(kind)
     if reader is not None:
-        return reader(path)
+        return reader(path, timezone=timezone)  # type: ignore[operator]
     if kind == "empty":
         raise ReadError(path, "empty file")
     if kind == "ndbc_companion":
@@ -110,7 +122,7 @@ def read_spectra(path: PathLike) -> xr.Dataset:
     )
 
 
-def read_adcp(path: PathLike, **geometry: object) -> xr.Dataset:
+def read_adcp(path: PathLike, *, timezone: str | None = None, **geometry: object) -> xr.Dataset:
     """Read any supported ADCP file; the format is detected from the content.
 
     Parameters
@@ -118,18 +130,24 @@ def read_adcp(path: PathLike, **geometry: object) -> xr.Dataset:
     path : path
         CMAR text export, netCDF profile file (dolfyn layout), TRDI PD0, Nortek
         AD2CP or AWAC binary (the binaries need ``pip install estuarywaves[adcp]``).
+    timezone : str, optional
+        Zone of the instrument clock where the file does not state it:
+        ``"UTC"``, a fixed offset (``"UTC-04:00"`` for AST) or an IANA name.
+        Without it such times are returned as in the file with
+        ``attrs["time_zone"] = "unknown"``, which pairing refuses.
     **geometry
         Keywords passed to the reader: for CMAR ``instrument_height``,
         ``first_bin_range``, ``bin_size`` (required: the export does not carry
-        them), ``beam_angle``, ``utc_offset_hours``; for the others
-        ``orientation``, ``transducer_depth``, ``beam_angle``, ... (see
+        them), ``beam_angle``; for the others ``orientation``,
+        ``transducer_depth``, ``instrument_height``, ``beam_angle``, ... (see
         :func:`read_cmar`, :func:`read_adcp_netcdf`, :func:`read_dolfyn`).
 
     Returns
     -------
     xarray.Dataset
         dims ``(time, bin)``, ``u_east``, ``u_north`` (m/s), coordinate
-        ``z(time, bin)`` (m, ≤ 0 in the water), ``qc_flag`` and ``good``.
+        ``z(time, bin)`` (m, ≤ 0 in the water), ``qc_flag``, ``good`` and
+        ``water_depth(time)`` (m; NaN where it cannot be derived).
 
     Raises
     ------
@@ -140,11 +158,11 @@ def read_adcp(path: PathLike, **geometry: object) -> xr.Dataset:
     """
     kind = sniff(path)
     if kind == "cmar":
-        return read_cmar(path, **geometry)  # type: ignore[arg-type]
+        return read_cmar(path, timezone=timezone, **geometry)  # type: ignore[arg-type]
     if kind == "adcp_netcdf":
-        return read_adcp_netcdf(path, **geometry)  # type: ignore[arg-type]
+        return read_adcp_netcdf(path, timezone=timezone, **geometry)
     if kind in ("trdi_pd0", "nortek_ad2cp", "nortek_awac"):
-        return read_dolfyn(path, **geometry)  # type: ignore[arg-type]
+        return read_dolfyn(path, timezone=timezone, **geometry)
     if kind == "empty":
         raise ReadError(path, "empty file")
     if kind in SPECTRA_FORMATS:

@@ -28,8 +28,10 @@ __all__ = [
     "hm0",
 ]
 
-#: Sentinel values used by NDBC and CDIP for "no data".
-MISSING_SENTINELS: tuple[float, ...] = (99.0, 99.00, 999.0, 9999.0, -999.99, -999.0, -9999.0)
+#: "No data" sentinels of NDBC spectral density files (``999.00``; ``999`` in
+#: older files).  Each reader applies only the sentinels its format documents,
+#: per variable: a value such as 99.00 m²/Hz is a real (storm) density here.
+NDBC_DENSITY_SENTINELS: tuple[float, ...] = (999.0,)
 
 PathLike = str | os.PathLike[str]
 
@@ -111,9 +113,9 @@ def open_text(path: PathLike) -> list[str]:
 
 
 def count_missing(
-    values: NDArray[np.float64], sentinels: tuple[float, ...] = MISSING_SENTINELS
+    values: NDArray[np.float64], sentinels: tuple[float, ...]
 ) -> tuple[NDArray[np.float64], int]:
-    """Replace sentinel values by NaN.
+    """Replace the given sentinel values by NaN.
 
     Returns
     -------
@@ -182,7 +184,9 @@ def spectra_dataset(
     path : path
         Source file (recorded in ``attrs["source_file"]``).
     time : array_like of datetime64, shape (nt,)
-        Times, UTC; sorted ascending here (and duplicates reported).
+        Times, UTC when ``attrs["time_zone"] == "UTC"`` (see
+        :mod:`estuarywaves.io.timezones`); sorted ascending here (and
+        duplicates reported).
     freq : array_like, shape (nf,)
         Frequencies, Hz, strictly increasing.
     efth : array_like, shape (nt, nf)
@@ -238,7 +242,7 @@ def spectra_dataset(
         "standard_name": "sea_surface_wave_frequency",
         "long_name": "frequency",
     }
-    ds["time"].attrs = {"standard_name": "time", "long_name": "time (UTC)"}
+    ds["time"].attrs = {"standard_name": "time", "long_name": "time"}
     ds["efth"] = (("time", "freq"), e[order])
     ds["efth"].attrs = {
         "units": "m2 Hz-1",
@@ -268,8 +272,11 @@ def spectra_dataset(
         "missing_values_replaced": int(n_missing),
         "efth_nan_count": n_nan,
         "Conventions": "CF-1.8",
+        "time_zone": "unknown",
     }
     ds.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
+    if ds.attrs["time_zone"] == "UTC":
+        ds["time"].attrs["long_name"] = "time (UTC)"
     return ds
 
 

@@ -27,6 +27,14 @@ dims ``(time, bin)``:
   ====  ==================================================================
 
 * ``good(time, bin)``: ``qc_flag == 0``.
+* ``water_depth(time)`` (m, CF ``sea_floor_depth_below_sea_surface``): the
+  depth of the bed below the instantaneous surface at the instrument, per
+  ensemble (it follows the tide).  Up-looking: ``D + h`` with ``h`` the
+  transducer's height above the bed (``instrument_height``); down-looking with
+  bottom track: ``D + B`` with ``B`` the bottom-track range.  NaN where it
+  cannot be derived (no ``h`` for an up-looking instrument, no bottom track
+  for a down-looking one, out of the water, unknown ``D``);
+  ``attrs["water_depth_method"]`` says how it was derived.
 
 Per-flag counts are in ``attrs`` (``qc_count_<name>``).
 """
@@ -77,6 +85,7 @@ def adcp_dataset(
     bad: ArrayLike | None = None,
     bottom_range: ArrayLike | None = None,
     instrument_height: float | None = None,
+    instrument_height_note: str | None = None,
     min_depth: float = 1.0,
     max_speed: float = 4.0,
     u_up: ArrayLike | None = None,
@@ -110,7 +119,10 @@ def adcp_dataset(
         Vertical distance to the bed from bottom track (down-looking), m.
     instrument_height : float, optional
         Height of the transducer above the bed, m (up-looking moorings): adds
-        ``height_above_bed(bin)`` and ``water_depth(time)``.
+        ``height_above_bed(bin)`` and gives ``water_depth = D + instrument_height``.
+    instrument_height_note : str, optional
+        Where ``instrument_height`` came from (e.g. "default"), for the
+        ``water_depth`` comment.
     min_depth : float
         An up-looking instrument shallower than this (m) is out of the water.
     max_speed : float
@@ -217,11 +229,9 @@ def adcp_dataset(
             instrument_height - sign * r,
             {"units": "m", "long_name": "height of the bin centre above the bed"},
         )
-        coords["water_depth"] = (
-            "time",
-            depth + instrument_height,
-            {"units": "m", "long_name": "total water depth"},
-        )
+    water_depth, wd_method = _water_depth(
+        depth, oow, orientation, instrument_height, instrument_height_note, bottom_range, nt
+    )
     if bottom_range is not None:
         coords["bottom_range"] = (
             "time",
@@ -259,6 +269,17 @@ def adcp_dataset(
         },
     )
     ds["good"] = (("time", "bin"), flag == 0, {"long_name": "bin passes all QC checks"})
+    ds["water_depth"] = (
+        "time",
+        water_depth,
+        {
+            "units": "m",
+            "positive": "down",
+            "standard_name": "sea_floor_depth_below_sea_surface",
+            "long_name": "water depth at the instrument (bed to instantaneous surface)",
+            "comment": wd_method,
+        },
+    )
     counts = {f"qc_count_{k}": int(np.count_nonzero(flag & v)) for k, v in QC_FLAGS.items()}
     ds.attrs = {
         "source_file": str(path),
@@ -270,6 +291,9 @@ def adcp_dataset(
         "max_speed_m_s": float(max_speed),
         "n_out_of_water_ensembles": int(np.count_nonzero(oow)),
         "n_good_bins": int(np.count_nonzero(flag == 0)),
+        "water_depth_method": wd_method,
+        "n_water_depth": int(np.count_nonzero(np.isfinite(water_depth))),
+        "time_zone": "unknown",
         "Conventions": "CF-1.8",
         "velocity_convention": "components of the direction the water goes to",
         **counts,
@@ -284,3 +308,41 @@ def adcp_dataset(
     if not np.any(flag == 0):
         warn(path, "no bin passes QC")
     return ds
+
+
+def _water_depth(
+    depth: np.ndarray,
+    out_of_water: np.ndarray,
+    orientation: str,
+    instrument_height: float | None,
+    note: str | None,
+    bottom_range: ArrayLike | None,
+    nt: int,
+) -> tuple[np.ndarray, str]:
+    """``water_depth(time)`` and a sentence on how it was derived (see the module docstring)."""
+    nan = np.full(nt, np.nan)
+    if orientation == "up":
+        if instrument_height is None:
+            return nan, (
+                "not derived: the height of the transducer above the bed is unknown "
+                "(pass instrument_height=<m>)"
+            )
+        h = float(instrument_height)
+        if not (np.isfinite(h) and h >= 0):
+            return nan, f"not derived: instrument_height = {instrument_height!r} is not >= 0"
+        wd = np.where(out_of_water, np.nan, depth + h)
+        src = f", {note}" if note else ""
+        return wd, (
+            f"transducer depth D(t) + instrument height above the bed "
+            f"({h:g} m{src}); NaN out of the water"
+        )
+    if bottom_range is None:
+        return nan, "not derived: a down-looking instrument without bottom track"
+    b = np.broadcast_to(np.asarray(bottom_range, dtype=float), (nt,))
+    with np.errstate(invalid="ignore"):
+        wd = np.where(np.isfinite(b) & (b > 0), depth + b, np.nan)
+    return wd, (
+        "transducer depth D(t) + bottom-track range to the bed (median over the beams); "
+        "NaN where the bottom track is missing"
+    )
+

@@ -15,6 +15,17 @@ from the sign of the instrument z axis in ``orientmat``.  Pass
 ``orientation=`` to override.
 The same conversion serves the instrument binaries read through
 ``mhkit.dolfyn`` (:mod:`estuarywaves.io.dolfyn_binary`).
+
+Times: dolfyn stores the instrument clock.  A zone stated in the file's
+``comments`` (e.g. the AWAC sample's "times PDT") is used; otherwise pass
+``timezone=`` (see :mod:`estuarywaves.io.timezones`).
+
+Water depth (up-looking): transducer depth plus the transducer's height above
+the bed: the ``instrument_height`` keyword, else the file's ``h_deploy``
+attribute (dolfyn's deployment height), else
+:data:`DEFAULT_INSTRUMENT_HEIGHT` (0.5 m, a typical bottom lander; an
+instrument moored above the bed must pass its height).  Down-looking: the
+transducer depth plus the bottom-track range where there is bottom track.
 """
 
 from __future__ import annotations
@@ -25,8 +36,13 @@ import xarray as xr
 from ._common import PathLike, ReadError, warn
 from .adcp_common import adcp_dataset, depth_from_pressure
 from .netcdf_util import open_netcdf
+from .timezones import UTC, apply_time_zone, zone_from_text
 
-__all__ = ["read_adcp_netcdf", "from_dolfyn_dataset"]
+__all__ = ["read_adcp_netcdf", "from_dolfyn_dataset", "DEFAULT_INSTRUMENT_HEIGHT"]
+
+#: Height of an up-looking transducer above the bed (m) assumed when neither the
+#: ``instrument_height`` keyword nor the file gives it: a typical bottom lander.
+DEFAULT_INSTRUMENT_HEIGHT = 0.5
 
 
 def _orientation(path: PathLike, ds: xr.Dataset, given: str | None) -> str:
@@ -87,6 +103,7 @@ def from_dolfyn_dataset(
     beam_angle: float | None = None,
     cell_size: float | None = None,
     instrument_height: float | None = None,
+    timezone: str | None = None,
     atmospheric_pressure: float = 0.0,
     min_corr: float | None = None,
     min_depth: float = 1.0,
@@ -113,7 +130,12 @@ def from_dolfyn_dataset(
     cell_size : float, optional
         m; default ``attrs["cell_size"]``.
     instrument_height : float, optional
-        Transducer height above the bed (up-looking), m.
+        Transducer height above the bed (up-looking), m; default the file's
+        ``h_deploy`` attribute, else :data:`DEFAULT_INSTRUMENT_HEIGHT`.
+    timezone : str, optional
+        Zone of the instrument clock (``"UTC"``, ``"UTC-07:00"``, an IANA
+        name) when the file's comments do not state it; times are returned in
+        UTC.  Without either, ``attrs["time_zone"]`` is ``"unknown"``.
     atmospheric_pressure : float
         Offset subtracted from the pressure record, dbar.
     min_corr : float, optional
@@ -170,13 +192,27 @@ def from_dolfyn_dataset(
             bottom = bt
     attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
     attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
-    attrs["time_zone"] = "as in the file (dolfyn stores the instrument clock)"
+    text = " ".join(str(ds.attrs.get(k, "")) for k in ("comments", "comment"))
+    found = zone_from_text(text)
+    file_zone = None
+    if found is not None:
+        file_zone = (found[0], f"file comment: {text.strip()!r} ({found[1]} = {found[0]})")
+    times, zone_attrs = apply_time_zone(path, ds["time"].values, timezone, file_zone)
+    attrs.update(zone_attrs)
+    height_note = "instrument_height keyword"
+    if orient == "up" and instrument_height is None:
+        h_deploy = ds.attrs.get("h_deploy")
+        if h_deploy is not None and np.isfinite(float(h_deploy)) and float(h_deploy) > 0:
+            instrument_height, height_note = float(h_deploy), "file attribute h_deploy"
+        else:
+            instrument_height = DEFAULT_INSTRUMENT_HEIGHT
+            height_note = "default for a bottom lander; pass instrument_height= otherwise"
     attrs["depth_source"] = (
         "transducer_depth keyword" if transducer_depth is not None else "pressure record"
     )
     return adcp_dataset(
         path,
-        ds["time"].values,
+        times,
         r,
         ue,
         un,
@@ -188,6 +224,7 @@ def from_dolfyn_dataset(
         bad=bad_bins,
         bottom_range=bottom,
         instrument_height=instrument_height,
+        instrument_height_note=height_note,
         min_depth=min_depth,
         max_speed=max_speed,
         u_up=uu,
@@ -204,8 +241,9 @@ def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
         The file (e.g. written by ``dolfyn.save``).
     **geometry
         ``orientation``, ``transducer_depth``, ``beam_angle``, ``cell_size``,
-        ``instrument_height``, ``atmospheric_pressure``, ``min_corr``,
-        ``min_depth``, ``max_speed``: see :func:`from_dolfyn_dataset`.
+        ``instrument_height``, ``timezone``, ``atmospheric_pressure``,
+        ``min_corr``, ``min_depth``, ``max_speed``: see :func:`from_dolfyn_dataset`.
+        A file in this package's own layout takes only ``timezone``.
 
     Returns
     -------
@@ -220,6 +258,8 @@ def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
 
 def _from_common_layout(path: PathLike, ds: xr.Dataset, geometry: dict[str, object]) -> xr.Dataset:
     """A file written from this package's own ADCP Dataset (``ds.to_netcdf``): validate it."""
+    geometry = dict(geometry)
+    timezone = geometry.pop("timezone", None)
     if geometry:
         raise ReadError(
             path,
@@ -232,6 +272,15 @@ def _from_common_layout(path: PathLike, ds: xr.Dataset, geometry: dict[str, obje
         if ds[name].dims != ("time", "bin"):
             raise ReadError(path, f"variable {name}: dims {ds[name].dims}, expected (time, bin)")
     out = ds.copy()
+    if str(ds.attrs.get("time_zone")) == UTC:
+        file_zone: tuple[str, str] | None = (UTC, "file attribute time_zone = 'UTC'")
+        prior = {k: ds.attrs[k] for k in ("source_time_zone", "time_zone_method") if k in ds.attrs}
+    else:
+        file_zone, prior = None, {}
+    times, zone_attrs = apply_time_zone(path, ds["time"].values, timezone, file_zone)  # type: ignore[arg-type]
+    out = out.assign_coords(time=times)
+    out.attrs.update(zone_attrs)
+    out.attrs.update(prior)
     out["good"] = (
         ("time", "bin"),
         np.asarray(ds["qc_flag"].values) == 0,

@@ -14,19 +14,26 @@ Energy density is m²/Hz (the tsdat file labels it "m^2 s", the same thing);
 directions are degrees true, coming from.  The file's own ``Hs`` is kept as
 variable ``hs_file`` so that ``4 sqrt(Σ efth·df)`` can be checked against it;
 ``df`` (band width, Hz) is a coordinate, from the file when it has one.
-Fill values (−999.99, −9999) become NaN and are counted.
+Fill values (−999.99, the value CDIP documents, and −999) become NaN and are
+counted.  Times are UTC (CDIP documentation; the time units say so in some
+files).  The station's water depth (``Meta/WaterDepth``, ``metaWaterDepth``;
+nominal, at deployment) becomes the scalar variable ``water_depth`` (m);
+files without it (tsdat) have none.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import xarray as xr
 
 from ._common import PathLike, ReadError, band_widths, count_missing, spectra_dataset, warn
 from .netcdf_util import as_float, netcdf_groups, open_netcdf, require
+from .timezones import apply_time_zone, zone_from_units
 
 __all__ = ["read_cdip"]
 
-_SENTINELS = (-999.99, -999.0, -9999.0, 9999.0)
+_SENTINELS = (-999.99, -999.0)
+_CDIP_UTC = ("UTC", "CDIP format: times are UTC (CDIP documentation)")
 
 
 def _layout(path: PathLike) -> tuple[str, xr.Dataset, xr.Dataset | None]:
@@ -47,20 +54,23 @@ def _layout(path: PathLike) -> tuple[str, xr.Dataset, xr.Dataset | None]:
     )
 
 
-def read_cdip(path: PathLike) -> xr.Dataset:
+def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read a CDIP netCDF wave file (grouped or flat).
 
     Parameters
     ----------
     path : path
         The file.
+    timezone : str, optional
+        Only ``"UTC"`` (or an equivalent) is accepted: CDIP times are UTC.
 
     Returns
     -------
     xarray.Dataset
         ``efth(time, freq)`` m²/Hz; ``dir(time, freq)`` degrees (coming from);
         ``hs_file(time)`` m, the file's significant wave height; coordinate
-        ``df(freq)`` Hz; station metadata in ``attrs``.
+        ``df(freq)`` Hz; scalar ``water_depth`` (m) where the file has it;
+        station metadata in ``attrs``.
 
     Raises
     ------
@@ -90,7 +100,9 @@ def read_cdip(path: PathLike) -> xr.Dataset:
     v_e, v_f, v_t, v_bw, v_dir, v_hs = names
     dens = require(path, ds, (v_e,), "energy density")
     freq = as_float(require(path, ds, (v_f,), "frequency"))
-    time = require(path, ds, (v_t,), "time").values
+    tvar = require(path, ds, (v_t,), "time")
+    zone_of_file = zone_from_units(tvar.encoding.get("units", tvar.attrs.get("units")), _CDIP_UTC)
+    time, zone = apply_time_zone(path, tvar.values, timezone, zone_of_file)
     if dens.ndim != 2 or dens.shape != (time.size, freq.size):
         raise ReadError(
             path,
@@ -181,6 +193,24 @@ def read_cdip(path: PathLike) -> xr.Dataset:
     attrs["station_id"] = f"CDIP {sid}" if sid else None
     attrs["institution"] = "Coastal Data Information Program (CDIP), SIO/UCSD"
     attrs["cdip_layout"] = layout
+    attrs.update(zone)
+    depth_var = {"cdip_grouped": "Meta/WaterDepth", "cdip_archive": "metaWaterDepth"}.get(layout)
+    depth = attrs.get("water_depth")
+    if depth is not None and not (np.isfinite(depth) and depth > 0):
+        warn(path, f"variable {depth_var}: water depth {depth!r} is not > 0; not used")
+        attrs.pop("water_depth")
+        depth = None
+    if depth is not None:
+        extra["water_depth"] = xr.DataArray(
+            float(depth),
+            attrs={
+                "units": "m",
+                "standard_name": "sea_floor_depth_below_mean_sea_level",
+                "long_name": "water depth at the buoy, nominal (at deployment; "
+                "does not follow the tide)",
+                "source": f"{depth_var}",
+            },
+        )
     attrs["df_source"] = df_source
     out = spectra_dataset(
         path,

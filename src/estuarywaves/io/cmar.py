@@ -8,12 +8,15 @@ per ensemble, each starting with the ensemble number and time:
 2. water speed per bin (m/s);
 3. water direction per bin (degrees clockwise from true north, **going to**).
 
-``NaN`` marks missing bins.  Timestamps are local time (AST, UTC−4, for the
-CMAR Coastal Monitoring Program); they are converted to UTC with
-``utc_offset_hours``.  The export carries no bin geometry, so the instrument
-height above the bed, the range of the first bin and the bin size must be
-passed (for the CMAR deployments of Teledyne RDI Workhorse Sentinels these
-are documented with each data set).
+``NaN`` marks missing bins.  The export does not say in which zone its
+timestamps are (the CMAR Coastal Monitoring Program documents local time,
+AST = UTC−04:00, for its deployments): pass ``timezone=`` to have them
+converted to UTC; without it they are returned as in the file with
+``attrs["time_zone"] = "unknown"``, which pairing refuses.  The export
+carries no bin geometry and no height above the bed, so the instrument height
+above the bed, the range of the first bin and the bin size must be passed (for
+the CMAR deployments of Teledyne RDI Workhorse Sentinels these are documented
+with each data set); the water depth is ``SensorDepth + instrument_height``.
 """
 
 from __future__ import annotations
@@ -24,6 +27,7 @@ import xarray as xr
 
 from ._common import PathLike, ReadError, open_text, warn
 from .adcp_common import adcp_dataset
+from .timezones import apply_time_zone
 
 __all__ = ["read_cmar"]
 
@@ -45,7 +49,7 @@ def read_cmar(
     first_bin_range: float | None = None,
     bin_size: float | None = None,
     beam_angle: float = 20.0,
-    utc_offset_hours: float = -4.0,
+    timezone: str | None = None,
     min_depth: float = 1.0,
     max_speed: float = 4.0,
 ) -> xr.Dataset:
@@ -66,8 +70,12 @@ def read_cmar(
     beam_angle : float
         Beam angle from the vertical, degrees (20 for RDI Workhorse), for the
         side-lobe criterion ``r > D cos θ − bin_size``.
-    utc_offset_hours : float
-        Offset of the file's clock from UTC (−4 for AST); times are returned in UTC.
+    timezone : str, optional
+        Zone of the file's clock: ``"UTC-04:00"`` for AST, an IANA name such as
+        ``"America/Halifax"`` (with daylight saving time), or ``"UTC"``.  Times
+        are returned in UTC; without it they are left as in the file and
+        ``attrs["time_zone"]`` is ``"unknown"``
+        (see :mod:`estuarywaves.io.timezones`).
     min_depth, max_speed : float
         QC thresholds, see :func:`estuarywaves.io.adcp_common.adcp_dataset`.
 
@@ -75,7 +83,8 @@ def read_cmar(
     -------
     xarray.Dataset
         See :mod:`estuarywaves.io.adcp_common`; ``u_east = s·sin(d)``,
-        ``u_north = s·cos(d)`` from speed ``s`` and going-to direction ``d``.
+        ``u_north = s·cos(d)`` from speed ``s`` and going-to direction ``d``;
+        ``water_depth(time) = SensorDepth + instrument_height`` (m).
 
     Raises
     ------
@@ -191,7 +200,7 @@ def read_cmar(
         s[bad_speed] = np.nan
     rad = np.deg2rad(dd)
     ue, un = s * np.sin(rad), s * np.cos(rad)
-    t = (pd.DatetimeIndex(times) - pd.Timedelta(hours=utc_offset_hours)).values
+    t, zone_attrs = apply_time_zone(path, pd.DatetimeIndex(times).values, timezone)
     r = first_bin_range + bin_size * np.arange(nb)
     ds = adcp_dataset(
         path,
@@ -205,11 +214,11 @@ def read_cmar(
         cell_size=bin_size,
         fmt="cmar",
         instrument_height=instrument_height,
+        instrument_height_note="instrument_height keyword",
         min_depth=min_depth,
         max_speed=max_speed,
         attrs={
-            "time_zone": "UTC",
-            "file_time_offset_hours": float(utc_offset_hours),
+            **zone_attrs,
             "instrument_height_m": float(instrument_height),
             "first_bin_range_m": float(first_bin_range),
             "records_skipped": skipped,

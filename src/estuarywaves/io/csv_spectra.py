@@ -3,13 +3,18 @@
 The first non-comment line is a header naming the three columns (any order,
 case-insensitive; extra columns are ignored):
 
-* time: ``time``, ``datetime``, ``date`` — ISO 8601, UTC unless an offset is given;
+* time: ``time``, ``datetime``, ``date`` — ISO 8601; with a UTC offset
+  (``2020-01-01T00:00Z``, ``...+01:00``) on every time, or on none, in which
+  case the zone must be given with ``timezone=`` (otherwise
+  ``attrs["time_zone"]`` is ``"unknown"``);
 * frequency: ``frequency``, ``freq``, ``f`` — Hz;
 * density: ``density``, ``efth``, ``energy_density``, ``spectral_density``, ``s`` — m²/Hz.
 
 Lines starting with ``#`` are comments.  Every time must list the same
-strictly increasing frequencies; empty density fields and the sentinels
-``99.00``/``999``/``-999.99`` become NaN and are counted.
+strictly increasing frequencies; empty density fields and ``NaN`` are
+missing (counted).  No numeric sentinel is applied: a CSV has no documented
+one, and 99.00 or 999 m²/Hz may be real; negative densities become NaN
+(counted, with a warning).
 """
 
 from __future__ import annotations
@@ -21,15 +26,14 @@ import pandas as pd
 import xarray as xr
 
 from ._common import (
-    MISSING_SENTINELS,
     PathLike,
     ReadError,
     check_frequencies,
-    count_missing,
     open_text,
     spectra_dataset,
     warn,
 )
+from .timezones import apply_time_zone
 
 __all__ = ["read_csv", "TIME_NAMES", "FREQ_NAMES", "DENSITY_NAMES"]
 
@@ -48,13 +52,16 @@ def _column(path: PathLike, header: list[str], names: tuple[str, ...], what: str
     )
 
 
-def read_csv(path: PathLike) -> xr.Dataset:
+def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read a long-form CSV of spectra (time, frequency, density).
 
     Parameters
     ----------
     path : path
         The file (gzip detected from its content).
+    timezone : str, optional
+        Zone of times written without a UTC offset (``"UTC"``,
+        ``"UTC-04:00"``, an IANA name); times with offsets need none.
 
     Returns
     -------
@@ -97,7 +104,7 @@ def read_csv(path: PathLike) -> xr.Dataset:
                 path, f"frequency: expected a number, got {fields[ifr]!r}", ln
             ) from None
         dens = fields[ide].strip()
-        if dens == "":
+        if dens == "" or dens.lower() == "nan":
             e = np.nan
             n_empty += 1
         else:
@@ -114,7 +121,19 @@ def read_csv(path: PathLike) -> xr.Dataset:
     if times.isna().any():
         k = int(np.flatnonzero(times.isna().to_numpy())[0])
         raise ReadError(path, f"time: cannot parse {t_raw[k]!r} as ISO 8601", rows[1 + k][0])
+    zoned = {s: pd.Timestamp(s).tzinfo is not None for s in set(t_raw)}
+    has_offset = np.array([zoned[s] for s in t_raw])
+    if has_offset.any() and not has_offset.all():
+        k = int(np.flatnonzero(~has_offset)[0])
+        raise ReadError(
+            path,
+            f"time {t_raw[k]!r} has no UTC offset but others have one; give every "
+            "time an offset (e.g. 'Z') or none",
+            rows[1 + k][0],
+        )
     t = times.dt.tz_convert(None).to_numpy(dtype="datetime64[ns]")
+    file_zone = ("UTC", "file: ISO 8601 times with UTC offsets") if has_offset.all() else None
+    t, zone = apply_time_zone(path, t, timezone, file_zone)
     f_arr = np.asarray(f_val)
     uniq_t, inv = np.unique(t, return_inverse=True)
     freq: np.ndarray | None = None
@@ -140,11 +159,6 @@ def read_csv(path: PathLike) -> xr.Dataset:
             )
         efth[j] = np.asarray(e_val)[sel]
     assert freq is not None
-    efth, n_missing = count_missing(efth, MISSING_SENTINELS)
-    if n_missing or n_empty:
-        warn(
-            path,
-            f"{n_missing} missing-value sentinel(s) and {n_empty} empty density field(s) "
-            "set to NaN",
-        )
-    return spectra_dataset(path, uniq_t, freq, efth, fmt="csv", n_missing=n_missing + n_empty)
+    if n_empty:
+        warn(path, f"{n_empty} empty or NaN density field(s) kept as NaN")
+    return spectra_dataset(path, uniq_t, freq, efth, fmt="csv", n_missing=n_empty, attrs=zone)

@@ -4,6 +4,9 @@ Variables used: ``spectral_wave_density(time, frequency, latitude, longitude)``
 in (m·m)/Hz, and when present ``mean_wave_dir`` (α1, degrees true, coming
 from), ``principal_wave_dir`` (α2), ``wave_spectrum_r1``, ``wave_spectrum_r2``.
 Fill values and the NDBC sentinels ``999``/``999.0`` become NaN and are counted.
+Times are UTC (the time units say so; NDBC documents UTC).  A water depth, when
+the file has one (a ``water_depth`` or ``depth`` variable of one value, or a
+``water_depth`` global attribute, in m), becomes the scalar ``water_depth``.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ import xarray as xr
 
 from ._common import PathLike, ReadError, count_missing, spectra_dataset, warn
 from .netcdf_util import as_float, open_netcdf, require
+from .timezones import apply_time_zone, zone_from_units
 
 __all__ = ["read_ndbc_netcdf"]
 
@@ -34,13 +38,15 @@ def _squeeze(path: PathLike, da: xr.DataArray, name: str) -> xr.DataArray:
     return da.transpose("time", "frequency")
 
 
-def read_ndbc_netcdf(path: PathLike) -> xr.Dataset:
+def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read an NDBC spectral-wave netCDF file.
 
     Parameters
     ----------
     path : path
         The file (e.g. ``42098w9999.nc``).
+    timezone : str, optional
+        Only ``"UTC"`` (or an equivalent) is accepted: NDBC times are UTC.
 
     Returns
     -------
@@ -103,9 +109,18 @@ def read_ndbc_netcdf(path: PathLike) -> xr.Dataset:
             attrs["longitude"] = float(m.group(3)) * (1 if m.group(4) == "E" else -1)
     if "time" not in ds.coords:
         raise ReadError(path, "no time coordinate")
+    zone_of_file = zone_from_units(
+        ds["time"].encoding.get("units", ds["time"].attrs.get("units")),
+        ("UTC", "NDBC format: times are UTC (NDBC documentation)"),
+    )
+    times, zone = apply_time_zone(path, ds["time"].values, timezone, zone_of_file)
+    attrs.update(zone)
+    depth = _water_depth(path, ds)
+    if depth is not None:
+        extra["water_depth"] = depth
     out = spectra_dataset(
         path,
-        ds["time"].values,
+        times,
         freq,
         efth,
         fmt="ndbc_netcdf",
@@ -115,3 +130,33 @@ def read_ndbc_netcdf(path: PathLike) -> xr.Dataset:
         extra=extra,
     )
     return out
+
+
+def _water_depth(path: PathLike, ds: xr.Dataset) -> xr.DataArray | None:
+    """The file's water depth (m) as a scalar DataArray, or None when it has none."""
+    for name in ("water_depth", "depth"):
+        if name in ds.variables and ds[name].size == 1:
+            value, where = float(np.asarray(ds[name].values).ravel()[0]), f"variable {name}"
+            break
+    else:
+        if "water_depth" not in ds.attrs:
+            return None
+        try:
+            value = float(ds.attrs["water_depth"])
+        except (TypeError, ValueError):
+            warn(path, f"attribute water_depth = {ds.attrs['water_depth']!r} is not a number; "
+                 "not used")
+            return None
+        where = "attribute water_depth"
+    if not (np.isfinite(value) and value > 0):
+        warn(path, f"{where}: water depth {value!r} is not > 0; not used")
+        return None
+    return xr.DataArray(
+        value,
+        attrs={
+            "units": "m",
+            "standard_name": "sea_floor_depth_below_mean_sea_level",
+            "long_name": "water depth at the buoy, nominal (does not follow the tide)",
+            "source": where,
+        },
+    )

@@ -10,8 +10,13 @@ columns followed by the band centre frequencies, then one record per line::
 Realtime files (``41010.data_spec``) list the newest record first and carry
 ``value (freq)`` pairs after the date and the separation frequency; the
 directional companions ``.swdir``, ``.swdir2``, ``.swr1``, ``.swr2`` have the same
-layout without the separation frequency.  Values ``99.00``, ``999``, ``999.0``
-(and ``9.999`` for the separation frequency) mean "missing".
+layout without the separation frequency.  Missing values, per column as NDBC
+documents them: spectral density ``999.00`` (``999`` in older files),
+directions and r1/r2 ``999.0``, separation frequency ``9.999``.  Any other
+value, such as a storm's 99.00 m²/Hz, is data.
+
+Times: NDBC reports in UTC (NDBC measurement descriptions); the times are
+returned as they are, with ``attrs["time_zone"] = "UTC"``.
 
 Units: spectral density m²/Hz, frequency Hz, directions degrees clockwise
 from true north, the direction the waves come **from** (NDBC's α1 and α2).
@@ -28,7 +33,7 @@ import xarray as xr
 from numpy.typing import NDArray
 
 from ._common import (
-    MISSING_SENTINELS,
+    NDBC_DENSITY_SENTINELS,
     PathLike,
     ReadError,
     check_frequencies,
@@ -37,9 +42,11 @@ from ._common import (
     spectra_dataset,
     warn,
 )
+from .timezones import apply_time_zone
 
 __all__ = ["read_ndbc_swden", "read_ndbc_realtime", "read_ndbc_directional_companion"]
 
+_NDBC_UTC = ("UTC", "NDBC format: times are UTC (NDBC measurement descriptions)")
 _DATE_NAMES = {"YY", "YYYY", "MM", "DD", "HH", "MN", "MM2"}
 _PAIR = re.compile(r"(\S+)\s*\(\s*([^)\s]*)\s*\)")
 
@@ -101,7 +108,7 @@ def _header(path: PathLike, lines: list[str]) -> tuple[int, list[str], int]:
     raise ReadError(path, "empty file: no header line")
 
 
-def read_ndbc_swden(path: PathLike) -> xr.Dataset:
+def read_ndbc_swden(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read an NDBC historical spectral density (``swden``) text file.
 
     Handles 2- or 4-digit years, files with or without the minute column,
@@ -111,12 +118,14 @@ def read_ndbc_swden(path: PathLike) -> xr.Dataset:
     ----------
     path : path
         The file.
+    timezone : str, optional
+        Only ``"UTC"`` (or an equivalent) is accepted: NDBC times are UTC.
 
     Returns
     -------
     xarray.Dataset
         ``efth(time, freq)`` in m²/Hz, ``freq`` in Hz, ``time`` in UTC.
-        ``attrs["missing_values_replaced"]`` counts the ``99.00``/``999`` values
+        ``attrs["missing_values_replaced"]`` counts the ``999.00`` values
         set to NaN; ``attrs["records_skipped"]`` counts dropped records.
 
     Raises
@@ -168,10 +177,10 @@ def read_ndbc_swden(path: PathLike) -> xr.Dataset:
         line_no.append(ln)
     if not vals:
         raise ReadError(path, "no data records after the header")
-    time = _times(path, dates, line_no)
-    efth, n_missing = count_missing(np.array(vals, dtype=float))
+    time, zone = apply_time_zone(path, _times(path, dates, line_no), timezone, _NDBC_UTC)
+    efth, n_missing = count_missing(np.array(vals, dtype=float), NDBC_DENSITY_SENTINELS)
     if n_missing:
-        warn(path, f"{n_missing} missing-value sentinel(s) (99.00/999) set to NaN")
+        warn(path, f"{n_missing} missing-value sentinel(s) (999.00) set to NaN")
     ds = spectra_dataset(
         path,
         time,
@@ -179,7 +188,7 @@ def read_ndbc_swden(path: PathLike) -> xr.Dataset:
         efth,
         fmt="ndbc_swden",
         n_missing=n_missing,
-        attrs=_station_from_name(path),
+        attrs={**_station_from_name(path), **zone},
     )
     ds.attrs["records_skipped"] = skipped
     return ds
@@ -191,7 +200,7 @@ def _station_from_name(path: PathLike) -> dict[str, object]:
 
 
 def _read_pairs(
-    path: PathLike, *, with_sep: bool, what: str, sentinels: tuple[float, ...] = MISSING_SENTINELS
+    path: PathLike, *, with_sep: bool, what: str, sentinels: tuple[float, ...]
 ) -> tuple[
     NDArray[np.datetime64],
     NDArray[np.float64],
@@ -283,7 +292,7 @@ def _read_pairs(
     values, n_missing = count_missing(np.array(vals, dtype=float), sentinels)
     sep = None
     if with_sep:
-        sep, n_sep = count_missing(np.array(seps, dtype=float), (9.999, 99.0, 999.0))
+        sep, n_sep = count_missing(np.array(seps, dtype=float), (9.999,))
         n_missing += n_sep
     return time, freq_ref, values, sep, n_missing, skipped
 
@@ -319,7 +328,7 @@ def read_ndbc_directional_companion(path: PathLike) -> xr.DataArray:
     kind = Path(path).suffix.lstrip(".").lower()
     name, units, std, long = _COMPANIONS.get(kind, ("value", "1", None, kind))
     time, freq, vals, _, n_missing, skipped = _read_pairs(
-        path, with_sep=False, what=name, sentinels=(999.0, 9999.0)
+        path, with_sep=False, what=name, sentinels=(999.0,)
     )
     if kind in ("swr1", "swr2"):
         vals = np.where((vals < 0) | (vals > 1), np.nan, vals)
@@ -341,7 +350,9 @@ def read_ndbc_directional_companion(path: PathLike) -> xr.DataArray:
     )
 
 
-def read_ndbc_realtime(path: PathLike, *, companions: bool = True) -> xr.Dataset:
+def read_ndbc_realtime(
+    path: PathLike, *, companions: bool = True, timezone: str | None = None
+) -> xr.Dataset:
     """Read an NDBC realtime spectral file (``.data_spec``), newest-first, into time order.
 
     Parameters
@@ -354,6 +365,8 @@ def read_ndbc_realtime(path: PathLike, *, companions: bool = True) -> xr.Dataset
         Records are matched by time; companion records without a spectrum are
         dropped with a warning.  A companion that cannot be read is left out
         with a warning that gives its error.
+    timezone : str, optional
+        Only ``"UTC"`` (or an equivalent) is accepted: NDBC times are UTC.
 
     Returns
     -------
@@ -368,11 +381,12 @@ def read_ndbc_realtime(path: PathLike, *, companions: bool = True) -> xr.Dataset
         fields, non-increasing or changing frequencies; names file and line.
     """
     time, freq, efth, sep, n_missing, skipped = _read_pairs(
-        path, with_sep=True, what="spectral density"
+        path, with_sep=True, what="spectral density", sentinels=NDBC_DENSITY_SENTINELS
     )
     if n_missing:
-        warn(path, f"{n_missing} missing-value sentinel(s) set to NaN")
-    attrs = _station_from_name(path)
+        warn(path, f"{n_missing} missing-value sentinel(s) (999.00, 9.999) set to NaN")
+    time, zone = apply_time_zone(path, time, timezone, _NDBC_UTC)
+    attrs = {**_station_from_name(path), **zone}
     extra = {
         "sep_freq": xr.DataArray(
             sep, dims=("time",), attrs={"units": "Hz", "long_name": "separation frequency"}
