@@ -28,7 +28,7 @@ def _below_surface(z):
 @pytest.fixture(scope="module")
 def cmar():
     with pytest.warns(ReadWarning, match="3 of 2096 ensembles out of the water"):
-        return eio.read_adcp(CMAR, **GEOM)
+        return eio.read_adcp(CMAR, timezone="UTC-04:00", **GEOM)
 
 
 def test_cmar_shape_time_and_geometry(cmar):
@@ -38,6 +38,7 @@ def test_cmar_shape_time_and_geometry(cmar):
     assert ds["z"].dims == ("time", "bin")
     # local AST + 4 h = UTC
     assert str(ds.time.values[0])[:16] == "2019-01-17T14:40"
+    assert ds.attrs["time_zone"] == "UTC" and ds.attrs["source_time_zone"] == "UTC-04:00"
     assert str(ds.time.values[-1])[:16] == "2019-02-01T03:50"
     assert np.all(np.diff(ds.time.values) == np.timedelta64(10, "m"))
     # geometry of the field-data README: bin k centred 1.5 + (k - 1) m above the bed
@@ -46,8 +47,9 @@ def test_cmar_shape_time_and_geometry(cmar):
     np.testing.assert_allclose(
         ds["z"].values, _below_surface(-depth[:, None] + 1.0 + np.arange(59)[None, :])
     )
-    np.testing.assert_allclose(ds["water_depth"].values, depth + 0.5)
     wet = depth > 1
+    np.testing.assert_allclose(ds["water_depth"].values[wet], depth[wet] + 0.5)
+    assert np.isnan(ds["water_depth"].values[~wet]).all()  # out of the water
     assert depth[wet].min() == pytest.approx(26.2, abs=0.05)
     assert depth[wet].max() == pytest.approx(32.8, abs=0.05)
     assert ds["u_east"].attrs["units"] == "m s-1"
@@ -72,6 +74,36 @@ def test_cmar_qc(cmar):
     speed = np.hypot(ds.u_east, ds.u_north).where(ds.good)
     assert float(speed.median()) == pytest.approx(0.26, abs=0.03)
     assert float(speed.max()) == pytest.approx(0.94, abs=0.02)
+
+
+def test_cmar_water_depth(cmar):
+    wd = cmar["water_depth"]
+    assert wd.dims == ("time",) and wd.attrs["units"] == "m"
+    assert wd.attrs["standard_name"] == "sea_floor_depth_below_sea_surface"
+    assert "instrument height" in cmar.attrs["water_depth_method"]
+    assert cmar.attrs["n_water_depth"] == 2093
+    # 26.2-32.8 m of sensor depth + 0.5 m: the bed at 26.7-33.3 m, about 31 m mid-tide
+    assert float(wd.min()) == pytest.approx(26.7, abs=0.06)
+    assert float(wd.max()) == pytest.approx(33.3, abs=0.06)
+    assert 29.5 < float(wd.median()) < 31.5
+    # the tide moves it: about two highs a day
+    hourly = wd.dropna("time").resample(time="1h").mean()
+    assert float(hourly.max() - hourly.min()) > 5.0
+    # every good bin lies above the bed
+    z = cmar["z"].where(cmar["good"])
+    assert bool(((-z.min("bin")) < wd).where(wd.notnull(), True).all())
+
+
+def test_cmar_time_zone_must_be_stated():
+    with pytest.warns(ReadWarning):
+        ds = eio.read_adcp(CMAR, **GEOM)
+    # the export does not say: times as in the file, zone unknown
+    assert ds.attrs["time_zone"] == "unknown"
+    assert str(ds.time.values[0])[:16] == "2019-01-17T10:40"
+    assert "timezone=" in ds.attrs["time_zone_method"]
+    with pytest.warns(ReadWarning):
+        halifax = eio.read_adcp(CMAR, timezone="America/Halifax", **GEOM)
+    assert str(halifax.time.values[0])[:16] == "2019-01-17T14:40"  # AST in January
 
 
 def test_cmar_missing_geometry_names_keyword():
@@ -210,7 +242,15 @@ def test_nortek_awac_up_looking_mooring():
     d = ds["transducer_depth"].values
     np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
     wet = d > 50
-    assert str(ds.time.values[wet][0])[:19] == "2012-06-12T12:07:27"
+    # the file's comment says "times PDT": 12:07:27 PDT is 19:07:27 UTC
+    assert ds.attrs["time_zone"] == "UTC" and ds.attrs["source_time_zone"] == "UTC-07:00"
+    assert "times PDT" in ds.attrs["time_zone_method"]
+    assert str(ds.time.values[wet][0])[:19] == "2012-06-12T19:07:27"
+    with pytest.raises(ReadError, match="disagrees with the file, whose times are UTC-07:00"):
+        eio.read_adcp(SAMPLE / "AWAC_test01_first450kB.wpr", timezone="UTC")
+    # water depth: no height above the bed in the file, the documented default
+    np.testing.assert_allclose(ds["water_depth"].values[wet], d[wet] + 0.5)
+    assert "default" in ds.attrs["water_depth_method"]
     assert np.median(d[wet]) == pytest.approx(57.3 * 1e4 / (1025 * 9.81), abs=0.3)
     assert ds["good"].values[wet].mean() > 0.99  # 20 m of profile, far below the surface
     speed = np.hypot(ds.u_east, ds.u_north).where(ds.good).mean("bin").values[wet]

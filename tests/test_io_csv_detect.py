@@ -68,12 +68,43 @@ def test_csv_bad_input(tmp_path, edit, match):
 def test_csv_missing_counted(tmp_path):
     p = tmp_path / "m.csv"
     p.write_text(
-        "time,frequency,density\n2020-01-01T00:00,0.05,1.0\n2020-01-01T00:00,0.06,\n"
-        "2020-01-01T00:00,0.07,999\n"
+        "time,frequency,density\n2020-01-01T00:00Z,0.05,1.0\n2020-01-01T00:00Z,0.06,\n"
+        "2020-01-01T00:00Z,0.07,999\n2020-01-01T00:00Z,0.08,99.00\n"
+        "2020-01-01T00:00Z,0.09,NaN\n"
     )
-    with pytest.warns(ReadWarning, match="1 missing-value sentinel"):
+    with pytest.warns(ReadWarning, match="2 empty or NaN"):
         ds = eio.read_csv(p)
     assert ds.attrs["missing_values_replaced"] == 2
+    # a CSV documents no numeric sentinel: 999 and 99.00 are data
+    np.testing.assert_array_equal(ds.efth.values[0], [1.0, np.nan, 999.0, 99.0, np.nan])
+
+
+def test_csv_time_zone(tmp_path):
+    body = "".join(f"{{t}},{f:.2f},1.0\n" for f in (0.05, 0.06, 0.07))
+    p = tmp_path / "naive.csv"
+    p.write_text("time,frequency,density\n" + body.format(t="2020-01-01T00:00"))
+    naive = eio.read_spectra(p)
+    assert naive.attrs["time_zone"] == "unknown"
+    assert str(naive.time.values[0])[:16] == "2020-01-01T00:00"
+    local = eio.read_spectra(p, timezone="UTC-04:00")
+    assert local.attrs["time_zone"] == "UTC" and local.attrs["source_time_zone"] == "UTC-04:00"
+    assert str(local.time.values[0])[:16] == "2020-01-01T04:00"
+    halifax = eio.read_spectra(p, timezone="America/Halifax")  # AST in January
+    np.testing.assert_array_equal(halifax.time.values, local.time.values)
+    p.write_text("time,frequency,density\n" + body.format(t="2020-01-01T01:00+01:00"))
+    offset = eio.read_spectra(p)
+    assert offset.attrs["time_zone"] == "UTC" and "offsets" in offset.attrs["time_zone_method"]
+    assert str(offset.time.values[0])[:16] == "2020-01-01T00:00"
+    with pytest.raises(ReadError, match="disagrees with the file"):
+        eio.read_spectra(p, timezone="UTC-04:00")
+    mixed = tmp_path / "mixed.csv"
+    mixed.write_text("time,frequency,density\n2020-01-01T00:00Z,0.05,1\n2020-01-01T00:00,0.06,1\n")
+    with pytest.raises(ReadError, match="line 3: time '2020-01-01T00:00' has no UTC offset"):
+        eio.read_spectra(mixed)
+    with pytest.raises(ReadError, match="ambiguous.*'UTC-04:00'"):
+        eio.read_spectra(tmp_path / "naive.csv", timezone="AST")
+    with pytest.raises(ReadError, match="unknown zone 'Mars/Olympus'"):
+        eio.read_spectra(tmp_path / "naive.csv", timezone="Mars/Olympus")
 
 
 @pytest.mark.parametrize(

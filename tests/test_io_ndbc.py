@@ -70,15 +70,47 @@ def test_swden_gzip_and_header_variants(tmp_path):
 def test_swden_missing_values_counted(tmp_path):
     lines = _lines(SWDEN)
     parts = lines[3].split()
+    # 999.00 (and 999 in older files) is NDBC's missing density; 99.00 m²/Hz is a
+    # real (storm) value and is kept
     parts[10], parts[11], parts[12] = "999.00", "99.00", "999"
     lines[3] = " ".join(parts)
     p = tmp_path / "m.txt"
     p.write_text("\n".join(lines) + "\n")
-    with pytest.warns(ReadWarning, match="3 missing"):
+    with pytest.warns(ReadWarning, match="2 missing"):
         ds = eio.read_spectra(p)
-    assert ds.attrs["missing_values_replaced"] == 3
-    assert int(ds.efth.isnull().sum()) == 3
-    assert np.isnan(ds.efth.values[2, 5:8]).all()
+    assert ds.attrs["missing_values_replaced"] == 2
+    assert int(ds.efth.isnull().sum()) == 2
+    assert np.isnan(ds.efth.values[2, [5, 7]]).all()
+    assert float(ds.efth.values[2, 6]) == 99.0
+
+
+def test_realtime_density_sentinel_only(tmp_path):
+    # in a .data_spec record a 99.000 density is data, 999.000 is missing, and
+    # 9.999 is the missing separation frequency
+    lines = _lines(REALTIME)
+    parts = lines[1].split()
+    parts[5] = "9.999"
+    parts[6], parts[8] = "99.000", "999.000"
+    lines[1] = " ".join(parts)
+    p = tmp_path / "41010.data_spec"
+    p.write_text("\n".join(lines) + "\n")
+    with pytest.warns(ReadWarning, match="2 missing"):
+        ds = eio.read_ndbc_realtime(p, companions=False)
+    assert float(ds.efth[-1, 0]) == 99.0
+    assert np.isnan(ds.efth[-1, 1]) and np.isnan(ds.sep_freq[-1])
+    assert ds.attrs["missing_values_replaced"] == 2
+
+
+def test_ndbc_times_are_utc(tmp_path):
+    for path in (SWDEN, REALTIME, NDBC_NC):
+        ds = eio.read_spectra(path)
+        assert ds.attrs["time_zone"] == "UTC" and ds.attrs["source_time_zone"] == "UTC"
+    assert "units" in eio.read_spectra(NDBC_NC).attrs["time_zone_method"]
+    # the same zone written differently is fine; a different one contradicts the format
+    same = eio.read_spectra(SWDEN, timezone="UTC+00:00")
+    np.testing.assert_array_equal(same.time.values, eio.read_spectra(SWDEN).time.values)
+    with pytest.raises(ReadError, match="disagrees with the file.*NDBC"):
+        eio.read_spectra(SWDEN, timezone="UTC-05:00")
 
 
 def test_swden_truncated_last_line_warns(tmp_path):

@@ -44,13 +44,36 @@ def test_never_across_a_gap():
 
 
 def test_pair_datasets_counts_unpaired():
-    spec = xr.Dataset(coords={"time": _t(np.arange(0, 600, 60))})
-    adcp = xr.Dataset(coords={"time": _t(np.r_[np.arange(0, 200, 10), np.arange(400, 600, 10)])})
+    spec = xr.Dataset(coords={"time": _t(np.arange(0, 600, 60))}, attrs={"time_zone": "UTC"})
+    adcp = xr.Dataset(
+        coords={"time": _t(np.r_[np.arange(0, 200, 10), np.arange(400, 600, 10)])},
+        attrs={"time_zone": "UTC"},
+    )
     with pytest.warns(RuntimeWarning, match="3 of 10 spectra"):
         p = pairing.pair(spec, adcp, tolerance="10min")
     assert p.attrs["n_unpaired"] == 3 and p.attrs["n_paired"] == 7
     np.testing.assert_array_equal(p["paired"].values, [1, 1, 1, 1, 0, 0, 0, 1, 1, 1])
     assert np.all(np.abs(p["dt"].values[p["paired"].values]) <= 600)
+
+
+def test_pair_refuses_unknown_time_zones():
+    spec = eio.read_spectra(SAMPLE / "ndbc_swden_data.txt")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        local = eio.read_adcp(
+            SAMPLE / "2019-01-17_Long_Beach.txt",
+            instrument_height=0.5,
+            first_bin_range=1.0,
+            bin_size=1.0,
+        )
+    with pytest.raises(ValueError, match=r"adcp times .*Long_Beach.*timezone=.*\[adcp\] timezone"):
+        pairing.pair(spec, local)
+    naive = xr.Dataset(coords={"time": _t([0, 60])})
+    with pytest.raises(ValueError, match=r"spectra times .*\[spectra\] timezone"):
+        pairing.pair(naive, local)
+    utc = local.assign_attrs(time_zone="UTC")
+    with pytest.warns(RuntimeWarning):
+        assert pairing.pair(spec, utc).attrs["n_paired"] == 0
 
 
 def test_direction_conventions():
