@@ -179,6 +179,30 @@ def test_dolfyn_netcdf():
     assert 0.2 < float(speed.median()) < 0.5
 
 
+def test_dolfyn_netcdf_time_zone_and_water_depth():
+    ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc")
+    # dolfyn stores the instrument clock and this file does not say its zone
+    assert ds.attrs["time_zone"] == "unknown"
+    utc = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", timezone="UTC")
+    assert utc.attrs["time_zone"] == "UTC"
+    np.testing.assert_array_equal(utc.time.values, ds.time.values)
+    pdt = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", timezone="America/Los_Angeles")
+    assert np.all(pdt.time.values - ds.time.values == np.timedelta64(7, "h"))  # PDT in August
+    # bottom lander without a height in the file: the documented 0.5 m default
+    d = ds["transducer_depth"].values
+    np.testing.assert_allclose(ds["water_depth"].values, d + 0.5)
+    assert "default" in ds.attrs["water_depth_method"]
+    assert 10.1 < float(ds["water_depth"].median()) < 10.25
+    given = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", instrument_height=0.3)
+    np.testing.assert_allclose(given["water_depth"].values, d + 0.3)
+    assert "keyword" in given.attrs["water_depth_method"]
+    # looking down without bottom track: the bed is not seen
+    down = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
+    assert np.isnan(down["water_depth"].values).all()
+    assert down.attrs["water_depth_method"].startswith("not derived")
+    assert down.attrs["n_water_depth"] == 0
+
+
 def test_dolfyn_netcdf_orientation_override():
     ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
     d = ds["transducer_depth"].values
@@ -229,6 +253,11 @@ def test_trdi_down_looking_bottom_track():
     assert not bed[~has_bt].any()
     lim = bt[:, None] * np.cos(np.deg2rad(20)) - 1.0
     assert np.array_equal(bed, has_bt[:, None] & (r[None, :] > lim))
+    # water depth from the bottom track, only where there is one
+    wd = ds["water_depth"].values
+    np.testing.assert_allclose(wd[has_bt], 0.3 + bt[has_bt])
+    assert np.isnan(wd[~has_bt]).all()
+    assert "bottom-track" in ds.attrs["water_depth_method"]
 
 
 @needs_mhkit
@@ -265,5 +294,11 @@ def test_own_layout_roundtrip(tmp_path, cmar):
     np.testing.assert_allclose(back["z"].values, cmar["z"].values[:50])
     np.testing.assert_array_equal(back["good"].values, cmar["good"].values[:50])
     np.testing.assert_allclose(back["u_east"].values, cmar["u_east"].values[:50])
+    # the zone and the water depth travel with the file
+    assert back.attrs["time_zone"] == "UTC" and back.attrs["source_time_zone"] == "UTC-04:00"
+    np.testing.assert_array_equal(back.time.values, cmar.time.values[:50])
+    np.testing.assert_allclose(back["water_depth"].values, cmar["water_depth"].values[:50])
+    with pytest.raises(ReadError, match="disagrees"):
+        eio.read_adcp(p, timezone="UTC-04:00")
     with pytest.raises(ReadError, match="bin_size"):
         eio.read_adcp(p, bin_size=1.0)

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 
 import estuarywaves.io as eio
 
@@ -23,6 +24,9 @@ def test_grouped_file():
     assert ds.freq.values[0] == pytest.approx(0.025)
     assert ds.freq.values[-1] == pytest.approx(0.58)
     assert ds.attrs["water_depth"] == pytest.approx(262.0)
+    assert ds["water_depth"].dims == () and float(ds["water_depth"]) == pytest.approx(262.0)
+    assert ds["water_depth"].attrs["units"] == "m"
+    assert ds.attrs["time_zone"] == "UTC"
     assert ds.attrs["latitude"] == pytest.approx(33.219, abs=1e-3)
     assert ds.attrs["station_id"] == "CDIP 067"
     assert "SAN NICOLAS" in ds.attrs["station_name"]
@@ -49,6 +53,35 @@ def test_flat_tsdat_file():
     assert np.median(np.abs(rel)) < 0.02
     assert np.mean(np.abs(rel) < 0.02) > 0.85
     assert np.max(np.abs(rel)) < 0.05
+    assert "water_depth" not in ds.variables  # the tsdat layout carries no depth
+    assert ds.attrs["time_zone"] == "UTC"
+
+
+def _archive_file(path: Path, depth: float) -> None:
+    g = eio.read_spectra(GROUPED)
+    xr.Dataset(
+        {
+            "waveEnergyDensity": (("waveTime", "waveFrequency"), g.efth.values),
+            "waveBandwidth": ("waveFrequency", g.df.values),
+            "metaWaterDepth": ((), depth),
+        },
+        coords={"waveTime": g.time.values, "waveFrequency": g.freq.values},
+    ).to_netcdf(path)
+
+
+def test_archive_layout_water_depth(tmp_path):
+    p = tmp_path / "archive.nc"
+    _archive_file(p, 48.5)
+    ds = eio.read_spectra(p)
+    assert ds.attrs["cdip_layout"] == "cdip_archive"
+    assert float(ds["water_depth"]) == pytest.approx(48.5)
+    assert ds["water_depth"].attrs["source"] == "metaWaterDepth"
+    _archive_file(p, -999.99)
+    with pytest.warns(eio.ReadWarning, match="metaWaterDepth: water depth .* not > 0"):
+        bad = eio.read_spectra(p)
+    assert "water_depth" not in bad.variables
+    with pytest.raises(eio.ReadError, match="disagrees with the file.*CDIP"):
+        eio.read_spectra(p, timezone="UTC-08:00")
 
 
 def test_not_cdip(tmp_path):
