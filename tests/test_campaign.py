@@ -40,6 +40,7 @@ def _write_adcp_nc(path: Path, times: pd.DatetimeIndex) -> None:
     ds = adcp_dataset(
         path, times.values, distance, ue, un, transducer_depth=np.full(t.size, depth),
         orientation="up", beam_angle=20.0, cell_size=0.5, fmt="synthetic",
+        instrument_height=0.5,
     )
     ds.to_netcdf(path)
 
@@ -60,8 +61,10 @@ seed = 7
 [spectra]
 files = ["spectra.csv"]
 band_hz = [0.04, 0.45]
+timezone = "UTC"
 [adcp]
 files = ["adcp.nc"]
+timezone = "UTC"
 flood_direction = 90.0
 slack_speed = 0.1
 [pairing]
@@ -118,6 +121,8 @@ def test_tables_follow_the_shear(analysed) -> None:
     assert (flood["nb_skewness_change"] > 0).all() and (ebb["nb_skewness_change"] < 0).all()
     assert (flood["mc_skewness_change"] > 0).all() and (ebb["mc_skewness_change"] < 0).all()
     assert phases.loc["flood", "mc_skewness_change"] > 0 > phases.loc["ebb", "mc_skewness_change"]
+    # the water depth of every sea state comes from the ADCP: 20 m + 0.5 m instrument height
+    assert (per["depth_m"] == 20.5).all() and (per["depth_source"] == "adcp").all()
     # every sea state has a shear-free row and one row per continuation
     counts = per.groupby("index")["profile"].apply(set)
     assert all(c == {"no_shear", "polynomial", "shifted", "zero_shear"} for c in counts)
@@ -172,6 +177,13 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
         "method": (base.replace('"zero_shear"]', '"zero_shear", "cubic"]'), "unknown method"),
         "section": (base + "\n[extra]\nx = 1\n", "unknown section"),
         "number": (base.replace("realisations = 6", "realisations = 'many'"), "realisations"),
+        "zone": (base.replace('timezone = "UTC"\n[adcp]', 'timezone = "AST"\n[adcp]'),
+                 r"\[spectra\] timezone: the abbreviation 'AST' is ambiguous"),
+        "depth": (base.replace('wave_direction = 270.0', 'wave_direction = 270.0\ndepth = -4'),
+                  r"\[pairing\] depth: must be positive"),
+        "depth_source": (base.replace('wave_direction = 270.0',
+                                      'wave_direction = 270.0\ndepth_source = "config"'),
+                         r"\[pairing\] depth_source = 'config' needs depth"),
     }
     for name, (text, match) in cases.items():
         path = campaign_files / f"bad_{name}.toml"
@@ -188,6 +200,29 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     assert time.perf_counter() - t0 < 30
     with pytest.raises(SystemExit, match="unknown method"):
         cli.main(["analyze", str(campaign_files / "bad_method.toml")])
+    # a record whose time zone nobody stated is refused before pairing
+    path = campaign_files / "bad_zone.toml"
+    path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"\n', '"adcp.nc"]\n'))
+    with pytest.raises(config.ConfigError, match=r"adcp times .*adcp.nc.*\[adcp\] timezone"):
+        campaign.load_inputs(config.load_config(path))
+
+
+def test_configured_depth_overrides_and_checks(campaign_files: Path) -> None:
+    import dataclasses
+
+    cfg = config.load_config(campaign_files / "campaign.toml")
+    inputs = campaign.load_inputs(cfg)
+    states, skipped = campaign.build_sea_states(dataclasses.replace(cfg, depth="deep"), inputs)
+    assert states and skipped.empty
+    assert all(s.depth is None and s.depth_source == "deep" for s in states)
+    forced = dataclasses.replace(cfg, depth=25.0, depth_source="config")
+    states, _ = campaign.build_sea_states(forced, inputs)
+    assert {(s.depth, s.depth_source) for s in states} == {(25.0, "config")}
+    # a forced depth above the deepest good bin (19 m down) skips every sea state, saying why
+    shallow = dataclasses.replace(cfg, depth=10.0, depth_source="config")
+    states, skipped = campaign.build_sea_states(shallow, inputs)
+    assert not states and len(skipped) == 7
+    assert skipped["reason"].str.contains("shallower than the deepest good ADCP bin").all()
 
 
 def test_interrupted_report_leaves_no_partial_table(analysed, monkeypatch) -> None:
