@@ -177,8 +177,10 @@ def test_sampled_polynomial_of_curved_profile() -> None:
 def test_sampled_profile_with_shear_at_its_deepest_sample_converges() -> None:
     # U' = 0.017 at the deepest sample: the taper below it matters for long waves, and
     # a derivative jump there would spoil both the convergence and the error estimate
+    # (a wide tolerance keeps the requested taper length; the bounded default is tested below)
     z = np.linspace(-6.0, 0.0, 25)
-    s = P.sampled(z, 0.3 * np.expm1(0.25 * z))
+    s = P.sampled(z, 0.3 * np.expm1(0.25 * z), overshoot=1.0)
+    assert s.taper == 0.25
     omega = np.array([0.3, 0.5, 1.0])
     ref = D.solve(omega, s, g=G1, n_steps=3200).k
     errs = []
@@ -190,6 +192,25 @@ def test_sampled_profile_with_shear_at_its_deepest_sample_converges() -> None:
     assert errs[2] < errs[1] < errs[0]
     assert errs[0] / errs[2] > 2.0**3  # at least third order between 200 and 800 steps
     assert np.max(rel(D.solve(omega, s, g=G1).k, ref)) < 1e-7
+
+
+def test_sparse_shape_preserving_profile_converges() -> None:
+    # six samples, flat from -4 down: the default fit is limited near the step and its tail
+    # is shortened to stay bounded; k(ω) still converges and the error estimate bounds it
+    z = np.array([0.0, -0.5, -1.0, -4.0, -8.0, -8.5])
+    u = np.array([0.0, 0.0, 0.0, -0.3, -0.3, -0.3])
+    s = P.sampled(z, u)
+    assert s.report.limited_nodes > 0
+    omega = np.array([0.3, 0.5, 1.0])
+    ref = D.solve(omega, s, g=G1, n_steps=3200).k
+    errs = []
+    for n in (200, 400, 800):
+        res = D.solve(omega, s, g=G1, n_steps=n)
+        true = np.abs(res.k - ref)
+        assert np.all(res.error >= true - 1e-13 * ref)
+        errs.append(np.max(true / ref))
+    assert errs[2] < errs[1] < errs[0]
+    assert errs[0] < 1e-5
 
 
 # --- bad input ---------------------------------------------------------------------------

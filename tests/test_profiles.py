@@ -51,8 +51,10 @@ def test_sampled_spline_reproduces_analytic_profile(beta: float) -> None:
 def test_sampled_below_deepest_sample_tapers_the_shear() -> None:
     # below the deepest sample z_b the shear decays over `taper` to a uniform current:
     # U, U' (and U'') continuous at z_b, U, U', U'' mutually consistent in the taper
+    # (a wide tolerance, so that the requested taper length is kept)
     z = np.linspace(-5.0, 0.0, 26)
-    s = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.7)
+    s = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.7, overshoot=5.0)
+    assert s.taper == 0.7
     zb, eps = -5.0, 1e-9
     for f, exact in ((s.U, 0.1 * zb + 0.02 * zb**2), (s.dU, 0.1 + 0.04 * zb), (s.d2U, 0.04)):
         assert np.isclose(float(f(zb - eps)), exact, rtol=1e-6, atol=1e-9)
@@ -71,7 +73,7 @@ def test_sampled_below_deepest_sample_tapers_the_shear() -> None:
     # the shear has decayed to 1 % within ten taper lengths
     assert abs(float(s.dU(zb - 10 * 0.7))) < 0.01 * du_b
     # the taper length sets how far the tail reaches
-    short = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.2)
+    short = P.sampled(z, 0.1 * z + 0.02 * z**2, taper=0.2, overshoot=5.0)
     assert abs(float(short.dU(zb - 1.0))) < abs(float(s.dU(zb - 1.0)))
 
 
@@ -138,7 +140,9 @@ def test_sampled_rejects_too_few_points() -> None:
     with pytest.raises(ValueError, match="needs at least 9 samples, got 5"):
         P.sampled(z, 0.1 * z, method="polynomial", degree=7)
     with pytest.raises(ValueError, match="needs at least 6 samples, got 5"):
-        P.sampled(z, 0.1 * z)
+        P.sampled(z, 0.1 * z, method="spline")
+    with pytest.raises(ValueError, match="needs at least 2 samples, got 1"):
+        P.sampled(z[:1], 0.1 * z[:1])
 
 
 def test_sampled_rejects_positive_z_and_length_mismatch() -> None:
@@ -220,3 +224,112 @@ def test_delta_rejects_non_positive_arguments() -> None:
         P.weak_shear_delta([1.0, 0.0], P.linear(0.1))
     with pytest.raises(ValueError, match="omega must be > 0"):
         P.weak_shear_delta_omega([-1.0], P.linear(0.1))
+
+
+# --- shape preservation, bounded tail, departure warnings ---------------------------------
+
+SPARSE_Z = np.array([0.0, -0.5, -1.0, -4.0, -8.0, -8.5])
+SPARSE_U = np.array([0.0, 0.0, 0.0, -0.3, -0.3, -0.3])
+
+
+def _check_bounded(s, z, u, tol) -> None:
+    # between every pair of samples: within their range (+ tol); tail: within the data range
+    for a, b, ua, ub in zip(z[:-1], z[1:], u[:-1], u[1:], strict=True):
+        zz = np.linspace(a, b, 401)
+        v = s.U(zz)
+        assert v.max() <= max(ua, ub) + tol + 1e-12
+        assert v.min() >= min(ua, ub) - tol - 1e-12
+    tail = s.U(np.linspace(z[0] - 60.0 * s.taper, z[0], 2001))
+    assert tail.max() <= u.max() + tol + 1e-12 and tail.min() >= u.min() - tol - 1e-12
+
+
+def test_sparse_samples_do_not_invent_currents() -> None:
+    z, u = SPARSE_Z[::-1], SPARSE_U[::-1]
+    tol = P.DEFAULT_OVERSHOOT * np.ptp(u)
+    with pytest.warns(P.ProfileFitWarning, match=r"leaves the range of its neighbouring samples "
+                      r"by 0\.15"):
+        spline = P.sampled(z, u, method="spline")
+    # the quintic spline dips far below the two -0.3 samples at -4 and -8
+    assert float(spline.U(-6.0)) < -0.4
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", P.ProfileFitWarning)
+        s = P.sampled(z, u)
+    _check_bounded(s, z, u, tol)
+    assert s.report.between_excess <= tol and s.report.tail_excess <= tol
+    assert s.report.limited_nodes > 0
+    assert s.taper < s.report.taper_requested  # the tail was shortened to stay bounded
+    # still C²: U', U'' are the derivatives of U, U'' continuous across samples
+    zz = np.linspace(-8.4, -0.1, 300)
+    h = 1e-6
+    np.testing.assert_allclose((s.U(zz + h) - s.U(zz - h)) / (2 * h), s.dU(zz), atol=1e-7)
+    np.testing.assert_allclose((s.dU(zz + h) - s.dU(zz - h)) / (2 * h), s.d2U(zz), atol=1e-5)
+    for zs in z[1:-1]:
+        assert abs(float(s.d2U(zs - 1e-9)) - float(s.d2U(zs + 1e-9))) < 1e-6
+
+
+def test_monotone_fit_is_the_spline_on_smooth_data() -> None:
+    # nothing to limit: the Hermite form reproduces the quintic spline (error O(h⁶))
+    p = P.exponential(2.5, 0.3)
+    s = P.sampled(Z_SAMPLES, p.U(Z_SAMPLES))
+    spl = P.sampled(Z_SAMPLES, p.U(Z_SAMPLES), method="spline")
+    assert s.report.limited_nodes == 0
+    z = np.linspace(-7.9, 0.0, 333)
+    for f, g in ((s.U, spl.U), (s.dU, spl.dU), (s.d2U, spl.d2U)):
+        np.testing.assert_allclose(f(z), g(z), rtol=1e-9, atol=1e-12)
+
+
+def test_monotone_fit_convergence_rate() -> None:
+    # smooth monotone data: the error falls at least like h⁵ on halving the spacing
+    p = P.exponential(0.5, -0.4)
+    errs = []
+    for n in (9, 17, 33):
+        z = np.linspace(-8.0, 0.0, n)
+        s = P.sampled(z, p.U(z))
+        zz = np.linspace(-8.0, 0.0, 1001)
+        errs.append(np.max(np.abs(s.U(zz) - p.U(zz))))
+    assert errs[0] / errs[1] > 2**5 and errs[1] / errs[2] > 2**5
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2, 3])
+def test_noisy_and_monotone_samples_stay_in_range(seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    z = -np.sort(rng.uniform(1.0, 12.0, 9))[::-1]
+    clean = 0.5 * np.expm1(0.3 * z)
+    u = np.sort(clean + rng.normal(0.0, 0.01, z.size))  # monotone increasing upward
+    s = P.sampled(z, u)
+    order = np.argsort(z)
+    _check_bounded(s, z[order], u[order], P.DEFAULT_OVERSHOOT * np.ptp(u))
+    # monotone samples, monotone fit (to the tolerance)
+    zz = np.linspace(z.min(), z.max(), 2001)
+    assert np.min(np.diff(s.U(zz))) > -P.DEFAULT_OVERSHOOT * np.ptp(u)
+    # noisy: the penalised (smoothing) fit stays close to the truth and to its own samples
+    noisy = clean + rng.normal(0.0, 0.01, z.size)
+    sm = P.sampled(z, noisy, smoothing=z.size * 0.01**2)
+    assert np.sqrt(np.mean((sm.U(z) - clean) ** 2)) < 0.02
+    assert sm.report.between_excess <= sm.report.tolerance
+
+
+def test_tail_range_closed_form() -> None:
+    # the exact tail extremes match a dense evaluation
+    z = np.linspace(-5.0, 0.0, 11)
+    for u in (0.1 * z + 0.02 * z**2, -0.2 * np.expm1(0.6 * z), 0.05 * np.sin(z)):
+        s = P.sampled(z, u, overshoot=50.0, taper=1.3)
+        tail = s.U(np.linspace(-5.0 - 80 * 1.3, -5.0, 200001))
+        lo, hi = P._tail_range(*s._tail_constants(), s.taper)
+        assert abs(lo - tail.min()) < 1e-9 and abs(hi - tail.max()) < 1e-9
+
+
+def test_departures_are_warned_with_numbers() -> None:
+    z = np.linspace(-10.0, -2.0, 12)
+    u = 0.2 * np.expm1(0.2 * z)
+    with pytest.warns(P.ProfileFitWarning, match=r"above the shallowest sample the continuation "
+                      r"leaves the samples' range by [0-9.e-]+ at z = 0"):
+        P.sampled(z, u, method="polynomial", degree=7)
+    z = np.linspace(-10.0, 0.0, 21)
+    u = 0.2 * np.expm1(0.2 * z)
+    bad = u.copy()
+    bad[10] += 0.1  # an outlier the smoothing fit (noise 0.02) does not follow
+    with pytest.warns(P.ProfileFitWarning, match=r"misses a sample by 0\.08.* at z = -5"):
+        P.sampled(z, bad, smoothing=z.size * 0.02**2)

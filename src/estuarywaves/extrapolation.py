@@ -13,9 +13,10 @@ Li & Ellingsen 2023, §4.3 and appendix C):
     in ``degree`` and warned about.
 ``shifted``
     The measured profile moved up by ``|z_top|`` so that the shallowest bin
-    sits at ``z = 0`` (an interpolating quintic spline of the samples).
+    sits at ``z = 0`` (the shape-preserving quintic fit of
+    :func:`estuarywaves.profiles.sampled`, ``method="monotone"``).
 ``zero_shear``
-    The measured profile (spline) below ``z_top`` and a constant above it:
+    The measured profile (shape-preserving quintic fit) below ``z_top`` and a constant above it:
     zero surface shear.  The shear is tapered to zero over a layer of thickness
     ``taper`` just above ``z_top`` by the cubic Hermite blend
     ``U'(z) = U'(z_top)·(1 − 3ξ² + 2ξ³) + U''(z_top)·taper·(ξ − 2ξ² + ξ³)``,
@@ -315,9 +316,9 @@ def shifted(
 ) -> Extrapolation:
     """Shifted profile: move the samples up by ``|z_top|`` so the shallowest bin is at ``z = 0``.
 
-    ``U_new(z) = U_meas(z + z_top)``; represented by a quintic spline
-    (``smoothing`` as in :func:`estuarywaves.profiles.sampled`; a cubic when
-    there are fewer than 6 bins).
+    ``U_new(z) = U_meas(z + z_top)``; represented by the shape-preserving
+    quintic fit of :func:`estuarywaves.profiles.sampled` (``method="monotone"``,
+    ``smoothing`` as there; built on a cubic when there are fewer than 6 bins).
 
     Parameters
     ----------
@@ -344,7 +345,7 @@ def shifted(
         raise ValueError(
             f"extrapolation: the shifted profile needs at least 4 valid bins, got {z.size}"
         )
-    raw = profiles.sampled(zs, u, method="spline", degree=k, smoothing=smoothing)
+    raw = profiles.sampled(zs, u, method="monotone", degree=k, smoothing=smoothing)
     u0 = raw.surface_value
     return _diagnose(profiles.to_surface_frame(raw), "shifted", z_top, u0, k, omega, g)
 
@@ -389,7 +390,9 @@ def zero_shear(
         taper = 0.5 * float(np.median(np.diff(z))) if z.size > 1 else 0.0
     taper = float(min(max(taper, 0.0), abs(z_top)))
     k = 5 if z.size >= 6 else 3
-    base = profiles.sampled(z, u, method="spline", degree=k, smoothing=smoothing)
+    # the fit above z_top is replaced by the constant: check it only up to z_top
+    base = profiles.sampled(z, u, method="monotone", degree=k, smoothing=smoothing, warn=False)
+    profiles.warn_departures(base, above=False, stacklevel=2)
     raw = ZeroSurfaceShearProfile(base, z_top, taper)
     u0 = raw.surface_value
     return _diagnose(profiles.to_surface_frame(raw), "zero_shear", z_top, u0, k, omega, g)
