@@ -324,6 +324,9 @@ def build_simulate(parser: argparse.ArgumentParser):
                 "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo", "mc_rogue_hi",
                 "mc_crests"]
         print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
-        return 0
+        failed = [r for r in res if r.error]
+        for r in failed:
+            print(f"estuarywaves simulate: profile {r.profile!r}: {r.error}", file=sys.stderr)
+        return 1 if failed else 0
 
     return run
