@@ -269,6 +269,9 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
             f"  skewness N.B. {r.nb_skewness:.4f}  MC {r.mc_skewness:.4f} ± {r.mc_skewness_se:.4f}"
             f"  P(>1.25Hs) N.B. {r.nb_rogue:.3g}  MC {r.mc_rogue:.3g} [{r.mc_rogue_lo:.2g}, "
             f"{r.mc_rogue_hi:.2g}] ({r.mc_rogue_count}/{r.mc_crests} crests)  "
+            f"critical pairs {r.critical_pairs}: skewness effect {r.omission_skewness:+.4f} "
+            f"[{r.omission_skewness_lo:+.4f}, {r.omission_skewness_hi:+.4f}]"
+            f"{' > MC error' if r.omission_flag else ''}  "
             f"{o['seconds']:.0f} s",
             flush=True,
         )
@@ -496,7 +499,8 @@ RESULT_COLUMNS = [
     "profile", "tide", "method", "delta_peak", "umax_over_c", "kp_shift", "a_plus_mm",
     "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo",
     "mc_rogue_hi", "mc_rogue_count", "mc_crests", "mc_realisations", "critical_pairs",
-    "critical_energy", "seconds",
+    "critical_energy", "omission_skewness", "omission_skewness_lo", "omission_skewness_hi",
+    "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "seconds",
 ]
 
 

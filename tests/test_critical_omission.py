@@ -140,3 +140,26 @@ def test_real_critical_layers_give_a_finite_effect() -> None:
     # set-down (A⁻ < 0) is what was left out: removing it raised λ₃, restoring lowers it
     assert eff.skewness_effect < 0
     assert eff.skewness_bound >= abs(eff.skewness_effect)
+
+
+def test_sea_state_results_carry_the_omission_effect() -> None:
+    from estuarywaves import shear_comparison as sc
+
+    w = spectra.omega_grid(1.0, 4001)
+    s = spectra.jonswap(w, 0.28, 1.0)
+    settings = sc.SimulationSettings(n_components=64, realisations=3, duration_peak_periods=60,
+                                     seed=4)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = sc.analyse_sea_state(w, s, {"following": profiles.exponential(2.5, -0.3)},
+                                   settings, g=1.0)
+    free, fol = res
+    assert free.critical_pairs == 0 and free.omission_skewness == 0.0 and not free.omission_flag
+    assert fol.critical_pairs > 0
+    assert fol.omission_skewness_lo <= fol.omission_skewness <= fol.omission_skewness_hi
+    bound = max(abs(fol.omission_skewness_lo), abs(fol.omission_skewness_hi))
+    rogue_bound = max(abs(fol.omission_rogue_lo), abs(fol.omission_rogue_hi))
+    expected = bound > fol.mc_skewness_se or rogue_bound > 0.5 * (fol.mc_rogue_hi - fol.mc_rogue_lo)
+    assert fol.omission_flag == expected
+    row = fol.as_row()
+    assert {"omission_skewness", "omission_rogue", "omission_flag"} <= set(row)

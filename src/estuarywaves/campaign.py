@@ -483,11 +483,17 @@ def summarise(cfg, states, extraps, screened, simulated):
             "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
             "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
             "mc_crests": int(rs[4]),
+            "omission_flagged": int(sel.loc[ens, "omission_flag"].astype(bool).sum()),
+            "omission_skewness_max": float(np.nanmax(np.abs(np.concatenate(
+                [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
+                 sel.loc[ens, "omission_skewness_hi"].values])))),
         })
     per_phase = pd.DataFrame(phase_rows)
     # continuation comparison
     comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
                  "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
+                 "critical_pairs", "omission_skewness", "omission_skewness_lo",
+                 "omission_skewness_hi", "omission_flag",
                  "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
     comp = per[per["profile"] != "no_shear"][comp_cols].reset_index(drop=True)
     return per, per_phase, comp

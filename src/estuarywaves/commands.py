@@ -322,7 +322,8 @@ def build_simulate(parser: argparse.ArgumentParser):
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "kp_shift", "a_plus_mm", "nb_skewness", "mc_skewness",
                 "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo", "mc_rogue_hi",
-                "mc_crests"]
+                "mc_crests", "critical_pairs",
+                "omission_skewness", "omission_flag"]
         print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
         failed = [r for r in res if r.error]
         for r in failed:

@@ -181,6 +181,16 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         for name, grp in steep.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
                          "far outside second-order theory (the paper uses 0.14)")
+        if "omission_flag" in per:
+            flagged = per[per["omission_flag"].fillna(False).astype(bool)]
+            for name, grp in flagged.groupby("profile"):
+                worst = float(np.nanmax(np.abs(grp[["omission_skewness_lo",
+                                                    "omission_skewness_hi"]].values)))
+                notes.append(
+                    f"{len(grp)} `{name}` ensembles omit critical-layer pairs whose estimated "
+                    f"effect exceeds the Monte Carlo error (up to {worst:.2g} in skewness; "
+                    "columns omission_* and omission_flag in per_sea_state)"
+                )
         failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
         for name, grp in failed.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")

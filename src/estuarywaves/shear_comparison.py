@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import dispersion, second_order, simulate, spectra, theory
+from . import critical_omission, dispersion, second_order, simulate, spectra, theory
 from .dispersion import CriticalLayerWarning
 from .ensemble import StatisticsOptions, run_ensemble
 from .profiles import Profile, uniform, weak_shear_delta_omega
@@ -97,7 +97,14 @@ class SimulationSettings:
 class ProfileResult:
     """Statistics of one sea state on one profile (all dimensionless).
 
-    ``mc_*`` fields are NaN when no ensemble was run.
+    ``mc_*`` fields are NaN when no ensemble was run.  ``omission_*``: the
+    estimated effect of the kernel entries omitted at critical layers
+    (:func:`estuarywaves.critical_omission.omission_effect`) on the skewness
+    and on ``P(ζ_c > 1.25 Hs)``, estimate and bracket; 0 without critical
+    pairs, NaN when no kernels were computed (no ensemble).
+    ``omission_flag``: the bracket's largest ``|effect|`` exceeds the Monte
+    Carlo error (the skewness standard error, or half the width of the rogue
+    probability's confidence interval).
     """
 
     profile: str
@@ -110,6 +117,13 @@ class ProfileResult:
     nb_rogue: float
     critical_pairs: int = 0
     critical_energy: float = 0.0
+    omission_skewness: float = np.nan
+    omission_skewness_lo: float = np.nan
+    omission_skewness_hi: float = np.nan
+    omission_rogue: float = np.nan
+    omission_rogue_lo: float = np.nan
+    omission_rogue_hi: float = np.nan
+    omission_flag: bool = False
     mc_skewness: float = np.nan
     mc_skewness_se: float = np.nan
     mc_kurtosis: float = np.nan
@@ -264,11 +278,18 @@ def analyse_profile(
         om, dens, profile, settings.n_components, g, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
+    amp = np.sqrt(2.0 * sea.energy)
+    effect = critical_omission.omission_effect(a_plus, a_minus, info, amp, level=ROGUE_THRESHOLD)
     if info.n_critical:
-        amp = np.sqrt(2.0 * sea.energy)
         share = second_order.critical_energy_fraction(info, amp)
         out.critical_pairs = info.n_critical
         out.critical_energy = share["difference"] + share["sum"]
+    out.omission_skewness = effect.skewness_effect
+    out.omission_skewness_lo = effect.skewness_effect_lo
+    out.omission_skewness_hi = effect.skewness_effect_hi
+    out.omission_rogue = effect.exceedance_effect
+    out.omission_rogue_lo = effect.exceedance_effect_lo
+    out.omission_rogue_hi = effect.exceedance_effect_hi
     tp = 2.0 * np.pi / params.omega_peak
     duration = settings.duration_peak_periods * tp
     if settings.steps_per_peak_period is None:
@@ -282,6 +303,11 @@ def analyse_profile(
     )
     for key, value in _ensemble_stats(res).items():
         setattr(out, key, value)
+    half_ci = 0.5 * (out.mc_rogue_hi - out.mc_rogue_lo)
+    out.omission_flag = bool(
+        effect.n_pairs > 0
+        and (effect.skewness_bound > out.mc_skewness_se or effect.exceedance_bound > half_ci)
+    )
     return out
 
 
