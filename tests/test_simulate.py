@@ -240,3 +240,64 @@ def test_elevation_accepts_components_in_any_order() -> None:
     np.testing.assert_allclose(z1, y1, atol=1e-14)
     np.testing.assert_allclose(z2, y2, atol=1e-12 * scale)
     np.testing.assert_allclose(z2, d2, atol=1e-9 * scale)
+
+
+def test_synthesis_plan_is_cached_and_follows_the_arrays(monkeypatch, sea):
+    built = []
+    real = simulate.Synthesizer
+
+    def counting(*args, **kwargs):
+        built.append(1)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(simulate, "Synthesizer", counting)
+    simulate.clear_cache()
+    t = simulate.time_axis(300.0, 0.1)
+    kern = (np.array(sea.a_plus), np.array(sea.a_minus))
+    outs = []
+    for r in range(4):
+        a, th = simulate.random_components(sea, 7, r)
+        outs.append(simulate.elevation(t, sea.omega, a, th, kernels=kern))
+    assert len(built) == 1
+    # the cached plan gives the numbers of a fresh one, bit for bit
+    a, th = simulate.random_components(sea, 7, 3)
+    fresh = real(t, sea.omega, *kern)(a, th)
+    assert np.array_equal(outs[3][0], fresh[0]) and np.array_equal(outs[3][1], fresh[1])
+    # changed contents (same objects) are noticed
+    t2 = t.copy()
+    t2 += 1.0
+    simulate.elevation(t2, sea.omega, a, th, kernels=kern)
+    kern[0][0, 0] *= 1.5
+    z1, z2 = simulate.elevation(t, sea.omega, a, th, kernels=kern)
+    assert len(built) == 3
+    d1, d2 = elevation_direct(t, sea.omega, a, th, *kern)
+    assert np.max(np.abs(z2 - d2)) < 1e-9 * sea.hs
+    with pytest.raises(ValueError, match="symmetric"):
+        bad = kern[0].copy()
+        bad[0, 1] += 1.0
+        simulate.elevation(t, sea.omega, a, th, kernels=(bad, kern[1]))
+    simulate.clear_cache()
+
+
+def test_fused_transform_equals_direct_sum(sea):
+    t = simulate.time_axis(400.0, 0.1) + 3.0
+    rng = np.random.default_rng(2)
+    n = sea.n_components
+    ap = rng.normal(size=(n, n)) * 0.1
+    ap = ap + ap.T
+    am = rng.normal(size=(n, n)) * 0.1
+    am = am + am.T
+    a, th = simulate.random_components(sea, 3, 0)
+    fused = Synthesizer(t, sea.omega, ap, am, fused=True)
+    assert fused.fused
+    z1, z2 = fused(a, th)
+    d1, d2 = elevation_direct(t, sea.omega, a, th, ap, am)
+    assert np.max(np.abs(z1 - d1)) < 1e-10 * sea.hs
+    assert np.max(np.abs(z2 - d2)) < 1e-9 * sea.hs
+    # the separate transforms are the default; the two agree to the NUFFT tolerance
+    s1, s2 = Synthesizer(t, sea.omega, ap, am)(a, th)
+    assert np.max(np.abs(z2 - s2)) < 1e-9 * sea.hs
+    # scattered times: no fused transform, the type-3 path
+    assert not Synthesizer(t + rng.uniform(0, 0.01, t.size), sea.omega, ap, am, fused=True).fused
+    e1, e2 = simulate.elevation(t, sea.omega, a, th, kernels=(ap, am), fused=True)
+    assert np.array_equal(e2, z2)

@@ -37,9 +37,9 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import NDArray
 
-from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal
+from . import extrapolation, fitting, pairing, profiles, shear_comparison, spectra, tidal
 from .config import CampaignConfig, ConfigError
-from .scaleout import map_tasks
+from .scaleout import cluster, map_tasks
 
 __all__ = [
     "CampaignInputs",
@@ -204,7 +204,8 @@ def _fit_task(payload):
         return fitting.fit_jonswap_1d(f, e, band=band)
 
 
-def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False):
+def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,
+                     client=None):
     """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs.
 
     The JONSWAP fits run through :func:`~estuarywaves.scaleout.map_tasks`
@@ -257,7 +258,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
         candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase))
     fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
                      workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
-                     progress=progress)
+                     progress=progress, client=client)
     for (i, f, e, wdir, z, u, j, ens, dt_pair, phase), fit in zip(candidates, fits, strict=True):
         fp = fit.params
         fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
@@ -322,17 +323,20 @@ def _screen_task(payload):
 
 
 def _simulate_task(payload):
-    omega, density, profs, settings = payload
-    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G)
+    omega, density, name, prof, settings = payload
+    if prof is None:
+        return shear_comparison.analyse_profile(omega, density, profiles.uniform(), name,
+                                                settings, g=G)
+    return shear_comparison.analyse_or_report(omega, density, prof, name, settings, g=G)
 
 
-def screen(cfg, states, extraps, *, progress=True):
+def screen(cfg, states, extraps, *, progress=True, client=None):
     """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
     payloads = [
         (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}) for s in states
     ]
     out = map_tasks(_screen_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="screening", progress=progress)
+                    label="screening", progress=progress, client=client)
     return {s.index: r for s, r in zip(states, out, strict=True)}
 
 
@@ -360,7 +364,7 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=True):
+def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
     payloads = []
@@ -374,11 +378,19 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=True):
             seed=sea_state_seed(cfg.seed, i),
             workers=1,
         )
-        profs = {m: e.profile for m, e in extraps[i].items()}
-        payloads.append((s.omega, s.density, profs, settings))
+        # one task per profile (the shear-free reference first), so that the workers
+        # share the ensembles evenly; each profile's numbers depend only on the seed
+        payloads.append((s.omega, s.density, "no_shear", None, settings))
+        for m, e in extraps[i].items():
+            payloads.append((s.omega, s.density, m, e.profile, settings))
     out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="ensembles", progress=progress)
-    return dict(zip(selected, out, strict=True))
+                    label="ensembles", progress=progress, client=client, batch_size=1)
+    results, pos = {}, 0
+    for i in selected:
+        n = 1 + len(extraps[i])
+        results[i] = out[pos : pos + n]
+        pos += n
+    return results
 
 
 # ---------------------------------------------------------------- 5. tables
@@ -500,29 +512,36 @@ def summarise(cfg, states, extraps, screened, simulated):
 
 
 def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
-    """Load, pair, screen, simulate and summarise (see the module docstring)."""
+    """Load, pair, screen, simulate and summarise (see the module docstring).
+
+    With ``workers > 1`` one dask cluster serves every step.
+    """
     inputs = load_inputs(cfg)
-    states, skipped = build_sea_states(cfg, inputs, progress=progress)
-    if not states:
-        raise ConfigError(
-            f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
-            f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
-        )
-    extraps, usable = {}, []
-    extra_skips = []
-    for s in states:
-        try:
-            extraps[s.index] = continuations(cfg, s)
-            usable.append(s)
-        except ValueError as exc:
-            extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
-    if extra_skips:
-        skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
-    states = usable
-    if not states:
-        raise ConfigError(f"no profile could be continued to the surface: {extra_skips[:3]}")
-    screened = screen(cfg, states, extraps, progress=progress)
-    selected = select_for_ensembles(cfg, states, screened)
-    simulated = simulate_selected(cfg, states, extraps, selected, progress=progress)
+    with cluster(cfg.workers, cfg.scheduler) as client:
+        states, skipped = build_sea_states(cfg, inputs, progress=progress, client=client)
+        if not states:
+            raise ConfigError(
+                f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
+                f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
+            )
+        extraps, usable = {}, []
+        extra_skips = []
+        for s in states:
+            try:
+                extraps[s.index] = continuations(cfg, s)
+                usable.append(s)
+            except ValueError as exc:
+                extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
+        if extra_skips:
+            skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
+        states = usable
+        if not states:
+            raise ConfigError(
+                f"no profile could be continued to the surface: {extra_skips[:3]}"
+            )
+        screened = screen(cfg, states, extraps, progress=progress, client=client)
+        selected = select_for_ensembles(cfg, states, screened)
+        simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
+                                      client=client)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)

@@ -111,6 +111,7 @@ def _init_worker(
     random_amplitudes: bool,
     opts: StatisticsOptions,
     linear_only: bool,
+    fused: bool = False,
 ) -> None:
     _STATE.clear()
     _STATE.update(
@@ -119,7 +120,7 @@ def _init_worker(
         random_amplitudes=random_amplitudes,
         opts=opts,
         linear_only=linear_only,
-        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus),
+        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused),
     )
 
 
@@ -134,11 +135,13 @@ def _run_chunk(indices: range) -> list:
     out = []
     for r in indices:
         a, th = random_components(sea, _STATE["seed"], r, _STATE["random_amplitudes"])
-        z1 = synth.linear(a, th)
-        s1 = _summarise(z1, sea, opts)
         s2 = None
-        if not _STATE["linear_only"]:
-            s2 = _summarise(z1 + synth.second_order(a, th), sea, opts)
+        if _STATE["linear_only"]:
+            z1 = synth.linear(a, th)
+        else:
+            z1, z2 = synth(a, th)
+            s2 = _summarise(z1 + z2, sea, opts)
+        s1 = _summarise(z1, sea, opts)
         out.append((r, s1, s2))
     return out
 
@@ -157,6 +160,7 @@ def run_ensemble(
     linear_only: bool = False,
     progress: Callable[[int, int], None] | None = None,
     start_method: str | None = None,
+    fused: bool = False,
 ) -> EnsembleResult:
     """Simulate ``n_realisations`` records of ``0 <= t <= duration`` and stream their statistics.
 
@@ -186,6 +190,9 @@ def run_ensemble(
         ``multiprocessing`` start method of the worker pool (default ``"fork"``
         where available; ``"spawn"``/``"forkserver"`` need the caller's script
         to be import-safe, ``if __name__ == "__main__":``).
+    fused : bool
+        One NUFFT per realisation for both orders (:class:`~estuarywaves.synthesis.Synthesizer`);
+        faster, equal to the default within the NUFFT tolerance but not bit for bit.
 
     Returns
     -------
@@ -226,7 +233,7 @@ def run_ensemble(
     lin = make_series()
     nl = None if linear_only else make_series()
     chunks = [range(s, min(s + int(chunk_size), n_real)) for s in range(0, n_real, int(chunk_size))]
-    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only))
+    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), bool(fused))
     done = 0
 
     def reduce(results: list) -> None:

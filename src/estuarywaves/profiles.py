@@ -737,6 +737,9 @@ def breakpoints(profile: Profile) -> NDArray[np.float64]:
     return np.unique(np.asarray(pts, dtype=float))
 
 
+_GAUSS_16 = np.polynomial.legendre.leggauss(16)
+
+
 def weighted_shear(
     k: ArrayLike, profile: Profile, lower: float = -np.inf, upper: float = 0.0
 ) -> NDArray[np.float64]:
@@ -766,23 +769,37 @@ def weighted_shear(
     k = np.asarray(k, dtype=float)
     if np.any(~(k > 0)):
         raise ValueError("weighted_shear: k must be > 0")
-    nodes, weights = np.polynomial.legendre.leggauss(16)
+    if isinstance(profile, LinearProfile) and profile.shear == 0.0:
+        return np.zeros(k.shape)
+    nodes, weights = _GAUSS_16
     base_edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
     breaks = breakpoints(profile)
     z_lo = max(float(lower), float(profile.z_min)) if np.isfinite(profile.z_min) else lower
-    out = np.empty(k.size)
-    for i, kk in enumerate(k.ravel()):
+    flat = k.ravel()
+    out = np.zeros(flat.size)
+    # panels of every k first, then one evaluation of U' at all nodes
+    panels, rows = [], []
+    for i, kk in enumerate(flat):
         s_top = -2.0 * kk * min(float(upper), 0.0)
         s_bot = 80.0 if not np.isfinite(z_lo) else min(80.0, -2.0 * kk * z_lo)
         if not s_bot > s_top:
-            out[i] = 0.0
             continue
         cuts = np.concatenate([base_edges, -2.0 * kk * breaks, [s_top, s_bot]])
         edges = np.unique(cuts[(cuts >= s_top) & (cuts <= s_bot)])
-        a, b = edges[:-1, None], edges[1:, None]
-        sq = 0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]
-        vals = profile.dU(-sq / (2.0 * kk)) * np.exp(-sq)
-        out[i] = float(np.sum(0.5 * (b - a) * weights[None, :] * vals)) / (2.0 * kk)
+        panels.append(edges)
+        rows.append(i)
+    if not rows:
+        return out.reshape(k.shape)
+    a = np.concatenate([e[:-1] for e in panels])[:, None]
+    b = np.concatenate([e[1:] for e in panels])[:, None]
+    counts = np.array([e.size - 1 for e in panels])
+    kk_rows = np.repeat(flat[rows], counts)[:, None]
+    sq = 0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]
+    vals = profile.dU(-sq / (2.0 * kk_rows)) * np.exp(-sq)
+    terms = 0.5 * (b - a) * weights[None, :] * vals
+    stops = np.cumsum(counts)
+    for i, start, stop in zip(rows, stops - counts, stops, strict=True):
+        out[i] = float(np.sum(terms[start:stop])) / (2.0 * flat[i])
     return out.reshape(k.shape)
 
 

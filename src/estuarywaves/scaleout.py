@@ -7,16 +7,20 @@ the tasks run; they are returned in payload order.
 * ``workers == 1`` and no scheduler: a plain loop in this process;
 * ``workers > 1``: a local ``dask.distributed`` cluster of ``workers``
   single-threaded processes, closed afterwards;
-* ``scheduler="tcp://host:port"``: an existing dask cluster.
+* ``scheduler="tcp://host:port"``: an existing dask cluster;
+* ``client=``: a client from :func:`cluster`, shared by several calls.
+
+Short tasks are sent in batches (``batch_size``), about eight per worker.
 """
 
 from __future__ import annotations
 
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from typing import Any
 
-__all__ = ["map_tasks", "Progress"]
+__all__ = ["map_tasks", "cluster", "Progress"]
 
 
 class Progress:
@@ -54,6 +58,46 @@ class Progress:
         self._draw()
 
 
+def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
+    func, batch = payload
+    return [func(p) for p in batch]
+
+
+@contextmanager
+def cluster(workers: int = 1, scheduler: str = "") -> Iterator[Any]:
+    """A dask client to share between several :func:`map_tasks` calls (None for one worker).
+
+    Starting a local cluster costs seconds; a campaign starts one and uses it
+    for all its steps.  ``scheduler`` connects to an existing cluster instead.
+    """
+    if not scheduler and int(workers) <= 1:
+        yield None
+        return
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError as exc:  # pragma: no cover - dask is a dependency
+        raise ImportError(
+            "running on several workers needs dask.distributed: pip install 'dask[distributed]'"
+        ) from exc
+    local = None
+    if scheduler:
+        client = Client(scheduler)
+    else:
+        local = LocalCluster(
+            n_workers=int(workers),
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+        )
+        client = Client(local)
+    try:
+        yield client
+    finally:
+        client.close()
+        if local is not None:
+            local.close()
+
+
 def map_tasks(
     func: Callable[[Any], Any],
     payloads: Sequence[Any],
@@ -62,6 +106,8 @@ def map_tasks(
     scheduler: str = "",
     label: str = "tasks",
     progress: bool = True,
+    client: Any = None,
+    batch_size: int | None = None,
 ) -> list[Any]:
     """``[func(p) for p in payloads]``, possibly on dask; results in payload order.
 
@@ -79,43 +125,41 @@ def map_tasks(
         Progress-bar label.
     progress : bool
         Show a progress bar on stderr.
+    client : dask.distributed.Client, optional
+        Use this client (from :func:`cluster`) instead of starting a cluster.
+    batch_size : int, optional
+        Payloads per dask task.  Default: enough for about 8 tasks per worker
+        (short tasks cost more in scheduling than in computing).  The results
+        do not depend on it.
     """
     payloads = list(payloads)
     bar = Progress(len(payloads), label, progress)
     if not payloads:
         return []
-    if not scheduler and int(workers) <= 1:
+    if client is None and not scheduler and int(workers) <= 1:
         out = []
         for p in payloads:
             out.append(func(p))
             bar.update()
         return out
-    try:
-        from dask.distributed import Client, LocalCluster, as_completed
-    except ImportError as exc:  # pragma: no cover - dask is a dependency
-        raise ImportError(
-            "running on several workers needs dask.distributed: pip install 'dask[distributed]'"
-        ) from exc
-    cluster = None
-    if scheduler:
-        client = Client(scheduler)
-    else:
-        cluster = LocalCluster(
-            n_workers=int(workers),
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-        )
-        client = Client(cluster)
-    try:
-        futures = client.map(func, payloads, pure=False)
-        index = {f.key: i for i, f in enumerate(futures)}
-        results: list[Any] = [None] * len(payloads)
-        for fut in as_completed(futures):
-            results[index[fut.key]] = fut.result()
-            bar.update()
-        return results
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    if client is None:
+        with cluster(workers, scheduler) as own:
+            return _map_on(own, func, payloads, bar, batch_size)
+    return _map_on(client, func, payloads, bar, batch_size)
+
+
+def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: Progress,
+            batch_size: int | None) -> list[Any]:
+    from dask.distributed import as_completed
+
+    n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+    size = batch_size or max(1, -(-len(payloads) // (8 * n_workers)))
+    batches = [payloads[i : i + size] for i in range(0, len(payloads), size)]
+    futures = client.map(_run_batch, [(func, b) for b in batches], pure=False)
+    index = {f.key: i for i, f in enumerate(futures)}
+    results: list[Any] = [None] * len(batches)
+    for fut in as_completed(futures):
+        i = index[fut.key]
+        results[i] = fut.result()
+        bar.update(len(batches[i]))
+    return [r for batch in results for r in batch]

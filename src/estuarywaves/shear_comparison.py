@@ -44,6 +44,7 @@ __all__ = [
     "narrowband",
     "shear_diagnostics",
     "analyse_profile",
+    "analyse_or_report",
     "analyse_sea_state",
 ]
 
@@ -311,6 +312,28 @@ def analyse_profile(
     return out
 
 
+def analyse_or_report(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profile: Profile,
+    name: str,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+) -> ProfileResult:
+    """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
+    wave mode along +x, a critical layer of the linear waves), a result whose numbers
+    are NaN and whose ``error`` says why."""
+    try:
+        return analyse_profile(omega, density, profile, name, settings, band, g)
+    except ValueError as exc:
+        return ProfileResult(
+            profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
+            surface_shear=float(profile.dU(np.array(0.0))), a_plus_mm=np.nan,
+            nb_skewness=np.nan, nb_rogue=np.nan, error=str(exc),
+        )
+
+
 def analyse_sea_state(
     omega: ArrayLike,
     density: ArrayLike,
@@ -322,20 +345,12 @@ def analyse_sea_state(
     """:func:`analyse_profile` for the shear-free reference and every profile.
 
     The shear-free reference (``U = 0``) is always first and named ``"no_shear"``.
-    A profile on which the analysis is impossible (no wave mode along +x, a
-    critical layer of the linear waves) gives a result whose numbers are NaN
-    and whose ``error`` says why; it is not left out.
+    A profile on which the analysis is impossible gives a result whose numbers
+    are NaN and whose ``error`` says why (:func:`analyse_or_report`); it is not
+    left out.  Each profile's result depends only on its own inputs and the
+    seed, so the profiles may as well be analysed in separate tasks.
     """
     results = [analyse_profile(omega, density, uniform(), "no_shear", settings, band, g)]
     for name, prof in profiles.items():
-        try:
-            results.append(analyse_profile(omega, density, prof, name, settings, band, g))
-        except ValueError as exc:
-            results.append(
-                ProfileResult(
-                    profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
-                    surface_shear=float(prof.dU(np.array(0.0))), a_plus_mm=np.nan,
-                    nb_skewness=np.nan, nb_rogue=np.nan, error=str(exc),
-                )
-            )
+        results.append(analyse_or_report(omega, density, prof, name, settings, band, g))
     return results

@@ -28,7 +28,6 @@ is :mod:`estuarywaves.synthesis` (exact NUFFT, direct double sum as reference).
 
 from __future__ import annotations
 
-import hashlib
 import warnings
 from collections import OrderedDict
 from dataclasses import dataclass, field
@@ -373,17 +372,40 @@ def check_sampling(
 
 
 def _synthesizer(
-    t: NDArray[np.float64], omega: NDArray[np.float64], a_plus: NDArray, a_minus: NDArray
+    t: NDArray[np.float64],
+    omega: NDArray[np.float64],
+    a_plus: NDArray,
+    a_minus: NDArray,
+    *,
+    checked: bool = False,
+    fused: bool = False,
 ) -> Synthesizer:
-    h = hashlib.blake2b(digest_size=16)
-    for arr in (t, omega, a_plus, a_minus):
-        h.update(np.ascontiguousarray(arr, dtype=float).tobytes())
-    key = h.digest()
-    if key in _SYNTH_CACHE:
-        _SYNTH_CACHE.move_to_end(key)
-        return _SYNTH_CACHE[key]
-    synth = Synthesizer(t, omega, a_plus, a_minus)
-    _SYNTH_CACHE[key] = synth
+    """The cached :class:`Synthesizer` for these times, frequencies and kernels.
+
+    An entry is found by comparing the arrays with the stored copies
+    (``numpy.array_equal``, a memory comparison: about 0.1 ms for the paper's
+    record) instead of hashing them; the kernels are validated
+    (:func:`check_kernels`) only when an entry is made, unless ``checked``.
+    """
+    for key, (tc, wc, apc, amc, synth) in _SYNTH_CACHE.items():
+        if (
+            synth.fused == (fused and synth.dt is not None)
+            and tc.shape == t.shape
+            and wc.shape == omega.shape
+            and np.array_equal(wc, omega)
+            and (apc is a_plus or np.array_equal(apc, a_plus))
+            and (amc is a_minus or np.array_equal(amc, a_minus))
+            and np.array_equal(tc, t)
+        ):
+            _SYNTH_CACHE.move_to_end(key)
+            return synth
+    if not checked:
+        a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
+    synth = Synthesizer(t, omega, a_plus, a_minus, fused=fused)
+    entry = tuple(np.array(x, dtype=float, copy=True) for x in (t, omega, a_plus, a_minus))
+    for x in entry:
+        x.setflags(write=False)
+    _SYNTH_CACHE[object()] = (*entry, synth)
     while len(_SYNTH_CACHE) > _CACHE_SIZE:
         _SYNTH_CACHE.popitem(last=False)
     return synth
@@ -399,6 +421,7 @@ def elevation(
     *,
     kernels: tuple[ArrayLike, ArrayLike] | None = None,
     method: str = "fast",
+    fused: bool = False,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Linear and second-order elevation at ``x = 0``.
 
@@ -406,7 +429,8 @@ def elevation(
     ``ζ₂ = Σ_i Σ_j a_i a_j [A⁺_ij cos(ψ_i+ψ_j) + A⁻_ij cos(ψ_i−ψ_j)]`` with
     ``ψ_i = −ω_i t + θ_i``.  The kernels for the same ``omega``, ``profile``
     and ``g`` are computed once (:func:`compute_kernels`) and reused, as is
-    the NUFFT set-up for the same times.
+    the NUFFT set-up for the same times (found by comparing the arrays, not
+    hashing them), so repeated calls cost the synthesis alone.
 
     Parameters
     ----------
@@ -422,6 +446,10 @@ def elevation(
         Explicit kernels, each (N, N), 1/m.
     method : {"fast", "direct"}
         ``"fast"``: exact NUFFT synthesis; ``"direct"``: the double sum.
+    fused : bool
+        ``"fast"`` on a uniform grid: one NUFFT for both orders (see
+        :class:`~estuarywaves.synthesis.Synthesizer`; equal within the NUFFT
+        tolerance, not bit for bit).
 
     Returns
     -------
@@ -430,17 +458,23 @@ def elevation(
     """
     omega, amplitude, phase = check_components(omega, amplitude, phase)
     t = np.asarray(t, dtype=float)
+    if method not in ("fast", "direct"):
+        raise ValueError(f"elevation: method must be 'fast' or 'direct', got {method!r}")
     if kernels is None:
         if profile is None:
             raise ValueError("elevation: give a profile or explicit kernels")
         a_plus, a_minus = compute_kernels(omega, profile, g)
+        checked = True
     else:
-        a_plus, a_minus = check_kernels(kernels[0], kernels[1], omega.size)
+        a_plus, a_minus = np.asarray(kernels[0]), np.asarray(kernels[1])
+        if np.iscomplexobj(a_plus) or np.iscomplexobj(a_minus):
+            check_kernels(a_plus, a_minus, omega.size)  # raises: kernels are real
+        checked = False
     if method == "direct":
         return elevation_direct(t, omega, amplitude, phase, a_plus, a_minus)
-    if method != "fast":
-        raise ValueError(f"elevation: method must be 'fast' or 'direct', got {method!r}")
-    return _synthesizer(t, omega, a_plus, a_minus)(amplitude, phase)
+    return _synthesizer(t, omega, a_plus, a_minus, checked=checked, fused=fused)(
+        amplitude, phase
+    )
 
 
 def realisation(

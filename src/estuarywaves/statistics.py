@@ -111,6 +111,12 @@ def crests(zeta: ArrayLike, refine: bool = True) -> NDArray[np.float64]:
     """
     z = _as_record(zeta)
     mi, mv = maxima(z, refine)
+    return _crests_from_maxima(z, mi, mv)
+
+
+def _crests_from_maxima(z: NDArray[np.float64], mi: NDArray[np.intp],
+                        mv: NDArray[np.float64]) -> NDArray[np.float64]:
+    """:func:`crests` of ``z`` given its maxima (indices ``mi``, values ``mv``)."""
     pos = z >= 0
     up = np.flatnonzero(~pos[:-1] & pos[1:]) + 1
     down = np.flatnonzero(pos[:-1] & ~pos[1:]) + 1
@@ -412,8 +418,8 @@ def summarise_record(
     """
     z = _as_record(zeta)
     zn = z / sigma
-    _, mv = maxima(z)
-    c = crests(z)
+    mi, mv = maxima(z)
+    c = _crests_from_maxima(z, mi, mv)
     z2 = zn * zn
     # einsum, not BLAS dot: BLAS threads would oversubscribe the cores of parallel workers
     sums = np.array(

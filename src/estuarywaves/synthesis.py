@@ -168,6 +168,14 @@ class Synthesizer:
         Kernels as in :func:`elevation_direct`.
     tol : float
         Requested NUFFT relative tolerance.
+    fused : bool
+        On a uniform grid, compute ``ζ₁ + i ζ₂`` with a single type-1 NUFFT
+        instead of one per order: with ``F_m(n) = Σ_p s_p e^{−i n x_p}``,
+        ``Re F = ½(F + F̄)`` and ``F̄(n) = Σ_p s̄_p e^{−i n (−x_p)}``, so the points
+        ``(x₁, −x₁, x₂, −x₂)`` with strengths ``(s₁/2, s̄₁/2, i s₂/2, i s̄₂/2)``
+        give ``Re F₁ + i Re F₂`` in one transform (one FFT instead of two, twice
+        the spreading).  Within the same NUFFT tolerance of the direct sum, but
+        not bit-identical to the default (separate transforms).
     """
 
     def __init__(
@@ -177,6 +185,8 @@ class Synthesizer:
         a_plus: ArrayLike,
         a_minus: ArrayLike,
         tol: float = NUFFT_TOLERANCE,
+        *,
+        fused: bool = False,
     ) -> None:
         import finufft
 
@@ -215,6 +225,15 @@ class Synthesizer:
                 plan.setpts(freq, s=self.t)
             self._plans.append(plan)
             self._pre.append(pre)
+        self.fused = bool(fused) and self.dt is not None
+        self._fused_plan = None
+        if self.fused:
+            nt = self.t.size
+            x1 = np.mod(omega * self.dt + np.pi, 2.0 * np.pi) - np.pi
+            x2 = np.mod(freq2 * self.dt + np.pi, 2.0 * np.pi) - np.pi
+            plan = finufft.Plan(1, (nt,), eps=self.tol, isign=-1, nthreads=1)
+            plan.setpts(np.concatenate([x1, -x1, x2, -x2]))
+            self._fused_plan = plan
 
     @property
     def n_points(self) -> int:
@@ -236,7 +255,15 @@ class Synthesizer:
         self, amplitude: ArrayLike, phase: ArrayLike
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(ζ₁, ζ₂)`` for one realisation; each shape (Nt,), m."""
-        return self.linear(amplitude, phase), self.second_order(amplitude, phase)
+        if self._fused_plan is None:
+            return self.linear(amplitude, phase), self.second_order(amplitude, phase)
+        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
+        s1 = self._pre[0] * c
+        s2 = self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
+                                            c[self._di] * c[self._dj].conj()])
+        strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
+        out = self._fused_plan.execute(strengths)
+        return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
 
     def _run(self, which: int, strengths: NDArray[np.complex128]) -> NDArray[np.float64]:
         out = self._plans[which].execute(np.ascontiguousarray(strengths))
