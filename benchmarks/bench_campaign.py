@@ -27,7 +27,7 @@ def _synthetic_payloads(n: int):
         dens = spectra.jonswap(om, rng.uniform(0.5, 3.0), wp, 3.3)
         amp = rng.uniform(-0.8, 0.8)
         u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
-        prof = profiles.sampled(z, u, smoothing=z.size * 0.01**2)
+        prof = profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
         prof = profiles.to_surface_frame(prof)
         out.append((om, dens, {"shifted_like": prof}))
     return out
@@ -60,6 +60,7 @@ def bench_demo(quick: bool) -> None:
     cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
     if quick:
         cfg = dataclasses.replace(cfg, realisations=4, max_ensembles=3)
+    times, tables = {}, {}
     for workers in (1, 2):
         c = dataclasses.replace(cfg, workers=workers,
                                 output=ROOT / "output" / f"bench_demo_{workers}")
@@ -67,10 +68,14 @@ def bench_demo(quick: bool) -> None:
             warnings.simplefilter("ignore")
             t0 = time.perf_counter()
             res = campaign.run_campaign(c, progress=False)
-            dt = time.perf_counter() - t0
+            times[workers] = time.perf_counter() - t0
+        tables[workers] = res.per_sea_state
         print(f"   demo campaign ({len(res.sea_states)} sea states, {len(res.curves)} "
               f"ensembles of {c.realisations} records x {1 + len(c.methods)} profiles), "
-              f"{workers} worker(s): {dt:.1f} s")
+              f"{workers} worker(s): {times[workers]:.1f} s")
+    same = tables[1].equals(tables[2])
+    print(f"   speed-up from the second worker {times[1] / times[2]:.2f}x; "
+          f"identical tables: {same}")
 
 
 BENCHMARKS = [bench_screening, bench_demo]

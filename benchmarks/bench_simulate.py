@@ -25,6 +25,7 @@ import json, resource, sys, time, warnings
 import numpy as np
 from estuarywaves import ensemble, profiles, simulate, spectra
 n_real, duration, dt, n = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
+fused = sys.argv[5] == "1"
 t0 = time.perf_counter()
 w = spectra.omega_grid(1.0, 20001)
 s = spectra.jonswap(w, 0.28, 1.0)
@@ -32,7 +33,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore")
     sea = simulate.sea_state(w, s, profiles.exponential(2.5, 0.3), n, g=1.0)
 t_kernels = time.perf_counter() - t0
-res = ensemble.run_ensemble(sea, n_real, duration, dt, seed=1)
+res = ensemble.run_ensemble(sea, n_real, duration, dt, seed=1, fused=fused)
 total = time.perf_counter() - t0
 rss = [resource.getrusage(who).ru_maxrss / 1024 for who in
        (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
@@ -42,7 +43,7 @@ print(json.dumps(dict(total=total, kernels=t_kernels, ensemble=res.elapsed,
 """
 
 
-def _run_ensemble_subprocess(n_real: int, duration: float) -> dict:
+def _run_ensemble_subprocess(n_real: int, duration: float, fused: bool = False) -> dict:
     out = subprocess.run(
         [
             sys.executable,
@@ -52,6 +53,7 @@ def _run_ensemble_subprocess(n_real: int, duration: float) -> dict:
             str(duration),
             str(DT),
             str(N_COMPONENTS),
+            "1" if fused else "0",
         ],
         check=True,
         capture_output=True,
@@ -71,34 +73,44 @@ def _sea(n: int = N_COMPONENTS):
     return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
-def bench_full_ensemble(quick: bool) -> None:
-    """Paper ensemble wall time including kernels, and peak memory against realisations."""
-    n_real = 100 if quick else N_REALISATIONS
-    small = max(n_real // 10, 20)
-    big = _run_ensemble_subprocess(n_real, DURATION)
-    ref = _run_ensemble_subprocess(small, DURATION)
-    print(
-        f"   ensemble {n_real} x {N_COMPONENTS} comps, t <= {DURATION:g}, dt = {DT} "
-        f"({int(DURATION / DT) + 1} samples), {big['workers']} workers"
-    )
-    print(
-        f"   total {big['total']:.1f} s  (kernels {big['kernels']:.2f} s, "
-        f"ensemble {big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.1f} ms/realisation)"
-    )
+def _direct_seconds_per_realisation(sea, reps: int = 3) -> float:
+    """The direct double sum on a tenth of the paper's record, scaled to the full record."""
     from estuarywaves import simulate
     from estuarywaves.synthesis import elevation_direct
 
-    sea = _sea()
     a, th = simulate.random_components(sea, 0, 0)
     t_short = simulate.time_axis(564.0, DT)
-    t0 = time.perf_counter()
-    elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
-    direct_full = (time.perf_counter() - t0) * (DURATION / DT + 1) / t_short.size
+    best = np.inf
+    for _ in range(reps):
+        t0 = time.perf_counter()
+        elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
+        best = min(best, time.perf_counter() - t0)
+    return best * (DURATION / DT + 1) / t_short.size
+
+
+def bench_full_ensemble(quick: bool) -> None:
+    """Paper ensemble wall time including kernels, against the direct sum measured in this run."""
+    n_real = 100 if quick else N_REALISATIONS
+    small = max(n_real // 10, 20)
+    sea = _sea()
+    direct_before = _direct_seconds_per_realisation(sea)
+    runs = {fused: _run_ensemble_subprocess(n_real, DURATION, fused) for fused in (False, True)}
+    ref = _run_ensemble_subprocess(small, DURATION)
+    direct = min(direct_before, _direct_seconds_per_realisation(sea))
     print(
-        f"   direct double sum, synthesis only: {direct_full:.2f} s/realisation -> "
-        f"{n_real * direct_full:.0f} s for the ensemble on one core; the full pipeline above "
-        f"is {n_real * direct_full / big['total']:.0f}x faster"
+        f"   ensemble {n_real} x {N_COMPONENTS} comps, t <= {DURATION:g}, dt = {DT} "
+        f"({int(DURATION / DT) + 1} samples), {runs[False]['workers']} workers; direct double "
+        f"sum {direct:.3f} s/realisation (one core, this run) -> {n_real * direct:.0f} s"
     )
+    for fused, big in runs.items():
+        label = "fused transform" if fused else "default (bit-identical)"
+        print(
+            f"   {label:24s}: total {big['total']:.1f} s (kernels {big['kernels']:.2f} s, "
+            f"ensemble {big['ensemble']:.1f} s, "
+            f"{1e3 * big['ensemble'] / n_real:.1f} ms/realisation) -> "
+            f"{n_real * direct / big['total']:.0f}x the direct sum, kernels included"
+        )
+    big = runs[False]
     print(
         f"   peak RSS main/worker: {big['rss_main']:.0f}/{big['rss_worker']:.0f} MB with "
         f"{n_real} realisations vs {ref['rss_main']:.0f}/{ref['rss_worker']:.0f} MB with {small}"
@@ -106,41 +118,46 @@ def bench_full_ensemble(quick: bool) -> None:
 
 
 def bench_speedup_over_direct(quick: bool) -> None:
-    """Fast (NUFFT) vs direct double sum per realisation, on a shorter record."""
+    """Per realisation: the public ``simulate.elevation`` (cached plan) against the direct sum."""
     from estuarywaves import simulate
     from estuarywaves.synthesis import Synthesizer, elevation_direct
 
     sea = _sea()
     a, th = simulate.random_components(sea, 0, 0)
-    t_short = simulate.time_axis(564.0 if not quick else 200.0, DT)
-    t0 = time.perf_counter()
+    t_short = simulate.time_axis(200.0 if quick else 564.0, DT)
     z1d, z2d = elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
-    t_direct = time.perf_counter() - t0
-    syn = Synthesizer(t_short, sea.omega, sea.a_plus, sea.a_minus)
-    reps = 20
-    t0 = time.perf_counter()
-    for _ in range(reps):
-        z1, z2 = syn(a, th)
-    t_fast = (time.perf_counter() - t0) / reps
+    z1, z2 = Synthesizer(t_short, sea.omega, sea.a_plus, sea.a_minus)(a, th)
     err = max(np.max(np.abs(z1 - z1d)), np.max(np.abs(z2 - z2d))) / sea.hs
-    print(
-        f"   record of {t_short.size} samples: direct {1e3 * t_direct:.1f} ms, "
-        f"fast {1e3 * t_fast:.2f} ms, speed-up {t_direct / t_fast:.0f}x, "
-        f"max |fast - direct| = {err:.1e} Hs"
-    )
     t_full = simulate.time_axis(DURATION, DT)
-    syn = Synthesizer(t_full, sea.omega, sea.a_plus, sea.a_minus)
-    t0 = time.perf_counter()
-    for _ in range(5):
-        syn(a, th)
-    t_fast_full = (time.perf_counter() - t0) / 5
-    t_direct_full = t_direct * t_full.size / t_short.size
-    print(
-        f"   full record ({t_full.size} samples): fast {1e3 * t_fast_full:.2f} ms vs direct "
-        f"{t_direct_full:.2f} s (scaled from the short record): "
-        f"{t_direct_full / t_fast_full:.0f}x; paper ensemble by direct sum "
-        f"~{N_REALISATIONS * t_direct_full / 60:.0f} min on one core"
-    )
+    kern = (sea.a_plus, sea.a_minus)
+    reps = 5 if quick else 20
+    timings: dict[str, float] = {}
+
+    def measure(label, call):
+        call()  # plan set-up (cached afterwards)
+        best = np.inf
+        for _ in range(3):
+            t0 = time.perf_counter()
+            for _ in range(reps):
+                call()
+            best = min(best, (time.perf_counter() - t0) / reps)
+        timings[label] = best
+
+    direct = _direct_seconds_per_realisation(sea)
+    simulate.clear_cache()
+    measure("elevation", lambda: simulate.elevation(t_full, sea.omega, a, th, kernels=kern))
+    measure("elevation fused",
+            lambda: simulate.elevation(t_full, sea.omega, a, th, kernels=kern, fused=True))
+    syn = Synthesizer(t_full, sea.omega, *kern)
+    measure("Synthesizer", lambda: syn(a, th))
+    direct = min(direct, _direct_seconds_per_realisation(sea))
+    print(f"   short record ({t_short.size} samples): max |fast - direct| = {err:.1e} Hs")
+    print(f"   full record ({t_full.size} samples), direct double sum {direct:.3f} s "
+          f"(scaled from a tenth of the record, best of 3, this run):")
+    for label, sec in timings.items():
+        print(f"     {label:16s} {1e3 * sec:6.2f} ms per call -> "
+              f"{direct / sec:4.0f}x the direct sum")
+    print(f"   paper ensemble by direct sum ~{N_REALISATIONS * direct / 60:.0f} min on one core")
 
 
 BENCHMARKS = [bench_speedup_over_direct, bench_full_ensemble]
