@@ -37,9 +37,17 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import NDArray
 
-from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal, water_depth
+from . import (
+    extrapolation,
+    fitting,
+    pairing,
+    shear_comparison,
+    spectra,
+    tidal,
+    water_depth,
+)
 from .config import CampaignConfig, ConfigError
-from .scaleout import map_tasks
+from .scaleout import cluster, map_tasks
 
 __all__ = [
     "CampaignInputs",
@@ -219,7 +227,8 @@ def _fit_task(payload):
         return fitting.fit_jonswap_1d(f, e, band=band)
 
 
-def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False):
+def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,
+                     client=None):
     """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs.
 
     The JONSWAP fits run through :func:`~estuarywaves.scaleout.map_tasks`
@@ -281,7 +290,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
         candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth))
     fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
                      workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
-                     progress=progress)
+                     progress=progress, client=client)
     for (i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth), fit in zip(candidates, fits,
                                                                         strict=True):
         fp = fit.params
@@ -342,23 +351,32 @@ def sea_state_seed(seed: int, index: int) -> int:
 
 
 def _screen_task(payload):
-    omega, density, profs = payload
+    omega, density, profs, depth, deep_reference = payload
     settings = shear_comparison.SimulationSettings(realisations=0)
-    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G)
+    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
+                                              deep_reference=deep_reference)
 
 
 def _simulate_task(payload):
-    omega, density, profs, settings = payload
-    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G)
+    omega, density, name, prof, settings, depth = payload
+    return shear_comparison.analyse_job(omega, density, name, prof, settings, g=G, depth=depth)
 
 
-def screen(cfg, states, extraps, *, progress=True):
+def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
+    """Profiles also analysed in deep water on finite-depth sea states: the shear-free
+    reference and the primary continuation (what the deep-water assumption predicts)."""
+    return ("no_shear", cfg.primary)
+
+
+def screen(cfg, states, extraps, *, progress=True, client=None):
     """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
     payloads = [
-        (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}) for s in states
+        (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}, s.depth,
+         deep_reference(cfg))
+        for s in states
     ]
     out = map_tasks(_screen_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="screening", progress=progress)
+                    label="screening", progress=progress, client=client)
     return {s.index: r for s, r in zip(states, out, strict=True)}
 
 
@@ -386,10 +404,10 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=True):
+def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
-    payloads = []
+    payloads, counts = [], []
     for i in selected:
         s = by_index[i]
         settings = shear_comparison.SimulationSettings(
@@ -400,11 +418,21 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=True):
             seed=sea_state_seed(cfg.seed, i),
             workers=1,
         )
-        profs = {m: e.profile for m, e in extraps[i].items()}
-        payloads.append((s.omega, s.density, profs, settings))
+        # one task per profile (the shear-free reference first), so that the workers
+        # share the ensembles evenly; each profile's numbers depend only on the seed
+        jobs = shear_comparison.sea_state_jobs(
+            {m: e.profile for m, e in extraps[i].items()}, s.depth, deep_reference(cfg)
+        )
+        counts.append(len(jobs))
+        for name, prof, depth in jobs:
+            payloads.append((s.omega, s.density, name, prof, settings, depth))
     out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="ensembles", progress=progress)
-    return dict(zip(selected, out, strict=True))
+                    label="ensembles", progress=progress, client=client, batch_size=1)
+    results, pos = {}, 0
+    for i, n in zip(selected, counts, strict=True):
+        results[i] = out[pos : pos + n]
+        pos += n
+    return results
 
 
 # ---------------------------------------------------------------- 5. tables
@@ -474,30 +502,46 @@ def summarise(cfg, states, extraps, screened, simulated):
     per = pd.DataFrame(rows)
     if per.empty:
         return per, pd.DataFrame(), pd.DataFrame()
-    free = per[per["profile"] == "no_shear"].set_index("index")
-    per["nb_skewness_change"] = per["nb_skewness"] / per["index"].map(free["nb_skewness"]) - 1.0
-    per["nb_rogue_ratio"] = per["nb_rogue"] / per["index"].map(free["nb_rogue"])
-    per["mc_skewness_change"] = per["mc_skewness"] / per["index"].map(free["mc_skewness"]) - 1.0
-    per["mc_rogue_ratio"] = per["mc_rogue"] / per["index"].map(free["mc_rogue"])
+    # changes relative to the shear-free reference on the same depth (deep rows: deep)
+    deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
+    reference = np.where(deep_row, "no_shear" + shear_comparison.DEEP_SUFFIX, "no_shear")
+    free = per.set_index(["index", "profile"])
+    keys = list(zip(per["index"], reference, strict=True))
+    for col, ratio in (("nb_skewness", "nb_skewness_change"), ("nb_rogue", "nb_rogue_ratio"),
+                       ("mc_skewness", "mc_skewness_change"), ("mc_rogue", "mc_rogue_ratio")):
+        ref = free[col].reindex(keys).to_numpy(dtype=float)
+        per[ratio] = per[col].to_numpy(dtype=float) / ref - (1.0 if "change" in ratio else 0.0)
     # per-phase risk table for the primary continuation
     phase_rows = []
+    deep = shear_comparison.DEEP_SUFFIX
     for phase in ("ebb", "flood", "slack", "unknown"):
         sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
         if sel.empty:
             continue
         fsel = per[(per["phase"] == phase) & (per["profile"] == "no_shear")]
+        dsel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary + deep)]
+        dfsel = per[(per["phase"] == phase) & (per["profile"] == "no_shear" + deep)]
         nb = _mean_ci(sel["nb_skewness_change"].values)
         mc = _mean_ci(sel.loc[sel["ensemble"], "mc_skewness_change"].values)
+        nb_d = _mean_ci(dsel["nb_skewness_change"].values)
+        mc_d = _mean_ci(dsel.loc[dsel["ensemble"], "mc_skewness_change"].values)
         ens = sel["ensemble"].values
         rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
                                     strict=True)))
         rf = _pooled_rogue(list(zip(fsel.loc[fsel["ensemble"].values, "mc_rogue_count"],
                                     fsel.loc[fsel["ensemble"].values, "mc_crests"], strict=True)))
+        rs_d = _pooled_rogue(list(zip(dsel.loc[dsel["ensemble"], "mc_rogue_count"],
+                                      dsel.loc[dsel["ensemble"], "mc_crests"], strict=True)))
+        rf_d = _pooled_rogue(list(zip(dfsel.loc[dfsel["ensemble"], "mc_rogue_count"],
+                                      dfsel.loc[dfsel["ensemble"], "mc_crests"], strict=True)))
         phase_rows.append({
             "phase": phase,
             "sea_states": int(len(sel)),
             "ensembles": int(ens.sum()),
             "hs_mean_m": float(sel["hs_m"].mean()),
+            "depth_mean_m": float(sel["depth_m"].mean()),
+            "kp_h_mean": float(sel["kp_h"].mean()),
+            "invalid_sea_states": int((~sel["valid"].astype(bool)).sum()),
             "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
             "kp_shift_mean": float(sel["kp_shift"].mean()),
             "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
@@ -511,40 +555,69 @@ def summarise(cfg, states, extraps, screened, simulated):
             "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
             "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
             "mc_crests": int(rs[4]),
+            "forristall_rogue_no_shear": float(fsel["forristall_rogue"].mean()),
+            "nb_skewness_no_shear": float(fsel["nb_skewness"].mean()),
+            "mc_skewness_no_shear": float(fsel.loc[fsel["ensemble"], "mc_skewness"].mean()),
+            "deep_nb_skewness_no_shear": float(dfsel["nb_skewness"].mean()),
+            "deep_mc_skewness_no_shear": float(dfsel.loc[dfsel["ensemble"],
+                                                         "mc_skewness"].mean()),
+            "deep_nb_skewness_change": nb_d[0], "deep_nb_skewness_change_lo": nb_d[1],
+            "deep_nb_skewness_change_hi": nb_d[2],
+            "deep_mc_skewness_change": mc_d[0], "deep_mc_skewness_change_lo": mc_d[1],
+            "deep_mc_skewness_change_hi": mc_d[2],
+            "deep_nb_rogue_no_shear": float(dfsel["nb_rogue"].mean()),
+            "deep_forristall_rogue_no_shear": float(dfsel["forristall_rogue"].mean()),
+            "deep_mc_rogue_no_shear": rf_d[0], "deep_mc_rogue_no_shear_lo": rf_d[1],
+            "deep_mc_rogue_no_shear_hi": rf_d[2],
+            "deep_mc_rogue_shear": rs_d[0], "deep_mc_rogue_shear_lo": rs_d[1],
+            "deep_mc_rogue_shear_hi": rs_d[2],
+            "omission_flagged": int(sel.loc[ens, "omission_flag"].astype(bool).sum()),
+            "omission_skewness_max": float(np.nanmax(np.abs(np.concatenate(
+                [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
+                 sel.loc[ens, "omission_skewness_hi"].values])))),
         })
     per_phase = pd.DataFrame(phase_rows)
     # continuation comparison
     comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
                  "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
+                 "critical_pairs", "omission_skewness", "omission_skewness_lo",
+                 "omission_skewness_hi", "omission_flag",
                  "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
-    comp = per[per["profile"] != "no_shear"][comp_cols].reset_index(drop=True)
+    comp = per[(per["profile"] != "no_shear") & ~deep_row][comp_cols].reset_index(drop=True)
     return per, per_phase, comp
 
 
 def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
-    """Load, pair, screen, simulate and summarise (see the module docstring)."""
+    """Load, pair, screen, simulate and summarise (see the module docstring).
+
+    With ``workers > 1`` one dask cluster serves every step.
+    """
     inputs = load_inputs(cfg)
-    states, skipped = build_sea_states(cfg, inputs, progress=progress)
-    if not states:
-        raise ConfigError(
-            f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
-            f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
-        )
-    extraps, usable = {}, []
-    extra_skips = []
-    for s in states:
-        try:
-            extraps[s.index] = continuations(cfg, s)
-            usable.append(s)
-        except ValueError as exc:
-            extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
-    if extra_skips:
-        skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
-    states = usable
-    if not states:
-        raise ConfigError(f"no profile could be continued to the surface: {extra_skips[:3]}")
-    screened = screen(cfg, states, extraps, progress=progress)
-    selected = select_for_ensembles(cfg, states, screened)
-    simulated = simulate_selected(cfg, states, extraps, selected, progress=progress)
+    with cluster(cfg.workers, cfg.scheduler) as client:
+        states, skipped = build_sea_states(cfg, inputs, progress=progress, client=client)
+        if not states:
+            raise ConfigError(
+                f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
+                f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
+            )
+        extraps, usable = {}, []
+        extra_skips = []
+        for s in states:
+            try:
+                extraps[s.index] = continuations(cfg, s)
+                usable.append(s)
+            except ValueError as exc:
+                extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
+        if extra_skips:
+            skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
+        states = usable
+        if not states:
+            raise ConfigError(
+                f"no profile could be continued to the surface: {extra_skips[:3]}"
+            )
+        screened = screen(cfg, states, extraps, progress=progress, client=client)
+        selected = select_for_ensembles(cfg, states, screened)
+        simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
+                                      client=client)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)

@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from . import dispersion, second_order, simulate, spectra, theory
+from . import critical_omission, dispersion, second_order, simulate, spectra, theory
 from .dispersion import CriticalLayerWarning
 from .ensemble import StatisticsOptions, run_ensemble
 from .profiles import Profile, uniform, weak_shear_delta_omega
@@ -46,6 +46,9 @@ __all__ = [
     "forristall_rogue",
     "shear_diagnostics",
     "analyse_profile",
+    "analyse_or_report",
+    "sea_state_jobs",
+    "analyse_job",
     "analyse_sea_state",
 ]
 
@@ -112,6 +115,14 @@ class ProfileResult:
     wave on this profile; ``forristall_rogue`` is the shear-free
     ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested distribution
     (on the ``no_shear`` rows only; NaN elsewhere).
+    ``omission_*``: the
+    estimated effect of the kernel entries omitted at critical layers
+    (:func:`estuarywaves.critical_omission.omission_effect`) on the skewness
+    and on ``P(ζ_c > 1.25 Hs)``, estimate and bracket; 0 without critical
+    pairs, NaN when no kernels were computed (no ensemble).
+    ``omission_flag``: the bracket's largest ``|effect|`` exceeds the Monte
+    Carlo error (the skewness standard error, or half the width of the rogue
+    probability's confidence interval).
     """
 
     profile: str
@@ -134,6 +145,13 @@ class ProfileResult:
     critical_energy: float = 0.0
     resonant_pairs: int = 0
     resonant_energy: float = 0.0
+    omission_skewness: float = np.nan
+    omission_skewness_lo: float = np.nan
+    omission_skewness_hi: float = np.nan
+    omission_rogue: float = np.nan
+    omission_rogue_lo: float = np.nan
+    omission_rogue_hi: float = np.nan
+    omission_flag: bool = False
     mc_skewness: float = np.nan
     mc_skewness_se: float = np.nan
     mc_kurtosis: float = np.nan
@@ -330,13 +348,20 @@ def analyse_profile(
         om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
+    amp = np.sqrt(2.0 * sea.energy)
+    effect = critical_omission.omission_effect(a_plus, a_minus, info, amp, level=ROGUE_THRESHOLD)
     if info.n_critical or info.n_resonant:
-        amp = np.sqrt(2.0 * sea.energy)
         share = second_order.critical_energy_fraction(info, amp)
         out.critical_pairs = info.n_critical
         out.critical_energy = share["difference"] + share["sum"]
         out.resonant_pairs = info.n_resonant
         out.resonant_energy = share["resonant_difference"]
+    out.omission_skewness = effect.skewness_effect
+    out.omission_skewness_lo = effect.skewness_effect_lo
+    out.omission_skewness_hi = effect.skewness_effect_hi
+    out.omission_rogue = effect.exceedance_effect
+    out.omission_rogue_lo = effect.exceedance_effect_lo
+    out.omission_rogue_hi = effect.exceedance_effect_hi
     tp = 2.0 * np.pi / params.omega_peak
     duration = settings.duration_peak_periods * tp
     if settings.steps_per_peak_period is None:
@@ -350,7 +375,85 @@ def analyse_profile(
     )
     for key, value in _ensemble_stats(res).items():
         setattr(out, key, value)
+    half_ci = 0.5 * (out.mc_rogue_hi - out.mc_rogue_lo)
+    out.omission_flag = bool(
+        effect.n_pairs > 0
+        and (effect.skewness_bound > out.mc_skewness_se or effect.exceedance_bound > half_ci)
+    )
     return out
+
+
+def analyse_or_report(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profile: Profile,
+    name: str,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> ProfileResult:
+    """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
+    wave mode along +x, a critical layer of the linear waves), a result whose numbers
+    are NaN and whose ``error`` says why."""
+    try:
+        return analyse_profile(omega, density, profile, name, settings, band, g, depth)
+    except ValueError as exc:
+        return ProfileResult(
+            profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
+            surface_shear=float(profile.dU(np.array(0.0))), a_plus_mm=np.nan,
+            nb_skewness=np.nan, nb_rogue=np.nan,
+            depth=np.nan if depth is None else float(depth), error=str(exc),
+        )
+
+
+def sea_state_jobs(
+    profiles: dict[str, Profile],
+    depth: float | None = None,
+    deep_reference: tuple[str, ...] = (),
+) -> list[tuple[str, Profile, float | None]]:
+    """The ``(name, profile, depth)`` analyses of a sea state, shear-free reference first.
+
+    ``"no_shear"`` (``U = 0``) and every profile on ``depth``; on finite depth,
+    the profiles named in ``deep_reference`` again in deep water, named
+    ``"<name>" + DEEP_SUFFIX``.
+    """
+    jobs: list[tuple[str, Profile, float | None]] = [("no_shear", uniform(), depth)]
+    jobs += [(name, prof, depth) for name, prof in profiles.items()]
+    if depth is not None:
+        known = {"no_shear": uniform(), **profiles}
+        for name in deep_reference:
+            if name not in known:
+                raise ValueError(
+                    f"deep_reference: unknown profile {name!r}; expected one of {sorted(known)}"
+                )
+            jobs.append((name + DEEP_SUFFIX, known[name], None))
+    return jobs
+
+
+def analyse_job(
+    omega: ArrayLike,
+    density: ArrayLike,
+    name: str,
+    profile: Profile,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> ProfileResult:
+    """One analysis of :func:`sea_state_jobs`.
+
+    The shear-free reference (``no_shear``, also in deep water) must succeed
+    and carries Forristall's shear-free crest reference
+    (:func:`forristall_rogue`); any other profile goes through
+    :func:`analyse_or_report`.
+    """
+    if name.split(DEEP_SUFFIX)[0] == "no_shear":
+        res = analyse_profile(omega, density, profile, name, settings, band, g, depth)
+        params = spectra.spectral_parameters(*spectra.check_density(omega, density))
+        res.forristall_rogue = forristall_rogue(params, g, depth)
+        return res
+    return analyse_or_report(omega, density, profile, name, settings, band, g, depth)
 
 
 def analyse_sea_state(
@@ -368,40 +471,17 @@ def analyse_sea_state(
     The shear-free reference (``U = 0``) is always first and named ``"no_shear"``.
     A profile on which the analysis is impossible (no wave mode along +x, a
     critical layer of the linear waves) gives a result whose numbers are NaN
-    and whose ``error`` says why; it is not left out.
+    and whose ``error`` says why (:func:`analyse_or_report`); it is not left
+    out.  Each profile's result depends only on its own inputs and the seed,
+    so the profiles may as well be analysed in separate tasks
+    (:func:`sea_state_jobs`, :func:`analyse_job`).
 
     On finite depth, ``deep_reference`` names profiles (``"no_shear"`` or keys
     of ``profiles``) that are also analysed in deep water, as
     ``"<name>" + DEEP_SUFFIX``: what the deep-water assumption would have
     predicted for the same sea state, on the same random components.
     """
-    jobs: list[tuple[str, Profile, float | None]] = [("no_shear", uniform(), depth)]
-    jobs += [(name, prof, depth) for name, prof in profiles.items()]
-    if depth is not None:
-        known = {"no_shear": uniform(), **profiles}
-        for name in deep_reference:
-            if name not in known:
-                raise ValueError(
-                    f"deep_reference: unknown profile {name!r}; expected one of {sorted(known)}"
-                )
-            jobs.append((name + DEEP_SUFFIX, known[name], None))
-    results = []
-    params = spectra.spectral_parameters(*spectra.check_density(omega, density))
-    for name, prof, h in jobs:
-        if name.split(DEEP_SUFFIX)[0] == "no_shear":
-            res = analyse_profile(omega, density, prof, name, settings, band, g, h)
-            res.forristall_rogue = forristall_rogue(params, g, h)
-            results.append(res)
-            continue
-        try:
-            results.append(analyse_profile(omega, density, prof, name, settings, band, g, h))
-        except ValueError as exc:
-            results.append(
-                ProfileResult(
-                    profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
-                    surface_shear=float(prof.dU(np.array(0.0))), a_plus_mm=np.nan,
-                    nb_skewness=np.nan, nb_rogue=np.nan,
-                    depth=np.nan if h is None else float(h), error=str(exc),
-                )
-            )
-    return results
+    return [
+        analyse_job(omega, density, name, prof, settings, band, g, h)
+        for name, prof, h in sea_state_jobs(profiles, depth, deep_reference)
+    ]
