@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import campaign, cli, config, profiles, shear_comparison, spectra
+from estuarywaves import campaign, cli, config, profiles, shear_comparison, spectra, theory
 from estuarywaves.io.adcp_common import adcp_dataset
 
 M2 = 12.42 * 3600.0  # s
@@ -123,9 +123,21 @@ def test_tables_follow_the_shear(analysed) -> None:
     assert phases.loc["flood", "mc_skewness_change"] > 0 > phases.loc["ebb", "mc_skewness_change"]
     # the water depth of every sea state comes from the ADCP: 20 m + 0.5 m instrument height
     assert (per["depth_m"] == 20.5).all() and (per["depth_source"] == "adcp").all()
-    # every sea state has a shear-free row and one row per continuation
+    # every sea state has a shear-free row and one row per continuation, on its depth, and
+    # the deep-water assumption's rows for the shear-free reference and the primary one
     counts = per.groupby("index")["profile"].apply(set)
-    assert all(c == {"no_shear", "polynomial", "shifted", "zero_shear"} for c in counts)
+    expected = {"no_shear", "polynomial", "shifted", "zero_shear", "no_shear@deep",
+                "shifted@deep"}
+    assert all(c == expected for c in counts)
+    deep = per[per["profile"].str.endswith("@deep")]
+    assert deep["depth"].isna().all() and np.isinf(deep["kp_h"]).all()
+    assert (per.loc[~per.index.isin(deep.index), "depth"] == 20.5).all()
+    # the risk table carries the depth and the deep-water comparison
+    for col in ("depth_mean_m", "kp_h_mean", "deep_mc_skewness_change", "deep_mc_rogue_no_shear",
+                "forristall_rogue_no_shear", "invalid_sea_states"):
+        assert col in phases.columns
+    assert phases["depth_mean_m"].eq(20.5).all()
+    assert (out / "summary.md").read_text().count("| phase | mean depth (m)") == 1
 
 
 def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
@@ -139,15 +151,25 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
         duration_peak_periods=cfg.duration_peak_periods,
         seed=campaign.sea_state_seed(cfg.seed, s.index),
     )
-    direct = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x", settings)
+    assert s.depth == 20.5
+    direct = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
+                                              settings, depth=s.depth)
     row = per[(per["index"] == s.index) & (per["profile"] == "no_shear")].iloc[0]
     assert row["mc_skewness"] == pytest.approx(direct.mc_skewness, rel=1e-12)
     assert row["mc_crests"] == direct.mc_crests
     assert row["nb_skewness"] == pytest.approx(direct.nb_skewness, rel=1e-12)
-    # the shear-free narrow-band skewness is 3 k_m σ (deep water, no current)
+    # the shear-free narrow-band skewness on depth h is 6σ(A⁺ + A⁻₀) with the finite-depth
+    # Stokes and set-down coefficients; in deep water it is 3 k_m σ
     om, dens = shear_comparison.resample(s.omega, s.density, 16 * cfg.n_components)
     p = spectra.spectral_parameters(om, dens)
-    assert row["nb_skewness"] == pytest.approx(3 * p.omega_m**2 / 9.81 * p.sigma, rel=1e-9)
+    a_fd = theory.stokes_coefficient_no_current(p.omega_m, s.depth)
+    a0_fd = theory.setdown_coefficient_no_current(p.omega_m, s.depth)
+    assert row["nb_skewness"] == pytest.approx(6 * p.sigma * (a_fd + a0_fd), rel=1e-7)
+    deep = per[(per["index"] == s.index) & (per["profile"] == "no_shear@deep")].iloc[0]
+    assert deep["nb_skewness"] == pytest.approx(3 * p.omega_m**2 / 9.81 * p.sigma, rel=1e-9)
+    direct_deep = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
+                                                   settings)
+    assert deep["mc_skewness"] == pytest.approx(direct_deep.mc_skewness, rel=1e-12)
 
 
 def test_same_numbers_with_two_dask_workers_and_on_rerun(analysed, campaign_files) -> None:

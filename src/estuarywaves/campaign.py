@@ -510,7 +510,9 @@ def summarise(cfg, states, extraps, screened, simulated):
     for col, ratio in (("nb_skewness", "nb_skewness_change"), ("nb_rogue", "nb_rogue_ratio"),
                        ("mc_skewness", "mc_skewness_change"), ("mc_rogue", "mc_rogue_ratio")):
         ref = free[col].reindex(keys).to_numpy(dtype=float)
-        per[ratio] = per[col].to_numpy(dtype=float) / ref - (1.0 if "change" in ratio else 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            value = per[col].to_numpy(dtype=float) / ref
+        per[ratio] = value - (1.0 if "change" in ratio else 0.0)
     # per-phase risk table for the primary continuation
     phase_rows = []
     deep = shear_comparison.DEEP_SUFFIX

@@ -144,6 +144,44 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def depth_table_markdown(per_phase: pd.DataFrame) -> str:
+    """Finite depth against the deep-water assumption, by tidal phase (Markdown).
+
+    Empty when no sea state had a finite depth.  Monte Carlo skewness and
+    pooled rogue probabilities on the measured depth and in deep water, on the
+    same random components, and Forristall's (2000) shear-free reference.
+    """
+    if per_phase.empty or "deep_mc_rogue_no_shear" not in per_phase:
+        return ""
+    if not np.isfinite(per_phase["depth_mean_m"].to_numpy(dtype=float)).any():
+        return ""
+
+    def num(v, fmt):
+        return format(v, fmt) if np.isfinite(v) else "n/a"
+
+    def pct(v):
+        return f"{100 * v:+.1f}%" if np.isfinite(v) else "n/a"
+
+    lines = [
+        "| phase | mean depth (m) | mean k_p h | skewness no shear, depth / deep | "
+        "skewness change, depth / deep | P(crest > 1.25 Hs) no shear, depth / deep / "
+        "Forristall | P(crest > 1.25 Hs) shear, depth / deep | outside second order |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        lines.append(
+            f"| {r['phase']} | {num(r['depth_mean_m'], '.1f')} | {num(r['kp_h_mean'], '.2f')} | "
+            f"{num(r['mc_skewness_no_shear'], '.3f')} / "
+            f"{num(r['deep_mc_skewness_no_shear'], '.3f')} | "
+            f"{pct(r['mc_skewness_change'])} / {pct(r['deep_mc_skewness_change'])} | "
+            f"{num(r['mc_rogue_no_shear'], '.2e')} / {num(r['deep_mc_rogue_no_shear'], '.2e')} / "
+            f"{num(r['forristall_rogue_no_shear'], '.2e')} | "
+            f"{num(r['mc_rogue_shear'], '.2e')} / {num(r['deep_mc_rogue_shear'], '.2e')} | "
+            f"{int(r['invalid_sea_states'])} of {int(r['sea_states'])} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
 def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
     """Write every table, figure and the provenance of a campaign to ``config.output``.
 
@@ -169,6 +207,17 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         "",
         risk_table_markdown(result.per_phase),
     ]
+    depth_table = depth_table_markdown(result.per_phase)
+    if depth_table:
+        summary += [
+            "Water depth: the same sea states on their measured depth and under the "
+            "deep-water assumption (Monte Carlo on the same random components; "
+            "`no_shear@deep` and `<profile>@deep` rows in per_sea_state), with Forristall's "
+            "(2000) long-crested second-order crest distribution as the shear-free reference "
+            "marine engineers use.",
+            "",
+            depth_table,
+        ]
     notes = list(result.inputs.notes)
     per = result.per_sea_state
     if "continuation_note" in per:
@@ -190,6 +239,21 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
                     f"{len(grp)} `{name}` ensembles omit critical-layer pairs whose estimated "
                     f"effect exceeds the Monte Carlo error (up to {worst:.2g} in skewness; "
                     "columns omission_* and omission_flag in per_sea_state)"
+                )
+        if "valid" in per:
+            bad = per[~per["valid"].fillna(True).astype(bool)]
+            for name, grp in bad.groupby("profile"):
+                notes.append(
+                    f"{len(grp)} `{name}` rows are outside second-order validity "
+                    "(validity_note in per_sea_state: Stokes ratio A⁺Hs/2 > 0.1, a secondary "
+                    "crest, or Ursell number Hs L²/d³ > 26.3); they are reported, not dropped"
+                )
+        if "resonant_pairs" in per:
+            res = per[per["resonant_pairs"].fillna(0) > 0]
+            for name, grp in res.groupby("profile"):
+                notes.append(
+                    f"{len(grp)} `{name}` ensembles omit pairs near the free long-wave "
+                    "resonance (resonant_pairs, resonant_energy in per_sea_state)"
                 )
         failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
         for name, grp in failed.groupby("profile"):
