@@ -421,3 +421,15 @@ def test_sampled_profile_continued_to_the_bed():
     k25 = D.wavenumber([short, long_], prof, 9.81, depth=25.0)
     assert abs(k25[0] / k20[0] - 1) < 1e-4
     assert abs(k25[1] / k20[1] - 1) > 0.02
+
+
+def test_narrowband_coefficients_undefined_at_resonance():
+    # kh ≈ 0.1: the sum and difference components of the mean wave are near-resonant;
+    # the coefficients are NaN (never the zero of an omitted kernel entry)
+    with pytest.warns(CriticalLayerWarning):
+        a, a0 = S.narrowband_coefficients(0.1, P.uniform(), G1, 1.0)
+    assert np.isnan(a) and np.isnan(a0)
+    with pytest.warns(CriticalLayerWarning):
+        assert np.isnan(S.stokes_coefficient(np.array([0.1]), P.uniform(), G1, 1.0)[0])
+    a, a0 = S.narrowband_coefficients(1.0, P.uniform(), G1, 1.0)
+    assert np.isfinite(a) and np.isfinite(a0)

@@ -515,14 +515,17 @@ def stokes_coefficient(
     Returns
     -------
     ndarray
-        Same shape as ``omega`` (1/m).
+        Same shape as ``omega`` (1/m); NaN where the component ``(2k, 2ω)``
+        meets a critical layer or the free-wave resonance (omitted by
+        :func:`kernels`, with its warning).
     """
     om = np.asarray(omega, dtype=float)
     flat = om.ravel()
     out = np.empty_like(flat)
     for i, w in enumerate(flat):
-        ap, _ = kernels(np.array([w]), profile, g, depth, n_steps=n_steps)
-        out[i] = ap[0, 0]
+        ap, _, info = kernels(np.array([w]), profile, g, depth, n_steps=n_steps,
+                              return_info=True)
+        out[i] = np.nan if info.omitted_plus[0, 0] else ap[0, 0]
     return out.reshape(om.shape)
 
 
@@ -572,12 +575,17 @@ def narrowband_coefficients(
     The kernels of ``ω·(1 − 2ε, 1 − ε, 1, 1 + ε, 1 + 2ε)`` (``ε =
     SETDOWN_STEP``) give the Stokes coefficient on the diagonal and the
     set-down limit of :func:`setdown_coefficient` from the symmetric pairs.
+    Either is NaN when a component it needs meets a critical layer or the
+    free-wave resonance (omitted by :func:`kernels`, with its warning).
     """
     w = float(omega)
     eps = SETDOWN_STEP
     om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
-    ap, am = kernels(om, profile, g, depth, n_steps=n_steps)
-    return float(ap[2, 2]), float((4.0 * am[1, 3] - am[0, 4]) / 3.0)
+    ap, am, info = kernels(om, profile, g, depth, n_steps=n_steps, return_info=True)
+    a_plus = np.nan if info.omitted_plus[2, 2] else float(ap[2, 2])
+    bad = info.omitted_minus[1, 3] or info.omitted_minus[0, 4]
+    a_minus = np.nan if bad else float((4.0 * am[1, 3] - am[0, 4]) / 3.0)
+    return a_plus, a_minus
 
 
 def narrowband_coefficient(

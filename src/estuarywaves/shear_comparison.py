@@ -336,8 +336,12 @@ def analyse_profile(
     validity = theory.second_order_validity(params.hs, diag["km"], a_mm, depth)
     out.ursell = validity.ursell
     out.stokes_ratio = validity.stokes_ratio
-    out.valid = bool(validity.valid)
-    out.validity_note = "; ".join(validity.reasons)
+    reasons = list(validity.reasons)
+    if not (np.isfinite(a_mm) and np.isfinite(a0_mm)):
+        reasons.insert(0, "narrow-band coefficients undefined: a bound component of the "
+                          "spectral-mean wave meets a critical layer or the free-wave resonance")
+    out.valid = bool(validity.valid) and not reasons
+    out.validity_note = "; ".join(reasons)
     if settings.realisations == 0:
         return out
     w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
