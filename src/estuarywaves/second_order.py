@@ -448,9 +448,10 @@ def kernels(
     if info.n_resonant:
         pairs = np.argwhere(np.triu(info.resonant_plus) | np.triu(info.resonant_minus, 1))
         msg = (
-            f"{info.n_resonant} frequency pair(s) force a bound component near the free-wave "
-            f"resonance (relative residual < {RESONANCE_TOL:g}; on depth {h:g} this is the "
-            "long-wave resonance W/K → sqrt(gh)), e.g. (ω_i, ω_j) = "
+            f"{info.n_resonant} frequency pair(s) force a bound component that is nearly a "
+            f"free wave (relative residual of the free-wave condition < {RESONANCE_TOL:g}; "
+            "without current on finite depth, the long-wave resonance W/K → sqrt(gh)), "
+            "e.g. (ω_i, ω_j) = "
             f"{[(float(om[i]), float(om[j])) for i, j in pairs[:3]]}"
         )
         if on_critical == "raise":
