@@ -463,6 +463,39 @@ def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
     return (k / n, float(lo), float(hi), k, n)
 
 
+def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "") -> dict:
+    """Risk-table statistics of one phase: profile rows ``sel`` against shear-free ``free``.
+
+    Mean narrow-band and Monte Carlo skewness changes with t-intervals over sea
+    states, pooled rogue probabilities with Wilson intervals, Forristall's
+    shear-free reference; keys prefixed with ``prefix``.
+    """
+    ens = sel["ensemble"].to_numpy(dtype=bool)
+    fens = free["ensemble"].to_numpy(dtype=bool)
+    nb = _mean_ci(sel["nb_skewness_change"].values)
+    mc = _mean_ci(sel.loc[ens, "mc_skewness_change"].values)
+    rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
+                                strict=True)))
+    rf = _pooled_rogue(list(zip(free.loc[fens, "mc_rogue_count"], free.loc[fens, "mc_crests"],
+                                strict=True)))
+    out = {
+        "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
+        "nb_skewness_change_hi": nb[2],
+        "nb_skewness_no_shear": float(free["nb_skewness"].mean()),
+        "nb_rogue_no_shear": float(free["nb_rogue"].mean()),
+        "nb_rogue_shear": float(sel["nb_rogue"].mean()),
+        "mc_skewness_change": mc[0], "mc_skewness_change_lo": mc[1],
+        "mc_skewness_change_hi": mc[2],
+        "mc_skewness_no_shear": float(free.loc[fens, "mc_skewness"].mean()),
+        "mc_rogue_no_shear": rf[0], "mc_rogue_no_shear_lo": rf[1], "mc_rogue_no_shear_hi": rf[2],
+        "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
+        "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
+        "mc_crests": int(rs[4]),
+        "forristall_rogue_no_shear": float(free["forristall_rogue"].mean()),
+    }
+    return {prefix + k: v for k, v in out.items()}
+
+
 def summarise(cfg, states, extraps, screened, simulated):
     """Per-sea-state, per-phase and continuation-comparison tables."""
     rows = []
@@ -520,23 +553,9 @@ def summarise(cfg, states, extraps, screened, simulated):
         sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
         if sel.empty:
             continue
-        fsel = per[(per["phase"] == phase) & (per["profile"] == "no_shear")]
-        dsel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary + deep)]
-        dfsel = per[(per["phase"] == phase) & (per["profile"] == "no_shear" + deep)]
-        nb = _mean_ci(sel["nb_skewness_change"].values)
-        mc = _mean_ci(sel.loc[sel["ensemble"], "mc_skewness_change"].values)
-        nb_d = _mean_ci(dsel["nb_skewness_change"].values)
-        mc_d = _mean_ci(dsel.loc[dsel["ensemble"], "mc_skewness_change"].values)
+        in_phase = per[per["phase"] == phase]
         ens = sel["ensemble"].values
-        rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
-                                    strict=True)))
-        rf = _pooled_rogue(list(zip(fsel.loc[fsel["ensemble"].values, "mc_rogue_count"],
-                                    fsel.loc[fsel["ensemble"].values, "mc_crests"], strict=True)))
-        rs_d = _pooled_rogue(list(zip(dsel.loc[dsel["ensemble"], "mc_rogue_count"],
-                                      dsel.loc[dsel["ensemble"], "mc_crests"], strict=True)))
-        rf_d = _pooled_rogue(list(zip(dfsel.loc[dfsel["ensemble"], "mc_rogue_count"],
-                                      dfsel.loc[dfsel["ensemble"], "mc_crests"], strict=True)))
-        phase_rows.append({
+        row = {
             "phase": phase,
             "sea_states": int(len(sel)),
             "ensembles": int(ens.sum()),
@@ -546,38 +565,17 @@ def summarise(cfg, states, extraps, screened, simulated):
             "invalid_sea_states": int((~sel["valid"].astype(bool)).sum()),
             "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
             "kp_shift_mean": float(sel["kp_shift"].mean()),
-            "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
-            "nb_skewness_change_hi": nb[2],
-            "nb_rogue_no_shear": float(fsel["nb_rogue"].mean()),
-            "nb_rogue_shear": float(sel["nb_rogue"].mean()),
-            "mc_skewness_change": mc[0], "mc_skewness_change_lo": mc[1],
-            "mc_skewness_change_hi": mc[2],
-            "mc_rogue_no_shear": rf[0], "mc_rogue_no_shear_lo": rf[1],
-            "mc_rogue_no_shear_hi": rf[2],
-            "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
-            "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
-            "mc_crests": int(rs[4]),
-            "forristall_rogue_no_shear": float(fsel["forristall_rogue"].mean()),
-            "nb_skewness_no_shear": float(fsel["nb_skewness"].mean()),
-            "mc_skewness_no_shear": float(fsel.loc[fsel["ensemble"], "mc_skewness"].mean()),
-            "deep_nb_skewness_no_shear": float(dfsel["nb_skewness"].mean()),
-            "deep_mc_skewness_no_shear": float(dfsel.loc[dfsel["ensemble"],
-                                                         "mc_skewness"].mean()),
-            "deep_nb_skewness_change": nb_d[0], "deep_nb_skewness_change_lo": nb_d[1],
-            "deep_nb_skewness_change_hi": nb_d[2],
-            "deep_mc_skewness_change": mc_d[0], "deep_mc_skewness_change_lo": mc_d[1],
-            "deep_mc_skewness_change_hi": mc_d[2],
-            "deep_nb_rogue_no_shear": float(dfsel["nb_rogue"].mean()),
-            "deep_forristall_rogue_no_shear": float(dfsel["forristall_rogue"].mean()),
-            "deep_mc_rogue_no_shear": rf_d[0], "deep_mc_rogue_no_shear_lo": rf_d[1],
-            "deep_mc_rogue_no_shear_hi": rf_d[2],
-            "deep_mc_rogue_shear": rs_d[0], "deep_mc_rogue_shear_lo": rs_d[1],
-            "deep_mc_rogue_shear_hi": rs_d[2],
-            "omission_flagged": int(sel.loc[ens, "omission_flag"].astype(bool).sum()),
-            "omission_skewness_max": float(np.nanmax(np.abs(np.concatenate(
-                [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
-                 sel.loc[ens, "omission_skewness_hi"].values])))),
-        })
+        }
+        # the measured depth, and the deep-water assumption for the same sea states
+        for prefix, suffix in (("", ""), ("deep_", deep)):
+            row.update(_phase_statistics(
+                in_phase[in_phase["profile"] == cfg.primary + suffix],
+                in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
+        row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
+        row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
+            [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
+             sel.loc[ens, "omission_skewness_hi"].values]))))
+        phase_rows.append(row)
     per_phase = pd.DataFrame(phase_rows)
     # continuation comparison
     comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
