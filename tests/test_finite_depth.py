@@ -433,3 +433,40 @@ def test_narrowband_coefficients_undefined_at_resonance():
         assert np.isnan(S.stokes_coefficient(np.array([0.1]), P.uniform(), G1, 1.0)[0])
     a, a0 = S.narrowband_coefficients(1.0, P.uniform(), G1, 1.0)
     assert np.isfinite(a) and np.isfinite(a0)
+
+
+# ------------------------------------------------------------ weak shear on finite depth
+
+
+@pytest.mark.parametrize("h", [0.5, 2.0])
+def test_weak_shear_linear_profile_is_first_order_exact(h):
+    # U = S z: c = c₀ − S tanh(kh)/(2k) + O(S²), from ω² + Sω tanh kh − gk tanh kh = 0
+    k = np.array([0.3, 1.0, 3.0])
+    s = 1e-4
+    c0 = np.sqrt(G1 * np.tanh(k * h) / k)
+    delta = P.weak_shear_delta(k, P.linear(s), G1, depth=h)
+    assert np.allclose(c0 * delta, s * np.tanh(k * h) / (2 * k), rtol=1e-12)
+
+
+@pytest.mark.parametrize("h", [0.6, 2.0])
+def test_weak_shear_estimate_converges_at_second_order(h):
+    omega = np.array([0.8, 1.2, 1.8])
+    k0 = D.no_current_wavenumber(omega, G1, h)
+    errs = []
+    for beta in (0.04, 0.02, 0.01):
+        p = P.exponential(2.5, beta)
+        est = k0 * (1 + P.weak_shear_delta_omega(omega, p, G1, depth=h))
+        errs.append(np.max(np.abs(est / D.wavenumber(omega, p, G1, depth=h) - 1)))
+    slopes = np.log2(np.array(errs[:-1]) / np.array(errs[1:]))
+    assert np.all(np.abs(slopes - 2) < 0.1)
+    # the deep-water formula is first-order wrong on this depth
+    deep = k0 * (1 + P.weak_shear_delta_omega(omega, P.exponential(2.5, 0.01), G1))
+    exact = D.wavenumber(omega, P.exponential(2.5, 0.01), G1, depth=h)
+    assert np.max(np.abs(deep / exact - 1)) > 5 * errs[-1]
+
+
+def test_weak_shear_deep_limit():
+    k = np.array([0.5, 1.0, 2.0])
+    p = P.exponential(2.5, 0.3)
+    assert np.allclose(P.weak_shear_delta(k, p, G1, depth=40.0), P.weak_shear_delta(k, p, G1),
+                       rtol=1e-13, atol=0)

@@ -164,7 +164,7 @@ def shear_diagnostics(case: ShearCase, *, n_scan: int = 95) -> ShearDiagnostics:
     k0p = float(dispersion.no_current_wavenumber(np.array([wp]), g, h)[0])
     kp = float(peak.k[0])
     band = np.linspace(DELTA_BAND[0], DELTA_BAND[1], 101) * wp
-    delta = weak_shear_delta(band**2 / g, prof, g)
+    delta = weak_shear_delta(dispersion.no_current_wavenumber(band, g, h), prof, g, h)
     critical = np.asarray(res.critical, dtype=bool)
     missing = ~np.asarray(res.converged, dtype=bool) & ~critical
     return ShearDiagnostics(
@@ -174,7 +174,7 @@ def shear_diagnostics(case: ShearCase, *, n_scan: int = 95) -> ShearDiagnostics:
         omega_p=wp,
         k_ratio_peak=kp / k0p,
         k_error_peak=float(peak.error[0]) / kp if np.isfinite(kp) else np.nan,
-        delta_omega_peak=float(weak_shear_delta_omega(np.array([wp]), prof, g)[0]),
+        delta_omega_peak=float(weak_shear_delta_omega(np.array([wp]), prof, g, h)[0]),
         max_abs_delta=float(np.max(np.abs(delta))),
         dU0=float(prof.dU(np.array(0.0))),
         critical_from=float(ratio[critical].min()) if critical.any() else np.nan,

@@ -73,6 +73,7 @@ from .profiles import (
     breakpoints,
     profile_chain,
 )
+from .still_water import no_current_wavenumber
 from .water_column import WaterColumn, uniform_level, water_column
 
 __all__ = [
@@ -355,47 +356,6 @@ def _critical_levels(k, omega, profile, z):
     return highest_sign_change(omz, curved, z)
 
 
-def no_current_wavenumber(
-    omega: ArrayLike, g: float = 9.81, depth: float | None = None
-) -> NDArray[np.float64]:
-    """Wavenumber of ``ω² = g k tanh kh`` (``k = ω²/g`` in deep water).
-
-    Newton's method from the explicit approximation of Fenton & McKee (1990),
-    ``kh ≈ x / tanh(x^{3/4})^{2/3}`` with ``x = ω²h/g``, to round-off
-    (relative change < 1e-15, at most 50 iterations); vectorised.
-
-    Parameters
-    ----------
-    omega : array_like
-        Angular frequencies, > 0 (rad/s).
-    g : float
-        Gravitational acceleration (m/s²).
-    depth : float or None
-        Water depth ``h`` (m); ``None`` for deep water.
-
-    Returns
-    -------
-    ndarray
-        ``k`` (1/m), same shape as ``omega``.
-    """
-    om = _check_omega(omega)
-    k_deep = om**2 / g
-    if depth is None:
-        return k_deep
-    h = float(depth)
-    x = k_deep * h
-    kh = x / np.tanh(x**0.75) ** (2.0 / 3.0)
-    for _ in range(50):
-        t = np.tanh(kh)
-        f = kh * t - x
-        df = t + kh * (1.0 - t * t)
-        step = f / df
-        kh = kh - step
-        if np.all(np.abs(step) <= 1e-15 * kh):
-            break
-    return kh / h
-
-
 def solve(
     omega: ArrayLike,
     profile: Profile,
@@ -436,7 +396,7 @@ def solve(
     om = om.ravel()
     k0 = no_current_wavenumber(om, g, column.depth)
     try:
-        dw = weak_shear_delta_omega(om, profile, g)
+        dw = weak_shear_delta_omega(om, profile, g, column.depth)
         guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
     except Exception:  # pragma: no cover - exotic user profiles
         guess = k0

@@ -23,6 +23,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import interpolate
 
+from .still_water import no_current_wavenumber, phase_to_group_ratio
+
 __all__ = [
     "Profile",
     "LinearProfile",
@@ -741,11 +743,19 @@ _GAUSS_16 = np.polynomial.legendre.leggauss(16)
 
 
 def weighted_shear(
-    k: ArrayLike, profile: Profile, lower: float = -np.inf, upper: float = 0.0
+    k: ArrayLike,
+    profile: Profile,
+    lower: float = -np.inf,
+    upper: float = 0.0,
+    depth: float | None = None,
 ) -> NDArray[np.float64]:
-    """``∫_lower^upper U'(z) e^{2kz} dz`` for each ``k`` (the wave-weighted shear).
+    """``∫_lower^upper U'(z) w(z) dz`` for each ``k`` (the wave-weighted shear).
 
-    In ``s = −2kz`` the weight is ``e^{−s}``; the integral is taken on
+    The weight is ``w = e^{2kz}`` in deep water and
+    ``w = sinh 2k(z + h)/sinh 2kh`` on depth ``h`` (the first-order Doppler
+    weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``).
+    In ``s = −2kz`` the deep weight is ``e^{−s}`` (times
+    ``(1 − e^{−(4kh − 2s)})/(1 − e^{−4kh})`` on depth ``h``); the integral is taken on
     Gauss-Legendre panels (16 nodes) with edges at ``s = 0.25·2^j``,
     ``j = −20 … 8`` (resolving shear confined to a layer much thinner than the
     wavelength) and at the profile's :func:`breakpoints` (spline knots and
@@ -759,7 +769,9 @@ def weighted_shear(
     profile : Profile
     lower, upper : float
         Integration limits in ``z`` (``lower`` is raised to
-        ``max(z_min, −40/k)``).
+        ``max(z_min, −40/k, −h)``).
+    depth : float or None
+        Water depth ``h`` (``None``: deep water).
 
     Returns
     -------
@@ -775,6 +787,8 @@ def weighted_shear(
     base_edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
     breaks = breakpoints(profile)
     z_lo = max(float(lower), float(profile.z_min)) if np.isfinite(profile.z_min) else lower
+    if depth is not None:
+        z_lo = max(float(z_lo), -float(depth))
     flat = k.ravel()
     out = np.zeros(flat.size)
     # panels of every k first, then one evaluation of U' at all nodes
@@ -796,6 +810,9 @@ def weighted_shear(
     kk_rows = np.repeat(flat[rows], counts)[:, None]
     sq = 0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]
     vals = profile.dU(-sq / (2.0 * kk_rows)) * np.exp(-sq)
+    if depth is not None:
+        two_kh = 2.0 * kk_rows * float(depth)
+        vals = vals * np.expm1(-(2.0 * two_kh - 2.0 * sq)) / np.expm1(-2.0 * two_kh)
     terms = 0.5 * (b - a) * weights[None, :] * vals
     stops = np.cumsum(counts)
     for i, start, stop in zip(rows, stops - counts, stops, strict=True):
@@ -803,7 +820,9 @@ def weighted_shear(
     return out.reshape(k.shape)
 
 
-def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray[np.float64]:
+def weak_shear_delta(
+    k: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None
+) -> NDArray[np.float64]:
     """Weak-shear parameter ``δ(k)``.
 
     Dimensional form (``U`` in m/s, ``k`` in 1/m)::
@@ -812,8 +831,10 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
 
     which for ``g = 1`` is the paper's ``δ(k) = sqrt(k) ∫ U'(z) e^{2kz} dz``.
     To first order in ``δ``, the phase velocity relative to the surface is
-    ``c ≈ c₀ (1 − δ)`` with ``c₀ = sqrt(g/k)``.  The integral is
-    :func:`weighted_shear`.
+    ``c ≈ c₀ (1 − δ)`` with ``c₀ = sqrt(g/k)``.  On depth ``h``,
+    ``c₀ = sqrt(g tanh(kh)/k)`` and the weight is ``sinh 2k(z+h)/sinh 2kh``
+    (:func:`weighted_shear`): ``δ = (1/c₀) ∫_{−h}^0 U' sinh 2k(z+h)/sinh 2kh dz``,
+    exact to first order for ``U = S z`` (``c = c₀ − S tanh(kh)/(2k) + O(S²)``).
 
     Parameters
     ----------
@@ -823,6 +844,8 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
         Current profile (surface frame).
     g : float
         Gravitational acceleration.
+    depth : float or None
+        Water depth (``None``: deep water).
 
     Returns
     -------
@@ -832,18 +855,22 @@ def weak_shear_delta(k: ArrayLike, profile: Profile, g: float = 9.81) -> NDArray
     k = np.asarray(k, dtype=float)
     if np.any(~(k > 0)):
         raise ValueError("weak_shear_delta: k must be > 0")
-    return np.sqrt(k / g) * weighted_shear(k, profile)
+    tanh = 1.0 if depth is None else np.tanh(k * float(depth))
+    return np.sqrt(k / (g * tanh)) * weighted_shear(k, profile, depth=depth)
 
 
 def weak_shear_delta_omega(
-    omega: ArrayLike, profile: Profile, g: float = 9.81
+    omega: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None
 ) -> NDArray[np.float64]:
-    """Frequency form ``δ_ω(ω) = 2 δ(ω²/g)``.
+    """Frequency form ``δ_ω(ω) = (c/c_g) δ(k₀)`` (``2 δ(ω²/g)`` in deep water).
 
-    To first order, ``k(ω) ≈ k₀ (1 + δ_ω)`` with ``k₀ = ω²/g`` (paper appendix D):
-    opposing shear (``U' > 0``) gives ``δ_ω > 0`` and a shorter wave.
+    To first order, ``k(ω) ≈ k₀ (1 + δ_ω)`` with ``k₀`` the still-water
+    wavenumber (``ω²/g`` in deep water, paper appendix D): at fixed ω a phase
+    speed change ``−c₀δ`` changes ``k`` by ``k c₀ δ/c_g``.  Opposing shear
+    (``U' > 0``) gives ``δ_ω > 0`` and a shorter wave.
     """
     omega = np.asarray(omega, dtype=float)
     if np.any(~(omega > 0)):
         raise ValueError("weak_shear_delta_omega: omega must be > 0")
-    return 2.0 * weak_shear_delta(omega**2 / g, profile, g)
+    k0 = no_current_wavenumber(omega, g, depth)
+    return phase_to_group_ratio(k0, depth) * weak_shear_delta(k0, profile, g, depth)

@@ -224,14 +224,14 @@ def shear_diagnostics(
 ) -> dict[str, float]:
     """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
     steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
-    over the band (signed value; the deep-water weak-shear measure), and
+    over the band (signed value, on the same depth), and
     ``U'(0)``; ``km`` is ``k(ω_m)`` on the profile."""
     wp = params.omega_peak
     kp, km = (float(x) for x in dispersion.wavenumber(
         np.array([wp, params.omega_m]), profile, g, depth))
     k0 = float(dispersion.no_current_wavenumber(np.array([wp]), g, depth)[0])
     om = np.linspace(band[0], band[1], 64)
-    d = weak_shear_delta_omega(om, profile, g)
+    d = weak_shear_delta_omega(om, profile, g, depth)
     i = int(np.argmax(np.abs(d)))
     return {
         "kp_shift": kp / k0 - 1.0,

@@ -21,8 +21,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import special
 
-from .dispersion import no_current_wavenumber
 from .second_order import RESONANCE_TOL
+from .still_water import no_current_wavenumber
 from .water_column import check_depth
 
 __all__ = [
