@@ -10,7 +10,14 @@ import pytest
 
 import estuarywaves.io as eio
 from estuarywaves import spectra
-from estuarywaves.fitting import FIT_FLAGS, PARAMETERS, fit_jonswap, fit_jonswap_1d, jonswap_f
+from estuarywaves.fitting import (
+    FIT_FLAGS,
+    PARAMETERS,
+    fit_jonswap,
+    fit_jonswap_1d,
+    flag_legend,
+    jonswap_f,
+)
 
 SAMPLE = Path(__file__).resolve().parents[1] / "sample_data"
 F = np.arange(0.025, 0.5801, 0.005)
@@ -82,6 +89,37 @@ def test_flags_spectra_no_jonswap_fits():
     assert not fit_jonswap_1d(F, flat).ok
 
 
+def test_fits_at_a_shape_bound_are_not_ok():
+    # a peak far narrower than gamma = 20 allows: gamma ends on its bound
+    narrow = jonswap_f(F, 1.5, 0.1, 40.0)
+    r = fit_jonswap_1d(F, narrow)
+    assert r.params["gamma"] == pytest.approx(20.0)
+    assert "shape_at_bound" in r.flag_names() and "at_bound" in r.flag_names()
+    assert not r.ok
+
+
+def test_real_fit_at_gamma_bound_with_large_m0_error_is_flagged():
+    # CDIP 036, 2020-02-12 05:00: r2 = 0.91, but gamma ends on 20 and the fit misses
+    # 23 % of the band's m0 (such fits used to be reported ok)
+    ds = eio.read_spectra(SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc")
+    f, e = ds.freq.values, ds.efth.values[70]
+    r = fit_jonswap_1d(f, e, band=(0.04, 0.45))
+    assert r.r2 > 0.9 and r.params["gamma"] == pytest.approx(20.0)
+    assert r.m0_rel_error == pytest.approx(-0.23, abs=0.01)
+    assert {"shape_at_bound", "m0_mismatch"} <= set(r.flag_names())
+    assert not r.ok
+    assert any("m0 error -23.0%" in m for m in r.messages)
+    r = fit_jonswap_1d(f, e, band=(0.04, 0.45), max_m0_error=0.3)
+    assert "m0_mismatch" not in r.flag_names()
+
+
+def test_flag_legend_lists_every_bit():
+    legend = flag_legend().splitlines()
+    assert len(legend) == len(FIT_FLAGS)
+    for (name, bit), line in zip(FIT_FLAGS.items(), legend, strict=True):
+        assert line.split()[:2] == [str(bit), f"{name}:"]
+
+
 def test_bad_arguments():
     with pytest.raises(ValueError, match="strictly increasing"):
         fit_jonswap_1d(F[::-1], jonswap_f(F, **TRUE))
@@ -98,9 +136,17 @@ def test_fits_real_cdip_spectra(tmp_path):
     assert fit.sizes == {"time": 24, "freq": 64}
     assert set(PARAMETERS) <= set(fit.data_vars)
     ok = fit["ok"].values
-    # a mixed swell / wind-sea site in winter: many single 30-min spectra are bimodal or noisy
-    assert ok.mean() > 0.6
-    assert fit.attrs["n_poor_fit"] == int((~ok).sum())
+    # a mixed swell / wind-sea site in winter: many single 30-min spectra are bimodal or
+    # noisy, and many fits that follow the peak miss the band's energy by > 20 %
+    assert 0.3 < ok.mean() < 0.7
+    flags = fit["flag"].values
+    fatal = sum(v for k, v in FIT_FLAGS.items() if k != "at_bound")
+    assert np.array_equal(ok, (flags & fatal) == 0)
+    assert fit.attrs["n_m0_mismatch"] > 0
+    assert np.all(np.abs(fit["m0_rel_error"].values[ok]) <= 0.2)
+    assert np.all(fit["gamma"].values[ok] < 20.0)
+    # a sigma on its bound alone (flag 8) leaves a fit usable
+    assert np.any(ok & (flags == FIT_FLAGS["at_bound"]))
     assert float(fit["r2"].where(fit.ok).median()) > 0.85
     assert fit.attrs["n_ok"] == int(ok.sum())
     # an accepted fit carries most of the band's energy near the measured peak

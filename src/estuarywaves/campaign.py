@@ -286,7 +286,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
                                                                         strict=True):
         fp = fit.params
         fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
-                 "ok": bool(fit.ok)}
+                 "ok": bool(fit.ok), "flags": "|".join(fit.flag_names())}
         omega = 2 * np.pi * f
         if cfg.spectrum == "jonswap":
             if not fit.ok:
@@ -454,6 +454,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "jonswap_gamma": s.fit["gamma"],
                 "jonswap_r2": s.fit["r2"],
                 "jonswap_ok": s.fit["ok"],
+                "jonswap_flags": s.fit.get("flags", ""),
                 "z_top_m": float(s.z[-1]),
                 "ensemble": s.index in simulated,
             }

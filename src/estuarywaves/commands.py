@@ -192,7 +192,10 @@ def build_read(parser: argparse.ArgumentParser):
 
 def build_fit(parser: argparse.ArgumentParser):
     parser.description = ("Least-squares JONSWAP fits (Hs, fp, γ, σa, σb with standard errors "
-                          "and goodness of fit) of every spectrum of a file.")
+                          "and goodness of fit) of every spectrum of a file.  Column 'flag' is "
+                          "a bit mask and 'flags' its names; 'ok' is false when any bit but 8 "
+                          "(at_bound) is set.  A summary and the meaning of every bit follow "
+                          "the table (on stderr when the table goes to stdout).")
     parser.add_argument("file", type=Path)
     parser.add_argument("--band", nargs=2, type=float, default=None, metavar=("F_LO", "F_HI"),
                         help="fitting band in Hz (default: all frequencies)")
@@ -210,12 +213,22 @@ def build_fit(parser: argparse.ArgumentParser):
             warnings.simplefilter("ignore")
             fits = fitting.fit_jonswap(ds, band=tuple(args.band) if args.band else None)
         df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
+        df["flags"] = [
+            "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
+        ]
         text = df.to_csv(index=False)
+        counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in fitting.FIT_FLAGS
+                           if fits.attrs[f"n_{k}"])
+        summary = (f"{fits.attrs['n_ok']} of {fits.attrs['n_fits']} fits ok"
+                   + (f"; flagged: {counts}" if counts else "")
+                   + "\nflag bits ('ok' is false when any bit but 8 is set):\n"
+                   + fitting.flag_legend())
         if args.csv:
             write_text(args.csv, text)
-            print(f"wrote {args.csv}")
+            print(f"wrote {args.csv}\n{summary}")
         else:
             sys.stdout.write(text)
+            print(summary, file=sys.stderr)
         return 0
 
     return run

@@ -22,14 +22,19 @@ Goodness of fit, per spectrum: ``r2 = 1 − Σ res² / Σ (E_obs − mean)²``,
 
 Flags (bit mask ``flag``; ``ok`` is False when any bit but ``at_bound`` is set):
 
-====  =================  ===================================================
-1     too_few_bins       fewer than ``min_bins`` finite bins in the band
-2     no_convergence     the optimiser failed
-4     poor_fit           ``r2 < min_r2`` (e.g. bimodal sea + swell)
-8     at_bound           a parameter ended on its bound (its std is NaN)
-16    no_covariance      the covariance is not finite
-32    no_energy          no positive density in the band
-====  =================  ===================================================
+====  ==============  ==========================================================
+1     too_few_bins    fewer than ``min_bins`` finite bins in the band
+2     no_convergence  the optimiser failed
+4     poor_fit        ``r2 < min_r2`` (e.g. bimodal sea + swell)
+8     at_bound        a parameter ended on its bound (its std is NaN); alone
+                      (σ_a or σ_b at a bound) it does not make the fit unusable
+16    no_covariance   the covariance is not finite
+32    no_energy       no positive density in the band
+64    shape_at_bound  ``hs``, ``fp`` or ``γ`` ended on its bound: the optimum
+                      lies outside the JONSWAP family allowed (e.g. γ = 20)
+128   m0_mismatch     ``|m0_rel_error| > max_m0_error`` (default 0.2): the fit
+                      misses the band's energy
+====  ==============  ==========================================================
 """
 
 from __future__ import annotations
@@ -47,6 +52,8 @@ from .spectra import jonswap
 __all__ = [
     "PARAMETERS",
     "FIT_FLAGS",
+    "FIT_FLAG_DESCRIPTIONS",
+    "flag_legend",
     "JonswapFit",
     "jonswap_f",
     "fit_jonswap_1d",
@@ -64,8 +71,24 @@ FIT_FLAGS: dict[str, int] = {
     "at_bound": 8,
     "no_covariance": 16,
     "no_energy": 32,
+    "shape_at_bound": 64,
+    "m0_mismatch": 128,
 }
 _FATAL = sum(v for k, v in FIT_FLAGS.items() if k != "at_bound")
+
+#: One line per flag bit, for command-line output and reports.
+FIT_FLAG_DESCRIPTIONS: dict[str, str] = {
+    "too_few_bins": "fewer than min_bins finite bins in the band",
+    "no_convergence": "the optimiser failed",
+    "poor_fit": "r2 below min_r2 (e.g. a bimodal swell + wind sea)",
+    "at_bound": "a parameter ended on its bound (its std is NaN); alone (sigma_a or "
+    "sigma_b) the fit stays usable",
+    "no_covariance": "the parameter covariance is not finite",
+    "no_energy": "no positive density in the band",
+    "shape_at_bound": "hs, fp or gamma ended on its bound (e.g. gamma = 20): not a JONSWAP "
+    "spectrum within the bounds",
+    "m0_mismatch": "the fit's m0 differs from the band's by more than max_m0_error",
+}
 
 _UNITS = {"hs": "m", "fp": "Hz", "gamma": "1", "sigma_a": "1", "sigma_b": "1"}
 
@@ -143,6 +166,13 @@ class JonswapFit:
         return [k for k, v in FIT_FLAGS.items() if self.flag & v]
 
 
+def flag_legend() -> str:
+    """The flag bits of a fit, one per line: ``"  8 at_bound: ..."``."""
+    return "\n".join(
+        f"{FIT_FLAGS[k]:4d} {k}: {FIT_FLAG_DESCRIPTIONS[k]}" for k in FIT_FLAGS
+    )
+
+
 def _failed(flag: int, band: tuple[float, float], n: int, msg: str) -> JonswapFit:
     nan = {p: np.nan for p in PARAMETERS}
     return JonswapFit(
@@ -162,6 +192,7 @@ def fit_jonswap_1d(
     weighting: str = "uniform",
     min_bins: int = 8,
     min_r2: float = 0.8,
+    max_m0_error: float = 0.2,
     gamma_bounds: tuple[float, float] = (1.0, 20.0),
     sigma_bounds: tuple[float, float] = (0.01, 0.5),
     p0: dict[str, float] | None = None,
@@ -183,6 +214,8 @@ def fit_jonswap_1d(
         Minimum number of finite bins in the band (at least 6 for 5 parameters).
     min_r2 : float
         Fits with ``r2`` below this are flagged ``poor_fit``.
+    max_m0_error : float
+        Fits with ``|m₀_fit/m₀_obs − 1|`` above this are flagged ``m0_mismatch``.
     gamma_bounds, sigma_bounds : (float, float)
         Bounds of ``γ`` and of ``σ_a``, ``σ_b``; ``hs`` is bounded by
         ``(0, ∞)`` and ``fp`` by the band.
@@ -301,12 +334,17 @@ def fit_jonswap_1d(
         flag |= FIT_FLAGS["poor_fit"]
         msgs.append(f"r2 = {r2:.3f} < {min_r2}")
     span = upper - lower
-    at_bound = (np.abs(popt - lower) <= 1e-6 * span) | (np.abs(popt - upper) <= 1e-6 * span)
+    at_bound = (np.abs(popt - lower) <= 1e-4 * span) | (np.abs(popt - upper) <= 1e-4 * span)
     if at_bound.any():
         flag |= FIT_FLAGS["at_bound"]
         msgs.append(
             "at bound: " + ", ".join(p for p, b in zip(PARAMETERS, at_bound, strict=True) if b)
         )
+    if at_bound[:3].any():
+        flag |= FIT_FLAGS["shape_at_bound"]
+    if not (abs(m0_rel) <= max_m0_error):
+        flag |= FIT_FLAGS["m0_mismatch"]
+        msgs.append(f"m0 error {m0_rel:+.1%} beyond ±{max_m0_error:.0%}")
     std = np.sqrt(np.abs(np.diag(pcov))) if np.all(np.isfinite(np.diag(pcov))) else None
     if std is None:
         flag |= FIT_FLAGS["no_covariance"]
