@@ -134,3 +134,22 @@ def test_atomic_write_replaces_whole_file(tmp_path: Path) -> None:
     atomic_write_bytes(target, b"new content")
     assert target.read_bytes() == b"new content"
     assert [p.name for p in target.parent.iterdir()] == ["table.csv"]
+
+
+def test_fit_command_explains_the_flags(capsys: pytest.CaptureFixture[str]) -> None:
+    from io import StringIO
+
+    from estuarywaves.fitting import FIT_FLAGS
+
+    assert cli.main(["fit", str(SAMPLE / "067.20201225_1200.20201225_1600.nc"),
+                     "--band", "0.04", "0.45"]) == 0
+    captured = capsys.readouterr()
+    table = pd.read_csv(StringIO(captured.out))
+    assert len(table) == 9 and {"flag", "flags", "ok"} <= set(table.columns)
+    for flag, names in zip(table["flag"], table["flags"].fillna(""), strict=True):
+        assert names.split("|") == [k for k, v in FIT_FLAGS.items() if flag & v] or (
+            flag == 0 and names == ""
+        )
+    assert f"{int(table['ok'].sum())} of 9 fits ok" in captured.err
+    for name, bit in FIT_FLAGS.items():
+        assert f"{bit:4d} {name}: " in captured.err
