@@ -91,15 +91,17 @@ def main(argv: list[str] | None = None) -> dict[str, object]:
 
     # %% [markdown]
     # ## 3. Read the ADCP record
-    # The CMAR text format has no bin geometry, so it is given here (from the
-    # data set's documentation).  `z` is the height of each bin relative to the
+    # The CMAR text format has no bin geometry and does not say in which zone
+    # its clock is, so both are given here (from the data set's documentation:
+    # AST = UTC-04:00); the reader returns UTC times.  `z` is the height of each bin relative to the
     # instantaneous surface (≤ 0); bins hit by side-lobe echo near the surface
     # are flagged in `good`.
 
     # %%
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", ReadWarning)  # 3 out-of-water ensembles, reported
-        adcp = io.read_adcp(ADCP_FILE, instrument_height=0.5, first_bin_range=1.0, bin_size=1.0)
+        adcp = io.read_adcp(ADCP_FILE, timezone="UTC-04:00", instrument_height=0.5,
+                            first_bin_range=1.0, bin_size=1.0)
     print(f"[3] {ADCP_FILE.name}: {adcp.sizes['time']} ensembles × {adcp.sizes['bin']} bins")
 
     # %% [markdown]

@@ -62,6 +62,8 @@ Builder = Callable[[argparse.ArgumentParser], Runner]
 #: CMAR ADCP record used by the demo and its bin geometry (sample_data/README.md).
 ADCP_FILE = "2019-01-17_Long_Beach.txt"
 ADCP_GEOMETRY = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1.0}
+#: Zone of its clock (AST; the export does not say, CMAR documents it).
+ADCP_TIMEZONE = "UTC-04:00"
 
 
 def model_cases() -> list[ShearCase]:
@@ -124,7 +126,7 @@ def measured_cases(
     try:
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            ds = read_adcp(path, **ADCP_GEOMETRY)
+            ds = read_adcp(path, timezone=ADCP_TIMEZONE, **ADCP_GEOMETRY)
             phase = tidal.tidal_phase(ds)
         notes += [f"{path.name}: {w.message}" for w in caught
                   if not issubclass(w.category, DeprecationWarning)]
