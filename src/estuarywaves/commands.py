@@ -156,6 +156,9 @@ def build_read(parser: argparse.ArgumentParser):
     parser.add_argument("--geometry", nargs="*", default=[], metavar="KEY=VALUE",
                         help="ADCP bin geometry where the format lacks it, e.g. "
                         "instrument_height=0.5 first_bin_range=1 bin_size=1")
+    parser.add_argument("--timezone", default=None, metavar="ZONE",
+                        help="zone of the file's clock where the file does not say it, e.g. "
+                        "UTC, UTC-04:00 or America/Halifax (times are printed in UTC)")
     parser.add_argument("--netcdf", type=Path, default=None, help="also save as netCDF")
 
     def run(args):
@@ -171,7 +174,8 @@ def build_read(parser: argparse.ArgumentParser):
                     f"estuarywaves read: --geometry {item!r}: expected KEY=NUMBER"
                 ) from None
         try:
-            ds = io.read_adcp(args.file, **geometry) if args.adcp else io.read_spectra(args.file)
+            ds = (io.read_adcp(args.file, timezone=args.timezone, **geometry) if args.adcp
+                  else io.read_spectra(args.file, timezone=args.timezone))
         except (io.ReadError, ValueError, FileNotFoundError) as exc:
             raise SystemExit(f"estuarywaves read: {exc}") from None
         print(ds)
