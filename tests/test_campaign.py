@@ -257,3 +257,18 @@ def test_table_matches_the_single_step_commands(analysed, campaign_files, capsys
     assert len(common) >= 5
     np.testing.assert_allclose(rows.loc[common, "jonswap_gamma"], fits.loc[common, "gamma"],
                                rtol=1e-12)
+
+
+def test_time_zone_and_depth_keys(campaign_files: Path) -> None:
+    base = (campaign_files / "campaign.toml").read_text()
+    path = campaign_files / "keys.toml"
+    path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"', '"adcp.nc"]\ntimezone = "-0400"')
+                    .replace("wave_direction = 270.0", 'wave_direction = 270.0\ndepth = "deep"'))
+    cfg = config.load_config(path)
+    assert cfg.spectra_timezone == "UTC" and cfg.adcp_timezone == "-0400"
+    assert cfg.depth == "deep" and cfg.depth_source == "data"
+    local = campaign.load_inputs(cfg).adcp[0]
+    assert local.attrs["source_time_zone"] == "UTC-04:00"
+    assert local.attrs["time_zone_method"] == "stated by the user (timezone keyword)"
+    utc = campaign.load_inputs(config.load_config(campaign_files / "campaign.toml")).adcp[0]
+    np.testing.assert_array_equal(local.time.values - utc.time.values, np.timedelta64(4, "h"))
