@@ -205,6 +205,8 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"\n', '"adcp.nc"]\n'))
     with pytest.raises(config.ConfigError, match=r"adcp times .*adcp.nc.*\[adcp\] timezone"):
         campaign.load_inputs(config.load_config(path))
+    with pytest.raises(SystemExit, match=r"^estuarywaves analyze: the adcp times .*timezone"):
+        cli.main(["analyze", str(path), "--quiet"])
 
 
 def test_configured_depth_overrides_and_checks(campaign_files: Path) -> None:

@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import xarray as xr
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
@@ -179,7 +180,7 @@ def test_dolfyn_netcdf():
     assert 0.2 < float(speed.median()) < 0.5
 
 
-def test_dolfyn_netcdf_time_zone_and_water_depth():
+def test_dolfyn_netcdf_time_zone_and_water_depth(tmp_path):
     ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc")
     # dolfyn stores the instrument clock and this file does not say its zone
     assert ds.attrs["time_zone"] == "unknown"
@@ -196,6 +197,13 @@ def test_dolfyn_netcdf_time_zone_and_water_depth():
     given = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", instrument_height=0.3)
     np.testing.assert_allclose(given["water_depth"].values, d + 0.3)
     assert "keyword" in given.attrs["water_depth_method"]
+    # dolfyn's deployment height, when the file has it
+    raw = xr.open_dataset(SAMPLE / "Sig1000_tidal.nc").load()
+    raw.attrs["h_deploy"] = 0.8
+    raw.to_netcdf(tmp_path / "lander.nc")
+    lander = eio.read_adcp(tmp_path / "lander.nc")
+    np.testing.assert_allclose(lander["water_depth"].values, d + 0.8)
+    assert "h_deploy" in lander.attrs["water_depth_method"]
     # looking down without bottom track: the bed is not seen
     down = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
     assert np.isnan(down["water_depth"].values).all()

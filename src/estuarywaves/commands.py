@@ -76,9 +76,15 @@ def _run_campaign_and_report(cfg, args) -> int:
     t0 = time.perf_counter()
     print(f"campaign {cfg.name!r}: {len(cfg.spectra_files)} spectra file(s), "
           f"{len(cfg.adcp_files)} ADCP file(s); output {cfg.output}")
+    from .config import ConfigError
+    from .io import ReadError
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        result = campaign.run_campaign(cfg, progress=not args.quiet)
+        try:
+            result = campaign.run_campaign(cfg, progress=not args.quiet)
+        except (ConfigError, ReadError) as exc:
+            raise SystemExit(f"estuarywaves {args.command}: {exc}") from None
         written = report.write_campaign(result, figures=not args.no_figures)
     for note in result.inputs.notes:
         print(f"note: {note}")

@@ -201,9 +201,12 @@ def from_dolfyn_dataset(
     attrs.update(zone_attrs)
     height_note = "instrument_height keyword"
     if orient == "up" and instrument_height is None:
-        h_deploy = ds.attrs.get("h_deploy")
-        if h_deploy is not None and np.isfinite(float(h_deploy)) and float(h_deploy) > 0:
-            instrument_height, height_note = float(h_deploy), "file attribute h_deploy"
+        try:
+            h_deploy = float(ds.attrs.get("h_deploy", np.nan))
+        except (TypeError, ValueError):
+            h_deploy = np.nan
+        if np.isfinite(h_deploy) and h_deploy > 0:
+            instrument_height, height_note = h_deploy, "file attribute h_deploy"
         else:
             instrument_height = DEFAULT_INSTRUMENT_HEIGHT
             height_note = "default for a bottom lander; pass instrument_height= otherwise"
