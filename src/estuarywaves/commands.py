@@ -76,9 +76,15 @@ def _run_campaign_and_report(cfg, args) -> int:
     t0 = time.perf_counter()
     print(f"campaign {cfg.name!r}: {len(cfg.spectra_files)} spectra file(s), "
           f"{len(cfg.adcp_files)} ADCP file(s); output {cfg.output}")
+    from .config import ConfigError
+    from .io import ReadError
+
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        result = campaign.run_campaign(cfg, progress=not args.quiet)
+        try:
+            result = campaign.run_campaign(cfg, progress=not args.quiet)
+        except (ConfigError, ReadError) as exc:
+            raise SystemExit(f"estuarywaves {args.command}: {exc}") from None
         written = report.write_campaign(result, figures=not args.no_figures)
     for note in result.inputs.notes:
         print(f"note: {note}")
@@ -156,6 +162,9 @@ def build_read(parser: argparse.ArgumentParser):
     parser.add_argument("--geometry", nargs="*", default=[], metavar="KEY=VALUE",
                         help="ADCP bin geometry where the format lacks it, e.g. "
                         "instrument_height=0.5 first_bin_range=1 bin_size=1")
+    parser.add_argument("--timezone", default=None, metavar="ZONE",
+                        help="zone of the file's clock where the file does not say it, e.g. "
+                        "UTC, UTC-04:00 or America/Halifax (times are printed in UTC)")
     parser.add_argument("--netcdf", type=Path, default=None, help="also save as netCDF")
 
     def run(args):
@@ -171,7 +180,8 @@ def build_read(parser: argparse.ArgumentParser):
                     f"estuarywaves read: --geometry {item!r}: expected KEY=NUMBER"
                 ) from None
         try:
-            ds = io.read_adcp(args.file, **geometry) if args.adcp else io.read_spectra(args.file)
+            ds = (io.read_adcp(args.file, timezone=args.timezone, **geometry) if args.adcp
+                  else io.read_spectra(args.file, timezone=args.timezone))
         except (io.ReadError, ValueError, FileNotFoundError) as exc:
             raise SystemExit(f"estuarywaves read: {exc}") from None
         print(ds)
@@ -192,7 +202,10 @@ def build_read(parser: argparse.ArgumentParser):
 
 def build_fit(parser: argparse.ArgumentParser):
     parser.description = ("Least-squares JONSWAP fits (Hs, fp, γ, σa, σb with standard errors "
-                          "and goodness of fit) of every spectrum of a file.")
+                          "and goodness of fit) of every spectrum of a file.  Column 'flag' is "
+                          "a bit mask and 'flags' its names; 'ok' is false when any bit but 8 "
+                          "(at_bound) is set.  A summary and the meaning of every bit follow "
+                          "the table (on stderr when the table goes to stdout).")
     parser.add_argument("file", type=Path)
     parser.add_argument("--band", nargs=2, type=float, default=None, metavar=("F_LO", "F_HI"),
                         help="fitting band in Hz (default: all frequencies)")
@@ -210,12 +223,22 @@ def build_fit(parser: argparse.ArgumentParser):
             warnings.simplefilter("ignore")
             fits = fitting.fit_jonswap(ds, band=tuple(args.band) if args.band else None)
         df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
+        df["flags"] = [
+            "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
+        ]
         text = df.to_csv(index=False)
+        counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in fitting.FIT_FLAGS
+                           if fits.attrs[f"n_{k}"])
+        summary = (f"{fits.attrs['n_ok']} of {fits.attrs['n_fits']} fits ok"
+                   + (f"; flagged: {counts}" if counts else "")
+                   + "\nflag bits ('ok' is false when any bit but 8 is set):\n"
+                   + fitting.flag_legend())
         if args.csv:
             write_text(args.csv, text)
-            print(f"wrote {args.csv}")
+            print(f"wrote {args.csv}\n{summary}")
         else:
             sys.stdout.write(text)
+            print(summary, file=sys.stderr)
         return 0
 
     return run
