@@ -59,8 +59,9 @@ def test_columbia_reconstruction_matches_stated_inputs(columbia):
 
 def test_columbia_shear_signs(columbia):
     _, _, rows = columbia
-    f = {k: {c: float(v) for c, v in r.items() if c not in ("profile", "tide", "method")}
-         for k, r in rows.items()}
+    numeric = ("nb_skewness", "mc_skewness", "nb_rogue", "mc_rogue", "delta_peak",
+               "umax_over_c", "mc_skewness_se")
+    f = {k: {c: float(v) for c, v in r.items() if c in numeric} for k, r in rows.items()}
     free, ebb, flood = f["no_shear"], f["ebb_polynomial"], f["flood_polynomial"]
     assert ebb["nb_skewness"] < free["nb_skewness"] < flood["nb_skewness"]
     assert ebb["mc_skewness"] < free["mc_skewness"] < flood["mc_skewness"]
