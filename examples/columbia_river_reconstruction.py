@@ -124,9 +124,55 @@ Z_SCAN = np.linspace(-BIN_BOTTOM, 0.0, 1001)
 
 
 @dataclass(frozen=True)
+class Choices:
+    """The inputs the paper does not state, chosen freely (defaults: the module constants).
+
+    Attributes
+    ----------
+    peak_period : float
+        ``T_p``, s.
+    gamma : float
+        JONSWAP peak enhancement.
+    flood_scale : float
+        Flood velocity difference as a fraction of the ebb's.
+    flood_jet, flood_jet_depth, flood_jet_width : float
+        Relative amplitude, depth (m) and width (m) of the flood's subsurface jet.
+    epsilon : float
+        Bulk steepness ``k₀ Hs / 2`` with the shear-free ``k₀``.
+    """
+
+    peak_period: float = TP
+    gamma: float = GAMMA
+    flood_scale: float = FLOOD_SCALE
+    flood_jet: float = FLOOD_JET
+    flood_jet_depth: float = FLOOD_JET_DEPTH
+    flood_jet_width: float = FLOOD_JET_WIDTH
+    epsilon: float = EPSILON
+
+    @property
+    def omega_p(self) -> float:
+        """Peak frequency, rad/s."""
+        return 2.0 * np.pi / self.peak_period
+
+    @property
+    def k0(self) -> float:
+        """Shear-free deep-water peak wavenumber ``ω_p²/g``, 1/m."""
+        return self.omega_p**2 / G
+
+    @property
+    def hs(self) -> float:
+        """``Hs = 2ε/k₀``, m."""
+        return 2.0 * self.epsilon / self.k0
+
+
+DEFAULT = Choices()
+
+
+@dataclass(frozen=True)
 class Reconstruction:
     """The reconstructed case: spectrum, bins and tuned profile parameters."""
 
+    choices: Choices
     omega: NDArray[np.float64]
     density: NDArray[np.float64]
     params: spectra.SpectralParameters
@@ -143,19 +189,24 @@ def bin_heights() -> NDArray[np.float64]:
     return np.linspace(-BIN_BOTTOM, -BIN_TOP, N_BINS)
 
 
-def spectrum_nu(upper: float, gamma: float = GAMMA) -> float:
+def spectrum_nu(upper: float, gamma: float | None = None, choices: Choices = DEFAULT) -> float:
     """Bandwidth ν of the JONSWAP spectrum truncated at ``[0.01, upper] ω_p``."""
-    w = spectra.omega_grid(OMEGA_P, 20001, (LOWER_CUTOFF, upper))
-    return spectra.spectral_parameters(w, spectra.jonswap(w, HS, OMEGA_P, gamma)).nu
+    gamma = choices.gamma if gamma is None else gamma
+    w = spectra.omega_grid(choices.omega_p, 20001, (LOWER_CUTOFF, upper))
+    return spectra.spectral_parameters(
+        w, spectra.jonswap(w, choices.hs, choices.omega_p, gamma)
+    ).nu
 
 
 def build_spectrum(
-    nu: float = NU_TARGET,
+    nu: float = NU_TARGET, choices: Choices = DEFAULT
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], spectra.SpectralParameters, float]:
     """JONSWAP ``S(ω)`` (m²·s on rad/s) of bandwidth ``nu``: ``(ω, S, params, upper cut-off)``."""
-    upper = float(optimize.brentq(lambda u: spectrum_nu(u) - nu, 3.0, 6.0, xtol=1e-6))
-    w = spectra.omega_grid(OMEGA_P, 20001, (LOWER_CUTOFF, upper))
-    s = spectra.jonswap(w, HS, OMEGA_P, GAMMA)
+    upper = float(
+        optimize.brentq(lambda u: spectrum_nu(u, choices=choices) - nu, 2.0, 8.0, xtol=1e-6)
+    )
+    w = spectra.omega_grid(choices.omega_p, 20001, (LOWER_CUTOFF, upper))
+    s = spectra.jonswap(w, choices.hs, choices.omega_p, choices.gamma)
     return w, s, spectra.spectral_parameters(w, s), upper
 
 
@@ -164,57 +215,72 @@ def ebb_profile(z: NDArray[np.float64], du: float, h: float) -> NDArray[np.float
     return du * (1.0 - np.exp(z / h))
 
 
-def flood_profile(z: NDArray[np.float64], du: float, h: float) -> NDArray[np.float64]:
+def flood_profile(
+    z: NDArray[np.float64], du: float, h: float, choices: Choices = DEFAULT
+) -> NDArray[np.float64]:
     """Flood (mostly opposing shear), surface frame, m/s.
 
-    ``−s ΔU (1 − e^{z/h}) − j s ΔU exp(−((z + z_j)/w)²)`` with ``s = FLOOD_SCALE``,
-    ``j = FLOOD_JET``, ``z_j = FLOOD_JET_DEPTH``, ``w = FLOOD_JET_WIDTH``.
+    ``−s ΔU (1 − e^{z/h}) − j s ΔU exp(−((z + z_j)/w)²)`` with ``s``, ``j``,
+    ``z_j``, ``w`` the flood scale, jet amplitude, jet depth and jet width of
+    ``choices``.
     """
-    a = FLOOD_SCALE * du
-    jet = FLOOD_JET * a * np.exp(-(((z + FLOOD_JET_DEPTH) / FLOOD_JET_WIDTH) ** 2))
+    a = choices.flood_scale * du
+    jet = choices.flood_jet * a * np.exp(
+        -(((z + choices.flood_jet_depth) / choices.flood_jet_width) ** 2)
+    )
     return -a * (1.0 - np.exp(z / h)) - jet
 
 
-def delta_peak(profile: Profile) -> float:
+def delta_peak(profile: Profile, choices: Choices = DEFAULT) -> float:
     """Signed ``δ(k)`` of largest magnitude over ``K_SCAN · k₀``."""
-    d = profiles.weak_shear_delta(K_SCAN * K0, profile, G)
+    d = profiles.weak_shear_delta(K_SCAN * choices.k0, profile, G)
     return float(d[int(np.argmax(np.abs(d)))])
 
 
-def umax_over_c(profile: Profile) -> float:
+def umax_over_c(profile: Profile, choices: Choices = DEFAULT) -> float:
     """``max |U(z)|`` over the column divided by ``c_p = ω_p / k(ω_p)``."""
-    kp = float(dispersion.wavenumber(np.array([OMEGA_P]), profile, G)[0])
-    return float(np.max(np.abs(profile.U(Z_SCAN))) / (OMEGA_P / kp))
+    wp = choices.omega_p
+    kp = float(dispersion.wavenumber(np.array([wp]), profile, G)[0])
+    return float(np.max(np.abs(profile.U(Z_SCAN))) / (wp / kp))
 
 
-def continue_profile(z: NDArray[np.float64], u: NDArray[np.float64], method: str) -> Profile:
+def continue_profile(
+    z: NDArray[np.float64], u: NDArray[np.float64], method: str, choices: Choices = DEFAULT
+) -> Profile:
     """Surface-frame continuation of the bins by ``method`` (7th-order for the polynomial)."""
-    kw: dict[str, object] = {"omega": np.array([OMEGA_P]), "g": G}
+    kw: dict[str, object] = {"omega": np.array([choices.omega_p]), "g": G}
     if method == "polynomial":
         kw["degree"] = POLY_DEGREE
     return extrapolation.extrapolate(z, u, method, **kw).profile
 
 
-def tune_ebb(z: NDArray[np.float64]) -> tuple[float, float]:
+def tune_ebb(z: NDArray[np.float64], choices: Choices = DEFAULT) -> tuple[float, float]:
     """``(ΔU, h)`` of the ebb profile giving the paper's δ peak and ``U_max/c_p``."""
 
     def resid(x: NDArray[np.float64]) -> list[float]:
-        p = continue_profile(z, ebb_profile(z, x[0], x[1]), "polynomial")
-        return [abs(delta_peak(p)) - DELTA_PEAK_TARGET, umax_over_c(p) - UMAX_OVER_C_TARGET]
+        p = continue_profile(z, ebb_profile(z, x[0], x[1]), "polynomial", choices)
+        return [
+            abs(delta_peak(p, choices)) - DELTA_PEAK_TARGET,
+            umax_over_c(p, choices) - UMAX_OVER_C_TARGET,
+        ]
 
-    sol, info, ier, msg = optimize.fsolve(resid, [2.5, 9.0], xtol=1e-8, full_output=True)
-    if ier != 1 or np.max(np.abs(info["fvec"])) > 1e-6:
-        raise RuntimeError(f"ebb profile tuning did not converge: {msg}")
-    return float(sol[0]), float(sol[1])
+    scale = choices.peak_period / TP  # velocities scale with the phase speed g/ω_p
+    msg = ""
+    for start in ([2.5, 9.0], [5.3 * scale, 30.0], [5.3 * scale, 30.0 * scale]):
+        sol, info, ier, msg = optimize.fsolve(resid, start, xtol=1e-8, full_output=True)
+        if ier == 1 and np.max(np.abs(info["fvec"])) <= 1e-6 and sol[1] > 0:
+            return float(sol[0]), float(sol[1])
+    raise RuntimeError(f"ebb profile tuning did not converge: {msg}")
 
 
-def reconstruct() -> Reconstruction:
+def reconstruct(choices: Choices = DEFAULT) -> Reconstruction:
     """Build the spectrum and the two sampled profiles."""
-    w, s, params, upper = build_spectrum()
+    w, s, params, upper = build_spectrum(choices=choices)
     z = bin_heights()
-    du, h = tune_ebb(z)
+    du, h = tune_ebb(z, choices)
     return Reconstruction(
-        w, s, params, upper, z, du, h, ebb_profile(z, du, h), flood_profile(z, du, h)
+        choices, w, s, params, upper, z, du, h, ebb_profile(z, du, h),
+        flood_profile(z, du, h, choices),
     )
 
 
@@ -243,7 +309,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
     ]
     for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
         for method in extrapolation.METHODS:
-            prof = continue_profile(rec.z_bins, u, method)
+            prof = continue_profile(rec.z_bins, u, method, rec.choices)
             settings = main if method == "polynomial" else cont
             cases.append((f"{tide}_{method}", tide, method, prof, settings))
     out = {}
@@ -259,8 +325,8 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
             method=method,
             profile=prof,
             result=res,
-            delta_peak=delta_peak(prof) if tide != "none" else 0.0,
-            umax_over_c=umax_over_c(prof) if tide != "none" else 0.0,
+            delta_peak=delta_peak(prof, rec.choices) if tide != "none" else 0.0,
+            umax_over_c=umax_over_c(prof, rec.choices) if tide != "none" else 0.0,
             seconds=time.perf_counter() - t0,
         )
         r, o = res, out[name]
@@ -298,7 +364,7 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
         [
             "bulk steepness ε = k_p Hs/2 (shear-free k_p)",
             "0.14",
-            f"{0.5 * K0 * rec.params.hs:.3f}",
+            f"{0.5 * rec.choices.k0 * rec.params.hs:.3f}",
             "",
             "input",
         ],
@@ -315,7 +381,8 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
             f"{runs['ebb_polynomial']['umax_over_c']:.3f}, "
             f"{runs['flood_polynomial']['umax_over_c']:.3f}",
             "",
-            "input (ebb tuned; flood half the ebb velocity difference)",
+            f"input (ebb tuned; flood {rec.choices.flood_scale:g} × the ebb velocity "
+            "difference)",
         ],
     ]
     for tide, r, key in ((
@@ -407,7 +474,9 @@ def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> No
     fig, ax = plt.subplots(figsize=(6, 5.5))
     zz = np.linspace(-BIN_BOTTOM - 2, 0, 600)
     for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
-        base = extrapolation.polynomial(rec.z_bins, u, degree=POLY_DEGREE, omega=[OMEGA_P], g=G)
+        base = extrapolation.polynomial(
+            rec.z_bins, u, degree=POLY_DEGREE, omega=[rec.choices.omega_p], g=G
+        )
         ax.plot(u - base.surface_current, rec.z_bins, "o", ms=3, color=colours[tide],
                 mfc="none", label=f"{tide}: 'ADCP' bins (polynomial's surface frame)")
         for m in extrapolation.METHODS:
@@ -428,7 +497,7 @@ def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> No
     for tide in ("ebb", "flood"):
         for m in extrapolation.METHODS:
             p = runs[f"{tide}_{m}"]["profile"]
-            d = profiles.weak_shear_delta(K_SCAN * K0, p, G)
+            d = profiles.weak_shear_delta(K_SCAN * rec.choices.k0, p, G)
             ax.semilogx(K_SCAN, np.abs(d), styles[m], color=colours[tide], lw=1,
                         label=f"{tide}: {m.replace('_', ' ')}")
     ax.axhline(DELTA_PEAK_TARGET, color="gray", ls="-.", lw=0.8, label="paper: ebb peak ≈ 0.095")
@@ -545,6 +614,16 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
                     help="record length in peak periods; default 897 (the paper's t ≤ 5638)")
     ap.add_argument("--seed", type=int, default=2017)
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    ap.add_argument("--peak-period", type=float, default=TP,
+                    help=f"T_p in s, a free choice (default {TP:g})")
+    ap.add_argument("--gamma", type=float, default=GAMMA,
+                    help=f"JONSWAP γ, a free choice (default {GAMMA:g})")
+    ap.add_argument("--flood-scale", type=float, default=FLOOD_SCALE,
+                    help="flood velocity difference over the ebb's, a free choice "
+                    f"(default {FLOOD_SCALE:g})")
+    ap.add_argument("--flood-jet", type=float, default=FLOOD_JET,
+                    help=f"relative amplitude of the flood's jet, a free choice "
+                    f"(default {FLOOD_JET:g})")
     args = ap.parse_args(argv)
     if args.realisations is None:
         args.realisations = 60 if args.quick else 10000
@@ -564,16 +643,24 @@ def main(argv: list[str] | None = None) -> int:
     args = parse_args(argv)
     t0 = time.perf_counter()
     print(f"Columbia River case — {LABEL}")
-    rec = reconstruct()
+    choices = Choices(
+        peak_period=args.peak_period,
+        gamma=args.gamma,
+        flood_scale=args.flood_scale,
+        flood_jet=args.flood_jet,
+    )
+    rec = reconstruct(choices)
     p = rec.params
     print(
-        f"spectrum: JONSWAP γ={GAMMA}, T_p={TP:g} s, Hs={p.hs:.3f} m (ε={EPSILON}), truncated "
+        f"spectrum: JONSWAP γ={choices.gamma:g}, T_p={choices.peak_period:g} s, "
+        f"Hs={p.hs:.3f} m (ε={choices.epsilon}), truncated "
         f"{LOWER_CUTOFF}-{rec.upper_cutoff:.4f} ω_p, ν={p.nu:.4f}, ν_L={p.nu_l:.4f}, "
-        f"ω_m/ω_p={p.omega_m / OMEGA_P:.4f}"
+        f"ω_m/ω_p={p.omega_m / choices.omega_p:.4f}"
     )
     print(
         f"bins: {N_BINS} from {BIN_TOP} to {BIN_BOTTOM} m depth; ebb U = ΔU(1 − e^(z/h)) with "
-        f"ΔU={rec.ebb_du:.3f} m/s, h={rec.ebb_h:.2f} m; flood = −{FLOOD_SCALE}× mirror + jet"
+        f"ΔU={rec.ebb_du:.3f} m/s, h={rec.ebb_h:.2f} m; flood = −{choices.flood_scale:g}× "
+        f"mirror + jet {choices.flood_jet:g}"
     )
     print(
         f"{args.realisations} realisations (main), {args.continuation_realisations} "
@@ -592,7 +679,8 @@ def main(argv: list[str] | None = None) -> int:
     md = [
         f"# Columbia River case — {LABEL}",
         "",
-        f"JONSWAP γ = {GAMMA}, T_p = {TP:g} s, Hs = {p.hs:.3f} m, ν = {p.nu:.4f}; "
+        f"JONSWAP γ = {choices.gamma:g}, T_p = {choices.peak_period:g} s, Hs = {p.hs:.3f} m, "
+        f"ν = {p.nu:.4f}, flood scale {choices.flood_scale:g}, flood jet {choices.flood_jet:g}; "
         f"{args.realisations} realisations per main case, seed {args.seed}.",
         "",
         "## Comparison with the paper",
@@ -614,11 +702,13 @@ def main(argv: list[str] | None = None) -> int:
         command=" ".join([pathlib.Path(sys.argv[0]).name, *(argv or sys.argv[1:])]),
         seed=args.seed,
         parameters=dict(
-            g=G, peak_period_s=TP, omega_p=OMEGA_P, hs_m=p.hs, epsilon=EPSILON, gamma=GAMMA,
+            g=G, peak_period_s=choices.peak_period, omega_p=choices.omega_p, hs_m=p.hs,
+            epsilon=choices.epsilon, gamma=choices.gamma,
             truncation_omega_p=[LOWER_CUTOFF, rec.upper_cutoff], nu=p.nu, nu_l=p.nu_l,
             bins_m=[float(x) for x in rec.z_bins], ebb_delta_u=rec.ebb_du, ebb_h=rec.ebb_h,
-            flood_scale=FLOOD_SCALE, flood_jet=FLOOD_JET, flood_jet_depth=FLOOD_JET_DEPTH,
-            flood_jet_width=FLOOD_JET_WIDTH, polynomial_degree=POLY_DEGREE,
+            flood_scale=choices.flood_scale, flood_jet=choices.flood_jet,
+            flood_jet_depth=choices.flood_jet_depth, flood_jet_width=choices.flood_jet_width,
+            polynomial_degree=POLY_DEGREE,
             u_ebb=[float(x) for x in rec.u_ebb], u_flood=[float(x) for x in rec.u_flood],
             realisations=args.realisations,
             continuation_realisations=args.continuation_realisations,
