@@ -13,7 +13,16 @@ paper's statements.
 
 Usage::
 
-    python examples/model_currents.py [--quick] [--output DIR] [--realisations R] ...
+    python examples/model_currents.py [--quick] [--output DIR] [--realisations R]
+        [--steepness EPS] ...
+
+Each case also carries two independent values of the Monte Carlo skewness,
+computed from the kernels and the component variances alone
+(:func:`estuarywaves.theory.leading_order_skewness`, exact to leading order
+in the steepness, and :func:`estuarywaves.theory.second_order_skewness`, exact
+to all orders for the simulated second-order sea), and the paired estimate
+"skewness of ζ₁ + ζ₂ minus skewness of ζ₁ on the same records" with its
+standard error.
 """
 
 from __future__ import annotations
@@ -36,7 +45,8 @@ from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
 
 G = 1.0
 OMEGA_P = 1.0
-HS = 0.28
+EPSILON = 0.14
+HS = 2.0 * EPSILON * G / OMEGA_P**2  # ε = k_p Hs / 2 without current: 0.28
 ALPHA = 2.5
 PAPER = {
     "nu": 0.5284,
@@ -121,6 +131,8 @@ def run_case(case: Case, omega, density, args) -> dict:
     )
     p = sea.params
     a_mm = second_order.narrowband_coefficient(p.omega_m, case.profile, G)
+    lo = theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    exact = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     k_p = float(np.interp(OMEGA_P, sea.omega, sea.k))
     return dict(
         case=case,
@@ -130,6 +142,8 @@ def run_case(case: Case, omega, density, args) -> dict:
         k_p=k_p,
         eps=spectra.bulk_steepness(p.hs, OMEGA_P, k_p=k_p),
         nb_skewness=theory.narrowband_skewness(p.sigma, a_mm),
+        lo_skewness=lo,
+        exact_skewness=exact,
         critical=crit,
         warnings=[str(w.message) for w in caught],
         seconds=time.perf_counter() - t0,
@@ -141,7 +155,7 @@ def cutoff_for_nu(target: float, key: str) -> float:
     def f(hi):
         w = spectra.omega_grid(OMEGA_P, 20001, (0.01, hi))
         return (
-            getattr(spectra.spectral_parameters(w, spectra.jonswap(w, HS, OMEGA_P)), key) - target
+            getattr(spectra.spectral_parameters(w, spectra.jonswap(w, 1.0, OMEGA_P)), key) - target
         )
 
     return float(optimize.brentq(f, 2.0, 3.0, xtol=1e-5))
@@ -371,6 +385,10 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
         "A+(w_m,w_m)",
         "skewness",
         "skew SE",
+        "paired skewness",
+        "paired SE",
+        "exact skewness",
+        "leading-order skewness",
         "N.B. skewness",
         "kurtosis",
         "kurt SE",
@@ -393,6 +411,10 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
                 r["a_mm"],
                 m["skewness"],
                 m["skewness_se"],
+                r["result"].paired_skewness["difference"],
+                r["result"].paired_skewness["se"],
+                r["exact_skewness"],
+                r["lo_skewness"],
                 r["nb_skewness"],
                 m["kurtosis"],
                 m["kurtosis_se"],
@@ -453,6 +475,25 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
                     f"range {100 * ratio.min():+.1f}% to {100 * ratio.max():+.1f}%",
                 ]
             )
+    z_mc = [
+        (r["result"].nonlinear.moments["skewness"] - r["exact_skewness"])
+        / r["result"].nonlinear.moments["skewness_se"]
+        for r in runs
+    ]
+    z_paired = [
+        (r["result"].paired_skewness["difference"] - r["exact_skewness"])
+        / r["result"].paired_skewness["se"]
+        for r in runs
+    ]
+    rows.append(
+        [
+            "skewness vs exact skewness of the second-order sea (from kernels)",
+            "",
+            f"(MC − exact)/SE from {min(z_mc):+.1f} to {max(z_mc):+.1f}; paired estimate "
+            f"{min(z_paired):+.1f} to {max(z_paired):+.1f}",
+            "theory.second_order_skewness; cases share random numbers",
+        ]
+    )
     exp_runs = [r for r in runs if r["case"].family == "exponential"]
     over = [r["nb_skewness"] > r["result"].nonlinear.moments["skewness"] for r in exp_runs]
     rows.append(
@@ -474,6 +515,13 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
         ]
     )
     lin = base["result"].linear
+    n_max = lin.maxima.total
+    clh_bins = cartwright_longuet_higgins_bins(lin.maxima.edges, params.nu)
+    counts = lin.maxima.counts
+    # binomial SE of each bin's count under the formula; bins with >= 25 expected counts
+    expected = n_max * clh_bins
+    keep = expected >= 25
+    z_bins = (counts - expected)[keep] / np.sqrt(expected * (1 - clh_bins))[keep]
     rows.append(
         [
             "linear: skewness, kurtosis",
@@ -487,36 +535,65 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
         [
             "linear: maxima vs Cartwright & Longuet-Higgins",
             "coincide",
-            f"max |PDF diff| {numbers['clh_max_abs_diff']:.4f}",
-            "",
+            f"max |PDF diff| {numbers['clh_max_abs_diff']:.4f}; bin counts: chi²/dof "
+            f"{np.sum(z_bins**2) / max(z_bins.size, 1):.2f} over {z_bins.size} bins, "
+            f"max |z| {np.max(np.abs(z_bins)):.1f}",
+            "binomial SE per bin, maxima treated as independent",
         ]
     )
     ex = lin.crests.exceedance()
     edges = lin.crests.edges
+    n_c = lin.crests.total
     i = np.searchsorted(edges, [0.5, 0.75, 1.0])
     ray = theory.rayleigh_crest_exceedance(edges[i])
+    se_c = np.sqrt(ray * (1 - ray) / max(n_c, 1))
     rows.append(
         [
             "linear: crest tail vs Rayleigh at 0.5/0.75/1.0 Hs",
             "agree",
-            " / ".join(f"{a:.3g} vs {b:.3g}" for a, b in zip(ex[i], ray, strict=True)),
-            "",
+            " / ".join(
+                f"{a:.3g} vs {b:.3g} ({(a - b) / s:+.1f} SE)"
+                for a, b, s in zip(ex[i], ray, se_c, strict=True)
+            ),
+            f"binomial SE over {n_c} crests, crests treated as independent",
         ]
     )
     lg = lin.largest
+    big = lg["n"] >= 100
     f = theory.expected_largest_crest(lg["n"], params.nu)
+    z = (lg["mean"] - f) / lg["se"]
+    j = int(np.nanargmax(np.where(big, np.abs(z), -np.inf)))
     rows.append(
         [
-            "linear: largest crest vs formula (N >= 100)",
+            "linear: largest among N maxima vs formula (N >= 100)",
             "agree",
-            f"max |diff| {np.nanmax(np.abs(lg['mean'] - f)[lg['n'] >= 100]):.3f} σ",
-            "",
+            f"max |diff| {np.nanmax(np.abs(lg['mean'] - f)[big]):.3f} σ; largest "
+            f"{z[j]:+.1f} SE at N = {lg['n'][j]}",
+            "formula (paper eq. 5.2) with N counting maxima; asymptotic in N",
         ]
     )
     return rows
 
 
-def main(argv: list[str] | None = None) -> int:
+def cartwright_longuet_higgins_bins(edges: np.ndarray, nu: float) -> np.ndarray:
+    """Probability of each bin of ``edges`` under the maxima density (fine trapezoid rule)."""
+    out = np.empty(edges.size - 1)
+    for b in range(out.size):
+        x = np.linspace(edges[b], edges[b + 1], 33)
+        out[b] = np.trapezoid(theory.cartwright_longuet_higgins_pdf(x, nu), x)
+    return out
+
+
+def run(argv: list[str] | None = None) -> dict:
+    """Run the study and write its outputs.
+
+    Returns
+    -------
+    dict
+        ``runs`` (one dict per case, as :func:`run_case`), ``params`` (spectral
+        parameters), ``comparison`` (rows of the comparison with the paper) and
+        ``args``.
+    """
     ap = argparse.ArgumentParser(description="The paper's model-current study")
     ap.add_argument("--quick", action="store_true", help="3+3 cases, 40 realisations, t <= 2000")
     ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"))
@@ -526,17 +603,25 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--dt", type=float, default=0.1)
     ap.add_argument("--seed", type=int, default=2023)
     ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument(
+        "--steepness",
+        type=float,
+        default=EPSILON,
+        help=f"ε = k_p Hs / 2 without current (default {EPSILON}, the paper's)",
+    )
     args = ap.parse_args(argv)
     if args.realisations is None:
         args.realisations = 40 if args.quick else 2000
     if args.duration is None:
         args.duration = 2000.0 if args.quick else 5638.0
 
+    hs = 2.0 * args.steepness * G / OMEGA_P**2
     omega = spectra.omega_grid(OMEGA_P, 20001)
-    density = spectra.jonswap(omega, HS, OMEGA_P)
+    density = spectra.jonswap(omega, hs, OMEGA_P)
     params = spectra.spectral_parameters(omega, density)
     print(
-        f"JONSWAP γ=3.3, Hs={HS}, ν={params.nu:.4f}, ν_L={params.nu_l:.4f}, "
+        f"JONSWAP γ=3.3, Hs={hs:.4g} (ε={args.steepness:g}), ν={params.nu:.4f}, "
+        f"ν_L={params.nu_l:.4f}, "
         f"ω_m={params.omega_m:.4f}; {args.realisations} realisations × {args.components} "
         f"components, t ≤ {args.duration:g}, dt = {args.dt}"
     )
@@ -552,9 +637,12 @@ def main(argv: list[str] | None = None) -> int:
             if r["critical"]["pairs"]
             else ""
         )
+        ps = r["result"].paired_skewness
         print(
-            f"  {case.name:16s} skewness {m['skewness']:.4f} ± {m['skewness_se']:.4f} "
-            f"(N.B. {r['nb_skewness']:.4f}), P(>1.25Hs) {r['result'].nonlinear.rogue[0]:.2e}, "
+            f"  {case.name:16s} skewness {m['skewness']:.4f} ± {m['skewness_se']:.4f}, paired "
+            f"{ps['difference']:.4f} ± {ps['se']:.4f} (exact {r['exact_skewness']:.4f}, leading "
+            f"order {r['lo_skewness']:.4f}, N.B. {r['nb_skewness']:.4f}), "
+            f"P(>1.25Hs) {r['result'].nonlinear.rogue[0]:.2e}, "
             f"{r['seconds']:.1f} s{crit}",
             flush=True,
         )
@@ -586,7 +674,7 @@ def main(argv: list[str] | None = None) -> int:
         parameters=dict(
             g=G,
             omega_p=OMEGA_P,
-            hs=HS,
+            hs=hs,
             gamma=3.3,
             alpha=ALPHA,
             truncation=list(spectra.TRUNCATION),
@@ -601,6 +689,12 @@ def main(argv: list[str] | None = None) -> int:
     for q, p, ours, note in comp:
         print(f"  {q:52s} paper {str(p):>8s}   here {ours}  {note}")
     print(f"\nwrote figures, tables and provenance to {out}/ in {time.perf_counter() - t0:.0f} s")
+    return dict(runs=runs, params=params, comparison=comp, args=args)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Command-line entry point; returns the exit code."""
+    run(argv)
     return 0
 
 

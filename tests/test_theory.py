@@ -101,3 +101,90 @@ def test_narrowband_coefficient_without_current_if_available():
     if fn is None:
         pytest.skip("no narrow-band helper")
     assert fn(1.2, profiles.uniform(), 9.81) == pytest.approx(1.2**2 / (2 * 9.81), rel=1e-6)
+
+
+# ---------------------------------------------------------------- skewness from the kernels
+
+
+def _phase_average(v, ap, am, random_amplitudes):
+    """E[ζ], E[ζ²], E[ζ³], E[ζ₁²ζ₂] of ζ₁ + ζ₂ by exact quadrature (independent of the formula).
+
+    Phases: a uniform 8-point grid per component integrates trigonometric
+    polynomials of degree < 8 exactly (ζ³ has degree 6).  Rayleigh amplitudes:
+    a² is exponential with mean 2v, and ζ³ is a polynomial of degree 3 in each
+    a², so 4-point Gauss-Laguerre quadrature is exact.
+    """
+    n = v.size
+    psi = 2 * np.pi * np.arange(8) / 8
+    grids = np.meshgrid(*([psi] * n), indexing="ij")
+    ph = np.stack([g.ravel() for g in grids], axis=1)  # (P, n)
+    if random_amplitudes:
+        x, w = np.polynomial.laguerre.laggauss(4)
+        ag = np.meshgrid(*([x] * n), indexing="ij")
+        wg = np.meshgrid(*([w] * n), indexing="ij")
+        a2 = np.stack([g.ravel() for g in ag], axis=1) * 2 * v  # a² = 2v·x
+        wa = np.prod(np.stack([g.ravel() for g in wg], axis=1), axis=1)
+    else:
+        a2, wa = (2 * v)[None, :], np.ones(1)
+    out = np.zeros(4)
+    for amp2, weight in zip(a2, wa, strict=True):
+        a = np.sqrt(amp2)
+        z1 = np.cos(ph) @ a
+        cp = np.cos(ph[:, :, None] + ph[:, None, :])
+        cm = np.cos(ph[:, :, None] - ph[:, None, :])
+        aa = a[:, None] * a[None, :]
+        z2 = np.einsum("pij,ij->p", cp, aa * ap) + np.einsum("pij,ij->p", cm, aa * am)
+        z = z1 + z2
+        out += weight * np.array([z.mean(), (z**2).mean(), (z**3).mean(), (z1**2 * z2).mean()])
+    return out / wa.sum()
+
+
+@pytest.fixture
+def three_components():
+    rng = np.random.default_rng(3)
+    v = np.array([0.3, 0.5, 0.2]) * 0.01
+    m = rng.normal(size=(3, 3))
+    ap = 0.5 + 0.2 * (m + m.T)
+    am = -0.3 * np.abs(m + m.T)
+    np.fill_diagonal(am, 0.0)
+    return v, ap, am
+
+
+@pytest.mark.parametrize("random_amplitudes", [True, False])
+def test_leading_order_skewness_equals_exact_phase_average(three_components, random_amplitudes):
+    v, ap, am = three_components
+    mean, _, _, e12 = _phase_average(v, ap, am, random_amplitudes)
+    assert abs(mean) < 1e-15  # A⁻_ii = 0: ζ₂ has zero mean
+    ref = 3 * e12 / v.sum() ** 1.5
+    lam = theory.leading_order_skewness(v, ap, am, random_amplitudes=random_amplitudes)
+    assert lam == pytest.approx(ref, rel=1e-12)
+    # the diagonal terms differ between Rayleigh and fixed amplitudes
+    other = theory.leading_order_skewness(v, ap, am, random_amplitudes=not random_amplitudes)
+    assert abs(other - ref) > 1e-3 * abs(ref)
+
+
+def test_second_order_skewness_equals_exact_phase_and_amplitude_average(three_components):
+    v, ap, am = three_components
+    mean, m2, m3, _ = _phase_average(v, ap, am, True)
+    ref = (m3 - 3 * mean * m2 + 2 * mean**3) / (m2 - mean**2) ** 1.5
+    assert theory.second_order_skewness(v, ap, am) == pytest.approx(ref, rel=1e-12)
+    # the higher orders matter at this steepness (kσ ≈ 0.05): leading order differs
+    lo = theory.leading_order_skewness(v, ap, am)
+    assert abs(lo / ref - 1) > 1e-3
+
+
+def test_second_order_skewness_tends_to_leading_order_quadratically():
+    w = np.linspace(0.6, 2.4, 16)
+    k = w**2
+    ap = (k[:, None] + k[None, :]) / 4  # no current, deep water, g = 1
+    am = -np.abs(k[:, None] - k[None, :]) / 4
+    v = np.exp(-((w - 1.0) ** 2) / 0.1)
+    dev = []
+    for scale in (1e-4, 0.5e-4, 0.25e-4):
+        vv = v / v.sum() * scale
+        dev.append(
+            theory.second_order_skewness(vv, ap, am) / theory.leading_order_skewness(vv, ap, am)
+            - 1
+        )
+    # the relative correction is O((kσ)²): halving the variance halves it
+    np.testing.assert_allclose(np.array(dev[:-1]) / np.array(dev[1:]), 2.0, rtol=0.02)

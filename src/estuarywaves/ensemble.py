@@ -88,6 +88,13 @@ class EnsembleResult:
         Maxima per segment of the largest-crest procedure.
     elapsed : float
         Wall time, s.
+    paired_skewness : dict or None
+        ``difference``: skewness of ``ζ₁ + ζ₂`` minus that of ``ζ₁`` (pooled
+        estimates); ``se``: its standard error from the spread of the
+        per-record differences over records.  The linear record has skewness
+        0 in expectation, so the difference estimates the second-order
+        skewness, with the sampling noise of ``ζ₁``'s third moment, common to
+        both records, removed.  None for a linear-only run.
     """
 
     linear: st.SeriesResult
@@ -99,6 +106,7 @@ class EnsembleResult:
     segment_length: int
     elapsed: float
     workers: int
+    paired_skewness: dict[str, float] | None = None
 
 
 _STATE: dict = {}
@@ -228,6 +236,7 @@ def run_ensemble(
     chunks = [range(s, min(s + int(chunk_size), n_real)) for s in range(0, n_real, int(chunk_size))]
     initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only))
     done = 0
+    paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
 
     def reduce(results: list) -> None:
         nonlocal done
@@ -235,6 +244,7 @@ def run_ensemble(
             lin.add(s1)
             if nl is not None:
                 nl.add(s2)
+                paired.add(0, np.zeros(4), s2.skew_kurt - s1.skew_kurt)
         done += len(results)
         if progress is not None:
             progress(done, n_real)
@@ -268,9 +278,18 @@ def run_ensemble(
                 if nxt is not None:
                     pending.append(ex.submit(_run_chunk, nxt))
 
+    lin_res = lin.result()
+    nl_res = None if nl is None else nl.result()
+    paired_skewness = None
+    if nl_res is not None:
+        spread = paired.result_spread()
+        paired_skewness = {
+            "difference": nl_res.moments["skewness"] - lin_res.moments["skewness"],
+            "se": spread[0],
+        }
     return EnsembleResult(
-        linear=lin.result(),
-        nonlinear=None if nl is None else nl.result(),
+        linear=lin_res,
+        nonlinear=nl_res,
         n_realisations=n_real,
         duration=float(duration),
         dt=float(dt),
@@ -278,4 +297,5 @@ def run_ensemble(
         segment_length=seg_len,
         elapsed=time.perf_counter() - t_start,
         workers=workers,
+        paired_skewness=paired_skewness,
     )

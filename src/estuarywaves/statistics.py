@@ -278,6 +278,12 @@ class MomentAccumulator:
         self._mean += delta / self.records
         self._m2 += delta * (x - self._mean)
 
+    def result_spread(self) -> NDArray[np.float64]:
+        """Standard errors of the mean per-record ``(skewness, kurtosis)``: ``std_r / sqrt(R)``."""
+        if self.records > 1:
+            return np.sqrt(self._m2 / (self.records - 1) / self.records)
+        return np.full(2, np.nan)
+
     def result(self) -> dict[str, float]:
         """Mean, standard deviation, skewness, kurtosis (non-excess) and their SEs."""
         if self.n == 0:
@@ -287,10 +293,7 @@ class MomentAccumulator:
         c2 = s2 - mu**2
         c3 = s3 - 3 * mu * s2 + 2 * mu**3
         c4 = s4 - 4 * mu * s3 + 6 * mu**2 * s2 - 3 * mu**4
-        if self.records > 1:
-            se = np.sqrt(self._m2 / (self.records - 1) / self.records)
-        else:
-            se = np.full(2, np.nan)
+        se = self.result_spread()
         return {
             "mean": float(mu),
             "std": float(np.sqrt(c2)),

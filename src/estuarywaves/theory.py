@@ -18,6 +18,8 @@ __all__ = [
     "gaussian_pdf",
     "gram_charlier_pdf",
     "narrowband_skewness",
+    "leading_order_skewness",
+    "second_order_skewness",
     "rayleigh_crest_exceedance",
     "rayleigh_crest_pdf",
     "crest_exceedance",
@@ -57,6 +59,112 @@ def narrowband_skewness(sigma: float, a_plus_mm: float) -> float:
         ``A⁺(ω_m, ω_m)``, 1/m (``k_m/2`` without current, so ``λ₃ = 3 k_m σ``).
     """
     return 6.0 * float(sigma) * float(a_plus_mm)
+
+
+def leading_order_skewness(
+    variance: ArrayLike,
+    a_plus: ArrayLike,
+    a_minus: ArrayLike,
+    random_amplitudes: bool = True,
+) -> float:
+    """Exact leading-order skewness of a second-order random sea from its kernels.
+
+    For ``ζ₁ = Σ_i a_i cos ψ_i`` with independent uniform phases and
+    ``ζ₂ = Σ_i Σ_j a_i a_j [A⁺_ij cos(ψ_i + ψ_j) + A⁻_ij cos(ψ_i − ψ_j)]``
+    (symmetric kernels, ``A⁻_ii = 0``), ``E[ζ₂] = 0``, ``E[ζ₁³] = E[ζ₁ζ₂²] = 0``
+    and, to leading order in the steepness,
+    ``λ₃ = 3 E[ζ₁²ζ₂] / σ³`` with ``σ² = Σ_i v_i`` and
+
+    ``E[ζ₁²ζ₂] = 2 Σ_{i≠j} v_i v_j (A⁺_ij + A⁻_ij) + c Σ_i v_i² A⁺_ii``,
+
+    where ``v_i = E[a_i²]/2`` is the variance of component ``i``.  The
+    off-diagonal pairs ``(i, j)`` and ``(j, i)`` each contribute
+    ``E[a_i²a_j²]/4``; a diagonal term contributes ``E[a_i⁴] A⁺_ii/4``, with
+    ``E[a_i⁴] = 8v_i²`` for Rayleigh amplitudes (``c = 2``, so that
+    ``E[ζ₁²ζ₂] = 2 vᵀ(A⁺ + A⁻)v``) and ``4v_i²`` for fixed amplitudes
+    ``a_i = sqrt(2v_i)`` (``c = 1``).  The relative error of the leading
+    order is ``O((k σ)²)``.  For a single component this is ``6σA⁺`` (Rayleigh,
+    the narrow-band :func:`narrowband_skewness`) or ``3σA⁺ = 3kσ/2`` without
+    current (a fixed-amplitude Stokes wave).
+
+    Parameters
+    ----------
+    variance : array_like, shape (N,)
+        Component variances ``v_i`` (m²); ``E_i`` of
+        :func:`estuarywaves.simulate.equal_energy_components`.
+    a_plus, a_minus : array_like, shape (N, N)
+        Second-order kernels (1/m); the diagonal of ``a_minus`` is ignored.
+    random_amplitudes : bool
+        Rayleigh amplitudes (default) or fixed amplitudes ``sqrt(2v_i)``.
+
+    Returns
+    -------
+    float
+        ``λ₃`` (nondimensional).
+    """
+    v = np.asarray(variance, dtype=float)
+    ap = np.asarray(a_plus, dtype=float)
+    am = np.array(a_minus, dtype=float)
+    if v.ndim != 1 or ap.shape != (v.size, v.size) or am.shape != ap.shape:
+        raise ValueError(
+            f"leading_order_skewness: variance must be (N,) and kernels (N, N), got "
+            f"{v.shape}, {ap.shape}, {am.shape}"
+        )
+    np.fill_diagonal(am, 0.0)
+    diag = np.diag(ap)
+    third = 2.0 * float(v @ (ap + am) @ v) - (0.0 if random_amplitudes else 1.0) * float(
+        np.sum(v**2 * diag)
+    )
+    return 3.0 * third / float(np.sum(v)) ** 1.5
+
+
+def second_order_skewness(variance: ArrayLike, a_plus: ArrayLike, a_minus: ArrayLike) -> float:
+    """Exact skewness of ``ζ₁ + ζ₂`` for Rayleigh amplitudes and uniform phases (all orders).
+
+    With Rayleigh amplitudes and uniform phases the components
+    ``x_i = a_i cos θ_i``, ``y_i = a_i sin θ_i`` are independent Gaussians of
+    variance ``v_i``; at a fixed time ``ζ₁ = Σ x_i`` and ``ζ₂ = xᵀMx + yᵀNy``
+    with ``M = A⁺ + A⁻``, ``N = A⁻ − A⁺`` (``A⁻_ii = 0``), a Gaussian quadratic
+    form.  Its moments are exact:
+
+    * ``E[ζ] = tr(NV) + tr(MV) = 0``,
+    * ``Var ζ = Σ v_i + 2 tr[(MV)²] + 2 tr[(NV)²]``,
+    * ``E[ζ³] = 6 vᵀMv + 8 tr[(MV)³] + 8 tr[(NV)³]``,
+
+    with ``V = diag(v)``; ``λ₃ = E[ζ³] / (Var ζ)^{3/2}``.  The first term of
+    ``E[ζ³]`` over ``σ³`` is :func:`leading_order_skewness`; the others are the
+    higher-order corrections of the second-order model (not of the real sea,
+    which has third-order terms too).
+
+    Parameters
+    ----------
+    variance : array_like, shape (N,)
+        Component variances ``v_i = E[a_i²]/2`` (m²).
+    a_plus, a_minus : array_like, shape (N, N)
+        Second-order kernels (1/m); the diagonal of ``a_minus`` is ignored.
+
+    Returns
+    -------
+    float
+        ``λ₃`` (nondimensional).
+    """
+    v = np.asarray(variance, dtype=float)
+    ap = np.asarray(a_plus, dtype=float)
+    am = np.array(a_minus, dtype=float)
+    if v.ndim != 1 or ap.shape != (v.size, v.size) or am.shape != ap.shape:
+        raise ValueError(
+            f"second_order_skewness: variance must be (N,) and kernels (N, N), got "
+            f"{v.shape}, {ap.shape}, {am.shape}"
+        )
+    np.fill_diagonal(am, 0.0)
+    mv = (ap + am) * v[None, :]
+    nv = (am - ap) * v[None, :]
+    mv2, nv2 = mv @ mv, nv @ nv
+    var = float(np.sum(v)) + 2.0 * float(np.trace(mv2) + np.trace(nv2))
+    third = 6.0 * float(v @ (ap + am) @ v) + 8.0 * float(
+        np.sum(mv2 * mv.T) + np.sum(nv2 * nv.T)
+    )
+    return third / var**1.5
 
 
 def rayleigh_crest_exceedance(x: ArrayLike) -> NDArray[np.float64]:
