@@ -70,8 +70,7 @@ def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult
 
 def test_demo_measured_rows(demo_run: tuple[Path, cli.DemoResult]) -> None:
     out, result = demo_run
-    if not (SAMPLE / cli.ADCP_FILE).is_file():
-        pytest.skip("sample ADCP record not shipped")
+    assert (SAMPLE / cli.ADCP_FILE).is_file(), "sample ADCP record not shipped"
     table = pd.read_csv(out / "shear_diagnostics.csv")
     adcp = table[table["case"].str.startswith("ADCP")]
     assert sorted(c.split()[1] for c in adcp["case"]) == ["ebb", "flood"]

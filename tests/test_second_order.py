@@ -4,6 +4,7 @@ import warnings
 
 import numpy as np
 import pytest
+from scipy import optimize
 
 from estuarywaves import dispersion, profiles, second_order
 from estuarywaves.dispersion import CriticalLayerError, CriticalLayerWarning
@@ -68,6 +69,45 @@ def _cheb(n, z_b):
     return z[order], Dz[np.ix_(order, order)]
 
 
+def _root_by_scan(resid, k0):
+    """Root of ``resid`` near the shear-free ``k0`` by secant steps, checked for a sign change."""
+    k = optimize.newton(resid, k0, x1=1.05 * k0, tol=1e-13 * k0, maxiter=50)
+    assert np.sign(resid(k * (1 - 1e-7))) != np.sign(resid(k * (1 + 1e-7))), "not a simple root"
+    return k
+
+
+def _collocation_mode(k, om, profile, z, Dz):
+    """Rayleigh mode φ (∝ ŵ) with φ(0) = 1 and φ' = kφ at the truncated bottom, by collocation."""
+    D2 = Dz @ Dz
+    U, d2U = profile.U(z), profile.d2U(z)
+    nz = z.size
+    M = D2 - np.diag(k**2 + k * d2U / (k * U - om))
+    rhs = np.zeros(nz)
+    M[-1] = 0.0
+    M[-1, -1] = 1.0
+    rhs[-1] = 1.0
+    M[0] = Dz[0] - k * np.eye(nz)[0]
+    return np.linalg.solve(M, rhs)
+
+
+def collocation_wavenumber(omega, profile, g, n=260, z_b=-12.0):
+    """k(ω) from the collocated Rayleigh mode and the surface condition, not from the package.
+
+    Root in k of ``ω² φ'(0) − (g k² − ω k U'(0)) φ(0) = 0``.
+    """
+    z, Dz = _cheb(n, z_b)
+    du0 = float(profile.dU(np.array(0.0)))
+    out = []
+    for om in np.atleast_1d(np.asarray(omega, float)):
+
+        def resid(k, om=om):
+            phi = _collocation_mode(k, om, profile, z, Dz)
+            return om**2 * (Dz[-1] @ phi) - (g * k**2 - om * k * du0) * phi[-1]
+
+        out.append(_root_by_scan(resid, om**2 / g))
+    return np.array(out)
+
+
 def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
     """Independent discretisation: Chebyshev collocation in the w-form.
 
@@ -78,7 +118,7 @@ def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
     condition ``W²ŵ' − (gK² − WKU'₀)ŵ = gK²C_k − WKN_x + iK²WC_d``.
     """
     om = np.asarray(omega, float)
-    k = dispersion.wavenumber(om, profile, g)
+    k = collocation_wavenumber(om, profile, g, n, z_b)
     z, Dz = _cheb(n, z_b)
     D2 = Dz @ Dz
     U, d2U = profile.U(z), profile.d2U(z)
@@ -86,13 +126,7 @@ def collocation_kernels(omega, profile, g, n=260, z_b=-12.0):
     nz = z.size
     phi = np.empty((nz, om.size))
     for j in range(om.size):
-        M = D2 - np.diag(k[j] ** 2 + k[j] * d2U / (k[j] * U - om[j]))
-        rhs = np.zeros(nz)
-        M[-1] = 0.0
-        M[-1, -1] = 1.0
-        rhs[-1] = 1.0
-        M[0] = Dz[0] - k[j] * np.eye(nz)[0]
-        phi[:, j] = np.linalg.solve(M, rhs)
+        phi[:, j] = _collocation_mode(k[j], om[j], profile, z, Dz)
     dphi = Dz @ phi
     d2phi = D2 @ phi
     Om = om - k * U[:, None]
@@ -155,8 +189,6 @@ def stream_function_stokes(omega, alpha, beta, g=1.0, n=260, z_b=-12.0):
       − ¼k²c² + gA = 0``
     """
     prof = profiles.exponential(alpha, beta)
-    k = float(dispersion.wavenumber(np.array([omega]), prof, g)[0])
-    c = omega / k
     z, Dz = _cheb(n, z_b)
     D2 = Dz @ Dz
     U, dU, d2U = prof.U(z), prof.dU(z), prof.d2U(z)
@@ -172,6 +204,14 @@ def stream_function_stokes(omega, alpha, beta, g=1.0, n=260, z_b=-12.0):
         b[0] = 0.0
         return np.linalg.solve(M, b)
 
+    def first_order_bernoulli(k):
+        # first order: streamline f(0) = c, Bernoulli g − c (U'(0) + f'(0)) = 0
+        c = omega / k
+        f = solve(k**2 + d2U / (U - c), np.zeros(z.size), c)
+        return g - c * (dU[-1] + Dz[-1] @ f)
+
+    k = _root_by_scan(first_order_bernoulli, omega**2 / g)
+    c = omega / k
     f = solve(k**2 + d2U / (U - c), np.zeros(z.size), c)
     q2 = (d3U * (U - c) - d2U * dU) / (U - c) ** 3
     coef2 = 4 * k**2 + d2U / (U - c)
@@ -191,7 +231,7 @@ def stream_function_stokes(omega, alpha, beta, g=1.0, n=260, z_b=-12.0):
         ]
     )
     A, _ = np.linalg.solve(M, rhs)
-    return A
+    return A, k
 
 
 # ---------------------------------------------------------------- closed forms
@@ -249,6 +289,10 @@ def test_exponential_matches_collocation(beta):
     prof = profiles.exponential(2.5, beta)
     ap, am = second_order.kernels(om, prof, g=1.0)
     rp, rm = collocation_kernels(om, prof, 1.0)
+    # the reference's own wavenumbers: the package's dispersion relation, independently
+    np.testing.assert_allclose(
+        dispersion.wavenumber(om, prof, 1.0), collocation_wavenumber(om, prof, 1.0), rtol=1e-9
+    )
     scale = np.abs(rp).max()
     assert np.max(np.abs(ap - rp)) < 1e-6 * scale
     assert np.max(np.abs(am - rm)) < 1e-6 * scale
@@ -325,8 +369,11 @@ def test_sampled_profile_matches_analytic():
 def test_stokes_coefficient_matches_steady_stream_function(beta, omega):
     prof = profiles.exponential(2.5, beta)
     ours = second_order.stokes_coefficient(np.array([omega]), prof, 1.0)
-    ref = stream_function_stokes(omega, 2.5, beta)
+    ref, k_ref = stream_function_stokes(omega, 2.5, beta)
     assert ours[0] == pytest.approx(ref, rel=1e-7)
+    # its own first-order problem gives the package's wavenumber
+    k = dispersion.wavenumber(np.array([omega]), prof, 1.0)[0]
+    assert k == pytest.approx(k_ref, rel=1e-9)
     # the shear matters: the shear-free value is far off
     assert abs(ref - omega**2 / 2) > 1e-2 * ref
 

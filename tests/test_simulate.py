@@ -72,8 +72,8 @@ def test_fast_equals_direct_arbitrary_symmetric_kernels_uniform_and_scattered_ti
 
 
 def test_fast_equals_direct_with_shear(paper_spectrum):
-    so = pytest.importorskip("estuarywaves.second_order")
     from estuarywaves import profiles
+    from estuarywaves import second_order as so
 
     w, s = paper_spectrum
     for prof in (profiles.exponential(2.5, 0.3), profiles.linear(-0.3)):

@@ -7,7 +7,7 @@ import warnings
 import numpy as np
 import pytest
 
-from estuarywaves import profiles, second_order, simulate, spectra
+from estuarywaves import profiles, second_order, simulate, spectra, theory
 from estuarywaves.dispersion import CriticalLayerWarning
 from estuarywaves.ensemble import run_ensemble
 
@@ -29,16 +29,33 @@ def test_production_kernels_accurate_to_1e_6(beta: float) -> None:
     assert np.abs(am - rm).max() < 1e-6 * scale
 
 
-def test_opposing_shear_skewness_increase_matches_paper_scale() -> None:
-    """β = 0.3 raises the second-order skewness by roughly the paper's +86% (ε = 0.14)."""
+def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
+    """β = 0.3 raises the second-order skewness by the exact value from the kernels (ε = 0.14).
+
+    The independent value is :func:`theory.second_order_skewness` (the exact
+    skewness of the simulated second-order sea, from the kernels and the
+    component variances) of each profile: +82.1 %.  The paper quotes +86 % for
+    the same case from its own simulation (with |A±| instead of signed kernels).
+    The leading-order value (+110.8 %) is rejected: the check resolves the
+    higher orders.
+    """
     om = spectra.omega_grid(1.0)
     dens = spectra.jonswap(om, 0.28, 1.0)
-    out = {}
+    out, exact, lo = {}, {}, {}
     for name, prof in (("free", profiles.uniform()), ("opp", profiles.exponential(2.5, 0.3))):
         sea = simulate.sea_state(om, dens, prof, 128, g=1.0)
         res = run_ensemble(sea, 200, 5638.0, 0.1, seed=11)
-        out[name] = res.nonlinear.moments
-    change = out["opp"]["skewness"] / out["free"]["skewness"] - 1.0
-    se = np.hypot(out["opp"]["skewness_se"] / out["free"]["skewness"],
-                  out["free"]["skewness_se"] * out["opp"]["skewness"] / out["free"]["skewness"]**2)
-    assert 0.6 < change < 1.1, (change, se)
+        out[name] = res
+        exact[name] = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+        lo[name] = theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+        m = res.nonlinear.moments
+        assert abs(m["skewness"] - exact[name]) < 3 * m["skewness_se"], name
+    f, o = (out[k].paired_skewness for k in ("free", "opp"))
+    change = o["difference"] / f["difference"] - 1.0
+    ratio = o["difference"] / f["difference"]
+    # SE of the ratio as if the two estimates were independent; they share random
+    # numbers and are positively correlated, so this overstates it
+    se = ratio * np.hypot(o["se"] / o["difference"], f["se"] / f["difference"])
+    expected = exact["opp"] / exact["free"] - 1.0
+    assert abs(change - expected) < 3 * se, (change, expected, se)
+    assert abs(change - (lo["opp"] / lo["free"] - 1.0)) > 10 * se

@@ -48,7 +48,6 @@ def test_frequency_conversions_preserve_energy_and_round_trip():
 
 def test_bulk_steepness_deep_water_and_linear_shear():
     assert spectra.bulk_steepness(0.28, 1.0, g=1.0) == pytest.approx(0.14)
-    pytest.importorskip("estuarywaves.dispersion")
     from estuarywaves import profiles
 
     # U = S z: omega^2 + S omega - g k = 0

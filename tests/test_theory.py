@@ -93,14 +93,12 @@ def test_narrowband_skewness_matches_a_simulated_narrow_sea():
     assert abs(m["skewness"] - 1.2 * lam) > 4 * m["skewness_se"] + 0.02 * lam
 
 
-def test_narrowband_coefficient_without_current_if_available():
-    so = pytest.importorskip("estuarywaves.second_order")
-    from estuarywaves import profiles
+def test_narrowband_coefficient_without_current():
+    from estuarywaves import profiles, second_order
 
-    fn = getattr(so, "narrowband_coefficient", None)
-    if fn is None:
-        pytest.skip("no narrow-band helper")
-    assert fn(1.2, profiles.uniform(), 9.81) == pytest.approx(1.2**2 / (2 * 9.81), rel=1e-6)
+    # A⁺(ω, ω) = k/2 = ω²/(2g) without current (second-order Stokes)
+    value = second_order.narrowband_coefficient(1.2, profiles.uniform(), 9.81)
+    assert value == pytest.approx(1.2**2 / (2 * 9.81), rel=1e-6)
 
 
 # ---------------------------------------------------------------- skewness from the kernels
