@@ -346,6 +346,17 @@ def overprediction(free: float, sheared: float) -> float:
     return free / sheared - 1.0
 
 
+def rogue_change(n0: int, crests0: int, n: int, crests: int) -> tuple[float, float]:
+    """Relative change ``p/p₀ − 1`` of two rogue proportions, with its SE from Poisson counts.
+
+    ``SE = (p/p₀) sqrt(1/n + 1/n₀)``; NaN when either count is 0.
+    """
+    if n0 <= 0 or n <= 0:
+        return float("nan"), float("nan")
+    ratio = (n / crests) / (n0 / crests0)
+    return ratio - 1.0, ratio * float(np.sqrt(1.0 / n + 1.0 / n0))
+
+
 def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[object]]:
     """Rows ``[quantity, paper, reconstruction N.B., reconstruction MC, note]``."""
     r0 = runs["no_shear"]["result"]
@@ -399,14 +410,17 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
                 "",
             ]
         )
+    changes = []
+    for r in (eb, fl):
+        se = se_over(r.mc_skewness, r.mc_skewness_se, r0.mc_skewness, r0.mc_skewness_se)
+        changes.append(f"{pct(r.mc_skewness / r0.mc_skewness - 1)} ± {100 * se:.1f}%")
     rows.append(
         [
             "skewness change with shear, ebb / flood (λ/λ₀ − 1)",
             "−24% / +13% (the same words read as a change relative to the shear-free value)",
             f"{pct(eb.nb_skewness / r0.nb_skewness - 1)} / "
             f"{pct(fl.nb_skewness / r0.nb_skewness - 1)}",
-            f"{pct(eb.mc_skewness / r0.mc_skewness - 1)} / "
-            f"{pct(fl.mc_skewness / r0.mc_skewness - 1)}",
+            " / ".join(changes),
             "",
         ]
     )
@@ -426,14 +440,14 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
         )
     for label, r, key in (("ebb", eb, "rogue_ebb"), ("flood", fl, "rogue_flood")):
         paper = PAPER[key] / PAPER["rogue_no_shear"] - 1
-        mc = r.mc_rogue / r0.mc_rogue - 1 if r0.mc_rogue > 0 else float("nan")
+        mc, se = rogue_change(r0.mc_rogue_count, r0.mc_crests, r.mc_rogue_count, r.mc_crests)
         rows.append(
             [
                 f"rogue probability change, {label} vs no shear",
                 pct(paper),
                 pct(r.nb_rogue / r0.nb_rogue - 1),
-                pct(mc),
-                "",
+                f"{pct(mc)} ± {100 * se:.0f}% (1 SE)",
+                "SE from Poisson counts as if independent (overstated: common random numbers)",
             ]
         )
     for tide in ("ebb", "flood"):
