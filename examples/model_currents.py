@@ -335,7 +335,22 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
             lw=0.8,
             label=f"2nd order, {r['case'].name}",
         )
-    ax.set_xlabel("N waves")
+    lc = base["result"].linear.largest_crests
+    if lc is not None:
+        nc = lc["n"]
+        cols["N_zero_crossing"] = nc
+        cols["formula_zero_crossing"] = largest_among_n_crests_formula(nc)
+        cols["linear_no_current_zero_crossing"] = lc["mean"]
+        cols["linear_no_current_zero_crossing_se"] = lc["se"]
+        ax.semilogx(nc, cols["formula_zero_crossing"], "k:", label="formula, N zero-crossing waves")
+        ax.errorbar(nc, lc["mean"], lc["se"], fmt="ks", mfc="none", ms=3,
+                    label="linear, no current, N zero-crossing crests")
+        for r in sel:
+            lr = r["result"].nonlinear.largest_crests
+            m = min(len(lr["mean"]), len(nc))
+            cols[f"2nd_order {r['case'].name} zero_crossing"] = lr["mean"][:m]
+            cols[f"2nd_order {r['case'].name} zero_crossing se"] = lr["se"][:m]
+    ax.set_xlabel("N waves (maxima; zero-crossing waves for the open symbols)")
     ax.set_ylabel("mean largest crest / σ")
     ax.legend(fontsize=7)
     fig.tight_layout()
@@ -457,19 +472,21 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
             f"({top})",
         ]
     )
-    lg0 = base["result"].nonlinear.largest["mean"]
-    for key, name in (
-        ("largest_opposing", "exp beta=+0.3"),
-        ("largest_following", "exp beta=-0.3"),
-    ):
-        if name in by:
-            lr = by[name]["result"].nonlinear.largest["mean"]
-            m = min(lr.size, lg0.size)
-            nn = base["result"].nonlinear.largest["n"][:m]
-            ratio = (lr[:m] / lg0[:m] - 1)[nn >= 10]
+    for attr, label in (("largest", "N maxima"), ("largest_crests", "N zero-crossing crests")):
+        lg0 = getattr(base["result"].nonlinear, attr)
+        for key, name in (
+            ("largest_opposing", "exp beta=+0.3"),
+            ("largest_following", "exp beta=-0.3"),
+        ):
+            if name not in by or lg0 is None:
+                continue
+            lr = getattr(by[name]["result"].nonlinear, attr)
+            m = min(lr["mean"].size, lg0["mean"].size)
+            nn = lg0["n"][:m]
+            ratio = (lr["mean"][:m] / lg0["mean"][:m] - 1)[nn >= 10]
             rows.append(
                 [
-                    f"largest crest, {name} vs no shear",
+                    f"largest crest among {label}, {name} vs no shear",
                     f"{100 * PAPER[key]:+.0f}%",
                     f"{100 * np.mean(ratio):+.1f}% (mean over N >= 10)",
                     f"range {100 * ratio.min():+.1f}% to {100 * ratio.max():+.1f}%",
@@ -572,7 +589,28 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
             "formula (paper eq. 5.2) with N counting maxima; asymptotic in N",
         ]
     )
+    lc = lin.largest_crests
+    if lc is not None:
+        n_min = min(100, int(lc["n"].max()))
+        big = lc["n"] >= n_min
+        f = largest_among_n_crests_formula(lc["n"])
+        z = (lc["mean"] - f) / lc["se"]
+        j = int(np.nanargmax(np.where(big, np.abs(z), -np.inf)))
+        rows.append(
+            [
+                f"linear: largest among N zero-crossing crests vs formula (N >= {n_min})",
+                "",
+                f"max |diff| {np.nanmax(np.abs(lc['mean'] - f)[big]):.3f} σ; largest "
+                f"{z[j]:+.1f} SE at N = {lc['n'][j]}",
+                "eq. 5.2 with (1 − ν²)^½ N replaced by N; asymptotic in N",
+            ]
+        )
     return rows
+
+
+def largest_among_n_crests_formula(n: np.ndarray) -> np.ndarray:
+    """Eq. 5.2 with ``N`` counting zero-crossing waves: ``sqrt(2 ln N) + γ_E/sqrt(2 ln N)``."""
+    return theory.expected_largest_crest(np.asarray(n, dtype=float), 0.0)
 
 
 def cartwright_longuet_higgins_bins(edges: np.ndarray, nu: float) -> np.ndarray:

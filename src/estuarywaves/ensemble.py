@@ -52,7 +52,9 @@ class StatisticsOptions:
     n_segments : int
         Target number of segments of the largest-crest procedure (the paper: 160);
         the segment length in maxima is set from the expected number of linear
-        maxima, ``R · T · sqrt(m₄/m₂)/(2π)``, and shared by both series.
+        maxima, ``R · T · sqrt(m₄/m₂)/(2π)``, and shared by both series; that of
+        the zero-crossing variant from the expected number of linear zero
+        up-crossings, ``R · T · sqrt(m₂/m₀)/(2π)``.
     windows_per_segment : int
         Random windows per segment and ``N`` (the paper: 1).
     alpha, ci_method : float, str
@@ -215,11 +217,19 @@ def run_ensemble(
     expected_maxima = n_real * duration * np.sqrt(p.m4 / p.m2) / (2.0 * np.pi)
     seg_len = max(1, int(expected_maxima / opts.n_segments))
     n_values = [n for n in opts.largest_n if n <= seg_len]
+    expected_crests = n_real * duration * np.sqrt(p.m2 / p.m0) / (2.0 * np.pi)
+    seg_len_c = max(1, int(expected_crests / opts.n_segments))
+    n_values_c = [n for n in opts.largest_n if n <= seg_len_c]
 
     def make_series() -> st.SeriesStatistics:
         largest = (
             st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
             if n_values
+            else None
+        )
+        largest_c = (
+            st.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
+            if n_values_c
             else None
         )
         return st.SeriesStatistics(
@@ -229,6 +239,7 @@ def run_ensemble(
             largest,
             opts.alpha,
             opts.ci_method,
+            largest_crests=largest_c,
         )
 
     lin = make_series()

@@ -18,7 +18,11 @@
   per "wave", a time interval with one maximum and one minimum) is cut into
   consecutive segments of ``segment_length`` maxima; from each segment and
   for each ``N`` one window of ``N`` consecutive maxima is chosen at random
-  and its highest value kept; the mean over segments is the estimate.
+  and its highest value kept; the mean over segments is the estimate.  The
+  same procedure on the sequence of zero-crossing crests gives the largest
+  crest among ``N`` zero-crossing waves (``SeriesResult.largest_crests``);
+  for a broad spectrum ``N`` maxima span fewer zero-crossing waves, about
+  ``sqrt(1 − ν²) N`` for a linear sea.
 
 Accumulators consume per-record summaries in a fixed order and keep constant
 memory; :class:`SeriesStatistics` bundles them.
@@ -398,6 +402,7 @@ class RecordSummary:
     n_crests: int
     n_rogue: int
     maxima: NDArray[np.float64]
+    crest_values: NDArray[np.float64] | None = None
 
 
 def summarise_record(
@@ -441,6 +446,7 @@ def summarise_record(
         n_crests=int(c.size),
         n_rogue=int(np.sum(c > ROGUE_THRESHOLD * hs)),
         maxima=mv / sigma,
+        crest_values=c / sigma,
     )
 
 
@@ -456,6 +462,7 @@ class SeriesResult:
     n_rogue: int
     rogue: tuple[float, float, float]
     largest: dict[str, NDArray[np.float64]] | None
+    largest_crests: dict[str, NDArray[np.float64]] | None = None
 
 
 class SeriesStatistics:
@@ -471,6 +478,8 @@ class SeriesStatistics:
         Largest-among-N accumulator fed with each record's maxima (units of ``σ``).
     alpha, ci_method : float, str
         Confidence level and method of the rogue-probability interval.
+    largest_crests : LargestAmongN, optional
+        The same, fed with each record's zero-crossing crests (units of ``σ``).
     """
 
     def __init__(
@@ -481,12 +490,14 @@ class SeriesStatistics:
         largest: LargestAmongN | None = None,
         alpha: float = 0.05,
         ci_method: str = "wilson",
+        largest_crests: LargestAmongN | None = None,
     ) -> None:
         self.elevation = Histogram(np.asarray(elevation_edges, dtype=float))
         self.maxima = Histogram(np.asarray(maxima_edges, dtype=float))
         self.crests = Histogram(np.asarray(crest_edges, dtype=float))
         self.moments = MomentAccumulator()
         self.largest = largest
+        self.largest_crests = largest_crests
         self.n_crests = 0
         self.n_rogue = 0
         self.alpha = alpha
@@ -501,6 +512,8 @@ class SeriesStatistics:
         self.n_rogue += summary.n_rogue
         if self.largest is not None:
             self.largest.add(summary.maxima)
+        if self.largest_crests is not None and summary.crest_values is not None:
+            self.largest_crests.add(summary.crest_values)
 
     def result(self) -> SeriesResult:
         return SeriesResult(
@@ -512,4 +525,5 @@ class SeriesStatistics:
             n_rogue=self.n_rogue,
             rogue=rogue_probability(self.n_rogue, self.n_crests, self.alpha, self.ci_method),
             largest=None if self.largest is None else self.largest.result(),
+            largest_crests=None if self.largest_crests is None else self.largest_crests.result(),
         )
