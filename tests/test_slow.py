@@ -59,3 +59,62 @@ def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
     expected = exact["opp"] / exact["free"] - 1.0
     assert abs(change - expected) < 3 * se, (change, expected, se)
     assert abs(change - (lo["opp"] / lo["free"] - 1.0)) > 10 * se
+
+
+def _load_example(name: str):
+    import importlib.util
+    import pathlib
+    import sys
+
+    path = pathlib.Path(__file__).resolve().parent.parent / "examples" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(f"_example_{name}", path)
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+#: The Monte Carlo and narrow-band numbers of docs/columbia_river.md, section "Result with the
+#: documented choices" (the command below, seed 2017), at the precision printed there.
+COLUMBIA_DOCUMENTED = {
+    "no_shear": dict(nb_skewness=0.2953, mc_skewness=0.2075, nb_rogue=1.81e-4, mc_rogue_count=381),
+    "ebb_polynomial": dict(nb_skewness=0.1855, mc_skewness=0.1573, nb_rogue=6.22e-5,
+                           mc_rogue_count=211, critical_pairs=115),
+    "flood_polynomial": dict(nb_skewness=0.3541, mc_skewness=0.2365, nb_rogue=2.88e-4,
+                             mc_rogue_count=537),
+}
+
+
+def test_columbia_documented_numbers(tmp_path) -> None:
+    """The reconstruction reproduces the numbers its documentation quotes.
+
+    It also checks them against the paper within the Monte Carlo error where the
+    documentation says they agree: the ebb rogue-probability change (−44.6 %,
+    paper §5.5: 6.20e-5 / 1.12e-4 − 1) and the no-shear rogue probability (1.12e-4),
+    each within 3 SE; the flood change is not checked (it rests on a free choice).
+    """
+    import csv
+
+    mod = _load_example("columbia_river_reconstruction")
+    argv = ["--realisations", "3000", "--continuation-realisations", "20",
+            "--output", str(tmp_path), "--workers", "2"]
+    assert mod.main(argv) == 0
+    with open(tmp_path / "results.csv", encoding="utf-8") as fh:
+        rows = {r["profile"]: r for r in csv.DictReader(fh)}
+    for name, values in COLUMBIA_DOCUMENTED.items():
+        for key, doc in values.items():
+            got = float(rows[name][key])
+            if key in ("mc_rogue_count", "critical_pairs"):
+                assert got == doc, (name, key, got)
+            else:
+                # printed to 4 significant figures (3 for probabilities)
+                digits = 3 if "rogue" in key else 4
+                assert float(f"{got:.{digits}g}") == pytest.approx(doc, rel=1e-12), (name, key)
+    r0, eb = rows["no_shear"], rows["ebb_polynomial"]
+    n0, c0 = int(r0["mc_rogue_count"]), int(r0["mc_crests"])
+    n, c = int(eb["mc_rogue_count"]), int(eb["mc_crests"])
+    ratio = (n / c) / (n0 / c0)
+    se = ratio * np.sqrt(1 / n + 1 / n0)
+    assert abs(ratio - 6.20e-5 / 1.12e-4) < 3 * se
+    assert abs(n0 / c0 - 1.12e-4) < 3 * np.sqrt(n0) / c0
