@@ -48,11 +48,13 @@ def test_columbia_outputs_exist_and_are_labelled(columbia):
 def test_columbia_reconstruction_matches_stated_inputs(columbia):
     _, out, rows = columbia
     prov = json.loads((out / "provenance.json").read_text(encoding="utf-8"))
-    assert abs(prov["parameters"]["nu"] - 0.66) < 0.01
+    # the paper's stated inputs (§5.5: ν = 0.6618; §4.3: δ peak ≈ 0.095, U_max/c up to 0.2),
+    # to which the script fits its cut-off and ebb profile
+    assert abs(prov["parameters"]["nu"] - 0.6618) < 1e-4
     ebb = rows["ebb_polynomial"]
     assert float(ebb["delta_peak"]) < 0  # following shear
-    assert abs(abs(float(ebb["delta_peak"])) - 0.095) < 0.05 * 0.095
-    assert abs(float(ebb["umax_over_c"]) - 0.2) < 0.01
+    assert abs(abs(float(ebb["delta_peak"])) - 0.095) < 1e-4
+    assert abs(float(ebb["umax_over_c"]) - 0.2) < 1e-3
     assert float(rows["flood_polynomial"]["delta_peak"]) > 0  # opposing shear
     assert float(rows["flood_polynomial"]["umax_over_c"]) <= 0.2
 
@@ -73,8 +75,10 @@ def test_columbia_shear_signs(columbia):
 
 def test_columbia_spectrum_function(columbia):
     mod, _, _ = columbia
-    assert abs(mod.spectrum_nu(2.6) - 0.54) < 0.01  # the model-current cut-off is too narrow
-    assert 0.5 * mod.K0 * mod.HS == pytest.approx(0.14)
+    # with the model-current cut-off 2.6 ω_p the bandwidth is that of the model-current study,
+    # ν = 0.5394 (examples/model_currents.py; tests/test_spectra.py), not the paper's 0.6618
+    assert abs(mod.spectrum_nu(2.6) - 0.5394) < 1e-3
+    assert 0.5 * mod.K0 * mod.HS == pytest.approx(0.14)  # ε = k₀ Hs / 2, the paper's value
 
 
 def test_walkthrough_runs_and_is_consistent(tmp_path):

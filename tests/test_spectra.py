@@ -31,7 +31,8 @@ def test_moments_and_bandwidths_match_quadrature_of_the_analytic_shape():
     assert p.nu == pytest.approx(nu, rel=1e-6)
     assert p.nu_l == pytest.approx(nu_l, rel=1e-6)
     assert p.omega_m == pytest.approx(m[1] / m[0], rel=1e-6)
-    # the 0.01-2.6 truncation gives nu ~ 0.539; nu depends strongly on the upper cut-off
+    # the 0.01-2.6 truncation gives ν = 0.5394 (the quadrature above), not the paper's stated
+    # 0.5284, which needs an upper cut-off near 2.52 ω_p (examples/model_currents.py)
     assert 0.53 < p.nu < 0.55
 
 

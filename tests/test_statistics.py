@@ -87,7 +87,8 @@ def test_rogue_probability_interval():
     assert p == 12 / 40000
     assert (lo, hi) == pytest.approx(proportion_confint(12, 40000, 0.05, "wilson"))
     _, lo_b, hi_b = st.rogue_probability(0, 1000, method="beta")
-    assert lo_b == 0 and 0 < hi_b < 0.004
+    # Clopper-Pearson upper limit for 0 of 1000: 1 − 0.025^(1/1000) = 0.00368
+    assert lo_b == 0 and hi_b == pytest.approx(1 - 0.025 ** (1 / 1000), rel=1e-6)
 
 
 def test_largest_among_n_streams_like_one_shot():

@@ -88,9 +88,14 @@ def test_narrowband_skewness_matches_a_simulated_narrow_sea():
     m = res.nonlinear.moments
     lam = theory.narrowband_skewness(sea.sigma, sea.params.omega_m**2 / 2)
     assert lam == pytest.approx(3 * 0.07, rel=1e-3)
-    # bandwidth correction of order ν_L; Monte Carlo error from the spread between records
-    assert abs(m["skewness"] - lam) < 4 * m["skewness_se"] + 0.02 * lam
-    assert abs(m["skewness"] - 1.2 * lam) > 4 * m["skewness_se"] + 0.02 * lam
+    # leading order: A⁺ + A⁻ = min(k_i, k_j)/2, so λ₃ = 3σ E[min(k, k')] = 3σ (k_m − E|k − k'|/2);
+    # with k = ω² ≈ 1 + 2δ and δ Gaussian of s.d. s = 0.01, E|k − k'| = 4s/sqrt(π)
+    lo = theory.leading_order_skewness(sea.energy, *kern)
+    assert lo / lam - 1 == pytest.approx(-2 * 0.01 / np.sqrt(np.pi), rel=0.05)
+    # the Monte Carlo value against the exact skewness of the simulated sea (from the kernels)
+    exact = theory.second_order_skewness(sea.energy, *kern)
+    assert abs(m["skewness"] - exact) < 3 * m["skewness_se"]
+    assert abs(m["skewness"] - 1.1 * exact) > 3 * m["skewness_se"]
 
 
 def test_narrowband_coefficient_without_current():
