@@ -366,7 +366,9 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
         sk = np.array([r["result"].nonlinear.moments["skewness"] for r in runs_f])
         se = np.array([r["result"].nonlinear.moments["skewness_se"] for r in runs_f])
         nb = np.array([r["nb_skewness"] for r in runs_f])
+        ex = np.array([r["exact_skewness"] for r in runs_f])
         a.errorbar(v, sk, 2 * se, fmt="o", capsize=3, label="simulation (±2 SE)")
+        a.plot(v, ex, "kx", ms=7, label="exact, from the kernels")
         a.plot(v, nb, "k-", label="narrow band 6σA⁺(ω_m,ω_m)")
         a.axhline(
             base["result"].nonlinear.moments["skewness"], color="gray", ls="--", label="no shear"
@@ -381,6 +383,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
                 f"{key}_skewness": sk,
                 f"{key}_skewness_se": se,
                 f"{key}_narrow_band": nb,
+                f"{key}_exact": ex,
             }
         )
     ax[0].set_title("(a) linear profiles")
