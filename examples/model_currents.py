@@ -289,7 +289,12 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     betas = np.array([r["case"].value for r in exp_runs])
     rog = np.array([r["result"].nonlinear.rogue for r in exp_runs])
     ax[1, 1].errorbar(
-        betas, rog[:, 0], yerr=[rog[:, 0] - rog[:, 1], rog[:, 2] - rog[:, 0]], fmt="o", capsize=3
+        betas,
+        rog[:, 0],
+        # a Wilson limit can lie a rounding error beyond p when no crest exceeds
+        yerr=[np.maximum(rog[:, 0] - rog[:, 1], 0), np.maximum(rog[:, 2] - rog[:, 0], 0)],
+        fmt="o",
+        capsize=3,
     )
     ax[1, 1].set_xlabel("β")
     ax[1, 1].set_ylabel("P(crest > 1.25 Hs)")
@@ -579,13 +584,14 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
         ]
     )
     lg = lin.largest
-    big = lg["n"] >= 100
+    n_min = min(100, int(lg["n"].max()))
+    big = lg["n"] >= n_min
     f = theory.expected_largest_crest(lg["n"], params.nu)
     z = (lg["mean"] - f) / lg["se"]
     j = int(np.nanargmax(np.where(big, np.abs(z), -np.inf)))
     rows.append(
         [
-            "linear: largest among N maxima vs formula (N >= 100)",
+            f"linear: largest among N maxima vs formula (N >= {n_min})",
             "agree",
             f"max |diff| {np.nanmax(np.abs(lg['mean'] - f)[big]):.3f} σ; largest "
             f"{z[j]:+.1f} SE at N = {lg['n'][j]}",
