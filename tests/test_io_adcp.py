@@ -48,6 +48,8 @@ def test_cmar_shape_time_and_geometry(cmar):
     )
     np.testing.assert_allclose(ds["water_depth"].values, depth + 0.5)
     wet = depth > 1
+    # the provenance checks of the field-data README for this record: sensor depth
+    # 26.2-32.8 m, speed median 0.26 m/s, max 0.94 m/s
     assert depth[wet].min() == pytest.approx(26.2, abs=0.05)
     assert depth[wet].max() == pytest.approx(32.8, abs=0.05)
     assert ds["u_east"].attrs["units"] == "m s-1"

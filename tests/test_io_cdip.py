@@ -22,7 +22,7 @@ def test_grouped_file():
     assert str(ds.time.values[-1])[:16] == "2020-12-25T16:00"
     assert ds.freq.values[0] == pytest.approx(0.025)
     assert ds.freq.values[-1] == pytest.approx(0.58)
-    assert ds.attrs["water_depth"] == pytest.approx(262.0)
+    assert ds.attrs["water_depth"] == pytest.approx(262.0)  # station 067 (field-data README)
     assert ds.attrs["latitude"] == pytest.approx(33.219, abs=1e-3)
     assert ds.attrs["station_id"] == "CDIP 067"
     assert "SAN NICOLAS" in ds.attrs["station_name"]
@@ -40,7 +40,7 @@ def test_flat_tsdat_file():
     assert str(ds.time.values[0])[:16] == "2020-02-10T18:00"
     assert np.all(np.diff(ds.time.values) == np.timedelta64(30, "m"))
     assert ds.attrs["station_id"] == "CDIP 036"
-    assert ds.attrs["latitude"] == pytest.approx(46.85, abs=0.01)
+    assert ds.attrs["latitude"] == pytest.approx(46.85, abs=0.01)  # 46.857 N (field-data README)
     # band widths from the midpoint rule equal CDIP's 0.005/0.0075/0.01 Hz bands
     g = eio.read_spectra(GROUPED)
     np.testing.assert_allclose(ds["df"].values, g["df"].values, atol=7e-4)

@@ -192,4 +192,5 @@ def test_ndbc_netcdf():
     assert ds.attrs["station_id"] == "42098"
     assert ds.attrs["latitude"] == pytest.approx(27.59, abs=0.01)
     assert "dir" in ds and "r1" in ds
+    # the field-data README's check of this file: Hm0 median 0.71 m
     assert float(eio.hm0(ds).median()) == pytest.approx(0.71, abs=0.01)
