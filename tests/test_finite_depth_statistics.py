@@ -33,10 +33,7 @@ def gaussian_spectrum(wp, rel_width, hs, n=4001):
 
 
 def kernel_skewness(sea):
-    e = sea.energy
-    ee = np.outer(e, e)
-    third = 2.0 * np.sum(ee * (sea.a_plus + sea.a_minus))
-    return 3.0 * third / np.sum(e) ** 1.5
+    return theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
 
 
 @pytest.mark.parametrize("profile", [profiles.uniform(), profiles.exponential(0.4, 0.4)])

@@ -49,6 +49,8 @@ def test_cmar_shape_time_and_geometry(cmar):
         ds["z"].values, _below_surface(-depth[:, None] + 1.0 + np.arange(59)[None, :])
     )
     wet = depth > 1
+    # the provenance checks of the field-data README for this record: sensor depth
+    # 26.2-32.8 m, speed median 0.26 m/s, max 0.94 m/s
     np.testing.assert_allclose(ds["water_depth"].values[wet], depth[wet] + 0.5)
     assert np.isnan(ds["water_depth"].values[~wet]).all()  # out of the water
     assert depth[wet].min() == pytest.approx(26.2, abs=0.05)

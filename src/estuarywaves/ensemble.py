@@ -52,7 +52,9 @@ class StatisticsOptions:
     n_segments : int
         Target number of segments of the largest-crest procedure (the paper: 160);
         the segment length in maxima is set from the expected number of linear
-        maxima, ``R · T · sqrt(m₄/m₂)/(2π)``, and shared by both series.
+        maxima, ``R · T · sqrt(m₄/m₂)/(2π)``, and shared by both series; that of
+        the zero-crossing variant from the expected number of linear zero
+        up-crossings, ``R · T · sqrt(m₂/m₀)/(2π)``.
     windows_per_segment : int
         Random windows per segment and ``N`` (the paper: 1).
     alpha, ci_method : float, str
@@ -88,6 +90,13 @@ class EnsembleResult:
         Maxima per segment of the largest-crest procedure.
     elapsed : float
         Wall time, s.
+    paired_skewness : dict or None
+        ``difference``: skewness of ``ζ₁ + ζ₂`` minus that of ``ζ₁`` (pooled
+        estimates); ``se``: its standard error from the spread of the
+        per-record differences over records.  The linear record has skewness
+        0 in expectation, so the difference estimates the second-order
+        skewness, with the sampling noise of ``ζ₁``'s third moment, common to
+        both records, removed.  None for a linear-only run.
     """
 
     linear: st.SeriesResult
@@ -99,6 +108,7 @@ class EnsembleResult:
     segment_length: int
     elapsed: float
     workers: int
+    paired_skewness: dict[str, float] | None = None
 
 
 _STATE: dict = {}
@@ -214,11 +224,19 @@ def run_ensemble(
     expected_maxima = n_real * duration * np.sqrt(p.m4 / p.m2) / (2.0 * np.pi)
     seg_len = max(1, int(expected_maxima / opts.n_segments))
     n_values = [n for n in opts.largest_n if n <= seg_len]
+    expected_crests = n_real * duration * np.sqrt(p.m2 / p.m0) / (2.0 * np.pi)
+    seg_len_c = max(1, int(expected_crests / opts.n_segments))
+    n_values_c = [n for n in opts.largest_n if n <= seg_len_c]
 
     def make_series() -> st.SeriesStatistics:
         largest = (
             st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
             if n_values
+            else None
+        )
+        largest_c = (
+            st.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
+            if n_values_c
             else None
         )
         return st.SeriesStatistics(
@@ -228,6 +246,7 @@ def run_ensemble(
             largest,
             opts.alpha,
             opts.ci_method,
+            largest_crests=largest_c,
         )
 
     lin = make_series()
@@ -235,6 +254,7 @@ def run_ensemble(
     chunks = [range(s, min(s + int(chunk_size), n_real)) for s in range(0, n_real, int(chunk_size))]
     initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), bool(fused))
     done = 0
+    paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
 
     def reduce(results: list) -> None:
         nonlocal done
@@ -242,6 +262,7 @@ def run_ensemble(
             lin.add(s1)
             if nl is not None:
                 nl.add(s2)
+                paired.add(0, np.zeros(4), s2.skew_kurt - s1.skew_kurt)
         done += len(results)
         if progress is not None:
             progress(done, n_real)
@@ -275,9 +296,18 @@ def run_ensemble(
                 if nxt is not None:
                     pending.append(ex.submit(_run_chunk, nxt))
 
+    lin_res = lin.result()
+    nl_res = None if nl is None else nl.result()
+    paired_skewness = None
+    if nl_res is not None:
+        spread = paired.result_spread()
+        paired_skewness = {
+            "difference": nl_res.moments["skewness"] - lin_res.moments["skewness"],
+            "se": spread[0],
+        }
     return EnsembleResult(
-        linear=lin.result(),
-        nonlinear=None if nl is None else nl.result(),
+        linear=lin_res,
+        nonlinear=nl_res,
         n_realisations=n_real,
         duration=float(duration),
         dt=float(dt),
@@ -285,4 +315,5 @@ def run_ensemble(
         segment_length=seg_len,
         elapsed=time.perf_counter() - t_start,
         workers=workers,
+        paired_skewness=paired_skewness,
     )
