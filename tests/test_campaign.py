@@ -222,3 +222,15 @@ def test_table_matches_the_single_step_commands(analysed, campaign_files, capsys
     assert len(common) >= 5
     np.testing.assert_allclose(rows.loc[common, "jonswap_gamma"], fits.loc[common, "gamma"],
                                rtol=1e-12)
+
+
+def test_map_tasks_batches_keep_payload_order() -> None:
+    from estuarywaves.scaleout import cluster, map_tasks
+
+    payloads = [-(i % 7) * 1.5 for i in range(37)]
+    here = map_tasks(abs, payloads, workers=1, progress=False)
+    with cluster(2) as client:
+        for size in (None, 1, 5, 100):
+            got = map_tasks(abs, payloads, client=client, batch_size=size, progress=False)
+            assert got == here
+    assert map_tasks(abs, [], workers=2, progress=False) == []
