@@ -333,3 +333,14 @@ def test_departures_are_warned_with_numbers() -> None:
     bad[10] += 0.1  # an outlier the smoothing fit (noise 0.02) does not follow
     with pytest.warns(P.ProfileFitWarning, match=r"misses a sample by 0\.08.* at z = -5"):
         P.sampled(z, bad, smoothing=z.size * 0.02**2)
+
+
+def test_departures_are_found_through_wrapping_profiles() -> None:
+    z = np.linspace(-10.0, -2.0, 12)
+    u = 0.2 * np.expm1(0.2 * z)
+    with pytest.warns(P.ProfileFitWarning):
+        poly = P.sampled(z, u, method="polynomial", degree=7, surface_frame=True)
+    found = P.departures(poly)
+    assert found and "above the shallowest sample" in found[0]
+    assert P.departures(poly, above=False) == []
+    assert P.departures(P.exponential(2.5, 0.3)) == []

@@ -449,11 +449,16 @@ def summarise(cfg, states, extraps, screened, simulated):
                 row["shear_fraction_above"] = float(e.shear_fraction_above[0])
                 span = float(np.ptp(s.u))
                 jump = abs(e.surface_current - float(s.u[-1]))
+                notes = []
                 if jump > max(span, 0.05):
-                    row["continuation_note"] = (
+                    notes.append(
                         f"continued surface current differs from the top bin by {jump:.2g} m/s, "
                         f"more than the measured range {span:.2g} m/s: unreliable"
                     )
+                # departures of the fit from the bins (above the top bin only where the fit
+                # itself is the continuation)
+                notes += profiles.departures(e.profile, above=r.profile == "polynomial")
+                row["continuation_note"] = "; ".join(notes)
             rows.append(row)
     per = pd.DataFrame(rows)
     if per.empty:

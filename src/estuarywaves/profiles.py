@@ -33,6 +33,7 @@ __all__ = [
     "FitReport",
     "DEFAULT_OVERSHOOT",
     "warn_departures",
+    "departures",
     "linear",
     "exponential",
     "sampled",
@@ -664,6 +665,24 @@ def sampled(
     return prof
 
 
+def departures(profile: Profile, *, above: bool = True) -> list[str]:
+    """The departures from the samples of the sampled profile inside ``profile`` (its chain).
+
+    As :meth:`FitReport.problems` (a smoothing fit may miss a sample by
+    ``3 sqrt(s/n)``); ``above=False`` ignores the continuation above the
+    shallowest sample.  Empty when there is none or no sampled profile.
+    """
+    sampled_ = next((p for p in profile_chain(profile) if isinstance(p, SampledProfile)), None)
+    if sampled_ is None or sampled_.report is None:
+        return []
+    report = sampled_.report
+    if not above:
+        report = replace(report, above_excess=0.0)
+    n = sampled_.z.size
+    allowed = 3.0 * np.sqrt(sampled_.smoothing / n) if sampled_.smoothing > 0 else 0.0
+    return report.problems(allowed)
+
+
 def warn_departures(
     profile: SampledProfile, *, above: bool = True, name: str = "u", stacklevel: int = 2
 ) -> list[str]:
@@ -673,15 +692,10 @@ def warn_departures(
     miss a sample by ``3 sqrt(s/n)``); ``above=False`` ignores the
     continuation above the shallowest sample (for a caller that replaces it).
     """
-    report = profile.report
-    if report is None:
-        return []
-    if not above:
-        report = replace(report, above_excess=0.0)
+    problems = departures(profile, above=above)
     n = profile.z.size
-    allowed = 3.0 * np.sqrt(profile.smoothing / n) if profile.smoothing > 0 else 0.0
-    problems = report.problems(allowed)
-    if problems:
+    report = profile.report
+    if problems and report is not None:
         warnings.warn(
             f"sampled profile ({profile.method}, {n} samples, {name} in "
             f"[{profile.u.min():.3g}, {profile.u.max():.3g}], tolerance {report.tolerance:.2g}): "

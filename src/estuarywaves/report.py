@@ -176,7 +176,8 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         for name, grp in flagged.groupby("profile"):
             total = int((per["profile"] == name).sum())
             notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
-                         "range by more than its width (flagged unreliable in per_sea_state)")
+                         "range by more than its width or depart from the bins by more than "
+                         "the fit tolerance (continuation_note in per_sea_state)")
         steep = per[per["steepness"] > 0.3] if "steepness" in per else per.iloc[:0]
         for name, grp in steep.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
