@@ -59,7 +59,8 @@ def test_columbia_reconstruction_matches_stated_inputs(columbia):
 
 def test_columbia_shear_signs(columbia):
     _, _, rows = columbia
-    f = {k: {c: float(v) for c, v in r.items() if c not in ("profile", "tide", "method")}
+    f = {k: {c: float(v) for c, v in r.items()
+             if c not in ("profile", "tide", "method", "omission_flag")}
          for k, r in rows.items()}
     free, ebb, flood = f["no_shear"], f["ebb_polynomial"], f["flood_polynomial"]
     assert ebb["nb_skewness"] < free["nb_skewness"] < flood["nb_skewness"]
