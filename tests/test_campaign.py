@@ -234,3 +234,9 @@ def test_map_tasks_batches_keep_payload_order() -> None:
             got = map_tasks(abs, payloads, client=client, batch_size=size, progress=False)
             assert got == here
     assert map_tasks(abs, [], workers=2, progress=False) == []
+    assert map_tasks(abs, payloads, workers=2, progress=False) == here
+    # an existing dask cluster, by its scheduler address
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as lc:
+        assert map_tasks(abs, payloads, scheduler=lc.scheduler_address, progress=False) == here

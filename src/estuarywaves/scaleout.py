@@ -1,12 +1,12 @@
-"""Run independent tasks in order: in this process, or on dask.distributed.
+"""Run independent tasks in order: in this process, on local worker processes, or on dask.
 
 Each task is a pure function of its payload (every random number comes from a
 seed in the payload), so the results do not depend on where or in which order
 the tasks run; they are returned in payload order.
 
 * ``workers == 1`` and no scheduler: a plain loop in this process;
-* ``workers > 1``: a local ``dask.distributed`` cluster of ``workers``
-  single-threaded processes, closed afterwards;
+* ``workers > 1``: ``workers`` forked processes (:class:`LocalPool`; a local
+  ``dask.distributed`` cluster where ``fork`` does not exist), closed afterwards;
 * ``scheduler="tcp://host:port"``: an existing dask cluster;
 * ``client=``: a client from :func:`cluster`, shared by several calls.
 
@@ -15,12 +15,15 @@ Short tasks are sent in batches (``batch_size``), about eight per worker.
 
 from __future__ import annotations
 
+import concurrent.futures
+import multiprocessing
 import sys
 from collections.abc import Callable, Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
 from typing import Any
 
-__all__ = ["map_tasks", "cluster", "Progress"]
+__all__ = ["map_tasks", "cluster", "LocalPool", "Progress"]
 
 
 class Progress:
@@ -63,15 +66,40 @@ def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
     return [func(p) for p in batch]
 
 
+class LocalPool:
+    """Forked worker processes on this machine (they inherit the imported modules).
+
+    Starting one costs milliseconds, against seconds for a local dask cluster
+    whose workers import numpy, scipy and this package afresh.
+    """
+
+    def __init__(self, workers: int) -> None:
+        ctx = multiprocessing.get_context("fork")
+        self.workers = int(workers)
+        self.executor = ProcessPoolExecutor(self.workers, mp_context=ctx)
+
+    def close(self) -> None:
+        self.executor.shutdown(wait=True, cancel_futures=True)
+
+
 @contextmanager
 def cluster(workers: int = 1, scheduler: str = "") -> Iterator[Any]:
-    """A dask client to share between several :func:`map_tasks` calls (None for one worker).
+    """Workers to share between several :func:`map_tasks` calls (None for one worker).
 
-    Starting a local cluster costs seconds; a campaign starts one and uses it
-    for all its steps.  ``scheduler`` connects to an existing cluster instead.
+    ``scheduler``: a dask client of that existing cluster.  Otherwise, for
+    ``workers > 1``: a :class:`LocalPool` of forked processes where ``fork``
+    exists, else a local dask cluster.  A campaign starts one and uses it for
+    all its steps.
     """
     if not scheduler and int(workers) <= 1:
         yield None
+        return
+    if not scheduler and "fork" in multiprocessing.get_all_start_methods():
+        pool = LocalPool(int(workers))
+        try:
+            yield pool
+        finally:
+            pool.close()
         return
     try:
         from dask.distributed import Client, LocalCluster
@@ -82,7 +110,7 @@ def cluster(workers: int = 1, scheduler: str = "") -> Iterator[Any]:
     local = None
     if scheduler:
         client = Client(scheduler)
-    else:
+    else:  # pragma: no cover - platforms without fork
         local = LocalCluster(
             n_workers=int(workers),
             threads_per_worker=1,
@@ -118,15 +146,15 @@ def map_tasks(
     payloads : sequence
         One picklable payload per task.
     workers : int
-        1: run here; more: a local dask cluster with that many processes.
+        1: run here; more: that many local worker processes.
     scheduler : str
         Address of an existing dask scheduler (overrides ``workers``).
     label : str
         Progress-bar label.
     progress : bool
         Show a progress bar on stderr.
-    client : dask.distributed.Client, optional
-        Use this client (from :func:`cluster`) instead of starting a cluster.
+    client : LocalPool or dask.distributed.Client, optional
+        Use these workers (from :func:`cluster`) instead of starting new ones.
     batch_size : int, optional
         Payloads per dask task.  Default: enough for about 8 tasks per worker
         (short tasks cost more in scheduling than in computing).  The results
@@ -150,15 +178,25 @@ def map_tasks(
 
 def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: Progress,
             batch_size: int | None) -> list[Any]:
-    from dask.distributed import as_completed
-
-    n_workers = max(1, len(client.scheduler_info().get("workers", {})))
+    if isinstance(client, LocalPool):
+        n_workers = client.workers
+    else:
+        n_workers = max(1, len(client.scheduler_info().get("workers", {})))
     size = batch_size or max(1, -(-len(payloads) // (8 * n_workers)))
     batches = [payloads[i : i + size] for i in range(0, len(payloads), size)]
-    futures = client.map(_run_batch, [(func, b) for b in batches], pure=False)
-    index = {f.key: i for i, f in enumerate(futures)}
     results: list[Any] = [None] * len(batches)
-    for fut in as_completed(futures):
+    if isinstance(client, LocalPool):
+        futures = {client.executor.submit(_run_batch, (func, b)): i for i, b in enumerate(batches)}
+        for fut in concurrent.futures.as_completed(futures):
+            i = futures[fut]
+            results[i] = fut.result()
+            bar.update(len(batches[i]))
+        return [r for batch in results for r in batch]
+    from dask.distributed import as_completed
+
+    dfutures = client.map(_run_batch, [(func, b) for b in batches], pure=False)
+    index = {f.key: i for i, f in enumerate(dfutures)}
+    for fut in as_completed(dfutures):
         i = index[fut.key]
         results[i] = fut.result()
         bar.update(len(batches[i]))
