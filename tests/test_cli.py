@@ -134,3 +134,18 @@ def test_atomic_write_replaces_whole_file(tmp_path: Path) -> None:
     atomic_write_bytes(target, b"new content")
     assert target.read_bytes() == b"new content"
     assert [p.name for p in target.parent.iterdir()] == ["table.csv"]
+
+
+def test_simulate_exits_with_error_when_a_profile_cannot_be_analysed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the deep current 2 exceeds the phase speed of the short components (g = 1):
+    # a critical layer of the linear waves, so the sheared row cannot be computed
+    z = np.linspace(-12.0, 0.0, 25)
+    np.savetxt(tmp_path / "p.csv", np.column_stack([z, 2.0 * (1 - np.exp(z))]), delimiter=",")
+    status = cli.main(["simulate", "--profile", "sampled", "--profile-file",
+                       str(tmp_path / "p.csv"), "--realisations", "2", "--duration", "20",
+                       "--components", "32", "--workers", "1"])
+    captured = capsys.readouterr()
+    assert status == 1
+    assert "profile 'sampled'" in captured.err and "critical" in captured.err.lower()
