@@ -344,3 +344,13 @@ def test_departures_are_found_through_wrapping_profiles() -> None:
     assert found and "above the shallowest sample" in found[0]
     assert P.departures(poly, above=False) == []
     assert P.departures(P.exponential(2.5, 0.3)) == []
+
+
+def test_hermite_quintic_reproduces_a_quintic() -> None:
+    # values, slopes and curvatures of a quintic at the nodes give back the quintic
+    z = np.linspace(-5.0, 0.0, 7)
+    p = np.polynomial.Polynomial([0.1, -0.2, 0.03, 0.01, -0.002, 0.0003])
+    f = P._hermite_quintic(z, p(z), p.deriv()(z), p.deriv(2)(z))
+    zz = np.linspace(-5.0, 0.0, 101)
+    for nu in (0, 1, 2):
+        np.testing.assert_allclose(f(zz, nu), p.deriv(nu)(zz) if nu else p(zz), atol=1e-13)
