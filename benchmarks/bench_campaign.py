@@ -52,8 +52,8 @@ def bench_screening(quick: bool) -> None:
     )
     print(f"   narrow-band screening of {n} sea states (shear-free + one sampled profile each):")
     print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state)")
-    print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, dask local "
-          f"cluster start-up included); identical numbers: {same}")
+    print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, worker "
+          f"start-up included); identical numbers: {same}")
 
 
 def bench_demo(quick: bool) -> None:
