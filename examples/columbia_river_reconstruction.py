@@ -138,7 +138,11 @@ class Choices:
     flood_jet, flood_jet_depth, flood_jet_width : float
         Relative amplitude, depth (m) and width (m) of the flood's subsurface jet.
     epsilon : float
-        Bulk steepness ``k₀ Hs / 2`` with the shear-free ``k₀``.
+        Bulk steepness ``k₀ Hs / 2`` with the shear-free deep-water ``k₀``.
+    depth : float or None
+        Water depth, m; ``None`` (default, as the paper): deep water.  ``Hs`` and
+        the profiles do not depend on it, so a run at depth is the same sea
+        state on a bed.
     """
 
     peak_period: float = TP
@@ -148,6 +152,7 @@ class Choices:
     flood_jet_depth: float = FLOOD_JET_DEPTH
     flood_jet_width: float = FLOOD_JET_WIDTH
     epsilon: float = EPSILON
+    depth: float | None = None
 
     @property
     def omega_p(self) -> float:
@@ -318,7 +323,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
             res = shear_comparison.analyse_profile(
-                rec.omega, rec.density, prof, name, settings, g=G
+                rec.omega, rec.density, prof, name, settings, g=G, depth=rec.choices.depth
             )
         out[name] = dict(
             tide=tide,
@@ -642,7 +647,13 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--flood-jet", type=float, default=FLOOD_JET,
                     help=f"relative amplitude of the flood's jet, a free choice "
                     f"(default {FLOOD_JET:g})")
+    ap.add_argument("--depth", type=float, default=None,
+                    help="water depth in m (default: deep water, as the paper; the profiles "
+                    f"reach {BIN_BOTTOM:g} m, so the depth must be at least that)")
     args = ap.parse_args(argv)
+    if args.depth is not None and not args.depth >= BIN_BOTTOM:
+        ap.error(f"--depth must be >= {BIN_BOTTOM:g} m (the deepest profile bin), "
+                 f"got {args.depth:g}")
     if args.realisations is None:
         args.realisations = 60 if args.quick else 10000
     if args.continuation_realisations is None:
@@ -666,6 +677,7 @@ def main(argv: list[str] | None = None) -> int:
         gamma=args.gamma,
         flood_scale=args.flood_scale,
         flood_jet=args.flood_jet,
+        depth=args.depth,
     )
     rec = reconstruct(choices)
     p = rec.params
@@ -698,7 +710,8 @@ def main(argv: list[str] | None = None) -> int:
         f"# Columbia River case — {LABEL}",
         "",
         f"JONSWAP γ = {choices.gamma:g}, T_p = {choices.peak_period:g} s, Hs = {p.hs:.3f} m, "
-        f"ν = {p.nu:.4f}, flood scale {choices.flood_scale:g}, flood jet {choices.flood_jet:g}; "
+        f"ν = {p.nu:.4f}, flood scale {choices.flood_scale:g}, flood jet {choices.flood_jet:g}, "
+        f"{'deep water' if choices.depth is None else f'depth {choices.depth:g} m'}; "
         f"{args.realisations} realisations per main case, seed {args.seed}.",
         "",
         "## Comparison with the paper",
@@ -731,7 +744,7 @@ def main(argv: list[str] | None = None) -> int:
             realisations=args.realisations,
             continuation_realisations=args.continuation_realisations,
             components=args.components, duration_peak_periods=args.duration,
-            workers=args.workers, quick=args.quick,
+            workers=args.workers, quick=args.quick, depth_m=choices.depth,
         ),
         paper=PAPER,
         elapsed_s=time.perf_counter() - t0,

@@ -296,3 +296,21 @@ def test_time_zone_and_depth_keys(campaign_files: Path) -> None:
     assert local.attrs["time_zone_method"] == "stated by the user (timezone keyword)"
     utc = campaign.load_inputs(config.load_config(campaign_files / "campaign.toml")).adcp[0]
     np.testing.assert_array_equal(local.time.values - utc.time.values, np.timedelta64(4, "h"))
+
+
+def test_map_tasks_batches_keep_payload_order() -> None:
+    from estuarywaves.scaleout import cluster, map_tasks
+
+    payloads = [-(i % 7) * 1.5 for i in range(37)]
+    here = map_tasks(abs, payloads, workers=1, progress=False)
+    with cluster(2) as client:
+        for size in (None, 1, 5, 100):
+            got = map_tasks(abs, payloads, client=client, batch_size=size, progress=False)
+            assert got == here
+    assert map_tasks(abs, [], workers=2, progress=False) == []
+    assert map_tasks(abs, payloads, workers=2, progress=False) == here
+    # an existing dask cluster, by its scheduler address
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as lc:
+        assert map_tasks(abs, payloads, scheduler=lc.scheduler_address, progress=False) == here

@@ -154,3 +154,18 @@ def test_fit_command_explains_the_flags(capsys: pytest.CaptureFixture[str]) -> N
     assert f"{int(table['ok'].sum())} of 9 fits ok" in captured.err
     for name, bit in FIT_FLAGS.items():
         assert f"{bit:4d} {name}: " in captured.err
+
+
+def test_simulate_exits_with_error_when_a_profile_cannot_be_analysed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # the deep current 2 exceeds the phase speed of the short components (g = 1):
+    # a critical layer of the linear waves, so the sheared row cannot be computed
+    z = np.linspace(-12.0, 0.0, 25)
+    np.savetxt(tmp_path / "p.csv", np.column_stack([z, 2.0 * (1 - np.exp(z))]), delimiter=",")
+    status = cli.main(["simulate", "--profile", "sampled", "--profile-file",
+                       str(tmp_path / "p.csv"), "--realisations", "2", "--duration", "20",
+                       "--components", "32", "--workers", "1"])
+    captured = capsys.readouterr()
+    assert status == 1
+    assert "profile 'sampled'" in captured.err and "critical" in captured.err.lower()
