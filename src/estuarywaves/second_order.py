@@ -336,6 +336,7 @@ def kernels(
     n_steps: int = DEFAULT_STEPS,
     on_critical: str = "omit",
     return_info: bool = False,
+    estimate_error: bool = True,
 ):
     """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
 
@@ -359,6 +360,10 @@ def kernels(
         resonance (see module docstring).
     return_info : bool
         Also return a :class:`KernelInfo`.
+    estimate_error : bool
+        Solve a second time on half the steps for the Richardson error
+        estimate (default).  ``False`` skips it (the errors in ``info`` are
+        then NaN); the kernels are the same to the last bit.
 
     Returns
     -------
@@ -383,7 +388,8 @@ def kernels(
         # modes) on every other level, for the Richardson error estimate
         z = _grid(column, k, n_steps)
         grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
-        grids.append((z[::2], dispersion.linear_modes(om, k, profile, z[::2], h)))
+        if estimate_error:
+            grids.append((z[::2], dispersion.linear_modes(om, k, profile, z[::2], h)))
     else:
         z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
         grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
@@ -430,6 +436,9 @@ def kernels(
     crit_m = np.isfinite(zc_minus)
     info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
                       n_steps if curved else 0, h, r_plus, r_minus)
+    if curved and not estimate_error:
+        e_plus[:] = np.nan
+        e_minus[:] = np.nan
     # a pair omitted on the fine grid has no meaningful error estimate
     e_plus[info.omitted_plus] = 0.0
     e_minus[info.omitted_minus] = 0.0
@@ -525,7 +534,7 @@ def stokes_coefficient(
     out = np.empty_like(flat)
     for i, w in enumerate(flat):
         ap, _, info = kernels(np.array([w]), profile, g, depth, n_steps=n_steps,
-                              return_info=True)
+                              return_info=True, estimate_error=False)
         out[i] = np.nan if info.omitted_plus[0, 0] else ap[0, 0]
     return out.reshape(om.shape)
 
@@ -582,7 +591,8 @@ def narrowband_coefficients(
     w = float(omega)
     eps = SETDOWN_STEP
     om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
-    ap, am, info = kernels(om, profile, g, depth, n_steps=n_steps, return_info=True)
+    ap, am, info = kernels(om, profile, g, depth, n_steps=n_steps, return_info=True,
+                           estimate_error=False)
     a_plus = np.nan if info.omitted_plus[2, 2] else float(ap[2, 2])
     bad = info.omitted_minus[1, 3] or info.omitted_minus[0, 4]
     a_minus = np.nan if bad else float((4.0 * am[1, 3] - am[0, 4]) / 3.0)
