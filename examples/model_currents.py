@@ -77,17 +77,23 @@ def write_text(path: pathlib.Path, text: str) -> None:
 
 
 def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
+    """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`)."""
+    import csv
+    import io
+
     names = list(columns)
     n = max(len(np.atleast_1d(v)) for v in columns.values())
-    rows = [",".join(names)]
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(names)
     for i in range(n):
         cells = []
         for k in names:
             v = np.atleast_1d(columns[k])
             x = v[i] if i < len(v) else ""
             cells.append(f"{x:.8g}" if isinstance(x, float | np.floating) else str(x))
-        rows.append(",".join(cells))
-    write_text(path, "\n".join(rows) + "\n")
+        writer.writerow(cells)
+    write_text(path, buf.getvalue())
 
 
 def save_figure(fig, path: pathlib.Path) -> None:

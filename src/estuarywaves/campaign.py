@@ -30,6 +30,7 @@ workers, or on the order of execution.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -40,6 +41,7 @@ from numpy.typing import NDArray
 from . import extrapolation, fitting, pairing, shear_comparison, spectra, tidal
 from .config import CampaignConfig, ConfigError
 from .scaleout import map_tasks
+from .validity import validity_flags
 
 __all__ = [
     "CampaignInputs",
@@ -430,6 +432,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "ensemble": s.index in simulated,
             }
             row.update(r.as_row())
+            row["validity"] = validity_flags(r)
             row["continuation_note"] = ""
             if r.profile in ext:
                 e = ext[r.profile]
@@ -493,8 +496,19 @@ def summarise(cfg, states, extraps, screened, simulated):
     return per, per_phase, comp
 
 
-def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
-    """Load, pair, screen, simulate and summarise (see the module docstring)."""
+def run_campaign(
+    cfg: CampaignConfig,
+    *,
+    progress: bool = True,
+    before_ensembles: Callable[[CampaignConfig, list[SeaStateInput], list[int]], None]
+    | None = None,
+) -> CampaignResult:
+    """Load, pair, screen, simulate and summarise (see the module docstring).
+
+    ``before_ensembles(cfg, states, selected)``, if given, is called after the
+    screening and before the Monte Carlo ensembles (e.g. to estimate their
+    cost and refuse what cannot fit).
+    """
     inputs = load_inputs(cfg)
     states, skipped = build_sea_states(cfg, inputs, progress=progress)
     if not states:
@@ -517,6 +531,8 @@ def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResul
         raise ConfigError(f"no profile could be continued to the surface: {extra_skips[:3]}")
     screened = screen(cfg, states, extraps, progress=progress)
     selected = select_for_ensembles(cfg, states, screened)
+    if before_ensembles is not None:
+        before_ensembles(cfg, states, selected)
     simulated = simulate_selected(cfg, states, extraps, selected, progress=progress)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)

@@ -3,7 +3,15 @@
 Subcommands are registered in :data:`SUBCOMMANDS`, a mapping from the name to a
 builder ``build(parser) -> run``: the builder adds the subcommand's options to
 its own :class:`argparse.ArgumentParser` and returns the function
-``run(args) -> int`` that executes it.  ``main(argv)`` dispatches.
+``run(args, log) -> int`` that executes it (``log`` collects the warnings
+shown, :class:`estuarywaves.console.WarningLog`).  ``main(argv)`` dispatches.
+
+Errors and exit status: a user mistake (bad file, option, configuration or an
+impossible request) is printed as one line ``estuarywaves COMMAND: error: ...``
+on stderr, naming the file, line, key or option and what was expected, with
+exit status 2 for usage errors and 1 for data, configuration and runtime
+errors (130 after Ctrl-C); ``--debug`` prints the traceback too.  Warnings are
+printed as one line ``warning: ...`` each.
 
 ``estuarywaves demo``, ``analyze``, ``read``, ``fit``, ``kernels``, ``simulate``
     See :mod:`estuarywaves.commands`.
@@ -14,14 +22,15 @@ its own :class:`argparse.ArgumentParser` and returns the function
     ``S = ±0.4``; nondimensional, ``g = 1``, ``ω_p = 1``) and, when the sample
     data and the ADCP reader are available, for one ebb and one flood profile
     of the CMAR ADCP record ``2019-01-17_Long_Beach.txt`` (dimensional,
-    ``g = 9.81``).  Prints a table and writes to the output folder, each file
-    atomically: ``shear_diagnostics.csv``, ``shear_diagnostics.txt``,
-    ``dispersion.png`` and ``provenance.json``.
+    ``g = 9.81``).  Prints a table and writes to the output folder (default
+    ``output/diagnose``), as a whole: ``shear_diagnostics.csv``,
+    ``shear_diagnostics.txt``, ``dispersion.png`` and ``provenance.json``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import datetime as _dt
 import json
 import sys
@@ -34,6 +43,7 @@ import numpy as np
 import pandas as pd
 
 from . import __version__, commands
+from .console import HelpFormatter, WarningLog, run_guarded, user_warnings
 from .diagnostics import (
     DELTA_BAND,
     SCAN_BAND,
@@ -43,6 +53,7 @@ from .diagnostics import (
     format_table,
     shear_diagnostics,
 )
+from .outputs import staged_folder
 from .profiles import exponential, linear
 from .report import file_sha256, write_text
 
@@ -58,6 +69,9 @@ __all__ = [
 
 Runner = Callable[[argparse.Namespace], int]
 Builder = Callable[[argparse.ArgumentParser], Runner]
+
+#: Default output folder of ``estuarywaves diagnose``.
+DIAGNOSE_OUTPUT = Path("output/diagnose")
 
 #: CMAR ADCP record used by the demo and its bin geometry (sample_data/README.md).
 ADCP_FILE = "2019-01-17_Long_Beach.txt"
@@ -169,7 +183,7 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
         "provenance JSON to the output folder."
     )
     parser.add_argument(
-        "--output", "-o", type=Path, default=Path("output/demo"),
+        "--output", "-o", type=Path, default=DIAGNOSE_OUTPUT,
         help="output folder (created if needed; default: %(default)s)",
     )
     parser.add_argument(
@@ -193,6 +207,7 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
         "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
     )
     parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
+    commands.add_depth_option(parser)
     return _run_demo
 
 
@@ -217,15 +232,36 @@ def run_demo(
     wave_from: float | None = None,
     measured: bool = True,
     figure: bool = True,
+    depth: float | str | None = None,
 ) -> DemoResult:
-    """Diagnostics of the model (and sample ADCP) profiles, written atomically to ``output``.
+    """Diagnostics of the model (and sample ADCP) profiles, written to ``output`` as a whole.
 
     See the module docstring for the files; the options are those of
-    ``estuarywaves demo --help``.
+    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None) is
+    recorded in the provenance; the diagnostics are for deep water.
     """
-    if not (peak_period > 0):
-        raise ValueError(f"demo: peak_period must be > 0 s, got {peak_period}")
-    out = Path(output)
+    from .errors import UsageError
+
+    if not (np.isfinite(peak_period) and peak_period > 0):
+        raise UsageError(f"option --peak-period: must be > 0 s, got {peak_period}")
+    with staged_folder(output, "option --output") as stage:
+        res = _diagnose(stage.path, sample_data=sample_data, peak_period=peak_period,
+                        extrapolation=extrapolation, wave_from=wave_from, measured=measured,
+                        figure=figure, depth=depth)
+    return dataclasses.replace(res, written=[stage.final(p) for p in res.written])
+
+
+def _diagnose(
+    out: Path,
+    *,
+    sample_data: Path,
+    peak_period: float,
+    extrapolation: str,
+    wave_from: float | None,
+    measured: bool,
+    figure: bool,
+    depth: float | str | None,
+) -> DemoResult:
     cases = model_cases()
     notes: list[str] = []
     inputs: dict[str, str] = {}
@@ -258,6 +294,7 @@ def run_demo(
             "extrapolation": extrapolation,
             "wave_from_deg": wave_from,
             "measured": measured,
+            "depth": depth,
             "delta_band_omega_over_omega_p": list(DELTA_BAND),
             "scan_band_omega_over_omega_p": list(SCAN_BAND),
         },
@@ -270,9 +307,7 @@ def run_demo(
     return DemoResult(cases, diags, table, text, notes, written)
 
 
-def _run_demo(args: argparse.Namespace) -> int:
-    if not (args.peak_period > 0):
-        raise SystemExit(f"estuarywaves demo: --peak-period must be > 0, got {args.peak_period}")
+def _run_demo(args: argparse.Namespace, log: WarningLog) -> int:
     res = run_demo(
         args.output,
         sample_data=args.sample_data,
@@ -281,6 +316,7 @@ def _run_demo(args: argparse.Namespace) -> int:
         wave_from=args.wave_from,
         measured=not args.no_measured,
         figure=not args.no_figure,
+        depth=commands._depth(args),
     )
     print("Linear dispersion and weak-shear diagnostics (model rows: g = 1, ωp = 1)")
     print(res.text)
@@ -311,24 +347,39 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="estuarywaves",
         description="Second-order wave statistics on vertically sheared currents, from "
-        "wave-buoy spectra and ADCP profiles.",
+        "wave-buoy spectra and ADCP profiles.  Errors are one line on stderr; exit status "
+        "2 for usage errors, 1 for data, configuration and runtime errors.",
+        formatter_class=HelpFormatter,
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="show the Python traceback of an error")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                        help="show the Python traceback of an error (default: off)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (summary, build) in SUBCOMMANDS.items():
-        p = sub.add_parser(name, help=summary, description=summary)
+        p = sub.add_parser(name, help=summary, description=summary, parents=[common],
+                           formatter_class=HelpFormatter)
         p.set_defaults(run=build(p))
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``estuarywaves`` command; returns the exit status."""
+    """Entry point of the ``estuarywaves`` command; returns the exit status.
+
+    Usage errors found by the option parser exit with status 2 (``SystemExit``);
+    every other error is turned into one line and a status by
+    :func:`estuarywaves.console.run_guarded`.
+    """
     parser = build_parser()
     args = parser.parse_args(list(argv) if argv is not None else None)
     if getattr(args, "run", None) is None:
         parser.print_help()
         return 2
-    return int(args.run(args))
+    with user_warnings() as log:
+        return run_guarded(lambda: args.run(args, log), f"estuarywaves {args.command}",
+                           debug=bool(getattr(args, "debug", False)))
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -7,9 +7,12 @@ Example (every key but the two file lists has a default)::
     output = "output/campaign"        # relative to the config file
     seed = 1
 
+    [site]
+    depth = "deep"                   # optional: metres, or "deep"; absent: from the data
+
     [spectra]
     files = ["waves.nc"]             # any format estuarywaves.io.read_spectra knows
-    time_offset = "0s"               # added to the spectra's times (clock corrections)
+    time_offset = "0s"               # added to the spectra's times; durations need a unit
     start = "2020-02-12"             # optional window on the (offset) spectra times
     end = "2020-02-14"
     band_hz = [0.04, 0.45]           # frequency band used, Hz
@@ -42,28 +45,39 @@ Example (every key but the two file lists has a default)::
     [run]
     workers = 1                      # > 1: a local dask cluster
     scheduler = ""                   # address of an existing dask scheduler
+    force = false                    # run even when the estimated memory exceeds the limit
+
+Validation goes through :mod:`estuarywaves.schema`: types are strict (``40.5``
+and ``"40"`` are not integers), durations need their unit, ranges are checked,
+and an error names the file, the line and the key.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import pandas as pd
+from pydantic import ValidationError
 
-from .extrapolation import METHODS
+from .errors import ConfigError, UsageError
+from .schema import METHOD_NAMES, CampaignFile, format_errors
 
 __all__ = ["ConfigError", "CampaignConfig", "load_config", "config_from_dict"]
 
-
-class ConfigError(ValueError):
-    """A campaign configuration that cannot be run."""
+METHODS = METHOD_NAMES
 
 
 @dataclass(frozen=True)
 class CampaignConfig:
-    """A validated campaign configuration (paths resolved)."""
+    """A validated campaign configuration (paths resolved).
+
+    ``depth`` is ``None`` (take it from the data), ``"deep"`` or a depth in m.
+    """
 
     name: str
     output: Path
@@ -93,6 +107,8 @@ class CampaignConfig:
     workers: int = 1
     scheduler: str = ""
     source: Path | None = None
+    depth: float | str | None = None
+    force: bool = False
 
     def as_dict(self) -> dict:
         """JSON-friendly form (for provenance)."""
@@ -110,73 +126,40 @@ class CampaignConfig:
         return out
 
 
-_SECTIONS = {
-    "campaign": {"name", "output", "seed"},
-    "spectra": {"files", "time_offset", "band_hz", "start", "end"},
-    "adcp": {"files", "geometry", "flood_direction", "slack_speed", "drop_top_bins"},
-    "pairing": {"tolerance", "wave_direction"},
-    "profiles": {"methods", "primary", "polynomial_degree", "noise_m_s"},
-    "simulation": {
-        "spectrum",
-        "n_components",
-        "realisations",
-        "duration_peak_periods",
-        "steps_per_peak_period",
-        "max_ensembles",
-    },
-    "run": {"workers", "scheduler"},
-}
-
-
-def _timedelta(value, where: str) -> pd.Timedelta:
-    try:
-        if isinstance(value, int | float):
-            return pd.Timedelta(seconds=float(value))
-        return pd.Timedelta(str(value))
-    except ValueError as exc:
-        raise ConfigError(f"{where}: expected a duration such as '30min', got {value!r}") from exc
-
-
-def _timestamp(value, where: str) -> pd.Timestamp | None:
-    if value is None:
-        return None
-    try:
-        return pd.Timestamp(str(value))
-    except ValueError as exc:
-        raise ConfigError(f"{where}: expected a date/time such as '2020-02-12T06:00', "
-                          f"got {value!r}") from exc
-
-
-def _number(section: dict, key: str, where: str, default, kind=float, low=None):
-    value = section.get(key, default)
-    if value is None:
-        return None
-    try:
-        out = kind(value)
-    except (TypeError, ValueError) as exc:
-        raise ConfigError(f"{where}.{key}: expected a {kind.__name__}, got {value!r}") from exc
-    if low is not None and out < low:
-        raise ConfigError(f"{where}.{key}: must be >= {low}, got {out}")
-    return out
-
-
-def _files(section: dict, where: str, base: Path) -> tuple[Path, ...]:
-    files = section.get("files")
-    if not files:
-        raise ConfigError(f"[{where}] files: give at least one file")
+def _files(files: list[str] | str, where: str, base: Path) -> tuple[Path, ...]:
     if isinstance(files, str):
         files = [files]
+    if not files:
+        raise ConfigError(f"{where} files: give at least one file")
     out = []
     for f in files:
         p = Path(f)
         p = p if p.is_absolute() else base / p
+        if p.is_dir():
+            raise ConfigError(f"{where} files: {p} is a directory, expected a data file")
         if not p.is_file():
-            raise ConfigError(f"[{where}] files: {p} does not exist")
+            raise ConfigError(f"{where} files: {p} does not exist")
         out.append(p)
     return tuple(out)
 
 
-def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = None):
+def _merge(data: Mapping[str, Any], overrides: Mapping[tuple[str, str], Any]) -> dict:
+    merged = {k: (dict(v) if isinstance(v, Mapping) else v) for k, v in data.items()}
+    for (section, key), value in overrides.items():
+        table = merged.setdefault(section, {})
+        if isinstance(table, dict):
+            table[key] = value
+    return merged
+
+
+def config_from_dict(
+    data: dict,
+    base: Path | str = ".",
+    source: Path | None = None,
+    *,
+    text: str | None = None,
+    overrides: Mapping[tuple[str, str], tuple[Any, str]] | None = None,
+) -> CampaignConfig:
     """Validate a configuration mapping (as read from TOML) into :class:`CampaignConfig`.
 
     Parameters
@@ -187,103 +170,107 @@ def config_from_dict(data: dict, base: Path | str = ".", source: Path | None = N
         Folder that relative paths are resolved against.
     source : path, optional
         The file the mapping came from (for messages and provenance).
+    text : str, optional
+        The TOML text, so that messages can give the line of a bad key.
+    overrides : mapping, optional
+        ``(section, key) → (value, option)``: command-line values replacing the
+        file's, validated by the same schema; an error names the option.
 
     Raises
     ------
     ConfigError
-        Unknown sections or keys, missing files, unknown methods, bad numbers.
+        Unknown sections or keys, missing files, unknown methods, bad numbers
+        or durations without a unit; the message names the file, line and key.
+    UsageError
+        A bad value that came from a command-line option.
     """
     base = Path(base)
-    where = f"{source}: " if source else ""
-    for name, section in data.items():
-        if name not in _SECTIONS:
-            raise ConfigError(f"{where}unknown section [{name}]; known: {', '.join(_SECTIONS)}")
-        if not isinstance(section, dict):
-            raise ConfigError(f"{where}[{name}] must be a table")
-        unknown = set(section) - _SECTIONS[name]
-        if unknown:
-            raise ConfigError(
-                f"{where}[{name}]: unknown key(s) {sorted(unknown)}; "
-                f"known: {sorted(_SECTIONS[name])}"
-            )
-    camp = data.get("campaign", {})
-    spec = data.get("spectra", {})
-    adcp = data.get("adcp", {})
-    pair = data.get("pairing", {})
-    prof = data.get("profiles", {})
-    sim = data.get("simulation", {})
-    run = data.get("run", {})
-    methods = tuple(prof.get("methods", METHODS))
-    bad = [m for m in methods if m not in METHODS]
-    if bad or not methods:
-        raise ConfigError(
-            f"{where}[profiles] methods: unknown method(s) {bad}; choose from {list(METHODS)}"
-        )
-    primary = prof.get("primary", methods[0])
-    if primary not in methods:
-        raise ConfigError(f"{where}[profiles] primary: {primary!r} is not in methods {methods}")
-    spectrum = sim.get("spectrum", "measured")
-    if spectrum not in ("measured", "jonswap"):
-        raise ConfigError(
-            f"{where}[simulation] spectrum: expected 'measured' or 'jonswap', got {spectrum!r}"
-        )
-    band = spec.get("band_hz", (0.04, 0.45))
+    overrides = dict(overrides or {})
+    merged = _merge(data, {k: v[0] for k, v in overrides.items()})
     try:
-        band = (float(band[0]), float(band[1]))
-    except (TypeError, ValueError, IndexError) as exc:
-        raise ConfigError(f"{where}[spectra] band_hz: expected [low, high] in Hz") from exc
-    if not 0 < band[0] < band[1]:
-        raise ConfigError(f"{where}[spectra] band_hz: need 0 < low < high, got {list(band)}")
-    wave_dir = pair.get("wave_direction", "measured")
-    if wave_dir == "measured":
-        wave_dir = None
-    else:
-        wave_dir = _number(pair, "wave_direction", "[pairing]", None)
-    geometry = adcp.get("geometry", {})
-    if not isinstance(geometry, dict):
-        raise ConfigError(f"{where}[adcp] geometry: expected a table of keywords")
-    output = Path(camp.get("output", "output/campaign"))
+        model = CampaignFile.model_validate(merged)
+    except ValidationError as exc:
+        msg, from_option = format_errors(
+            exc, source=str(source) if source else None, text=text,
+            options={k: v[1] for k, v in overrides.items()},
+        )
+        raise (UsageError if from_option else ConfigError)(msg) from None
+    where = f"{source}: " if source else ""
+    camp, spec, adcp, pair = model.campaign, model.spectra, model.adcp, model.pairing
+    prof, sim, run = model.profiles, model.simulation, model.run
+    output = Path(camp.output)
+    wave_dir = None if pair.wave_direction == "measured" else float(pair.wave_direction)
     return CampaignConfig(
-        name=str(camp.get("name", "campaign")),
+        name=camp.name,
         output=output if output.is_absolute() else base / output,
-        seed=_number(camp, "seed", "[campaign]", 0, int, 0),
-        spectra_files=_files(spec, "spectra", base),
-        adcp_files=_files(adcp, "adcp", base),
-        time_offset=_timedelta(spec.get("time_offset", "0s"), f"{where}[spectra] time_offset"),
-        band_hz=band,
-        start=_timestamp(spec.get("start"), f"{where}[spectra] start"),
-        end=_timestamp(spec.get("end"), f"{where}[spectra] end"),
-        geometry=dict(geometry),
-        flood_direction=_number(adcp, "flood_direction", "[adcp]", None),
-        slack_speed=_number(adcp, "slack_speed", "[adcp]", 0.05, float, 0.0),
-        drop_top_bins=_number(adcp, "drop_top_bins", "[adcp]", 0, int, 0),
-        tolerance=_timedelta(pair.get("tolerance", "30min"), f"{where}[pairing] tolerance"),
+        seed=camp.seed,
+        spectra_files=_files(spec.files, f"{where}[spectra]", base),
+        adcp_files=_files(adcp.files, f"{where}[adcp]", base),
+        time_offset=pd.Timedelta(spec.time_offset),
+        start=None if spec.start is None else pd.Timestamp(spec.start),
+        end=None if spec.end is None else pd.Timestamp(spec.end),
+        band_hz=(float(spec.band_hz[0]), float(spec.band_hz[1])),
+        geometry=dict(adcp.geometry),
+        flood_direction=adcp.flood_direction,
+        slack_speed=adcp.slack_speed,
+        drop_top_bins=adcp.drop_top_bins,
+        tolerance=pd.Timedelta(pair.tolerance),
         wave_direction=wave_dir,
-        methods=methods,
-        primary=primary,
-        polynomial_degree=_number(prof, "polynomial_degree", "[profiles]", 7, int, 1),
-        noise_m_s=_number(prof, "noise_m_s", "[profiles]", 0.01, float, 0.0),
-        spectrum=spectrum,
-        n_components=_number(sim, "n_components", "[simulation]", 128, int, 8),
-        realisations=_number(sim, "realisations", "[simulation]", 100, int, 0),
-        duration_peak_periods=_number(sim, "duration_peak_periods", "[simulation]", 897.0,
-                                      float, 10.0),
-        steps_per_peak_period=_number(sim, "steps_per_peak_period", "[simulation]", None,
-                                      float, 8.0),
-        max_ensembles=_number(sim, "max_ensembles", "[simulation]", 12, int, 0),
-        workers=_number(run, "workers", "[run]", 1, int, 1),
-        scheduler=str(run.get("scheduler", "")),
+        methods=tuple(prof.methods),
+        primary=prof.primary or prof.methods[0],
+        polynomial_degree=prof.polynomial_degree,
+        noise_m_s=prof.noise_m_s,
+        spectrum=sim.spectrum,
+        n_components=sim.n_components,
+        realisations=sim.realisations,
+        duration_peak_periods=sim.duration_peak_periods,
+        steps_per_peak_period=sim.steps_per_peak_period,
+        max_ensembles=sim.max_ensembles,
+        workers=run.workers,
+        scheduler=run.scheduler,
         source=source,
+        depth=model.site.depth,
+        force=run.force,
     )
 
 
-def load_config(path: str | Path) -> CampaignConfig:
-    """Read and validate a TOML campaign file (paths relative to its folder)."""
+def _decode(path: Path, raw: bytes) -> str:
+    try:
+        return raw.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ConfigError(
+            f"{path}, line {line}: not UTF-8 text (byte 0x{raw[exc.start]:02x}); "
+            "save the config file as UTF-8"
+        ) from None
+
+
+def load_config(
+    path: str | Path,
+    *,
+    overrides: Mapping[tuple[str, str], tuple[Any, str]] | None = None,
+) -> CampaignConfig:
+    """Read and validate a TOML campaign file (paths relative to its folder).
+
+    ``overrides`` are command-line values, see :func:`config_from_dict`.
+    """
     path = Path(path)
+    if path.is_dir():
+        raise ConfigError(f"config file {path} is a directory, expected a TOML file")
     if not path.is_file():
         raise ConfigError(f"config file {path} does not exist")
     try:
-        data = tomllib.loads(path.read_text())
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise ConfigError(f"config file {path} cannot be read: {exc.strerror}") from None
+    text = _decode(path, raw)
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise ConfigError(f"{path}: not valid TOML: {exc}") from exc
-    return config_from_dict(data, base=path.parent, source=path)
+        raise ConfigError(f"{path}: not valid TOML: {exc}") from None
+    return config_from_dict(data, base=path.parent, source=path, text=text, overrides=overrides)
+
+
+def replace(cfg: CampaignConfig, **changes: Any) -> CampaignConfig:
+    """A copy of ``cfg`` with ``changes`` (no re-validation: for values already checked)."""
+    return dataclasses.replace(cfg, **changes)

@@ -57,6 +57,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .chunking import chunked_over
 from .profiles import (
     ExponentialProfile,
     LinearProfile,
@@ -430,6 +431,7 @@ def _critical_levels(k, omega, profile, z):
     return highest_sign_change(omz, curved, z)
 
 
+@chunked_over(4096)
 def solve(
     omega: ArrayLike,
     profile: Profile,

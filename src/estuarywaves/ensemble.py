@@ -225,7 +225,9 @@ def run_ensemble(
 
     lin = make_series()
     nl = None if linear_only else make_series()
-    chunks = [range(s, min(s + int(chunk_size), n_real)) for s in range(0, n_real, int(chunk_size))]
+    # a generator: the list of a hundred million chunks alone would fill the memory
+    step = int(chunk_size)
+    chunks = (range(s, min(s + step, n_real)) for s in range(0, n_real, step))
     initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only))
     done = 0
 

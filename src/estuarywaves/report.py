@@ -144,8 +144,19 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
+def write_campaign(
+    result, *, figures: bool = True, folder: str | Path | None = None
+) -> dict[str, list[Path]]:
     """Write every table, figure and the provenance of a campaign to ``config.output``.
+
+    Parameters
+    ----------
+    result : CampaignResult
+    figures : bool
+        Also write the PNG figures.
+    folder : path, optional
+        Write here instead of ``config.output`` (the staging folder of
+        :func:`estuarywaves.outputs.staged_folder`).
 
     Returns
     -------
@@ -153,7 +164,7 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
     """
     cfg = result.config
-    out = Path(cfg.output)
+    out = Path(cfg.output) if folder is None else Path(folder)
     written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
     written["tables"] += write_table(result.per_sea_state, out, "per_sea_state")
     written["tables"] += write_table(result.per_phase, out, "per_phase")

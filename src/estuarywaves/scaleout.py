@@ -20,38 +20,38 @@ __all__ = ["map_tasks", "Progress"]
 
 
 class Progress:
-    """Progress on stderr: a redrawn bar on a terminal, a line per 10 % otherwise."""
+    """Progress on stderr with the time left (a :mod:`tqdm` bar).
+
+    On a terminal the bar is redrawn; otherwise it is written at most every
+    30 s, so logs stay short.
+    """
 
     def __init__(self, total: int, label: str, enabled: bool = True) -> None:
+        from tqdm import tqdm
+
         self.total = max(int(total), 0)
         self.label = label
-        self.done = 0
         self.enabled = enabled and self.total > 0
-        self.tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
-        self._last_decile = -1
-        self._draw()
+        tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
+        self._bar = tqdm(
+            total=self.total, desc=label, unit="task", file=sys.stderr, disable=not self.enabled,
+            mininterval=0.5 if tty else 30.0, dynamic_ncols=tty, leave=True,
+        )
 
-    def _draw(self) -> None:
-        if not self.enabled:
-            return
-        frac = self.done / self.total
-        if self.tty:
-            width = 30
-            bar = "#" * int(round(width * frac))
-            sys.stderr.write(f"\r{self.label}: [{bar:<{width}}] {self.done}/{self.total}")
-            if self.done >= self.total:
-                sys.stderr.write("\n")
-        else:
-            decile = int(10 * frac)
-            if decile == self._last_decile:
-                return
-            self._last_decile = decile
-            sys.stderr.write(f"{self.label}: {self.done}/{self.total}\n")
-        sys.stderr.flush()
+    @property
+    def done(self) -> int:
+        """Tasks completed so far."""
+        return int(self._bar.n)
 
     def update(self, n: int = 1) -> None:
-        self.done = min(self.total, self.done + n)
-        self._draw()
+        """Count ``n`` more finished tasks."""
+        self._bar.update(min(n, self.total - self.done))
+        if self.done >= self.total:
+            self.close()
+
+    def close(self) -> None:
+        """End the bar (idempotent)."""
+        self._bar.close()
 
 
 def map_tasks(
@@ -86,9 +86,12 @@ def map_tasks(
         return []
     if not scheduler and int(workers) <= 1:
         out = []
-        for p in payloads:
-            out.append(func(p))
-            bar.update()
+        try:
+            for p in payloads:
+                out.append(func(p))
+                bar.update()
+        finally:
+            bar.close()
         return out
     try:
         from dask.distributed import Client, LocalCluster, as_completed
@@ -98,7 +101,7 @@ def map_tasks(
         ) from exc
     cluster = None
     if scheduler:
-        client = Client(scheduler)
+        client = Client(scheduler, timeout="10s")
     else:
         cluster = LocalCluster(
             n_workers=int(workers),
@@ -116,6 +119,7 @@ def map_tasks(
             bar.update()
         return results
     finally:
+        bar.close()
         client.close()
         if cluster is not None:
             cluster.close()

@@ -1,0 +1,154 @@
+"""What the command line shows: one-line errors and warnings, progress, help with defaults.
+
+* :func:`run_guarded` runs a subcommand and turns the package's errors
+  (:mod:`estuarywaves.errors`, :class:`estuarywaves.io.ReadError`) into one line
+  on stderr and an exit status: 2 for usage errors, 1 for data, configuration
+  and runtime errors, 130 for an interrupt.  With ``debug`` the traceback is
+  printed first.
+* :func:`user_warnings` shows each warning as one line ``warning: ...``
+  (without Python's file and source-line echo) and keeps them, so a command
+  can record them in its notes and provenance.
+* :class:`HelpFormatter` shows every option's default in ``--help``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import re
+import sys
+import traceback
+import warnings
+from collections.abc import Callable, Iterator
+from typing import TextIO
+
+from .errors import EstuaryWavesError, UsageError
+
+__all__ = ["WarningLog", "user_warnings", "run_guarded", "HelpFormatter", "EXIT_INTERRUPTED"]
+
+#: Exit status after Ctrl-C (128 + SIGINT).
+EXIT_INTERRUPTED = 130
+
+_NUMBER = re.compile(r"[-+]?\d[\d.,:eE+-]*")
+
+
+class WarningLog:
+    """Warnings shown during a command, one line each, similar ones once.
+
+    Attributes
+    ----------
+    messages : list of str
+        Every distinct warning text, in order.
+    """
+
+    def __init__(self, stream: TextIO | None = None) -> None:
+        self.stream = stream
+        self.messages: list[str] = []
+        self._shapes: dict[str, int] = {}
+
+    def show(self, message, category, filename, lineno, file=None, line=None) -> None:  # noqa: ARG002
+        """Replacement for :func:`warnings.showwarning`."""
+        text = " ".join(str(message).split())
+        if text in self.messages:
+            return
+        self.messages.append(text)
+        shape = _NUMBER.sub("#", text)
+        self._shapes[shape] = self._shapes.get(shape, 0) + 1
+        if self._shapes[shape] == 1:
+            stream = self.stream or sys.stderr
+            print(f"warning: {text}", file=stream, flush=True)
+
+    def repeats(self) -> list[str]:
+        """``"N more like: ..."`` lines for warnings that were shown only once."""
+        out = []
+        for text in self.messages:
+            shape = _NUMBER.sub("#", text)
+            n = self._shapes.get(shape, 1)
+            if n > 1:
+                out.append(f"{n - 1} more warning(s) like: {text}")
+                self._shapes[shape] = 1
+        return out
+
+
+@contextlib.contextmanager
+def user_warnings(stream: TextIO | None = None) -> Iterator[WarningLog]:
+    """Show warnings as one line each and collect them (see :class:`WarningLog`).
+
+    Library deprecation notices and NumPy floating-point ``RuntimeWarning``\\ s
+    are not shown: they are about code, not about the user's data.
+    """
+    log = WarningLog(stream)
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        for cat in (DeprecationWarning, PendingDeprecationWarning, FutureWarning, RuntimeWarning,
+                    ResourceWarning):
+            warnings.filterwarnings("ignore", category=cat)
+        from .dispersion import CriticalLayerWarning
+
+        warnings.filterwarnings("always", category=CriticalLayerWarning)
+        warnings.showwarning = log.show
+        yield log
+    for line in log.repeats():
+        print(f"warning: {line}", file=stream or sys.stderr)
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def run_guarded(
+    func: Callable[[], int], prog: str, *, debug: bool = False, stream: TextIO | None = None
+) -> int:
+    """Run ``func()`` and map its errors to one line on stderr and an exit status.
+
+    Parameters
+    ----------
+    func : callable
+        Returns the exit status.
+    prog : str
+        Prefix of the message (``"estuarywaves analyze"``).
+    debug : bool
+        Print the traceback before the message.
+    """
+    from .io import ReadError
+
+    err = stream or sys.stderr
+
+    def fail(message: str, status: int) -> int:
+        if debug:
+            traceback.print_exc(file=err)
+        print(f"{prog}: error: {_one_line(message)}", file=err, flush=True)
+        return status
+
+    try:
+        return int(func())
+    except UsageError as exc:
+        return fail(str(exc), exc.exit_code)
+    except (EstuaryWavesError, ReadError) as exc:
+        return fail(str(exc), getattr(exc, "exit_code", 1))
+    except KeyboardInterrupt:
+        return fail("interrupted; the output folder was left as it was", EXIT_INTERRUPTED)
+    except MemoryError:
+        return fail("ran out of memory; reduce the request (or see the estimate above)", 1)
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        return fail(f"{where}{exc.strerror or exc}", 1)
+    except ValueError as exc:
+        return fail(str(exc), 1)
+    except Exception as exc:  # noqa: BLE001 - the last line of defence of the command line
+        return fail(f"internal error ({type(exc).__name__}: {exc}); rerun with --debug for the "
+                    "traceback and report it", 1)
+
+
+class HelpFormatter(argparse.HelpFormatter):
+    """``--help`` that states each option's default (unless its text already does)."""
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ""
+        if "default" in text or action.default is argparse.SUPPRESS or not action.option_strings:
+            return text
+        if isinstance(action, argparse._StoreTrueAction | argparse._StoreFalseAction):
+            return text + " (default: off)" if action.default is False else text
+        if action.default is None:
+            return text
+        return text + " (default: %(default)s)"
