@@ -161,7 +161,7 @@ def test_same_numbers_with_two_dask_workers_and_on_rerun(analysed, campaign_file
     assert res.per_sea_state["ensemble"].sum() > 0
 
 
-def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) -> None:
+def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, capsys) -> None:
     def boom(*a, **k):
         raise AssertionError("computation started")
 
@@ -169,7 +169,7 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     base = (campaign_files / "campaign.toml").read_text()
     cases = {
         "missing": (base.replace('"spectra.csv"', '"nope.csv"'), "does not exist"),
-        "method": (base.replace('"zero_shear"]', '"zero_shear", "cubic"]'), "unknown method"),
+        "method": (base.replace('"zero_shear"]', '"zero_shear", "cubic"]'), "'cubic'"),
         "section": (base + "\n[extra]\nx = 1\n", "unknown section"),
         "number": (base.replace("realisations = 6", "realisations = 'many'"), "realisations"),
     }
@@ -186,8 +186,9 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     with pytest.raises(config.ConfigError, match="no spectrum lies within"):
         campaign.run_campaign(config.load_config(path), progress=False)
     assert time.perf_counter() - t0 < 30
-    with pytest.raises(SystemExit, match="unknown method"):
-        cli.main(["analyze", str(campaign_files / "bad_method.toml")])
+    assert cli.main(["analyze", str(campaign_files / "bad_method.toml")]) == 1
+    err = capsys.readouterr().err
+    assert "unknown value 'cubic'" in err and "Traceback" not in err
 
 
 def test_interrupted_report_leaves_no_partial_table(analysed, monkeypatch) -> None:

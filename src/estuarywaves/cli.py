@@ -38,24 +38,18 @@ import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from . import __version__, commands
 from .console import HelpFormatter, WarningLog, run_guarded, user_warnings
-from .diagnostics import (
-    DELTA_BAND,
-    SCAN_BAND,
-    ShearCase,
-    ShearDiagnostics,
-    diagnostics_table,
-    format_table,
-    shear_diagnostics,
-)
 from .outputs import staged_folder
-from .profiles import exponential, linear
-from .report import file_sha256, write_text
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from .diagnostics import ShearCase, ShearDiagnostics
 
 __all__ = [
     "SUBCOMMANDS",
@@ -80,6 +74,9 @@ ADCP_GEOMETRY = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1
 
 def model_cases() -> list[ShearCase]:
     """The paper's nondimensional model profiles (``g = 1``, ``ω_p = 1``)."""
+    from .diagnostics import ShearCase
+    from .profiles import exponential, linear
+
     cases = [
         ShearCase(f"exponential α=2.5 β={b:+.1f}", exponential(2.5, b), source="model")
         for b in (-0.3, 0.0, 0.3)
@@ -126,6 +123,9 @@ def measured_cases(
     inputs : dict
         Input file name → SHA-256, for provenance.
     """
+    from .diagnostics import ShearCase
+    from .report import file_sha256
+
     path = Path(sample_dir) / ADCP_FILE
     if not path.is_file():
         return [], [f"measured profiles skipped: {path} not found"], {}
@@ -176,8 +176,8 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
     parser.description = (
         "Linear dispersion and weak-shear diagnostics on sample current profiles: "
         "k(ωp)/k0 from the Rayleigh equation, the first-order estimate δω(ωp), max|δ| over "
-        f"{DELTA_BAND[0]:g} ≤ ω/ωp ≤ {DELTA_BAND[1]:g}, the surface shear U'(0) and the "
-        f"critical layers found for {SCAN_BAND[0]:g} ≤ ω/ωp ≤ {SCAN_BAND[1]:g}.  Model "
+        "the band of estuarywaves.diagnostics.DELTA_BAND (0.5 ≤ ω/ωp ≤ 3), the surface shear "
+        "U'(0) and the critical layers found over SCAN_BAND (0.3 ≤ ω/ωp ≤ 5).  Model "
         "profiles are nondimensional (g = 1, ωp = 1); ADCP profiles (from the sample data, "
         "when present) are in SI units.  Writes a CSV and text table, a PNG figure and a "
         "provenance JSON to the output folder."
@@ -262,6 +262,10 @@ def _diagnose(
     figure: bool,
     depth: float | str | None,
 ) -> DemoResult:
+    from .diagnostics import DELTA_BAND, SCAN_BAND, diagnostics_table, format_table
+    from .diagnostics import shear_diagnostics as diagnose_case
+    from .report import write_text
+
     cases = model_cases()
     notes: list[str] = []
     inputs: dict[str, str] = {}
@@ -272,7 +276,7 @@ def _diagnose(
             sample_data, peak_period=peak_period, method=extrapolation, wave_from=wave_from
         )
         cases += more
-    diags = [shear_diagnostics(c) for c in cases]
+    diags = [diagnose_case(c) for c in cases]
     table = diagnostics_table(diags)
     text = format_table(table)
     written = [

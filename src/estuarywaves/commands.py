@@ -27,7 +27,6 @@ import warnings
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 __all__ = [
     "build_analyze",
@@ -560,6 +559,8 @@ def build_simulate(parser: argparse.ArgumentParser):
         )
         res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof}, settings,
                                                  g=args.g)
+        import pandas as pd
+
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "steepness", "kp_shift", "a_plus_mm", "nb_skewness", "mc_skewness",
                 "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo", "mc_rogue_hi",

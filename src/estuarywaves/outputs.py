@@ -9,7 +9,7 @@ the check that the output location is writable.
 
 Single-file targets (``--save``, ``--csv``, ``--netcdf``) are checked before
 computing by :func:`check_file_target` and written atomically by
-:func:`estuarywaves.plotting.common.atomic_write_bytes`.
+:func:`atomic_write_bytes`.
 """
 
 from __future__ import annotations
@@ -25,7 +25,13 @@ from pathlib import Path
 
 from .errors import OutputError
 
-__all__ = ["StagedFolder", "staged_folder", "check_file_target", "write_via_temporary"]
+__all__ = [
+    "StagedFolder",
+    "staged_folder",
+    "check_file_target",
+    "atomic_write_bytes",
+    "write_via_temporary",
+]
 
 
 def _nearest_existing(path: Path) -> Path:
@@ -159,6 +165,33 @@ def _umask() -> int:
     mask = os.umask(0)
     os.umask(mask)
     return mask
+
+
+def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
+    """Write ``data`` to ``path`` atomically: a temporary file in the same folder, then rename.
+
+    An interrupted run leaves either the previous file or the new one, never a
+    partial file.  The folder is created if needed.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
 
 
 def write_via_temporary(path: Path, write: Callable[[Path], object]) -> Path:

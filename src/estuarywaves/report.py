@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from . import __version__
-from .plotting.common import atomic_write_bytes
+from .outputs import atomic_write_bytes
 
 __all__ = [
     "file_sha256",

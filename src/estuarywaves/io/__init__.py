@@ -32,6 +32,7 @@ from .detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from .dolfyn_binary import read_dolfyn
 from .ndbc_netcdf import read_ndbc_netcdf
 from .ndbc_text import read_ndbc_directional_companion, read_ndbc_realtime, read_ndbc_swden
+from .own_netcdf import read_spectra_netcdf
 
 __all__ = [
     "ReadError",
@@ -44,6 +45,7 @@ __all__ = [
     "read_ndbc_netcdf",
     "read_cdip",
     "read_csv",
+    "read_spectra_netcdf",
     "read_cmar",
     "read_adcp_netcdf",
     "read_dolfyn",
@@ -61,6 +63,7 @@ _SPECTRA_READERS = {
     "ndbc_netcdf": read_ndbc_netcdf,
     "cdip": read_cdip,
     "csv": read_csv,
+    "estuarywaves_netcdf": read_spectra_netcdf,
 }
 
 
@@ -75,7 +78,8 @@ def read_spectra(path: PathLike) -> xr.Dataset:
     ----------
     path : path
         NDBC swden text (gzip or not), NDBC realtime ``.data_spec``, NDBC
-        netCDF, CDIP netCDF, or CSV (time, frequency, density).
+        netCDF, CDIP netCDF, CSV (time, frequency, density), or a spectra
+        netCDF written by estuarywaves (``estuarywaves read --netcdf``).
 
     Returns
     -------

@@ -91,6 +91,8 @@ def open_text(path: PathLike) -> list[str]:
         Missing file, corrupt gzip stream, or bytes that are not ASCII/UTF-8 text.
     """
     p = Path(path)
+    if p.is_dir():
+        raise ReadError(path, "is a directory, expected a data file")
     if not p.is_file():
         raise ReadError(path, "no such file")
     raw = p.read_bytes()
@@ -100,7 +102,7 @@ def open_text(path: PathLike) -> list[str]:
         except (OSError, EOFError) as exc:
             raise ReadError(path, f"corrupt or truncated gzip stream ({exc})") from exc
     try:
-        text = raw.decode("utf-8")
+        text = raw.decode("utf-8-sig")  # a byte-order mark (from spreadsheets) is dropped
     except UnicodeDecodeError as exc:
         line = raw[: exc.start].count(b"\n") + 1
         raise ReadError(path, "not a text file (bytes that are not UTF-8)", line) from exc

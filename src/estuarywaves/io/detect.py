@@ -16,6 +16,7 @@ SPECTRA_FORMATS: dict[str, str] = {
     "ndbc_netcdf": "NDBC spectral wave netCDF (DODS, spectral_wave_density)",
     "cdip": "CDIP netCDF (grouped realtime product, archive or tsdat flat files)",
     "csv": "CSV with columns time, frequency, density",
+    "estuarywaves_netcdf": "netCDF spectra written by estuarywaves (efth(time, freq))",
 }
 
 #: ADCP formats known to :func:`estuarywaves.io.read_adcp`.
@@ -43,12 +44,15 @@ def _netcdf_kind(path: PathLike) -> str:
         return "cdip"
     if "spectral_wave_density" in names:
         return "ndbc_netcdf"
+    if "efth" in names and "freq" in names:
+        return "estuarywaves_netcdf"
     if "vel" in names or {"u_east", "u_north"} <= names:
         return "adcp_netcdf"
     return "netcdf_unknown"
 
 
 def _text_kind(head: bytes) -> str:
+    head = head.removeprefix(b"\xef\xbb\xbf")  # UTF-8 byte-order mark (spreadsheets)
     try:
         text = head.decode("utf-8", errors="strict")
     except UnicodeDecodeError:
@@ -86,6 +90,8 @@ def sniff(path: PathLike) -> str:
     ``"ndbc_companion"``, ``"empty"``, ``"netcdf_unknown"``, ``"text_unknown"``,
     ``"binary_unknown"``.
     """
+    if Path(path).is_dir():
+        raise ReadError(path, "is a directory, expected a data file")
     if not Path(path).is_file():
         raise ReadError(path, "no such file")
     with open(path, "rb") as fh:
@@ -103,7 +109,7 @@ def sniff(path: PathLike) -> str:
         # Nortek: AD2CP headers are 0xA5 0x0A/0x0C; older instruments (AWAC, Aquadopp)
         # start with the hardware/head configuration block 0xA5 0x05 / 0x04.
         return "nortek_ad2cp" if head[1:2] in (b"\x0a", b"\x0c") else "nortek_awac"
-    sample = head[:4096]
+    sample = head.removeprefix(b"\xef\xbb\xbf")[:4096]
     printable = sum(32 <= b < 127 or b in (9, 10, 13) for b in sample)
     if printable < 0.95 * len(sample):
         return "binary_unknown"
