@@ -150,9 +150,9 @@ def _run_campaign_and_report(cfg, args, log) -> int:
 
     t0 = time.perf_counter()
     _preflight(cfg, args)
-    print(f"campaign {cfg.name!r}: {len(cfg.spectra_files)} spectra file(s), "
-          f"{len(cfg.adcp_files)} ADCP file(s); output {cfg.output}", flush=True)
     with staged_folder(cfg.output, "output folder") as stage:
+        print(f"campaign {cfg.name!r}: {len(cfg.spectra_files)} spectra file(s), "
+              f"{len(cfg.adcp_files)} ADCP file(s); output {cfg.output}", flush=True)
         result = campaign.run_campaign(cfg, progress=not args.quiet,
                                        before_ensembles=_cost_check)
         notes = result.inputs.notes
