@@ -1,0 +1,173 @@
+"""Outputs are whole or absent: staged folders, an interrupted ``analyze``, tables read back."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from estuarywaves import campaign, config, report
+from estuarywaves.errors import OutputError
+from estuarywaves.outputs import check_file_target, staged_folder, write_via_temporary
+from test_campaign import _write_adcp_nc, _write_spectra_csv
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _snapshot(folder: Path) -> dict[str, bytes]:
+    return {p.name: p.read_bytes() for p in sorted(folder.iterdir())}
+
+
+def _leftovers(parent: Path) -> list[Path]:
+    return [p for p in parent.rglob("*") if ".partial-" in p.name or ".previous-" in p.name
+            or p.name.endswith(".tmp")]
+
+
+def test_staged_folder_replaces_the_whole_set(tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    with staged_folder(out) as st:
+        (st.path / "a.csv").write_text("1")
+        (st.path / "old_only.csv").write_text("x")
+        assert not out.exists()
+    assert _snapshot(out) == {"a.csv": b"1", "old_only.csv": b"x"}
+    with staged_folder(out) as st:
+        (st.path / "a.csv").write_text("2")
+        assert st.final(st.path / "a.csv") == out / "a.csv"
+    assert _snapshot(out) == {"a.csv": b"2"}  # no stale file of the previous run
+    assert not _leftovers(tmp_path)
+
+
+@pytest.mark.parametrize("exc", [KeyboardInterrupt, RuntimeError])
+def test_interrupted_staging_leaves_the_previous_output(tmp_path: Path, exc: type) -> None:
+    out = tmp_path / "out"
+    with staged_folder(out) as st:
+        (st.path / "a.csv").write_text("old")
+    with pytest.raises(exc), staged_folder(out) as st:
+        (st.path / "a.csv").write_text("new")
+        raise exc()
+    assert _snapshot(out) == {"a.csv": b"old"}
+    assert not _leftovers(tmp_path)
+
+
+def test_output_targets_checked_before_writing(tmp_path: Path) -> None:
+    a_file = tmp_path / "f"
+    a_file.write_text("x")
+    with pytest.raises(OutputError, match="is a file"), staged_folder(a_file):
+        pass
+    with pytest.raises(OutputError, match="is a file"), staged_folder(a_file / "sub"):
+        pass
+    with pytest.raises(OutputError, match="--save .* is a folder"):
+        check_file_target(tmp_path, "--save")
+    with pytest.raises(ZeroDivisionError):
+        write_via_temporary(tmp_path / "x.nc", lambda p: 1 / 0)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["f"]
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory: pytest.TempPathFactory):
+    root = tmp_path_factory.mktemp("tiny")
+    _write_spectra_csv(root / "spectra.csv",
+                       pd.date_range("2021-03-01T00:00", periods=3, freq="2h"))
+    _write_adcp_nc(root / "adcp.nc",
+                   pd.date_range("2021-02-28T22:00", "2021-03-01T06:00", freq="10min"))
+    (root / "tiny.toml").write_text(
+        """
+[campaign]
+name = "tiny"
+output = "out"
+seed = 3
+[spectra]
+files = ["spectra.csv"]
+[adcp]
+files = ["adcp.nc"]
+flood_direction = 90.0
+[pairing]
+tolerance = "15min"
+wave_direction = 270.0
+[profiles]
+methods = ["shifted"]
+[simulation]
+n_components = 32
+realisations = 2
+duration_peak_periods = 20
+max_ensembles = 1
+"""
+    )
+    cfg = config.load_config(root / "tiny.toml")
+    result = campaign.run_campaign(cfg, progress=False)
+    with staged_folder(cfg.output) as st:
+        report.write_campaign(result, figures=False, folder=st.path)
+    return cfg, result
+
+
+def test_every_table_reads_back_with_pandas(tiny) -> None:
+    cfg, result = tiny
+    out = Path(cfg.output)
+    frames = {"per_sea_state": result.per_sea_state, "per_phase": result.per_phase,
+              "extrapolation_comparison": result.extrapolation, "skipped": result.skipped}
+    for name, df in frames.items():
+        back = pd.read_csv(out / f"{name}.csv")
+        assert list(back.columns) == list(df.columns), name
+        assert len(back) == len(df), name
+        for col in df.columns:
+            a, b = df[col], back[col]
+            if a.dtype.kind in "fiub":
+                np.testing.assert_allclose(b.to_numpy(float), a.to_numpy(float), rtol=1e-12,
+                                           err_msg=f"{name}.{col}")
+            elif a.dtype.kind == "M":
+                assert (pd.to_datetime(b).to_numpy() == a.to_numpy()).all(), f"{name}.{col}"
+            else:  # text: an empty field reads back as NaN
+                def text(s: pd.Series) -> list[str]:
+                    return ["" if pd.isna(v) else str(v) for v in s]
+
+                assert text(b) == text(a), f"{name}.{col}"
+    assert "validity" in result.per_sea_state
+
+
+_INTERRUPTIBLE = """
+import sys, time
+from estuarywaves import report
+real = report.write_table
+def slow(df, folder, name):
+    out = real(df, folder, name)
+    print("WRITING", flush=True)
+    time.sleep(60)
+    return out
+report.write_table = slow
+from estuarywaves.cli import main
+sys.exit(main(sys.argv[1:]))
+"""
+
+
+def test_sigint_during_the_write_phase_keeps_the_previous_output(tiny) -> None:
+    cfg, _ = tiny
+    out = Path(cfg.output)
+    before = _snapshot(out)
+    env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
+    proc = subprocess.Popen(
+        [sys.executable, "-c", _INTERRUPTIBLE, "analyze", str(cfg.source), "--quiet",
+         "--no-figures"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env,
+    )
+    t0 = time.monotonic()
+    line = ""
+    while "WRITING" not in line and time.monotonic() - t0 < 600:
+        line = proc.stdout.readline()
+        if not line and proc.poll() is not None:
+            break
+    assert "WRITING" in line, proc.stderr.read()
+    staged = [p for p in out.parent.iterdir() if ".partial-" in p.name]
+    assert staged and any(p.suffix == ".csv" for p in staged[0].iterdir())  # mid-write
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert "Traceback" not in err and "interrupted" in err
+    assert _snapshot(out) == before
+    assert not _leftovers(out.parent)
