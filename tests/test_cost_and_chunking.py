@@ -1,0 +1,61 @@
+"""Cost estimates before a run, and bounded memory for long frequency arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from estuarywaves import cost
+from estuarywaves import dispersion as D
+from estuarywaves import profiles as P
+from estuarywaves.chunking import chunked_over
+from estuarywaves.errors import ResourceError
+
+
+def test_chunked_calls_see_bounded_blocks_and_join_in_order() -> None:
+    sizes = []
+
+    @chunked_over(7)
+    def square(x, offset=0.0):
+        sizes.append(np.size(x))
+        return np.asarray(x) ** 2 + offset, np.asarray(x) * 0 + 1
+
+    x = np.arange(30.0).reshape(5, 6)
+    y, ones = square(x, offset=1.0)
+    assert max(sizes) <= 7 and sum(sizes) == 30
+    np.testing.assert_array_equal(y, x**2 + 1.0)
+    assert ones.shape == x.shape
+    sizes.clear()
+    square(np.arange(5.0))
+    assert sizes == [5]
+
+
+def test_dispersion_solve_is_chunked_and_unchanged_by_it() -> None:
+    p = P.exponential(2.5, 0.3)
+    om = np.linspace(0.5, 2.5, D.solve.chunk_size + 5)
+    whole = D.solve.__wrapped__(om, p, 1.0)
+    chunked = D.solve(om, p, 1.0)
+    for name in ("critical", "converged"):
+        np.testing.assert_array_equal(getattr(chunked, name), getattr(whole, name))
+    # blocks of other lengths round differently in the last bit, nothing more
+    np.testing.assert_allclose(chunked.k, whole.k, rtol=1e-14)
+    np.testing.assert_array_equal(chunked.k[: D.solve.chunk_size], whole.k[: D.solve.chunk_size])
+    np.testing.assert_allclose(chunked.error, whole.error, rtol=1e-4, atol=1e-16)
+
+
+def test_estimate_scales_and_refuses_what_cannot_fit(monkeypatch) -> None:
+    monkeypatch.setattr(cost, "available_memory", lambda: 8 * 2.0**30)
+    small = cost.estimate(records=10, samples=40_000, components=128, profiles=2)
+    big = cost.estimate(records=10, samples=4_000_000_000, components=128, profiles=2)
+    assert big.seconds > 1000 * small.seconds
+    small.check()
+    with pytest.raises(ResourceError, match=r"needs about .* GiB .* more than the 8\.0 GiB"):
+        big.check(what="this")
+    big.check(force=True)
+    assert "estimate:" in small.describe() and "available 8.0 GiB" in small.describe()
+    # the simulation default: 16 ω_max/ω_p samples per peak period
+    assert cost.samples_per_record(897, None, 2.6) == int(np.ceil(897 * 16 * 2.6)) + 1
+    assert cost.format_seconds(30) == "30 s" and cost.format_seconds(7200) == "2.0 h"
+    assert cost.format_bytes(3 * 2**30) == "3.0 GiB"
+
+
