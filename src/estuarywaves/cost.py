@@ -89,7 +89,7 @@ class Estimate:
         return (
             f"estimate: {self.records:,} record(s) of {self.samples:,} samples and "
             f"{self.pairs:,} kernel entries, about {format_seconds(self.seconds)} on "
-            f"{self.workers} worker(s), peak memory {format_bytes(self.peak_bytes)} "
+            f"{self.workers} idle core(s), peak memory {format_bytes(self.peak_bytes)} "
             f"(available {format_bytes(available_memory())})"
         )
 

@@ -192,6 +192,11 @@ def write_campaign(
         for name, grp in steep.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
                          "far outside second-order theory (the paper uses 0.14)")
+        crit = per[per["critical_pairs"] > 0] if "critical_pairs" in per else per.iloc[:0]
+        for name, grp in crit.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows omit critical-layer pairs from the kernels "
+                         f"(at most {100 * grp['critical_energy'].max():.2g}% of the pair "
+                         "energy; see the validity column)")
         failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
         for name, grp in failed.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")

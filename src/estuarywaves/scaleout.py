@@ -12,6 +12,7 @@ the tasks run; they are returned in payload order.
 
 from __future__ import annotations
 
+import logging
 import sys
 from collections.abc import Callable, Sequence
 from typing import Any
@@ -108,6 +109,9 @@ def map_tasks(
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
+            # the cluster's own shutdown chatter (heartbeats to a closing scheduler) is not
+            # the user's business; task errors still reach the caller through the futures
+            silence_logs=logging.CRITICAL,
         )
         client = Client(cluster)
     try:

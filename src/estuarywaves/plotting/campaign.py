@@ -57,7 +57,7 @@ def exceedance_figure(result):
                              squeeze=False)
     phase_of = {s.index: s.phase for s in result.sea_states}
     for ax, phase in zip(axes[0], phases, strict=False):
-        for name, style in (("no_shear", "k--"), (cfg.primary, "-")):
+        for name, style in (("no_shear", "--"), (cfg.primary, "-")):
             curves = [
                 np.asarray(r.crest_exceedance)
                 for i, res in result.curves.items() if phase_of[i] == phase
