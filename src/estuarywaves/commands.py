@@ -481,8 +481,7 @@ def build_kernels(parser: argparse.ArgumentParser):
         import io as _io
 
         from . import cost, dispersion, second_order, spectra
-        from .outputs import check_file_target
-        from .plotting.common import atomic_write_bytes
+        from .outputs import atomic_write_bytes, check_file_target
         from .validity import steepness_flag
 
         opts = _sea_options(args)

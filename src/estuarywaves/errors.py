@@ -16,7 +16,6 @@ __all__ = [
     "DataError",
     "ResourceError",
     "OutputError",
-    "PhysicsWarning",
 ]
 
 
@@ -47,6 +46,3 @@ class ResourceError(EstuaryWavesError):
 class OutputError(EstuaryWavesError, OSError):
     """An output file or folder that cannot be written (exit status 1)."""
 
-
-class PhysicsWarning(UserWarning):
-    """A result outside the validity of the theory (steepness, omitted pairs, invalid states)."""
