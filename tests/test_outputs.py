@@ -171,3 +171,21 @@ def test_sigint_during_the_write_phase_keeps_the_previous_output(tiny) -> None:
     assert "Traceback" not in err and "interrupted" in err
     assert _snapshot(out) == before
     assert not _leftovers(out.parent)
+
+
+def test_example_csv_writer_quotes_header_fields(tmp_path: Path) -> None:
+    """``examples/model_currents.py`` tables read back with pandas (a header has a comma)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("model_currents",
+                                                  ROOT / "examples" / "model_currents.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    cols = {"case": np.array(["a, b", "c"], dtype=object), "A+(w_m,w_m)": np.array([0.5, 1.25]),
+            "n": np.array([1.0])}
+    module.write_csv(tmp_path / "summary.csv", cols)
+    back = pd.read_csv(tmp_path / "summary.csv")
+    assert list(back.columns) == ["case", "A+(w_m,w_m)", "n"]
+    assert back["case"].tolist() == ["a, b", "c"]
+    np.testing.assert_array_equal(back["A+(w_m,w_m)"], [0.5, 1.25])
+    assert back["n"].iloc[0] == 1.0 and np.isnan(back["n"].iloc[1])
