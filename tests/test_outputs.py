@@ -173,13 +173,14 @@ def test_sigint_during_the_write_phase_keeps_the_previous_output(tiny) -> None:
     assert not _leftovers(out.parent)
 
 
-def test_example_csv_writer_quotes_header_fields(tmp_path: Path) -> None:
+def test_example_csv_writer_quotes_header_fields(tmp_path: Path, monkeypatch) -> None:
     """``examples/model_currents.py`` tables read back with pandas (a header has a comma)."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location("model_currents",
                                                   ROOT / "examples" / "model_currents.py")
     module = importlib.util.module_from_spec(spec)
+    monkeypatch.setitem(sys.modules, "model_currents", module)
     spec.loader.exec_module(module)
     cols = {"case": np.array(["a, b", "c"], dtype=object), "A+(w_m,w_m)": np.array([0.5, 1.25]),
             "n": np.array([1.0])}
