@@ -305,6 +305,15 @@ def test_read_netcdf_round_trip_and_bad_target(tmp_path: Path, files: dict[str, 
     np.testing.assert_array_equal(a["time"].values, b["time"].values)
     fit = run_cli("fit", nc, "--quiet")
     assert fit.returncode == 0, fit.stderr
+    adcp_nc = tmp_path / "adcp.nc"
+    res = run_cli("read", "--adcp", CMAR, "--geometry", "instrument_height=0.5",
+                  "first_bin_range=1", "bin_size=1", "--netcdf", adcp_nc)
+    assert res.returncode == 0, res.stderr
+    with pytest.warns(io.ReadWarning, match="out of the water"):
+        a = io.read_adcp(CMAR, instrument_height=0.5, first_bin_range=1.0, bin_size=1.0)
+    b = io.read_adcp(adcp_nc)
+    for name in ("u_east", "u_north", "z"):
+        np.testing.assert_allclose(b[name].values, a[name].values, equal_nan=True)
     res = run_cli("read", files["full"], "--netcdf", files["dir"])
     assert_clean_error(res, 1, "--netcdf", "is a folder")
     assert not [p for p in files["dir"].parent.rglob("*.tmp")]

@@ -190,3 +190,28 @@ def test_example_csv_writer_quotes_header_fields(tmp_path: Path, monkeypatch) ->
     assert back["case"].tolist() == ["a, b", "c"]
     np.testing.assert_array_equal(back["A+(w_m,w_m)"], [0.5, 1.25])
     assert back["n"].iloc[0] == 1.0 and np.isnan(back["n"].iloc[1])
+
+
+def test_reader_warnings_reach_the_user_and_the_provenance(tiny, tmp_path: Path,
+                                                           capsys) -> None:
+    import json
+
+    from estuarywaves import cli
+
+    cfg, _ = tiny
+    root = Path(cfg.source).parent
+    lines = (root / "spectra.csv").read_text().splitlines()
+    lines[5] = lines[5].rsplit(",", 1)[0] + ","  # one empty density field
+    (tmp_path / "spectra.csv").write_text("\n".join(lines) + "\n")
+    (tmp_path / "adcp.nc").symlink_to(root / "adcp.nc")
+    (tmp_path / "tiny.toml").write_text(Path(cfg.source).read_text())
+    assert cli.main(["analyze", str(tmp_path / "tiny.toml"), "--quiet", "--no-figures",
+                     "--max-ensembles", "0"]) == 0
+    err = capsys.readouterr().err
+    shown = [ln for ln in err.splitlines() if "empty density field" in ln]
+    assert len(shown) == 1 and shown[0].startswith("warning: ")
+    assert "warnings.warn" not in err and "Warning:" not in err
+    prov = json.loads((tmp_path / "out" / "provenance.json").read_text())
+    assert any("empty density field" in n for n in prov["notes"])
+    assert "empty density field" in (tmp_path / "out" / "summary.md").read_text()
+    assert prov["config"]["max_ensembles"] == 0 and prov["config"]["depth"] is None
