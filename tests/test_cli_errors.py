@@ -136,6 +136,8 @@ def test_analyze_cmar_without_geometry_and_unknown_key(tmp_path: Path) -> None:
     assert_clean_error(run_cli("analyze", cfg), 1, "[adcp] geometry", "instrument_height")
     cfg = campaign_toml(tmp_path, geometry=GEOMETRY.replace("bin_size", "bin_sise"))
     assert_clean_error(run_cli("analyze", cfg), 1, "does not take bin_sise", "known keywords")
+    cfg = campaign_toml(tmp_path, geometry=GEOMETRY.replace("bin_size = 1.0", 'bin_size = "1m"'))
+    assert_clean_error(run_cli("analyze", cfg), 1, "bin_size", "expected a number", "'1m'")
 
 
 def test_analyze_records_that_overlap_nowhere(tmp_path: Path) -> None:
@@ -239,6 +241,14 @@ def test_toml_depth_key(tmp_path: Path) -> None:
         assert config.load_config(cfg).depth == expected
     cfg.write_text(cfg.read_text().replace("depth = 12.5", 'depth = "shallow"'))
     assert_clean_error(run_cli("analyze", cfg), 1, "[site] depth", "'deep'")
+
+
+def test_diagnose_bad_options(tmp_path: Path) -> None:
+    assert_clean_error(run_cli("diagnose", "--depth", "0", "-o", tmp_path / "d"), 2,
+                       "option --depth")
+    assert_clean_error(run_cli("diagnose", "--peak-period", "-8", "-o", tmp_path / "d"), 2,
+                       "option --peak-period")
+    assert not (tmp_path / "d").exists()
 
 
 def test_demo_missing_sample_data(tmp_path: Path) -> None:

@@ -22,14 +22,16 @@ __all__ = ["adcp_keywords", "check_adcp_geometry", "parse_scheduler", "check_sch
 CMAR_REQUIRED = ("instrument_height", "first_bin_range", "bin_size")
 
 
-def adcp_keywords(path: str | Path) -> tuple[str, tuple[str, ...], tuple[str, ...]]:
+def adcp_keywords(path: str | Path) -> tuple[str, dict[str, str], tuple[str, ...]]:
     """Format of an ADCP file and the geometry keywords its reader accepts and requires.
 
     Returns
     -------
     kind : str
         Format name (:func:`estuarywaves.io.sniff`).
-    accepted, required : tuple of str
+    accepted : dict
+        Keyword → its annotation (e.g. ``"float | None"``).
+    required : tuple of str
     """
     from . import io
     from .io import adcp_netcdf, cmar
@@ -42,10 +44,10 @@ def adcp_keywords(path: str | Path) -> tuple[str, tuple[str, ...], tuple[str, ..
         func, skip = adcp_netcdf.from_dolfyn_dataset, {"path", "ds", "fmt"}
         required = ()
     else:
-        return kind, (), ()
+        return kind, {}, ()
     params = inspect.signature(func).parameters
-    accepted = tuple(n for n, p in params.items() if n not in skip
-                     and p.kind is inspect.Parameter.KEYWORD_ONLY)
+    accepted = {n: str(p.annotation) for n, p in params.items() if n not in skip
+                and p.kind is inspect.Parameter.KEYWORD_ONLY}
     return kind, accepted, required
 
 
@@ -69,6 +71,10 @@ def check_adcp_geometry(
     if unknown:
         raise err(f"{where}: {path} ({kind}) does not take {', '.join(unknown)}; "
                   f"known keywords: {', '.join(accepted)}")
+    for key, value in geometry.items():
+        numeric = "float" in accepted[key] and "str" not in accepted[key]
+        if numeric and (isinstance(value, bool) or not isinstance(value, int | float)):
+            raise err(f"{where}: {key} for {path} ({kind}): expected a number, got {value!r}")
     missing = [k for k in required if k not in geometry]
     if missing:
         raise err(f"{where}: {path} is a CMAR text export, which does not record the bin "
