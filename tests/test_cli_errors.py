@@ -419,6 +419,18 @@ def test_simulate_reports_steepness_and_critical_pairs() -> None:
     assert "critical_pairs" in res.stdout
 
 
+def test_simulate_and_kernels_report_the_same_critical_pairs() -> None:
+    common = ["--beta", "-0.3", "--components", "128"]
+    sim = run_cli("simulate", *common, "--realisations", "1", "--duration", "12",
+                  "--workers", "1")
+    ker = run_cli("kernels", *common)
+    assert sim.returncode == 0 and ker.returncode == 0, sim.stderr + ker.stderr
+    line = next(ln for ln in sim.stdout.splitlines() if ln.startswith("validity (exponential)"))
+    n = int(line.split(": ", 1)[1].split()[0])
+    assert n > 0 and "critical-layer pair(s) omitted" in line
+    assert f"{n} critical-layer pair(s) omitted" in ker.stdout
+
+
 def test_every_option_has_help_and_shows_its_default() -> None:
     import argparse
 

@@ -215,3 +215,21 @@ def test_reader_warnings_reach_the_user_and_the_provenance(tiny, tmp_path: Path,
     assert any("empty density field" in n for n in prov["notes"])
     assert "empty density field" in (tmp_path / "out" / "summary.md").read_text()
     assert prov["config"]["max_ensembles"] == 0 and prov["config"]["depth"] is None
+
+
+def test_huge_ensembles_get_an_estimate_before_they_start(tiny, tmp_path: Path, capsys,
+                                                          monkeypatch) -> None:
+    from estuarywaves import cli
+
+    def not_started(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(campaign, "simulate_selected", not_started)
+    cfg, _ = tiny
+    out = tmp_path / "o"
+    assert cli.main(["analyze", str(cfg.source), "--quiet", "--realisations", "100000000",
+                     "-o", str(out)]) == 130
+    printed = capsys.readouterr()
+    assert "estimate: 200,000,000 record(s)" in printed.out
+    assert "years" in printed.out or "days" in printed.out
+    assert "interrupted" in printed.err and not out.exists()
