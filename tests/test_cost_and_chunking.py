@@ -59,3 +59,27 @@ def test_estimate_scales_and_refuses_what_cannot_fit(monkeypatch) -> None:
     assert cost.format_bytes(3 * 2**30) == "3.0 GiB"
 
 
+
+
+def test_long_records_are_synthesised_in_blocks() -> None:
+    """Blocks of a long record agree with the direct double sum as the whole record does."""
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import elevation_direct
+
+    n = simulate.elevation.chunk_size + 1000
+    t = np.arange(n) * 0.1
+    omega = np.linspace(0.8, 1.6, 6)
+    amp = np.full(6, 0.02)
+    phase = np.linspace(0.0, 3.0, 6)
+    ap = 0.25 * (omega[:, None] ** 2 + omega[None, :] ** 2)
+    am = -0.25 * np.abs(omega[:, None] ** 2 - omega[None, :] ** 2)
+    whole = simulate.elevation.__wrapped__(t, omega, amp, phase, kernels=(ap, am))
+    blocks = simulate.elevation(t, omega, amp, phase, kernels=(ap, am))
+    idx = np.array([0, 1, 1000, n // 2, simulate.elevation.chunk_size, n - 10, n - 1])
+    direct = elevation_direct(t[idx], omega, amp, phase, ap, am)
+    for a, b, d in zip(blocks, whole, direct, strict=True):
+        assert a.shape == (n,)
+        scale = np.abs(b).max()
+        np.testing.assert_allclose(a[idx], d, rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(b[idx], d, rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-8 * scale)

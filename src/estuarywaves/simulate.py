@@ -37,6 +37,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves import spectra
+from estuarywaves.chunking import chunked_over
 from estuarywaves.synthesis import (
     Synthesizer,
     check_components,
@@ -389,6 +390,7 @@ def _synthesizer(
     return synth
 
 
+@chunked_over(1 << 21)  # bounded memory for long records: blocks of 2M time samples
 def elevation(
     t: ArrayLike,
     omega: ArrayLike,
