@@ -534,10 +534,12 @@ def build_simulate(parser: argparse.ArgumentParser):
                         help="processes, >= 1 (default: all local cores)")
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
     def run(args, log):
         from . import cost, shear_comparison
-        from .ensemble import default_workers
+        from .console import RecordProgress
+        from .ensemble import default_progress, default_workers
         from .validity import validity_flags
 
         opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
@@ -556,8 +558,14 @@ def build_simulate(parser: argparse.ArgumentParser):
             n_components=opts.components, realisations=opts.realisations,
             duration_peak_periods=opts.duration, seed=opts.seed, workers=workers,
         )
-        res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof}, settings,
-                                                 g=args.g)
+        bar = RecordProgress("ensemble", enabled=not args.quiet)
+        token = default_progress.set(bar)
+        try:
+            res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof}, settings,
+                                                     g=args.g)
+        finally:
+            default_progress.reset(token)
+            bar.close()
         import pandas as pd
 
         rows = pd.DataFrame([r.as_row() for r in res])

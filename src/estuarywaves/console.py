@@ -24,7 +24,14 @@ from typing import TextIO
 
 from .errors import EstuaryWavesError, UsageError
 
-__all__ = ["WarningLog", "user_warnings", "run_guarded", "HelpFormatter", "EXIT_INTERRUPTED"]
+__all__ = [
+    "WarningLog",
+    "user_warnings",
+    "run_guarded",
+    "HelpFormatter",
+    "RecordProgress",
+    "EXIT_INTERRUPTED",
+]
 
 #: Exit status after Ctrl-C (128 + SIGINT).
 EXIT_INTERRUPTED = 130
@@ -138,6 +145,39 @@ def run_guarded(
     except Exception as exc:  # noqa: BLE001 - the last line of defence of the command line
         return fail(f"internal error ({type(exc).__name__}: {exc}); rerun with --debug for the "
                     "traceback and report it", 1)
+
+
+class RecordProgress:
+    """A ``progress(done, total)`` callback drawing one :mod:`tqdm` bar per ensemble.
+
+    A call with ``done`` smaller than the previous one starts a new bar
+    (the next ensemble); :meth:`close` ends the current one.
+    """
+
+    def __init__(self, label: str = "records", enabled: bool = True) -> None:
+        self.label = label
+        self.enabled = enabled
+        self._bar = None
+        self._count = 0
+
+    def __call__(self, done: int, total: int) -> None:
+        from tqdm import tqdm
+
+        if self._bar is None or done < self._bar.n:
+            self.close()
+            self._count += 1
+            self._bar = tqdm(total=total, desc=f"{self.label} ({self._count})", unit="record",
+                             file=sys.stderr, disable=not self.enabled, leave=True,
+                             mininterval=0.5 if sys.stderr.isatty() else 30.0)
+        self._bar.update(done - self._bar.n)
+        if done >= total:
+            self.close()
+
+    def close(self) -> None:
+        """End the current bar."""
+        if self._bar is not None:
+            self._bar.close()
+            self._bar = None
 
 
 class HelpFormatter(argparse.HelpFormatter):

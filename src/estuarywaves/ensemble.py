@@ -11,6 +11,7 @@ chunks are in flight and only fixed-size accumulators are kept.
 
 from __future__ import annotations
 
+import contextvars
 import multiprocessing
 import os
 import time
@@ -26,7 +27,19 @@ from estuarywaves import statistics as st
 from estuarywaves.simulate import SeaState, check_sampling, random_components, time_axis
 from estuarywaves.synthesis import Synthesizer
 
-__all__ = ["StatisticsOptions", "EnsembleResult", "run_ensemble", "default_workers"]
+__all__ = [
+    "StatisticsOptions",
+    "EnsembleResult",
+    "run_ensemble",
+    "default_workers",
+    "default_progress",
+]
+
+#: ``progress(done, total)`` used by :func:`run_ensemble` when it is given none
+#: (the command line sets a progress bar here for the duration of a command).
+default_progress: contextvars.ContextVar[Callable[[int, int], None] | None] = (
+    contextvars.ContextVar("default_progress", default=None)
+)
 
 
 def default_workers() -> int:
@@ -181,7 +194,8 @@ def run_ensemble(
     linear_only : bool
         Skip the second-order part.
     progress : callable, optional
-        Called as ``progress(done, total)`` after each chunk.
+        Called as ``progress(done, total)`` after each chunk (default:
+        :data:`default_progress`, if set).
     start_method : str, optional
         ``multiprocessing`` start method of the worker pool (default ``"fork"``
         where available; ``"spawn"``/``"forkserver"`` need the caller's script
@@ -192,6 +206,8 @@ def run_ensemble(
     EnsembleResult
     """
     t_start = time.perf_counter()
+    if progress is None:
+        progress = default_progress.get()
     if int(n_realisations) < 1:
         raise ValueError(f"run_ensemble: n_realisations must be >= 1, got {n_realisations}")
     if int(chunk_size) < 1:
