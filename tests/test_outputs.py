@@ -233,3 +233,23 @@ def test_huge_ensembles_get_an_estimate_before_they_start(tiny, tmp_path: Path, 
     assert "estimate: 200,000,000 record(s)" in printed.out
     assert "years" in printed.out or "days" in printed.out
     assert "interrupted" in printed.err and not out.exists()
+
+
+def test_ensembles_that_cannot_fit_are_refused_before_they_start(tiny, tmp_path: Path,
+                                                                 capsys) -> None:
+    from estuarywaves import cli
+
+    cfg, _ = tiny
+    text = Path(cfg.source).read_text().replace("duration_peak_periods = 20",
+                                                "duration_peak_periods = 1e9")
+    root = Path(cfg.source).parent
+    for name in ("spectra.csv", "adcp.nc"):
+        (tmp_path / name).symlink_to(root / name)
+    (tmp_path / "huge.toml").write_text(text)
+    t0 = time.perf_counter()
+    assert cli.main(["analyze", str(tmp_path / "huge.toml"), "--quiet"]) == 1
+    printed = capsys.readouterr()
+    assert "estimate:" in printed.out
+    line = next(ln for ln in printed.err.splitlines() if ": error: " in ln)
+    assert "memory" in line and "available" in line and "--force" in line
+    assert time.perf_counter() - t0 < 120 and not (tmp_path / "out").exists()
