@@ -61,7 +61,7 @@ __all__ = [
     "run_demo",
 ]
 
-Runner = Callable[[argparse.Namespace], int]
+Runner = Callable[[argparse.Namespace, WarningLog], int]
 Builder = Callable[[argparse.ArgumentParser], Runner]
 
 #: Default output folder of ``estuarywaves diagnose``.

@@ -53,7 +53,7 @@ class WarningLog:
         self.messages: list[str] = []
         self._shapes: dict[str, int] = {}
 
-    def show(self, message, category, filename, lineno, file=None, line=None) -> None:  # noqa: ARG002
+    def show(self, message, category, filename, lineno, file=None, line=None) -> None:
         """Replacement for :func:`warnings.showwarning`."""
         text = " ".join(str(message).split())
         if text in self.messages:
@@ -142,7 +142,7 @@ def run_guarded(
         return fail(f"{where}{exc.strerror or exc}", 1)
     except ValueError as exc:
         return fail(str(exc), 1)
-    except Exception as exc:  # noqa: BLE001 - the last line of defence of the command line
+    except Exception as exc:  # the last line of defence of the command line
         return fail(f"internal error ({type(exc).__name__}: {exc}); rerun with --debug for the "
                     "traceback and report it", 1)
 
