@@ -83,3 +83,18 @@ def test_long_records_are_synthesised_in_blocks() -> None:
         np.testing.assert_allclose(a[idx], d, rtol=0, atol=1e-9 * scale)
         np.testing.assert_allclose(b[idx], d, rtol=0, atol=1e-9 * scale)
         np.testing.assert_allclose(a, b, rtol=0, atol=1e-8 * scale)
+
+
+def test_validity_flags_in_the_python_api() -> None:
+    from estuarywaves.shear_comparison import ProfileResult
+
+    base = dict(profile="p", kp_shift=0.0, delta_max=0.0, surface_shear=0.0, a_plus_mm=0.5,
+                nb_skewness=0.1, nb_rogue=1e-4)
+    assert ProfileResult(steepness=0.14, **base).validity == ""
+    assert "outside second-order theory" in ProfileResult(steepness=0.35, **base).validity
+    assert "breaking limit" in ProfileResult(steepness=0.9, **base).validity
+    flags = ProfileResult(steepness=0.1, critical_pairs=12, critical_energy=0.0015, **base)
+    assert flags.validity == ("12 critical-layer pair(s) omitted from the kernels "
+                              "(0.15% of the pair energy)")
+    assert "invalid: no wave" in ProfileResult(steepness=np.nan, error="no wave", **base).validity
+    assert "validity" not in flags.as_row()

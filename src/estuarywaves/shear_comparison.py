@@ -125,6 +125,16 @@ class ProfileResult:
     largest_crest: list[float] = field(default_factory=list)
     error: str = ""
 
+    @property
+    def validity(self) -> str:
+        """Validity flags: steepness, omitted critical-layer pairs, errors ("" if none).
+
+        See :func:`estuarywaves.validity.validity_flags`.
+        """
+        from .validity import validity_flags
+
+        return validity_flags(self)
+
     def as_row(self) -> dict[str, object]:
         """Scalar fields only (for tables)."""
         d = asdict(self)
