@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import time
 from pathlib import Path
 
@@ -188,7 +189,7 @@ def test_same_numbers_with_two_dask_workers_and_on_rerun(analysed, campaign_file
     assert res.per_sea_state["ensemble"].sum() > 0
 
 
-def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) -> None:
+def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, capsys) -> None:
     def boom(*a, **k):
         raise AssertionError("computation started")
 
@@ -196,7 +197,7 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     base = (campaign_files / "campaign.toml").read_text()
     cases = {
         "missing": (base.replace('"spectra.csv"', '"nope.csv"'), "does not exist"),
-        "method": (base.replace('"zero_shear"]', '"zero_shear", "cubic"]'), "unknown method"),
+        "method": (base.replace('"zero_shear"]', '"zero_shear", "cubic"]'), "'cubic'"),
         "section": (base + "\n[extra]\nx = 1\n", "unknown section"),
         "number": (base.replace("realisations = 6", "realisations = 'many'"), "realisations"),
         "zone": (base.replace('timezone = "UTC"\n[adcp]', 'timezone = "AST"\n[adcp]'),
@@ -220,15 +221,17 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch) ->
     with pytest.raises(config.ConfigError, match="no spectrum lies within"):
         campaign.run_campaign(config.load_config(path), progress=False)
     assert time.perf_counter() - t0 < 30
-    with pytest.raises(SystemExit, match="unknown method"):
-        cli.main(["analyze", str(campaign_files / "bad_method.toml")])
+    assert cli.main(["analyze", str(campaign_files / "bad_method.toml")]) == 1
+    err = capsys.readouterr().err
+    assert "unknown value 'cubic'" in err and "Traceback" not in err
     # a record whose time zone nobody stated is refused before pairing
     path = campaign_files / "bad_zone.toml"
     path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"\n', '"adcp.nc"]\n'))
     with pytest.raises(config.ConfigError, match=r"adcp times .*adcp.nc.*\[adcp\] timezone"):
         campaign.load_inputs(config.load_config(path))
-    with pytest.raises(SystemExit, match=r"^estuarywaves analyze: the adcp times .*timezone"):
-        cli.main(["analyze", str(path), "--quiet"])
+    assert cli.main(["analyze", str(path), "--quiet"]) == 1
+    err = capsys.readouterr().err
+    assert re.search(r"the adcp times .*timezone", err) and "Traceback" not in err
 
 
 def test_configured_depth_overrides_and_checks(campaign_files: Path) -> None:
@@ -287,7 +290,7 @@ def test_time_zone_and_depth_keys(campaign_files: Path) -> None:
     base = (campaign_files / "campaign.toml").read_text()
     path = campaign_files / "keys.toml"
     path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"', '"adcp.nc"]\ntimezone = "-0400"')
-                    .replace("wave_direction = 270.0", 'wave_direction = 270.0\ndepth = "deep"'))
+                    .replace("[spectra]", '[site]\ndepth = "deep"\n\n[spectra]', 1))
     cfg = config.load_config(path)
     assert cfg.spectra_timezone == "UTC" and cfg.adcp_timezone == "-0400"
     assert cfg.depth == "deep" and cfg.depth_source == "data"

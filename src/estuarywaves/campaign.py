@@ -30,6 +30,7 @@ workers, or on the order of execution.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -49,6 +50,7 @@ from . import (
 )
 from .config import CampaignConfig, ConfigError
 from .scaleout import cluster, map_tasks
+from .validity import validity_flags
 
 __all__ = [
     "CampaignInputs",
@@ -521,6 +523,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "ensemble": s.index in simulated,
             }
             row.update(r.as_row())
+            row["validity"] = validity_flags(r)
             row["continuation_note"] = ""
             if r.profile in ext:
                 e = ext[r.profile]
@@ -594,10 +597,19 @@ def summarise(cfg, states, extraps, screened, simulated):
     return per, per_phase, comp
 
 
-def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResult:
+def run_campaign(
+    cfg: CampaignConfig,
+    *,
+    progress: bool = True,
+    before_ensembles: Callable[[CampaignConfig, list[SeaStateInput], list[int]], None]
+    | None = None,
+) -> CampaignResult:
     """Load, pair, screen, simulate and summarise (see the module docstring).
 
-    With ``workers > 1`` one dask cluster serves every step.
+    ``before_ensembles(cfg, states, selected)``, if given, is called after the
+    screening and before the Monte Carlo ensembles (e.g. to estimate their
+    cost and refuse what cannot fit).  With ``workers > 1`` one pool of
+    worker processes serves every step.
     """
     inputs = load_inputs(cfg)
     with cluster(cfg.workers, cfg.scheduler) as client:
@@ -624,6 +636,8 @@ def run_campaign(cfg: CampaignConfig, *, progress: bool = True) -> CampaignResul
             )
         screened = screen(cfg, states, extraps, progress=progress, client=client)
         selected = select_for_ensembles(cfg, states, screened)
+        if before_ensembles is not None:
+            before_ensembles(cfg, states, selected)
         simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
                                       client=client)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)

@@ -3,7 +3,15 @@
 Subcommands are registered in :data:`SUBCOMMANDS`, a mapping from the name to a
 builder ``build(parser) -> run``: the builder adds the subcommand's options to
 its own :class:`argparse.ArgumentParser` and returns the function
-``run(args) -> int`` that executes it.  ``main(argv)`` dispatches.
+``run(args, log) -> int`` that executes it (``log`` collects the warnings
+shown, :class:`estuarywaves.console.WarningLog`).  ``main(argv)`` dispatches.
+
+Errors and exit status: a user mistake (bad file, option, configuration or an
+impossible request) is printed as one line ``estuarywaves COMMAND: error: ...``
+on stderr, naming the file, line, key or option and what was expected, with
+exit status 2 for usage errors and 1 for data, configuration and runtime
+errors (130 after Ctrl-C); ``--debug`` prints the traceback too.  Warnings are
+printed as one line ``warning: ...`` each.
 
 ``estuarywaves demo``, ``analyze``, ``read``, ``fit``, ``kernels``, ``simulate``
     See :mod:`estuarywaves.commands`.
@@ -14,14 +22,15 @@ its own :class:`argparse.ArgumentParser` and returns the function
     ``S = ±0.4``; nondimensional, ``g = 1``, ``ω_p = 1``) and, when the sample
     data and the ADCP reader are available, for one ebb and one flood profile
     of the CMAR ADCP record ``2019-01-17_Long_Beach.txt`` (dimensional,
-    ``g = 9.81``).  Prints a table and writes to the output folder, each file
-    atomically: ``shear_diagnostics.csv``, ``shear_diagnostics.txt``,
-    ``dispersion.png`` and ``provenance.json``.
+    ``g = 9.81``).  Prints a table and writes to the output folder (default
+    ``output/diagnose``), as a whole: ``shear_diagnostics.csv``,
+    ``shear_diagnostics.txt``, ``dispersion.png`` and ``provenance.json``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import datetime as _dt
 import json
 import sys
@@ -29,22 +38,18 @@ import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from . import __version__, commands
-from .diagnostics import (
-    DELTA_BAND,
-    SCAN_BAND,
-    ShearCase,
-    ShearDiagnostics,
-    diagnostics_table,
-    format_table,
-    shear_diagnostics,
-)
-from .profiles import exponential, linear
-from .report import file_sha256, write_text
+from .console import HelpFormatter, WarningLog, run_guarded, user_warnings
+from .outputs import staged_folder
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from .diagnostics import ShearCase, ShearDiagnostics
 
 __all__ = [
     "SUBCOMMANDS",
@@ -56,8 +61,11 @@ __all__ = [
     "run_demo",
 ]
 
-Runner = Callable[[argparse.Namespace], int]
+Runner = Callable[[argparse.Namespace, WarningLog], int]
 Builder = Callable[[argparse.ArgumentParser], Runner]
+
+#: Default output folder of ``estuarywaves diagnose``.
+DIAGNOSE_OUTPUT = Path("output/diagnose")
 
 #: CMAR ADCP record used by the demo and its bin geometry (sample_data/README.md).
 ADCP_FILE = "2019-01-17_Long_Beach.txt"
@@ -66,8 +74,24 @@ ADCP_GEOMETRY = {"instrument_height": 0.5, "first_bin_range": 1.0, "bin_size": 1
 ADCP_TIMEZONE = "UTC-04:00"
 
 
+def _case_depth(ds, index: int, depth: float | str | None) -> float | None:
+    """Depth of a measured case: the given one, deep for ``"deep"``, else the ensemble's."""
+    if depth == "deep":
+        return None
+    if isinstance(depth, float):
+        return depth
+    if "water_depth" in ds:
+        h = float(ds["water_depth"].values[index])
+        if np.isfinite(h) and h > 0:
+            return h
+    return None
+
+
 def model_cases() -> list[ShearCase]:
     """The paper's nondimensional model profiles (``g = 1``, ``ω_p = 1``)."""
+    from .diagnostics import ShearCase
+    from .profiles import exponential, linear
+
     cases = [
         ShearCase(f"exponential α=2.5 β={b:+.1f}", exponential(2.5, b), source="model")
         for b in (-0.3, 0.0, 0.3)
@@ -83,6 +107,7 @@ def measured_cases(
     method: str = "shifted",
     wave_from: float | None = None,
     g: float = 9.81,
+    depth: float | str | None = None,
 ) -> tuple[list[ShearCase], list[str], dict[str, str]]:
     """One ebb and one flood profile of the CMAR sample record, along the wave direction.
 
@@ -114,6 +139,9 @@ def measured_cases(
     inputs : dict
         Input file name → SHA-256, for provenance.
     """
+    from .diagnostics import ShearCase
+    from .report import file_sha256
+
     path = Path(sample_dir) / ADCP_FILE
     if not path.is_file():
         return [], [f"measured profiles skipped: {path} not found"], {}
@@ -150,8 +178,11 @@ def measured_cases(
             f"along the flood axis), {z.size} bins from z = {z[0]:.1f} to {z[-1]:.1f} m, "
             f"'{method}' continuation to the surface"
         )
+        h = _case_depth(ds, idx, depth)
+        src += "; deep water" if h is None else f"; depth {h:.1f} m"
         cases.append(
-            ShearCase(f"ADCP {label} {when[5:]}", ext.profile, g=g, omega_p=omega_p, source=src)
+            ShearCase(f"ADCP {label} {when[5:]}", ext.profile, g=g, omega_p=omega_p, source=src,
+                      depth=h)
         )
     notes.append(
         f"measured rows: waves from {wdir:.0f}° (travelling along the flood axis, "
@@ -164,14 +195,14 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
     parser.description = (
         "Linear dispersion and weak-shear diagnostics on sample current profiles: "
         "k(ωp)/k0 from the Rayleigh equation, the first-order estimate δω(ωp), max|δ| over "
-        f"{DELTA_BAND[0]:g} ≤ ω/ωp ≤ {DELTA_BAND[1]:g}, the surface shear U'(0) and the "
-        f"critical layers found for {SCAN_BAND[0]:g} ≤ ω/ωp ≤ {SCAN_BAND[1]:g}.  Model "
+        "the band of estuarywaves.diagnostics.DELTA_BAND (0.5 ≤ ω/ωp ≤ 3), the surface shear "
+        "U'(0) and the critical layers found over SCAN_BAND (0.3 ≤ ω/ωp ≤ 5).  Model "
         "profiles are nondimensional (g = 1, ωp = 1); ADCP profiles (from the sample data, "
         "when present) are in SI units.  Writes a CSV and text table, a PNG figure and a "
         "provenance JSON to the output folder."
     )
     parser.add_argument(
-        "--output", "-o", type=Path, default=Path("output/demo"),
+        "--output", "-o", type=Path, default=DIAGNOSE_OUTPUT,
         help="output folder (created if needed; default: %(default)s)",
     )
     parser.add_argument(
@@ -195,6 +226,7 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
         "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
     )
     parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
+    commands.add_depth_option(parser)
     return _run_demo
 
 
@@ -219,15 +251,40 @@ def run_demo(
     wave_from: float | None = None,
     measured: bool = True,
     figure: bool = True,
+    depth: float | str | None = None,
 ) -> DemoResult:
-    """Diagnostics of the model (and sample ADCP) profiles, written atomically to ``output``.
+    """Diagnostics of the model (and sample ADCP) profiles, written to ``output`` as a whole.
 
     See the module docstring for the files; the options are those of
-    ``estuarywaves demo --help``.
+    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None) is
+    recorded in the provenance; the diagnostics are for deep water.
     """
-    if not (peak_period > 0):
-        raise ValueError(f"demo: peak_period must be > 0 s, got {peak_period}")
-    out = Path(output)
+    from .errors import UsageError
+
+    if not (np.isfinite(peak_period) and peak_period > 0):
+        raise UsageError(f"option --peak-period: must be > 0 s, got {peak_period}")
+    with staged_folder(output, "option --output") as stage:
+        res = _diagnose(stage.path, sample_data=sample_data, peak_period=peak_period,
+                        extrapolation=extrapolation, wave_from=wave_from, measured=measured,
+                        figure=figure, depth=depth)
+    return dataclasses.replace(res, written=[stage.final(p) for p in res.written])
+
+
+def _diagnose(
+    out: Path,
+    *,
+    sample_data: Path,
+    peak_period: float,
+    extrapolation: str,
+    wave_from: float | None,
+    measured: bool,
+    figure: bool,
+    depth: float | str | None,
+) -> DemoResult:
+    from .diagnostics import DELTA_BAND, SCAN_BAND, diagnostics_table, format_table
+    from .diagnostics import shear_diagnostics as diagnose_case
+    from .report import write_text
+
     cases = model_cases()
     notes: list[str] = []
     inputs: dict[str, str] = {}
@@ -235,10 +292,11 @@ def run_demo(
         notes.append("measured profiles skipped: --no-measured")
     else:
         more, notes, inputs = measured_cases(
-            sample_data, peak_period=peak_period, method=extrapolation, wave_from=wave_from
+            sample_data, peak_period=peak_period, method=extrapolation, wave_from=wave_from,
+            depth=depth,
         )
         cases += more
-    diags = [shear_diagnostics(c) for c in cases]
+    diags = [diagnose_case(c) for c in cases]
     table = diagnostics_table(diags)
     text = format_table(table)
     written = [
@@ -260,6 +318,7 @@ def run_demo(
             "extrapolation": extrapolation,
             "wave_from_deg": wave_from,
             "measured": measured,
+            "depth": depth,
             "delta_band_omega_over_omega_p": list(DELTA_BAND),
             "scan_band_omega_over_omega_p": list(SCAN_BAND),
         },
@@ -272,9 +331,7 @@ def run_demo(
     return DemoResult(cases, diags, table, text, notes, written)
 
 
-def _run_demo(args: argparse.Namespace) -> int:
-    if not (args.peak_period > 0):
-        raise SystemExit(f"estuarywaves demo: --peak-period must be > 0, got {args.peak_period}")
+def _run_demo(args: argparse.Namespace, log: WarningLog) -> int:
     res = run_demo(
         args.output,
         sample_data=args.sample_data,
@@ -283,6 +340,7 @@ def _run_demo(args: argparse.Namespace) -> int:
         wave_from=args.wave_from,
         measured=not args.no_measured,
         figure=not args.no_figure,
+        depth=commands._depth(args),
     )
     print("Linear dispersion and weak-shear diagnostics (model rows: g = 1, ωp = 1)")
     print(res.text)
@@ -313,24 +371,39 @@ def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="estuarywaves",
         description="Second-order wave statistics on vertically sheared currents, from "
-        "wave-buoy spectra and ADCP profiles.",
+        "wave-buoy spectra and ADCP profiles.  Errors are one line on stderr; exit status "
+        "2 for usage errors, 1 for data, configuration and runtime errors.",
+        formatter_class=HelpFormatter,
     )
     parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
+    parser.add_argument("--debug", action="store_true",
+                        help="show the Python traceback of an error")
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--debug", action="store_true", default=argparse.SUPPRESS,
+                        help="show the Python traceback of an error (default: off)")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name, (summary, build) in SUBCOMMANDS.items():
-        p = sub.add_parser(name, help=summary, description=summary)
+        p = sub.add_parser(name, help=summary, description=summary, parents=[common],
+                           formatter_class=HelpFormatter)
         p.set_defaults(run=build(p))
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Entry point of the ``estuarywaves`` command; returns the exit status."""
+    """Entry point of the ``estuarywaves`` command; returns the exit status.
+
+    Usage errors found by the option parser exit with status 2 (``SystemExit``);
+    every other error is turned into one line and a status by
+    :func:`estuarywaves.console.run_guarded`.
+    """
     parser = build_parser()
     args = parser.parse_args(list(argv) if argv is not None else None)
     if getattr(args, "run", None) is None:
         parser.print_help()
         return 2
-    return int(args.run(args))
+    with user_warnings() as log:
+        return run_guarded(lambda: args.run(args, log), f"estuarywaves {args.command}",
+                           debug=bool(getattr(args, "debug", False)))
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -65,6 +65,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import vertical
+from .chunking import chunked_over
 from .profiles import (
     ExponentialProfile,
     LinearProfile,
@@ -356,6 +357,7 @@ def _critical_levels(k, omega, profile, z):
     return highest_sign_change(omz, curved, z)
 
 
+@chunked_over(4096)
 def solve(
     omega: ArrayLike,
     profile: Profile,

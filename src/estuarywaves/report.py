@@ -19,7 +19,7 @@ import numpy as np
 import pandas as pd
 
 from . import __version__
-from .plotting.common import atomic_write_bytes
+from .outputs import atomic_write_bytes
 
 __all__ = [
     "file_sha256",
@@ -182,8 +182,19 @@ def depth_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
+def write_campaign(
+    result, *, figures: bool = True, folder: str | Path | None = None
+) -> dict[str, list[Path]]:
     """Write every table, figure and the provenance of a campaign to ``config.output``.
+
+    Parameters
+    ----------
+    result : CampaignResult
+    figures : bool
+        Also write the PNG figures.
+    folder : path, optional
+        Write here instead of ``config.output`` (the staging folder of
+        :func:`estuarywaves.outputs.staged_folder`).
 
     Returns
     -------
@@ -191,7 +202,7 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
         ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
     """
     cfg = result.config
-    out = Path(cfg.output)
+    out = Path(cfg.output) if folder is None else Path(folder)
     written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
     written["tables"] += write_table(result.per_sea_state, out, "per_sea_state")
     written["tables"] += write_table(result.per_phase, out, "per_phase")
@@ -256,6 +267,11 @@ def write_campaign(result, *, figures: bool = True) -> dict[str, list[Path]]:
                     f"{len(grp)} `{name}` ensembles omit pairs near the free long-wave "
                     "resonance (resonant_pairs, resonant_energy in per_sea_state)"
                 )
+        crit = per[per["critical_pairs"] > 0] if "critical_pairs" in per else per.iloc[:0]
+        for name, grp in crit.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows omit critical-layer pairs from the kernels "
+                         f"(at most {100 * grp['critical_energy'].max():.2g}% of the pair "
+                         "energy; see the validity column)")
         failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
         for name, grp in failed.groupby("profile"):
             notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")

@@ -16,6 +16,7 @@ Short tasks are sent in batches (``batch_size``), about eight per worker.
 from __future__ import annotations
 
 import concurrent.futures
+import logging
 import multiprocessing
 import sys
 from collections.abc import Callable, Iterator, Sequence
@@ -27,38 +28,38 @@ __all__ = ["map_tasks", "cluster", "LocalPool", "Progress"]
 
 
 class Progress:
-    """Progress on stderr: a redrawn bar on a terminal, a line per 10 % otherwise."""
+    """Progress on stderr with the time left (a :mod:`tqdm` bar).
+
+    On a terminal the bar is redrawn; otherwise it is written at most every
+    30 s, so logs stay short.
+    """
 
     def __init__(self, total: int, label: str, enabled: bool = True) -> None:
+        from tqdm import tqdm
+
         self.total = max(int(total), 0)
         self.label = label
-        self.done = 0
         self.enabled = enabled and self.total > 0
-        self.tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
-        self._last_decile = -1
-        self._draw()
+        tty = bool(getattr(sys.stderr, "isatty", lambda: False)())
+        self._bar = tqdm(
+            total=self.total, desc=label, unit="task", file=sys.stderr, disable=not self.enabled,
+            mininterval=0.5 if tty else 30.0, dynamic_ncols=tty, leave=True,
+        )
 
-    def _draw(self) -> None:
-        if not self.enabled:
-            return
-        frac = self.done / self.total
-        if self.tty:
-            width = 30
-            bar = "#" * int(round(width * frac))
-            sys.stderr.write(f"\r{self.label}: [{bar:<{width}}] {self.done}/{self.total}")
-            if self.done >= self.total:
-                sys.stderr.write("\n")
-        else:
-            decile = int(10 * frac)
-            if decile == self._last_decile:
-                return
-            self._last_decile = decile
-            sys.stderr.write(f"{self.label}: {self.done}/{self.total}\n")
-        sys.stderr.flush()
+    @property
+    def done(self) -> int:
+        """Tasks completed so far."""
+        return int(self._bar.n)
 
     def update(self, n: int = 1) -> None:
-        self.done = min(self.total, self.done + n)
-        self._draw()
+        """Count ``n`` more finished tasks."""
+        self._bar.update(min(n, self.total - self.done))
+        if self.done >= self.total:
+            self.close()
+
+    def close(self) -> None:
+        """End the bar (idempotent)."""
+        self._bar.close()
 
 
 def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
@@ -109,13 +110,16 @@ def cluster(workers: int = 1, scheduler: str = "") -> Iterator[Any]:
         ) from exc
     local = None
     if scheduler:
-        client = Client(scheduler)
+        client = Client(scheduler, timeout="10s")
     else:  # pragma: no cover - platforms without fork
         local = LocalCluster(
             n_workers=int(workers),
             threads_per_worker=1,
             processes=True,
             dashboard_address=None,
+            # the cluster's own shutdown chatter is not the user's business; task errors
+            # still reach the caller through the futures
+            silence_logs=logging.CRITICAL,
         )
         client = Client(local)
     try:
@@ -166,14 +170,20 @@ def map_tasks(
         return []
     if client is None and not scheduler and int(workers) <= 1:
         out = []
-        for p in payloads:
-            out.append(func(p))
-            bar.update()
+        try:
+            for p in payloads:
+                out.append(func(p))
+                bar.update()
+        finally:
+            bar.close()
         return out
-    if client is None:
-        with cluster(workers, scheduler) as own:
-            return _map_on(own, func, payloads, bar, batch_size)
-    return _map_on(client, func, payloads, bar, batch_size)
+    try:
+        if client is None:
+            with cluster(workers, scheduler) as own:
+                return _map_on(own, func, payloads, bar, batch_size)
+        return _map_on(client, func, payloads, bar, batch_size)
+    finally:
+        bar.close()
 
 
 def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: Progress,

@@ -1,0 +1,100 @@
+"""Cost estimates before a run, and bounded memory for long frequency arrays."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from estuarywaves import cost
+from estuarywaves import dispersion as D
+from estuarywaves import profiles as P
+from estuarywaves.chunking import chunked_over
+from estuarywaves.errors import ResourceError
+
+
+def test_chunked_calls_see_bounded_blocks_and_join_in_order() -> None:
+    sizes = []
+
+    @chunked_over(7)
+    def square(x, offset=0.0):
+        sizes.append(np.size(x))
+        return np.asarray(x) ** 2 + offset, np.asarray(x) * 0 + 1
+
+    x = np.arange(30.0).reshape(5, 6)
+    y, ones = square(x, offset=1.0)
+    assert max(sizes) <= 7 and sum(sizes) == 30
+    np.testing.assert_array_equal(y, x**2 + 1.0)
+    assert ones.shape == x.shape
+    sizes.clear()
+    square(np.arange(5.0))
+    assert sizes == [5]
+
+
+def test_dispersion_solve_is_chunked_and_unchanged_by_it() -> None:
+    p = P.exponential(2.5, 0.3)
+    om = np.linspace(0.5, 2.5, D.solve.chunk_size + 5)
+    whole = D.solve.__wrapped__(om, p, 1.0)
+    chunked = D.solve(om, p, 1.0)
+    for name in ("critical", "converged"):
+        np.testing.assert_array_equal(getattr(chunked, name), getattr(whole, name))
+    # blocks of other lengths round differently in the last bit, nothing more
+    np.testing.assert_allclose(chunked.k, whole.k, rtol=1e-14)
+    np.testing.assert_array_equal(chunked.k[: D.solve.chunk_size], whole.k[: D.solve.chunk_size])
+    np.testing.assert_allclose(chunked.error, whole.error, rtol=1e-4, atol=1e-16)
+
+
+def test_estimate_scales_and_refuses_what_cannot_fit(monkeypatch) -> None:
+    monkeypatch.setattr(cost, "available_memory", lambda: 8 * 2.0**30)
+    small = cost.estimate(records=10, samples=40_000, components=128, profiles=2)
+    big = cost.estimate(records=10, samples=4_000_000_000, components=128, profiles=2)
+    assert big.seconds > 1000 * small.seconds
+    small.check()
+    with pytest.raises(ResourceError, match=r"needs about .* GiB .* more than the 8\.0 GiB"):
+        big.check(what="this")
+    big.check(force=True)
+    assert "estimate:" in small.describe() and "available 8.0 GiB" in small.describe()
+    # the simulation default: 16 ω_max/ω_p samples per peak period
+    assert cost.samples_per_record(897, None, 2.6) == int(np.ceil(897 * 16 * 2.6)) + 1
+    assert cost.format_seconds(30) == "30 s" and cost.format_seconds(7200) == "2.0 h"
+    assert cost.format_bytes(3 * 2**30) == "3.0 GiB"
+
+
+
+
+def test_long_records_are_synthesised_in_blocks() -> None:
+    """Blocks of a long record agree with the direct double sum as the whole record does."""
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import elevation_direct
+
+    n = simulate.elevation.chunk_size + 1000
+    t = np.arange(n) * 0.1
+    omega = np.linspace(0.8, 1.6, 6)
+    amp = np.full(6, 0.02)
+    phase = np.linspace(0.0, 3.0, 6)
+    ap = 0.25 * (omega[:, None] ** 2 + omega[None, :] ** 2)
+    am = -0.25 * np.abs(omega[:, None] ** 2 - omega[None, :] ** 2)
+    whole = simulate.elevation.__wrapped__(t, omega, amp, phase, kernels=(ap, am))
+    blocks = simulate.elevation(t, omega, amp, phase, kernels=(ap, am))
+    idx = np.array([0, 1, 1000, n // 2, simulate.elevation.chunk_size, n - 10, n - 1])
+    direct = elevation_direct(t[idx], omega, amp, phase, ap, am)
+    for a, b, d in zip(blocks, whole, direct, strict=True):
+        assert a.shape == (n,)
+        scale = np.abs(b).max()
+        np.testing.assert_allclose(a[idx], d, rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(b[idx], d, rtol=0, atol=1e-9 * scale)
+        np.testing.assert_allclose(a, b, rtol=0, atol=1e-8 * scale)
+
+
+def test_validity_flags_in_the_python_api() -> None:
+    from estuarywaves.shear_comparison import ProfileResult
+
+    base = dict(profile="p", kp_shift=0.0, delta_max=0.0, surface_shear=0.0, a_plus_mm=0.5,
+                nb_skewness=0.1, nb_rogue=1e-4)
+    assert ProfileResult(steepness=0.14, **base).validity == ""
+    assert "outside second-order theory" in ProfileResult(steepness=0.35, **base).validity
+    assert "breaking limit" in ProfileResult(steepness=0.9, **base).validity
+    flags = ProfileResult(steepness=0.1, critical_pairs=12, critical_energy=0.0015, **base)
+    assert flags.validity == ("12 critical-layer pair(s) omitted from the kernels "
+                              "(0.15% of the pair energy)")
+    assert "invalid: no wave" in ProfileResult(steepness=np.nan, error="no wave", **base).validity
+    assert "validity" not in flags.as_row()
