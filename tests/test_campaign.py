@@ -202,11 +202,11 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, ca
         "number": (base.replace("realisations = 6", "realisations = 'many'"), "realisations"),
         "zone": (base.replace('timezone = "UTC"\n[adcp]', 'timezone = "AST"\n[adcp]'),
                  r"\[spectra\] timezone: the abbreviation 'AST' is ambiguous"),
-        "depth": (base.replace('wave_direction = 270.0', 'wave_direction = 270.0\ndepth = -4'),
-                  r"\[pairing\] depth: must be positive"),
-        "depth_source": (base.replace('wave_direction = 270.0',
-                                      'wave_direction = 270.0\ndepth_source = "config"'),
-                         r"\[pairing\] depth_source = 'config' needs depth"),
+        "depth": (base.replace("[spectra]", "[site]\ndepth = -4\n\n[spectra]", 1),
+                  r"\[site\] depth: .*expected a positive depth in metres or 'deep', got -4"),
+        "depth_source": (base.replace("[spectra]", '[site]\ndepth_source = "config"\n\n[spectra]',
+                                      1),
+                         r"\[site\].*depth_source = 'config' needs a numeric depth"),
     }
     for name, (text, match) in cases.items():
         path = campaign_files / f"bad_{name}.toml"

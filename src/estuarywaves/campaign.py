@@ -237,7 +237,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
     The JONSWAP fits run through :func:`~estuarywaves.scaleout.map_tasks`
     (on dask when ``workers > 1``).  Each sea state's water depth comes from
     :func:`estuarywaves.water_depth.sea_state_depth` (the ADCP ensemble, then
-    the spectra file, then ``[pairing] depth``); a sea state without a valid
+    the spectra file, then ``[site] depth``); a sea state without a valid
     depth is skipped with the reason.
     """
     spec = inputs.spectra

@@ -144,7 +144,10 @@ def _check_timezone(value: object) -> str | None:
         raise ValueError(f"expected a time zone such as 'UTC' or 'UTC-04:00', got {value!r}")
     from .io.timezones import parse_timezone
 
-    parse_timezone(value)
+    try:
+        parse_timezone(value)
+    except ValueError as exc:
+        raise ValueError(str(exc).removeprefix("timezone: ")) from None
     return value
 
 

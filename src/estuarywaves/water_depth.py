@@ -183,7 +183,7 @@ def select_depth(
         raise ValueError(
             f"no water depth for the sea state{when}: the paired ADCP ensemble gives none "
             "(give instrument_height for an up-looking ADCP) and the spectra file carries "
-            "none; set [pairing] depth = <metres> (or \"deep\")"
+            "none; set [site] depth = <metres> (or \"deep\")"
         )
     if deepest_bin is not None and np.isfinite(deepest_bin):
         assert chosen.depth is not None
