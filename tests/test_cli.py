@@ -81,8 +81,11 @@ def test_demo_measured_rows(demo_run: tuple[Path, cli.DemoResult]) -> None:
     assert list(prov["input_sha256"]) == [cli.ADCP_FILE]
     for case in result.cases[5:]:
         row = adcp[adcp["case"] == case.name].iloc[0]
-        k = D.wavenumber([case.omega_p], case.profile, g=9.81)[0]
-        assert row["k_ratio_peak"] == pytest.approx(k / (case.omega_p**2 / 9.81), rel=1e-12)
+        # on the ensemble's measured water depth (26-33 m on this record)
+        assert case.depth is not None and 25 < case.depth < 35
+        k = D.wavenumber([case.omega_p], case.profile, g=9.81, depth=case.depth)[0]
+        k0 = D.no_current_wavenumber([case.omega_p], 9.81, case.depth)[0]
+        assert row["k_ratio_peak"] == pytest.approx(k / k0, rel=1e-12)
         assert row["dU0"] == pytest.approx(float(case.profile.dU(0.0)), rel=1e-12)
         # field shear is weak: the first-order estimate is close to the Rayleigh solution
         assert (

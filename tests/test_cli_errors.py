@@ -57,6 +57,7 @@ files = ["{spectra}"]
 {extra_spectra}
 [adcp]
 files = ["{adcp}"]
+timezone = "UTC-04:00"
 {geometry}
 [simulation]
 {simulation}
@@ -476,5 +477,7 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     fits = fitting.fit_jonswap(io.read_spectra(spectra))
     df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
     back = pd.read_csv(csv, parse_dates=["time"])
-    assert list(back.columns) == list(df.columns)
-    pd.testing.assert_frame_equal(back, df, check_dtype=False, check_exact=False, rtol=1e-12)
+    # the command adds the names of the flag bits (empty for a clean fit)
+    assert list(back.columns) == list(df.columns) + ["flags"]
+    pd.testing.assert_frame_equal(back.drop(columns="flags"), df, check_dtype=False,
+                                  check_exact=False, rtol=1e-12)

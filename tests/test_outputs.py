@@ -85,8 +85,10 @@ output = "out"
 seed = 3
 [spectra]
 files = ["spectra.csv"]
+timezone = "UTC"
 [adcp]
 files = ["adcp.nc"]
+timezone = "UTC"
 flood_direction = 90.0
 [pairing]
 tolerance = "15min"
@@ -208,12 +210,12 @@ def test_reader_warnings_reach_the_user_and_the_provenance(tiny, tmp_path: Path,
     assert cli.main(["analyze", str(tmp_path / "tiny.toml"), "--quiet", "--no-figures",
                      "--max-ensembles", "0"]) == 0
     err = capsys.readouterr().err
-    shown = [ln for ln in err.splitlines() if "empty density field" in ln]
+    shown = [ln for ln in err.splitlines() if "empty or NaN density field" in ln]
     assert len(shown) == 1 and shown[0].startswith("warning: ")
     assert "warnings.warn" not in err and "Warning:" not in err
     prov = json.loads((tmp_path / "out" / "provenance.json").read_text())
-    assert any("empty density field" in n for n in prov["notes"])
-    assert "empty density field" in (tmp_path / "out" / "summary.md").read_text()
+    assert any("empty or NaN density field" in n for n in prov["notes"])
+    assert "empty or NaN density field" in (tmp_path / "out" / "summary.md").read_text()
     assert prov["config"]["max_ensembles"] == 0 and prov["config"]["depth"] is None
 
 

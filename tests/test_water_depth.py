@@ -56,7 +56,7 @@ def test_precedence(adcp, buoy, depth, source, expected):
 
 
 def test_no_depth_anywhere_names_the_time_and_key():
-    with pytest.raises(ValueError, match=r"2019-01-18 06:00:00.*\[pairing\] depth"):
+    with pytest.raises(ValueError, match=r"2019-01-18 06:00:00.*\[site\] depth"):
         select_depth(np.nan, None, None, time=T)
 
 

@@ -10,12 +10,17 @@ import numpy as np
 import xarray as xr
 
 from ._common import PathLike, ReadError, spectra_dataset
+from .timezones import apply_time_zone
 
 __all__ = ["read_spectra_netcdf"]
 
 
-def read_spectra_netcdf(path: PathLike) -> xr.Dataset:
+def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read a spectra netCDF in the toolkit's own layout.
+
+    Its times are UTC when the file says so (``time_zone`` attribute, as the
+    toolkit writes them); otherwise ``timezone`` states the zone, as for the
+    other readers.
 
     Raises
     ------
@@ -34,9 +39,16 @@ def read_spectra_netcdf(path: PathLike) -> xr.Dataset:
     if units != "Hz":
         raise ReadError(path, f"variable freq: expected units Hz, got {units!r}")
     direction = ds["dir"].values if "dir" in ds and ds["dir"].dims == ("time", "freq") else None
-    keep = {k: v for k, v in ds.attrs.items() if k not in ("source_file", "source_format")}
+    zone_keys = ("time_zone", "source_time_zone", "time_zone_method")
+    keep = {k: v for k, v in ds.attrs.items()
+            if k not in ("source_file", "source_format", *zone_keys)}
+    file_zone = None
+    if ds.attrs.get("time_zone") == "UTC":
+        file_zone = ("UTC", "the file's time_zone attribute")
+    time, zone = apply_time_zone(path, ds["time"].values, timezone, file_zone)
+    keep.update(zone)
     out = spectra_dataset(
-        path, ds["time"].values, ds["freq"].values, np.asarray(ds["efth"].values, float),
+        path, time, ds["freq"].values, np.asarray(ds["efth"].values, float),
         fmt="estuarywaves_netcdf", direction=direction, attrs=keep,
     )
     return out
