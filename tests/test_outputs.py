@@ -255,3 +255,17 @@ def test_ensembles_that_cannot_fit_are_refused_before_they_start(tiny, tmp_path:
     line = next(ln for ln in printed.err.splitlines() if ": error: " in ln)
     assert "memory" in line and "available" in line and "--force" in line
     assert time.perf_counter() - t0 < 120 and not (tmp_path / "out").exists()
+
+
+def test_summary_folds_repeated_profile_fit_warnings() -> None:
+    from estuarywaves.report import summary_notes
+
+    notes = ["spectra times shifted"] + [
+        f"warning: sampled profile (polynomial, {n} samples, ...): misses a sample"
+        for n in range(7)
+    ] + ["warning: sampled profile (monotone, 3 samples, ...): tail"]
+    out = summary_notes(notes)
+    assert out[0] == "spectra times shifted"
+    assert sum("(polynomial," in n for n in out) == 3 and sum("(monotone," in n for n in out) == 1
+    assert out[-1].startswith("4 more `polynomial` profile-fit warnings")
+    assert summary_notes(notes[:2]) == notes[:2]

@@ -13,6 +13,7 @@ import datetime as _dt
 import hashlib
 import json
 import platform
+import re
 from pathlib import Path
 
 import numpy as np
@@ -144,6 +145,31 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def summary_notes(notes: list[str], *, limit: int = 3) -> list[str]:
+    """Notes for ``summary.md``: repeated profile-fit warnings folded into one line per method.
+
+    Warnings about sampled-profile fits (one per sea state and continuation)
+    beyond the first ``limit`` of a method are counted instead of listed; every
+    note stays in ``provenance.json``.
+    """
+    out: list[str] = []
+    counts: dict[str, int] = {}
+    for note in notes:
+        match = re.match(r"warning: sampled profile \((\w+),", note)
+        if match is None:
+            out.append(note)
+            continue
+        method = match.group(1)
+        counts[method] = counts.get(method, 0) + 1
+        if counts[method] <= limit:
+            out.append(note)
+    for method, n in counts.items():
+        if n > limit:
+            out.append(f"{n - limit} more `{method}` profile-fit warnings like the above "
+                       "(all in provenance.json, notes)")
+    return out
+
+
 def depth_table_markdown(per_phase: pd.DataFrame) -> str:
     """Finite depth against the deep-water assumption, by tidal phase (Markdown).
 
@@ -229,7 +255,7 @@ def write_campaign(
             "",
             depth_table,
         ]
-    notes = list(result.inputs.notes)
+    notes = summary_notes(result.inputs.notes)
     per = result.per_sea_state
     if "continuation_note" in per:
         flagged = per[per["continuation_note"].fillna("") != ""]
