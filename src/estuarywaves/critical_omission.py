@@ -115,23 +115,13 @@ class OmissionEffect:
                          abs(self.exceedance_effect_hi)))
 
 
-def _weights(amplitude: NDArray, random_amplitudes: bool) -> tuple[NDArray, NDArray, float]:
-    a2 = np.asarray(amplitude, dtype=float) ** 2
-    if a2.ndim != 1:
-        raise ValueError(f"amplitude must be 1-D, got shape {a2.shape}")
-    sigma = float(np.sqrt(0.5 * a2.sum()))
-    if not sigma > 0:
-        raise ValueError("amplitude: all zero")
-    w_off = 0.5 * np.outer(a2, a2)
-    np.fill_diagonal(w_off, 0.0)
-    w_diag = 0.25 * a2**2 * (2.0 if random_amplitudes else 1.0)
-    return w_off, w_diag, sigma
-
-
 def kernel_skewness(
     a_plus: ArrayLike, a_minus: ArrayLike, amplitude: ArrayLike, *, random_amplitudes: bool = True
 ) -> float:
     """Leading-order skewness ``λ₃ = 3 E[ζ₁² ζ₂]/σ³`` of the kernels (module docstring).
+
+    :func:`estuarywaves.theory.leading_order_skewness` with the component
+    variances ``a_i²/2``.
 
     Parameters
     ----------
@@ -147,13 +137,13 @@ def kernel_skewness(
     float
         Dimensionless skewness.
     """
-    ap = np.asarray(a_plus, dtype=float)
-    am = np.asarray(a_minus, dtype=float)
-    w_off, w_diag, sigma = _weights(np.asarray(amplitude), random_amplitudes)
-    if ap.shape != w_off.shape or am.shape != w_off.shape:
-        raise ValueError(f"kernels must have shape {w_off.shape}, got {ap.shape}, {am.shape}")
-    m3 = float(np.sum(w_diag * np.diag(ap)) + np.sum(w_off * (ap + am)))
-    return 3.0 * m3 / sigma**3
+    a2 = np.asarray(amplitude, dtype=float) ** 2
+    if a2.ndim != 1:
+        raise ValueError(f"amplitude must be 1-D, got shape {a2.shape}")
+    if not a2.sum() > 0:
+        raise ValueError("amplitude: all zero")
+    return theory.leading_order_skewness(0.5 * a2, a_plus, a_minus,
+                                         random_amplitudes=random_amplitudes)
 
 
 def _nearest_regular(ratio: NDArray, regular: NDArray, targets: NDArray) -> list[NDArray]:

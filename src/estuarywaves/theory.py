@@ -104,6 +104,20 @@ def narrowband_skewness(sigma: float, a_plus_mm: float, a_minus_mm: float = 0.0)
     return 6.0 * float(sigma) * (float(a_plus_mm) + float(a_minus_mm))
 
 
+def _kernel_inputs(variance, a_plus, a_minus, name: str):
+    """Variances (N,) and kernels (N, N) as float arrays; ``a_minus`` a copy with zero diagonal."""
+    v = np.asarray(variance, dtype=float)
+    ap = np.asarray(a_plus, dtype=float)
+    am = np.array(a_minus, dtype=float)
+    if v.ndim != 1 or ap.shape != (v.size, v.size) or am.shape != ap.shape:
+        raise ValueError(
+            f"{name}: variance must be (N,) and kernels (N, N), got "
+            f"{v.shape}, {ap.shape}, {am.shape}"
+        )
+    np.fill_diagonal(am, 0.0)
+    return v, ap, am
+
+
 def leading_order_skewness(
     variance: ArrayLike,
     a_plus: ArrayLike,
@@ -145,15 +159,7 @@ def leading_order_skewness(
     float
         ``λ₃`` (nondimensional).
     """
-    v = np.asarray(variance, dtype=float)
-    ap = np.asarray(a_plus, dtype=float)
-    am = np.array(a_minus, dtype=float)
-    if v.ndim != 1 or ap.shape != (v.size, v.size) or am.shape != ap.shape:
-        raise ValueError(
-            f"leading_order_skewness: variance must be (N,) and kernels (N, N), got "
-            f"{v.shape}, {ap.shape}, {am.shape}"
-        )
-    np.fill_diagonal(am, 0.0)
+    v, ap, am = _kernel_inputs(variance, a_plus, a_minus, "leading_order_skewness")
     diag = np.diag(ap)
     third = 2.0 * float(v @ (ap + am) @ v) - (0.0 if random_amplitudes else 1.0) * float(
         np.sum(v**2 * diag)
@@ -191,15 +197,7 @@ def second_order_skewness(variance: ArrayLike, a_plus: ArrayLike, a_minus: Array
     float
         ``λ₃`` (nondimensional).
     """
-    v = np.asarray(variance, dtype=float)
-    ap = np.asarray(a_plus, dtype=float)
-    am = np.array(a_minus, dtype=float)
-    if v.ndim != 1 or ap.shape != (v.size, v.size) or am.shape != ap.shape:
-        raise ValueError(
-            f"second_order_skewness: variance must be (N,) and kernels (N, N), got "
-            f"{v.shape}, {ap.shape}, {am.shape}"
-        )
-    np.fill_diagonal(am, 0.0)
+    v, ap, am = _kernel_inputs(variance, a_plus, a_minus, "second_order_skewness")
     mv = (ap + am) * v[None, :]
     nv = (am - ap) * v[None, :]
     mv2, nv2 = mv @ mv, nv @ nv
