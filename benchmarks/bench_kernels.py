@@ -40,13 +40,14 @@ def bench_kernels_128(quick: bool) -> None:
     omega = np.linspace(0.45, 2.6, n)
     prof = _measured_like_profile()
     h_sampled = 25.0 / (9.81 / (2 * np.pi / 8.0) ** 2)
+    n_samples = profiles.profile_chain(prof)[-1].z.size
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         for label, depth in (("deep water", None), (f"depth {h_sampled:.3g}", h_sampled)):
             (ap, am, info), dt = _timed(lambda d=depth: second_order.kernels(
                 omega, prof, g=1.0, depth=d, return_info=True))
             err = max(info.error_plus.max(), info.error_minus.max()) / np.abs(ap).max()
-            print(f"   kernels {n}x{n}, sampled profile ({prof.z.size} samples), {label}: "
+            print(f"   kernels {n}x{n}, sampled profile ({n_samples} samples), {label}: "
                   f"{dt:.2f} s (n_steps = {info.n_steps}, max error estimate {err:.1e} of the "
                   f"largest entry, {info.n_critical} critical, {info.n_resonant} resonant pairs)")
         for label, depth in (("deep water", None), ("depth 1", 1.0)):
