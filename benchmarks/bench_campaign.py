@@ -1,4 +1,8 @@
-"""Campaign: demo wall time, a 1000-sea-state narrow-band screening pass, 1 vs 2 workers."""
+"""Campaign: demo wall time, a 1000-sea-state narrow-band screening pass, 1 vs 2 workers.
+
+The screening pass runs in deep water and on a 25 m depth (where the campaign
+also screens the deep-water reference of the shear-free and primary profiles).
+"""
 
 from __future__ import annotations
 
@@ -15,7 +19,7 @@ from estuarywaves.scaleout import map_tasks
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
-def _synthetic_payloads(n: int):
+def _synthetic_payloads(n: int, depth: float | None = None):
     """``n`` sea states: JONSWAP spectra and sampled, measured-like profiles (SI units)."""
     rng = np.random.default_rng(11)
     z = -np.arange(1.35, 25.0, 0.5)[::-1]
@@ -29,13 +33,18 @@ def _synthetic_payloads(n: int):
         u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
         prof = profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
         prof = profiles.to_surface_frame(prof)
-        out.append((om, dens, {"shifted_like": prof}))
+        deep_reference = ("no_shear", "shifted_like") if depth is not None else ()
+        out.append((om, dens, {"shifted_like": prof}, depth, deep_reference))
     return out
 
 
 def bench_screening(quick: bool) -> None:
-    n = 40 if quick else 1000
-    payloads = _synthetic_payloads(n)
+    for depth in (None, 25.0):
+        _screening(40 if quick else 1000, depth)
+
+
+def _screening(n: int, depth: float | None) -> None:
+    payloads = _synthetic_payloads(n, depth)
     times = {}
     results = {}
     for workers in (1, 2):
@@ -50,7 +59,10 @@ def bench_screening(quick: bool) -> None:
         for ra, rb in zip(results[1], results[2], strict=True)
         for a, b in zip(ra, rb, strict=True)
     )
-    print(f"   narrow-band screening of {n} sea states (shear-free + one sampled profile each):")
+    where = "deep water" if depth is None else (
+        f"depth {depth:g} m, with the deep-water reference of both profiles")
+    print(f"   narrow-band screening of {n} sea states (shear-free + one sampled profile each), "
+          f"{where}:")
     print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state)")
     print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, worker "
           f"start-up included); identical numbers: {same}")
