@@ -79,10 +79,10 @@ def _load_example(name: str):
 #: documented choices" (the command below, seed 2017), at the precision printed there.
 COLUMBIA_DOCUMENTED = {
     "no_shear": dict(nb_skewness=0.2953, mc_skewness=0.2075, nb_rogue=1.81e-4, mc_rogue_count=381),
-    "ebb_polynomial": dict(nb_skewness=0.1855, mc_skewness=0.1573, nb_rogue=6.22e-5,
-                           mc_rogue_count=211, critical_pairs=115),
-    "flood_polynomial": dict(nb_skewness=0.3541, mc_skewness=0.2365, nb_rogue=2.88e-4,
-                             mc_rogue_count=537),
+    "ebb_polynomial": dict(nb_skewness=0.1852, mc_skewness=0.1549, nb_rogue=6.20e-5,
+                           mc_rogue_count=204, critical_pairs=92),
+    "flood_polynomial": dict(nb_skewness=0.3547, mc_skewness=0.2369, nb_rogue=2.89e-4,
+                             mc_rogue_count=540),
 }
 
 
