@@ -3,30 +3,18 @@
 from __future__ import annotations
 
 import csv
-import importlib.util
 import json
-import pathlib
-import sys
 
 import numpy as np
 import pytest
 
-EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
-
-
-def _load(name: str):
-    spec = importlib.util.spec_from_file_location(f"_example_{name}", EXAMPLES / f"{name}.py")
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod)
-    return mod
+from example_loader import load_example
 
 
 @pytest.fixture(scope="module")
 def columbia(tmp_path_factory):
     out = tmp_path_factory.mktemp("columbia")
-    mod = _load("columbia_river_reconstruction")
+    mod = load_example("columbia_river_reconstruction")
     assert mod.main(["--quick", "--output", str(out), "--workers", "2"]) == 0
     with open(out / "results.csv", encoding="utf-8") as fh:
         rows = {r["profile"]: r for r in csv.DictReader(fh)}
@@ -83,7 +71,7 @@ def test_columbia_spectrum_function(columbia):
 
 
 def test_walkthrough_runs_and_is_consistent(tmp_path):
-    mod = _load("campaign_walkthrough")
+    mod = load_example("campaign_walkthrough")
     res = mod.main(["--output", str(tmp_path), "--realisations", "4", "--duration", "100"])
     assert (tmp_path / "walkthrough_profiles.png").read_bytes()[:4] == b"\x89PNG"
     assert res["fit_r2"] > 0.9

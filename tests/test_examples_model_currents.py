@@ -11,33 +11,18 @@ where the higher orders are below the Monte Carlo error.  Tolerances are
 
 from __future__ import annotations
 
-import importlib.util
-import pathlib
-import sys
-
 import numpy as np
 import pytest
 
 from estuarywaves import theory
+from example_loader import load_example
 
-EXAMPLES = pathlib.Path(__file__).resolve().parent.parent / "examples"
 Z = 3.0  # tolerance in standard errors
-
-
-def _load():
-    spec = importlib.util.spec_from_file_location(
-        "_example_model_currents", EXAMPLES / "model_currents.py"
-    )
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
-    mod = _load()
+    mod = load_example("model_currents")
     paper = mod.run(["--quick", "--output", str(tmp_path_factory.mktemp("paper")),
                      "--workers", "2"])
     # kernels do not depend on Hs and are cached: the small-steepness run reuses them

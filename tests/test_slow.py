@@ -10,6 +10,7 @@ import pytest
 from estuarywaves import profiles, second_order, simulate, spectra, theory
 from estuarywaves.dispersion import CriticalLayerWarning
 from estuarywaves.ensemble import run_ensemble
+from example_loader import load_example
 
 pytestmark = pytest.mark.slow
 
@@ -61,20 +62,6 @@ def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
     assert abs(change - (lo["opp"] / lo["free"] - 1.0)) > 10 * se
 
 
-def _load_example(name: str):
-    import importlib.util
-    import pathlib
-    import sys
-
-    path = pathlib.Path(__file__).resolve().parent.parent / "examples" / f"{name}.py"
-    spec = importlib.util.spec_from_file_location(f"_example_{name}", path)
-    assert spec is not None and spec.loader is not None
-    mod = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = mod
-    spec.loader.exec_module(mod)
-    return mod
-
-
 #: The Monte Carlo and narrow-band numbers of docs/columbia_river.md, section "Result with the
 #: documented choices" (the command below, seed 2017), at the precision printed there.
 COLUMBIA_DOCUMENTED = {
@@ -96,7 +83,7 @@ def test_columbia_documented_numbers(tmp_path) -> None:
     """
     import csv
 
-    mod = _load_example("columbia_river_reconstruction")
+    mod = load_example("columbia_river_reconstruction")
     argv = ["--realisations", "3000", "--continuation-realisations", "20",
             "--output", str(tmp_path), "--workers", "2"]
     assert mod.main(argv) == 0
