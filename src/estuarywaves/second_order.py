@@ -248,12 +248,34 @@ def _grid(column: WaterColumn, k: NDArray, n: int) -> NDArray:
     z_u = column.uniform_level
     z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
     ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(profile))
+    return grid_levels(z_b, ell, dispersion.sample_nodes(profile, 2), n)
+
+
+def grid_levels(z_b: float, ell: float, extra: NDArray, n: int) -> NDArray:
+    """The nested RK4 levels of :func:`kernels` from ``z_b`` to 0.
+
+    Parameters
+    ----------
+    z_b : float
+        Lowest level (< 0).
+    ell : float
+        Length scale of the finest geometric cell at the surface.
+    extra : ndarray
+        Levels that must be coarse nodes (samples of a measured profile).
+    n : int
+        Steps of the fine grid (even).
+
+    Returns
+    -------
+    ndarray
+        Levels, ascending, ending at 0: even indices are the nodes of the
+        fine grid, indices divisible by 4 those of the coarse grid.
+    """
     gamma = np.log1p(abs(z_b) / ell)
     t = np.linspace(1.0, 0.0, n // 2 + 1)
     coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
     coarse[0] = z_b
     coarse[-1] = 0.0
-    extra = dispersion.sample_nodes(profile, 2)
     coarse = np.unique(np.concatenate([coarse, extra[extra > z_b]]))
     # drop nodes closer than round-off to their neighbour (bisection must stay strict)
     keep = np.concatenate([[True], np.diff(coarse) > 1e-9 * abs(z_b)])
