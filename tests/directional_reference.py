@@ -22,7 +22,12 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from finite_depth_reference import _cheb, _linear_mode, collocation_wavenumber, wavenumber_no_current
+from finite_depth_reference import (
+    _cheb,
+    _linear_mode,
+    collocation_wavenumber,
+    wavenumber_no_current,
+)
 
 __all__ = ["kernels_sharma_dean_directional", "collocation_directional_kernels"]
 
@@ -153,7 +158,8 @@ def collocation_directional_kernels(
                 def p(f, gg, s=sign, a=a, b=b):
                     if s > 0:
                         return 0.25 * (f[..., a] * gg[..., b] + f[..., b] * gg[..., a])
-                    return 0.25 * (f[..., a] * np.conj(gg[..., b]) + np.conj(f[..., b]) * gg[..., a])
+                    return 0.25 * (f[..., a] * np.conj(gg[..., b])
+                                   + np.conj(f[..., b]) * gg[..., a])
 
                 Kv = kvec[:, a] + sign * kvec[:, b]
                 big_k = float(np.hypot(*Kv))

@@ -49,8 +49,11 @@ Degenerate components
 
 from __future__ import annotations
 
+import os
 import warnings
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -63,7 +66,7 @@ from .water_column import water_column
 
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
-_BLOCK = 1024
+_BLOCK = 4096
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
 
@@ -96,9 +99,8 @@ def check_directions(omega: ArrayLike, theta: ArrayLike) -> tuple[NDArray, NDArr
         raise ValueError(f"theta must have the shape of omega {om.shape}, got {th.shape}")
     bad = ~np.isfinite(om) | (om <= 0)
     if bad.any():
-        raise ValueError(
-            f"omega must be finite and > 0; bad value(s) at index {np.flatnonzero(bad)[:5].tolist()}"
-        )
+        idx = np.flatnonzero(bad)[:5].tolist()
+        raise ValueError(f"omega must be finite and > 0; bad value(s) at index {idx}")
     if not np.all(np.isfinite(th)):
         raise ValueError(
             f"theta must be finite; bad value(s) at index "
@@ -135,7 +137,7 @@ def _along(profile, theta: float) -> Profile:
         return linear(profile.shear * c)
     if isinstance(profile, ExponentialProfile):
         return exponential(profile.alpha, profile.beta * c)
-    from .profiles import vector, uniform
+    from .profiles import uniform, vector
 
     return vector(profile, uniform()).along(theta)
 
@@ -166,19 +168,29 @@ def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
 
 @dataclass
 class _Fields:
-    """Linear fields of every component on the levels, real amplitudes, shape (nl, N)."""
+    """Linear fields of every component on the levels (real amplitudes).
 
-    wr: NDArray      # ŵ = −i wr
-    ur: NDArray      # û_∥ (along k̂_j)
-    uzr: NDArray     # ∂z û_∥
-    ut: NDArray      # û_⊥ (along ẑ×k̂_j)
-    qr: NDArray      # ξ_⊥ (along ẑ×k̂_j)
-    xr: NDArray      # ξ_∥ = −∂z û_⊥ (along k̂_j)
-    zr: NDArray      # ξ̂_z = −i zr
-    dphi0: NDArray   # φ'(0), shape (N,)
-    du0: NDArray     # U_j'(0), shape (N,)
-    ux: tuple[NDArray, NDArray, NDArray]  # u_x, u_x', u_x'' on the levels
-    uy: tuple[NDArray, NDArray, NDArray]
+    Level arrays have shape (nl, N) and are in the fixed frame: horizontal
+    velocity ``(u_x, u_y)``, horizontal vorticity ``(ξ_x, ξ_y)``, and the
+    real parts ``wr``, ``zr`` of ``ŵ = −i wr``, ``ξ̂_z = −i zr``.  Surface
+    values in each wave's own frame have shape (N,).
+    """
+
+    ux: NDArray
+    uy: NDArray
+    xx: NDArray
+    xy: NDArray
+    wr: NDArray
+    zr: NDArray
+    ur0: NDArray     # û_∥(0), along k̂_j
+    ut0: NDArray     # û_⊥(0), along ẑ×k̂_j
+    uz0: NDArray     # ∂z û_∥(0)
+    xr0: NDArray     # ξ_∥(0) = −∂z û_⊥(0)
+    active: NDArray  # levels where the wave carries vorticity or transverse velocity
+    z_critical: NDArray  # (N,) highest level where Ω_j = 0 with the wave's vorticity ≠ 0
+    dphi0: NDArray   # φ'(0)
+    du0: NDArray     # U_j'(0)
+    cur: tuple[NDArray, ...]   # u_x, u_x', u_x'', u_y, u_y', u_y'' of the current on the levels
 
 
 def _fields(om, th, k, profile, depth, z, groups, dirs) -> _Fields:
@@ -186,40 +198,80 @@ def _fields(om, th, k, profile, depth, z, groups, dirs) -> _Fields:
     phi = np.empty((nl, n))
     dphi = np.empty((nl, n))
     d2phi = np.empty((nl, n))
-    for d, idx in zip(dirs, groups):
+    for d, idx in zip(dirs, groups, strict=True):
         m = dispersion.linear_modes(om[idx], k[idx], _along(profile, float(d)), z, depth)
         phi[:, idx], dphi[:, idx], d2phi[:, idx] = m.phi, m.dphi, m.d2phi
     ux_p, uy_p = _components(profile)
-    ux = (ux_p.U(z), ux_p.dU(z), ux_p.d2U(z))
-    uy = (uy_p.U(z), uy_p.dU(z), uy_p.d2U(z)) if uy_p is not None else (
-        np.zeros(nl), np.zeros(nl), np.zeros(nl))
+    zero = np.zeros(nl)
+    cur = (ux_p.U(z), ux_p.dU(z), ux_p.d2U(z)) + (
+        (uy_p.U(z), uy_p.dU(z), uy_p.d2U(z)) if uy_p is not None else (zero, zero, zero))
     c, s = np.cos(th), np.sin(th)
-    U = ux[0][:, None] * c + uy[0][:, None] * s
-    dU = ux[1][:, None] * c + uy[1][:, None] * s
-    d2U = ux[2][:, None] * c + uy[2][:, None] * s
-    dT = -ux[1][:, None] * s + uy[1][:, None] * c
-    d2T = -ux[2][:, None] * s + uy[2][:, None] * c
+    U = cur[0][:, None] * c + cur[3][:, None] * s
+    dU = cur[1][:, None] * c + cur[4][:, None] * s
+    d2U = cur[2][:, None] * c + cur[5][:, None] * s
+    dT = -cur[1][:, None] * s + cur[4][:, None] * c
+    d2T = -cur[2][:, None] * s + cur[5][:, None] * c
     Om = om - k * U
-    wr = om * phi
+    ur = om * dphi / k
     ut = -dT * om * phi / Om
+    qr = -d2U * om * phi / Om
     xr = om * (d2T * phi / Om + dT * dphi / Om + dT * phi * k * dU / Om**2)
+    rot = np.abs(ut) + np.abs(qr) + np.abs(xr)
+    active = rot > _ACTIVE_TOL * np.max(rot, axis=0, initial=0.0)[None, :].clip(1e-300)
     return _Fields(
-        wr=wr,
-        ur=om * dphi / k,
-        uzr=om * d2phi / k,
-        ut=ut,
-        qr=-d2U * om * phi / Om,
-        xr=xr,
+        ux=ur * c - ut * s,
+        uy=ur * s + ut * c,
+        xx=xr * c - qr * s,
+        xy=xr * s + qr * c,
+        wr=om * phi,
         zr=-k * ut,
+        ur0=ur[-1],
+        ut0=ut[-1],
+        uz0=(om * d2phi / k)[-1],
+        xr0=xr[-1],
+        active=active,
+        z_critical=dispersion.highest_sign_change(Om, active, z),
         dphi0=dphi[-1],
         du0=dU[-1],
-        ux=ux,
-        uy=uy,
+        cur=cur,
     )
 
 
-def _solve_block(om, th, k, f: _Fields, column, g, z, ia, ib, sign, curv_scale):
-    """Kernel values, critical levels and free-wave residuals of the pairs (ia, ib)."""
+@dataclass(frozen=True)
+class _Block:
+    """Pairs solved together: rows ``r`` of the pair triangle with partners ``j0 … N−1``.
+
+    For the sum (``sign = +1``) ``a = r`` and ``b = j``; for the difference
+    ``a = j`` (the higher or equal frequency, components being sorted by
+    frequency) and ``b = r``.
+    """
+
+    sign: int
+    rows: tuple[tuple[int, int], ...]   # (r, j0)
+
+    def pairs(self, n: int) -> tuple[NDArray, NDArray]:
+        r = np.concatenate([np.full(n - j0, r) for r, j0 in self.rows])
+        j = np.concatenate([np.arange(j0, n) for _, j0 in self.rows])
+        return (r, j) if self.sign == 1 else (j, r)
+
+
+def _blocks(n: int, size: int) -> list[_Block]:
+    """Split the sum triangle (``j ≥ r``) and the difference triangle (``j > r``) into blocks."""
+    out = []
+    for sign, first in ((1, 0), (-1, 1)):
+        rows, count = [], 0
+        for r in range(n - first):
+            rows.append((r, r + first))
+            count += n - r - first
+            if count >= size:
+                out.append(_Block(sign, tuple(rows)))
+                rows, count = [], 0
+        if rows:
+            out.append(_Block(sign, tuple(rows)))
+    return out
+
+
+def _pair_geometry(om, th, k, ia, ib, sign):
     ka, kb = k[ia], k[ib]
     kx = ka * np.cos(th[ia]) + sign * kb * np.cos(th[ib])
     ky = ka * np.sin(th[ia]) + sign * kb * np.sin(th[ib])
@@ -227,86 +279,127 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, ia, ib, sign, curv_scale):
     small = K < _TINY_K * k.max()
     Theta = np.where(small, th[ia] + 0.5 * np.pi, np.arctan2(ky, kx))
     K = np.where(small, _TINY_K * k.max(), K)
-    W = om[ia] + sign * om[ib]
+    return K, Theta, om[ia] + sign * om[ib]
+
+
+def _surface(om, th, k, f: _Fields, ia, ib, sign, K, Theta, W, g):
+    """Quadratic surface terms and the surface-condition coefficients of the pairs."""
+    ka, kb = k[ia], k[ib]
     cK, sK = np.cos(Theta), np.sin(Theta)
     ca, sa = np.cos(th[ia] - Theta), np.sin(th[ia] - Theta)
     cb, sb = np.cos(th[ib] - Theta), np.sin(th[ib] - Theta)
     delta = th[ia] - th[ib]
     cd_, sd_ = np.cos(delta), np.sin(delta)
-
-    # surface terms
-    top = -1
-    ur_a, ur_b = f.ur[top, ia], f.ur[top, ib]
-    ut_a, ut_b = f.ut[top, ia], f.ut[top, ib]
+    ur_a, ur_b = f.ur0[ia], f.ur0[ib]
+    ut_a, ut_b = f.ut0[ia], f.ut0[ib]
     u_a_kb = kb * (ur_a * cd_ - ut_a * sd_)
     u_b_ka = ka * (ur_b * cd_ + ut_b * sd_)
     upar_a, upar_b = ur_a * ca - ut_a * sa, ur_b * cb - ut_b * sb
-    uzK_a = f.uzr[top, ia] * ca + f.xr[top, ia] * sa
-    uzK_b = f.uzr[top, ib] * cb + f.xr[top, ib] * sb
+    uzK_a = f.uz0[ia] * ca + f.xr0[ia] * sa
+    uzK_b = f.uz0[ib] * cb + f.xr0[ib] * sb
     wz_a, wz_b = om[ia] * f.dphi0[ia], om[ib] * f.dphi0[ib]
-    wr_a, wr_b = f.wr[top, ia], f.wr[top, ib]
     ck = 0.25 * ((wz_a + sign * wz_b) + (ka * f.du0[ia] + sign * kb * f.du0[ib])
                  + (u_b_ka + sign * u_a_kb))
-    nx = 0.25 * (sign * u_a_kb * upar_b + u_b_ka * upar_a - (wr_a * uzK_b + sign * wr_b * uzK_a))
+    nx = 0.25 * (sign * u_a_kb * upar_b + u_b_ka * upar_a
+                 - (om[ia] * uzK_b + sign * om[ib] * uzK_a))
     cdyn = 0.25 * (om[ia] ** 2 + om[ib] ** 2)
-    duK0 = f.ux[1][top] * cK + f.uy[1][top] * sK
+    duK0 = f.cur[1][-1] * cK + f.cur[4][-1] * sK
     rhs = g * K**2 * ck + W * K * nx - W * K**2 * cdyn
     beta0 = g * K**2 - W * K * duK0
+    return ck, nx, cdyn, duK0, rhs, beta0
+
+
+def _elevation(Y0, dY0, K, W, ck, nx, cdyn, duK0, g):
+    """``A`` from the kinematic condition, or from the dynamic one as ``W → 0``."""
+    kin = (Y0 + ck) / np.where(W > 0, W, 1.0)
+    dyn = ((W * dY0 / K + duK0 * Y0 - nx) / K + cdyn) / g
+    return np.where(W**2 > 0.01 * g * K, kin, dyn)
+
+
+def _interior(f: _Fields, r: int, j0: int, sign: int, K, Theta, W, curv_scale, has_y):
+    """Coefficients ``c, s₁, s₂`` of the pairs of row ``r``, partners ``j0 …``, and their
+    intrinsic frequency and active levels, each (nl, m).
+
+    ``H = ¼[(u_a × ξ_b)_z + (u_b × ξ_a)_z]`` (independent of ``K̂``) and
+    ``G = ¼ K̂⊥·[w_a ξ_b + s w_b ξ_a − zr_a u_b − s zr_b u_a]``, ``K̂⊥ = (−sin Θ, cos Θ)``.
+    """
+    row = slice(r, r + 1)
+    part = slice(j0, None)
+    a, b = (row, part) if sign == 1 else (part, row)
+    uxa, uya, xxa, xya = f.ux[:, a], f.uy[:, a], f.xx[:, a], f.xy[:, a]
+    uxb, uyb, xxb, xyb = f.ux[:, b], f.uy[:, b], f.xx[:, b], f.xy[:, b]
+    wa, wb, za, zb = f.wr[:, a], f.wr[:, b], f.zr[:, a], f.zr[:, b]
+    cK, sK = np.cos(Theta), np.sin(Theta)
+    H = 0.25 * (uxa * xyb - uya * xxb + uxb * xya - uyb * xxa)
+    Gx = wa * xxb - za * uxb + sign * (wb * xxa - zb * uxa)
+    Gy = wa * xyb - za * uyb + sign * (wb * xya - zb * uya)
+    G = 0.25 * (cK * Gy - sK * Gx)
+    del Gx, Gy
+    if has_y:
+        UK = f.cur[0][:, None] * cK + f.cur[3][:, None] * sK
+        dUK = f.cur[1][:, None] * cK + f.cur[4][:, None] * sK
+        d2UK = f.cur[2][:, None] * cK + f.cur[5][:, None] * sK
+    else:
+        UK = f.cur[0][:, None] * cK
+        dUK = f.cur[1][:, None] * cK
+        d2UK = f.cur[2][:, None] * cK
+    Om = W - K * UK
+    active = f.active[:, a] | f.active[:, b] | (np.abs(d2UK) > _ACTIVE_TOL * curv_scale)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / Om
+        c = K**2 - K * d2UK * inv
+        s1 = K * G * inv
+        s2 = K**2 * inv * (H + dUK * G * inv)
+    return c, s1, s2, Om, active
+
+
+def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y):
+    """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
+    n = om.size
+    sign = block.sign
+    ia, ib = block.pairs(n)
+    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
     zc = np.full(K.shape, np.nan)
-
-    def elevation(Y0, dY0):
-        kin = (Y0 + ck) / np.where(W > 0, W, 1.0)
-        dyn = ((W * dY0 / K + duK0 * Y0 - nx) / K + cdyn) / g
-        return np.where(W**2 > 0.01 * g * K, kin, dyn)
-
+    adm = column.admittance(K)
     if z.size == 2:
-        adm = column.admittance(K)
         den = W**2 * adm - beta0
         res = np.abs(den) / (W**2 * np.abs(adm) + np.abs(beta0))
         B = rhs / den
-        A = elevation(B, B * adm)
-        return np.where(res < second_order.RESONANCE_TOL, 0.0, A), zc, res
-
-    # interior: projections on K̂ and K̂⊥ of every field, per level and pair
-    def par_perp(along, across, i, c, s):
-        a, b = along[:, i], across[:, i]
-        return a * c - b * s, a * s + b * c
-
-    Vpa, Vpe_a = par_perp(f.ur, f.ut, ia, ca, sa)
-    Vpb, Vpe_b = par_perp(f.ur, f.ut, ib, cb, sb)
-    Xpa, Xpe_a = par_perp(f.xr, f.qr, ia, ca, sa)
-    Xpb, Xpe_b = par_perp(f.xr, f.qr, ib, cb, sb)
-    H = 0.25 * (Vpa * Xpe_b + Vpb * Xpe_a - Xpa * Vpe_b - Xpb * Vpe_a)
-    G = 0.25 * (f.wr[:, ia] * Xpe_b + sign * f.wr[:, ib] * Xpe_a
-                - f.zr[:, ia] * Vpe_b - sign * f.zr[:, ib] * Vpe_a)
-    UK = f.ux[0][:, None] * cK + f.uy[0][:, None] * sK
-    dUK = f.ux[1][:, None] * cK + f.uy[1][:, None] * sK
-    d2UK = f.ux[2][:, None] * cK + f.uy[2][:, None] * sK
-    Om = W - K * UK
-    force = np.abs(H) + np.abs(G)
-    fmax = force.max(axis=0)
-    active_level = (np.abs(d2UK) > _ACTIVE_TOL * curv_scale) | (
-        force > _ACTIVE_TOL * np.where(fmax > 0, fmax, np.inf))
-    active = active_level.any(axis=0)
-    zc = dispersion.highest_sign_change(Om, active_level, z)
+        A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
+        return ia, ib, np.where(res < second_order.RESONANCE_TOL, 0.0, A), zc, res
+    nl, m = z.size, K.size
+    c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
+    active = np.zeros(m, dtype=bool)
+    o = 0
+    for r, j0 in block.rows:
+        sl = slice(o, o + n - j0)
+        cr, s1r, s2r, Om, act = _interior(f, r, j0, sign, K[sl], Theta[sl], W[sl],
+                                          curv_scale, has_y)
+        c[:, sl], s1[:, sl], s2[:, sl] = cr, s1r, s2r
+        zc[sl] = dispersion.highest_sign_change(Om, act, z)
+        active[sl] = act.any(axis=0)
+        o = sl.stop
+    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
+    # (a current across it that is sheared) is singular there, and so is its forcing
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
     crit = np.isfinite(zc)
-    Om_safe = np.where(crit[None, :] | (Om == 0), 1.0, Om)
-    c = K**2 - K * d2UK / Om_safe
-    s1 = K * G / Om_safe
-    s2 = K**2 * H / Om_safe + K**2 * dUK * G / Om_safe**2
     Yh0, Vh0 = column.bed_state(K, z[0])
-    Yp, dYp, Yh, dYh = second_order._integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
+    with np.errstate(invalid="ignore", over="ignore"):
+        Yp, dYp, Yh, dYh = second_order._integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
+    del c, s1, s2
     # a pair with neither forcing nor curvature has the exact bed solution
-    adm = column.admittance(K)
     Yp = np.where(active, Yp, 0.0)
     dYp = np.where(active, dYp, 0.0)
     Yh = np.where(active, Yh, 1.0)
     dYh = np.where(active, dYh, adm)
-    den = W**2 * dYh - beta0 * Yh
-    res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
-    B = (rhs - W**2 * dYp + beta0 * Yp) / den
-    A = elevation(Yp + B * Yh, dYp + B * dYh)
-    return np.where(crit | (res < second_order.RESONANCE_TOL), 0.0, A), zc, res
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        den = W**2 * dYh - beta0 * Yh
+        res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+        B = (rhs - W**2 * dYp + beta0 * Yp) / den
+        A = _elevation(Yp + B * Yh, dYp + B * dYh, K, W, ck, nx, cdyn, duK0, g)
+    res = np.where(crit, np.inf, res)
+    return ia, ib, np.where(crit | (res < second_order.RESONANCE_TOL), 0.0, A), zc, res
 
 
 def directional_kernels(
@@ -321,6 +414,7 @@ def directional_kernels(
     return_info: bool = False,
     estimate_error: bool = True,
     progress: Callable[[int, int], None] | None = None,
+    workers: int | None = None,
 ):
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
@@ -350,6 +444,9 @@ def directional_kernels(
         Solve again on half the steps for the Richardson error estimate.
     progress : callable, optional
         ``progress(done, total)`` called after each block of pairs.
+    workers : int, optional
+        Threads solving blocks of pairs at once (default: the CPUs this
+        process may use).  The kernels do not depend on it.
 
     Returns
     -------
@@ -370,60 +467,60 @@ def directional_kernels(
     if uy_p is not None:
         water_column(uy_p, depth)
     h = column.depth
-    dirs, groups = _direction_groups(th)
+    order = np.lexsort((th, om))
+    om_s, th_s = om[order], th[order]
+    dirs, groups = _direction_groups(th_s)
+    k_s = np.empty(om.size)
+    for d, idx in zip(dirs, groups, strict=True):
+        k_s[idx] = dispersion.wavenumber(om_s[idx], _along(profile, float(d)), g, h)
     k = np.empty(om.size)
-    for d, idx in zip(dirs, groups):
-        k[idx] = dispersion.wavenumber(om[idx], _along(profile, float(d)), g, h)
+    k[order] = k_s
     n = om.size
-    z = _levels(profile, h, k, n_steps)
+    z = _levels(profile, h, k_s, n_steps)
     if z is None:
-        z_top = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
-        grids = [(z_top, _fields(om, th, k, profile, h, z_top, groups, dirs))]
+        z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
+        levels = [z]
         curved = False
     else:
-        grids = [(z, _fields(om, th, k, profile, h, z, groups, dirs))]
-        if estimate_error:
-            grids.append((z[::2], _fields(om, th, k, profile, h, z[::2], groups, dirs)))
+        levels = [z, z[::2]] if estimate_error else [z]
         curved = True
+    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz, groups, dirs)) for zz in levels]
     f0 = grids[0][1]
-    curv_scale = max(float(np.max(np.abs(f0.ux[2]))), float(np.max(np.abs(f0.uy[2]))))
+    curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
     curv_scale = curv_scale if curv_scale > 0 else np.inf
 
+    has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    iu, ju = np.triu_indices(n)
-    plans = []
-    for sign in (1, -1):
-        if sign == 1:
-            ia, ib = iu, ju
-        else:
-            off = iu != ju
-            lo, hi = iu[off], ju[off]
-            swap = om[lo] > om[hi]
-            ia, ib = np.where(swap, lo, hi), np.where(swap, hi, lo)
-        plans.append((sign, ia, ib))
-    total = sum(p[1].size for p in plans)
+    blocks = _blocks(n, _BLOCK)
+    total = n * n
     done = 0
-    for sign, ia, ib in plans:
-        A, E, ZC, R = out[sign]
-        for s in range(0, ia.size, _BLOCK):
-            sl = slice(s, s + _BLOCK)
-            vals = []
-            for zz, fields in grids:
-                val, zc_g, res_g = _solve_block(om, th, k, fields, column, g, zz,
-                                                ia[sl], ib[sl], sign, curv_scale)
-                vals.append(val)
-                if len(vals) == 1:
-                    zc, res = zc_g, res_g
-            for (p, q) in ((ia[sl], ib[sl]), (ib[sl], ia[sl])):
-                A[p, q] = vals[0]
-                ZC[p, q] = zc
-                R[p, q] = res
-                if len(vals) > 1:
-                    E[p, q] = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
-            done += vals[0].size
+
+    def solve(block: _Block):
+        vals = []
+        for zz, fields in grids:
+            ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
+                                                    block, curv_scale, has_y)
+            vals.append(val)
+            if len(vals) == 1:
+                zc, res = zc_g, res_g
+        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+        return block.sign, order[ia], order[ib], vals[0], err, zc, res
+
+    n_workers = min(_workers(workers), len(blocks))
+    with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
+        results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
+        for sign, p, q, val, err, zc, res in results:
+            A, E, ZC, R = out[sign]
+            for (u, v) in ((p, q), (q, p)):
+                A[u, v] = val
+                ZC[u, v] = zc
+                R[u, v] = res
+                if err is not None:
+                    E[u, v] = err
+            done += val.size
             if progress is not None:
-                progress(done, total)
+                progress(min(done, total), total)
     a_plus, e_plus, zc_plus, r_plus = out[1]
     a_minus, e_minus, zc_minus, r_minus = out[-1]
     crit_p = np.isfinite(zc_plus)
@@ -439,6 +536,17 @@ def directional_kernels(
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
+
+
+def _workers(workers: int | None) -> int:
+    if workers is None:
+        try:
+            return max(1, len(os.sched_getaffinity(0)))
+        except AttributeError:  # pragma: no cover - platforms without affinity
+            return max(1, os.cpu_count() or 1)
+    if int(workers) != workers or workers < 1:
+        raise ValueError(f"workers must be a positive integer, got {workers!r}")
+    return int(workers)
 
 
 def _report(info: DirectionalKernelInfo, om, th, on_critical: str) -> None:
