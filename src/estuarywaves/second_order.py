@@ -111,6 +111,7 @@ __all__ = [
     "narrowband_coefficients",
     "critical_energy_fraction",
     "check_frequencies",
+    "directional_kernels",
 ]
 
 DEFAULT_STEPS = 256
@@ -638,3 +639,12 @@ def narrowband_coefficient(
     return float(
         stokes_coefficient(np.array([float(omega_m)]), profile, g, depth, n_steps=n_steps)[0]
     )
+
+
+def __getattr__(name: str):
+    # the short-crested kernels live in their own module, which builds on this one
+    if name == "directional_kernels":
+        from .directional_kernels import directional_kernels
+
+        return directional_kernels
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

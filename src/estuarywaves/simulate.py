@@ -119,29 +119,43 @@ def equal_energy_components(
 
 
 def compute_kernels(
-    omega: NDArray[np.float64], profile: object, g: float = 9.81, depth: float | None = None
+    omega: NDArray[np.float64],
+    profile: object,
+    g: float = 9.81,
+    depth: float | None = None,
+    theta: ArrayLike | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Second-order kernels ``(A⁺, A⁻)`` for ``omega`` on ``profile``, cached.
 
-    Calls :func:`estuarywaves.second_order.kernels` once per distinct
-    ``(omega, profile, g, depth)``; later calls return the cached matrices.  The
-    frequencies may come in any order (the matrices follow it); repeated
-    frequencies are an error.
+    Calls :func:`estuarywaves.second_order.kernels` (long-crested, ``theta``
+    ``None``) or :func:`estuarywaves.second_order.directional_kernels` (one
+    direction per component, radians counter-clockwise from +x) once per
+    distinct ``(omega, theta, profile, g, depth)``; later calls return the
+    cached matrices.  The components may come in any order (the matrices
+    follow it); repeated frequencies are an error unless their directions
+    differ.
     """
     omega = np.ascontiguousarray(omega, dtype=float)
-    key = (omega.tobytes(), float(g), None if depth is None else float(depth))
+    th = None if theta is None else np.ascontiguousarray(theta, dtype=float)
+    key = (omega.tobytes(), None if th is None else th.tobytes(), float(g),
+           None if depth is None else float(depth))
     for entry_key, (prof, a_plus, a_minus) in _KERNEL_CACHE.items():
         if entry_key[0] == key and _same_profile(prof, profile):
             _KERNEL_CACHE.move_to_end(entry_key)
             return a_plus, a_minus
     from estuarywaves import second_order
 
-    # the kernels are computed for increasing frequencies; components may come in any order
-    order = np.argsort(omega, kind="stable")
-    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g, depth=depth)
-    inverse = np.empty_like(order)
-    inverse[order] = np.arange(order.size)
-    a_plus, a_minus = a_plus[np.ix_(inverse, inverse)], a_minus[np.ix_(inverse, inverse)]
+    if th is not None:
+        if th.shape != omega.shape:
+            raise ValueError(f"theta must have the shape of omega {omega.shape}, got {th.shape}")
+        a_plus, a_minus = second_order.directional_kernels(omega, th, profile, g=g, depth=depth)
+    else:
+        # the kernels are computed for increasing frequencies; components may come in any order
+        order = np.argsort(omega, kind="stable")
+        a_plus, a_minus = second_order.kernels(omega[order], profile, g=g, depth=depth)
+        inverse = np.empty_like(order)
+        inverse[order] = np.arange(order.size)
+        a_plus, a_minus = a_plus[np.ix_(inverse, inverse)], a_minus[np.ix_(inverse, inverse)]
     a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
     a_minus = a_minus.copy()
     np.fill_diagonal(a_minus, 0.0)
@@ -428,6 +442,7 @@ def elevation(
     profile: object | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    theta: ArrayLike | None = None,
     *,
     kernels: tuple[ArrayLike, ArrayLike] | None = None,
     method: str = "fast",
@@ -454,6 +469,13 @@ def elevation(
         Gravitational acceleration.
     depth : float or None
         Water depth, m (flat bed at ``z = −depth``); ``None``: deep water.
+    theta : array_like, shape (N,), optional
+        Direction of travel of each component (radians, counter-clockwise
+        from +x): the short-crested sea at the point ``x = 0``, with the
+        kernels of :func:`estuarywaves.second_order.directional_kernels`.
+        ``None``: long-crested, every component along +x.  At a point the
+        directions enter only through the kernels, so the synthesis is the
+        same exact one.
     kernels : (A_plus, A_minus), optional
         Explicit kernels, each (N, N), 1/m.
     method : {"fast", "direct"}
@@ -475,7 +497,7 @@ def elevation(
     if kernels is None:
         if profile is None:
             raise ValueError("elevation: give a profile or explicit kernels")
-        a_plus, a_minus = compute_kernels(omega, profile, g, depth)
+        a_plus, a_minus = compute_kernels(omega, profile, g, depth, theta)
         checked = True
     else:
         a_plus, a_minus = np.asarray(kernels[0]), np.asarray(kernels[1])
