@@ -111,7 +111,6 @@ __all__ = [
     "narrowband_coefficients",
     "critical_energy_fraction",
     "check_frequencies",
-    "directional_kernels",
 ]
 
 DEFAULT_STEPS = 256
