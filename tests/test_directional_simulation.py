@@ -90,3 +90,25 @@ def test_exact_skewness_values_are_what_the_monte_carlo_measured():
         energy, 0.25 * (k[:, None] + k[None, :]), -0.25 * np.abs(k[:, None] - k[None, :]))
     assert abs(long - ref) < 1e-12 * ref
     assert 0.5 * long < spread < 0.98 * long
+
+
+def test_narrowband_spread_skewness_limits_and_closed_form():
+    from directional_reference import kernels_sharma_dean_directional
+
+    sigma, k = 0.02, 1.0
+    # one direction: the long-crested narrow-band value 3kσ
+    assert theory.narrowband_skewness_spread(sigma, [1.0], [[k / 2]]) == 3 * k * sigma
+    # the closed form of the kernel sum against the published directional kernels
+    for delta in (0.3, 1.0, 2.0, 3.0):
+        ap, am = kernels_sharma_dean_directional(np.array([1.0, 1.0]), np.array([0.0, delta]),
+                                                 np.inf, 1.0)
+        assert abs(ap[0, 1] + am[0, 1] - theory.spread_kernel_deep_water(delta, k)) < 1e-14
+    # a cos-2s spread: the value falls as the spread widens and tends to 3kσ as s → ∞
+    theta = np.linspace(-np.pi, np.pi, 361)[:-1]
+    values = []
+    for s in (2.0, 10.0, 1000.0):
+        w = np.cos(0.5 * theta) ** (2 * s)
+        kern = theory.spread_kernel_deep_water(theta[:, None] - theta[None, :], k)
+        values.append(theory.narrowband_skewness_spread(sigma, w, kern))
+    assert values[0] < values[1] < values[2] < 3 * k * sigma
+    assert abs(values[2] / (3 * k * sigma) - 1) < 2e-3

@@ -67,6 +67,7 @@ from .water_column import water_column
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
 _BLOCK = 4096
+_SEGMENT = 1 << 30
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
 
@@ -239,33 +240,39 @@ def _fields(om, th, k, profile, depth, z, groups, dirs) -> _Fields:
 
 @dataclass(frozen=True)
 class _Block:
-    """Pairs solved together: rows ``r`` of the pair triangle with partners ``j0 … N−1``.
+    """Pairs solved together: segments ``(r, j0, j1)`` of rows of the pair triangle.
 
-    For the sum (``sign = +1``) ``a = r`` and ``b = j``; for the difference
-    ``a = j`` (the higher or equal frequency, components being sorted by
-    frequency) and ``b = r``.
+    Row ``r`` pairs component ``r`` with its partners ``j0 … j1 − 1``.  For the sum
+    (``sign = +1``) ``a = r`` and ``b = j``; for the difference ``a = j`` (the
+    higher or equal frequency, components being sorted by frequency) and ``b = r``.
     """
 
     sign: int
-    rows: tuple[tuple[int, int], ...]   # (r, j0)
+    rows: tuple[tuple[int, int, int], ...]
 
-    def pairs(self, n: int) -> tuple[NDArray, NDArray]:
-        r = np.concatenate([np.full(n - j0, r) for r, j0 in self.rows])
-        j = np.concatenate([np.arange(j0, n) for _, j0 in self.rows])
+    def pairs(self) -> tuple[NDArray, NDArray]:
+        r = np.concatenate([np.full(j1 - j0, r) for r, j0, j1 in self.rows])
+        j = np.concatenate([np.arange(j0, j1) for _, j0, j1 in self.rows])
         return (r, j) if self.sign == 1 else (j, r)
 
 
-def _blocks(n: int, size: int) -> list[_Block]:
-    """Split the sum triangle (``j ≥ r``) and the difference triangle (``j > r``) into blocks."""
+def _blocks(n: int, size: int, segment: int) -> list[_Block]:
+    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks.
+
+    Rows are cut into segments of at most ``segment`` partners (whose level
+    arrays stay in cache) and gathered into blocks of about ``size`` pairs.
+    """
     out = []
     for sign, first in ((1, 0), (-1, 1)):
         rows, count = [], 0
         for r in range(n - first):
-            rows.append((r, r + first))
-            count += n - r - first
-            if count >= size:
-                out.append(_Block(sign, tuple(rows)))
-                rows, count = [], 0
+            for j0 in range(r + first, n, segment):
+                j1 = min(j0 + segment, n)
+                rows.append((r, j0, j1))
+                count += j1 - j0
+                if count >= size:
+                    out.append(_Block(sign, tuple(rows)))
+                    rows, count = [], 0
         if rows:
             out.append(_Block(sign, tuple(rows)))
     return out
@@ -316,7 +323,8 @@ def _elevation(Y0, dY0, K, W, ck, nx, cdyn, duK0, g):
     return np.where(W**2 > 0.01 * g * K, kin, dyn)
 
 
-def _interior(f: _Fields, r: int, j0: int, sign: int, K, Theta, W, curv_scale, has_y):
+def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv_scale,
+              has_y):
     """Coefficients ``c, s₁, s₂`` of the pairs of row ``r``, partners ``j0 …``, and their
     intrinsic frequency and active levels, each (nl, m).
 
@@ -324,7 +332,7 @@ def _interior(f: _Fields, r: int, j0: int, sign: int, K, Theta, W, curv_scale, h
     ``G = ¼ K̂⊥·[w_a ξ_b + s w_b ξ_a − zr_a u_b − s zr_b u_a]``, ``K̂⊥ = (−sin Θ, cos Θ)``.
     """
     row = slice(r, r + 1)
-    part = slice(j0, None)
+    part = slice(j0, j1)
     a, b = (row, part) if sign == 1 else (part, row)
     uxa, uya, xxa, xya = f.ux[:, a], f.uy[:, a], f.xx[:, a], f.xy[:, a]
     uxb, uyb, xxb, xyb = f.ux[:, b], f.uy[:, b], f.xx[:, b], f.xy[:, b]
@@ -355,9 +363,8 @@ def _interior(f: _Fields, r: int, j0: int, sign: int, K, Theta, W, curv_scale, h
 
 def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
-    n = om.size
     sign = block.sign
-    ia, ib = block.pairs(n)
+    ia, ib = block.pairs()
     K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
     ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
     zc = np.full(K.shape, np.nan)
@@ -372,9 +379,9 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
     o = 0
-    for r, j0 in block.rows:
-        sl = slice(o, o + n - j0)
-        cr, s1r, s2r, Om, act = _interior(f, r, j0, sign, K[sl], Theta[sl], W[sl],
+    for r, j0, j1 in block.rows:
+        sl = slice(o, o + j1 - j0)
+        cr, s1r, s2r, Om, act = _interior(f, r, j0, j1, sign, K[sl], Theta[sl], W[sl],
                                           curv_scale, has_y)
         c[:, sl], s1[:, sl], s2[:, sl] = cr, s1r, s2r
         zc[sl] = dispersion.highest_sign_change(Om, act, z)
@@ -492,7 +499,7 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    blocks = _blocks(n, _BLOCK)
+    blocks = _blocks(n, _BLOCK, _SEGMENT)
     total = n * n
     done = 0
 

@@ -30,6 +30,8 @@ __all__ = [
     "gaussian_pdf",
     "gram_charlier_pdf",
     "narrowband_skewness",
+    "narrowband_skewness_spread",
+    "spread_kernel_deep_water",
     "leading_order_skewness",
     "second_order_skewness",
     "rayleigh_crest_exceedance",
@@ -102,6 +104,55 @@ def narrowband_skewness(sigma: float, a_plus_mm: float, a_minus_mm: float = 0.0)
         Default 0 (deep water).
     """
     return 6.0 * float(sigma) * (float(a_plus_mm) + float(a_minus_mm))
+
+
+def narrowband_skewness_spread(sigma: float, weights: ArrayLike, kernel_sum: ArrayLike) -> float:
+    """Narrow-band skewness of a directionally spread sea, ``λ₃ = 6σ wᵀ (A⁺ + A⁻) w``.
+
+    The short-crested form of :func:`narrowband_skewness`: all energy at the
+    mean frequency ``ω_m``, spread over directions ``θ_i`` with weights
+    ``w_i = D(θ_i) Δθ`` (``Σ w_i = 1``), so that
+    ``λ₃ = 6σ ∫∫ D(θ₁) D(θ₂) [A⁺ + A⁻](ω_m θ₁, ω_m θ₂) dθ₁ dθ₂``; the same
+    envelope argument applied to each pair of directions.  On the diagonal
+    ``kernel_sum`` holds the collinear ``A⁺(ω_m, ω_m) + A⁻₀(ω_m)`` (Stokes
+    coefficient plus set-down), so one direction with weight 1 is
+    :func:`narrowband_skewness`.
+
+    Parameters
+    ----------
+    sigma : float
+        ``sqrt(m₀)``, m.
+    weights : array_like, shape (n,)
+        Direction weights (≥ 0, normalised here to sum 1).
+    kernel_sum : array_like, shape (n, n)
+        ``A⁺ + A⁻`` between the directions at ``ω_m``, 1/m (e.g.
+        :func:`spread_kernel_deep_water` or the directional kernels).
+    """
+    w = np.asarray(weights, dtype=float)
+    a = np.asarray(kernel_sum, dtype=float)
+    if w.ndim != 1 or a.shape != (w.size, w.size):
+        raise ValueError(f"weights (n,) and kernel_sum (n, n) expected, got {w.shape}, {a.shape}")
+    if np.any(w < 0) or not w.sum() > 0:
+        raise ValueError("weights must be >= 0 with a positive sum")
+    w = w / w.sum()
+    return 6.0 * float(sigma) * float(w @ a @ w)
+
+
+def spread_kernel_deep_water(delta: ArrayLike, k: float) -> NDArray[np.float64]:
+    """``A⁺ + A⁻`` of two deep-water waves of equal wavenumber ``k`` without current.
+
+    For directions differing by ``Δ`` the directional kernels (Longuet-Higgins
+    1963; Sharma & Dean 1981 as ``h → ∞``) at equal frequencies give
+
+    ``A⁺ + A⁻ = (k/4) [2 + 2(1 − cos Δ) − 4(1 − cos Δ)/(2 − cos(Δ/2))]``,
+
+    which is ``k/2`` (Stokes) at ``Δ = 0``, ``0.320 k`` at ``Δ = 1`` and
+    ``0.238 k`` at ``Δ = 2``: spreading lowers the bound-wave coupling.
+    1/m, shape of ``delta``.
+    """
+    d = np.asarray(delta, dtype=float)
+    one_minus = 1.0 - np.cos(d)
+    return 0.25 * float(k) * (2.0 + 2.0 * one_minus - 4.0 * one_minus / (2.0 - np.cos(0.5 * d)))
 
 
 def _kernel_inputs(variance, a_plus, a_minus, name: str):
