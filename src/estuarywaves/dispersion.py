@@ -73,6 +73,7 @@ from .profiles import (
     SampledProfile,
     breakpoints,
     profile_chain,
+    profile_parts,
 )
 from .still_water import no_current_wavenumber
 from .water_column import WaterColumn, uniform_level, water_column
@@ -111,7 +112,14 @@ def _base(profile: Profile) -> Profile:
 
 
 def profile_length_scale(profile: Profile) -> float:
-    """Length over which the profile's curvature changes (``inf`` for linear)."""
+    """Length over which the profile's curvature changes (``inf`` for linear).
+
+    A combination of profiles (:func:`~estuarywaves.profiles.profile_parts`)
+    takes the smallest length of its parts.
+    """
+    parts = profile_parts(profile)
+    if parts:
+        return min(profile_length_scale(p) for p in parts)
     base = _base(profile)
     if isinstance(base, ExponentialProfile):
         return 1.0 / base.alpha
@@ -131,8 +139,12 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     and between the shallowest sample and the surface, steps of
     ``ℓ / per_spacing`` over the 10 taper lengths ``ℓ`` below the deepest
     sample, and the joins of a continued profile (the bottom and top of a
-    zero-shear taper layer).  Empty for analytic profiles.
+    zero-shear taper layer).  Empty for analytic profiles; for a combination
+    of profiles, the union over its parts.
     """
+    parts = profile_parts(profile)
+    if parts:
+        return np.unique(np.concatenate([sample_nodes(p, per_spacing) for p in parts]))
     base = _base(profile)
     if not isinstance(base, SampledProfile):
         return np.empty(0)

@@ -38,6 +38,18 @@ diagnostics of :class:`Extrapolation`:
 Inputs are the along-wave component ``u`` (m/s) at heights ``z`` (m, < 0,
 upward); see :func:`estuarywaves.pairing.along_wave_profile` to get them
 from an ADCP Dataset.
+
+:func:`extrapolate_vector` continues the east and north components of one
+ADCP record separately, by the same method on the same bins, and returns a
+:class:`~estuarywaves.profiles.VectorProfile` (:class:`VectorExtrapolation`).
+The least-squares polynomial is linear in the data, so continuing the
+components and then projecting on a direction gives the same profile above
+the deepest bin as projecting first (to round-off).  The shifted and
+zero-shear continuations are linear too when they interpolate
+(``smoothing = 0``) and the shape-preserving limiter of
+:func:`estuarywaves.profiles.sampled` is idle; a smoothing spline, the
+limiter and the length of the bounded tail below the deepest bin depend on the
+data, so there the two orders differ slightly.
 """
 
 from __future__ import annotations
@@ -49,7 +61,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from . import profiles
-from .profiles import Profile
+from .profiles import Profile, VectorProfile
 
 __all__ = [
     "METHODS",
@@ -61,6 +73,8 @@ __all__ = [
     "extrapolate",
     "compare_methods",
     "surface_shear_fraction",
+    "VectorExtrapolation",
+    "extrapolate_vector",
 ]
 
 #: Names of the continuation methods.
@@ -413,3 +427,152 @@ def extrapolate(
 def compare_methods(z: ArrayLike, u: ArrayLike, **kwargs: object) -> dict[str, Extrapolation]:
     """All three continuations of one profile, keyed by method name."""
     return {m: extrapolate(z, u, m, **kwargs) for m in METHODS}
+
+
+@dataclass(frozen=True)
+class VectorExtrapolation:
+    """A continued current vector (east and north) and the diagnostics of each component.
+
+    Attributes
+    ----------
+    profile : VectorProfile
+        Surface-frame vector profile (``U(0) = (0, 0)``): ``u_x`` the east,
+        ``u_y`` the north component, m/s.
+    method : str
+        One of :data:`METHODS`.
+    east, north : Extrapolation
+        The continuation of each component, with its diagnostics (``δ``,
+        ``F``) and ``surface_current``.
+    z : ndarray, shape (n,)
+        The bins used (m, < 0, ascending): those where ``z``, ``u_east`` and
+        ``u_north`` are all finite.
+    dropped : int
+        Bins left out because one of the three was NaN.
+    g : float
+        Gravitational acceleration of the diagnostics, m/s².
+    """
+
+    profile: VectorProfile
+    method: str
+    east: Extrapolation
+    north: Extrapolation
+    z: NDArray[np.float64]
+    dropped: int
+    g: float
+
+    @property
+    def z_top(self) -> float:
+        """Height of the shallowest bin used, m (< 0)."""
+        return self.east.z_top
+
+    @property
+    def surface_current(self) -> NDArray[np.float64]:
+        """``(u_east, u_north)`` at ``z = 0`` of the continuation before the surface frame, m/s."""
+        return np.array([self.east.surface_current, self.north.surface_current])
+
+    def along(self, theta: float, omega: ArrayLike | None = None) -> Extrapolation:
+        """The continuation's component along ``theta``, with its own diagnostics.
+
+        Parameters
+        ----------
+        theta : float
+            Direction, radians counter-clockwise from east (e.g. the waves'
+            propagation direction ``π/2 − radians(dir_from + 180°)``).
+        omega : array_like, optional
+            Angular frequencies of the diagnostics (rad/s); default those of
+            the components.
+
+        Returns
+        -------
+        Extrapolation
+            ``profile = self.profile.along(theta)``; ``surface_current`` is
+            ``cos θ u_E(0) + sin θ u_N(0)``.
+        """
+        om = self.east.omega if omega is None else omega
+        c, s = np.cos(float(theta)), np.sin(float(theta))
+        u0 = c * self.east.surface_current + s * self.north.surface_current
+        return _diagnose(
+            self.profile.along(theta), self.method, self.z_top, u0, self.east.degree, om, self.g
+        )
+
+
+def extrapolate_vector(
+    z: ArrayLike,
+    u_east: ArrayLike,
+    u_north: ArrayLike,
+    method: str = "polynomial",
+    **kwargs: object,
+) -> VectorExtrapolation:
+    """Continue both horizontal components of one ADCP record to the surface.
+
+    The bins where ``z``, ``u_east`` or ``u_north`` is not finite are left out
+    (with a warning saying how many), so that both components are continued
+    from the same bins; then :func:`extrapolate` runs on each component with
+    the same ``method`` and keywords.  Warnings of a component's fit are
+    re-issued naming the component.
+
+    Parameters
+    ----------
+    z : array_like, shape (n,)
+        Bin heights, m (< 0, upward).
+    u_east, u_north : array_like, shape (n,)
+        East and north current (m/s, the direction the water goes to).
+    method : {"polynomial", "shifted", "zero_shear"}
+        The continuation (module docstring).
+    **kwargs
+        Passed to the method (``degree``; ``smoothing``, ``taper``; ``omega``,
+        ``g``).
+
+    Returns
+    -------
+    VectorExtrapolation
+        ``profile`` is ``vector(east.profile, north.profile)``, in the surface
+        frame.
+
+    Raises
+    ------
+    ValueError
+        Mismatched lengths, no bin with all three finite, or an error of the
+        method (too few bins, ...).
+    """
+    z = np.asarray(z, dtype=float).ravel()
+    ue = np.asarray(u_east, dtype=float).ravel()
+    un = np.asarray(u_north, dtype=float).ravel()
+    if not (z.shape == ue.shape == un.shape):
+        raise ValueError(
+            f"extrapolation: z, u_east and u_north must have the same length, got "
+            f"{z.size}, {ue.size} and {un.size}"
+        )
+    ok = np.isfinite(z) & np.isfinite(ue) & np.isfinite(un)
+    if not ok.any():
+        raise ValueError(
+            "extrapolation: no bin has finite z, u_east and u_north; the profile is all NaN"
+        )
+    dropped = int((~ok).sum())
+    if dropped:
+        warnings.warn(
+            f"extrapolation: {dropped} of {z.size} bins have NaN u_east or u_north (or z) "
+            "and were left out of both components",
+            RuntimeWarning,
+            stacklevel=2,
+        )
+    z, ue, un = z[ok], ue[ok], un[ok]
+    results = {}
+    for name, u in (("u_east", ue), ("u_north", un)):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            results[name] = extrapolate(z, u, method, **kwargs)
+        for w in caught:
+            warnings.warn(f"{name}: {w.message}", w.category, stacklevel=2)
+    east, north = results["u_east"], results["u_north"]
+    g = float(kwargs.get("g", 9.81))  # type: ignore[arg-type]
+    order = np.argsort(z)
+    return VectorExtrapolation(
+        profile=profiles.vector(east.profile, north.profile),
+        method=method,
+        east=east,
+        north=north,
+        z=z[order],
+        dropped=dropped,
+        g=g,
+    )

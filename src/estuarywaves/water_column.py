@@ -42,6 +42,8 @@ from .profiles import (
     LinearProfile,
     Profile,
     profile_chain,
+    profile_parts,
+    profile_tree,
 )
 
 __all__ = [
@@ -71,10 +73,10 @@ def check_depth(depth: float | None, name: str = "depth") -> float | None:
 
 
 def deepest_sample(profile: Profile) -> float:
-    """Deepest sample level of the sampled profiles in the chain (``nan`` if none)."""
+    """Deepest sample level of the sampled profiles in the chain and its parts (``nan`` if none)."""
     levels = [
         float(np.min(p.z))
-        for p in profile_chain(profile)
+        for p in profile_tree(profile)
         if isinstance(getattr(p, "z", None), np.ndarray) and np.size(p.z)
     ]
     return min(levels) if levels else np.nan
@@ -86,8 +88,13 @@ def uniform_level(profile: Profile) -> float:
     Exponential: ``ln(1e-17)/α``; sampled: its ``z_min``; linear: ``-inf``
     (no curvature anywhere, so the solution is exact at any depth).  Other
     profiles: the deepest level of a logarithmic scan down to 10⁴ below which
-    ``|U''|`` stays under 1e-17 of its maximum.
+    ``|U''|`` stays under 1e-17 of its maximum.  A combination of profiles
+    (:func:`~estuarywaves.profiles.profile_parts`): the deepest uniform level
+    of its curved parts.
     """
+    parts = profile_parts(profile)
+    if parts:
+        return min((uniform_level(p) for p in parts if not p.is_linear), default=-np.inf)
     base = profile_chain(profile)[-1]
     if isinstance(base, ExponentialProfile):
         return float(np.log(_UNIFORM_TOL) / base.alpha)
