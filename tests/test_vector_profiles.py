@@ -254,6 +254,7 @@ def _smooth_currents() -> tuple[np.ndarray, np.ndarray]:
     return ue, un
 
 
+@pytest.mark.filterwarnings("ignore::estuarywaves.profiles.ProfileFitWarning")
 def test_polynomial_continuation_commutes_with_projection() -> None:
     ue, un = _smooth_currents()
     vx = ex.extrapolate_vector(ZB, ue, un, "polynomial", degree=5)
