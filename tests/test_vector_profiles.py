@@ -371,3 +371,44 @@ def test_real_adcp_vector_continuation_matches_the_campaign() -> None:
             resid = np.max(np.abs(old.profile.U(zs + off) + old.surface_current - us))
             assert np.max(np.abs(new.profile.U(zs + off) + new.surface_current - us)) < (
                 resid + 4 * cfg.noise_m_s)
+
+
+class _LinearPlusExponential(P.Profile):
+    """``a S z + b β (e^{αz} − 1)`` written out, so that the solvers use their generic defaults."""
+
+    def __init__(self, a: float, s: float, b: float, alpha: float, beta: float) -> None:
+        self.a, self.s, self.b, self.alpha, self.beta = a, s, b, alpha, beta
+
+    def U(self, z):  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.a * self.s * z + self.b * self.beta * np.expm1(self.alpha * z)
+
+    def dU(self, z):  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.a * self.s + self.b * self.alpha * self.beta * np.exp(self.alpha * z)
+
+    def d2U(self, z):  # noqa: N802
+        z = np.asarray(z, dtype=float)
+        return self.b * self.alpha**2 * self.beta * np.exp(self.alpha * z)
+
+
+@pytest.mark.parametrize("depth", [None, 3.0])
+def test_mixed_linear_and_curved_components_against_an_independent_profile(depth) -> None:
+    # the projection's grids come from its parts (uniform level of the curved part only, its
+    # length scale); the written-out profile gets the solvers' generic grids, so the two
+    # agree to the discretisation error
+    s, alpha, beta, th = 0.2, 2.0, 0.15, 0.6
+    p = P.vector(P.linear(s), P.exponential(alpha, beta)).along(th)
+    ref = _LinearPlusExponential(np.cos(th), s, np.sin(th), alpha, beta)
+    _assert_same_profile(p, ref, rtol=1e-14)
+    assert not p.is_linear
+    assert uniform_level(p) == uniform_level(P.exponential(alpha, beta))
+    assert dispersion.profile_length_scale(p) == 1.0 / alpha
+    k_p = dispersion.wavenumber(OMEGA, p, G1, depth)
+    k_r = dispersion.wavenumber(OMEGA, ref, G1, depth)
+    # measured: 4e-11 (deep) and 3e-12 (h = 3), within the solvers' own error estimates
+    np.testing.assert_allclose(k_p, k_r, rtol=3e-10)
+    ap, am = second_order.kernels(OMEGA, p, g=G1, depth=depth)
+    ap0, am0 = second_order.kernels(OMEGA, ref, g=G1, depth=depth)
+    np.testing.assert_allclose(ap, ap0, rtol=1e-9)
+    np.testing.assert_allclose(am, am0, rtol=1e-9, atol=1e-10)

@@ -227,3 +227,17 @@ def test_veering_module_does_not_import_readers_or_reports() -> None:
                          check=True).stdout
     for banned in ("estuarywaves.io", "estuarywaves.report", "estuarywaves.plotting"):
         assert banned not in out
+
+
+def test_along_wave_shear_is_the_weak_shear_parameter_of_the_projection() -> None:
+    # δ(k) = sqrt(k/(g tanh kh)) ∫ U_θ' w dz and ∫ U_θ' w dz = (S·e_θ) tanh(kh)/(2k)
+    z = -np.arange(1.5, 18.01, 0.75)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", P.ProfileFitWarning)
+        v = P.vector(P.sampled(z, 0.5 * np.exp(z / 6.0), surface_frame=True),
+                     P.sampled(z, -0.2 * np.exp(z / 3.0) + 0.01 * z, surface_frame=True))
+    wp, th, h = 2 * np.pi / 7.0, 2.4, 25.0
+    r = V.veering(v, wp, th, h, G)
+    delta = P.weak_shear_delta(r.k, v.along(th), G, h)
+    expected = np.sqrt(r.k / (G * np.tanh(r.k * h))) * r.shear_along * np.tanh(r.k * h) / (2 * r.k)
+    assert float(delta) == pytest.approx(expected, rel=1e-7)  # quadrature of the short tail
