@@ -9,7 +9,14 @@ skipped are counted in the result's ``attrs`` and reported by a
 Spectra (:func:`read_spectra`): dims ``(time, freq)``; ``efth`` in m²/Hz,
 ``freq`` in Hz, coordinate ``df`` (band width, Hz), ``dir`` (mean wave
 direction per frequency, degrees clockwise from true north, coming **from**)
-where the file has it.
+where the file has it.  Directional information the file carries is kept as
+further ``(time, freq)`` variables: the moments ``a1, b1, a2, b2`` of the
+normalised directional distribution ``D(α)``, ``a1 = ∫ D cos α dα`` ...
+``b2 = ∫ D sin 2α dα`` with ``α`` the direction the waves come from, clockwise
+from true north (CDIP's convention; derived from α1, α2, r1, r2 for NDBC), and
+where the file has them ``dir2`` (NDBC α2), ``r1``, ``r2`` and ``spread``
+(degrees).  :mod:`estuarywaves.directions` converts them to the engine's
+convention, :mod:`estuarywaves.spreading` turns them into ``D(θ; f)``.
 
 ADCP (:func:`read_adcp`): dims ``(time, bin)``; ``u_east``, ``u_north`` in m/s
 (the direction the water goes **to**); 2-D coordinate ``z(time, bin)`` in m,
@@ -36,7 +43,12 @@ from .csv_spectra import read_csv
 from .detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from .dolfyn_binary import read_dolfyn
 from .ndbc_netcdf import read_ndbc_netcdf
-from .ndbc_text import read_ndbc_directional_companion, read_ndbc_realtime, read_ndbc_swden
+from .ndbc_text import (
+    historical_kind,
+    read_ndbc_directional_companion,
+    read_ndbc_realtime,
+    read_ndbc_swden,
+)
 from .own_netcdf import read_spectra_netcdf
 from .timezones import parse_timezone
 
@@ -105,6 +117,13 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         or the chosen reader rejects the file.
     """
     kind = sniff(path)
+    if kind == "ndbc_swden" and historical_kind(path) is not None:
+        raise ReadError(
+            path,
+            f"an NDBC historical directional companion file ({historical_kind(path)}, by "
+            "NDBC's name) holds no spectral density; read the station's 'w' file "
+            "(e.g. 41010w2019.txt.gz), which picks up this file when it lies next to it",
+        )
     reader = _SPECTRA_READERS.get(kind)
     if reader is not None:
         return reader(path, timezone=timezone)  # type: ignore[operator]

@@ -26,6 +26,10 @@ __all__ = [
     "count_missing",
     "band_widths",
     "hm0",
+    "MOMENT_NAMES",
+    "moments_from_polar",
+    "moment_variables",
+    "check_unit_interval",
 ]
 
 #: "No data" sentinels of NDBC spectral density files (``999.00``; ``999`` in
@@ -296,3 +300,82 @@ def hm0(ds: xr.Dataset) -> xr.DataArray:
         "long_name": "Hm0 = 4 sqrt(m0) from the spectrum",
     }
     return out.rename("hm0")
+
+
+#: Names of the directional moments the spectra readers return.
+MOMENT_NAMES: tuple[str, ...] = ("a1", "b1", "a2", "b2")
+
+_MOMENT_LONG = {
+    "a1": "directional moment a1 = integral of D(alpha) cos(alpha) dalpha",
+    "b1": "directional moment b1 = integral of D(alpha) sin(alpha) dalpha",
+    "a2": "directional moment a2 = integral of D(alpha) cos(2 alpha) dalpha",
+    "b2": "directional moment b2 = integral of D(alpha) sin(2 alpha) dalpha",
+}
+MOMENT_CONVENTION = (
+    "alpha is the direction the waves come from, clockwise from true north "
+    "(nautical convention); D(alpha) is the directional distribution at this "
+    "frequency, normalised to unit integral"
+)
+
+
+def moments_from_polar(
+    alpha1: NDArray[np.float64] | None,
+    r1: NDArray[np.float64] | None,
+    alpha2: NDArray[np.float64] | None,
+    r2: NDArray[np.float64] | None,
+) -> dict[str, NDArray[np.float64]]:
+    """Fourier moments of NDBC's polar form, in the nautical coming-from angle.
+
+    NDBC gives ``D(α) = (1/π)[1/2 + r1 cos(α − α1) + r2 cos(2(α − α2))]`` with
+    ``α``, ``α1``, ``α2`` the directions the waves come from, clockwise from
+    north; its moments are ``a1 = r1 cos α1``, ``b1 = r1 sin α1``,
+    ``a2 = r2 cos 2α2``, ``b2 = r2 sin 2α2``.  A pair whose direction or ``r``
+    is missing gives no moments (the returned dict lacks them).
+
+    Parameters
+    ----------
+    alpha1, alpha2 : ndarray or None
+        Degrees.
+    r1, r2 : ndarray or None
+        Dimensionless, 0-1.
+    """
+    out: dict[str, NDArray[np.float64]] = {}
+    if alpha1 is not None and r1 is not None:
+        a = np.deg2rad(alpha1)
+        out["a1"], out["b1"] = r1 * np.cos(a), r1 * np.sin(a)
+    if alpha2 is not None and r2 is not None:
+        a = np.deg2rad(alpha2)
+        out["a2"], out["b2"] = r2 * np.cos(2 * a), r2 * np.sin(2 * a)
+    return out
+
+
+def moment_variables(
+    values: Mapping[str, NDArray[np.float64]], source: str
+) -> dict[str, xr.DataArray]:
+    """``a1 … b2`` DataArrays ``(time, freq)`` with CF-style attributes; ``source`` says whence."""
+    out: dict[str, xr.DataArray] = {}
+    for name in MOMENT_NAMES:
+        if name in values:
+            out[name] = xr.DataArray(
+                np.asarray(values[name], dtype=float),
+                dims=("time", "freq"),
+                attrs={
+                    "units": "1",
+                    "long_name": _MOMENT_LONG[name],
+                    "comment": MOMENT_CONVENTION,
+                    "direction_convention": "nautical_coming_from",
+                    "source": source,
+                },
+            )
+    return out
+
+
+def check_unit_interval(
+    path: PathLike, values: NDArray[np.float64], what: str
+) -> tuple[NDArray[np.float64], int]:
+    """Set values outside ``[0, 1]`` (r1, r2) to NaN, warn with their number, return the count."""
+    bad = np.isfinite(values) & ((values < 0) | (values > 1))
+    n = int(bad.sum())
+    if n:
+        warn(path, f"{what}: {n} value(s) outside 0-1 set to NaN")
+    return np.where(bad, np.nan, values), n

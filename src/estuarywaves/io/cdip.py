@@ -11,7 +11,13 @@ Three layouts are recognised:
   frequency)``, ``wave_mean_direction``, ``wave_hs``, attribute ``cdip_station_id``.
 
 Energy density is m²/Hz (the tsdat file labels it "m^2 s", the same thing);
-directions are degrees true, coming from.  The file's own ``Hs`` is kept as
+directions are degrees true, coming from.  The directional moments
+(``A1, B1, A2, B2``; ``waveA1Value`` ... ``waveB2Value``) become ``a1, b1, a2,
+b2(time, freq)``: CDIP defines them in the nautical coming-from angle α
+(``MeanDirection = atan2(B1, A1)``, checked on the sample file), which is the
+readers' convention, so they are kept as they are; ``Spread`` (``wave_spread``)
+becomes ``spread`` (degrees).  Moments outside −1…1 and spreads outside 0-180°
+become NaN and are counted.  The file's own ``Hs`` is kept as
 variable ``hs_file`` so that ``4 sqrt(Σ efth·df)`` can be checked against it;
 ``df`` (band width, Hz) is a coordinate, from the file when it has one.
 Fill values (−999.99, the value CDIP documents, and −999) become NaN and are
@@ -26,7 +32,16 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ._common import PathLike, ReadError, band_widths, count_missing, spectra_dataset, warn
+from ._common import (
+    MOMENT_NAMES,
+    PathLike,
+    ReadError,
+    band_widths,
+    count_missing,
+    moment_variables,
+    spectra_dataset,
+    warn,
+)
 from .netcdf_util import as_float, netcdf_groups, open_netcdf, require
 from .timezones import apply_time_zone, zone_from_units
 
@@ -68,6 +83,7 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     -------
     xarray.Dataset
         ``efth(time, freq)`` m²/Hz; ``dir(time, freq)`` degrees (coming from);
+        ``a1, b1, a2, b2`` and ``spread`` (degrees) where the file has them;
         ``hs_file(time)`` m, the file's significant wave height; coordinate
         ``df(freq)`` Hz; scalar ``water_depth`` (m) where the file has it;
         station metadata in ``attrs``.
@@ -117,6 +133,41 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         direction, n = count_missing(as_float(ds[v_dir]), _SENTINELS)
         n_missing += n
     extra: dict[str, xr.DataArray] = {}
+    moment_names = {
+        "cdip_grouped": ("A1", "B1", "A2", "B2", "Spread"),
+        "cdip_archive": ("waveA1Value", "waveB1Value", "waveA2Value", "waveB2Value", "waveSpread"),
+        "cdip_tsdat": ("wave_a1_value", "wave_b1_value", "wave_a2_value", "wave_b2_value",
+                       "wave_spread"),
+    }[layout]
+    found: dict[str, np.ndarray] = {}
+    for name, src in zip((*MOMENT_NAMES, "spread"), moment_names, strict=True):
+        if src not in ds.variables:
+            continue
+        if ds[src].shape != dens.shape:
+            raise ReadError(
+                path,
+                f"variable {src}: shape {ds[src].shape}, expected (time, frequency) {dens.shape}",
+            )
+        vals, n = count_missing(as_float(ds[src]), _SENTINELS)
+        limit = 180.0 if name == "spread" else 1.0
+        bad = np.isfinite(vals) & ((vals < (0.0 if name == "spread" else -limit)) | (vals > limit))
+        if bad.any():
+            warn(path, f"variable {src}: {int(bad.sum())} value(s) outside its range set to NaN")
+            vals = np.where(bad, np.nan, vals)
+        n_missing += n + int(bad.sum())
+        found[name] = vals
+    extra.update(moment_variables(found, f"file variables {', '.join(moment_names[:4])}"))
+    if "spread" in found:
+        extra["spread"] = xr.DataArray(
+            found["spread"],
+            dims=("time", "freq"),
+            attrs={
+                "units": "degree",
+                "standard_name": "sea_surface_wave_directional_spread",
+                "long_name": "directional spread per frequency (CDIP: sqrt(2 (1 - r1)), degrees)",
+                "source": f"variable {moment_names[4]}",
+            },
+        )
     if v_hs in ds.variables and ds[v_hs].shape == (time.size,):
         hs, n = count_missing(as_float(ds[v_hs]), _SENTINELS)
         n_missing += n

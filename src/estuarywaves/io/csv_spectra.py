@@ -10,6 +10,14 @@ case-insensitive; extra columns are ignored):
 * frequency: ``frequency``, ``freq``, ``f`` — Hz;
 * density: ``density``, ``efth``, ``energy_density``, ``spectral_density``, ``s`` — m²/Hz.
 
+Optional directional columns ``a1``, ``b1``, ``a2``, ``b2`` (each pair complete:
+``a1`` with ``b1``, ``a2`` with ``b2``) hold the moments of the normalised
+directional distribution at that frequency, ``a1 = ∫ D(α) cos α dα``,
+``b1 = ∫ D sin α``, ``a2 = ∫ D cos 2α``, ``b2 = ∫ D sin 2α``, with ``α`` the
+direction the waves come **from**, clockwise from true north (CDIP's
+convention); they must lie in −1…1, and empty or ``NaN`` fields are missing
+(counted).  They become ``a1 … b2(time, freq)``.
+
 Lines starting with ``#`` are comments.  Every time must list the same
 strictly increasing frequencies; empty density fields and ``NaN`` are
 missing (counted).  No numeric sentinel is applied: a CSV has no documented
@@ -26,9 +34,11 @@ import pandas as pd
 import xarray as xr
 
 from ._common import (
+    MOMENT_NAMES,
     PathLike,
     ReadError,
     check_frequencies,
+    moment_variables,
     open_text,
     spectra_dataset,
     warn,
@@ -66,7 +76,7 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     Returns
     -------
     xarray.Dataset
-        ``efth(time, freq)`` m²/Hz.
+        ``efth(time, freq)`` m²/Hz; ``a1 … b2(time, freq)`` when the header has them.
 
     Raises
     ------
@@ -88,7 +98,15 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     it = _column(path, header, TIME_NAMES, "time", hline)
     ifr = _column(path, header, FREQ_NAMES, "frequency", hline)
     ide = _column(path, header, DENSITY_NAMES, "density", hline)
+    low = [h.strip().lower() for h in header]
+    imom = {name: low.index(name) for name in MOMENT_NAMES if name in low}
+    for pair in (("a1", "b1"), ("a2", "b2")):
+        if (pair[0] in imom) != (pair[1] in imom):
+            have, lack = (pair[0], pair[1]) if pair[0] in imom else (pair[1], pair[0])
+            raise ReadError(path, f"header has a {have} column but no {lack}: give both", hline)
     ncol = len(header)
+    m_val: dict[str, list[float]] = {name: [] for name in imom}
+    n_moment_empty = 0
     t_raw: list[str] = []
     f_val: list[float] = []
     e_val: list[float] = []
@@ -112,6 +130,21 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
                 e = float(dens)
             except ValueError:
                 raise ReadError(path, f"density: expected a number, got {dens!r}", ln) from None
+        for name, k in imom.items():
+            txt = fields[k].strip()
+            if txt == "" or txt.lower() == "nan":
+                m_val[name].append(np.nan)
+                n_moment_empty += 1
+                continue
+            try:
+                v = float(txt)
+            except ValueError:
+                raise ReadError(path, f"{name}: expected a number, got {txt!r}", ln) from None
+            if not -1.0 <= v <= 1.0:
+                raise ReadError(
+                    path, f"{name}: a directional moment must lie in -1...1, got {txt!r}", ln
+                )
+            m_val[name].append(v)
         t_raw.append(fields[it].strip())
         f_val.append(f)
         e_val.append(e)
@@ -138,6 +171,8 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     uniq_t, inv = np.unique(t, return_inverse=True)
     freq: np.ndarray | None = None
     efth = np.full((uniq_t.size, 0), np.nan)
+    mom = {name: np.asarray(v, dtype=float) for name, v in m_val.items()}
+    mom_grid: dict[str, np.ndarray] = {}
     for j in range(uniq_t.size):
         sel = np.flatnonzero(inv == j)
         fj = f_arr[sel]
@@ -150,6 +185,7 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         if freq is None:
             freq = fj
             efth = np.full((uniq_t.size, fj.size), np.nan)
+            mom_grid = {name: np.full((uniq_t.size, fj.size), np.nan) for name in mom}
         elif fj.shape != freq.shape or not np.allclose(fj, freq):
             raise ReadError(
                 path,
@@ -158,7 +194,20 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
                 rows[1 + sel[0]][0],
             )
         efth[j] = np.asarray(e_val)[sel]
+        for name, v in mom.items():
+            mom_grid[name][j] = v[sel]
     assert freq is not None
     if n_empty:
         warn(path, f"{n_empty} empty or NaN density field(s) kept as NaN")
-    return spectra_dataset(path, uniq_t, freq, efth, fmt="csv", n_missing=n_empty, attrs=zone)
+    if n_moment_empty:
+        warn(path, f"{n_moment_empty} empty or NaN directional moment field(s) kept as NaN")
+    return spectra_dataset(
+        path,
+        uniq_t,
+        freq,
+        efth,
+        fmt="csv",
+        n_missing=n_empty + n_moment_empty,
+        attrs=zone,
+        extra=moment_variables(mom_grid, f"file columns {', '.join(mom_grid)}"),
+    )

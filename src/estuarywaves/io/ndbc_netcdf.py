@@ -3,7 +3,11 @@
 Variables used: ``spectral_wave_density(time, frequency, latitude, longitude)``
 in (m·m)/Hz, and when present ``mean_wave_dir`` (α1, degrees true, coming
 from), ``principal_wave_dir`` (α2), ``wave_spectrum_r1``, ``wave_spectrum_r2``.
-Fill values and the NDBC sentinels ``999``/``999.0`` become NaN and are counted.
+Fill values and the NDBC sentinels ``999``/``999.0`` become NaN and are counted,
+as are directions outside 0-360° and r outside 0-1.  The moments ``a1 … b2``
+(nautical coming-from angle) are derived as for the text files,
+``a1 = r1 cos α1``, ``b1 = r1 sin α1``, ``a2 = r2 cos 2α2``, ``b2 = r2 sin 2α2``
+(see :mod:`estuarywaves.io.ndbc_text`).
 Times are UTC (the time units say so; NDBC documents UTC).  A water depth, when
 the file has one (a ``water_depth`` or ``depth`` variable of one value, or a
 ``water_depth`` global attribute, in m), becomes the scalar ``water_depth``.
@@ -16,7 +20,16 @@ import re
 import numpy as np
 import xarray as xr
 
-from ._common import PathLike, ReadError, count_missing, spectra_dataset, warn
+from ._common import (
+    PathLike,
+    ReadError,
+    check_unit_interval,
+    count_missing,
+    moment_variables,
+    moments_from_polar,
+    spectra_dataset,
+    warn,
+)
 from .netcdf_util import as_float, open_netcdf, require
 from .timezones import apply_time_zone, zone_from_units
 
@@ -52,7 +65,8 @@ def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Datas
     -------
     xarray.Dataset
         ``efth(time, freq)`` m²/Hz, ``dir`` (degrees, coming from) when the
-        file has ``mean_wave_dir``; ``dir2``, ``r1``, ``r2`` likewise; station
+        file has ``mean_wave_dir``; ``dir2``, ``r1``, ``r2`` likewise, and the
+        moments ``a1 … b2`` where a direction and its r are both there; station
         metadata (``station_id``, ``latitude``, ``longitude``, ``station_name``).
 
     Raises
@@ -72,6 +86,7 @@ def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Datas
     extra: dict[str, xr.DataArray] = {}
     direction = None
     n_dir_missing = 0
+    polar: dict[str, np.ndarray] = {}
     for src, name, units in (
         ("mean_wave_dir", "dir", "degree"),
         ("principal_wave_dir", "dir2", "degree"),
@@ -81,17 +96,38 @@ def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Datas
         if src not in ds.variables:
             continue
         vals, n = count_missing(as_float(_squeeze(path, ds[src], src)), (999.0, 9999.0, -999.0))
+        if vals.shape != efth.shape:
+            raise ReadError(
+                path, f"variable {src}: shape {vals.shape}, expected (time, frequency) {efth.shape}"
+            )
         n_dir_missing += n
+        if name in ("r1", "r2"):
+            vals, n_bad = check_unit_interval(path, vals, f"variable {src}")
+        else:
+            bad = np.isfinite(vals) & ((vals < 0) | (vals > 360))
+            n_bad = int(bad.sum())
+            if n_bad:
+                warn(path, f"variable {src}: {n_bad} direction(s) outside 0-360 set to NaN")
+            vals = np.where(bad, np.nan, vals)
+        n_dir_missing += n_bad
+        polar[name] = vals
         if name == "dir":
             direction = vals
         else:
-            if name in ("r1", "r2"):
-                vals = np.where((vals < 0) | (vals > 1), np.nan, vals)
             extra[name] = xr.DataArray(
                 vals,
                 dims=("time", "freq"),
-                attrs={"units": units, "long_name": ds[src].attrs.get("long_name", src)},
+                attrs={"units": units, "long_name": ds[src].attrs.get("long_name", src),
+                       "source": f"variable {src}"},
             )
+    extra.update(
+        moment_variables(
+            moments_from_polar(polar.get("dir"), polar.get("r1"), polar.get("dir2"),
+                               polar.get("r2")),
+            "derived: a1 = r1 cos(alpha1), b1 = r1 sin(alpha1), a2 = r2 cos(2 alpha2), "
+            "b2 = r2 sin(2 alpha2), alpha1 = mean_wave_dir, alpha2 = principal_wave_dir",
+        )
+    )
     if n_missing:
         warn(path, f"{n_missing} missing spectral density value(s) set to NaN")
     attrs: dict[str, object] = {

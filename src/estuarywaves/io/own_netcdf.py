@@ -1,7 +1,12 @@
 """Spectra netCDF files written by estuarywaves itself (``estuarywaves read --netcdf``).
 
 The layout is the common spectra Dataset (:func:`estuarywaves.io.read_spectra`):
-``efth(time, freq)`` in m²/Hz, ``freq`` in Hz, optional ``dir(time, freq)``.
+``efth(time, freq)`` in m²/Hz, ``freq`` in Hz, optional ``dir(time, freq)`` and
+the directional variables ``dir2, r1, r2, a1, b1, a2, b2, spread(time, freq)``,
+which are kept.  A wavespectra-style file with ``efth(time, freq, dir)``
+(m²/Hz/degree, ``dir`` in degrees, coming from) is read too: it is integrated
+over direction into ``efth(time, freq)`` and the moments ``a1 … b2``
+(:func:`estuarywaves.spreading.from_2d`).
 """
 
 from __future__ import annotations
@@ -13,6 +18,8 @@ from ._common import PathLike, ReadError, spectra_dataset
 from .timezones import apply_time_zone
 
 __all__ = ["read_spectra_netcdf"]
+
+_DIRECTIONAL = ("dir2", "r1", "r2", "a1", "b1", "a2", "b2", "spread")
 
 
 def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
@@ -32,9 +39,19 @@ def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Da
             ds = nc.load()
     except (OSError, ValueError, RuntimeError) as exc:
         raise ReadError(path, f"cannot be opened as netCDF ({exc})") from exc
+    two_d = "efth" in ds and set(ds["efth"].dims) == {"time", "freq", "dir"}
+    if two_d:
+        from estuarywaves.spreading import from_2d
+
+        try:
+            ds = from_2d(ds.transpose("time", "freq", "dir", ...))
+        except ValueError as exc:
+            raise ReadError(path, f"variable efth(time, freq, dir): {exc}") from exc
     if "efth" not in ds or ds["efth"].dims != ("time", "freq"):
         dims = ds["efth"].dims if "efth" in ds else None
-        raise ReadError(path, f"variable efth: expected dims (time, freq), got {dims}")
+        raise ReadError(
+            path, f"variable efth: expected dims (time, freq) or (time, freq, dir), got {dims}"
+        )
     units = ds["freq"].attrs.get("units", "Hz")
     if units != "Hz":
         raise ReadError(path, f"variable freq: expected units Hz, got {units!r}")
@@ -47,8 +64,14 @@ def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Da
         file_zone = ("UTC", "the file's time_zone attribute")
     time, zone = apply_time_zone(path, ds["time"].values, timezone, file_zone)
     keep.update(zone)
+    extra = {
+        name: xr.DataArray(np.asarray(ds[name].values, float), dims=("time", "freq"),
+                           attrs=dict(ds[name].attrs))
+        for name in _DIRECTIONAL
+        if name in ds and ds[name].dims == ("time", "freq")
+    }
     out = spectra_dataset(
         path, time, ds["freq"].values, np.asarray(ds["efth"].values, float),
-        fmt="estuarywaves_netcdf", direction=direction, attrs=keep,
+        fmt="estuarywaves_netcdf", direction=direction, attrs=keep, extra=extra,
     )
     return out
