@@ -18,7 +18,8 @@ functions here reconstruct ``D`` from them in two documented ways:
   ``s`` over all ``s ≥ 0``, so the inverse is unique, and the first-order
   moment is the better-estimated one (buoy noise and the cos-2s shape's misfit
   show more in ``r2``).  ``s_from="r2"`` inverts the second identity on its
-  monotonic branch ``s ≥ 1`` (``r2 ≥ 0``).
+  monotonic branch ``s ≥ 1`` (``r2 ≥ 0``), using the second moment about the
+  mean direction.
 * **Maximum entropy** (Lygre & Krogstad 1986): the distribution of largest
   entropy ``−∫ D ln D dθ`` whose first four moments equal the data, in closed
   form::
@@ -180,8 +181,10 @@ def cos2s_parameters(
         Second-order moments; needed for ``s_from="r2"``.
     s_from : {"r1", "r2"}
         ``"r1"``: ``s = r1/(1 − r1)`` (``r1`` capped at ``1 − 1e-6``).
-        ``"r2"``: the root ``s ≥ 1`` of ``(1 − r2) s² − (1 + 3 r2) s − 2 r2 = 0``
-        (``r2`` below 0 is taken as 0, i.e. ``s = 1``; above the cap as the cap).
+        ``"r2"``: the root ``s ≥ 1`` of ``(1 − m2) s² − (1 + 3 m2) s − 2 m2 = 0``
+        with ``m2 = a2 cos 2θ₁ + b2 sin 2θ₁`` the second moment about the mean
+        direction (``= r2`` for a cos-2s with ``s ≥ 1``; ``m2 < 0`` is taken as
+        0, i.e. ``s = 1``, since ``s ≤ 1`` is not identifiable from it).
 
     Returns
     -------
@@ -198,7 +201,10 @@ def cos2s_parameters(
     elif s_from == "r2":
         if a2 is None or b2 is None:
             raise ValueError("cos2s_parameters: s_from='r2' needs a2 and b2")
-        r2 = np.clip(np.hypot(_as_1d("a2", a2), _as_1d("b2", b2)), 0.0, R1_MAX)
+        # the second moment about the mean direction (Kuik et al. 1988's m2): signed,
+        # negative for a cos-2s with s < 1
+        m2 = _as_1d("a2", a2) * np.cos(2 * theta1) + _as_1d("b2", b2) * np.sin(2 * theta1)
+        r2 = np.clip(m2, 0.0, R1_MAX)
         s = ((1 + 3 * r2) + np.sqrt((1 + 3 * r2) ** 2 + 8 * r2 * (1 - r2))) / (2 * (1 - r2))
     else:
         raise ValueError(f"cos2s_parameters: s_from must be 'r1' or 'r2', got {s_from!r}")
