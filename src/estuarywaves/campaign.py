@@ -39,12 +39,15 @@ import xarray as xr
 from numpy.typing import NDArray
 
 from . import (
+    directions,
     extrapolation,
     fitting,
     pairing,
     profiles,
     shear_comparison,
+    short_crested,
     spectra,
+    spreading,
     tidal,
     water_depth,
 )
@@ -111,6 +114,14 @@ class SeaStateInput:
         Water depth, m; None for deep water (:mod:`estuarywaves.water_depth`).
     depth_source : str
         ``adcp``, ``buoy``, ``config`` or ``deep``.
+    u_east, u_north : ndarray
+        The same bins' east and north current (m/s, Earth frame), for the
+        vector continuation of the short-crested analysis.
+    spreading : short_crested.Spreading or None
+        The directional distribution; None when the short-crested analysis is
+        off or impossible (``spreading_note`` says why).
+    vector : extrapolation.VectorExtrapolation or None
+        The primary continuation of both components (set with the continuations).
     """
 
     index: int
@@ -129,6 +140,11 @@ class SeaStateInput:
     dt_pair: float
     depth: float | None = None
     depth_source: str = "deep"
+    u_east: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+    u_north: NDArray[np.float64] = field(default_factory=lambda: np.empty(0))
+    spreading: short_crested.Spreading | None = None
+    spreading_note: str = ""
+    vector: extrapolation.VectorExtrapolation | None = None
 
 
 @dataclass
@@ -274,11 +290,13 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
             continue
         try:
             z, u = pairing.along_wave_profile(inputs.adcp[j], ens, wdir)
+            _, ue, un = pairing.east_north_profile(inputs.adcp[j], ens)
         except ValueError as exc:
             skipped.append({"index": i, "time": times[i], "reason": str(exc)})
             continue
         if cfg.drop_top_bins:
             z, u = z[: -cfg.drop_top_bins], u[: -cfg.drop_top_bins]
+            ue, un = ue[: -cfg.drop_top_bins], un[: -cfg.drop_top_bins]
         if z.size < 4:
             skipped.append({"index": i, "time": times[i],
                             "reason": f"only {z.size} good ADCP bins (need 4)"})
@@ -290,12 +308,13 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
             skipped.append({"index": i, "time": times[i], "reason": str(exc)})
             continue
         phase = str(inputs.phases[j]["phase"].values[ens])
-        candidates.append((i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth))
+        candidates.append((i, f, e, wdir, (z, u, ue, un), j, ens, dt_pair, phase, depth))
     fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
                      workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
                      progress=progress, client=client)
-    for (i, f, e, wdir, z, u, j, ens, dt_pair, phase, depth), fit in zip(candidates, fits,
-                                                                        strict=True):
+    for (i, f, e, wdir, bins, j, ens, dt_pair, phase, depth), fit in zip(candidates, fits,
+                                                                           strict=True):
+        z, u, ue, un = bins
         fp = fit.params
         fit_d = {"hs": fp["hs"], "fp": fp["fp"], "gamma": fp["gamma"], "r2": fit.r2,
                  "ok": bool(fit.ok), "flags": "|".join(fit.flag_names())}
@@ -311,12 +330,15 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
         else:
             om, dens = omega, e / (2 * np.pi)
         params = spectra.spectral_parameters(om, dens)
+        spread, note = (sea_state_spreading(cfg, spec, i, wdir) if cfg.short_crested
+                        else (None, "short-crested analysis off"))
         states.append(
             SeaStateInput(
                 index=i, time=times[i], phase=phase, omega=om, density=dens, hs=params.hs,
                 tp=2 * np.pi / params.omega_peak, fit=fit_d, wave_dir_from=wdir, z=z, u=u,
                 adcp_file=j, ensemble=ens, dt_pair=dt_pair, depth=depth.depth,
-                depth_source=depth.source,
+                depth_source=depth.source, u_east=ue, u_north=un, spreading=spread,
+                spreading_note=note,
             )
         )
     skipped.sort(key=lambda r: r["index"])
@@ -344,6 +366,95 @@ def continuations(
     return out
 
 
+#: Directions of the campaign's ``D(θ; f)`` grid (uniform on ``[0, 2π)``).
+SPREADING_DIRECTIONS = 360
+
+
+def sea_state_spreading(
+    cfg: CampaignConfig, spec: xr.Dataset, i: int, wave_dir_from: float
+) -> tuple[short_crested.Spreading | None, str]:
+    """The directional distribution of spectrum ``i`` in the band, engine convention.
+
+    In order of preference: the file's moments ``a1 … b2`` (``cfg.spreading``:
+    maximum entropy or cos-2s); the file's mean direction and spread per
+    frequency (cos-2s with ``r1 = 1 − σ²/2``, ``σ`` the circular spread in
+    radians, ``s = r1/(1 − r1)``); the configured ``spread_s`` about the mean
+    wave direction (an assumption, said so in ``source``).  Frequencies where
+    the file's values are missing take the assumption, or the nearest valid
+    frequency's distribution, and the note counts them.  Returns
+    ``(None, reason)`` when there is nothing to build it from.
+    """
+    f = spec["freq"].values
+    keep = (f >= cfg.band_hz[0]) & (f <= cfg.band_hz[1])
+    f = f[keep]
+    theta = np.arange(SPREADING_DIRECTIONS) * (2.0 * np.pi / SPREADING_DIRECTIONS)
+    theta_mean = float(directions.nautical_from_to_engine(wave_dir_from))
+
+    def values(name):
+        return np.asarray(spec[name].isel(time=i).values, dtype=float)[keep]
+
+    d, source = None, ""
+    if all(m in spec for m in ("a1", "b1", "a2", "b2")):
+        mom = directions.moments_nautical_to_engine(*(values(m) for m in ("a1", "b1", "a2", "b2")))
+        ok = np.all(np.isfinite(np.stack(mom)), axis=0)
+        if ok.any():
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", spreading.SpreadingWarning)
+                d = np.full((f.size, theta.size), np.nan)
+                d[ok] = spreading.from_moments(theta, *(m[ok] for m in mom), method=cfg.spreading)
+            source = f"{cfg.spreading} from the file's a1..b2"
+    elif "dir" in spec and "spread" in spec:
+        sigma = np.deg2rad(values("spread"))
+        r1 = np.clip(1.0 - 0.5 * sigma**2, 0.0, spreading.R1_MAX)
+        th1 = directions.nautical_from_to_engine(values("dir"))
+        ok = np.isfinite(r1) & np.isfinite(th1) & (sigma > 0)
+        if ok.any():
+            d = np.full((f.size, theta.size), np.nan)
+            d[ok] = spreading.cos2s(theta, th1[ok], r1[ok] / (1.0 - r1[ok]))
+            source = "cos-2s from the file's mean direction and spread"
+    if d is None:
+        if cfg.spread_s is None:
+            return None, ("no directional spread in the spectra and no [simulation] spread_s: "
+                          "short-crested analysis skipped")
+        d = spreading.cos2s(theta, np.full(f.size, theta_mean), np.full(f.size, cfg.spread_s))
+        return (short_crested.Spreading(2 * np.pi * f, theta, d, theta_mean,
+                                        f"cos-2s, s = {cfg.spread_s:g} (assumed)",
+                                        cfg.directions), "")
+    missing = ~np.all(np.isfinite(d), axis=1)
+    note = ""
+    if missing.any():
+        good = np.flatnonzero(~missing)
+        nearest = good[np.abs(good[None, :] - np.flatnonzero(missing)[:, None]).argmin(axis=1)]
+        d[missing] = d[nearest]
+        note = (f"{int(missing.sum())} of {f.size} frequencies without directional data "
+                "take the nearest frequency's distribution")
+    return short_crested.Spreading(2 * np.pi * f, theta, d, theta_mean, source,
+                                   cfg.directions), note
+
+
+def vector_continuation(cfg: CampaignConfig, state: SeaStateInput):
+    """The primary continuation of both current components (engine frame, surface frame)."""
+    wp = 2 * np.pi / state.tp
+    m = cfg.primary
+    kw = ({"degree": cfg.polynomial_degree} if m == "polynomial"
+          else {"smoothing": state.z.size * cfg.noise_m_s**2})
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return extrapolation.extrapolate_vector(state.z, state.u_east, state.u_north, m,
+                                                omega=np.array([wp]), g=G, **kw)
+
+
+def short_crested_jobs(cfg: CampaignConfig, state: SeaStateInput) -> list:
+    """``(name, profile)`` of the short-crested analyses: shear-free, then the primary
+    continuation as a vector current (empty without a directional distribution)."""
+    if state.spreading is None:
+        return []
+    jobs = [("no_shear" + short_crested.SPREAD_SUFFIX, profiles.uniform())]
+    if state.vector is not None:
+        jobs.append((cfg.primary + short_crested.SPREAD_SUFFIX, state.vector.profile))
+    return jobs
+
+
 def sea_state_seed(seed: int, index: int) -> int:
     """Ensemble seed of sea state ``index``: ``SeedSequence(seed, spawn_key=(index,))``."""
     ss = np.random.SeedSequence(int(seed), spawn_key=(int(index),))
@@ -361,7 +472,10 @@ def _screen_task(payload):
 
 
 def _simulate_task(payload):
-    omega, density, name, prof, settings, depth = payload
+    omega, density, name, prof, settings, depth, spread = payload
+    if spread is not None:
+        return short_crested.analyse_short_crested(omega, density, name, prof, spread, settings,
+                                                   g=G, depth=depth)
     return shear_comparison.analyse_job(omega, density, name, prof, settings, g=G, depth=depth)
 
 
@@ -426,9 +540,13 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=N
         jobs = shear_comparison.sea_state_jobs(
             {m: e.profile for m, e in extraps[i].items()}, s.depth, deep_reference(cfg)
         )
-        counts.append(len(jobs))
-        for name, prof, depth in jobs:
-            payloads.append((s.omega, s.density, name, prof, settings, depth))
+        payloads += [(s.omega, s.density, name, prof, settings, depth, None)
+                     for name, prof, depth in jobs]
+        # the short-crested sea on the vector current (the same seed)
+        sc_jobs = short_crested_jobs(cfg, s)
+        payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading)
+                     for name, prof in sc_jobs]
+        counts.append(len(jobs) + len(sc_jobs))
     out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="ensembles", progress=progress, client=client, batch_size=1)
     results, pos = {}, 0
@@ -521,6 +639,8 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "jonswap_flags": s.fit.get("flags", ""),
                 "z_top_m": float(s.z[-1]),
                 "ensemble": s.index in simulated,
+                "spreading_source": "" if s.spreading is None else s.spreading.source,
+                "spreading_note": s.spreading_note,
             }
             row.update(r.as_row())
             row["validity"] = validity_flags(r)
@@ -547,7 +667,10 @@ def summarise(cfg, states, extraps, screened, simulated):
         return per, pd.DataFrame(), pd.DataFrame()
     # changes relative to the shear-free reference on the same depth (deep rows: deep)
     deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
-    reference = np.where(deep_row, "no_shear" + shear_comparison.DEEP_SUFFIX, "no_shear")
+    spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
+    reference = np.where(deep_row, "no_shear" + shear_comparison.DEEP_SUFFIX,
+                         np.where(spread_row, "no_shear" + short_crested.SPREAD_SUFFIX,
+                                  "no_shear"))
     free = per.set_index(["index", "profile"])
     keys = list(zip(per["index"], reference, strict=True))
     for col, ratio in (("nb_skewness", "nb_skewness_change"), ("nb_rogue", "nb_rogue_ratio"),
@@ -581,6 +704,19 @@ def summarise(cfg, states, extraps, screened, simulated):
             row.update(_phase_statistics(
                 in_phase[in_phase["profile"] == cfg.primary + suffix],
                 in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
+        # short-crested: the measured spread on the vector current, against the
+        # shear-free short-crested sea, on the sea states that have both
+        spread = short_crested.SPREAD_SUFFIX
+        sc_sel = in_phase[in_phase["profile"] == cfg.primary + spread]
+        sc_free = in_phase[in_phase["profile"] == "no_shear" + spread]
+        row["short_crested_sea_states"] = int(len(sc_sel))
+        if len(sc_sel) and len(sc_free):
+            row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+            # what spreading alone does to the shear-free skewness (same sea states)
+            lc_free = in_phase[(in_phase["profile"] == "no_shear")
+                               & in_phase["index"].isin(sc_free["index"])]
+            row["sc_spreading_skewness_ratio"] = float(
+                sc_free["mc_skewness"].mean() / lc_free["mc_skewness"].mean())
         row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
         row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
             [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
@@ -593,7 +729,8 @@ def summarise(cfg, states, extraps, screened, simulated):
                  "critical_pairs", "omission_skewness", "omission_skewness_lo",
                  "omission_skewness_hi", "omission_flag",
                  "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
-    comp = per[(per["profile"] != "no_shear") & ~deep_row][comp_cols].reset_index(drop=True)
+    comp = per[(per["profile"] != "no_shear") & ~deep_row & ~spread_row][comp_cols]
+    comp = comp.reset_index(drop=True)
     return per, per_phase, comp
 
 
@@ -627,6 +764,12 @@ def run_campaign(
                 usable.append(s)
             except ValueError as exc:
                 extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
+                continue
+            try:
+                if s.spreading is not None:
+                    s.vector = vector_continuation(cfg, s)
+            except ValueError as exc:
+                s.spreading_note = f"no vector continuation of the current: {exc}"
         if extra_skips:
             skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
         states = usable

@@ -44,6 +44,10 @@ Example (every key but the two file lists has a default)::
     duration_peak_periods = 897
     steps_per_peak_period = 40       # optional; default: 8 samples per period of 2 ω_max
     max_ensembles = 12               # sea states given a Monte Carlo ensemble
+    short_crested = true             # also the short-crested sea on the vector current
+    directions = 4                   # short-crested: components per frequency bin
+    spreading = "mem"                # D(θ; f) from a1..b2: "mem" or "cos2s"
+    spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
 
     [run]
     workers = 1                      # > 1: a local dask cluster
@@ -111,6 +115,10 @@ class CampaignConfig:
     duration_peak_periods: float = 897.0
     steps_per_peak_period: float | None = None
     max_ensembles: int = 12
+    short_crested: bool = True
+    directions: int = 4
+    spreading: str = "mem"
+    spread_s: float | None = None
     workers: int = 1
     scheduler: str = ""
     source: Path | None = None
@@ -236,6 +244,10 @@ def config_from_dict(
         duration_peak_periods=sim.duration_peak_periods,
         steps_per_peak_period=sim.steps_per_peak_period,
         max_ensembles=sim.max_ensembles,
+        short_crested=sim.short_crested,
+        directions=sim.directions,
+        spreading=sim.spreading,
+        spread_s=sim.spread_s,
         workers=run.workers,
         scheduler=run.scheduler,
         source=source,

@@ -34,6 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 __all__ = [
     "propagation_direction",
     "along_wave_component",
+    "east_north_profile",
     "mean_wave_direction",
     "pair_indices",
     "require_utc",
@@ -283,3 +284,30 @@ def along_wave_profile(
         )
     order = np.argsort(z)
     return z[order], u[order]
+
+
+def east_north_profile(
+    adcp: xr.Dataset, time_index: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Good bins of one ensemble: ``(z, u_east, u_north)``, ascending in ``z``.
+
+    The same bins, in the same order, as :func:`along_wave_profile`; both
+    components in m/s (the direction the water goes to), Earth frame.
+
+    Raises
+    ------
+    ValueError
+        The ensemble has no good bin.
+    """
+    e = adcp.isel(time=int(time_index))
+    good = np.asarray(e["good"].values, dtype=bool)
+    z = np.asarray(e["z"].values, dtype=float)[good]
+    if z.size == 0:
+        raise ValueError(
+            f"east_north_profile: ensemble {time_index} ({e['time'].values}) has no "
+            "bin that passes QC (all-NaN or flagged profile)"
+        )
+    order = np.argsort(z)
+    ue = np.asarray(e["u_east"].values, dtype=float)[good][order]
+    un = np.asarray(e["u_north"].values, dtype=float)[good][order]
+    return z[order], ue, un

@@ -208,6 +208,52 @@ def depth_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
+    """Long-crested and short-crested predictions side by side, by tidal phase (Markdown).
+
+    Empty when no sea state had a short-crested ensemble.  Monte Carlo
+    skewness without shear and its change by the shear, pooled rogue
+    probabilities with and without shear (95% Wilson intervals), for the
+    long-crested sea along the mean direction and for the measured spread on
+    the vector current, with Forristall's (2000) long- and short-crested
+    shear-free references.
+    """
+    if per_phase.empty or "sc_mc_rogue_no_shear" not in per_phase:
+        return ""
+
+    def num(v, fmt):
+        return format(v, fmt) if np.isfinite(v) else "n/a"
+
+    def pct(v):
+        return f"{100 * v:+.1f}%" if np.isfinite(v) else "n/a"
+
+    def ci(r, key):
+        return (f"{num(r[key], '.2e')} [{num(r[key + '_lo'], '.1e')}, "
+                f"{num(r[key + '_hi'], '.1e')}]")
+
+    lines = [
+        "| phase | sea states | skewness no shear, long / short-crested | "
+        "skewness change by shear, long / short-crested | P(crest > 1.25 Hs) no shear, "
+        "long-crested / short-crested | Forristall 2-D / 3-D | P(crest > 1.25 Hs) shear, "
+        "long-crested / short-crested |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        if not int(r.get("short_crested_sea_states", 0) or 0):
+            continue
+        lines.append(
+            f"| {r['phase']} | {int(r['short_crested_sea_states'])} | "
+            f"{num(r['mc_skewness_no_shear'], '.3f')} / "
+            f"{num(r['sc_mc_skewness_no_shear'], '.3f')} | "
+            f"{pct(r['mc_skewness_change'])} / {pct(r['sc_mc_skewness_change'])} | "
+            f"{ci(r, 'mc_rogue_no_shear')} / {ci(r, 'sc_mc_rogue_no_shear')} | "
+            f"{num(r['forristall_rogue_no_shear'], '.2e')} / "
+            f"{num(r['sc_forristall_rogue_no_shear'], '.2e')} | "
+            f"{ci(r, 'mc_rogue_shear')} / {ci(r, 'sc_mc_rogue_shear')} |"
+        )
+    return "\n".join(lines) + "\n" if len(lines) > 2 else ""
+
+
 def write_campaign(
     result, *, figures: bool = True, folder: str | Path | None = None
 ) -> dict[str, list[Path]]:
@@ -254,6 +300,17 @@ def write_campaign(
             "marine engineers use.",
             "",
             depth_table,
+        ]
+    sc_table = short_crested_table_markdown(result.per_phase)
+    if sc_table:
+        summary += [
+            "Short-crested seas: the same sea states with their measured directional spread "
+            "on the vector current (`no_shear~spread` and `<profile>~spread` rows in "
+            "per_sea_state; `spreading_source` says where each distribution comes from), "
+            "beside the long-crested sea along the mean direction. The long-crested "
+            "columns are over all sea states with an ensemble.",
+            "",
+            sc_table,
         ]
     notes = summary_notes(result.inputs.notes)
     per = result.per_sea_state

@@ -239,6 +239,10 @@ class SimulationSection(_Section):
     duration_peak_periods: FiniteFloat = Field(897.0, ge=10.0)
     steps_per_peak_period: FiniteFloat | None = Field(None, ge=8.0)
     max_ensembles: int = Field(12, ge=0)
+    short_crested: bool = True
+    directions: int = Field(4, ge=1, le=64)
+    spreading: Literal["mem", "cos2s"] = "mem"
+    spread_s: FiniteFloat | None = Field(None, gt=0.0)
 
 
 class RunSection(_Section):

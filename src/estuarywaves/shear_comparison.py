@@ -362,6 +362,26 @@ def analyse_profile(
         om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
+    return ensemble_statistics(out, sea, info, params, settings)
+
+
+def ensemble_statistics(
+    out: ProfileResult,
+    sea: simulate.SeaState,
+    info: second_order.KernelInfo,
+    params: spectra.SpectralParameters,
+    settings: SimulationSettings,
+) -> ProfileResult:
+    """Fill ``out`` with the Monte Carlo statistics of ``sea`` and the effect of its omissions.
+
+    The omitted critical and resonant pairs of ``info`` are counted, with their
+    share of the pair energy and their estimated effect on skewness and crest
+    exceedance (:func:`estuarywaves.critical_omission.omission_effect`); then
+    the ensemble runs (``settings``: realisations, record length, time step,
+    seed, workers), and ``omission_flag`` says whether that effect exceeds the
+    Monte Carlo error.
+    """
+    a_plus, a_minus = sea.a_plus, sea.a_minus
     amp = np.sqrt(2.0 * sea.energy)
     effect = critical_omission.omission_effect(a_plus, a_minus, info, amp, level=ROGUE_THRESHOLD)
     if info.n_critical or info.n_resonant:

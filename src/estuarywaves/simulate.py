@@ -200,6 +200,9 @@ class SeaState:
         Bin edges, rad/s.
     depth : float or None
         Water depth the kernels were computed for, m (``None``: deep water).
+    theta : ndarray, shape (N,) or None
+        Directions of travel of a short-crested sea (radians counter-clockwise
+        from +x); ``None``: long-crested.  The kernels already hold them.
     """
 
     omega: NDArray[np.float64]
@@ -212,6 +215,7 @@ class SeaState:
     g: float = 9.81
     edges: NDArray[np.float64] | None = field(default=None, repr=False)
     depth: float | None = None
+    theta: NDArray[np.float64] | None = None
 
     @property
     def n_components(self) -> int:
