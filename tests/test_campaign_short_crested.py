@@ -66,7 +66,7 @@ def test_short_crested_rows_beside_the_long_crested_ones(analysed):
     cfg, out = analysed
     per = _read(out, "per_sea_state")
     ens = per[per["ensemble"].astype(bool)]
-    for index, rows in ens.groupby("index"):
+    for _, rows in ens.groupby("index"):
         names = set(rows["profile"])
         assert {"no_shear", "shifted", "no_shear" + SPREAD_SUFFIX,
                 "shifted" + SPREAD_SUFFIX} <= names

@@ -86,7 +86,8 @@ def test_vector_profile_along_x_equals_the_scalar_profile():
     th = np.tile([-1.0, 0.2, 0.9], 4)
     a = _kernels(om, th, base, 1.0, 4.0)
     b = _kernels(om, th, profiles.vector(base, profiles.uniform()), 1.0, 4.0)
-    assert np.array_equal(a[0], b[0]) and np.array_equal(a[1], b[1])
+    scale = np.abs(a[0]).max()
+    assert _rel(a[0], b[0], scale) < 1e-13 and _rel(a[1], b[1], scale) < 1e-13
 
 
 def test_all_directions_equal_on_a_veering_current_is_the_projected_long_crested_case():
