@@ -61,7 +61,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import dispersion, second_order
 from .dispersion import CriticalLayerError, CriticalLayerWarning
-from .profiles import ExponentialProfile, LinearProfile, Profile, exponential, linear
+from .profiles import Profile
 from .water_column import water_column
 
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
@@ -128,28 +128,6 @@ def _components(profile) -> tuple[Profile, Profile | None]:
     return profile, None
 
 
-def _along(profile, theta: float) -> Profile:
-    """The scalar profile of the current component along ``theta``."""
-    along = getattr(profile, "along", None)
-    if along is not None:
-        return along(theta)
-    c = float(np.cos(theta))
-    if isinstance(profile, LinearProfile):
-        return linear(profile.shear * c)
-    if isinstance(profile, ExponentialProfile):
-        return exponential(profile.alpha, profile.beta * c)
-    from .profiles import uniform, vector
-
-    return vector(profile, uniform()).along(theta)
-
-
-def _direction_groups(theta: NDArray) -> tuple[NDArray, list[NDArray]]:
-    """Distinct directions (mod 2π) and the component indices of each."""
-    key = np.round(np.mod(theta, 2 * np.pi), 12) % (2 * np.pi)
-    dirs, inverse = np.unique(key, return_inverse=True)
-    return dirs, [np.flatnonzero(inverse == i) for i in range(dirs.size)]
-
-
 def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
     """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing)."""
     comps = [c for c in _components(profile)
@@ -194,14 +172,10 @@ class _Fields:
     cur: tuple[NDArray, ...]   # u_x, u_x', u_x'', u_y, u_y', u_y'' of the current on the levels
 
 
-def _fields(om, th, k, profile, depth, z, groups, dirs) -> _Fields:
-    nl, n = z.size, om.size
-    phi = np.empty((nl, n))
-    dphi = np.empty((nl, n))
-    d2phi = np.empty((nl, n))
-    for d, idx in zip(dirs, groups, strict=True):
-        m = dispersion.linear_modes(om[idx], k[idx], _along(profile, float(d)), z, depth)
-        phi[:, idx], dphi[:, idx], d2phi[:, idx] = m.phi, m.dphi, m.d2phi
+def _fields(om, th, k, profile, depth, z) -> _Fields:
+    nl = z.size
+    m = dispersion.linear_modes_towards(om, th, k, profile, z, depth)
+    phi, dphi, d2phi = m.phi, m.dphi, m.d2phi
     ux_p, uy_p = _components(profile)
     zero = np.zeros(nl)
     cur = (ux_p.U(z), ux_p.dU(z), ux_p.d2U(z)) + (
@@ -476,10 +450,7 @@ def directional_kernels(
     h = column.depth
     order = np.lexsort((th, om))
     om_s, th_s = om[order], th[order]
-    dirs, groups = _direction_groups(th_s)
-    k_s = np.empty(om.size)
-    for d, idx in zip(dirs, groups, strict=True):
-        k_s[idx] = dispersion.wavenumber(om_s[idx], _along(profile, float(d)), g, h)
+    k_s = dispersion.wavenumber_towards(om_s, th_s, profile, g, h)
     k = np.empty(om.size)
     k[order] = k_s
     n = om.size
@@ -491,7 +462,7 @@ def directional_kernels(
     else:
         levels = [z, z[::2]] if estimate_error else [z]
         curved = True
-    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz, groups, dirs)) for zz in levels]
+    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
     f0 = grids[0][1]
     curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
     curv_scale = curv_scale if curv_scale > 0 else np.inf
