@@ -102,3 +102,23 @@ def test_all_directions_equal_on_a_veering_current_is_the_projected_long_crested
     tiny = 1e-13 * np.abs(r_p).max()
     assert np.all(np.abs(a_p - r_p) <= info.error_plus + r_info.error_plus + tiny)
     assert np.all(np.abs(a_m - r_m) <= info.error_minus + r_info.error_minus + tiny)
+
+
+def test_batched_dispersion_towards_many_directions_equals_one_direction_at_a_time():
+    from estuarywaves import dispersion
+
+    prof = profiles.vector(*VEER)
+    rng = np.random.default_rng(2)
+    om = rng.uniform(0.6, 2.2, 12)
+    th = rng.uniform(-np.pi, np.pi, 12)
+    th[:3] = [0.0, 0.5 * np.pi, np.pi]          # along the axes: one component only
+    k = dispersion.wavenumber_towards(om, th, prof, 1.0, 3.0)
+    one = np.array([dispersion.wavenumber(np.array([w]), prof.along(t), 1.0, 3.0)[0]
+                    for w, t in zip(om, th, strict=True)])
+    assert np.max(np.abs(k / one - 1.0)) < 1e-12
+    z = np.linspace(-3.0, 0.0, 201)
+    batched = dispersion.linear_modes_towards(om, th, k, prof, z, 3.0)
+    for j in (0, 4, 11):
+        single = dispersion.linear_modes(om[j:j + 1], k[j:j + 1], prof.along(th[j]), z, 3.0)
+        assert np.allclose(batched.phi[:, j], single.phi[:, 0], rtol=1e-12, atol=1e-14)
+        assert np.allclose(batched.dU[:, j], single.dU[:, 0], rtol=1e-13, atol=1e-15)
