@@ -75,7 +75,9 @@ from estuarywaves import (
     extrapolation,
     profiles,
     shear_comparison,
+    short_crested,
     spectra,
+    spreading,
     theory,
 )
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
@@ -347,6 +349,67 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
             flush=True,
         )
     return out
+
+
+def analyse_spread(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
+    """The shear-free, ebb and flood cases (polynomial continuation) as short-crested seas.
+
+    The paper gives no directional data: the spread is an assumption, a cos-2s
+    distribution with ``s = args.spread_s`` about the direction of the current
+    (+x) at every frequency (``s = 10``: ``r1 = 10/11``, circular spread 24°).
+    """
+    if args.spread_s <= 0:
+        return {}
+    theta = np.arange(720) * (2 * np.pi / 720)
+    d = spreading.cos2s(theta, np.array([0.0]), np.array([args.spread_s]))
+    spread = short_crested.Spreading(np.array([rec.choices.omega_p]), theta, d, 0.0,
+                                     f"cos-2s, s = {args.spread_s:g} (assumed)",
+                                     args.directions)
+    settings = shear_comparison.SimulationSettings(
+        n_components=args.components, realisations=args.continuation_realisations,
+        duration_peak_periods=args.duration, seed=args.seed, workers=args.workers)
+    cases = [("no_shear", profiles.uniform())]
+    cases += [(f"{tide}_polynomial", continue_profile(rec.z_bins, u, "polynomial", rec.choices))
+              for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood))]
+    out = {}
+    for name, prof in cases:
+        t0 = time.perf_counter()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", RuntimeWarning)
+            res = short_crested.analyse_short_crested(
+                rec.omega, rec.density, name + short_crested.SPREAD_SUFFIX, prof, spread,
+                settings, g=G, depth=rec.choices.depth)
+        out[name] = dict(result=res, seconds=time.perf_counter() - t0)
+        print(f"  {name + short_crested.SPREAD_SUFFIX:26s} skewness N.B. {res.nb_skewness:.4f}  "
+              f"MC {res.mc_skewness:.4f} ± {res.mc_skewness_se:.4f}  P(>1.25Hs) MC "
+              f"{res.mc_rogue:.3g} ({res.mc_rogue_count}/{res.mc_crests} crests)  critical pairs "
+              f"{res.critical_pairs}  {out[name]['seconds']:.0f} s", flush=True)
+    return out
+
+
+SPREAD_COLUMNS = ["case", "sea", "mc_skewness", "mc_skewness_se", "skewness_change",
+                  "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "rogue_ratio", "critical_pairs",
+                  "realisations"]
+
+
+def spread_rows(runs: dict[str, dict], spread_runs: dict[str, dict]) -> list[list[object]]:
+    """Long- and short-crested rows of the shear-free, ebb and flood cases.
+
+    ``skewness_change`` and ``rogue_ratio`` are against the shear-free case of
+    the same sea (long- or short-crested).
+    """
+    rows = []
+    for sea, source in (("long-crested", runs), ("short-crested", spread_runs)):
+        if "no_shear" not in source:
+            continue
+        free = source["no_shear"]["result"]
+        for case in ("no_shear", "ebb_polynomial", "flood_polynomial"):
+            r = source[case]["result"]
+            rows.append([case, sea, r.mc_skewness, r.mc_skewness_se,
+                         r.mc_skewness / free.mc_skewness - 1.0, r.mc_rogue, r.mc_rogue_lo,
+                         r.mc_rogue_hi, r.mc_rogue / free.mc_rogue if free.mc_rogue else np.nan,
+                         r.critical_pairs, r.mc_realisations])
+    return rows
 
 
 def overprediction(free: float, sheared: float) -> float:
@@ -647,6 +710,11 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--flood-jet", type=float, default=FLOOD_JET,
                     help=f"relative amplitude of the flood's jet, a free choice "
                     f"(default {FLOOD_JET:g})")
+    ap.add_argument("--spread-s", type=float, default=10.0,
+                    help="cos-2s spreading parameter s assumed for the short-crested cases "
+                    "(0: long-crested only)")
+    ap.add_argument("--directions", type=int, default=4,
+                    help="short-crested: components per frequency bin")
     ap.add_argument("--depth", type=float, default=None,
                     help="water depth in m (default: deep water, as the paper; the profiles "
                     f"reach {BIN_BOTTOM:g} m, so the depth must be at least that)")
@@ -698,6 +766,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{args.seed}, {args.workers} worker(s)"
     )
     runs = analyse(rec, args)
+    spread_runs = analyse_spread(rec, args)
     out = args.output
     figures(runs, rec, out)
     rows = result_rows(runs)
@@ -706,6 +775,9 @@ def main(argv: list[str] | None = None) -> int:
     comp_header = ["quantity", "paper", "reconstruction, narrow band", "reconstruction, MC",
                    "note"]
     write_text(out / "comparison.csv", csv_text(comp_header, comp))
+    sc_rows = spread_rows(runs, spread_runs) if spread_runs else []
+    if sc_rows:
+        write_text(out / "short_crested.csv", csv_text(SPREAD_COLUMNS, sc_rows))
     md = [
         f"# Columbia River case — {LABEL}",
         "",
@@ -723,6 +795,17 @@ def main(argv: list[str] | None = None) -> int:
         markdown_table(RESULT_COLUMNS, rows),
         "",
     ]
+    if sc_rows:
+        md += [
+            f"## Short-crested seas (assumed cos-2s spread, s = {args.spread_s:g})",
+            "",
+            f"{args.continuation_realisations} realisations per short-crested case, "
+            f"{args.directions} directions per frequency bin; changes against the "
+            "shear-free sea of the same kind. The long-crested rows are those above.",
+            "",
+            markdown_table(SPREAD_COLUMNS, sc_rows),
+            "",
+        ]
     write_text(out / "summary.md", "\n".join(md))
     prov = dict(
         label=LABEL,
@@ -745,6 +828,7 @@ def main(argv: list[str] | None = None) -> int:
             continuation_realisations=args.continuation_realisations,
             components=args.components, duration_peak_periods=args.duration,
             workers=args.workers, quick=args.quick, depth_m=choices.depth,
+            spread_s=args.spread_s, directions=args.directions,
         ),
         paper=PAPER,
         elapsed_s=time.perf_counter() - t0,
