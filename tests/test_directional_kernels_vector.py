@@ -122,3 +122,17 @@ def test_batched_dispersion_towards_many_directions_equals_one_direction_at_a_ti
         single = dispersion.linear_modes(om[j:j + 1], k[j:j + 1], prof.along(th[j]), z, 3.0)
         assert np.allclose(batched.phi[:, j], single.phi[:, 0], rtol=1e-12, atol=1e-14)
         assert np.allclose(batched.dU[:, j], single.dU[:, 0], rtol=1e-13, atol=1e-15)
+
+
+def test_compiled_and_vectorised_solvers_agree():
+    om = np.repeat(np.linspace(0.6, 2.4, 6), 4)
+    th = np.tile([-1.0, -0.2, 0.6, 2.0], 6)
+    prof = profiles.vector(*VEER)
+    a = _kernels(om, th, prof, 1.0, 3.0, compiled=True)
+    b = _kernels(om, th, prof, 1.0, 3.0, compiled=False)
+    scale = np.abs(b[0]).max()
+    assert _rel(a[0], b[0], scale) < 1e-13 and _rel(a[1], b[1], scale) < 1e-13
+    assert np.array_equal(a[2].critical_plus, b[2].critical_plus)
+    assert np.array_equal(a[2].critical_minus, b[2].critical_minus)
+    assert np.allclose(a[2].z_critical_minus, b[2].z_critical_minus, equal_nan=True)
+    assert np.allclose(a[2].error_plus, b[2].error_plus, rtol=1e-6, atol=1e-15 * scale)

@@ -67,6 +67,7 @@ from .water_column import water_column
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
 _BLOCK = 4096
+_COMPILED_BLOCK = 1 << 16
 _SEGMENT = 1 << 30
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
@@ -170,6 +171,13 @@ class _Fields:
     dphi0: NDArray   # φ'(0)
     du0: NDArray     # U_j'(0)
     cur: tuple[NDArray, ...]   # u_x, u_x', u_x'', u_y, u_y', u_y'' of the current on the levels
+
+    def rows(self) -> tuple[NDArray, ...]:
+        """``ux, uy, xx, xy, wr, zr, active`` with one contiguous row per wave, (N, nl)."""
+        if not hasattr(self, "_rows"):
+            self._rows = tuple(np.ascontiguousarray(x.T) for x in (
+                self.ux, self.uy, self.xx, self.xy, self.wr, self.zr, self.active))
+        return self._rows
 
 
 def _fields(om, th, k, profile, depth, z) -> _Fields:
@@ -335,7 +343,8 @@ def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv
     return c, s1, s2, Om, active
 
 
-def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y):
+def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
+                 compiled=None):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
     sign = block.sign
     ia, ib = block.pairs()
@@ -349,6 +358,15 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
         B = rhs / den
         A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
         return ia, ib, np.where(res < second_order.RESONANCE_TOL, 0.0, A), zc, res
+    if compiled is not None:
+        cur = np.ascontiguousarray(np.stack(f.cur))
+        Yh0, Vh0 = column.bed_state(K, z[0])
+        rows = f.rows()
+        Yp, dYp, Yh, dYh, zc, active = compiled.solve(
+            z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
+            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0))
+        return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
+                       dYh, zc, active)
     nl, m = z.size, K.size
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
@@ -361,14 +379,21 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
         zc[sl] = dispersion.highest_sign_change(Om, act, z)
         active[sl] = act.any(axis=0)
         o = sl.stop
-    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
-    # (a current across it that is sheared) is singular there, and so is its forcing
-    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
-    crit = np.isfinite(zc)
     Yh0, Vh0 = column.bed_state(K, z[0])
     with np.errstate(invalid="ignore", over="ignore"):
         Yp, dYp, Yh, dYh = second_order._integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
     del c, s1, s2
+    return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
+                   zc, active)
+
+
+def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
+            active):
+    """Kernel values from the top values of the vertical solutions (see :func:`_solve_block`)."""
+    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
+    # (a current across it that is sheared) is singular there, and so is its forcing
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
+    crit = np.isfinite(zc)
     # a pair with neither forcing nor curvature has the exact bed solution
     Yp = np.where(active, Yp, 0.0)
     dYp = np.where(active, dYp, 0.0)
@@ -396,6 +421,7 @@ def directional_kernels(
     estimate_error: bool = True,
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
+    compiled: bool | None = None,
 ):
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
@@ -426,8 +452,13 @@ def directional_kernels(
     progress : callable, optional
         ``progress(done, total)`` called after each block of pairs.
     workers : int, optional
-        Threads solving blocks of pairs at once (default: the CPUs this
-        process may use).  The kernels do not depend on it.
+        Threads solving pairs at once (default: the CPUs this process may
+        use).  The kernels do not depend on it.
+    compiled : bool, optional
+        Solve the vertical problems with the compiled loops of
+        :mod:`estuarywaves.bound_pairs` (numba; default when numba is
+        installed) or with vectorised numpy (``False``).  The two agree to
+        round-off.
 
     Returns
     -------
@@ -470,7 +501,17 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    blocks = _blocks(n, _BLOCK, _SEGMENT)
+    engine = _compiled() if compiled is not False else None
+    if compiled is True and engine is None:
+        raise ImportError("directional_kernels: compiled=True needs numba")
+    n_workers = _workers(workers)
+    if engine is not None:
+        import numba
+
+        numba.set_num_threads(max(1, min(n_workers, numba.config.NUMBA_NUM_THREADS)))
+        blocks = _blocks(n, _COMPILED_BLOCK, _SEGMENT)
+    else:
+        blocks = _blocks(n, _BLOCK, _SEGMENT)
     total = n * n
     done = 0
 
@@ -478,14 +519,14 @@ def directional_kernels(
         vals = []
         for zz, fields in grids:
             ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
-                                                    block, curv_scale, has_y)
+                                                    block, curv_scale, has_y, engine)
             vals.append(val)
             if len(vals) == 1:
                 zc, res = zc_g, res_g
         err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
         return block.sign, order[ia], order[ib], vals[0], err, zc, res
 
-    n_workers = min(_workers(workers), len(blocks))
+    n_workers = 1 if engine is not None else min(n_workers, len(blocks))
     with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
         results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
         for sign, p, q, val, err, zc, res in results:
@@ -514,6 +555,15 @@ def directional_kernels(
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
+
+
+def _compiled():
+    """The compiled pair solver, or ``None`` without numba."""
+    try:
+        from . import bound_pairs
+    except ImportError:  # pragma: no cover - numba missing
+        return None
+    return bound_pairs
 
 
 def _workers(workers: int | None) -> int:
