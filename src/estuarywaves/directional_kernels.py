@@ -61,12 +61,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from . import dispersion, second_order
 from .dispersion import CriticalLayerError, CriticalLayerWarning
-from .profiles import ExponentialProfile, LinearProfile, Profile, exponential, linear
+from .profiles import Profile
 from .water_column import water_column
 
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
 _BLOCK = 4096
+_COMPILED_BLOCK = 1 << 16
 _SEGMENT = 1 << 30
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
@@ -128,28 +129,6 @@ def _components(profile) -> tuple[Profile, Profile | None]:
     return profile, None
 
 
-def _along(profile, theta: float) -> Profile:
-    """The scalar profile of the current component along ``theta``."""
-    along = getattr(profile, "along", None)
-    if along is not None:
-        return along(theta)
-    c = float(np.cos(theta))
-    if isinstance(profile, LinearProfile):
-        return linear(profile.shear * c)
-    if isinstance(profile, ExponentialProfile):
-        return exponential(profile.alpha, profile.beta * c)
-    from .profiles import uniform, vector
-
-    return vector(profile, uniform()).along(theta)
-
-
-def _direction_groups(theta: NDArray) -> tuple[NDArray, list[NDArray]]:
-    """Distinct directions (mod 2π) and the component indices of each."""
-    key = np.round(np.mod(theta, 2 * np.pi), 12) % (2 * np.pi)
-    dirs, inverse = np.unique(key, return_inverse=True)
-    return dirs, [np.flatnonzero(inverse == i) for i in range(dirs.size)]
-
-
 def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
     """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing)."""
     comps = [c for c in _components(profile)
@@ -193,15 +172,18 @@ class _Fields:
     du0: NDArray     # U_j'(0)
     cur: tuple[NDArray, ...]   # u_x, u_x', u_x'', u_y, u_y', u_y'' of the current on the levels
 
+    def rows(self) -> tuple[NDArray, ...]:
+        """``ux, uy, xx, xy, wr, zr, active`` with one contiguous row per wave, (N, nl)."""
+        if not hasattr(self, "_rows"):
+            self._rows = tuple(np.ascontiguousarray(x.T) for x in (
+                self.ux, self.uy, self.xx, self.xy, self.wr, self.zr, self.active))
+        return self._rows
 
-def _fields(om, th, k, profile, depth, z, groups, dirs) -> _Fields:
-    nl, n = z.size, om.size
-    phi = np.empty((nl, n))
-    dphi = np.empty((nl, n))
-    d2phi = np.empty((nl, n))
-    for d, idx in zip(dirs, groups, strict=True):
-        m = dispersion.linear_modes(om[idx], k[idx], _along(profile, float(d)), z, depth)
-        phi[:, idx], dphi[:, idx], d2phi[:, idx] = m.phi, m.dphi, m.d2phi
+
+def _fields(om, th, k, profile, depth, z) -> _Fields:
+    nl = z.size
+    m = dispersion.linear_modes_towards(om, th, k, profile, z, depth)
+    phi, dphi, d2phi = m.phi, m.dphi, m.d2phi
     ux_p, uy_p = _components(profile)
     zero = np.zeros(nl)
     cur = (ux_p.U(z), ux_p.dU(z), ux_p.d2U(z)) + (
@@ -361,7 +343,8 @@ def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv
     return c, s1, s2, Om, active
 
 
-def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y):
+def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
+                 compiled=None):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
     sign = block.sign
     ia, ib = block.pairs()
@@ -375,6 +358,15 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
         B = rhs / den
         A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
         return ia, ib, np.where(res < second_order.RESONANCE_TOL, 0.0, A), zc, res
+    if compiled is not None:
+        cur = np.ascontiguousarray(np.stack(f.cur))
+        Yh0, Vh0 = column.bed_state(K, z[0])
+        rows = f.rows()
+        Yp, dYp, Yh, dYh, zc, active = compiled.solve(
+            z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
+            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0))
+        return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
+                       dYh, zc, active)
     nl, m = z.size, K.size
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
@@ -387,14 +379,21 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
         zc[sl] = dispersion.highest_sign_change(Om, act, z)
         active[sl] = act.any(axis=0)
         o = sl.stop
-    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
-    # (a current across it that is sheared) is singular there, and so is its forcing
-    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
-    crit = np.isfinite(zc)
     Yh0, Vh0 = column.bed_state(K, z[0])
     with np.errstate(invalid="ignore", over="ignore"):
         Yp, dYp, Yh, dYh = second_order._integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
     del c, s1, s2
+    return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
+                   zc, active)
+
+
+def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
+            active):
+    """Kernel values from the top values of the vertical solutions (see :func:`_solve_block`)."""
+    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
+    # (a current across it that is sheared) is singular there, and so is its forcing
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
+    crit = np.isfinite(zc)
     # a pair with neither forcing nor curvature has the exact bed solution
     Yp = np.where(active, Yp, 0.0)
     dYp = np.where(active, dYp, 0.0)
@@ -422,6 +421,7 @@ def directional_kernels(
     estimate_error: bool = True,
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
+    compiled: bool | None = None,
 ):
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
@@ -452,8 +452,13 @@ def directional_kernels(
     progress : callable, optional
         ``progress(done, total)`` called after each block of pairs.
     workers : int, optional
-        Threads solving blocks of pairs at once (default: the CPUs this
-        process may use).  The kernels do not depend on it.
+        Threads solving pairs at once (default: the CPUs this process may
+        use).  The kernels do not depend on it.
+    compiled : bool, optional
+        Solve the vertical problems with the compiled loops of
+        :mod:`estuarywaves.bound_pairs` (numba; default when numba is
+        installed) or with vectorised numpy (``False``).  The two agree to
+        round-off.
 
     Returns
     -------
@@ -476,10 +481,7 @@ def directional_kernels(
     h = column.depth
     order = np.lexsort((th, om))
     om_s, th_s = om[order], th[order]
-    dirs, groups = _direction_groups(th_s)
-    k_s = np.empty(om.size)
-    for d, idx in zip(dirs, groups, strict=True):
-        k_s[idx] = dispersion.wavenumber(om_s[idx], _along(profile, float(d)), g, h)
+    k_s = dispersion.wavenumber_towards(om_s, th_s, profile, g, h)
     k = np.empty(om.size)
     k[order] = k_s
     n = om.size
@@ -491,7 +493,7 @@ def directional_kernels(
     else:
         levels = [z, z[::2]] if estimate_error else [z]
         curved = True
-    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz, groups, dirs)) for zz in levels]
+    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
     f0 = grids[0][1]
     curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
     curv_scale = curv_scale if curv_scale > 0 else np.inf
@@ -499,7 +501,17 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    blocks = _blocks(n, _BLOCK, _SEGMENT)
+    engine = _compiled() if compiled is not False else None
+    if compiled is True and engine is None:
+        raise ImportError("directional_kernels: compiled=True needs numba")
+    n_workers = _workers(workers)
+    if engine is not None:
+        import numba
+
+        numba.set_num_threads(max(1, min(n_workers, numba.config.NUMBA_NUM_THREADS)))
+        blocks = _blocks(n, _COMPILED_BLOCK, _SEGMENT)
+    else:
+        blocks = _blocks(n, _BLOCK, _SEGMENT)
     total = n * n
     done = 0
 
@@ -507,14 +519,14 @@ def directional_kernels(
         vals = []
         for zz, fields in grids:
             ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
-                                                    block, curv_scale, has_y)
+                                                    block, curv_scale, has_y, engine)
             vals.append(val)
             if len(vals) == 1:
                 zc, res = zc_g, res_g
         err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
         return block.sign, order[ia], order[ib], vals[0], err, zc, res
 
-    n_workers = min(_workers(workers), len(blocks))
+    n_workers = 1 if engine is not None else min(n_workers, len(blocks))
     with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
         results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
         for sign, p, q, val, err, zc, res in results:
@@ -543,6 +555,15 @@ def directional_kernels(
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
+
+
+def _compiled():
+    """The compiled pair solver, or ``None`` without numba."""
+    try:
+        from . import bound_pairs
+    except ImportError:  # pragma: no cover - numba missing
+        return None
+    return bound_pairs
 
 
 def _workers(workers: int | None) -> int:
