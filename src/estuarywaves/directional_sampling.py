@@ -40,9 +40,14 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves import simulate
+from estuarywaves import directions, simulate, spreading
 
-__all__ = ["DirectionalComponents", "directional_components", "sampled_moments"]
+__all__ = [
+    "DirectionalComponents",
+    "directional_components",
+    "sampled_moments",
+    "spreading_from_file_moments",
+]
 
 _TWO_PI = 2.0 * np.pi
 Spreading = Callable[[NDArray[np.float64], NDArray[np.float64]], ArrayLike] | ArrayLike | float
@@ -185,6 +190,69 @@ def _cumulative(theta: NDArray[np.float64], d: NDArray[np.float64]):  # noqa: AN
     )
     total = cdf[:, -1:]
     return ang, cdf / total, cm1 / total
+
+
+def spreading_from_file_moments(
+    freq: ArrayLike,
+    a1: ArrayLike,
+    b1: ArrayLike,
+    a2: ArrayLike,
+    b2: ArrayLike,
+    *,
+    method: str = "mem",
+    n_theta: int = 360,
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """``D(θ; ω)`` in the engine convention from a buoy's moments, as a table for sampling.
+
+    The moments of one record, in the readers' file convention (coming from,
+    clockwise from north), are converted to the engine's
+    (:func:`estuarywaves.directions.moments_nautical_to_engine`) and turned into
+    ``D`` on a uniform θ grid by :func:`estuarywaves.spreading.from_moments`.
+
+    Parameters
+    ----------
+    freq : array_like, shape (nf,)
+        Frequencies, Hz.
+    a1, b1, a2, b2 : array_like, shape (nf,)
+        Moments in the file convention (a reader's ``a1 … b2`` at one time).
+    method : {"mem", "cos2s"}
+        Reconstruction (MEM falls back to cos-2s with a warning where it must).
+    n_theta : int
+        Directions of the table.
+
+    Returns
+    -------
+    spreading_omega : ndarray, shape (n,)
+        Angular frequencies (rad/s) of the rows kept.
+    theta_grid : ndarray, shape (n_theta,)
+        Engine directions, radians.
+    table : ndarray, shape (n, n_theta)
+        ``D`` in 1/rad; pass the three as ``directional_components(...,
+        table, theta_grid=theta_grid, spreading_omega=spreading_omega)``.
+
+    Warns
+    -----
+    spreading.SpreadingWarning
+        Frequencies without moments are left out (D is interpolated across
+        them); the warning gives their number.
+    """
+    f = np.asarray(freq, dtype=float)
+    m = directions.moments_nautical_to_engine(a1, b1, a2, b2)
+    theta = np.arange(int(n_theta)) * (_TWO_PI / int(n_theta))
+    table = spreading.from_moments(theta, *m, method=method)
+    keep = np.all(np.isfinite(table), axis=1)
+    if not keep.any():
+        raise ValueError("spreading_from_file_moments: no frequency has finite moments")
+    if not keep.all():
+        import warnings
+
+        warnings.warn(
+            f"spreading_from_file_moments: {int((~keep).sum())} of {keep.size} frequencies "
+            "have no moments and are left out (D interpolated across them)",
+            spreading.SpreadingWarning,
+            stacklevel=2,
+        )
+    return _TWO_PI * f[keep], theta, table[keep]
 
 
 def _invert(
