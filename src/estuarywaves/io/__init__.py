@@ -98,7 +98,10 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     path : path
         NDBC swden text (gzip or not), NDBC realtime ``.data_spec``, NDBC
         netCDF, CDIP netCDF, CSV (time, frequency, density), or a spectra
-        netCDF written by estuarywaves (``estuarywaves read --netcdf``).
+        netCDF written by estuarywaves (``estuarywaves read --netcdf``) or in
+        wavespectra's ``efth(time, freq, dir)`` layout.  NDBC text files pick up
+        their directional companions lying next to them (see
+        :mod:`estuarywaves.io.ndbc_text`).
     timezone : str, optional
         Zone of the file's times where the file does not state it (a CSV
         without UTC offsets): ``"UTC"``, ``"UTC-04:00"`` or an IANA name.  NDBC
@@ -108,7 +111,9 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     -------
     xarray.Dataset
         ``efth(time, freq)`` m²/Hz, ``freq`` Hz (see the module docstring);
-        ``water_depth`` (m) where the file carries it (CDIP).
+        ``water_depth`` (m) where the file carries it (CDIP); directional
+        variables (``dir``, ``dir2``, ``r1``, ``r2``, ``a1 … b2``, ``spread``) where
+        the file carries them.
 
     Raises
     ------

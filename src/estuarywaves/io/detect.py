@@ -11,12 +11,13 @@ __all__ = ["sniff", "SPECTRA_FORMATS", "ADCP_FORMATS"]
 #: Spectra formats known to :func:`estuarywaves.io.read_spectra`, with a description.
 SPECTRA_FORMATS: dict[str, str] = {
     "ndbc_swden": "NDBC historical spectral density text (swden; 2/4-digit year, "
-    "with or without minutes, optionally gzip)",
+    "with or without minutes, optionally gzip; with d/i/j/k directional companions)",
     "ndbc_realtime": "NDBC realtime .data_spec text (with .swdir/.swdir2/.swr1/.swr2 companions)",
     "ndbc_netcdf": "NDBC spectral wave netCDF (DODS, spectral_wave_density)",
     "cdip": "CDIP netCDF (grouped realtime product, archive or tsdat flat files)",
     "csv": "CSV with columns time, frequency, density",
-    "estuarywaves_netcdf": "netCDF spectra written by estuarywaves (efth(time, freq))",
+    "estuarywaves_netcdf": "netCDF spectra written by estuarywaves (efth(time, freq)), "
+    "or wavespectra-style efth(time, freq, dir)",
 }
 
 #: ADCP formats known to :func:`estuarywaves.io.read_adcp`.
