@@ -9,12 +9,15 @@ from __future__ import annotations
 
 import gzip
 import shutil
+import tempfile
 import warnings
 from pathlib import Path
 
 import numpy as np
 import pytest
 import xarray as xr
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import estuarywaves.io as eio
 from estuarywaves import spreading as sp
@@ -260,3 +263,32 @@ def test_own_netcdf_keeps_moments_and_reads_2d(tmp_path):
     one = eio.read_spectra(p2)
     assert one["efth"].values == pytest.approx(cdip["efth"].values, rel=1e-10)
     assert np.max(np.abs(one["a1"].values - cdip["a1"].values)) < 1e-4
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    line=st.integers(0, 12),
+    token=st.integers(0, 30),
+    junk=st.sampled_from(["", "abc", "NaN", "999", "-5", "1e400", "(", "#", "150", "3.5.1"]),
+    drop=st.booleans(),
+)
+def test_mangled_historical_companion_never_crashes(line, token, junk, drop):
+    lines = _gz_lines(HIST["j"])[:13]
+    if drop:
+        del lines[line]
+    else:
+        parts = lines[line].split()
+        parts[min(token, len(parts) - 1)] = junk
+        lines[line] = " ".join(parts)
+    with tempfile.TemporaryDirectory() as d:
+        spec = Path(d) / HIST["w"].name
+        _write_gz(spec, _gz_lines(HIST["w"])[:13])
+        _write_gz(Path(d) / HIST["j"].name, lines)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            try:
+                out = eio.read_spectra(spec)
+            except ReadError as exc:
+                assert str(spec) in str(exc)
+                return
+        assert isinstance(out, xr.Dataset) and "r1" in out
