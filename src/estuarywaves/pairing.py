@@ -273,17 +273,8 @@ def along_wave_profile(
     ValueError
         The ensemble has no good bin.
     """
-    e = adcp.isel(time=int(time_index))
-    good = np.asarray(e["good"].values, dtype=bool)
-    z = np.asarray(e["z"].values, dtype=float)[good]
-    u = along_wave_component(e["u_east"].values[good], e["u_north"].values[good], wave_dir_from)
-    if z.size == 0:
-        raise ValueError(
-            f"along_wave_profile: ensemble {time_index} ({e['time'].values}) has no "
-            "bin that passes QC (all-NaN or flagged profile)"
-        )
-    order = np.argsort(z)
-    return z[order], u[order]
+    z, ue, un = east_north_profile(adcp, time_index)
+    return z, along_wave_component(ue, un, wave_dir_from)
 
 
 def east_north_profile(
@@ -304,7 +295,7 @@ def east_north_profile(
     z = np.asarray(e["z"].values, dtype=float)[good]
     if z.size == 0:
         raise ValueError(
-            f"east_north_profile: ensemble {time_index} ({e['time'].values}) has no "
+            f"ensemble {time_index} ({e['time'].values}) has no "
             "bin that passes QC (all-NaN or flagged profile)"
         )
     order = np.argsort(z)
