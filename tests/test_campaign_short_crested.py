@@ -155,3 +155,18 @@ def test_spreading_assumption_only_when_configured():
     r1 = np.hypot(*spreading.moments(spr.theta, spr.density)[:2])
     assert np.allclose(r1, 12 / 13, atol=1e-6)
     assert "assumed" in spr.source
+
+
+def test_veering_columns_follow_the_synthetic_east_west_tide(analysed):
+    # the synthetic current is east-west (north: 0.01 m/s noise) and the waves travel east:
+    # the peak wave's mean shear lies along the waves (angle 0° or 180°), not across them
+    _, out = analysed
+    per = _read(out, "per_sea_state")
+    rows = per[per["profile"] == "shifted"]
+    assert np.isfinite(rows["shear_wave_angle_deg"]).all()
+    strong = rows[rows["shear_along_1_s"].abs() > 0.01]
+    assert not strong.empty
+    assert (strong["shear_cross_1_s"].abs() < 0.2 * strong["shear_along_1_s"].abs()).all()
+    angle = np.deg2rad(strong["shear_wave_angle_deg"].to_numpy())
+    assert np.all(np.abs(np.sin(angle)) < 0.2)
+    assert (rows["z_effective_m"] < 0).all()

@@ -49,6 +49,7 @@ from . import (
     spectra,
     spreading,
     tidal,
+    veering,
     water_depth,
 )
 from .config import CampaignConfig, ConfigError
@@ -617,6 +618,25 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "") -
     return {prefix + k: v for k, v in out.items()}
 
 
+def _veering_columns(state: SeaStateInput) -> dict[str, float]:
+    """The veering report of the sea state's vector continuation (NaN without one).
+
+    Angles in degrees, counter-clockwise from east: the direction of the peak
+    wave's weighted mean shear against the mean wave direction (towards),
+    and the turn of the current from the deepest to the shallowest bin.
+    """
+    keys = ("shear_wave_angle_deg", "veering_total_deg", "shear_along_1_s", "shear_cross_1_s",
+            "z_effective_m")
+    if state.vector is None:
+        return {k: np.nan for k in keys}
+    rep = veering.veering(state.vector.profile, 2 * np.pi / state.tp,
+                          float(directions.nautical_from_to_engine(state.wave_dir_from)),
+                          state.depth, G, surface_current=state.vector.surface_current)
+    return dict(zip(keys, (float(np.rad2deg(rep.shear_wave_angle)),
+                           float(np.rad2deg(rep.veering_total)), rep.shear_along,
+                           rep.shear_cross, rep.z_effective), strict=True))
+
+
 def summarise(cfg, states, extraps, screened, simulated):
     """Per-sea-state, per-phase and continuation-comparison tables."""
     rows = []
@@ -642,6 +662,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "spreading_source": "" if s.spreading is None else s.spreading.source,
                 "spreading_note": s.spreading_note,
             }
+            row.update(_veering_columns(s))
             row.update(r.as_row())
             row["validity"] = validity_flags(r)
             row["continuation_note"] = ""
@@ -710,6 +731,8 @@ def summarise(cfg, states, extraps, screened, simulated):
         sc_sel = in_phase[in_phase["profile"] == cfg.primary + spread]
         sc_free = in_phase[in_phase["profile"] == "no_shear" + spread]
         row["short_crested_sea_states"] = int(len(sc_sel))
+        row["shear_wave_angle_mean_deg"] = float(sel["shear_wave_angle_deg"].mean())
+        row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
         if len(sc_sel) and len(sc_free):
             row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
             # what spreading alone does to the shear-free skewness (same sea states)
