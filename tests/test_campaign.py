@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import campaign, cli, config, profiles, shear_comparison, spectra, theory
+from estuarywaves import campaign, cli, config, profiles, shear_comparison, spectra, tables, theory
 from estuarywaves.io.adcp_common import adcp_dataset
 
 M2 = 12.42 * 3600.0  # s
@@ -109,8 +109,8 @@ def test_analyze_writes_tables_figures_provenance(analysed) -> None:
 
 def test_tables_follow_the_shear(analysed) -> None:
     _, out = analysed
-    per = pd.read_csv(out / "per_sea_state.csv")
-    phases = pd.read_csv(out / "per_phase.csv").set_index("phase")
+    per = tables.read_table(out / "per_sea_state.csv")
+    phases = tables.read_table(out / "per_phase.csv").set_index("phase")
     assert set(phases.index) >= {"ebb", "flood"}
     shifted = per[per["profile"] == "shifted"]
     # flood: the current runs with the waves and is strongest at the surface, i.e.
@@ -143,7 +143,7 @@ def test_tables_follow_the_shear(analysed) -> None:
 
 def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     cfg, out = analysed
-    per = pd.read_csv(out / "per_sea_state.csv")
+    per = tables.read_table(out / "per_sea_state.csv")
     inputs = campaign.load_inputs(cfg)
     states, _ = campaign.build_sea_states(cfg, inputs)
     s = states[2]
@@ -175,7 +175,7 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
 
 def test_same_numbers_with_two_dask_workers_and_on_rerun(analysed, campaign_files) -> None:
     cfg, out = analysed
-    first = pd.read_csv(out / "per_sea_state.csv")
+    first = tables.read_table(out / "per_sea_state.csv")
     import dataclasses
 
     cfg2 = dataclasses.replace(cfg, workers=2, output=campaign_files / "out2")
@@ -274,11 +274,11 @@ def test_interrupted_report_leaves_no_partial_table(analysed, monkeypatch) -> No
 def test_table_matches_the_single_step_commands(analysed, campaign_files, capsys) -> None:
     """The per-sea-state JONSWAP columns equal what ``estuarywaves fit`` prints."""
     _, out = analysed
-    per = pd.read_csv(out / "per_sea_state.csv", parse_dates=["time"])
+    per = tables.read_table(out / "per_sea_state.csv")
     csv = campaign_files / "fits.csv"
     assert cli.main(["fit", str(campaign_files / "spectra.csv"), "--band", "0.04", "0.45",
                      "--csv", str(csv)]) == 0
-    fits = pd.read_csv(csv, parse_dates=["time"]).set_index("time")
+    fits = tables.read_table(csv).set_index("time")
     rows = per[per["profile"] == "no_shear"].set_index("time")
     common = rows.index.intersection(fits.index)
     assert len(common) >= 5

@@ -6,10 +6,9 @@ import json
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
-from estuarywaves import cli
+from estuarywaves import cli, tables
 from estuarywaves import dispersion as D
 from estuarywaves import profiles as P
 
@@ -39,7 +38,7 @@ def test_demo_writes_all_files_and_no_temporaries(demo_run: tuple[Path, cli.Demo
 def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult]) -> None:
     out, result = demo_run
     printed = result.text
-    table = pd.read_csv(out / "shear_diagnostics.csv").set_index("case")
+    table = tables.read_table(out / "shear_diagnostics.csv").set_index("case")
     for beta in (-0.3, 0.0, 0.3):
         row = table.loc[f"exponential α=2.5 β={beta:+.1f}"]
         p = P.exponential(2.5, beta)
@@ -73,7 +72,7 @@ def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult
 def test_demo_measured_rows(demo_run: tuple[Path, cli.DemoResult]) -> None:
     out, result = demo_run
     assert (SAMPLE / cli.ADCP_FILE).is_file(), "sample ADCP record not shipped"
-    table = pd.read_csv(out / "shear_diagnostics.csv")
+    table = tables.read_table(out / "shear_diagnostics.csv")
     adcp = table[table["case"].str.startswith("ADCP")]
     assert sorted(c.split()[1] for c in adcp["case"]) == ["ebb", "flood"]
     assert np.allclose(adcp["g"], 9.81) and np.allclose(adcp["omega_p"], 2 * np.pi / 8)
@@ -110,7 +109,7 @@ def test_demo_skips_measured_rows_without_data(
     assert status == 0
     printed = capsys.readouterr().out
     assert "note: measured profiles skipped" in printed and "not found" in printed
-    table = pd.read_csv(tmp_path / "o" / "shear_diagnostics.csv")
+    table = tables.read_table(tmp_path / "o" / "shear_diagnostics.csv")
     assert len(table) == 5 and not (tmp_path / "o" / "dispersion.png").exists()
 
 
@@ -148,7 +147,7 @@ def test_fit_command_explains_the_flags(capsys: pytest.CaptureFixture[str]) -> N
     assert cli.main(["fit", str(SAMPLE / "067.20201225_1200.20201225_1600.nc"),
                      "--band", "0.04", "0.45"]) == 0
     captured = capsys.readouterr()
-    table = pd.read_csv(StringIO(captured.out))
+    table = tables.read_table(StringIO(captured.out))
     assert len(table) == 9 and {"flag", "flags", "ok"} <= set(table.columns)
     for flag, names in zip(table["flag"], table["flags"].fillna(""), strict=True):
         assert names.split("|") == [k for k, v in FIT_FLAGS.items() if flag & v] or (

@@ -13,9 +13,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import campaign, config, report
+from estuarywaves import campaign, config, report, tables
 from estuarywaves.errors import OutputError
 from estuarywaves.outputs import check_file_target, staged_folder, write_via_temporary
+from table_readback import assert_reads_back
 from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -115,21 +116,10 @@ def test_every_table_reads_back_with_pandas(tiny) -> None:
     frames = {"per_sea_state": result.per_sea_state, "per_phase": result.per_phase,
               "extrapolation_comparison": result.extrapolation, "skipped": result.skipped}
     for name, df in frames.items():
-        back = pd.read_csv(out / f"{name}.csv")
-        assert list(back.columns) == list(df.columns), name
-        assert len(back) == len(df), name
-        for col in df.columns:
-            a, b = df[col], back[col]
-            if a.dtype.kind in "fiub":
-                np.testing.assert_allclose(b.to_numpy(float), a.to_numpy(float), rtol=1e-12,
-                                           err_msg=f"{name}.{col}")
-            elif a.dtype.kind == "M":
-                assert (pd.to_datetime(b).to_numpy() == a.to_numpy()).all(), f"{name}.{col}"
-            else:  # text: an empty field reads back as NaN
-                def text(s: pd.Series) -> list[str]:
-                    return ["" if pd.isna(v) else str(v) for v in s]
-
-                assert text(b) == text(a), f"{name}.{col}"
+        back = assert_reads_back(out / f"{name}.csv", df)
+        assert "hs_m [m]" in back or name != "per_sea_state"
+        assert "surface_shear [1/s]" in back or name in ("per_phase", "skipped")
+    assert tables.read_table(out / "per_phase.csv").columns.tolist() == list(result.per_phase)
     assert "validity" in result.per_sea_state
 
 

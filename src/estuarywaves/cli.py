@@ -23,7 +23,9 @@ printed as one line ``warning: ...`` each.
     data and the ADCP reader are available, for one ebb and one flood profile
     of the CMAR ADCP record ``2019-01-17_Long_Beach.txt`` (dimensional,
     ``g = 9.81``).  Prints a table and writes to the output folder (default
-    ``output/diagnose``), as a whole: ``shear_diagnostics.csv``,
+    ``output/diagnose``), as a whole: ``shear_diagnostics.csv`` (units in the column
+    names, :mod:`estuarywaves.tables`; ``L`` and ``T`` are m and s on the measured
+    rows and the nondimensional units ``g = 1``, ``ω_p = 1`` on the model rows),
     ``shear_diagnostics.txt``, ``dispersion.png`` and ``provenance.json``.
 """
 
@@ -284,6 +286,7 @@ def _diagnose(
     from .diagnostics import DELTA_BAND, SCAN_BAND, diagnostics_table, format_table
     from .diagnostics import shear_diagnostics as diagnose_case
     from .report import write_text
+    from .tables import write_csv
 
     cases = model_cases()
     notes: list[str] = []
@@ -300,7 +303,7 @@ def _diagnose(
     table = diagnostics_table(diags)
     text = format_table(table)
     written = [
-        write_text(out / "shear_diagnostics.csv", table.to_csv(index=False)),
+        write_csv(out / "shear_diagnostics.csv", table, length="L", time="T"),
         write_text(out / "shear_diagnostics.txt", text + "\n"),
     ]
     if figure:

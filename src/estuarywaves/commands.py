@@ -26,8 +26,12 @@ import sys
 import time
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "build_analyze",
@@ -36,6 +40,7 @@ __all__ = [
     "build_fit",
     "build_kernels",
     "build_simulate",
+    "kernel_pairs",
     "add_depth_option",
     "DEMO_CONFIG",
     "DEMO_OUTPUT",
@@ -376,6 +381,7 @@ def build_fit(parser: argparse.ArgumentParser):
         from .outputs import check_file_target
         from .report import write_text
         from .scaleout import Progress
+        from .tables import with_units
 
         band = _band(args.band)
         if args.csv:
@@ -401,7 +407,7 @@ def build_fit(parser: argparse.ArgumentParser):
         df["flags"] = [
             "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
         ]
-        text = df.to_csv(index=False)
+        text = with_units(df).to_csv(index=False)
         counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in fitting.FIT_FLAGS
                            if fits.attrs[f"n_{k}"])
         summary = (f"{fits.attrs['n_ok']} of {fits.attrs['n_fits']} fits ok"
@@ -491,6 +497,30 @@ def _sea(args):
     return om, dens, w, energy
 
 
+def kernel_pairs(omega: np.ndarray, a_plus: np.ndarray, a_minus: np.ndarray,
+                 info) -> pd.DataFrame:
+    """One row per component pair ``i <= j``: ω, k, A± and whether the pair was omitted.
+
+    Parameters
+    ----------
+    omega : ndarray, shape (N,)
+        Component frequencies.
+    a_plus, a_minus : ndarray, shape (N, N)
+        Kernels of :func:`estuarywaves.second_order.kernels`.
+    info : KernelInfo
+        Its diagnostics (wavenumbers, critical and resonant pairs).
+    """
+    import pandas as pd
+
+    i, j = np.triu_indices(np.size(omega))
+    return pd.DataFrame({
+        "i": i, "j": j, "omega_i": omega[i], "omega_j": omega[j],
+        "k_i": info.k[i], "k_j": info.k[j],
+        "a_plus": a_plus[i, j], "a_minus": a_minus[i, j],
+        "omitted_sum": info.omitted_plus[i, j], "omitted_difference": info.omitted_minus[i, j],
+    })
+
+
 def build_kernels(parser: argparse.ArgumentParser):
     parser.description = ("Second-order kernels A± for the equal-energy components of a "
                           "JONSWAP spectrum on a current profile; prints a summary, the "
@@ -499,17 +529,26 @@ def build_kernels(parser: argparse.ArgumentParser):
     _add_sea_options(parser)
     parser.add_argument("--save", type=Path, default=None,
                         help="write omega, k, A+ and A- to this .npz file (default: do not save)")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="write one row per pair i <= j (frequencies, wavenumbers, A+, A-, "
+                        "omitted pairs) to this CSV file, units in the column names "
+                        "(default: do not write)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
     def run(args, log):
         import io as _io
 
         from . import cost, dispersion, second_order, spectra
+        from .console import RecordProgress
         from .outputs import atomic_write_bytes, check_file_target
+        from .tables import unit_system, write_csv
         from .validity import steepness_flag
 
         opts = _sea_options(args)
         if args.save:
             check_file_target(args.save, "option --save")
+        if args.csv:
+            check_file_target(args.csv, "option --csv")
         prof = _profile_from_args(args)
         om, dens, w, energy = _sea(args)
         est = cost.estimate(records=0, samples=0, components=opts.components, profiles=1)
@@ -518,7 +557,13 @@ def build_kernels(parser: argparse.ArgumentParser):
         est.check(what=f"kernels of {opts.components} components")
         t0 = time.perf_counter()
         depth = physics_depth(opts.depth)
-        ap, am, info = second_order.kernels(w, prof, args.g, depth, return_info=True)
+        bar = RecordProgress("kernels", enabled=not args.quiet and opts.components >= 256,
+                             unit="pair", numbered=False)
+        try:
+            ap, am, info = second_order.kernels(w, prof, args.g, depth, return_info=True,
+                                                progress=bar)
+        finally:
+            bar.close()
         dt = time.perf_counter() - t0
         params = spectra.spectral_parameters(om, dens)
         kp = float(dispersion.wavenumber([params.omega_peak], prof, args.g, depth)[0])
@@ -543,6 +588,10 @@ def build_kernels(parser: argparse.ArgumentParser):
             np.savez(buf, omega=w, k=info.k, a_plus=ap, a_minus=am)
             atomic_write_bytes(args.save, buf.getvalue())
             print(f"wrote {args.save}")
+        if args.csv:
+            length, duration = unit_system(args.g)
+            write_csv(args.csv, kernel_pairs(w, ap, am, info), length=length, time=duration)
+            print(f"wrote {args.csv}")
         return 0
 
     return run
@@ -563,16 +612,25 @@ def build_simulate(parser: argparse.ArgumentParser):
                         help="processes, >= 1 (default: all local cores)")
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="write the table (one row per profile) to this CSV file, units in "
+                        "the column names (default: do not write)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
     def run(args, log):
+        import pandas as pd
+
         from . import cost, shear_comparison
         from .console import RecordProgress
         from .ensemble import default_progress, default_workers
+        from .outputs import check_file_target
+        from .tables import unit_system, write_csv
         from .validity import validity_flags
 
         opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
                             seed=args.seed, workers=args.workers)
+        if args.csv:
+            check_file_target(args.csv, "option --csv")
         prof = _profile_from_args(args)
         om, dens, w, _ = _sea(args)
         workers = opts.workers or default_workers()
@@ -598,8 +656,6 @@ def build_simulate(parser: argparse.ArgumentParser):
         finally:
             default_progress.reset(token)
             bar.close()
-        import pandas as pd
-
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "depth", "kp_h", "steepness", "kp_shift", "a_plus_mm", "a_minus_mm",
                 "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "forristall_rogue",
@@ -607,6 +663,10 @@ def build_simulate(parser: argparse.ArgumentParser):
                 "critical_energy", "resonant_pairs", "omission_skewness", "omission_flag",
                 "valid"]
         print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+        if args.csv:
+            length, duration = unit_system(args.g)
+            write_csv(args.csv, rows, length=length, time=duration)
+            print(f"wrote {args.csv}")
         for r in res:
             flags = validity_flags(r)
             if flags:

@@ -148,15 +148,30 @@ def run_guarded(
 
 
 class RecordProgress:
-    """A ``progress(done, total)`` callback drawing one :mod:`tqdm` bar per ensemble.
+    """A ``progress(done, total)`` callback drawing a :mod:`tqdm` bar with the time left.
 
     A call with ``done`` smaller than the previous one starts a new bar
     (the next ensemble); :meth:`close` ends the current one.
+
+    Parameters
+    ----------
+    label : str
+        Bar description; numbered ``label (1)``, ``label (2)``, ... when
+        ``numbered``.
+    enabled : bool
+        ``False`` draws nothing (``--quiet``).
+    unit : str
+        What is counted.
+    numbered : bool
+        Number the bars.
     """
 
-    def __init__(self, label: str = "records", enabled: bool = True) -> None:
+    def __init__(self, label: str = "records", enabled: bool = True, *, unit: str = "record",
+                 numbered: bool = True) -> None:
         self.label = label
         self.enabled = enabled
+        self.unit = unit
+        self.numbered = numbered
         self._bar = None
         self._count = 0
 
@@ -166,7 +181,8 @@ class RecordProgress:
         if self._bar is None or done < self._bar.n:
             self.close()
             self._count += 1
-            self._bar = tqdm(total=total, desc=f"{self.label} ({self._count})", unit="record",
+            desc = f"{self.label} ({self._count})" if self.numbered else self.label
+            self._bar = tqdm(total=total, desc=desc, unit=self.unit,
                              file=sys.stderr, disable=not self.enabled, leave=True,
                              mininterval=0.5 if sys.stderr.isatty() else 30.0)
         self._bar.update(done - self._bar.n)

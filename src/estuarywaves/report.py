@@ -21,6 +21,7 @@ import pandas as pd
 
 from . import __version__
 from .outputs import atomic_write_bytes
+from .tables import with_units, write_csv
 
 __all__ = [
     "file_sha256",
@@ -79,11 +80,13 @@ def _markdown(df: pd.DataFrame, floatfmt: str = ".4g") -> str:
 
 
 def write_table(df: pd.DataFrame, folder: str | Path, name: str) -> list[Path]:
-    """``name.csv`` and ``name.md`` in ``folder``, both atomic."""
+    """``name.csv`` and ``name.md`` in ``folder``, both atomic, units in the column names.
+
+    See :mod:`estuarywaves.tables` for the header convention (SI units).
+    """
     folder = Path(folder)
-    csv = df.to_csv(index=False)
-    return [write_text(folder / f"{name}.csv", csv), write_text(folder / f"{name}.md",
-                                                                 _markdown(df))]
+    return [write_csv(folder / f"{name}.csv", df),
+            write_text(folder / f"{name}.md", _markdown(with_units(df)))]
 
 
 def provenance(config, inputs: list[Path], extra: dict | None = None) -> dict:

@@ -92,6 +92,7 @@ they carry.  ``on_critical="raise"`` raises instead.
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -337,6 +338,7 @@ def kernels(
     on_critical: str = "omit",
     return_info: bool = False,
     estimate_error: bool = True,
+    progress: Callable[[int, int], None] | None = None,
 ):
     """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
 
@@ -364,6 +366,9 @@ def kernels(
         Solve a second time on half the steps for the Richardson error
         estimate (default).  ``False`` skips it (the errors in ``info`` are
         then NaN); the kernels are the same to the last bit.
+    progress : callable, optional
+        ``progress(done, total)`` after each block of pairs (sum and
+        difference pairs counted together); ``None`` (default) is silent.
 
     Returns
     -------
@@ -402,6 +407,8 @@ def kernels(
     r_plus = np.full((n, n), np.inf)
     r_minus = np.full((n, n), np.inf)
     iu, ju = np.triu_indices(n)
+    total_pairs = iu.size + int(np.count_nonzero(iu != ju))
+    done_pairs = 0
     for sign, A, E, ZC, R in (
         (1, a_plus, e_plus, zc_plus, r_plus),
         (-1, a_minus, e_minus, zc_minus, r_minus),
@@ -432,6 +439,9 @@ def kernels(
             ZC[ib[sl], ia[sl]] = zc
             R[ia[sl], ib[sl]] = res
             R[ib[sl], ia[sl]] = res
+            done_pairs += ia[sl].size
+            if progress is not None:
+                progress(done_pairs, total_pairs)
     crit_p = np.isfinite(zc_plus)
     crit_m = np.isfinite(zc_minus)
     info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
