@@ -11,6 +11,7 @@ import pytest
 from estuarywaves import cli, tables
 from estuarywaves import dispersion as D
 from estuarywaves import profiles as P
+from table_readback import assert_reads_back
 
 SAMPLE = Path(__file__).resolve().parents[1] / "sample_data"
 
@@ -22,7 +23,9 @@ def demo_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, cli.DemoRe
 
 
 def test_demo_writes_all_files_and_no_temporaries(demo_run: tuple[Path, cli.DemoResult]) -> None:
-    out, _ = demo_run
+    out, result = demo_run
+    back = assert_reads_back(out / "shear_diagnostics.csv", result.table, length="L", time="T")
+    assert {"dU0 [1/T]", "g [L/T^2]", "omega_p [rad/T]", "case"} <= set(back.columns)
     names = sorted(p.name for p in out.iterdir())
     assert names == [
         "dispersion.png",
