@@ -65,6 +65,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from numpy.typing import NDArray
 from scipy import optimize
 
@@ -80,6 +81,7 @@ from estuarywaves import (
 )
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.profiles import Profile
+from estuarywaves.tables import write_csv
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
@@ -591,6 +593,10 @@ RESULT_COLUMNS = [
     "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "seconds",
 ]
 
+#: Units of the columns of ``results.csv`` that :mod:`estuarywaves.tables` does not know
+#: (its header is ``name [unit]``: SI units, ``[-]`` dimensionless).
+RESULT_UNITS = {"delta_peak": "-", "umax_over_c": "-", "seconds": "s"}
+
 
 def result_rows(runs: dict[str, dict]) -> list[list[object]]:
     """One row per case with :data:`RESULT_COLUMNS`."""
@@ -701,7 +707,8 @@ def main(argv: list[str] | None = None) -> int:
     out = args.output
     figures(runs, rec, out)
     rows = result_rows(runs)
-    write_text(out / "results.csv", csv_text(RESULT_COLUMNS, rows))
+    write_csv(out / "results.csv", pd.DataFrame(rows, columns=RESULT_COLUMNS),
+              units=RESULT_UNITS, float_format="%.6g")
     comp = comparison_rows(runs, rec)
     comp_header = ["quantity", "paper", "reconstruction, narrow band", "reconstruction, MC",
                    "note"]

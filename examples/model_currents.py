@@ -86,8 +86,20 @@ def write_text(path: pathlib.Path, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
+def _header(name: str, values: np.ndarray) -> str:
+    """``name [-]`` for a numeric column (every number of the study is nondimensional,
+    g = 1, ω_p = 1); text columns and names that already end in ``[unit]`` as they are."""
+    v = np.atleast_1d(values)
+    if name.endswith("]") or all(isinstance(x, str) for x in v):
+        return name
+    return f"{name} [-]"
+
+
 def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
-    """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`)."""
+    """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`).
+
+    The header carries the units in the convention of :mod:`estuarywaves.tables`.
+    """
     import csv
     import io
 
@@ -95,7 +107,7 @@ def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
     n = max(len(np.atleast_1d(v)) for v in columns.values())
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(names)
+    writer.writerow([_header(k, columns[k]) for k in names])
     for i in range(n):
         cells = []
         for k in names:
@@ -426,7 +438,7 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
         "CI high",
         "crests",
         "critical pairs",
-        "time s",
+        "time [s]",
     ]
     rows = []
     for r in runs:

@@ -174,3 +174,31 @@ def test_simulate_exits_with_error_when_a_profile_cannot_be_analysed(
     captured = capsys.readouterr()
     assert status == 1
     assert "profile 'sampled'" in captured.err and "critical" in captured.err.lower()
+
+
+def test_every_option_has_help_and_shows_its_default() -> None:
+    import argparse
+
+    from estuarywaves.console import HelpFormatter
+
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == set(cli.SUBCOMMANDS)
+    checked = 0
+    for name, sp in [("estuarywaves", parser), *sub.choices.items()]:
+        formatter = HelpFormatter(name)
+        text = " ".join(sp.format_help().split())
+        for action in sp._actions:
+            if isinstance(action, argparse._HelpAction | argparse._VersionAction
+                          | argparse._SubParsersAction):
+                continue
+            assert action.help and action.help.strip(), (name, action.dest)
+            if not action.option_strings:
+                continue  # positional arguments have no default
+            shown = formatter._get_help_string(action)
+            assert "default" in shown, (name, action.option_strings, shown)
+            if "%(default)s" in shown:
+                expanded = shown % {"default": action.default}
+                assert " ".join(expanded.split()) in text, (name, action.option_strings)
+            checked += 1
+    assert checked > 50

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-import csv
 import json
 
 import numpy as np
+import pandas as pd
 import pytest
 
+from estuarywaves.tables import read_table, strip_units
 from example_loader import load_example
 
 
@@ -16,13 +17,12 @@ def columbia(tmp_path_factory):
     out = tmp_path_factory.mktemp("columbia")
     mod = load_example("columbia_river_reconstruction")
     assert mod.main(["--quick", "--output", str(out), "--workers", "2"]) == 0
-    with open(out / "results.csv", encoding="utf-8") as fh:
-        rows = {r["profile"]: r for r in csv.DictReader(fh)}
+    rows = {r["profile"]: r for r in read_table(out / "results.csv").to_dict("records")}
     return mod, out, rows
 
 
 def test_columbia_outputs_exist_and_are_labelled(columbia):
-    _, out, _ = columbia
+    mod, out, _ = columbia
     for name in ("fig_profiles.png", "fig_delta.png", "fig_skewness.png",
                  "fig_crest_exceedance.png"):
         assert (out / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -31,6 +31,9 @@ def test_columbia_outputs_exist_and_are_labelled(columbia):
     assert "RECONSTRUCTION" in prov["label"]
     assert prov["seed"] == 2017 and prov["version"]
     assert not list(out.glob(".*.tmp"))
+    header = pd.read_csv(out / "results.csv").columns
+    assert strip_units(header) == mod.RESULT_COLUMNS
+    assert {"profile", "a_plus_mm [1/m]", "mc_skewness [-]", "seconds [s]"} <= set(header)
 
 
 def test_columbia_reconstruction_matches_stated_inputs(columbia):

@@ -12,6 +12,7 @@ where the higher orders are below the Monte Carlo error.  Tolerances are
 from __future__ import annotations
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from estuarywaves import theory
@@ -123,3 +124,21 @@ def test_leading_order_skewness_single_component_closed_forms():
     assert theory.leading_order_skewness(v, a, np.zeros((1, 1)), random_amplitudes=False) == (
         pytest.approx(3 * 0.1 * 0.5)
     )
+
+
+def test_tables_read_back_with_units(study):
+    mod, paper, _ = study
+    out = paper["args"].output
+    header, rows = mod.summary_rows(paper["runs"])
+    back = pd.read_csv(out / "summary.csv")
+    assert back.columns[0] == "case" and back.columns[-1] == "time [s]"
+    assert [c.removesuffix(" [-]") for c in back.columns] == header
+    assert back["case"].tolist() == [r[0] for r in rows]
+    for j, col in enumerate(back.columns[1:], start=1):
+        np.testing.assert_allclose(back[col].to_numpy(float), [float(r[j]) for r in rows],
+                                   rtol=1e-7, err_msg=col)
+    for path in sorted(out.glob("fig_*.csv")):
+        table = pd.read_csv(path)
+        assert len(table) > 0, path.name
+        for col in table.columns:
+            assert col.endswith(" [-]"), (path.name, col)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -178,10 +179,12 @@ def test_example_csv_writer_quotes_header_fields(tmp_path: Path, monkeypatch) ->
             "n": np.array([1.0])}
     module.write_csv(tmp_path / "summary.csv", cols)
     back = pd.read_csv(tmp_path / "summary.csv")
-    assert list(back.columns) == ["case", "A+(w_m,w_m)", "n"]
+    assert list(back.columns) == ["case", "A+(w_m,w_m) [-]", "n [-]"]
     assert back["case"].tolist() == ["a, b", "c"]
-    np.testing.assert_array_equal(back["A+(w_m,w_m)"], [0.5, 1.25])
-    assert back["n"].iloc[0] == 1.0 and np.isnan(back["n"].iloc[1])
+    np.testing.assert_array_equal(back["A+(w_m,w_m) [-]"], [0.5, 1.25])
+    assert back["n [-]"].iloc[0] == 1.0 and np.isnan(back["n [-]"].iloc[1])
+    module.write_csv(tmp_path / "t.csv", {"time [s]": np.array([1.5]), "x": np.array([2.0])})
+    assert list(pd.read_csv(tmp_path / "t.csv").columns) == ["time [s]", "x [-]"]
 
 
 def test_reader_warnings_reach_the_user_and_the_provenance(tiny, tmp_path: Path,
@@ -259,3 +262,24 @@ def test_summary_folds_repeated_profile_fit_warnings() -> None:
     assert sum("(polynomial," in n for n in out) == 3 and sum("(monotone," in n for n in out) == 1
     assert out[-1].startswith("4 more `polynomial` profile-fit warnings")
     assert summary_notes(notes[:2]) == notes[:2]
+
+
+def test_analyze_depth_option_is_the_depth_of_every_sea_state(tiny, tmp_path: Path,
+                                                              capsys) -> None:
+    from estuarywaves import cli
+
+    cfg, result = tiny
+    measured = result.per_sea_state
+    assert (measured["depth_source"] != "config").all()
+    assert not np.isclose(measured["depth_m"], 25.0).any()
+    out = tmp_path / "o"
+    assert cli.main(["analyze", str(cfg.source), "--depth", "25", "--output", str(out),
+                     "--quiet", "--no-figures"]) == 0
+    per = tables.read_table(out / "per_sea_state.csv")
+    assert (per["depth_m"] == 25.0).all() and (per["depth_source"] == "config").all()
+    recorded = json.loads((out / "provenance.json").read_text())["config"]
+    assert recorded["depth"] == 25.0 and recorded["depth_source"] == "config"
+    # 'deep' forces the deep-water limit
+    assert cli.main(["analyze", str(cfg.source), "--depth", "deep", "--output", str(out),
+                     "--quiet", "--no-figures"]) == 0
+    assert tables.read_table(out / "per_sea_state.csv")["depth_m"].isna().all()

@@ -81,14 +81,13 @@ def test_columbia_documented_numbers(tmp_path) -> None:
     paper §5.5: 6.20e-5 / 1.12e-4 − 1) and the no-shear rogue probability (1.12e-4),
     each within 3 SE; the flood change is not checked (it rests on a free choice).
     """
-    import csv
+    from estuarywaves.tables import read_table
 
     mod = load_example("columbia_river_reconstruction")
     argv = ["--realisations", "3000", "--continuation-realisations", "20",
             "--output", str(tmp_path), "--workers", "2"]
     assert mod.main(argv) == 0
-    with open(tmp_path / "results.csv", encoding="utf-8") as fh:
-        rows = {r["profile"]: r for r in csv.DictReader(fh)}
+    rows = {r["profile"]: r for r in read_table(tmp_path / "results.csv").to_dict("records")}
     for name, values in COLUMBIA_DOCUMENTED.items():
         for key, doc in values.items():
             got = float(rows[name][key])

@@ -228,7 +228,10 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
         "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
     )
     parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
-    commands.add_depth_option(parser)
+    commands.add_depth_option(
+        parser, help="water depth in m of the ADCP profiles' rows, used in place of the "
+        "record's measured depth, or 'deep' (default: the measured depth of each ensemble; the "
+        "model rows are always for deep water)")
     return _run_demo
 
 
@@ -258,8 +261,9 @@ def run_demo(
     """Diagnostics of the model (and sample ADCP) profiles, written to ``output`` as a whole.
 
     See the module docstring for the files; the options are those of
-    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None) is
-    recorded in the provenance; the diagnostics are for deep water.
+    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None: the
+    ensemble's measured depth) applies to the ADCP rows and is recorded in the
+    provenance; the model rows are for deep water.
     """
     from .errors import UsageError
 

@@ -61,13 +61,24 @@ RUN_OPTIONS: dict[str, tuple[str, str, str]] = {
 }
 
 
-def add_depth_option(parser: argparse.ArgumentParser) -> None:
-    """``--depth``: water depth in m or ``deep`` (validated by :mod:`estuarywaves.schema`)."""
-    parser.add_argument(
-        "--depth", default=None, metavar="METRES|deep",
-        help="water depth in m (in the profile's length unit), or 'deep' (default: from the "
-        "data; deep water for model profiles and JONSWAP seas)",
-    )
+def add_depth_option(parser: argparse.ArgumentParser, *, campaign: bool = False,
+                     help: str | None = None) -> None:
+    """``--depth``: water depth in m or ``deep`` (validated by :mod:`estuarywaves.schema`).
+
+    On a campaign (``campaign=True``) a number given is the depth of every sea
+    state, in place of the measured one (``[site] depth_source = "config"``).
+    """
+    if help is not None:
+        text = help
+    elif campaign:
+        text = ("water depth in m of every sea state, used in place of the depth measured by "
+                "the ADCP or stated in the buoy file, or 'deep' for the deep-water limit "
+                "(default: the config's [site] depth and depth_source; without them, the "
+                "measured depth)")
+    else:
+        text = ("water depth in the profile's length unit (m with g = 9.81), or 'deep' "
+                "(default: deep water)")
+    parser.add_argument("--depth", default=None, metavar="METRES|deep", help=text)
 
 
 def physics_depth(value: float | str | None) -> float | None:
@@ -93,7 +104,19 @@ def _overrides(args: argparse.Namespace) -> dict[tuple[str, str], tuple[object, 
             out[(section, key)] = (value, option)
     if getattr(args, "force", False):
         out[("run", "force")] = (True, "--force")
+    depth = getattr(args, "depth", None)
+    if depth is not None and _is_number(depth):
+        # a depth given on the command line is the depth of every sea state
+        out[("site", "depth_source")] = ("config", "--depth")
     return out
+
+
+def _is_number(text: object) -> bool:
+    try:
+        float(str(text))
+    except ValueError:
+        return False
+    return True
 
 
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -113,7 +136,7 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
                         "(default: the config's [simulation] max_ensembles)")
     parser.add_argument("--seed", type=int, default=None,
                         help="campaign seed, >= 0 (default: the config's [campaign] seed)")
-    add_depth_option(parser)
+    add_depth_option(parser, campaign=True)
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
     parser.add_argument("--no-figures", action="store_true", help="tables and provenance only")

@@ -150,14 +150,16 @@ def strip_units(columns: Iterable[str]) -> list[str]:
 
 def write_csv(
     path: str | os.PathLike[str], df: pd.DataFrame, *, length: str = "m", time: str = "s",
-    units: dict[str, str] | None = None,
+    units: dict[str, str] | None = None, float_format: str | None = None,
 ) -> Path:
-    """Write ``df`` as CSV (pandas' writer, full precision) with units in the header, atomically.
+    """Write ``df`` as CSV (pandas' writer) with units in the header, atomically.
 
     See :func:`with_units` for the header and :func:`estuarywaves.outputs.atomic_write_bytes`
-    for the write.
+    for the write; ``float_format`` (e.g. ``"%.6g"``) rounds the numbers, the
+    default writes them at full precision.
     """
-    text = with_units(df, length=length, time=time, units=units).to_csv(index=False)
+    text = with_units(df, length=length, time=time, units=units).to_csv(
+        index=False, float_format=float_format)
     return atomic_write_bytes(path, text.encode("utf-8"))
 
 
