@@ -283,3 +283,20 @@ def test_analyze_depth_option_is_the_depth_of_every_sea_state(tiny, tmp_path: Pa
     assert cli.main(["analyze", str(cfg.source), "--depth", "deep", "--output", str(out),
                      "--quiet", "--no-figures"]) == 0
     assert tables.read_table(out / "per_sea_state.csv")["depth_m"].isna().all()
+
+
+def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) -> None:
+    from estuarywaves import cli
+
+    cfg, result = tiny
+    again = campaign.run_campaign(cfg)  # the library is silent by default
+    assert capsys.readouterr().err == ""
+    pd.testing.assert_frame_equal(again.per_sea_state, result.per_sea_state)
+    args = ["analyze", str(cfg.source), "--output", str(tmp_path / "o"), "--no-figures"]
+    assert cli.main(args) == 0
+    err = capsys.readouterr().err
+    for stage in ("JONSWAP fits", "screening", "ensembles"):
+        assert stage in err and "100%" in err, stage
+    assert cli.main([*args, "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert "screening" not in err and "%|" not in err

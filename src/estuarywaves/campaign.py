@@ -371,7 +371,7 @@ def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
     return ("no_shear", cfg.primary)
 
 
-def screen(cfg, states, extraps, *, progress=True, client=None):
+def screen(cfg, states, extraps, *, progress=False, client=None):
     """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
     payloads = [
         (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}, s.depth,
@@ -407,7 +407,7 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=None):
+def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
     payloads, counts = [], []
@@ -600,11 +600,15 @@ def summarise(cfg, states, extraps, screened, simulated):
 def run_campaign(
     cfg: CampaignConfig,
     *,
-    progress: bool = True,
+    progress: bool = False,
     before_ensembles: Callable[[CampaignConfig, list[SeaStateInput], list[int]], None]
     | None = None,
 ) -> CampaignResult:
     """Load, pair, screen, simulate and summarise (see the module docstring).
+
+    ``progress`` draws a bar with the time left on stderr for the fits, the
+    screening and the ensembles (default: silent, as the command line with
+    ``--quiet``).
 
     ``before_ensembles(cfg, states, selected)``, if given, is called after the
     screening and before the Monte Carlo ensembles (e.g. to estimate their
