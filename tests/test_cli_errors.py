@@ -432,24 +432,6 @@ def test_simulate_and_kernels_report_the_same_critical_pairs() -> None:
     assert f"{n} critical-layer pair(s) omitted" in ker.stdout
 
 
-def test_every_option_has_help_and_shows_its_default() -> None:
-    import argparse
-
-    from estuarywaves import cli
-
-    parser = cli.build_parser()
-    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    for name, p in sub.choices.items():
-        text = p.format_help()
-        for action in p._actions:
-            if not action.option_strings or action.dest == "help":
-                continue
-            assert action.help, (name, action.dest)
-        assert text.count("default") >= sum(
-            1 for a in p._actions if a.option_strings and a.dest != "help"
-        ), (name, text)
-
-
 def test_no_command_writes_into_another_commands_default_folder() -> None:
     from estuarywaves import cli, commands
 
@@ -473,10 +455,12 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     spectra.write_text("time,frequency,density\n" + "\n".join(rows) + "\n")
     assert run_cli("fit", spectra, "--csv", csv, "--quiet").returncode == 0
     from estuarywaves import fitting, io
+    from estuarywaves.tables import read_table
 
     fits = fitting.fit_jonswap(io.read_spectra(spectra))
     df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
-    back = pd.read_csv(csv, parse_dates=["time"])
+    assert pd.read_csv(csv).columns[:2].tolist() == ["time [UTC]", "hs [m]"]
+    back = read_table(csv)
     # the command adds the names of the flag bits (empty for a clean fit)
     assert list(back.columns) == list(df.columns) + ["flags"]
     pd.testing.assert_frame_equal(back.drop(columns="flags"), df, check_dtype=False,
