@@ -465,3 +465,11 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     assert list(back.columns) == list(df.columns) + ["flags"]
     pd.testing.assert_frame_equal(back.drop(columns="flags"), df, check_dtype=False,
                                   check_exact=False, rtol=1e-12)
+
+
+def test_kernels_and_simulate_csv_targets_checked_before_computing(tmp_path: Path) -> None:
+    for command in ("kernels", "simulate"):
+        res = run_cli(command, "--components", "8", "--csv", tmp_path)
+        assert_clean_error(res, 1, "option --csv", "is a folder")
+        assert "estimate" not in res.stdout and "components" not in res.stdout
+    assert list(tmp_path.iterdir()) == []
