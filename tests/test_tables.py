@@ -102,3 +102,24 @@ def test_simulate_csv_reads_back_to_the_printed_table(tmp_path: Path, capsys) ->
         for name in ("steepness", "kp_shift", "a_plus_mm", "nb_skewness", "mc_skewness",
                      "mc_rogue", "mc_crests"):
             assert float(row[name]) == pytest.approx(float(rec[name]), rel=5e-4, abs=1e-12), name
+
+
+def test_read_csv_round_trips_through_the_package_readers(tmp_path: Path, capsys) -> None:
+    out = tmp_path / "spectra.csv"
+    assert cli.main(["read", str(SPEC), "--csv", str(out)]) == 0
+    ds = io.read_spectra(SPEC)
+    back = assert_reads_back(out, commands.spectra_table(ds))
+    assert back.columns.tolist() == ["time [UTC]", "frequency [Hz]", "density [m^2/Hz]"]
+    again = io.read_spectra(out)
+    assert again.attrs["source_format"] == "csv"
+    np.testing.assert_array_equal(again["time"].values, ds["time"].values)
+    np.testing.assert_array_equal(again["freq"].values, ds["freq"].values.astype(float))
+    np.testing.assert_array_equal(again["efth"].values, ds["efth"].values.astype(float))
+    # a header naming another unit is refused, not misread
+    bad = tmp_path / "bad.csv"
+    bad.write_text(out.read_text().replace("frequency [Hz]", "frequency [rad/s]"))
+    with pytest.raises(io.ReadError, match=r"line 1: column 'frequency \[rad/s\]': expected "
+                       "frequency in Hz"):
+        io.read_spectra(bad)
+    assert cli.main(["read", "--adcp", str(SPEC), "--csv", str(out)]) == 2
+    assert "option --csv applies to spectra files" in capsys.readouterr().err

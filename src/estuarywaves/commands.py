@@ -41,6 +41,7 @@ __all__ = [
     "build_kernels",
     "build_simulate",
     "kernel_pairs",
+    "spectra_table",
     "add_depth_option",
     "DEMO_CONFIG",
     "DEMO_OUTPUT",
@@ -318,6 +319,22 @@ def _hm0_filled(ds) -> np.ndarray:
     return out
 
 
+def spectra_table(ds) -> pd.DataFrame:
+    """A spectra Dataset in long form: one row per time and frequency.
+
+    Columns ``time`` (ISO 8601 text with the UTC offset ``Z``), ``frequency``
+    (Hz) and ``density`` (m²/Hz, NaN where missing), the form
+    :func:`estuarywaves.io.read_csv` reads.
+    """
+    import pandas as pd
+
+    times = pd.DatetimeIndex(ds["time"].values).strftime("%Y-%m-%dT%H:%M:%S.%fZ")
+    f = np.asarray(ds["freq"].values, dtype=float)
+    e = np.asarray(ds["efth"].values, dtype=float)
+    return pd.DataFrame({"time": np.repeat(np.asarray(times), f.size),
+                         "frequency": np.tile(f, len(times)), "density": e.reshape(-1)})
+
+
 def build_read(parser: argparse.ArgumentParser):
     parser.description = ("Read a wave-spectra or ADCP file (format detected from its "
                           "content) and print the resulting Dataset.")
@@ -332,6 +349,10 @@ def build_read(parser: argparse.ArgumentParser):
                         "default: the file's own zone)")
     parser.add_argument("--netcdf", type=Path, default=None,
                         help="also save as netCDF (default: do not save)")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="also save the spectra as a long-form CSV (time [UTC], frequency "
+                        "[Hz], density [m^2/Hz]; missing bins empty) that read and fit accept "
+                        "(default: do not save)")
 
     def run(args, log):
         from . import io
@@ -344,6 +365,11 @@ def build_read(parser: argparse.ArgumentParser):
             raise UsageError("option --geometry applies to ADCP files; add --adcp")
         if args.netcdf:
             check_file_target(args.netcdf, "option --netcdf")
+        if args.csv:
+            if args.adcp:
+                raise UsageError("option --csv applies to spectra files; use --netcdf for ADCP "
+                                 "files")
+            check_file_target(args.csv, "option --csv")
         if args.adcp:
             check_adcp_geometry(args.file, geometry, where="option --geometry", usage=True)
             ds = io.read_adcp(args.file, timezone=args.timezone, **geometry)
@@ -366,6 +392,11 @@ def build_read(parser: argparse.ArgumentParser):
                          if isinstance(v, str | int | float | np.number | list | tuple)}
             write_via_temporary(Path(args.netcdf), lambda tmp: out.to_netcdf(tmp))
             print(f"wrote {args.netcdf}")
+        if args.csv:
+            from .tables import write_csv
+
+            write_csv(args.csv, spectra_table(ds))
+            print(f"wrote {args.csv}")
         return 0
 
     return run

@@ -51,7 +51,7 @@ COLUMN_UNITS: dict[str, str] = {
     "z_top_m": "{L}", "surface_current_m_s": "{L}/{T}",
     "omega_p": "rad/{T}", "omega": "rad/{T}", "omega_i": "rad/{T}", "omega_j": "rad/{T}",
     "k": "1/{L}", "k_i": "1/{L}", "k_j": "1/{L}", "g": "{L}/{T}^2",
-    "amplitude": "{L}",
+    "amplitude": "{L}", "frequency": "Hz", "density": "m^2/Hz",
     # JONSWAP fits
     "gamma": _DIMLESS, "sigma_a": _DIMLESS, "sigma_b": _DIMLESS, "r2": _DIMLESS,
     "nrmse": _DIMLESS, "m0_rel_error": _DIMLESS, "jonswap_gamma": _DIMLESS,

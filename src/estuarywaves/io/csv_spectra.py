@@ -10,6 +10,9 @@ case-insensitive; extra columns are ignored):
 * frequency: ``frequency``, ``freq``, ``f`` — Hz;
 * density: ``density``, ``efth``, ``energy_density``, ``spectral_density``, ``s`` — m²/Hz.
 
+A name may carry its unit in brackets, ``frequency [Hz]``, ``density [m^2/Hz]``,
+``time [UTC]``; another unit is an error.
+
 Lines starting with ``#`` are comments.  Every time must list the same
 strictly increasing frequencies; empty density fields and ``NaN`` are
 missing (counted).  No numeric sentinel is applied: a CSV has no documented
@@ -42,8 +45,19 @@ FREQ_NAMES = ("frequency", "freq", "f", "frequency_hz")
 DENSITY_NAMES = ("density", "efth", "energy_density", "spectral_density", "s", "efth_m2_hz")
 
 
+#: Units a header may name (``frequency [Hz]``, as ``estuarywaves read --csv`` writes).
+UNITS = {"time": ("UTC",), "frequency": ("Hz",), "density": ("m^2/Hz", "m2/Hz", "m²/Hz")}
+
+
 def _column(path: PathLike, header: list[str], names: tuple[str, ...], what: str, line: int) -> int:
-    low = [h.strip().lower() for h in header]
+    low = []
+    for h in header:
+        name, _, unit = h.strip().lower().partition(" [")
+        low.append(name.strip())
+        given = unit.rstrip("]").strip()
+        if name.strip() in names and unit and given not in {u.lower() for u in UNITS[what]}:
+            raise ReadError(path, f"column {h.strip()!r}: expected {what} in "
+                            f"{' or '.join(UNITS[what])}", line)
     for n in names:
         if n in low:
             return low.index(n)

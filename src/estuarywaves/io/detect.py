@@ -72,7 +72,8 @@ def _text_kind(head: bytes) -> str:
     if up[:4] in (["YY", "MM", "DD", "HH"], ["YYYY", "MM", "DD", "HH"]):
         return "ndbc_swden"
     if "," in first:
-        cols = {c.strip().lower() for c in first.split(",")}
+        # a name may carry its unit, "frequency [Hz]"
+        cols = {c.strip().lower().partition(" [")[0].strip() for c in first.split(",")}
         if cols & {"time", "datetime", "date"} and cols & {
             "frequency",
             "freq",
