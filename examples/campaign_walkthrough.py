@@ -29,6 +29,7 @@ import warnings
 import numpy as np
 
 from estuarywaves import dispersion, extrapolation, io, pairing, shear_comparison, spectra, tidal
+from estuarywaves.console import HelpFormatter
 from estuarywaves.fitting import fit_jonswap_1d, jonswap_f
 from estuarywaves.io._common import ReadWarning
 
@@ -40,15 +41,16 @@ G = 9.81
 
 def parse_args(argv: list[str] | None = None) -> argparse.Namespace:
     """Command-line options (the defaults keep the run under a minute)."""
-    ap = argparse.ArgumentParser(description="Campaign walkthrough on the sample data")
+    ap = argparse.ArgumentParser(description="Campaign walkthrough on the sample data",
+                                 formatter_class=HelpFormatter)
     ap.add_argument("--output", type=pathlib.Path, default=None,
                     help="folder for a figure of the profiles (default: no figure)")
     ap.add_argument("--realisations", type=int, default=16,
                     help="Monte Carlo records per profile (default 16)")
     ap.add_argument("--duration", type=float, default=200.0,
                     help="record length in peak periods (default 200)")
-    ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--workers", type=int, default=1)
+    ap.add_argument("--seed", type=int, default=1, help="ensemble seed (default 1)")
+    ap.add_argument("--workers", type=int, default=1, help="worker processes (default 1)")
     return ap.parse_args(argv)
 
 

@@ -79,6 +79,7 @@ from estuarywaves import (
     spectra,
     theory,
 )
+from estuarywaves.console import HelpFormatter
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.profiles import Profile
 from estuarywaves.tables import write_csv
@@ -629,19 +630,22 @@ def write_text(path: pathlib.Path, text: str) -> None:
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(
-        description="Reconstruction (not the measured data) of the paper's Columbia River case"
+        description="Reconstruction (not the measured data) of the paper's Columbia River case",
+        formatter_class=HelpFormatter,
     )
     ap.add_argument("--quick", action="store_true",
                     help="a ~1 min run: 64 components, 60 + 20 realisations of 300 T_p")
-    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"))
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"),
+                    help="output folder (default: %(default)s)")
     ap.add_argument("--realisations", type=int, default=None,
                     help="records per main case (no shear, ebb, flood); default 10000")
     ap.add_argument("--continuation-realisations", type=int, default=None,
                     help="records per appendix-C case (shifted, zero shear); default 2000")
-    ap.add_argument("--components", type=int, default=None, help="default 128")
+    ap.add_argument("--components", type=int, default=None,
+                    help="random-sea components (default: 128; 64 with --quick)")
     ap.add_argument("--duration", type=float, default=None,
                     help="record length in peak periods; default 897 (the paper's t ≤ 5638)")
-    ap.add_argument("--seed", type=int, default=2017)
+    ap.add_argument("--seed", type=int, default=2017, help="ensemble seed (default: %(default)s)")
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     ap.add_argument("--peak-period", type=float, default=TP,
                     help=f"T_p in s, a free choice (default {TP:g})")

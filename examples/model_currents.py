@@ -41,6 +41,7 @@ from scipy import optimize
 
 import estuarywaves
 from estuarywaves import ensemble, profiles, second_order, simulate, spectra, theory
+from estuarywaves.console import HelpFormatter
 from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
 
 G = 1.0
@@ -659,15 +660,22 @@ def run(argv: list[str] | None = None) -> dict:
         parameters), ``comparison`` (rows of the comparison with the paper) and
         ``args``.
     """
-    ap = argparse.ArgumentParser(description="The paper's model-current study")
+    ap = argparse.ArgumentParser(description="The paper's model-current study",
+                                 formatter_class=HelpFormatter)
     ap.add_argument("--quick", action="store_true", help="3+3 cases, 40 realisations, t <= 2000")
-    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"))
-    ap.add_argument("--realisations", type=int, default=None)
-    ap.add_argument("--components", type=int, default=128)
-    ap.add_argument("--duration", type=float, default=None)
-    ap.add_argument("--dt", type=float, default=0.1)
-    ap.add_argument("--seed", type=int, default=2023)
-    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"),
+                    help="output folder (default: %(default)s)")
+    ap.add_argument("--realisations", type=int, default=None,
+                    help="records per case (default: 2000; 40 with --quick)")
+    ap.add_argument("--components", type=int, default=128,
+                    help="random-sea components (default: %(default)s)")
+    ap.add_argument("--duration", type=float, default=None,
+                    help="record length in 1/ω_p (default: 5638; 2000 with --quick)")
+    ap.add_argument("--dt", type=float, default=0.1,
+                    help="time step in 1/ω_p (default: %(default)s)")
+    ap.add_argument("--seed", type=int, default=2023, help="ensemble seed (default: %(default)s)")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="processes (default: all local cores)")
     ap.add_argument(
         "--steepness",
         type=float,
