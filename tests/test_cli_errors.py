@@ -473,3 +473,10 @@ def test_kernels_and_simulate_csv_targets_checked_before_computing(tmp_path: Pat
         assert_clean_error(res, 1, "option --csv", "is a folder")
         assert "estimate" not in res.stdout and "components" not in res.stdout
     assert list(tmp_path.iterdir()) == []
+
+
+def test_analyze_depth_shallower_than_the_bins_is_one_short_line(tmp_path: Path) -> None:
+    res = run_cli("analyze", campaign_toml(tmp_path), "--depth", "1", "--quiet")
+    line = assert_clean_error(res, 1, "paired spectra is usable", "× water depth 1.00 m (config)",
+                              "shallower than the deepest good ADCP bin")
+    assert len(line) < 400, line  # one reason of a kind, counted, not one per sea state

@@ -29,8 +29,9 @@ workers, or on the order of execution.
 
 from __future__ import annotations
 
+import re
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -64,6 +65,7 @@ __all__ = [
     "simulate_selected",
     "summarise",
     "run_campaign",
+    "reasons_summary",
 ]
 
 G = 9.81
@@ -597,6 +599,19 @@ def summarise(cfg, states, extraps, screened, simulated):
     return per, per_phase, comp
 
 
+def reasons_summary(reasons: Iterable[str]) -> str:
+    """Reasons that differ only in their numbers and times, counted once each.
+
+    ``"73 × water depth 1.00 m (config) at 2019-01-18 00:00:00 is shallower
+    than ... (e.g.)"``: the count and the first reason of each kind.
+    """
+    groups: dict[str, list[str]] = {}
+    for reason in reasons:
+        groups.setdefault(re.sub(r"\d+(?:[.:-]\d+)*", "#", str(reason)), []).append(str(reason))
+    return "; ".join(f"{len(v)} × {v[0]}" + (" (e.g.)" if len(v) > 1 else "")
+                     for v in groups.values())
+
+
 def run_campaign(
     cfg: CampaignConfig,
     *,
@@ -621,7 +636,7 @@ def run_campaign(
         if not states:
             raise ConfigError(
                 f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
-                f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
+                f"spectra is usable: {reasons_summary(skipped['reason'])}"
             )
         extraps, usable = {}, []
         extra_skips = []
