@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from estuarywaves.tables import strip_units, with_units
+from estuarywaves.tables import NO_UNIT, strip_units, with_units
 
 _UNIT = re.compile(r" \[[^\[\]]+\]$")
 
@@ -22,10 +22,11 @@ def assert_reads_back(path: Path, df: pd.DataFrame, *, length: str = "m",
     exactly, text as written (an empty field reads back as NaN).
     """
     back = pd.read_csv(path)
-    assert list(back.columns) == list(with_units(df, length=length, time=time).columns), path
+    header = with_units(df, length=length, time=time, strict=True).columns
+    assert list(back.columns) == list(header), path
     assert strip_units(back.columns) == [str(c) for c in df.columns], path
     for col, label in zip(df.columns, back.columns, strict=True):
-        if df[col].dtype.kind in "fiuM":
+        if df[col].dtype.kind in "fiuM" and col not in NO_UNIT:
             assert _UNIT.search(label), f"{path.name}: numeric column {label!r} has no unit"
     assert len(back) == len(df), path
     for col, label in zip(df.columns, back.columns, strict=True):

@@ -300,3 +300,13 @@ def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) ->
     assert cli.main([*args, "--quiet"]) == 0
     err = capsys.readouterr().err
     assert "screening" not in err and "%|" not in err
+
+
+def test_screening_only_tables_read_back(tiny, tmp_path: Path) -> None:
+    """Without ensembles the Monte Carlo and true/false columns are all missing: still written."""
+    cfg, _ = tiny
+    result = campaign.run_campaign(config.replace(cfg, realisations=0))
+    assert result.per_sea_state["mc_skewness"].isna().all()
+    report.write_campaign(result, figures=False, folder=tmp_path)
+    assert_reads_back(tmp_path / "per_sea_state.csv", result.per_sea_state)
+    assert_reads_back(tmp_path / "per_phase.csv", result.per_phase)

@@ -30,7 +30,11 @@ def test_units_follow_one_convention() -> None:
     assert list(with_units(df.iloc[:0]).columns) == list(with_units(df).columns)
     assert strip_units(with_units(df).columns) == list(df.columns)
     with pytest.raises(KeyError, match="no unit known for numeric column 'mystery'"):
-        with_units(df.assign(mystery=[2.0]))
+        with_units(df.assign(mystery=[2.0]), strict=True)
+    with pytest.warns(UserWarning, match="no unit known for numeric column 'mystery'"):
+        assert "mystery" in with_units(df.assign(mystery=[2.0])).columns
+    # a true/false column whose values are all missing reads as numbers: still no unit
+    assert "omission_flag" in with_units(df.assign(omission_flag=[np.nan])).columns
     assert unit_system(9.81) == ("m", "s") and unit_system(1.0) == ("L", "T")
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import os
 import re
+import warnings
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -27,6 +28,7 @@ from .outputs import atomic_write_bytes
 
 __all__ = [
     "COLUMN_UNITS",
+    "NO_UNIT",
     "unit_of",
     "with_units",
     "strip_units",
@@ -73,6 +75,14 @@ COLUMN_UNITS: dict[str, str] = {
     "omission_skewness": _DIMLESS, "omission_rogue": _DIMLESS,
 }
 
+#: True/false and text columns: never a unit, even when every value is missing (NaN).
+NO_UNIT: frozenset[str] = frozenset({
+    "valid", "ensemble", "jonswap_ok", "ok", "omission_flag", "omitted_sum",
+    "omitted_difference", "profile", "phase", "depth_source", "jonswap_flags", "flags",
+    "validity", "validity_note", "continuation_note", "error", "reason", "case", "source",
+    "tide", "method",
+})
+
 #: Prefixes and suffixes that keep the unit of the column they qualify.
 _PREFIXES = ("deep_",)
 _SUFFIXES = ("_lo", "_hi", "_se", "_std", "_mean", "_max", "_no_shear", "_shear")
@@ -105,7 +115,7 @@ def unit_system(g: float) -> tuple[str, str]:
 
 def with_units(
     df: pd.DataFrame, *, length: str = "m", time: str = "s",
-    units: dict[str, str] | None = None,
+    units: dict[str, str] | None = None, strict: bool = False,
 ) -> pd.DataFrame:
     """A copy of ``df`` whose numeric and time columns are named ``name [unit]``.
 
@@ -120,20 +130,27 @@ def with_units(
         What ``{L}`` and ``{T}`` in the unit templates stand for.
     units : dict, optional
         Units for columns not in :data:`COLUMN_UNITS` (same templates).
+    strict : bool
+        Raise on a numeric column whose unit is not known; otherwise it keeps
+        its name and a warning says so.
 
     Raises
     ------
     KeyError
-        A numeric or time column whose unit is not known: every number
-        written gets its unit.
+        With ``strict``, a numeric or time column whose unit is not known.
     """
     extra = units or {}
     names = {}
     for col in df.columns:
+        if col in NO_UNIT and col not in extra:
+            continue
         template = extra.get(col, unit_of(str(col)))
         if template is None:
             if df[col].dtype.kind in "fiucmM":
-                raise KeyError(f"no unit known for numeric column {col!r}")
+                message = f"no unit known for numeric column {col!r}"
+                if strict:
+                    raise KeyError(message)
+                warnings.warn(f"{message}; written without one", stacklevel=2)
             continue
         names[col] = f"{col} [{template.format(L=length, T=time)}]"
     return df.rename(columns=names)
