@@ -297,6 +297,11 @@ def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) ->
     err = capsys.readouterr().err
     for stage in ("JONSWAP fits", "screening", "ensembles"):
         assert stage in err and "100%" in err, stage
+    # the command writes the tables the library computes, and they read back
+    for name, df in (("per_sea_state", result.per_sea_state), ("per_phase", result.per_phase),
+                     ("extrapolation_comparison", result.extrapolation),
+                     ("skipped", result.skipped)):
+        assert_reads_back(tmp_path / "o" / f"{name}.csv", df)
     assert cli.main([*args, "--quiet"]) == 0
     err = capsys.readouterr().err
     assert "screening" not in err and "%|" not in err
