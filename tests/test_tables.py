@@ -127,3 +127,30 @@ def test_read_csv_round_trips_through_the_package_readers(tmp_path: Path, capsys
         io.read_spectra(bad)
     assert cli.main(["read", "--adcp", str(SPEC), "--csv", str(out)]) == 2
     assert "option --csv applies to spectra files" in capsys.readouterr().err
+
+
+def test_fit_summary_counts_every_spectrum_of_a_long_file(tmp_path: Path, capsys) -> None:
+    f = np.round(np.arange(0.05, 0.40001, 0.01), 4)
+    times = pd.date_range("2021-01-01", periods=60, freq="1h")
+    rows = []
+    for k, t in enumerate(times):
+        hs = 1.0 + 0.01 * k
+        e = 2 * np.pi * spectra.jonswap(2 * np.pi * f, hs, 2 * np.pi / 8, 3.3)
+        if k >= 55:  # no energy: no usable fit, after the first 50 spectra
+            e = np.zeros_like(e)
+        rows.append(pd.DataFrame({"time": t.isoformat() + "Z", "frequency": f, "density": e}))
+    path = tmp_path / "long.csv"
+    pd.concat(rows).to_csv(path, index=False)
+    out = tmp_path / "fits.csv"
+    assert cli.main(["fit", str(path), "--csv", str(out)]) == 0
+    captured = capsys.readouterr()
+    table = read_table(out)
+    assert len(table) == 60 and int(table["ok"].sum()) == 55
+    assert "55 of 60 fits ok" in captured.out and "no_energy 5" in captured.out
+    assert "JONSWAP fits" in captured.err and "60/60" in captured.err
+    calls: list[tuple[int, int]] = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fitting.fit_jonswap(io.read_spectra(path).isel(time=slice(0, 3)),
+                            progress=lambda d, t: calls.append((d, t)))
+    assert calls == [(1, 3), (2, 3), (3, 3)]

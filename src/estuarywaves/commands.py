@@ -431,10 +431,10 @@ def build_fit(parser: argparse.ArgumentParser):
         import sys
 
         from . import fitting, io
+        from .console import RecordProgress
         from .errors import DataError
         from .outputs import check_file_target
         from .report import write_text
-        from .scaleout import Progress
         from .tables import with_units
 
         band = _band(args.band)
@@ -446,17 +446,14 @@ def build_fit(parser: argparse.ArgumentParser):
             raise DataError(f"option --band {band[0]:g} {band[1]:g}: no frequency of "
                             f"{args.file} lies in the band ({f.min():g} - {f.max():g} Hz)")
         n = ds.sizes["time"]
-        bar = Progress(n, "JONSWAP fits", enabled=not args.quiet and n >= 50)
-        parts = []
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            for s in range(0, n, 50):
-                parts.append(fitting.fit_jonswap(ds.isel(time=slice(s, s + 50)), band=band))
-                bar.update(min(50, n - s))
-        bar.close()
-        import xarray as xr
-
-        fits = parts[0] if len(parts) == 1 else xr.concat(parts, dim="time")
+        bar = RecordProgress("JONSWAP fits", enabled=not args.quiet and n >= 50,
+                             unit="spectrum", numbered=False)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                fits = fitting.fit_jonswap(ds, band=band, progress=bar)
+        finally:
+            bar.close()
         df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
         df["flags"] = [
             "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]

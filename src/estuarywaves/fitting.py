@@ -40,6 +40,7 @@ Flags (bit mask ``flag``; ``ok`` is False when any bit but ``at_bound`` is set):
 from __future__ import annotations
 
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -370,6 +371,7 @@ def fit_jonswap(
     band: tuple[float, float] | None = None,
     *,
     var: str = "efth",
+    progress: Callable[[int, int], None] | None = None,
     **kwargs: object,
 ) -> xr.Dataset:
     """Fit a JONSWAP spectrum to every spectrum of a Dataset.
@@ -383,6 +385,9 @@ def fit_jonswap(
         Fitting band in Hz (default: all frequencies).
     var : str
         Name of the density variable.
+    progress : callable, optional
+        ``progress(done, total)`` after each spectrum; ``None`` (default) is
+        silent.
     **kwargs
         Passed to :func:`fit_jonswap_1d` (``weighting``, ``min_bins``, ``min_r2``...).
 
@@ -426,6 +431,8 @@ def fit_jonswap(
         n_bins[i], flags[i] = r.n_bins, r.flag
         if np.isfinite(r.params["hs"]):
             efit[i, inband] = jonswap_f(f[inband], *(r.params[p] for p in PARAMETERS))
+        if progress is not None:
+            progress(i + 1, nt)
     ds = xr.Dataset(coords={"time": spectra["time"].values, "freq": f})
     for p in PARAMETERS:
         ds[p] = ("time", out[p], {"units": _UNITS[p], "long_name": f"fitted JONSWAP {p}"})
