@@ -65,6 +65,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from numpy.typing import NDArray
 from scipy import optimize
 
@@ -80,8 +81,10 @@ from estuarywaves import (
     spreading,
     theory,
 )
+from estuarywaves.console import HelpFormatter
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.profiles import Profile
+from estuarywaves.tables import write_csv
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
@@ -654,6 +657,10 @@ RESULT_COLUMNS = [
     "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "seconds",
 ]
 
+#: Units of the columns of ``results.csv`` that :mod:`estuarywaves.tables` does not know
+#: (its header is ``name [unit]``: SI units, ``[-]`` dimensionless).
+RESULT_UNITS = {"delta_peak": "-", "umax_over_c": "-", "seconds": "s"}
+
 
 def result_rows(runs: dict[str, dict]) -> list[list[object]]:
     """One row per case with :data:`RESULT_COLUMNS`."""
@@ -686,19 +693,22 @@ def write_text(path: pathlib.Path, text: str) -> None:
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(
-        description="Reconstruction (not the measured data) of the paper's Columbia River case"
+        description="Reconstruction (not the measured data) of the paper's Columbia River case",
+        formatter_class=HelpFormatter,
     )
     ap.add_argument("--quick", action="store_true",
                     help="a ~1 min run: 64 components, 60 + 20 realisations of 300 T_p")
-    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"))
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/columbia_river"),
+                    help="output folder (default: %(default)s)")
     ap.add_argument("--realisations", type=int, default=None,
                     help="records per main case (no shear, ebb, flood); default 10000")
     ap.add_argument("--continuation-realisations", type=int, default=None,
                     help="records per appendix-C case (shifted, zero shear); default 2000")
-    ap.add_argument("--components", type=int, default=None, help="default 128")
+    ap.add_argument("--components", type=int, default=None,
+                    help="random-sea components (default: 128; 64 with --quick)")
     ap.add_argument("--duration", type=float, default=None,
                     help="record length in peak periods; default 897 (the paper's t ≤ 5638)")
-    ap.add_argument("--seed", type=int, default=2017)
+    ap.add_argument("--seed", type=int, default=2017, help="ensemble seed (default: %(default)s)")
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
     ap.add_argument("--peak-period", type=float, default=TP,
                     help=f"T_p in s, a free choice (default {TP:g})")
@@ -770,14 +780,17 @@ def main(argv: list[str] | None = None) -> int:
     out = args.output
     figures(runs, rec, out)
     rows = result_rows(runs)
-    write_text(out / "results.csv", csv_text(RESULT_COLUMNS, rows))
+    write_csv(out / "results.csv", pd.DataFrame(rows, columns=RESULT_COLUMNS),
+              units=RESULT_UNITS, float_format="%.6g")
     comp = comparison_rows(runs, rec)
     comp_header = ["quantity", "paper", "reconstruction, narrow band", "reconstruction, MC",
                    "note"]
     write_text(out / "comparison.csv", csv_text(comp_header, comp))
     sc_rows = spread_rows(runs, spread_runs) if spread_runs else []
     if sc_rows:
-        write_text(out / "short_crested.csv", csv_text(SPREAD_COLUMNS, sc_rows))
+        write_csv(out / "short_crested.csv", pd.DataFrame(sc_rows, columns=SPREAD_COLUMNS),
+                  units={"skewness_change": "-", "rogue_ratio": "-", "realisations": "-"},
+                  float_format="%.6g")
     md = [
         f"# Columbia River case — {LABEL}",
         "",

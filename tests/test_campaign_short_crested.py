@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import xarray as xr
 
-from estuarywaves import campaign, cli, config, directions, spectra, spreading
+from estuarywaves import campaign, cli, config, directions, spectra, spreading, tables
 from estuarywaves.short_crested import SPREAD_SUFFIX
 from test_campaign import _write_adcp_nc, _write_spectra_csv
 
@@ -59,7 +59,7 @@ def analysed(tmp_path_factory: pytest.TempPathFactory):
 
 
 def _read(out: Path, name: str) -> pd.DataFrame:
-    return pd.read_csv(out / f"{name}.csv")
+    return tables.read_table(out / f"{name}.csv")
 
 
 def test_short_crested_rows_beside_the_long_crested_ones(analysed):

@@ -6,12 +6,12 @@ import json
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import pytest
 
-from estuarywaves import cli
+from estuarywaves import cli, tables
 from estuarywaves import dispersion as D
 from estuarywaves import profiles as P
+from table_readback import assert_reads_back
 
 SAMPLE = Path(__file__).resolve().parents[1] / "sample_data"
 
@@ -23,7 +23,9 @@ def demo_run(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, cli.DemoRe
 
 
 def test_demo_writes_all_files_and_no_temporaries(demo_run: tuple[Path, cli.DemoResult]) -> None:
-    out, _ = demo_run
+    out, result = demo_run
+    back = assert_reads_back(out / "shear_diagnostics.csv", result.table, length="L", time="T")
+    assert {"dU0 [1/T]", "g [L/T^2]", "omega_p [rad/T]", "case"} <= set(back.columns)
     names = sorted(p.name for p in out.iterdir())
     assert names == [
         "dispersion.png",
@@ -39,7 +41,7 @@ def test_demo_writes_all_files_and_no_temporaries(demo_run: tuple[Path, cli.Demo
 def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult]) -> None:
     out, result = demo_run
     printed = result.text
-    table = pd.read_csv(out / "shear_diagnostics.csv").set_index("case")
+    table = tables.read_table(out / "shear_diagnostics.csv").set_index("case")
     for beta in (-0.3, 0.0, 0.3):
         row = table.loc[f"exponential α=2.5 β={beta:+.1f}"]
         p = P.exponential(2.5, beta)
@@ -73,7 +75,7 @@ def test_demo_model_rows_match_direct_calls(demo_run: tuple[Path, cli.DemoResult
 def test_demo_measured_rows(demo_run: tuple[Path, cli.DemoResult]) -> None:
     out, result = demo_run
     assert (SAMPLE / cli.ADCP_FILE).is_file(), "sample ADCP record not shipped"
-    table = pd.read_csv(out / "shear_diagnostics.csv")
+    table = tables.read_table(out / "shear_diagnostics.csv")
     adcp = table[table["case"].str.startswith("ADCP")]
     assert sorted(c.split()[1] for c in adcp["case"]) == ["ebb", "flood"]
     assert np.allclose(adcp["g"], 9.81) and np.allclose(adcp["omega_p"], 2 * np.pi / 8)
@@ -110,7 +112,7 @@ def test_demo_skips_measured_rows_without_data(
     assert status == 0
     printed = capsys.readouterr().out
     assert "note: measured profiles skipped" in printed and "not found" in printed
-    table = pd.read_csv(tmp_path / "o" / "shear_diagnostics.csv")
+    table = tables.read_table(tmp_path / "o" / "shear_diagnostics.csv")
     assert len(table) == 5 and not (tmp_path / "o" / "dispersion.png").exists()
 
 
@@ -148,7 +150,7 @@ def test_fit_command_explains_the_flags(capsys: pytest.CaptureFixture[str]) -> N
     assert cli.main(["fit", str(SAMPLE / "067.20201225_1200.20201225_1600.nc"),
                      "--band", "0.04", "0.45"]) == 0
     captured = capsys.readouterr()
-    table = pd.read_csv(StringIO(captured.out))
+    table = tables.read_table(StringIO(captured.out))
     assert len(table) == 9 and {"flag", "flags", "ok"} <= set(table.columns)
     for flag, names in zip(table["flag"], table["flags"].fillna(""), strict=True):
         assert names.split("|") == [k for k, v in FIT_FLAGS.items() if flag & v] or (
@@ -172,3 +174,31 @@ def test_simulate_exits_with_error_when_a_profile_cannot_be_analysed(
     captured = capsys.readouterr()
     assert status == 1
     assert "profile 'sampled'" in captured.err and "critical" in captured.err.lower()
+
+
+def test_every_option_has_help_and_shows_its_default() -> None:
+    import argparse
+
+    from estuarywaves.console import HelpFormatter
+
+    parser = cli.build_parser()
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    assert set(sub.choices) == set(cli.SUBCOMMANDS)
+    checked = 0
+    for name, sp in [("estuarywaves", parser), *sub.choices.items()]:
+        formatter = HelpFormatter(name)
+        text = " ".join(sp.format_help().split())
+        for action in sp._actions:
+            if isinstance(action, argparse._HelpAction | argparse._VersionAction
+                          | argparse._SubParsersAction):
+                continue
+            assert action.help and action.help.strip(), (name, action.dest)
+            if not action.option_strings:
+                continue  # positional arguments have no default
+            shown = formatter._get_help_string(action)
+            assert "default" in shown, (name, action.option_strings, shown)
+            if "%(default)s" in shown:
+                expanded = shown % {"default": action.default}
+                assert " ".join(expanded.split()) in text, (name, action.option_strings)
+            checked += 1
+    assert checked > 50

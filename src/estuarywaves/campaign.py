@@ -29,8 +29,9 @@ workers, or on the order of execution.
 
 from __future__ import annotations
 
+import re
 import warnings
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -68,6 +69,7 @@ __all__ = [
     "simulate_selected",
     "summarise",
     "run_campaign",
+    "reasons_summary",
 ]
 
 G = 9.81
@@ -486,7 +488,7 @@ def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
     return ("no_shear", cfg.primary)
 
 
-def screen(cfg, states, extraps, *, progress=True, client=None):
+def screen(cfg, states, extraps, *, progress=False, client=None):
     """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
     payloads = [
         (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}, s.depth,
@@ -522,7 +524,7 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=None):
+def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
     payloads, counts = [], []
@@ -757,14 +759,31 @@ def summarise(cfg, states, extraps, screened, simulated):
     return per, per_phase, comp
 
 
+def reasons_summary(reasons: Iterable[str]) -> str:
+    """Reasons that differ only in their numbers and times, counted once each.
+
+    ``"73 × water depth 1.00 m (config) at 2019-01-18 00:00:00 is shallower
+    than ... (e.g.)"``: the count and the first reason of each kind.
+    """
+    groups: dict[str, list[str]] = {}
+    for reason in reasons:
+        groups.setdefault(re.sub(r"\d+(?:[.:-]\d+)*", "#", str(reason)), []).append(str(reason))
+    return "; ".join(f"{len(v)} × {v[0]}" + (" (e.g.)" if len(v) > 1 else "")
+                     for v in groups.values())
+
+
 def run_campaign(
     cfg: CampaignConfig,
     *,
-    progress: bool = True,
+    progress: bool = False,
     before_ensembles: Callable[[CampaignConfig, list[SeaStateInput], list[int]], None]
     | None = None,
 ) -> CampaignResult:
     """Load, pair, screen, simulate and summarise (see the module docstring).
+
+    ``progress`` draws a bar with the time left on stderr for the fits, the
+    screening and the ensembles (default: silent, as the command line with
+    ``--quiet``).
 
     ``before_ensembles(cfg, states, selected)``, if given, is called after the
     screening and before the Monte Carlo ensembles (e.g. to estimate their
@@ -777,7 +796,7 @@ def run_campaign(
         if not states:
             raise ConfigError(
                 f"none of the {int(sum(int(p['paired'].sum()) for p in inputs.pairs))} paired "
-                f"spectra is usable: {skipped['reason'].value_counts().to_dict()}"
+                f"spectra is usable: {reasons_summary(skipped['reason'])}"
             )
         extraps, usable = {}, []
         extra_skips = []
