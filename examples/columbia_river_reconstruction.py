@@ -392,7 +392,8 @@ def analyse_spread(rec: Reconstruction, args: argparse.Namespace) -> dict[str, d
 
 SPREAD_COLUMNS = ["case", "sea", "mc_skewness", "mc_skewness_se", "skewness_change",
                   "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "rogue_ratio", "critical_pairs",
-                  "realisations"]
+                  "critical_energy", "omission_skewness", "omission_skewness_lo",
+                  "omission_skewness_hi", "realisations"]
 
 
 def spread_rows(runs: dict[str, dict], spread_runs: dict[str, dict]) -> list[list[object]]:
@@ -411,7 +412,8 @@ def spread_rows(runs: dict[str, dict], spread_runs: dict[str, dict]) -> list[lis
             rows.append([case, sea, r.mc_skewness, r.mc_skewness_se,
                          r.mc_skewness / free.mc_skewness - 1.0, r.mc_rogue, r.mc_rogue_lo,
                          r.mc_rogue_hi, r.mc_rogue / free.mc_rogue if free.mc_rogue else np.nan,
-                         r.critical_pairs, r.mc_realisations])
+                         r.critical_pairs, r.critical_energy, r.omission_skewness,
+                         r.omission_skewness_lo, r.omission_skewness_hi, r.mc_realisations])
     return rows
 
 
