@@ -725,7 +725,7 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--spread-s", type=float, default=10.0,
                     help="cos-2s spreading parameter s assumed for the short-crested cases "
                     "(0: long-crested only)")
-    ap.add_argument("--directions", type=int, default=4,
+    ap.add_argument("--directions", type=int, default=8,
                     help="short-crested: components per frequency bin")
     ap.add_argument("--depth", type=float, default=None,
                     help="water depth in m (default: deep water, as the paper; the profiles "

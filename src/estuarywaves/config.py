@@ -45,7 +45,7 @@ Example (every key but the two file lists has a default)::
     steps_per_peak_period = 40       # optional; default: 8 samples per period of 2 ω_max
     max_ensembles = 12               # sea states given a Monte Carlo ensemble
     short_crested = true             # also the short-crested sea on the vector current
-    directions = 4                   # short-crested: components per frequency bin
+    directions = 8                   # short-crested: components per frequency bin
     spreading = "mem"                # D(θ; f) from a1..b2: "mem" or "cos2s"
     spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
 
@@ -116,7 +116,7 @@ class CampaignConfig:
     steps_per_peak_period: float | None = None
     max_ensembles: int = 12
     short_crested: bool = True
-    directions: int = 4
+    directions: int = 8
     spreading: str = "mem"
     spread_s: float | None = None
     workers: int = 1

@@ -240,7 +240,7 @@ class SimulationSection(_Section):
     steps_per_peak_period: FiniteFloat | None = Field(None, ge=8.0)
     max_ensembles: int = Field(12, ge=0)
     short_crested: bool = True
-    directions: int = Field(4, ge=1, le=64)
+    directions: int = Field(8, ge=1, le=64)
     spreading: Literal["mem", "cos2s"] = "mem"
     spread_s: FiniteFloat | None = Field(None, gt=0.0)
 

@@ -78,7 +78,7 @@ class Spreading:
     density: NDArray[np.float64]
     theta_mean: float
     source: str = ""
-    directions: int = 4
+    directions: int = 8
 
     def at(self, omega: float) -> NDArray[np.float64]:
         """``D(θ; ω)`` on ``theta`` at one frequency (linear interpolation between rows)."""
