@@ -529,13 +529,15 @@ def stokes_coefficient(
         meets a critical layer or the free-wave resonance (omitted by
         :func:`kernels`, with its warning).
     """
+    from .kernel_entries import kernel_entries
+
     om = np.asarray(omega, dtype=float)
     flat = om.ravel()
     out = np.empty_like(flat)
     for i, w in enumerate(flat):
-        ap, _, info = kernels(np.array([w]), profile, g, depth, n_steps=n_steps,
-                              return_info=True, estimate_error=False)
-        out[i] = np.nan if info.omitted_plus[0, 0] else ap[0, 0]
+        ap, _, bad, _ = kernel_entries(np.array([w]), profile, g, depth, plus=[(0, 0)],
+                                       n_steps=n_steps)
+        out[i] = np.nan if bad[0] else ap[0]
     return out.reshape(om.shape)
 
 
@@ -584,18 +586,21 @@ def narrowband_coefficients(
 
     The kernels of ``ω·(1 − 2ε, 1 − ε, 1, 1 + ε, 1 + 2ε)`` (``ε =
     SETDOWN_STEP``) give the Stokes coefficient on the diagonal and the
-    set-down limit of :func:`setdown_coefficient` from the symmetric pairs.
+    set-down limit of :func:`setdown_coefficient` from the symmetric pairs;
+    only these three entries are solved
+    (:func:`estuarywaves.kernel_entries.kernel_entries`).
     Either is NaN when a component it needs meets a critical layer or the
     free-wave resonance (omitted by :func:`kernels`, with its warning).
     """
     w = float(omega)
     eps = SETDOWN_STEP
     om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
-    ap, am, info = kernels(om, profile, g, depth, n_steps=n_steps, return_info=True,
-                           estimate_error=False)
-    a_plus = np.nan if info.omitted_plus[2, 2] else float(ap[2, 2])
-    bad = info.omitted_minus[1, 3] or info.omitted_minus[0, 4]
-    a_minus = np.nan if bad else float((4.0 * am[1, 3] - am[0, 4]) / 3.0)
+    from .kernel_entries import kernel_entries
+
+    ap, am, bad_p, bad_m = kernel_entries(om, profile, g, depth, plus=[(2, 2)],
+                                          minus=[(1, 3), (0, 4)], n_steps=n_steps)
+    a_plus = np.nan if bad_p[0] else float(ap[0])
+    a_minus = np.nan if bad_m.any() else float((4.0 * am[0] - am[1]) / 3.0)
     return a_plus, a_minus
 
 
