@@ -98,3 +98,62 @@ def test_validity_flags_in_the_python_api() -> None:
                               "(0.15% of the pair energy)")
     assert "invalid: no wave" in ProfileResult(steepness=np.nan, error="no wave", **base).validity
     assert "validity" not in flags.as_row()
+
+
+def _small_sea(n: int = 24):
+    from estuarywaves import simulate, spectra
+
+    w = spectra.omega_grid(1.0, 4001)
+    s = spectra.jonswap(w, 0.28, 1.0)
+    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    k = wi**2
+    kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
+    return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+
+
+@pytest.mark.parametrize("fused", [False, True])
+@pytest.mark.parametrize("block", [77, 1000, 1024, 4999])
+def test_synthesis_in_time_blocks_equals_one_transform(fused, block) -> None:
+    """Blocks of ``block`` samples: the one-transform record within the NUFFT tolerance."""
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import Synthesizer
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 3, 0)
+    t = 3.0 + 0.1 * np.arange(5001)
+    whole = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused)
+    assert not whole.blocked
+    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused, block=block)
+    assert blocks.blocked
+    for x, y in zip(blocks(a, th), whole(a, th), strict=True):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-11 * sea.hs)
+
+
+def test_synthesis_in_time_blocks_on_irregular_times() -> None:
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import Synthesizer, elevation_direct
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 3, 1)
+    t = np.sort(np.random.default_rng(5).uniform(0.0, 400.0, 3000))
+    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, block=700)
+    assert blocks.blocked and blocks.dt is None
+    direct = elevation_direct(t, sea.omega, a, th, sea.a_plus, sea.a_minus)
+    for x, y in zip(blocks(a, th), direct, strict=True):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-11 * sea.hs)
+
+
+def test_ensemble_statistics_unchanged_by_time_blocks() -> None:
+    from estuarywaves import ensemble
+
+    sea = _small_sea()
+    runs = [ensemble.run_ensemble(sea, 3, 600.0, 0.1, seed=4, workers=1, time_block=b)
+            for b in (None, 1000)]
+    for series in ("linear", "nonlinear"):
+        one, blocked = (getattr(r, series) for r in runs)
+        for key, value in one.moments.items():
+            np.testing.assert_allclose(blocked.moments[key], value, rtol=1e-9, atol=1e-12)
+        for hist in ("elevation", "maxima", "crests"):
+            np.testing.assert_array_equal(getattr(blocked, hist).counts,
+                                          getattr(one, hist).counts)
+        assert (blocked.n_crests, blocked.n_rogue) == (one.n_crests, one.n_rogue)

@@ -135,6 +135,7 @@ def _init_worker(
     opts: StatisticsOptions,
     linear_only: bool,
     fused: bool = False,
+    time_block: int | None = None,
 ) -> None:
     _STATE.clear()
     _STATE.update(
@@ -143,7 +144,7 @@ def _init_worker(
         random_amplitudes=random_amplitudes,
         opts=opts,
         linear_only=linear_only,
-        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused),
+        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused, block=time_block),
     )
 
 
@@ -184,6 +185,7 @@ def run_ensemble(
     progress: Callable[[int, int], None] | None = None,
     start_method: str | None = None,
     fused: bool = False,
+    time_block: int | None = None,
 ) -> EnsembleResult:
     """Simulate ``n_realisations`` records of ``0 <= t <= duration`` and stream their statistics.
 
@@ -217,6 +219,12 @@ def run_ensemble(
     fused : bool
         One NUFFT per realisation for both orders (:class:`~estuarywaves.synthesis.Synthesizer`);
         faster, equal to the default within the NUFFT tolerance but not bit for bit.
+    time_block : int, optional
+        Samples per transform of a record's synthesis (default
+        :data:`estuarywaves.synthesis.TIME_BLOCK`): longer records are
+        synthesised block by block, so that the transforms' memory is bounded
+        by the block whatever the record length; the statistics agree with
+        those of a one-transform synthesis within the NUFFT tolerance.
 
     Returns
     -------
@@ -270,7 +278,8 @@ def run_ensemble(
     # a generator: the list of a hundred million chunks alone would fill the memory
     step = int(chunk_size)
     chunks = (range(s, min(s + step, n_real)) for s in range(0, n_real, step))
-    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), bool(fused))
+    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), bool(fused),
+                time_block)
     done = 0
     paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
 

@@ -27,7 +27,9 @@ Two evaluations are provided:
   once per frequency set and grid and reused for every realisation.  The
   NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for the paper's sea
   states the measured error is below 1e-12 Hs (tested to 1e-9 Hs against the direct sum).
-  Non-uniform times use a type-3 transform.
+  Non-uniform times use a type-3 transform.  Records longer than
+  :data:`TIME_BLOCK` samples are synthesised block by block, so that the
+  transforms' memory does not grow with the record.
 """
 
 from __future__ import annotations
@@ -37,6 +39,7 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "NUFFT_TOLERANCE",
+    "TIME_BLOCK",
     "check_components",
     "check_kernels",
     "elevation_direct",
@@ -46,6 +49,8 @@ __all__ = [
 
 #: Requested relative tolerance of the non-uniform FFTs.
 NUFFT_TOLERANCE = 1e-13
+#: Longest stretch of samples one transform synthesises (:class:`Synthesizer`).
+TIME_BLOCK = 1 << 21
 
 
 def check_components(
@@ -176,6 +181,16 @@ class Synthesizer:
         give ``Re F₁ + i Re F₂`` in one transform (one FFT instead of two, twice
         the spreading).  Within the same NUFFT tolerance of the direct sum, but
         not bit-identical to the default (separate transforms).
+    block : int, optional
+        Longest stretch of samples synthesised by one transform (default
+        :data:`TIME_BLOCK`).  A longer record is synthesised block by block,
+        so that the transforms' memory is set by the block, not by the
+        record: on a uniform grid block ``b`` starting at sample ``o`` is the
+        same transform of ``block`` modes, its strengths multiplied by
+        ``e^{−i o x_p}`` (``o x_p`` reduced modulo 2π in extended precision).
+        A record of at most ``block`` samples is one transform, as before;
+        a blocked record equals the one-transform record within the NUFFT
+        tolerance.
     """
 
     def __init__(
@@ -187,6 +202,7 @@ class Synthesizer:
         tol: float = NUFFT_TOLERANCE,
         *,
         fused: bool = False,
+        block: int | None = None,
     ) -> None:
         import finufft
 
@@ -197,6 +213,9 @@ class Synthesizer:
         self.t = np.asarray(t, dtype=float)
         if self.t.ndim != 1 or self.t.size < 1:
             raise ValueError("Synthesizer: t must be a non-empty 1-D array")
+        self.block = TIME_BLOCK if block is None else int(block)
+        if self.block < 2:
+            raise ValueError(f"Synthesizer: block must be >= 2 samples, got {block}")
         self.omega = omega
         self.tol = float(tol)
         n = omega.size
@@ -209,29 +228,36 @@ class Synthesizer:
         )
         self._n_sum = iu.size
         self.dt = uniform_step(self.t) if self.t.size > 1 else None
+        nt = self.t.size
+        self.blocked = nt > self.block
+        size = min(nt, self.block)
         self._plans = []
         self._pre = []
+        self._freq = (omega, freq2)
+        self._x: list[NDArray[np.float64]] = []
         for freq, weight in ((omega, np.ones(n)), (freq2, weight2)):
             if self.dt is not None:
-                nt = self.t.size
                 x = np.mod(freq * self.dt + np.pi, 2.0 * np.pi) - np.pi
                 # e^{-iΩ(t0 + nΔt)} = e^{-iΩt0} e^{-i(k + nt//2)x}, k = n − nt//2 (finufft modes)
-                pre = weight * np.exp(-1j * freq * self.t[0]) * np.exp(-1j * (nt // 2) * x)
-                plan = finufft.Plan(1, (nt,), eps=self.tol, isign=-1, nthreads=1)
+                pre = weight * np.exp(-1j * freq * self.t[0])
+                if not self.blocked:
+                    pre = pre * np.exp(-1j * (nt // 2) * x)
+                plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
                 plan.setpts(x)
+                self._x.append(x)
             else:
                 pre = weight.astype(complex)
-                plan = finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
-                plan.setpts(freq, s=self.t)
+                plan = None
+                if not self.blocked:
+                    plan = finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
+                    plan.setpts(freq, s=self.t)
             self._plans.append(plan)
             self._pre.append(pre)
         self.fused = bool(fused) and self.dt is not None
         self._fused_plan = None
         if self.fused:
-            nt = self.t.size
-            x1 = np.mod(omega * self.dt + np.pi, 2.0 * np.pi) - np.pi
-            x2 = np.mod(freq2 * self.dt + np.pi, 2.0 * np.pi) - np.pi
-            plan = finufft.Plan(1, (nt,), eps=self.tol, isign=-1, nthreads=1)
+            x1, x2 = self._x
+            plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
             plan.setpts(np.concatenate([x1, -x1, x2, -x2]))
             self._fused_plan = plan
 
@@ -239,6 +265,19 @@ class Synthesizer:
     def n_points(self) -> int:
         """Number of sum and difference exponentials in ``ζ₂``."""
         return int(self._pre[1].size)
+
+    def _blocks(self):
+        """``(slice of the record, first sample)`` of every block."""
+        nt = self.t.size
+        for start in range(0, nt, self.block):
+            yield slice(start, min(start + self.block, nt)), start
+
+    def _shift(self, which: int, start: int) -> NDArray[np.complex128]:
+        """``e^{−i (start + block//2) x_p}`` of a uniform-grid block, phase reduced mod 2π."""
+        x = self._x[which].astype(np.longdouble)
+        turn = 2.0 * np.pi * np.longdouble(1.0)
+        arg = np.mod(np.longdouble(start + self.block // 2) * x, turn).astype(float)
+        return np.exp(-1j * arg)
 
     def linear(self, amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.float64]:
         """``ζ₁(t)``, shape (Nt,)."""
@@ -261,10 +300,31 @@ class Synthesizer:
         s1 = self._pre[0] * c
         s2 = self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
                                             c[self._di] * c[self._dj].conj()])
+        if not self.blocked:
+            out = self._fused(s1, s2)
+            return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
+        z1, z2 = np.empty(self.t.size), np.empty(self.t.size)
+        for sl, start in self._blocks():
+            out = self._fused(s1 * self._shift(0, start), s2 * self._shift(1, start))
+            z1[sl], z2[sl] = out.real[: sl.stop - start], out.imag[: sl.stop - start]
+        return z1, z2
+
+    def _fused(self, s1: NDArray[np.complex128], s2: NDArray[np.complex128]):
         strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
-        out = self._fused_plan.execute(strengths)
-        return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
+        return self._fused_plan.execute(strengths)
 
     def _run(self, which: int, strengths: NDArray[np.complex128]) -> NDArray[np.float64]:
-        out = self._plans[which].execute(np.ascontiguousarray(strengths))
-        return np.ascontiguousarray(out.real)
+        if not self.blocked:
+            out = self._plans[which].execute(np.ascontiguousarray(strengths))
+            return np.ascontiguousarray(out.real)
+        z = np.empty(self.t.size)
+        for sl, start in self._blocks():
+            if self.dt is not None:
+                s = np.ascontiguousarray(strengths * self._shift(which, start))
+                out = self._plans[which].execute(s)
+            else:
+                plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
+                plan.setpts(self._freq[which], s=self.t[sl])
+                out = plan.execute(np.ascontiguousarray(strengths))
+            z[sl] = out.real[: sl.stop - start]
+        return z

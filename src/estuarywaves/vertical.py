@@ -236,17 +236,25 @@ def _rk4_step_matrices(c0: NDArray, cm: NDArray, h: NDArray):
 
 
 def _chain_product(M):
-    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor."""
-    M = tuple(np.asarray(x) for x in M)
-    while M[0].shape[0] > 1:
-        if M[0].shape[0] % 2:
-            pad = [np.ones((1,) + M[0].shape[1:]), np.zeros((1,) + M[0].shape[1:])]
-            M = tuple(np.concatenate([x, pad[0] if i in (0, 3) else pad[1]], axis=0)
-                      for i, x in enumerate(M))
-        M = _mul(tuple(x[1::2] for x in M), tuple(x[0::2] for x in M))
-        scale = np.maximum.reduce([np.abs(x) for x in M])
-        M = tuple(x / scale for x in M)
-    return tuple(x[0] for x in M)
+    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor.
+
+    The four entries are stacked in one array of shape (2, 2, n, m), so that
+    every level of the pairwise product is a handful of array operations;
+    each entry is still ``x₁y₁ + x₂y₂`` of the same two products, as in
+    :func:`_mul`, and each level is divided by its largest entry.
+    """
+    P = np.stack(np.broadcast_arrays(*(np.asarray(x) for x in M))).reshape(
+        (2, 2) + np.shape(M[0]))
+    identity = np.array([1.0, 0.0, 0.0, 1.0]).reshape(2, 2, 1, *([1] * (P.ndim - 3)))
+    while P.shape[2] > 1:
+        if P.shape[2] % 2:
+            pad = np.broadcast_to(identity, P.shape[:2] + (1,) + P.shape[3:])
+            P = np.concatenate([P, pad], axis=2)
+        left, right = P[:, :, 1::2], P[:, :, 0::2]
+        # entry (i, k) of left · right: left[i, 0] right[0, k] + left[i, 1] right[1, k]
+        P = left[:, 0:1] * right[0:1, :] + left[:, 1:2] * right[1:2, :]
+        P = P / np.abs(P).max(axis=(0, 1))
+    return P[0, 0, 0], P[0, 1, 0], P[1, 0, 0], P[1, 1, 0]
 
 
 def homogeneous_by_propagators(
