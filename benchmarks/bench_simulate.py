@@ -88,14 +88,35 @@ def _direct_seconds_per_realisation(sea, reps: int = 3) -> float:
     return best * (DURATION / DT + 1) / t_short.size
 
 
+def _elevation_seconds_per_call(sea, reps: int) -> float:
+    """``simulate.elevation`` on the paper's record (cached plan), best of 3 batches."""
+    from estuarywaves import simulate
+
+    a, th = simulate.random_components(sea, 0, 0)
+    t_full = simulate.time_axis(DURATION, DT)
+    kern = (sea.a_plus, sea.a_minus)
+    simulate.clear_cache()
+    simulate.elevation(t_full, sea.omega, a, th, kernels=kern)  # plan set-up, cached
+    best = np.inf
+    for _ in range(3):
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            simulate.elevation(t_full, sea.omega, a, th, kernels=kern)
+        best = min(best, (time.perf_counter() - t0) / reps)
+    return best
+
+
 def bench_full_ensemble(quick: bool) -> None:
-    """Paper ensemble wall time including kernels, against the direct sum measured in this run."""
+    """Paper ensemble wall time including kernels, and ``simulate.elevation`` per call, both
+    against the direct sum measured in this run."""
     n_real = 100 if quick else N_REALISATIONS
     small = max(n_real // 10, 20)
     sea = _sea()
     direct_before = _direct_seconds_per_realisation(sea)
+    per_call = _elevation_seconds_per_call(sea, 5 if quick else 20)
     runs = {fused: _run_ensemble_subprocess(n_real, DURATION, fused) for fused in (False, True)}
     ref = _run_ensemble_subprocess(small, DURATION)
+    per_call = min(per_call, _elevation_seconds_per_call(sea, 5 if quick else 20))
     direct = min(direct_before, _direct_seconds_per_realisation(sea))
     print(
         f"   ensemble {n_real} x {N_COMPONENTS} comps, t <= {DURATION:g}, dt = {DT} "
@@ -111,6 +132,14 @@ def bench_full_ensemble(quick: bool) -> None:
             f"{n_real * direct / big['total']:.0f}x the direct sum, kernels included"
         )
     big = runs[False]
+    print(
+        f"   simulate.elevation, one realisation of the same record: {1e3 * per_call:.2f} ms per "
+        f"call -> {direct / per_call:.0f}x the direct sum"
+    )
+    print(
+        f"   ratios of this run: paper ensemble {n_real * direct / big['total']:.0f}x (kernels "
+        f"included), simulate.elevation {direct / per_call:.0f}x per realisation"
+    )
     print(
         f"   peak RSS main/worker: {big['rss_main']:.0f}/{big['rss_worker']:.0f} MB with "
         f"{n_real} realisations vs {ref['rss_main']:.0f}/{ref['rss_worker']:.0f} MB with {small}"

@@ -133,3 +133,19 @@ def test_scalar_steps_fall_back_on_division_by_zero(monkeypatch):
         ref = vertical.homogeneous(cn, cm, h, zero, zero, scale, keep=True)
     for x, y in zip(fast, ref, strict=True):
         np.testing.assert_array_equal(x, y)
+
+
+@pytest.mark.parametrize("depth", [None, 3.0])
+def test_kernels_without_error_estimate_are_the_same_to_the_last_bit(depth):
+    # the simulation and the campaign's ensembles skip the Richardson solve
+    om = np.linspace(0.7, 1.8, 9)
+    prof = profiles.exponential(2.5, 0.3)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        full = second_order.kernels(om, prof, 1.0, depth, return_info=True)
+        fast = second_order.kernels(om, prof, 1.0, depth, return_info=True,
+                                    estimate_error=False)
+    for a, b in zip(full[:2], fast[:2], strict=True):
+        np.testing.assert_array_equal(a, b)
+    for name in ("critical_plus", "critical_minus", "resonance_plus", "resonance_minus"):
+        np.testing.assert_array_equal(getattr(full[2], name), getattr(fast[2], name))

@@ -102,7 +102,7 @@ def test_single_component_is_second_order_stokes():
 def test_kernels_computed_once_per_frequency_set(monkeypatch):
     calls = []
 
-    def kernels(omega, profile, g=9.81, depth=None):
+    def kernels(omega, profile, g=9.81, depth=None, **options):
         calls.append(omega.size)
         return deep_water_kernels(omega, g)
 

@@ -407,6 +407,11 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
+def _ensemble_cost(profile) -> float:
+    """Relative cost of an ensemble task: the kernels of a curved profile dominate it."""
+    return 1.0 if getattr(profile, "is_linear", False) else 4.0
+
+
 def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
@@ -429,8 +434,15 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=True, client=N
         counts.append(len(jobs))
         for name, prof, depth in jobs:
             payloads.append((s.omega, s.density, name, prof, settings, depth))
-    out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="ensembles", progress=progress, client=client, batch_size=1)
+    # longest tasks first, so that no worker is left with a long one at the end; the
+    # results come back in payload order whatever the order of execution
+    order = sorted(range(len(payloads)), key=lambda i: -_ensemble_cost(payloads[i][3]))
+    done = map_tasks(_simulate_task, [payloads[i] for i in order], workers=cfg.workers,
+                     scheduler=cfg.scheduler, label="ensembles", progress=progress,
+                     client=client, batch_size=1)
+    out = [None] * len(payloads)
+    for i, r in zip(order, done, strict=True):
+        out[i] = r
     results, pos = {}, 0
     for i, n in zip(selected, counts, strict=True):
         results[i] = out[pos : pos + n]

@@ -357,7 +357,8 @@ def analyse_profile(
     w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
-        a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True)
+        a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
+                                                     estimate_error=False)
     sea = simulate.sea_state(
         om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,

@@ -138,7 +138,8 @@ def compute_kernels(
 
     # the kernels are computed for increasing frequencies; components may come in any order
     order = np.argsort(omega, kind="stable")
-    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g, depth=depth)
+    a_plus, a_minus = second_order.kernels(omega[order], profile, g=g, depth=depth,
+                                           estimate_error=False)
     inverse = np.empty_like(order)
     inverse[order] = np.arange(order.size)
     a_plus, a_minus = a_plus[np.ix_(inverse, inverse)], a_minus[np.ix_(inverse, inverse)]
