@@ -157,3 +157,43 @@ def test_ensemble_statistics_unchanged_by_time_blocks() -> None:
             np.testing.assert_array_equal(getattr(blocked, hist).counts,
                                           getattr(one, hist).counts)
         assert (blocked.n_crests, blocked.n_rogue) == (one.n_crests, one.n_rogue)
+
+
+@pytest.mark.parametrize("block", [3, 50, 997, 4096])
+def test_block_summary_equals_the_summary_of_the_whole_record(block) -> None:
+    from estuarywaves import simulate, statistics
+    from estuarywaves.block_summary import BlockSummary
+    from estuarywaves.ensemble import StatisticsOptions
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 2, 0)
+    t = 0.1 * np.arange(6000)
+    z1, z2 = simulate.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
+    z = z1 + z2
+    opts = StatisticsOptions()
+    edges = (opts.elevation_edges, opts.maxima_edges, opts.crest_edges)
+    whole = statistics.summarise_record(z, sea.sigma, sea.hs, *edges)
+    acc = BlockSummary(sea.sigma, sea.hs, *edges)
+    for s in range(0, z.size, block):
+        acc.add(z[s:s + block])
+    parts = acc.result()
+    assert parts.n == whole.n and (parts.n_crests, parts.n_rogue) == (whole.n_crests,
+                                                                      whole.n_rogue)
+    np.testing.assert_array_equal(parts.maxima, whole.maxima)
+    np.testing.assert_array_equal(parts.crest_values, whole.crest_values)
+    for hist in ("elevation_counts", "maxima_counts", "crest_counts"):
+        h, w = getattr(parts, hist), getattr(whole, hist)
+        np.testing.assert_array_equal(h.counts, w.counts)
+        assert (h.below, h.above) == (w.below, w.above)
+    np.testing.assert_allclose(parts.sums, whole.sums, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(parts.skew_kurt, whole.skew_kurt, rtol=1e-12)
+
+
+def test_estimate_counts_one_time_block_of_a_long_record() -> None:
+    from estuarywaves.synthesis import TIME_BLOCK
+
+    short = cost.estimate(records=1, samples=TIME_BLOCK, components=128, profiles=1)
+    long_ = cost.estimate(records=1, samples=40 * TIME_BLOCK, components=128, profiles=1)
+    grown = long_.peak_bytes - short.peak_bytes
+    assert grown == pytest.approx(40 * TIME_BLOCK * cost.BYTES_PER_RECORD_SAMPLE)
+    assert grown < 39 * TIME_BLOCK * cost.BYTES_PER_SAMPLE / 3

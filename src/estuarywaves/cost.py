@@ -6,8 +6,11 @@ curved profile):
 
 * a *sample*: one time step of one second-order record — about
   :data:`SECONDS_PER_SAMPLE` of CPU and :data:`BYTES_PER_SAMPLE` of memory
-  while the record is alive (statistics are streamed, so memory does not grow
-  with the number of records);
+  while its time block is being synthesised and summarised (records longer
+  than :data:`estuarywaves.synthesis.TIME_BLOCK` samples are handled block by
+  block), plus :data:`BYTES_PER_RECORD_SAMPLE` kept for the whole record (its
+  times, maxima and zero crossings); statistics are streamed, so memory does
+  not grow with the number of records;
 * a *pair*: one entry of the N × N kernels of one profile — about
   :data:`SECONDS_PER_PAIR` of CPU; the kernels and their error and
   critical-level arrays take :data:`BYTES_PER_PAIR` each.
@@ -24,10 +27,12 @@ import os
 from dataclasses import dataclass
 
 from .errors import ResourceError
+from .synthesis import TIME_BLOCK
 
 __all__ = [
     "SECONDS_PER_SAMPLE",
     "BYTES_PER_SAMPLE",
+    "BYTES_PER_RECORD_SAMPLE",
     "SECONDS_PER_PAIR",
     "BYTES_PER_PAIR",
     "Estimate",
@@ -40,8 +45,10 @@ __all__ = [
 
 #: CPU seconds per time sample of one record with its second-order part (128 components).
 SECONDS_PER_SAMPLE = 1.0e-6
-#: Peak bytes per time sample of the record being synthesised (both orders, statistics).
+#: Peak bytes per time sample of the block being synthesised (both orders, statistics).
 BYTES_PER_SAMPLE = 96.0
+#: Bytes per time sample kept for the whole record (times, maxima, zero crossings).
+BYTES_PER_RECORD_SAMPLE = 24.0
 #: CPU seconds per kernel entry (one (ω_i, ω_j) pair of one sign, curved profile).
 SECONDS_PER_PAIR = 1.3e-4
 #: Bytes per kernel entry: A±, their errors and critical levels, plus the block workspace.
@@ -140,7 +147,10 @@ def estimate(
     pairs = int(profiles) * n * n
     scale = max(n / 128.0, 1.0) ** 0.5  # synthesis cost grows slowly with N (FFT-based)
     cpu = records * samples * SECONDS_PER_SAMPLE * scale + pairs * SECONDS_PER_PAIR
-    per_worker = BASE_BYTES + samples * BYTES_PER_SAMPLE + n * n * BYTES_PER_PAIR
+    record = min(int(samples), TIME_BLOCK) * BYTES_PER_SAMPLE
+    if samples > TIME_BLOCK:
+        record += samples * BYTES_PER_RECORD_SAMPLE
+    per_worker = BASE_BYTES + record + n * n * BYTES_PER_PAIR
     return Estimate(
         seconds=cpu / workers,
         peak_bytes=per_worker * workers,

@@ -6,7 +6,11 @@ computed (:func:`estuarywaves.statistics.summarise_record`) and the small
 summaries are reduced **in realisation order** in the calling process, so the
 numbers are identical whatever the number of workers or the chunk size.
 Memory is constant in the number of realisations: at most ``2 × workers``
-chunks are in flight and only fixed-size accumulators are kept.
+chunks are in flight and only fixed-size accumulators are kept.  A record
+longer than the synthesis block (``time_block``) is synthesised and
+summarised one time block at a time (:class:`~estuarywaves.block_summary.BlockSummary`),
+so that only the maxima and crossings of the whole record are kept, not the
+record itself.
 """
 
 from __future__ import annotations
@@ -24,6 +28,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from estuarywaves import statistics as st
+from estuarywaves.block_summary import BlockSummary
 from estuarywaves.simulate import SeaState, check_sampling, random_components, time_axis
 from estuarywaves.synthesis import Synthesizer
 
@@ -154,18 +159,34 @@ def _summarise(z: NDArray, sea: SeaState, opts: StatisticsOptions) -> st.RecordS
     )
 
 
+def _summarise_blocks(synth: Synthesizer, a: NDArray, th: NDArray, sea: SeaState,
+                      opts: StatisticsOptions, linear_only: bool):
+    """Summaries of ``ζ₁`` and ``ζ₁ + ζ₂`` from the record's time blocks, one block alive."""
+    edges = (opts.elevation_edges, opts.maxima_edges, opts.crest_edges)
+    lin = BlockSummary(sea.sigma, sea.hs, *edges)
+    nl = None if linear_only else BlockSummary(sea.sigma, sea.hs, *edges)
+    for _, z1, z2 in synth.iter_blocks(a, th, linear_only=linear_only):
+        lin.add(z1)
+        if nl is not None:
+            nl.add(z1 + z2)
+    return lin.result(), None if nl is None else nl.result()
+
+
 def _run_chunk(indices: range) -> list:
     sea, opts, synth = _STATE["sea"], _STATE["opts"], _STATE["synth"]
     out = []
     for r in indices:
         a, th = random_components(sea, _STATE["seed"], r, _STATE["random_amplitudes"])
-        s2 = None
-        if _STATE["linear_only"]:
-            z1 = synth.linear(a, th)
+        if synth.blocked:
+            s1, s2 = _summarise_blocks(synth, a, th, sea, opts, _STATE["linear_only"])
         else:
-            z1, z2 = synth(a, th)
-            s2 = _summarise(z1 + z2, sea, opts)
-        s1 = _summarise(z1, sea, opts)
+            s2 = None
+            if _STATE["linear_only"]:
+                z1 = synth.linear(a, th)
+            else:
+                z1, z2 = synth(a, th)
+                s2 = _summarise(z1 + z2, sea, opts)
+            s1 = _summarise(z1, sea, opts)
         out.append((r, s1, s2))
     return out
 
@@ -223,7 +244,8 @@ def run_ensemble(
         Samples per transform of a record's synthesis (default
         :data:`estuarywaves.synthesis.TIME_BLOCK`): longer records are
         synthesised block by block, so that the transforms' memory is bounded
-        by the block whatever the record length; the statistics agree with
+        by the block whatever the record length, and the record is summarised
+        block by block without being held whole; the statistics agree with
         those of a one-transform synthesis within the NUFFT tolerance.
 
     Returns

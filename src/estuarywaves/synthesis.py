@@ -304,10 +304,37 @@ class Synthesizer:
             out = self._fused(s1, s2)
             return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
         z1, z2 = np.empty(self.t.size), np.empty(self.t.size)
-        for sl, start in self._blocks():
-            out = self._fused(s1 * self._shift(0, start), s2 * self._shift(1, start))
-            z1[sl], z2[sl] = out.real[: sl.stop - start], out.imag[: sl.stop - start]
+        for sl, b1, b2 in self.iter_blocks(amplitude, phase):
+            z1[sl], z2[sl] = b1, b2
         return z1, z2
+
+    def iter_blocks(self, amplitude: ArrayLike, phase: ArrayLike, *, linear_only: bool = False):
+        """``(slice, ζ₁, ζ₂)`` of every time block of the record, in order.
+
+        The blocks of a record longer than ``block`` samples, computed one at
+        a time (the same numbers as :meth:`__call__`, whose blocks they are);
+        a shorter record is one block.  ``ζ₂`` is None with ``linear_only``.
+        """
+        if not self.blocked:
+            if linear_only:
+                yield slice(0, self.t.size), self.linear(amplitude, phase), None
+            else:
+                yield (slice(0, self.t.size), *self(amplitude, phase))
+            return
+        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
+        s1 = self._pre[0] * c
+        s2 = None
+        if not linear_only:
+            s2 = self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
+                                                c[self._di] * c[self._dj].conj()])
+        for sl, start in self._blocks():
+            n = sl.stop - start
+            if self._fused_plan is not None and s2 is not None:
+                out = self._fused(s1 * self._shift(0, start), s2 * self._shift(1, start))
+                yield sl, np.ascontiguousarray(out.real[:n]), np.ascontiguousarray(out.imag[:n])
+                continue
+            z1 = self._block(0, s1, sl, start)
+            yield sl, z1, None if s2 is None else self._block(1, s2, sl, start)
 
     def _fused(self, s1: NDArray[np.complex128], s2: NDArray[np.complex128]):
         strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
@@ -319,12 +346,17 @@ class Synthesizer:
             return np.ascontiguousarray(out.real)
         z = np.empty(self.t.size)
         for sl, start in self._blocks():
-            if self.dt is not None:
-                s = np.ascontiguousarray(strengths * self._shift(which, start))
-                out = self._plans[which].execute(s)
-            else:
-                plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
-                plan.setpts(self._freq[which], s=self.t[sl])
-                out = plan.execute(np.ascontiguousarray(strengths))
-            z[sl] = out.real[: sl.stop - start]
+            z[sl] = self._block(which, strengths, sl, start)
         return z
+
+    def _block(self, which: int, strengths: NDArray[np.complex128], sl: slice,
+               start: int) -> NDArray[np.float64]:
+        """One time block of order ``which + 1`` from the record's strengths."""
+        if self.dt is not None:
+            s = np.ascontiguousarray(strengths * self._shift(which, start))
+            out = self._plans[which].execute(s)
+        else:
+            plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
+            plan.setpts(self._freq[which], s=self.t[sl])
+            out = plan.execute(np.ascontiguousarray(strengths))
+        return np.ascontiguousarray(out.real[: sl.stop - start])
