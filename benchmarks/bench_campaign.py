@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import pathlib
+import resource
 import time
 import warnings
 
@@ -17,6 +18,12 @@ from estuarywaves import campaign, config, profiles, spectra
 from estuarywaves.scaleout import map_tasks
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _cpu_seconds() -> float:
+    """CPU time of this process and of its finished child processes (the workers)."""
+    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
 def _synthetic_payloads(n: int, depth: float | None = None):
@@ -46,14 +53,17 @@ def bench_screening(quick: bool) -> None:
 def _screening(n: int, depth: float | None) -> None:
     payloads = _synthetic_payloads(n, depth)
     times = {}
+    cpu = {}
     results = {}
     for workers in (1, 2):
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
+            c0 = _cpu_seconds()
             t0 = time.perf_counter()
             results[workers] = map_tasks(campaign._screen_task, payloads, workers=workers,
                                          progress=False)
             times[workers] = time.perf_counter() - t0
+            cpu[workers] = _cpu_seconds() - c0
     same = all(
         a.nb_skewness == b.nb_skewness or (np.isnan(a.nb_skewness) and np.isnan(b.nb_skewness))
         for ra, rb in zip(results[1], results[2], strict=True)
@@ -63,9 +73,10 @@ def _screening(n: int, depth: float | None) -> None:
         f"depth {depth:g} m, with the deep-water reference of both profiles")
     print(f"   narrow-band screening of {n} sea states (shear-free + one sampled profile each), "
           f"{where}:")
-    print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state)")
+    print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state; "
+          f"CPU {1e3 * cpu[1] / n:.0f} ms per sea state)")
     print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, worker "
-          f"start-up included); identical numbers: {same}")
+          f"start-up included; CPU {cpu[2]:.1f} s in all); identical numbers: {same}")
 
 
 def bench_demo(quick: bool) -> None:
@@ -78,13 +89,15 @@ def bench_demo(quick: bool) -> None:
                                 output=ROOT / "output" / f"bench_demo_{workers}")
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
+            c0 = _cpu_seconds()
             t0 = time.perf_counter()
             res = campaign.run_campaign(c, progress=False)
             times[workers] = time.perf_counter() - t0
+            cpu = _cpu_seconds() - c0
         tables[workers] = res.per_sea_state
         print(f"   demo campaign ({len(res.sea_states)} sea states, {len(res.curves)} "
               f"ensembles of {c.realisations} records x {1 + len(c.methods)} profiles), "
-              f"{workers} worker(s): {times[workers]:.1f} s")
+              f"{workers} worker(s): {times[workers]:.1f} s (CPU {cpu:.1f} s in all)")
     same = tables[1].equals(tables[2])
     print(f"   speed-up from the second worker {times[1] / times[2]:.2f}x; "
           f"identical tables: {same}")
