@@ -66,29 +66,25 @@ def _column(x: NDArray, j: int) -> list[float]:
 
 def _homogeneous_scalar(a_nodes, a_mid, h, w, dw, scale, keep):
     """One column of :func:`homogeneous` in Python floats (lists in, lists out)."""
-    n = len(a_mid)
-    if keep:
-        W = [w] + [0.0] * n
-        D = [dw] + [0.0] * n
-        factors = [0.0] * n
-    for i in range(n):
-        hi = h[i]
-        a0, am, a1 = a_nodes[i], a_mid[i], a_nodes[i + 1]
-        half = 0.5 * hi
-        k1w, k1d = dw, a0 * w
-        k2w, k2d = dw + half * k1d, am * (w + half * k1w)
+    halves = [0.5 * x for x in h]
+    sixths = [x / 6.0 for x in h]
+    W, D, factors = [w], [dw], []
+    for a0, am, a1, hi, half, sixth in zip(a_nodes, a_mid, a_nodes[1:], h, halves, sixths):
+        k1d = a0 * w
+        k2w, k2d = dw + half * k1d, am * (w + half * dw)
         k3w, k3d = dw + half * k2d, am * (w + half * k2w)
         k4w, k4d = dw + hi * k3d, a1 * (w + hi * k3w)
-        w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
-        dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
+        w = w + sixth * (dw + 2.0 * (k2w + k3w) + k4w)
+        dw = dw + sixth * (k1d + 2.0 * (k2d + k3d) + k4d)
         s = abs(w) + abs(dw) / scale
         w, dw = w / s, dw / s
         if keep:
-            W[i + 1], D[i + 1] = w, dw
-            factors[i] = s
+            W.append(w)
+            D.append(dw)
+            factors.append(s)
     if keep:
         # the logarithms as the array path forms them (numpy.log, then running sums)
-        logs = np.zeros(n + 1)
+        logs = np.zeros(len(W))
         logs[1:] = np.add.accumulate(np.log(np.array(factors)))
         return W, D, logs
     return w, dw
@@ -98,21 +94,17 @@ def _forced_scalar(c_n, c_m, a_n, a_m, b_n, b_m, h):
     """One column of :func:`forced` in Python floats."""
     Y = 0.0
     V = 0.0
-    for i in range(len(c_m)):
-        hh = h[i]
-        half = 0.5 * hh
-        c0, cm, c1 = c_n[i], c_m[i], c_n[i + 1]
-        a0, am, a1 = a_n[i], a_m[i], a_n[i + 1]
-        b0, bm, b1 = b_n[i], b_m[i], b_n[i + 1]
+    halves = [0.5 * x for x in h]
+    sixths = [x / 6.0 for x in h]
+    for c0, cm, c1, a0, am, a1, b0, bm, b1, hh, half, sixth in zip(
+        c_n, c_m, c_n[1:], a_n, a_m, a_n[1:], b_n, b_m, b_n[1:], h, halves, sixths
+    ):
         k1y, k1v = V - a0, c0 * Y + b0
-        y2, v2 = Y + half * k1y, V + half * k1v
-        k2y, k2v = v2 - am, cm * y2 + bm
-        y3, v3 = Y + half * k2y, V + half * k2v
-        k3y, k3v = v3 - am, cm * y3 + bm
-        y4, v4 = Y + hh * k3y, V + hh * k3v
-        k4y, k4v = v4 - a1, c1 * y4 + b1
-        Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
-        V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+        k2y, k2v = V + half * k1v - am, cm * (Y + half * k1y) + bm
+        k3y, k3v = V + half * k2v - am, cm * (Y + half * k2y) + bm
+        k4y, k4v = V + hh * k3v - a1, c1 * (Y + hh * k3y) + b1
+        Y = Y + sixth * (k1y + 2.0 * (k2y + k3y) + k4y)
+        V = V + sixth * (k1v + 2.0 * (k2v + k3v) + k4v)
     return Y, V - a_n[-1]
 
 
