@@ -69,7 +69,8 @@ def _homogeneous_scalar(a_nodes, a_mid, h, w, dw, scale, keep):
     halves = [0.5 * x for x in h]
     sixths = [x / 6.0 for x in h]
     W, D, factors = [w], [dw], []
-    for a0, am, a1, hi, half, sixth in zip(a_nodes, a_mid, a_nodes[1:], h, halves, sixths):
+    for a0, am, a1, hi, half, sixth in zip(a_nodes[:-1], a_mid, a_nodes[1:], h, halves, sixths,
+                                           strict=True):
         k1d = a0 * w
         k2w, k2d = dw + half * k1d, am * (w + half * dw)
         k3w, k3d = dw + half * k2d, am * (w + half * k2w)
@@ -97,7 +98,8 @@ def _forced_scalar(c_n, c_m, a_n, a_m, b_n, b_m, h):
     halves = [0.5 * x for x in h]
     sixths = [x / 6.0 for x in h]
     for c0, cm, c1, a0, am, a1, b0, bm, b1, hh, half, sixth in zip(
-        c_n, c_m, c_n[1:], a_n, a_m, a_n[1:], b_n, b_m, b_n[1:], h, halves, sixths
+        c_n[:-1], c_m, c_n[1:], a_n[:-1], a_m, a_n[1:], b_n[:-1], b_m, b_n[1:], h, halves, sixths,
+        strict=True,
     ):
         k1y, k1v = V - a0, c0 * Y + b0
         k2y, k2v = V + half * k1v - am, cm * (Y + half * k1y) + bm
