@@ -95,7 +95,7 @@ def kernel_entries(
     else:
         z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
     modes = dispersion.linear_modes(om, k, profile, z, h)
-    values, omitted = [], []
+    values, omitted, bad_pairs = [], [], []
     for sign, pairs in ((1, plus), (-1, minus)):
         ia, ib = _pair_indices(pairs, sign, om.size)
         if ia.size == 0:
@@ -105,12 +105,18 @@ def kernel_entries(
         val, zc, res = second_order._solve_pairs(om, k, modes, column, g, z, ia, ib, sign,
                                                  curved)
         values.append(np.asarray(val, dtype=float))
-        omitted.append(np.isfinite(zc) | (res < second_order.RESONANCE_TOL))
-    n_bad = int(omitted[0].sum() + omitted[1].sum())
-    if n_bad:
+        bad = np.isfinite(zc) | (res < second_order.RESONANCE_TOL)
+        omitted.append(bad)
+        kind = "sum" if sign > 0 else "difference"
+        bad_pairs += [(kind, float(om[i]), float(om[j])) for i, j in zip(ia[bad], ib[bad],
+                                                                           strict=True)]
+    if bad_pairs:
+        n_req = int(omitted[0].size + omitted[1].size)
         msg = (
-            f"{n_bad} of the requested kernel entries force a bound component with a "
-            "critical layer or nearly a free wave (see estuarywaves.second_order)"
+            f"{len(bad_pairs)} of {n_req} requested kernel entries force a bound component "
+            "with a critical layer or nearly a free wave (see estuarywaves.second_order), "
+            "e.g. (component, ω_i, ω_j) = "
+            f"{[(kd, round(a, 6), round(b, 6)) for kd, a, b in bad_pairs[:3]]}"
         )
         if on_critical == "raise":
             raise CriticalLayerError(msg)
