@@ -41,6 +41,7 @@ from scipy import optimize
 
 import estuarywaves
 from estuarywaves import ensemble, profiles, second_order, simulate, spectra, theory
+from estuarywaves.console import HelpFormatter
 from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
 
 G = 1.0
@@ -86,8 +87,20 @@ def write_text(path: pathlib.Path, text: str) -> None:
     atomic_write_bytes(path, text.encode("utf-8"))
 
 
+def _header(name: str, values: np.ndarray) -> str:
+    """``name [-]`` for a numeric column (every number of the study is nondimensional,
+    g = 1, ω_p = 1); text columns and names that already end in ``[unit]`` as they are."""
+    v = np.atleast_1d(values)
+    if name.endswith("]") or all(isinstance(x, str) for x in v):
+        return name
+    return f"{name} [-]"
+
+
 def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
-    """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`)."""
+    """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`).
+
+    The header carries the units in the convention of :mod:`estuarywaves.tables`.
+    """
     import csv
     import io
 
@@ -95,7 +108,7 @@ def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
     n = max(len(np.atleast_1d(v)) for v in columns.values())
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
-    writer.writerow(names)
+    writer.writerow([_header(k, columns[k]) for k in names])
     for i in range(n):
         cells = []
         for k in names:
@@ -426,7 +439,7 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
         "CI high",
         "crests",
         "critical pairs",
-        "time s",
+        "time [s]",
     ]
     rows = []
     for r in runs:
@@ -647,15 +660,22 @@ def run(argv: list[str] | None = None) -> dict:
         parameters), ``comparison`` (rows of the comparison with the paper) and
         ``args``.
     """
-    ap = argparse.ArgumentParser(description="The paper's model-current study")
+    ap = argparse.ArgumentParser(description="The paper's model-current study",
+                                 formatter_class=HelpFormatter)
     ap.add_argument("--quick", action="store_true", help="3+3 cases, 40 realisations, t <= 2000")
-    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"))
-    ap.add_argument("--realisations", type=int, default=None)
-    ap.add_argument("--components", type=int, default=128)
-    ap.add_argument("--duration", type=float, default=None)
-    ap.add_argument("--dt", type=float, default=0.1)
-    ap.add_argument("--seed", type=int, default=2023)
-    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--output", type=pathlib.Path, default=pathlib.Path("output/model_currents"),
+                    help="output folder (default: %(default)s)")
+    ap.add_argument("--realisations", type=int, default=None,
+                    help="records per case (default: 2000; 40 with --quick)")
+    ap.add_argument("--components", type=int, default=128,
+                    help="random-sea components (default: %(default)s)")
+    ap.add_argument("--duration", type=float, default=None,
+                    help="record length in 1/ω_p (default: 5638; 2000 with --quick)")
+    ap.add_argument("--dt", type=float, default=0.1,
+                    help="time step in 1/ω_p (default: %(default)s)")
+    ap.add_argument("--seed", type=int, default=2023, help="ensemble seed (default: %(default)s)")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="processes (default: all local cores)")
     ap.add_argument(
         "--steepness",
         type=float,

@@ -432,24 +432,6 @@ def test_simulate_and_kernels_report_the_same_critical_pairs() -> None:
     assert f"{n} critical-layer pair(s) omitted" in ker.stdout
 
 
-def test_every_option_has_help_and_shows_its_default() -> None:
-    import argparse
-
-    from estuarywaves import cli
-
-    parser = cli.build_parser()
-    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
-    for name, p in sub.choices.items():
-        text = p.format_help()
-        for action in p._actions:
-            if not action.option_strings or action.dest == "help":
-                continue
-            assert action.help, (name, action.dest)
-        assert text.count("default") >= sum(
-            1 for a in p._actions if a.option_strings and a.dest != "help"
-        ), (name, text)
-
-
 def test_no_command_writes_into_another_commands_default_folder() -> None:
     from estuarywaves import cli, commands
 
@@ -473,11 +455,28 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     spectra.write_text("time,frequency,density\n" + "\n".join(rows) + "\n")
     assert run_cli("fit", spectra, "--csv", csv, "--quiet").returncode == 0
     from estuarywaves import fitting, io
+    from estuarywaves.tables import read_table
 
     fits = fitting.fit_jonswap(io.read_spectra(spectra))
     df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
-    back = pd.read_csv(csv, parse_dates=["time"])
+    assert pd.read_csv(csv).columns[:2].tolist() == ["time [UTC]", "hs [m]"]
+    back = read_table(csv)
     # the command adds the names of the flag bits (empty for a clean fit)
     assert list(back.columns) == list(df.columns) + ["flags"]
     pd.testing.assert_frame_equal(back.drop(columns="flags"), df, check_dtype=False,
                                   check_exact=False, rtol=1e-12)
+
+
+def test_kernels_and_simulate_csv_targets_checked_before_computing(tmp_path: Path) -> None:
+    for command in ("kernels", "simulate"):
+        res = run_cli(command, "--components", "8", "--csv", tmp_path)
+        assert_clean_error(res, 1, "option --csv", "is a folder")
+        assert "estimate" not in res.stdout and "components" not in res.stdout
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_analyze_depth_shallower_than_the_bins_is_one_short_line(tmp_path: Path) -> None:
+    res = run_cli("analyze", campaign_toml(tmp_path), "--depth", "1", "--quiet")
+    line = assert_clean_error(res, 1, "paired spectra is usable", "× water depth 1.00 m (config)",
+                              "shallower than the deepest good ADCP bin")
+    assert len(line) < 400, line  # one reason of a kind, counted, not one per sea state

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -13,9 +14,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import campaign, config, report
+from estuarywaves import campaign, config, report, tables
 from estuarywaves.errors import OutputError
 from estuarywaves.outputs import check_file_target, staged_folder, write_via_temporary
+from table_readback import assert_reads_back
 from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -115,21 +117,10 @@ def test_every_table_reads_back_with_pandas(tiny) -> None:
     frames = {"per_sea_state": result.per_sea_state, "per_phase": result.per_phase,
               "extrapolation_comparison": result.extrapolation, "skipped": result.skipped}
     for name, df in frames.items():
-        back = pd.read_csv(out / f"{name}.csv")
-        assert list(back.columns) == list(df.columns), name
-        assert len(back) == len(df), name
-        for col in df.columns:
-            a, b = df[col], back[col]
-            if a.dtype.kind in "fiub":
-                np.testing.assert_allclose(b.to_numpy(float), a.to_numpy(float), rtol=1e-12,
-                                           err_msg=f"{name}.{col}")
-            elif a.dtype.kind == "M":
-                assert (pd.to_datetime(b).to_numpy() == a.to_numpy()).all(), f"{name}.{col}"
-            else:  # text: an empty field reads back as NaN
-                def text(s: pd.Series) -> list[str]:
-                    return ["" if pd.isna(v) else str(v) for v in s]
-
-                assert text(b) == text(a), f"{name}.{col}"
+        back = assert_reads_back(out / f"{name}.csv", df)
+        assert "hs_m [m]" in back or name != "per_sea_state"
+        assert "surface_shear [1/s]" in back or name in ("per_phase", "skipped")
+    assert tables.read_table(out / "per_phase.csv").columns.tolist() == list(result.per_phase)
     assert "validity" in result.per_sea_state
 
 
@@ -188,10 +179,12 @@ def test_example_csv_writer_quotes_header_fields(tmp_path: Path, monkeypatch) ->
             "n": np.array([1.0])}
     module.write_csv(tmp_path / "summary.csv", cols)
     back = pd.read_csv(tmp_path / "summary.csv")
-    assert list(back.columns) == ["case", "A+(w_m,w_m)", "n"]
+    assert list(back.columns) == ["case", "A+(w_m,w_m) [-]", "n [-]"]
     assert back["case"].tolist() == ["a, b", "c"]
-    np.testing.assert_array_equal(back["A+(w_m,w_m)"], [0.5, 1.25])
-    assert back["n"].iloc[0] == 1.0 and np.isnan(back["n"].iloc[1])
+    np.testing.assert_array_equal(back["A+(w_m,w_m) [-]"], [0.5, 1.25])
+    assert back["n [-]"].iloc[0] == 1.0 and np.isnan(back["n [-]"].iloc[1])
+    module.write_csv(tmp_path / "t.csv", {"time [s]": np.array([1.5]), "x": np.array([2.0])})
+    assert list(pd.read_csv(tmp_path / "t.csv").columns) == ["time [s]", "x [-]"]
 
 
 def test_reader_warnings_reach_the_user_and_the_provenance(tiny, tmp_path: Path,
@@ -269,3 +262,56 @@ def test_summary_folds_repeated_profile_fit_warnings() -> None:
     assert sum("(polynomial," in n for n in out) == 3 and sum("(monotone," in n for n in out) == 1
     assert out[-1].startswith("4 more `polynomial` profile-fit warnings")
     assert summary_notes(notes[:2]) == notes[:2]
+
+
+def test_analyze_depth_option_is_the_depth_of_every_sea_state(tiny, tmp_path: Path,
+                                                              capsys) -> None:
+    from estuarywaves import cli
+
+    cfg, result = tiny
+    measured = result.per_sea_state
+    assert (measured["depth_source"] != "config").all()
+    assert not np.isclose(measured["depth_m"], 25.0).any()
+    out = tmp_path / "o"
+    assert cli.main(["analyze", str(cfg.source), "--depth", "25", "--output", str(out),
+                     "--quiet", "--no-figures"]) == 0
+    per = tables.read_table(out / "per_sea_state.csv")
+    assert (per["depth_m"] == 25.0).all() and (per["depth_source"] == "config").all()
+    recorded = json.loads((out / "provenance.json").read_text())["config"]
+    assert recorded["depth"] == 25.0 and recorded["depth_source"] == "config"
+    # 'deep' forces the deep-water limit
+    assert cli.main(["analyze", str(cfg.source), "--depth", "deep", "--output", str(out),
+                     "--quiet", "--no-figures"]) == 0
+    assert tables.read_table(out / "per_sea_state.csv")["depth_m"].isna().all()
+
+
+def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) -> None:
+    from estuarywaves import cli
+
+    cfg, result = tiny
+    again = campaign.run_campaign(cfg)  # the library is silent by default
+    assert capsys.readouterr().err == ""
+    pd.testing.assert_frame_equal(again.per_sea_state, result.per_sea_state)
+    args = ["analyze", str(cfg.source), "--output", str(tmp_path / "o"), "--no-figures"]
+    assert cli.main(args) == 0
+    err = capsys.readouterr().err
+    for stage in ("JONSWAP fits", "screening", "ensembles"):
+        assert stage in err and "100%" in err, stage
+    # the command writes the tables the library computes, and they read back
+    for name, df in (("per_sea_state", result.per_sea_state), ("per_phase", result.per_phase),
+                     ("extrapolation_comparison", result.extrapolation),
+                     ("skipped", result.skipped)):
+        assert_reads_back(tmp_path / "o" / f"{name}.csv", df)
+    assert cli.main([*args, "--quiet"]) == 0
+    err = capsys.readouterr().err
+    assert "screening" not in err and "%|" not in err
+
+
+def test_screening_only_tables_read_back(tiny, tmp_path: Path) -> None:
+    """Without ensembles the Monte Carlo and true/false columns are all missing: still written."""
+    cfg, _ = tiny
+    result = campaign.run_campaign(config.replace(cfg, realisations=0))
+    assert result.per_sea_state["mc_skewness"].isna().all()
+    report.write_campaign(result, figures=False, folder=tmp_path)
+    assert_reads_back(tmp_path / "per_sea_state.csv", result.per_sea_state)
+    assert_reads_back(tmp_path / "per_phase.csv", result.per_phase)

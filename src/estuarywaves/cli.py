@@ -23,7 +23,9 @@ printed as one line ``warning: ...`` each.
     data and the ADCP reader are available, for one ebb and one flood profile
     of the CMAR ADCP record ``2019-01-17_Long_Beach.txt`` (dimensional,
     ``g = 9.81``).  Prints a table and writes to the output folder (default
-    ``output/diagnose``), as a whole: ``shear_diagnostics.csv``,
+    ``output/diagnose``), as a whole: ``shear_diagnostics.csv`` (units in the column
+    names, :mod:`estuarywaves.tables`; ``L`` and ``T`` are m and s on the measured
+    rows and the nondimensional units ``g = 1``, ``ω_p = 1`` on the model rows),
     ``shear_diagnostics.txt``, ``dispersion.png`` and ``provenance.json``.
 """
 
@@ -226,7 +228,10 @@ def _build_demo(parser: argparse.ArgumentParser) -> Runner:
         "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
     )
     parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
-    commands.add_depth_option(parser)
+    commands.add_depth_option(
+        parser, help="water depth in m of the ADCP profiles' rows, used in place of the "
+        "record's measured depth, or 'deep' (default: the measured depth of each ensemble; the "
+        "model rows are always for deep water)")
     return _run_demo
 
 
@@ -256,8 +261,9 @@ def run_demo(
     """Diagnostics of the model (and sample ADCP) profiles, written to ``output`` as a whole.
 
     See the module docstring for the files; the options are those of
-    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None) is
-    recorded in the provenance; the diagnostics are for deep water.
+    ``estuarywaves diagnose --help``.  ``depth`` (m, ``"deep"`` or None: the
+    ensemble's measured depth) applies to the ADCP rows and is recorded in the
+    provenance; the model rows are for deep water.
     """
     from .errors import UsageError
 
@@ -284,6 +290,7 @@ def _diagnose(
     from .diagnostics import DELTA_BAND, SCAN_BAND, diagnostics_table, format_table
     from .diagnostics import shear_diagnostics as diagnose_case
     from .report import write_text
+    from .tables import write_csv
 
     cases = model_cases()
     notes: list[str] = []
@@ -300,7 +307,7 @@ def _diagnose(
     table = diagnostics_table(diags)
     text = format_table(table)
     written = [
-        write_text(out / "shear_diagnostics.csv", table.to_csv(index=False)),
+        write_csv(out / "shear_diagnostics.csv", table, length="L", time="T"),
         write_text(out / "shear_diagnostics.txt", text + "\n"),
     ]
     if figure:

@@ -26,8 +26,12 @@ import sys
 import time
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "build_analyze",
@@ -36,6 +40,8 @@ __all__ = [
     "build_fit",
     "build_kernels",
     "build_simulate",
+    "kernel_pairs",
+    "spectra_table",
     "add_depth_option",
     "DEMO_CONFIG",
     "DEMO_OUTPUT",
@@ -56,13 +62,24 @@ RUN_OPTIONS: dict[str, tuple[str, str, str]] = {
 }
 
 
-def add_depth_option(parser: argparse.ArgumentParser) -> None:
-    """``--depth``: water depth in m or ``deep`` (validated by :mod:`estuarywaves.schema`)."""
-    parser.add_argument(
-        "--depth", default=None, metavar="METRES|deep",
-        help="water depth in m (in the profile's length unit), or 'deep' (default: from the "
-        "data; deep water for model profiles and JONSWAP seas)",
-    )
+def add_depth_option(parser: argparse.ArgumentParser, *, campaign: bool = False,
+                     help: str | None = None) -> None:
+    """``--depth``: water depth in m or ``deep`` (validated by :mod:`estuarywaves.schema`).
+
+    On a campaign (``campaign=True``) a number given is the depth of every sea
+    state, in place of the measured one (``[site] depth_source = "config"``).
+    """
+    if help is not None:
+        text = help
+    elif campaign:
+        text = ("water depth in m of every sea state, used in place of the depth measured by "
+                "the ADCP or stated in the buoy file, or 'deep' for the deep-water limit "
+                "(default: the config's [site] depth and depth_source; without them, the "
+                "measured depth)")
+    else:
+        text = ("water depth in the profile's length unit (m with g = 9.81), or 'deep' "
+                "(default: deep water)")
+    parser.add_argument("--depth", default=None, metavar="METRES|deep", help=text)
 
 
 def physics_depth(value: float | str | None) -> float | None:
@@ -88,7 +105,19 @@ def _overrides(args: argparse.Namespace) -> dict[tuple[str, str], tuple[object, 
             out[(section, key)] = (value, option)
     if getattr(args, "force", False):
         out[("run", "force")] = (True, "--force")
+    depth = getattr(args, "depth", None)
+    if depth is not None and _is_number(depth):
+        # a depth given on the command line is the depth of every sea state
+        out[("site", "depth_source")] = ("config", "--depth")
     return out
+
+
+def _is_number(text: object) -> bool:
+    try:
+        float(str(text))
+    except ValueError:
+        return False
+    return True
 
 
 def _add_run_options(parser: argparse.ArgumentParser) -> None:
@@ -108,7 +137,7 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
                         "(default: the config's [simulation] max_ensembles)")
     parser.add_argument("--seed", type=int, default=None,
                         help="campaign seed, >= 0 (default: the config's [campaign] seed)")
-    add_depth_option(parser)
+    add_depth_option(parser, campaign=True)
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
     parser.add_argument("--no-figures", action="store_true", help="tables and provenance only")
@@ -290,6 +319,22 @@ def _hm0_filled(ds) -> np.ndarray:
     return out
 
 
+def spectra_table(ds) -> pd.DataFrame:
+    """A spectra Dataset in long form: one row per time and frequency.
+
+    Columns ``time`` (ISO 8601 text with the UTC offset ``Z``), ``frequency``
+    (Hz) and ``density`` (m²/Hz, NaN where missing), the form
+    :func:`estuarywaves.io.read_csv` reads.
+    """
+    import pandas as pd
+
+    times = pd.DatetimeIndex(ds["time"].values).strftime("%Y-%m-%dT%H:%M:%S.%fZ")
+    f = np.asarray(ds["freq"].values, dtype=float)
+    e = np.asarray(ds["efth"].values, dtype=float)
+    return pd.DataFrame({"time": np.repeat(np.asarray(times), f.size),
+                         "frequency": np.tile(f, len(times)), "density": e.reshape(-1)})
+
+
 def build_read(parser: argparse.ArgumentParser):
     parser.description = ("Read a wave-spectra or ADCP file (format detected from its "
                           "content) and print the resulting Dataset.")
@@ -304,6 +349,10 @@ def build_read(parser: argparse.ArgumentParser):
                         "default: the file's own zone)")
     parser.add_argument("--netcdf", type=Path, default=None,
                         help="also save as netCDF (default: do not save)")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="also save the spectra as a long-form CSV (time [UTC], frequency "
+                        "[Hz], density [m^2/Hz]; missing bins empty) that read and fit accept "
+                        "(default: do not save)")
 
     def run(args, log):
         from . import io
@@ -316,6 +365,11 @@ def build_read(parser: argparse.ArgumentParser):
             raise UsageError("option --geometry applies to ADCP files; add --adcp")
         if args.netcdf:
             check_file_target(args.netcdf, "option --netcdf")
+        if args.csv:
+            if args.adcp:
+                raise UsageError("option --csv applies to spectra files; use --netcdf for ADCP "
+                                 "files")
+            check_file_target(args.csv, "option --csv")
         if args.adcp:
             check_adcp_geometry(args.file, geometry, where="option --geometry", usage=True)
             ds = io.read_adcp(args.file, timezone=args.timezone, **geometry)
@@ -338,6 +392,11 @@ def build_read(parser: argparse.ArgumentParser):
                          if isinstance(v, str | int | float | np.number | list | tuple)}
             write_via_temporary(Path(args.netcdf), lambda tmp: out.to_netcdf(tmp))
             print(f"wrote {args.netcdf}")
+        if args.csv:
+            from .tables import write_csv
+
+            write_csv(args.csv, spectra_table(ds))
+            print(f"wrote {args.csv}")
         return 0
 
     return run
@@ -372,10 +431,11 @@ def build_fit(parser: argparse.ArgumentParser):
         import sys
 
         from . import fitting, io
+        from .console import RecordProgress
         from .errors import DataError
         from .outputs import check_file_target
         from .report import write_text
-        from .scaleout import Progress
+        from .tables import with_units
 
         band = _band(args.band)
         if args.csv:
@@ -386,22 +446,19 @@ def build_fit(parser: argparse.ArgumentParser):
             raise DataError(f"option --band {band[0]:g} {band[1]:g}: no frequency of "
                             f"{args.file} lies in the band ({f.min():g} - {f.max():g} Hz)")
         n = ds.sizes["time"]
-        bar = Progress(n, "JONSWAP fits", enabled=not args.quiet and n >= 50)
-        parts = []
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            for s in range(0, n, 50):
-                parts.append(fitting.fit_jonswap(ds.isel(time=slice(s, s + 50)), band=band))
-                bar.update(min(50, n - s))
-        bar.close()
-        import xarray as xr
-
-        fits = parts[0] if len(parts) == 1 else xr.concat(parts, dim="time")
+        bar = RecordProgress("JONSWAP fits", enabled=not args.quiet and n >= 50,
+                             unit="spectrum", numbered=False)
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                fits = fitting.fit_jonswap(ds, band=band, progress=bar)
+        finally:
+            bar.close()
         df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
         df["flags"] = [
             "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
         ]
-        text = df.to_csv(index=False)
+        text = with_units(df).to_csv(index=False)
         counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in fitting.FIT_FLAGS
                            if fits.attrs[f"n_{k}"])
         summary = (f"{fits.attrs['n_ok']} of {fits.attrs['n_fits']} fits ok"
@@ -491,6 +548,30 @@ def _sea(args):
     return om, dens, w, energy
 
 
+def kernel_pairs(omega: np.ndarray, a_plus: np.ndarray, a_minus: np.ndarray,
+                 info) -> pd.DataFrame:
+    """One row per component pair ``i <= j``: ω, k, A± and whether the pair was omitted.
+
+    Parameters
+    ----------
+    omega : ndarray, shape (N,)
+        Component frequencies.
+    a_plus, a_minus : ndarray, shape (N, N)
+        Kernels of :func:`estuarywaves.second_order.kernels`.
+    info : KernelInfo
+        Its diagnostics (wavenumbers, critical and resonant pairs).
+    """
+    import pandas as pd
+
+    i, j = np.triu_indices(np.size(omega))
+    return pd.DataFrame({
+        "i": i, "j": j, "omega_i": omega[i], "omega_j": omega[j],
+        "k_i": info.k[i], "k_j": info.k[j],
+        "a_plus": a_plus[i, j], "a_minus": a_minus[i, j],
+        "omitted_sum": info.omitted_plus[i, j], "omitted_difference": info.omitted_minus[i, j],
+    })
+
+
 def build_kernels(parser: argparse.ArgumentParser):
     parser.description = ("Second-order kernels A± for the equal-energy components of a "
                           "JONSWAP spectrum on a current profile; prints a summary, the "
@@ -499,17 +580,26 @@ def build_kernels(parser: argparse.ArgumentParser):
     _add_sea_options(parser)
     parser.add_argument("--save", type=Path, default=None,
                         help="write omega, k, A+ and A- to this .npz file (default: do not save)")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="write one row per pair i <= j (frequencies, wavenumbers, A+, A-, "
+                        "omitted pairs) to this CSV file, units in the column names "
+                        "(default: do not write)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar")
 
     def run(args, log):
         import io as _io
 
         from . import cost, dispersion, second_order, spectra
+        from .console import RecordProgress
         from .outputs import atomic_write_bytes, check_file_target
+        from .tables import unit_system, write_csv
         from .validity import steepness_flag
 
         opts = _sea_options(args)
         if args.save:
             check_file_target(args.save, "option --save")
+        if args.csv:
+            check_file_target(args.csv, "option --csv")
         prof = _profile_from_args(args)
         om, dens, w, energy = _sea(args)
         est = cost.estimate(records=0, samples=0, components=opts.components, profiles=1)
@@ -518,7 +608,13 @@ def build_kernels(parser: argparse.ArgumentParser):
         est.check(what=f"kernels of {opts.components} components")
         t0 = time.perf_counter()
         depth = physics_depth(opts.depth)
-        ap, am, info = second_order.kernels(w, prof, args.g, depth, return_info=True)
+        bar = RecordProgress("kernels", enabled=not args.quiet and opts.components >= 256,
+                             unit="pair", numbered=False)
+        try:
+            ap, am, info = second_order.kernels(w, prof, args.g, depth, return_info=True,
+                                                progress=bar)
+        finally:
+            bar.close()
         dt = time.perf_counter() - t0
         params = spectra.spectral_parameters(om, dens)
         kp = float(dispersion.wavenumber([params.omega_peak], prof, args.g, depth)[0])
@@ -543,6 +639,10 @@ def build_kernels(parser: argparse.ArgumentParser):
             np.savez(buf, omega=w, k=info.k, a_plus=ap, a_minus=am)
             atomic_write_bytes(args.save, buf.getvalue())
             print(f"wrote {args.save}")
+        if args.csv:
+            length, duration = unit_system(args.g)
+            write_csv(args.csv, kernel_pairs(w, ap, am, info), length=length, time=duration)
+            print(f"wrote {args.csv}")
         return 0
 
     return run
@@ -563,16 +663,25 @@ def build_simulate(parser: argparse.ArgumentParser):
                         help="processes, >= 1 (default: all local cores)")
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="write the table (one row per profile) to this CSV file, units in "
+                        "the column names (default: do not write)")
     parser.add_argument("--quiet", action="store_true", help="no progress bars")
 
     def run(args, log):
+        import pandas as pd
+
         from . import cost, shear_comparison
         from .console import RecordProgress
         from .ensemble import default_progress, default_workers
+        from .outputs import check_file_target
+        from .tables import unit_system, write_csv
         from .validity import validity_flags
 
         opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
                             seed=args.seed, workers=args.workers)
+        if args.csv:
+            check_file_target(args.csv, "option --csv")
         prof = _profile_from_args(args)
         om, dens, w, _ = _sea(args)
         workers = opts.workers or default_workers()
@@ -598,8 +707,6 @@ def build_simulate(parser: argparse.ArgumentParser):
         finally:
             default_progress.reset(token)
             bar.close()
-        import pandas as pd
-
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "depth", "kp_h", "steepness", "kp_shift", "a_plus_mm", "a_minus_mm",
                 "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "forristall_rogue",
@@ -607,6 +714,10 @@ def build_simulate(parser: argparse.ArgumentParser):
                 "critical_energy", "resonant_pairs", "omission_skewness", "omission_flag",
                 "valid"]
         print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+        if args.csv:
+            length, duration = unit_system(args.g)
+            write_csv(args.csv, rows, length=length, time=duration)
+            print(f"wrote {args.csv}")
         for r in res:
             flags = validity_flags(r)
             if flags:
