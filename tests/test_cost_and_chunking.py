@@ -98,3 +98,102 @@ def test_validity_flags_in_the_python_api() -> None:
                               "(0.15% of the pair energy)")
     assert "invalid: no wave" in ProfileResult(steepness=np.nan, error="no wave", **base).validity
     assert "validity" not in flags.as_row()
+
+
+def _small_sea(n: int = 24):
+    from estuarywaves import simulate, spectra
+
+    w = spectra.omega_grid(1.0, 4001)
+    s = spectra.jonswap(w, 0.28, 1.0)
+    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    k = wi**2
+    kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
+    return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+
+
+@pytest.mark.parametrize("fused", [False, True])
+@pytest.mark.parametrize("block", [77, 1000, 1024, 4999])
+def test_synthesis_in_time_blocks_equals_one_transform(fused, block) -> None:
+    """Blocks of ``block`` samples: the one-transform record within the NUFFT tolerance."""
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import Synthesizer
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 3, 0)
+    t = 3.0 + 0.1 * np.arange(5001)
+    whole = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused)
+    assert not whole.blocked
+    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused, block=block)
+    assert blocks.blocked
+    for x, y in zip(blocks(a, th), whole(a, th), strict=True):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-11 * sea.hs)
+
+
+def test_synthesis_in_time_blocks_on_irregular_times() -> None:
+    from estuarywaves import simulate
+    from estuarywaves.synthesis import Synthesizer, elevation_direct
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 3, 1)
+    t = np.sort(np.random.default_rng(5).uniform(0.0, 400.0, 3000))
+    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, block=700)
+    assert blocks.blocked and blocks.dt is None
+    direct = elevation_direct(t, sea.omega, a, th, sea.a_plus, sea.a_minus)
+    for x, y in zip(blocks(a, th), direct, strict=True):
+        np.testing.assert_allclose(x, y, rtol=0, atol=1e-11 * sea.hs)
+
+
+def test_ensemble_statistics_unchanged_by_time_blocks() -> None:
+    from estuarywaves import ensemble
+
+    sea = _small_sea()
+    runs = [ensemble.run_ensemble(sea, 3, 600.0, 0.1, seed=4, workers=1, time_block=b)
+            for b in (None, 1000)]
+    for series in ("linear", "nonlinear"):
+        one, blocked = (getattr(r, series) for r in runs)
+        for key, value in one.moments.items():
+            np.testing.assert_allclose(blocked.moments[key], value, rtol=1e-9, atol=1e-12)
+        for hist in ("elevation", "maxima", "crests"):
+            np.testing.assert_array_equal(getattr(blocked, hist).counts,
+                                          getattr(one, hist).counts)
+        assert (blocked.n_crests, blocked.n_rogue) == (one.n_crests, one.n_rogue)
+
+
+@pytest.mark.parametrize("block", [3, 50, 997, 4096])
+def test_block_summary_equals_the_summary_of_the_whole_record(block) -> None:
+    from estuarywaves import simulate, statistics
+    from estuarywaves.block_summary import BlockSummary
+    from estuarywaves.ensemble import StatisticsOptions
+
+    sea = _small_sea()
+    a, th = simulate.random_components(sea, 2, 0)
+    t = 0.1 * np.arange(6000)
+    z1, z2 = simulate.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
+    z = z1 + z2
+    opts = StatisticsOptions()
+    edges = (opts.elevation_edges, opts.maxima_edges, opts.crest_edges)
+    whole = statistics.summarise_record(z, sea.sigma, sea.hs, *edges)
+    acc = BlockSummary(sea.sigma, sea.hs, *edges)
+    for s in range(0, z.size, block):
+        acc.add(z[s:s + block])
+    parts = acc.result()
+    assert parts.n == whole.n and (parts.n_crests, parts.n_rogue) == (whole.n_crests,
+                                                                      whole.n_rogue)
+    np.testing.assert_array_equal(parts.maxima, whole.maxima)
+    np.testing.assert_array_equal(parts.crest_values, whole.crest_values)
+    for hist in ("elevation_counts", "maxima_counts", "crest_counts"):
+        h, w = getattr(parts, hist), getattr(whole, hist)
+        np.testing.assert_array_equal(h.counts, w.counts)
+        assert (h.below, h.above) == (w.below, w.above)
+    np.testing.assert_allclose(parts.sums, whole.sums, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(parts.skew_kurt, whole.skew_kurt, rtol=1e-12)
+
+
+def test_estimate_counts_one_time_block_of_a_long_record() -> None:
+    from estuarywaves.synthesis import TIME_BLOCK
+
+    short = cost.estimate(records=1, samples=TIME_BLOCK, components=128, profiles=1)
+    long_ = cost.estimate(records=1, samples=40 * TIME_BLOCK, components=128, profiles=1)
+    grown = long_.peak_bytes - short.peak_bytes
+    assert grown == pytest.approx(40 * TIME_BLOCK * cost.BYTES_PER_RECORD_SAMPLE)
+    assert grown < 39 * TIME_BLOCK * cost.BYTES_PER_SAMPLE / 3

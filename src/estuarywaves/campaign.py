@@ -524,6 +524,14 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
+def _ensemble_cost(payload) -> float:
+    """Relative cost of an ensemble task: the kernels dominate it, the directional ones most,
+    those of a curved profile more than the closed form of an uncurved one."""
+    if payload[6] is not None:
+        return 8.0
+    return 1.0 if getattr(payload[3], "is_linear", False) else 4.0
+
+
 def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None):
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
     by_index = {s.index: s for s in states}
@@ -550,8 +558,15 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
         payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading)
                      for name, prof in sc_jobs]
         counts.append(len(jobs) + len(sc_jobs))
-    out = map_tasks(_simulate_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
-                    label="ensembles", progress=progress, client=client, batch_size=1)
+    # longest tasks first, so that no worker is left with a long one at the end; the
+    # results come back in payload order whatever the order of execution
+    order = sorted(range(len(payloads)), key=lambda i: -_ensemble_cost(payloads[i]))
+    done = map_tasks(_simulate_task, [payloads[i] for i in order], workers=cfg.workers,
+                     scheduler=cfg.scheduler, label="ensembles", progress=progress,
+                     client=client, batch_size=1)
+    out = [None] * len(payloads)
+    for i, r in zip(order, done, strict=True):
+        out[i] = r
     results, pos = {}, 0
     for i, n in zip(selected, counts, strict=True):
         results[i] = out[pos : pos + n]

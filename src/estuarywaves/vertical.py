@@ -21,6 +21,15 @@ of shape ``(n,)`` or ``(n, m)``.  The homogeneous solution is rescaled at
 every step to stay O(1) (``|Y| + |V|/scale``); the surface condition only
 needs it up to a positive factor, and :func:`homogeneous` can return the
 logarithms of the factors to undo it.
+
+With few columns the cost of a step is the overhead of a dozen array
+operations on tiny arrays, not arithmetic.  For at most
+``SCALAR_MAX_COLUMNS`` columns :func:`homogeneous` and :func:`forced`
+therefore step each column with Python floats: the same operations in the
+same order in IEEE double precision, so the same numbers to the last bit,
+several times faster.  A column whose arithmetic leaves the
+finite numbers (a division by zero, an overflow) falls back to the array
+path, which follows NumPy's rules for infinities and NaN.
 """
 
 from __future__ import annotations
@@ -28,7 +37,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["homogeneous", "homogeneous_by_propagators", "forced"]
+__all__ = ["homogeneous", "homogeneous_by_propagators", "forced", "SCALAR_MAX_COLUMNS"]
+
+SCALAR_MAX_COLUMNS = 12
 
 
 def _step_sizes(h: NDArray, n: int) -> NDArray:
@@ -36,6 +47,70 @@ def _step_sizes(h: NDArray, n: int) -> NDArray:
     if h.shape[0] != n:
         raise ValueError(f"vertical: {h.shape[0]} steps given for {n} intervals")
     return h
+
+
+def _scalar_columns(c_nodes: NDArray, *arrays: NDArray) -> bool:
+    """Whether the Python-float path applies: real float64 data and few columns."""
+    if c_nodes.ndim != 2 or c_nodes.shape[1] > SCALAR_MAX_COLUMNS:
+        return False
+    return all(np.asarray(a).dtype == np.float64 for a in (c_nodes, *arrays))
+
+
+def _column(x: NDArray, j: int) -> list[float]:
+    """Column ``j`` of a (n, m) or (n, 1) array, or the whole of a (n,) array, as floats."""
+    x = np.asarray(x)
+    if x.ndim == 1:
+        return x.tolist()
+    return x[:, j if x.shape[1] > 1 else 0].tolist()
+
+
+def _homogeneous_scalar(a_nodes, a_mid, h, w, dw, scale, keep):
+    """One column of :func:`homogeneous` in Python floats (lists in, lists out)."""
+    halves = [0.5 * x for x in h]
+    sixths = [x / 6.0 for x in h]
+    W, D, factors = [w], [dw], []
+    for a0, am, a1, hi, half, sixth in zip(a_nodes[:-1], a_mid, a_nodes[1:], h, halves, sixths,
+                                           strict=True):
+        k1d = a0 * w
+        k2w, k2d = dw + half * k1d, am * (w + half * dw)
+        k3w, k3d = dw + half * k2d, am * (w + half * k2w)
+        k4w, k4d = dw + hi * k3d, a1 * (w + hi * k3w)
+        w = w + sixth * (dw + 2.0 * (k2w + k3w) + k4w)
+        dw = dw + sixth * (k1d + 2.0 * (k2d + k3d) + k4d)
+        s = abs(w) + abs(dw) / scale
+        w, dw = w / s, dw / s
+        if keep:
+            W.append(w)
+            D.append(dw)
+            factors.append(s)
+    if keep:
+        # the logarithms as the array path forms them (numpy.log, then running sums)
+        logs = np.zeros(len(W))
+        logs[1:] = np.add.accumulate(np.log(np.array(factors)))
+        return W, D, logs
+    return w, dw
+
+
+def _forced_scalar(c_n, c_m, a_n, a_m, b_n, b_m, h):
+    """One column of :func:`forced` in Python floats."""
+    Y = 0.0
+    V = 0.0
+    halves = [0.5 * x for x in h]
+    sixths = [x / 6.0 for x in h]
+    for c0, cm, c1, a0, am, a1, b0, bm, b1, hh, half, sixth in zip(
+        c_n[:-1], c_m, c_n[1:], a_n[:-1], a_m, a_n[1:], b_n[:-1], b_m, b_n[1:], h, halves, sixths,
+        strict=True,
+    ):
+        k1y, k1v = V - a0, c0 * Y + b0
+        k2y, k2v = V + half * k1v - am, cm * (Y + half * k1y) + bm
+        k3y, k3v = V + half * k2v - am, cm * (Y + half * k2y) + bm
+        k4y, k4v = V + hh * k3v - a1, c1 * (Y + hh * k3y) + b1
+        Y = Y + sixth * (k1y + 2.0 * (k2y + k3y) + k4y)
+        V = V + sixth * (k1v + 2.0 * (k2v + k3v) + k4v)
+    return Y, V - a_n[-1]
+
+
+_FLOAT_TROUBLE = (ZeroDivisionError, OverflowError)
 
 
 def homogeneous(
@@ -70,6 +145,10 @@ def homogeneous(
     """
     n = c_mid.shape[0]
     h = _step_sizes(h, n)
+    if _scalar_columns(c_nodes, c_mid, h, y0, v0, scale):
+        out = _homogeneous_columns(c_nodes, c_mid, h, y0, v0, scale, keep)
+        if out is not None:
+            return out
     w, dw = y0, v0
     if keep:
         W = np.empty(c_nodes.shape)
@@ -94,6 +173,25 @@ def homogeneous(
     if keep:
         return W, D, logs
     return w, dw
+
+
+def _homogeneous_columns(c_nodes, c_mid, h, y0, v0, scale, keep):
+    """:func:`homogeneous` column by column in Python floats; ``None`` if a column fails."""
+    m = c_nodes.shape[1]
+    n = c_mid.shape[0]
+    y0, v0, scale = (np.broadcast_to(np.asarray(x, dtype=float), (m,)).tolist()
+                     for x in (y0, v0, scale))
+    cols = []
+    try:
+        for j in range(m):
+            cols.append(_homogeneous_scalar(
+                _column(c_nodes, j), _column(c_mid, j), _column(h, j),
+                y0[j], v0[j], scale[j], keep))
+    except _FLOAT_TROUBLE:
+        return None
+    if keep:
+        return tuple(np.array([c[i] for c in cols]).T.reshape(n + 1, m) for i in range(3))
+    return tuple(np.array([c[i] for c in cols]) for i in range(2))
 
 
 def _mul(x, y):
@@ -132,17 +230,25 @@ def _rk4_step_matrices(c0: NDArray, cm: NDArray, h: NDArray):
 
 
 def _chain_product(M):
-    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor."""
-    M = tuple(np.asarray(x) for x in M)
-    while M[0].shape[0] > 1:
-        if M[0].shape[0] % 2:
-            pad = [np.ones((1,) + M[0].shape[1:]), np.zeros((1,) + M[0].shape[1:])]
-            M = tuple(np.concatenate([x, pad[0] if i in (0, 3) else pad[1]], axis=0)
-                      for i, x in enumerate(M))
-        M = _mul(tuple(x[1::2] for x in M), tuple(x[0::2] for x in M))
-        scale = np.maximum.reduce([np.abs(x) for x in M])
-        M = tuple(x / scale for x in M)
-    return tuple(x[0] for x in M)
+    """``M[n−1] ⋯ M[1] M[0]`` per column by pairwise products, up to a positive factor.
+
+    The four entries are stacked in one array of shape (2, 2, n, m), so that
+    every level of the pairwise product is a handful of array operations;
+    each entry is still ``x₁y₁ + x₂y₂`` of the same two products, as in
+    :func:`_mul`, and each level is divided by its largest entry.
+    """
+    P = np.stack(np.broadcast_arrays(*(np.asarray(x) for x in M))).reshape(
+        (2, 2) + np.shape(M[0]))
+    identity = np.array([1.0, 0.0, 0.0, 1.0]).reshape(2, 2, 1, *([1] * (P.ndim - 3)))
+    while P.shape[2] > 1:
+        if P.shape[2] % 2:
+            pad = np.broadcast_to(identity, P.shape[:2] + (1,) + P.shape[3:])
+            P = np.concatenate([P, pad], axis=2)
+        left, right = P[:, :, 1::2], P[:, :, 0::2]
+        # entry (i, k) of left · right: left[i, 0] right[0, k] + left[i, 1] right[1, k]
+        P = left[:, 0:1] * right[0:1, :] + left[:, 1:2] * right[1:2, :]
+        P = P / np.abs(P).max(axis=(0, 1))
+    return P[0, 0, 0], P[0, 1, 0], P[1, 0, 0], P[1, 1, 0]
 
 
 def homogeneous_by_propagators(
@@ -179,6 +285,14 @@ def forced(
     """
     n = c_mid.shape[0]
     h = _step_sizes(h, n)
+    if _scalar_columns(c_nodes, c_mid, s1_nodes, s1_mid, s2_nodes, s2_mid, h):
+        m = c_nodes.shape[1]
+        cols = [
+            _forced_scalar(*(_column(x, j) for x in (c_nodes, c_mid, s1_nodes, s1_mid,
+                                                      s2_nodes, s2_mid, h)))
+            for j in range(m)
+        ]
+        return np.array([c[0] for c in cols]), np.array([c[1] for c in cols])
     shape = c_nodes.shape[1:]
     Y = np.zeros(shape)
     V = np.zeros(shape)
