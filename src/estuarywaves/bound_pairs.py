@@ -20,15 +20,17 @@ Vh' = c Yh`` from the bed state, by the classical RK4 of
 homogeneous solution), level by level, without storing the coefficients.
 It also finds the highest level where ``Ω₂`` changes sign (or vanishes) at a
 level where the current curves along ``K̂`` or either wave carries vorticity
-(:func:`estuarywaves.dispersion.highest_sign_change`).  Pairs run in
-parallel threads (``numba.prange``); each pair's arithmetic is independent of
-the others', so the results do not depend on the number of threads.
+(:func:`estuarywaves.dispersion.highest_sign_change`).  The compiled loop
+releases the GIL, so that blocks of pairs can run in parallel Python threads
+without a threading layer of its own (which could not survive a later
+``fork`` of the process pools); each pair's arithmetic is independent of the
+others', so the results do not depend on the number of threads.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from numba import njit, prange
+from numba import njit
 
 __all__ = ["solve"]
 
@@ -54,7 +56,7 @@ def _coefficients(lev, a, b, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cu
     return c, s1, s2, om, active
 
 
-@njit(parallel=True, cache=True)
+@njit(nogil=True, cache=True)
 def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, yh0, vh0):
     """Top values ``Y, Y', Yh, Yh'``, the critical level and the active flag of each pair.
 
@@ -99,7 +101,7 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
     dYh_out = np.empty(m)
     zc_out = np.empty(m)
     act_out = np.empty(m, dtype=np.bool_)
-    for p in prange(m):
+    for p in range(m):
         a = ia[p]
         b = ib[p]
         k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]

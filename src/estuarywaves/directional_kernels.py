@@ -67,7 +67,7 @@ from .water_column import water_column
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
 _BLOCK = 4096
-_COMPILED_BLOCK = 1 << 16
+_COMPILED_BLOCK = 1 << 14
 _SEGMENT = 1 << 30
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
@@ -505,13 +505,7 @@ def directional_kernels(
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = _workers(workers)
-    if engine is not None:
-        import numba
-
-        numba.set_num_threads(max(1, min(n_workers, numba.config.NUMBA_NUM_THREADS)))
-        blocks = _blocks(n, _COMPILED_BLOCK, _SEGMENT)
-    else:
-        blocks = _blocks(n, _BLOCK, _SEGMENT)
+    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK, _SEGMENT)
     total = n * n
     done = 0
 
@@ -526,7 +520,7 @@ def directional_kernels(
         err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
         return block.sign, order[ia], order[ib], vals[0], err, zc, res
 
-    n_workers = 1 if engine is not None else min(n_workers, len(blocks))
+    n_workers = min(n_workers, len(blocks))
     with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
         results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
         for sign, p, q, val, err, zc, res in results:
