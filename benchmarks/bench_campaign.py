@@ -95,8 +95,11 @@ def bench_demo(quick: bool) -> None:
             times[workers] = time.perf_counter() - t0
             cpu = _cpu_seconds() - c0
         tables[workers] = res.per_sea_state
+        per = res.per_sea_state
+        jobs = int(per["ensemble"].astype(bool).sum())
         print(f"   demo campaign ({len(res.sea_states)} sea states, {len(res.curves)} "
-              f"ensembles of {c.realisations} records x {1 + len(c.methods)} profiles), "
+              f"ensembles of {c.realisations} records, {jobs} ensemble rows: long- and "
+              f"short-crested, measured depth and deep water), "
               f"{workers} worker(s): {times[workers]:.1f} s (CPU {cpu:.1f} s in all)")
     same = tables[1].equals(tables[2])
     print(f"   speed-up from the second worker {times[1] / times[2]:.2f}x; "

@@ -45,6 +45,12 @@ def bench_directional_kernels(quick: bool) -> None:
 
     n_freq, n_dir = (16, 8) if quick else (64, 16)
     comps = _sea(n_freq, n_dir)
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        second_order.directional_kernels(comps.omega[:4], comps.theta[:4], _profile(), 1.0, DEPTH)
+    print(f"   first call (compiles the pair solver, cached on disk afterwards): "
+          f"{time.perf_counter() - t0:.1f} s")
     for workers in (1, 2):
         t0 = time.perf_counter()
         with warnings.catch_warnings():
