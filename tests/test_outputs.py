@@ -125,7 +125,10 @@ def test_every_table_reads_back_with_pandas(tiny) -> None:
 
 
 _INTERRUPTIBLE = """
-import sys, time
+import signal, sys, time
+# a shell that starts the test run in the background leaves SIGINT ignored, and a child
+# inherits that; the user's Ctrl-C reaches a foreground run, which this restores
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from estuarywaves import report
 real = report.write_table
 def slow(df, folder, name):
