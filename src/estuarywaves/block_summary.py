@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from . import statistics as st
 from .statistics import ROGUE_THRESHOLD, Histogram, MomentAccumulator, RecordSummary, maxima
 
 __all__ = ["BlockSummary"]
@@ -25,23 +26,7 @@ __all__ = ["BlockSummary"]
 def _crests(up: NDArray[np.intp], down: NDArray[np.intp], mi: NDArray[np.intp],
             mv: NDArray[np.float64]) -> NDArray[np.float64]:
     """Highest maximum of every complete run ``[up, down)`` with one (the crests)."""
-    if up.size == 0 or down.size == 0:
-        return np.empty(0)
-    down = down[down > up[0]]
-    n = min(up.size, down.size)
-    up, down = up[:n], down[:n]
-    if n == 0 or mi.size == 0:
-        return np.empty(0)
-    start = np.searchsorted(mi, up, side="left")
-    stop = np.searchsorted(mi, down, side="left")
-    ok = stop > start
-    start, stop = start[ok], stop[ok]
-    if start.size == 0:
-        return np.empty(0)
-    idx = np.empty(2 * start.size, dtype=np.intp)
-    idx[0::2] = start
-    idx[1::2] = stop
-    return np.maximum.reduceat(np.append(mv, -np.inf), idx)[0::2]
+    return st.crests_between(up, down, mi, mv)
 
 
 class BlockSummary:

@@ -124,6 +124,16 @@ def _crests_from_maxima(z: NDArray[np.float64], mi: NDArray[np.intp],
     pos = z >= 0
     up = np.flatnonzero(~pos[:-1] & pos[1:]) + 1
     down = np.flatnonzero(pos[:-1] & ~pos[1:]) + 1
+    return crests_between(up, down, mi, mv)
+
+
+def crests_between(up: NDArray[np.intp], down: NDArray[np.intp], mi: NDArray[np.intp],
+                   mv: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Highest maximum of every complete run ``[up, down)`` that holds one (the crests).
+
+    ``up``, ``down``: indices of the zero up- and down-crossings; ``mi``, ``mv``:
+    indices and values of the maxima, ascending.
+    """
     if up.size == 0 or down.size == 0:
         return np.empty(0)
     down = down[down > up[0]]
