@@ -68,7 +68,6 @@ __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
 
 _BLOCK = 4096
 _COMPILED_BLOCK = 1 << 14
-_SEGMENT = 1 << 30
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
 
@@ -222,7 +221,7 @@ def _fields(om, th, k, profile, depth, z) -> _Fields:
 
 @dataclass(frozen=True)
 class _Block:
-    """Pairs solved together: segments ``(r, j0, j1)`` of rows of the pair triangle.
+    """Pairs solved together: rows ``(r, j0, j1)`` of the pair triangle.
 
     Row ``r`` pairs component ``r`` with its partners ``j0 … j1 − 1``.  For the sum
     (``sign = +1``) ``a = r`` and ``b = j``; for the difference ``a = j`` (the
@@ -238,23 +237,18 @@ class _Block:
         return (r, j) if self.sign == 1 else (j, r)
 
 
-def _blocks(n: int, size: int, segment: int) -> list[_Block]:
-    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks.
-
-    Rows are cut into segments of at most ``segment`` partners (whose level
-    arrays stay in cache) and gathered into blocks of about ``size`` pairs.
-    """
+def _blocks(n: int, size: int) -> list[_Block]:
+    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of whole
+    rows, about ``size`` pairs each."""
     out = []
     for sign, first in ((1, 0), (-1, 1)):
         rows, count = [], 0
         for r in range(n - first):
-            for j0 in range(r + first, n, segment):
-                j1 = min(j0 + segment, n)
-                rows.append((r, j0, j1))
-                count += j1 - j0
-                if count >= size:
-                    out.append(_Block(sign, tuple(rows)))
-                    rows, count = [], 0
+            rows.append((r, r + first, n))
+            count += n - r - first
+            if count >= size:
+                out.append(_Block(sign, tuple(rows)))
+                rows, count = [], 0
         if rows:
             out.append(_Block(sign, tuple(rows)))
     return out
@@ -505,7 +499,7 @@ def directional_kernels(
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = _workers(workers)
-    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK, _SEGMENT)
+    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
     total = n * n
     done = 0
 

@@ -67,6 +67,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import vertical
 from .chunking import chunked_over
 from .profiles import (
+    _ZERO_WEIGHT,
     ExponentialProfile,
     LinearProfile,
     Profile,
@@ -589,8 +590,10 @@ def solve_towards(
         column = water_column(rep, depth)
         w = om[idx]
         c, s = np.cos(th[idx]), np.sin(th[idx])
-        c = np.where(np.abs(c) < 4 * np.finfo(float).eps * np.maximum(np.abs(s), 1.0), 0.0, c)
-        s = np.where(np.abs(s) < 4 * np.finfo(float).eps * np.maximum(np.abs(c), 1.0), 0.0, s)
+        # the weights the projection keeps (VectorProfile.along drops those below round-off)
+        big = np.maximum(np.abs(c), np.abs(s))
+        c = np.where(np.abs(c) > _ZERO_WEIGHT * big, c, 0.0)
+        s = np.where(np.abs(s) > _ZERO_WEIGHT * big, s, 0.0)
         k0 = no_current_wavenumber(w, g, column.depth)
         try:
             dw = (c * weak_shear_delta_omega(w, vec.u_x, g, column.depth)
