@@ -63,6 +63,25 @@ def test_histogram_and_exceedance():
     assert np.sum(h.density() * np.diff(h.edges)) == pytest.approx(1 - (h.below + h.above) / v.size)
 
 
+@pytest.mark.parametrize("edges", [np.linspace(-6.0, 6.0, 241), np.linspace(0.0, 2.0, 801),
+                                   np.linspace(0.1, 0.7, 7), np.array([0.0, 0.5, 2.0, 3.0])])
+def test_histogram_bins_every_value_as_numpy_histogram(edges):
+    # values on the edges and one ulp either side of them: each lands in numpy.histogram's bin
+    # (the value one ulp below the last edge of np.linspace(-6, 6, 241) rounds to bin nb), and
+    # every value is counted once, in a bin or below or above
+    rng = np.random.default_rng(7)
+    on = rng.choice(edges, 3000)
+    v = np.concatenate([rng.standard_normal(20000) * 4.0, on, np.nextafter(on, np.inf),
+                        np.nextafter(on, -np.inf), [np.inf, -np.inf]])
+    h = st.Histogram(edges)
+    h.add(v[:7000])
+    h.add(v[7000:])
+    np.testing.assert_array_equal(h.counts, np.histogram(v[np.isfinite(v)], edges)[0])
+    assert h.below == np.count_nonzero(v < edges[0])
+    assert h.above == np.count_nonzero(v > edges[-1])
+    assert h.total == v.size
+
+
 def test_moments_pooled_and_standard_error_from_records():
     rng = np.random.default_rng(3)
     records = [rng.gamma(4.0, size=3000) for _ in range(30)]

@@ -222,30 +222,28 @@ class Histogram:
         self.edges = np.asarray(self.edges, dtype=float)
         if self.counts is None:
             self.counts = np.zeros(self.edges.size - 1, dtype=np.int64)
+        e = self.edges
+        width = (e[-1] - e[0]) / (e.size - 1)
+        self._uniform = bool(np.allclose(np.diff(e), width, rtol=1e-9, atol=0.0))
 
     def add(self, values: ArrayLike) -> None:
-        """Count ``values`` (bins closed on the left, the last also on the right)."""
-        v = np.asarray(values, dtype=float).ravel()
+        """Count ``values`` (bins closed on the left, the last also on the right).
+
+        Equal-width bins (to 1e-9 of the width) are counted in one compiled
+        pass (:func:`estuarywaves.binning.count_uniform`), others by
+        :func:`numpy.histogram`; both put every value in the same bin.
+        """
+        v = np.ascontiguousarray(values, dtype=float).ravel()
         e = self.edges
-        nb = e.size - 1
-        width = (e[-1] - e[0]) / nb
-        if np.allclose(np.diff(e), width, rtol=1e-9, atol=0.0):
-            idx = np.floor((v - e[0]) / width)
-            # guard the uniform-index shortcut against round-off at the edges
-            idx = np.where(
-                (idx >= 0) & (idx < nb) & (v < e[np.clip(idx, 0, nb - 1).astype(int)]), idx - 1, idx
-            )
-            idx = np.where(
-                (idx >= 0) & (idx < nb - 1) & (v >= e[np.clip(idx + 1, 0, nb).astype(int)]),
-                idx + 1,
-                idx,
-            )
-            idx = np.where(v == e[-1], nb - 1, idx)
-            inside = (idx >= 0) & (idx < nb)
-            self.counts += np.bincount(idx[inside].astype(np.intp), minlength=nb)
-        else:
-            c, _ = np.histogram(v, e)
-            self.counts += c
+        if self._uniform and self.counts.dtype == np.int64:
+            from estuarywaves.binning import count_uniform
+
+            below, above = count_uniform(v, e, self.counts)
+            self.below += int(below)
+            self.above += int(above)
+            return
+        c, _ = np.histogram(v, e)
+        self.counts += c
         self.below += int(np.count_nonzero(v < e[0]))
         self.above += int(np.count_nonzero(v > e[-1]))
 
