@@ -111,22 +111,30 @@ def _small_sea(n: int = 24):
     return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
-@pytest.mark.parametrize("fused", [False, True])
+@pytest.mark.parametrize("finufft", [False, True])
 @pytest.mark.parametrize("block", [77, 1000, 1024, 4999])
-def test_synthesis_in_time_blocks_equals_one_transform(fused, block) -> None:
-    """Blocks of ``block`` samples: the one-transform record within the NUFFT tolerance."""
-    from estuarywaves import simulate
+def test_synthesis_in_time_blocks_equals_one_transform(finufft, block, monkeypatch) -> None:
+    """Blocks of ``block`` samples: the one-transform record within the NUFFT tolerance, with
+    the kept kernel values and with FINUFFT (the transform of point sets too large to keep)."""
+    from estuarywaves import simulate, synthesis
     from estuarywaves.synthesis import Synthesizer
 
+    if finufft:
+        monkeypatch.setattr(synthesis, "PLAN_MEMORY", 0)
     sea = _small_sea()
     a, th = simulate.random_components(sea, 3, 0)
     t = 3.0 + 0.1 * np.arange(5001)
-    whole = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused)
+    whole = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus)
     assert not whole.blocked
-    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused, block=block)
+    blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, block=block)
+    assert (whole._real is None) == finufft
     assert blocks.blocked
     for x, y in zip(blocks(a, th), whole(a, th), strict=True):
         np.testing.assert_allclose(x, y, rtol=0, atol=1e-11 * sea.hs)
+    np.testing.assert_allclose(blocks.linear(a, th), whole.linear(a, th), rtol=0,
+                               atol=1e-11 * sea.hs)
+    lin, none = next(iter(blocks.iter_blocks(a, th, linear_only=True)))[1:]
+    assert none is None and lin.size == min(block, t.size)
 
 
 def test_synthesis_in_time_blocks_on_irregular_times() -> None:

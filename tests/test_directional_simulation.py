@@ -27,7 +27,9 @@ def test_all_directions_zero_is_the_long_crested_elevation():
     z1, z2 = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0)
     y1, y2 = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0,
                                 np.zeros_like(omega))
-    assert np.array_equal(z1, y1)
+    # ζ₁ shares its transform with ζ₂ (synthesis.Synthesizer), so the two kernel sets give ζ₁
+    # equal to round-off of the transform (measured 6e-15), not bit for bit
+    assert np.max(np.abs(z1 - y1)) < 1e-13 * np.max(np.abs(z1))
     assert np.max(np.abs(z2 - y2)) < 1e-12 * np.max(np.abs(z2))
 
 

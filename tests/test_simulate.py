@@ -283,7 +283,12 @@ def test_synthesis_plan_is_cached_and_follows_the_arrays(monkeypatch, sea):
     simulate.clear_cache()
 
 
-def test_fused_transform_equals_direct_sum(sea):
+@pytest.mark.parametrize("finufft", [False, True])
+def test_one_transform_for_both_orders_equals_direct_sum(sea, finufft, monkeypatch):
+    from estuarywaves import synthesis
+
+    if finufft:  # the transform of point sets too large to keep their kernel values
+        monkeypatch.setattr(synthesis, "PLAN_MEMORY", 0)
     t = simulate.time_axis(400.0, 0.1) + 3.0
     rng = np.random.default_rng(2)
     n = sea.n_components
@@ -292,16 +297,17 @@ def test_fused_transform_equals_direct_sum(sea):
     am = rng.normal(size=(n, n)) * 0.1
     am = am + am.T
     a, th = simulate.random_components(sea, 3, 0)
-    fused = Synthesizer(t, sea.omega, ap, am, fused=True)
-    assert fused.fused
-    z1, z2 = fused(a, th)
+    synth = Synthesizer(t, sea.omega, ap, am)
+    assert synth.fused and (synth._real is None) == finufft
+    z1, z2 = synth(a, th)
     d1, d2 = elevation_direct(t, sea.omega, a, th, ap, am)
     assert np.max(np.abs(z1 - d1)) < 1e-10 * sea.hs
     assert np.max(np.abs(z2 - d2)) < 1e-9 * sea.hs
-    # the separate transforms are the default; the two agree to the NUFFT tolerance
-    s1, s2 = Synthesizer(t, sea.omega, ap, am)(a, th)
-    assert np.max(np.abs(z2 - s2)) < 1e-9 * sea.hs
-    # scattered times: no fused transform, the type-3 path
-    assert not Synthesizer(t + rng.uniform(0, 0.01, t.size), sea.omega, ap, am, fused=True).fused
-    e1, e2 = simulate.elevation(t, sea.omega, a, th, kernels=(ap, am), fused=True)
-    assert np.array_equal(e2, z2)
+    # each order alone: the same numbers to the transform's round-off
+    assert np.max(np.abs(synth.linear(a, th) - d1)) < 1e-10 * sea.hs
+    assert np.max(np.abs(synth.second_order(a, th) - d2)) < 1e-9 * sea.hs
+    # scattered times: the type-3 path, one transform per order
+    assert not Synthesizer(t + rng.uniform(0, 0.01, t.size), sea.omega, ap, am).fused
+    with pytest.warns(FutureWarning, match="fused"):
+        e1, e2 = simulate.elevation(t, sea.omega, a, th, kernels=(ap, am), fused=True)
+    simulate.clear_cache()

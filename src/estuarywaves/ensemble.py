@@ -19,6 +19,7 @@ import contextvars
 import multiprocessing
 import os
 import time
+import warnings
 from collections import deque
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -139,7 +140,6 @@ def _init_worker(
     random_amplitudes: bool,
     opts: StatisticsOptions,
     linear_only: bool,
-    fused: bool = False,
     time_block: int | None = None,
 ) -> None:
     _STATE.clear()
@@ -149,7 +149,7 @@ def _init_worker(
         random_amplitudes=random_amplitudes,
         opts=opts,
         linear_only=linear_only,
-        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, fused=fused, block=time_block),
+        synth=Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, block=time_block),
     )
 
 
@@ -238,8 +238,8 @@ def run_ensemble(
         where available; ``"spawn"``/``"forkserver"`` need the caller's script
         to be import-safe, ``if __name__ == "__main__":``).
     fused : bool
-        One NUFFT per realisation for both orders (:class:`~estuarywaves.synthesis.Synthesizer`);
-        faster, equal to the default within the NUFFT tolerance but not bit for bit.
+        Deprecated, no effect: both orders of a realisation always come from
+        one transform (:class:`~estuarywaves.synthesis.Synthesizer`).
     time_block : int, optional
         Samples per transform of a record's synthesis (default
         :data:`estuarywaves.synthesis.TIME_BLOCK`): longer records are
@@ -253,6 +253,9 @@ def run_ensemble(
     EnsembleResult
     """
     t_start = time.perf_counter()
+    if fused:
+        warnings.warn("run_ensemble(fused=True) is deprecated and has no effect: both orders "
+                      "always come from one transform", FutureWarning, stacklevel=2)
     if progress is None:
         progress = default_progress.get()
     if int(n_realisations) < 1:
@@ -300,8 +303,7 @@ def run_ensemble(
     # a generator: the list of a hundred million chunks alone would fill the memory
     step = int(chunk_size)
     chunks = (range(s, min(s + step, n_real)) for s in range(0, n_real, step))
-    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), bool(fused),
-                time_block)
+    initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), time_block)
     done = 0
     paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
 

@@ -405,7 +405,6 @@ def _synthesizer(
     a_minus: NDArray,
     *,
     checked: bool = False,
-    fused: bool = False,
 ) -> Synthesizer:
     """The cached :class:`Synthesizer` for these times, frequencies and kernels.
 
@@ -416,8 +415,7 @@ def _synthesizer(
     """
     for key, (tc, wc, apc, amc, synth) in _SYNTH_CACHE.items():
         if (
-            synth.fused == (fused and synth.dt is not None)
-            and tc.shape == t.shape
+            tc.shape == t.shape
             and wc.shape == omega.shape
             and np.array_equal(wc, omega)
             and (apc is a_plus or np.array_equal(apc, a_plus))
@@ -428,7 +426,7 @@ def _synthesizer(
             return synth
     if not checked:
         a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
-    synth = Synthesizer(t, omega, a_plus, a_minus, fused=fused)
+    synth = Synthesizer(t, omega, a_plus, a_minus)
     entry = tuple(np.array(x, dtype=float, copy=True) for x in (t, omega, a_plus, a_minus))
     for x in entry:
         x.setflags(write=False)
@@ -486,9 +484,8 @@ def elevation(
     method : {"fast", "direct"}
         ``"fast"``: exact NUFFT synthesis; ``"direct"``: the double sum.
     fused : bool
-        ``"fast"`` on a uniform grid: one NUFFT for both orders (see
-        :class:`~estuarywaves.synthesis.Synthesizer`; equal within the NUFFT
-        tolerance, not bit for bit).
+        Deprecated, no effect: on a uniform grid both orders always come from
+        one transform (:class:`~estuarywaves.synthesis.Synthesizer`).
 
     Returns
     -------
@@ -509,11 +506,12 @@ def elevation(
         if np.iscomplexobj(a_plus) or np.iscomplexobj(a_minus):
             check_kernels(a_plus, a_minus, omega.size)  # raises: kernels are real
         checked = False
+    if fused:
+        warnings.warn("elevation(fused=True) is deprecated and has no effect: on a uniform grid "
+                      "both orders always come from one transform", FutureWarning, stacklevel=2)
     if method == "direct":
         return elevation_direct(t, omega, amplitude, phase, a_plus, a_minus)
-    return _synthesizer(t, omega, a_plus, a_minus, checked=checked, fused=fused)(
-        amplitude, phase
-    )
+    return _synthesizer(t, omega, a_plus, a_minus, checked=checked)(amplitude, phase)
 
 
 def realisation(

@@ -21,25 +21,33 @@ Two evaluations are provided:
 * :class:`Synthesizer` — production: on a uniform time grid
   ``t_n = t₀ + n Δt`` every exponential is ``e^{−i n x_p}`` with
   ``x_p = Ω_p Δt`` wrapped to ``[−π, π)`` (exact, because ``n`` is an
-  integer), so the whole record is one type-1 non-uniform FFT
-  (``finufft``, requested relative tolerance 1e-13) of the ``N²`` pair
-  strengths: ``O(N² + N_t log N_t)`` per realisation.  The points are set
-  once per frequency set and grid and reused for every realisation.  The
-  NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for the paper's sea
-  states the measured error is below 1e-12 Hs (tested to 1e-9 Hs against the direct sum).
-  Non-uniform times use a type-3 transform.  Records longer than
-  :data:`TIME_BLOCK` samples are synthesised block by block, so that the
-  transforms' memory does not grow with the record.
+  integer), so the whole record, both orders, is one type-1 non-uniform FFT
+  with real output (:class:`~estuarywaves.fixed_point_nufft.RealTransform`,
+  requested relative tolerance 1e-13) of the ``N`` linear and ``N²`` pair
+  strengths: ``O(N² + N_t log N_t)`` per realisation.  The points and their
+  kernel values are set once per frequency set and grid and reused for every
+  realisation.  The NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for
+  the paper's record the measured error is 6e-12 Hs, as with FINUFFT (tested
+  to 1e-10 Hs for ζ₁ and 1e-9 Hs for ζ₂ against the direct sum).  Point sets too large to keep their
+  kernel values (:data:`PLAN_MEMORY`) and non-uniform times use FINUFFT
+  (type 1 and type 3).  Records longer than :data:`TIME_BLOCK` samples are
+  synthesised block by block, so that the transforms' memory does not grow
+  with the record.
 """
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from estuarywaves.fixed_point_nufft import RealTransform, kernel_width
 
 __all__ = [
     "NUFFT_TOLERANCE",
     "TIME_BLOCK",
+    "PLAN_MEMORY",
     "check_components",
     "check_kernels",
     "elevation_direct",
@@ -51,6 +59,9 @@ __all__ = [
 NUFFT_TOLERANCE = 1e-13
 #: Longest stretch of samples one transform synthesises (:class:`Synthesizer`).
 TIME_BLOCK = 1 << 21
+#: Largest memory, bytes, of the kernel values kept for a uniform-grid transform
+#: (8 bytes × kernel width × points); a larger point set is transformed by FINUFFT.
+PLAN_MEMORY = 1 << 27
 
 
 def check_components(
@@ -160,8 +171,17 @@ class Synthesizer:
     """Fast exact synthesis for a fixed set of frequencies, kernels and times.
 
     Build once per sea state and time grid; call :meth:`__call__` for every
-    realisation (amplitudes and phases).  Not picklable (it holds NUFFT plans):
-    build it inside each worker process.
+    realisation (amplitudes and phases).  Not picklable (it holds transform
+    plans): build it inside each worker process.
+
+    On a uniform grid both orders come from one type-1 NUFFT with real output
+    (:class:`~estuarywaves.fixed_point_nufft.RealTransform`): the kernel values
+    of the ``N + N²`` fixed points are computed once, so a realisation costs
+    the spreading, one FFT of about ``1.5 N_t`` points and a division.  A
+    point set whose kernel values would exceed :data:`PLAN_MEMORY` bytes is
+    transformed by FINUFFT instead (``finufft``, which evaluates the kernel
+    at every execution; one fused transform for both orders).  Non-uniform
+    times use FINUFFT's type-3 transform.
 
     Parameters
     ----------
@@ -174,13 +194,8 @@ class Synthesizer:
     tol : float
         Requested NUFFT relative tolerance.
     fused : bool
-        On a uniform grid, compute ``ζ₁ + i ζ₂`` with a single type-1 NUFFT
-        instead of one per order: with ``F_m(n) = Σ_p s_p e^{−i n x_p}``,
-        ``Re F = ½(F + F̄)`` and ``F̄(n) = Σ_p s̄_p e^{−i n (−x_p)}``, so the points
-        ``(x₁, −x₁, x₂, −x₂)`` with strengths ``(s₁/2, s̄₁/2, i s₂/2, i s̄₂/2)``
-        give ``Re F₁ + i Re F₂`` in one transform (one FFT instead of two, twice
-        the spreading).  Within the same NUFFT tolerance of the direct sum, but
-        not bit-identical to the default (separate transforms).
+        Deprecated, no effect: on a uniform grid both orders always come
+        from one transform.
     block : int, optional
         Longest stretch of samples synthesised by one transform (default
         :data:`TIME_BLOCK`).  A longer record is synthesised block by block,
@@ -206,6 +221,13 @@ class Synthesizer:
     ) -> None:
         import finufft
 
+        if fused:
+            warnings.warn(
+                "Synthesizer(fused=True) is deprecated and has no effect: on a uniform grid "
+                "both orders always come from one transform",
+                FutureWarning,
+                stacklevel=2,
+            )
         self._finufft = finufft
         omega = np.asarray(omega, dtype=float)
         check_components(omega, np.zeros_like(omega), np.zeros_like(omega))
@@ -226,40 +248,58 @@ class Synthesizer:
         weight2 = np.concatenate(
             [np.where(iu == ju, 1.0, 2.0) * a_plus[iu, ju], 2.0 * a_minus[di, dj]]
         )
-        self._n_sum = iu.size
         self.dt = uniform_step(self.t) if self.t.size > 1 else None
         nt = self.t.size
         self.blocked = nt > self.block
         size = min(nt, self.block)
-        self._plans = []
-        self._pre = []
         self._freq = (omega, freq2)
         self._x: list[NDArray[np.float64]] = []
+        self._pre: list[NDArray[np.complex128]] = []
+        self._plans: list = []
+        self._real = None
+        self._fused_plan = None
         for freq, weight in ((omega, np.ones(n)), (freq2, weight2)):
             if self.dt is not None:
                 x = np.mod(freq * self.dt + np.pi, 2.0 * np.pi) - np.pi
-                # e^{-iΩ(t0 + nΔt)} = e^{-iΩt0} e^{-i(k + nt//2)x}, k = n − nt//2 (finufft modes)
+                # e^{-iΩ(t0 + nΔt)} = e^{-iΩt0} e^{-i(k + nt//2)x}, k = n − nt//2 (the modes)
                 pre = weight * np.exp(-1j * freq * self.t[0])
                 if not self.blocked:
                     pre = pre * np.exp(-1j * (nt // 2) * x)
-                plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
-                plan.setpts(x)
                 self._x.append(x)
             else:
                 pre = weight.astype(complex)
-                plan = None
-                if not self.blocked:
+            self._pre.append(pre)
+        if self.dt is None:
+            if not self.blocked:
+                for freq in self._freq:
                     plan = finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
                     plan.setpts(freq, s=self.t)
-            self._plans.append(plan)
-            self._pre.append(pre)
-        self.fused = bool(fused) and self.dt is not None
-        self._fused_plan = None
-        if self.fused:
-            x1, x2 = self._x
+                    self._plans.append(plan)
+            return
+        n_points = n + freq2.size
+        if 8 * kernel_width(self.tol) * n_points <= PLAN_MEMORY:
+            one = np.full(n, -1)
+            pairs = (np.concatenate([iu, di]), np.concatenate([ju, dj]),
+                     np.concatenate([np.zeros(iu.size, bool), np.ones(di.size, bool)]))
+            self._real = RealTransform(
+                size, [(self._x[0], np.arange(n), one, np.zeros(n, bool)), (self._x[1], *pairs)],
+                self.tol)
+            self._order = [self._real.sorted_order(0), self._real.sorted_order(1)]
+            self._pre_sorted = [pre[o] for pre, o in zip(self._pre, self._order, strict=True)]
+            return
+        for x in self._x:
             plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
-            plan.setpts(np.concatenate([x1, -x1, x2, -x2]))
-            self._fused_plan = plan
+            plan.setpts(x)
+            self._plans.append(plan)
+        x1, x2 = self._x
+        plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
+        plan.setpts(np.concatenate([x1, -x1, x2, -x2]))
+        self._fused_plan = plan
+
+    @property
+    def fused(self) -> bool:
+        """Both orders from one transform (always, on a uniform grid)."""
+        return self.dt is not None
 
     @property
     def n_points(self) -> int:
@@ -279,34 +319,78 @@ class Synthesizer:
         arg = np.mod(np.longdouble(start + self.block // 2) * x, turn).astype(float)
         return np.exp(-1j * arg)
 
+    @staticmethod
+    def _coefficients(amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.complex128]:
+        return np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
+
+    def _pair_strengths(self, c: NDArray[np.complex128]) -> NDArray[np.complex128]:
+        return self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
+                                              c[self._di] * c[self._dj].conj()])
+
+    def _uniform(self, c: NDArray[np.complex128], orders: tuple[bool, bool],
+                 start: int | None = None):
+        """Both orders (None where not asked) of one transform, of the record or of a block."""
+        if self._real is not None:
+            pres = []
+            for which, wanted in enumerate(orders):
+                pre = None
+                if wanted:
+                    pre = self._pre_sorted[which]
+                    if start is not None:
+                        pre = pre * self._shift(which, start)[self._order[which]]
+                pres.append(pre)
+            return self._real.execute(c, pres)
+        s1 = self._pre[0] * c if orders[0] else None
+        s2 = self._pair_strengths(c) if orders[1] else None
+        if start is not None:
+            s1 = None if s1 is None else s1 * self._shift(0, start)
+            s2 = None if s2 is None else s2 * self._shift(1, start)
+        if s1 is not None and s2 is not None:
+            strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
+            out = self._fused_plan.execute(strengths)
+            return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
+        which = 0 if s1 is not None else 1
+        out = self._plans[which].execute(np.ascontiguousarray(s1 if which == 0 else s2))
+        z = np.ascontiguousarray(out.real)
+        return (z, None) if which == 0 else (None, z)
+
+    def _scattered(self, which: int, strengths: NDArray[np.complex128],
+                   sl: slice | None = None) -> NDArray[np.float64]:
+        """Order ``which + 1`` at non-uniform times (type 3), of the record or of a block."""
+        if sl is None:
+            out = self._plans[which].execute(np.ascontiguousarray(strengths))
+            return np.ascontiguousarray(out.real)
+        plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
+        plan.setpts(self._freq[which], s=self.t[sl])
+        return np.ascontiguousarray(plan.execute(np.ascontiguousarray(strengths)).real)
+
+    def _orders(self, amplitude: ArrayLike, phase: ArrayLike, orders: tuple[bool, bool]):
+        c = self._coefficients(amplitude, phase)
+        if not self.blocked:
+            if self.dt is not None:
+                return self._uniform(c, orders)
+            return (self._scattered(0, self._pre[0] * c) if orders[0] else None,
+                    self._scattered(1, self._pair_strengths(c)) if orders[1] else None)
+        z = [np.empty(self.t.size) if wanted else None for wanted in orders]
+        for sl, b1, b2 in self._iter_blocks(c, orders):
+            for zz, bb in zip(z, (b1, b2), strict=True):
+                if zz is not None:
+                    zz[sl] = bb
+        return z[0], z[1]
+
     def linear(self, amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.float64]:
         """``ζ₁(t)``, shape (Nt,)."""
-        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
-        return self._run(0, self._pre[0] * c)
+        return self._orders(amplitude, phase, (True, False))[0]
 
     def second_order(self, amplitude: ArrayLike, phase: ArrayLike) -> NDArray[np.float64]:
         """``ζ₂(t)``, shape (Nt,)."""
-        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
-        s = np.concatenate([c[self._iu] * c[self._ju], c[self._di] * c[self._dj].conj()])
-        return self._run(1, self._pre[1] * s)
+        return self._orders(amplitude, phase, (False, True))[1]
 
     def __call__(
         self, amplitude: ArrayLike, phase: ArrayLike
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """``(ζ₁, ζ₂)`` for one realisation; each shape (Nt,), m."""
-        if self._fused_plan is None:
-            return self.linear(amplitude, phase), self.second_order(amplitude, phase)
-        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
-        s1 = self._pre[0] * c
-        s2 = self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
-                                            c[self._di] * c[self._dj].conj()])
-        if not self.blocked:
-            out = self._fused(s1, s2)
-            return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
-        z1, z2 = np.empty(self.t.size), np.empty(self.t.size)
-        for sl, b1, b2 in self.iter_blocks(amplitude, phase):
-            z1[sl], z2[sl] = b1, b2
-        return z1, z2
+        return self._orders(amplitude, phase, (True, True))
 
     def iter_blocks(self, amplitude: ArrayLike, phase: ArrayLike, *, linear_only: bool = False):
         """``(slice, ζ₁, ζ₂)`` of every time block of the record, in order.
@@ -315,48 +399,22 @@ class Synthesizer:
         a time (the same numbers as :meth:`__call__`, whose blocks they are);
         a shorter record is one block.  ``ζ₂`` is None with ``linear_only``.
         """
+        orders = (True, not linear_only)
         if not self.blocked:
-            if linear_only:
-                yield slice(0, self.t.size), self.linear(amplitude, phase), None
-            else:
-                yield (slice(0, self.t.size), *self(amplitude, phase))
+            yield (slice(0, self.t.size), *self._orders(amplitude, phase, orders))
             return
-        c = np.asarray(amplitude, dtype=float) * np.exp(1j * np.asarray(phase, dtype=float))
-        s1 = self._pre[0] * c
-        s2 = None
-        if not linear_only:
-            s2 = self._pre[1] * np.concatenate([c[self._iu] * c[self._ju],
-                                                c[self._di] * c[self._dj].conj()])
+        yield from self._iter_blocks(self._coefficients(amplitude, phase), orders)
+
+    def _iter_blocks(self, c: NDArray[np.complex128], orders: tuple[bool, bool]):
+        strengths = None
+        if self.dt is None:
+            strengths = (self._pre[0] * c if orders[0] else None,
+                         self._pair_strengths(c) if orders[1] else None)
         for sl, start in self._blocks():
             n = sl.stop - start
-            if self._fused_plan is not None and s2 is not None:
-                out = self._fused(s1 * self._shift(0, start), s2 * self._shift(1, start))
-                yield sl, np.ascontiguousarray(out.real[:n]), np.ascontiguousarray(out.imag[:n])
-                continue
-            z1 = self._block(0, s1, sl, start)
-            yield sl, z1, None if s2 is None else self._block(1, s2, sl, start)
-
-    def _fused(self, s1: NDArray[np.complex128], s2: NDArray[np.complex128]):
-        strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
-        return self._fused_plan.execute(strengths)
-
-    def _run(self, which: int, strengths: NDArray[np.complex128]) -> NDArray[np.float64]:
-        if not self.blocked:
-            out = self._plans[which].execute(np.ascontiguousarray(strengths))
-            return np.ascontiguousarray(out.real)
-        z = np.empty(self.t.size)
-        for sl, start in self._blocks():
-            z[sl] = self._block(which, strengths, sl, start)
-        return z
-
-    def _block(self, which: int, strengths: NDArray[np.complex128], sl: slice,
-               start: int) -> NDArray[np.float64]:
-        """One time block of order ``which + 1`` from the record's strengths."""
-        if self.dt is not None:
-            s = np.ascontiguousarray(strengths * self._shift(which, start))
-            out = self._plans[which].execute(s)
-        else:
-            plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
-            plan.setpts(self._freq[which], s=self.t[sl])
-            out = plan.execute(np.ascontiguousarray(strengths))
-        return np.ascontiguousarray(out.real[: sl.stop - start])
+            if self.dt is not None:
+                b1, b2 = self._uniform(c, orders, start)
+                yield sl, None if b1 is None else b1[:n], None if b2 is None else b2[:n]
+            else:
+                yield (sl, *(None if s is None else self._scattered(which, s, sl)
+                             for which, s in enumerate(strengths)))
