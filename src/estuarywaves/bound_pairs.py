@@ -25,6 +25,12 @@ releases the GIL, so that blocks of pairs can run in parallel Python threads
 without a threading layer of its own (which could not survive a later
 ``fork`` of the process pools); each pair's arithmetic is independent of the
 others', so the results do not depend on the number of threads.
+
+The long-crested kernels of :func:`estuarywaves.second_order.kernels` are the
+special case of waves and bound components all along +x (``cos Θ = 1``,
+``sin Θ = 0``, ``u_y = ξ_x = ξ_z = 0``): ``H`` and ``G`` reduce to the
+two-dimensional products exactly, and with ``divide=True`` the coefficients
+are formed as the numpy solve forms them.
 """
 
 from __future__ import annotations
@@ -35,8 +41,9 @@ from numba import njit
 __all__ = ["solve"]
 
 
-@njit(cache=True, inline="always")
-def _coefficients(lev, a, b, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol):
+@njit(cache=True, inline="always", error_model="numpy")
+def _coefficients(lev, a, b, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol,
+                  divide):
     H = 0.25 * (ux[a, lev] * xy[b, lev] - uy[a, lev] * xx[b, lev]
                 + ux[b, lev] * xy[a, lev] - uy[b, lev] * xx[a, lev])
     gx = wr[a, lev] * xx[b, lev] - zr[a, lev] * ux[b, lev] + sign * (wr[b, lev] * xx[a, lev]
@@ -49,15 +56,21 @@ def _coefficients(lev, a, b, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cu
     d2uk = cur[2, lev] * cK + cur[5, lev] * sK
     om = W - K * uk
     active = act[a, lev] or act[b, lev] or abs(d2uk) > tol
-    inv = 1.0 / om if om != 0.0 else 1.0
-    c = K * K - K * d2uk * inv
-    s1 = K * G * inv
-    s2 = K * K * H * inv + K * K * duk * G * inv * inv
+    if divide:
+        c = K * K - K * d2uk / om
+        s1 = K * G / om
+        s2 = K * K * H / om + K * K * duk * G / (om * om)
+    else:
+        inv = 1.0 / om if om != 0.0 else 1.0
+        c = K * K - K * d2uk * inv
+        s1 = K * G * inv
+        s2 = K * K * H * inv + K * K * duk * G * inv * inv
     return c, s1, s2, om, active
 
 
-@njit(nogil=True, cache=True)
-def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, yh0, vh0):
+@njit(nogil=True, cache=True, error_model="numpy")
+def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, yh0, vh0,
+          divide=False):
     """Top values ``Y, Y', Yh, Yh'``, the critical level and the active flag of each pair.
 
     Parameters
@@ -81,6 +94,11 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
         ``|U_K''|`` above which a level counts as curved.
     yh0, vh0 : ndarray, shape (m,)
         Bed state of the homogeneous solution at ``z[0]``.
+    divide : bool
+        Form ``c, s₁, s₂`` by dividing by ``Ω₂`` in the order of operations of
+        the numpy solve of :func:`estuarywaves.second_order.kernels` (a zero
+        ``Ω₂`` gives infinities, as there); ``False`` (default) multiplies by
+        ``1/Ω₂``, taken as 1 where ``Ω₂ = 0``.
 
     Returns
     -------
@@ -106,7 +124,7 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
         b = ib[p]
         k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]
         c0, a0, b0, om0, ac0 = _coefficients(0, a, b, sign, k_p, c_p, s_p, w_p, ux, uy, xx,
-                                             xy, wr, zr, act, cur, tol)
+                                             xy, wr, zr, act, cur, tol, divide)
         any_active = ac0
         zc = np.nan
         Y = 0.0
@@ -116,9 +134,9 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
         prev_om, prev_ac = om0, ac0
         for i in range(n):
             cm, am, bm, omm, acm = _coefficients(2 * i + 1, a, b, sign, k_p, c_p, s_p, w_p,
-                                                 ux, uy, xx, xy, wr, zr, act, cur, tol)
+                                                 ux, uy, xx, xy, wr, zr, act, cur, tol, divide)
             c1, a1, b1, om1, ac1 = _coefficients(2 * i + 2, a, b, sign, k_p, c_p, s_p, w_p,
-                                                 ux, uy, xx, xy, wr, zr, act, cur, tol)
+                                                 ux, uy, xx, xy, wr, zr, act, cur, tol, divide)
             # critical levels: a sign change between consecutive levels, one of them active,
             # or a zero at an active level (the upper level is recorded)
             if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (

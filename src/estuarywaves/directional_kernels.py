@@ -49,7 +49,6 @@ Degenerate components
 
 from __future__ import annotations
 
-import os
 import warnings
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -495,10 +494,10 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    engine = _compiled() if compiled is not False else None
+    engine = second_order._compiled() if compiled is not False else None
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
-    n_workers = _workers(workers)
+    n_workers = second_order._workers(workers)
     blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
     total = n * n
     done = 0
@@ -543,26 +542,6 @@ def directional_kernels(
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
-
-
-def _compiled():
-    """The compiled pair solver, or ``None`` without numba."""
-    try:
-        from . import bound_pairs
-    except ImportError:  # pragma: no cover - numba missing
-        return None
-    return bound_pairs
-
-
-def _workers(workers: int | None) -> int:
-    if workers is None:
-        try:
-            return max(1, len(os.sched_getaffinity(0)))
-        except AttributeError:  # pragma: no cover - platforms without affinity
-            return max(1, os.cpu_count() or 1)
-    if int(workers) != workers or workers < 1:
-        raise ValueError(f"workers must be a positive integer, got {workers!r}")
-    return int(workers)
 
 
 def _report(info: DirectionalKernelInfo, om, th, on_critical: str) -> None:

@@ -91,8 +91,11 @@ they carry.  ``on_critical="raise"`` raises instead.
 
 from __future__ import annotations
 
+import os
 import warnings
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -116,6 +119,7 @@ __all__ = [
 
 DEFAULT_STEPS = 256
 _BLOCK = 2048
+_COMPILED_BLOCK = 4096
 _CURVED_TOL = 1e-8
 RESONANCE_TOL = 0.05
 
@@ -306,9 +310,8 @@ def _integrate(c, s1, s2, h, K, Yh, Vh):
     return Y, dY, Yh, Vh
 
 
-def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
-    """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
-    profile = column.profile
+def _pair_surface(om, k, modes, profile, g, ia, ib, sign):
+    """``K, W``, the kinematic term ``c_k``, the surface forcing and ``gK² − WKU'(0)``."""
     K = k[ia] + sign * k[ib]
     W = om[ia] + sign * om[ib]
     du0 = float(profile.dU(np.array(0.0)))
@@ -316,6 +319,22 @@ def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
     ck, nx, cd = _surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign)
     rhs = g * K**2 * ck + W * K * nx - W * K**2 * cd
     beta0 = g * K**2 - W * K * du0
+    return K, W, ck, rhs, beta0
+
+
+def _kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit):
+    """``A`` of the pairs from the top values of the particular and homogeneous solutions,
+    0 where critical or near the free-wave resonance; and the free-wave residual."""
+    den = W**2 * dYh - beta0 * Yh
+    res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+    B = (rhs - W**2 * dYp + beta0 * Yp) / den
+    A = (Yp + B * Yh + ck) / W
+    return np.where(crit | (res < RESONANCE_TOL), 0.0, A), res
+
+
+def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
+    """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
+    K, W, ck, rhs, beta0 = _pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
     zc = np.full(K.shape, np.nan)
     if not curved:
         # Y = B φ_K(z) with φ_K'(0) = K coth Kh: (W² K coth Kh − gK² + WKU'₀) B = rhs
@@ -343,11 +362,93 @@ def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
     s2 = K**2 * H / Om_safe + K**2 * dU[:, None] * G / Om_safe**2
     Yh0, Vh0 = column.bed_state(K, z[0])
     Yp, dYp, Yh, dYh = _integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
-    den = W**2 * dYh - beta0 * Yh
-    res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
-    B = (rhs - W**2 * dYp + beta0 * Yp) / den
-    A = (Yp + B * Yh + ck) / W
-    return np.where(crit | (res < RESONANCE_TOL), 0.0, A), zc, res
+    A, res = _kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit)
+    return A, zc, res
+
+
+@dataclass(frozen=True)
+class _CompiledGrid:
+    """The linear fields of one grid as :func:`estuarywaves.bound_pairs.solve` takes them.
+
+    A long-crested sea is the directional problem with every wave and bound
+    component along +x (``cos Θ = 1``, ``sin Θ = 0``): the horizontal
+    velocity is ``u_x = ωφ'/k``, the vorticity ``ξ_y = q = −U''ωφ/Ω``, and
+    the transverse velocity, ``ξ_x`` and ``ξ_z`` vanish.  Then the
+    directional ``H = ¼(u_a ξ_b + u_b ξ_a)`` and ``G = ¼(w̃_a ξ_b ± w̃_b ξ_a)``
+    are the two-dimensional products to the last bit.  No wave is flagged
+    active: the curved levels are those where ``|U''| > tol``, as in
+    :func:`_solve_pairs`.
+    """
+
+    z: NDArray
+    rows: tuple[NDArray, ...]   # ux, uy, xx, xy, wr, zr, act, each (N, nl)
+    cur: NDArray                # (6, nl): U, U', U'', 0, 0, 0
+    still: NDArray              # cur with U = 0: Ω₂ ≡ 1 when W = 1
+    tol: float
+
+    @classmethod
+    def of(cls, modes, z) -> _CompiledGrid:
+        U, dU, d2U = modes.U[:, 0], modes.dU[:, 0], modes.d2U[:, 0]
+        wr = modes.omega * modes.phi
+        ur = modes.omega * modes.dphi / modes.k
+        qr = -d2U[:, None] * modes.omega * modes.phi / (modes.omega - modes.k * U[:, None])
+        zero = np.zeros((modes.omega.size, z.size))
+        rows = tuple(np.ascontiguousarray(x) for x in (ur.T, zero, zero, qr.T, wr.T, zero))
+        rows += (np.zeros(zero.shape, dtype=np.bool_),)
+        cur = np.ascontiguousarray(np.stack([U, dU, d2U, 0 * U, 0 * U, 0 * U]))
+        still = cur.copy()
+        still[0] = 0.0
+        return cls(np.ascontiguousarray(z), rows, cur, still,
+                   _CURVED_TOL * float(np.max(np.abs(d2U))))
+
+
+def _solve_pairs_compiled(engine, om, k, modes, grid: _CompiledGrid, column, g, ia, ib, sign,
+                          critical_residual):
+    """:func:`_solve_pairs` on a curved profile by the compiled per-pair solver.
+
+    With ``critical_residual`` the pairs found critical are solved again with
+    ``Ω₂`` replaced by 1, as :func:`_solve_pairs` does, for their free-wave
+    residual (their kernel values are 0 either way).
+    """
+    K, W, ck, rhs, beta0 = _pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
+    Yh0, Vh0 = column.bed_state(K, grid.z[0])
+    Yh0, Vh0 = np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0)
+    one, zero = np.ones(K.shape), np.zeros(K.shape)
+    ia, ib = np.ascontiguousarray(ia), np.ascontiguousarray(ib)
+
+    def solve(sel, W_, cur):
+        return engine.solve(grid.z, ia[sel], ib[sel], float(sign), K[sel], one[sel], zero[sel],
+                            W_[sel], *grid.rows, cur, grid.tol, Yh0[sel], Vh0[sel], True)
+
+    Yp, dYp, Yh, dYh, zc, _ = solve(slice(None), W, grid.cur)
+    crit = np.isfinite(zc)
+    if critical_residual and crit.any():
+        sel = np.flatnonzero(crit)
+        Yp[sel], dYp[sel], Yh[sel], dYh[sel], _, _ = solve(sel, one, grid.still)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        A, res = _kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit)
+    return A, zc, res
+
+
+def _compiled():
+    """The compiled pair solver :mod:`estuarywaves.bound_pairs`, or ``None`` without numba."""
+    try:
+        from . import bound_pairs
+    except ImportError:  # pragma: no cover - numba missing
+        return None
+    return bound_pairs
+
+
+def _workers(workers: int | None) -> int:
+    """Thread count: ``workers``, or the CPUs this process may use."""
+    if workers is None:
+        try:
+            return max(1, len(os.sched_getaffinity(0)))
+        except AttributeError:  # pragma: no cover - platforms without affinity
+            return max(1, os.cpu_count() or 1)
+    if int(workers) != workers or workers < 1:
+        raise ValueError(f"workers must be a positive integer, got {workers!r}")
+    return int(workers)
 
 
 def kernels(
@@ -361,6 +462,8 @@ def kernels(
     return_info: bool = False,
     estimate_error: bool = True,
     progress: Callable[[int, int], None] | None = None,
+    workers: int | None = None,
+    compiled: bool | None = None,
 ):
     """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
 
@@ -420,6 +523,14 @@ def kernels(
     else:
         z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
         grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
+    engine = _compiled() if curved and compiled is not False else None
+    if compiled is True and _compiled() is None:
+        raise ImportError("kernels: compiled=True needs numba")
+    n_workers = _workers(workers)
+    if engine is not None:
+        grids = [(zz, modes, _CompiledGrid.of(modes, zz)) for zz, modes in grids]
+    else:
+        grids = [(zz, modes, None) for zz, modes in grids]
     a_plus = np.zeros((n, n))
     a_minus = np.zeros((n, n))
     e_plus = np.zeros((n, n))
@@ -428,40 +539,46 @@ def kernels(
     zc_minus = np.full((n, n), np.nan)
     r_plus = np.full((n, n), np.inf)
     r_minus = np.full((n, n), np.inf)
+    out = {1: (a_plus, e_plus, zc_plus, r_plus), -1: (a_minus, e_minus, zc_minus, r_minus)}
     iu, ju = np.triu_indices(n)
-    total_pairs = iu.size + int(np.count_nonzero(iu != ju))
+    off = iu != ju
+    # for the difference use a = higher frequency so that K, W > 0
+    pairs = {1: (iu, ju), -1: (ju[off], iu[off])}
+    size = _BLOCK if engine is None else _COMPILED_BLOCK
+    blocks = [(sign, slice(s, s + size)) for sign in (1, -1)
+              for s in range(0, pairs[sign][0].size, size)]
+    total_pairs = iu.size + int(np.count_nonzero(off))
+
+    def solve(block):
+        sign, sl = block
+        ia, ib = pairs[sign][0][sl], pairs[sign][1][sl]
+        vals = []
+        for zz, modes, fields in grids:
+            if fields is None:
+                val, zc_g, res_g = _solve_pairs(om, k, modes, column, g, zz, ia, ib, sign,
+                                                curved)
+            else:
+                val, zc_g, res_g = _solve_pairs_compiled(engine, om, k, modes, fields, column,
+                                                         g, ia, ib, sign, not vals)
+            vals.append(val)
+            if len(vals) == 1:
+                zc, res = zc_g, res_g
+        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+        return sign, ia, ib, vals[0], err, zc, res
+
+    n_workers = min(n_workers, len(blocks)) if engine is not None else 1
     done_pairs = 0
-    for sign, A, E, ZC, R in (
-        (1, a_plus, e_plus, zc_plus, r_plus),
-        (-1, a_minus, e_minus, zc_minus, r_minus),
-    ):
-        # for the difference use a = higher frequency so that K, W > 0
-        if sign == 1:
-            ia, ib = iu, ju
-        else:
-            off = iu != ju
-            ia, ib = ju[off], iu[off]
-        for s in range(0, ia.size, _BLOCK):
-            sl = slice(s, s + _BLOCK)
-            vals = []
-            for zz, modes in grids:
-                val, zc_g, res_g = _solve_pairs(
-                    om, k, modes, column, g, zz, ia[sl], ib[sl], sign, curved
-                )
-                vals.append(val)
-                if len(vals) == 1:
-                    zc, res = zc_g, res_g
-            A[ia[sl], ib[sl]] = vals[0]
-            A[ib[sl], ia[sl]] = vals[0]
-            if len(vals) > 1:
-                err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
-                E[ia[sl], ib[sl]] = err
-                E[ib[sl], ia[sl]] = err
-            ZC[ia[sl], ib[sl]] = zc
-            ZC[ib[sl], ia[sl]] = zc
-            R[ia[sl], ib[sl]] = res
-            R[ib[sl], ia[sl]] = res
-            done_pairs += ia[sl].size
+    with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
+        results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
+        for sign, ia, ib, val, err, zc, res in results:
+            A, E, ZC, R = out[sign]
+            for u, v in ((ia, ib), (ib, ia)):
+                A[u, v] = val
+                ZC[u, v] = zc
+                R[u, v] = res
+                if err is not None:
+                    E[u, v] = err
+            done_pairs += ia.size
             if progress is not None:
                 progress(done_pairs, total_pairs)
     crit_p = np.isfinite(zc_plus)
