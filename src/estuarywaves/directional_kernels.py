@@ -357,7 +357,8 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
         rows = f.rows()
         Yp, dYp, Yh, dYh, zc, active = compiled.solve(
             z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
-            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0))
+            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0),
+            False)
         return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
                        dYh, zc, active)
     nl, m = z.size, K.size

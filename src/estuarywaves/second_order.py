@@ -52,8 +52,10 @@ solution ``sinh K(z + h)``, ``e^{Kz}`` in deep water; see
 :mod:`estuarywaves.water_column`).  The linear modes are
 computed on the grid and its midpoints; for each pair the particular solution
 (started at rest at ``z_b``) and the decaying homogeneous solution are
-integrated upward by RK4, vectorised over pairs; the surface condition fixes
-the homogeneous amplitude.  Convergence is ``O(n⁻⁴)``; the solution on
+integrated upward by RK4, pair by pair in a compiled loop
+(:func:`estuarywaves.bound_pairs.solve`) or vectorised over pairs in numpy
+(``compiled=False``, the reference); the surface condition fixes the
+homogeneous amplitude.  Convergence is ``O(n⁻⁴)``; the solution on
 ``n/2`` steps gives the Richardson error estimate ``2|A_n − A_{n/2}|/15``.
 Profiles without curvature (uniform, linear) have no interior forcing and
 ``Y = B sinh K(z + h)/sinh Kh`` (``B e^{Kz}``) exactly, so no integration is
@@ -494,6 +496,19 @@ def kernels(
     progress : callable, optional
         ``progress(done, total)`` after each block of pairs (sum and
         difference pairs counted together); ``None`` (default) is silent.
+    workers : int, optional
+        Threads solving blocks of pairs at once with the compiled solver
+        (default: the CPUs this process may use; the numpy solve uses one).
+        The kernels and ``info`` do not depend on it.
+    compiled : bool, optional
+        On a curved profile, solve the vertical problems pair by pair with
+        the compiled loop :func:`estuarywaves.bound_pairs.solve` (numba), for
+        the fine and the coarse grid: ``None`` (default) when numba can be
+        imported, ``True`` to require it (``ImportError`` otherwise),
+        ``False`` for the vectorised numpy solve, the reference.  Both form
+        the same coefficients in the same order and run the same RK4 steps;
+        they agree to round-off (to the last bit where tested).  Profiles
+        without curvature have the closed form either way.
 
     Returns
     -------
