@@ -106,6 +106,14 @@ def test_critical_layers(jonswap_omega, depth):
     np.testing.assert_array_equal(info.resonance_minus[crit], ref[2].resonance_minus[crit])
 
 
+def test_long_wave_resonance_on_shallow_water():
+    # kh from 0.1 to 0.85: difference components near sqrt(gh) (67 resonant pairs)
+    om = np.linspace(0.2, 1.2, 48)
+    fast, ref = _both(om, profiles.exponential(2.5, 0.3), depth=0.5)
+    _assert_close(fast, ref)
+    assert fast[2].n_resonant > 30
+
+
 def test_independent_of_threads_and_blocks(jonswap_omega):
     prof = profiles.exponential(2.5, -0.3)
     with warnings.catch_warnings():
