@@ -107,7 +107,7 @@ def test_critical_layers(jonswap_omega, depth):
 
 
 def test_long_wave_resonance_on_shallow_water():
-    # kh from 0.1 to 0.85: difference components near sqrt(gh) (67 resonant pairs)
+    # kh from 0.17 to 1.2: difference components near sqrt(gh) (67 resonant pairs)
     om = np.linspace(0.2, 1.2, 48)
     fast, ref = _both(om, profiles.exponential(2.5, 0.3), depth=0.5)
     _assert_close(fast, ref)
