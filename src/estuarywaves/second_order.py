@@ -334,6 +334,16 @@ def _kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit):
     return np.where(crit | (res < RESONANCE_TOL), 0.0, A), res
 
 
+def _wave_fields(modes):
+    """``U, U', U''`` on the levels and the waves' ``w̃ = ωφ``, ``u = ωφ'/k`` and
+    vorticity ``q = −U''ωφ/Ω``, each (levels, N)."""
+    U, dU, d2U = modes.U[:, 0], modes.dU[:, 0], modes.d2U[:, 0]
+    wr = modes.omega * modes.phi
+    ur = modes.omega * modes.dphi / modes.k
+    qr = -d2U[:, None] * modes.omega * modes.phi / (modes.omega - modes.k * U[:, None])
+    return U, dU, d2U, wr, ur, qr
+
+
 def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
     """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
     K, W, ck, rhs, beta0 = _pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
@@ -346,17 +356,12 @@ def _solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
         B = rhs / den
         A = (B + ck) / W
         return np.where(res < RESONANCE_TOL, 0.0, A), zc, res
-    U = modes.U[:, 0]
-    dU = modes.dU[:, 0]
-    d2U = modes.d2U[:, 0]
+    U, dU, d2U, wr, ur, qr = _wave_fields(modes)
     Om = W[None, :] - K[None, :] * U[:, None]
     curved_level = np.abs(d2U) > _CURVED_TOL * np.max(np.abs(d2U))
     zc = dispersion.highest_sign_change(Om, curved_level, z)
     crit = np.isfinite(zc)
     Om_safe = np.where(crit[None, :], 1.0, Om)
-    wr = modes.omega * modes.phi
-    ur = modes.omega * modes.dphi / modes.k
-    qr = -d2U[:, None] * modes.omega * modes.phi / (modes.omega - modes.k * U[:, None])
     H = 0.25 * (ur[:, ia] * qr[:, ib] + ur[:, ib] * qr[:, ia])
     G = 0.25 * (wr[:, ia] * qr[:, ib] + sign * wr[:, ib] * qr[:, ia])
     c = K**2 - K * d2U[:, None] / Om_safe
@@ -390,14 +395,12 @@ class _CompiledGrid:
 
     @classmethod
     def of(cls, modes, z) -> _CompiledGrid:
-        U, dU, d2U = modes.U[:, 0], modes.dU[:, 0], modes.d2U[:, 0]
-        wr = modes.omega * modes.phi
-        ur = modes.omega * modes.dphi / modes.k
-        qr = -d2U[:, None] * modes.omega * modes.phi / (modes.omega - modes.k * U[:, None])
+        U, dU, d2U, wr, ur, qr = _wave_fields(modes)
         zero = np.zeros((modes.omega.size, z.size))
         rows = tuple(np.ascontiguousarray(x) for x in (ur.T, zero, zero, qr.T, wr.T, zero))
         rows += (np.zeros(zero.shape, dtype=np.bool_),)
-        cur = np.ascontiguousarray(np.stack([U, dU, d2U, 0 * U, 0 * U, 0 * U]))
+        flat = np.zeros_like(U)
+        cur = np.ascontiguousarray(np.stack([U, dU, d2U, flat, flat, flat]))
         still = cur.copy()
         still[0] = 0.0
         return cls(np.ascontiguousarray(z), rows, cur, still,
