@@ -224,7 +224,7 @@ class Histogram:
             self.counts = np.zeros(self.edges.size - 1, dtype=np.int64)
         e = self.edges
         width = (e[-1] - e[0]) / (e.size - 1)
-        self._uniform = bool(np.allclose(np.diff(e), width, rtol=1e-9, atol=0.0))
+        self._uniform = bool(e.size > 1 and np.max(np.abs(np.diff(e) - width)) <= 1e-9 * width)
 
     def add(self, values: ArrayLike) -> None:
         """Count ``values`` (bins closed on the left, the last also on the right).
