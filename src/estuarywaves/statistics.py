@@ -350,25 +350,33 @@ class LargestAmongN:
             )
         self.windows = int(windows_per_segment)
         self._rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(2**31,)))
-        self._buffer = np.empty(0)
+        self._pending: list[NDArray[np.float64]] = []
+        self._n_pending = 0
         self.segments = 0
         self._sum = np.zeros(self.n_values.size)
         self._sumsq = np.zeros(self.n_values.size)
 
     def add(self, maxima_values: ArrayLike) -> None:
         """Append the maxima of the next record (in order)."""
-        buf = np.concatenate([self._buffer, np.asarray(maxima_values, dtype=float)])
+        values = np.asarray(maxima_values, dtype=float).ravel()
+        self._pending.append(values)
+        self._n_pending += values.size
         L = self.segment_length
+        if self._n_pending < L:
+            return
+        buf = np.concatenate(self._pending)
         n_full = buf.size // L
         for s in range(n_full):
             seg = buf[s * L : (s + 1) * L]
             for j, n in enumerate(self.n_values):
                 starts = self._rng.integers(0, L - n + 1, self.windows)
-                best = np.array([seg[a : a + n].max() for a in starts])
-                self._sum[j] += best.mean()
-                self._sumsq[j] += best.mean() ** 2
+                best = np.array([seg[a : a + n].max() for a in starts]).mean()
+                self._sum[j] += best
+                self._sumsq[j] += best**2
             self.segments += 1
-        self._buffer = buf[n_full * L :].copy()
+        rest = buf[n_full * L :].copy()
+        self._pending = [rest]
+        self._n_pending = rest.size
 
     def result(self) -> dict[str, NDArray[np.float64]]:
         """``n``, ``mean`` and its standard error ``se`` over segments, per ``N``."""
