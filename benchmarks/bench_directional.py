@@ -4,8 +4,8 @@ Sizes of the directional engine's targets: 1024 components (64 frequencies ×
 16 directions) on a curved, veering current on finite depth (``g = 1``,
 ``ω_p = 1``; ``u_x = exponential(2.5, 0.25)``, ``u_y = exponential(1.2, 0.15)``,
 ``h = 3``), and 200 realisations of the paper's record (``t ≤ 5638``,
-``dt = 0.1``).  The direct double sum is measured in the same run on a tenth of
-the record and scaled.
+``dt = 0.1``).  The direct double sum is measured in the same run on a hundredth
+of the record and scaled, on the same cores as the ensemble (:mod:`direct_baseline`).
 """
 
 from __future__ import annotations
@@ -67,7 +67,6 @@ def bench_directional_kernels(quick: bool) -> None:
 def bench_short_crested_ensemble(quick: bool) -> None:
     """200 short-crested realisations of the paper's record against the direct double sum."""
     from estuarywaves import ensemble, second_order, simulate, spectra
-    from estuarywaves.synthesis import elevation_direct
 
     n_freq, n_dir = (16, 8) if quick else (64, 16)
     n_real = 20 if quick else 200
@@ -86,17 +85,19 @@ def bench_short_crested_ensemble(quick: bool) -> None:
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     res = ensemble.run_ensemble(sea, n_real, DURATION, DT, seed=1)
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    from direct_baseline import baseline, describe
+
     a, ph = simulate.random_components(sea, 1, 0)
-    t_short = simulate.time_axis(DURATION / 100, DT)
-    t1 = time.perf_counter()
-    elevation_direct(t_short, sea.omega, a, ph, a_plus, a_minus)
-    direct = (time.perf_counter() - t1) * (DURATION / DT + 1) / t_short.size
+    base = baseline(simulate.time_axis(DURATION / 100, DT), sea.omega, a, ph, a_plus, a_minus,
+                    int(DURATION / DT) + 1, res.workers, reps=1)
+    direct = base["all_cores"]
     print(f"   kernels (no error estimate) {t_kernels:.1f} s; ensemble of {n_real} x "
           f"{comps.n_components} components, t <= {DURATION:g}, dt = {DT}: {res.elapsed:.1f} s "
           f"({1e3 * res.elapsed / n_real:.0f} ms/realisation, {res.workers} workers)")
-    print(f"   direct double sum {direct:.1f} s/realisation (a hundredth of the record, scaled, "
-          f"one core, this run) -> ensemble {n_real * direct / res.elapsed:.0f}x faster; "
-          f"peak RSS {rss0:.0f} MB before, {rss1:.0f} MB after the ensemble")
+    print(f"   direct double sum per realisation (a hundredth of the record, scaled, this run): "
+          f"{describe(base, res.workers)} -> ensemble {n_real * direct / res.elapsed:.0f}x "
+          f"faster on the same cores; peak RSS {rss0:.0f} MB before, {rss1:.0f} MB after the "
+          "ensemble")
 
 
 BENCHMARKS = [bench_directional_kernels, bench_short_crested_ensemble]

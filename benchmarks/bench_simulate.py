@@ -25,7 +25,6 @@ import json, resource, sys, time, warnings
 import numpy as np
 from estuarywaves import ensemble, profiles, simulate, spectra
 n_real, duration, dt, n = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
-fused = sys.argv[5] == "1"
 t0 = time.perf_counter()
 w = spectra.omega_grid(1.0, 20001)
 s = spectra.jonswap(w, 0.28, 1.0)
@@ -33,7 +32,7 @@ with warnings.catch_warnings():
     warnings.simplefilter("ignore")
     sea = simulate.sea_state(w, s, profiles.exponential(2.5, 0.3), n, g=1.0)
 t_kernels = time.perf_counter() - t0
-res = ensemble.run_ensemble(sea, n_real, duration, dt, seed=1, fused=fused)
+res = ensemble.run_ensemble(sea, n_real, duration, dt, seed=1)
 total = time.perf_counter() - t0
 rss = [resource.getrusage(who).ru_maxrss / 1024 for who in
        (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)]
@@ -43,7 +42,7 @@ print(json.dumps(dict(total=total, kernels=t_kernels, ensemble=res.elapsed,
 """
 
 
-def _run_ensemble_subprocess(n_real: int, duration: float, fused: bool = False) -> dict:
+def _run_ensemble_subprocess(n_real: int, duration: float) -> dict:
     out = subprocess.run(
         [
             sys.executable,
@@ -53,7 +52,6 @@ def _run_ensemble_subprocess(n_real: int, duration: float, fused: bool = False) 
             str(duration),
             str(DT),
             str(N_COMPONENTS),
-            "1" if fused else "0",
         ],
         check=True,
         capture_output=True,
@@ -73,67 +71,17 @@ def _sea(n: int = N_COMPONENTS):
     return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
-_DIRECT_SCRIPT = r"""
-import json, sys, time
-import numpy as np
-sys.path.insert(0, sys.argv[1])
-import bench_simulate as b
-from estuarywaves import simulate
-from estuarywaves.synthesis import elevation_direct
-start_at, reps, worker = float(sys.argv[2]), int(sys.argv[3]), int(sys.argv[4])
-block = int(sys.argv[5]) if len(sys.argv) > 5 else 4096
-sea = b._sea()
-a, th = simulate.random_components(sea, 0, worker)
-t_short = simulate.time_axis(b.DURATION / 10, b.DT)
-elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
-while time.time() < start_at:
-    time.sleep(0.001)
-t0 = time.perf_counter()
-for _ in range(reps):
-    elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus, block=block)
-print(json.dumps(dict(elapsed=time.perf_counter() - t0, samples=reps * t_short.size)))
-"""
+def _direct_baseline(sea, workers: int) -> dict[str, float]:
+    """The direct sum per realisation on one core and on ``workers`` cores, measured now
+    (:mod:`direct_baseline`; a tenth of the paper's record, scaled)."""
+    from direct_baseline import baseline
 
+    from estuarywaves import simulate
 
-def _direct_seconds_per_realisation(processes: int, blas_threads: int | None,
-                                    reps: int = 4) -> float:
-    """Seconds of the direct double sum per realisation of the paper's record, on ``processes``
-    processes at once (each ``reps`` sums over a tenth of the record, started together, with
-    ``blas_threads`` BLAS threads each; None: the library's default), scaled to the full record:
-    the time the slowest process took, divided by the realisations all of them did."""
-    import os
-    from pathlib import Path
-
-    env = dict(os.environ)
-    if blas_threads is not None:
-        for var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-            env[var] = str(blas_threads)
-    start_at = time.time() + 4.0
-    here = str(Path(__file__).resolve().parent)
-    procs = [
-        subprocess.Popen([sys.executable, "-c", _DIRECT_SCRIPT, here, repr(start_at), str(reps),
-                          str(w)], stdout=subprocess.PIPE, text=True, env=env)
-        for w in range(processes)
-    ]
-    outs = [json.loads(p.communicate()[0].strip().splitlines()[-1]) for p in procs]
-    if any(p.returncode for p in procs):
-        raise RuntimeError("direct-sum benchmark process failed")
-    full = DURATION / DT + 1
-    return max(o["elapsed"] for o in outs) / sum(o["samples"] / full for o in outs)
-
-
-def _direct_baseline(workers: int) -> dict[str, float]:
-    """The direct sum per realisation on one core and on ``workers`` cores, measured now.
-
-    ``one_core``: one process with one BLAS thread.  ``all_cores``: the faster of one process
-    with BLAS on every core and ``workers`` single-threaded processes side by side (the
-    baseline an ensemble on ``workers`` processes is compared with).
-    """
-    one = _direct_seconds_per_realisation(1, 1)
-    blas = _direct_seconds_per_realisation(1, None)
-    side_by_side = _direct_seconds_per_realisation(workers, 1) if workers > 1 else one
-    return dict(one_core=one, blas_all_cores=blas, side_by_side=side_by_side,
-                all_cores=min(blas, side_by_side))
+    a, th = simulate.random_components(sea, 0, 0)
+    t_stretch = simulate.time_axis(DURATION / 10, DT)
+    return baseline(t_stretch, sea.omega, a, th, sea.a_plus, sea.a_minus,
+                    int(DURATION / DT) + 1, workers)
 
 
 def _elevation_seconds_per_call(sea, reps: int) -> float:
@@ -157,40 +105,36 @@ def _elevation_seconds_per_call(sea, reps: int) -> float:
 def bench_full_ensemble(quick: bool) -> None:
     """Paper ensemble wall time including kernels, and ``simulate.elevation`` per call, both
     against the direct sum measured in this run on the same cores."""
+    from direct_baseline import describe
+
     from estuarywaves.ensemble import default_workers
 
     n_real = 100 if quick else N_REALISATIONS
     small = max(n_real // 10, 20)
     sea = _sea()
     workers = default_workers()
-    before = _direct_baseline(workers)
+    before = _direct_baseline(sea, workers)
     per_call = _elevation_seconds_per_call(sea, 5 if quick else 20)
-    runs = {fused: _run_ensemble_subprocess(n_real, DURATION, fused) for fused in (False, True)}
+    big = _run_ensemble_subprocess(n_real, DURATION)
     ref = _run_ensemble_subprocess(small, DURATION)
     per_call = min(per_call, _elevation_seconds_per_call(sea, 5 if quick else 20))
-    after = _direct_baseline(workers)
+    after = _direct_baseline(sea, workers)
     base = {key: min(before[key], after[key]) for key in before}
     direct = base["all_cores"]
     print(
         f"   ensemble {n_real} x {N_COMPONENTS} comps, t <= {DURATION:g}, dt = {DT} "
-        f"({int(DURATION / DT) + 1} samples), {runs[False]['workers']} workers"
+        f"({int(DURATION / DT) + 1} samples), {big['workers']} workers"
     )
     print(
         f"   direct double sum per realisation (best of two measurements of this run): "
-        f"{base['one_core']:.3f} s on one core; on {workers} cores {base['blas_all_cores']:.3f} s "
-        f"(BLAS threads), {base['side_by_side']:.3f} s ({workers} processes side by side) -> "
-        f"baseline {direct:.3f} s, {n_real * direct:.0f} s for the ensemble"
+        f"{describe(base, workers)} -> baseline {direct:.3f} s, {n_real * direct:.0f} s for the "
+        "ensemble"
     )
-    for fused, big in runs.items():
-        label = "fused transform" if fused else "default (bit-identical)"
-        print(
-            f"   {label:24s}: total {big['total']:.1f} s (kernels {big['kernels']:.2f} s, "
-            f"ensemble {big['ensemble']:.1f} s, "
-            f"{1e3 * big['ensemble'] / n_real:.2f} ms/realisation) -> "
-            f"{n_real * direct / big['total']:.0f}x the direct sum on the same cores, "
-            "kernels included"
-        )
-    big = runs[False]
+    print(
+        f"   total {big['total']:.1f} s (kernels {big['kernels']:.2f} s, ensemble "
+        f"{big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.2f} ms/realisation) -> "
+        f"{n_real * direct / big['total']:.0f}x the direct sum on the same cores, kernels included"
+    )
     print(
         f"   simulate.elevation, one realisation of the same record on one core: "
         f"{1e3 * per_call:.2f} ms per call -> {base['one_core'] / per_call:.0f}x the direct sum "
@@ -234,14 +178,12 @@ def bench_speedup_over_direct(quick: bool) -> None:
             best = min(best, (time.perf_counter() - t0) / reps)
         timings[label] = best
 
-    direct = _direct_seconds_per_realisation(1, 1)
+    direct = _direct_baseline(sea, 1)["one_core"]
     simulate.clear_cache()
     measure("elevation", lambda: simulate.elevation(t_full, sea.omega, a, th, kernels=kern))
-    measure("elevation fused",
-            lambda: simulate.elevation(t_full, sea.omega, a, th, kernels=kern, fused=True))
     syn = Synthesizer(t_full, sea.omega, *kern)
     measure("Synthesizer", lambda: syn(a, th))
-    direct = min(direct, _direct_seconds_per_realisation(1, 1))
+    direct = min(direct, _direct_baseline(sea, 1)["one_core"])
     print(f"   short record ({t_short.size} samples): max |fast - direct| = {err:.1e} Hs")
     print(f"   full record ({t_full.size} samples), direct double sum on one core {direct:.3f} s "
           f"(scaled from a tenth of the record, best of two measurements of this run):")
