@@ -298,7 +298,7 @@ def test_one_transform_for_both_orders_equals_direct_sum(sea, finufft, monkeypat
     am = am + am.T
     a, th = simulate.random_components(sea, 3, 0)
     synth = Synthesizer(t, sea.omega, ap, am)
-    assert synth.fused and (synth._real is None) == finufft
+    assert synth.fused == (not finufft) and (synth._real is None) == finufft
     z1, z2 = synth(a, th)
     d1, d2 = elevation_direct(t, sea.omega, a, th, ap, am)
     assert np.max(np.abs(z1 - d1)) < 1e-10 * sea.hs

@@ -55,6 +55,7 @@ from . import (
 )
 from .config import CampaignConfig, ConfigError
 from .scaleout import cluster, map_tasks
+from .threads import solver_threads
 from .validity import validity_flags
 
 __all__ = [
@@ -803,8 +804,20 @@ def run_campaign(
     ``before_ensembles(cfg, states, selected)``, if given, is called after the
     screening and before the Monte Carlo ensembles (e.g. to estimate their
     cost and refuse what cannot fit).  With ``workers > 1`` one pool of
-    worker processes serves every step.
+    worker processes serves every step.  The ``workers`` are the cores the
+    campaign uses: the compiled kernel solves of each process run on one
+    thread (:data:`estuarywaves.threads.solver_threads`, unless the caller
+    set it).
     """
+    token = solver_threads.set(1) if solver_threads.get() is None else None
+    try:
+        return _run_campaign(cfg, progress, before_ensembles)
+    finally:
+        if token is not None:
+            solver_threads.reset(token)
+
+
+def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
     inputs = load_inputs(cfg)
     with cluster(cfg.workers, cfg.scheduler) as client:
         states, skipped = build_sea_states(cfg, inputs, progress=progress, client=client)

@@ -61,6 +61,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import dispersion, second_order
 from .dispersion import CriticalLayerError, CriticalLayerWarning
 from .profiles import Profile
+from .threads import thread_count
 from .water_column import water_column
 
 __all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
@@ -446,8 +447,9 @@ def directional_kernels(
     progress : callable, optional
         ``progress(done, total)`` called after each block of pairs.
     workers : int, optional
-        Threads solving pairs at once (default: the CPUs this process may
-        use).  The kernels do not depend on it.
+        Threads solving pairs at once (default:
+        :data:`estuarywaves.threads.solver_threads` if set, else the CPUs this
+        process may use).  The kernels do not depend on it.
     compiled : bool, optional
         Solve the vertical problems with the compiled loops of
         :mod:`estuarywaves.bound_pairs` (numba; default when numba is
@@ -498,7 +500,7 @@ def directional_kernels(
     engine = second_order._compiled() if compiled is not False else None
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
-    n_workers = second_order._workers(workers)
+    n_workers = thread_count(workers)
     blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
     total = n * n
     done = 0

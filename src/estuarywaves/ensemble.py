@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import contextvars
 import multiprocessing
-import os
 import time
 import warnings
 from collections import deque
@@ -32,6 +31,7 @@ from estuarywaves import statistics as st
 from estuarywaves.block_summary import BlockSummary
 from estuarywaves.simulate import SeaState, check_sampling, random_components, time_axis
 from estuarywaves.synthesis import Synthesizer
+from estuarywaves.threads import available_cores
 
 __all__ = [
     "StatisticsOptions",
@@ -49,11 +49,8 @@ default_progress: contextvars.ContextVar[Callable[[int, int], None] | None] = (
 
 
 def default_workers() -> int:
-    """Number of local cores available to this process."""
-    try:
-        return max(1, len(os.sched_getaffinity(0)))
-    except AttributeError:  # pragma: no cover - non-Linux
-        return max(1, os.cpu_count() or 1)
+    """Number of local cores available to this process (``threads.available_cores``)."""
+    return available_cores()
 
 
 @dataclass(frozen=True)
@@ -238,8 +235,8 @@ def run_ensemble(
         where available; ``"spawn"``/``"forkserver"`` need the caller's script
         to be import-safe, ``if __name__ == "__main__":``).
     fused : bool
-        Deprecated, no effect: both orders of a realisation always come from
-        one transform (:class:`~estuarywaves.synthesis.Synthesizer`).
+        Deprecated, no effect: the synthesis chooses its transforms itself
+        (:class:`~estuarywaves.synthesis.Synthesizer`).
     time_block : int, optional
         Samples per transform of a record's synthesis (default
         :data:`estuarywaves.synthesis.TIME_BLOCK`): longer records are
@@ -254,8 +251,8 @@ def run_ensemble(
     """
     t_start = time.perf_counter()
     if fused:
-        warnings.warn("run_ensemble(fused=True) is deprecated and has no effect: both orders "
-                      "always come from one transform", FutureWarning, stacklevel=2)
+        warnings.warn("run_ensemble(fused=True) is deprecated and has no effect: the synthesis "
+                      "chooses its transforms itself", FutureWarning, stacklevel=2)
     if progress is None:
         progress = default_progress.get()
     if int(n_realisations) < 1:

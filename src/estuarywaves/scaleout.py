@@ -24,6 +24,8 @@ from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
 from typing import Any
 
+from .threads import solver_threads
+
 __all__ = ["map_tasks", "cluster", "LocalPool", "Progress"]
 
 
@@ -62,6 +64,11 @@ class Progress:
         self._bar.close()
 
 
+def _one_thread_per_process() -> None:
+    """Worker initialiser: the compiled solvers of a pooled process use one thread."""
+    solver_threads.set(1)
+
+
 def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
     func, batch = payload
     return [func(p) for p in batch]
@@ -71,13 +78,16 @@ class LocalPool:
     """Forked worker processes on this machine (they inherit the imported modules).
 
     Starting one costs milliseconds, against seconds for a local dask cluster
-    whose workers import numpy, scipy and this package afresh.
+    whose workers import numpy, scipy and this package afresh.  Each process's
+    compiled solvers use one thread (:data:`estuarywaves.threads.solver_threads`):
+    the processes share the cores.
     """
 
     def __init__(self, workers: int) -> None:
         ctx = multiprocessing.get_context("fork")
         self.workers = int(workers)
-        self.executor = ProcessPoolExecutor(self.workers, mp_context=ctx)
+        self.executor = ProcessPoolExecutor(self.workers, mp_context=ctx,
+                                            initializer=_one_thread_per_process)
 
     def close(self) -> None:
         self.executor.shutdown(wait=True, cancel_futures=True)

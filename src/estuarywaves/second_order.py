@@ -93,7 +93,6 @@ they carry.  ``on_critical="raise"`` raises instead.
 
 from __future__ import annotations
 
-import os
 import warnings
 from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
@@ -106,6 +105,7 @@ from numpy.typing import ArrayLike, NDArray
 from . import dispersion, vertical
 from .dispersion import CriticalLayerError, CriticalLayerWarning
 from .profiles import Profile
+from .threads import thread_count
 from .water_column import WaterColumn, water_column
 
 __all__ = [
@@ -444,18 +444,6 @@ def _compiled():
     return bound_pairs
 
 
-def _workers(workers: int | None) -> int:
-    """Thread count: ``workers``, or the CPUs this process may use."""
-    if workers is None:
-        try:
-            return max(1, len(os.sched_getaffinity(0)))
-        except AttributeError:  # pragma: no cover - platforms without affinity
-            return max(1, os.cpu_count() or 1)
-    if int(workers) != workers or workers < 1:
-        raise ValueError(f"workers must be a positive integer, got {workers!r}")
-    return int(workers)
-
-
 def kernels(
     omega: ArrayLike,
     profile: Profile,
@@ -501,7 +489,8 @@ def kernels(
         difference pairs counted together); ``None`` (default) is silent.
     workers : int, optional
         Threads solving blocks of pairs at once with the compiled solver
-        (default: the CPUs this process may use; the numpy solve uses one).
+        (default: :data:`estuarywaves.threads.solver_threads` if set, else the CPUs
+        this process may use; the numpy solve uses one).
         The kernels and ``info`` do not depend on it.
     compiled : bool, optional
         On a curved profile, solve the vertical problems pair by pair with
@@ -544,7 +533,7 @@ def kernels(
     engine = _compiled() if curved and compiled is not False else None
     if compiled is True and _compiled() is None:
         raise ImportError("kernels: compiled=True needs numba")
-    n_workers = _workers(workers)
+    n_workers = thread_count(workers)
     if engine is not None:
         grids = [(zz, modes, _CompiledGrid.of(modes, zz)) for zz, modes in grids]
     else:

@@ -484,8 +484,8 @@ def elevation(
     method : {"fast", "direct"}
         ``"fast"``: exact NUFFT synthesis; ``"direct"``: the double sum.
     fused : bool
-        Deprecated, no effect: on a uniform grid both orders always come from
-        one transform (:class:`~estuarywaves.synthesis.Synthesizer`).
+        Deprecated, no effect: the synthesis chooses its transforms itself
+        (:class:`~estuarywaves.synthesis.Synthesizer`).
 
     Returns
     -------
@@ -507,8 +507,8 @@ def elevation(
             check_kernels(a_plus, a_minus, omega.size)  # raises: kernels are real
         checked = False
     if fused:
-        warnings.warn("elevation(fused=True) is deprecated and has no effect: on a uniform grid "
-                      "both orders always come from one transform", FutureWarning, stacklevel=2)
+        warnings.warn("elevation(fused=True) is deprecated and has no effect: the synthesis "
+                      "chooses its transforms itself", FutureWarning, stacklevel=2)
     if method == "direct":
         return elevation_direct(t, omega, amplitude, phase, a_plus, a_minus)
     return _synthesizer(t, omega, a_plus, a_minus, checked=checked)(amplitude, phase)

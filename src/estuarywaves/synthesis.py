@@ -180,8 +180,9 @@ class Synthesizer:
     the spreading, one FFT of about ``1.5 N_t`` points and a division.  A
     point set whose kernel values would exceed :data:`PLAN_MEMORY` bytes is
     transformed by FINUFFT instead (``finufft``, which evaluates the kernel
-    at every execution; one fused transform for both orders).  Non-uniform
-    times use FINUFFT's type-3 transform.
+    at every execution; one transform per order, since spreading the many
+    pair points twice for one shared transform would cost more than the
+    second FFT).  Non-uniform times use FINUFFT's type-3 transform.
 
     Parameters
     ----------
@@ -194,8 +195,8 @@ class Synthesizer:
     tol : float
         Requested NUFFT relative tolerance.
     fused : bool
-        Deprecated, no effect: on a uniform grid both orders always come
-        from one transform.
+        Deprecated, no effect: the synthesis chooses its transforms itself
+        (both orders from one transform where the kernel values are kept).
     block : int, optional
         Longest stretch of samples synthesised by one transform (default
         :data:`TIME_BLOCK`).  A longer record is synthesised block by block,
@@ -223,8 +224,8 @@ class Synthesizer:
 
         if fused:
             warnings.warn(
-                "Synthesizer(fused=True) is deprecated and has no effect: on a uniform grid "
-                "both orders always come from one transform",
+                "Synthesizer(fused=True) is deprecated and has no effect: the synthesis "
+                "chooses its transforms itself",
                 FutureWarning,
                 stacklevel=2,
             )
@@ -257,7 +258,6 @@ class Synthesizer:
         self._pre: list[NDArray[np.complex128]] = []
         self._plans: list = []
         self._real = None
-        self._fused_plan = None
         for freq, weight in ((omega, np.ones(n)), (freq2, weight2)):
             if self.dt is not None:
                 x = np.mod(freq * self.dt + np.pi, 2.0 * np.pi) - np.pi
@@ -291,15 +291,11 @@ class Synthesizer:
             plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
             plan.setpts(x)
             self._plans.append(plan)
-        x1, x2 = self._x
-        plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
-        plan.setpts(np.concatenate([x1, -x1, x2, -x2]))
-        self._fused_plan = plan
 
     @property
     def fused(self) -> bool:
-        """Both orders from one transform (always, on a uniform grid)."""
-        return self.dt is not None
+        """Both orders from one transform (on a uniform grid with kept kernel values)."""
+        return self._real is not None
 
     @property
     def n_points(self) -> int:
@@ -340,19 +336,17 @@ class Synthesizer:
                         pre = pre * self._shift(which, start)[self._order[which]]
                 pres.append(pre)
             return self._real.execute(c, pres)
-        s1 = self._pre[0] * c if orders[0] else None
-        s2 = self._pair_strengths(c) if orders[1] else None
-        if start is not None:
-            s1 = None if s1 is None else s1 * self._shift(0, start)
-            s2 = None if s2 is None else s2 * self._shift(1, start)
-        if s1 is not None and s2 is not None:
-            strengths = np.concatenate([0.5 * s1, 0.5 * s1.conj(), 0.5j * s2, 0.5j * s2.conj()])
-            out = self._fused_plan.execute(strengths)
-            return np.ascontiguousarray(out.real), np.ascontiguousarray(out.imag)
-        which = 0 if s1 is not None else 1
-        out = self._plans[which].execute(np.ascontiguousarray(s1 if which == 0 else s2))
-        z = np.ascontiguousarray(out.real)
-        return (z, None) if which == 0 else (None, z)
+        out = []
+        for which, wanted in enumerate(orders):
+            if not wanted:
+                out.append(None)
+                continue
+            s = self._pre[0] * c if which == 0 else self._pair_strengths(c)
+            if start is not None:
+                s = s * self._shift(which, start)
+            z = self._plans[which].execute(np.ascontiguousarray(s))
+            out.append(np.ascontiguousarray(z.real))
+        return out[0], out[1]
 
     def _scattered(self, which: int, strengths: NDArray[np.complex128],
                    sl: slice | None = None) -> NDArray[np.float64]:

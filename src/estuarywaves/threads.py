@@ -1,0 +1,38 @@
+"""How many threads the compiled solvers use.
+
+The compiled kernel solves (:func:`estuarywaves.second_order.kernels`,
+:func:`estuarywaves.second_order.directional_kernels`) run blocks of pairs in
+threads.  Given no ``workers``, they use :data:`solver_threads` if it is set,
+else every core this process may use.  Work that runs in several processes
+(the campaign's workers) sets it to 1, so that its processes, not threads
+inside each of them, share the cores.  The numbers never depend on it.
+"""
+
+from __future__ import annotations
+
+import contextvars
+import os
+
+__all__ = ["available_cores", "solver_threads", "thread_count"]
+
+#: Threads of a compiled solve when the call names none (None: :func:`available_cores`).
+solver_threads: contextvars.ContextVar[int | None] = contextvars.ContextVar(
+    "solver_threads", default=None
+)
+
+
+def available_cores() -> int:
+    """Number of local cores available to this process."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - platforms without affinity
+        return max(1, os.cpu_count() or 1)
+
+
+def thread_count(workers: int | None) -> int:
+    """Threads of a solve: ``workers``, else :data:`solver_threads`, else the available cores."""
+    if workers is None:
+        return solver_threads.get() or available_cores()
+    if int(workers) != workers or workers < 1:
+        raise ValueError(f"workers must be a positive integer, got {workers!r}")
+    return int(workers)
