@@ -11,6 +11,17 @@ def _solver_threads(_):
     return threads.thread_count(None)
 
 
+def _blas_threads():
+    import numpy  # noqa: F401  (loads the BLAS library threadpoolctl looks for)
+    from threadpoolctl import threadpool_info
+
+    return sorted({i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"})
+
+
+def _pooled_threads(_):
+    return threads.thread_count(None), _blas_threads()
+
+
 def test_thread_count_default_setting_and_explicit():
     assert threads.solver_threads.get() is None
     assert threads.thread_count(None) == threads.available_cores()
@@ -27,20 +38,21 @@ def test_thread_count_default_setting_and_explicit():
 
 def test_pooled_processes_use_one_thread_each():
     with scaleout.cluster(2) as pool:
-        got = scaleout.map_tasks(_solver_threads, range(4), client=pool)
-    assert got == [1, 1, 1, 1]
+        got = scaleout.map_tasks(_pooled_threads, range(4), client=pool)
+    assert got == [(1, [1])] * 4
 
 
 def test_campaign_runs_on_one_thread_per_process_and_restores(monkeypatch):
     seen = []
     monkeypatch.setattr(campaign, "_run_campaign", lambda *a: seen.append(
-        threads.thread_count(None)))
+        (threads.thread_count(None), _blas_threads())))
+    before = _blas_threads()
     campaign.run_campaign(None)
-    assert seen == [1]
-    assert threads.solver_threads.get() is None
+    assert seen == [(1, [1])]
+    assert threads.solver_threads.get() is None and _blas_threads() == before
     token = threads.solver_threads.set(2)  # a caller's own setting is kept
     try:
         campaign.run_campaign(None)
-        assert seen == [1, 2]
+        assert seen[1] == (2, before)
     finally:
         threads.solver_threads.reset(token)

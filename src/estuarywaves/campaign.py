@@ -55,7 +55,7 @@ from . import (
 )
 from .config import CampaignConfig, ConfigError
 from .scaleout import cluster, map_tasks
-from .threads import solver_threads
+from .threads import single_threaded, solver_threads
 from .validity import validity_flags
 
 __all__ = [
@@ -805,16 +805,14 @@ def run_campaign(
     screening and before the Monte Carlo ensembles (e.g. to estimate their
     cost and refuse what cannot fit).  With ``workers > 1`` one pool of
     worker processes serves every step.  The ``workers`` are the cores the
-    campaign uses: the compiled kernel solves of each process run on one
-    thread (:data:`estuarywaves.threads.solver_threads`, unless the caller
-    set it).
+    campaign uses: each process runs its compiled kernel solves and its BLAS
+    on one thread (:func:`estuarywaves.threads.single_threaded`, unless the
+    caller set :data:`estuarywaves.threads.solver_threads`).
     """
-    token = solver_threads.set(1) if solver_threads.get() is None else None
-    try:
+    if solver_threads.get() is not None:
         return _run_campaign(cfg, progress, before_ensembles)
-    finally:
-        if token is not None:
-            solver_threads.reset(token)
+    with single_threaded():
+        return _run_campaign(cfg, progress, before_ensembles)
 
 
 def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:

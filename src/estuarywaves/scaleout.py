@@ -24,7 +24,7 @@ from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
 from typing import Any
 
-from .threads import solver_threads
+from .threads import single_threaded_process
 
 __all__ = ["map_tasks", "cluster", "LocalPool", "Progress"]
 
@@ -64,9 +64,11 @@ class Progress:
         self._bar.close()
 
 
-def _one_thread_per_process() -> None:
-    """Worker initialiser: the compiled solvers of a pooled process use one thread."""
-    solver_threads.set(1)
+#: Batches per worker of :func:`map_tasks` by default: dask tasks cost milliseconds to
+#: schedule, a local pool's a fraction of one, so that it can take smaller batches and
+#: even out tasks of unequal length (the fits) better.
+_DASK_BATCHES = 8
+_LOCAL_BATCHES = 32
 
 
 def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
@@ -79,15 +81,16 @@ class LocalPool:
 
     Starting one costs milliseconds, against seconds for a local dask cluster
     whose workers import numpy, scipy and this package afresh.  Each process's
-    compiled solvers use one thread (:data:`estuarywaves.threads.solver_threads`):
-    the processes share the cores.
+    compiled solvers and BLAS use one thread
+    (:func:`estuarywaves.threads.single_threaded_process`): the processes share
+    the cores.
     """
 
     def __init__(self, workers: int) -> None:
         ctx = multiprocessing.get_context("fork")
         self.workers = int(workers)
         self.executor = ProcessPoolExecutor(self.workers, mp_context=ctx,
-                                            initializer=_one_thread_per_process)
+                                            initializer=single_threaded_process)
 
     def close(self) -> None:
         self.executor.shutdown(wait=True, cancel_futures=True)
@@ -170,9 +173,9 @@ def map_tasks(
     client : LocalPool or dask.distributed.Client, optional
         Use these workers (from :func:`cluster`) instead of starting new ones.
     batch_size : int, optional
-        Payloads per dask task.  Default: enough for about 8 tasks per worker
-        (short tasks cost more in scheduling than in computing).  The results
-        do not depend on it.
+        Payloads per task.  Default: enough for about 8 tasks per dask worker
+        (short tasks cost more in scheduling than in computing) or 32 per
+        local-pool worker.  The results do not depend on it.
     """
     payloads = list(payloads)
     bar = Progress(len(payloads), label, progress)
@@ -200,9 +203,11 @@ def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: P
             batch_size: int | None) -> list[Any]:
     if isinstance(client, LocalPool):
         n_workers = client.workers
+        per_worker = _LOCAL_BATCHES
     else:
         n_workers = max(1, len(client.scheduler_info().get("workers", {})))
-    size = batch_size or max(1, -(-len(payloads) // (8 * n_workers)))
+        per_worker = _DASK_BATCHES
+    size = batch_size or max(1, -(-len(payloads) // (per_worker * n_workers)))
     batches = [payloads[i : i + size] for i in range(0, len(payloads), size)]
     results: list[Any] = [None] * len(batches)
     if isinstance(client, LocalPool):
