@@ -661,6 +661,7 @@ def summarise(cfg, states, extraps, screened, simulated):
     for s in states:
         results = simulated.get(s.index, screened[s.index])
         ext = extraps[s.index]
+        veer = _veering_columns(s)  # one per sea state, the same in each of its rows
         for r in results:
             row = {
                 "index": s.index,
@@ -680,7 +681,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                 "spreading_source": "" if s.spreading is None else s.spreading.source,
                 "spreading_note": s.spreading_note,
             }
-            row.update(_veering_columns(s))
+            row.update(veer)
             row.update(r.as_row())
             row["validity"] = validity_flags(r)
             row["continuation_note"] = ""
