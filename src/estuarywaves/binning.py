@@ -2,13 +2,14 @@
 :class:`estuarywaves.statistics.Histogram`).
 
 Bins are closed on the left, the last also on the right.  The bin of ``v`` is
-``⌊(v − e₀)/w⌋`` with ``w = (e_nb − e₀)/nb``, corrected by one where round-off
-puts ``v`` on the wrong side of the edge it is compared with (``v < e_i``:
-one down; ``v >= e_{i+1}``: one up), so that every value lands where
-``numpy.histogram`` puts it (a value just below ``e_nb`` whose quotient
-rounds to ``nb`` included); ``v = e_nb`` counts in the last bin.  Each value is
-read once and no temporary array is made, which matters for the long records
-of an ensemble (a record of 56 381 samples in about 0.1 ms).
+``⌊(v − e₀)·nb/(e_nb − e₀)⌋``, corrected by one where round-off puts ``v`` on
+the wrong side of the edge it is compared with (``v < e_i``: one down;
+``v >= e_{i+1}``: one up), so that every value lands where ``numpy.histogram``
+puts it, in the bin whose edges enclose it, including a value just below
+``e_nb`` whose scaled offset rounds to ``nb``; ``v = e_nb`` counts in the last
+bin.  Each value is read once and no temporary array is made, which matters
+for the long records of an ensemble (a record of 56 381 samples in about
+0.25 ms).
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ def count_uniform(values: NDArray[np.float64], edges: NDArray[np.float64],
     nb = edges.size - 1
     first = edges[0]
     last = edges[nb]
-    width = (last - first) / nb
+    scale = nb / (last - first)
     below = 0
     above = 0
     for j in range(values.size):
@@ -51,7 +52,7 @@ def count_uniform(values: NDArray[np.float64], edges: NDArray[np.float64],
             below += 1
         elif v > last:
             above += 1
-        f = np.floor((v - first) / width)
+        f = np.floor((v - first) * scale)
         if f >= 0 and f <= nb and v < edges[int(f)]:
             f -= 1
         if f >= 0 and f < nb - 1 and v >= edges[int(f) + 1]:
