@@ -117,6 +117,8 @@ def bench_full_ensemble(quick: bool) -> None:
     per_call = _elevation_seconds_per_call(sea, 5 if quick else 20)
     big = _run_ensemble_subprocess(n_real, DURATION)
     ref = _run_ensemble_subprocess(small, DURATION)
+    # best of two, as the baseline: this machine's speed drifts by tens of per cent
+    big = min(big, _run_ensemble_subprocess(n_real, DURATION), key=lambda run: run["total"])
     per_call = min(per_call, _elevation_seconds_per_call(sea, 5 if quick else 20))
     after = _direct_baseline(sea, workers)
     base = {key: min(before[key], after[key]) for key in before}
@@ -131,8 +133,9 @@ def bench_full_ensemble(quick: bool) -> None:
         "ensemble"
     )
     print(
-        f"   total {big['total']:.1f} s (kernels {big['kernels']:.2f} s, ensemble "
-        f"{big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.2f} ms/realisation) -> "
+        f"   total (best of two runs) {big['total']:.1f} s (kernels {big['kernels']:.2f} s, "
+        f"ensemble {big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.2f} ms/realisation) "
+        "-> "
         f"{n_real * direct / big['total']:.0f}x the direct sum on the same cores, kernels included"
     )
     print(
