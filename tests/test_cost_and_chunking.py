@@ -205,3 +205,18 @@ def test_estimate_counts_one_time_block_of_a_long_record() -> None:
     grown = long_.peak_bytes - short.peak_bytes
     assert grown == pytest.approx(40 * TIME_BLOCK * cost.BYTES_PER_RECORD_SAMPLE)
     assert grown < 39 * TIME_BLOCK * cost.BYTES_PER_SAMPLE / 3
+
+
+def test_estimate_counts_the_kernel_values_of_the_synthesis() -> None:
+    # 8 bytes × kernel width 18 (tolerance 1e-13) for each of the N + N² transform points, until
+    # they would exceed PLAN_MEMORY (then FINUFFT, which keeps none)
+    from estuarywaves import cost
+    from estuarywaves.synthesis import PLAN_MEMORY
+
+    def peak(n: int) -> float:
+        return cost.estimate(records=1, samples=1000, components=n, profiles=1).peak_bytes
+
+    base = lambda n: cost.BASE_BYTES + 1000 * cost.BYTES_PER_SAMPLE + n * n * cost.BYTES_PER_PAIR  # noqa: E731
+    assert peak(512) - base(512) == 8 * 18 * (512 + 512**2)
+    big = 1024
+    assert 8 * 18 * (big + big**2) > PLAN_MEMORY and peak(big) == base(big)

@@ -13,7 +13,10 @@ curved profile):
   not grow with the number of records;
 * a *pair*: one entry of the N × N kernels of one profile — about
   :data:`SECONDS_PER_PAIR` of CPU; the kernels and their error and
-  critical-level arrays take :data:`BYTES_PER_PAIR` each.
+  critical-level arrays take :data:`BYTES_PER_PAIR` each, and each worker's
+  synthesis keeps the kernel values of its ``N + N²`` transform points
+  (``8 w`` bytes each, :mod:`estuarywaves.fixed_point_nufft`, at most
+  :data:`estuarywaves.synthesis.PLAN_MEMORY`).
 
 :func:`estimate` turns a request into an :class:`Estimate`;
 :meth:`Estimate.check` refuses a request whose peak memory exceeds the memory
@@ -27,7 +30,8 @@ import os
 from dataclasses import dataclass
 
 from .errors import ResourceError
-from .synthesis import TIME_BLOCK
+from .fixed_point_nufft import kernel_width
+from .synthesis import NUFFT_TOLERANCE, PLAN_MEMORY, TIME_BLOCK
 
 __all__ = [
     "SECONDS_PER_SAMPLE",
@@ -150,7 +154,8 @@ def estimate(
     record = min(int(samples), TIME_BLOCK) * BYTES_PER_SAMPLE
     if samples > TIME_BLOCK:
         record += samples * BYTES_PER_RECORD_SAMPLE
-    per_worker = BASE_BYTES + record + n * n * BYTES_PER_PAIR
+    plan = 8 * kernel_width(NUFFT_TOLERANCE) * (n + n * n)
+    per_worker = BASE_BYTES + record + n * n * BYTES_PER_PAIR + (plan if plan <= PLAN_MEMORY else 0)
     return Estimate(
         seconds=cpu / workers,
         peak_bytes=per_worker * workers,
