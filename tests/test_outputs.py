@@ -225,11 +225,12 @@ def test_huge_ensembles_get_an_estimate_before_they_start(tiny, tmp_path: Path, 
     monkeypatch.setattr(campaign, "simulate_selected", not_started)
     cfg, _ = tiny
     out = tmp_path / "o"
-    assert cli.main(["analyze", str(cfg.source), "--quiet", "--realisations", "100000000",
+    assert cli.main(["analyze", str(cfg.source), "--quiet", "--realisations", "10000000000",
                      "-o", str(out)]) == 130
     printed = capsys.readouterr()
-    assert "estimate: 200,000,000 record(s)" in printed.out
-    assert "years" in printed.out or "days" in printed.out
+    assert "estimate: 20,000,000,000 record(s)" in printed.out
+    # 2e10 records of 1109 samples and 32² points: 2e10 (1109 · 6e-8 + 1024 · 9e-8) s ≈ 37 days
+    assert "days" in printed.out
     assert "interrupted" in printed.err and not out.exists()
 
 

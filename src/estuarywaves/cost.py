@@ -1,8 +1,8 @@
 """Cost before commitment: time and memory of a Monte Carlo run, estimated before it starts.
 
-The model counts the work of a run in two units whose costs were measured
-with ``benchmarks/`` on a 2-core reference machine (128 components on a
-curved profile):
+The model counts the work of a run in three units whose costs were measured
+on a 2-core reference machine (128 components on a curved profile, one
+worker, process CPU time):
 
 * a *sample*: one time step of one second-order record — about
   :data:`SECONDS_PER_SAMPLE` of CPU and :data:`BYTES_PER_SAMPLE` of memory
@@ -11,12 +11,22 @@ curved profile):
   block), plus :data:`BYTES_PER_RECORD_SAMPLE` kept for the whole record (its
   times, maxima and zero crossings); statistics are streamed, so memory does
   not grow with the number of records;
+* a *record point*: one of the ``N²`` component pairs of one record (its
+  strength spread onto the transform grid, and the record's fixed costs) —
+  about :data:`SECONDS_PER_RECORD_POINT`;
 * a *pair*: one entry of the N × N kernels of one profile — about
   :data:`SECONDS_PER_PAIR` of CPU; the kernels and their error and
   critical-level arrays take :data:`BYTES_PER_PAIR` each, and each worker's
   synthesis keeps the kernel values of its ``N + N²`` transform points
   (``8 w`` bytes each, :mod:`estuarywaves.fixed_point_nufft`, at most
   :data:`estuarywaves.synthesis.PLAN_MEMORY`).
+
+Measured: 1.56, 1.85 and about 5.0 ms of CPU per record of 1109, 11 081 and
+56 381 samples (128 components); the demo's ensembles (1440 records of 99 362
+samples, 36 kernel sets of 128 components, with their short-crested
+analyses) 45.5 s.  Several workers share the work, but on the reference
+machine a pool of two used about a third more CPU per record than one
+process.
 
 :func:`estimate` turns a request into an :class:`Estimate`;
 :meth:`Estimate.check` refuses a request whose peak memory exceeds the memory
@@ -35,6 +45,7 @@ from .synthesis import NUFFT_TOLERANCE, PLAN_MEMORY, TIME_BLOCK
 
 __all__ = [
     "SECONDS_PER_SAMPLE",
+    "SECONDS_PER_RECORD_POINT",
     "BYTES_PER_SAMPLE",
     "BYTES_PER_RECORD_SAMPLE",
     "SECONDS_PER_PAIR",
@@ -47,14 +58,17 @@ __all__ = [
     "format_seconds",
 ]
 
-#: CPU seconds per time sample of one record with its second-order part (128 components).
-SECONDS_PER_SAMPLE = 1.0e-6
+#: CPU seconds per time sample of one record with its second-order part.
+SECONDS_PER_SAMPLE = 6.0e-8
+#: CPU seconds per component pair (N² of them) of one record.
+SECONDS_PER_RECORD_POINT = 9.0e-8
 #: Peak bytes per time sample of the block being synthesised (both orders, statistics).
 BYTES_PER_SAMPLE = 96.0
 #: Bytes per time sample kept for the whole record (times, maxima, zero crossings).
 BYTES_PER_RECORD_SAMPLE = 24.0
-#: CPU seconds per kernel entry (one (ω_i, ω_j) pair of one sign, curved profile).
-SECONDS_PER_PAIR = 1.3e-4
+#: CPU seconds per kernel entry (one (ω_i, ω_j) pair of one sign, curved profile; the
+#: directional kernels, wavenumbers and narrow-band coefficients of a sea state included).
+SECONDS_PER_PAIR = 6.0e-5
 #: Bytes per kernel entry: A±, their errors and critical levels, plus the block workspace.
 BYTES_PER_PAIR = 8.0 * 12
 #: Fixed memory of a worker process (interpreter, libraries).
@@ -149,8 +163,8 @@ def estimate(
     workers = max(1, int(workers))
     n = int(components)
     pairs = int(profiles) * n * n
-    scale = max(n / 128.0, 1.0) ** 0.5  # synthesis cost grows slowly with N (FFT-based)
-    cpu = records * samples * SECONDS_PER_SAMPLE * scale + pairs * SECONDS_PER_PAIR
+    cpu = (records * (samples * SECONDS_PER_SAMPLE + n * n * SECONDS_PER_RECORD_POINT)
+           + pairs * SECONDS_PER_PAIR)
     record = min(int(samples), TIME_BLOCK) * BYTES_PER_SAMPLE
     if samples > TIME_BLOCK:
         record += samples * BYTES_PER_RECORD_SAMPLE
