@@ -24,9 +24,9 @@ worker, process CPU time):
 Measured: 1.56, 1.85 and about 5.0 ms of CPU per record of 1109, 11 081 and
 56 381 samples (128 components); the demo's ensembles (1440 records of 99 362
 samples, 36 kernel sets of 128 components, with their short-crested
-analyses) 45.5 s.  Several workers share the work, but on the reference
-machine a pool of two used about a third more CPU per record than one
-process.
+analyses) 45.5 s.  The workers share the CPU time; on the reference machine
+the workers of a pool of two spent up to half as much CPU again per record
+as one process in some runs (none in others), which the model leaves out.
 
 :func:`estimate` turns a request into an :class:`Estimate`;
 :meth:`Estimate.check` refuses a request whose peak memory exceeds the memory
