@@ -42,6 +42,12 @@ def test_pooled_processes_use_one_thread_each():
     assert got == [(1, [1])] * 4
 
 
+def test_dask_batches_run_on_one_thread():
+    before = (threads.thread_count(None), _blas_threads())
+    assert scaleout._run_batch_on_one_thread((_pooled_threads, [0, 1])) == [(1, [1])] * 2
+    assert (threads.thread_count(None), _blas_threads()) == before
+
+
 def test_campaign_runs_on_one_thread_per_process_and_restores(monkeypatch):
     seen = []
     monkeypatch.setattr(campaign, "_run_campaign", lambda *a: seen.append(

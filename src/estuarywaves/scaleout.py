@@ -24,7 +24,7 @@ from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
 from typing import Any
 
-from .threads import single_threaded_process
+from .threads import single_threaded, single_threaded_process
 
 __all__ = ["map_tasks", "cluster", "LocalPool", "Progress"]
 
@@ -74,6 +74,12 @@ _LOCAL_BATCHES = 32
 def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
     func, batch = payload
     return [func(p) for p in batch]
+
+
+def _run_batch_on_one_thread(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
+    """A batch on a dask worker: its solvers and BLAS on one thread, as in a local pool."""
+    with single_threaded():
+        return _run_batch(payload)
 
 
 class LocalPool:
@@ -219,7 +225,7 @@ def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: P
         return [r for batch in results for r in batch]
     from dask.distributed import as_completed
 
-    dfutures = client.map(_run_batch, [(func, b) for b in batches], pure=False)
+    dfutures = client.map(_run_batch_on_one_thread, [(func, b) for b in batches], pure=False)
     index = {f.key: i for i, f in enumerate(dfutures)}
     for fut in as_completed(dfutures):
         i = index[fut.key]
