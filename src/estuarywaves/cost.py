@@ -40,7 +40,7 @@ import os
 from dataclasses import dataclass
 
 from .errors import ResourceError
-from .fixed_point_nufft import kernel_width
+from .fixed_point_nufft import kept_bytes
 from .synthesis import NUFFT_TOLERANCE, PLAN_MEMORY, TIME_BLOCK
 
 __all__ = [
@@ -168,7 +168,7 @@ def estimate(
     record = min(int(samples), TIME_BLOCK) * BYTES_PER_SAMPLE
     if samples > TIME_BLOCK:
         record += samples * BYTES_PER_RECORD_SAMPLE
-    plan = 8 * kernel_width(NUFFT_TOLERANCE) * (n + n * n)
+    plan = kept_bytes(n + n * n, NUFFT_TOLERANCE)
     per_worker = BASE_BYTES + record + n * n * BYTES_PER_PAIR + (plan if plan <= PLAN_MEMORY else 0)
     return Estimate(
         seconds=cpu / workers,

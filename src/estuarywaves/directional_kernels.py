@@ -51,8 +51,6 @@ from __future__ import annotations
 
 import warnings
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
-from contextlib import nullcontext
 from dataclasses import dataclass
 
 import numpy as np
@@ -502,9 +500,6 @@ def directional_kernels(
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = thread_count(workers)
     blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
-    total = n * n
-    done = 0
-
     def solve(block: _Block):
         vals = []
         for zz, fields in grids:
@@ -516,20 +511,7 @@ def directional_kernels(
         err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
         return block.sign, order[ia], order[ib], vals[0], err, zc, res
 
-    n_workers = min(n_workers, len(blocks))
-    with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
-        results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
-        for sign, p, q, val, err, zc, res in results:
-            A, E, ZC, R = out[sign]
-            for (u, v) in ((p, q), (q, p)):
-                A[u, v] = val
-                ZC[u, v] = zc
-                R[u, v] = res
-                if err is not None:
-                    E[u, v] = err
-            done += val.size
-            if progress is not None:
-                progress(min(done, total), total)
+    second_order._run_blocks(solve, blocks, min(n_workers, len(blocks)), out, n * n, progress)
     a_plus, e_plus, zc_plus, r_plus = out[1]
     a_minus, e_minus, zc_minus, r_minus = out[-1]
     crit_p = np.isfinite(zc_plus)

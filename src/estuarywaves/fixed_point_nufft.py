@@ -44,7 +44,7 @@ from numba import njit
 from numpy.typing import NDArray
 from scipy.special import roots_legendre
 
-__all__ = ["UPSAMPLING", "kernel_width", "RealTransform"]
+__all__ = ["UPSAMPLING", "kernel_width", "kept_bytes", "RealTransform"]
 
 #: Fine-grid upsampling factor σ.
 UPSAMPLING = 1.5
@@ -55,6 +55,11 @@ def kernel_width(tol: float, sigma: float = UPSAMPLING) -> int:
     if not 0.0 < tol < 1.0:
         raise ValueError(f"tolerance must be in (0, 1), got {tol}")
     return max(2, int(np.ceil(np.log(10.0 / tol) / (np.pi * np.sqrt(1.0 - 1.0 / sigma)))))
+
+
+def kept_bytes(n_points: int, tol: float) -> int:
+    """Memory of the kernel values :class:`RealTransform` keeps for ``n_points`` points, bytes."""
+    return 8 * kernel_width(tol) * int(n_points)
 
 
 def _smooth_size(n: int) -> int:
@@ -190,10 +195,6 @@ class RealTransform:
         k = np.arange(max(h, self.n_modes - 1 - h) + 1)
         half = np.cos((2.0 * np.pi / self.n_fine) * np.outer(k, y)) @ phi
         return half[np.abs(np.arange(self.n_modes) - h)]
-
-    @property
-    def n_points(self) -> int:
-        return int(sum(s.start.size for s in self.sets))
 
     def sorted_order(self, which: int) -> NDArray[np.intp]:
         """The permutation from the given points to the stored order of set ``which``."""

@@ -435,6 +435,30 @@ def _solve_pairs_compiled(engine, om, k, modes, grid: _CompiledGrid, column, g, 
     return A, zc, res
 
 
+def _run_blocks(solve, blocks, n_workers: int, out: dict, total: int,
+                progress: Callable[[int, int], None] | None) -> None:
+    """Solve the blocks of pairs (in ``n_workers`` threads) and enter them symmetrically.
+
+    ``solve(block)`` returns ``(sign, ia, ib, values, errors or None, critical levels,
+    residuals)``; ``out[sign]`` holds the matrices ``(A, E, ZC, R)`` they go into, in
+    the order the blocks were given, whatever the number of threads.
+    """
+    done = 0
+    with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
+        results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
+        for sign, ia, ib, val, err, zc, res in results:
+            A, E, ZC, R = out[sign]
+            for u, v in ((ia, ib), (ib, ia)):
+                A[u, v] = val
+                ZC[u, v] = zc
+                R[u, v] = res
+                if err is not None:
+                    E[u, v] = err
+            done += val.size
+            if progress is not None:
+                progress(min(done, total), total)
+
+
 def _compiled():
     """The compiled pair solver :mod:`estuarywaves.bound_pairs`, or ``None`` without numba."""
     try:
@@ -574,20 +598,7 @@ def kernels(
         return sign, ia, ib, vals[0], err, zc, res
 
     n_workers = min(n_workers, len(blocks)) if engine is not None else 1
-    done_pairs = 0
-    with ThreadPoolExecutor(max_workers=n_workers) if n_workers > 1 else nullcontext() as pool:
-        results = pool.map(solve, blocks) if pool is not None else map(solve, blocks)
-        for sign, ia, ib, val, err, zc, res in results:
-            A, E, ZC, R = out[sign]
-            for u, v in ((ia, ib), (ib, ia)):
-                A[u, v] = val
-                ZC[u, v] = zc
-                R[u, v] = res
-                if err is not None:
-                    E[u, v] = err
-            done_pairs += ia.size
-            if progress is not None:
-                progress(done_pairs, total_pairs)
+    _run_blocks(solve, blocks, n_workers, out, total_pairs, progress)
     crit_p = np.isfinite(zc_plus)
     crit_m = np.isfinite(zc_minus)
     info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,

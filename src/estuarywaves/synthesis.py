@@ -42,7 +42,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.fixed_point_nufft import RealTransform, kernel_width
+from estuarywaves.fixed_point_nufft import RealTransform, kept_bytes
 
 __all__ = [
     "NUFFT_TOLERANCE",
@@ -276,8 +276,7 @@ class Synthesizer:
                     plan.setpts(freq, s=self.t)
                     self._plans.append(plan)
             return
-        n_points = n + freq2.size
-        if 8 * kernel_width(self.tol) * n_points <= PLAN_MEMORY:
+        if kept_bytes(n + freq2.size, self.tol) <= PLAN_MEMORY:
             one = np.full(n, -1)
             pairs = (np.concatenate([iu, di]), np.concatenate([ju, dj]),
                      np.concatenate([np.zeros(iu.size, bool), np.ones(di.size, bool)]))
