@@ -30,7 +30,7 @@ from numpy.typing import NDArray
 from estuarywaves import statistics as st
 from estuarywaves.block_summary import BlockSummary
 from estuarywaves.simulate import SeaState, check_sampling, random_components, time_axis
-from estuarywaves.synthesis import Synthesizer
+from estuarywaves.synthesis import NUFFT_TOLERANCE, Synthesizer
 from estuarywaves.threads import available_cores
 
 __all__ = [
@@ -113,6 +113,10 @@ class EnsembleResult:
         0 in expectation, so the difference estimates the second-order
         skewness, with the sampling noise of ``ζ₁``'s third moment, common to
         both records, removed.  None for a linear-only run.
+    nufft_tolerance : (float, float)
+        Tolerance the linear and the second-order transforms were made with
+        (:attr:`estuarywaves.synthesis.Synthesizer.tolerance`): the requested
+        one, or the installed FINUFFT's floor above it.
     """
 
     linear: st.SeriesResult
@@ -125,6 +129,7 @@ class EnsembleResult:
     elapsed: float
     workers: int
     paired_skewness: dict[str, float] | None = None
+    nufft_tolerance: tuple[float, float] = (NUFFT_TOLERANCE, NUFFT_TOLERANCE)
 
 
 _STATE: dict = {}
@@ -185,7 +190,7 @@ def _run_chunk(indices: range) -> list:
                 s2 = _summarise(z1 + z2, sea, opts)
             s1 = _summarise(z1, sea, opts)
         out.append((r, s1, s2))
-    return out
+    return out, synth.tolerance
 
 
 def run_ensemble(
@@ -304,8 +309,12 @@ def run_ensemble(
     done = 0
     paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
 
-    def reduce(results: list) -> None:
+    used = [0.0, 0.0]
+
+    def reduce(chunk: tuple[list, tuple[float, float]]) -> None:
         nonlocal done
+        results, tolerance = chunk
+        used[:] = np.maximum(used, tolerance).tolist()
         for _, s1, s2 in results:
             lin.add(s1)
             if nl is not None:
@@ -364,4 +373,5 @@ def run_ensemble(
         elapsed=time.perf_counter() - t_start,
         workers=workers,
         paired_skewness=paired_skewness,
+        nufft_tolerance=(used[0], used[1]),
     )

@@ -42,6 +42,7 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from estuarywaves.finufft_plans import reachable_plan
 from estuarywaves.fixed_point_nufft import RealTransform, kept_bytes
 
 __all__ = [
@@ -220,8 +221,6 @@ class Synthesizer:
         fused: bool = False,
         block: int | None = None,
     ) -> None:
-        import finufft
-
         if fused:
             warnings.warn(
                 "Synthesizer(fused=True) is deprecated and has no effect: the synthesis "
@@ -229,7 +228,6 @@ class Synthesizer:
                 FutureWarning,
                 stacklevel=2,
             )
-        self._finufft = finufft
         omega = np.asarray(omega, dtype=float)
         check_components(omega, np.zeros_like(omega), np.zeros_like(omega))
         a_plus, a_minus = check_kernels(a_plus, a_minus, omega.size)
@@ -269,11 +267,11 @@ class Synthesizer:
             else:
                 pre = weight.astype(complex)
             self._pre.append(pre)
+        self._used = [self.tol, self.tol]
         if self.dt is None:
             if not self.blocked:
-                for freq in self._freq:
-                    plan = finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
-                    plan.setpts(freq, s=self.t)
+                for which, freq in enumerate(self._freq):
+                    plan, self._used[which] = reachable_plan(3, 1, self.tol, freq, self.t)
                     self._plans.append(plan)
             return
         if kept_bytes(n + freq2.size, self.tol) <= PLAN_MEMORY:
@@ -286,15 +284,45 @@ class Synthesizer:
             self._order = [self._real.sorted_order(0), self._real.sorted_order(1)]
             self._pre_sorted = [pre[o] for pre, o in zip(self._pre, self._order, strict=True)]
             return
-        for x in self._x:
-            plan = finufft.Plan(1, (size,), eps=self.tol, isign=-1, nthreads=1)
-            plan.setpts(x)
+        for which, x in enumerate(self._x):
+            plan, self._used[which] = reachable_plan(1, (size,), self.tol, x)
             self._plans.append(plan)
 
     @property
     def fused(self) -> bool:
         """Both orders from one transform (on a uniform grid with kept kernel values)."""
         return self._real is not None
+
+    @property
+    def tolerance(self) -> tuple[float, float]:
+        """Tolerance of the linear and of the second-order transforms, as used.
+
+        ``tol`` where the transform reached it; FINUFFT's floor above it where
+        the library cannot (:func:`~estuarywaves.finufft_plans.reachable_plan`).
+        Type-3 blocks of a long irregular record are planned as they are
+        synthesised, so their entry is final after the record.
+        """
+        return self._used[0], self._used[1]
+
+    def error_bound(self, amplitude: ArrayLike) -> tuple[float, float]:
+        """Bound on ``max |ζ₁ − ζ₁,exact|`` and ``max |ζ₂ − ζ₂,exact|``, m, for these amplitudes.
+
+        ``(2 tol_used + n ε) Σ_p |s_p|`` per order, with the tolerance of
+        :attr:`tolerance`, ``ε`` the double-precision round-off, ``n`` the
+        transform's modes (the round-off of its FFT, which sets the floor near
+        1e-13) and ``s_p`` the strengths: ``a_i`` for ``ζ₁``;
+        ``w_ij |A⁺_ij| a_i a_j`` and ``2 |A⁻_ij| a_i a_j`` for ``ζ₂``.  The
+        transforms' relative error is about ``tol``; the largest error measured
+        against the direct sum is 1.3 ``tol Σ|s_p|`` (tolerances 1e-13 to
+        1e-8, both transforms), and the factor 2 is the margin over it.
+        """
+        a = np.abs(np.asarray(amplitude, dtype=float))
+        strengths1 = float(np.sum(a))
+        pairs = np.concatenate([a[self._iu] * a[self._ju], a[self._di] * a[self._dj]])
+        strengths2 = float(np.sum(np.abs(self._pre[1]) * pairs))
+        floor = min(self.t.size, self.block) * np.finfo(float).eps
+        return ((2.0 * self._used[0] + floor) * strengths1,
+                (2.0 * self._used[1] + floor) * strengths2)
 
     @property
     def n_points(self) -> int:
@@ -353,8 +381,8 @@ class Synthesizer:
         if sl is None:
             out = self._plans[which].execute(np.ascontiguousarray(strengths))
             return np.ascontiguousarray(out.real)
-        plan = self._finufft.Plan(3, 1, eps=self.tol, isign=-1, nthreads=1)
-        plan.setpts(self._freq[which], s=self.t[sl])
+        plan, used = reachable_plan(3, 1, self.tol, self._freq[which], self.t[sl])
+        self._used[which] = max(self._used[which], used)
         return np.ascontiguousarray(plan.execute(np.ascontiguousarray(strengths)).real)
 
     def _orders(self, amplitude: ArrayLike, phase: ArrayLike, orders: tuple[bool, bool]):
