@@ -480,3 +480,17 @@ def test_analyze_depth_shallower_than_the_bins_is_one_short_line(tmp_path: Path)
     line = assert_clean_error(res, 1, "paired spectra is usable", "× water depth 1.00 m (config)",
                               "shallower than the deepest good ADCP bin")
     assert len(line) < 400, line  # one reason of a kind, counted, not one per sea state
+
+
+def test_read_names_the_flag_for_the_other_kind_of_file() -> None:
+    """``read`` of an ADCP file without ``--adcp`` (and the reverse) names the flag, not the
+    Python function; the API's error names the function."""
+    from estuarywaves import io
+
+    line = assert_clean_error(run_cli("read", CMAR), 2, str(CMAR), "ADCP file", "add --adcp")
+    assert "estuarywaves.io" not in line
+    line = assert_clean_error(run_cli("read", "--adcp", CDIP), 2, "wave spectra file",
+                              "without --adcp")
+    assert "estuarywaves.io" not in line
+    with pytest.raises(io.WrongKindError, match="use estuarywaves.io.read_adcp"):
+        io.read_spectra(CMAR)

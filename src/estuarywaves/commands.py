@@ -211,6 +211,9 @@ def _run_campaign_and_report(cfg, args, log) -> int:
     for paths in written.values():
         for p in paths:
             print(f"wrote {p}")
+    if log.messages:
+        print(f"{len(log.messages)} warning(s); every one is listed in "
+              f"{Path(cfg.output) / 'warnings.csv'}, grouped by kind in summary.md")
     print(f"done in {time.perf_counter() - t0:.0f} s")
     return 0
 
@@ -370,11 +373,16 @@ def build_read(parser: argparse.ArgumentParser):
                 raise UsageError("option --csv applies to spectra files; use --netcdf for ADCP "
                                  "files")
             check_file_target(args.csv, "option --csv")
-        if args.adcp:
-            check_adcp_geometry(args.file, geometry, where="option --geometry", usage=True)
-            ds = io.read_adcp(args.file, timezone=args.timezone, **geometry)
-        else:
-            ds = io.read_spectra(args.file, timezone=args.timezone)
+        try:
+            if args.adcp:
+                check_adcp_geometry(args.file, geometry, where="option --geometry", usage=True)
+                ds = io.read_adcp(args.file, timezone=args.timezone, **geometry)
+            else:
+                ds = io.read_spectra(args.file, timezone=args.timezone)
+        except io.WrongKindError as exc:
+            advice = ("add --adcp to read it" if exc.kind == "adcp"
+                      else "read it without --adcp")
+            raise UsageError(f"{exc.path}: this is {exc.what}; {advice}") from None
         print(ds)
         if "efth" in ds:
             note = _missing_bins(ds)

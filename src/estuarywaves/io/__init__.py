@@ -34,7 +34,7 @@ from __future__ import annotations
 
 import xarray as xr
 
-from ._common import PathLike, ReadError, ReadWarning, band_widths, hm0
+from ._common import PathLike, ReadError, ReadWarning, WrongKindError, band_widths, hm0
 from .adcp_common import adcp_dataset
 from .adcp_netcdf import read_adcp_netcdf
 from .cdip import read_cdip
@@ -55,6 +55,7 @@ from .timezones import parse_timezone
 __all__ = [
     "ReadError",
     "ReadWarning",
+    "WrongKindError",
     "read_spectra",
     "read_adcp",
     "read_ndbc_swden",
@@ -142,9 +143,7 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
             "picks up this file when it lies next to it",
         )
     if kind in ADCP_FORMATS:
-        raise ReadError(
-            path, f"this is an ADCP file ({ADCP_FORMATS[kind]}); use estuarywaves.io.read_adcp"
-        )
+        raise WrongKindError(path, "adcp", ADCP_FORMATS[kind])
     raise ReadError(
         path, f"unrecognised spectra format ({kind}); known formats: {_known(SPECTRA_FORMATS)}"
     )
@@ -194,11 +193,7 @@ def read_adcp(path: PathLike, *, timezone: str | None = None, **geometry: object
     if kind == "empty":
         raise ReadError(path, "empty file")
     if kind in SPECTRA_FORMATS:
-        raise ReadError(
-            path,
-            f"this is a wave spectra file ({SPECTRA_FORMATS[kind]}); "
-            "use estuarywaves.io.read_spectra",
-        )
+        raise WrongKindError(path, "spectra", SPECTRA_FORMATS[kind])
     raise ReadError(
         path, f"unrecognised ADCP format ({kind}); known formats: {_known(ADCP_FORMATS)}"
     )

@@ -58,6 +58,24 @@ class ReadError(ValueError):
         super().__init__(f"{where}: {message}")
 
 
+class WrongKindError(ReadError):
+    """The file is readable, but by the other reader (an ADCP file given as spectra).
+
+    Attributes
+    ----------
+    kind : {"adcp", "spectra"}
+        What the file is.
+    what : str
+        The file's kind and format in words, e.g. "an ADCP file (CMAR text export)".
+    """
+
+    def __init__(self, path: PathLike, kind: str, description: str) -> None:
+        self.kind = kind
+        self.what = (f"{'an ADCP file' if kind == 'adcp' else 'a wave spectra file'} "
+                     f"({description})")
+        super().__init__(path, f"this is {self.what}; use estuarywaves.io.read_{kind}")
+
+
 class ReadWarning(UserWarning):
     """Data were skipped or replaced while reading; the message says how many and why."""
 
