@@ -254,18 +254,58 @@ def test_ensembles_that_cannot_fit_are_refused_before_they_start(tiny, tmp_path:
     assert time.perf_counter() - t0 < 120 and not (tmp_path / "out").exists()
 
 
-def test_summary_folds_repeated_profile_fit_warnings() -> None:
-    from estuarywaves.report import summary_notes
+def test_warnings_grouped_by_kind_with_count_worst_case_and_sea_state() -> None:
+    from estuarywaves.warning_summary import group_warnings, warnings_table
 
-    notes = ["spectra times shifted"] + [
-        f"warning: sampled profile (polynomial, {n} samples, ...): misses a sample"
-        for n in range(7)
-    ] + ["warning: sampled profile (monotone, 3 samples, ...): tail"]
-    out = summary_notes(notes)
-    assert out[0] == "spectra times shifted"
-    assert sum("(polynomial," in n for n in out) == 3 and sum("(monotone," in n for n in out) == 1
-    assert out[-1].startswith("4 more `polynomial` profile-fit warnings")
-    assert summary_notes(notes[:2]) == notes[:2]
+    notes = [
+        "sea state 2019-01-18T00:00Z: sampled profile (monotone, 24 samples, u in [-0.03, 0.01], "
+        "tolerance 0.0008): the fit misses a sample by 0.0361 at z = -8.78",
+        "sea state 2019-01-18T00:30Z: u_east: sampled profile (monotone, 20 samples, u in [0, 1], "
+        "tolerance 0.003): the fit misses a sample by 0.05 at z = -9.1; below the deepest "
+        "sample the tail leaves the samples' range by 0.00472",
+        "sea state 2019-01-18T01:00Z: sampled profile (polynomial, 23 samples, u in [0, 1], "
+        "tolerance 0.002): the fit misses a sample by 0.9 at z = -27.1",
+        "sample_data/2019-01-17_x.txt: 3 of 2096 ensembles out of the water (flagged, not removed)",
+    ]
+    groups = {g.kind: g for g in group_warnings(notes)}
+    assert set(groups) == {
+        "monotone profile fit: the fit misses a sample",
+        "monotone profile fit: below the deepest sample the tail leaves the samples' range",
+        "polynomial profile fit: the fit misses a sample",
+        "sample_data/2019-01-17_x.txt: # of # ensembles out of the water (flagged, not removed)",
+    }
+    miss = groups["monotone profile fit: the fit misses a sample"]
+    assert miss.count == 2 and miss.size == 0.05 and miss.sea_state == "2019-01-18T00:30Z"
+    assert miss.worst.startswith("u_east: sampled profile (monotone, 20 samples")
+    assert miss.worst.endswith("the fit misses a sample by 0.05 at z = -9.1")
+    assert groups["polynomial profile fit: the fit misses a sample"].count == 1
+    table = warnings_table(notes)  # every warning, whole, one row each
+    assert len(table) == 4 and table["sea_state"].iloc[3] == ""
+    assert table["warning"].iloc[0].startswith("sampled profile (monotone")
+
+
+def test_summary_groups_the_warnings_and_lists_them_all(tiny, tmp_path: Path) -> None:
+    import dataclasses
+
+    from estuarywaves import report
+
+    _, result = tiny
+    warned = [f"warning: sea state 2021-03-01T0{i}:00Z: sampled profile (monotone, 9 samples, "
+              f"u in [0, 1], tolerance 0.001): the fit misses a sample by 0.0{i + 1} at z = -3"
+              for i in range(5)]
+    inputs = dataclasses.replace(result.inputs, notes=[*result.inputs.notes, *warned])
+    report.write_campaign(dataclasses.replace(result, inputs=inputs), figures=False,
+                          folder=tmp_path)
+    summary = (tmp_path / "summary.md").read_text()
+    listed = tables.read_table(tmp_path / "warnings.csv")
+    assert len(listed) == 5 and listed["sea_state"].tolist()[-1] == "2021-03-01T04:00Z"
+    assert "- warning:" not in summary
+    assert ("Warnings: 5, saying 5 things of 1 kind(s); every one is listed in warnings.csv."
+            in summary)
+    row = next(ln for ln in summary.splitlines() if ln.startswith("| monotone profile fit"))
+    assert "| 5 |" in row and "by 0.05 at z = -3" in row and "2021-03-01T04:00Z" in row
+    notes = json.loads((tmp_path / "provenance.json").read_text())["notes"]
+    assert all(w in notes for w in warned)
 
 
 def test_analyze_depth_option_is_the_depth_of_every_sea_state(tiny, tmp_path: Path,

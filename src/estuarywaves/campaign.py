@@ -29,6 +29,7 @@ workers, or on the order of execution.
 
 from __future__ import annotations
 
+import contextlib
 import re
 import warnings
 from collections.abc import Callable, Iterable
@@ -57,6 +58,7 @@ from .config import CampaignConfig, ConfigError
 from .scaleout import cluster, map_tasks
 from .threads import single_threaded, solver_threads
 from .validity import validity_flags
+from .warning_summary import SEA_STATE_PREFIX
 
 __all__ = [
     "CampaignInputs",
@@ -347,6 +349,27 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
         )
     skipped.sort(key=lambda r: r["index"])
     return states, pd.DataFrame(skipped, columns=["index", "time", "reason"])
+
+
+def sea_state_label(time) -> str:
+    """A sea state's time as warnings and tables name it: ``YYYY-MM-DDTHH:MMZ`` (UTC)."""
+    return pd.Timestamp(time).strftime("%Y-%m-%dT%H:%MZ")
+
+
+@contextlib.contextmanager
+def sea_state_warnings(time):
+    """Re-issue the block's warnings with ``"sea state <time>: "`` in front, in their category.
+
+    The warnings pass the caller's filters as before; only their text gains the
+    sea state they concern (:data:`estuarywaves.warning_summary.SEA_STATE_PREFIX`).
+    """
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        yield
+    label = sea_state_label(time)
+    for w in caught:
+        warnings.warn_explicit(f"{SEA_STATE_PREFIX}{label}: {w.message}", w.category,
+                               w.filename, w.lineno)
 
 
 def continuations(
@@ -828,17 +851,18 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
         extraps, usable = {}, []
         extra_skips = []
         for s in states:
-            try:
-                extraps[s.index] = continuations(cfg, s)
-                usable.append(s)
-            except ValueError as exc:
-                extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
-                continue
-            try:
-                if s.spreading is not None:
-                    s.vector = vector_continuation(cfg, s)
-            except ValueError as exc:
-                s.spreading_note = f"no vector continuation of the current: {exc}"
+            with sea_state_warnings(s.time):
+                try:
+                    extraps[s.index] = continuations(cfg, s)
+                    usable.append(s)
+                except ValueError as exc:
+                    extra_skips.append({"index": s.index, "time": s.time, "reason": str(exc)})
+                    continue
+                try:
+                    if s.spreading is not None:
+                        s.vector = vector_continuation(cfg, s)
+                except ValueError as exc:
+                    s.spreading_note = f"no vector continuation of the current: {exc}"
         if extra_skips:
             skipped = pd.concat([skipped, pd.DataFrame(extra_skips)], ignore_index=True)
         states = usable

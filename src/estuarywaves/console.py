@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import re
 import sys
 import traceback
 import warnings
@@ -23,6 +22,7 @@ from collections.abc import Callable, Iterator
 from typing import TextIO
 
 from .errors import EstuaryWavesError, UsageError
+from .warning_summary import group_warnings
 
 __all__ = [
     "WarningLog",
@@ -36,11 +36,14 @@ __all__ = [
 #: Exit status after Ctrl-C (128 + SIGINT).
 EXIT_INTERRUPTED = 130
 
-_NUMBER = re.compile(r"[-+]?\d[\d.,:eE+-]*")
-
-
 class WarningLog:
-    """Warnings shown during a command, one line each, similar ones once.
+    """Warnings shown during a command: the first of each kind as it comes, then a count.
+
+    A warning is shown as it is raised when it says something of a kind not
+    yet shown (:func:`estuarywaves.warning_summary.group_warnings`: its
+    clauses without their numbers); at the end :meth:`repeats` gives one line
+    per kind that was raised more than once, with the count, the worst case
+    and its sea state.
 
     Attributes
     ----------
@@ -51,7 +54,7 @@ class WarningLog:
     def __init__(self, stream: TextIO | None = None) -> None:
         self.stream = stream
         self.messages: list[str] = []
-        self._shapes: dict[str, int] = {}
+        self._kinds: set[str] = set()
 
     def show(self, message, category, filename, lineno, file=None, line=None) -> None:
         """Replacement for :func:`warnings.showwarning`."""
@@ -59,21 +62,20 @@ class WarningLog:
         if text in self.messages:
             return
         self.messages.append(text)
-        shape = _NUMBER.sub("#", text)
-        self._shapes[shape] = self._shapes.get(shape, 0) + 1
-        if self._shapes[shape] == 1:
+        kinds = {g.kind for g in group_warnings([text])}
+        if not kinds <= self._kinds:
+            self._kinds |= kinds
             stream = self.stream or sys.stderr
             print(f"warning: {text}", file=stream, flush=True)
 
     def repeats(self) -> list[str]:
-        """``"N more like: ..."`` lines for warnings that were shown only once."""
+        """One line per kind raised more than once: the count, the worst case, its sea state."""
         out = []
-        for text in self.messages:
-            shape = _NUMBER.sub("#", text)
-            n = self._shapes.get(shape, 1)
-            if n > 1:
-                out.append(f"{n - 1} more warning(s) like: {text}")
-                self._shapes[shape] = 1
+        for g in group_warnings(self.messages):
+            if g.count > 1:
+                where = f" (sea state {g.sea_state})" if g.sea_state else ""
+                out.append(f"{g.count} warnings of the kind '{g.kind}'; the worst: "
+                           f"{g.worst}{where}")
         return out
 
 

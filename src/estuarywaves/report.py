@@ -13,7 +13,6 @@ import datetime as _dt
 import hashlib
 import json
 import platform
-import re
 from pathlib import Path
 
 import numpy as np
@@ -22,6 +21,7 @@ import pandas as pd
 from . import __version__
 from .outputs import atomic_write_bytes
 from .tables import with_units, write_csv
+from .warning_summary import group_warnings, warning_groups_markdown, warnings_table
 
 __all__ = [
     "file_sha256",
@@ -148,29 +148,11 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def summary_notes(notes: list[str], *, limit: int = 3) -> list[str]:
-    """Notes for ``summary.md``: repeated profile-fit warnings folded into one line per method.
-
-    Warnings about sampled-profile fits (one per sea state and continuation)
-    beyond the first ``limit`` of a method are counted instead of listed; every
-    note stays in ``provenance.json``.
-    """
-    out: list[str] = []
-    counts: dict[str, int] = {}
-    for note in notes:
-        match = re.match(r"warning: sampled profile \((\w+),", note)
-        if match is None:
-            out.append(note)
-            continue
-        method = match.group(1)
-        counts[method] = counts.get(method, 0) + 1
-        if counts[method] <= limit:
-            out.append(note)
-    for method, n in counts.items():
-        if n > limit:
-            out.append(f"{n - limit} more `{method}` profile-fit warnings like the above "
-                       "(all in provenance.json, notes)")
-    return out
+def split_notes(notes: list[str]) -> tuple[list[str], list[str]]:
+    """``(notes, warnings)``: the campaign's notes, and its ``"warning: "`` lines' texts."""
+    plain = [n for n in notes if not n.startswith("warning: ")]
+    warned = [n[len("warning: "):] for n in notes if n.startswith("warning: ")]
+    return plain, warned
 
 
 def depth_table_markdown(per_phase: pd.DataFrame) -> str:
@@ -315,7 +297,9 @@ def write_campaign(
             "",
             sc_table,
         ]
-    notes = summary_notes(result.inputs.notes)
+    notes, warned = split_notes(result.inputs.notes)
+    if warned:
+        written["tables"].append(write_csv(out / "warnings.csv", warnings_table(warned)))
     per = result.per_sea_state
     if "continuation_note" in per:
         flagged = per[per["continuation_note"].fillna("") != ""]
@@ -363,6 +347,7 @@ def write_campaign(
             notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")
     if notes:
         summary += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]
+    summary += warning_groups_markdown(group_warnings(warned), len(warned), "warnings.csv")
     if len(result.skipped):
         counts = result.skipped["reason"].value_counts()
         summary += [f"Skipped spectra: {len(result.skipped)}", ""]
