@@ -14,8 +14,11 @@ import warnings
 
 import numpy as np
 
-from estuarywaves import campaign, config, profiles, spectra
-from estuarywaves.scaleout import map_tasks
+from estuarywaves.campaign import config
+from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.physics import profiles
+from estuarywaves.runtime.scaleout import map_tasks
+from estuarywaves.seas import spectra
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 

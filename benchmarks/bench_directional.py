@@ -22,7 +22,7 @@ DEPTH = 3.0
 
 
 def _sea(n_freq: int, n_dir: int):
-    from estuarywaves import directional_sampling, spectra, spreading
+    from estuarywaves.seas import directional_sampling, spectra, spreading
 
     w = spectra.omega_grid(1.0, 20001)
     s = spectra.jonswap(w, 0.28, 1.0)
@@ -34,14 +34,14 @@ def _sea(n_freq: int, n_dir: int):
 
 
 def _profile():
-    from estuarywaves import profiles
+    from estuarywaves.physics import profiles
 
     return profiles.vector(profiles.exponential(2.5, 0.25), profiles.exponential(1.2, 0.15))
 
 
 def bench_directional_kernels(quick: bool) -> None:
     """Directional kernels of 64 × 16 components on a curved, veering current on finite depth."""
-    from estuarywaves import second_order
+    from estuarywaves.physics import second_order
 
     n_freq, n_dir = (16, 8) if quick else (64, 16)
     comps = _sea(n_freq, n_dir)
@@ -66,7 +66,9 @@ def bench_directional_kernels(quick: bool) -> None:
 
 def bench_short_crested_ensemble(quick: bool) -> None:
     """200 short-crested realisations of the paper's record against the direct double sum."""
-    from estuarywaves import ensemble, second_order, simulate, spectra
+    from estuarywaves.physics import second_order
+    from estuarywaves.seas import ensemble, spectra
+    from estuarywaves.seas import random_sea as simulate
 
     n_freq, n_dir = (16, 8) if quick else (64, 16)
     n_real = 20 if quick else 200

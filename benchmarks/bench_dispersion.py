@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from estuarywaves import dispersion, profiles
+from estuarywaves.physics import dispersion, profiles
 
 
 def _profiles() -> dict[str, profiles.Profile]:

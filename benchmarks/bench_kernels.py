@@ -12,8 +12,8 @@ import warnings
 
 import numpy as np
 
-from estuarywaves import profiles, second_order
-from estuarywaves.dispersion import CriticalLayerWarning
+from estuarywaves.physics import profiles, second_order
+from estuarywaves.physics.dispersion import CriticalLayerWarning
 
 
 def _measured_like_profile() -> profiles.Profile:

@@ -61,7 +61,8 @@ def _run_ensemble_subprocess(n_real: int, duration: float) -> dict:
 
 
 def _sea(n: int = N_COMPONENTS):
-    from estuarywaves import simulate, spectra
+    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import spectra
 
     w = spectra.omega_grid(1.0, 20001)
     s = spectra.jonswap(w, 0.28, 1.0)
@@ -76,7 +77,7 @@ def _direct_baseline(sea, workers: int) -> dict[str, float]:
     (:mod:`direct_baseline`; a tenth of the paper's record, scaled)."""
     from direct_baseline import baseline
 
-    from estuarywaves import simulate
+    from estuarywaves.seas import random_sea as simulate
 
     a, th = simulate.random_components(sea, 0, 0)
     t_stretch = simulate.time_axis(DURATION / 10, DT)
@@ -86,7 +87,7 @@ def _direct_baseline(sea, workers: int) -> dict[str, float]:
 
 def _elevation_seconds_per_call(sea, reps: int) -> float:
     """``simulate.elevation`` on the paper's record (cached plan), best of 3 batches."""
-    from estuarywaves import simulate
+    from estuarywaves.seas import random_sea as simulate
 
     a, th = simulate.random_components(sea, 0, 0)
     t_full = simulate.time_axis(DURATION, DT)
@@ -107,7 +108,7 @@ def bench_full_ensemble(quick: bool) -> None:
     against the direct sum measured in this run on the same cores."""
     from direct_baseline import describe
 
-    from estuarywaves.ensemble import default_workers
+    from estuarywaves.seas.ensemble import default_workers
 
     n_real = 100 if quick else N_REALISATIONS
     small = max(n_real // 10, 20)
@@ -157,8 +158,8 @@ def bench_full_ensemble(quick: bool) -> None:
 def bench_speedup_over_direct(quick: bool) -> None:
     """Per realisation on one core: the public ``simulate.elevation`` (cached plan) and the
     synthesizer against the direct sum."""
-    from estuarywaves import simulate
-    from estuarywaves.synthesis import Synthesizer, elevation_direct
+    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas.synthesis import Synthesizer, elevation_direct
 
     sea = _sea()
     a, th = simulate.random_components(sea, 0, 0)

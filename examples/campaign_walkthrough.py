@@ -16,7 +16,7 @@
 # `sample_data/README.md`).  Putting one of these spectra on one of these
 # profiles shows how the toolkit is used; it is not a statement about either
 # site.  A real campaign pairs spectra and profiles measured at the same place
-# and time (`estuarywaves.pairing.pair`).
+# and time (`estuarywaves.fielddata.pairing.pair`).
 
 # %%
 from __future__ import annotations
@@ -28,10 +28,14 @@ import warnings
 
 import numpy as np
 
-from estuarywaves import dispersion, extrapolation, io, pairing, shear_comparison, spectra, tidal
-from estuarywaves.console import HelpFormatter
-from estuarywaves.fitting import fit_jonswap_1d, jonswap_f
-from estuarywaves.io._common import ReadWarning
+from estuarywaves import io
+from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.cli.console import HelpFormatter
+from estuarywaves.fielddata import extrapolation, pairing, tidal
+from estuarywaves.fielddata.jonswap_fit import fit_jonswap_1d, jonswap_f
+from estuarywaves.io import ReadWarning
+from estuarywaves.physics import dispersion
+from estuarywaves.seas import spectra
 
 SAMPLE = pathlib.Path(__file__).resolve().parent.parent / "sample_data"
 SPECTRA_FILE = SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc"

@@ -70,21 +70,16 @@ from numpy.typing import NDArray
 from scipy import optimize
 
 import estuarywaves
-from estuarywaves import (
-    dispersion,
-    ensemble,
-    extrapolation,
-    profiles,
-    shear_comparison,
-    short_crested,
-    spectra,
-    spreading,
-    theory,
-)
-from estuarywaves.console import HelpFormatter
+from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import short_crested
+from estuarywaves.cli.console import HelpFormatter
+from estuarywaves.fielddata import extrapolation
+from estuarywaves.io.tables import write_csv
+from estuarywaves.physics import dispersion, profiles
+from estuarywaves.physics.profiles import Profile
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
-from estuarywaves.profiles import Profile
-from estuarywaves.tables import write_csv
+from estuarywaves.seas import ensemble, spectra, spreading
+from estuarywaves.theory import narrow_band as theory
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
@@ -365,7 +360,7 @@ def analyse_spread(rec: Reconstruction, args: argparse.Namespace) -> dict[str, d
         return {}
     theta = np.arange(720) * (2 * np.pi / 720)
     d = spreading.cos2s(theta, np.array([0.0]), np.array([args.spread_s]))
-    spread = short_crested.Spreading(np.array([rec.choices.omega_p]), theta, d, 0.0,
+    spread = short_crested.SeaStateSpread(np.array([rec.choices.omega_p]), theta, d, 0.0,
                                      f"cos-2s, s = {args.spread_s:g} (assumed)",
                                      args.directions)
     settings = shear_comparison.SimulationSettings(
@@ -659,7 +654,7 @@ RESULT_COLUMNS = [
     "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "seconds",
 ]
 
-#: Units of the columns of ``results.csv`` that :mod:`estuarywaves.tables` does not know
+#: Units of the columns of ``results.csv`` that :mod:`estuarywaves.io.tables` does not know
 #: (its header is ``name [unit]``: SI units, ``[-]`` dimensionless).
 RESULT_UNITS = {"delta_peak": "-", "umax_over_c": "-", "seconds": "s"}
 

@@ -9,7 +9,7 @@ convergence is visible at any size:
 
 * the exact leading-order skewness of the discretised sea,
   ``λ₃ = 3E[ζ₁²ζ₂]/σ³`` from the kernels and the component variances
-  (:func:`estuarywaves.theory.leading_order_skewness`);
+  (:func:`estuarywaves.theory.narrow_band.leading_order_skewness`);
 * the sampled directional moments ``a1, b1`` against the distribution's;
 * the share of pair energy left out at critical layers.
 
@@ -36,16 +36,11 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from estuarywaves import (
-    directional_sampling,
-    outputs,
-    profiles,
-    report,
-    second_order,
-    spectra,
-    spreading,
-    theory,
-)
+from estuarywaves.campaign import report
+from estuarywaves.physics import profiles, second_order
+from estuarywaves.runtime import atomic as outputs
+from estuarywaves.seas import directional_sampling, spectra, spreading
+from estuarywaves.theory import narrow_band as theory
 
 DEPTH = 3.0
 S_SPREAD = 8.0

@@ -18,8 +18,8 @@ Usage::
 
 Each case also carries two independent values of the Monte Carlo skewness,
 computed from the kernels and the component variances alone
-(:func:`estuarywaves.theory.leading_order_skewness`, exact to leading order
-in the steepness, and :func:`estuarywaves.theory.second_order_skewness`, exact
+(:func:`estuarywaves.theory.narrow_band.leading_order_skewness`, exact to leading order
+in the steepness, and :func:`estuarywaves.theory.narrow_band.second_order_skewness`, exact
 to all orders for the simulated second-order sea), and the paired estimate
 "skewness of ζ₁ + ζ₂ minus skewness of ζ₁ on the same records" with its
 standard error.
@@ -40,9 +40,12 @@ import numpy as np
 from scipy import optimize
 
 import estuarywaves
-from estuarywaves import ensemble, profiles, second_order, simulate, spectra, theory
-from estuarywaves.console import HelpFormatter
+from estuarywaves.cli.console import HelpFormatter
+from estuarywaves.physics import profiles, second_order
 from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
+from estuarywaves.seas import ensemble, spectra
+from estuarywaves.seas import random_sea as simulate
+from estuarywaves.theory import narrow_band as theory
 
 G = 1.0
 OMEGA_P = 1.0
@@ -99,7 +102,7 @@ def _header(name: str, values: np.ndarray) -> str:
 def write_csv(path: pathlib.Path, columns: dict[str, np.ndarray]) -> None:
     """Columns of unequal length as a CSV table (quoted where needed by :mod:`csv`).
 
-    The header carries the units in the convention of :mod:`estuarywaves.tables`.
+    The header carries the units in the convention of :mod:`estuarywaves.io.tables`.
     """
     import csv
     import io

@@ -7,10 +7,13 @@ import warnings
 import numpy as np
 import pytest
 
-from estuarywaves import profiles, second_order, simulate, spectra, theory
-from estuarywaves.dispersion import CriticalLayerWarning
-from estuarywaves.ensemble import run_ensemble
-from example_loader import load_example
+from estuarywaves.physics import profiles, second_order
+from estuarywaves.physics.dispersion import CriticalLayerWarning
+from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import spectra
+from estuarywaves.seas.ensemble import run_ensemble
+from estuarywaves.theory import narrow_band as theory
+from support.example_loader import load_example
 
 pytestmark = pytest.mark.slow
 
@@ -81,7 +84,7 @@ def test_columbia_documented_numbers(tmp_path) -> None:
     paper §5.5: 6.20e-5 / 1.12e-4 − 1) and the no-shear rogue probability (1.12e-4),
     each within 3 SE; the flood change is not checked (it rests on a free choice).
     """
-    from estuarywaves.tables import read_table
+    from estuarywaves.io.tables import read_table
 
     mod = load_example("columbia_river_reconstruction")
     argv = ["--realisations", "3000", "--continuation-realisations", "20",

@@ -15,8 +15,8 @@ normalised directional distribution ``D(α)``, ``a1 = ∫ D cos α dα`` ...
 ``b2 = ∫ D sin 2α dα`` with ``α`` the direction the waves come from, clockwise
 from true north (CDIP's convention; derived from α1, α2, r1, r2 for NDBC), and
 where the file has them ``dir2`` (NDBC α2), ``r1``, ``r2`` and ``spread``
-(degrees).  :mod:`estuarywaves.directions` converts them to the engine's
-convention, :mod:`estuarywaves.spreading` turns them into ``D(θ; f)``.
+(degrees).  :mod:`estuarywaves.seas.directions` converts them to the engine's
+convention, :mod:`estuarywaves.seas.spreading` turns them into ``D(θ; f)``.
 
 ADCP (:func:`read_adcp`): dims ``(time, bin)``; ``u_east``, ``u_north`` in m/s
 (the direction the water goes **to**); 2-D coordinate ``z(time, bin)`` in m,
@@ -34,23 +34,30 @@ from __future__ import annotations
 
 import xarray as xr
 
-from ._common import PathLike, ReadError, ReadWarning, WrongKindError, band_widths, hm0
-from .adcp_common import adcp_dataset
-from .adcp_netcdf import read_adcp_netcdf
-from .cdip import read_cdip
-from .cmar import read_cmar
-from .csv_spectra import read_csv
-from .detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
-from .dolfyn_binary import read_dolfyn
-from .ndbc_netcdf import read_ndbc_netcdf
-from .ndbc_text import (
+from estuarywaves.io._common import (
+    PathLike,
+    ReadError,
+    ReadWarning,
+    WrongKindError,
+    band_widths,
+    hm0,
+)
+from estuarywaves.io.adcp_common import adcp_dataset
+from estuarywaves.io.adcp_netcdf import read_adcp_netcdf
+from estuarywaves.io.cdip import read_cdip
+from estuarywaves.io.cmar import read_cmar
+from estuarywaves.io.csv_spectra import read_csv
+from estuarywaves.io.detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
+from estuarywaves.io.dolfyn_binary import read_dolfyn
+from estuarywaves.io.ndbc_netcdf import read_ndbc_netcdf
+from estuarywaves.io.ndbc_text import (
     historical_kind,
     read_ndbc_directional_companion,
     read_ndbc_realtime,
     read_ndbc_swden,
 )
-from .own_netcdf import read_spectra_netcdf
-from .timezones import parse_timezone
+from estuarywaves.io.own_netcdf import read_spectra_netcdf
+from estuarywaves.io.timezones import parse_timezone
 
 __all__ = [
     "ReadError",

@@ -16,6 +16,8 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
+from estuarywaves.runtime.errors import DataError, EstuaryWavesWarning
+
 __all__ = [
     "ReadError",
     "ReadWarning",
@@ -40,7 +42,7 @@ NDBC_DENSITY_SENTINELS: tuple[float, ...] = (999.0,)
 PathLike = str | os.PathLike[str]
 
 
-class ReadError(ValueError):
+class ReadError(DataError):
     """A file could not be read: it names the file, the line or variable, and what was expected.
 
     Attributes
@@ -76,7 +78,7 @@ class WrongKindError(ReadError):
         super().__init__(path, f"this is {self.what}; use estuarywaves.io.read_{kind}")
 
 
-class ReadWarning(UserWarning):
+class ReadWarning(EstuaryWavesWarning):
     """Data were skipped or replaced while reading; the message says how many and why."""
 
 

@@ -48,7 +48,7 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import ArrayLike
 
-from ._common import PathLike, ReadError, warn
+from estuarywaves.io._common import PathLike, ReadError, warn
 
 __all__ = ["adcp_dataset", "depth_from_pressure", "QC_FLAGS"]
 

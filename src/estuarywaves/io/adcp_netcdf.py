@@ -33,10 +33,10 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ._common import PathLike, ReadError, warn
-from .adcp_common import adcp_dataset, depth_from_pressure
-from .netcdf_util import open_netcdf
-from .timezones import UTC, apply_time_zone, zone_from_text
+from estuarywaves.io._common import PathLike, ReadError, warn
+from estuarywaves.io.adcp_common import adcp_dataset, depth_from_pressure
+from estuarywaves.io.netcdf_util import open_netcdf
+from estuarywaves.io.timezones import UTC, apply_time_zone, zone_from_text
 
 __all__ = ["read_adcp_netcdf", "from_dolfyn_dataset", "DEFAULT_INSTRUMENT_HEIGHT"]
 

@@ -32,7 +32,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ._common import (
+from estuarywaves.io._common import (
     MOMENT_NAMES,
     PathLike,
     ReadError,
@@ -42,8 +42,8 @@ from ._common import (
     spectra_dataset,
     warn,
 )
-from .netcdf_util import as_float, netcdf_groups, open_netcdf, require
-from .timezones import apply_time_zone, zone_from_units
+from estuarywaves.io.netcdf_util import as_float, netcdf_groups, open_netcdf, require
+from estuarywaves.io.timezones import apply_time_zone, zone_from_units
 
 __all__ = ["read_cdip"]
 

@@ -25,9 +25,9 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ._common import PathLike, ReadError, open_text, warn
-from .adcp_common import adcp_dataset
-from .timezones import apply_time_zone
+from estuarywaves.io._common import PathLike, ReadError, open_text, warn
+from estuarywaves.io.adcp_common import adcp_dataset
+from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = ["read_cmar"]
 

@@ -36,7 +36,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from ._common import (
+from estuarywaves.io._common import (
     MOMENT_NAMES,
     PathLike,
     ReadError,
@@ -46,7 +46,7 @@ from ._common import (
     spectra_dataset,
     warn,
 )
-from .timezones import apply_time_zone
+from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = ["read_csv", "TIME_NAMES", "FREQ_NAMES", "DENSITY_NAMES"]
 

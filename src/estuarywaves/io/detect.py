@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._common import PathLike, ReadError, is_gzip, read_head
+from estuarywaves.io._common import PathLike, ReadError, is_gzip, read_head
 
 __all__ = ["sniff", "SPECTRA_FORMATS", "ADCP_FORMATS"]
 

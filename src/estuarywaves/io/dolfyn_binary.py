@@ -13,8 +13,8 @@ import warnings
 
 import xarray as xr
 
-from ._common import PathLike, ReadError
-from .adcp_netcdf import from_dolfyn_dataset
+from estuarywaves.io._common import PathLike, ReadError
+from estuarywaves.io.adcp_netcdf import from_dolfyn_dataset
 
 __all__ = ["read_dolfyn", "have_dolfyn"]
 

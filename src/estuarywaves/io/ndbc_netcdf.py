@@ -20,7 +20,7 @@ import re
 import numpy as np
 import xarray as xr
 
-from ._common import (
+from estuarywaves.io._common import (
     PathLike,
     ReadError,
     check_unit_interval,
@@ -30,8 +30,8 @@ from ._common import (
     spectra_dataset,
     warn,
 )
-from .netcdf_util import as_float, open_netcdf, require
-from .timezones import apply_time_zone, zone_from_units
+from estuarywaves.io.netcdf_util import as_float, open_netcdf, require
+from estuarywaves.io.timezones import apply_time_zone, zone_from_units
 
 __all__ = ["read_ndbc_netcdf"]
 

@@ -61,7 +61,7 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import NDArray
 
-from ._common import (
+from estuarywaves.io._common import (
     NDBC_DENSITY_SENTINELS,
     PathLike,
     ReadError,
@@ -75,7 +75,7 @@ from ._common import (
     spectra_dataset,
     warn,
 )
-from .timezones import apply_time_zone
+from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = [
     "read_ndbc_swden",

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 
-from ._common import PathLike, ReadError
+from estuarywaves.io._common import PathLike, ReadError
 
 __all__ = ["open_netcdf", "require", "netcdf_groups"]
 

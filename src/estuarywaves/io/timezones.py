@@ -6,7 +6,7 @@ and CDIP times are UTC).  Where neither says, the user states it with the
 ``timezone=`` keyword (an IANA name such as ``"America/Halifax"``, ``"UTC"``,
 or a fixed offset such as ``"UTC-04:00"``); without it the times are returned
 as the file has them and ``attrs["time_zone"]`` is ``"unknown"``, which
-:func:`estuarywaves.pairing.pair` refuses.
+:func:`estuarywaves.fielddata.pairing.pair` refuses.
 
 Attributes written on every Dataset:
 
@@ -26,7 +26,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
-from ._common import PathLike, ReadError
+from estuarywaves.io._common import PathLike, ReadError
 
 __all__ = [
     "UTC",

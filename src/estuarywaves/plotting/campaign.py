@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
-from .common import save_figure  # noqa: E402
+from estuarywaves.plotting.common import save_figure
 
 __all__ = ["timeseries_figure", "exceedance_figure", "profiles_figure", "save_campaign_figures"]
 

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from ..diagnostics import ShearCase, ShearDiagnostics
+from estuarywaves.physics.shear_diagnostics import ShearCase, ShearDiagnostics
 
 __all__ = ["plot_profiles_and_dispersion"]
 
@@ -30,7 +30,7 @@ def plot_profiles_and_dispersion(
     cases : sequence of ShearCase
         Profiles with their ``g`` and ``ω_p``.
     diags : sequence of ShearDiagnostics
-        The matching :func:`estuarywaves.diagnostics.shear_diagnostics` results
+        The matching :func:`estuarywaves.physics.shear_diagnostics.shear_diagnostics` results
         (same order); frequencies with a critical layer are marked with crosses
         on the line ``k/k₀ = 1`` and left out of the curve.
     depth : float

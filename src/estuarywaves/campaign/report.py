@@ -1,0 +1,380 @@
+"""Campaign reports: CSV and Markdown tables, PNG figures and a provenance record.
+
+Every file is written atomically (a temporary file in the same folder, then a
+rename), so an interrupted run leaves either the previous file or the complete
+new one, never a partial table.  ``provenance.json`` records the SHA-256 of
+every input file, the full configuration, the seed, the package and library
+versions and the time of the run.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import platform
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from estuarywaves import __version__
+from estuarywaves.campaign.warning_summary import (
+    group_warnings,
+    warning_groups_markdown,
+    warnings_table,
+)
+from estuarywaves.io.tables import with_units, write_csv
+from estuarywaves.runtime.atomic import atomic_write_bytes
+
+__all__ = [
+    "file_sha256",
+    "provenance",
+    "write_text",
+    "write_table",
+    "write_json",
+    "write_campaign",
+    "risk_table_markdown",
+]
+
+
+def file_sha256(path: str | Path) -> str:
+    """SHA-256 of a file's bytes (hex)."""
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
+
+
+def write_text(path: str | Path, text: str) -> Path:
+    """Write UTF-8 text atomically."""
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def write_json(path: str | Path, data: dict) -> Path:
+    """Write JSON atomically (NumPy scalars and NaN handled)."""
+
+    def default(o):
+        if isinstance(o, np.integer):
+            return int(o)
+        if isinstance(o, np.floating):
+            return None if not np.isfinite(o) else float(o)
+        if isinstance(o, np.ndarray):
+            return o.tolist()
+        if isinstance(o, pd.Timestamp | np.datetime64 | _dt.datetime):
+            return str(o)
+        raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+    return write_text(path, json.dumps(data, indent=2, default=default, allow_nan=True) + "\n")
+
+
+def _markdown(df: pd.DataFrame, floatfmt: str = ".4g") -> str:
+    cols = list(df.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for _, row in df.iterrows():
+        cells = []
+        for v in row:
+            if isinstance(v, float | np.floating):
+                cells.append("" if not np.isfinite(v) else format(float(v), floatfmt))
+            else:
+                cells.append(str(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def write_table(df: pd.DataFrame, folder: str | Path, name: str) -> list[Path]:
+    """``name.csv`` and ``name.md`` in ``folder``, both atomic, units in the column names.
+
+    See :mod:`estuarywaves.io.tables` for the header convention (SI units).
+    """
+    folder = Path(folder)
+    return [write_csv(folder / f"{name}.csv", df),
+            write_text(folder / f"{name}.md", _markdown(with_units(df)))]
+
+
+def provenance(config, inputs: list[Path], extra: dict | None = None) -> dict:
+    """The provenance record of a run."""
+    import scipy
+    import xarray
+
+    return {
+        "package": "estuarywaves",
+        "version": __version__,
+        "created": _dt.datetime.now(_dt.UTC).isoformat(timespec="seconds"),
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "xarray": xarray.__version__,
+        "inputs": [{"path": str(p), "sha256": file_sha256(p), "bytes": Path(p).stat().st_size}
+                   for p in inputs],
+        "config": config.as_dict() if hasattr(config, "as_dict") else dict(config),
+        **(extra or {}),
+    }
+
+
+def risk_table_markdown(per_phase: pd.DataFrame) -> str:
+    """The ebb / flood / slack risk table in words and numbers (Markdown)."""
+    if per_phase.empty:
+        return "No sea state was analysed.\n"
+
+    def pct(v, lo=np.nan, hi=np.nan):
+        if not np.isfinite(v):
+            return "n/a"
+        s = f"{100 * v:+.1f}%"
+        if np.isfinite(lo) and np.isfinite(hi):
+            s += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+        return s
+
+    def prob(v, lo=np.nan, hi=np.nan):
+        if not np.isfinite(v):
+            return "n/a"
+        s = f"{v:.2e}"
+        if np.isfinite(lo) and np.isfinite(hi):
+            s += f" [{lo:.1e}, {hi:.1e}]"
+        return s
+
+    lines = [
+        "| phase | sea states (ensembles) | mean Hs (m) | skewness change, narrow band | "
+        "skewness change, Monte Carlo | P(crest > 1.25 Hs), no shear | "
+        "P(crest > 1.25 Hs), shear |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        nb = pct(r["nb_skewness_change"], r["nb_skewness_change_lo"], r["nb_skewness_change_hi"])
+        mc = pct(r["mc_skewness_change"], r["mc_skewness_change_lo"], r["mc_skewness_change_hi"])
+        p0 = prob(r["mc_rogue_no_shear"], r["mc_rogue_no_shear_lo"], r["mc_rogue_no_shear_hi"])
+        p1 = prob(r["mc_rogue_shear"], r["mc_rogue_shear_lo"], r["mc_rogue_shear_hi"])
+        lines.append(
+            f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
+            f"{nb} | {mc} | {p0} | {p1} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def split_notes(notes: list[str]) -> tuple[list[str], list[str]]:
+    """``(notes, warnings)``: the campaign's notes, and its ``"warning: "`` lines' texts."""
+    plain = [n for n in notes if not n.startswith("warning: ")]
+    warned = [n[len("warning: "):] for n in notes if n.startswith("warning: ")]
+    return plain, warned
+
+
+def depth_table_markdown(per_phase: pd.DataFrame) -> str:
+    """Finite depth against the deep-water assumption, by tidal phase (Markdown).
+
+    Empty when no sea state had a finite depth.  Monte Carlo skewness and
+    pooled rogue probabilities on the measured depth and in deep water, on the
+    same random components, and Forristall's (2000) shear-free reference.
+    """
+    if per_phase.empty or "deep_mc_rogue_no_shear" not in per_phase:
+        return ""
+    if not np.isfinite(per_phase["depth_mean_m"].to_numpy(dtype=float)).any():
+        return ""
+
+    def num(v, fmt):
+        return format(v, fmt) if np.isfinite(v) else "n/a"
+
+    def pct(v):
+        return f"{100 * v:+.1f}%" if np.isfinite(v) else "n/a"
+
+    lines = [
+        "| phase | mean depth (m) | mean k_p h | skewness no shear, depth / deep | "
+        "skewness change, depth / deep | P(crest > 1.25 Hs) no shear, depth / deep / "
+        "Forristall | P(crest > 1.25 Hs) shear, depth / deep | outside second order |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        lines.append(
+            f"| {r['phase']} | {num(r['depth_mean_m'], '.1f')} | {num(r['kp_h_mean'], '.2f')} | "
+            f"{num(r['mc_skewness_no_shear'], '.3f')} / "
+            f"{num(r['deep_mc_skewness_no_shear'], '.3f')} | "
+            f"{pct(r['mc_skewness_change'])} / {pct(r['deep_mc_skewness_change'])} | "
+            f"{num(r['mc_rogue_no_shear'], '.2e')} / {num(r['deep_mc_rogue_no_shear'], '.2e')} / "
+            f"{num(r['forristall_rogue_no_shear'], '.2e')} | "
+            f"{num(r['mc_rogue_shear'], '.2e')} / {num(r['deep_mc_rogue_shear'], '.2e')} | "
+            f"{int(r['invalid_sea_states'])} of {int(r['sea_states'])} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
+    """Long-crested and short-crested predictions side by side, by tidal phase (Markdown).
+
+    Empty when no sea state had a short-crested ensemble.  Monte Carlo
+    skewness without shear and its change by the shear, pooled rogue
+    probabilities with and without shear (95% Wilson intervals), for the
+    long-crested sea along the mean direction and for the measured spread on
+    the vector current, with Forristall's (2000) long- and short-crested
+    shear-free references.
+    """
+    if per_phase.empty or "sc_mc_rogue_no_shear" not in per_phase:
+        return ""
+
+    def num(v, fmt):
+        return format(v, fmt) if np.isfinite(v) else "n/a"
+
+    def pct(v):
+        return f"{100 * v:+.1f}%" if np.isfinite(v) else "n/a"
+
+    def ci(r, key):
+        return (f"{num(r[key], '.2e')} [{num(r[key + '_lo'], '.1e')}, "
+                f"{num(r[key + '_hi'], '.1e')}]")
+
+    lines = [
+        "| phase | sea states | skewness no shear, long / short-crested | "
+        "skewness change by shear, long / short-crested | P(crest > 1.25 Hs) no shear, "
+        "long-crested / short-crested | Forristall 2-D / 3-D | P(crest > 1.25 Hs) shear, "
+        "long-crested / short-crested |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        if not int(r.get("short_crested_sea_states", 0) or 0):
+            continue
+        lines.append(
+            f"| {r['phase']} | {int(r['short_crested_sea_states'])} | "
+            f"{num(r['mc_skewness_no_shear'], '.3f')} / "
+            f"{num(r['sc_mc_skewness_no_shear'], '.3f')} | "
+            f"{pct(r['mc_skewness_change'])} / {pct(r['sc_mc_skewness_change'])} | "
+            f"{ci(r, 'mc_rogue_no_shear')} / {ci(r, 'sc_mc_rogue_no_shear')} | "
+            f"{num(r['forristall_rogue_no_shear'], '.2e')} / "
+            f"{num(r['sc_forristall_rogue_no_shear'], '.2e')} | "
+            f"{ci(r, 'mc_rogue_shear')} / {ci(r, 'sc_mc_rogue_shear')} |"
+        )
+    return "\n".join(lines) + "\n" if len(lines) > 2 else ""
+
+
+def write_campaign(
+    result, *, figures: bool = True, folder: str | Path | None = None
+) -> dict[str, list[Path]]:
+    """Write every table, figure and the provenance of a campaign to ``config.output``.
+
+    Parameters
+    ----------
+    result : CampaignResult
+    figures : bool
+        Also write the PNG figures.
+    folder : path, optional
+        Write here instead of ``config.output`` (the staging folder of
+        :func:`estuarywaves.runtime.atomic.staged_folder`).
+
+    Returns
+    -------
+    dict
+        ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
+    """
+    cfg = result.config
+    out = Path(cfg.output) if folder is None else Path(folder)
+    written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
+    written["tables"] += write_table(result.per_sea_state, out, "per_sea_state")
+    written["tables"] += write_table(result.per_phase, out, "per_phase")
+    written["tables"] += write_table(result.extrapolation, out, "extrapolation_comparison")
+    written["tables"] += write_table(result.skipped, out, "skipped")
+    summary = [
+        f"# {cfg.name}: shear effects on second-order wave statistics",
+        "",
+        f"Primary surface continuation: `{cfg.primary}`. Changes are relative to the "
+        "shear-free prediction from the same spectrum; brackets are 95% confidence intervals "
+        "(t-interval over sea states for skewness changes, Wilson interval for pooled rogue "
+        "probabilities).",
+        "",
+        risk_table_markdown(result.per_phase),
+    ]
+    depth_table = depth_table_markdown(result.per_phase)
+    if depth_table:
+        summary += [
+            "Water depth: the same sea states on their measured depth and under the "
+            "deep-water assumption (Monte Carlo on the same random components; "
+            "`no_shear@deep` and `<profile>@deep` rows in per_sea_state), with Forristall's "
+            "(2000) long-crested second-order crest distribution as the shear-free reference "
+            "marine engineers use.",
+            "",
+            depth_table,
+        ]
+    sc_table = short_crested_table_markdown(result.per_phase)
+    if sc_table:
+        summary += [
+            "Short-crested seas: the same sea states with their measured directional spread "
+            "on the vector current (`no_shear~spread` and `<profile>~spread` rows in "
+            "per_sea_state; `spreading_source` says where each distribution comes from), "
+            "beside the long-crested sea along the mean direction. The long-crested "
+            "columns are over all sea states with an ensemble.",
+            "",
+            sc_table,
+        ]
+    notes, warned = split_notes(result.inputs.notes)
+    if warned:
+        written["tables"].append(write_csv(out / "warnings.csv", warnings_table(warned)))
+    per = result.per_sea_state
+    if "continuation_note" in per:
+        flagged = per[per["continuation_note"].fillna("") != ""]
+        for name, grp in flagged.groupby("profile"):
+            total = int((per["profile"] == name).sum())
+            notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
+                         "range by more than its width or depart from the bins by more than "
+                         "the fit tolerance (continuation_note in per_sea_state)")
+        steep = per[per["steepness"] > 0.3] if "steepness" in per else per.iloc[:0]
+        for name, grp in steep.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
+                         "far outside second-order theory (the paper uses 0.14)")
+        if "omission_flag" in per:
+            flagged = per[per["omission_flag"].fillna(False).astype(bool)]
+            for name, grp in flagged.groupby("profile"):
+                worst = float(np.nanmax(np.abs(grp[["omission_skewness_lo",
+                                                    "omission_skewness_hi"]].values)))
+                notes.append(
+                    f"{len(grp)} `{name}` ensembles omit critical-layer pairs whose estimated "
+                    f"effect exceeds the Monte Carlo error (up to {worst:.2g} in skewness; "
+                    "columns omission_* and omission_flag in per_sea_state)"
+                )
+        if "valid" in per:
+            bad = per[~per["valid"].fillna(True).astype(bool)]
+            for name, grp in bad.groupby("profile"):
+                notes.append(
+                    f"{len(grp)} `{name}` rows are outside second-order validity "
+                    "(validity_note in per_sea_state: Stokes ratio A⁺Hs/2 > 0.1, a secondary "
+                    "crest, or Ursell number Hs L²/d³ > 26.3); they are reported, not dropped"
+                )
+        if "resonant_pairs" in per:
+            res = per[per["resonant_pairs"].fillna(0) > 0]
+            for name, grp in res.groupby("profile"):
+                notes.append(
+                    f"{len(grp)} `{name}` ensembles omit pairs near the free long-wave "
+                    "resonance (resonant_pairs, resonant_energy in per_sea_state)"
+                )
+        crit = per[per["critical_pairs"] > 0] if "critical_pairs" in per else per.iloc[:0]
+        for name, grp in crit.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows omit critical-layer pairs from the kernels "
+                         f"(at most {100 * grp['critical_energy'].max():.2g}% of the pair "
+                         "energy; see the validity column)")
+        failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
+        for name, grp in failed.groupby("profile"):
+            notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")
+    if notes:
+        summary += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]
+    summary += warning_groups_markdown(group_warnings(warned), len(warned), "warnings.csv")
+    if len(result.skipped):
+        counts = result.skipped["reason"].value_counts()
+        summary += [f"Skipped spectra: {len(result.skipped)}", ""]
+        summary += [f"- {n} × {reason}" for reason, n in counts.items()] + [""]
+    written["tables"].append(write_text(out / "summary.md", "\n".join(summary)))
+    if figures:
+        from estuarywaves.plotting import campaign as campaign_plots
+
+        written["figures"] = campaign_plots.save_campaign_figures(result, out)
+    inputs = list(cfg.spectra_files) + list(cfg.adcp_files)
+    if cfg.source is not None:
+        inputs.append(Path(cfg.source))
+    prov = provenance(
+        cfg,
+        inputs,
+        {
+            "seed": cfg.seed,
+            "sea_states": len(result.sea_states),
+            "ensembles": sorted(int(i) for i in result.curves),
+            "skipped": int(len(result.skipped)),
+            "notes": list(result.inputs.notes),
+            "outputs": [str(p.name) for v in written.values() for p in v],
+        },
+    )
+    written["provenance"].append(write_json(out / "provenance.json", prov))
+    return written

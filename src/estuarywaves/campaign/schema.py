@@ -1,0 +1,400 @@
+"""One schema for the campaign TOML and the command-line options (pydantic models).
+
+Types are strict: an integer key rejects ``40.5`` and ``"40"``, a duration needs
+its unit (``"30min"``, ``"-390days"``; a bare number is rejected), and every
+range is checked.  The command-line options of ``analyze`` and ``demo`` are
+merged into the same mapping before validation, so a flag and the matching
+TOML key accept exactly the same values; the options of ``simulate`` and
+``kernels`` are validated by :class:`SeaOptions`.
+
+:func:`format_errors` turns a :class:`pydantic.ValidationError` into one line
+naming the file and line (or the option) of the first bad value.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import re
+from collections.abc import Mapping
+from typing import Annotated, Any, Literal
+
+import pandas as pd
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    ValidationError,
+    model_validator,
+)
+
+__all__ = [
+    "METHOD_NAMES",
+    "MAX_COMPONENTS",
+    "Depth",
+    "Duration",
+    "CampaignFile",
+    "SeaOptions",
+    "parse_duration",
+    "parse_depth",
+    "format_errors",
+    "toml_key_line",
+]
+
+#: Surface continuations (see :mod:`estuarywaves.fielddata.extrapolation`).
+METHOD_NAMES = ("polynomial", "shifted", "zero_shear")
+
+#: Most random-sea components a command accepts (the kernels are N × N).
+MAX_COMPONENTS = 2048
+
+
+def parse_duration(value: object) -> _dt.timedelta:
+    """A duration with its unit (``"30min"``, ``"-390days"``, ``"1h30min"``).
+
+    Raises
+    ------
+    ValueError
+        A bare number (no unit) or text pandas cannot read as a duration.
+    """
+    if isinstance(value, _dt.timedelta):
+        return value
+    if isinstance(value, bool) or not isinstance(value, str):
+        raise ValueError(
+            "expected a duration with its unit, such as '30min', '2h' or '-390days'"
+        )
+    text = value.strip()
+    if re.fullmatch(r"[+-]?\d+(\.\d*)?", text):
+        raise ValueError(f"duration {value!r} has no unit: write e.g. '{text}s' or '{text}min'")
+    try:
+        out = pd.Timedelta(text)
+    except ValueError:
+        raise ValueError(f"expected a duration such as '30min', got {value!r}") from None
+    if pd.isna(out):
+        raise ValueError(f"expected a duration such as '30min', got {value!r}")
+    return out.to_pytimedelta()
+
+
+def _parse_timestamp(value: object) -> object:
+    if value is None or isinstance(value, _dt.datetime):
+        return value
+    if isinstance(value, _dt.date):
+        return _dt.datetime(value.year, value.month, value.day)
+    if isinstance(value, str):
+        try:
+            ts = pd.Timestamp(value)
+        except ValueError:
+            raise ValueError(
+                f"expected a date/time such as '2020-02-12T06:00', got {value!r}"
+            ) from None
+        if pd.isna(ts):
+            raise ValueError(f"expected a date/time such as '2020-02-12T06:00', got {value!r}")
+        if ts.tzinfo is not None:
+            ts = ts.tz_convert("UTC").tz_localize(None)
+        return ts.to_pydatetime()
+    raise ValueError(f"expected a date/time such as '2020-02-12T06:00', got {value!r}")
+
+
+def parse_depth(value: object) -> float | Literal["deep"] | None:
+    """Water depth: ``None`` (from the data), ``"deep"``, or a positive number of metres.
+
+    Accepts the command-line text forms too (``"deep"``, ``"12.5"``).
+    """
+    if value is None:
+        return None
+    if isinstance(value, str):
+        text = value.strip().lower()
+        if text == "deep":
+            return "deep"
+        try:
+            value = float(text)
+        except ValueError:
+            raise ValueError(
+                f"expected a positive depth in metres or 'deep', got {value!r}"
+            ) from None
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"expected a positive depth in metres or 'deep', got {value!r}")
+    if not float(value) > 0 or value != value or value == float("inf"):
+        raise ValueError(f"expected a positive depth in metres or 'deep', got {value!r}")
+    return float(value)
+
+
+Duration = Annotated[_dt.timedelta, BeforeValidator(parse_duration)]
+Timestamp = Annotated[_dt.datetime | None, BeforeValidator(_parse_timestamp)]
+Depth = Annotated[float | Literal["deep"] | None, BeforeValidator(parse_depth)]
+Method = Literal["polynomial", "shifted", "zero_shear"]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class CampaignSection(_Section):
+    """``[campaign]``: name, output folder (relative to the config file), seed."""
+
+    name: str = "campaign"
+    output: str = "output/campaign"
+    seed: int = Field(0, ge=0)
+
+
+def _check_timezone(value: object) -> str | None:
+    if value is None:
+        return None
+    if not isinstance(value, str):
+        raise ValueError(f"expected a time zone such as 'UTC' or 'UTC-04:00', got {value!r}")
+    from estuarywaves.io.timezones import parse_timezone
+
+    try:
+        parse_timezone(value)
+    except ValueError as exc:
+        raise ValueError(str(exc).removeprefix("timezone: ")) from None
+    return value
+
+
+TimeZone = Annotated[str | None, BeforeValidator(_check_timezone)]
+
+
+class SiteSection(_Section):
+    """``[site]``: water depth in m, or ``"deep"``; absent: from the data.
+
+    ``depth_source = "config"`` makes a numeric ``depth`` override the data
+    (default ``"data"``: the ADCP's depth, then the buoy file's, then ``depth``).
+    """
+
+    depth: Depth = None
+    depth_source: Literal["data", "config"] = "data"
+
+    @model_validator(mode="after")
+    def _check(self) -> SiteSection:
+        if self.depth_source == "config" and not isinstance(self.depth, float):
+            raise ValueError("depth_source = 'config' needs a numeric depth (m)")
+        return self
+
+
+class SpectraSection(_Section):
+    """``[spectra]``: files, clock offset, time window and frequency band."""
+
+    files: list[str] | str
+    time_offset: Duration = _dt.timedelta(0)
+    start: Timestamp = None
+    end: Timestamp = None
+    band_hz: list[FiniteFloat] = Field(default_factory=lambda: [0.04, 0.45], min_length=2,
+                                       max_length=2)
+    timezone: TimeZone = None
+
+    @model_validator(mode="after")
+    def _check(self) -> SpectraSection:
+        if not 0 < self.band_hz[0] < self.band_hz[1]:
+            raise ValueError(f"band_hz: need 0 < low < high, got {list(self.band_hz)}")
+        if self.start is not None and self.end is not None and self.start > self.end:
+            raise ValueError(f"start {self.start} is after end {self.end}")
+        return self
+
+
+class AdcpSection(_Section):
+    """``[adcp]``: files, bin geometry, flood direction, slack speed, top bins to drop."""
+
+    files: list[str] | str
+    geometry: dict[str, FiniteFloat | str] = Field(default_factory=dict)
+    flood_direction: FiniteFloat | None = None
+    slack_speed: FiniteFloat = Field(0.05, ge=0.0)
+    drop_top_bins: int = Field(0, ge=0)
+    timezone: TimeZone = None
+
+
+class PairingSection(_Section):
+    """``[pairing]``: time tolerance and wave direction (``"measured"`` or degrees from)."""
+
+    tolerance: Duration = _dt.timedelta(minutes=30)
+    wave_direction: Literal["measured"] | FiniteFloat = "measured"
+
+    @model_validator(mode="after")
+    def _check(self) -> PairingSection:
+        if self.tolerance <= _dt.timedelta(0):
+            raise ValueError(f"tolerance must be a positive duration, got {self.tolerance}")
+        return self
+
+
+class ProfilesSection(_Section):
+    """``[profiles]``: surface continuations and their parameters."""
+
+    methods: list[Method] = Field(default_factory=lambda: list(METHOD_NAMES), min_length=1)
+    primary: Method | None = None
+    polynomial_degree: int = Field(7, ge=1, le=20)
+    noise_m_s: FiniteFloat = Field(0.01, ge=0.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> ProfilesSection:
+        if self.primary is not None and self.primary not in self.methods:
+            raise ValueError(f"primary {self.primary!r} is not in methods {self.methods}")
+        return self
+
+
+class SimulationSection(_Section):
+    """``[simulation]``: the Monte Carlo ensembles."""
+
+    spectrum: Literal["measured", "jonswap"] = "measured"
+    n_components: int = Field(128, ge=8, le=MAX_COMPONENTS)
+    realisations: int = Field(100, ge=0)
+    duration_peak_periods: FiniteFloat = Field(897.0, ge=10.0)
+    steps_per_peak_period: FiniteFloat | None = Field(None, ge=8.0)
+    max_ensembles: int = Field(12, ge=0)
+    short_crested: bool = True
+    directions: int = Field(8, ge=1, le=64)
+    spreading: Literal["mem", "cos2s"] = "mem"
+    spread_s: FiniteFloat | None = Field(None, gt=0.0)
+
+
+class RunSection(_Section):
+    """``[run]``: workers and dask scheduler."""
+
+    workers: int = Field(1, ge=1)
+    scheduler: str = ""
+    force: bool = False
+
+
+class CampaignFile(_Section):
+    """A whole campaign TOML file."""
+
+    campaign: CampaignSection = Field(default_factory=CampaignSection)
+    site: SiteSection = Field(default_factory=SiteSection)
+    spectra: SpectraSection
+    adcp: AdcpSection
+    pairing: PairingSection = Field(default_factory=PairingSection)
+    profiles: ProfilesSection = Field(default_factory=ProfilesSection)
+    simulation: SimulationSection = Field(default_factory=SimulationSection)
+    run: RunSection = Field(default_factory=RunSection)
+
+
+class SeaOptions(_Section):
+    """Options of ``kernels`` and ``simulate``: one JONSWAP sea on one profile."""
+
+    model_config = ConfigDict(extra="ignore", strict=True, frozen=True)
+
+    hs: FiniteFloat = Field(gt=0.0)
+    omega_p: FiniteFloat = Field(gt=0.0)
+    gamma: FiniteFloat = Field(ge=1.0, le=20.0)
+    g: FiniteFloat = Field(gt=0.0)
+    alpha: FiniteFloat = Field(gt=0.0)
+    beta: FiniteFloat
+    shear: FiniteFloat
+    components: int = Field(ge=2, le=MAX_COMPONENTS)
+    depth: Depth = None
+    realisations: int = Field(1, ge=1)
+    duration: FiniteFloat = Field(1.0, gt=0.0)
+    seed: int = Field(0, ge=0)
+    workers: int | None = Field(None, ge=1)
+
+
+def _lower_first(text: str) -> str:
+    return text[:1].lower() + text[1:] if text else text
+
+
+def _message(err: Mapping[str, Any]) -> str:
+    msg = str(err.get("msg", "invalid value"))
+    msg = msg.removeprefix("Value error, ")
+    msg = _lower_first(msg)
+    if err.get("type") == "literal_error":
+        expected = msg.removeprefix("input should be ")
+        return f"unknown value {err.get('input')!r}; expected {expected}"
+    if err.get("type") in ("missing",):
+        return "required, not given"
+    if err.get("type") == "extra_forbidden":
+        return "unknown key"
+    if "input" in err and err.get("type") not in ("value_error", "assertion_error"):
+        msg += f", got {err['input']!r}"
+    return msg
+
+
+def _loc(err: Mapping[str, Any]) -> tuple[str, ...]:
+    # drop union/type tags pydantic inserts (e.g. 'float', 'literal['measured']', list indexes)
+    out = []
+    for part in err.get("loc", ()):
+        if isinstance(part, int):
+            continue
+        if "[" in str(part) or str(part) in ("float", "int", "str", "list[str]", "function-after"):
+            continue
+        out.append(str(part))
+    return tuple(out)
+
+
+def toml_key_line(text: str, section: str, key: str | None) -> int | None:
+    """1-based line of ``key`` in ``[section]`` of a TOML text (or of the header), if found."""
+    current = ""
+    header_line = None
+    for n, line in enumerate(text.splitlines(), start=1):
+        s = line.strip()
+        m = re.match(r"^\[\s*([A-Za-z0-9_.-]+)\s*\]", s)
+        if m:
+            current = m.group(1)
+            if current == section:
+                header_line = n
+            continue
+        if current == section and key and re.match(rf"^{re.escape(key)}\s*=", s):
+            return n
+    return header_line
+
+
+def format_errors(
+    exc: ValidationError,
+    *,
+    source: str | None = None,
+    text: str | None = None,
+    options: Mapping[tuple[str, ...], str] | None = None,
+) -> tuple[str, bool]:
+    """One line describing the first error of ``exc``.
+
+    Parameters
+    ----------
+    exc : pydantic.ValidationError
+    source : str, optional
+        File name for configuration errors.
+    text : str, optional
+        The TOML text, to find the line of the bad key.
+    options : mapping, optional
+        ``(section, key)`` (or ``(key,)``) → option name for values that came
+        from the command line.
+
+    Returns
+    -------
+    message : str
+    from_option : bool
+        True when the bad value came from a command-line option.
+    """
+    errors = exc.errors()
+    err = errors[0]
+    loc = _loc(err)
+    msg = _message(err)
+    more = f" (and {len(errors) - 1} more problem(s))" if len(errors) > 1 else ""
+    options = dict(options or {})
+    for n in range(len(loc), 0, -1):
+        if loc[:n] in options:
+            return f"option {options[loc[:n]]}: {msg}{more}", True
+    if not loc:
+        return f"{source + ': ' if source else ''}{msg}{more}", False
+    section, key = loc[0], (loc[1] if len(loc) > 1 else None)
+    if err.get("type") == "extra_forbidden" and len(loc) == 1:
+        name = f"unknown section [{section}]; known: " + ", ".join(CampaignFile.model_fields)
+        msg, key_text = name, ""
+    elif key is None:
+        key_text = f"[{section}]"
+    else:
+        key_text = f"[{section}] {'.'.join(loc[1:])}"
+        if err.get("type") == "extra_forbidden":
+            known = _known_keys(section)
+            msg = f"unknown key; known: {', '.join(known)}" if known else "unknown key"
+    where = source or ""
+    if text is not None and source:
+        line = toml_key_line(text, section, key)
+        if line is not None:
+            where = f"{source}, line {line}"
+    prefix = f"{where}: " if where else ""
+    sep = ": " if key_text else ""
+    return f"{prefix}{key_text}{sep}{msg}{more}", False
+
+
+def _known_keys(section: str) -> list[str]:
+    field = CampaignFile.model_fields.get(section)
+    if field is None or field.annotation is None:
+        return []
+    return list(getattr(field.annotation, "model_fields", {}))

@@ -1,0 +1,527 @@
+"""One sea state with and without shear: narrow-band screening and Monte Carlo statistics.
+
+A sea state is a measured frequency spectrum and the current profile(s) it met.
+For each profile (the shear-free reference ``U = 0`` and every surface
+continuation of the measured profile) this module computes, on the same
+random components:
+
+* shear diagnostics: ``k(ω_p)/k₀(ω_p) − 1``, the largest ``|δ_ω(ω)|`` over the
+  spectrum's band, ``U'(0)``;
+* the narrow-band theory: ``A⁺(ω_m, ω_m)``, skewness ``λ₃ = 6 σ A⁺`` and
+  ``P(ζ_c > 1.25 Hs)`` from the shear-modified Tayfun distribution;
+* optionally a Monte Carlo ensemble of second-order records: skewness with its
+  standard error, rogue-wave probability with a binomial confidence interval,
+  crest exceedance and the expected largest crest among N waves.
+
+The ensemble of every profile uses the same seed, so its realisations share
+amplitudes and phases (common random numbers): differences between profiles
+are not blurred by sampling noise in the linear field.
+
+Units are those of the inputs: frequencies in rad/s, densities in m²·s, depths
+in m, currents in m/s, ``g = 9.81``.  The simulation is dimensional, which is
+the same as simulating the spectrum nondimensionalised by its own peak
+frequency (length ``g/ω_p²``, time ``1/ω_p``): every reported statistic is
+dimensionless.  Durations and time steps are given in peak periods.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import asdict, dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from estuarywaves.physics import dispersion, second_order
+from estuarywaves.physics.dispersion import CriticalLayerWarning
+from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
+from estuarywaves.physics.still_water import steepness
+from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import spectra
+from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
+from estuarywaves.theory import critical_omission
+from estuarywaves.theory import narrow_band as theory
+
+__all__ = [
+    "ROGUE_THRESHOLD",
+    "DEEP_SUFFIX",
+    "SimulationSettings",
+    "ProfileResult",
+    "narrowband",
+    "forristall_rogue",
+    "shear_summary",
+    "analyse_profile",
+    "analyse_or_report",
+    "sea_state_jobs",
+    "analyse_job",
+    "analyse_sea_state",
+]
+
+#: Rogue-wave criterion: crest height above this multiple of Hs.
+ROGUE_THRESHOLD = 1.25
+
+#: Suffix of the deep-water reference results of a finite-depth sea state.
+DEEP_SUFFIX = "@deep"
+
+
+@dataclass(frozen=True)
+class SimulationSettings:
+    """Monte Carlo settings of one sea state.
+
+    Attributes
+    ----------
+    n_components : int
+        Random-sea components (equal-energy bins).
+    realisations : int
+        Records per profile; 0 skips the Monte Carlo ensemble.
+    duration_peak_periods : float
+        Record length in peak periods (the paper: 5638/(2π) ≈ 897).
+    steps_per_peak_period : float or None
+        Time step ``T_p / steps``.  None (default): 8 samples per period of the
+        highest sum frequency ``2 ω_max`` of the components.
+    seed : int
+        Ensemble seed (shared by all profiles of the sea state).
+    workers : int
+        Processes for the ensemble (1: in this process).
+    largest_n : tuple of int
+        N of the expected-largest-crest estimate.
+    """
+
+    n_components: int = 128
+    realisations: int = 100
+    duration_peak_periods: float = 897.0
+    steps_per_peak_period: float | None = None
+    seed: int = 0
+    workers: int = 1
+    largest_n: tuple[int, ...] = (10, 100, 1000)
+
+    def __post_init__(self) -> None:
+        if self.n_components < 2:
+            raise ValueError(f"n_components must be >= 2, got {self.n_components}")
+        if self.realisations < 0:
+            raise ValueError(f"realisations must be >= 0, got {self.realisations}")
+        if not self.duration_peak_periods > 0:
+            raise ValueError("duration_peak_periods must be > 0")
+        if self.steps_per_peak_period is not None and not self.steps_per_peak_period > 0:
+            raise ValueError("steps_per_peak_period must be > 0")
+
+
+@dataclass
+class ProfileResult:
+    """Statistics of one sea state on one profile (all dimensionless).
+
+    ``mc_*`` fields are NaN when no ensemble was run.  ``depth`` is the water
+    depth in m (NaN: deep water), ``kp_h`` the peak wavenumber times depth
+    (``inf`` in deep water), ``a_minus_mm`` the group set-down coefficient
+    ``A⁻₀(ω_m)`` (1/m, 0 in deep water without current).  ``ursell``
+    (``Hs/(k_m² h³)``), ``stokes_ratio`` (``A⁺(ω_m, ω_m) Hs/2``), ``valid`` and
+    ``validity_note`` are the second-order validity diagnostics of
+    :func:`estuarywaves.theory.narrow_band.second_order_validity` for the spectral-mean
+    wave on this profile; ``forristall_rogue`` is the shear-free
+    ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested distribution
+    (on the ``no_shear`` rows only; NaN elsewhere).
+    ``omission_*``: the
+    estimated effect of the kernel entries omitted at critical layers
+    (:func:`estuarywaves.theory.critical_omission.omission_effect`) on the skewness
+    and on ``P(ζ_c > 1.25 Hs)``, estimate and bracket; 0 without critical
+    pairs, NaN when no kernels were computed (no ensemble).
+    ``omission_flag``: the bracket's largest ``|effect|`` exceeds the Monte
+    Carlo error (the skewness standard error, or half the width of the rogue
+    probability's confidence interval).
+    """
+
+    profile: str
+    kp_shift: float
+    steepness: float
+    delta_max: float
+    surface_shear: float
+    a_plus_mm: float
+    nb_skewness: float
+    nb_rogue: float
+    depth: float = np.nan
+    kp_h: float = np.inf
+    a_minus_mm: float = 0.0
+    ursell: float = 0.0
+    stokes_ratio: float = np.nan
+    valid: bool = True
+    validity_note: str = ""
+    forristall_rogue: float = np.nan
+    critical_pairs: int = 0
+    critical_energy: float = 0.0
+    resonant_pairs: int = 0
+    resonant_energy: float = 0.0
+    omission_skewness: float = np.nan
+    omission_skewness_lo: float = np.nan
+    omission_skewness_hi: float = np.nan
+    omission_rogue: float = np.nan
+    omission_rogue_lo: float = np.nan
+    omission_rogue_hi: float = np.nan
+    omission_flag: bool = False
+    mc_skewness: float = np.nan
+    mc_skewness_se: float = np.nan
+    mc_kurtosis: float = np.nan
+    mc_rogue: float = np.nan
+    mc_rogue_lo: float = np.nan
+    mc_rogue_hi: float = np.nan
+    mc_crests: int = 0
+    mc_rogue_count: int = 0
+    mc_realisations: int = 0
+    crest_levels: list[float] = field(default_factory=list)
+    crest_exceedance: list[float] = field(default_factory=list)
+    largest_n: list[int] = field(default_factory=list)
+    largest_crest: list[float] = field(default_factory=list)
+    error: str = ""
+
+    @property
+    def validity(self) -> str:
+        """Validity flags: steepness, omitted critical-layer pairs, errors ("" if none).
+
+        See :func:`estuarywaves.theory.validity.validity_flags`.
+        """
+        from estuarywaves.theory.validity import validity_flags
+
+        return validity_flags(self)
+
+    def as_row(self) -> dict[str, object]:
+        """Scalar fields only (for tables)."""
+        d = asdict(self)
+        for key in ("crest_levels", "crest_exceedance", "largest_n", "largest_crest"):
+            d.pop(key)
+        return d
+
+
+def narrowband(
+    params: spectra.SpectralParameters,
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+):
+    """Narrow-band skewness and rogue probability on ``profile``.
+
+    ``A = A⁺(ω_m, ω_m)``, ``A⁻₀ = lim A⁻(ω_m ± δ)`` (the group set-down, 0 in
+    deep water without current); ``λ₃ = 6σ(A + A⁻₀)``; ``P(ζ_c > 1.25 Hs)``
+    from :func:`estuarywaves.theory.crest_exceedance` with both terms (in deep
+    water ``exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``).
+
+    Returns
+    -------
+    (A, A⁻₀, λ₃, P)
+    """
+    if depth is None:
+        a, a0 = second_order.narrowband_coefficient(params.omega_m, profile, g), 0.0
+    else:
+        a, a0 = second_order.narrowband_coefficients(params.omega_m, profile, g, depth)
+    lam = theory.narrowband_skewness(params.sigma, a + a0)
+    rogue = float(theory.crest_exceedance(np.array(ROGUE_THRESHOLD), a * params.sigma,
+                                          a0 * params.sigma))
+    return a, a0, lam, rogue
+
+
+def forristall_rogue(
+    params: spectra.SpectralParameters, g: float = 9.81, depth: float | None = None
+) -> float:
+    """Shear-free ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested Weibull fit.
+
+    Steepness ``S₁ = 2π Hs/(g T₁²)`` and Ursell number ``Hs/(k₁² h³)`` at the
+    mean period ``T₁ = 2π/ω_m`` (:func:`estuarywaves.theory.narrow_band.forristall_parameters`).
+    """
+    fp = theory.forristall_parameters(params.hs, 2.0 * np.pi / params.omega_m, depth, g)
+    return theory.forristall_rogue_probability(fp.steepness, fp.ursell,
+                                               threshold=ROGUE_THRESHOLD)
+
+
+def shear_summary(
+    params: spectra.SpectralParameters,
+    band: tuple[float, float],
+    profile: Profile,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> dict[str, float]:
+    """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
+    steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
+    over the band (signed value, on the same depth), and
+    ``U'(0)``; ``km`` is ``k(ω_m)`` on the profile."""
+    wp = params.omega_peak
+    kp, km = (float(x) for x in dispersion.wavenumber(
+        np.array([wp, params.omega_m]), profile, g, depth))
+    k0 = float(dispersion.no_current_wavenumber(np.array([wp]), g, depth)[0])
+    om = np.linspace(band[0], band[1], 64)
+    d = weak_shear_delta_omega(om, profile, g, depth)
+    i = int(np.argmax(np.abs(d)))
+    return {
+        "kp_shift": kp / k0 - 1.0,
+        "steepness": steepness(kp, params.hs),
+        "kp_h": np.inf if depth is None else kp * float(depth),
+        "km": km,
+        "delta_max": float(d[i]),
+        "surface_shear": float(profile.dU(np.array(0.0))),
+    }
+
+
+def _ensemble_stats(res) -> dict[str, object]:
+    nl = res.nonlinear
+    mom = nl.moments
+    levels = np.linspace(0.0, 1.6, 33)
+    edges = nl.crests.edges
+    counts = nl.crests.counts
+    # exceedance at the histogram edges (exact there); sample the requested levels
+    exc_edges = 1.0 - np.concatenate([[0.0], np.cumsum(counts)]) / max(counts.sum(), 1)
+    exc = np.interp(levels, edges, exc_edges)
+    largest_n, largest = [], []
+    if nl.largest is not None:
+        largest_n = [int(n) for n in nl.largest["n"]]
+        largest = [float(v) for v in nl.largest["mean"]]
+    p, lo, hi = nl.rogue
+    return {
+        "mc_skewness": float(mom["skewness"]),
+        "mc_skewness_se": float(mom["skewness_se"]),
+        "mc_kurtosis": float(mom["kurtosis"]),
+        "mc_rogue": float(p),
+        "mc_rogue_lo": float(lo),
+        "mc_rogue_hi": float(hi),
+        "mc_crests": int(nl.n_crests),
+        "mc_rogue_count": int(nl.n_rogue),
+        "mc_realisations": int(res.n_realisations),
+        "crest_levels": [float(x) for x in levels],
+        "crest_exceedance": [float(x) for x in exc],
+        "largest_n": largest_n,
+        "largest_crest": largest,
+    }
+
+
+def resample(omega: NDArray, density: NDArray, points: int) -> tuple[NDArray, NDArray]:
+    """Piecewise-linear ``S(ω)`` on a grid of about ``points`` levels plus the original ones.
+
+    Keeping the original frequencies makes every trapezoidal moment of the
+    resampled spectrum equal to that of the input for ``m₀`` (and close for the
+    others): measured spectra have too few bins for equal-energy discretisation.
+    """
+    if omega.size >= points:
+        return omega, density
+    fine = np.union1d(np.linspace(omega[0], omega[-1], points), omega)
+    return fine, np.interp(fine, omega, density)
+
+
+def analyse_profile(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profile: Profile,
+    name: str,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> ProfileResult:
+    """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
+
+    Parameters
+    ----------
+    omega, density : array_like, shape (n,)
+        ``S(ω)`` in m²·s on rad/s.
+    profile : Profile
+        Surface-frame current along the waves.
+    name : str
+        Label of the profile in the results.
+    settings : SimulationSettings
+    band : (float, float), optional
+        Frequency band (rad/s) of the δ diagnostic (default: the spectrum's).
+    g : float
+    depth : float or None
+        Water depth, m (``None``: deep water).
+    """
+    om, dens = spectra.check_density(omega, density)
+    om, dens = resample(om, dens, 16 * settings.n_components)
+    params = spectra.spectral_parameters(om, dens)
+    band = band or (float(om[0]), float(om[-1]))
+    diag = shear_summary(params, band, profile, g, depth)
+    a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth)
+    out = ProfileResult(
+        profile=name,
+        kp_shift=diag["kp_shift"],
+        steepness=diag["steepness"],
+        delta_max=diag["delta_max"],
+        surface_shear=diag["surface_shear"],
+        a_plus_mm=float(a_mm),
+        nb_skewness=float(lam_nb),
+        nb_rogue=float(rogue_nb),
+        depth=np.nan if depth is None else float(depth),
+        kp_h=diag["kp_h"],
+        a_minus_mm=float(a0_mm),
+    )
+    validity = theory.second_order_validity(params.hs, diag["km"], a_mm, depth)
+    out.ursell = validity.ursell
+    out.stokes_ratio = validity.stokes_ratio
+    reasons = list(validity.reasons)
+    if not (np.isfinite(a_mm) and np.isfinite(a0_mm)):
+        reasons.insert(0, "narrow-band coefficients undefined: a bound component of the "
+                          "spectral-mean wave meets a critical layer or the free-wave resonance")
+    out.valid = bool(validity.valid) and not reasons
+    out.validity_note = "; ".join(reasons)
+    if settings.realisations == 0:
+        return out
+    w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
+                                                     estimate_error=False)
+    sea = simulate.sea_state(
+        om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
+        wavenumbers=info.k,
+    )
+    return ensemble_statistics(out, sea, info, params, settings)
+
+
+def ensemble_statistics(
+    out: ProfileResult,
+    sea: simulate.SeaState,
+    info: second_order.KernelInfo,
+    params: spectra.SpectralParameters,
+    settings: SimulationSettings,
+) -> ProfileResult:
+    """Fill ``out`` with the Monte Carlo statistics of ``sea`` and the effect of its omissions.
+
+    The omitted critical and resonant pairs of ``info`` are counted, with their
+    share of the pair energy and their estimated effect on skewness and crest
+    exceedance (:func:`estuarywaves.theory.critical_omission.omission_effect`); then
+    the ensemble runs (``settings``: realisations, record length, time step,
+    seed, workers), and ``omission_flag`` says whether that effect exceeds the
+    Monte Carlo error.
+    """
+    a_plus, a_minus = sea.a_plus, sea.a_minus
+    amp = np.sqrt(2.0 * sea.energy)
+    effect = critical_omission.omission_effect(a_plus, a_minus, info, amp, level=ROGUE_THRESHOLD)
+    if info.n_critical or info.n_resonant:
+        share = second_order.critical_energy_fraction(info, amp)
+        out.critical_pairs = info.n_critical
+        out.critical_energy = share["difference"] + share["sum"]
+        out.resonant_pairs = info.n_resonant
+        out.resonant_energy = share["resonant_difference"]
+    out.omission_skewness = effect.skewness_effect
+    out.omission_skewness_lo = effect.skewness_effect_lo
+    out.omission_skewness_hi = effect.skewness_effect_hi
+    out.omission_rogue = effect.exceedance_effect
+    out.omission_rogue_lo = effect.exceedance_effect_lo
+    out.omission_rogue_hi = effect.exceedance_effect_hi
+    tp = 2.0 * np.pi / params.omega_peak
+    duration = settings.duration_peak_periods * tp
+    if settings.steps_per_peak_period is None:
+        dt = 2.0 * np.pi / (2.0 * float(sea.omega.max())) / 8.0
+    else:
+        dt = tp / settings.steps_per_peak_period
+    opts = StatisticsOptions(largest_n=settings.largest_n)
+    res = run_ensemble(
+        sea, settings.realisations, duration, dt, settings.seed,
+        workers=settings.workers, options=opts,
+    )
+    for key, value in _ensemble_stats(res).items():
+        setattr(out, key, value)
+    half_ci = 0.5 * (out.mc_rogue_hi - out.mc_rogue_lo)
+    out.omission_flag = bool(
+        effect.n_pairs > 0
+        and (effect.skewness_bound > out.mc_skewness_se or effect.exceedance_bound > half_ci)
+    )
+    return out
+
+
+def analyse_or_report(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profile: Profile,
+    name: str,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> ProfileResult:
+    """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
+    wave mode along +x, a critical layer of the linear waves), a result whose numbers
+    are NaN and whose ``error`` says why."""
+    try:
+        return analyse_profile(omega, density, profile, name, settings, band, g, depth)
+    except ValueError as exc:
+        return ProfileResult(
+            profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
+            surface_shear=float(profile.dU(np.array(0.0))), a_plus_mm=np.nan,
+            nb_skewness=np.nan, nb_rogue=np.nan,
+            depth=np.nan if depth is None else float(depth), error=str(exc),
+        )
+
+
+def sea_state_jobs(
+    profiles: dict[str, Profile],
+    depth: float | None = None,
+    deep_reference: tuple[str, ...] = (),
+) -> list[tuple[str, Profile, float | None]]:
+    """The ``(name, profile, depth)`` analyses of a sea state, shear-free reference first.
+
+    ``"no_shear"`` (``U = 0``) and every profile on ``depth``; on finite depth,
+    the profiles named in ``deep_reference`` again in deep water, named
+    ``"<name>" + DEEP_SUFFIX``.
+    """
+    jobs: list[tuple[str, Profile, float | None]] = [("no_shear", uniform(), depth)]
+    jobs += [(name, prof, depth) for name, prof in profiles.items()]
+    if depth is not None:
+        known = {"no_shear": uniform(), **profiles}
+        for name in deep_reference:
+            if name not in known:
+                raise ValueError(
+                    f"deep_reference: unknown profile {name!r}; expected one of {sorted(known)}"
+                )
+            jobs.append((name + DEEP_SUFFIX, known[name], None))
+    return jobs
+
+
+def analyse_job(
+    omega: ArrayLike,
+    density: ArrayLike,
+    name: str,
+    profile: Profile,
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+) -> ProfileResult:
+    """One analysis of :func:`sea_state_jobs`.
+
+    The shear-free reference (``no_shear``, also in deep water) must succeed
+    and carries Forristall's shear-free crest reference
+    (:func:`forristall_rogue`); any other profile goes through
+    :func:`analyse_or_report`.
+    """
+    if name.split(DEEP_SUFFIX)[0] == "no_shear":
+        res = analyse_profile(omega, density, profile, name, settings, band, g, depth)
+        params = spectra.spectral_parameters(*spectra.check_density(omega, density))
+        res.forristall_rogue = forristall_rogue(params, g, depth)
+        return res
+    return analyse_or_report(omega, density, profile, name, settings, band, g, depth)
+
+
+def analyse_sea_state(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profiles: dict[str, Profile],
+    settings: SimulationSettings,
+    band: tuple[float, float] | None = None,
+    g: float = 9.81,
+    depth: float | None = None,
+    deep_reference: tuple[str, ...] = (),
+) -> list[ProfileResult]:
+    """:func:`analyse_profile` for the shear-free reference and every profile.
+
+    The shear-free reference (``U = 0``) is always first and named ``"no_shear"``.
+    A profile on which the analysis is impossible (no wave mode along +x, a
+    critical layer of the linear waves) gives a result whose numbers are NaN
+    and whose ``error`` says why (:func:`analyse_or_report`); it is not left
+    out.  Each profile's result depends only on its own inputs and the seed,
+    so the profiles may as well be analysed in separate tasks
+    (:func:`sea_state_jobs`, :func:`analyse_job`).
+
+    On finite depth, ``deep_reference`` names profiles (``"no_shear"`` or keys
+    of ``profiles``) that are also analysed in deep water, as
+    ``"<name>" + DEEP_SUFFIX``: what the deep-water assumption would have
+    predicted for the same sea state, on the same random components.
+    """
+    return [
+        analyse_job(omega, density, name, prof, settings, band, g, h)
+        for name, prof, h in sea_state_jobs(profiles, depth, deep_reference)
+    ]

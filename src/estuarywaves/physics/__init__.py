@@ -1,0 +1,42 @@
+"""Physics: current profiles, linear waves on them and their second-order bound waves.
+
+Imports only :mod:`estuarywaves.runtime`.  The profiles (``U(z)`` in the
+surface frame, ``z`` upward), the dispersion relation ``k(ω)`` by direct
+integration of the Rayleigh equation, and the second-order kernels ``A±``.
+"""
+
+from __future__ import annotations
+
+from .dispersion import CriticalLayerError, CriticalLayerWarning, linear_modes, wavenumber
+from .profiles import (
+    Profile,
+    ProfileFitWarning,
+    VectorProfile,
+    exponential,
+    linear,
+    sampled,
+    uniform,
+    vector,
+)
+from .second_order import DirectionalKernelInfo, KernelInfo, directional_kernels, kernels
+from .still_water import no_current_wavenumber
+
+__all__ = [
+    "Profile",
+    "linear",
+    "exponential",
+    "uniform",
+    "sampled",
+    "vector",
+    "VectorProfile",
+    "ProfileFitWarning",
+    "wavenumber",
+    "linear_modes",
+    "CriticalLayerError",
+    "CriticalLayerWarning",
+    "kernels",
+    "directional_kernels",
+    "KernelInfo",
+    "DirectionalKernelInfo",
+    "no_current_wavenumber",
+]

@@ -1,0 +1,559 @@
+r"""Second-order kernels of short-crested seas on a current that may turn with depth.
+
+Components travel towards directions ``θ_i`` (radians, counter-clockwise from
++x) with wavevectors ``k_i = k_i (cos θ_i, sin θ_i)``; at the point ``x = 0``
+the second-order elevation is
+
+.. math::
+
+    ζ_2 = Σ_i Σ_j a_i a_j [A^+_{ij} \cos(ψ_i + ψ_j) + A^-_{ij} \cos(ψ_i − ψ_j)],
+
+in the convention of :func:`estuarywaves.physics.second_order.kernels` (real, signed,
+symmetric, ``A⁻_ii = 0``).  The current is a horizontal vector
+``U(z) = (u_x(z), u_y(z))`` in the surface frame, given as a scalar profile
+(current along +x) or a vector profile with ``along(θ)``.
+
+The derivation is in ``docs/second_order.md`` §10.  In short, a bound
+component ``e^{i(K·x − Wt)}``, ``K = k_a ± k_b``, ``W = ω_a ± ω_b``, obeys the
+two-dimensional problem of :mod:`estuarywaves.physics.second_order` along its own
+direction ``K̂``, with the projected current ``U_K = K̂·U`` and the forcing of
+the three-dimensional products:
+
+* each linear wave ``j`` has, besides ``(w, u_∥, p)`` of the Rayleigh problem
+  on ``U_j = k̂_j·U``, a transverse velocity ``u_⊥ = −T_j' ω φ/Ω_j`` driven by
+  the shear ``T_j'`` of the current component across it, and a vorticity
+  ``ξ = (−u_⊥', ω(φ'' − k²φ)/k, ik u_⊥)`` in its frame ``(k̂_j, ẑ×k̂_j, ẑ)``;
+* the interior forcing is the ``K̂⊥`` component of the curl of the nonlinear
+  term, in divergence form
+  ``R = −(iK Ĥ + Ĝ')``, ``Ĥ = [V_∥ξ_⊥ − ξ_∥V_⊥]^``, ``Ĝ = [wξ_⊥ − ξ_zV_⊥]^``
+  (components along ``K̂`` and ``K̂⊥ = ẑ×K̂``);
+* the surface terms carry the dot products ``u_a·k_b``, ``U'(0)·k_j`` and the
+  projection of the horizontal advection on ``K̂``.
+
+When every ``θ`` is equal these are the two-dimensional kernels on the
+projected profile; without current they are the directional kernels of
+Sharma & Dean (1981) (Longuet-Higgins 1963 in deep water).
+
+Degenerate components
+---------------------
+* Two components of equal frequency give a steady difference component
+  (``W = 0``).  In the surface frame ``Ω₂ = −K U_K(z)`` vanishes at the
+  surface: where the current or the forcing is not negligible there, the
+  component has a critical level at ``z = 0`` and is omitted like any other
+  critical layer.  Without current (or where ``U_K`` and the forcing vanish)
+  the elevation follows from the dynamic condition, which stays regular as
+  ``W → 0``.
+* Opposite wavevectors of equal length give ``K = 0``; the problem is solved
+  at ``K = 10⁻⁹ max k``, whose kernel is the limit to that accuracy.
+"""
+
+from __future__ import annotations
+
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+import estuarywaves.physics.second_order.solver as solver
+from estuarywaves.physics import dispersion
+from estuarywaves.physics.dispersion import CriticalLayerError, CriticalLayerWarning
+from estuarywaves.physics.profiles import Profile
+from estuarywaves.physics.second_order.long_crested import KernelInfo
+from estuarywaves.physics.water_column import water_column
+from estuarywaves.runtime.threads import thread_count
+
+__all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
+
+_BLOCK = 4096
+_COMPILED_BLOCK = 1 << 14
+_TINY_K = 1e-9
+_ACTIVE_TOL = 1e-8
+
+
+@dataclass(frozen=True)
+class DirectionalKernelInfo(KernelInfo):
+    """:class:`~estuarywaves.physics.second_order.KernelInfo` with the component directions.
+
+    Attributes
+    ----------
+    theta : ndarray, shape (N,)
+        Directions of travel (radians, counter-clockwise from +x).
+    """
+
+    theta: NDArray[np.float64] | None = None
+
+
+def check_directions(omega: ArrayLike, theta: ArrayLike) -> tuple[NDArray, NDArray]:
+    """Validate component frequencies and directions.
+
+    Frequencies must be finite and > 0, directions finite, both 1-D of the
+    same length, and no two components may share both frequency and direction.
+    Returns ``(omega, theta)`` as float arrays, ``theta`` unchanged.
+    """
+    om = np.asarray(omega, dtype=float)
+    th = np.asarray(theta, dtype=float)
+    if om.ndim != 1 or om.size == 0:
+        raise ValueError(f"omega must be a non-empty 1-D array, got shape {om.shape}")
+    if th.shape != om.shape:
+        raise ValueError(f"theta must have the shape of omega {om.shape}, got {th.shape}")
+    bad = ~np.isfinite(om) | (om <= 0)
+    if bad.any():
+        idx = np.flatnonzero(bad)[:5].tolist()
+        raise ValueError(f"omega must be finite and > 0; bad value(s) at index {idx}")
+    if not np.all(np.isfinite(th)):
+        raise ValueError(
+            f"theta must be finite; bad value(s) at index "
+            f"{np.flatnonzero(~np.isfinite(th))[:5].tolist()}"
+        )
+    key = np.stack([om, np.round(np.mod(th, 2 * np.pi), 12) % (2 * np.pi)], axis=1)
+    _, first, counts = np.unique(key, axis=0, return_index=True, return_counts=True)
+    if np.any(counts > 1):
+        i = int(first[np.flatnonzero(counts > 1)[0]])
+        raise ValueError(
+            f"components must differ in frequency or direction; (omega, theta) = "
+            f"({om[i]:g}, {th[i]:g}) appears {int(counts.max())} times"
+        )
+    return om, th
+
+
+def _components(profile) -> tuple[Profile, Profile | None]:
+    """``(u_x, u_y)`` of a vector profile; ``(profile, None)`` for a scalar one."""
+    comps = getattr(profile, "components", None)
+    if comps is not None:
+        ux, uy = comps
+        return ux, uy
+    dispersion.check_profile(profile)
+    return profile, None
+
+
+def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
+    """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing)."""
+    comps = [c for c in _components(profile)
+             if c is not None and not (c.is_linear and float(c.dU(np.array(0.0))) == 0.0)]
+    if not comps:
+        return None
+    deep = -dispersion.DEPTH_FACTOR / (2.0 * k.min())
+    if depth is not None:
+        deep = max(deep, -float(depth))
+    levels = [water_column(c, depth).uniform_level for c in comps]
+    finite = [zu for zu in levels if np.isfinite(zu) and zu < 0]
+    z_b = min(finite) if len(finite) == len(levels) else deep
+    ell = min([1.0 / (2.0 * k.max())] + [dispersion.profile_length_scale(c) for c in comps])
+    extra = np.concatenate([dispersion.sample_nodes(c, 2) for c in comps])
+    return solver.grid_levels(z_b, ell, extra, n)
+
+
+@dataclass
+class _Fields:
+    """Linear fields of every component on the levels (real amplitudes).
+
+    Level arrays have shape (nl, N) and are in the fixed frame: horizontal
+    velocity ``(u_x, u_y)``, horizontal vorticity ``(ξ_x, ξ_y)``, and the
+    real parts ``wr``, ``zr`` of ``ŵ = −i wr``, ``ξ̂_z = −i zr``.  Surface
+    values in each wave's own frame have shape (N,).
+    """
+
+    ux: NDArray
+    uy: NDArray
+    xx: NDArray
+    xy: NDArray
+    wr: NDArray
+    zr: NDArray
+    ur0: NDArray     # û_∥(0), along k̂_j
+    ut0: NDArray     # û_⊥(0), along ẑ×k̂_j
+    uz0: NDArray     # ∂z û_∥(0)
+    xr0: NDArray     # ξ_∥(0) = −∂z û_⊥(0)
+    active: NDArray  # levels where the wave carries vorticity or transverse velocity
+    z_critical: NDArray  # (N,) highest level where Ω_j = 0 with the wave's vorticity ≠ 0
+    dphi0: NDArray   # φ'(0)
+    du0: NDArray     # U_j'(0)
+    cur: tuple[NDArray, ...]   # u_x, u_x', u_x'', u_y, u_y', u_y'' of the current on the levels
+
+    def rows(self) -> tuple[NDArray, ...]:
+        """``ux, uy, xx, xy, wr, zr, active`` with one contiguous row per wave, (N, nl)."""
+        if not hasattr(self, "_rows"):
+            self._rows = tuple(np.ascontiguousarray(x.T) for x in (
+                self.ux, self.uy, self.xx, self.xy, self.wr, self.zr, self.active))
+        return self._rows
+
+
+def _fields(om, th, k, profile, depth, z) -> _Fields:
+    nl = z.size
+    m = dispersion.linear_modes_towards(om, th, k, profile, z, depth)
+    phi, dphi, d2phi = m.phi, m.dphi, m.d2phi
+    ux_p, uy_p = _components(profile)
+    zero = np.zeros(nl)
+    cur = (ux_p.U(z), ux_p.dU(z), ux_p.d2U(z)) + (
+        (uy_p.U(z), uy_p.dU(z), uy_p.d2U(z)) if uy_p is not None else (zero, zero, zero))
+    c, s = np.cos(th), np.sin(th)
+    U = cur[0][:, None] * c + cur[3][:, None] * s
+    dU = cur[1][:, None] * c + cur[4][:, None] * s
+    d2U = cur[2][:, None] * c + cur[5][:, None] * s
+    dT = -cur[1][:, None] * s + cur[4][:, None] * c
+    d2T = -cur[2][:, None] * s + cur[5][:, None] * c
+    Om = om - k * U
+    ur = om * dphi / k
+    ut = -dT * om * phi / Om
+    qr = -d2U * om * phi / Om
+    xr = om * (d2T * phi / Om + dT * dphi / Om + dT * phi * k * dU / Om**2)
+    rot = np.abs(ut) + np.abs(qr) + np.abs(xr)
+    active = rot > _ACTIVE_TOL * np.max(rot, axis=0, initial=0.0)[None, :].clip(1e-300)
+    return _Fields(
+        ux=ur * c - ut * s,
+        uy=ur * s + ut * c,
+        xx=xr * c - qr * s,
+        xy=xr * s + qr * c,
+        wr=om * phi,
+        zr=-k * ut,
+        ur0=ur[-1],
+        ut0=ut[-1],
+        uz0=(om * d2phi / k)[-1],
+        xr0=xr[-1],
+        active=active,
+        z_critical=dispersion.highest_sign_change(Om, active, z),
+        dphi0=dphi[-1],
+        du0=dU[-1],
+        cur=cur,
+    )
+
+
+@dataclass(frozen=True)
+class _Block:
+    """Pairs solved together: rows ``(r, j0, j1)`` of the pair triangle.
+
+    Row ``r`` pairs component ``r`` with its partners ``j0 … j1 − 1``.  For the sum
+    (``sign = +1``) ``a = r`` and ``b = j``; for the difference ``a = j`` (the
+    higher or equal frequency, components being sorted by frequency) and ``b = r``.
+    """
+
+    sign: int
+    rows: tuple[tuple[int, int, int], ...]
+
+    def pairs(self) -> tuple[NDArray, NDArray]:
+        r = np.concatenate([np.full(j1 - j0, r) for r, j0, j1 in self.rows])
+        j = np.concatenate([np.arange(j0, j1) for _, j0, j1 in self.rows])
+        return (r, j) if self.sign == 1 else (j, r)
+
+
+def _blocks(n: int, size: int) -> list[_Block]:
+    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of whole
+    rows, about ``size`` pairs each."""
+    out = []
+    for sign, first in ((1, 0), (-1, 1)):
+        rows, count = [], 0
+        for r in range(n - first):
+            rows.append((r, r + first, n))
+            count += n - r - first
+            if count >= size:
+                out.append(_Block(sign, tuple(rows)))
+                rows, count = [], 0
+        if rows:
+            out.append(_Block(sign, tuple(rows)))
+    return out
+
+
+def _pair_geometry(om, th, k, ia, ib, sign):
+    ka, kb = k[ia], k[ib]
+    kx = ka * np.cos(th[ia]) + sign * kb * np.cos(th[ib])
+    ky = ka * np.sin(th[ia]) + sign * kb * np.sin(th[ib])
+    K = np.hypot(kx, ky)
+    small = K < _TINY_K * k.max()
+    Theta = np.where(small, th[ia] + 0.5 * np.pi, np.arctan2(ky, kx))
+    K = np.where(small, _TINY_K * k.max(), K)
+    return K, Theta, om[ia] + sign * om[ib]
+
+
+def _surface(om, th, k, f: _Fields, ia, ib, sign, K, Theta, W, g):
+    """Quadratic surface terms and the surface-condition coefficients of the pairs."""
+    ka, kb = k[ia], k[ib]
+    cK, sK = np.cos(Theta), np.sin(Theta)
+    ca, sa = np.cos(th[ia] - Theta), np.sin(th[ia] - Theta)
+    cb, sb = np.cos(th[ib] - Theta), np.sin(th[ib] - Theta)
+    delta = th[ia] - th[ib]
+    cd_, sd_ = np.cos(delta), np.sin(delta)
+    ur_a, ur_b = f.ur0[ia], f.ur0[ib]
+    ut_a, ut_b = f.ut0[ia], f.ut0[ib]
+    u_a_kb = kb * (ur_a * cd_ - ut_a * sd_)
+    u_b_ka = ka * (ur_b * cd_ + ut_b * sd_)
+    upar_a, upar_b = ur_a * ca - ut_a * sa, ur_b * cb - ut_b * sb
+    uzK_a = f.uz0[ia] * ca + f.xr0[ia] * sa
+    uzK_b = f.uz0[ib] * cb + f.xr0[ib] * sb
+    wz_a, wz_b = om[ia] * f.dphi0[ia], om[ib] * f.dphi0[ib]
+    ck = 0.25 * ((wz_a + sign * wz_b) + (ka * f.du0[ia] + sign * kb * f.du0[ib])
+                 + (u_b_ka + sign * u_a_kb))
+    nx = 0.25 * (sign * u_a_kb * upar_b + u_b_ka * upar_a
+                 - (om[ia] * uzK_b + sign * om[ib] * uzK_a))
+    cdyn = 0.25 * (om[ia] ** 2 + om[ib] ** 2)
+    duK0 = f.cur[1][-1] * cK + f.cur[4][-1] * sK
+    rhs = g * K**2 * ck + W * K * nx - W * K**2 * cdyn
+    beta0 = g * K**2 - W * K * duK0
+    return ck, nx, cdyn, duK0, rhs, beta0
+
+
+def _elevation(Y0, dY0, K, W, ck, nx, cdyn, duK0, g):
+    """``A`` from the kinematic condition, or from the dynamic one as ``W → 0``."""
+    kin = (Y0 + ck) / np.where(W > 0, W, 1.0)
+    dyn = ((W * dY0 / K + duK0 * Y0 - nx) / K + cdyn) / g
+    return np.where(W**2 > 0.01 * g * K, kin, dyn)
+
+
+def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv_scale,
+              has_y):
+    """Coefficients ``c, s₁, s₂`` of the pairs of row ``r``, partners ``j0 …``, and their
+    intrinsic frequency and active levels, each (nl, m).
+
+    ``H = ¼[(u_a × ξ_b)_z + (u_b × ξ_a)_z]`` (independent of ``K̂``) and
+    ``G = ¼ K̂⊥·[w_a ξ_b + s w_b ξ_a − zr_a u_b − s zr_b u_a]``, ``K̂⊥ = (−sin Θ, cos Θ)``.
+    """
+    row = slice(r, r + 1)
+    part = slice(j0, j1)
+    a, b = (row, part) if sign == 1 else (part, row)
+    uxa, uya, xxa, xya = f.ux[:, a], f.uy[:, a], f.xx[:, a], f.xy[:, a]
+    uxb, uyb, xxb, xyb = f.ux[:, b], f.uy[:, b], f.xx[:, b], f.xy[:, b]
+    wa, wb, za, zb = f.wr[:, a], f.wr[:, b], f.zr[:, a], f.zr[:, b]
+    cK, sK = np.cos(Theta), np.sin(Theta)
+    H = 0.25 * (uxa * xyb - uya * xxb + uxb * xya - uyb * xxa)
+    Gx = wa * xxb - za * uxb + sign * (wb * xxa - zb * uxa)
+    Gy = wa * xyb - za * uyb + sign * (wb * xya - zb * uya)
+    G = 0.25 * (cK * Gy - sK * Gx)
+    del Gx, Gy
+    if has_y:
+        UK = f.cur[0][:, None] * cK + f.cur[3][:, None] * sK
+        dUK = f.cur[1][:, None] * cK + f.cur[4][:, None] * sK
+        d2UK = f.cur[2][:, None] * cK + f.cur[5][:, None] * sK
+    else:
+        UK = f.cur[0][:, None] * cK
+        dUK = f.cur[1][:, None] * cK
+        d2UK = f.cur[2][:, None] * cK
+    Om = W - K * UK
+    active = f.active[:, a] | f.active[:, b] | (np.abs(d2UK) > _ACTIVE_TOL * curv_scale)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        inv = 1.0 / Om
+        c = K**2 - K * d2UK * inv
+        s1 = K * G * inv
+        s2 = K**2 * inv * (H + dUK * G * inv)
+    return c, s1, s2, Om, active
+
+
+def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
+                 compiled=None):
+    """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
+    sign = block.sign
+    ia, ib = block.pairs()
+    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
+    zc = np.full(K.shape, np.nan)
+    adm = column.admittance(K)
+    if z.size == 2:
+        den = W**2 * adm - beta0
+        res = np.abs(den) / (W**2 * np.abs(adm) + np.abs(beta0))
+        B = rhs / den
+        A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
+        return ia, ib, np.where(res < solver.RESONANCE_TOL, 0.0, A), zc, res
+    if compiled is not None:
+        cur = np.ascontiguousarray(np.stack(f.cur))
+        Yh0, Vh0 = column.bed_state(K, z[0])
+        rows = f.rows()
+        Yp, dYp, Yh, dYh, zc, active = compiled.solve(
+            z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
+            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0),
+            False)
+        return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
+                       dYh, zc, active)
+    nl, m = z.size, K.size
+    c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
+    active = np.zeros(m, dtype=bool)
+    o = 0
+    for r, j0, j1 in block.rows:
+        sl = slice(o, o + j1 - j0)
+        cr, s1r, s2r, Om, act = _interior(f, r, j0, j1, sign, K[sl], Theta[sl], W[sl],
+                                          curv_scale, has_y)
+        c[:, sl], s1[:, sl], s2[:, sl] = cr, s1r, s2r
+        zc[sl] = dispersion.highest_sign_change(Om, act, z)
+        active[sl] = act.any(axis=0)
+        o = sl.stop
+    Yh0, Vh0 = column.bed_state(K, z[0])
+    with np.errstate(invalid="ignore", over="ignore"):
+        Yp, dYp, Yh, dYh = solver.integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
+    del c, s1, s2
+    return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
+                   zc, active)
+
+
+def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
+            active):
+    """Kernel values from the top values of the vertical solutions (see :func:`_solve_block`)."""
+    # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
+    # (a current across it that is sheared) is singular there, and so is its forcing
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
+    crit = np.isfinite(zc)
+    # a pair with neither forcing nor curvature has the exact bed solution
+    Yp = np.where(active, Yp, 0.0)
+    dYp = np.where(active, dYp, 0.0)
+    Yh = np.where(active, Yh, 1.0)
+    dYh = np.where(active, dYh, adm)
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        den = W**2 * dYh - beta0 * Yh
+        res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+        B = (rhs - W**2 * dYp + beta0 * Yp) / den
+        A = _elevation(Yp + B * Yh, dYp + B * dYh, K, W, ck, nx, cdyn, duK0, g)
+    res = np.where(crit, np.inf, res)
+    return ia, ib, np.where(crit | (res < solver.RESONANCE_TOL), 0.0, A), zc, res
+
+
+def directional_kernels(
+    omega: ArrayLike,
+    theta: ArrayLike,
+    profile,
+    g: float = 9.81,
+    depth: float | None = None,
+    *,
+    n_steps: int = solver.DEFAULT_STEPS,
+    on_critical: str = "omit",
+    return_info: bool = False,
+    estimate_error: bool = True,
+    progress: Callable[[int, int], None] | None = None,
+    workers: int | None = None,
+    compiled: bool | None = None,
+):
+    r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
+
+    Parameters
+    ----------
+    omega : array_like, shape (N,)
+        Component angular frequencies, > 0 (rad/s; nondimensional with
+        ``g = 1``).  Frequencies may repeat when directions differ.
+    theta : array_like, shape (N,)
+        Directions of travel, radians counter-clockwise from +x.
+    profile : Profile or vector profile
+        Horizontal current in the surface frame (``U(0) = 0``): a scalar
+        profile is the current along +x; a vector profile
+        (:func:`estuarywaves.physics.profiles.vector`) gives both components.
+    g : float
+        Gravitational acceleration.
+    depth : float or None
+        Still-water depth ``h`` (flat bed, ``w₂(−h) = 0``); ``None`` is deep water.
+    n_steps : int
+        RK4 steps of the vertical integration (even, ≥ 16).
+    on_critical : {"omit", "raise"}
+        Treatment of pairs with a critical layer or near the free-wave
+        resonance, as in :func:`~estuarywaves.physics.second_order.kernels`.
+    return_info : bool
+        Also return a :class:`DirectionalKernelInfo`.
+    estimate_error : bool
+        Solve again on half the steps for the Richardson error estimate.
+    progress : callable, optional
+        ``progress(done, total)`` called after each block of pairs.
+    workers : int, optional
+        Threads solving pairs at once (default:
+        :data:`estuarywaves.runtime.threads.solver_threads` if set, else the CPUs this
+        process may use).  The kernels do not depend on it.
+    compiled : bool, optional
+        Solve the vertical problems with the compiled loops of
+        :mod:`estuarywaves.physics.second_order.compiled_pairs` (numba; default when numba is
+        installed) or with vectorised numpy (``False``).  The two agree to
+        round-off.
+
+    Returns
+    -------
+    A_plus, A_minus : ndarray, shape (N, N)
+        Real symmetric kernels (1/m); ``A_minus`` has a zero diagonal.
+        With all ``theta`` equal to 0 they equal
+        :func:`~estuarywaves.physics.second_order.kernels` (for a vector profile, on
+        its component along +x).
+    info : DirectionalKernelInfo, optional
+    """
+    if on_critical not in ("omit", "raise"):
+        raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
+    if n_steps < 16 or n_steps % 2:
+        raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
+    om, th = check_directions(omega, theta)
+    ux_p, uy_p = _components(profile)
+    column = water_column(ux_p, depth)
+    if uy_p is not None:
+        water_column(uy_p, depth)
+    h = column.depth
+    order = np.lexsort((th, om))
+    om_s, th_s = om[order], th[order]
+    k_s = dispersion.wavenumber_towards(om_s, th_s, profile, g, h)
+    k = np.empty(om.size)
+    k[order] = k_s
+    n = om.size
+    z = _levels(profile, h, k_s, n_steps)
+    if z is None:
+        z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
+        levels = [z]
+        curved = False
+    else:
+        levels = [z, z[::2]] if estimate_error else [z]
+        curved = True
+    grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
+    f0 = grids[0][1]
+    curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
+    curv_scale = curv_scale if curv_scale > 0 else np.inf
+
+    has_y = uy_p is not None
+    out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
+                 np.full((n, n), np.inf)] for sgn in (1, -1)}
+    engine = solver.compiled_engine() if compiled is not False else None
+    if compiled is True and engine is None:
+        raise ImportError("directional_kernels: compiled=True needs numba")
+    n_workers = thread_count(workers)
+    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
+    def solve(block: _Block):
+        vals = []
+        for zz, fields in grids:
+            ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
+                                                    block, curv_scale, has_y, engine)
+            vals.append(val)
+            if len(vals) == 1:
+                zc, res = zc_g, res_g
+        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+        return block.sign, order[ia], order[ib], vals[0], err, zc, res
+
+    solver.run_blocks(solve, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+    a_plus, e_plus, zc_plus, r_plus = out[1]
+    a_minus, e_minus, zc_minus, r_minus = out[-1]
+    crit_p = np.isfinite(zc_plus)
+    crit_m = np.isfinite(zc_minus)
+    info = DirectionalKernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
+                                 n_steps if curved else 0, h, r_plus, r_minus, th)
+    if curved and not estimate_error:
+        e_plus[:] = np.nan
+        e_minus[:] = np.nan
+    e_plus[info.omitted_plus] = 0.0
+    e_minus[info.omitted_minus] = 0.0
+    _report(info, om, th, on_critical)
+    if return_info:
+        return a_plus, a_minus, info
+    return a_plus, a_minus
+
+
+def _report(info: DirectionalKernelInfo, om, th, on_critical: str) -> None:
+    """Warn about (or refuse) omitted pairs, naming a few of them."""
+    def examples(mask_p, mask_m):
+        pairs = np.argwhere(np.triu(mask_p) | np.triu(mask_m, 1))[:3]
+        return [((float(om[i]), float(th[i])), (float(om[j]), float(th[j]))) for i, j in pairs]
+
+    msgs = []
+    if info.n_critical:
+        msgs.append(
+            f"{info.n_critical} component pair(s) have a critical layer (W = K·U(z) where the "
+            f"current curves or forces the bound wave): "
+            f"{int(np.triu(info.critical_plus).sum())} sum and "
+            f"{int(np.triu(info.critical_minus, 1).sum())} difference component(s), e.g. "
+            f"((ω_i, θ_i), (ω_j, θ_j)) = {examples(info.critical_plus, info.critical_minus)}"
+        )
+    if info.n_resonant:
+        msgs.append(
+            f"{info.n_resonant} component pair(s) force a bound component that is nearly a free "
+            f"wave (relative residual < {solver.RESONANCE_TOL:g}), e.g. "
+            f"{examples(info.resonant_plus, info.resonant_minus)}"
+        )
+    for msg in msgs:
+        if on_critical == "raise":
+            raise CriticalLayerError(msg)
+        warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
+                      stacklevel=3)

@@ -1,0 +1,150 @@
+"""Surface extrapolation of measured profiles: known profiles, closed forms, real ADCP data."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import estuarywaves.io as eio
+from estuarywaves.fielddata import extrapolation as ex
+from estuarywaves.fielddata.pairing import along_wave_profile
+from estuarywaves.physics import profiles
+
+SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
+G = 9.81
+Z = -np.arange(1.35, 25.01, 0.5)  # ADCP-like bins below 1.35 m, as in the paper
+COEF = [0.9, 0.11, 0.012, 6e-4, 1.5e-5, 2e-7, 1.2e-9, 3e-12]  # a degree-7 polynomial in z
+
+
+def poly(z):
+    return np.polynomial.polynomial.polyval(z, COEF)
+
+
+def test_polynomial_recovers_polynomial_profile():
+    r = ex.polynomial(Z, poly(Z))
+    assert r.method == "polynomial" and r.degree == 7
+    zz = np.linspace(Z.min(), 0.0, 201)
+    np.testing.assert_allclose(r.profile.U(zz), poly(zz) - poly(0.0), atol=1e-9)
+    np.testing.assert_allclose(
+        r.profile.dU(zz),
+        np.polynomial.polynomial.polyval(zz, np.polynomial.polynomial.polyder(COEF)),
+        atol=1e-9,
+    )
+    assert r.surface_current == pytest.approx(poly(0.0), abs=1e-9)
+    assert r.profile.U(np.array(0.0)) == pytest.approx(0.0, abs=1e-12)
+    assert r.z_top == pytest.approx(-1.35)
+
+
+def test_linear_profile_closed_forms():
+    shear = 0.03
+    omega = np.array([2.0, 3.0, 4.0])  # deep enough that e^{2k z_bottom} is negligible
+    k = omega**2 / G
+    for method in ex.METHODS:
+        r = ex.extrapolate(Z, shear * Z + 0.4, method, omega=omega)
+        np.testing.assert_allclose(r.profile.U(np.array(0.0)), 0.0, atol=1e-12)
+        if method == "zero_shear":
+            continue
+        # δ(k) = sqrt(k/g) ∫ S e^{2kz} dz = S / (2 sqrt(g k)); F = 1 - exp(2 k z_top)
+        np.testing.assert_allclose(r.delta_k, shear / (2 * np.sqrt(G * k)), rtol=1e-6)
+        np.testing.assert_allclose(r.delta_omega, 2 * r.delta_k, rtol=1e-12)
+    p = ex.polynomial(Z, shear * Z, omega=omega)
+    np.testing.assert_allclose(p.shear_fraction_above, 1 - np.exp(2 * k * -1.35), rtol=1e-6)
+    s = ex.shifted(Z, shear * Z, omega=omega)
+    np.testing.assert_allclose(s.shear_fraction_above, 1 - np.exp(2 * k * -1.35), rtol=1e-6)
+    # zero shear: nothing above the shallowest bin (exact kink), so δ drops by exp(2 k z_top)
+    z0 = ex.zero_shear(Z, shear * Z, taper=0.0, omega=omega)
+    np.testing.assert_allclose(z0.shear_fraction_above, 0.0, atol=1e-12)
+    np.testing.assert_allclose(z0.delta_k, p.delta_k * np.exp(2 * k * -1.35), rtol=1e-5)
+
+
+def test_shifted_profile_moves_samples_to_the_surface():
+    u = poly(Z)
+    r = ex.shifted(Z, u)
+    # U_new(z) = u(z + z_top) - u(z_top)
+    np.testing.assert_allclose(r.profile.U(Z - Z[0]), u - u[0], atol=1e-12)
+    assert r.surface_current == pytest.approx(u[0])
+
+
+def test_zero_shear_is_constant_above_the_top_bin():
+    u = poly(Z)
+    r = ex.zero_shear(Z, u, taper=0.0)
+    zz = np.linspace(-1.35, 0.0, 50)
+    np.testing.assert_allclose(r.profile.U(zz), 0.0, atol=1e-12)
+    np.testing.assert_allclose(r.profile.dU(zz[1:]), 0.0)
+    assert r.surface_current == pytest.approx(u[0])
+    # the measured part is kept exactly at the bins
+    np.testing.assert_allclose(r.profile.U(Z), u - u[0], atol=1e-12)
+    # with the default taper the shear is continuous and vanishes at the surface
+    t = ex.zero_shear(Z, u)
+    assert t.profile.dU(np.array(-1.35)) == pytest.approx(
+        float(np.polyval(np.polynomial.polynomial.polyder(COEF)[::-1], -1.35)), rel=1e-6
+    )
+    assert t.profile.dU(np.array(0.0)) == 0.0
+    ztap = np.linspace(-1.35, -1.1, 30)
+    assert np.all(np.abs(np.diff(t.profile.dU(ztap))) < 0.01)
+
+
+def test_methods_differ_as_expected():
+    # opposing shear strongest near the top: U' grows towards the surface
+    u = 0.8 * np.exp(Z / 4.0)
+    res = ex.compare_methods(Z, u, omega=np.array([0.6, 1.0, 1.5]))
+    d = {m: r.delta_k for m, r in res.items()}
+    # zero shear drops the strong near-surface shear: smallest δ; shifting up puts the
+    # shallowest measured shear at the surface; the polynomial continues the growth: largest δ
+    assert np.all(d["zero_shear"] < d["shifted"])
+    assert np.all(d["shifted"] < d["polynomial"])
+    assert np.all(res["polynomial"].shear_fraction_above > res["zero_shear"].shear_fraction_above)
+    # the polynomial follows the exponential above the top bin (smooth continuation)
+    zz = np.linspace(-1.35, 0.0, 20)
+    exact = 0.8 * np.exp(zz / 4.0) - 0.8
+    assert np.max(np.abs(res["polynomial"].profile.U(zz) - exact)) < 3e-3
+    assert np.max(np.abs(res["zero_shear"].profile.U(zz) - exact)) > 0.05
+
+
+def test_few_bins_lower_the_degree():
+    z = -np.arange(1.5, 7.0, 1.0)  # 6 bins
+    with pytest.warns(RuntimeWarning, match="degree lowered from 7 to 2"):
+        r = ex.polynomial(z, 0.1 * z + 0.01 * z**2)
+    assert r.degree == 2
+    zz = np.linspace(z.min(), 0, 30)
+    np.testing.assert_allclose(r.profile.U(zz), 0.1 * zz + 0.01 * zz**2, atol=1e-12)
+
+
+def test_bad_profiles():
+    with pytest.raises(ValueError, match="all NaN"):
+        ex.polynomial(Z, np.full(Z.size, np.nan))
+    with pytest.raises(ValueError, match="below the surface"):
+        ex.shifted(-Z, Z)
+    with pytest.raises(ValueError, match="at least 4"):
+        ex.zero_shear(Z[:3], Z[:3])
+    u = poly(Z)
+    u[[2, 5]] = np.nan
+    with pytest.warns(RuntimeWarning, match="2 of 48 bins are NaN"):
+        ex.polynomial(Z, u)
+    with pytest.raises(ValueError, match="method must be one of"):
+        ex.extrapolate(Z, poly(Z), "cubic")
+
+
+def test_real_cmar_profile():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_adcp(
+            SAMPLE / "2019-01-17_Long_Beach.txt",
+            instrument_height=0.5,
+            first_bin_range=1.0,
+            bin_size=1.0,
+        )
+    z, u = along_wave_profile(ds, 500, wave_dir_from=225.0)
+    assert 20 <= z.size <= 26 and np.all(np.diff(z) > 0)
+    res = ex.compare_methods(z, u, omega=2 * np.pi * np.array([0.08, 0.12]))
+    for m, r in res.items():
+        assert r.z_top == pytest.approx(z[-1])
+        assert r.profile.U(np.array(0.0)) == pytest.approx(0.0, abs=1e-12), m
+        assert np.all(np.isfinite(r.delta_k)) and np.all(np.abs(r.delta_k) < 0.2)
+        assert isinstance(r.profile, profiles.Profile)
+    assert res["polynomial"].degree == 7
+    exact = ex.zero_shear(z, u, taper=0.0, omega=[0.5])
+    assert exact.shear_fraction_above[0] == pytest.approx(0.0, abs=1e-12)

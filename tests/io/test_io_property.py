@@ -1,0 +1,182 @@
+"""Property tests: mangled versions of the real files never crash a reader.
+
+Every reader must either return a Dataset or raise :class:`estuarywaves.io.ReadError`
+(warnings allowed); any other exception is a bug.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+import warnings
+from pathlib import Path
+
+import pytest
+import xarray as xr
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import estuarywaves.io as eio
+from estuarywaves.io import ReadError
+
+SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
+SETTINGS = settings(
+    max_examples=60,
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large],
+)
+
+
+def _head(name: str, n_lines: int) -> bytes:
+    lines = (SAMPLE / name).read_bytes().splitlines(keepends=True)
+    return b"".join(lines[:n_lines])
+
+
+TEXT = {
+    "swden": _head("ndbc_swden_data.txt", 25),
+    "realtime": _head("41010.data_spec", 12),
+    "cmar": _head("2019-01-17_Long_Beach.txt", 3 + 3 * 12),
+}
+CSV = b"time,frequency,density\n" + b"".join(
+    f"2020-01-01T0{h}:00,{f / 100:.2f},{(f * h) % 7 / 3:.3f}\n".encode()
+    for h in range(3)
+    for f in range(3, 15)
+)
+TEXT["csv"] = CSV
+
+junk = st.sampled_from(
+    [
+        b"",
+        b"abc",
+        b"NaN",
+        b"nan",
+        b"-",
+        b"999",
+        b"1e400",
+        b"\x00",
+        b"\xff\xfe",
+        b",",
+        b" ",
+        b"(",
+        b")",
+        b"#",
+        b"\n",
+        b"1.5.6",
+        b"-999.99",
+        b"inf",
+        b"99.00",
+    ]
+)
+
+
+@st.composite
+def mangled(draw, data: bytes) -> bytes:
+    lines = data.splitlines(keepends=True)
+    for _ in range(draw(st.integers(1, 3))):
+        op = draw(st.sampled_from(["truncate", "drop", "dup", "swap", "token", "insert", "bytes"]))
+        if not lines:
+            break
+        i = draw(st.integers(0, len(lines) - 1))
+        if op == "truncate":
+            blob = b"".join(lines)
+            blob = blob[: draw(st.integers(0, len(blob)))]
+            lines = blob.splitlines(keepends=True)
+        elif op == "drop":
+            del lines[i]
+        elif op == "dup":
+            lines.insert(i, lines[i])
+        elif op == "swap":
+            j = draw(st.integers(0, len(lines) - 1))
+            lines[i], lines[j] = lines[j], lines[i]
+        elif op == "token":
+            sep = b"," if b"," in lines[i] else b" "
+            toks = lines[i].rstrip(b"\n").split(sep)
+            k = draw(st.integers(0, len(toks) - 1))
+            toks[k] = draw(junk | st.binary(max_size=6))
+            lines[i] = sep.join(toks) + b"\n"
+        elif op == "insert":
+            lines.insert(i, draw(st.binary(max_size=40)) + b"\n")
+        else:
+            pos = draw(st.integers(0, max(0, len(lines[i]) - 1)))
+            lines[i] = lines[i][:pos] + draw(junk) + lines[i][pos + 1 :]
+    return b"".join(lines)
+
+
+def _check(reader, path: Path) -> None:
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            out = reader(path)
+        except ReadError as exc:
+            assert str(path) in str(exc)
+            return
+    assert isinstance(out, xr.Dataset)
+
+
+READERS = {
+    "swden": [eio.read_spectra, eio.read_ndbc_swden],
+    "realtime": [eio.read_spectra, eio.read_ndbc_realtime],
+    "csv": [eio.read_spectra, eio.read_csv],
+    "cmar": [lambda p: eio.read_adcp(p, instrument_height=0.5, first_bin_range=1.0, bin_size=1.0)],
+}
+
+
+@pytest.mark.parametrize("kind", list(TEXT))
+def test_mangled_text_files_never_crash(kind):
+    @SETTINGS
+    @given(blob=mangled(TEXT[kind]))
+    def run(blob: bytes) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            p = Path(d) / "41010.data_spec" if kind == "realtime" else Path(d) / "f.txt"
+            p.write_bytes(blob)
+            for reader in READERS[kind]:
+                _check(reader, p)
+
+    run()
+
+
+def test_mangled_companion_file_never_crashes():
+    comp = _head("41010.swdir", 12)
+
+    @settings(max_examples=30, deadline=None)
+    @given(blob=mangled(comp))
+    def run(blob: bytes) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            spec = Path(d) / "41010.data_spec"
+            spec.write_bytes(TEXT["realtime"])
+            (Path(d) / "41010.swdir").write_bytes(blob)
+            _check(eio.read_ndbc_realtime, spec)
+
+    run()
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["42098w9999.nc", "067.20201225_1200.20201225_1600.nc", "Sig1000_tidal.nc", "RDI_test01.000"],
+)
+def test_truncated_binary_files_never_crash(name):
+    data = (SAMPLE / name).read_bytes()
+    reader = eio.read_adcp if name in ("Sig1000_tidal.nc", "RDI_test01.000") else eio.read_spectra
+    if name.endswith(".000"):
+        pytest.importorskip("mhkit")
+
+    @settings(max_examples=15, deadline=None)
+    @given(cut=st.integers(0, len(data) - 1))
+    def run(cut: int) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            p = Path(d) / name
+            p.write_bytes(data[:cut])
+            _check(reader, p)
+
+    run()
+
+
+def test_gzip_truncated(tmp_path):
+    import gzip
+
+    blob = gzip.compress(TEXT["swden"])
+    p = tmp_path / "x.txt.gz"
+    p.write_bytes(blob[: len(blob) // 2])
+    with pytest.raises(ReadError, match="gzip"):
+        eio.read_spectra(p)
+    shutil.copy(SAMPLE / "ndbc_swden_data.txt", tmp_path / "ok.txt")

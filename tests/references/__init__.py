@@ -1,0 +1,1 @@
+"""Independent reference implementations for the tests; they never import estuarywaves."""

@@ -1,0 +1,1 @@
+"""Helpers of the tests: sample files they build, tables they read back, examples they load."""

@@ -1,0 +1,90 @@
+"""Every module path of the flat layout still imports, with a warning naming its new place.
+
+Also the front door: every name of ``estuarywaves.__all__`` resolves, and each
+is the object its module defines.
+"""
+
+from __future__ import annotations
+
+import importlib
+import subprocess
+import sys
+import warnings
+
+import pytest
+
+import estuarywaves
+from estuarywaves import _moved
+
+_CHECK_OLD_NAMES = """
+import importlib, json, warnings
+from estuarywaves import _moved
+out = {}
+for old, new in _moved.MOVED.items():
+    with warnings.catch_warnings(record=True) as w:
+        warnings.simplefilter("always")
+        a = importlib.import_module("estuarywaves." + old)
+        b = importlib.import_module("estuarywaves." + old)
+    msgs = [str(x.message) for x in w if x.category is DeprecationWarning]
+    out[old] = [a is importlib.import_module(new), b is a, msgs]
+print(json.dumps(out))
+"""
+
+
+def test_old_module_paths_are_the_new_modules_and_warn_once() -> None:
+    """In a fresh interpreter, each old path imports the very new module, warning once."""
+    import json
+
+    res = subprocess.run([sys.executable, "-c", _CHECK_OLD_NAMES], capture_output=True,
+                         text=True, check=True)
+    seen = json.loads(res.stdout)
+    assert set(seen) == set(_moved.MOVED)
+    for old, (same, again, msgs) in seen.items():
+        assert same and again, old
+        assert msgs == [f"estuarywaves.{old} has moved to {_moved.MOVED[old]}; the old name "
+                        "will be removed in the next release"], (old, msgs)
+
+
+def test_old_dotted_attribute_and_from_import() -> None:
+    """``estuarywaves.dispersion.wavenumber`` and ``from estuarywaves.synthesis import …``."""
+    from estuarywaves.physics import dispersion
+    from estuarywaves.seas import synthesis
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)
+        assert estuarywaves.dispersion.wavenumber is dispersion.wavenumber
+        from estuarywaves.synthesis import Synthesizer  # noqa: PLC0415
+    assert Synthesizer is synthesis.Synthesizer
+
+
+def test_packages_that_were_modules_keep_their_public_names() -> None:
+    """``estuarywaves.campaign``, ``.theory`` and ``.cli`` were modules; their names stay."""
+    from estuarywaves import campaign, cli, theory
+    from estuarywaves.campaign import pipeline
+    from estuarywaves.theory import narrow_band
+
+    for name in pipeline.__all__:
+        assert getattr(campaign, name) is getattr(pipeline, name)
+    for name in narrow_band.__all__:
+        assert getattr(theory, name) is getattr(narrow_band, name)
+    assert callable(cli.main) and callable(cli.build_parser)
+
+
+@pytest.mark.parametrize("name", sorted(estuarywaves.FRONT_DOOR))
+def test_front_door_names_are_the_modules_objects(name: str) -> None:
+    module = importlib.import_module(estuarywaves.FRONT_DOOR[name])
+    assert getattr(estuarywaves, name) is getattr(module, name)
+    assert name in estuarywaves.__all__ and name in dir(estuarywaves)
+
+
+def test_front_door_is_cheap_and_complete() -> None:
+    """``import estuarywaves`` loads no subpackage; an unknown name is an AttributeError."""
+    code = ("import sys, estuarywaves\n"
+            "print(sorted(m for m in sys.modules if m.startswith('estuarywaves.')))")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    assert loaded == "['estuarywaves._moved']"
+    for sub in estuarywaves.SUBPACKAGES:
+        assert getattr(estuarywaves, sub).__name__ == f"estuarywaves.{sub}"
+    with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
+        estuarywaves.nonexistent  # noqa: B018
