@@ -61,12 +61,13 @@ def test_packages_that_were_modules_keep_their_public_names() -> None:
     """``estuarywaves.campaign``, ``.theory`` and ``.cli`` were modules; their names stay."""
     from estuarywaves import campaign, cli, theory
     from estuarywaves.campaign import pipeline
-    from estuarywaves.theory import narrow_band
+    from estuarywaves.theory import forristall, narrow_band, no_current, validity
 
     for name in pipeline.__all__:
         assert getattr(campaign, name) is getattr(pipeline, name)
-    for name in narrow_band.__all__:
-        assert getattr(theory, name) is getattr(narrow_band, name)
+    for module in (narrow_band, no_current, forristall, validity):
+        for name in module.__all__:
+            assert name in theory.__all__ and getattr(theory, name) is getattr(module, name)
     assert callable(cli.main) and callable(cli.build_parser)
 
 

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves import cli
+from estuarywaves import cli, theory
 from estuarywaves.campaign import config
 from estuarywaves.campaign import pipeline as campaign
 from estuarywaves.campaign import shear_effect as shear_comparison
@@ -19,7 +19,6 @@ from estuarywaves.io import tables
 from estuarywaves.io.adcp_common import adcp_dataset
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
-from estuarywaves.theory import narrow_band as theory
 
 M2 = 12.42 * 3600.0  # s
 

@@ -358,7 +358,7 @@ def test_kernels_curved_against_collocation(beta):
 
 
 def test_resonance_flags_match_the_shear_free_diagnostic():
-    from estuarywaves.theory import narrow_band as theory
+    from estuarywaves import theory
 
     h = 1.0
     om = np.linspace(0.08, 0.6, 14)

@@ -2,9 +2,10 @@ import numpy as np
 import pytest
 from scipy import integrate
 
+from estuarywaves import theory
 from estuarywaves.seas import ensemble
 from estuarywaves.seas import random_sea as simulate
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import no_current, validity
 
 
 def test_gram_charlier_integrates_to_one_with_stated_skewness():
@@ -271,7 +272,7 @@ def test_shear_free_coefficients_match_references():
 
     om = 2 * np.pi / np.linspace(3.0, 20.0, 18)
     for d in (1.0, 8.0, 40.0, 1e4):
-        np.testing.assert_allclose(theory._wavenumber_no_current(om, d, 9.81),
+        np.testing.assert_allclose(no_current._wavenumber_no_current(om, d, 9.81),
                                    wavenumber_no_current(om, d, 9.81), rtol=2e-15)
         np.testing.assert_allclose(theory.stokes_coefficient_no_current(om, d),
                                    stokes_coefficient_no_current(om, d, 9.81), rtol=1e-13)
@@ -360,7 +361,7 @@ def test_secondary_crest_criterion_is_exact():
     # the shallow-water Stokes coefficient turns r = 1/4 into Hs L²/d³ = 8π²/3
     d, k = 1.0, 0.05
     hs = 2 / 3 * k**2 * d**3
-    assert 4 * np.pi**2 * theory.ursell_number(hs, k, d) == pytest.approx(theory.URSELL_HL2_LIMIT)
+    assert 4 * np.pi**2 * theory.ursell_number(hs, k, d) == pytest.approx(validity.URSELL_HL2_LIMIT)
     assert theory.stokes_ratio(3 / (4 * k**2 * d**3), hs) == pytest.approx(0.25)
 
 
@@ -375,10 +376,10 @@ def test_second_order_validity_flags():
     v = theory.second_order_validity(0.6, kp, kp / 2)
     assert not v.weakly_nonlinear and v.no_secondary_crest and not v.valid
     # shallow: Hs = 1 m, T = 12 s, d = 3 m
-    k = float(theory._wavenumber_no_current(2 * np.pi / 12, 3.0, g))
+    k = float(no_current._wavenumber_no_current(2 * np.pi / 12, 3.0, g))
     a = float(theory.stokes_coefficient_no_current(2 * np.pi / 12, 3.0, g))
     v = theory.second_order_validity(1.0, k, a, depth=3.0)
-    assert v.ursell_hl2 > theory.URSELL_HL2_LIMIT and not v.stokes_regime
+    assert v.ursell_hl2 > validity.URSELL_HL2_LIMIT and not v.stokes_regime
     assert not v.no_secondary_crest and len(v.reasons) == 3
 
 

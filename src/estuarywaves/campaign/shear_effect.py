@@ -32,6 +32,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from estuarywaves import theory
 from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
@@ -40,7 +41,6 @@ from estuarywaves.seas import random_sea as simulate
 from estuarywaves.seas import spectra
 from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
 from estuarywaves.theory import critical_omission
-from estuarywaves.theory import narrow_band as theory
 
 __all__ = [
     "ROGUE_THRESHOLD",
@@ -116,7 +116,7 @@ class ProfileResult:
     ``A⁻₀(ω_m)`` (1/m, 0 in deep water without current).  ``ursell``
     (``Hs/(k_m² h³)``), ``stokes_ratio`` (``A⁺(ω_m, ω_m) Hs/2``), ``valid`` and
     ``validity_note`` are the second-order validity diagnostics of
-    :func:`estuarywaves.theory.narrow_band.second_order_validity` for the spectral-mean
+    :func:`estuarywaves.theory.validity.second_order_validity` for the spectral-mean
     wave on this profile; ``forristall_rogue`` is the shear-free
     ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested distribution
     (on the ``no_shear`` rows only; NaN elsewhere).
@@ -223,7 +223,7 @@ def forristall_rogue(
     """Shear-free ``P(ζ_c > 1.25 Hs)`` of Forristall's (2000) long-crested Weibull fit.
 
     Steepness ``S₁ = 2π Hs/(g T₁²)`` and Ursell number ``Hs/(k₁² h³)`` at the
-    mean period ``T₁ = 2π/ω_m`` (:func:`estuarywaves.theory.narrow_band.forristall_parameters`).
+    mean period ``T₁ = 2π/ω_m`` (:func:`estuarywaves.theory.forristall.forristall_parameters`).
     """
     fp = theory.forristall_parameters(params.hs, 2.0 * np.pi / params.omega_m, depth, g)
     return theory.forristall_rogue_probability(fp.steepness, fp.ursell,

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from estuarywaves import theory
 from estuarywaves.campaign.shear_effect import (
     ROGUE_THRESHOLD,
     ProfileResult,
@@ -44,7 +45,6 @@ from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector
 from estuarywaves.seas import spectra
 from estuarywaves.seas.directional_sampling import directional_components
 from estuarywaves.seas.random_sea import SeaState
-from estuarywaves.theory import narrow_band as theory
 
 __all__ = ["SPREAD_SUFFIX", "SeaStateSpread", "analyse_short_crested", "narrowband_spread"]
 

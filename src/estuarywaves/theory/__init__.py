@@ -1,41 +1,54 @@
 """Theory: narrow-band statistics, Forristall's crest distribution, validity, omissions.
 
+Closed forms that need no simulation, one job a module: :mod:`.narrow_band`
+(densities, skewness, crest exceedance, maxima), :mod:`.no_current` (the
+shear-free Stokes and set-down coefficients), :mod:`.forristall` (Forristall's
+(2000) Weibull crest distribution), :mod:`.validity` (steepness flags,
+second-order validity, long-wave resonance) and :mod:`.critical_omission`
+(what the omitted critical-layer entries are worth).
+
 Imports :mod:`estuarywaves.physics` and :mod:`estuarywaves.runtime`, never the seas.
 """
 
 from __future__ import annotations
 
 from .critical_omission import OmissionEffect, omission_effect
-from .narrow_band import (
-    EULER_GAMMA,
+from .forristall import (
     ForristallParameters,
-    LongWaveResonance,
-    SecondOrderValidity,
-    cartwright_longuet_higgins_pdf,
-    crest_exceedance,
-    crest_pdf,
-    expected_largest_crest,
     forristall_crest_exceedance,
     forristall_parameters,
     forristall_rogue_probability,
     forristall_weibull,
+)
+from .narrow_band import (
+    EULER_GAMMA,
+    cartwright_longuet_higgins_pdf,
+    crest_exceedance,
+    crest_pdf,
+    expected_largest_crest,
     gaussian_pdf,
     gram_charlier_pdf,
     leading_order_skewness,
-    long_wave_resonance,
     narrowband_skewness,
     narrowband_skewness_spread,
     rayleigh_crest_exceedance,
     rayleigh_crest_pdf,
     second_order_skewness,
-    second_order_validity,
-    setdown_coefficient_no_current,
     spread_kernel_deep_water,
-    stokes_coefficient_no_current,
+)
+from .no_current import setdown_coefficient_no_current, stokes_coefficient_no_current
+from .validity import (
+    PAPER_STEEPNESS,
+    STEEPNESS_LIMIT,
+    LongWaveResonance,
+    SecondOrderValidity,
+    long_wave_resonance,
+    second_order_validity,
+    steepness_flag,
     stokes_ratio,
     ursell_number,
+    validity_flags,
 )
-from .validity import PAPER_STEEPNESS, STEEPNESS_LIMIT, steepness_flag, validity_flags
 
 __all__ = [
     "EULER_GAMMA",

@@ -74,7 +74,7 @@ pairs where it is below ``RESONANCE_TOL = 0.05`` are treated like critical
 layers.  Without current the residual is ``(1 − r²)/(1 + r²)`` with
 ``r = W/sqrt(gK tanh Kh)`` the phase speed over the free-wave speed, so the
 flag is ``r > 0.951``, a response amplified more than ``1/(1 − r²) = 10.5``
-times (:func:`estuarywaves.theory.narrow_band.long_wave_resonance`); these pairs are omitted with a
+times (:func:`estuarywaves.theory.validity.long_wave_resonance`); these pairs are omitted with a
 warning (``on_critical="omit"``) or an error (``"raise"``), and listed in
 :class:`KernelInfo`.
 
