@@ -49,13 +49,10 @@ from estuarywaves.io.cmar import read_cmar
 from estuarywaves.io.csv_spectra import read_csv
 from estuarywaves.io.detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from estuarywaves.io.dolfyn_binary import read_dolfyn
+from estuarywaves.io.ndbc_companions import historical_kind, read_ndbc_directional_companion
+from estuarywaves.io.ndbc_historical import read_ndbc_swden
 from estuarywaves.io.ndbc_netcdf import read_ndbc_netcdf
-from estuarywaves.io.ndbc_text import (
-    historical_kind,
-    read_ndbc_directional_companion,
-    read_ndbc_realtime,
-    read_ndbc_swden,
-)
+from estuarywaves.io.ndbc_realtime import read_ndbc_realtime
 from estuarywaves.io.own_netcdf import read_spectra_netcdf
 from estuarywaves.io.timezones import parse_timezone
 
@@ -109,7 +106,7 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         netCDF written by estuarywaves (``estuarywaves read --netcdf``) or in
         wavespectra's ``efth(time, freq, dir)`` layout.  NDBC text files pick up
         their directional companions lying next to them (see
-        :mod:`estuarywaves.io.ndbc_text`).
+        :mod:`estuarywaves.io.ndbc_companions`).
     timezone : str, optional
         Zone of the file's times where the file does not state it (a CSV
         without UTC offsets): ``"UTC"``, ``"UTC-04:00"`` or an IANA name.  NDBC

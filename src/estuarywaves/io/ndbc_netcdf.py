@@ -7,7 +7,7 @@ Fill values and the NDBC sentinels ``999``/``999.0`` become NaN and are counted,
 as are directions outside 0-360° and r outside 0-1.  The moments ``a1 … b2``
 (nautical coming-from angle) are derived as for the text files,
 ``a1 = r1 cos α1``, ``b1 = r1 sin α1``, ``a2 = r2 cos 2α2``, ``b2 = r2 sin 2α2``
-(see :mod:`estuarywaves.io.ndbc_text`).
+(see :mod:`estuarywaves.io.ndbc_companions`).
 Times are UTC (the time units say so; NDBC documents UTC).  A water depth, when
 the file has one (a ``water_depth`` or ``depth`` variable of one value, or a
 ``water_depth`` global attribute, in m), becomes the scalar ``water_depth``.
