@@ -63,6 +63,7 @@ MOVED: dict[str, str] = {
     "shear_comparison": "estuarywaves.campaign.shear_effect",
     "short_crested": "estuarywaves.campaign.short_crested",
     "commands": "estuarywaves.cli.commands",
+    "io.ndbc_text": "estuarywaves.io",
     "console": "estuarywaves.cli.console",
 }
 
