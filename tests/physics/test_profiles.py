@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from estuarywaves.physics import profiles as P
+from estuarywaves.physics.profiles import measured
 
 Z_SAMPLES = np.arange(0.0, -8.0 - 1e-9, -0.05)
 
@@ -317,7 +318,7 @@ def test_tail_range_closed_form() -> None:
     for u in (0.1 * z + 0.02 * z**2, -0.2 * np.expm1(0.6 * z), 0.05 * np.sin(z)):
         s = P.sampled(z, u, overshoot=50.0, taper=1.3)
         tail = s.U(np.linspace(-5.0 - 80 * 1.3, -5.0, 200001))
-        lo, hi = P._tail_range(*s._tail_constants(), s.taper)
+        lo, hi = measured._tail_range(*s._tail_constants(), s.taper)
         assert abs(lo - tail.min()) < 1e-9 and abs(hi - tail.max()) < 1e-9
 
 
@@ -350,7 +351,7 @@ def test_hermite_quintic_reproduces_a_quintic() -> None:
     # values, slopes and curvatures of a quintic at the nodes give back the quintic
     z = np.linspace(-5.0, 0.0, 7)
     p = np.polynomial.Polynomial([0.1, -0.2, 0.03, 0.01, -0.002, 0.0003])
-    f = P._hermite_quintic(z, p(z), p.deriv()(z), p.deriv(2)(z))
+    f = measured._hermite_quintic(z, p(z), p.deriv()(z), p.deriv(2)(z))
     zz = np.linspace(-5.0, 0.0, 101)
     for nu in (0, 1, 2):
         np.testing.assert_allclose(f(zz, nu), p.deriv(nu)(zz) if nu else p(zz), atol=1e-13)

@@ -66,7 +66,6 @@ from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics import vertical
 from estuarywaves.physics.profiles import (
-    _ZERO_WEIGHT,
     ExponentialProfile,
     LinearProfile,
     Profile,
@@ -75,6 +74,7 @@ from estuarywaves.physics.profiles import (
     profile_chain,
     profile_parts,
 )
+from estuarywaves.physics.profiles.horizontal import _ZERO_WEIGHT
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import WaterColumn, uniform_level, water_column
 from estuarywaves.runtime.chunking import chunked_over

@@ -1,0 +1,76 @@
+"""What a profile is built of: the profiles it wraps, the parts it combines, the levels it joins.
+
+A profile may wrap another (a :class:`~estuarywaves.physics.profiles.analytic.ShiftedProfile`
+``U = U_base + c``, a continued measured profile; their ``base``) and a
+:class:`~estuarywaves.physics.profiles.horizontal.ProjectedProfile` combines
+parts, ``U = Σ_i w_i U_i``.  :func:`profile_chain` walks the wrapped profiles,
+:func:`profile_parts` gives the parts of a combination and :func:`profile_tree`
+both, down to the leaves.  The solvers read from these the levels where ``U''``
+may be rough (:func:`breakpoints`: sample depths, deepest sample, the joins
+``z_top`` and ``z_top + taper`` of a zero-shear taper layer), since ``U`` of a
+wrapped profile is, up to a constant, that of its base, and ``U`` of a
+combination a linear combination of its parts.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from estuarywaves.physics.profiles.analytic import Profile
+from estuarywaves.physics.profiles.horizontal import ProjectedProfile
+
+__all__ = ["profile_chain", "profile_parts", "profile_tree", "breakpoints"]
+
+
+def profile_chain(profile: Profile) -> list[Profile]:
+    """The profile and the profiles it wraps (their ``base``), outermost first."""
+    out = [profile]
+    while isinstance(getattr(out[-1], "base", None), Profile):
+        out.append(out[-1].base)
+    return out
+
+
+def profile_parts(profile: Profile) -> tuple[Profile, ...]:
+    """The parts of the first :class:`ProjectedProfile` in the chain (empty if none).
+
+    ``U`` of ``profile`` is, up to a constant, a linear combination of these
+    profiles, so the levels where it may change character are theirs.
+    """
+    for p in profile_chain(profile):
+        if isinstance(p, ProjectedProfile):
+            return p.parts
+    return ()
+
+
+def profile_tree(profile: Profile) -> list[Profile]:
+    """The profile, the profiles it wraps and, for a combination, those of every part.
+
+    As :func:`profile_chain`, descending into the parts of every
+    :class:`ProjectedProfile` met (outermost first).
+    """
+    out: list[Profile] = []
+    for p in profile_chain(profile):
+        out.append(p)
+        if isinstance(p, ProjectedProfile):
+            for q in p.parts:
+                out.extend(profile_tree(q))
+    return out
+
+
+def breakpoints(profile: Profile) -> NDArray[np.float64]:
+    """Levels where a profile may change character: samples and joins, ascending.
+
+    The sample depths of every sampled profile in the chain (spline knots), the
+    deepest sample, and the bottom and top of a zero-shear taper layer
+    (``z_top``, ``z_top + taper``); for a :class:`ProjectedProfile`, the union
+    over its parts.  Empty for analytic profiles.
+    """
+    pts: list[float] = []
+    for p in profile_tree(profile):
+        zs = getattr(p, "z", None)
+        if isinstance(zs, np.ndarray):
+            pts.extend(np.asarray(zs, dtype=float).tolist())
+        if hasattr(p, "z_top") and hasattr(p, "taper"):
+            pts.extend([float(p.z_top), float(p.z_top + p.taper)])
+    return np.unique(np.asarray(pts, dtype=float))
