@@ -25,6 +25,10 @@ flags ``qc_flag(time, bin)`` and the boolean ``good(time, bin)``;
 ``water_depth(time)`` in m where the file allows it.  See
 :mod:`estuarywaves.io.adcp_common`.
 
+Elevation records (:func:`read_elevation`): ``eta(time)`` in m, a QC mask
+``qc_flag`` with its reasons and ``good``; the sensor kind and the sample rate in
+``attrs``.  See :mod:`estuarywaves.io.elevation_common`.
+
 Times are UTC, and ``attrs["time_zone"]`` says ``"UTC"``, when the file or its
 format's documentation states the zone or the user gives it (``timezone=``);
 otherwise ``"unknown"`` (see :mod:`estuarywaves.io.timezones`).
@@ -49,6 +53,7 @@ from estuarywaves.io.cmar import read_cmar
 from estuarywaves.io.csv_spectra import read_csv
 from estuarywaves.io.detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from estuarywaves.io.dolfyn_binary import read_dolfyn
+from estuarywaves.io.elevation_records import ELEVATION_FORMATS, read_elevation
 from estuarywaves.io.ndbc_netcdf import read_ndbc_netcdf
 from estuarywaves.io.ndbc_text import (
     historical_kind,
@@ -65,6 +70,8 @@ __all__ = [
     "WrongKindError",
     "read_spectra",
     "read_adcp",
+    "read_elevation",
+    "ELEVATION_FORMATS",
     "read_ndbc_swden",
     "read_ndbc_realtime",
     "read_ndbc_directional_companion",

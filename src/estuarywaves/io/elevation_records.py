@@ -1,0 +1,135 @@
+"""``read_elevation``: any supported surface-elevation record, format detected from content."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import xarray as xr
+
+from estuarywaves.io._common import PathLike, ReadError, read_head
+from estuarywaves.io.cdip_xyz import read_cdip_xyz
+from estuarywaves.io.elevation_text import read_elevation_text
+from estuarywaves.io.signature_ast import read_signature_ast
+from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
+from estuarywaves.seas.record_qc import QCOptions
+
+__all__ = ["read_elevation", "ELEVATION_FORMATS", "sniff_elevation"]
+
+#: Elevation-record formats known to :func:`read_elevation`.
+ELEVATION_FORMATS: dict[str, str] = {
+    "cdip_xyz": "CDIP netCDF with an XYZ group (Waverider displacements z, x, y)",
+    "spotter_netcdf": "Spotter displacement netCDF (tsdat layout: time, x, y, z, qc_z, fs)",
+    "spotter_csv": "Spotter FLT CSV (millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm))",
+    "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header",
+    "signature_ast": "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
+    "(needs estuarywaves[adcp])",
+}
+
+_HDF5 = b"\x89HDF\r\n\x1a\n"
+
+
+def sniff_elevation(path: PathLike) -> str:
+    """The format of an elevation record, from its content (a key of :data:`ELEVATION_FORMATS`,
+    or ``"empty"``, ``"netcdf_unknown"``, ``"unknown"``)."""
+    p = Path(path)
+    if p.is_dir():
+        raise ReadError(path, "is a directory, expected a data file")
+    head = read_head(path, 4096)
+    if not head:
+        return "empty"
+    if head.startswith(_HDF5) or head[:4] in (b"CDF\x01", b"CDF\x02", b"CDF\x05"):
+        import netCDF4
+
+        try:
+            with netCDF4.Dataset(path) as nc:
+                groups, names = set(nc.groups), set(nc.variables)
+        except (OSError, RuntimeError, ValueError) as exc:
+            raise ReadError(path, f"looks like netCDF/HDF5 but cannot be opened ({exc})") from exc
+        if "XYZ" in groups:
+            return "cdip_xyz"
+        if "dist_ast" in names:
+            return "signature_ast"
+        if {"time", "z"} <= names:
+            return "spotter_netcdf"
+        return "netcdf_unknown"
+    if head[:2] == b"\xa5\x0a" or head[:2] == b"\xa5\x0c":
+        return "signature_ast"
+    try:
+        text = head.decode("utf-8-sig", errors="strict")
+    except UnicodeDecodeError:
+        return "unknown"
+    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    if not lines:
+        return "empty"
+    if is_spotter_csv_header(lines[0]):
+        return "spotter_csv"
+    fields = [f for f in lines[-1 if len(lines) > 1 else 0].replace(";", ",").replace(
+        "\t", ",").replace(" ", ",").split(",") if f]
+    if len(fields) == 2:
+        return "elevation_text"
+    return "unknown"
+
+
+def read_elevation(
+    path: PathLike, *, units: str | None = None, start: str | None = None,
+    sample_rate: float | None = None, timezone: str | None = None,
+    sensor_kind: str | None = None, qc: bool | QCOptions = True,
+    apply_filter_delay: bool = True,
+) -> xr.Dataset:
+    """Read any supported surface-elevation record; the format is detected from the content.
+
+    Parameters
+    ----------
+    path : path
+        One of :data:`ELEVATION_FORMATS`.
+    units, start, sample_rate, timezone : optional
+        For records that do not state them (plain text; see
+        :func:`~estuarywaves.io.elevation_text.read_elevation_text`).  ``timezone``
+        also sets the clock zone of Signature AST.
+    sensor_kind : {"fixed", "surface_following", "waverider"}, optional
+        Override the kind implied by the format (CDIP: waverider, Spotter:
+        surface_following, text and AST: fixed).
+    qc : bool or QCOptions
+        Run the record QC (:mod:`estuarywaves.seas.record_qc`; default on).
+    apply_filter_delay : bool
+        CDIP: shift the times by ``FilterDelay`` (see :mod:`estuarywaves.io.cdip_xyz`).
+
+    Returns
+    -------
+    xarray.Dataset
+        ``eta(time)`` in m against UTC ``time`` (``attrs["time_zone"]``),
+        ``qc_flag`` and ``good``; ``attrs`` ``sensor_kind``, ``sample_rate_hz``,
+        ``qc_count_<reason>`` (see :mod:`estuarywaves.io.elevation_common`).
+
+    Raises
+    ------
+    ReadError
+        Unrecognised format (lists the known ones) or the reader rejects the file.
+    """
+    kind = sniff_elevation(path)
+    if kind == "cdip_xyz":
+        ds = read_cdip_xyz(path, apply_filter_delay=apply_filter_delay, qc=qc)
+    elif kind == "spotter_netcdf":
+        ds = read_spotter_netcdf(path, qc=qc)
+    elif kind == "spotter_csv":
+        ds = read_spotter_csv(path, qc=qc, sample_rate=sample_rate)
+    elif kind == "elevation_text":
+        ds = read_elevation_text(path, units=units, start=start, sample_rate=sample_rate,
+                                 timezone=timezone, qc=qc)
+    elif kind == "signature_ast":
+        ds = read_signature_ast(path, timezone=timezone, qc=qc)
+    elif kind == "empty":
+        raise ReadError(path, "empty file")
+    else:
+        known = "; ".join(f"{k}: {v}" for k, v in ELEVATION_FORMATS.items())
+        raise ReadError(path, f"unrecognised elevation-record format ({kind}); known formats: "
+                        f"{known}")
+    if sensor_kind is not None and sensor_kind != ds.attrs["sensor_kind"]:
+        from estuarywaves.io.elevation_common import SENSOR_KINDS
+
+        if sensor_kind not in SENSOR_KINDS:
+            raise ValueError(f"sensor_kind must be one of {sorted(SENSOR_KINDS)}, "
+                             f"got {sensor_kind!r}")
+        ds.attrs["sensor_kind"] = sensor_kind
+        ds.attrs["sensor_description"] = SENSOR_KINDS[sensor_kind]
+    return ds
