@@ -18,6 +18,9 @@ printed as one line ``warning: ...`` each.
 
 ``estuarywaves diagnose``
     See :mod:`estuarywaves.cli.diagnose`.
+
+``estuarywaves validate``
+    See :mod:`estuarywaves.cli.validate`.
 """
 
 from __future__ import annotations
@@ -31,6 +34,7 @@ from estuarywaves import __version__
 from estuarywaves.cli import commands
 from estuarywaves.cli.console import HelpFormatter, WarningLog, run_guarded, user_warnings
 from estuarywaves.cli.diagnose import build_diagnose
+from estuarywaves.cli.validate import build_validate
 
 if TYPE_CHECKING:
 
@@ -54,6 +58,8 @@ SUBCOMMANDS: dict[str, tuple[str, Builder]] = {
     "simulate": ("a Monte Carlo ensemble with and without shear", commands.build_simulate),
     "diagnose": ("dispersion and weak-shear diagnostics on model and sample profiles",
                  build_diagnose),
+    "validate": ("measured statistics of an elevation record against the predictions for "
+                 "its sensor", build_validate),
 }
 
 
