@@ -63,7 +63,7 @@ def sniff_elevation(path: PathLike) -> str:
         return "empty"
     if is_spotter_csv_header(lines[0]):
         return "spotter_csv"
-    fields = [f for f in lines[-1 if len(lines) > 1 else 0].replace(";", ",").replace(
+    fields = [f for f in lines[1 if len(lines) > 1 else 0].replace(";", ",").replace(
         "\t", ",").replace(" ", ",").split(",") if f]
     if len(fields) == 2:
         return "elevation_text"

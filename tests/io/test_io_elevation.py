@@ -1,0 +1,140 @@
+"""Elevation readers against the raw variables of the shared files, and mangled inputs."""
+
+from __future__ import annotations
+
+import warnings
+from pathlib import Path
+
+import netCDF4
+import numpy as np
+import pytest
+import xarray as xr
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from estuarywaves.io import ReadError, read_elevation
+from estuarywaves.io.signature_ast import ast_from_dolfyn
+
+SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
+CDIP = SAMPLE / "067.20201225_1200.20201225_1600.nc"
+SPOTTER = Path("/work/shared/field_data/spotter/clallam.spotter-pos-400ms.a1.20210903.160801.nc")
+pytestmark = pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
+
+
+def test_cdip_xyz_against_raw_variables():
+    ds = read_elevation(CDIP)
+    with netCDF4.Dataset(CDIP) as nc:
+        g = nc.groups["XYZ"]
+        g.set_auto_mask(False)
+        z = np.asarray(g["z"][:], dtype=float)
+        flag = np.asarray(g["FlagPrimary"][:])
+    valid = flag == 2
+    assert ds.attrs["sensor_kind"] == "waverider" and ds.attrs["sample_rate_hz"] == 1.28
+    assert int(ds["good"].sum()) == int(valid.sum()) == 18176
+    assert ds.attrs["qc_count_missing"] == 2304
+    np.testing.assert_array_equal(ds["eta"].values[valid], z[valid])
+    assert np.isnan(ds["eta"].values[~valid]).all()
+    raw = xr.open_dataset(CDIP, group="XYZ")["t"].values
+    shift = (raw - ds["time"].values).astype("int64") / 1e9
+    np.testing.assert_allclose(shift, 133.3, atol=1e-6)
+    undelayed = read_elevation(CDIP, apply_filter_delay=False)
+    np.testing.assert_array_equal(undelayed["time"].values, raw)
+
+
+@pytest.mark.skipif(not SPOTTER.exists(), reason="shared Spotter file not present")
+def test_spotter_netcdf_against_raw_variables():
+    ds = read_elevation(SPOTTER)
+    with netCDF4.Dataset(SPOTTER) as nc:
+        nc.set_auto_mask(False)
+        z = np.asarray(nc["z"][:], dtype=float)
+        q = np.asarray(nc["qc_z"][:])
+        t = np.asarray(nc["time"][:])
+    assert ds.attrs["sensor_kind"] == "surface_following" and ds.attrs["sample_rate_hz"] == 2.5
+    nan = np.isnan(z) | np.isclose(z, -9999.0)
+    assert ds.attrs["qc_count_missing"] == int(nan.sum()) == 306
+    assert ds.attrs["qc_count_file_flag"] == int(((q & 1) != 0).sum() - ((q & 1 != 0) & nan).sum())
+    # every file sample is kept at its own time, holes only where the file has none
+    tt = (ds["time"].values.astype("int64") / 1e9)
+    have = ds.attrs["qc_count_gap"]
+    assert ds.sizes["time"] - have == z.size
+    np.testing.assert_allclose(np.sort(tt[ds["qc_flag"].values & 4 == 0]), t, atol=1e-3)
+
+
+def _write(tmp_path, text, name="rec.txt"):
+    p = tmp_path / name
+    p.write_text(text)
+    return p
+
+
+def test_text_seconds_with_start_and_units(tmp_path):
+    t = np.arange(600) * 0.5
+    z = 30 * np.sin(2 * np.pi * t / 8.0)
+    p = _write(tmp_path, "time (s), eta [cm]\n" + "".join(f"{a},{b}\n" for a, b in zip(t, z,
+                                                                                       strict=True)))
+    ds = read_elevation(p, start="2021-01-01T00:00:00Z")
+    assert ds.attrs["time_zone"] == "UTC" and ds.attrs["sample_rate_hz"] == 2.0
+    np.testing.assert_allclose(ds["eta"].values, z / 100)
+    assert str(ds["time"].values[0]) == "2021-01-01T00:00:00.000000000"
+    assert ds.attrs["n_good"] == 600
+
+
+def test_text_iso_times_and_missing_unit(tmp_path):
+    lines = [f"2021-01-01T00:00:{s:02d}Z {0.1 * np.sin(s)}\n" for s in range(60)]
+    p = _write(tmp_path, "".join(lines))
+    with pytest.raises(ReadError, match="unit is not stated"):
+        read_elevation(p)
+    ds = read_elevation(p, units="m")
+    assert ds.attrs["sample_rate_hz"] == 1.0 and ds.attrs["time_zone"] == "UTC"
+
+
+def test_text_bad_line_names_the_line(tmp_path):
+    p = _write(tmp_path, "t,eta [m]\n0,0.1\n1,0.2\n2,abc\n")
+    with pytest.raises(ReadError, match="line 4"):
+        read_elevation(p)
+
+
+def test_spotter_csv_layout(tmp_path):
+    t = 1.63e9 + np.arange(500) * 0.4
+    z = 200 * np.sin(2 * np.pi * np.arange(500) * 0.4 / 6)
+    body = "".join(f"{i * 400},{a:.1f},{0.0},{0.0},{b:.3f}\n" for i, (a, b) in
+                   enumerate(zip(t, z, strict=True)))
+    p = _write(tmp_path, "millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm)\n" + body,
+               "0001_FLT.CSV")
+    ds = read_elevation(p)
+    assert ds.attrs["source_format"] == "spotter_csv" and ds.attrs["sample_rate_hz"] == 2.5
+    np.testing.assert_allclose(ds["eta"].values, np.round(z, 3) / 1000)
+
+
+def test_signature_ast_from_dolfyn_layout():
+    t = np.datetime64("2022-05-01T00:00") + (np.arange(1024) * 250).astype("timedelta64[ms]")
+    d = 10.0 + 0.5 * np.sin(np.arange(1024) * 0.25 * 2 * np.pi / 7)
+    raw = xr.Dataset({"dist_ast": ("time_ast", d)}, coords={"time_ast": t}, attrs={"fs_ast": 4.0})
+    ds = ast_from_dolfyn("x.nc", raw, timezone="UTC")
+    assert ds.attrs["sensor_kind"] == "fixed" and ds.attrs["sample_rate_hz"] == 4.0
+    np.testing.assert_allclose(ds["eta"].values, d - d.mean())
+    with pytest.raises(ReadError, match="dist_ast"):
+        ast_from_dolfyn("x.nc", raw.drop_vars("dist_ast"))
+
+
+def test_unknown_format_lists_known(tmp_path):
+    p = _write(tmp_path, "a b c d\n1 2 3 4\n")
+    with pytest.raises(ReadError, match="known formats: cdip_xyz"):
+        read_elevation(p)
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow,
+                                                                  HealthCheck.function_scoped_fixture])
+@given(cut=st.integers(0, 400), junk=st.binary(max_size=30))
+def test_mangled_text_records_give_read_errors(tmp_path, cut, junk):
+    good = "time,eta [m]\n" + "".join(f"{i * 0.5},{0.1 * np.sin(i)}\n" for i in range(80))
+    data = good.encode()[:cut] + junk + good.encode()[cut:]
+    p = tmp_path / "mangled.txt"
+    p.write_bytes(data)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        try:
+            ds = read_elevation(p, units="m")
+        except ReadError as exc:
+            assert "\n" not in str(exc) and str(p) in str(exc)
+        else:
+            assert "eta" in ds
