@@ -72,7 +72,8 @@ def build_validate(parser: argparse.ArgumentParser):
                         help="clock of a record whose times are seconds from its start "
                         "(default: none)")
     parser.add_argument("--units", default=None, choices=("m", "cm", "mm", "ft"),
-                        help="elevation unit of a text record that does not state it")
+                        help="elevation unit of a text record that does not state it (default: the "
+                        "header's; none is an error)")
     parser.add_argument("--realisations", type=int, default=16,
                         help="Monte Carlo records per block (default: 16)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
