@@ -1,0 +1,7 @@
+"""``python -m estuarywaves``: the ``estuarywaves`` command line."""
+
+import sys
+
+from estuarywaves.cli.app import main
+
+sys.exit(main())
