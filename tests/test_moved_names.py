@@ -60,11 +60,12 @@ def test_old_dotted_attribute_and_from_import() -> None:
 def test_packages_that_were_modules_keep_their_public_names() -> None:
     """``estuarywaves.campaign``, ``.theory`` and ``.cli`` were modules; their names stay."""
     from estuarywaves import campaign, cli, theory
-    from estuarywaves.campaign import pipeline
+    from estuarywaves.campaign import inputs, pipeline, summary
     from estuarywaves.theory import narrow_band
 
-    for name in pipeline.__all__:
-        assert getattr(campaign, name) is getattr(pipeline, name)
+    for module in (inputs, pipeline, summary):
+        for name in module.__all__:
+            assert getattr(campaign, name) is getattr(module, name)
     for name in narrow_band.__all__:
         assert getattr(theory, name) is getattr(narrow_band, name)
     assert callable(cli.main) and callable(cli.build_parser)

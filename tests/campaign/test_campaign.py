@@ -13,6 +13,7 @@ import pytest
 
 from estuarywaves import cli
 from estuarywaves.campaign import config
+from estuarywaves.campaign import inputs as campaign_inputs
 from estuarywaves.campaign import pipeline as campaign
 from estuarywaves.campaign import shear_effect as shear_comparison
 from estuarywaves.io import tables
@@ -151,8 +152,8 @@ def test_tables_follow_the_shear(analysed) -> None:
 def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     cfg, out = analysed
     per = tables.read_table(out / "per_sea_state.csv")
-    inputs = campaign.load_inputs(cfg)
-    states, _ = campaign.build_sea_states(cfg, inputs)
+    inputs = campaign_inputs.load_inputs(cfg)
+    states, _ = campaign_inputs.build_sea_states(cfg, inputs)
     s = states[2]
     settings = shear_comparison.SimulationSettings(
         n_components=cfg.n_components, realisations=cfg.realisations,
@@ -235,7 +236,7 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, ca
     path = campaign_files / "bad_zone.toml"
     path.write_text(base.replace('"adcp.nc"]\ntimezone = "UTC"\n', '"adcp.nc"]\n'))
     with pytest.raises(config.ConfigError, match=r"adcp times .*adcp.nc.*\[adcp\] timezone"):
-        campaign.load_inputs(config.load_config(path))
+        campaign_inputs.load_inputs(config.load_config(path))
     assert cli.main(["analyze", str(path), "--quiet"]) == 1
     err = capsys.readouterr().err
     assert re.search(r"the adcp times .*timezone", err) and "Traceback" not in err
@@ -245,16 +246,17 @@ def test_configured_depth_overrides_and_checks(campaign_files: Path) -> None:
     import dataclasses
 
     cfg = config.load_config(campaign_files / "campaign.toml")
-    inputs = campaign.load_inputs(cfg)
-    states, skipped = campaign.build_sea_states(dataclasses.replace(cfg, depth="deep"), inputs)
+    inputs = campaign_inputs.load_inputs(cfg)
+    states, skipped = campaign_inputs.build_sea_states(dataclasses.replace(cfg, depth="deep"),
+                                                       inputs)
     assert states and skipped.empty
     assert all(s.depth is None and s.depth_source == "deep" for s in states)
     forced = dataclasses.replace(cfg, depth=25.0, depth_source="config")
-    states, _ = campaign.build_sea_states(forced, inputs)
+    states, _ = campaign_inputs.build_sea_states(forced, inputs)
     assert {(s.depth, s.depth_source) for s in states} == {(25.0, "config")}
     # a forced depth above the deepest good bin (19 m down) skips every sea state, saying why
     shallow = dataclasses.replace(cfg, depth=10.0, depth_source="config")
-    states, skipped = campaign.build_sea_states(shallow, inputs)
+    states, skipped = campaign_inputs.build_sea_states(shallow, inputs)
     assert not states and len(skipped) == 7
     assert skipped["reason"].str.contains("shallower than the deepest good ADCP bin").all()
 
@@ -301,10 +303,10 @@ def test_time_zone_and_depth_keys(campaign_files: Path) -> None:
     cfg = config.load_config(path)
     assert cfg.spectra_timezone == "UTC" and cfg.adcp_timezone == "-0400"
     assert cfg.depth == "deep" and cfg.depth_source == "data"
-    local = campaign.load_inputs(cfg).adcp[0]
+    local = campaign_inputs.load_inputs(cfg).adcp[0]
     assert local.attrs["source_time_zone"] == "UTC-04:00"
     assert local.attrs["time_zone_method"] == "stated by the user (timezone keyword)"
-    utc = campaign.load_inputs(config.load_config(campaign_files / "campaign.toml")).adcp[0]
+    utc = campaign_inputs.load_inputs(config.load_config(campaign_files / "campaign.toml")).adcp[0]
     np.testing.assert_array_equal(local.time.values - utc.time.values, np.timedelta64(4, "h"))
 
 

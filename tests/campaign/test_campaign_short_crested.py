@@ -13,7 +13,7 @@ from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
 from estuarywaves.campaign import config
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import inputs as campaign_inputs
 from estuarywaves.campaign.short_crested import SPREAD_SUFFIX
 from estuarywaves.io import tables
 from estuarywaves.seas import directions, spectra, spreading
@@ -127,8 +127,8 @@ def test_spreading_from_mean_direction_and_spread():
     # CDIP's spread is the circular spread σ = sqrt(2(1 − r1)) (degrees): the cos-2s fit has
     # r1 = 1 − σ²/2 about the file's mean direction, converted to the engine convention
     sigma_deg, dir_from = 30.0, 250.0
-    spr, note = campaign.sea_state_spreading(_cfg(), _spec(dir=dir_from, spread=sigma_deg), 0,
-                                             dir_from)
+    spr, note = campaign_inputs.sea_state_spreading(_cfg(), _spec(dir=dir_from,
+                                                                  spread=sigma_deg), 0, dir_from)
     assert note == "" and "mean direction and spread" in spr.source
     a1, b1, _, _ = spreading.moments(spr.theta, spr.density)
     r1 = np.hypot(a1, b1)
@@ -145,7 +145,7 @@ def test_spreading_from_moments_reproduces_them_in_the_engine_convention():
     r1, r2 = 5 / 6, 20 / 42
     mom = dict(a1=r1 * np.cos(alpha), b1=r1 * np.sin(alpha), a2=r2 * np.cos(2 * alpha),
                b2=r2 * np.sin(2 * alpha))
-    spr, _ = campaign.sea_state_spreading(_cfg(), _spec(**mom), 0, 300.0)
+    spr, _ = campaign_inputs.sea_state_spreading(_cfg(), _spec(**mom), 0, 300.0)
     got = spreading.moments(spr.theta, spr.density)
     want = directions.moments_nautical_to_engine(*(mom[k] for k in ("a1", "b1", "a2", "b2")))
     for g, w in zip(got, want, strict=True):
@@ -153,9 +153,9 @@ def test_spreading_from_moments_reproduces_them_in_the_engine_convention():
 
 
 def test_spreading_assumption_only_when_configured():
-    spr, note = campaign.sea_state_spreading(_cfg(), _spec(), 0, 270.0)
+    spr, note = campaign_inputs.sea_state_spreading(_cfg(), _spec(), 0, 270.0)
     assert spr is None and "spread_s" in note
-    spr, note = campaign.sea_state_spreading(_cfg(spread_s=12.0), _spec(), 0, 270.0)
+    spr, note = campaign_inputs.sea_state_spreading(_cfg(spread_s=12.0), _spec(), 0, 270.0)
     r1 = np.hypot(*spreading.moments(spr.theta, spr.density)[:2])
     assert np.allclose(r1, 12 / 13, atol=1e-6)
     assert "assumed" in spr.source

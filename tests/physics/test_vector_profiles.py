@@ -19,7 +19,7 @@ import pytest
 
 import estuarywaves.io as eio
 from estuarywaves.campaign import config
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import inputs as campaign_inputs
 from estuarywaves.fielddata import extrapolation as ex
 from estuarywaves.fielddata import pairing, tidal
 from estuarywaves.physics import dispersion, second_order
@@ -342,13 +342,13 @@ def test_real_adcp_vector_continuation_matches_the_campaign() -> None:
         ue = e["u_east"].values[good][order][: -cfg.drop_top_bins]
         un = e["u_north"].values[good][order][: -cfg.drop_top_bins]
         np.testing.assert_array_equal(z, zs)
-        state = campaign.SeaStateInput(
+        state = campaign_inputs.SeaStateInput(
             index=0, time=e["time"].values, phase="", omega=np.array([1.0]),
             density=np.array([1.0]), hs=1.0, tp=tp, fit={}, wave_dir_from=wave_from, z=zs, u=us,
             adcp_file=0, ensemble=ens, dt_pair=0.0)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            today = campaign.continuations(cfg, state)
+            today = campaign_inputs.continuations(cfg, state)
         smoothing = z.size * cfg.noise_m_s**2
         wp = 2 * np.pi / tp
         for method, old in today.items():
@@ -356,7 +356,7 @@ def test_real_adcp_vector_continuation_matches_the_campaign() -> None:
                   else {"smoothing": smoothing})
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                vx = ex.extrapolate_vector(z, ue, un, method, omega=[wp], g=campaign.G, **kw)
+                vx = ex.extrapolate_vector(z, ue, un, method, omega=[wp], g=campaign_inputs.G, **kw)
             new = vx.along(theta)
             off = -old.z_top if method == "shifted" else 0.0
             zz = np.linspace(z[0] + off, z[-1] + off, 200)
@@ -365,7 +365,7 @@ def test_real_adcp_vector_continuation_matches_the_campaign() -> None:
             if method == "polynomial":
                 np.testing.assert_allclose(earth_new, earth_old, rtol=0, atol=1e-12)
                 np.testing.assert_allclose(new.profile.dU(zz), old.profile.dU(zz), atol=1e-12)
-                kp = np.array([wp**2 / campaign.G])
+                kp = np.array([wp**2 / campaign_inputs.G])
                 assert P.weighted_shear(kp, new.profile, lower=z[0]) == pytest.approx(
                     P.weighted_shear(kp, old.profile, lower=z[0]), rel=1e-10)
             else:

@@ -1,6 +1,8 @@
 """Campaigns: every paired sea state of a field campaign, screened, simulated and reported.
 
-* :mod:`.pipeline` — ``run_campaign(config)``;
+* :mod:`.inputs` — the spectra and ADCP files read and paired, one sea state per pair;
+* :mod:`.pipeline` — ``run_campaign(config)``: screening, selection, ensembles;
+* :mod:`.summary` — the per-sea-state, per-phase and continuation tables;
 * :mod:`.config`, :mod:`.schema` — the campaign TOML, validated;
 * :mod:`.shear_effect`, :mod:`.short_crested` — one sea state with and without shear;
 * :mod:`.report`, :mod:`.warning_summary` — tables, figures and provenance;
@@ -10,21 +12,18 @@
 from __future__ import annotations
 
 from .config import CampaignConfig, config_from_dict, load_config
+from .inputs import CampaignInputs, SeaStateInput, build_sea_states, load_inputs
 from .pipeline import (
-    CampaignInputs,
     CampaignResult,
-    SeaStateInput,
-    build_sea_states,
-    load_inputs,
     reasons_summary,
     run_campaign,
     screen,
     sea_state_seed,
     select_for_ensembles,
     simulate_selected,
-    summarise,
 )
 from .report import write_campaign
+from .summary import summarise
 
 __all__ = [
     "CampaignInputs",

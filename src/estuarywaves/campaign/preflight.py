@@ -1,7 +1,7 @@
 """Checks made before any computation: ADCP geometry keywords and the dask scheduler.
 
 Inputs, time overlap and output folders are checked where they are read or
-created (:mod:`estuarywaves.campaign.config`, :func:`estuarywaves.campaign.pipeline.load_inputs`,
+created (:mod:`estuarywaves.campaign.config`, :func:`estuarywaves.campaign.inputs.load_inputs`,
 :mod:`estuarywaves.runtime.atomic`); this module holds the checks that need a file's
 format or the network.
 """

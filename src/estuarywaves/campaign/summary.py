@@ -1,0 +1,223 @@
+"""A campaign's tables: per sea state, per tidal phase, and the continuations compared.
+
+:func:`summarise` is the last step of :func:`estuarywaves.campaign.pipeline.run_campaign`:
+one row per sea state and profile (with the changes against the shear-free
+reference on the same depth, the veering of the current and the notes on each
+continuation), the per-phase risk table (means with t-intervals over sea
+states, pooled rogue-wave probabilities with Wilson intervals, the deep-water
+and short-crested counterparts) and the surface continuations side by side.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+from numpy.typing import NDArray
+
+from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import short_crested
+from estuarywaves.campaign.inputs import G, SeaStateInput
+from estuarywaves.physics import profiles, veering
+from estuarywaves.seas import directions
+from estuarywaves.theory.validity import validity_flags
+
+__all__ = ["summarise"]
+
+
+def _mean_ci(values: NDArray[np.float64], alpha: float = 0.05) -> tuple[float, float, float]:
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (np.nan, np.nan, np.nan)
+    if v.size == 1:
+        return (float(v[0]), np.nan, np.nan)
+    from statsmodels.stats.weightstats import DescrStatsW
+
+    d = DescrStatsW(v)
+    lo, hi = d.tconfint_mean(alpha)
+    return (float(d.mean), float(lo), float(hi))
+
+
+def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
+    from statsmodels.stats.proportion import proportion_confint
+
+    k = sum(c for c, _ in counts)
+    n = sum(m for _, m in counts)
+    if n == 0:
+        return (np.nan, np.nan, np.nan, 0, 0)
+    lo, hi = proportion_confint(k, n, alpha=alpha, method="wilson")
+    return (k / n, float(lo), float(hi), k, n)
+
+
+def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "") -> dict:
+    """Risk-table statistics of one phase: profile rows ``sel`` against shear-free ``free``.
+
+    Mean narrow-band and Monte Carlo skewness changes with t-intervals over sea
+    states, pooled rogue probabilities with Wilson intervals, Forristall's
+    shear-free reference; keys prefixed with ``prefix``.
+    """
+    ens = sel["ensemble"].to_numpy(dtype=bool)
+    fens = free["ensemble"].to_numpy(dtype=bool)
+    nb = _mean_ci(sel["nb_skewness_change"].values)
+    mc = _mean_ci(sel.loc[ens, "mc_skewness_change"].values)
+    rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
+                                strict=True)))
+    rf = _pooled_rogue(list(zip(free.loc[fens, "mc_rogue_count"], free.loc[fens, "mc_crests"],
+                                strict=True)))
+    out = {
+        "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
+        "nb_skewness_change_hi": nb[2],
+        "nb_skewness_no_shear": float(free["nb_skewness"].mean()),
+        "nb_rogue_no_shear": float(free["nb_rogue"].mean()),
+        "nb_rogue_shear": float(sel["nb_rogue"].mean()),
+        "mc_skewness_change": mc[0], "mc_skewness_change_lo": mc[1],
+        "mc_skewness_change_hi": mc[2],
+        "mc_skewness_no_shear": float(free.loc[fens, "mc_skewness"].mean()),
+        "mc_rogue_no_shear": rf[0], "mc_rogue_no_shear_lo": rf[1], "mc_rogue_no_shear_hi": rf[2],
+        "mc_rogue_shear": rs[0], "mc_rogue_shear_lo": rs[1], "mc_rogue_shear_hi": rs[2],
+        "mc_rogue_ratio": rs[0] / rf[0] if rf[0] else np.nan,
+        "mc_crests": int(rs[4]),
+        "forristall_rogue_no_shear": float(free["forristall_rogue"].mean()),
+    }
+    return {prefix + k: v for k, v in out.items()}
+
+
+def _veering_columns(state: SeaStateInput) -> dict[str, float]:
+    """The veering report of the sea state's vector continuation (NaN without one).
+
+    Angles in degrees, counter-clockwise from east: the direction of the peak
+    wave's weighted mean shear against the mean wave direction (towards),
+    and the turn of the current from the deepest to the shallowest bin.
+    """
+    keys = ("shear_wave_angle_deg", "veering_total_deg", "shear_along_1_s", "shear_cross_1_s",
+            "z_effective_m")
+    if state.vector is None:
+        return {k: np.nan for k in keys}
+    rep = veering.veering(state.vector.profile, 2 * np.pi / state.tp,
+                          float(directions.nautical_from_to_engine(state.wave_dir_from)),
+                          state.depth, G, surface_current=state.vector.surface_current)
+    return dict(zip(keys, (float(np.rad2deg(rep.shear_wave_angle)),
+                           float(np.rad2deg(rep.veering_total)), rep.shear_along,
+                           rep.shear_cross, rep.z_effective), strict=True))
+
+
+def summarise(cfg, states, extraps, screened, simulated):
+    """Per-sea-state, per-phase and continuation-comparison tables."""
+    rows = []
+    for s in states:
+        results = simulated.get(s.index, screened[s.index])
+        ext = extraps[s.index]
+        veer = _veering_columns(s)  # one per sea state, the same in each of its rows
+        for r in results:
+            row = {
+                "index": s.index,
+                "time": pd.Timestamp(s.time),
+                "phase": s.phase,
+                "hs_m": s.hs,
+                "tp_s": s.tp,
+                "wave_dir_from_deg": s.wave_dir_from,
+                "depth_m": np.nan if s.depth is None else s.depth,
+                "depth_source": s.depth_source,
+                "jonswap_gamma": s.fit["gamma"],
+                "jonswap_r2": s.fit["r2"],
+                "jonswap_ok": s.fit["ok"],
+                "jonswap_flags": s.fit.get("flags", ""),
+                "z_top_m": float(s.z[-1]),
+                "ensemble": s.index in simulated,
+                "spreading_source": "" if s.spreading is None else s.spreading.source,
+                "spreading_note": s.spreading_note,
+            }
+            row.update(veer)
+            row.update(r.as_row())
+            row["validity"] = validity_flags(r)
+            row["continuation_note"] = ""
+            if r.profile in ext:
+                e = ext[r.profile]
+                row["surface_current_m_s"] = e.surface_current
+                row["shear_fraction_above"] = float(e.shear_fraction_above[0])
+                span = float(np.ptp(s.u))
+                jump = abs(e.surface_current - float(s.u[-1]))
+                notes = []
+                if jump > max(span, 0.05):
+                    notes.append(
+                        f"continued surface current differs from the top bin by {jump:.2g} m/s, "
+                        f"more than the measured range {span:.2g} m/s: unreliable"
+                    )
+                # departures of the fit from the bins (above the top bin only where the fit
+                # itself is the continuation)
+                notes += profiles.departures(e.profile, above=r.profile == "polynomial")
+                row["continuation_note"] = "; ".join(notes)
+            rows.append(row)
+    per = pd.DataFrame(rows)
+    if per.empty:
+        return per, pd.DataFrame(), pd.DataFrame()
+    # changes relative to the shear-free reference on the same depth (deep rows: deep)
+    deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
+    spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
+    reference = np.where(deep_row, "no_shear" + shear_comparison.DEEP_SUFFIX,
+                         np.where(spread_row, "no_shear" + short_crested.SPREAD_SUFFIX,
+                                  "no_shear"))
+    free = per.set_index(["index", "profile"])
+    keys = list(zip(per["index"], reference, strict=True))
+    for col, ratio in (("nb_skewness", "nb_skewness_change"), ("nb_rogue", "nb_rogue_ratio"),
+                       ("mc_skewness", "mc_skewness_change"), ("mc_rogue", "mc_rogue_ratio")):
+        ref = free[col].reindex(keys).to_numpy(dtype=float)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            value = per[col].to_numpy(dtype=float) / ref
+        per[ratio] = value - (1.0 if "change" in ratio else 0.0)
+    # per-phase risk table for the primary continuation
+    phase_rows = []
+    deep = shear_comparison.DEEP_SUFFIX
+    for phase in ("ebb", "flood", "slack", "unknown"):
+        sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
+        if sel.empty:
+            continue
+        in_phase = per[per["phase"] == phase]
+        ens = sel["ensemble"].values
+        row = {
+            "phase": phase,
+            "sea_states": int(len(sel)),
+            "ensembles": int(ens.sum()),
+            "hs_mean_m": float(sel["hs_m"].mean()),
+            "depth_mean_m": float(sel["depth_m"].mean()),
+            "kp_h_mean": float(sel["kp_h"].mean()),
+            "invalid_sea_states": int((~sel["valid"].astype(bool)).sum()),
+            "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
+            "kp_shift_mean": float(sel["kp_shift"].mean()),
+        }
+        # the measured depth, and the deep-water assumption for the same sea states
+        for prefix, suffix in (("", ""), ("deep_", deep)):
+            row.update(_phase_statistics(
+                in_phase[in_phase["profile"] == cfg.primary + suffix],
+                in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
+        # short-crested: the measured spread on the vector current, against the
+        # shear-free short-crested sea, on the sea states that have both
+        spread = short_crested.SPREAD_SUFFIX
+        sc_sel = in_phase[in_phase["profile"] == cfg.primary + spread]
+        sc_free = in_phase[in_phase["profile"] == "no_shear" + spread]
+        row["short_crested_sea_states"] = int(len(sc_sel))
+        row["shear_wave_angle_mean_deg"] = float(sel["shear_wave_angle_deg"].mean())
+        row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
+        if len(sc_sel) and len(sc_free):
+            row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+            # what spreading alone does to the shear-free skewness (same sea states)
+            lc_free = in_phase[(in_phase["profile"] == "no_shear")
+                               & in_phase["index"].isin(sc_free["index"])]
+            row["sc_spreading_skewness_ratio"] = float(
+                sc_free["mc_skewness"].mean() / lc_free["mc_skewness"].mean())
+        row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
+        row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
+            [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
+             sel.loc[ens, "omission_skewness_hi"].values]))))
+        phase_rows.append(row)
+    per_phase = pd.DataFrame(phase_rows)
+    # continuation comparison
+    comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
+                 "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
+                 "critical_pairs", "omission_skewness", "omission_skewness_lo",
+                 "omission_skewness_hi", "omission_flag",
+                 "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
+    comp = per[(per["profile"] != "no_shear") & ~deep_row & ~spread_row][comp_cols]
+    comp = comp.reset_index(drop=True)
+    return per, per_phase, comp
+
