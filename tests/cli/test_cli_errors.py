@@ -387,7 +387,7 @@ def test_kernels_profile_file_with_header_and_bad_save(files: dict[str, Path]) -
 def test_many_components_refine_the_grid_instead_of_failing() -> None:
     import argparse
 
-    from estuarywaves.cli.commands import _sea
+    from estuarywaves.cli.options import _sea
 
     args = argparse.Namespace(omega_p=1.0, hs=0.56, gamma=3.3, components=1000)
     _, _, w, energy = _sea(args)
@@ -434,11 +434,11 @@ def test_simulate_and_kernels_report_the_same_critical_pairs() -> None:
 
 def test_no_command_writes_into_another_commands_default_folder() -> None:
     from estuarywaves import cli
-    from estuarywaves.cli import commands, diagnose
+    from estuarywaves.cli import analyze, diagnose
 
     parser = cli.build_parser()
     diag = parser.parse_args(["diagnose"])
-    assert Path(diag.output) != commands.DEMO_OUTPUT
+    assert Path(diag.output) != analyze.DEMO_OUTPUT
     assert Path(diag.output) == diagnose.DIAGNOSE_OUTPUT
 
 

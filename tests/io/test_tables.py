@@ -10,7 +10,8 @@ import pandas as pd
 import pytest
 
 from estuarywaves import cli, io
-from estuarywaves.cli import commands
+from estuarywaves.cli.kernels import kernel_pairs
+from estuarywaves.cli.read import spectra_table
 from estuarywaves.fielddata import jonswap_fit as fitting
 from estuarywaves.io.tables import read_table, strip_units, unit_of, unit_system, with_units
 from estuarywaves.physics import profiles, second_order
@@ -76,7 +77,7 @@ def test_kernels_csv_reads_back_to_the_kernels(tmp_path: Path, capsys) -> None:
     w = _components(12)
     ap, am, info = second_order.kernels(w, profiles.exponential(2.5, 0.3), 1.0,
                                         return_info=True)
-    df = commands.kernel_pairs(w, ap, am, info)
+    df = kernel_pairs(w, ap, am, info)
     assert len(df) == 12 * 13 // 2
     back = assert_reads_back(out, df, length="L", time="T")
     assert {"a_plus [1/L]", "omega_i [rad/T]", "k_j [1/L]"} <= set(back.columns)
@@ -117,7 +118,7 @@ def test_read_csv_round_trips_through_the_package_readers(tmp_path: Path, capsys
     out = tmp_path / "spectra.csv"
     assert cli.main(["read", str(SPEC), "--csv", str(out)]) == 0
     ds = io.read_spectra(SPEC)
-    back = assert_reads_back(out, commands.spectra_table(ds))
+    back = assert_reads_back(out, spectra_table(ds))
     assert back.columns.tolist() == ["time [UTC]", "frequency [Hz]", "density [m^2/Hz]"]
     again = io.read_spectra(out)
     assert again.attrs["source_format"] == "csv"

@@ -1,9 +1,12 @@
 """The ``estuarywaves`` command line: ``main(argv)``.
 
 * :mod:`.app` — the parser and the dispatch (:data:`~.app.SUBCOMMANDS`);
-* :mod:`.commands` — the campaign and single-step commands;
+* :mod:`.analyze` — ``analyze`` and ``demo``: a field campaign and its report;
+* :mod:`.read`, :mod:`.fit`, :mod:`.kernels`, :mod:`.simulate` — one single-step command each;
+* :mod:`.options` — the options several commands share (``--depth``, the sea and profile);
 * :mod:`.diagnose` — ``estuarywaves diagnose``;
-* :mod:`.console` — one-line errors and warnings, progress bars, help with defaults.
+* :mod:`.console` — one-line errors and warnings, progress bars, help with defaults;
+* :mod:`.commands` — the names of the former ``estuarywaves.commands`` (deprecated).
 """
 
 from __future__ import annotations

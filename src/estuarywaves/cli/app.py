@@ -13,8 +13,16 @@ exit status 2 for usage errors and 1 for data, configuration and runtime
 errors (130 after Ctrl-C); ``--debug`` prints the traceback too.  Warnings are
 printed as one line ``warning: ...`` each.
 
-``estuarywaves demo``, ``analyze``, ``read``, ``fit``, ``kernels``, ``simulate``
-    See :mod:`estuarywaves.cli.commands`.
+Every check that can be made before computing is made first (options, files,
+output targets, the dask scheduler, the estimated memory); the options shared
+by several subcommands are built and parsed in :mod:`estuarywaves.cli.options`.
+
+``estuarywaves demo``, ``analyze``
+    See :mod:`estuarywaves.cli.analyze`.
+
+``estuarywaves read``, ``fit``, ``kernels``, ``simulate``
+    See :mod:`estuarywaves.cli.read`, :mod:`estuarywaves.cli.fit`,
+    :mod:`estuarywaves.cli.kernels`, :mod:`estuarywaves.cli.simulate`.
 
 ``estuarywaves diagnose``
     See :mod:`estuarywaves.cli.diagnose`.
@@ -28,9 +36,13 @@ from collections.abc import Callable, Sequence
 from typing import TYPE_CHECKING
 
 from estuarywaves import __version__
-from estuarywaves.cli import commands
+from estuarywaves.cli.analyze import build_analyze, build_demo
 from estuarywaves.cli.console import HelpFormatter, WarningLog, run_guarded, user_warnings
 from estuarywaves.cli.diagnose import build_diagnose
+from estuarywaves.cli.fit import build_fit
+from estuarywaves.cli.kernels import build_kernels
+from estuarywaves.cli.read import build_read
+from estuarywaves.cli.simulate import build_simulate
 
 if TYPE_CHECKING:
 
@@ -45,13 +57,12 @@ Builder = Callable[[argparse.ArgumentParser], Runner]
 #: Subcommand name → builder; add entries here to add subcommands.
 SUBCOMMANDS: dict[str, tuple[str, Builder]] = {
     "demo": ("the sample campaign: ebb/flood risk tables, figures and provenance",
-             commands.build_demo),
-    "analyze": ("a field campaign described by a TOML config file", commands.build_analyze),
-    "read": ("read a spectra or ADCP file and print a summary", commands.build_read),
-    "fit": ("JONSWAP fits of every spectrum of a file", commands.build_fit),
-    "kernels": ("second-order kernels of a JONSWAP sea on a current profile",
-                commands.build_kernels),
-    "simulate": ("a Monte Carlo ensemble with and without shear", commands.build_simulate),
+             build_demo),
+    "analyze": ("a field campaign described by a TOML config file", build_analyze),
+    "read": ("read a spectra or ADCP file and print a summary", build_read),
+    "fit": ("JONSWAP fits of every spectrum of a file", build_fit),
+    "kernels": ("second-order kernels of a JONSWAP sea on a current profile", build_kernels),
+    "simulate": ("a Monte Carlo ensemble with and without shear", build_simulate),
     "diagnose": ("dispersion and weak-shear diagnostics on model and sample profiles",
                  build_diagnose),
 }

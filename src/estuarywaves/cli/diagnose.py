@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from estuarywaves import __version__
-from estuarywaves.cli import commands
+from estuarywaves.cli import options
 from estuarywaves.cli.console import WarningLog
 from estuarywaves.runtime.atomic import staged_folder
 
@@ -216,7 +216,7 @@ def build_diagnose(parser: argparse.ArgumentParser) -> Runner:
         "--no-measured", action="store_true", help="only the model profiles (skip the ADCP rows)"
     )
     parser.add_argument("--no-figure", action="store_true", help="do not write the PNG figure")
-    commands.add_depth_option(
+    options.add_depth_option(
         parser, help="water depth in m of the ADCP profiles' rows, used in place of the "
         "record's measured depth, or 'deep' (default: the measured depth of each ensemble; the "
         "model rows are always for deep water)")
@@ -340,7 +340,7 @@ def _run_diagnose(args: argparse.Namespace, log: WarningLog) -> int:
         wave_from=args.wave_from,
         measured=not args.no_measured,
         figure=not args.no_figure,
-        depth=commands._depth(args),
+        depth=options._depth(args),
     )
     print("Linear dispersion and weak-shear diagnostics (model rows: g = 1, ωp = 1)")
     print(res.text)

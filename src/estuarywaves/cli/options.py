@@ -1,0 +1,144 @@
+"""Options and option parsers shared by the subcommands of the ``estuarywaves`` command line.
+
+``--depth`` (:func:`add_depth_option`, read by :func:`_depth` and handed to the
+physics as :func:`physics_depth`), the sea and profile options of ``kernels``
+and ``simulate`` (:func:`_add_sea_options`, validated by :func:`_sea_options`;
+:func:`_profile_from_args`, :func:`_sea`) and the ``--geometry KEY=VALUE`` list
+of ``read`` (:func:`_parse_geometry`).  A bad value is a
+:class:`~estuarywaves.runtime.errors.UsageError` naming the option.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["add_depth_option", "physics_depth"]
+
+
+def add_depth_option(parser: argparse.ArgumentParser, *, campaign: bool = False,
+                     help: str | None = None) -> None:
+    """``--depth``: water depth in m or ``deep`` (validated by :mod:`estuarywaves.campaign.schema`).
+
+    On a campaign (``campaign=True``) a number given is the depth of every sea
+    state, in place of the measured one (``[site] depth_source = "config"``).
+    """
+    if help is not None:
+        text = help
+    elif campaign:
+        text = ("water depth in m of every sea state, used in place of the depth measured by "
+                "the ADCP or stated in the buoy file, or 'deep' for the deep-water limit "
+                "(default: the config's [site] depth and depth_source; without them, the "
+                "measured depth)")
+    else:
+        text = ("water depth in the profile's length unit (m with g = 9.81), or 'deep' "
+                "(default: deep water)")
+    parser.add_argument("--depth", default=None, metavar="METRES|deep", help=text)
+
+
+def physics_depth(value: float | str | None) -> float | None:
+    """The ``depth`` argument of the physics functions: ``None`` (deep) for ``"deep"``/None."""
+    return value if isinstance(value, float) else None
+
+
+def _depth(args: argparse.Namespace) -> float | str | None:
+    from estuarywaves.campaign.schema import parse_depth
+    from estuarywaves.runtime.errors import UsageError
+
+    try:
+        return parse_depth(getattr(args, "depth", None))
+    except ValueError as exc:
+        raise UsageError(f"option --depth: {exc}") from None
+
+
+def _parse_geometry(items: list[str]) -> dict[str, object]:
+    from estuarywaves.runtime.errors import UsageError
+
+    geometry: dict[str, object] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise UsageError(f"option --geometry {item!r}: expected KEY=VALUE")
+        try:
+            number = float(value)
+        except ValueError:
+            number = None
+        if number is not None and not np.isfinite(number):
+            raise UsageError(f"option --geometry {item!r}: expected a finite number")
+        geometry[key] = number if number is not None else value
+    return geometry
+
+
+def _profile_from_args(args):
+    from estuarywaves.io.profile_file import read_profile_csv
+    from estuarywaves.physics import profiles
+    from estuarywaves.runtime.errors import UsageError
+
+    if args.profile == "uniform":
+        return profiles.uniform()
+    if args.profile == "linear":
+        return profiles.linear(args.shear)
+    if args.profile == "exponential":
+        return profiles.exponential(args.alpha, args.beta)
+    if args.profile_file is None:
+        raise UsageError("option --profile sampled needs --profile-file FILE (CSV of z, U)")
+    z, u = read_profile_csv(args.profile_file)
+    return profiles.sampled(z, u, surface_frame=True)
+
+
+def _add_sea_options(parser):
+    parser.add_argument("--hs", type=float, default=0.14 * 2 * 2,
+                        help="significant wave height Hs, > 0 (default: %(default)s, "
+                        "ε = 0.14 at ωp = 1, g = 1)")
+    parser.add_argument("--omega-p", type=float, default=1.0,
+                        help="peak angular frequency, > 0 (default: %(default)s)")
+    parser.add_argument("--gamma", type=float, default=3.3,
+                        help="JONSWAP peak enhancement, 1-20 (default: %(default)s)")
+    parser.add_argument("--g", type=float, default=1.0,
+                        help="gravity (default %(default)s: nondimensional as the paper)")
+    parser.add_argument("--profile", choices=("uniform", "linear", "exponential", "sampled"),
+                        default="exponential", help="current profile (default: %(default)s)")
+    parser.add_argument("--alpha", type=float, default=2.5,
+                        help="exponential profile α, > 0 (default: %(default)s)")
+    parser.add_argument("--beta", type=float, default=0.3,
+                        help="exponential profile β (default: %(default)s)")
+    parser.add_argument("--shear", type=float, default=0.3,
+                        help="linear profile S (default: %(default)s)")
+    parser.add_argument("--profile-file", type=Path, default=None,
+                        help="CSV of z, U (z <= 0, optional header) for --profile sampled "
+                        "(default: none)")
+    parser.add_argument("--components", type=int, default=128,
+                        help="random-sea components N, 2-2048 (default: %(default)s)")
+    add_depth_option(parser)
+
+
+def _sea_options(args, **extra):
+    """Validate the sea options through the schema; a bad one is a usage error."""
+    from pydantic import ValidationError
+
+    from estuarywaves.campaign.schema import SeaOptions, format_errors
+    from estuarywaves.runtime.errors import UsageError
+
+    names = ("hs", "omega_p", "gamma", "g", "alpha", "beta", "shear", "components")
+    values = {n: getattr(args, n) for n in names}
+    values.update(extra)
+    values["depth"] = getattr(args, "depth", None)
+    options = {(n,): "--" + n.replace("_", "-") for n in values}
+    try:
+        return SeaOptions.model_validate(values)
+    except ValidationError as exc:
+        msg, _ = format_errors(exc, options=options)
+        raise UsageError(msg) from None
+
+
+def _sea(args):
+    """Frequency grid, JONSWAP density and equal-energy components of the options' sea."""
+    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import spectra
+
+    om = spectra.omega_grid(args.omega_p, n=max(4001, 32 * args.components))
+    dens = spectra.jonswap(om, args.hs, args.omega_p, args.gamma)
+    w, energy, _ = simulate.equal_energy_components(om, dens, args.components)
+    return om, dens, w, energy

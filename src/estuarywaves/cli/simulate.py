@@ -1,0 +1,106 @@
+"""The ``simulate`` subcommand: a Monte Carlo ensemble of one sea, with and without shear.
+
+``simulate`` prints one row per profile (skewness, rogue-wave probability, the
+narrow-band predictions and the validity flags) and writes it as CSV
+(``--csv``); the estimated cost is printed, and checked, before the ensemble
+starts.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from estuarywaves.cli.options import (
+    _add_sea_options,
+    _profile_from_args,
+    _sea,
+    _sea_options,
+    physics_depth,
+)
+
+__all__ = ["build_simulate"]
+
+
+def build_simulate(parser: argparse.ArgumentParser):
+    parser.description = ("Monte Carlo ensemble of a JONSWAP sea on a current profile, with "
+                          "and without shear: skewness, rogue-wave probability and the "
+                          "narrow-band predictions, with the validity flags of each row.")
+    _add_sea_options(parser)
+    parser.add_argument("--realisations", type=int, default=100,
+                        help="records per profile, >= 1 (default: %(default)s)")
+    parser.add_argument("--duration", type=float, default=897.0,
+                        help="record length in peak periods, > 0 (default: %(default)s)")
+    parser.add_argument("--seed", type=int, default=0, help="ensemble seed, >= 0 "
+                        "(default: %(default)s)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="processes, >= 1 (default: all local cores)")
+    parser.add_argument("--force", action="store_true",
+                        help="run even when the estimated memory exceeds what is available")
+    parser.add_argument("--csv", type=Path, default=None,
+                        help="write the table (one row per profile) to this CSV file, units in "
+                        "the column names (default: do not write)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bars")
+
+    def run(args, log):
+        import pandas as pd
+
+        from estuarywaves.campaign import cost
+        from estuarywaves.campaign import shear_effect as shear_comparison
+        from estuarywaves.io.tables import unit_system, write_csv
+        from estuarywaves.runtime.atomic import check_file_target
+        from estuarywaves.runtime.progress import ProgressBar
+        from estuarywaves.seas.ensemble import default_progress, default_workers
+        from estuarywaves.theory.validity import validity_flags
+
+        opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
+                            seed=args.seed, workers=args.workers)
+        if args.csv:
+            check_file_target(args.csv, "option --csv")
+        prof = _profile_from_args(args)
+        om, dens, w, _ = _sea(args)
+        workers = opts.workers or default_workers()
+        samples = cost.samples_per_record(opts.duration, None, float(w.max()) / opts.omega_p)
+        est = cost.estimate(records=2 * opts.realisations, samples=samples,
+                            components=opts.components, profiles=2,
+                            workers=min(workers, opts.realisations))
+        print(est.describe(), flush=True)
+        est.check(force=args.force, what=f"{opts.realisations} records of {opts.duration:g} "
+                  "peak periods")
+        settings = shear_comparison.SimulationSettings(
+            n_components=opts.components, realisations=opts.realisations,
+            duration_peak_periods=opts.duration, seed=opts.seed, workers=workers,
+        )
+        bar = ProgressBar("ensemble", enabled=not args.quiet, numbered=True)
+        token = default_progress.set(bar)
+        try:
+            depth = physics_depth(opts.depth)
+            deep_reference = ("no_shear", args.profile) if depth is not None else ()
+            res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof}, settings,
+                                                     g=args.g, depth=depth,
+                                                     deep_reference=deep_reference)
+        finally:
+            default_progress.reset(token)
+            bar.close()
+        rows = pd.DataFrame([r.as_row() for r in res])
+        cols = ["profile", "depth", "kp_h", "steepness", "kp_shift", "a_plus_mm", "a_minus_mm",
+                "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "forristall_rogue",
+                "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "mc_crests", "critical_pairs",
+                "critical_energy", "resonant_pairs", "omission_skewness", "omission_flag",
+                "valid"]
+        print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
+        if args.csv:
+            length, duration = unit_system(args.g)
+            write_csv(args.csv, rows, length=length, time=duration)
+            print(f"wrote {args.csv}")
+        for r in res:
+            flags = validity_flags(r)
+            if flags:
+                print(f"validity ({r.profile}): {flags}")
+        failed = [r for r in res if r.error]
+        for r in failed:
+            print(f"estuarywaves simulate: profile {r.profile!r}: {r.error}", file=sys.stderr)
+        return 1 if failed else 0
+
+    return run
