@@ -38,6 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
+from scipy.integrate import trapezoid
 
 import estuarywaves
 from estuarywaves.cli.console import HelpFormatter
@@ -649,7 +650,7 @@ def cartwright_longuet_higgins_bins(edges: np.ndarray, nu: float) -> np.ndarray:
     out = np.empty(edges.size - 1)
     for b in range(out.size):
         x = np.linspace(edges[b], edges[b + 1], 33)
-        out[b] = np.trapezoid(theory.cartwright_longuet_higgins_pdf(x, nu), x)
+        out[b] = trapezoid(theory.cartwright_longuet_higgins_pdf(x, nu), x)
     return out
 
 

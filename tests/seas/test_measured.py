@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
+from scipy.integrate import trapezoid
 
 from estuarywaves.seas.measured import block_statistics, moment_standard_errors
 from estuarywaves.seas.record_qc import qc_masks
@@ -73,7 +74,7 @@ def test_welch_spectrum_against_cdip_energy_density():
     f, e = wave["f"].values, wave["EnergyDensity"].values[0]
     band = (f > 0.04) & (f < 0.4)
     ours = np.interp(f[band], s.freq, s.density)
-    m0_ours = np.trapezoid(ours, f[band])
+    m0_ours = trapezoid(ours, f[band])
     m0_cdip = np.sum(e[band] * wave["Bandwidth"].values[band])
     assert m0_ours == pytest.approx(m0_cdip, rel=0.06)
     assert np.corrcoef(ours, e[band])[0, 1] > 0.9

@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 from scipy import integrate
+from scipy.integrate import trapezoid
 
 from estuarywaves.seas import spectra
 
@@ -40,7 +41,7 @@ def test_frequency_conversions_preserve_energy_and_round_trip():
     f = np.linspace(0.03, 0.5, 500)
     sf = np.exp(-(((f - 0.1) / 0.02) ** 2))
     w, sw = spectra.density_omega_from_f(f, sf)
-    m0_f = np.trapezoid(sf, f)
+    m0_f = trapezoid(sf, f)
     assert spectra.moments(w, sw, (0,))[0] == pytest.approx(m0_f, rel=1e-12)
     f2, sf2 = spectra.density_f_from_omega(w, sw)
     np.testing.assert_allclose(f2, f, rtol=1e-14)

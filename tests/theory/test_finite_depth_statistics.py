@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 
 from estuarywaves.campaign import shear_effect as shear_comparison
 from estuarywaves.physics import profiles
@@ -32,7 +33,7 @@ G = 9.81
 def gaussian_spectrum(wp, rel_width, hs, n=4001):
     om = np.linspace(wp * (1 - 6 * rel_width), wp * (1 + 6 * rel_width), n)
     dens = np.exp(-0.5 * ((om - wp) / (rel_width * wp)) ** 2)
-    m0 = np.trapezoid(dens, om)
+    m0 = trapezoid(dens, om)
     return om, dens * (hs / 4) ** 2 / m0
 
 

@@ -1,6 +1,7 @@
 import numpy as np
 import pytest
 from scipy import integrate
+from scipy.integrate import trapezoid
 
 from estuarywaves import theory
 from estuarywaves.seas import ensemble
@@ -81,7 +82,7 @@ def test_narrowband_skewness_matches_a_simulated_narrow_sea():
     """A narrow Gaussian spectrum (ν_L ≈ 0.01) with deep-water kernels: λ₃ → 3 k_m σ."""
     w = np.linspace(0.9, 1.1, 4001)
     s = np.exp(-0.5 * ((w - 1.0) / 0.01) ** 2)
-    s *= 0.07**2 / np.trapezoid(s, w)
+    s *= 0.07**2 / trapezoid(s, w)
     wi, _, _ = simulate.equal_energy_components(w, s, 64)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)

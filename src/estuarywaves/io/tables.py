@@ -26,6 +26,11 @@ import pandas as pd
 
 from estuarywaves.runtime.atomic import atomic_write_bytes
 
+#: pandas before 3.1 reads some doubles one ulp off with its default parser; "round_trip"
+#: reads every value written at full precision back exactly (3.1 is exact and deprecates it).
+_EXACT_FLOATS = ({"float_precision": "round_trip"}
+                 if tuple(int(x) for x in pd.__version__.split(".")[:2]) < (3, 1) else {})
+
 __all__ = [
     "COLUMN_UNITS",
     "NO_UNIT",
@@ -195,7 +200,7 @@ def read_table(path, *, parse_dates: Iterable[str] = ("time",)) -> pd.DataFrame:
     parse_dates : iterable of str
         Columns (names without units) read as times, where present.
     """
-    df = pd.read_csv(path)
+    df = pd.read_csv(path, **_EXACT_FLOATS)
     df.columns = strip_units(df.columns)
     for col in parse_dates:
         if col in df:

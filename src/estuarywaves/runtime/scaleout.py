@@ -21,6 +21,7 @@ import multiprocessing
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from contextlib import contextmanager
+from dataclasses import dataclass
 from typing import Any
 
 from estuarywaves.runtime.progress import ProgressBar
@@ -36,15 +37,27 @@ _DASK_BATCHES = 8
 _LOCAL_BATCHES = 32
 
 
-def _run_batch(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
-    func, batch = payload
-    return [func(p) for p in batch]
+@dataclass(frozen=True)
+class _Batch:
+    """A function and the payloads it runs on, as one task.
+
+    An object, not a ``(func, payloads)`` tuple: dask before 2024.11 reads a
+    tuple that starts with a callable as a task of its own and would call
+    ``func(payloads)``.
+    """
+
+    func: Callable[[Any], Any]
+    payloads: list[Any]
 
 
-def _run_batch_on_one_thread(payload: tuple[Callable[[Any], Any], list[Any]]) -> list[Any]:
+def _run_batch(batch: _Batch) -> list[Any]:
+    return [batch.func(p) for p in batch.payloads]
+
+
+def _run_batch_on_one_thread(batch: _Batch) -> list[Any]:
     """A batch on a dask worker: its solvers and BLAS on one thread, as in a local pool."""
     with single_threaded():
-        return _run_batch(payload)
+        return _run_batch(batch)
 
 
 class LocalPool:
@@ -182,7 +195,8 @@ def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: P
     batches = [payloads[i : i + size] for i in range(0, len(payloads), size)]
     results: list[Any] = [None] * len(batches)
     if isinstance(client, LocalPool):
-        futures = {client.executor.submit(_run_batch, (func, b)): i for i, b in enumerate(batches)}
+        futures = {client.executor.submit(_run_batch, _Batch(func, b)): i
+                   for i, b in enumerate(batches)}
         for fut in concurrent.futures.as_completed(futures):
             i = futures[fut]
             results[i] = fut.result()
@@ -190,7 +204,7 @@ def _map_on(client: Any, func: Callable[[Any], Any], payloads: list[Any], bar: P
         return [r for batch in results for r in batch]
     from dask.distributed import as_completed
 
-    dfutures = client.map(_run_batch_on_one_thread, [(func, b) for b in batches], pure=False)
+    dfutures = client.map(_run_batch_on_one_thread, [_Batch(func, b) for b in batches], pure=False)
     index = {f.key: i for i, f in enumerate(dfutures)}
     for fut in as_completed(dfutures):
         i = index[fut.key]
