@@ -31,7 +31,7 @@ $(STAMP): pyproject.toml $(LOCK)
 venv: $(STAMP)
 
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -q -n auto --dist loadfile
 
 slow: $(STAMP)
 	$(PY) -m pytest -q -m slow
