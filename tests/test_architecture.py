@@ -94,7 +94,8 @@ def _role(module: str) -> str | None:
 def test_every_module_has_a_role() -> None:
     """Every module sits in a role's subpackage, but the package's front door and its aliases."""
     homeless = [m for m in MODULES if _role(m) is None
-                and m not in ("estuarywaves", "estuarywaves._moved", "estuarywaves.__main__")]
+                and m not in ("estuarywaves", "estuarywaves._moved", "estuarywaves._version",
+                              "estuarywaves.__main__")]
     assert homeless == []
 
 

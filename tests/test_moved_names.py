@@ -85,7 +85,7 @@ def test_front_door_is_cheap_and_complete() -> None:
             "print(sorted(m for m in sys.modules if m.startswith('estuarywaves.')))")
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True).stdout.strip()
-    assert loaded == "['estuarywaves._moved']"
+    assert loaded == "['estuarywaves._moved', 'estuarywaves._version']"
     for sub in estuarywaves.SUBPACKAGES:
         assert getattr(estuarywaves, sub).__name__ == f"estuarywaves.{sub}"
     with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):

@@ -20,15 +20,10 @@ first (``docs/architecture.md``): :mod:`~estuarywaves.runtime`,
 from __future__ import annotations
 
 import importlib
-from importlib.metadata import PackageNotFoundError, version
 from typing import TYPE_CHECKING
 
 from . import _moved
-
-try:
-    __version__ = version("estuarywaves")
-except PackageNotFoundError:  # pragma: no cover - running from a source tree
-    __version__ = "0.0.0"
+from ._version import __version__
 
 #: Public name → the module that defines it.
 FRONT_DOOR: dict[str, str] = {

@@ -133,7 +133,7 @@ class SeaStateInput:
 
 def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
     """Read, classify and pair; raise :class:`ConfigError` if nothing pairs."""
-    from estuarywaves import io
+    import estuarywaves.io as io
 
     notes = []
     parts = []

@@ -33,7 +33,7 @@ def adcp_keywords(path: str | Path) -> tuple[str, dict[str, str], tuple[str, ...
         Keyword → its annotation (e.g. ``"float | None"``).
     required : tuple of str
     """
-    from estuarywaves import io
+    import estuarywaves.io as io
     from estuarywaves.io import adcp_netcdf, cmar
 
     kind = io.sniff(path)

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from estuarywaves import __version__
+from estuarywaves._version import __version__
 from estuarywaves.campaign.warning_summary import (
     group_warnings,
     warning_groups_markdown,

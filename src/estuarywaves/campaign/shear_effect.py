@@ -32,7 +32,7 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves import theory
+import estuarywaves.theory as theory
 from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega

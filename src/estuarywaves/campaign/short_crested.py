@@ -30,7 +30,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves import theory
+import estuarywaves.theory as theory
 from estuarywaves.campaign.shear_effect import (
     ROGUE_THRESHOLD,
     ProfileResult,

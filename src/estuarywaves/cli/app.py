@@ -37,7 +37,7 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from estuarywaves import __version__
+from estuarywaves._version import __version__
 from estuarywaves.cli.analyze import build_analyze, build_demo
 from estuarywaves.cli.console import HelpFormatter, WarningLog, run_guarded, user_warnings
 from estuarywaves.cli.diagnose import build_diagnose

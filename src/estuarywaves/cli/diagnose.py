@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from estuarywaves import __version__
+from estuarywaves._version import __version__
 from estuarywaves.cli import options
 from estuarywaves.cli.console import WarningLog
 from estuarywaves.runtime.atomic import staged_folder

@@ -44,7 +44,7 @@ def build_fit(parser: argparse.ArgumentParser):
     def run(args, log):
         import sys
 
-        from estuarywaves import io
+        import estuarywaves.io as io
         from estuarywaves.campaign.report import write_text
         from estuarywaves.fielddata import jonswap_fit as fitting
         from estuarywaves.io.tables import with_units

@@ -92,7 +92,7 @@ def build_read(parser: argparse.ArgumentParser):
                         "(default: do not save)")
 
     def run(args, log):
-        from estuarywaves import io
+        import estuarywaves.io as io
         from estuarywaves.campaign.preflight import check_adcp_geometry
         from estuarywaves.runtime.atomic import check_file_target, write_via_temporary
         from estuarywaves.runtime.errors import UsageError

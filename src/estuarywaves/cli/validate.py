@@ -81,7 +81,7 @@ def build_validate(parser: argparse.ArgumentParser):
                         help="output folder (default: ./validation)")
 
     def run(args, log) -> int:
-        from estuarywaves import __version__
+        from estuarywaves._version import __version__
         from estuarywaves.campaign.report import file_sha256
         from estuarywaves.campaign.validation import validate_record
         from estuarywaves.io import read_elevation, read_spectra
