@@ -91,11 +91,15 @@ def _role(module: str) -> str | None:
     return parts[1] if len(parts) > 1 and parts[1] in ROLES else None
 
 
+#: The package's own modules outside every role: the front door, its aliases and helpers.
+ROOT_MODULES = ("estuarywaves", "estuarywaves._moved", "estuarywaves._version",
+                "estuarywaves._lazy", "estuarywaves.__main__")
+
+
 def test_every_module_has_a_role() -> None:
     """Every module sits in a role's subpackage, but the package's front door and its aliases."""
     homeless = [m for m in MODULES if _role(m) is None
-                and m not in ("estuarywaves", "estuarywaves._moved", "estuarywaves._version",
-                              "estuarywaves.__main__")]
+                and m not in ROOT_MODULES]
     assert homeless == []
 
 

@@ -13,8 +13,10 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import pandas as pd
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = ["SEA_STATE_PREFIX", "WarningGroup", "group_warnings", "split_sea_state",
            "warnings_table", "warning_groups_markdown"]
@@ -108,6 +110,8 @@ def group_warnings(messages: list[str]) -> list[WarningGroup]:
 
 def warnings_table(messages: list[str]) -> pd.DataFrame:
     """Every warning, one row each: ``sea_state`` (UTC, "" where none) and ``warning``."""
+    import pandas as pd
+
     rows = [split_sea_state(m) for m in messages]
     return pd.DataFrame(rows, columns=["sea_state", "warning"])
 
