@@ -45,7 +45,8 @@ def test_pooled_processes_use_one_thread_each():
 
 def test_dask_batches_run_on_one_thread():
     before = (threads.thread_count(None), _blas_threads())
-    assert scaleout._run_batch_on_one_thread((_pooled_threads, [0, 1])) == [(1, [1])] * 2
+    batch = scaleout._Batch(_pooled_threads, [0, 1])
+    assert scaleout._run_batch_on_one_thread(batch) == [(1, [1])] * 2
     assert (threads.thread_count(None), _blas_threads()) == before
 
 

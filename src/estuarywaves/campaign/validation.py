@@ -44,10 +44,9 @@ from estuarywaves.seas.measured import (
 from estuarywaves.seas.random_sea import sea_state
 from estuarywaves.seas.record_statistics import rogue_probability
 from estuarywaves.seas.sensors import SENSOR_MODELS, InstrumentResponse, sensor_sea
+from estuarywaves.theory.forristall import forristall_crest_exceedance, forristall_parameters
 from estuarywaves.theory.narrow_band import (
     crest_exceedance,
-    forristall_crest_exceedance,
-    forristall_parameters,
     rayleigh_crest_exceedance,
     second_order_skewness,
 )
