@@ -54,6 +54,20 @@ Example (every key but the two file lists has a default)::
     scheduler = ""                   # address of an existing dask scheduler
     force = false                    # run even when the estimated memory exceeds the limit
 
+    [elevation]                      # optional: measured surface-elevation records
+    files = ["record.csv"]           # any format estuarywaves.io.read_elevation knows
+    sensor = "fixed"                 # optional: "fixed", "surface_following", "waverider"
+                                     #   (default: the kind the format implies)
+    units = "m"                      # optional: elevation unit of a text record without one
+    timezone = "UTC"                 # zone of the record's clock where the file does not say
+    start = "2021-03-01T00:00Z"      # optional: t = 0 of a record timed in seconds
+    block = "30min"                  # optional: default the spectra's interval, else 30 min
+    align = "start"                  # the spectrum time is the block's "start", "centre", "end"
+
+With ``[elevation]``, every sea state gains the measured statistics of its
+block and the per-phase risk table the measured skewness and rogue-wave
+probability (:mod:`estuarywaves.campaign.measured_columns`).
+
 Validation goes through :mod:`estuarywaves.campaign.schema`: types are strict (``40.5``
 and ``"40"`` are not integers), durations need their unit, ranges are checked,
 and an error names the file, the line and the key.
@@ -127,6 +141,13 @@ class CampaignConfig:
     spectra_timezone: str | None = None
     adcp_timezone: str | None = None
     force: bool = False
+    elevation_files: tuple[Path, ...] = ()
+    elevation_sensor: str | None = None
+    elevation_units: str | None = None
+    elevation_timezone: str | None = None
+    elevation_start: str | None = None
+    elevation_block: pd.Timedelta | None = None
+    elevation_align: str = "start"
 
     def as_dict(self) -> dict:
         """JSON-friendly form (for provenance)."""
@@ -256,7 +277,24 @@ def config_from_dict(
         spectra_timezone=spec.timezone,
         adcp_timezone=adcp.timezone,
         force=run.force,
+        **_elevation(model, where, base),
     )
+
+
+def _elevation(model: CampaignFile, where: str, base: Path) -> dict[str, Any]:
+    """The ``elevation_*`` fields of :class:`CampaignConfig` (none without ``[elevation]``)."""
+    if "elevation" not in model.model_fields_set:
+        return {}
+    ele = model.elevation
+    return {
+        "elevation_files": _files(ele.files, f"{where}[elevation]", base),
+        "elevation_sensor": ele.sensor,
+        "elevation_units": ele.units,
+        "elevation_timezone": ele.timezone,
+        "elevation_start": ele.start,
+        "elevation_block": None if ele.block is None else pd.Timedelta(ele.block),
+        "elevation_align": ele.align,
+    }
 
 
 def _decode(path: Path, raw: bytes) -> str:

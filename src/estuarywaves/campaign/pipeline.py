@@ -47,6 +47,11 @@ from estuarywaves.campaign.inputs import (
     load_inputs,
     vector_continuation,
 )
+from estuarywaves.campaign.measured_columns import (
+    ElevationRecords,
+    add_measured_columns,
+    read_records,
+)
 from estuarywaves.campaign.summary import summarise
 from estuarywaves.campaign.warning_summary import SEA_STATE_PREFIX
 from estuarywaves.fielddata import extrapolation
@@ -78,6 +83,7 @@ class CampaignResult:
     curves: dict[int, list[shear_comparison.ProfileResult]]
     profiles: dict[int, dict[str, extrapolation.Extrapolation]]
     inputs: CampaignInputs
+    elevation: ElevationRecords | None = None
 
 
 def sea_state_label(time) -> str:
@@ -273,6 +279,7 @@ def run_campaign(
 
 def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
     inputs = load_inputs(cfg)
+    records = read_records(cfg, inputs.spectra["time"].values)
     with cluster(cfg.workers, cfg.scheduler) as client:
         states, skipped = build_sea_states(cfg, inputs, progress=progress, client=client)
         if not states:
@@ -309,4 +316,6 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
         simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
                                       client=client)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
-    return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)
+    per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes)
+    return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs,
+                          records)

@@ -149,6 +149,9 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
             f"{nb} | {mc} | {p0} | {p1} |"
         )
+    from estuarywaves.campaign.measured_columns import risk_table_columns
+
+    lines = risk_table_columns(lines, per_phase)
     return "\n".join(lines) + "\n"
 
 
@@ -362,6 +365,7 @@ def write_campaign(
 
         written["figures"] = campaign_plots.save_campaign_figures(result, out)
     inputs = list(cfg.spectra_files) + list(cfg.adcp_files)
+    inputs += list(getattr(cfg, "elevation_files", ()))
     if cfg.source is not None:
         inputs.append(Path(cfg.source))
     prov = provenance(

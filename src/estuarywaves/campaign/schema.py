@@ -34,6 +34,7 @@ __all__ = [
     "Depth",
     "Duration",
     "CampaignFile",
+    "ElevationSection",
     "SeaOptions",
     "parse_duration",
     "parse_depth",
@@ -253,6 +254,40 @@ class RunSection(_Section):
     force: bool = False
 
 
+def _check_start(value: object) -> str | None:
+    if value is None:
+        return None
+    if isinstance(value, _dt.datetime | _dt.date):
+        return value.isoformat()
+    _parse_timestamp(value)
+    return str(value)
+
+
+class ElevationSection(_Section):
+    """``[elevation]``: surface-elevation records measured beside the spectra (optional).
+
+    ``files`` (any format :func:`estuarywaves.io.read_elevation` knows), ``sensor``
+    (overrides the kind the format implies), ``units``, ``timezone`` and ``start``
+    (for records that do not state them), ``block`` (default: the spectra's
+    interval, else 30 min) and ``align`` (where the spectrum time sits in its
+    block); see :mod:`estuarywaves.campaign.measured_columns`.
+    """
+
+    files: list[str] | str = Field(default_factory=list)
+    sensor: Literal["fixed", "surface_following", "waverider"] | None = None
+    units: Literal["m", "cm", "mm", "ft"] | None = None
+    timezone: TimeZone = None
+    start: Annotated[str | None, BeforeValidator(_check_start)] = None
+    block: Duration | None = None
+    align: Literal["start", "centre", "end"] = "start"
+
+    @model_validator(mode="after")
+    def _check(self) -> ElevationSection:
+        if self.block is not None and self.block <= _dt.timedelta(0):
+            raise ValueError(f"block must be a positive duration, got {self.block}")
+        return self
+
+
 class CampaignFile(_Section):
     """A whole campaign TOML file."""
 
@@ -264,6 +299,7 @@ class CampaignFile(_Section):
     profiles: ProfilesSection = Field(default_factory=ProfilesSection)
     simulation: SimulationSection = Field(default_factory=SimulationSection)
     run: RunSection = Field(default_factory=RunSection)
+    elevation: ElevationSection = Field(default_factory=ElevationSection)
 
 
 class SeaOptions(_Section):

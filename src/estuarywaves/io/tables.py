@@ -85,13 +85,26 @@ COLUMN_UNITS: dict[str, str] = {
     "shear_along_1_s": "1/{T}", "shear_cross_1_s": "1/{T}", "z_effective_m": "{L}",
 }
 
+# measured elevation records beside the predictions (estuarywaves.campaign.measured_columns)
+COLUMN_UNITS.update({
+    "measured_block_start": "UTC", "measured_samples": _DIMLESS,
+    "measured_good_samples": _DIMLESS, "measured_hs_m": "{L}", "measured_skewness": _DIMLESS,
+    "measured_kurtosis": _DIMLESS, "measured_crests": _DIMLESS,
+    "measured_rogue_count": _DIMLESS, "measured_rogue": _DIMLESS,
+    "measured_largest_crest_over_hs": _DIMLESS, "measured_sea_states": _DIMLESS,
+    "measured_hs_mean_m": "{L}", "predicted_skewness_nb": _DIMLESS,
+    "measured_minus_predicted_skewness": _DIMLESS,
+    **{f"measured_qc_{reason}": _DIMLESS for reason in (
+        "missing", "file_flag", "gap", "spike", "flat", "acceleration", "range")},
+})
+
 #: True/false and text columns: never a unit, even when every value is missing (NaN).
 NO_UNIT: frozenset[str] = frozenset({
     "valid", "ensemble", "jonswap_ok", "ok", "omission_flag", "omitted_sum",
     "omitted_difference", "profile", "phase", "depth_source", "jonswap_flags", "flags",
     "validity", "validity_note", "continuation_note", "error", "reason", "case", "source",
     "tide", "method", "spreading_source", "spreading_note", "sea",
-})
+}) | {"measured_file", "measured_sensor", "measured_reason"}
 
 #: Prefixes and suffixes that keep the unit of the column they qualify.
 _PREFIXES = ("deep_", "sc_")
