@@ -60,4 +60,70 @@ def bench_kernels_128(quick: bool) -> None:
                   f"{dt_lin:.3f} s")
 
 
-BENCHMARKS = [bench_kernels_128]
+def _every_sample_grid(column, k, n):
+    """The reference grid: geometric steps merged with every sample (4 sub-steps each)."""
+    from estuarywaves.physics import dispersion
+    from estuarywaves.physics.second_order import solver
+
+    prof = column.profile
+    z_u = column.uniform_level
+    z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
+    ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(prof))
+    return solver.grid_levels(z_b, ell, dispersion.sample_nodes(prof, 4), n)
+
+
+def _reference(omega, prof, depth):
+    """Kernels on every sample at 1024 steps: the grid the solver used before it followed
+    the curvature, four times finer."""
+    from estuarywaves.physics.second_order import long_crested
+
+    saved = long_crested.pair_grid
+    long_crested.pair_grid = _every_sample_grid
+    try:
+        return second_order.kernels(omega, prof, g=1.0, depth=depth, n_steps=1024,
+                                    estimate_error=False)
+    finally:
+        long_crested.pair_grid = saved
+
+
+def bench_kernels_sampling(quick: bool) -> None:
+    """Kernel cost against the ADCP's sampling: one exponential profile, analytic and
+    sampled at 13, 25 and 201 bins over a 25 m column, finite depth; times alternated
+    between the profiles, median of three; accuracy as the error estimate and, for the
+    sampled profiles, the error against a much finer solve on every sample."""
+    length = 9.81 / (2 * np.pi / 8.0) ** 2
+    depth = 25.0 / length
+    n = 32 if quick else 128
+    omega = np.linspace(0.45, 2.6, n)
+    analytic = profiles.exponential(3.0, -0.2)
+    cases = {"analytic": analytic}
+    for bins in (13, 25, 201):
+        z = np.append(np.linspace(-25.0 / length, -1.35 / length, bins), 0.0)
+        cases[f"{bins} bins"] = profiles.sampled(z, analytic.U(z), surface_frame=True)
+    second_order.kernels(omega[:4], cases["25 bins"], g=1.0, depth=depth)  # compile
+    times: dict[str, list[float]] = {name: [] for name in cases}
+    out = {}
+    for _ in range(3):
+        for name, prof in cases.items():
+            out[name], dt = _timed(lambda p=prof: second_order.kernels(
+                omega, p, g=1.0, depth=depth, return_info=True))
+            times[name].append(dt)
+    med = {name: float(np.median(t)) for name, t in times.items()}
+    sub = slice(None, None, 4)
+    for name, prof in cases.items():
+        ap, am, info = out[name]
+        scale = np.abs(ap).max()
+        est = max(info.error_plus.max(), info.error_minus.max()) / scale
+        line = (f"   kernels {n}x{n}, exponential(3, -0.2) {name}, depth {depth:.3g}: "
+                f"{med[name]:.2f} s (median of 3), error estimate {est:.1e}")
+        if name != "analytic":
+            rp, rm = _reference(omega[sub], prof, depth)
+            true = max(np.abs(ap[sub, sub] - rp).max(), np.abs(am[sub, sub] - rm).max())
+            line += (f", error against every sample at 1024 steps {true / scale:.1e} "
+                     f"(on {rp.shape[0]} of the frequencies)")
+        print(line)
+    print(f"   target 1: 201 bins / 25 bins = {med['201 bins'] / med['25 bins']:.2f}, "
+          f"201 bins / analytic = {med['201 bins'] / med['analytic']:.2f} (target ≤ 1.3 each)")
+
+
+BENCHMARKS = [bench_kernels_128, bench_kernels_sampling]

@@ -85,7 +85,9 @@ from estuarywaves.physics.dispersion.critical_levels import (
 from estuarywaves.physics.dispersion.grids import (
     DEFAULT_STEPS,
     DEPTH_FACTOR,
+    profile_joins,
     profile_length_scale,
+    profile_nodes,
     sample_nodes,
 )
 from estuarywaves.physics.dispersion.modes import LinearModes, linear_modes
@@ -110,6 +112,8 @@ __all__ = [
     "uniform_level",
     "profile_length_scale",
     "sample_nodes",
+    "profile_nodes",
+    "profile_joins",
     "check_profile",
     "highest_sign_change",
     "solve_towards",

@@ -35,8 +35,9 @@ from estuarywaves.physics.dispersion.grids import (
     _bottom,
     _grid,
     _nodes_above,
+    bisected,
     profile_length_scale,
-    sample_nodes,
+    profile_nodes,
 )
 from estuarywaves.physics.dispersion.rayleigh import (
     _check_omega,
@@ -124,11 +125,12 @@ def solve(
         guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
     except Exception:  # pragma: no cover - exotic user profiles
         guess = k0
-    ell = np.minimum(1.0 / guess, profile_length_scale(profile))
+    ell = np.minimum(1.0 / guess, profile_length_scale(profile, samples=False))
     z_b = _bottom(guess, column)
-    zf = _grid(z_b, ell, n_steps, _nodes_above(sample_nodes(profile, 4), column))
+    nodes = _nodes_above(profile_nodes(profile, float(z_b.min()), float(guess.min())), column)
+    zf = _grid(z_b, ell, n_steps, bisected(nodes))
     k_f, ok_f = _secant(om, column, g, guess, _column(profile, zf))
-    zc = _grid(z_b, ell, n_steps // 2, _nodes_above(sample_nodes(profile, 2), column))
+    zc = _grid(z_b, ell, n_steps // 2, nodes)
     k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), _column(profile, zc))
     ok = ok_f & ok_c & (k_f > 0)
     err = 2.0 * np.abs(k_f - k_c) / 15.0

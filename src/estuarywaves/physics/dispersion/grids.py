@@ -34,37 +34,53 @@ from estuarywaves.physics.profiles import (
     breakpoints,
     profile_chain,
     profile_parts,
+    profile_tree,
 )
 from estuarywaves.physics.water_column import WaterColumn
 
-__all__ = ["DEPTH_FACTOR", "DEFAULT_STEPS", "profile_length_scale", "sample_nodes"]
+__all__ = ["DEPTH_FACTOR", "DEFAULT_STEPS", "PROFILE_TOL", "profile_length_scale", "sample_nodes",
+           "profile_joins", "profile_nodes"]
 
 #: Deep-water truncation: a wave ``k`` is integrated from no deeper than ``z = −DEPTH_FACTOR/k``
 #: (the weight ``e^{−2·DEPTH_FACTOR}`` of the water below is left out).
 DEPTH_FACTOR = 20.0
 #: RK4 steps of the finer of the two grids of every frequency.
 DEFAULT_STEPS = 400
+#: Relative tolerance of :func:`profile_nodes`: the weighted curvature integral of every cell
+#: by Simpson's rule on its ends and midpoint, against the same integral on every sub-step.
+PROFILE_TOL = 1e-6
 
 
 def _base(profile: Profile) -> Profile:
     return profile_chain(profile)[-1]
 
 
-def profile_length_scale(profile: Profile) -> float:
+def profile_length_scale(profile: Profile, samples: bool = True) -> float:
     """Length over which the profile's curvature changes (``inf`` for linear).
 
     A combination of profiles (:func:`~estuarywaves.physics.profiles.profile_parts`)
-    takes the smallest length of its parts.
+    takes the smallest length of its parts.  With ``samples=False`` a sampled
+    profile counts as ``inf``: the grid resolves it by :func:`profile_nodes`
+    instead of by its sample spacing, and its length is that of its bending,
+    ``max|U'|/max|U''|`` over the fitted range.
     """
     parts = profile_parts(profile)
     if parts:
-        return min(profile_length_scale(p) for p in parts)
+        return min(profile_length_scale(p, samples) for p in parts)
     base = _base(profile)
     if isinstance(base, ExponentialProfile):
         return 1.0 / base.alpha
     if isinstance(base, LinearProfile):
         return np.inf
     if isinstance(base, SampledProfile):
+        if not samples:
+            # the length of its bending, max|U'|/max|U''| over the fitted range (1/α for a
+            # sampled exponential, however finely sampled); the tail is left to profile_nodes
+            zs = np.asarray(base.z, dtype=float)
+            zz = np.unique(np.concatenate([zs, 0.5 * (zs[1:] + zs[:-1])]))
+            d1 = float(np.max(np.abs(base.dU(zz))))
+            d2 = float(np.max(np.abs(base.d2U(zz))))
+            return d1 / d2 if d2 > 0 else np.inf
         return min(float(np.median(np.diff(base.z))) * 2.0, base.taper)
     return 1.0
 
@@ -96,6 +112,119 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     tail = base.z_bottom - ell * np.arange(10 * per_spacing, 0, -1) / per_spacing
     nodes = np.concatenate([tail, inner, breakpoints(profile)])
     return np.unique(nodes[nodes < 0])
+
+
+def profile_joins(profile: Profile) -> NDArray:
+    """Levels where a profile's fit changes piece in a way no grid may straddle.
+
+    The deepest sample of every sampled profile (where the fit meets its
+    tail) and the bottom and top of a zero-shear taper layer.  Unlike
+    :func:`~estuarywaves.physics.profiles.breakpoints`, the sample depths
+    themselves are not joins: there the fit is C² and :func:`profile_nodes`
+    decides whether the grid needs them.
+    """
+    pts: list[float] = []
+    for p in profile_tree(profile):
+        if isinstance(p, SampledProfile):
+            pts.append(p.z_bottom)
+        if hasattr(p, "z_top") and hasattr(p, "taper"):
+            pts.extend([float(p.z_top), float(p.z_top + p.taper)])
+    pts = [z for z in pts if z < 0]
+    return np.unique(np.asarray(pts, dtype=float))
+
+
+def profile_nodes(profile: Profile, z_b: float, k_min: float, tol: float = PROFILE_TOL,
+                  base: NDArray | None = None) -> NDArray:
+    r"""The few levels a grid needs, besides ``base``, to resolve a sampled profile above ``z_b``.
+
+    A measured profile can bend at any sampled depth, but a densely sampled
+    smooth profile does not bend at every sample: the grid follows the
+    curvature, not the sampling.  With the weight of the waves,
+    ``f(z) = U''(z) e^{2 k_min z}``, the candidates are the levels of
+    :func:`sample_nodes` (two per sample spacing, the tail, the joins).  The
+    cells of ``base`` (the geometric grid of the solve; none: the column
+    between its joins) are split at the candidate nearest their midpoint until
+    on every cell Simpson's rule on its two ends and its midpoint gives the
+    integrals of ``f`` and of ``|f|`` within
+
+    .. math::
+
+        |S_{cell} − S_{sub}| ≤ \mathrm{tol}\,\frac{|z_1 − z_0|}{|z_b|}\int_{z_b}^0 |f|\,dz,
+
+    ``S_sub`` the integral by Simpson's rule on every candidate sub-step
+    (there the fit is one quintic and ``U''`` a cubic, which Simpson's rule
+    integrates exactly but for the weight; the test on ``|f|`` catches
+    oscillations whose signed integral Simpson's rule happens to match).  No
+    cell straddles a join (:func:`profile_joins`).  The cost of a grid then
+    depends on how the profile bends, not on how many bins measured it; the
+    Richardson estimate of the solves built on these levels checks the rest.
+
+    Returns the added levels (the joins included, those of ``base``, ``z_b`` and 0 not),
+    ascending; empty for
+    analytic profiles (their length scale sets the geometric grid,
+    :func:`profile_length_scale`).
+    """
+    cand = sample_nodes(profile, 2)
+    if cand.size == 0:
+        return cand
+    cand = cand[cand > z_b]
+    joins = profile_joins(profile)
+    joins = joins[joins > z_b]
+    given = np.array([z_b, 0.0])
+    if base is not None:
+        base = np.asarray(base, dtype=float)
+        given = np.concatenate([given, base[(base > z_b) & (base < 0)]])
+    start = np.concatenate([given, joins])
+    pts = np.unique(np.concatenate([cand, start]))
+    if pts.size < 3:
+        return np.setdiff1d(cand, given)
+
+    def f(z):
+        z = np.asarray(z, dtype=float)
+        return np.asarray(profile.d2U(z), dtype=float) * np.exp(2.0 * k_min * z)
+
+    fp = f(pts)
+    fm = f(0.5 * (pts[1:] + pts[:-1]))
+    h = np.diff(pts)
+    cum = np.concatenate([[0.0], np.cumsum(h / 6.0 * (fp[:-1] + 4.0 * fm + fp[1:]))])
+    cab = np.concatenate([[0.0], np.cumsum(h / 6.0 * (np.abs(fp[:-1]) + 4.0 * np.abs(fm)
+                                                        + np.abs(fp[1:])))])
+    if cab[-1] == 0.0:
+        return np.setdiff1d(joins, given)
+    per_length = tol * cab[-1] / abs(z_b)
+    keep = np.zeros(pts.size, dtype=bool)
+    keep[np.searchsorted(pts, np.unique(start))] = True
+    idx = np.flatnonzero(keep)
+    lo, hi = idx[:-1], idx[1:]
+    while lo.size:
+        lo, hi = lo[hi - lo > 1], hi[hi - lo > 1]   # a single sub-step needs no test
+        if not lo.size:
+            break
+        a, b = pts[lo], pts[hi]
+        fmid = f(0.5 * (a + b))
+        s = (b - a) / 6.0 * (fp[lo] + 4.0 * fmid + fp[hi])
+        sa = (b - a) / 6.0 * (np.abs(fp[lo]) + 4.0 * np.abs(fmid) + np.abs(fp[hi]))
+        allowed = per_length * (b - a)
+        bad = (np.abs(s - (cum[hi] - cum[lo])) > allowed) | (np.abs(sa - (cab[hi] - cab[lo]))
+                                                             > allowed)
+        lo, hi = lo[bad], hi[bad]
+        mid = np.searchsorted(pts, 0.5 * (pts[lo] + pts[hi]))
+        mid = np.clip(mid, lo + 1, hi - 1)
+        keep[mid] = True
+        lo, hi = np.concatenate([lo, mid]), np.concatenate([mid, hi])
+    return np.setdiff1d(pts[keep], given)
+
+
+def bisected(nodes: NDArray) -> NDArray:
+    """``nodes`` with the midpoints of their cells and of the top cell (up to 0) added.
+
+    The finer of two grids of a Richardson pair takes these where the coarser
+    takes ``nodes``, so that the cells the profile needs are halved too.
+    """
+    if nodes.size == 0:
+        return nodes
+    top = np.append(nodes, 0.0)
+    return np.unique(np.concatenate([nodes, 0.5 * (top[1:] + top[:-1])]))
 
 
 def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> NDArray:

@@ -35,8 +35,9 @@ from estuarywaves.physics.dispersion.grids import (
     _bottom,
     _grid,
     _nodes_above,
+    bisected,
     profile_length_scale,
-    sample_nodes,
+    profile_nodes,
 )
 from estuarywaves.physics.dispersion.modes import LinearModes
 from estuarywaves.physics.dispersion.rayleigh import (
@@ -136,11 +137,12 @@ def solve_towards(
         except Exception:  # pragma: no cover - exotic user profiles
             guess = k0
         du0 = _projected_values(vec, c, s, np.zeros(w.size))[1]
-        ell = np.minimum(1.0 / guess, profile_length_scale(rep))
+        ell = np.minimum(1.0 / guess, profile_length_scale(rep, samples=False))
         z_b = _bottom(guess, column)
-        zf = _grid(z_b, ell, n_steps, _nodes_above(sample_nodes(rep, 4), column))
+        nodes = _nodes_above(profile_nodes(rep, float(z_b.min()), float(guess.min())), column)
+        zf = _grid(z_b, ell, n_steps, bisected(nodes))
         k_f, ok_f = _secant(w, column, g, guess, _projected_column(vec, c, s, zf), du0=du0)
-        zc = _grid(z_b, ell, n_steps // 2, _nodes_above(sample_nodes(rep, 2), column))
+        zc = _grid(z_b, ell, n_steps // 2, nodes)
         k_c, ok_c = _secant(w, column, g, np.where(ok_f, k_f, guess),
                             _projected_column(vec, c, s, zc), du0=du0)
         ok = ok_f & ok_c & (k_f > 0)

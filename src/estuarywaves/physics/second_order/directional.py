@@ -140,8 +140,11 @@ def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
     levels = [water_column(c, depth).uniform_level for c in comps]
     finite = [zu for zu in levels if np.isfinite(zu) and zu < 0]
     z_b = min(finite) if len(finite) == len(levels) else deep
-    ell = min([1.0 / (2.0 * k.max())] + [dispersion.profile_length_scale(c) for c in comps])
-    extra = np.concatenate([dispersion.sample_nodes(c, 2) for c in comps])
+    ell = min([1.0 / (2.0 * k.max())]
+              + [dispersion.profile_length_scale(c, samples=False) for c in comps])
+    base = solver.geometric_levels(z_b, ell, n // 2)
+    extra = np.concatenate([dispersion.profile_nodes(c, z_b, float(k.min()), base=base)
+                            for c in comps])
     return solver.grid_levels(z_b, ell, extra, n)
 
 
@@ -523,6 +526,9 @@ def directional_kernels(
     if curved and not estimate_error:
         e_plus[:] = np.nan
         e_minus[:] = np.nan
+    elif curved:
+        solver.neighbourhood_estimate(e_plus, order)
+        solver.neighbourhood_estimate(e_minus, order, zero_diagonal=True)
     e_plus[info.omitted_plus] = 0.0
     e_minus[info.omitted_minus] = 0.0
     _report(info, om, th, on_critical)

@@ -56,7 +56,13 @@ integrated upward by RK4, pair by pair in a compiled loop
 (:func:`estuarywaves.physics.second_order.compiled_pairs.solve`) or vectorised over pairs in numpy
 (``compiled=False``, the reference); the surface condition fixes the
 homogeneous amplitude.  Convergence is ``O(n⁻⁴)``; the solution on
-``n/2`` steps gives the Richardson error estimate ``2|A_n − A_{n/2}|/15``.
+``n/2`` steps gives the Richardson error estimate ``2|A_n − A_{n/2}|/15``,
+taken at each entry as the largest over the entry and its neighbours in
+``(ω_i, ω_j)`` (the difference of the two solutions crosses zero along curves
+of that plane, where the estimate of one entry alone would vanish).  On a
+sampled profile the grid follows the profile's curvature under the waves,
+not its samples (:func:`estuarywaves.physics.dispersion.profile_nodes`), so
+the cost does not grow with the number of ADCP bins.
 Profiles without curvature (uniform, linear) have no interior forcing and
 ``Y = B sinh K(z + h)/sinh Kh`` (``B e^{Kz}``) exactly, so no integration is
 needed.
@@ -112,6 +118,7 @@ from estuarywaves.physics.second_order.solver import (
     check_frequencies,
     compiled_engine,
     is_curved,
+    neighbourhood_estimate,
     pair_grid,
     run_blocks,
     solve_pairs,
@@ -341,6 +348,9 @@ def kernels(
     if curved and not estimate_error:
         e_plus[:] = np.nan
         e_minus[:] = np.nan
+    elif curved:
+        neighbourhood_estimate(e_plus)
+        neighbourhood_estimate(e_minus, zero_diagonal=True)
     # a pair omitted on the fine grid has no meaningful error estimate
     e_plus[info.omitted_plus] = 0.0
     e_minus[info.omitted_minus] = 0.0

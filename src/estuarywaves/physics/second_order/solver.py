@@ -20,6 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy import ndimage
 
 from estuarywaves.physics import dispersion, vertical
 from estuarywaves.physics.profiles import Profile
@@ -27,9 +28,10 @@ from estuarywaves.physics.water_column import WaterColumn
 
 __all__ = [
     "DEFAULT_STEPS", "BLOCK", "COMPILED_BLOCK", "CURVED_TOL", "RESONANCE_TOL", "is_curved",
-    "surface_terms", "pair_grid", "grid_levels", "integrate", "pair_surface", "kernel_values",
+    "surface_terms", "pair_grid", "geometric_levels", "grid_levels", "integrate", "pair_surface",
+    "kernel_values",
     "wave_fields", "solve_pairs", "CompiledGrid", "solve_pairs_compiled", "run_blocks",
-    "compiled_engine", "check_frequencies",
+    "compiled_engine", "check_frequencies", "neighbourhood_estimate",
 ]
 
 DEFAULT_STEPS = 256
@@ -60,8 +62,10 @@ def surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign):
 def pair_grid(column: WaterColumn, k: NDArray, n: int) -> NDArray:
     """Levels for RK4 on the fine and the coarse grid, ascending, ending at 0.
 
-    Coarse nodes are ``n/2`` geometric steps merged with the levels that
-    resolve a sampled profile (:func:`~estuarywaves.physics.dispersion.sample_nodes`);
+    Coarse nodes are ``n/2`` geometric steps merged with the few levels that
+    resolve a sampled profile's curvature under the waves
+    (:func:`~estuarywaves.physics.dispersion.profile_nodes`), so that the cost
+    does not grow with the number of bins that measured it;
     the fine nodes add the arithmetic midpoints of the coarse cells, and the
     levels add those of the fine cells, so that each solve finds its RK4
     midpoints among the levels.
@@ -69,8 +73,20 @@ def pair_grid(column: WaterColumn, k: NDArray, n: int) -> NDArray:
     profile = column.profile
     z_u = column.uniform_level
     z_b = z_u if np.isfinite(z_u) else -dispersion.DEPTH_FACTOR / (2.0 * k.min())
-    ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(profile))
-    return grid_levels(z_b, ell, dispersion.sample_nodes(profile, 2), n)
+    ell = min(1.0 / (2.0 * k.max()), dispersion.profile_length_scale(profile, samples=False))
+    extra = dispersion.profile_nodes(profile, z_b, float(k.min()),
+                                     base=geometric_levels(z_b, ell, n // 2))
+    return grid_levels(z_b, ell, extra, n)
+
+
+def geometric_levels(z_b: float, ell: float, m: int) -> NDArray:
+    """``m`` geometric steps from ``z_b`` to 0, finest (about ``ℓ``) at the surface."""
+    gamma = np.log1p(abs(z_b) / ell)
+    t = np.linspace(1.0, 0.0, m + 1)
+    coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
+    coarse[0] = z_b
+    coarse[-1] = 0.0
+    return coarse
 
 
 def grid_levels(z_b: float, ell: float, extra: NDArray, n: int) -> NDArray:
@@ -93,11 +109,7 @@ def grid_levels(z_b: float, ell: float, extra: NDArray, n: int) -> NDArray:
         Levels, ascending, ending at 0: even indices are the nodes of the
         fine grid, indices divisible by 4 those of the coarse grid.
     """
-    gamma = np.log1p(abs(z_b) / ell)
-    t = np.linspace(1.0, 0.0, n // 2 + 1)
-    coarse = z_b * np.expm1(gamma * t) / np.expm1(gamma)
-    coarse[0] = z_b
-    coarse[-1] = 0.0
+    coarse = geometric_levels(z_b, ell, n // 2)
     coarse = np.unique(np.concatenate([coarse, extra[extra > z_b]]))
     # drop nodes closer than round-off to their neighbour (bisection must stay strict)
     keep = np.concatenate([[True], np.diff(coarse) > 1e-9 * abs(z_b)])
@@ -248,6 +260,25 @@ def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, ia
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit)
     return A, zc, res
+
+
+def neighbourhood_estimate(err: NDArray, order: NDArray | None = None, *,
+                           zero_diagonal: bool = False) -> None:
+    """Each entry of a Richardson estimate takes the largest of its neighbourhood, in place.
+
+    The difference between the solutions on the two grids crosses zero along
+    curves of the ``(ω_i, ω_j)`` plane, where the estimate of one entry alone
+    would vanish; the 3 × 3 neighbourhood, with the components sorted by
+    ``order`` (by frequency, then direction), closes those gaps.  With
+    ``zero_diagonal`` the diagonal (``A⁻_ii = 0`` by convention) stays 0.
+    """
+    if order is None:
+        err[:] = ndimage.maximum_filter(err, size=3, mode="nearest")
+    else:
+        ix = np.ix_(order, order)
+        err[ix] = ndimage.maximum_filter(err[ix], size=3, mode="nearest")
+    if zero_diagonal:
+        np.fill_diagonal(err, 0.0)
 
 
 def run_blocks(solve, blocks, n_workers: int, out: dict, total: int,
