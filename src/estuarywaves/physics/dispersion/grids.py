@@ -18,7 +18,11 @@ truncated in deep water).  The grid is geometric,
 so that the spacing is ``≈ γ(|z| + ℓ)/n`` with ``ℓ = min(1/k,
 profile_length_scale)``: waves and profile are resolved near the surface where
 they matter.  A measured profile can bend at any sampled depth, so the levels
-of :func:`sample_nodes` are merged into every grid.
+where it does, under the waves, are merged into every grid
+(:func:`profile_nodes`: a subset of the sample levels of :func:`sample_nodes`,
+chosen by the curvature, so that a smooth profile measured in 201 bins costs
+what it costs measured in 25); the finer grid of a Richardson pair takes them
+bisected (:func:`bisected`).
 """
 
 from __future__ import annotations
