@@ -438,22 +438,41 @@ def summarise_record(
     """Summarise one record.
 
     Elevations and maxima are binned in units of ``sigma``, crests in units
-    of ``hs``; the maxima sequence is kept in units of ``sigma``.
+    of ``hs``; the maxima sequence is kept in units of ``sigma``.  With
+    equal-width elevation bins the record is read in one compiled pass
+    (:func:`estuarywaves.seas.histograms.record_pass`: the same counts, maxima
+    and crests; the power sums within round-off of numpy's).
     """
-    z = _as_record(zeta)
-    zn = z / sigma
-    mi, mv = maxima(z)
-    c = _crests_from_maxima(z, mi, mv)
-    z2 = zn * zn
-    # einsum, not BLAS dot: BLAS threads would oversubscribe the cores of parallel workers
-    sums = np.array(
-        [zn.sum(), z2.sum(), np.einsum("i,i->", z2, zn), np.einsum("i,i->", z2, z2)]
-    )
+    hist_e = Histogram(np.asarray(elevation_edges, dtype=float))
+    z = np.asarray(zeta, dtype=float)
+    if z.ndim == 1 and z.size >= 3 and hist_e._uniform and z.flags.c_contiguous:
+        # one compiled pass (equal-width elevation bins)
+        from estuarywaves.seas.histograms import record_pass
+
+        sums = np.zeros(4)
+        half = z.size // 2 + 1
+        mi_all, mv_all, c_all = np.empty(half, dtype=np.intp), np.empty(half), np.empty(half)
+        below, above, n_max, n_crest, finite = record_pass(
+            z, float(sigma), hist_e.edges, hist_e.counts, sums, mi_all, mv_all, c_all)
+        if not finite:
+            _as_record(z)
+        hist_e.below += int(below)
+        hist_e.above += int(above)
+        mv, c = mv_all[:n_max], c_all[:n_crest]
+    else:
+        z = _as_record(zeta)
+        zn = z / sigma
+        mi, mv = maxima(z)
+        c = _crests_from_maxima(z, mi, mv)
+        z2 = zn * zn
+        # einsum, not BLAS dot: BLAS threads would oversubscribe the cores of parallel workers
+        sums = np.array(
+            [zn.sum(), z2.sum(), np.einsum("i,i->", z2, zn), np.einsum("i,i->", z2, z2)]
+        )
+        hist_e.add(zn)
     mom = MomentAccumulator()
     mom.add(z.size, sums, np.zeros(2))
     r = mom.result()
-    hist_e = Histogram(np.asarray(elevation_edges, dtype=float))
-    hist_e.add(zn)
     hist_m = Histogram(np.asarray(maxima_edges, dtype=float))
     hist_m.add(mv / sigma)
     hist_c = Histogram(np.asarray(crest_edges, dtype=float))
