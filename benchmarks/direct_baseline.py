@@ -23,7 +23,7 @@ import numpy as np
 _SCRIPT = r"""
 import json, sys, time
 import numpy as np
-from estuarywaves.synthesis import elevation_direct
+from estuarywaves.seas.synthesis import elevation_direct
 data = np.load(sys.argv[1])
 start_at, reps = float(sys.argv[2]), int(sys.argv[3])
 args = (data["t"], data["omega"], data["amplitude"], data["phase"], data["a_plus"],

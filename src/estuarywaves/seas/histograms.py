@@ -132,8 +132,8 @@ def record_pass(z, sigma, edges, counts, sums, maxima_index, maxima_value, crest
     scale = nb / (last - first)
     below = 0
     above = 0
+    # three loops, each short enough for the compiler to keep its state in registers
     part = np.zeros((4, 8))
-    lanes = np.zeros((LANES, nb), dtype=np.int64)
     for j in range(n):
         v = z[j]
         if not np.isfinite(v):
@@ -145,6 +145,14 @@ def record_pass(z, sigma, edges, counts, sums, maxima_index, maxima_value, crest
         part[1, lane] += z2
         part[2, lane] += z2 * zn
         part[3, lane] += z2 * z2
+    for m in range(4):
+        acc = 0.0
+        for lane in range(8):
+            acc += part[m, lane]
+        sums[m] = acc
+    lanes = np.zeros((LANES, nb), dtype=np.int64)
+    for j in range(n):
+        zn = z[j] / sigma
         if zn < first:
             below += 1
         elif zn > last:
@@ -164,11 +172,6 @@ def record_pass(z, sigma, edges, counts, sums, maxima_index, maxima_value, crest
         if f >= 0 and f < nb:
             lanes[j & (LANES - 1), f] += 1
     _add_lanes(lanes, counts)
-    for m in range(4):
-        acc = 0.0
-        for lane in range(8):
-            acc += part[m, lane]
-        sums[m] = acc
     n_max = 0
     n_crest = 0
     in_run = False
