@@ -104,50 +104,55 @@ def _elevation_seconds_per_call(sea, reps: int) -> float:
 
 
 def bench_full_ensemble(quick: bool) -> None:
-    """Paper ensemble wall time including kernels, and ``simulate.elevation`` per call, both
-    against the direct sum measured in this run on the same cores."""
+    """Paper ensemble wall time including kernels against the direct sum on the same cores:
+    three rounds, each the direct sum then the ensemble, alternated; medians of three both
+    sides.  And ``simulate.elevation`` per call on one core."""
     from direct_baseline import describe
 
     from estuarywaves.seas.ensemble import default_workers
 
     n_real = 100 if quick else N_REALISATIONS
+    rounds = 1 if quick else 3
     small = max(n_real // 10, 20)
     sea = _sea()
     workers = default_workers()
-    before = _direct_baseline(sea, workers)
+    bases, runs = [], []
+    for _ in range(rounds):
+        bases.append(_direct_baseline(sea, workers))
+        runs.append(_run_ensemble_subprocess(n_real, DURATION))
     per_call = _elevation_seconds_per_call(sea, 5 if quick else 20)
-    big = _run_ensemble_subprocess(n_real, DURATION)
     ref = _run_ensemble_subprocess(small, DURATION)
-    # best of two, as the baseline: this machine's speed drifts by tens of per cent
-    big = min(big, _run_ensemble_subprocess(n_real, DURATION), key=lambda run: run["total"])
-    per_call = min(per_call, _elevation_seconds_per_call(sea, 5 if quick else 20))
-    after = _direct_baseline(sea, workers)
-    base = {key: min(before[key], after[key]) for key in before}
+    base = {key: float(np.median([b[key] for b in bases])) for key in bases[0]}
     direct = base["all_cores"]
+    total = float(np.median([r["total"] for r in runs]))
+    big = min(runs, key=lambda r: abs(r["total"] - total))   # the median run
+    per_round = [n_real * b["all_cores"] / r["total"] for b, r in zip(bases, runs, strict=True)]
     print(
         f"   ensemble {n_real} x {N_COMPONENTS} comps, t <= {DURATION:g}, dt = {DT} "
         f"({int(DURATION / DT) + 1} samples), {big['workers']} workers"
     )
     print(
-        f"   direct double sum per realisation (best of two measurements of this run): "
+        f"   direct double sum per realisation (median of {rounds} measurements of this run): "
         f"{describe(base, workers)} -> baseline {direct:.3f} s, {n_real * direct:.0f} s for the "
         "ensemble"
     )
     print(
-        f"   total (best of two runs) {big['total']:.1f} s (kernels {big['kernels']:.2f} s, "
-        f"ensemble {big['ensemble']:.1f} s, {1e3 * big['ensemble'] / n_real:.2f} ms/realisation) "
-        "-> "
-        f"{n_real * direct / big['total']:.0f}x the direct sum on the same cores, kernels included"
+        f"   total (median of {rounds} runs) {total:.1f} s (median run: kernels "
+        f"{big['kernels']:.2f} s, ensemble {big['ensemble']:.1f} s, "
+        f"{1e3 * big['ensemble'] / n_real:.2f} ms/realisation) -> "
+        f"{n_real * direct / total:.0f}x the direct sum on the same cores, kernels included"
     )
+    print("   rounds (direct sum, then ensemble): "
+          + ", ".join(f"{r:.0f}x" for r in per_round))
     print(
         f"   simulate.elevation, one realisation of the same record on one core: "
         f"{1e3 * per_call:.2f} ms per call -> {base['one_core'] / per_call:.0f}x the direct sum "
         f"on one core ({direct / per_call:.0f}x its time on {workers} cores)"
     )
     print(
-        f"   ratios of this run: paper ensemble {n_real * direct / big['total']:.0f}x (kernels "
-        f"included, {workers} cores each), simulate.elevation "
-        f"{base['one_core'] / per_call:.0f}x per realisation (one core each)"
+        f"   target 3: paper ensemble {n_real * direct / total:.0f}x the direct sum (medians of "
+        f"{rounds}, kernels included, {workers} cores each; target >= 150x), "
+        f"simulate.elevation {base['one_core'] / per_call:.0f}x per realisation (one core each)"
     )
     print(
         f"   peak RSS main/worker: {big['rss_main']:.0f}/{big['rss_worker']:.0f} MB with "
