@@ -368,9 +368,14 @@ class LargestAmongN:
         n_full = buf.size // L
         for s in range(n_full):
             seg = buf[s * L : (s + 1) * L]
-            for j, n in enumerate(self.n_values):
+            for j, n in enumerate(self.n_values.tolist()):
                 starts = self._rng.integers(0, L - n + 1, self.windows)
-                best = np.array([seg[a : a + n].max() for a in starts]).mean()
+                if self.windows == 1:
+                    # the mean of one value is that value: no arrays for the paper's case
+                    a = int(starts[0])
+                    best = float(seg[a : a + n].max())
+                else:
+                    best = np.array([seg[a : a + n].max() for a in starts]).mean()
                 self._sum[j] += best
                 self._sumsq[j] += best**2
             self.segments += 1
