@@ -43,7 +43,7 @@ from estuarywaves.physics.profiles import (
 from estuarywaves.physics.water_column import WaterColumn
 
 __all__ = ["DEPTH_FACTOR", "DEFAULT_STEPS", "PROFILE_TOL", "profile_length_scale", "sample_nodes",
-           "profile_joins", "profile_nodes"]
+           "profile_joins", "profile_nodes", "bisected"]
 
 #: Deep-water truncation: a wave ``k`` is integrated from no deeper than ``z = −DEPTH_FACTOR/k``
 #: (the weight ``e^{−2·DEPTH_FACTOR}`` of the water below is left out).
@@ -63,10 +63,11 @@ def profile_length_scale(profile: Profile, samples: bool = True) -> float:
     """Length over which the profile's curvature changes (``inf`` for linear).
 
     A combination of profiles (:func:`~estuarywaves.physics.profiles.profile_parts`)
-    takes the smallest length of its parts.  With ``samples=False`` a sampled
-    profile counts as ``inf``: the grid resolves it by :func:`profile_nodes`
-    instead of by its sample spacing, and its length is that of its bending,
-    ``max|U'|/max|U''|`` over the fitted range.
+    takes the smallest length of its parts.  A sampled profile's length is
+    twice its median sample spacing (or its taper, if shorter); with
+    ``samples=False`` it is that of its bending, ``max|U'|/max|U''|`` over the
+    fitted range, for grids that resolve the samples where they need to by
+    :func:`profile_nodes`.
     """
     parts = profile_parts(profile)
     if parts:
@@ -163,10 +164,9 @@ def profile_nodes(profile: Profile, z_b: float, k_min: float, tol: float = PROFI
     depends on how the profile bends, not on how many bins measured it; the
     Richardson estimate of the solves built on these levels checks the rest.
 
-    Returns the added levels (the joins included, those of ``base``, ``z_b`` and 0 not),
-    ascending; empty for
-    analytic profiles (their length scale sets the geometric grid,
-    :func:`profile_length_scale`).
+    Returns the added levels (the joins included; those of ``base``, ``z_b``
+    and 0 not), ascending; empty for analytic profiles (their length scale
+    sets the geometric grid, :func:`profile_length_scale`).
     """
     cand = sample_nodes(profile, 2)
     if cand.size == 0:
