@@ -55,6 +55,7 @@ MOVED: dict[str, str] = {
     "tidal": "estuarywaves.fielddata.tidal",
     "water_depth": "estuarywaves.fielddata.water_depth",
     "fit_plots": "estuarywaves.plotting.fits",
+    "frames": "estuarywaves.fielddata.frames",
     "config": "estuarywaves.campaign.config",
     "schema": "estuarywaves.campaign.schema",
     "preflight": "estuarywaves.campaign.preflight",

@@ -1,4 +1,4 @@
-"""Field data: JONSWAP fits, surface continuations, pairing, tidal phase, water depth.
+"""Field data: JONSWAP fits, continuations, pairing, tidal phase, water depth, frames.
 
 Turns what the readers give into the engine's inputs.  Imports
 :mod:`estuarywaves.physics`, :mod:`estuarywaves.seas` and
@@ -8,12 +8,17 @@ Turns what the readers give into the engine's inputs.  Imports
 from __future__ import annotations
 
 from .extrapolation import METHODS, Extrapolation, compare_methods, extrapolate, extrapolate_vector
+from .frames import FrameSpectrum, absolute_spectrum, blocking_frequency, intrinsic_spectrum
 from .jonswap_fit import JonswapFit, fit_jonswap, fit_jonswap_1d
 from .pairing import along_wave_profile, mean_wave_direction, pair
 from .tidal import PHASES, tidal_phase
 from .water_depth import SeaStateDepth, sea_state_depth
 
 __all__ = [
+    "intrinsic_spectrum",
+    "absolute_spectrum",
+    "blocking_frequency",
+    "FrameSpectrum",
     "fit_jonswap",
     "fit_jonswap_1d",
     "JonswapFit",
