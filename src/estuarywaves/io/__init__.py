@@ -25,6 +25,10 @@ flags ``qc_flag(time, bin)`` and the boolean ``good(time, bin)``;
 ``water_depth(time)`` in m where the file allows it.  See
 :mod:`estuarywaves.io.adcp_common`.
 
+Elevation records (:func:`read_elevation`): ``eta(time)`` in m, a QC mask
+``qc_flag`` with its reasons and ``good``; the sensor kind and the sample rate in
+``attrs``.  See :mod:`estuarywaves.io.elevation_common`.
+
 Times are UTC, and ``attrs["time_zone"]`` says ``"UTC"``, when the file or its
 format's documentation states the zone or the user gives it (``timezone=``);
 otherwise ``"unknown"`` (see :mod:`estuarywaves.io.timezones`).
@@ -49,13 +53,11 @@ from estuarywaves.io.cmar import read_cmar
 from estuarywaves.io.csv_spectra import read_csv
 from estuarywaves.io.detect import ADCP_FORMATS, SPECTRA_FORMATS, sniff
 from estuarywaves.io.dolfyn_binary import read_dolfyn
+from estuarywaves.io.elevation_records import ELEVATION_FORMATS, read_elevation
+from estuarywaves.io.ndbc_companions import historical_kind, read_ndbc_directional_companion
+from estuarywaves.io.ndbc_historical import read_ndbc_swden
 from estuarywaves.io.ndbc_netcdf import read_ndbc_netcdf
-from estuarywaves.io.ndbc_text import (
-    historical_kind,
-    read_ndbc_directional_companion,
-    read_ndbc_realtime,
-    read_ndbc_swden,
-)
+from estuarywaves.io.ndbc_realtime import read_ndbc_realtime
 from estuarywaves.io.own_netcdf import read_spectra_netcdf
 from estuarywaves.io.timezones import parse_timezone
 
@@ -65,6 +67,8 @@ __all__ = [
     "WrongKindError",
     "read_spectra",
     "read_adcp",
+    "read_elevation",
+    "ELEVATION_FORMATS",
     "read_ndbc_swden",
     "read_ndbc_realtime",
     "read_ndbc_directional_companion",
@@ -109,7 +113,7 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         netCDF written by estuarywaves (``estuarywaves read --netcdf``) or in
         wavespectra's ``efth(time, freq, dir)`` layout.  NDBC text files pick up
         their directional companions lying next to them (see
-        :mod:`estuarywaves.io.ndbc_text`).
+        :mod:`estuarywaves.io.ndbc_companions`).
     timezone : str, optional
         Zone of the file's times where the file does not state it (a CSV
         without UTC offsets): ``"UTC"``, ``"UTC-04:00"`` or an IANA name.  NDBC
