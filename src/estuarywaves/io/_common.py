@@ -399,3 +399,22 @@ def check_unit_interval(
     if n:
         warn(path, f"{what}: {n} value(s) outside 0-1 set to NaN")
     return np.where(bad, np.nan, values), n
+
+
+#: ``attrs["frame_comment"]`` of a moored buoy's spectra (CF-style comment on ``attrs["frame"]``).
+MOORED_FRAME_COMMENT = (
+    "moored buoy: frequencies are absolute (Earth frame), omega_a = omega + k.U(0); "
+    "map them to the surface-current frame with estuarywaves.frames.intrinsic_spectrum"
+)
+
+
+def mark_moored(ds: xr.Dataset) -> xr.Dataset:
+    """Record that a spectra Dataset comes from a moored buoy: ``attrs["frame"] = "earth"``.
+
+    A moored buoy (CDIP, NDBC) measures absolute frequencies in the Earth
+    frame; ``attrs["frame_comment"]`` says so in words.  The campaign
+    configuration's ``[spectra] frame`` overrides it.
+    """
+    ds.attrs["frame"] = "earth"
+    ds.attrs["frame_comment"] = MOORED_FRAME_COMMENT
+    return ds

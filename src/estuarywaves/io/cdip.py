@@ -38,6 +38,7 @@ from estuarywaves.io._common import (
     ReadError,
     band_widths,
     count_missing,
+    mark_moored,
     moment_variables,
     spectra_dataset,
     warn,
@@ -277,4 +278,4 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     out = out.assign_coords(
         df=("freq", df, {"units": "Hz", "long_name": f"band width ({df_source})"})
     )
-    return out
+    return mark_moored(out)

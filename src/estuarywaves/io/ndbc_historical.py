@@ -23,6 +23,7 @@ from estuarywaves.io._common import (
     NDBC_DENSITY_SENTINELS,
     PathLike,
     count_missing,
+    mark_moored,
     spectra_dataset,
     warn,
 )
@@ -91,4 +92,5 @@ def read_ndbc_swden(
         attrs={**station_from_name(path), **zone},
     )
     ds.attrs["records_skipped"] = skipped
-    return attach_companions(ds, path, find_companions(path, companions, historical=True))
+    return mark_moored(
+        attach_companions(ds, path, find_companions(path, companions, historical=True)))

@@ -25,6 +25,7 @@ from estuarywaves.io._common import (
     ReadError,
     check_unit_interval,
     count_missing,
+    mark_moored,
     moment_variables,
     moments_from_polar,
     spectra_dataset,
@@ -165,7 +166,7 @@ def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Datas
         attrs=attrs,
         extra=extra,
     )
-    return out
+    return mark_moored(out)
 
 
 def _water_depth(path: PathLike, ds: xr.Dataset) -> xr.DataArray | None:

@@ -20,7 +20,13 @@ from collections.abc import Mapping
 
 import xarray as xr
 
-from estuarywaves.io._common import NDBC_DENSITY_SENTINELS, PathLike, spectra_dataset, warn
+from estuarywaves.io._common import (
+    NDBC_DENSITY_SENTINELS,
+    PathLike,
+    mark_moored,
+    spectra_dataset,
+    warn,
+)
 from estuarywaves.io.ndbc_companions import attach_companions, find_companions
 from estuarywaves.io.ndbc_records import NDBC_UTC, parse_realtime, station_from_name
 from estuarywaves.io.timezones import apply_time_zone
@@ -82,4 +88,5 @@ def read_ndbc_realtime(
         path, time, freq, efth, fmt="ndbc_realtime", n_missing=n_missing, attrs=attrs, extra=extra
     )
     ds.attrs["records_skipped"] = skipped
-    return attach_companions(ds, path, find_companions(path, companions, historical=False))
+    return mark_moored(
+        attach_companions(ds, path, find_companions(path, companions, historical=False)))
