@@ -18,6 +18,9 @@ Example (every key but the two file lists has a default)::
     start = "2020-02-12"             # optional window on the (offset) spectra times
     end = "2020-02-14"
     band_hz = [0.04, 0.45]           # frequency band used, Hz
+    frame = "earth"                  # "earth" (moored) or "surface" (drifting); absent:
+                                     # what the file says (CDIP, NDBC: earth), else earth
+    file_frames = { "swift.csv" = "surface" }   # optional: per file, where they are mixed
 
     [adcp]
     files = ["adcp.txt"]
@@ -88,6 +91,8 @@ class CampaignConfig:
     ``depth``) or ``"config"`` (``depth`` overrides the data); see
     :mod:`estuarywaves.fielddata.water_depth`.  ``spectra_timezone`` and ``adcp_timezone``
     are the zones of the files' clocks where the files do not state them.
+    ``frames`` holds the configured frame of each spectra file (``"earth"``,
+    ``"surface"`` or None: the file's, else Earth; :meth:`spectra_frame`).
     """
 
     name: str
@@ -127,6 +132,12 @@ class CampaignConfig:
     spectra_timezone: str | None = None
     adcp_timezone: str | None = None
     force: bool = False
+    frames: tuple[str | None, ...] = ()
+
+    def spectra_frame(self, i: int, file_frame: str | None = None) -> str:
+        """Frame of spectra file ``i``: the configuration's, else the file's, else ``"earth"``."""
+        configured = self.frames[i] if i < len(self.frames) else None
+        return configured or file_frame or "earth"
 
     def as_dict(self) -> dict:
         """JSON-friendly form (for provenance)."""
@@ -256,7 +267,13 @@ def config_from_dict(
         spectra_timezone=spec.timezone,
         adcp_timezone=adcp.timezone,
         force=run.force,
+        frames=_frames(spec),
     )
+
+
+def _frames(spec) -> tuple[str | None, ...]:
+    files = [spec.files] if isinstance(spec.files, str) else list(spec.files)
+    return tuple(spec.file_frames.get(f, spec.frame) for f in files)
 
 
 def _decode(path: Path, raw: bytes) -> str:

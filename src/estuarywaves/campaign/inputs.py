@@ -61,6 +61,8 @@ class CampaignInputs:
     phases: list[xr.Dataset]
     pairs: list[xr.Dataset]
     notes: list[str] = field(default_factory=list)
+    #: Frame of each spectra file (``"earth"`` or ``"surface"``), in ``cfg.spectra_files`` order.
+    frames: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -102,6 +104,11 @@ class SeaStateInput:
         off or impossible (``spreading_note`` says why).
     vector : extrapolation.VectorExtrapolation or None
         The primary continuation of both components (set with the continuations).
+    frame : str
+        ``"earth"`` (a moored buoy: ``omega`` are absolute frequencies, mapped
+        to the surface frame per continuation by
+        :mod:`estuarywaves.campaign.predictions`) or ``"surface"`` (a drifter:
+        ``omega`` are intrinsic).
     """
 
     index: int
@@ -125,6 +132,7 @@ class SeaStateInput:
     spreading: short_crested.SeaStateSpread | None = None
     spreading_note: str = ""
     vector: extrapolation.VectorExtrapolation | None = None
+    frame: str = "surface"
 
 
 
@@ -137,9 +145,13 @@ def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
 
     notes = []
     parts = []
-    for path in cfg.spectra_files:
+    frames = []
+    for n, path in enumerate(cfg.spectra_files):
         ds = io.read_spectra(path, timezone=cfg.spectra_timezone)
         _require_utc(ds, "spectra")
+        frame = cfg.spectra_frame(n, ds.attrs.get("frame"))
+        frames.append(frame)
+        ds = ds.assign(frame=("time", np.full(ds.sizes["time"], frame)))
         parts.append(ds)
     if len(parts) > 1:
         freqs = [p["freq"].values for p in parts]
@@ -185,7 +197,7 @@ def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
             f"no spectrum lies within {cfg.tolerance} of an ADCP ensemble: spectra span "
             f"{t_s[0]} - {t_s[1]}, ADCP files span {spans}; check the files or time_offset"
         )
-    return CampaignInputs(spec, adcps, phases, pairs, notes)
+    return CampaignInputs(spec, adcps, phases, pairs, notes, frames)
 
 
 def _require_utc(ds: xr.Dataset, what: str) -> None:
@@ -304,7 +316,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
                 tp=2 * np.pi / params.omega_peak, fit=fit_d, wave_dir_from=wdir, z=z, u=u,
                 adcp_file=j, ensemble=ens, dt_pair=dt_pair, depth=depth.depth,
                 depth_source=depth.source, u_east=ue, u_north=un, spreading=spread,
-                spreading_note=note,
+                spreading_note=note, frame=str(spec["frame"].values[i]),
             )
         )
     skipped.sort(key=lambda r: r["index"])

@@ -35,8 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from estuarywaves.campaign import predictions, short_crested
 from estuarywaves.campaign import shear_effect as shear_comparison
-from estuarywaves.campaign import short_crested
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.inputs import (
     CampaignInputs,
@@ -102,14 +102,31 @@ def sea_state_warnings(time):
 
 
 def short_crested_jobs(cfg: CampaignConfig, state: SeaStateInput) -> list:
-    """``(name, profile)`` of the short-crested analyses: shear-free, then the primary
-    continuation as a vector current (empty without a directional distribution)."""
+    """``(name, profile, earth, u_along)`` of the short-crested analyses (empty without a
+    directional distribution).
+
+    Surface frame: shear-free, then the primary continuation as a vector
+    current, on the measured spectrum (``earth`` None).  Earth frame:
+    ``no_current`` (the measured spectrum, no current), ``no_shear`` (mapped on
+    the uniform vector current of the continuation's surface value) and the
+    primary continuation (mapped on its Earth-frame vector current); see
+    :mod:`estuarywaves.campaign.predictions`.
+    """
     if state.spreading is None:
         return []
-    jobs = [("no_shear" + short_crested.SPREAD_SUFFIX, profiles.uniform())]
-    if state.vector is not None:
-        jobs.append((cfg.primary + short_crested.SPREAD_SUFFIX, state.vector.profile))
-    return jobs
+    sfx = short_crested.SPREAD_SUFFIX
+    if state.frame == "surface" or state.vector is None:
+        jobs = [("no_shear" + sfx, profiles.uniform(), None, 0.0)]
+        if state.vector is not None:
+            jobs.append((cfg.primary + sfx, state.vector.profile, None, 0.0))
+        return jobs
+    u0 = state.vector.surface_current
+    th = state.spreading.theta_mean
+    along = float(np.cos(th) * u0[0] + np.sin(th) * u0[1])
+    return [(predictions.NO_CURRENT + sfx, profiles.uniform(), None, 0.0),
+            ("no_shear" + sfx, profiles.uniform(), predictions.uniform_vector(u0), along),
+            (cfg.primary + sfx, state.vector.profile, predictions.earth_vector(state.vector),
+             along)]
 
 
 def sea_state_seed(seed: int, index: int) -> int:
@@ -121,19 +138,70 @@ def sea_state_seed(seed: int, index: int) -> int:
 # ---------------------------------------------------------------- 3. screening
 
 
+def _error_result(name, profile, depth, message) -> shear_comparison.ProfileResult:
+    return shear_comparison.ProfileResult(
+        profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
+        surface_shear=float(profiles.as_vector(profile).along(0.0).dU(np.array(0.0)))
+        if isinstance(profile, profiles.VectorProfile) else float(profile.dU(np.array(0.0))),
+        a_plus_mm=np.nan, nb_skewness=np.nan, nb_rogue=np.nan,
+        depth=np.nan if depth is None else float(depth), valid=False, error=message,
+    )
+
+
+def _analyse_plan(omega, density, plan, mapped, settings, frame):
+    """One long-crested prediction on its (mapped) spectrum, with its frame fields."""
+    if mapped.error:
+        res = _error_result(plan.name, plan.profile, plan.depth, mapped.error)
+    else:
+        res = shear_comparison.analyse_job(mapped.omega, mapped.density, plan.name,
+                                           plan.profile, settings, g=G, depth=plan.depth)
+    return predictions.frame_fields(res, mapped, frame)
+
+
 def _screen_task(payload):
-    omega, density, profs, depth, deep_reference = payload
+    """Narrow-band results of one sea state's profiles on its measured spectrum
+    (``(omega, density, {name: profile}, depth, deep_reference)``; the surface frame)."""
+    omega, density, profs, depth, deep_ref = payload
     settings = shear_comparison.SimulationSettings(realisations=0)
     return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
-                                              deep_reference=deep_reference)
+                                              deep_reference=deep_ref)
+
+
+def _screen_plan_task(payload):
+    """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
+    omega, density, plan, frame = payload
+    settings = shear_comparison.SimulationSettings(realisations=0)
+    mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
+    results = [_analyse_plan(omega, density, p, m, settings, frame)
+               for p, m in zip(plan, mapped, strict=True)]
+    return results, mapped
 
 
 def _simulate_task(payload):
-    omega, density, name, prof, settings, depth, spread = payload
+    omega, density, name, prof, settings, depth, spread, extra = payload
     if spread is not None:
-        return short_crested.analyse_short_crested(omega, density, name, prof, spread, settings,
-                                                   g=G, depth=depth)
-    return shear_comparison.analyse_job(omega, density, name, prof, settings, g=G, depth=depth)
+        earth, u_along, frame = extra
+        mapped = predictions.Mapped(omega, density, u_along)
+        try:
+            if earth is not None:
+                om, dens, spread, share = predictions.map_spread(omega, density, spread, earth,
+                                                                 g=G, depth=depth)
+                mapped = predictions.Mapped(om, dens, u_along, blocked_share=share)
+            along = profiles.as_vector(prof).along(spread.theta_mean)
+            mapped.doppler_peak, mapped.tp_intrinsic, mapped.tp_absolute = predictions.peak(
+                mapped.omega, mapped.density, along, u_along, G, depth)
+            if name.startswith(predictions.NO_CURRENT):
+                mapped.doppler_peak, mapped.tp_absolute = 0.0, mapped.tp_intrinsic
+            mapped.notes = predictions.frame_notes(mapped.doppler_peak, mapped.blocked_share,
+                                                   frame if earth is not None else "surface")
+        except ValueError as exc:
+            return predictions.frame_fields(_error_result(name, prof, depth, str(exc)),
+                                            mapped, frame)
+        res = short_crested.analyse_short_crested(mapped.omega, mapped.density, name, prof,
+                                                  spread, settings, g=G, depth=depth)
+        return predictions.frame_fields(res, mapped, frame)
+    plan, mapped, frame = extra
+    return _analyse_plan(omega, density, plan, mapped, settings, frame)
 
 
 def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
@@ -142,16 +210,25 @@ def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
     return ("no_shear", cfg.primary)
 
 
-def screen(cfg, states, extraps, *, progress=False, client=None):
-    """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``."""
-    payloads = [
-        (s.omega, s.density, {m: e.profile for m, e in extraps[s.index].items()}, s.depth,
-         deep_reference(cfg))
-        for s in states
-    ]
-    out = map_tasks(_screen_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
+def sea_state_plan(cfg: CampaignConfig, state: SeaStateInput, extraps) -> list:
+    """The long-crested predictions of a sea state (:func:`predictions.long_crested_plan`)."""
+    return predictions.long_crested_plan(state, extraps, cfg.primary, deep_reference(cfg))
+
+
+def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None):
+    """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``.
+
+    Every prediction's spectrum is mapped to the engine's frame here
+    (:mod:`estuarywaves.campaign.predictions`); ``mapped_out``, if given, receives
+    ``{index: [Mapped, ...]}`` in plan order for the ensembles.
+    """
+    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame)
+                for s in states]
+    out = map_tasks(_screen_plan_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="screening", progress=progress, client=client)
-    return {s.index: r for s, r in zip(states, out, strict=True)}
+    if mapped_out is not None:
+        mapped_out.update({s.index: r[1] for s, r in zip(states, out, strict=True)})
+    return {s.index: r[0] for s, r in zip(states, out, strict=True)}
 
 
 def select_for_ensembles(cfg, states, screened) -> list[int]:
@@ -186,8 +263,13 @@ def _ensemble_cost(payload) -> float:
     return 1.0 if getattr(payload[3], "is_linear", False) else 4.0
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None):
-    """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``."""
+def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None,
+                      mapped=None):
+    """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``.
+
+    ``mapped`` are the screening's spectra in the engine's frame
+    (:func:`screen`); without them they are mapped again.
+    """
     by_index = {s.index: s for s in states}
     payloads, counts = [], []
     for i in selected:
@@ -200,18 +282,18 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
             seed=sea_state_seed(cfg.seed, i),
             workers=1,
         )
-        # one task per profile (the shear-free reference first), so that the workers
-        # share the ensembles evenly; each profile's numbers depend only on the seed
-        jobs = shear_comparison.sea_state_jobs(
-            {m: e.profile for m, e in extraps[i].items()}, s.depth, deep_reference(cfg)
-        )
-        payloads += [(s.omega, s.density, name, prof, settings, depth, None)
-                     for name, prof, depth in jobs]
+        # one task per prediction (the shear-free reference first), so that the workers
+        # share the ensembles evenly; each prediction's numbers depend only on the seed
+        plan = sea_state_plan(cfg, s, extraps[i])
+        spectra_i = (mapped or {}).get(i) or [predictions.map_plan(s.omega, s.density, p,
+                                                                   s.frame, g=G) for p in plan]
+        payloads += [(m.omega, m.density, p.name, p.profile, settings, p.depth, None,
+                      (p, m, s.frame)) for p, m in zip(plan, spectra_i, strict=True)]
         # the short-crested sea on the vector current (the same seed)
         sc_jobs = short_crested_jobs(cfg, s)
-        payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading)
-                     for name, prof in sc_jobs]
-        counts.append(len(jobs) + len(sc_jobs))
+        payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading,
+                      (earth, u_along, s.frame)) for name, prof, earth, u_along in sc_jobs]
+        counts.append(len(plan) + len(sc_jobs))
     # longest tasks first, so that no worker is left with a long one at the end; the
     # results come back in payload order whatever the order of execution
     order = sorted(range(len(payloads)), key=lambda i: -_ensemble_cost(payloads[i]))
@@ -302,11 +384,13 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
             raise ConfigError(
                 f"no profile could be continued to the surface: {extra_skips[:3]}"
             )
-        screened = screen(cfg, states, extraps, progress=progress, client=client)
+        mapped: dict = {}
+        screened = screen(cfg, states, extraps, progress=progress, client=client,
+                          mapped_out=mapped)
         selected = select_for_ensembles(cfg, states, screened)
         if before_ensembles is not None:
             before_ensembles(cfg, states, selected)
         simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
-                                      client=client)
+                                      client=client, mapped=mapped)
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs)

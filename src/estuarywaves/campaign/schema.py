@@ -122,6 +122,7 @@ Duration = Annotated[_dt.timedelta, BeforeValidator(parse_duration)]
 Timestamp = Annotated[_dt.datetime | None, BeforeValidator(_parse_timestamp)]
 Depth = Annotated[float | Literal["deep"] | None, BeforeValidator(parse_depth)]
 Method = Literal["polynomial", "shifted", "zero_shear"]
+Frame = Literal["earth", "surface"]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
@@ -172,7 +173,14 @@ class SiteSection(_Section):
 
 
 class SpectraSection(_Section):
-    """``[spectra]``: files, clock offset, time window and frequency band."""
+    """``[spectra]``: files, clock offset, time window, frequency band and frame.
+
+    ``frame``: ``"earth"`` (a moored buoy: absolute frequencies) or
+    ``"surface"`` (a sensor drifting with the surface current: SWIFT, a
+    drifting Spotter); absent: what the file says (CDIP and NDBC: ``"earth"``),
+    else ``"earth"``.  ``file_frames`` sets it per file (keys as in ``files``)
+    where a campaign mixes them.
+    """
 
     files: list[str] | str
     time_offset: Duration = _dt.timedelta(0)
@@ -181,9 +189,15 @@ class SpectraSection(_Section):
     band_hz: list[FiniteFloat] = Field(default_factory=lambda: [0.04, 0.45], min_length=2,
                                        max_length=2)
     timezone: TimeZone = None
+    frame: Frame | None = None
+    file_frames: dict[str, Frame] = Field(default_factory=dict)
 
     @model_validator(mode="after")
     def _check(self) -> SpectraSection:
+        files = [self.files] if isinstance(self.files, str) else list(self.files)
+        unknown = sorted(set(self.file_frames) - set(files))
+        if unknown:
+            raise ValueError(f"file_frames: {unknown[0]!r} is not one of the spectra files {files}")
         if not 0 < self.band_hz[0] < self.band_hz[1]:
             raise ValueError(f"band_hz: need 0 < low < high, got {list(self.band_hz)}")
         if self.start is not None and self.end is not None and self.start > self.end:
@@ -284,6 +298,8 @@ class SeaOptions(_Section):
     duration: FiniteFloat = Field(1.0, gt=0.0)
     seed: int = Field(0, ge=0)
     workers: int | None = Field(None, ge=1)
+    surface_current: FiniteFloat = 0.0
+    frame: Frame = "surface"
 
 
 def _lower_first(text: str) -> str:

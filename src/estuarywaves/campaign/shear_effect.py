@@ -128,6 +128,12 @@ class ProfileResult:
     ``omission_flag``: the bracket's largest ``|effect|`` exceeds the Monte
     Carlo error (the skewness standard error, or half the width of the rogue
     probability's confidence interval).
+    ``frame`` (``"earth"``/``"surface"``), ``surface_current_along`` (m/s,
+    ``U(0)`` along the mean wave direction), ``doppler_peak``
+    (``k_p U(0)/ω_p``), ``tp_intrinsic`` and ``tp_absolute`` (s) and
+    ``blocked_share``: the frame of the spectrum and its mapping to the
+    engine's frame (:mod:`estuarywaves.campaign.predictions`; empty / NaN
+    outside a campaign).
     """
 
     profile: str
@@ -171,6 +177,12 @@ class ProfileResult:
     largest_n: list[int] = field(default_factory=list)
     largest_crest: list[float] = field(default_factory=list)
     error: str = ""
+    frame: str = ""
+    surface_current_along: float = np.nan
+    doppler_peak: float = np.nan
+    tp_intrinsic: float = np.nan
+    tp_absolute: float = np.nan
+    blocked_share: float = 0.0
 
     @property
     def validity(self) -> str:

@@ -1,0 +1,293 @@
+r"""The predictions of one sea state, each in the engine's (surface-current) frame.
+
+The engine computes in the frame that moves with the surface current.  What the
+spectrum means depends on the frame of the sensor that measured it
+(:mod:`estuarywaves.fielddata.frames`, docs/conventions.md):
+
+* ``frame = "surface"`` (a drifter: SWIFT, a drifting Spotter): the measured
+  ``S(ω)`` is intrinsic.  The predictions are those of the paper: ``no_shear``
+  (``U = 0``) and every continuation of the profile, all on the measured
+  spectrum.  ``no_current`` coincides with ``no_shear`` and is not repeated.
+* ``frame = "earth"`` (a moored buoy): the measured ``S_a(ω_a)`` has absolute
+  frequencies ``ω_a = ω + k·U(0)``.  Three kinds of prediction:
+
+  - ``no_current``: the measured spectrum taken as intrinsic, no current (what
+    is predicted without any knowledge of the current);
+  - ``no_shear``: a depth-uniform current equal to the primary continuation's
+    surface current ``U(0)``: the spectrum mapped with the Doppler shift only
+    (:func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on ``U = U(0)``),
+    analysed on ``U = 0``; ``no_shear/<method>`` the same for another
+    continuation's ``U(0)``;
+  - every continuation ``<method>``: the spectrum mapped on its Earth-frame
+    current (the continuation before the surface frame is taken,
+    ``U(z) − U(0) + U(0)``), analysed on its surface-frame profile.
+
+  The *shear effect* of a continuation is its change against the uniform
+  current with the same ``U(0)`` (the paper's quantity); the *current effect*
+  its change against ``no_current``.
+
+Blocked components (no wave for ``ω_a`` on the current) are omitted; their share
+of the variance is reported per prediction, and a prediction above
+:data:`~estuarywaves.fielddata.frames.BLOCKED_LIMIT` is flagged invalid with a
+note, never analysed silently.
+
+Short-crested seas map every direction on the current component along it: the
+directional spectrum ``S_a(ω_a) D(θ; ω_a)`` is mapped on
+``SPREAD_MAP_DIRECTIONS`` directions (those carrying energy), put on a common
+intrinsic frequency grid, and written again as ``S(ω) D(θ; ω)``
+(:func:`map_spread`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from estuarywaves.campaign import shear_effect, short_crested
+from estuarywaves.fielddata import frames
+from estuarywaves.physics import dispersion
+from estuarywaves.physics.profiles import (
+    Profile,
+    ShiftedProfile,
+    VectorProfile,
+    as_vector,
+    uniform,
+    vector,
+)
+
+__all__ = [
+    "NO_CURRENT",
+    "NO_SHEAR",
+    "UNIFORM_PREFIX",
+    "DOPPLER_NOTE",
+    "SPREAD_MAP_DIRECTIONS",
+    "Plan",
+    "Mapped",
+    "long_crested_plan",
+    "map_plan",
+    "map_spread",
+    "frame_fields",
+]
+
+NO_CURRENT = "no_current"
+NO_SHEAR = "no_shear"
+#: ``no_shear/<method>``: the uniform current of another continuation's ``U(0)``.
+UNIFORM_PREFIX = "no_shear/"
+
+#: ``|k_p U(0)/ω_p|`` above which a row of an Earth-frame sea state carries a note.
+DOPPLER_NOTE = 0.1
+
+#: Directions on which a short-crested Earth-frame spectrum is mapped (uniform on 2π).
+SPREAD_MAP_DIRECTIONS = 24
+
+#: Fewest unblocked components a mapped spectrum needs to be analysed.
+MIN_COMPONENTS = 8
+
+
+@dataclass(frozen=True)
+class Plan:
+    """One prediction to make: analyse on ``profile`` (surface frame) at ``depth``.
+
+    ``earth`` is the Earth-frame current the measured spectrum is mapped on
+    (None: the measured spectrum as it is); ``u_along`` its surface value along
+    the mean wave direction, m/s.
+    """
+
+    name: str
+    profile: Profile
+    depth: float | None
+    earth: Profile | None
+    u_along: float
+
+
+@dataclass
+class Mapped:
+    """A prediction's spectrum in the engine's frame and its frame diagnostics.
+
+    ``omega`` (rad/s) and ``density`` (m²·s) are the unblocked components;
+    ``doppler_peak`` is ``k_p U(0)/ω_p`` at the intrinsic peak, ``tp_intrinsic``
+    and ``tp_absolute`` (s) the peak periods in the two frames,
+    ``blocked_share`` the share of the measured variance omitted.
+    """
+
+    omega: NDArray[np.float64]
+    density: NDArray[np.float64]
+    u_along: float = 0.0
+    doppler_peak: float = 0.0
+    tp_intrinsic: float = np.nan
+    tp_absolute: float = np.nan
+    blocked_share: float = 0.0
+    error: str = ""
+    notes: list[str] = field(default_factory=list)
+
+
+def _earth(profile: Profile, u0: float) -> Profile:
+    """The Earth-frame current of a surface-frame profile whose surface value is ``u0``."""
+    return ShiftedProfile(profile, float(u0))
+
+
+def long_crested_plan(state, extraps: dict, primary: str, deep_reference: tuple[str, ...]):
+    """The long-crested predictions of a sea state, in analysis order (module docstring).
+
+    ``state`` is a :class:`~estuarywaves.campaign.inputs.SeaStateInput`,
+    ``extraps`` its continuations by method.  The surface frame gives exactly
+    the jobs of :func:`estuarywaves.campaign.shear_effect.sea_state_jobs`.
+    """
+    profs = {m: e.profile for m, e in extraps.items()}
+    u0 = {m: float(e.surface_current) for m, e in extraps.items()}
+    u0_ref = u0.get(primary, 0.0)
+    if state.frame == "surface":
+        return [Plan(name, prof, h, None, u0.get(name.split(shear_effect.DEEP_SUFFIX)[0], u0_ref))
+                for name, prof, h in shear_effect.sea_state_jobs(profs, state.depth,
+                                                                 deep_reference)]
+    plan = [Plan(NO_CURRENT, uniform(), state.depth, None, 0.0),
+            Plan(NO_SHEAR, uniform(), state.depth, _earth(uniform(), u0_ref), u0_ref)]
+    for m, prof in profs.items():
+        plan.append(Plan(m, prof, state.depth, _earth(prof, u0[m]), u0[m]))
+        if m != primary:
+            plan.append(Plan(UNIFORM_PREFIX + m, uniform(), state.depth,
+                             _earth(uniform(), u0[m]), u0[m]))
+    if state.depth is not None:
+        known = {NO_SHEAR: (uniform(), u0_ref), **{m: (p, u0[m]) for m, p in profs.items()}}
+        for name in deep_reference:
+            prof, u = known[name]
+            plan.append(Plan(name + shear_effect.DEEP_SUFFIX, prof, None, _earth(prof, u), u))
+    return plan
+
+
+def peak(omega: NDArray, density: NDArray, profile: Profile, u0: float, g: float,
+          depth: float | None) -> tuple[float, float, float]:
+    """``(k_p U(0)/ω_p, T_p intrinsic, T_p absolute)`` at the largest density."""
+    wp = float(omega[int(np.argmax(density))])
+    kp = float(dispersion.wavenumber(np.array([wp]), profile, g, depth)[0])
+    return kp * u0 / wp, 2 * np.pi / wp, 2 * np.pi / (wp + kp * u0)
+
+
+def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
+             g: float = 9.81) -> Mapped:
+    """The spectrum of one :class:`Plan`: mapped on ``plan.earth`` (or the measured one).
+
+    Notes are added for a large Doppler shift at the peak (``|k_p U(0)/ω_p| >
+    DOPPLER_NOTE``, Earth frame) and for blocked variance; a share above
+    :data:`~estuarywaves.fielddata.frames.BLOCKED_LIMIT` is a validity failure.
+    """
+    if plan.earth is None:
+        out = Mapped(np.asarray(omega_abs), np.asarray(density_abs), plan.u_along)
+        try:
+            out.doppler_peak, out.tp_intrinsic, out.tp_absolute = peak(
+                out.omega, out.density, plan.profile, plan.u_along, g, plan.depth)
+        except ValueError:
+            pass
+        if plan.name == NO_CURRENT:
+            out.doppler_peak, out.tp_absolute = 0.0, out.tp_intrinsic
+        return out
+    fs = frames.intrinsic_spectrum(omega_abs, density_abs, plan.earth, g=g, depth=plan.depth)
+    keep = ~fs.blocked
+    order = np.argsort(fs.omega[keep])
+    out = Mapped(fs.omega[keep][order], fs.density[keep][order], plan.u_along,
+                 blocked_share=float(fs.blocked_fraction))
+    if keep.sum() < MIN_COMPONENTS or not np.any(out.density > 0):
+        out.error = (f"only {int(keep.sum())} of {keep.size} components have a wave on the "
+                     f"current (blocked share {fs.blocked_fraction:.0%})")
+        return out
+    i = int(np.argmax(out.density))
+    wp, kp = float(out.omega[i]), float(fs.k[keep][order][i])
+    out.doppler_peak = kp * plan.u_along / wp
+    out.tp_intrinsic, out.tp_absolute = 2 * np.pi / wp, 2 * np.pi / (wp + kp * plan.u_along)
+    out.notes = frame_notes(out.doppler_peak, out.blocked_share, frame)
+    return out
+
+
+def frame_notes(doppler_peak: float, blocked_share: float, frame: str) -> list[str]:
+    """Validity notes of the frame mapping (Doppler shift, blocked variance)."""
+    notes = []
+    if frame == "earth" and abs(doppler_peak) > DOPPLER_NOTE:
+        notes.append(f"Doppler shift at the peak k_p U(0)/omega_p = {doppler_peak:+.2f}: "
+                     "the frame of the spectrum matters")
+    if blocked_share > frames.BLOCKED_LIMIT:
+        notes.append(f"blocked share {blocked_share:.1%} of the measured variance exceeds "
+                     f"{frames.BLOCKED_LIMIT:.0%}: waves blocked by the opposing current; "
+                     "not a valid prediction")
+    elif blocked_share >= 1e-3:
+        notes.append(f"{blocked_share:.1%} of the measured variance is blocked by the current "
+                     "and omitted")
+    return notes
+
+
+def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str):
+    """Copy the frame diagnostics of ``mapped`` into ``result`` (and its validity)."""
+    result.frame = frame
+    result.surface_current_along = float(mapped.u_along)
+    result.doppler_peak = float(mapped.doppler_peak)
+    result.tp_intrinsic = float(mapped.tp_intrinsic)
+    result.tp_absolute = float(mapped.tp_absolute)
+    result.blocked_share = float(mapped.blocked_share)
+    if mapped.notes:
+        result.validity_note = "; ".join(x for x in (result.validity_note, *mapped.notes) if x)
+        if mapped.blocked_share > frames.BLOCKED_LIMIT:
+            result.valid = False
+    return result
+
+
+def earth_vector(vec_extrapolation) -> VectorProfile:
+    """The Earth-frame vector current of a :class:`VectorExtrapolation`."""
+    p = vec_extrapolation.profile
+    u0 = vec_extrapolation.surface_current
+    return vector(ShiftedProfile(p.u_x, float(u0[0])), ShiftedProfile(p.u_y, float(u0[1])))
+
+
+def uniform_vector(u0: NDArray) -> VectorProfile:
+    """A depth-uniform Earth-frame vector current ``(u_east, u_north)``."""
+    return vector(ShiftedProfile(uniform(), float(u0[0])), ShiftedProfile(uniform(), float(u0[1])))
+
+
+def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_crested.SeaStateSpread,
+               earth: Profile | VectorProfile, g: float = 9.81, depth: float | None = None):
+    """A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, spread, share)``.
+
+    ``S_a(ω_a) D(θ_j; ω_a)`` on ``SPREAD_MAP_DIRECTIONS`` directions ``θ_j``
+    (those with more than 10⁻⁴ of the largest density) is mapped by
+    :func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on the current
+    along each; every direction's ``S(ω, θ_j)`` is interpolated on a common
+    intrinsic grid (the range of the mapped frequencies, as many points as the
+    measured band, at least 64); ``S(ω) = Σ_j S(ω, θ_j) Δθ`` and
+    ``D(θ; ω) = S(ω, θ)/S(ω)``, interpolated periodically onto the spread's
+    direction grid and normalised.  ``share`` is the blocked share of the
+    variance.
+    """
+    n = SPREAD_MAP_DIRECTIONS
+    dth = 2 * np.pi / n
+    th = np.arange(n) * dth
+    d = np.array([np.interp(th, spreading.theta, spreading.at(w), period=2 * np.pi)
+                  for w in omega_abs])                                    # (nω, n)
+    e = density_abs[:, None] * d
+    used = np.flatnonzero(e.max(axis=0) > 1e-4 * e.max())
+    om_flat = np.repeat(omega_abs, used.size)
+    th_flat = np.tile(th[used], omega_abs.size)
+    fs = frames.intrinsic_spectrum(om_flat, e[:, used].ravel(), as_vector(earth), theta=th_flat,
+                                   g=g, depth=depth)
+    w = fs.omega.reshape(omega_abs.size, used.size)
+    s = fs.density.reshape(omega_abs.size, used.size)
+    finite = np.isfinite(w)
+    if finite.sum() < MIN_COMPONENTS:
+        raise ValueError("short-crested spectrum blocked by the current: "
+                         f"blocked share {fs.blocked_fraction:.0%}")
+    grid = np.linspace(np.nanmin(w), np.nanmax(w), max(64, omega_abs.size))
+    on_grid = np.zeros((grid.size, n))
+    for j, col in enumerate(used):
+        ok = finite[:, j]
+        if ok.sum() >= 2:
+            order = np.argsort(w[ok, j])
+            on_grid[:, col] = np.interp(grid, w[ok, j][order], s[ok, j][order], left=0.0,
+                                        right=0.0)
+    total = on_grid.sum(axis=1) * dth
+    with np.errstate(invalid="ignore", divide="ignore"):
+        coarse = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
+    fine = np.array([np.interp(spreading.theta, th, row, period=2 * np.pi) for row in coarse])
+    fine /= (fine.sum(axis=1) * (2 * np.pi / spreading.theta.size))[:, None]
+    spread = short_crested.SeaStateSpread(grid, spreading.theta, fine, spreading.theta_mean,
+                                          spreading.source + ", mapped from the Earth frame",
+                                          spreading.directions)
+    return grid, total, spread, float(fs.blocked_fraction)
