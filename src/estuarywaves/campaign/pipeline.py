@@ -153,8 +153,14 @@ def _analyse_plan(omega, density, plan, mapped, settings, frame):
     if mapped.error:
         res = _error_result(plan.name, plan.profile, plan.depth, mapped.error)
     else:
-        res = shear_comparison.analyse_job(mapped.omega, mapped.density, plan.name,
-                                           plan.profile, settings, g=G, depth=plan.depth)
+        # a moored buoy's record: sampled at a point fixed in the Earth frame
+        u0 = plan.u_along if plan.earth is not None else 0.0
+        try:
+            res = shear_comparison.analyse_job(mapped.omega, mapped.density, plan.name,
+                                               plan.profile, settings, g=G, depth=plan.depth,
+                                               surface_current=u0)
+        except ValueError as exc:
+            res = _error_result(plan.name, plan.profile, plan.depth, str(exc))
     return predictions.frame_fields(res, mapped, frame)
 
 
@@ -181,6 +187,8 @@ def _simulate_task(payload):
     omega, density, name, prof, settings, depth, spread, extra = payload
     if spread is not None:
         earth, u_along, frame = extra
+        earth_u0 = None if earth is None else np.array(
+            [float(earth.u_x.U(np.array(0.0))), float(earth.u_y.U(np.array(0.0)))])
         mapped = predictions.Mapped(omega, density, u_along)
         try:
             if earth is not None:
@@ -197,8 +205,9 @@ def _simulate_task(payload):
         except ValueError as exc:
             return predictions.frame_fields(_error_result(name, prof, depth, str(exc)),
                                             mapped, frame)
-        res = short_crested.analyse_short_crested(mapped.omega, mapped.density, name, prof,
-                                                  spread, settings, g=G, depth=depth)
+        res = short_crested.analyse_short_crested(
+            mapped.omega, mapped.density, name, prof, spread, settings, g=G, depth=depth,
+            surface_current=None if earth is None else earth_u0)
         return predictions.frame_fields(res, mapped, frame)
     plan, mapped, frame = extra
     return _analyse_plan(omega, density, plan, mapped, settings, frame)

@@ -24,6 +24,7 @@ from estuarywaves.campaign.warning_summary import (
     warning_groups_markdown,
     warnings_table,
 )
+from estuarywaves.fielddata.frames import BLOCKED_LIMIT
 from estuarywaves.io.tables import with_units, write_csv
 from estuarywaves.runtime.atomic import atomic_write_bytes
 
@@ -149,6 +150,62 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
             f"{nb} | {mc} | {p0} | {p1} |"
         )
+    return "\n".join(lines) + "\n"
+
+
+#: What each frame of the spectra means, in the words of summary.md.
+FRAME_WORDS = {
+    "earth": "moored: absolute frequencies, mapped to the surface-current frame with the "
+             "Doppler shift of each continuation",
+    "surface": "drifting with the surface: intrinsic frequencies",
+}
+
+
+def effects_table_markdown(per_phase: pd.DataFrame) -> str:
+    """The current effect and the shear effect side by side, by tidal phase (Markdown).
+
+    Current effect: the primary continuation against ``no_current`` (the
+    measured spectrum taken as intrinsic, no current); shear effect: against
+    ``no_shear`` (a uniform current equal to the continuation's surface
+    current: the Doppler shift only).  Long-crested rows, then short-crested
+    ones where the campaign has them.  Empty without the columns.
+    """
+    if per_phase.empty or "current_mc_skewness_change" not in per_phase:
+        return ""
+
+    def pct(r, key):
+        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
+        if not np.isfinite(v):
+            return "n/a"
+        out = f"{100 * v:+.1f}%"
+        if np.isfinite(lo) and np.isfinite(hi):
+            out += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
+        return out
+
+    def num(v, fmt):
+        return format(v, fmt) if np.isfinite(v) else "n/a"
+
+    lines = [
+        "| phase | sea | frame | mean U(0) along (m/s) | mean k_p U(0)/ω_p | "
+        "current effect, narrow band | current effect, Monte Carlo | "
+        "shear effect, narrow band | shear effect, Monte Carlo | largest blocked share |",
+        "|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in per_phase.iterrows():
+        common = (f"| {r['phase']} | {{sea}} | {r.get('frame', '')} | "
+                  f"{num(r.get('surface_current_along_mean_m_s', np.nan), '+.2f')} | "
+                  f"{num(r.get('doppler_peak_mean', np.nan), '+.3f')} | ")
+        lines.append(common.format(sea="long-crested")
+                     + f"{pct(r, 'current_nb_skewness_change')} | "
+                     f"{pct(r, 'current_mc_skewness_change')} | {pct(r, 'nb_skewness_change')} | "
+                     f"{pct(r, 'mc_skewness_change')} | "
+                     f"{num(r.get('blocked_share_max', np.nan), '.1%')} |")
+        if np.isfinite(r.get("sc_current_mc_skewness_change", np.nan)) or np.isfinite(
+                r.get("sc_mc_skewness_change", np.nan)):
+            lines.append(common.format(sea="short-crested")
+                         + f"n/a | {pct(r, 'sc_current_mc_skewness_change')} | "
+                         f"{pct(r, 'sc_nb_skewness_change')} | {pct(r, 'sc_mc_skewness_change')} "
+                         "| |")
     return "\n".join(lines) + "\n"
 
 
@@ -279,6 +336,21 @@ def write_campaign(
         "",
         risk_table_markdown(result.per_phase),
     ]
+    effects = effects_table_markdown(result.per_phase)
+    if effects:
+        frames_used = sorted(set(result.inputs.frames)) or ["earth"]
+        summary += [
+            "Frame of the spectra: " + ", ".join(
+                f"`{f}` ({FRAME_WORDS[f]})" for f in frames_used) + ". "
+            "Three predictions per sea state: `no_current` (the measured spectrum as "
+            "intrinsic, no current), `no_shear` (a uniform current equal to the "
+            "continuation's surface current U(0): the Doppler shift only) and each "
+            "continuation with its own U(0). The current effect is a continuation against "
+            "`no_current`; the shear effect (the paper's quantity) against the uniform "
+            "current with the same U(0). For a drifter the two coincide.",
+            "",
+            effects,
+        ]
     depth_table = depth_table_markdown(result.per_phase)
     if depth_table:
         summary += [
@@ -334,6 +406,15 @@ def write_campaign(
                     "(validity_note in per_sea_state: Stokes ratio A⁺Hs/2 > 0.1, a secondary "
                     "crest, or Ursell number Hs L²/d³ > 26.3); they are reported, not dropped"
                 )
+        if "blocked_share" in per:
+            blocked = per[per["blocked_share"].fillna(0) > 0]
+            for name, grp in blocked.groupby("profile"):
+                over = int((grp["blocked_share"] > BLOCKED_LIMIT).sum())
+                notes.append(
+                    f"{len(grp)} `{name}` rows omit wave components blocked by the opposing "
+                    f"current (up to {100 * grp['blocked_share'].max():.2g}% of the variance; "
+                    f"{over} above {100 * BLOCKED_LIMIT:.0f}%, flagged invalid; blocked_share "
+                    "in per_sea_state)")
         if "resonant_pairs" in per:
             res = per[per["resonant_pairs"].fillna(0) > 0]
             for name, grp in res.groupby("profile"):
@@ -373,6 +454,8 @@ def write_campaign(
             "ensembles": sorted(int(i) for i in result.curves),
             "skipped": int(len(result.skipped)),
             "notes": list(result.inputs.notes),
+            "spectra_frames": {str(p): f for p, f in zip(cfg.spectra_files,
+                                                         result.inputs.frames, strict=False)},
             "outputs": [str(p.name) for v in written.values() for p in v],
         },
     )

@@ -27,7 +27,7 @@ dimensionless.  Durations and time steps are given in peak periods.
 from __future__ import annotations
 
 import warnings
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -323,6 +323,7 @@ def analyse_profile(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -340,6 +341,15 @@ def analyse_profile(
     g : float
     depth : float or None
         Water depth, m (``None``: deep water).
+    surface_current : float
+        ``U(0)`` along the waves, m/s, of a sensor fixed in the Earth frame (a
+        moored buoy): the Monte Carlo records are then sampled at a point fixed
+        in the Earth frame, every component at its absolute frequency
+        ``ω_a = ω + k U(0)`` and every bound pair at ``ω_a,i ± ω_a,j``, with the
+        kernels of the intrinsic frequencies (the bound waves' amplitudes do not
+        depend on the frame).  0 (default): a point moving with the surface
+        current (the paper's records; a drifter).  The narrow-band values are
+        one-point statistics, the same in both frames.
     """
     om, dens = spectra.check_density(omega, density)
     om, dens = resample(om, dens, 16 * settings.n_components)
@@ -380,7 +390,23 @@ def analyse_profile(
         om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
+    if surface_current:
+        sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return ensemble_statistics(out, sea, info, params, settings)
+
+
+def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
+    """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
+
+    ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
+    of the intrinsic frequencies.  Raises ``ValueError`` if a component's absolute
+    frequency is not positive.
+    """
+    omega_abs = sea.omega + np.asarray(doppler, dtype=float)
+    if not np.all(omega_abs > 0):
+        raise ValueError("a component's absolute frequency omega + k.U(0) is not positive "
+                         "(a wave carried backwards by the current)")
+    return replace(sea, omega=omega_abs)
 
 
 def ensemble_statistics(
@@ -444,12 +470,14 @@ def analyse_or_report(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
     """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
     are NaN and whose ``error`` says why."""
     try:
-        return analyse_profile(omega, density, profile, name, settings, band, g, depth)
+        return analyse_profile(omega, density, profile, name, settings, band, g, depth,
+                               surface_current)
     except ValueError as exc:
         return ProfileResult(
             profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
@@ -492,8 +520,9 @@ def analyse_job(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
-    """One analysis of :func:`sea_state_jobs`.
+    """One analysis of :func:`sea_state_jobs` (``surface_current``: :func:`analyse_profile`).
 
     The shear-free reference (``no_shear``, also in deep water) must succeed
     and carries Forristall's shear-free crest reference
@@ -501,11 +530,13 @@ def analyse_job(
     :func:`analyse_or_report`.
     """
     if name.split(DEEP_SUFFIX)[0] == "no_shear":
-        res = analyse_profile(omega, density, profile, name, settings, band, g, depth)
+        res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
+                              surface_current)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))
         res.forristall_rogue = forristall_rogue(params, g, depth)
         return res
-    return analyse_or_report(omega, density, profile, name, settings, band, g, depth)
+    return analyse_or_report(omega, density, profile, name, settings, band, g, depth,
+                             surface_current)
 
 
 def analyse_sea_state(

@@ -36,6 +36,7 @@ from estuarywaves.campaign.shear_effect import (
     ProfileResult,
     SimulationSettings,
     analyse_or_report,
+    earth_fixed,
     ensemble_statistics,
     resample,
 )
@@ -143,6 +144,7 @@ def analyse_short_crested(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: ArrayLike | None = None,
 ) -> ProfileResult:
     """Short-crested narrow-band and Monte Carlo statistics of one sea state on one profile.
 
@@ -154,6 +156,10 @@ def analyse_short_crested(
     bin) with the directional kernels, and the omitted critical pairs' effect
     is estimated as in the long-crested case.  ``forristall_rogue`` holds the
     short-crested Forristall reference on the shear-free row.
+    ``surface_current`` ``(u_east, u_north)``, m/s: the records are sampled at a
+    point fixed in the Earth frame (a moored buoy), every component at
+    ``ω + k k̂·U(0)`` (:func:`estuarywaves.campaign.shear_effect.earth_fixed`);
+    None: a point moving with the surface current.
     """
     vec = as_vector(profile)
     along = vec.along(spreading.theta_mean)
@@ -188,4 +194,8 @@ def analyse_short_crested(
     sea = SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus, a_minus=a_minus,
                    params=params, k=info.k, profile=vec, g=float(g),
                    depth=None if depth is None else float(depth), theta=comps.theta)
+    if surface_current is not None:
+        u0 = np.asarray(surface_current, dtype=float)
+        sea = earth_fixed(sea, np.asarray(info.k) * (np.cos(comps.theta) * u0[0]
+                                                     + np.sin(comps.theta) * u0[1]))
     return ensemble_statistics(out, sea, info, params, settings)

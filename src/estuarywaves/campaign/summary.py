@@ -14,9 +14,10 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
+from estuarywaves.campaign import predictions, short_crested
 from estuarywaves.campaign import shear_effect as shear_comparison
-from estuarywaves.campaign import short_crested
 from estuarywaves.campaign.inputs import G, SeaStateInput
+from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles, veering
 from estuarywaves.seas import directions
 from estuarywaves.theory.validity import validity_flags
@@ -49,8 +50,13 @@ def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
     return (k / n, float(lo), float(hi), k, n)
 
 
-def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "") -> dict:
+def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
+                      tag: str = "") -> dict:
     """Risk-table statistics of one phase: profile rows ``sel`` against shear-free ``free``.
+
+    ``tag`` picks the change columns: ``""`` the shear effect
+    (``nb_skewness_change``), ``"_current"`` the current effect
+    (``nb_skewness_current_change``).
 
     Mean narrow-band and Monte Carlo skewness changes with t-intervals over sea
     states, pooled rogue probabilities with Wilson intervals, Forristall's
@@ -58,8 +64,8 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "") -
     """
     ens = sel["ensemble"].to_numpy(dtype=bool)
     fens = free["ensemble"].to_numpy(dtype=bool)
-    nb = _mean_ci(sel["nb_skewness_change"].values)
-    mc = _mean_ci(sel.loc[ens, "mc_skewness_change"].values)
+    nb = _mean_ci(sel[f"nb_skewness{tag}_change"].values)
+    mc = _mean_ci(sel.loc[ens, f"mc_skewness{tag}_change"].values)
     rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
                                 strict=True)))
     rf = _pooled_rogue(list(zip(free.loc[fens, "mc_rogue_count"], free.loc[fens, "mc_crests"],
@@ -101,6 +107,47 @@ def _veering_columns(state: SeaStateInput) -> dict[str, float]:
                            rep.shear_cross, rep.z_effective), strict=True))
 
 
+def _cross_current(state: SeaStateInput) -> float:
+    """Surface current across the mean wave direction (m/s, positive to the left of travel).
+
+    From the primary vector continuation where there is one, else the shallowest bin.
+    """
+    th = float(directions.nautical_from_to_engine(state.wave_dir_from))
+    if state.vector is not None:
+        ue, un = (float(x) for x in state.vector.surface_current)
+    elif state.u_east.size:
+        ue, un = float(state.u_east[-1]), float(state.u_north[-1])
+    else:
+        return np.nan
+    return -np.sin(th) * ue + np.cos(th) * un
+
+
+def references(per: pd.DataFrame, cfg) -> tuple[NDArray, NDArray]:
+    """The reference prediction of every row: ``(shear, current)`` profile names.
+
+    Shear effect: the uniform current with the row's ``U(0)`` (``no_shear`` for
+    the primary continuation, ``no_shear/<method>`` for another one on an
+    Earth-frame sea state; the deep-water and short-crested rows against their
+    own ``no_shear``).  Current effect: ``no_current`` (Earth frame; surface
+    frame: ``no_shear``, which coincides with it).
+    """
+    deep = shear_comparison.DEEP_SUFFIX
+    spread = short_crested.SPREAD_SUFFIX
+    shear, current = [], []
+    for name, frame in zip(per["profile"], per["frame"], strict=True):
+        earth = frame == "earth"
+        sfx = deep if name.endswith(deep) else spread if name.endswith(spread) else ""
+        base = name[: len(name) - len(sfx)]
+        if sfx == "" and earth and base in cfg.methods and base != cfg.primary:
+            shear.append(predictions.UNIFORM_PREFIX + base)
+        elif sfx == "" and base.startswith(predictions.UNIFORM_PREFIX):
+            shear.append(name)
+        else:
+            shear.append("no_shear" + sfx)
+        current.append((predictions.NO_CURRENT if earth else "no_shear") + sfx)
+    return np.array(shear, dtype=object), np.array(current, dtype=object)
+
+
 def summarise(cfg, states, extraps, screened, simulated):
     """Per-sea-state, per-phase and continuation-comparison tables."""
     rows = []
@@ -108,6 +155,7 @@ def summarise(cfg, states, extraps, screened, simulated):
         results = simulated.get(s.index, screened[s.index])
         ext = extraps[s.index]
         veer = _veering_columns(s)  # one per sea state, the same in each of its rows
+        cross = _cross_current(s)
         for r in results:
             row = {
                 "index": s.index,
@@ -129,6 +177,11 @@ def summarise(cfg, states, extraps, screened, simulated):
             }
             row.update(veer)
             row.update(r.as_row())
+            row["frame"] = s.frame
+            row["surface_current_along_m_s"] = row.pop("surface_current_along")
+            row["surface_current_cross_m_s"] = cross
+            row["tp_intrinsic_s"] = row.pop("tp_intrinsic")
+            row["tp_absolute_s"] = row.pop("tp_absolute")
             row["validity"] = validity_flags(r)
             row["continuation_note"] = ""
             if r.profile in ext:
@@ -151,20 +204,25 @@ def summarise(cfg, states, extraps, screened, simulated):
     per = pd.DataFrame(rows)
     if per.empty:
         return per, pd.DataFrame(), pd.DataFrame()
-    # changes relative to the shear-free reference on the same depth (deep rows: deep)
+    # changes relative to the shear-free reference on the same depth (deep rows: deep):
+    # the shear effect (same U(0), uniform) and the current effect (no current)
     deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
     spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
-    reference = np.where(deep_row, "no_shear" + shear_comparison.DEEP_SUFFIX,
-                         np.where(spread_row, "no_shear" + short_crested.SPREAD_SUFFIX,
-                                  "no_shear"))
+    shear_ref, current_ref = references(per, cfg)
     free = per.set_index(["index", "profile"])
-    keys = list(zip(per["index"], reference, strict=True))
-    for col, ratio in (("nb_skewness", "nb_skewness_change"), ("nb_rogue", "nb_rogue_ratio"),
-                       ("mc_skewness", "mc_skewness_change"), ("mc_rogue", "mc_rogue_ratio")):
-        ref = free[col].reindex(keys).to_numpy(dtype=float)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            value = per[col].to_numpy(dtype=float) / ref
-        per[ratio] = value - (1.0 if "change" in ratio else 0.0)
+    for reference, tag in ((shear_ref, ""), (current_ref, "_current")):
+        keys = list(zip(per["index"], reference, strict=True))
+        for col, ratio in (("nb_skewness", "nb_skewness_change"),
+                           ("nb_rogue", "nb_rogue_ratio"),
+                           ("mc_skewness", "mc_skewness_change"),
+                           ("mc_rogue", "mc_rogue_ratio")):
+            ref = free[col].reindex(keys).to_numpy(dtype=float)
+            with np.errstate(divide="ignore", invalid="ignore"):
+                value = per[col].to_numpy(dtype=float) / ref
+            name = ratio.replace("_change", tag + "_change").replace("_ratio", tag + "_ratio")
+            per[name] = value - (1.0 if "change" in ratio else 0.0)
+    per["shear_reference"] = shear_ref
+    per["current_reference"] = current_ref
     # per-phase risk table for the primary continuation
     phase_rows = []
     deep = shear_comparison.DEEP_SUFFIX
@@ -190,6 +248,8 @@ def summarise(cfg, states, extraps, screened, simulated):
             row.update(_phase_statistics(
                 in_phase[in_phase["profile"] == cfg.primary + suffix],
                 in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
+        # the current effect: against no current (surface frame: the same as no_shear)
+        row.update(_phase_statistics(sel, reference_rows(in_phase, sel), "current_", "_current"))
         # short-crested: the measured spread on the vector current, against the
         # shear-free short-crested sea, on the sea states that have both
         spread = short_crested.SPREAD_SUFFIX
@@ -200,6 +260,8 @@ def summarise(cfg, states, extraps, screened, simulated):
         row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
         if len(sc_sel) and len(sc_free):
             row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+            row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel), "sc_current_",
+                                          "_current"))
             # what spreading alone does to the shear-free skewness (same sea states)
             lc_free = in_phase[(in_phase["profile"] == "no_shear")
                                & in_phase["index"].isin(sc_free["index"])]
@@ -209,6 +271,11 @@ def summarise(cfg, states, extraps, screened, simulated):
         row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
             [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
              sel.loc[ens, "omission_skewness_hi"].values]))))
+        row["frame"] = "/".join(sorted(set(sel["frame"])))
+        row["surface_current_along_mean_m_s"] = float(sel["surface_current_along_m_s"].mean())
+        row["doppler_peak_mean"] = float(sel["doppler_peak"].mean())
+        row["blocked_share_max"] = float(sel["blocked_share"].max())
+        row["blocked_flagged"] = int((sel["blocked_share"] > frames.BLOCKED_LIMIT).sum())
         phase_rows.append(row)
     per_phase = pd.DataFrame(phase_rows)
     # continuation comparison
@@ -217,7 +284,27 @@ def summarise(cfg, states, extraps, screened, simulated):
                  "critical_pairs", "omission_skewness", "omission_skewness_lo",
                  "omission_skewness_hi", "omission_flag",
                  "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
-    comp = per[(per["profile"] != "no_shear") & ~deep_row & ~spread_row][comp_cols]
+    comp = per[per["profile"].isin(cfg.methods) & ~deep_row & ~spread_row]
+    comp = comp[comp_cols + ["frame", "surface_current_along_m_s", "doppler_peak",
+                             "nb_skewness_current_change", "mc_skewness_current_change"]].copy()
+    # how far the continuation's U(0), and with it the Doppler shift, moves the result:
+    # the uniform current of its U(0) against that of the primary's (0 in the surface frame)
+    keys = [(i, predictions.UNIFORM_PREFIX + m if m != cfg.primary else "no_shear")
+            for i, m in zip(comp["index"], comp["profile"], strict=True)]
+    base = [(i, "no_shear") for i in comp["index"]]
+    for col in ("nb_skewness", "mc_skewness"):
+        own = free[col].reindex(keys).to_numpy(dtype=float)
+        ref = free[col].reindex(base).to_numpy(dtype=float)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            change = own / ref - 1.0
+        comp[f"{col}_u0_change"] = np.where(comp["frame"].to_numpy() == "earth", change, 0.0)
     comp = comp.reset_index(drop=True)
     return per, per_phase, comp
 
+
+def reference_rows(rows: pd.DataFrame, sel: pd.DataFrame,
+                   column: str = "current_reference") -> pd.DataFrame:
+    """The rows of ``rows`` that ``sel``'s rows name as their reference in ``column``."""
+    wanted = set(zip(sel["index"], sel[column], strict=True))
+    mask = [k in wanted for k in zip(rows["index"], rows["profile"], strict=True)]
+    return rows[np.asarray(mask, dtype=bool)]
