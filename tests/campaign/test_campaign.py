@@ -69,6 +69,8 @@ seed = 7
 [spectra]
 files = ["spectra.csv"]
 band_hz = [0.04, 0.45]
+# a drifter (the paper's SWIFT): intrinsic frequencies, no Doppler step
+frame = "surface"
 timezone = "UTC"
 [adcp]
 files = ["adcp.nc"]
@@ -146,6 +148,35 @@ def test_tables_follow_the_shear(analysed) -> None:
         assert col in phases.columns
     assert phases["depth_mean_m"].eq(20.5).all()
     assert (out / "summary.md").read_text().count("| phase | mean depth (m)") == 1
+
+
+REFERENCE = Path(__file__).parent / "data" / "surface_frame_today"
+
+
+@pytest.mark.parametrize("name", ["per_sea_state", "per_phase", "extrapolation_comparison"])
+def test_surface_frame_tables_are_those_before_frames_existed(analysed, name) -> None:
+    """A drifter campaign (``frame = "surface"``) reproduces the tables written before the
+    frame of measurement was known to the campaign (data/surface_frame_today: this
+    campaign's tables as written then), every column that existed then, to rounding."""
+    _, out = analysed
+    before = pd.read_csv(REFERENCE / f"{name}.csv")
+    now = pd.read_csv(out / f"{name}.csv")
+    assert len(now) == len(before)
+    assert set(before.columns) <= set(now.columns)
+    for col in before.columns:
+        if before[col].dtype.kind in "fi":
+            np.testing.assert_allclose(now[col].to_numpy(float), before[col].to_numpy(float),
+                                       rtol=1e-9, atol=0, equal_nan=True, err_msg=col)
+        else:
+            assert now[col].fillna("").astype(str).tolist() == \
+                before[col].fillna("").astype(str).tolist(), col
+    if name == "per_sea_state":
+        now = tables.read_table(out / f"{name}.csv")
+        assert (now["frame"] == "surface").all()
+        # the drifter's current effect is its shear effect: no_current is no_shear
+        np.testing.assert_array_equal(now["nb_skewness_current_change"],
+                                      now["nb_skewness_change"])
+        assert not now["profile"].isin(["no_current"]).any()
 
 
 def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:

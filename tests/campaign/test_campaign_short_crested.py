@@ -26,6 +26,7 @@ seed = 7
 [spectra]
 files = ["spectra.csv"]
 band_hz = [0.04, 0.45]
+frame = "surface"
 timezone = "UTC"
 [adcp]
 files = ["adcp.nc"]

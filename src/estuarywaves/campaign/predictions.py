@@ -82,6 +82,9 @@ DOPPLER_NOTE = 0.1
 #: Directions on which a short-crested Earth-frame spectrum is mapped (uniform on 2π).
 SPREAD_MAP_DIRECTIONS = 24
 
+#: Most frequencies of a mapped short-crested spectrum's common grid.
+MAX_SPREAD_GRID = 2048
+
 #: Fewest unblocked components a mapped spectrum needs to be analysed.
 MIN_COMPONENTS = 8
 
@@ -248,11 +251,13 @@ def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_creste
     """A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, spread, share)``.
 
     ``S_a(ω_a) D(θ_j; ω_a)`` on ``SPREAD_MAP_DIRECTIONS`` directions ``θ_j``
-    (those with more than 10⁻⁴ of the largest density) is mapped by
+    (those with more than 10⁻⁴ of the largest density; ``D`` normalised so that
+    ``Σ_j D(θ_j) Δθ = 1`` over them, the variance is the measured one) is mapped by
     :func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on the current
-    along each; every direction's ``S(ω, θ_j)`` is interpolated on a common
-    intrinsic grid (the range of the mapped frequencies, as many points as the
-    measured band, at least 64); ``S(ω) = Σ_j S(ω, θ_j) Δθ`` and
+    along each; every direction's ``S(ω, θ_j)`` is interpolated (linearly, 0
+    outside its range) on a common intrinsic grid, the union of all directions'
+    mapped frequencies (at most ``MAX_SPREAD_GRID``; without a current it is the
+    measured grid and the mapping the identity); ``S(ω) = Σ_j S(ω, θ_j) Δθ`` and
     ``D(θ; ω) = S(ω, θ)/S(ω)``, interpolated periodically onto the spread's
     direction grid and normalised.  ``share`` is the blocked share of the
     variance.
@@ -262,8 +267,15 @@ def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_creste
     th = np.arange(n) * dth
     d = np.array([np.interp(th, spreading.theta, spreading.at(w), period=2 * np.pi)
                   for w in omega_abs])                                    # (nω, n)
+    # Σ_j D(θ_j) Δθ = 1 on every row, so that the directions carry the whole variance
+    d /= np.maximum(d.sum(axis=1, keepdims=True) * dth, np.finfo(float).tiny)
     e = density_abs[:, None] * d
     used = np.flatnonzero(e.max(axis=0) > 1e-4 * e.max())
+    # the directions left out (below 10⁻⁴ of the peak) give their share to those kept
+    d = d[:, used] / np.maximum(d[:, used].sum(axis=1, keepdims=True) * dth,
+                                np.finfo(float).tiny)
+    e = np.zeros((omega_abs.size, n))
+    e[:, used] = density_abs[:, None] * d
     om_flat = np.repeat(omega_abs, used.size)
     th_flat = np.tile(th[used], omega_abs.size)
     fs = frames.intrinsic_spectrum(om_flat, e[:, used].ravel(), as_vector(earth), theta=th_flat,
@@ -274,7 +286,10 @@ def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_creste
     if finite.sum() < MIN_COMPONENTS:
         raise ValueError("short-crested spectrum blocked by the current: "
                          f"blocked share {fs.blocked_fraction:.0%}")
-    grid = np.linspace(np.nanmin(w), np.nanmax(w), max(64, omega_abs.size))
+    grid = np.unique(w[finite])
+    if grid.size > MAX_SPREAD_GRID:
+        grid = np.unique(np.concatenate([grid[:: grid.size // MAX_SPREAD_GRID + 1],
+                                         grid[-1:]]))
     on_grid = np.zeros((grid.size, n))
     for j, col in enumerate(used):
         ok = finite[:, j]

@@ -78,6 +78,14 @@ COLUMN_UNITS: dict[str, str] = {
     "shear_wave_angle_deg": "deg", "veering_total_deg": "deg",
     "shear_wave_angle_mean_deg": "deg", "veering_total_mean_deg": "deg",
     "shear_along_1_s": "1/{T}", "shear_cross_1_s": "1/{T}", "z_effective_m": "{L}",
+    # frames of measurement: the Doppler shift, blocking and the current effect
+    "surface_current_along_m_s": "{L}/{T}", "surface_current_cross_m_s": "{L}/{T}",
+    "surface_current_along_mean_m_s": "{L}/{T}", "doppler_peak": _DIMLESS,
+    "tp_intrinsic_s": "{T}", "tp_absolute_s": "{T}", "blocked_share": _DIMLESS,
+    "blocked_flagged": _DIMLESS,
+    "nb_skewness_current_change": _DIMLESS, "mc_skewness_current_change": _DIMLESS,
+    "nb_rogue_current_ratio": _DIMLESS, "mc_rogue_current_ratio": _DIMLESS,
+    "nb_skewness_u0_change": _DIMLESS, "mc_skewness_u0_change": _DIMLESS,
 }
 
 #: True/false and text columns: never a unit, even when every value is missing (NaN).
@@ -85,11 +93,12 @@ NO_UNIT: frozenset[str] = frozenset({
     "valid", "ensemble", "jonswap_ok", "ok", "omission_flag", "omitted_sum",
     "omitted_difference", "profile", "phase", "depth_source", "jonswap_flags", "flags",
     "validity", "validity_note", "continuation_note", "error", "reason", "case", "source",
-    "tide", "method", "spreading_source", "spreading_note", "sea",
+    "tide", "method", "spreading_source", "spreading_note", "sea", "frame",
+    "shear_reference", "current_reference",
 })
 
 #: Prefixes and suffixes that keep the unit of the column they qualify.
-_PREFIXES = ("deep_", "sc_")
+_PREFIXES = ("deep_", "sc_", "current_")
 _SUFFIXES = ("_lo", "_hi", "_se", "_std", "_mean", "_max", "_no_shear", "_shear")
 
 _LABEL = re.compile(r"^(?P<name>.*?) \[(?P<unit>[^\[\]]*)\]$")
