@@ -138,32 +138,6 @@ def sea_state_seed(seed: int, index: int) -> int:
 # ---------------------------------------------------------------- 3. screening
 
 
-def _error_result(name, profile, depth, message) -> shear_comparison.ProfileResult:
-    return shear_comparison.ProfileResult(
-        profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
-        surface_shear=float(profiles.as_vector(profile).along(0.0).dU(np.array(0.0)))
-        if isinstance(profile, profiles.VectorProfile) else float(profile.dU(np.array(0.0))),
-        a_plus_mm=np.nan, nb_skewness=np.nan, nb_rogue=np.nan,
-        depth=np.nan if depth is None else float(depth), valid=False, error=message,
-    )
-
-
-def _analyse_plan(omega, density, plan, mapped, settings, frame):
-    """One long-crested prediction on its (mapped) spectrum, with its frame fields."""
-    if mapped.error:
-        res = _error_result(plan.name, plan.profile, plan.depth, mapped.error)
-    else:
-        # a moored buoy's record: sampled at a point fixed in the Earth frame
-        u0 = plan.u_along if plan.earth is not None else 0.0
-        try:
-            res = shear_comparison.analyse_job(mapped.omega, mapped.density, plan.name,
-                                               plan.profile, settings, g=G, depth=plan.depth,
-                                               surface_current=u0)
-        except ValueError as exc:
-            res = _error_result(plan.name, plan.profile, plan.depth, str(exc))
-    return predictions.frame_fields(res, mapped, frame)
-
-
 def _screen_task(payload):
     """Narrow-band results of one sea state's profiles on its measured spectrum
     (``(omega, density, {name: profile}, depth, deep_reference)``; the surface frame)."""
@@ -178,7 +152,7 @@ def _screen_plan_task(payload):
     omega, density, plan, frame = payload
     settings = shear_comparison.SimulationSettings(realisations=0)
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
-    results = [_analyse_plan(omega, density, p, m, settings, frame)
+    results = [predictions.analyse_plan(p, m, settings, frame, g=G)
                for p, m in zip(plan, mapped, strict=True)]
     return results, mapped
 
@@ -203,14 +177,14 @@ def _simulate_task(payload):
             mapped.notes = predictions.frame_notes(mapped.doppler_peak, mapped.blocked_share,
                                                    frame if earth is not None else "surface")
         except ValueError as exc:
-            return predictions.frame_fields(_error_result(name, prof, depth, str(exc)),
+            return predictions.frame_fields(predictions.error_result(name, prof, depth, str(exc)),
                                             mapped, frame)
         res = short_crested.analyse_short_crested(
             mapped.omega, mapped.density, name, prof, spread, settings, g=G, depth=depth,
             surface_current=None if earth is None else earth_u0)
         return predictions.frame_fields(res, mapped, frame)
     plan, mapped, frame = extra
-    return _analyse_plan(omega, density, plan, mapped, settings, frame)
+    return predictions.analyse_plan(plan, mapped, settings, frame, g=G)
 
 
 def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:

@@ -65,7 +65,10 @@ __all__ = [
     "SPREAD_MAP_DIRECTIONS",
     "Plan",
     "Mapped",
+    "plan_for",
     "long_crested_plan",
+    "analyse_plan",
+    "error_result",
     "map_plan",
     "map_spread",
     "frame_fields",
@@ -126,38 +129,94 @@ class Mapped:
     notes: list[str] = field(default_factory=list)
 
 
-def _earth(profile: Profile, u0: float) -> Profile:
+def earth_current(profile: Profile, u0: float) -> Profile:
     """The Earth-frame current of a surface-frame profile whose surface value is ``u0``."""
     return ShiftedProfile(profile, float(u0))
 
 
-def long_crested_plan(state, extraps: dict, primary: str, deep_reference: tuple[str, ...]):
-    """The long-crested predictions of a sea state, in analysis order (module docstring).
+def plan_for(profs: dict, u0: dict, primary: str, frame: str, depth: float | None,
+             deep_reference: tuple[str, ...] = ()) -> list[Plan]:
+    """The long-crested predictions of one spectrum, in analysis order (module docstring).
 
-    ``state`` is a :class:`~estuarywaves.campaign.inputs.SeaStateInput`,
-    ``extraps`` its continuations by method.  The surface frame gives exactly
-    the jobs of :func:`estuarywaves.campaign.shear_effect.sea_state_jobs`.
+    Parameters
+    ----------
+    profs : dict
+        Surface-frame profiles (``U(0) = 0``) by name.
+    u0 : dict
+        Their surface currents ``U(0)`` along the waves, m/s (Earth frame).
+    primary : str
+        The profile whose ``U(0)`` the ``no_shear`` prediction takes.
+    frame : str
+        ``"surface"`` (the spectrum is intrinsic: exactly the jobs of
+        :func:`estuarywaves.campaign.shear_effect.sea_state_jobs`) or
+        ``"earth"`` (absolute frequencies: ``no_current``, ``no_shear``, every
+        profile and ``no_shear/<name>`` for the others).
+    depth : float or None
+    deep_reference : tuple of str
+        Predictions also made in deep water on a finite depth.
     """
-    profs = {m: e.profile for m, e in extraps.items()}
-    u0 = {m: float(e.surface_current) for m, e in extraps.items()}
-    u0_ref = u0.get(primary, 0.0)
-    if state.frame == "surface":
-        return [Plan(name, prof, h, None, u0.get(name.split(shear_effect.DEEP_SUFFIX)[0], u0_ref))
-                for name, prof, h in shear_effect.sea_state_jobs(profs, state.depth,
-                                                                 deep_reference)]
-    plan = [Plan(NO_CURRENT, uniform(), state.depth, None, 0.0),
-            Plan(NO_SHEAR, uniform(), state.depth, _earth(uniform(), u0_ref), u0_ref)]
+    u0_ref = float(u0.get(primary, 0.0))
+    if frame == "surface":
+        return [Plan(name, prof, h, None,
+                     float(u0.get(name.split(shear_effect.DEEP_SUFFIX)[0], u0_ref)))
+                for name, prof, h in shear_effect.sea_state_jobs(profs, depth, deep_reference)]
+    plan = [Plan(NO_CURRENT, uniform(), depth, None, 0.0),
+            Plan(NO_SHEAR, uniform(), depth, earth_current(uniform(), u0_ref), u0_ref)]
     for m, prof in profs.items():
-        plan.append(Plan(m, prof, state.depth, _earth(prof, u0[m]), u0[m]))
+        um = float(u0[m])
+        plan.append(Plan(m, prof, depth, earth_current(prof, um), um))
         if m != primary:
-            plan.append(Plan(UNIFORM_PREFIX + m, uniform(), state.depth,
-                             _earth(uniform(), u0[m]), u0[m]))
-    if state.depth is not None:
-        known = {NO_SHEAR: (uniform(), u0_ref), **{m: (p, u0[m]) for m, p in profs.items()}}
+            plan.append(Plan(UNIFORM_PREFIX + m, uniform(), depth,
+                             earth_current(uniform(), um), um))
+    if depth is not None:
+        known = {NO_SHEAR: (uniform(), u0_ref),
+                 **{m: (p, float(u0[m])) for m, p in profs.items()}}
         for name in deep_reference:
             prof, u = known[name]
-            plan.append(Plan(name + shear_effect.DEEP_SUFFIX, prof, None, _earth(prof, u), u))
+            plan.append(Plan(name + shear_effect.DEEP_SUFFIX, prof, None,
+                             earth_current(prof, u), u))
     return plan
+
+
+def long_crested_plan(state, extraps: dict, primary: str, deep_reference: tuple[str, ...]):
+    """:func:`plan_for` of a campaign's sea state (a
+    :class:`~estuarywaves.campaign.inputs.SeaStateInput`) and its continuations."""
+    return plan_for({m: e.profile for m, e in extraps.items()},
+                    {m: float(e.surface_current) for m, e in extraps.items()}, primary,
+                    state.frame, state.depth, deep_reference)
+
+
+def error_result(name: str, profile, depth: float | None,
+                 message: str) -> shear_effect.ProfileResult:
+    """A prediction that could not be made: NaN numbers, ``valid`` False, ``error`` why."""
+    vec = isinstance(profile, VectorProfile)
+    return shear_effect.ProfileResult(
+        profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
+        surface_shear=float((profile.along(0.0) if vec else profile).dU(np.array(0.0))),
+        a_plus_mm=np.nan, nb_skewness=np.nan, nb_rogue=np.nan,
+        depth=np.nan if depth is None else float(depth), valid=False, error=message,
+    )
+
+
+def analyse_plan(plan: Plan, mapped: Mapped, settings: shear_effect.SimulationSettings,
+                 frame: str, g: float = 9.81) -> shear_effect.ProfileResult:
+    """One long-crested prediction on its mapped spectrum, with its frame fields.
+
+    A mapped (Earth-frame) prediction's records are sampled at a point fixed in
+    the Earth frame, as a moored buoy records them
+    (``surface_current`` of :func:`estuarywaves.campaign.shear_effect.analyse_profile`).
+    """
+    if mapped.error:
+        res = error_result(plan.name, plan.profile, plan.depth, mapped.error)
+    else:
+        u0 = plan.u_along if plan.earth is not None else 0.0
+        try:
+            res = shear_effect.analyse_job(mapped.omega, mapped.density, plan.name,
+                                           plan.profile, settings, g=g, depth=plan.depth,
+                                           surface_current=u0)
+        except ValueError as exc:
+            res = error_result(plan.name, plan.profile, plan.depth, str(exc))
+    return frame_fields(res, mapped, frame)
 
 
 def peak(omega: NDArray, density: NDArray, profile: Profile, u0: float, g: float,

@@ -529,7 +529,7 @@ def analyse_job(
     (:func:`forristall_rogue`); any other profile goes through
     :func:`analyse_or_report`.
     """
-    if name.split(DEEP_SUFFIX)[0] == "no_shear":
+    if name.split(DEEP_SUFFIX)[0] in ("no_shear", "no_current"):
         res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
                               surface_current)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))

@@ -84,7 +84,8 @@ def build_kernels(parser: argparse.ArgumentParser):
         if args.csv:
             check_file_target(args.csv, "option --csv")
         prof = _profile_from_args(args)
-        om, dens, w, energy = _sea(args)
+        framed = args.frame == "earth" or args.surface_current != 0.0
+        om, dens, w, energy = _sea(args, prof if framed else None)
         est = cost.estimate(records=0, samples=0, components=opts.components, profiles=1)
         if est.seconds > 10:
             print(est.describe(), flush=True)

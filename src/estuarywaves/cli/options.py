@@ -111,6 +111,15 @@ def _add_sea_options(parser):
                         "(default: none)")
     parser.add_argument("--components", type=int, default=128,
                         help="random-sea components N, 2-2048 (default: %(default)s)")
+    parser.add_argument("--surface-current", type=float, default=0.0,
+                        help="surface current U(0) along the waves (m/s with g = 9.81; "
+                        "negative: opposing); the profile is the current relative to it "
+                        "(default: %(default)s)")
+    parser.add_argument("--frame", choices=("earth", "surface"), default="surface",
+                        help="frame of the JONSWAP spectrum: 'surface' (intrinsic "
+                        "frequencies, as a drifter measures them) or 'earth' (absolute "
+                        "frequencies of a moored buoy, mapped to the surface frame with the "
+                        "Doppler shift on the current U(0) + profile) (default: %(default)s)")
     add_depth_option(parser)
 
 
@@ -121,7 +130,8 @@ def _sea_options(args, **extra):
     from estuarywaves.campaign.schema import SeaOptions, format_errors
     from estuarywaves.runtime.errors import UsageError
 
-    names = ("hs", "omega_p", "gamma", "g", "alpha", "beta", "shear", "components")
+    names = ("hs", "omega_p", "gamma", "g", "alpha", "beta", "shear", "components",
+             "surface_current", "frame")
     values = {n: getattr(args, n) for n in names}
     values.update(extra)
     values["depth"] = getattr(args, "depth", None)
@@ -133,12 +143,45 @@ def _sea_options(args, **extra):
         raise UsageError(msg) from None
 
 
-def _sea(args):
-    """Frequency grid, JONSWAP density and equal-energy components of the options' sea."""
+def _sea(args, profile=None):
+    """Frequency grid, JONSWAP density and equal-energy components of the options' sea.
+
+    With ``--frame earth`` and a ``profile`` (surface frame), the JONSWAP is an
+    Earth-frame spectrum: it is mapped to the surface frame on the current
+    ``U(0) + profile`` (:func:`estuarywaves.fielddata.frames.intrinsic_spectrum`),
+    blocked components left out; a line says what the mapping did.
+    """
     from estuarywaves.seas import random_sea as simulate
     from estuarywaves.seas import spectra
 
     om = spectra.omega_grid(args.omega_p, n=max(4001, 32 * args.components))
     dens = spectra.jonswap(om, args.hs, args.omega_p, args.gamma)
+    if profile is not None:
+        om, dens = _frame_sea(args, profile, om, dens)
     w, energy, _ = simulate.equal_energy_components(om, dens, args.components)
     return om, dens, w, energy
+
+
+def _frame_sea(args, profile, om, dens):
+    """The options' spectrum in the engine's frame, and one printed line on its frame."""
+    from estuarywaves.campaign import predictions
+    from estuarywaves.runtime.errors import DataError
+
+    u0 = float(args.surface_current)
+    frame = args.frame
+    earth = predictions.earth_current(profile, u0) if frame == "earth" else None
+    plan = predictions.Plan(args.profile, profile, physics_depth(_depth(args)), earth, u0)
+    mapped = predictions.map_plan(om, dens, plan, frame, g=args.g)
+    if mapped.error:
+        raise DataError(f"option --surface-current {u0:g}: {mapped.error}")
+    print(frame_line(frame, mapped))
+    return mapped.omega, mapped.density
+
+
+def frame_line(frame: str, mapped) -> str:
+    """One line on the frame of a spectrum: U(0), the Doppler shift at the peak, blocking."""
+    text = (f"frame: {frame}; U(0) = {mapped.u_along:+.3g} along the waves; Doppler shift at "
+            f"the peak k_p U(0)/ω_p = {mapped.doppler_peak:+.3g}; peak period intrinsic "
+            f"{mapped.tp_intrinsic:.4g}, absolute {mapped.tp_absolute:.4g}; blocked share "
+            f"{100 * mapped.blocked_share:.2g}%")
+    return text + "".join(f"\nnote: {n}" for n in mapped.notes)

@@ -23,6 +23,23 @@ from estuarywaves.cli.options import (
 __all__ = ["build_simulate"]
 
 
+def _framed(om, dens, prof, args, opts, settings, depth, deep_reference):
+    """The predictions of a sea given in a frame, on a surface current (``--frame``,
+    ``--surface-current``): :func:`estuarywaves.campaign.predictions.plan_for`, each
+    mapped and analysed; a line per prediction says what the mapping did."""
+    from estuarywaves.campaign import predictions
+    from estuarywaves.cli.options import frame_line
+
+    plan = predictions.plan_for({args.profile: prof}, {args.profile: opts.surface_current},
+                                args.profile, opts.frame, depth, deep_reference)
+    out = []
+    for p in plan:
+        mapped = predictions.map_plan(om, dens, p, opts.frame, g=args.g)
+        print(f"{p.name}: {frame_line(opts.frame, mapped)}")
+        out.append(predictions.analyse_plan(p, mapped, settings, opts.frame, g=args.g))
+    return out
+
+
 def build_simulate(parser: argparse.ArgumentParser):
     parser.description = ("Monte Carlo ensemble of a JONSWAP sea on a current profile, with "
                           "and without shear: skewness, rogue-wave probability and the "
@@ -77,9 +94,12 @@ def build_simulate(parser: argparse.ArgumentParser):
         try:
             depth = physics_depth(opts.depth)
             deep_reference = ("no_shear", args.profile) if depth is not None else ()
-            res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof}, settings,
-                                                     g=args.g, depth=depth,
-                                                     deep_reference=deep_reference)
+            if args.frame == "surface" and opts.surface_current == 0.0:
+                res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof},
+                                                         settings, g=args.g, depth=depth,
+                                                         deep_reference=deep_reference)
+            else:
+                res = _framed(om, dens, prof, args, opts, settings, depth, deep_reference)
         finally:
             default_progress.reset(token)
             bar.close()
@@ -89,6 +109,9 @@ def build_simulate(parser: argparse.ArgumentParser):
                 "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "mc_crests", "critical_pairs",
                 "critical_energy", "resonant_pairs", "omission_skewness", "omission_flag",
                 "valid"]
+        if args.frame == "earth" or opts.surface_current != 0.0:
+            cols[1:1] = ["surface_current_along", "doppler_peak", "tp_absolute",
+                         "blocked_share"]
         print(rows[cols].to_string(index=False, float_format=lambda v: f"{v:.4g}"))
         if args.csv:
             length, duration = unit_system(args.g)
