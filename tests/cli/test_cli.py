@@ -206,3 +206,25 @@ def test_every_option_has_help_and_shows_its_default() -> None:
                 assert " ".join(expanded.split()) in text, (name, action.option_strings)
             checked += 1
     assert checked > 50
+
+
+def test_simulate_in_the_earth_frame_keeps_the_no_current_prediction(tmp_path, capsys) -> None:
+    """``--frame earth``: ``no_current`` is the surface-frame run's ``no_shear``; the
+    uniform-current prediction carries the Doppler shift ``k_p U(0)/ω_p`` of the closed
+    form ``ω_a = √(gk) + k U(0)`` (deep water) at the absolute peak."""
+    common = ["simulate", "--g", "9.81", "--omega-p", "0.785", "--hs", "2", "--profile",
+              "linear", "--shear", "0.05", "--components", "24", "--realisations", "2",
+              "--duration", "40", "--workers", "1", "--quiet", "--surface-current", "-1"]
+    assert cli.main(common + ["--csv", str(tmp_path / "s.csv")]) == 0
+    assert cli.main(common + ["--frame", "earth", "--csv", str(tmp_path / "e.csv")]) == 0
+    out = capsys.readouterr().out
+    assert "no_shear: frame: earth; U(0) = -1 along the waves" in out
+    s = tables.read_table(tmp_path / "s.csv").set_index("profile")
+    e = tables.read_table(tmp_path / "e.csv").set_index("profile")
+    assert list(e.index) == ["no_current", "no_shear", "linear"]
+    assert e.loc["no_current", "mc_skewness"] == s.loc["no_shear", "mc_skewness"]
+    assert e.loc["no_current", "nb_skewness"] == s.loc["no_shear", "nb_skewness"]
+    wa = 2 * np.pi / e.loc["no_shear", "tp_absolute"]
+    k = ((np.sqrt(9.81) - np.sqrt(9.81 - 4 * wa)) / 2) ** 2  # U √k² + √g √k − ω_a = 0, U = −1
+    assert e.loc["no_shear", "doppler_peak"] == pytest.approx(-k / (wa + k), rel=1e-5)
+    assert e.loc["no_shear", "nb_skewness"] > e.loc["no_current", "nb_skewness"]

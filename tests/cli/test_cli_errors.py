@@ -496,3 +496,28 @@ def test_read_names_the_flag_for_the_other_kind_of_file() -> None:
     assert "estuarywaves.io" not in line
     with pytest.raises(io.WrongKindError, match="use estuarywaves.io.read_adcp"):
         io.read_spectra(CMAR)
+
+
+@pytest.mark.parametrize(
+    ("args", "status", "needle"),
+    [
+        (("kernels", "--frame", "moored"), 2, "--frame"),
+        (("simulate", "--surface-current", "nan"), 2, "option --surface-current"),
+        (("kernels", "--g", "9.81", "--omega-p", "0.785", "--profile", "uniform",
+          "--surface-current", "-40", "--frame", "earth", "--components", "16"), 1,
+         "option --surface-current -40: only"),
+    ],
+)
+def test_frame_options(args, status, needle) -> None:
+    """A bad frame is a usage error; a sea blocked whole by the current a data error."""
+    assert_clean_error(run_cli(*args), status, needle)
+
+
+def test_toml_frame_keys(tmp_path: Path) -> None:
+    toml = Path(campaign_toml(tmp_path))
+    text = toml.read_text()
+    toml.write_text(text.replace("[spectra]\n", '[spectra]\nframe = "moored"\n', 1))
+    assert_clean_error(run_cli("analyze", toml), 1, "[spectra] frame", "'earth' or 'surface'")
+    toml.write_text(text.replace("[spectra]\n", '[spectra]\nfile_frames = { "x.nc" = '
+                                 '"surface" }\n', 1))
+    assert_clean_error(run_cli("analyze", toml), 1, "file_frames: 'x.nc' is not one of")
