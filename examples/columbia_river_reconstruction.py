@@ -385,6 +385,104 @@ def analyse_spread(rec: Reconstruction, args: argparse.Namespace) -> dict[str, d
     return out
 
 
+#: Frequencies on which the sea is mapped between the frames (the variance is conserved).
+MOORED_POINTS = 400
+
+MOORED_COLUMNS = ["tide", "analysis", "surface_current_m_s", "doppler_peak", "tp_absolute_s",
+                  "blocked_share", "nb_skewness", "mc_skewness", "mc_skewness_se",
+                  "shear_effect_nb", "shear_effect_mc", "error_nb", "error_mc"]
+
+
+def surface_current(tide: str, rec: Reconstruction) -> float:
+    """Earth-frame surface current ``U(0)`` along the waves, m/s (an assumption).
+
+    The paper's drifters measured in the surface frame and give no Earth-frame
+    current.  Here the current is taken to vanish at depth: ``U(0) = −ΔU`` on
+    the ebb (an ebb jet strongest at the surface, against the waves:
+    ``U_E(z) = −ΔU e^{z/h}``) and ``+s ΔU`` on the flood (with the waves, less
+    the jet).
+    """
+    return -rec.ebb_du if tide == "ebb" else rec.choices.flood_scale * rec.ebb_du
+
+
+def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
+                   args: argparse.Namespace) -> list[list[object]]:
+    """What a moored buoy at the same place would have reported, and what follows from it.
+
+    For the ebb and the flood (polynomial continuation), the reconstructed
+    intrinsic sea is seen from the Earth frame
+    (:func:`estuarywaves.fielddata.frames.absolute_spectrum` on the Earth-frame
+    current ``U(0) + U(z)``, :func:`surface_current`): the buoy's spectrum.  It
+    is then analysed as if measured moored, twice:
+
+    * **with the Doppler step**: mapped back to the surface frame
+      (:func:`~estuarywaves.fielddata.frames.intrinsic_spectrum`) on the same
+      current, the records sampled at the buoy (``surface_current``), and the
+      shear-free reference mapped on the uniform current ``U(0)``;
+    * **skipping it**: the buoy's spectrum taken as intrinsic, as the engine did
+      before frames were known, against the shear-free analysis of the same
+      spectrum.
+
+    ``error_*`` is the relative error of the skewness against the
+    reconstruction's own (the surface-frame truth).
+    """
+    from estuarywaves.campaign import predictions
+    from estuarywaves.fielddata import frames
+
+    w = np.linspace(rec.omega[0], rec.omega[-1], MOORED_POINTS)
+    dens = np.interp(w, rec.omega, rec.density)
+    settings = shear_comparison.SimulationSettings(
+        n_components=args.components, realisations=args.continuation_realisations,
+        duration_peak_periods=args.duration, seed=args.seed, workers=args.workers)
+    depth = rec.choices.depth
+    free_truth = runs["no_shear"]["result"]
+    rows = []
+    for tide in ("ebb", "flood"):
+        prof = runs[f"{tide}_polynomial"]["profile"]
+        truth = runs[f"{tide}_polynomial"]["result"]
+        u0 = surface_current(tide, rec)
+        earth = predictions.earth_current(prof, u0)
+        buoy = frames.absolute_spectrum(w, dens, earth, g=G, depth=depth)
+        keep = ~buoy.blocked
+        wa, sa = buoy.omega_abs[keep], buoy.density_abs[keep]
+        order = np.argsort(wa)
+        wa, sa = wa[order], sa[order]
+        i = int(np.argmax(sa))
+        tp_abs = 2 * np.pi / wa[i]
+        rows.append([tide, "truth (surface frame, the reconstruction)", u0, np.nan, tp_abs,
+                     buoy.blocked_fraction, truth.nb_skewness, truth.mc_skewness,
+                     truth.mc_skewness_se, overprediction(free_truth.nb_skewness,
+                                                          truth.nb_skewness),
+                     overprediction(free_truth.mc_skewness, truth.mc_skewness), 0.0, 0.0])
+        cases = {}
+        for name, p, earth_p, ref_p in (
+                ("with the Doppler step", prof, earth, profiles.uniform()),
+                ("Doppler step skipped", prof, None, profiles.uniform())):
+            res = {}
+            for key, pp, ep in (("shear", p, earth_p),
+                                ("free", ref_p, None if earth_p is None else
+                                 predictions.earth_current(profiles.uniform(), u0))):
+                plan = predictions.Plan(key, pp, depth, ep, u0)
+                mapped = predictions.map_plan(wa, sa, plan, "earth", g=G)
+                with warnings.catch_warnings():
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    res[key] = predictions.analyse_plan(plan, mapped, settings, "earth", g=G)
+            cases[name] = res
+            r, f = res["shear"], res["free"]
+            rows.append([tide, f"moored, {name}", u0, r.doppler_peak, tp_abs, r.blocked_share,
+                         r.nb_skewness, r.mc_skewness, r.mc_skewness_se,
+                         overprediction(f.nb_skewness, r.nb_skewness),
+                         overprediction(f.mc_skewness, r.mc_skewness),
+                         r.nb_skewness / truth.nb_skewness - 1.0,
+                         r.mc_skewness / truth.mc_skewness - 1.0])
+            print(f"  moored {tide:5s} {name:22s} U(0) {u0:+.2f} m/s  k_p U(0)/ω_p "
+                  f"{r.doppler_peak:+.3f}  blocked {100 * buoy.blocked_fraction:.2g}%  skewness "
+                  f"N.B. {r.nb_skewness:.4f} (truth {truth.nb_skewness:.4f})  MC "
+                  f"{r.mc_skewness:.4f} ± {r.mc_skewness_se:.4f} (truth {truth.mc_skewness:.4f})",
+                  flush=True)
+    return rows
+
+
 SPREAD_COLUMNS = ["case", "sea", "mc_skewness", "mc_skewness_se", "skewness_change",
                   "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "rogue_ratio", "critical_pairs",
                   "critical_energy", "omission_skewness", "omission_skewness_lo",
@@ -774,6 +872,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     runs = analyse(rec, args)
     spread_runs = analyse_spread(rec, args)
+    print("\nA moored buoy at the same place (Earth frame):")
+    moored = analyse_moored(rec, runs, args)
     out = args.output
     figures(runs, rec, out)
     rows = result_rows(runs)
@@ -783,6 +883,10 @@ def main(argv: list[str] | None = None) -> int:
     comp_header = ["quantity", "paper", "reconstruction, narrow band", "reconstruction, MC",
                    "note"]
     write_text(out / "comparison.csv", csv_text(comp_header, comp))
+    write_csv(out / "moored.csv", pd.DataFrame(moored, columns=MOORED_COLUMNS),
+              units={"surface_current_m_s": "m/s", "doppler_peak": "-", "tp_absolute_s": "s",
+                     "blocked_share": "-", "shear_effect_nb": "-", "shear_effect_mc": "-",
+                     "error_nb": "-", "error_mc": "-"}, float_format="%.6g")
     sc_rows = spread_rows(runs, spread_runs) if spread_runs else []
     if sc_rows:
         write_csv(out / "short_crested.csv", pd.DataFrame(sc_rows, columns=SPREAD_COLUMNS),
@@ -803,6 +907,20 @@ def main(argv: list[str] | None = None) -> int:
         "## All cases",
         "",
         markdown_table(RESULT_COLUMNS, rows),
+        "",
+    ]
+    md += [
+        "## What a moored buoy would have reported",
+        "",
+        "The same intrinsic sea seen from the Earth frame (the paper's drifters measured in "
+        "the surface frame), on an Earth-frame current assumed to vanish at depth "
+        f"(ebb U(0) = {surface_current('ebb', rec):+.2f} m/s against the waves, flood "
+        f"{surface_current('flood', rec):+.2f} m/s with them), then analysed as if measured "
+        "moored, with and without the Doppler step. `shear_effect_*`: against the "
+        "shear-free prediction of the same analysis; `error_*`: skewness against the truth "
+        f"({args.continuation_realisations} realisations per moored case).",
+        "",
+        markdown_table(MOORED_COLUMNS, moored),
         "",
     ]
     if sc_rows:
@@ -839,6 +957,7 @@ def main(argv: list[str] | None = None) -> int:
             components=args.components, duration_peak_periods=args.duration,
             workers=args.workers, quick=args.quick, depth_m=choices.depth,
             spread_s=args.spread_s, directions=args.directions,
+            moored_surface_current_m_s={t: surface_current(t, rec) for t in ("ebb", "flood")},
         ),
         paper=PAPER,
         elapsed_s=time.perf_counter() - t0,

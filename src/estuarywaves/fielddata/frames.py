@@ -53,6 +53,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+from scipy import optimize
 
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector, to_surface_frame
@@ -69,6 +70,8 @@ __all__ = [
 BLOCKED_LIMIT = 0.05
 
 _DERIVATIVE_STEP = 1e-6
+#: Points of the scan for the blocking frequency's bracket (geometric over 4.3 decades).
+_BLOCKING_SCAN = 161
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
 
@@ -182,33 +185,21 @@ def blocking_frequency(
     if u0 >= 0:
         return np.inf, np.inf, np.inf
     w_deep = g / (2.0 * abs(u0))
-    grid = np.geomspace(1e-3 * w_deep, 20.0 * w_deep, 801)
+    grid = np.geomspace(1e-3 * w_deep, 20.0 * w_deep, _BLOCKING_SCAN)
     k, _ = _wavenumbers(grid, profile, g, depth)
     wa = np.where(np.isfinite(k), grid + u0 * k, -np.inf)
     i = int(np.argmax(wa))
     lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
-    # golden-section refinement of the maximum between the scan's neighbours
-    r = (np.sqrt(5.0) - 1.0) / 2.0
-    a, b = lo, hi
-    c, d = b - r * (b - a), a + r * (b - a)
 
     def f(x):
         kk, _ = _wavenumbers(np.array([x]), profile, g, depth)
-        return float(x + u0 * kk[0]) if np.isfinite(kk[0]) else -np.inf
+        return -float(x + u0 * kk[0]) if np.isfinite(kk[0]) else np.inf
 
-    fc, fd = f(c), f(d)
-    for _ in range(80):
-        if abs(b - a) <= 1e-13 * b:
-            break
-        if fc > fd:
-            b, d, fd = d, c, fc
-            c = b - r * (b - a)
-            fc = f(c)
-        else:
-            a, c, fc = c, d, fd
-            d = a + r * (b - a)
-            fd = f(d)
-    w_star = 0.5 * (a + b)
+    # Brent's method between the scan's neighbours of its largest value: a smooth
+    # maximum, found to ~1e-13 relative in ω* in a dozen or two single solves
+    res = optimize.minimize_scalar(f, bounds=(lo, hi), method="bounded",
+                                   options={"xatol": 1e-13 * hi, "maxiter": 200})
+    w_star = float(res.x)
     k_star, _ = _wavenumbers(np.array([w_star]), profile, g, depth)
     return w_star + u0 * float(k_star[0]), w_star, float(k_star[0])
 
