@@ -309,59 +309,74 @@ def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_creste
                earth: Profile | VectorProfile, g: float = 9.81, depth: float | None = None):
     """A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, spread, share)``.
 
-    ``S_a(ω_a) D(θ_j; ω_a)`` on ``SPREAD_MAP_DIRECTIONS`` directions ``θ_j``
-    (those with more than 10⁻⁴ of the largest density; ``D`` normalised so that
-    ``Σ_j D(θ_j) Δθ = 1`` over them, the variance is the measured one) is mapped by
-    :func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on the current
-    along each; every direction's ``S(ω, θ_j)`` is interpolated (linearly, 0
-    outside its range) on a common intrinsic grid, the union of all directions'
-    mapped frequencies (at most ``MAX_SPREAD_GRID``; without a current it is the
-    measured grid and the mapping the identity); ``S(ω) = Σ_j S(ω, θ_j) Δθ`` and
-    ``D(θ; ω) = S(ω, θ)/S(ω)``, interpolated periodically onto the spread's
-    direction grid and normalised.  ``share`` is the blocked share of the
-    variance.
+    The mapping of every ``ω_a`` (its intrinsic ``ω`` and Jacobian ``dω_a/dω``)
+    depends on the direction only through the current along it: it is computed
+    by :func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on
+    ``SPREAD_MAP_DIRECTIONS`` directions (those within one of a direction with
+    more than 10⁻⁴ of the largest density) and interpolated linearly in ``θ``
+    onto the spread's own direction grid, where the measured ``D(θ; ω_a)`` is
+    kept as it is (directions outside the mapped ones carry less than 10⁻⁴ of
+    the peak and give their share to the others).  A direction next to a
+    blocked one is blocked.  ``S(ω, θ) = S_a(ω_a) D(θ; ω_a) dω_a/dω`` of every
+    direction is interpolated (linearly, 0 outside its range) on a common
+    intrinsic grid, the union of the mapped frequencies (thinned to at most
+    ``MAX_SPREAD_GRID``; without a current the measured grid, and the mapping
+    the identity); then ``S(ω) = Σ S(ω, θ) Δθ`` and ``D(θ; ω) = S(ω, θ)/S(ω)``.
+    ``share`` is the blocked share of the variance.
     """
     n = SPREAD_MAP_DIRECTIONS
     dth = 2 * np.pi / n
     th = np.arange(n) * dth
-    d = np.array([np.interp(th, spreading.theta, spreading.at(w), period=2 * np.pi)
-                  for w in omega_abs])                                    # (nω, n)
-    # Σ_j D(θ_j) Δθ = 1 on every row, so that the directions carry the whole variance
-    d /= np.maximum(d.sum(axis=1, keepdims=True) * dth, np.finfo(float).tiny)
-    e = density_abs[:, None] * d
-    used = np.flatnonzero(e.max(axis=0) > 1e-4 * e.max())
-    # the directions left out (below 10⁻⁴ of the peak) give their share to those kept
-    d = d[:, used] / np.maximum(d[:, used].sum(axis=1, keepdims=True) * dth,
-                                np.finfo(float).tiny)
-    e = np.zeros((omega_abs.size, n))
-    e[:, used] = density_abs[:, None] * d
-    om_flat = np.repeat(omega_abs, used.size)
-    th_flat = np.tile(th[used], omega_abs.size)
-    fs = frames.intrinsic_spectrum(om_flat, e[:, used].ravel(), as_vector(earth), theta=th_flat,
-                                   g=g, depth=depth)
-    w = fs.omega.reshape(omega_abs.size, used.size)
-    s = fs.density.reshape(omega_abs.size, used.size)
-    finite = np.isfinite(w)
-    if finite.sum() < MIN_COMPONENTS:
-        raise ValueError("short-crested spectrum blocked by the current: "
-                         f"blocked share {fs.blocked_fraction:.0%}")
-    grid = np.unique(w[finite])
+    thf = np.asarray(spreading.theta, dtype=float)
+    dthf = 2 * np.pi / thf.size
+    dfine = np.array([spreading.at(w) for w in omega_abs])                 # (nω, nθ)
+    coarse = np.array([np.interp(th, thf, row, period=2 * np.pi) for row in dfine])
+    e = density_abs[:, None] * coarse
+    used = e.max(axis=0) > 1e-4 * e.max()
+    used = used | np.roll(used, 1) | np.roll(used, -1)
+    idx = np.flatnonzero(used)
+    fs = frames.intrinsic_spectrum(np.repeat(omega_abs, idx.size), np.ones(omega_abs.size
+                                   * idx.size), as_vector(earth),
+                                   theta=np.tile(th[idx], omega_abs.size), g=g, depth=depth)
+    w_c = fs.omega.reshape(omega_abs.size, idx.size)                    # NaN where blocked
+    jac_c = fs.density.reshape(omega_abs.size, idx.size)                # dω_a/dω
+    pos = np.full(n, -1)
+    pos[idx] = np.arange(idx.size)
+    j0 = np.floor(thf / dth + 1e-12).astype(int) % n
+    j1 = (j0 + 1) % n
+    frac = (thf - j0 * dth) / dth
+    inside = used[j0] & used[j1]
+    cols = np.flatnonzero(inside)
+    a, b, f = pos[j0[cols]], pos[j1[cols]], frac[cols][None, :]
+    same = w_c[:, a] == w_c[:, b]  # the same current along both (e.g. none): exact
+    w = np.where(same, w_c[:, a], (1 - f) * w_c[:, a] + f * w_c[:, b])
+    jac = np.where(same & (jac_c[:, a] == jac_c[:, b]), jac_c[:, a],
+                   (1 - f) * jac_c[:, a] + f * jac_c[:, b])
+    d = dfine[:, cols]
+    d = d / np.maximum(d.sum(axis=1, keepdims=True) * dthf, np.finfo(float).tiny)
+    weights = frames._quadrature_weights(np.asarray(omega_abs, dtype=float))
+    var = density_abs[:, None] * d * weights[:, None] * dthf
+    blocked = ~np.isfinite(w)
+    share = float(var[blocked].sum() / var.sum()) if var.sum() > 0 else 0.0
+    s = np.where(blocked, 0.0, density_abs[:, None] * d * np.where(blocked, 0.0, jac))
+    if (~blocked).sum() < MIN_COMPONENTS:
+        raise ValueError(f"short-crested spectrum blocked by the current: blocked share "
+                         f"{share:.0%}")
+    grid = np.unique(w[~blocked])
     if grid.size > MAX_SPREAD_GRID:
         grid = np.unique(np.concatenate([grid[:: grid.size // MAX_SPREAD_GRID + 1],
                                          grid[-1:]]))
-    on_grid = np.zeros((grid.size, n))
-    for j, col in enumerate(used):
-        ok = finite[:, j]
+    on_grid = np.zeros((grid.size, thf.size))
+    for c, col in enumerate(cols):
+        ok = ~blocked[:, c]
         if ok.sum() >= 2:
-            order = np.argsort(w[ok, j])
-            on_grid[:, col] = np.interp(grid, w[ok, j][order], s[ok, j][order], left=0.0,
+            order = np.argsort(w[ok, c])
+            on_grid[:, col] = np.interp(grid, w[ok, c][order], s[ok, c][order], left=0.0,
                                         right=0.0)
-    total = on_grid.sum(axis=1) * dth
+    total = on_grid.sum(axis=1) * dthf
     with np.errstate(invalid="ignore", divide="ignore"):
-        coarse = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
-    fine = np.array([np.interp(spreading.theta, th, row, period=2 * np.pi) for row in coarse])
-    fine /= (fine.sum(axis=1) * (2 * np.pi / spreading.theta.size))[:, None]
-    spread = short_crested.SeaStateSpread(grid, spreading.theta, fine, spreading.theta_mean,
+        dist = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
+    spread = short_crested.SeaStateSpread(grid, thf, dist, spreading.theta_mean,
                                           spreading.source + ", mapped from the Earth frame",
                                           spreading.directions)
-    return grid, total, spread, float(fs.blocked_fraction)
+    return grid, total, spread, share
