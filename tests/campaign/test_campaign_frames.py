@@ -199,8 +199,9 @@ def test_spread_mapping_conserves_variance_and_is_the_identity_without_current()
     w, s, sp, share = predictions.map_spread(om, dens, spread, still)
     assert share == 0
     np.testing.assert_allclose(np.interp(om, w, s), dens, rtol=1e-6)
-    # the directional distribution itself is kept (not smoothed by the mapping's directions)
-    np.testing.assert_allclose(sp.at(float(om[20])), d, rtol=1e-9)
+    # the directional distribution itself is kept (not smoothed by the mapping's directions),
+    # up to the share of the directions below 10⁻⁴ of the peak, given to the others
+    np.testing.assert_allclose(sp.at(float(om[20])), d, rtol=1e-4, atol=1e-4 * d.max())
     # a following uniform current along the waves: variance kept, frequencies lowered
     moving = predictions.uniform_vector(np.array([0.5 * np.cos(0.3), 0.5 * np.sin(0.3)]))
     w, s, sp, share = predictions.map_spread(om, dens, spread, moving)
