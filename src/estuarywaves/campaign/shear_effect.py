@@ -27,7 +27,7 @@ dimensionless.  Durations and time steps are given in peak periods.
 from __future__ import annotations
 
 import warnings
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -128,6 +128,12 @@ class ProfileResult:
     ``omission_flag``: the bracket's largest ``|effect|`` exceeds the Monte
     Carlo error (the skewness standard error, or half the width of the rogue
     probability's confidence interval).
+    ``frame`` (``"earth"``/``"surface"``), ``surface_current_along`` (m/s,
+    ``U(0)`` along the mean wave direction), ``doppler_peak``
+    (``k_p U(0)/ω_p``), ``tp_intrinsic`` and ``tp_absolute`` (s) and
+    ``blocked_share``: the frame of the spectrum and its mapping to the
+    engine's frame (:mod:`estuarywaves.campaign.predictions`; empty / NaN
+    outside a campaign).
     """
 
     profile: str
@@ -171,6 +177,12 @@ class ProfileResult:
     largest_n: list[int] = field(default_factory=list)
     largest_crest: list[float] = field(default_factory=list)
     error: str = ""
+    frame: str = ""
+    surface_current_along: float = np.nan
+    doppler_peak: float = np.nan
+    tp_intrinsic: float = np.nan
+    tp_absolute: float = np.nan
+    blocked_share: float = 0.0
 
     @property
     def validity(self) -> str:
@@ -311,6 +323,7 @@ def analyse_profile(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -328,6 +341,15 @@ def analyse_profile(
     g : float
     depth : float or None
         Water depth, m (``None``: deep water).
+    surface_current : float
+        ``U(0)`` along the waves, m/s, of a sensor fixed in the Earth frame (a
+        moored buoy): the Monte Carlo records are then sampled at a point fixed
+        in the Earth frame, every component at its absolute frequency
+        ``ω_a = ω + k U(0)`` and every bound pair at ``ω_a,i ± ω_a,j``, with the
+        kernels of the intrinsic frequencies (the bound waves' amplitudes do not
+        depend on the frame).  0 (default): a point moving with the surface
+        current (the paper's records; a drifter).  The narrow-band values are
+        one-point statistics, the same in both frames.
     """
     om, dens = spectra.check_density(omega, density)
     om, dens = resample(om, dens, 16 * settings.n_components)
@@ -368,7 +390,23 @@ def analyse_profile(
         om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
         wavenumbers=info.k,
     )
+    if surface_current:
+        sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return ensemble_statistics(out, sea, info, params, settings)
+
+
+def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
+    """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
+
+    ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
+    of the intrinsic frequencies.  Raises ``ValueError`` if a component's absolute
+    frequency is not positive.
+    """
+    omega_abs = sea.omega + np.asarray(doppler, dtype=float)
+    if not np.all(omega_abs > 0):
+        raise ValueError("a component's absolute frequency omega + k.U(0) is not positive "
+                         "(a wave carried backwards by the current)")
+    return replace(sea, omega=omega_abs)
 
 
 def ensemble_statistics(
@@ -432,12 +470,14 @@ def analyse_or_report(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
     """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
     are NaN and whose ``error`` says why."""
     try:
-        return analyse_profile(omega, density, profile, name, settings, band, g, depth)
+        return analyse_profile(omega, density, profile, name, settings, band, g, depth,
+                               surface_current)
     except ValueError as exc:
         return ProfileResult(
             profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
@@ -480,20 +520,23 @@ def analyse_job(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
+    surface_current: float = 0.0,
 ) -> ProfileResult:
-    """One analysis of :func:`sea_state_jobs`.
+    """One analysis of :func:`sea_state_jobs` (``surface_current``: :func:`analyse_profile`).
 
     The shear-free reference (``no_shear``, also in deep water) must succeed
     and carries Forristall's shear-free crest reference
     (:func:`forristall_rogue`); any other profile goes through
     :func:`analyse_or_report`.
     """
-    if name.split(DEEP_SUFFIX)[0] == "no_shear":
-        res = analyse_profile(omega, density, profile, name, settings, band, g, depth)
+    if name.split(DEEP_SUFFIX)[0] in ("no_shear", "no_current"):
+        res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
+                              surface_current)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))
         res.forristall_rogue = forristall_rogue(params, g, depth)
         return res
-    return analyse_or_report(omega, density, profile, name, settings, band, g, depth)
+    return analyse_or_report(omega, density, profile, name, settings, band, g, depth,
+                             surface_current)
 
 
 def analyse_sea_state(
