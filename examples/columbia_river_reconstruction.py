@@ -393,16 +393,15 @@ MOORED_COLUMNS = ["tide", "analysis", "surface_current_m_s", "doppler_peak", "tp
                   "shear_effect_nb", "shear_effect_mc", "error_nb", "error_mc"]
 
 
-def surface_current(tide: str, rec: Reconstruction) -> float:
+def surface_current(profile: Profile) -> float:
     """Earth-frame surface current ``U(0)`` along the waves, m/s (an assumption).
 
     The paper's drifters measured in the surface frame and give no Earth-frame
-    current.  Here the current is taken to vanish at depth: ``U(0) = −ΔU`` on
-    the ebb (an ebb jet strongest at the surface, against the waves:
-    ``U_E(z) = −ΔU e^{z/h}``) and ``+s ΔU`` on the flood (with the waves, less
-    the jet).
+    current.  Here the current is taken to vanish at the deepest bin
+    (``BIN_BOTTOM``): ``U(0) = −U(−25 m)`` of the surface-frame profile, an ebb
+    against the waves and a flood with them, strongest at the surface.
     """
-    return -rec.ebb_du if tide == "ebb" else rec.choices.flood_scale * rec.ebb_du
+    return -float(profile.U(np.array(-BIN_BOTTOM)))
 
 
 def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
@@ -440,7 +439,7 @@ def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
     for tide in ("ebb", "flood"):
         prof = runs[f"{tide}_polynomial"]["profile"]
         truth = runs[f"{tide}_polynomial"]["result"]
-        u0 = surface_current(tide, rec)
+        u0 = surface_current(prof)
         earth = predictions.earth_current(prof, u0)
         buoy = frames.absolute_spectrum(w, dens, earth, g=G, depth=depth)
         keep = ~buoy.blocked
@@ -462,7 +461,8 @@ def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
             for key, pp, ep in (("shear", p, earth_p),
                                 ("free", ref_p, None if earth_p is None else
                                  predictions.earth_current(profiles.uniform(), u0))):
-                plan = predictions.Plan(key, pp, depth, ep, u0)
+                # skipping the Doppler step ignores the current: U(0) = 0
+                plan = predictions.Plan(key, pp, depth, ep, u0 if ep is not None else 0.0)
                 mapped = predictions.map_plan(wa, sa, plan, "earth", g=G)
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore", RuntimeWarning)
@@ -913,9 +913,9 @@ def main(argv: list[str] | None = None) -> int:
         "## What a moored buoy would have reported",
         "",
         "The same intrinsic sea seen from the Earth frame (the paper's drifters measured in "
-        "the surface frame), on an Earth-frame current assumed to vanish at depth "
-        f"(ebb U(0) = {surface_current('ebb', rec):+.2f} m/s against the waves, flood "
-        f"{surface_current('flood', rec):+.2f} m/s with them), then analysed as if measured "
+        f"the surface frame), on an Earth-frame current assumed to vanish at {BIN_BOTTOM:g} m "
+        f"(ebb U(0) = {moored[0][2]:+.2f} m/s against the waves, flood "
+        f"{moored[3][2]:+.2f} m/s with them), then analysed as if measured "
         "moored, with and without the Doppler step. `shear_effect_*`: against the "
         "shear-free prediction of the same analysis; `error_*`: skewness against the truth "
         f"({args.continuation_realisations} realisations per moored case).",
@@ -957,7 +957,7 @@ def main(argv: list[str] | None = None) -> int:
             components=args.components, duration_peak_periods=args.duration,
             workers=args.workers, quick=args.quick, depth_m=choices.depth,
             spread_s=args.spread_s, directions=args.directions,
-            moored_surface_current_m_s={t: surface_current(t, rec) for t in ("ebb", "flood")},
+            moored_surface_current_m_s={"ebb": moored[0][2], "flood": moored[3][2]},
         ),
         paper=PAPER,
         elapsed_s=time.perf_counter() - t0,

@@ -88,3 +88,20 @@ def test_walkthrough_runs_and_is_consistent(tmp_path):
             assert np.sign(r.nb_skewness - free.nb_skewness) == np.sign(r.kp_shift)
     for ex in res["continuations"].values():
         assert float(ex.profile.U(np.array(0.0))) == pytest.approx(0.0, abs=1e-12)
+
+
+def test_columbia_moored_buoy_needs_the_doppler_step(columbia):
+    """The same intrinsic sea seen by a moored buoy: mapped back with the Doppler step the
+    flood is the truth again (narrow band, exact mapping both ways); skipping the step errs
+    by more than the paper's shear effect, in the direction of the Doppler shift."""
+    _, out, _ = columbia
+    df = read_table(out / "moored.csv")
+    row = {(r["tide"], r["analysis"].split(",")[-1].strip()): r for r in df.to_dict("records")}
+    flood_with = row[("flood", "with the Doppler step")]
+    assert abs(flood_with["error_nb"]) < 1e-6
+    assert flood_with["doppler_peak"] > 0.05
+    assert row[("ebb", "with the Doppler step")]["doppler_peak"] < -0.1
+    assert row[("ebb", "Doppler step skipped")]["error_nb"] < -0.24
+    assert row[("flood", "Doppler step skipped")]["error_nb"] > 0.13
+    # on the ebb part of the intrinsic sea is swept downstream: the buoy cannot see it
+    assert row[("ebb", "truth (surface frame")]["blocked_share"] > 0
