@@ -96,7 +96,8 @@ def test_columbia_moored_buoy_needs_the_doppler_step(columbia):
     by more than the paper's shear effect, in the direction of the Doppler shift."""
     _, out, _ = columbia
     df = read_table(out / "moored.csv")
-    row = {(r["tide"], r["analysis"].split(",")[-1].strip()): r for r in df.to_dict("records")}
+    row = {(r["tide"], r["analysis"].removeprefix("moored, ").split(" (")[0]): r
+           for r in df.to_dict("records")}
     flood_with = row[("flood", "with the Doppler step")]
     assert abs(flood_with["error_nb"]) < 1e-6
     assert flood_with["doppler_peak"] > 0.05
@@ -104,4 +105,4 @@ def test_columbia_moored_buoy_needs_the_doppler_step(columbia):
     assert row[("ebb", "Doppler step skipped")]["error_nb"] < -0.24
     assert row[("flood", "Doppler step skipped")]["error_nb"] > 0.13
     # on the ebb part of the intrinsic sea is swept downstream: the buoy cannot see it
-    assert row[("ebb", "truth (surface frame")]["blocked_share"] > 0
+    assert row[("ebb", "truth")]["blocked_share"] > 0
