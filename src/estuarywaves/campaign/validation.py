@@ -44,7 +44,7 @@ from estuarywaves.seas.measured import (
 from estuarywaves.seas.random_sea import sea_state
 from estuarywaves.seas.record_statistics import rogue_probability
 from estuarywaves.seas.sensors import SENSOR_MODELS, InstrumentResponse, sensor_sea
-from estuarywaves.theory.narrow_band import (
+from estuarywaves.theory import (
     crest_exceedance,
     forristall_crest_exceedance,
     forristall_parameters,
