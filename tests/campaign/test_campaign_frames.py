@@ -152,6 +152,8 @@ def test_risk_tables_and_summary_show_both_effects(analysed):
                 "doppler_peak_mean", "blocked_share_max"):
         assert col in phases.columns, col
     assert phases.loc["ebb", "current_nb_skewness_change"] > 0
+    # not on common random numbers with the no-current sea yet: reported as not available
+    assert phases["sc_current_mc_skewness_change"].isna().all()
     comp = tables.read_table(out / "extrapolation_comparison.csv")
     assert set(comp["profile"]) == {"shifted", "polynomial"}
     assert (comp.loc[comp["profile"] == "shifted", "nb_skewness_u0_change"] == 0).all()

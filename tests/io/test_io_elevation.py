@@ -17,7 +17,7 @@ from estuarywaves.io.signature_ast import ast_from_dolfyn
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 CDIP = SAMPLE / "067.20201225_1200.20201225_1600.nc"
-SPOTTER = Path("/work/shared/field_data/spotter/clallam.spotter-pos-400ms.a1.20210903.160801.nc")
+SPOTTER = SAMPLE / "clallam.spotter-pos-400ms.a1.20210903.160801_first1h.nc"
 pytestmark = pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
 
 
@@ -41,7 +41,6 @@ def test_cdip_xyz_against_raw_variables():
     np.testing.assert_array_equal(undelayed["time"].values, raw)
 
 
-@pytest.mark.skipif(not SPOTTER.exists(), reason="shared Spotter file not present")
 def test_spotter_netcdf_against_raw_variables():
     ds = read_elevation(SPOTTER)
     with netCDF4.Dataset(SPOTTER) as nc:
@@ -51,7 +50,7 @@ def test_spotter_netcdf_against_raw_variables():
         t = np.asarray(nc["time"][:])
     assert ds.attrs["sensor_kind"] == "surface_following" and ds.attrs["sample_rate_hz"] == 2.5
     nan = np.isnan(z) | np.isclose(z, -9999.0)
-    assert ds.attrs["qc_count_missing"] == int(nan.sum()) == 306
+    assert ds.attrs["qc_count_missing"] == int(nan.sum()) == 12
     assert ds.attrs["qc_count_file_flag"] == int(((q & 1) != 0).sum() - ((q & 1 != 0) & nan).sum())
     # every file sample is kept at its own time, holes only where the file has none
     tt = (ds["time"].values.astype("int64") / 1e9)
