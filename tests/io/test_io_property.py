@@ -11,6 +11,7 @@ import tempfile
 import warnings
 from pathlib import Path
 
+import numpy as np
 import pytest
 import xarray as xr
 from hypothesis import HealthCheck, given, settings
@@ -180,3 +181,35 @@ def test_gzip_truncated(tmp_path):
     with pytest.raises(ReadError, match="gzip"):
         eio.read_spectra(p)
     shutil.copy(SAMPLE / "ndbc_swden_data.txt", tmp_path / "ok.txt")
+
+
+@pytest.mark.parametrize(
+    "name", ["067.20201225_1200.20201225_1600.nc",
+             "clallam.spotter-pos-400ms.a1.20210903.160801_first1h.nc"])
+def test_truncated_elevation_records_never_crash(name):
+    """A cut netCDF elevation record is read whole or refused with a ReadError naming it."""
+    data = (SAMPLE / name).read_bytes()
+
+    @settings(max_examples=12, deadline=None)
+    @given(cut=st.integers(0, len(data) - 1))
+    def run(cut: int) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            p = Path(d) / name
+            p.write_bytes(data[:cut])
+            _check(eio.read_elevation, p)
+
+    run()
+
+
+def test_elevation_record_without_its_variables_is_one_error(tmp_path):
+    """A Spotter file whose ``z`` is gone, or whose ``z`` is text, names the file and variable."""
+    src = SAMPLE / "clallam.spotter-pos-400ms.a1.20210903.160801_first1h.nc"
+    ds = xr.load_dataset(src)
+    ds.drop_vars(["z", "qc_z"]).to_netcdf(tmp_path / "no_z.nc")
+    with pytest.raises(ReadError, match="no_z.nc"):
+        eio.read_elevation(tmp_path / "no_z.nc")
+    bad = ds.copy()
+    bad["z"] = ("time", np.array(["x"] * ds.sizes["time"], dtype=object))
+    bad.to_netcdf(tmp_path / "text_z.nc")
+    with pytest.raises(ReadError, match="text_z.nc"):
+        eio.read_elevation(tmp_path / "text_z.nc")

@@ -88,12 +88,12 @@ def read_cdip_xyz(
             raise ReadError(path, f"XYZ/SampleRate: must be > 0 Hz, got {fs:g}")
         delay = _scalar(path, grp, "FilterDelay") if "FilterDelay" in grp.variables else 0.0
         grp.set_auto_mask(False)
-        z = np.asarray(grp.variables["z"][:], dtype=float)
+        z = _numbers(path, grp, "z")
         n = z.size
         comps = {}
         for name in ("x", "y"):
             if name in grp.variables:
-                v = np.asarray(grp.variables[name][:], dtype=float)
+                v = _numbers(path, grp, name)
                 if v.shape != z.shape:
                     raise ReadError(path, f"XYZ/{name}: shape {v.shape}, expected {z.shape}")
                 comps[name] = np.where(np.isclose(v, CDIP_MISSING, atol=1e-3), np.nan, v)
@@ -134,3 +134,13 @@ def read_cdip_xyz(
                "displacement_convention": "x north, y east, z up (CDIP)"},
         qc=qc,
     )
+
+
+def _numbers(path, grp, name: str) -> np.ndarray:
+    """Variable ``XYZ/<name>`` as floats, or a ReadError naming it."""
+    v = grp.variables[name]
+    try:
+        return np.asarray(v[:], dtype=float)
+    except (TypeError, ValueError):
+        raise ReadError(path, f"XYZ/{name}: values of type {v.dtype}, expected numbers "
+                        "(displacement, m)") from None

@@ -81,7 +81,11 @@ def read_spotter_netcdf(path: PathLike, *, qc: bool | QCOptions = True) -> xr.Da
             if name not in nc.variables:
                 continue
             v = nc.variables[name]
-            vals = np.asarray(v[:], dtype=float)
+            try:
+                vals = np.asarray(v[:], dtype=float)
+            except (TypeError, ValueError):
+                raise ReadError(path, f"variable {name}: values of type {v.dtype}, expected "
+                                "numbers (displacement, m)") from None
             if vals.shape != t.shape:
                 raise ReadError(path, f"variable {name}: shape {vals.shape}, expected {t.shape}")
             units = str(getattr(v, "units", "m")).strip()
