@@ -157,7 +157,10 @@ REFERENCE = Path(__file__).parent / "data" / "surface_frame_today"
 def test_surface_frame_tables_are_those_before_frames_existed(analysed, name) -> None:
     """A drifter campaign (``frame = "surface"``) reproduces the tables written before the
     frame of measurement was known to the campaign (data/surface_frame_today: this
-    campaign's tables as written then), every column that existed then, to rounding."""
+    campaign's tables as written then), every column that existed then, to rounding: 1e-9 of
+    each value and of its column's largest (a value that is zero to round-off, or a difference
+    of nearly equal numbers, differs by an ulp between the numpy releases the project allows;
+    a Doppler step, or any other physics, moves these columns by 1e-4 and more)."""
     _, out = analysed
     before = pd.read_csv(REFERENCE / f"{name}.csv")
     now = pd.read_csv(out / f"{name}.csv")
@@ -165,8 +168,10 @@ def test_surface_frame_tables_are_those_before_frames_existed(analysed, name) ->
     assert set(before.columns) <= set(now.columns)
     for col in before.columns:
         if before[col].dtype.kind in "fi":
-            np.testing.assert_allclose(now[col].to_numpy(float), before[col].to_numpy(float),
-                                       rtol=1e-9, atol=0, equal_nan=True, err_msg=col)
+            ref = before[col].to_numpy(float)
+            scale = np.nanmax(np.abs(ref)) if np.isfinite(ref).any() else 0.0
+            np.testing.assert_allclose(now[col].to_numpy(float), ref, rtol=1e-9,
+                                       atol=1e-9 * scale, equal_nan=True, err_msg=col)
         else:
             assert now[col].fillna("").astype(str).tolist() == \
                 before[col].fillna("").astype(str).tolist(), col

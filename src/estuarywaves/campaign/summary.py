@@ -47,7 +47,7 @@ def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
     if n == 0:
         return (np.nan, np.nan, np.nan, 0, 0)
     lo, hi = proportion_confint(k, n, alpha=alpha, method="wilson")
-    return (k / n, float(lo), float(hi), k, n)
+    return (k / n, float(np.clip(lo, 0.0, 1.0)), float(np.clip(hi, 0.0, 1.0)), k, n)
 
 
 def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",

@@ -197,7 +197,9 @@ def rogue_probability(
     if n_total <= 0:
         return float("nan"), float("nan"), float("nan")
     lo, hi = proportion_confint(int(n_exceed), int(n_total), alpha=alpha, method=method)
-    return n_exceed / n_total, float(lo), float(hi)
+    # a probability's bounds lie in [0, 1]; statsmodels' Wilson bound of 0 exceedances is
+    # zero to round-off, of either sign depending on the release
+    return n_exceed / n_total, float(np.clip(lo, 0.0, 1.0)), float(np.clip(hi, 0.0, 1.0))
 
 
 @dataclass
