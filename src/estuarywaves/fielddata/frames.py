@@ -316,6 +316,37 @@ def _blocked_share(x: NDArray, dens: NDArray, blocked: NDArray, th: NDArray) -> 
     return float(np.sum((w * dens)[blocked]) / total) if total > 0 else 0.0
 
 
+def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None, *,
+                   absolute: bool):
+    """Both frames of every component, direction by direction.
+
+    ``freq`` are absolute frequencies (``absolute``: the intrinsic ones are
+    solved for) or intrinsic ones.  Returns ``(θ, ω, k, k̂·U₀, status, dω_a/dω)``;
+    a component whose Jacobian is not positive is blocked (status 1).
+    """
+    th, groups = _directions(current, theta, freq.size)
+    omega = np.full(freq.size, np.nan)
+    k = np.full(freq.size, np.nan)
+    u_along = np.zeros(freq.size)
+    status = np.zeros(freq.size, dtype=np.int8)
+    jac = np.full(freq.size, np.nan)
+    for sel, along in groups:
+        u0 = float(along.U(np.array(0.0)))
+        engine = to_surface_frame(along)
+        if absolute:
+            w, kk, st = _solve_intrinsic(freq[sel], u0, engine, g, depth)
+        else:
+            w = freq[sel]
+            kk, st = _wavenumbers(w, engine, g, depth)
+        ok = st == 0
+        jj = np.full(sel.size, np.nan)
+        if ok.any():
+            jj[ok] = 1.0 + u0 * _dk_domega(w[ok], engine, g, depth)
+        st = np.where(ok & ~(jj > 0), 1, st)
+        omega[sel], k[sel], status[sel], jac[sel], u_along[sel] = w, kk, st, jj, u0
+    return th, omega, k, u_along, status, jac
+
+
 def intrinsic_spectrum(
     omega_abs: ArrayLike,
     density: ArrayLike,
@@ -353,23 +384,8 @@ def intrinsic_spectrum(
         equations), beside the Earth-frame input.
     """
     om_a, dens_a = _check("intrinsic_spectrum", omega_abs, density)
-    th, groups = _directions(current, theta, om_a.size)
-    omega = np.full(om_a.size, np.nan)
-    k = np.full(om_a.size, np.nan)
-    u_along = np.zeros(om_a.size)
-    status = np.zeros(om_a.size, dtype=np.int8)
-    jac = np.full(om_a.size, np.nan)
-    for sel, along in groups:
-        u0 = float(along.U(np.array(0.0)))
-        engine = to_surface_frame(along)
-        w, kk, st = _solve_intrinsic(om_a[sel], u0, engine, g, depth)
-        ok = st == 0
-        jj = np.full(sel.size, np.nan)
-        if ok.any():
-            jj[ok] = 1.0 + u0 * _dk_domega(w[ok], engine, g, depth)
-        bad_jac = ok & ~(jj > 0)
-        st = np.where(bad_jac, 1, st)
-        omega[sel], k[sel], status[sel], jac[sel], u_along[sel] = w, kk, st, jj, u0
+    th, omega, k, u_along, status, jac = _per_direction(om_a, current, theta, g, depth,
+                                                        absolute=True)
     blocked = status != 0
     omega = np.where(blocked, np.nan, omega)
     k = np.where(blocked, np.nan, k)
@@ -399,23 +415,9 @@ def absolute_spectrum(
     (``1 + u₀/c_g ≤ 0``) or without a wave are blocked.
     """
     om, dens = _check("absolute_spectrum", omega, density)
-    th, groups = _directions(current, theta, om.size)
-    om_a = np.full(om.size, np.nan)
-    k = np.full(om.size, np.nan)
-    u_along = np.zeros(om.size)
-    status = np.zeros(om.size, dtype=np.int8)
-    jac = np.full(om.size, np.nan)
-    for sel, along in groups:
-        u0 = float(along.U(np.array(0.0)))
-        engine = to_surface_frame(along)
-        kk, st = _wavenumbers(om[sel], engine, g, depth)
-        ok = st == 0
-        jj = np.full(sel.size, np.nan)
-        if ok.any():
-            jj[ok] = 1.0 + u0 * _dk_domega(om[sel][ok], engine, g, depth)
-        st = np.where(ok & ~(jj > 0), 1, st)
-        om_a[sel], k[sel], status[sel], jac[sel], u_along[sel] = (
-            om[sel] + u0 * kk, kk, st, jj, u0)
+    th, _, k, u_along, status, jac = _per_direction(om, current, theta, g, depth,
+                                                    absolute=False)
+    om_a = om + u_along * k
     blocked = status != 0
     dens_a = np.where(blocked, 0.0, dens / np.where(blocked, 1.0, jac))
     return FrameSpectrum(
