@@ -152,8 +152,11 @@ def test_risk_tables_and_summary_show_both_effects(analysed):
                 "doppler_peak_mean", "blocked_share_max"):
         assert col in phases.columns, col
     assert phases.loc["ebb", "current_nb_skewness_change"] > 0
-    # not on common random numbers with the no-current sea yet: reported as not available
-    assert phases["sc_current_mc_skewness_change"].isna().all()
+    # short-crested: on the no-current sea's own components (common random numbers)
+    with_sc = phases[phases["short_crested_sea_states"] > 0]
+    assert len(with_sc)
+    for col in ("sc_current_mc_skewness_change", "sc_current_nb_skewness_change"):
+        assert with_sc[col].notna().all(), col
     comp = tables.read_table(out / "extrapolation_comparison.csv")
     assert set(comp["profile"]) == {"shifted", "polynomial"}
     assert (comp.loc[comp["profile"] == "shifted", "nb_skewness_u0_change"] == 0).all()

@@ -175,3 +175,84 @@ def test_veering_columns_follow_the_synthetic_east_west_tide(analysed):
     angle = np.deg2rad(strong["shear_wave_angle_deg"].to_numpy())
     assert np.all(np.abs(np.sin(angle)) < 0.2)
     assert (rows["z_effective_m"] < 0).all()
+
+
+def _spread_sea(theta_mean: float = 0.3):
+    """A JONSWAP (Hs 2 m, Tp 8 s) spread cos-2s (s = 6) about ``theta_mean``."""
+    from estuarywaves.campaign import short_crested as sc
+
+    omega = 2 * np.pi * np.linspace(0.05, 0.4, 60)
+    density = spectra.jonswap(omega, hs=2.0, omega_p=2 * np.pi / 8.0)
+    theta = np.arange(72) * (2 * np.pi / 72)
+    d = np.cos((theta - theta_mean) / 2) ** 12
+    d = np.tile(d / (d.sum() * 2 * np.pi / 72), (omega.size, 1))
+    return omega, density, sc.SeaStateSpread(omega, theta, d, theta_mean, "cos-2s", 4)
+
+
+def _earth_and_reference(u_along: float, theta_mean: float = 0.3):
+    from estuarywaves.campaign import predictions
+    from estuarywaves.campaign import short_crested as sc
+    from estuarywaves.campaign.shear_effect import SimulationSettings
+    from estuarywaves.physics.profiles import uniform
+
+    omega, density, spread = _spread_sea(theta_mean)
+    settings = SimulationSettings(n_components=32, realisations=40, duration_peak_periods=60,
+                                  seed=3, workers=1)
+    ref = sc.analyse_short_crested(omega, density, "no_current" + SPREAD_SUFFIX, uniform(),
+                                   spread, settings)
+    current = predictions.uniform_vector(u_along * np.array([np.cos(theta_mean),
+                                                             np.sin(theta_mean)]))
+    om, dens, mapped, _ = predictions.map_spread(omega, density, spread, current)
+    earth = sc.EarthFrameSea(omega, density, spread, current)
+    res = sc.analyse_short_crested(om, dens, "no_shear" + SPREAD_SUFFIX, uniform(), mapped,
+                                   settings, earth=earth)
+    return ref, res, earth, settings
+
+
+def test_earth_frame_short_crested_ensemble_shares_the_no_current_random_numbers():
+    """Sampled at an Earth-fixed point on the measured components, a current of zero gives the
+    no-current ensemble to round-off, and one of 1 mm/s moves its skewness by about 1e-4 of
+    itself (the current effect of 1 mm/s, not a different random sea; ensembles that
+    did not share their components moved by 2.7 %)."""
+    ref, still, _, _ = _earth_and_reference(0.0)
+    assert still.mc_skewness == pytest.approx(ref.mc_skewness, rel=1e-12)
+    assert still.mc_rogue == pytest.approx(ref.mc_rogue, rel=1e-12, abs=1e-15)
+    _, slow, _, _ = _earth_and_reference(1e-3)
+    change = slow.mc_skewness / ref.mc_skewness - 1
+    assert 0 < abs(change) < 1e-3
+    assert abs(slow.mc_skewness - ref.mc_skewness) < 0.02 * ref.mc_skewness_se
+
+
+def test_earth_frame_components_solve_the_doppler_dispersion_relation():
+    """Every component of the Earth-frame sea keeps the measured absolute frequency, direction
+    and variance of the no-current component at its position, and its intrinsic (ω, k) solves
+    ``ω_a = √(gk) + k U₀ cos(θ − θ_U)`` on a uniform opposing current of 0.5 m/s to 1e-10;
+    the ensemble's skewness is the exact skewness of its kernels within 3 standard errors."""
+    from estuarywaves import theory
+    from estuarywaves.campaign import short_crested as sc
+    from estuarywaves.seas import spectra as sp
+    from estuarywaves.seas.directional_sampling import directional_components
+    from estuarywaves.campaign.shear_effect import resample
+    from estuarywaves.physics.profiles import uniform
+
+    ref, res, earth, settings = _earth_and_reference(-0.5)
+    om_a, dens_a = resample(earth.omega, earth.density, 16 * settings.n_components)
+    comps = directional_components(om_a, dens_a, earth.spreading.density, n_frequencies=8,
+                                   n_directions=4, method="grid",
+                                   theta_grid=earth.spreading.theta,
+                                   spreading_omega=earth.spreading.omega, seed=3,
+                                   random_amplitudes=False)
+    params = sp.spectral_parameters(om_a, dens_a)
+    sea, _ = sc.earth_frame_sea(earth, uniform(), 8, 4, 3, params, components=32)
+    keep = sea.draws
+    assert keep.size == comps.omega.size  # 0.5 m/s blocks none of an 8 s sea
+    np.testing.assert_allclose(sea.omega, comps.omega[keep], rtol=1e-12)
+    np.testing.assert_array_equal(sea.theta, comps.theta[keep])
+    np.testing.assert_array_equal(sea.energy, comps.energy[keep])
+    u = -0.5 * np.cos(sea.theta - 0.3)
+    w_abs = np.sqrt(9.81 * sea.k) + sea.k * u
+    np.testing.assert_allclose(w_abs, sea.omega, rtol=1e-10)
+    exact = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    assert abs(res.mc_skewness - exact) < 3 * res.mc_skewness_se
+    # the opposing current steepens the waves: the paired current effect is positive
+    assert res.mc_skewness > ref.mc_skewness

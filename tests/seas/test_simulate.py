@@ -307,3 +307,29 @@ def test_one_transform_for_both_orders_equals_direct_sum(sea, finufft, monkeypat
     # scattered times: the type-3 path, one transform per order
     assert not Synthesizer(t + rng.uniform(0, 0.01, t.size), sea.omega, ap, am).one_transform
     simulate.clear_cache()
+
+
+def test_components_of_a_larger_discretisation_keep_their_random_numbers(sea):
+    """A sea state that omits components of another (``draws``) takes, for every
+    component it keeps, the amplitude and phase the full sea state draws."""
+    from dataclasses import replace
+
+    keep = np.array([0, 3, 4, 17, sea.n_components - 1])
+    part = replace(sea, omega=sea.omega[keep], energy=sea.energy[keep],
+                   a_plus=sea.a_plus[np.ix_(keep, keep)], a_minus=sea.a_minus[np.ix_(keep, keep)],
+                   draws=keep, draw_size=sea.n_components)
+    for random_amplitudes in (True, False):
+        for index in (0, 5):
+            a, th = simulate.random_components(sea, 11, index, random_amplitudes)
+            a_part, th_part = simulate.random_components(part, 11, index, random_amplitudes)
+            np.testing.assert_array_equal(a_part, a[keep])
+            np.testing.assert_array_equal(th_part, th[keep])
+    full = replace(sea, draws=np.arange(sea.n_components), draw_size=sea.n_components)
+    np.testing.assert_array_equal(simulate.random_components(full, 2, 1)[0],
+                                  simulate.random_components(sea, 2, 1)[0])
+    with pytest.raises(ValueError, match="draws and draw_size"):
+        replace(sea, draws=np.arange(sea.n_components))
+    with pytest.raises(ValueError, match="distinct integers"):
+        replace(part, draws=np.array([0, 0, 1, 2, 3]))
+    with pytest.raises(ValueError, match="distinct integers"):
+        replace(part, draw_size=4)

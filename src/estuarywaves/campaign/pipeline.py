@@ -167,8 +167,8 @@ def _simulate_task(payload):
     omega, density, name, prof, settings, depth, spread, extra = payload
     if spread is not None:
         earth, u_along, frame = extra
-        earth_u0 = None if earth is None else np.array(
-            [float(earth.u_x.U(np.array(0.0))), float(earth.u_y.U(np.array(0.0)))])
+        measured = None if earth is None else short_crested.EarthFrameSea(omega, density,
+                                                                          spread, earth)
         mapped = predictions.Mapped(omega, density, u_along)
         try:
             if earth is not None:
@@ -185,9 +185,12 @@ def _simulate_task(payload):
         except ValueError as exc:
             return predictions.frame_fields(predictions.error_result(name, prof, depth, str(exc)),
                                             mapped, frame)
-        res = short_crested.analyse_short_crested(
-            mapped.omega, mapped.density, name, prof, spread, settings, g=G, depth=depth,
-            surface_current=None if earth is None else earth_u0)
+        try:
+            res = short_crested.analyse_short_crested(
+                mapped.omega, mapped.density, name, prof, spread, settings, g=G, depth=depth,
+                earth=measured)
+        except ValueError as exc:
+            res = predictions.error_result(name, prof, depth, str(exc))
         return predictions.frame_fields(res, mapped, frame)
     plan, mapped, frame = extra
     return predictions.analyse_plan(plan, mapped, settings, frame, g=G)

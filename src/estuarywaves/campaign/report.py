@@ -205,7 +205,8 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
                      f"{num(r.get('blocked_share_max', np.nan), '.1%')} |")
         if np.isfinite(r.get("sc_mc_skewness_change", np.nan)):
             lines.append(common.format(sea="short-crested")
-                         + f"n/a | {pct(r, 'sc_current_mc_skewness_change')} | "
+                         + f"{pct(r, 'sc_current_nb_skewness_change')} | "
+                         f"{pct(r, 'sc_current_mc_skewness_change')} | "
                          f"{pct(r, 'sc_nb_skewness_change')} | {pct(r, 'sc_mc_skewness_change')} "
                          "| |")
     return "\n".join(lines) + "\n"

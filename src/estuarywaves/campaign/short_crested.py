@@ -20,6 +20,20 @@ References beside the Monte Carlo values:
   directions (equal frequency) have a critical level at the surface and are
   left out (counted in ``critical_pairs`` of the narrow-band row note);
 * Forristall (2000), short-crested (``"3d"``) Weibull fit, shear-free.
+
+**Records of a moored sensor** (:class:`EarthFrameSea`).  A spectrum measured in
+the Earth frame is sampled into components *there*, on the measured
+``S_a(ω_a) D(θ; ω_a)``, exactly as its no-current prediction samples it; each
+component ``(ω_a, θ)`` is then mapped to its intrinsic ``(ω, k)`` on the
+Earth-frame current along ``θ``
+(:func:`estuarywaves.fielddata.frames.intrinsic_spectrum`; a discrete
+component's variance ``a²/2`` is the same in both frames), the kernels are
+those of the intrinsic components, and the records are sampled at a point fixed
+in the Earth frame, every component at its measured ``ω_a``.  Blocked
+components are left out, and the others keep their random amplitudes and
+phases (``SeaState.draws``), so the ensemble shares its random numbers with the
+no-current ensemble component by component: their difference is the effect of
+the current, not of a different random sea.
 """
 
 from __future__ import annotations
@@ -40,6 +54,7 @@ from estuarywaves.campaign.shear_effect import (
     ensemble_statistics,
     resample,
 )
+from estuarywaves.fielddata import frames
 from estuarywaves.physics import second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector
@@ -47,7 +62,8 @@ from estuarywaves.seas import spectra
 from estuarywaves.seas.directional_sampling import directional_components
 from estuarywaves.seas.random_sea import SeaState
 
-__all__ = ["SPREAD_SUFFIX", "SeaStateSpread", "analyse_short_crested", "narrowband_spread"]
+__all__ = ["SPREAD_SUFFIX", "EarthFrameSea", "SeaStateSpread", "analyse_short_crested",
+           "earth_frame_sea", "narrowband_spread"]
 
 #: Suffix of the short-crested results of a sea state.
 SPREAD_SUFFIX = "~spread"
@@ -90,6 +106,79 @@ class SeaStateSpread:
         hi = min(lo + 1, self.omega.size - 1)
         f = i - lo
         return (1.0 - f) * self.density[lo] + f * self.density[hi]
+
+
+@dataclass(frozen=True)
+class EarthFrameSea:
+    """What a sensor fixed in the Earth frame measured, and the current it measured on.
+
+    Attributes
+    ----------
+    omega : ndarray, shape (n,)
+        Absolute angular frequencies ``ω_a`` of the measured spectrum, rad/s.
+    density : ndarray, shape (n,)
+        Measured ``S_a(ω_a)``, m²·s.
+    spreading : SeaStateSpread
+        Measured ``D(θ; ω_a)``, its rows at absolute frequencies.
+    current : VectorProfile
+        Earth-frame current (east, north), m/s; its value at ``z = 0`` is ``U₀``.
+    """
+
+    omega: NDArray[np.float64]
+    density: NDArray[np.float64]
+    spreading: SeaStateSpread
+    current: VectorProfile
+
+
+def earth_frame_sea(
+    earth: EarthFrameSea,
+    profile: Profile | VectorProfile,
+    n_frequencies: int,
+    n_directions: int,
+    seed: int,
+    params: spectra.SpectralParameters,
+    g: float = 9.81,
+    depth: float | None = None,
+    components: int | None = None,
+) -> tuple[SeaState, second_order.KernelInfo]:
+    """The Monte Carlo sea of an Earth-frame spectrum, as a moored sensor records it.
+
+    Components are sampled on the measured ``S_a(ω_a) D(θ; ω_a)`` (resampled to
+    ``16 × components`` frequencies, method ``"grid"``, as the no-current
+    prediction samples them), mapped one by one to ``(ω, k)`` on
+    ``earth.current`` along their direction (``ω_a = ω + k k̂·U₀``, their
+    energy unchanged), and given the kernels of ``(ω, θ)`` on the surface-frame
+    ``profile``; the returned sea has the absolute frequencies ``ω_a``
+    (:func:`estuarywaves.campaign.shear_effect.earth_fixed`) and the random
+    numbers of its components' positions (``draws``).  ``params`` are those of
+    the intrinsic spectrum.
+
+    Raises
+    ------
+    ValueError
+        Fewer than two components have a wave on the current.
+    """
+    n_comp = int(components if components is not None else n_frequencies * n_directions)
+    om_a, dens_a = spectra.check_density(earth.omega, earth.density)
+    om_a, dens_a = resample(om_a, dens_a, 16 * n_comp)
+    sp = earth.spreading
+    comps = directional_components(
+        om_a, dens_a, sp.density, n_frequencies=n_frequencies, n_directions=n_directions,
+        method="grid", theta_grid=sp.theta, spreading_omega=sp.omega, seed=seed,
+        random_amplitudes=False)
+    fs = frames.intrinsic_spectrum(comps.omega, comps.energy, earth.current, theta=comps.theta,
+                                   g=g, depth=depth)
+    keep = np.flatnonzero(~fs.blocked)
+    if keep.size < 2:
+        raise ValueError(f"only {keep.size} of {comps.omega.size} components have a wave on "
+                         "the current")
+    omega, theta = fs.omega[keep], comps.theta[keep]
+    a_plus, a_minus, info = _kernels(omega, theta, profile, g, depth)
+    sea = SeaState(omega=omega, energy=comps.energy[keep], a_plus=a_plus, a_minus=a_minus,
+                   params=params, k=info.k, profile=profile, g=float(g),
+                   depth=None if depth is None else float(depth), theta=theta,
+                   draws=keep.astype(np.int64), draw_size=int(comps.omega.size))
+    return earth_fixed(sea, comps.omega[keep] - omega), info
 
 
 def _kernels(omega, theta, profile, g, depth, **kw):
@@ -144,7 +233,7 @@ def analyse_short_crested(
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
-    surface_current: ArrayLike | None = None,
+    earth: EarthFrameSea | None = None,
 ) -> ProfileResult:
     """Short-crested narrow-band and Monte Carlo statistics of one sea state on one profile.
 
@@ -156,10 +245,12 @@ def analyse_short_crested(
     bin) with the directional kernels, and the omitted critical pairs' effect
     is estimated as in the long-crested case.  ``forristall_rogue`` holds the
     short-crested Forristall reference on the shear-free row.
-    ``surface_current`` ``(u_east, u_north)``, m/s: the records are sampled at a
-    point fixed in the Earth frame (a moored buoy), every component at
-    ``ω + k k̂·U(0)`` (:func:`estuarywaves.campaign.shear_effect.earth_fixed`);
-    None: a point moving with the surface current.
+    ``omega``, ``density`` and ``spreading`` are the intrinsic (surface-frame)
+    sea.  ``earth``: the sea was measured in the Earth frame (a moored buoy); the
+    Monte Carlo records are then those of :func:`earth_frame_sea`, sampled at a
+    point fixed in the Earth frame on the components of the measured spectrum.
+    None: a point moving with the surface current, on the components of
+    ``omega``, ``density`` and ``spreading``.
     """
     vec = as_vector(profile)
     along = vec.along(spreading.theta_mean)
@@ -186,6 +277,10 @@ def analyse_short_crested(
         return out
     n_dir = max(1, int(spreading.directions))
     n_freq = max(2, settings.n_components // n_dir)
+    if earth is not None:
+        sea, info = earth_frame_sea(earth, vec, n_freq, n_dir, settings.seed, params, g, depth,
+                                    components=settings.n_components)
+        return ensemble_statistics(out, sea, info, params, settings)
     comps = directional_components(
         om, dens, spreading.density, n_frequencies=n_freq, n_directions=n_dir, method="grid",
         theta_grid=spreading.theta, spreading_omega=spreading.omega, seed=settings.seed,
@@ -194,8 +289,4 @@ def analyse_short_crested(
     sea = SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus, a_minus=a_minus,
                    params=params, k=info.k, profile=vec, g=float(g),
                    depth=None if depth is None else float(depth), theta=comps.theta)
-    if surface_current is not None:
-        u0 = np.asarray(surface_current, dtype=float)
-        sea = earth_fixed(sea, np.asarray(info.k) * (np.cos(comps.theta) * u0[0]
-                                                     + np.sin(comps.theta) * u0[1]))
     return ensemble_statistics(out, sea, info, params, settings)

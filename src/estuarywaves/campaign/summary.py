@@ -260,16 +260,10 @@ def summarise(cfg, states, extraps, screened, simulated):
         row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
         if len(sc_sel) and len(sc_free):
             row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
-            current = _phase_statistics(sc_sel, reference_rows(in_phase, sc_sel), "sc_current_",
-                                        "_current")
-            # The short-crested Earth-frame ensembles are mapped direction by direction onto
-            # frequencies of their own, so they do not share the random components of the
-            # no-current ensemble: their Monte Carlo difference moves by several percent for a
-            # current of millimetres per second.  It is reported as not available until the
-            # short-crested records are sampled at a point fixed in the Earth frame like the
-            # long-crested ones.
-            row.update({k: (np.nan if k.startswith("sc_current_mc_") else v)
-                        for k, v in current.items()})
+            # the current effect: the Earth-frame ensembles share the no-current one's
+            # components (short_crested.earth_frame_sea), so the difference is paired
+            row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel),
+                                         "sc_current_", "_current"))
             # what spreading alone does to the shear-free skewness (same sea states)
             lc_free = in_phase[(in_phase["profile"] == "no_shear")
                                & in_phase["index"].isin(sc_free["index"])]

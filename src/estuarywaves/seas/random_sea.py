@@ -204,6 +204,15 @@ class SeaState:
     theta : ndarray, shape (N,) or None
         Directions of travel of a short-crested sea (radians counter-clockwise
         from +x); ``None``: long-crested.  The kernels already hold them.
+    draws : ndarray of int, shape (N,) or None
+        Positions of these components among the ``draw_size`` components of a
+        larger discretisation whose random numbers they take
+        (:func:`random_components`): a sea state that omits some components of
+        another (e.g. waves blocked by a current) keeps the amplitudes and
+        phases of the others, so that the two ensembles share their random
+        numbers component by component.  ``None``: the components are the draws.
+    draw_size : int or None
+        Number of components of that larger discretisation.
     """
 
     omega: NDArray[np.float64]
@@ -217,6 +226,19 @@ class SeaState:
     edges: NDArray[np.float64] | None = field(default=None, repr=False)
     depth: float | None = None
     theta: NDArray[np.float64] | None = None
+    draws: NDArray[np.int64] | None = None
+    draw_size: int | None = None
+
+    def __post_init__(self) -> None:
+        if (self.draws is None) != (self.draw_size is None):
+            raise ValueError("SeaState: draws and draw_size go together")
+        if self.draws is not None:
+            d = np.asarray(self.draws)
+            if (d.shape != self.omega.shape or d.dtype.kind not in "iu"
+                    or (d.size and (d.min() < 0 or d.max() >= int(self.draw_size)))
+                    or np.unique(d).size != d.size):
+                raise ValueError(f"SeaState: draws must be {self.omega.size} distinct integers "
+                                 f"in [0, {self.draw_size}), got {d!r}")
 
     @property
     def n_components(self) -> int:
@@ -333,9 +355,20 @@ def random_components(
 
     Drawn from ``SeedSequence(seed, spawn_key=(index,))``: Rayleigh amplitudes
     with ``⟨a²⟩/2 = E_i`` (or ``sqrt(2E_i)`` if not ``random_amplitudes``) and
-    phases uniform on ``[0, 2π)``.
+    phases uniform on ``[0, 2π)``.  A sea state with ``draws`` takes the unit
+    Rayleigh variates and phases of positions ``draws`` among ``draw_size``
+    components (the same numbers the larger discretisation draws; numpy's
+    Rayleigh variate of scale ``s`` is ``s`` times that of scale 1, bit for bit).
     """
     rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(int(index),)))
+    draws = getattr(sea, "draws", None)
+    if draws is not None:  # the draws of the larger discretisation, then these components
+        n = int(sea.draw_size)
+        unit = rng.rayleigh(size=n)[draws] if random_amplitudes else None
+        phase = rng.uniform(0.0, 2.0 * np.pi, n)[draws]
+        amplitude = (np.sqrt(sea.energy) * unit if random_amplitudes
+                     else np.sqrt(2.0 * sea.energy))
+        return amplitude, phase
     if random_amplitudes:
         amplitude = rng.rayleigh(scale=np.sqrt(sea.energy))
     else:
