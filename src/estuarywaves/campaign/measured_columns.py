@@ -28,10 +28,15 @@ computation (:func:`read_records`), and after the tables are built
   with its Wilson interval (the intervals of
   :mod:`estuarywaves.campaign.summary`).
 
-The predictions of the campaign are for a fixed sensor (the Eulerian
-elevation); a surface-following buoy records a different second-order
-quantity (:mod:`estuarywaves.campaign.validation` predicts for it).  The
-sensor of each block is in ``measured_sensor`` and a note says so.
+  Beside them, the skewness that the block's sensor records
+  (``predicted_skewness_sensor``, and ``_no_shear`` for the shear-free
+  prediction; :mod:`estuarywaves.campaign.sensor_predictions`), and the mean
+  difference measured − predicted for the sensor, with its t-interval.
+
+The other predictions of the campaign are for a fixed sensor (the Eulerian
+elevation); a surface-following or filtered buoy records a different
+second-order quantity.  The sensor of each block is in ``measured_sensor`` and
+a note says so.
 """
 
 from __future__ import annotations
@@ -49,7 +54,8 @@ from estuarywaves.seas.measured import block_statistics
 from estuarywaves.seas.record_qc import QC_REASONS
 
 __all__ = ["MIN_GOOD_FRACTION", "ROGUE_LEVEL", "ElevationRecords", "read_records",
-           "block_interval", "sea_state_columns", "phase_columns", "add_measured_columns",
+           "block_interval", "block_sensor", "sea_state_columns", "phase_columns",
+           "add_measured_columns",
            "risk_table_columns", "SEA_STATE_COLUMNS", "PHASE_COLUMNS"]
 
 #: Smallest fraction of a block's samples that must be good for its statistics.
@@ -64,6 +70,7 @@ SEA_STATE_COLUMNS = (
     "measured_skewness", "measured_skewness_se", "measured_kurtosis", "measured_kurtosis_se",
     "measured_crests", "measured_rogue_count", "measured_rogue", "measured_rogue_lo",
     "measured_rogue_hi", "measured_largest_crest_over_hs", "measured_reason",
+    "predicted_skewness_sensor", "predicted_skewness_sensor_no_shear", "sensor_prediction_note",
 )
 #: Columns added to ``per_phase``.
 PHASE_COLUMNS = (
@@ -71,8 +78,11 @@ PHASE_COLUMNS = (
     "measured_skewness_hi", "measured_kurtosis", "measured_kurtosis_lo", "measured_kurtosis_hi",
     "predicted_skewness_nb", "predicted_skewness_nb_no_shear",
     "measured_minus_predicted_skewness", "measured_minus_predicted_skewness_lo",
-    "measured_minus_predicted_skewness_hi", "measured_rogue", "measured_rogue_lo",
-    "measured_rogue_hi", "measured_rogue_count", "measured_crests",
+    "measured_minus_predicted_skewness_hi", "predicted_skewness_sensor",
+    "predicted_skewness_sensor_no_shear", "measured_minus_predicted_skewness_sensor",
+    "measured_minus_predicted_skewness_sensor_lo", "measured_minus_predicted_skewness_sensor_hi",
+    "measured_rogue", "measured_rogue_lo", "measured_rogue_hi", "measured_rogue_count",
+    "measured_crests",
 )
 
 
@@ -141,7 +151,9 @@ def _empty_row(start, reason: str) -> dict:
     return row
 
 
-def _block(records: ElevationRecords, time) -> dict:
+def _best_record(records: ElevationRecords, time):
+    """``(n_good, path, record, i0, i1)`` of the record with the most good samples in the
+    block of ``time`` (None: no record covers it)."""
     a, b = records.window(time)
     best = None
     for path, ds in zip(records.files, records.records, strict=True):
@@ -152,6 +164,23 @@ def _block(records: ElevationRecords, time) -> dict:
         n_good = int(np.count_nonzero(ds["good"].values[i0:i1]))
         if best is None or n_good > best[0]:
             best = (n_good, path, ds, i0, i1)
+    return best
+
+
+def block_sensor(records: ElevationRecords, time) -> str | None:
+    """The ``sensor_kind`` of the record that measures the block of a sea state at ``time``
+    (None: no record has :data:`MIN_GOOD_FRACTION` of the block's samples good)."""
+    best = _best_record(records, time)
+    if best is None:
+        return None
+    n_good, _, ds, _, _ = best
+    expected = records.block.total_seconds() * float(ds.attrs["sample_rate_hz"])
+    return str(ds.attrs["sensor_kind"]) if n_good >= MIN_GOOD_FRACTION * expected else None
+
+
+def _block(records: ElevationRecords, time) -> dict:
+    a, b = records.window(time)
+    best = _best_record(records, time)
     if best is None:
         return _empty_row(pd.Timestamp(a), f"no elevation record covers the block "
                           f"{pd.Timestamp(a)} - {pd.Timestamp(b)}")
@@ -190,9 +219,22 @@ def _block(records: ElevationRecords, time) -> dict:
     return row
 
 
-def sea_state_columns(records: ElevationRecords, states) -> pd.DataFrame:
-    """One row of :data:`SEA_STATE_COLUMNS` per sea state, indexed by the sea state's index."""
+def sea_state_columns(records: ElevationRecords, states, sensed: dict | None = None
+                      ) -> pd.DataFrame:
+    """One row of :data:`SEA_STATE_COLUMNS` per sea state, indexed by the sea state's index.
+
+    ``sensed``: the predictions for the block's sensor
+    (:func:`estuarywaves.campaign.pipeline.predict_for_sensors`), by index.
+    """
     rows = {s.index: _block(records, s.time) for s in states}
+    for index, entry in (sensed or {}).items():
+        if index in rows and np.isfinite(rows[index]["measured_hs_m"]):
+            rows[index]["predicted_skewness_sensor"] = entry.get("primary", np.nan)
+            rows[index]["predicted_skewness_sensor_no_shear"] = entry.get("no_shear", np.nan)
+            rows[index]["sensor_prediction_note"] = "; ".join(entry["notes"])
+    for row in rows.values():
+        if not isinstance(row["sensor_prediction_note"], str):
+            row["sensor_prediction_note"] = ""
     out = pd.DataFrame.from_dict(rows, orient="index", columns=list(SEA_STATE_COLUMNS))
     out["measured_block_start"] = pd.to_datetime(out["measured_block_start"])
     return out
@@ -218,6 +260,12 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
         free_ok = free[free["index"].isin(ok["index"])]
         sk, ku, diff = (_mean_ci(meas), _mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
                         _mean_ci(meas - pred))
+        sensed = ok["predicted_skewness_sensor"].to_numpy(dtype=float)
+        sensed_free = ok["predicted_skewness_sensor_no_shear"].to_numpy(dtype=float)
+        has = np.isfinite(sensed)
+        sensor = (float(np.mean(sensed[has])) if has.any() else np.nan,
+                  float(np.nanmean(sensed_free)) if np.isfinite(sensed_free).any() else np.nan,
+                  *_mean_ci(meas[has] - sensed[has]))
         rogue = _pooled_rogue([(int(k), int(n)) for k, n in
                                zip(ok["measured_rogue_count"], ok["measured_crests"],
                                    strict=True)])
@@ -225,22 +273,25 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
             int(len(ok)), float(ok["measured_hs_m"].mean()) if len(ok) else np.nan,
             *sk, *ku, float(np.mean(pred)) if len(ok) else np.nan,
             float(free_ok["nb_skewness"].mean()) if len(free_ok) else np.nan,
-            *diff, rogue[0], _no_round_off(rogue[1]), rogue[2], int(rogue[3]), int(rogue[4]),
+            *diff, *sensor, rogue[0], _no_round_off(rogue[1]), rogue[2], int(rogue[3]),
+            int(rogue[4]),
         ), strict=True))
     return pd.DataFrame.from_dict(rows, orient="index", columns=list(PHASE_COLUMNS))
 
 
 def add_measured_columns(cfg: CampaignConfig, records: ElevationRecords | None, states,
                          per: pd.DataFrame, per_phase: pd.DataFrame,
-                         notes: list[str] | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+                         notes: list[str] | None = None, sensed: dict | None = None
+                         ) -> tuple[pd.DataFrame, pd.DataFrame]:
     """``per_sea_state`` and ``per_phase`` with the measured columns after their own.
 
     Without records, the tables are returned as they are.  ``notes`` (the
-    campaign's notes) gains a line on the blocks and their sensors.
+    campaign's notes) gains a line on the blocks and their sensors.  ``sensed``:
+    the predictions for each block's sensor (:func:`sea_state_columns`).
     """
     if records is None or per.empty:
         return per, per_phase
-    cols = sea_state_columns(records, states)
+    cols = sea_state_columns(records, states, sensed)
     per = per.join(cols, on="index")
     if not per_phase.empty:
         per_phase = per_phase.join(phase_columns(per, cfg.primary), on="phase")
@@ -254,8 +305,9 @@ def add_measured_columns(cfg: CampaignConfig, records: ElevationRecords | None, 
             f"blocks of {_duration(records.block)} ({records.align} at the spectrum time); "
             f"{n_ok} of "
             f"{len(cols)} sea states have a measured block (measured_reason in per_sea_state "
-            "says why the others have none); the predictions beside them are for a fixed "
-            "sensor (Eulerian elevation)"
+            "says why the others have none); predicted_skewness_sensor is the skewness that "
+            "sensor records (exact from the kernels of its record), the other predictions are "
+            "for a fixed sensor (Eulerian elevation)"
         )
     return per, per_phase
 
@@ -280,12 +332,14 @@ def risk_table_columns(lines: list[str], per_phase: pd.DataFrame) -> list[str]:
         return s
 
     out = [lines[0] + " measured sea states | skewness measured | skewness predicted "
-           "(narrow band) | P(crest > 1.25 Hs), measured |", lines[1] + "---|---|---|---|"]
+           "(narrow band) | skewness predicted for the sensor | P(crest > 1.25 Hs), measured |",
+           lines[1] + "---|---|---|---|---|"]
     for line, (_, r) in zip(lines[2:], per_phase.iterrows(), strict=True):
         out.append(
             line + f" {int(r['measured_sea_states'])} | "
             f"{num(r['measured_skewness'], '.3f', r['measured_skewness_lo'], r['measured_skewness_hi'])} | "  # noqa: E501
             f"{num(r['predicted_skewness_nb'], '.3f')} | "
+            f"{num(r['predicted_skewness_sensor'], '.3f')} | "
             f"{num(r['measured_rogue'], '.2e', r['measured_rogue_lo'], r['measured_rogue_hi'])}"
             + (f" ({int(r['measured_rogue_count'])} of {int(r['measured_crests'])} crests)"
                if int(r["measured_crests"]) else "") + " |"

@@ -50,8 +50,10 @@ from estuarywaves.campaign.inputs import (
 from estuarywaves.campaign.measured_columns import (
     ElevationRecords,
     add_measured_columns,
+    block_sensor,
     read_records,
 )
+from estuarywaves.campaign.sensor_predictions import sensor_task
 from estuarywaves.campaign.summary import summarise
 from estuarywaves.campaign.warning_summary import SEA_STATE_PREFIX
 from estuarywaves.fielddata import extrapolation
@@ -305,6 +307,43 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
 # ---------------------------------------------------------------- the run
 
 
+def predict_for_sensors(cfg: CampaignConfig, records: ElevationRecords, states, extraps,
+                        mapped: dict, *, progress: bool = False, client=None) -> dict:
+    """The skewness the record's sensor writes, for every sea state with a measured block.
+
+    ``{index: {"sensor", "primary", "no_shear", "notes"}}`` (λ₃ of the primary
+    continuation and of the shear-free prediction, and why one is missing): the primary
+    continuation's and the shear-free prediction's spectra as the screening
+    mapped them (``mapped``, plan order), for the sensor of the block
+    (:func:`estuarywaves.campaign.sensor_predictions.sensor_skewness`, on
+    ``n_components`` components).
+    """
+    payloads, keys = [], []
+    for s in states:
+        sensor = block_sensor(records, s.time)
+        if sensor is None:
+            continue
+        plan = sea_state_plan(cfg, s, extraps[s.index])
+        for name in (cfg.primary, predictions.NO_SHEAR):
+            i = next(j for j, p in enumerate(plan) if p.name == name)
+            m = mapped[s.index][i]
+            if m.error:
+                continue
+            u0 = m.u_along if (s.frame == "earth" and plan[i].earth is not None) else 0.0
+            payloads.append((m.omega, m.density, plan[i].profile, sensor, u0, plan[i].depth,
+                             cfg.n_components))
+            keys.append((s.index, name, sensor))
+    out = map_tasks(sensor_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
+                    label="sensor predictions", progress=progress, client=client)
+    sensed: dict = {}
+    for (index, name, sensor), (lam, why) in zip(keys, out, strict=True):
+        entry = sensed.setdefault(index, {"sensor": sensor, "notes": []})
+        entry["primary" if name == cfg.primary else name] = lam
+        if why:
+            entry["notes"].append(f"{name}: {why}")
+    return sensed
+
+
 def reasons_summary(reasons: Iterable[str]) -> str:
     """Reasons that differ only in their numbers and times, counted once each.
 
@@ -385,7 +424,11 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
             before_ensembles(cfg, states, selected)
         simulated = simulate_selected(cfg, states, extraps, selected, progress=progress,
                                       client=client, mapped=mapped)
+        sensed = (None if records is None else
+                  predict_for_sensors(cfg, records, states, extraps, mapped, progress=progress,
+                                      client=client))
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
-    per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes)
+    per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes,
+                                          sensed=sensed)
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs,
                           records)
