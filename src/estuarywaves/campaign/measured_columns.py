@@ -260,8 +260,9 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
         free_ok = free[free["index"].isin(ok["index"])]
         sk, ku, diff = (_mean_ci(meas), _mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
                         _mean_ci(meas - pred))
-        sensed = ok["predicted_skewness_sensor"].to_numpy(dtype=float)
-        sensed_free = ok["predicted_skewness_sensor_no_shear"].to_numpy(dtype=float)
+        nan = pd.Series(np.nan, index=ok.index)
+        sensed = ok.get("predicted_skewness_sensor", nan).to_numpy(dtype=float)
+        sensed_free = ok.get("predicted_skewness_sensor_no_shear", nan).to_numpy(dtype=float)
         has = np.isfinite(sensed)
         sensor = (float(np.mean(sensed[has])) if has.any() else np.nan,
                   float(np.nanmean(sensed_free)) if np.isfinite(sensed_free).any() else np.nan,

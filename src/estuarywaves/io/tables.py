@@ -102,7 +102,8 @@ COLUMN_UNITS.update({
     "measured_rogue_count": _DIMLESS, "measured_rogue": _DIMLESS,
     "measured_largest_crest_over_hs": _DIMLESS, "measured_sea_states": _DIMLESS,
     "measured_hs_mean_m": "{L}", "predicted_skewness_nb": _DIMLESS,
-    "measured_minus_predicted_skewness": _DIMLESS,
+    "measured_minus_predicted_skewness": _DIMLESS, "predicted_skewness_sensor": _DIMLESS,
+    "measured_minus_predicted_skewness_sensor": _DIMLESS,
     **{f"measured_qc_{reason}": _DIMLESS for reason in (
         "missing", "file_flag", "gap", "spike", "flat", "acceleration", "range")},
 })
@@ -114,7 +115,7 @@ NO_UNIT: frozenset[str] = frozenset({
     "validity", "validity_note", "continuation_note", "error", "reason", "case", "source",
     "tide", "method", "spreading_source", "spreading_note", "sea", "frame",
     "shear_reference", "current_reference",
-}) | {"measured_file", "measured_sensor", "measured_reason"}
+}) | {"measured_file", "measured_sensor", "measured_reason", "sensor_prediction_note"}
 
 #: Prefixes and suffixes that keep the unit of the column they qualify.
 _PREFIXES = ("deep_", "sc_", "current_")
