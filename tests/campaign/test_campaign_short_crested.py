@@ -230,10 +230,10 @@ def test_earth_frame_components_solve_the_doppler_dispersion_relation():
     the ensemble's skewness is the exact skewness of its kernels within 3 standard errors."""
     from estuarywaves import theory
     from estuarywaves.campaign import short_crested as sc
-    from estuarywaves.seas import spectra as sp
-    from estuarywaves.seas.directional_sampling import directional_components
     from estuarywaves.campaign.shear_effect import resample
     from estuarywaves.physics.profiles import uniform
+    from estuarywaves.seas import spectra as sp
+    from estuarywaves.seas.directional_sampling import directional_components
 
     ref, res, earth, settings = _earth_and_reference(-0.5)
     om_a, dens_a = resample(earth.omega, earth.density, 16 * settings.n_components)

@@ -151,6 +151,15 @@ def test_risk_table_gains_measured_columns(runs) -> None:
     assert r["predicted_skewness_nb"] == pytest.approx(m["nb_skewness"])
     assert r["measured_minus_predicted_skewness"] == pytest.approx(
         m["measured_skewness"] - m["nb_skewness"])
+    # the fixed sensor's skewness, exact from the kernels of the analysed spectrum: near the
+    # narrow-band value of the same sea state, and its difference from the measured one
+    assert m["measured_sensor"] == "fixed"
+    assert m["predicted_skewness_sensor"] == pytest.approx(m["nb_skewness"], rel=0.3)
+    assert r["predicted_skewness_sensor"] == pytest.approx(m["predicted_skewness_sensor"])
+    assert r["measured_minus_predicted_skewness_sensor"] == pytest.approx(
+        m["measured_skewness"] - m["predicted_skewness_sensor"])
+    unmeasured = per[~np.isfinite(per["measured_hs_m"])]
+    assert unmeasured["predicted_skewness_sensor"].isna().all()
     assert (r["measured_rogue_count"], r["measured_crests"]) == (
         m["measured_rogue_count"], m["measured_crests"])
     assert r["measured_rogue_lo"] - 1e-15 <= r["measured_rogue"] <= r["measured_rogue_hi"]

@@ -12,7 +12,9 @@ analysed (mapped to the engine's frame,
 :mod:`estuarywaves.campaign.predictions`):
 
 * the sea is discretised into ``n_components`` equal-energy components with
-  their kernels (:func:`estuarywaves.seas.random_sea.sea_state`);
+  their kernels (:func:`estuarywaves.seas.random_sea.sea_state`), on the
+  spectrum resampled as the campaign's ensembles resample it
+  (:func:`estuarywaves.campaign.shear_effect.resample`);
 * a surface-following hull of a moored buoy (spectrum measured in the Earth
   frame) makes its excursion at the absolute frequency ``ω_a = ω + k U(0)``
   (``omega_hull`` of :func:`~estuarywaves.seas.sensors.sensor_sea`); a drifter's
@@ -33,8 +35,10 @@ import warnings
 import numpy as np
 from numpy.typing import ArrayLike
 
+from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile
+from estuarywaves.seas import spectra
 from estuarywaves.seas.random_sea import sea_state
 from estuarywaves.seas.sensors import (
     DATAWELL_MKIII,
@@ -89,9 +93,11 @@ def sensor_skewness(
     """
     if sensor not in SENSOR_MODELS:
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
+    om, dens = spectra.check_density(omega, density)
+    om, dens = resample(om, dens, 16 * int(n_components))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
-        sea = sea_state(omega, density, profile, n_components=n_components, g=g, depth=depth)
+        sea = sea_state(om, dens, profile, n_components=n_components, g=g, depth=depth)
     omega_abs = sea.omega + np.asarray(sea.k) * float(surface_current)
     if not np.all(omega_abs > 0):
         raise ValueError("sensor_skewness: a component's absolute frequency omega + k U(0) is "
