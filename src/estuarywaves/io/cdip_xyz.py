@@ -1,12 +1,24 @@
-"""CDIP buoy displacements: the ``XYZ`` group of CDIP's netCDF products.
+"""CDIP buoy displacements: the displacement record of CDIP's netCDF products.
+
+Two layouts hold the same variables:
+
+* the ``XYZ`` group (CDIP's grouped netCDF-4, e.g. the realtime product
+  fetched over OPeNDAP with groups): ``z``, ``x``, ``y``, ``FlagPrimary``,
+  ``SampleRate``, ``FilterDelay``, ``t`` or ``StartTime``;
+* the flat layout of CDIP's archive and realtime ``p1`` files (e.g.
+  ``067p1_d26.nc``, ``067p1_xy.nc``): the same names prefixed ``xyz`` at the
+  root, ``xyzZDisplacement``, ``xyzXDisplacement``, ``xyzYDisplacement``,
+  ``xyzFlagPrimary``, ``xyzSampleRate``, ``xyzFilterDelay``, ``xyzTime`` or
+  ``xyzStartTime``, on the dimension ``xyzCount``.
 
 Variables read (CDIP's documented names): ``z`` (heave, m, upward), ``x``,
-``y`` (north and east displacements, m, by CDIP's convention), ``FlagPrimary``
+``y`` (the horizontal displacements, m, kept as CDIP gives them), ``FlagPrimary``
 (1 good, 2 not evaluated, 3 questionable, 4 bad, 9 missing: samples flagged
 3, 4 or 9 are rejected as ``file_flag``; 2, normal in realtime data, is
 kept), ``SampleRate`` (Hz), ``FilterDelay`` (s) and the sample times ``t``
 (or ``StartTime`` + n/SampleRate where ``t`` is absent).  ``−999.99`` marks a
-missing sample.
+missing sample.  Errors name the variable as the file does (``XYZ/z`` or
+``xyzZDisplacement``).
 
 ``FilterDelay``: a Datawell Waverider's displacements leave its phase-linear
 filter delayed by the filter's group delay (133.3 s for the DWR-MkIII), and
@@ -28,7 +40,7 @@ from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import decode_cf_time, elevation_dataset
 from estuarywaves.seas.record_qc import QCOptions
 
-__all__ = ["read_cdip_xyz", "CDIP_MISSING", "CDIP_BAD_FLAGS"]
+__all__ = ["read_cdip_xyz", "cdip_layout", "CDIP_MISSING", "CDIP_BAD_FLAGS", "FLAT_NAMES"]
 
 #: CDIP's missing-value sentinel of the displacement variables.
 CDIP_MISSING = -999.99
@@ -36,15 +48,51 @@ CDIP_MISSING = -999.99
 CDIP_BAD_FLAGS = (3, 4, 9)
 
 
-def _scalar(path: PathLike, grp, name: str) -> float:
-    if name not in grp.variables:
-        raise ReadError(path, f"XYZ group: variable {name!r} is missing")
+#: Names of the flat layout, by the ``XYZ`` group's names.
+FLAT_NAMES = {"z": "xyzZDisplacement", "x": "xyzXDisplacement", "y": "xyzYDisplacement",
+              "FlagPrimary": "xyzFlagPrimary", "SampleRate": "xyzSampleRate",
+              "FilterDelay": "xyzFilterDelay", "t": "xyzTime", "StartTime": "xyzStartTime"}
+
+
+def cdip_layout(groups, names) -> str | None:
+    """``"group"``, ``"flat"`` or None: which CDIP displacement layout a netCDF file has,
+    from its group and root variable names."""
+    if "XYZ" in groups:
+        return "group"
+    if FLAT_NAMES["z"] in names:
+        return "flat"
+    return None
+
+
+class _Layout:
+    """The variables of one layout, by the ``XYZ`` group's names."""
+
+    def __init__(self, nc, layout: str):
+        self.grp = nc.groups["XYZ"] if layout == "group" else nc
+        self.flat = layout == "flat"
+
+    def label(self, name: str) -> str:
+        return FLAT_NAMES[name] if self.flat else f"XYZ/{name}"
+
+    def has(self, name: str) -> bool:
+        return self._name(name) in self.grp.variables
+
+    def var(self, name: str):
+        return self.grp.variables[self._name(name)]
+
+    def _name(self, name: str) -> str:
+        return FLAT_NAMES[name] if self.flat else name
+
+
+def _scalar(path: PathLike, lay: _Layout, name: str) -> float:
+    if not lay.has(name):
+        raise ReadError(path, f"{lay.label(name)}: variable is missing")
     try:
-        value = float(np.asarray(grp.variables[name][...]).ravel()[0])
+        value = float(np.asarray(lay.var(name)[...]).ravel()[0])
     except (IndexError, TypeError, ValueError) as exc:
-        raise ReadError(path, f"XYZ/{name}: expected a number ({exc})") from exc
+        raise ReadError(path, f"{lay.label(name)}: expected a number ({exc})") from exc
     if not np.isfinite(value):
-        raise ReadError(path, f"XYZ/{name}: not a finite number")
+        raise ReadError(path, f"{lay.label(name)}: not a finite number")
     return value
 
 
@@ -52,12 +100,12 @@ def read_cdip_xyz(
     path: PathLike, *, apply_filter_delay: bool = True, qc: bool | QCOptions = True,
     sensor_kind: str = "waverider",
 ) -> xr.Dataset:
-    """Read the displacement record of a CDIP netCDF file's ``XYZ`` group.
+    """Read the displacement record of a CDIP netCDF file (either layout, module docstring).
 
     Parameters
     ----------
     path : path
-        CDIP netCDF-4 file with an ``XYZ`` group (realtime or archive product).
+        CDIP netCDF file with an ``XYZ`` group or the flat ``xyz*`` variables.
     apply_filter_delay : bool
         Shift the times back by ``FilterDelay`` (see the module docstring).
     qc : bool or QCOptions
@@ -78,47 +126,56 @@ def read_cdip_xyz(
     except (OSError, RuntimeError, ValueError) as exc:
         raise ReadError(path, f"cannot be opened as netCDF ({exc})") from exc
     with nc:
-        if "XYZ" not in nc.groups:
-            raise ReadError(path, "no XYZ group (CDIP displacement record)")
-        grp = nc.groups["XYZ"]
-        if "z" not in grp.variables:
-            raise ReadError(path, "XYZ group: variable 'z' is missing")
-        fs = float(f"{_scalar(path, grp, 'SampleRate'):.7g}")  # float32 in the file
+        layout = cdip_layout(nc.groups, nc.variables)
+        if layout is None:
+            raise ReadError(path, "no XYZ group and no xyzZDisplacement variable (CDIP "
+                            "displacement record)")
+        lay = _Layout(nc, layout)
+        if not lay.has("z"):
+            raise ReadError(path, f"{lay.label('z')}: variable is missing")
+        fs = float(f"{_scalar(path, lay, 'SampleRate'):.7g}")  # float32 in the file
         if fs <= 0:
-            raise ReadError(path, f"XYZ/SampleRate: must be > 0 Hz, got {fs:g}")
-        delay = _scalar(path, grp, "FilterDelay") if "FilterDelay" in grp.variables else 0.0
-        grp.set_auto_mask(False)
-        z = _numbers(path, grp, "z")
+            raise ReadError(path, f"{lay.label('SampleRate')}: must be > 0 Hz, got {fs:g}")
+        delay = _scalar(path, lay, "FilterDelay") if lay.has("FilterDelay") else 0.0
+        lay.grp.set_auto_mask(False)
+        z = _numbers(path, lay, "z")
         n = z.size
         comps = {}
         for name in ("x", "y"):
-            if name in grp.variables:
-                v = _numbers(path, grp, name)
+            if lay.has(name):
+                v = _numbers(path, lay, name)
                 if v.shape != z.shape:
-                    raise ReadError(path, f"XYZ/{name}: shape {v.shape}, expected {z.shape}")
+                    raise ReadError(path, f"{lay.label(name)}: shape {v.shape}, expected "
+                                    f"{z.shape}")
                 comps[name] = np.where(np.isclose(v, CDIP_MISSING, atol=1e-3), np.nan, v)
         flag = np.zeros(n, dtype=bool)
-        if "FlagPrimary" in grp.variables:
-            fp = np.asarray(grp.variables["FlagPrimary"][:])
+        if lay.has("FlagPrimary"):
+            fp = np.asarray(lay.var("FlagPrimary")[:])
             if fp.shape != z.shape:
-                raise ReadError(path, f"XYZ/FlagPrimary: shape {fp.shape}, expected {z.shape}")
+                raise ReadError(path, f"{lay.label('FlagPrimary')}: shape {fp.shape}, "
+                                f"expected {z.shape}")
             flag = np.isin(fp, CDIP_BAD_FLAGS)
-        if "t" in grp.variables:
-            tv = grp.variables["t"]
+        if lay.has("t"):
+            tv = lay.var("t")
             units = getattr(tv, "units", None)
             if units is None:
-                raise ReadError(path, "XYZ/t: no units attribute")
-            t = decode_cf_time(path, tv[:], units, "XYZ/t")
+                raise ReadError(path, f"{lay.label('t')}: no units attribute")
+            t = decode_cf_time(path, tv[:], units, lay.label("t"))
             if t.size != n:
-                raise ReadError(path, f"XYZ/t: {t.size} times for {n} samples")
+                raise ReadError(path, f"{lay.label('t')}: {t.size} times for {n} samples")
         else:
-            sv = grp.variables.get("StartTime")
-            if sv is None:
-                raise ReadError(path, "XYZ group: neither 't' nor 'StartTime'")
-            t0 = decode_cf_time(path, [float(sv[...])], getattr(sv, "units", ""),
-                                "XYZ/StartTime")[0]
+            if not lay.has("StartTime"):
+                raise ReadError(path, f"neither {lay.label('t')} nor {lay.label('StartTime')}")
+            sv = lay.var("StartTime")
+            t0 = decode_cf_time(path, [float(np.asarray(sv[...]).ravel()[0])],
+                                getattr(sv, "units", ""), lay.label("StartTime"))[0]
             t = t0 + (np.arange(n) * 1e9 / fs).astype("timedelta64[ns]")
         station = getattr(nc, "cdip_station_id", None)
+        convention = "x north, y east, z up (CDIP)"
+        if lay.flat:
+            convention = "; ".join(
+                f"{c}: {getattr(lay.var(c), 'long_name', FLAT_NAMES[c])}" for c in ("x", "y", "z")
+                if lay.has(c))
     missing = np.isclose(z, CDIP_MISSING, atol=1e-3) | ~np.isfinite(z)
     z = np.where(missing, np.nan, z)
     if apply_filter_delay and delay:
@@ -131,16 +188,17 @@ def read_cdip_xyz(
         attrs={"time_zone": "UTC", "filter_delay_s": float(delay),
                "filter_delay_applied": int(bool(apply_filter_delay and delay)),
                "time_note": note, "cdip_station_id": station,
-               "displacement_convention": "x north, y east, z up (CDIP)"},
+               "displacement_convention": convention,
+               "cdip_layout": layout},
         qc=qc,
     )
 
 
-def _numbers(path, grp, name: str) -> np.ndarray:
-    """Variable ``XYZ/<name>`` as floats, or a ReadError naming it."""
-    v = grp.variables[name]
+def _numbers(path, lay: _Layout, name: str) -> np.ndarray:
+    """Variable ``name`` of the layout as floats, or a ReadError naming it."""
+    v = lay.var(name)
     try:
-        return np.asarray(v[:], dtype=float)
+        return np.asarray(v[:], dtype=float).ravel()
     except (TypeError, ValueError):
-        raise ReadError(path, f"XYZ/{name}: values of type {v.dtype}, expected numbers "
+        raise ReadError(path, f"{lay.label(name)}: values of type {v.dtype}, expected numbers "
                         "(displacement, m)") from None

@@ -7,7 +7,7 @@ from pathlib import Path
 import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, read_head
-from estuarywaves.io.cdip_xyz import read_cdip_xyz
+from estuarywaves.io.cdip_xyz import cdip_layout, read_cdip_xyz
 from estuarywaves.io.elevation_text import read_elevation_text
 from estuarywaves.io.signature_ast import read_signature_ast
 from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
@@ -45,7 +45,7 @@ def sniff_elevation(path: PathLike) -> str:
                 groups, names = set(nc.groups), set(nc.variables)
         except (OSError, RuntimeError, ValueError) as exc:
             raise ReadError(path, f"looks like netCDF/HDF5 but cannot be opened ({exc})") from exc
-        if "XYZ" in groups:
+        if cdip_layout(groups, names):
             return "cdip_xyz"
         if "dist_ast" in names:
             return "signature_ast"
