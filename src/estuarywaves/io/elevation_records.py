@@ -8,6 +8,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, read_head
 from estuarywaves.io.cdip_xyz import cdip_layout, read_cdip_xyz
+from estuarywaves.io.cf_elevation import find_elevation_variable, read_cf_elevation
 from estuarywaves.io.elevation_text import read_elevation_text
 from estuarywaves.io.signature_ast import read_signature_ast
 from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
@@ -17,15 +18,28 @@ __all__ = ["read_elevation", "ELEVATION_FORMATS", "sniff_elevation"]
 
 #: Elevation-record formats known to :func:`read_elevation`.
 ELEVATION_FORMATS: dict[str, str] = {
-    "cdip_xyz": "CDIP netCDF with an XYZ group (Waverider displacements z, x, y)",
+    "cdip_xyz": "CDIP netCDF with an XYZ group or the flat xyzZDisplacement ... variables "
+    "(Waverider displacements z, x, y)",
     "spotter_netcdf": "Spotter displacement netCDF (tsdat layout: time, x, y, z, qc_z, fs)",
     "spotter_csv": "Spotter FLT CSV (millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm))",
+    "cf_elevation": "CF netCDF of one surface elevation (by standard_name or name: eta, "
+    "elevation, water_level, heave, ...) along a CF time coordinate",
     "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header",
     "signature_ast": "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
     "(needs estuarywaves[adcp])",
 }
 
 _HDF5 = b"\x89HDF\r\n\x1a\n"
+
+
+def _has_cf_elevation(path: PathLike) -> bool:
+    """Whether a netCDF file has one surface-elevation variable (:mod:`~.cf_elevation`)."""
+    try:
+        with xr.open_dataset(path, decode_times=False) as ds:
+            find_elevation_variable(ds, path)
+    except (ReadError, OSError, ValueError):
+        return False
+    return True
 
 
 def sniff_elevation(path: PathLike) -> str:
@@ -49,8 +63,10 @@ def sniff_elevation(path: PathLike) -> str:
             return "cdip_xyz"
         if "dist_ast" in names:
             return "signature_ast"
-        if {"time", "z"} <= names:
+        if {"time", "z"} <= names and ({"x", "y"} <= names or "qc_z" in names):
             return "spotter_netcdf"
+        if _has_cf_elevation(path):
+            return "cf_elevation"
         return "netcdf_unknown"
     if head[:2] == b"\xa5\x0a" or head[:2] == b"\xa5\x0c":
         return "signature_ast"
@@ -116,6 +132,8 @@ def read_elevation(
     elif kind == "elevation_text":
         ds = read_elevation_text(path, units=units, start=start, sample_rate=sample_rate,
                                  timezone=timezone, qc=qc)
+    elif kind == "cf_elevation":
+        ds = read_cf_elevation(path, units=units, sample_rate=sample_rate, qc=qc)
     elif kind == "signature_ast":
         ds = read_signature_ast(path, timezone=timezone, qc=qc)
     elif kind == "empty":
