@@ -139,6 +139,38 @@ def test_text_bad_line_names_the_line(tmp_path):
         read_elevation(p)
 
 
+def test_text_with_more_columns_named_by_the_header(tmp_path):
+    """A laser logger's CSV: date and time in two columns (the time with a space-free
+    fraction), the range, the elevation in mm and a quality column."""
+    t0 = np.datetime64("2022-06-01T10:00:00", "ms")
+    lines = ["Date,Time,Range [m],Elevation [mm],Quality"]
+    z = 400 * np.sin(np.arange(240) * 0.25 * 2 * np.pi / 6)
+    for i, v in enumerate(z):
+        ti = str(t0 + np.timedelta64(250 * i, "ms"))
+        lines.append(f"{ti[:10]},{ti[11:]},{12 - v / 1000:.4f},{v:.2f},1,")
+    p = _write(tmp_path, "\n".join(lines) + "\n", "laser.csv")
+    ds = read_elevation(p, timezone="UTC")
+    assert ds.attrs["source_format"] == "elevation_text" and ds.attrs["sample_rate_hz"] == 4.0
+    assert ds.attrs["elevation_unit_in_file"] == "mm"
+    np.testing.assert_allclose(ds["eta"].values, np.round(z, 2) / 1000, rtol=1e-12)
+    assert ds["time"].values[0] == np.datetime64("2022-06-01T10:00:00", "ns")
+
+
+def test_text_iso_times_with_a_space_in_a_comma_separated_file(tmp_path):
+    body = "".join(f"2022-06-01 10:00:{s:02d},{0.1 * np.sin(s):.4f}\n" for s in range(60))
+    ds = read_elevation(_write(tmp_path, "time,eta [m]\n" + body), timezone="UTC")
+    assert ds.attrs["sample_rate_hz"] == 1.0 and ds.attrs["n_good"] == 60
+
+
+def test_text_with_unnamed_extra_columns_says_which_columns_it_needs(tmp_path):
+    p = _write(tmp_path, "time,range [m],quality\n0,1.0,1\n1,1.1,1\n")
+    with pytest.raises(ReadError, match=r"line 1: columns time, range \[m\], quality: expected"):
+        read_elevation(p)
+    p = _write(tmp_path, "time,eta [m],quality\n0,1.0,1\n1,1.1\n", "short.csv")
+    with pytest.raises(ReadError, match=r"line 3: expected 3 columns \(as the header\), got 2"):
+        read_elevation(p)
+
+
 def test_spotter_csv_layout(tmp_path):
     t = 1.63e9 + np.arange(500) * 0.4
     z = 200 * np.sin(2 * np.pi * np.arange(500) * 0.4 / 6)

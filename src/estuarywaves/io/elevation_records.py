@@ -9,7 +9,12 @@ import xarray as xr
 from estuarywaves.io._common import PathLike, ReadError, read_head
 from estuarywaves.io.cdip_xyz import cdip_layout, read_cdip_xyz
 from estuarywaves.io.cf_elevation import find_elevation_variable, read_cf_elevation
-from estuarywaves.io.elevation_text import read_elevation_text
+from estuarywaves.io.elevation_text import (
+    has_time_column,
+    read_elevation_text,
+    text_columns,
+    text_fields,
+)
 from estuarywaves.io.signature_ast import read_signature_ast
 from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
 from estuarywaves.seas.record_qc import QCOptions
@@ -24,7 +29,8 @@ ELEVATION_FORMATS: dict[str, str] = {
     "spotter_csv": "Spotter FLT CSV (millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm))",
     "cf_elevation": "CF netCDF of one surface elevation (by standard_name or name: eta, "
     "elevation, water_level, heave, ...) along a CF time coordinate",
-    "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header",
+    "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header; more "
+    "columns under a header naming the time and elevation columns",
     "signature_ast": "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
     "(needs estuarywaves[adcp])",
 }
@@ -79,10 +85,16 @@ def sniff_elevation(path: PathLike) -> str:
         return "empty"
     if is_spotter_csv_header(lines[0]):
         return "spotter_csv"
-    fields = [f for f in lines[1 if len(lines) > 1 else 0].replace(";", ",").replace(
-        "\t", ",").replace(" ", ",").split(",") if f]
+    fields = text_fields(lines[1 if len(lines) > 1 else 0])
     if len(fields) == 2:
         return "elevation_text"
+    header = text_fields(lines[0])
+    try:
+        float(header[-1])
+    except (ValueError, IndexError):
+        if len(header) == len(fields) and (text_columns(header) is not None
+                                           or has_time_column(header)):
+            return "elevation_text"
     return "unknown"
 
 

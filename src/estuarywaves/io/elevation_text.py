@@ -1,16 +1,22 @@
-"""Plain text or CSV records of time and elevation (two columns).
+"""Plain text or CSV records of time and elevation.
 
 Layout: optional comment lines starting with ``#``; an optional header line
 naming the columns (``time, eta`` — a unit may follow a name in brackets or
-parentheses, ``elevation [cm]``, ``t (s)``); then one sample per line, the
-columns separated by a comma, semicolon, tab or spaces.  The first column is
+parentheses, ``elevation [cm]``, ``t (s)``); then one sample per line.  The
+columns are separated by commas, semicolons or tabs when the header (or the
+first line) has one of them, else by spaces, so that ``2021-01-01 00:00:00.25``
+stays one field in a comma-separated file.  Two columns are time and
+elevation.  More columns need a header that names one time column
+(:data:`TIME_COLUMNS`, or ``date`` and ``time`` side by side) and one elevation
+column (:data:`ELEVATION_COLUMNS`); the other columns are ignored.  The time is
 either seconds from a start (numbers; the start is ``start=``, else the times
 are seconds from 1970-01-01 and ``time_zone`` is ``"unknown"``) or ISO 8601
 times (with a ``Z`` or an offset they are converted to UTC; without, the zone
 is ``timezone=`` or unknown).  The elevation unit: ``units=``, else the
 header's, else an error (a bare number could be m, cm or mm).  The sample
-rate: ``sample_rate=``, else 1 / the median time step.  A line that is not
-two numbers (after the header) is an error naming the line.
+rate: ``sample_rate=``, else 1 / the median time step.  A line without the
+header's number of columns, or whose elevation is not a number, is an error
+naming the line.
 """
 
 from __future__ import annotations
@@ -26,7 +32,8 @@ from estuarywaves.io.elevation_common import elevation_dataset
 from estuarywaves.io.timezones import parse_timezone
 from estuarywaves.seas.record_qc import QCOptions
 
-__all__ = ["read_elevation_text", "LENGTH_UNITS"]
+__all__ = ["read_elevation_text", "LENGTH_UNITS", "TIME_COLUMNS", "ELEVATION_COLUMNS",
+           "text_columns", "text_fields", "has_time_column"]
 
 #: Length units accepted for the elevation, in metres.
 LENGTH_UNITS = {"m": 1.0, "cm": 0.01, "mm": 0.001, "ft": 0.3048}
@@ -34,8 +41,56 @@ _SPLIT = re.compile(r"[,;\t ]+")
 _UNIT = re.compile(r"[\[(]\s*([^\])]+?)\s*[\])]")
 
 
-def _fields(line: str) -> list[str]:
-    return [f for f in _SPLIT.split(line.strip()) if f]
+#: Header names of a time column (lower case, units removed, spaces as ``_``).
+TIME_COLUMNS = ("time", "t", "datetime", "date_time", "timestamp", "time_utc", "utc",
+                "seconds", "sec", "s", "elapsed", "elapsed_time", "time_s")
+#: Header names of an elevation column.
+ELEVATION_COLUMNS = ("eta", "elevation", "surface_elevation", "sea_surface_elevation",
+                     "water_level", "level", "surface", "height", "wave_height_elevation",
+                     "wave_elevation", "ssh", "heave", "z", "displacement", "eta_m", "zeta")
+
+
+def text_fields(line: str) -> list[str]:
+    """The fields of one line, split as :func:`read_elevation_text` splits it."""
+    return _fields(line, _separator(line))
+
+
+def _fields(line: str, sep: str | None = None) -> list[str]:
+    if sep is None:
+        return [f for f in _SPLIT.split(line.strip()) if f]
+    fields = [f.strip() for f in line.strip().split(sep)]
+    return fields[:-1] if len(fields) > 1 and fields[-1] == "" else fields
+
+
+def _separator(line: str) -> str | None:
+    """The column separator of a line: comma, semicolon or tab if it has one, else spaces."""
+    for sep in (",", ";", "\t"):
+        if sep in line:
+            return sep
+    return None
+
+
+def _name(field: str) -> str:
+    return re.sub(r"\s+", "_", _UNIT.sub("", field).strip().lower())
+
+
+def has_time_column(header: list[str]) -> bool:
+    """Whether a header names a time column (:data:`TIME_COLUMNS`, or ``date``)."""
+    return any(_name(f) in (*TIME_COLUMNS, "date") for f in header)
+
+
+def text_columns(header: list[str]) -> tuple[list[int], int] | None:
+    """``(time columns, elevation column)`` of a header (module docstring), or None."""
+    names = [_name(f) for f in header]
+    if len(names) == 2:
+        return [0], 1
+    elevation = [i for i, n in enumerate(names) if n in ELEVATION_COLUMNS]
+    if len(elevation) != 1:
+        return None
+    if "date" in names and "time" in names:
+        return [names.index("date"), names.index("time")], elevation[0]
+    times = [i for i, n in enumerate(names) if n in TIME_COLUMNS]
+    return ([times[0]], elevation[0]) if times else None
 
 
 def read_elevation_text(
@@ -66,16 +121,26 @@ def read_elevation_text(
         raise ReadError(path, "no samples in file")
     header_unit = None
     first_i, first = rows[0]
-    f0 = _fields(first)
+    sep = _separator(first)
+    f0 = _fields(first, sep)
     try:
         float(f0[-1])
         has_header = False
     except (ValueError, IndexError):
         has_header = True
+    tcols, zcol, ncols = [0], 1, 2
     if has_header:
-        m = [_UNIT.search(c) for c in re.split(r"[,;\t]", first)]
-        if len(m) >= 2 and m[1]:
-            header_unit = m[1].group(1).strip()
+        found = text_columns(f0)
+        if found is None:
+            raise ReadError(path, f"columns {', '.join(f0)}: expected two columns (time, "
+                            "elevation) or a header naming one time column "
+                            f"({', '.join(TIME_COLUMNS[:4])}, ...) and one elevation column "
+                            f"({', '.join(ELEVATION_COLUMNS[:5])}, ...)", first_i)
+        tcols, zcol = found
+        ncols = len(f0)
+        m = _UNIT.search(f0[zcol])
+        if m:
+            header_unit = m.group(1).strip()
         rows = rows[1:]
     unit = units or header_unit
     if unit is None:
@@ -84,16 +149,18 @@ def read_elevation_text(
     if unit not in LENGTH_UNITS:
         raise ReadError(path, f"elevation unit {unit!r}, expected one of {sorted(LENGTH_UNITS)}",
                         first_i if header_unit and not units else None)
-    tcol, zcol = [], []
+    tcol, zcol_values = [], []
     for i, ln in rows:
-        f = _fields(ln)
-        if len(f) != 2:
-            raise ReadError(path, f"expected two columns (time, elevation), got {len(f)}", i)
-        tcol.append(f[0])
+        f = _fields(ln, sep)
+        if len(f) != ncols:
+            what = "time, elevation" if ncols == 2 else "as the header"
+            raise ReadError(path, f"expected {ncols} columns ({what}), got {len(f)}", i)
+        tcol.append(" ".join(f[c] for c in tcols))
         try:
-            zcol.append(float(f[1]))
+            zcol_values.append(float(f[zcol]))
         except ValueError:
-            raise ReadError(path, f"elevation {f[1]!r} is not a number", i) from None
+            raise ReadError(path, f"elevation {f[zcol]!r} is not a number", i) from None
+    zcol = zcol_values
     if not tcol:
         raise ReadError(path, "no samples in file")
     zone = "unknown"
