@@ -41,6 +41,52 @@ def test_qc_keeps_good_data_and_catches_spikes_flats_and_jumps():
     assert not m["acceleration"][spikes].any()  # a spike is counted once
 
 
+def _focused_crest(z, fs, tp, crest):
+    """``z`` with a NewWave group (the autocorrelation of its spectrum) focused at its middle
+    whose crest there is ``crest``, m: a real, smooth, extreme wave."""
+    n = z.size
+    f = np.fft.rfftfreq(n, 1 / fs)
+    s = np.where(f > 0, np.exp(-1.25 * (tp * np.maximum(f, 1e-9)) ** -4)
+                 * np.maximum(f, 1e-9) ** -5, 0.0)
+    acf = np.roll(np.fft.irfft(s, n), n // 2)
+    return z + (crest - z[n // 2]) * acf / acf.max()
+
+
+@pytest.mark.parametrize(("fs", "tp"), [(1.0, 6.0), (1.28, 5.0), (1.28, 8.0), (4.0, 10.0),
+                                        (10.0, 4.0)])
+def test_spike_test_keeps_rogue_crests_and_catches_spikes(fs, tp):
+    """Crests of 2 and 2.5 Hs (8σ and 10σ, above the candidate level 6σ) are smooth and kept,
+    at 1 to 10 Hz and five or more samples a peak period, in a sea of steepness
+    Hs/L_p = 1/60 (the crest of 2.5 Hs has k_p η = 0.26, below breaking); spikes of one
+    sample and of two, 11σ (so that each stands 6σ above the median wherever it falls: the
+    sea's own extremes reach 4.5σ), at random places of the same record are caught, each one."""
+    hs = 9.81 * tp**2 / (2 * np.pi) / 60
+    z = _linear_sea(int(3600 * fs), fs, 5, hs=hs, tp=tp)
+    for crest in (2.0, 2.5):
+        m = qc_masks(_focused_crest(z, fs, tp, crest * hs), fs)
+        assert not m["spike"].any(), crest
+        assert not m["acceleration"].any(), crest
+    rng = np.random.default_rng(2)
+    bad = z.copy()
+    sigma = z.std()
+    space = int(150 * fs)
+    starts = np.arange(space, z.size - space, space)
+    two = rng.uniform(size=starts.size) < 0.5
+    sign = np.where(rng.uniform(size=starts.size) < 0.5, -1.0, 1.0)
+    expected = []
+    for i, pair, sg in zip(starts, two, sign, strict=True):
+        if pair:
+            bad[i:i + 2] += sg * 11 * sigma
+            expected += [i, i + 1]
+        else:
+            bad[i] += sg * 11 * sigma
+            expected.append(i)
+    m = qc_masks(bad, fs)
+    flagged = set(np.flatnonzero(m["spike"] | m["acceleration"]))
+    assert set(expected) <= flagged
+    assert set(np.flatnonzero(m["spike"])) <= set(expected)
+
+
 def test_skewness_se_against_block_bootstrap():
     fs, n = 2.0, 3600 * 2
     z = _linear_sea(n * 40, fs, 7)

@@ -6,17 +6,24 @@ the contiguous good runs only.  The tests, each on the samples not yet
 rejected by the file's own flags:
 
 ``spike``
-    ``|η_n − med_n| > spike_threshold · 1.4826 · MAD_n``, with ``med_n`` and
-    ``MAD_n`` the median and the median absolute deviation in a centred
-    window of ``spike_window`` seconds (a robust local scale: one spike does
-    not raise it).  The factor 1.4826 makes ``1.4826 MAD`` the standard
-    deviation of a Gaussian; the default threshold 6 flags a Gaussian sample
-    with probability ``2·10⁻⁹`` (about one false flag in 300 days at 2.5 Hz),
-    and a linear sea's crests reach ``4.5σ`` only once in ``~10⁴`` waves, so
-    that real crests of a Gaussian-like sea are kept.  A steep (second-order)
-    sea has a positive tail longer than the Gaussian; a crest of ``8σ`` (above
-    twice Hs) would be flagged: crests that high are rogue candidates that
-    deserve to be looked at anyway, and the count says how many.
+    a sample that stands out from the record *and* from its neighbours.  A
+    candidate has ``|η_n − med_n| > spike_threshold · 1.4826 · MAD_n``, with
+    ``med_n`` and ``MAD_n`` the median and the median absolute deviation in a
+    centred window of ``spike_window`` seconds (a robust local scale: one spike
+    does not raise it; ``1.4826 MAD`` is the standard deviation of a Gaussian,
+    and the default threshold 6 passes a Gaussian sample with probability
+    ``1 − 2·10⁻⁹``).  A high crest is a candidate too (a crest of 2 Hs is ``8σ``):
+    what tells a spike from a crest is that a crest is smooth.  Each run of
+    consecutive candidates is predicted from the two good samples on either
+    side by the cubic through them; the run is a spike if, at one of its
+    samples, the departure from that prediction exceeds ``spike_isolation``
+    (default 0.55) of the departure from the median.  For a crest sampled five
+    or more times a period the ratio stays below 0.45 (measured on crests of 2
+    to 3 Hs at 1 to 10 Hz and peak periods of 4 to 10 s), for a spike added to
+    the record it is above 0.66 (6σ spikes at random places of the same
+    records; ``tests/seas/test_measured.py``).  Runs longer than
+    ``spike_seconds`` are not spikes; a run without two good samples on a side
+    is judged by the first test alone.
 ``flat``
     a run of at least ``flat_seconds`` of identical values (a stuck sensor,
     or a buoy's hold-last-value), all of its samples.
@@ -64,6 +71,11 @@ class QCOptions:
         Multiple of the robust local standard deviation ``1.4826 MAD``.
     spike_window : float
         Length of the centred window of the median and MAD, s.
+    spike_isolation : float
+        Smallest share of a candidate's departure from the median that must
+        depart from the smooth prediction by its neighbours for a spike.
+    spike_seconds : float
+        Longest run of candidates that can be a spike, s.
     flat_seconds : float
         Shortest flat run flagged, s.
     max_acceleration : float
@@ -74,6 +86,8 @@ class QCOptions:
 
     spike_threshold: float = 6.0
     spike_window: float = 120.0
+    spike_isolation: float = 0.55
+    spike_seconds: float = 5.0
     flat_seconds: float = 5.0
     max_acceleration: float = 2.0
     g: float = 9.81
@@ -99,7 +113,28 @@ def _spikes(eta: NDArray, ok: NDArray, fs: float, opts: QCOptions) -> NDArray[np
         mad = median_filter(dev, size=w, mode="reflect")
         scale = 1.4826 * mad
         floor = 1.4826 * np.median(dev) * 1e-3 + 1e-12
-        out[a:b] = dev > opts.spike_threshold * np.maximum(scale, floor)
+        cand = dev > opts.spike_threshold * np.maximum(scale, floor)
+        out[a:b] = _isolated(seg, seg - med, cand, max(1, int(opts.spike_seconds * fs)),
+                             opts.spike_isolation)
+    return out
+
+
+def _isolated(seg: NDArray, dev: NDArray, cand: NDArray, longest: int,
+              isolation: float) -> NDArray[np.bool_]:
+    """The candidate runs of ``seg`` that depart from their neighbours' cubic (module docstring)."""
+    out = np.zeros(seg.size, dtype=bool)
+    n = seg.size
+    for a, b in runs_of(cand):
+        if b - a > longest:
+            continue
+        if a < 2 or b + 2 > n or cand[a - 2:a].any() or cand[b:b + 2].any():
+            out[a:b] = True
+            continue
+        x = np.array([a - 2, a - 1, b, b + 1], dtype=float)
+        coef = np.polyfit(x - a, seg[x.astype(int)], 3)
+        pred = np.polyval(coef, np.arange(b - a, dtype=float))
+        ratio = np.abs(seg[a:b] - pred) / np.abs(dev[a:b])
+        out[a:b] = bool(np.any(ratio > isolation))
     return out
 
 
