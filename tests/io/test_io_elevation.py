@@ -137,3 +137,91 @@ def test_mangled_text_records_give_read_errors(tmp_path, cut, junk):
             assert "\n" not in str(exc) and str(p) in str(exc)
         else:
             assert "eta" in ds
+
+
+def _dolfyn_pressure(units="dbar", scale=1.0, n=3600, fs=1.0):
+    """A dolfyn-layout Dataset: pressure(time) of a 10-s linear wave over a sensor 0.5 m up."""
+    from estuarywaves.physics.pressure_transfer import doppler_wavenumber, pressure_response
+
+    h, zb, a, w = 10.0, 0.5, 0.4, 2 * np.pi / 10.0
+    t = np.arange(n) / fs
+    k = doppler_wavenumber(np.array([w]), h)[0]
+    kp = pressure_response(np.array([k]), zb - h, h)[0]
+    eta = a * np.cos(w * t)
+    dbar = 1025 * 9.81 * ((h - zb) + kp * eta) / 1e4
+    time = np.datetime64("2020-08-15T00:00") + (t * 1e9).astype("timedelta64[ns]")
+    ds = xr.Dataset({"pressure": ("time", dbar * scale, {"units": units})},
+                    coords={"time": time}, attrs={"fs": fs})
+    return ds, eta, h, zb
+
+
+def test_adcp_pressure_from_dolfyn_layout():
+    from estuarywaves.io.adcp_pressure import pressure_from_dolfyn
+    from estuarywaves.physics.pressure_transfer import pressure_cutoff
+
+    raw, eta, h, zb = _dolfyn_pressure()
+    ds = pressure_from_dolfyn("x.nc", raw, sensor_height=zb, timezone="UTC")
+    assert ds.attrs["source_format"] == "adcp_pressure" and ds.attrs["sensor_kind"] == "fixed"
+    assert ds.attrs["time_zone"] == "UTC"
+    wc, _ = pressure_cutoff(zb - float(ds["block_depth"][0]), float(ds["block_depth"][0]), 10.0)
+    assert ds.attrs["pressure_cutoff_hz"] == pytest.approx(wc / (2 * np.pi), rel=1e-12)
+    assert ds["block_depth"].values == pytest.approx(h, abs=1e-3)
+    good = ds["good"].values
+    assert good.sum() == 3600 - 120  # 60 s at either end not converted
+    # per block, up to the least-squares line the block's detrend removes
+    starts = np.searchsorted(ds["time"].values, ds["block_time"].values)
+    for s, e in zip(starts, [*starts[1:], good.size], strict=True):
+        sel = np.arange(s, e)[good[s:e]]
+        d = ds["eta"].values[sel] - eta[sel]
+        d -= np.polyval(np.polyfit(sel, d, 1), sel)
+        assert np.max(np.abs(d)) < 1e-3 * eta.std()
+    # the same record in Pa, and with dolfyn's h_deploy instead of sensor_height
+    raw_pa, *_ = _dolfyn_pressure("Pa", 1e4)
+    raw_pa.attrs["h_deploy"] = zb
+    ds_pa = pressure_from_dolfyn("x.nc", raw_pa)
+    np.testing.assert_allclose(ds_pa["eta"].values[good], ds["eta"].values[good], rtol=1e-9,
+                               atol=1e-12)
+
+
+@pytest.mark.parametrize("change, match", [
+    (lambda d: d.drop_vars("pressure"), "variable pressure"),
+    (lambda d: d.assign(pressure=d["pressure"].assign_attrs(units="degC")), "pressure: units"),
+    (lambda d: d.assign(pressure=d["pressure"].assign_attrs(units="")), "pressure: units"),
+])
+def test_adcp_pressure_missing_or_misunit_names_the_variable(change, match):
+    from estuarywaves.io.adcp_pressure import pressure_from_dolfyn
+
+    raw, *_ = _dolfyn_pressure()
+    with pytest.raises(ReadError, match=match):
+        pressure_from_dolfyn("x.nc", change(raw), sensor_height=0.5)
+
+
+def test_adcp_pressure_needs_the_sensor_height():
+    from estuarywaves.io.adcp_pressure import pressure_from_dolfyn
+
+    raw, *_ = _dolfyn_pressure()
+    with pytest.raises(ReadError, match="sensor_height"):
+        pressure_from_dolfyn("x.nc", raw)
+    # gauge pressure taken as absolute: the sensor would be above the surface
+    with pytest.raises(ReadError, match="pressure: .*above the surface"):
+        pressure_from_dolfyn("x.nc", raw, sensor_height=0.5, atmospheric_pressure=20.0,
+                             min_pressure=-100.0)
+
+
+SIG1000 = Path("/work/shared/field_data/mhkit/dolfyn/Sig1000_tidal.nc")
+
+
+@pytest.mark.skipif(not SIG1000.exists(), reason="shared Signature file not present")
+def test_signature_pressure_file_through_read_elevation():
+    pytest.importorskip("mhkit")
+    with pytest.raises(ReadError, match="source='pressure'"):
+        read_elevation(SIG1000)
+    with pytest.raises(ReadError, match="sensor_height"):
+        read_elevation(SIG1000, source="pressure")
+    ds = read_elevation(SIG1000, source="pressure", sensor_height=0.5)
+    # 100 s at 1 Hz: all within 60 s of an end, so nothing converted, and said so
+    assert ds.attrs["pressure_units"] == "dbar" and ds.attrs["n_good"] == 0
+    assert ds.attrs["pressure_unconverted_run_ends"] == 100
+    assert ds["block_depth"].values == pytest.approx(9.72 * 1e4 / (1025 * 9.81) + 0.5, abs=0.02)
+    with pytest.raises(ValueError, match="source"):
+        read_elevation(SIG1000, source="bottom")

@@ -7,13 +7,14 @@ from pathlib import Path
 import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, read_head
+from estuarywaves.io.adcp_pressure import read_pressure_elevation
 from estuarywaves.io.cdip_xyz import read_cdip_xyz
 from estuarywaves.io.elevation_text import read_elevation_text
 from estuarywaves.io.signature_ast import read_signature_ast
 from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
 from estuarywaves.seas.record_qc import QCOptions
 
-__all__ = ["read_elevation", "ELEVATION_FORMATS", "sniff_elevation"]
+__all__ = ["read_elevation", "ELEVATION_FORMATS", "ELEVATION_SOURCES", "sniff_elevation"]
 
 #: Elevation-record formats known to :func:`read_elevation`.
 ELEVATION_FORMATS: dict[str, str] = {
@@ -23,7 +24,16 @@ ELEVATION_FORMATS: dict[str, str] = {
     "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header",
     "signature_ast": "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
     "(needs estuarywaves[adcp])",
+    "adcp_pressure": "an ADCP's pressure record (Nortek .ad2cp/.wpr, TRDI PD0, dolfyn netCDF) "
+    "converted by the linear transfer function: read_elevation(..., source='pressure', "
+    "sensor_height=...) (needs estuarywaves[adcp])",
 }
+
+#: Where an elevation comes from: the surface itself, or a pressure record.
+ELEVATION_SOURCES = ("surface", "pressure")
+
+#: ADCP formats (of :func:`estuarywaves.io.detect.sniff`) whose pressure dolfyn reads.
+_PRESSURE_KINDS = ("nortek_ad2cp", "nortek_awac", "trdi_pd0", "adcp_netcdf")
 
 _HDF5 = b"\x89HDF\r\n\x1a\n"
 
@@ -74,7 +84,9 @@ def read_elevation(
     path: PathLike, *, units: str | None = None, start: str | None = None,
     sample_rate: float | None = None, timezone: str | None = None,
     sensor_kind: str | None = None, qc: bool | QCOptions = True,
-    apply_filter_delay: bool = True,
+    apply_filter_delay: bool = True, source: str = "surface",
+    sensor_height: float | None = None, depth: float | None = None, current: float = 0.0,
+    max_gain: float = 10.0,
 ) -> xr.Dataset:
     """Read any supported surface-elevation record; the format is detected from the content.
 
@@ -93,6 +105,17 @@ def read_elevation(
         Run the record QC (:mod:`estuarywaves.seas.record_qc`; default on).
     apply_filter_delay : bool
         CDIP: shift the times by ``FilterDelay`` (see :mod:`estuarywaves.io.cdip_xyz`).
+    source : {"surface", "pressure"}
+        ``"surface"`` (default): the elevation the file records (displacements,
+        surface tracking).  ``"pressure"``: an ADCP file's pressure record
+        converted by the linear transfer function with a stated cut-off
+        (:func:`~estuarywaves.io.adcp_pressure.read_pressure_elevation`; the ADCP
+        format is detected from the content).
+    sensor_height, depth, current, max_gain : optional
+        For ``source="pressure"``: the pressure sensor's height above the bed (m;
+        required unless the file has dolfyn's ``h_deploy``), the mean depth (m;
+        default from each block's mean pressure), a uniform current along the
+        waves (m/s; default 0) and the largest gain ``1/K_p`` (default 10).
 
     Returns
     -------
@@ -106,7 +129,29 @@ def read_elevation(
     ReadError
         Unrecognised format (lists the known ones) or the reader rejects the file.
     """
+    if source not in ELEVATION_SOURCES:
+        raise ValueError(f"source must be one of {', '.join(ELEVATION_SOURCES)}, got {source!r}")
+    if source == "pressure":
+        from estuarywaves.io.detect import ADCP_FORMATS, sniff
+
+        adcp = sniff(path)
+        if adcp not in _PRESSURE_KINDS:
+            raise ReadError(path, f"source='pressure' needs an ADCP file with a pressure record "
+                            f"({', '.join(ADCP_FORMATS[k] for k in _PRESSURE_KINDS)}); this "
+                            f"file is {adcp}")
+        ds = read_pressure_elevation(path, sensor_height=sensor_height, depth=depth,
+                                     current=current, max_gain=max_gain, timezone=timezone,
+                                     qc=qc)
+        return _override_kind(ds, sensor_kind)
     kind = sniff_elevation(path)
+    if kind == "netcdf_unknown":
+        import netCDF4
+
+        with netCDF4.Dataset(path) as nc:
+            has_p = "pressure" in nc.variables
+        if has_p:
+            raise ReadError(path, "no surface-elevation variable, but a pressure record: read "
+                            "it with source='pressure' and the sensor_height (m above the bed)")
     if kind == "cdip_xyz":
         ds = read_cdip_xyz(path, apply_filter_delay=apply_filter_delay, qc=qc)
     elif kind == "spotter_netcdf":
@@ -124,6 +169,10 @@ def read_elevation(
         known = "; ".join(f"{k}: {v}" for k, v in ELEVATION_FORMATS.items())
         raise ReadError(path, f"unrecognised elevation-record format ({kind}); known formats: "
                         f"{known}")
+    return _override_kind(ds, sensor_kind)
+
+
+def _override_kind(ds: xr.Dataset, sensor_kind: str | None) -> xr.Dataset:
     if sensor_kind is not None and sensor_kind != ds.attrs["sensor_kind"]:
         from estuarywaves.io.elevation_common import SENSOR_KINDS
 

@@ -14,8 +14,8 @@ statistics anyway.  The instrument's clock zone is not in the file: give
 No sample file with AST is shipped (the shared Signature file has no
 ``dist_ast``): the reader is written to dolfyn's documented names and tested
 on a dolfyn-layout netCDF file built in the tests.  The ADCP's pressure
-record, converted to elevation with the linear transfer function, is not
-implemented here.
+record, converted to elevation with the linear transfer function, is read by
+:mod:`estuarywaves.io.adcp_pressure` (``read_elevation(..., source="pressure")``).
 """
 
 from __future__ import annotations
@@ -60,8 +60,10 @@ def ast_from_dolfyn(path: PathLike, ds: xr.Dataset, *, timezone: str | None = No
                     qc: bool | QCOptions = True) -> xr.Dataset:
     """The elevation Dataset from a dolfyn Dataset holding ``dist_ast(time_ast)``."""
     if "dist_ast" not in ds:
+        hint = (" Its pressure record can be converted: source='pressure' with the "
+                "sensor_height (m above the bed)." if "pressure" in ds else "")
         raise ReadError(path, "variable dist_ast (acoustic surface tracking) is missing; "
-                        "was AST enabled on the instrument?")
+                        "was AST enabled on the instrument?" + hint)
     d = ds["dist_ast"]
     tdim = d.dims[0] if d.dims else None
     if d.ndim != 1 or tdim is None:
