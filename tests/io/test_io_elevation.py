@@ -48,7 +48,7 @@ def test_spotter_netcdf_against_raw_variables():
         z = np.asarray(nc["z"][:], dtype=float)
         q = np.asarray(nc["qc_z"][:])
         t = np.asarray(nc["time"][:])
-    assert ds.attrs["sensor_kind"] == "surface_following" and ds.attrs["sample_rate_hz"] == 2.5
+    assert ds.attrs["sensor_kind"] == "spotter" and ds.attrs["sample_rate_hz"] == 2.5
     nan = np.isnan(z) | np.isclose(z, -9999.0)
     assert ds.attrs["qc_count_missing"] == int(nan.sum()) == 12
     assert ds.attrs["qc_count_file_flag"] == int(((q & 1) != 0).sum() - ((q & 1 != 0) & nan).sum())

@@ -59,7 +59,8 @@ Example (every key but the two file lists has a default)::
 
     [elevation]                      # optional: measured surface-elevation records
     files = ["record.csv"]           # any format estuarywaves.io.read_elevation knows
-    sensor = "fixed"                 # optional: "fixed", "surface_following", "waverider"
+    sensor = "fixed"                 # optional: "fixed", "surface_following", "waverider",
+                                     #   "spotter"
                                      #   (default: the kind the format implies)
     units = "m"                      # optional: elevation unit of a text record without one
     timezone = "UTC"                 # zone of the record's clock where the file does not say

@@ -288,7 +288,7 @@ class ElevationSection(_Section):
     """
 
     files: list[str] | str = Field(default_factory=list)
-    sensor: Literal["fixed", "surface_following", "waverider"] | None = None
+    sensor: Literal["fixed", "surface_following", "waverider", "spotter"] | None = None
     units: Literal["m", "cm", "mm", "ft"] | None = None
     timezone: TimeZone = None
     start: Annotated[str | None, BeforeValidator(_check_start)] = None

@@ -11,7 +11,7 @@ none: no current), for the sensor that measured:
 * the second-order skewness, exact from the kernels of the sensor's record
   (:func:`estuarywaves.seas.sensors.sensor_sea`,
   :func:`estuarywaves.theory.second_order_skewness`), for ``fixed``,
-  ``surface_following``, ``waverider`` and the shear-free sea;
+  ``surface_following``, ``waverider``, ``spotter`` and the shear-free sea;
 * the crest exceedance by Monte Carlo (an ensemble of records of the block's
   length and sample rate, for the chosen sensor), Forristall 2-D and 3-D,
   Tayfun (``A⁺(ω_m, ω_m)``) and Rayleigh.
@@ -43,7 +43,7 @@ from estuarywaves.seas.measured import (
 )
 from estuarywaves.seas.random_sea import sea_state
 from estuarywaves.seas.record_statistics import rogue_probability
-from estuarywaves.seas.sensors import SENSOR_MODELS, InstrumentResponse, sensor_sea
+from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
 from estuarywaves.theory.forristall import forristall_crest_exceedance, forristall_parameters
 from estuarywaves.theory.narrow_band import (
     crest_exceedance,
@@ -96,7 +96,7 @@ def validate_block(
     eta: np.ndarray, good: np.ndarray, fs: float, *, time: np.ndarray | None = None,
     start: np.datetime64 | None = None, spectrum: tuple[np.ndarray, np.ndarray] | None = None,
     profile: object | None = None, depth: float | None = None, sensor: str = "fixed",
-    response: InstrumentResponse | None = None, n_components: int = 64,
+    response: Response | None = None, n_components: int = 64,
     n_realisations: int = 16, seed: int = 0, g: float = 9.81,
     levels: tuple[float, ...] = EXCEEDANCE_LEVELS, min_good_fraction: float = 0.5,
 ) -> BlockValidation:
@@ -112,9 +112,10 @@ def validate_block(
         Current along the waves, surface frame (None: no current).
     depth : float or None
         m; None deep water.
-    sensor : {"fixed", "surface_following", "waverider"}
-    response : InstrumentResponse, optional
-        The filter of a waverider (default Datawell DWR-MkIII).
+    sensor : {"fixed", "surface_following", "waverider", "spotter"}
+    response : InstrumentResponse or DigitalResponse, optional
+        The filter of the sensor (default: Datawell DWR-MkIII for a waverider, the
+        Spotter's documented processing for a spotter; none otherwise).
     n_components, n_realisations, seed
         Random-sea discretisation and Monte Carlo ensemble (seed of this block).
 
@@ -155,10 +156,10 @@ def validate_block(
                 "steepness": kp * p.hs / 2.0})
     preds = {}
     for name in SENSOR_MODELS:
-        q = sensor_sea(sea, name, response=response if name == "waverider" else None)
+        q = sensor_sea(sea, name, response=response if name == sensor != "fixed" else None)
         preds[name] = (q, second_order_skewness(q.energy, q.a_plus, q.a_minus))
         row[f"predicted_skewness_{name}"] = preds[name][1]
-    qf = sensor_sea(free, sensor, response=response if sensor == "waverider" else None)
+    qf = sensor_sea(free, sensor, response=response if sensor != "fixed" else None)
     row["predicted_skewness_shear_free"] = second_order_skewness(qf.energy, qf.a_plus,
                                                                  qf.a_minus)
     row["predicted_skewness"] = preds[sensor][1]
@@ -223,7 +224,7 @@ def _blocks_needed(se_rms: float, delta: float) -> float:
 def validate_record(
     record: xr.Dataset, *, spectra: xr.Dataset | None = None, depth: float | None = None,
     sensor: str | None = None, block_s: float = 1800.0, profile: object | None = None,
-    response: InstrumentResponse | None = None, n_components: int = 64,
+    response: Response | None = None, n_components: int = 64,
     n_realisations: int = 16, seed: int = 0, g: float = 9.81,
 ) -> ValidationResult:
     """Validate the predictions for a record's sensor over its blocks (module docstring).
@@ -299,7 +300,7 @@ def validate_record(
             "predicted_skewness_mean": float(ok["predicted_skewness"].mean()),
         })
         for a_, b_ in (("fixed", "surface_following"), ("fixed", "waverider"),
-                       (sensor, "shear_free")):
+                       ("fixed", "spotter"), (sensor, "shear_free")):
             key = "shear" if b_ == "shear_free" else b_
             delta = float((ok[f"predicted_skewness_{a_}"] - ok[f"predicted_skewness_{b_}"]
                            ).mean())
@@ -354,6 +355,8 @@ def summary_markdown(res: ValidationResult, record: xr.Dataset) -> str:
               f": {_fmt_blocks(p['blocks_fixed_vs_surface_following'])}.",
               f"* fixed vs waverider (Δλ₃ = {p['delta_fixed_vs_waverider']:.2e}): "
               f"{_fmt_blocks(p['blocks_fixed_vs_waverider'])}.",
+              f"* fixed vs spotter (Δλ₃ = {p['delta_fixed_vs_spotter']:.2e}): "
+              f"{_fmt_blocks(p['blocks_fixed_vs_spotter'])}.",
               f"* sheared vs shear-free (Δλ₃ = {p['delta_shear_vs_shear_free']:.2e}): "
               f"{_fmt_blocks(p['blocks_shear_vs_shear_free'])}.", ""]
     n_ok = p["n_valid_blocks"]

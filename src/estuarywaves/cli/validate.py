@@ -64,7 +64,8 @@ def build_validate(parser: argparse.ArgumentParser):
                         "each block's own Welch spectrum)")
     parser.add_argument("--depth", type=_depth, default=None, metavar="M|deep",
                         help="water depth in m, or 'deep' (default: deep)")
-    parser.add_argument("--sensor", choices=("fixed", "surface_following", "waverider"),
+    parser.add_argument("--sensor", choices=("fixed", "surface_following", "waverider",
+                                             "spotter"),
                         default=None, help="the sensor model (default: the record's kind)")
     parser.add_argument("--block", type=_duration, default=1800.0, metavar="DURATION",
                         help="block length, e.g. 30min, 1800s, 1h (default: 30min)")

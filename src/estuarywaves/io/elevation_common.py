@@ -9,7 +9,7 @@ Layout (one record, on a uniform time grid)::
     good(time)       bool, no bit set
     time             datetime64[ns], UTC
 
-``attrs``: ``sensor_kind`` (``fixed``, ``surface_following``, ``waverider``),
+``attrs``: ``sensor_kind`` (``fixed``, ``surface_following``, ``waverider``, ``spotter``),
 ``sample_rate_hz``, ``source_file``, ``source_format``, ``time_zone``,
 ``qc_count_<reason>`` for every reason, ``n_samples``, ``n_good``, and what the
 reader did with the times (``time_note``).
@@ -46,6 +46,8 @@ SENSOR_KINDS: dict[str, str] = {
     "zeta_E + xi . grad zeta_1 at second order",
     "waverider": "surface-following accelerometer buoy whose record is also passed through "
     "the instrument's filter (Datawell Waverider)",
+    "spotter": "surface-following GPS buoy whose heave is its vertical velocity integrated "
+    "and high-pass filtered on board by a causal filter (Sofar Spotter)",
 }
 
 

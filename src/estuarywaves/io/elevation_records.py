@@ -98,9 +98,9 @@ def read_elevation(
         For records that do not state them (plain text; see
         :func:`~estuarywaves.io.elevation_text.read_elevation_text`).  ``timezone``
         also sets the clock zone of Signature AST.
-    sensor_kind : {"fixed", "surface_following", "waverider"}, optional
+    sensor_kind : {"fixed", "surface_following", "waverider", "spotter"}, optional
         Override the kind implied by the format (CDIP: waverider, Spotter:
-        surface_following, text and AST: fixed).
+        spotter, text, AST and pressure: fixed).
     qc : bool or QCOptions
         Run the record QC (:mod:`estuarywaves.seas.record_qc`; default on).
     apply_filter_delay : bool

@@ -58,7 +58,8 @@ def read_spotter_netcdf(path: PathLike, *, qc: bool | QCOptions = True) -> xr.Da
     -------
     xarray.Dataset
         See :mod:`estuarywaves.io.elevation_common`; ``sensor_kind`` is
-        ``"surface_following"``.
+        ``"spotter"`` (surface-following, with the Spotter's on-board filter:
+        :data:`estuarywaves.seas.sensors.SPOTTER`).
     """
     import netCDF4
 
@@ -133,7 +134,7 @@ def read_spotter_netcdf(path: PathLike, *, qc: bool | QCOptions = True) -> xr.Da
             masks["range"] = rng & ~masks["missing"]
             masks["file_flag"] = bad & ~masks["missing"] & ~masks["range"]
     return elevation_dataset(
-        path, t, out["z"], sample_rate=fs, sensor_kind="surface_following",
+        path, t, out["z"], sample_rate=fs, sensor_kind="spotter",
         fmt="spotter_netcdf", missing=masks["missing"], file_flag=masks["file_flag"],
         out_of_range=masks["range"], x=out.get("x"), y=out.get("y"),
         attrs={"time_zone": "UTC", "sample_rate_source": fs_source,
@@ -204,7 +205,7 @@ def read_spotter_csv(path: PathLike, *, qc: bool | QCOptions = True,
     fs, src = (float(sample_rate), "given") if sample_rate else _rate(path, None, sec)
     del skipped
     return elevation_dataset(
-        path, t, a[:, 1] * scale["outz"], sample_rate=fs, sensor_kind="surface_following",
+        path, t, a[:, 1] * scale["outz"], sample_rate=fs, sensor_kind="spotter",
         fmt="spotter_csv", x=None if ix is None else a[:, 2] * scale["outx"],
         y=None if iy is None else a[:, 3] * scale["outy"],
         attrs={"time_zone": "UTC", "sample_rate_source": src,
