@@ -53,6 +53,9 @@ def test_waverider_without_filter_is_surface_following_and_its_filter_lowers_ske
         assert _skewness("waverider", u0, response=flat) == pytest.approx(
             _skewness("surface_following", u0), rel=1e-7)
         assert _skewness("waverider", u0) < 0.8 * _skewness("surface_following", u0)
+        # the Spotter's causal high-pass at 0.04 Hz also turns the phase of the difference
+        # terms against their waves: it removes more of the skewness still
+        assert _skewness("spotter", u0) < _skewness("waverider", u0)
 
 
 def test_a_moored_buoy_filters_at_the_absolute_frequencies():

@@ -4,7 +4,8 @@ A campaign's predictions are for a fixed sensor (the Eulerian elevation at a
 point).  Where a sea state has a measured block of an elevation record
 (:mod:`estuarywaves.campaign.measured_columns`), the prediction compared with
 it is that of the sensor that wrote the record (``sensor_kind`` of the record,
-or ``[elevation] sensor``): ``fixed``, ``surface_following`` or ``waverider``
+or ``[elevation] sensor``): ``fixed``, ``surface_following``, ``waverider`` or
+``spotter``
 (:func:`estuarywaves.seas.sensors.sensor_sea`).  For the primary continuation
 and for the shear-free prediction (``no_shear``: on an Earth-frame sea state the
 uniform current of the continuation's ``U(0)``), on the spectrum the campaign
@@ -29,7 +30,6 @@ analysed (mapped to the engine's frame,
 
 from __future__ import annotations
 
-import dataclasses
 import warnings
 
 import numpy as np
@@ -40,13 +40,7 @@ from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.seas import spectra
 from estuarywaves.seas.random_sea import sea_state
-from estuarywaves.seas.sensors import (
-    DATAWELL_MKIII,
-    SENSOR_MODELS,
-    InstrumentResponse,
-    filter_kernels,
-    sensor_sea,
-)
+from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
 from estuarywaves.theory.narrow_band import second_order_skewness
 
 __all__ = ["sensor_skewness", "sensor_task"]
@@ -62,7 +56,7 @@ def sensor_skewness(
     depth: float | None = None,
     g: float = 9.81,
     n_components: int = 128,
-    response: InstrumentResponse | None = None,
+    response: Response | None = None,
 ) -> float:
     """Second-order skewness of the record ``sensor`` writes of one sea state.
 
@@ -72,7 +66,7 @@ def sensor_skewness(
         Intrinsic (engine-frame) spectrum ``S(ω)``, rad/s and m²·s.
     profile : Profile
         Surface-frame current along the waves (``U(0) = 0``).
-    sensor : {"fixed", "surface_following", "waverider"}
+    sensor : {"fixed", "surface_following", "waverider", "spotter"}
     surface_current : float
         ``U(0)`` along the waves, m/s, of a sensor moored in the Earth frame
         (its hull moves and its filter acts at ``ω_a = ω + k U(0)``); 0 for a
@@ -83,8 +77,9 @@ def sensor_skewness(
         m/s².
     n_components : int
         Equal-energy components of the discrete sea.
-    response : InstrumentResponse, optional
-        The filter of a ``waverider`` (default the Datawell DWR-MkIII).
+    response : InstrumentResponse or DigitalResponse, optional
+        The filter of a ``waverider`` (default the Datawell DWR-MkIII) or a
+        ``spotter`` (default :data:`~estuarywaves.seas.sensors.SPOTTER`).
 
     Returns
     -------
@@ -102,14 +97,8 @@ def sensor_skewness(
     if not np.all(omega_abs > 0):
         raise ValueError("sensor_skewness: a component's absolute frequency omega + k U(0) is "
                          "not positive")
-    if sensor == "fixed":
-        rec = sea
-    else:
-        rec = sensor_sea(sea, "surface_following", omega_hull=omega_abs)
-        if sensor == "waverider":
-            energy, ap, am = filter_kernels(omega_abs, rec.energy, rec.a_plus, rec.a_minus,
-                                            response or DATAWELL_MKIII)
-            rec = dataclasses.replace(rec, energy=energy, a_plus=ap, a_minus=am)
+    rec = sensor_sea(sea, sensor, response=response, omega_hull=omega_abs,
+                     omega_record=omega_abs)
     return float(second_order_skewness(rec.energy, rec.a_plus, rec.a_minus))
 
 
