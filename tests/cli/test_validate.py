@@ -42,3 +42,50 @@ def test_validate_bad_option_is_one_line(tmp_path, capsys):
     assert exc.value.code == 2
     assert main(["validate", str(tmp_path / "missing.nc")]) == 1
     assert "no such file" in capsys.readouterr().err
+
+
+def _pressure_logger(path, hours=2.0, fs=2.0, h=12.0, zb=0.5, hs=1.0, tp=8.0):
+    """A CF netCDF pressure logger (dbar, gauge) under a linear random sea on depth ``h``."""
+    import numpy as np
+    import xarray as xr
+
+    from estuarywaves.physics.pressure_transfer import doppler_wavenumber, pressure_response
+
+    n = int(hours * 3600 * fs)
+    f = np.fft.rfftfreq(n, 1 / fs)
+    rng = np.random.default_rng(4)
+    s = np.where(f > 0.03, np.exp(-1.25 * (tp * np.maximum(f, 1e-9)) ** -4)
+                 * np.maximum(f, 1e-9) ** -5, 0.0)
+    c = (rng.normal(size=f.size) + 1j * rng.normal(size=f.size)) * np.sqrt(s)
+    scale = hs / (4 * np.fft.irfft(c, n).std())
+    k = doppler_wavenumber(2 * np.pi * np.maximum(f, 1e-6), h)
+    kp = np.where(f > 0, pressure_response(k, zb - h, h), 0.0)
+    p = 1025 * 9.81 * ((h - zb) + np.fft.irfft(c * kp, n) * scale) / 1e4
+    t = np.datetime64("2023-05-01T00:00", "ns") + (np.arange(n) * 1e9 / fs).astype(
+        "timedelta64[ns]")
+    xr.Dataset({"pressure": ("time", p, {"units": "dbar",
+                                         "standard_name": "sea_water_pressure"})},
+               coords={"time": t}).to_netcdf(path)
+
+
+def test_validate_a_pressure_logger(tmp_path, capsys):
+    """A linear sea seen through a pressure logger: the converted blocks' Hs is the sea's
+    (the energy above the cut-off, 1/K_p = 10, is a few per cent), its skewness zero within
+    the standard errors, and the provenance says how the elevation was obtained."""
+    import json
+
+    rec = tmp_path / "logger.nc"
+    _pressure_logger(rec)
+    out = tmp_path / "vp"
+    assert main(["validate", str(rec), "--source", "pressure", "--sensor-height", "0.5",
+                 "--depth", "12", "--realisations", "2", "--output", str(out)]) == 0
+    df = pd.read_csv(out / "validation_blocks.csv")
+    ok = df[df["valid"]]
+    assert len(ok) >= 3
+    assert ok["hs_m [m]"].between(0.85, 1.05).all()
+    z = ok["measured_skewness [-]"] / ok["measured_skewness_se [-]"]
+    assert (z.abs() < 4).all()
+    prov = json.loads((out / "provenance.json").read_text())
+    assert prov["parameters"]["source"] == "pressure"
+    assert main(["validate", str(rec), "--sensor-height", "0.5"]) == 2  # a usage error
+    assert "--sensor-height: only with --source pressure" in capsys.readouterr().err

@@ -75,6 +75,14 @@ def build_validate(parser: argparse.ArgumentParser):
     parser.add_argument("--units", default=None, choices=("m", "cm", "mm", "ft"),
                         help="elevation unit of a text record that does not state it (default: the "
                         "header's; none is an error)")
+    parser.add_argument("--source", choices=("surface", "pressure"), default="surface",
+                        help="'surface': the elevation the file records (default); 'pressure': "
+                        "an ADCP's or a pressure logger's pressure record, converted by the "
+                        "linear transfer function (needs --sensor-height unless the file "
+                        "states it)")
+    parser.add_argument("--sensor-height", type=float, default=None, metavar="M",
+                        help="height of the pressure sensor above the bed, m (--source "
+                        "pressure)")
     parser.add_argument("--realisations", type=int, default=16,
                         help="Monte Carlo records per block (default: 16)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
@@ -95,7 +103,10 @@ def build_validate(parser: argparse.ArgumentParser):
         if args.realisations < 1:
             raise UsageError(f"option --realisations: must be >= 1, got {args.realisations}")
         t0 = time.perf_counter()
-        rec = read_elevation(args.record, start=args.start, units=args.units)
+        if args.sensor_height is not None and args.source != "pressure":
+            raise UsageError("option --sensor-height: only with --source pressure")
+        rec = read_elevation(args.record, start=args.start, units=args.units,
+                             source=args.source, sensor_height=args.sensor_height)
         spectra = read_spectra(args.spectra) if args.spectra else None
         try:
             res = validate_record(rec, spectra=spectra, depth=args.depth, sensor=args.sensor,
@@ -128,7 +139,9 @@ def build_validate(parser: argparse.ArgumentParser):
             inputs = [args.record] + ([args.spectra] if args.spectra else [])
             prov = {"command": "estuarywaves validate", "version": __version__,
                     "inputs": [{"path": str(p), "sha256": file_sha256(p)} for p in inputs],
-                    "parameters": {**res.parameters, "start": args.start},
+                    "parameters": {**res.parameters, "start": args.start,
+                                   "source": args.source,
+                                   "sensor_height_m": args.sensor_height},
                     "power": res.power, "elapsed_s": round(time.perf_counter() - t0, 2),
                     "qc": {k: v for k, v in rec.attrs.items() if k.startswith("qc_count_")}}
             atomic_write_bytes(out.path / "provenance.json",

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, read_head
-from estuarywaves.io.adcp_pressure import read_pressure_elevation
+from estuarywaves.io.adcp_pressure import pressure_from_dolfyn, read_pressure_elevation
 from estuarywaves.io.cdip_xyz import cdip_layout, read_cdip_xyz
 from estuarywaves.io.cf_elevation import find_elevation_variable, read_cf_elevation
 from estuarywaves.io.elevation_text import (
@@ -46,6 +47,22 @@ ELEVATION_SOURCES = ("surface", "pressure")
 _PRESSURE_KINDS = ("nortek_ad2cp", "nortek_awac", "trdi_pd0", "adcp_netcdf")
 
 _HDF5 = b"\x89HDF\r\n\x1a\n"
+
+
+_PRESSURE_STANDARD_NAMES = ("sea_water_pressure", "sea_water_pressure_due_to_sea_water")
+
+
+def _cf_pressure_variable(path: PathLike) -> str | None:
+    """The pressure variable of a CF netCDF pressure logger (None: not such a file)."""
+    try:
+        with xr.open_dataset(path) as ds:
+            found = [str(n) for n, v in ds.data_vars.items() if v.ndim == 1
+                     and np.issubdtype(ds[v.dims[0]].dtype, np.datetime64)
+                     and (v.attrs.get("standard_name") in _PRESSURE_STANDARD_NAMES
+                          or str(n).lower() == "pressure")]
+    except (OSError, ValueError, KeyError):
+        return None
+    return found[0] if len(found) == 1 else None
 
 
 def _has_cf_elevation(path: PathLike) -> bool:
@@ -163,13 +180,25 @@ def read_elevation(
         from estuarywaves.io.detect import ADCP_FORMATS, sniff
 
         adcp = sniff(path)
-        if adcp not in _PRESSURE_KINDS:
+        logger = _cf_pressure_variable(path) if adcp not in _PRESSURE_KINDS else None
+        if adcp not in _PRESSURE_KINDS and logger is None:
             raise ReadError(path, f"source='pressure' needs an ADCP file with a pressure record "
-                            f"({', '.join(ADCP_FORMATS[k] for k in _PRESSURE_KINDS)}); this "
+                            f"({', '.join(ADCP_FORMATS[k] for k in _PRESSURE_KINDS)}) or a "
+                            "CF netCDF with a pressure(time) variable (name pressure or "
+                            f"standard_name {' or '.join(_PRESSURE_STANDARD_NAMES)}); this "
                             f"file is {adcp}")
-        ds = read_pressure_elevation(path, sensor_height=sensor_height, depth=depth,
-                                     current=current, max_gain=max_gain, timezone=timezone,
-                                     qc=qc)
+        if logger is None:
+            ds = read_pressure_elevation(path, sensor_height=sensor_height, depth=depth,
+                                         current=current, max_gain=max_gain,
+                                         timezone=timezone, qc=qc)
+        else:
+            with xr.open_dataset(path) as raw:
+                raw.load()
+            ds = pressure_from_dolfyn(path, raw, sensor_height=sensor_height, depth=depth,
+                                      current=current, max_gain=max_gain,
+                                      timezone=timezone or "UTC", variable=logger, qc=qc)
+            ds.attrs["time_note"] = ("CF time coordinate (UTC)" if timezone is None
+                                     else f"times in {timezone}, converted to UTC")
         return _override_kind(ds, sensor_kind)
     kind = sniff_elevation(path)
     if kind == "netcdf_unknown":
