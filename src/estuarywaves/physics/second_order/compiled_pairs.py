@@ -38,7 +38,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["solve"]
+__all__ = ["solve", "critical_scan"]
 
 
 @njit(cache=True, inline="always", error_model="numpy")
@@ -187,3 +187,44 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
         zc_out[p] = zc
         act_out[p] = any_active
     return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
+
+
+@njit(cache=True, inline="always", error_model="numpy")
+def _intrinsic(lev, a, b, K, cK, sK, W, act, cur, tol):
+    # the expressions of _coefficients, so that Ω₂ and the active flag are the same bits
+    uk = cur[0, lev] * cK + cur[3, lev] * sK
+    d2uk = cur[2, lev] * cK + cur[5, lev] * sK
+    om = W - K * uk
+    active = act[a, lev] or act[b, lev] or abs(d2uk) > tol
+    return om, active
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def critical_scan(z, ia, ib, K, cK, sK, W, act, cur, tol):
+    """The critical level of each pair, as :func:`solve` finds it, without the integration.
+
+    Parameters are those of :func:`solve` (without the fields the forcing needs).
+    Returns ``zc`` (shape (m,)): the upper level of the highest sign change (or
+    zero) of ``Ω₂ = W − K U_K(z)`` at an active level, NaN where there is none;
+    the same values as the ``zc`` of :func:`solve` on the same levels.
+    """
+    m = K.size
+    n = (z.size - 1) // 2
+    zc_out = np.empty(m)
+    for p in range(m):
+        a = ia[p]
+        b = ib[p]
+        k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]
+        prev_om, prev_ac = _intrinsic(0, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
+        zc = np.nan
+        for i in range(n):
+            omm, acm = _intrinsic(2 * i + 1, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
+            om1, ac1 = _intrinsic(2 * i + 2, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
+            if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
+                    omm == 0.0 and acm):
+                zc = z[2 * i + 1]
+            if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (om1 == 0.0 and ac1):
+                zc = z[2 * i + 2]
+            prev_om, prev_ac = om1, ac1
+        zc_out[p] = zc
+    return zc_out

@@ -56,6 +56,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+import estuarywaves.physics.second_order.refinement as refinement
 import estuarywaves.physics.second_order.solver as solver
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.dispersion import CriticalLayerError, CriticalLayerWarning
@@ -64,12 +65,15 @@ from estuarywaves.physics.second_order.long_crested import KernelInfo
 from estuarywaves.physics.water_column import water_column
 from estuarywaves.runtime.threads import thread_count
 
-__all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
+__all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions", "METHODS"]
 
 _BLOCK = 4096
 _COMPILED_BLOCK = 1 << 14
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
+#: the coarse vertical grid of the adaptive method has this many times fewer steps
+_COARSE_FACTOR = 4
+METHODS = ("direct", "adaptive")
 
 
 @dataclass(frozen=True)
@@ -80,9 +84,28 @@ class DirectionalKernelInfo(KernelInfo):
     ----------
     theta : ndarray, shape (N,)
         Directions of travel (radians, counter-clockwise from +x).
+    method : str
+        ``"direct"`` or ``"adaptive"``: how the kernels were computed (see
+        :func:`directional_kernels`; ``"direct"`` also where the adaptive method
+        had nothing to gain, on a current without curvature or forcing).
+    coarse_steps : int
+        RK4 steps of the coarse vertical grid of the adaptive method (0: none).
+    n_refined : int
+        Entries (of both matrices, each pair once) that the adaptive method solved
+        again on the full grid because the coarse estimate exceeded its share of the
+        tolerance, or the coarse residual was near the free-wave resonance.
+    n_checked, n_check_failed : int
+        Kept coarse entries solved again on the full grid as an a-posteriori check,
+        and those whose difference exceeded their error estimate (their
+        neighbourhoods were then solved on the full grid).
     """
 
     theta: NDArray[np.float64] | None = None
+    method: str = "direct"
+    coarse_steps: int = 0
+    n_refined: int = 0
+    n_checked: int = 0
+    n_check_failed: int = 0
 
 
 def check_directions(omega: ArrayLike, theta: ArrayLike) -> tuple[NDArray, NDArray]:
@@ -340,11 +363,43 @@ def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv
     return c, s1, s2, Om, active
 
 
+def _rows_of(ia, ib, sign: int) -> tuple[tuple[int, int, int], ...]:
+    """The rows ``(r, j0, j1)`` of :class:`_Block` that hold the pairs ``(ia, ib)`` in order."""
+    r, j = (ia, ib) if sign == 1 else (ib, ia)
+    if r.size == 0:
+        return ()
+    brk = np.flatnonzero((np.diff(r) != 0) | (np.diff(j) != 1)) + 1
+    starts = np.concatenate([[0], brk])
+    ends = np.concatenate([brk, [r.size]])
+    return tuple((int(r[a]), int(j[a]), int(j[b - 1]) + 1) for a, b in zip(starts, ends,
+                                                                         strict=True))
+
+
+def _pair_blocks(sign: int, p: NDArray, q: NDArray, size: int) -> list[_Block]:
+    """Blocks of about ``size`` of the pairs ``(p, q)`` of sorted components (``p ≤ q``)."""
+    out = []
+    for s0 in range(0, p.size, size):
+        sl = slice(s0, s0 + size)
+        a, b = (p[sl], q[sl]) if sign == 1 else (q[sl], p[sl])
+        out.append(_Block(sign, _rows_of(a, b, sign)))
+    return out
+
+
 def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
                  compiled=None):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
-    sign = block.sign
     ia, ib = block.pairs()
+    return _solve_pairs(om, th, k, f, column, g, z, block.sign, ia, ib, curv_scale, has_y,
+                        compiled, block.rows)
+
+
+def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, has_y,
+                 compiled=None, rows=None):
+    """Kernel values, critical levels and free-wave residuals of the pairs ``(ia, ib)``.
+
+    ``rows`` are the rows of :class:`_Block` that hold the pairs (the numpy solve
+    forms the coefficients row by row); they are found from the pairs if not given.
+    """
     K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
     ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
     zc = np.full(K.shape, np.nan)
@@ -369,7 +424,7 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
     o = 0
-    for r, j0, j1 in block.rows:
+    for r, j0, j1 in (rows if rows is not None else _rows_of(ia, ib, sign)):
         sl = slice(o, o + j1 - j0)
         cr, s1r, s2r, Om, act = _interior(f, r, j0, j1, sign, K[sl], Theta[sl], W[sl],
                                           curv_scale, has_y)
@@ -406,6 +461,126 @@ def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh
     return ia, ib, np.where(crit | (res < solver.RESONANCE_TOL), 0.0, A), zc, res
 
 
+def _coarse_steps(n_steps: int) -> int | None:
+    """RK4 steps of the adaptive method's coarse grid (even, ≥ 16), or ``None``."""
+    m = n_steps // _COARSE_FACTOR
+    m -= m % 2
+    return m if m >= 16 else None
+
+
+def _along_bound(ux: NDArray, uy: NDArray, m: int = 2048) -> Callable[[NDArray], NDArray]:
+    """A bound ``b(Θ) ≥ max_z (cos Θ u_x(z) + sin Θ u_y(z))`` over the levels.
+
+    The largest projection is tabulated at ``m`` directions; between them it
+    changes by at most ``|ΔΘ| max|U|`` (a support function is Lipschitz with the
+    largest radius), which is added, with a margin for round-off.
+    """
+    ang = np.arange(m) * (2.0 * np.pi / m)
+    table = np.max(ux[:, None] * np.cos(ang) + uy[:, None] * np.sin(ang), axis=0)
+    radius = float(np.max(np.hypot(ux, uy)))
+    slack = (np.pi / m + 1e-12) * radius + 1e-300
+
+    def bound(theta: NDArray) -> NDArray:
+        i = np.rint(np.mod(theta, 2.0 * np.pi) * (m / (2.0 * np.pi))).astype(np.intp) % m
+        return table[i] + slack
+
+    return bound
+
+
+def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Block,
+                  curv_scale, has_y, engine, umax, order):
+    """The first pass of the adaptive method over a block of pairs.
+
+    Critical levels are found on the full grid ``z`` (as the direct solve finds
+    them; a pair whose bound component is faster than the current along it at every
+    level, ``W > K umax(Θ)`` with ``umax`` a bound of ``max_z K̂·U``, has none); the
+    other pairs are solved on the coarse grid and its half, with the Richardson
+    estimate.  An estimate is infinite where
+    the coarse grid cannot be trusted to judge: it sees a critical level, a
+    residual within twice the resonance tolerance, or a value that is not finite.
+    """
+    sign = block.sign
+    ia, ib = block.pairs()
+    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    zc = np.full(K.shape, np.nan)
+    maybe = np.flatnonzero(~(W > K * umax(Theta) * (1.0 + 1e-9)))
+    if maybe.size:
+        cK, sK = np.cos(Theta[maybe]), np.sin(Theta[maybe])
+        cur = np.ascontiguousarray(np.stack(f.cur))
+        zc[maybe] = engine.critical_scan(z, ia[maybe], ib[maybe], K[maybe], cK, sK, W[maybe],
+                                         f.rows()[6], cur, _ACTIVE_TOL * curv_scale)
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
+    live = np.flatnonzero(~np.isfinite(zc))
+    val, err, res = np.zeros(K.size), np.zeros(K.size), np.full(K.size, np.inf)
+    if live.size:
+        vals = []
+        for zz, ff in coarse_grids:
+            _, _, v, zc_c, r_c = _solve_pairs(om, th, k, ff, column, g, zz, sign, ia[live],
+                                              ib[live], curv_scale, has_y, engine)
+            if not vals:
+                zc_first, r_first = zc_c, r_c
+            vals.append(v)
+        e = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
+        doubt = (np.isfinite(zc_first) | ~(r_first >= 2.0 * solver.RESONANCE_TOL)
+                 | ~np.isfinite(vals[0]) | ~np.isfinite(e))
+        val[live] = np.where(doubt, 0.0, vals[0])
+        err[live] = np.where(doubt, np.inf, e)
+        res[live] = r_first
+    return sign, order[ia], order[ib], val, err, zc, res
+
+
+def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers: int,
+            progress) -> dict:
+    """The second pass of the adaptive method: the full grid where the coarse one is not
+    good enough, and on a sample of the rest; ``out`` is updated in place."""
+    n = order.size
+    crit = {sgn: np.isfinite(out[sgn][2]) for sgn in (1, -1)}
+    trusted = [np.abs(out[sgn][0][np.isfinite(out[sgn][1]) & ~crit[sgn]]) for sgn in (1, -1)]
+    scale = max([float(t.max()) for t in trusted if t.size] + [0.0])
+    threshold = refinement.KEEP_FRACTION * tolerance * scale
+    est, refine, check = {}, {}, {}
+    for sgn in (1, -1):
+        est[sgn] = out[sgn][1].copy()
+        solver.neighbourhood_estimate(est[sgn], order, zero_diagonal=sgn == -1)
+        refine[sgn] = refinement.refine_mask(est[sgn], crit[sgn], threshold)
+        kept = ~crit[sgn] & ~refine[sgn]
+        if sgn == -1:
+            np.fill_diagonal(refine[sgn], False)
+            np.fill_diagonal(kept, False)
+        check[sgn] = refinement.sample_mask(kept, order, strict=sgn == -1)
+    full = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
+                  np.full((n, n), np.inf)] for sgn in (1, -1)}
+
+    def run(masks):
+        blocks = [b for sgn in (1, -1)
+                  for b in _pair_blocks(sgn, *refinement.sorted_pairs(
+                      masks[sgn], order, strict=sgn == -1), size)]
+        if blocks:
+            solver.run_blocks(solve_full, blocks, min(n_workers, len(blocks)), full, n * n,
+                              progress)
+
+    run({sgn: refine[sgn] | check[sgn] for sgn in (1, -1)})
+    more, failed = {}, {}
+    for sgn in (1, -1):
+        diff = np.abs(out[sgn][0] - full[sgn][0])
+        failed[sgn] = check[sgn] & ~(diff <= est[sgn] + full[sgn][1])
+        more[sgn] = (refinement.failed_checks(failed[sgn], order) & ~crit[sgn]
+                     & ~refine[sgn] & ~check[sgn])
+        if sgn == -1:
+            np.fill_diagonal(more[sgn], False)
+    run(more)
+    for sgn in (1, -1):
+        m = refine[sgn] | check[sgn] | more[sgn]
+        for i in (0, 1, 3):
+            out[sgn][i][m] = full[sgn][i][m]
+
+    def pairs(masks):
+        return int(np.triu(masks[1]).sum() + np.triu(masks[-1], 1).sum())
+
+    return {"coarse_steps": 1, "refined": pairs({s_: refine[s_] | more[s_] for s_ in (1, -1)}),
+            "checked": pairs(check), "failed": pairs(failed)}
+
+
 def directional_kernels(
     omega: ArrayLike,
     theta: ArrayLike,
@@ -420,6 +595,8 @@ def directional_kernels(
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
     compiled: bool | None = None,
+    method: str = "direct",
+    tolerance: float = 1e-6,
 ):
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
@@ -470,6 +647,10 @@ def directional_kernels(
     """
     if on_critical not in ("omit", "raise"):
         raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if not (np.isfinite(tolerance) and 0 < tolerance < 1):
+        raise ValueError(f"tolerance must be in (0, 1), got {tolerance!r}")
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     om, th = check_directions(omega, theta)
@@ -490,8 +671,10 @@ def directional_kernels(
         levels = [z]
         curved = False
     else:
-        levels = [z, z[::2]] if estimate_error else [z]
         curved = True
+        coarse_steps = _coarse_steps(n_steps)
+        adaptive = method == "adaptive" and coarse_steps is not None
+        levels = [z, z[::2]] if estimate_error or adaptive else [z]
     grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
     f0 = grids[0][1]
     curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
@@ -500,30 +683,55 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
+    if not curved:
+        coarse_steps, adaptive = None, False
     engine = solver.compiled_engine() if compiled is not False else None
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = thread_count(workers)
-    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
-    def solve(block: _Block):
-        vals = []
-        for zz, fields in grids:
-            ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
-                                                    block, curv_scale, has_y, engine)
-            vals.append(val)
-            if len(vals) == 1:
-                zc, res = zc_g, res_g
-        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
-        return block.sign, order[ia], order[ib], vals[0], err, zc, res
+    size = _COMPILED_BLOCK if engine is not None else _BLOCK
+    blocks = _blocks(n, size)
 
-    solver.run_blocks(solve, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+    def solver_of(grids_):
+        def solve(block: _Block):
+            vals = []
+            for zz, fields in grids_:
+                ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
+                                                        block, curv_scale, has_y, engine)
+                vals.append(val)
+                if len(vals) == 1:
+                    zc, res = zc_g, res_g
+            err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+            return block.sign, order[ia], order[ib], vals[0], err, zc, res
+        return solve
+
+    counts = {}
+    if curved and adaptive and engine is not None:
+        coarse = _levels(profile, h, k_s, coarse_steps)
+        coarse_grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz))
+                        for zz in (coarse, coarse[::2])]
+        umax = _along_bound(f0.cur[0], f0.cur[3])
+
+        def first(block: _Block):
+            return _coarse_block(om_s, th_s, k_s, f0, grids[0][0], coarse_grids, column, g,
+                                 block, curv_scale, has_y, engine, umax, order)
+
+        solver.run_blocks(first, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+        counts = _refine(out, order, tolerance, size, solver_of(grids), n_workers, progress)
+        counts["coarse_steps"] = coarse_steps
+    else:
+        solver.run_blocks(solver_of(grids), blocks, min(n_workers, len(blocks)), out, n * n,
+                          progress)
     a_plus, e_plus, zc_plus, r_plus = out[1]
     a_minus, e_minus, zc_minus, r_minus = out[-1]
     crit_p = np.isfinite(zc_plus)
     crit_m = np.isfinite(zc_minus)
     info = DirectionalKernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
-                                 n_steps if curved else 0, h, r_plus, r_minus, th)
-    if curved and not estimate_error:
+                                 n_steps if curved else 0, h, r_plus, r_minus, th,
+                                 "adaptive" if counts else "direct",
+                                 counts.get("coarse_steps", 0), counts.get("refined", 0),
+                                 counts.get("checked", 0), counts.get("failed", 0))
+    if curved and not (estimate_error or counts):
         e_plus[:] = np.nan
         e_minus[:] = np.nan
     elif curved:
