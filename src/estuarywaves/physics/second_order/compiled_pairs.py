@@ -17,8 +17,12 @@ waves,
 and integrates ``Y' = V − s₁, V' = cY + s₂`` from rest and ``Yh' = Vh,
 Vh' = c Yh`` from the bed state, by the classical RK4 of
 :mod:`estuarywaves.physics.vertical` (the same stages, the same rescaling of the
-homogeneous solution), level by level, without storing the coefficients.
-It also finds the highest level where ``Ω₂`` changes sign (or vanishes) at a
+homogeneous solution).  The pairs go in groups of :data:`LANES`: the
+coefficients of one pair are formed on every level at once (independent
+levels, a vectorised loop), then the RK4 steps of the group's pairs are taken
+side by side, one step of every pair before the next step, so that the vector
+units work on as many independent recurrences; each pair's arithmetic is that of
+the pair alone, to the last bit.  It also finds the highest level where ``Ω₂`` changes sign (or vanishes) at a
 level where the current curves along ``K̂`` or either wave carries vorticity
 (:func:`estuarywaves.physics.dispersion.highest_sign_change`).  The compiled loop
 releases the GIL, so that blocks of pairs can run in parallel Python threads
@@ -38,34 +42,10 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["solve", "critical_scan"]
+__all__ = ["solve", "critical_scan", "LANES"]
 
-
-@njit(cache=True, inline="always", error_model="numpy")
-def _coefficients(lev, a, b, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol,
-                  divide):
-    H = 0.25 * (ux[a, lev] * xy[b, lev] - uy[a, lev] * xx[b, lev]
-                + ux[b, lev] * xy[a, lev] - uy[b, lev] * xx[a, lev])
-    gx = wr[a, lev] * xx[b, lev] - zr[a, lev] * ux[b, lev] + sign * (wr[b, lev] * xx[a, lev]
-                                                             - zr[b, lev] * ux[a, lev])
-    gy = wr[a, lev] * xy[b, lev] - zr[a, lev] * uy[b, lev] + sign * (wr[b, lev] * xy[a, lev]
-                                                             - zr[b, lev] * uy[a, lev])
-    G = 0.25 * (cK * gy - sK * gx)
-    uk = cur[0, lev] * cK + cur[3, lev] * sK
-    duk = cur[1, lev] * cK + cur[4, lev] * sK
-    d2uk = cur[2, lev] * cK + cur[5, lev] * sK
-    om = W - K * uk
-    active = act[a, lev] or act[b, lev] or abs(d2uk) > tol
-    if divide:
-        c = K * K - K * d2uk / om
-        s1 = K * G / om
-        s2 = K * K * H / om + K * K * duk * G / (om * om)
-    else:
-        inv = 1.0 / om if om != 0.0 else 1.0
-        c = K * K - K * d2uk * inv
-        s1 = K * G * inv
-        s2 = K * K * H * inv + K * K * duk * G * inv * inv
-    return c, s1, s2, om, active
+#: pairs integrated side by side (the vector width the RK4 recurrence is spread over)
+LANES = 16
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -113,85 +93,143 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
     m = K.size
     nl = z.size
     n = (nl - 1) // 2
+    L = LANES
     Y_out = np.empty(m)
     dY_out = np.empty(m)
     Yh_out = np.empty(m)
     dYh_out = np.empty(m)
     zc_out = np.empty(m)
     act_out = np.empty(m, dtype=np.bool_)
-    for p in range(m):
-        a = ia[p]
-        b = ib[p]
-        k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]
-        c0, a0, b0, om0, ac0 = _coefficients(0, a, b, sign, k_p, c_p, s_p, w_p, ux, uy, xx,
-                                             xy, wr, zr, act, cur, tol, divide)
-        any_active = ac0
-        zc = np.nan
-        Y = 0.0
-        V = 0.0
-        w = yh0[p]
-        dw = vh0[p]
-        prev_om, prev_ac = om0, ac0
+    crow = np.empty(nl)
+    arow = np.empty(nl)
+    brow = np.empty(nl)
+    omv = np.empty(nl)
+    acv = np.empty(nl, dtype=np.bool_)
+    cc = np.empty((nl, L))
+    s1 = np.empty((nl, L))
+    s2 = np.empty((nl, L))
+    Y = np.empty(L)
+    V = np.empty(L)
+    w = np.empty(L)
+    dw = np.empty(L)
+    kk = np.empty(L)
+    u, du, d2u, v, dv, d2v = cur[0], cur[1], cur[2], cur[3], cur[4], cur[5]
+    for p0 in range(0, m, L):
+        nlane = min(L, m - p0)
+        for lane in range(L):
+            # the spare lanes of the last group repeat its first pair (and are dropped)
+            p = p0 + lane if lane < nlane else p0
+            a = ia[p]
+            b = ib[p]
+            k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]
+            # the coefficients of every level: independent, so the loop is vectorised
+            uxa, uya, xxa, xya, wra, zra, aca = ux[a], uy[a], xx[a], xy[a], wr[a], zr[a], act[a]
+            uxb, uyb, xxb, xyb, wrb, zrb, acb = ux[b], uy[b], xx[b], xy[b], wr[b], zr[b], act[b]
+            for lev in range(nl):
+                H = 0.25 * (uxa[lev] * xyb[lev] - uya[lev] * xxb[lev]
+                            + uxb[lev] * xya[lev] - uyb[lev] * xxa[lev])
+                gx = wra[lev] * xxb[lev] - zra[lev] * uxb[lev] + sign * (wrb[lev] * xxa[lev]
+                                                                     - zrb[lev] * uxa[lev])
+                gy = wra[lev] * xyb[lev] - zra[lev] * uyb[lev] + sign * (wrb[lev] * xya[lev]
+                                                                     - zrb[lev] * uya[lev])
+                G = 0.25 * (c_p * gy - s_p * gx)
+                uk = u[lev] * c_p + v[lev] * s_p
+                duk = du[lev] * c_p + dv[lev] * s_p
+                d2uk = d2u[lev] * c_p + d2v[lev] * s_p
+                om = w_p - k_p * uk
+                if divide:
+                    crow[lev] = k_p * k_p - k_p * d2uk / om
+                    arow[lev] = k_p * G / om
+                    brow[lev] = k_p * k_p * H / om + k_p * k_p * duk * G / (om * om)
+                else:
+                    inv = 1.0 / om if om != 0.0 else 1.0
+                    crow[lev] = k_p * k_p - k_p * d2uk * inv
+                    arow[lev] = k_p * G * inv
+                    brow[lev] = k_p * k_p * H * inv + k_p * k_p * duk * G * inv * inv
+                omv[lev] = om
+                acv[lev] = aca[lev] or acb[lev] or abs(d2uk) > tol
+            for lev in range(nl):
+                cc[lev, lane] = crow[lev]
+                s1[lev, lane] = arow[lev]
+                s2[lev, lane] = brow[lev]
+            if lane < nlane:
+                # critical levels: a sign change between consecutive levels, one of them
+                # active, or a zero at an active level (the upper level is recorded)
+                any_active = acv[0]
+                zc = np.nan
+                prev_om, prev_ac = omv[0], acv[0]
+                for i in range(n):
+                    lm, l1 = 2 * i + 1, 2 * i + 2
+                    omm, acm, om1, ac1 = omv[lm], acv[lm], omv[l1], acv[l1]
+                    if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
+                            omm == 0.0 and acm):
+                        zc = z[lm]
+                    if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (
+                            om1 == 0.0 and ac1):
+                        zc = z[l1]
+                    any_active = any_active or acm or ac1
+                    prev_om, prev_ac = om1, ac1
+                zc_out[p] = zc
+                act_out[p] = any_active
+            Y[lane] = 0.0
+            V[lane] = 0.0
+            w[lane] = yh0[p]
+            dw[lane] = vh0[p]
+            kk[lane] = k_p
+        # the RK4 steps of the group's pairs side by side: each pair's arithmetic is the
+        # same as alone, and the lanes fill the vector units the recurrence would leave idle
         for i in range(n):
-            cm, am, bm, omm, acm = _coefficients(2 * i + 1, a, b, sign, k_p, c_p, s_p, w_p,
-                                                 ux, uy, xx, xy, wr, zr, act, cur, tol, divide)
-            c1, a1, b1, om1, ac1 = _coefficients(2 * i + 2, a, b, sign, k_p, c_p, s_p, w_p,
-                                                 ux, uy, xx, xy, wr, zr, act, cur, tol, divide)
-            # critical levels: a sign change between consecutive levels, one of them active,
-            # or a zero at an active level (the upper level is recorded)
-            if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
-                    omm == 0.0 and acm):
-                zc = z[2 * i + 1]
-            if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (om1 == 0.0 and ac1):
-                zc = z[2 * i + 2]
-            any_active = any_active or acm or ac1
-            prev_om, prev_ac = om1, ac1
-            hh = z[2 * i + 2] - z[2 * i]
+            l0, lm, l1 = 2 * i, 2 * i + 1, 2 * i + 2
+            hh = z[l1] - z[l0]
             half = 0.5 * hh
-            # forced: Y' = V − s₁, V' = cY + s₂
-            k1y = V - a0
-            k1v = c0 * Y + b0
-            y2 = Y + half * k1y
-            v2 = V + half * k1v
-            k2y = v2 - am
-            k2v = cm * y2 + bm
-            y3 = Y + half * k2y
-            v3 = V + half * k2v
-            k3y = v3 - am
-            k3v = cm * y3 + bm
-            y4 = Y + hh * k3y
-            v4 = V + hh * k3v
-            k4y = v4 - a1
-            k4v = c1 * y4 + b1
-            Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
-            V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
-            # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
-            q1w = dw
-            q1d = c0 * w
-            q2w = dw + half * q1d
-            q2d = cm * (w + half * q1w)
-            q3w = dw + half * q2d
-            q3d = cm * (w + half * q2w)
-            q4w = dw + hh * q3d
-            q4d = c1 * (w + hh * q3w)
-            w = w + hh / 6.0 * (q1w + 2.0 * (q2w + q3w) + q4w)
-            dw = dw + hh / 6.0 * (q1d + 2.0 * (q2d + q3d) + q4d)
-            scale = abs(w) + abs(dw) / k_p
-            w = w / scale
-            dw = dw / scale
-            c0, a0, b0 = c1, a1, b1
-        Y_out[p] = Y
-        dY_out[p] = V - a0
-        Yh_out[p] = w
-        dYh_out[p] = dw
-        zc_out[p] = zc
-        act_out[p] = any_active
+            for lane in range(L):
+                c0, a0, b0 = cc[l0, lane], s1[l0, lane], s2[l0, lane]
+                cm, am, bm = cc[lm, lane], s1[lm, lane], s2[lm, lane]
+                c1, a1, b1 = cc[l1, lane], s1[l1, lane], s2[l1, lane]
+                Yl, Vl, wl, dwl = Y[lane], V[lane], w[lane], dw[lane]
+                # forced: Y' = V − s₁, V' = cY + s₂
+                k1y = Vl - a0
+                k1v = c0 * Yl + b0
+                y2 = Yl + half * k1y
+                v2 = Vl + half * k1v
+                k2y = v2 - am
+                k2v = cm * y2 + bm
+                y3 = Yl + half * k2y
+                v3 = Vl + half * k2v
+                k3y = v3 - am
+                k3v = cm * y3 + bm
+                y4 = Yl + hh * k3y
+                v4 = Vl + hh * k3v
+                k4y = v4 - a1
+                k4v = c1 * y4 + b1
+                Y[lane] = Yl + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
+                V[lane] = Vl + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+                # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
+                q1w = dwl
+                q1d = c0 * wl
+                q2w = dwl + half * q1d
+                q2d = cm * (wl + half * q1w)
+                q3w = dwl + half * q2d
+                q3d = cm * (wl + half * q2w)
+                q4w = dwl + hh * q3d
+                q4d = c1 * (wl + hh * q3w)
+                wn = wl + hh / 6.0 * (q1w + 2.0 * (q2w + q3w) + q4w)
+                dwn = dwl + hh / 6.0 * (q1d + 2.0 * (q2d + q3d) + q4d)
+                scale = abs(wn) + abs(dwn) / kk[lane]
+                w[lane] = wn / scale
+                dw[lane] = dwn / scale
+        for lane in range(nlane):
+            p = p0 + lane
+            Y_out[p] = Y[lane]
+            dY_out[p] = V[lane] - s1[nl - 1, lane]
+            Yh_out[p] = w[lane]
+            dYh_out[p] = dw[lane]
     return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
 
 
 @njit(cache=True, inline="always", error_model="numpy")
 def _intrinsic(lev, a, b, K, cK, sK, W, act, cur, tol):
-    # the expressions of _coefficients, so that Ω₂ and the active flag are the same bits
+    # the expressions of solve, so that Ω₂ and the active flag are the same bits
     uk = cur[0, lev] * cK + cur[3, lev] * sK
     d2uk = cur[2, lev] * cK + cur[5, lev] * sK
     om = W - K * uk
