@@ -22,10 +22,11 @@ coefficients of one pair are formed on every level at once (independent
 levels, a vectorised loop), then the RK4 steps of the group's pairs are taken
 side by side, one step of every pair before the next step, so that the vector
 units work on as many independent recurrences; each pair's arithmetic is that of
-the pair alone, to the last bit.  It also finds the highest level where ``Ω₂`` changes sign (or vanishes) at a
-level where the current curves along ``K̂`` or either wave carries vorticity
-(:func:`estuarywaves.physics.dispersion.highest_sign_change`).  The compiled loop
-releases the GIL, so that blocks of pairs can run in parallel Python threads
+the pair alone, to the last bit.  It also finds the highest level where ``Ω₂``
+changes sign (or vanishes) at a level where the current curves along ``K̂`` or
+either wave carries vorticity
+(:func:`estuarywaves.physics.dispersion.highest_sign_change`).  The compiled
+loop releases the GIL, so that blocks of pairs can run in parallel Python threads
 without a threading layer of its own (which could not survive a later
 ``fork`` of the process pools); each pair's arithmetic is independent of the
 others', so the results do not depend on the number of threads.
@@ -227,16 +228,6 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
     return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
 
 
-@njit(cache=True, inline="always", error_model="numpy")
-def _intrinsic(lev, a, b, K, cK, sK, W, act, cur, tol):
-    # the expressions of solve, so that Ω₂ and the active flag are the same bits
-    uk = cur[0, lev] * cK + cur[3, lev] * sK
-    d2uk = cur[2, lev] * cK + cur[5, lev] * sK
-    om = W - K * uk
-    active = act[a, lev] or act[b, lev] or abs(d2uk) > tol
-    return om, active
-
-
 @njit(nogil=True, cache=True, error_model="numpy")
 def critical_scan(z, ia, ib, K, cK, sK, W, act, cur, tol):
     """The critical level of each pair, as :func:`solve` finds it, without the integration.
@@ -244,25 +235,33 @@ def critical_scan(z, ia, ib, K, cK, sK, W, act, cur, tol):
     Parameters are those of :func:`solve` (without the fields the forcing needs).
     Returns ``zc`` (shape (m,)): the upper level of the highest sign change (or
     zero) of ``Ω₂ = W − K U_K(z)`` at an active level, NaN where there is none;
-    the same values as the ``zc`` of :func:`solve` on the same levels.
+    the same values as the ``zc`` of :func:`solve` on the same levels (the level
+    ``l`` is recorded there when ``Ω₂`` changes sign between ``l − 1`` and ``l``
+    with either active, or vanishes at an active ``l``; the last one recorded is
+    the highest, which this scan finds from the top).
     """
     m = K.size
-    n = (z.size - 1) // 2
+    nl = z.size
     zc_out = np.empty(m)
+    omv = np.empty(nl)
+    acv = np.empty(nl, dtype=np.bool_)
+    u, v, d2u, d2v = cur[0], cur[3], cur[2], cur[5]
     for p in range(m):
         a = ia[p]
         b = ib[p]
         k_p, c_p, s_p, w_p = K[p], cK[p], sK[p], W[p]
-        prev_om, prev_ac = _intrinsic(0, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
+        aca, acb = act[a], act[b]
+        for lev in range(nl):
+            # the expressions of solve, so that Ω₂ and the active flag are the same bits
+            uk = u[lev] * c_p + v[lev] * s_p
+            d2uk = d2u[lev] * c_p + d2v[lev] * s_p
+            omv[lev] = w_p - k_p * uk
+            acv[lev] = aca[lev] or acb[lev] or abs(d2uk) > tol
         zc = np.nan
-        for i in range(n):
-            omm, acm = _intrinsic(2 * i + 1, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
-            om1, ac1 = _intrinsic(2 * i + 2, a, b, k_p, c_p, s_p, w_p, act, cur, tol)
-            if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
-                    omm == 0.0 and acm):
-                zc = z[2 * i + 1]
-            if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (om1 == 0.0 and ac1):
-                zc = z[2 * i + 2]
-            prev_om, prev_ac = om1, ac1
+        for lev in range(nl - 1, 0, -1):
+            if ((np.sign(omv[lev - 1]) != np.sign(omv[lev])) and (acv[lev - 1] or acv[lev])) or (
+                    omv[lev] == 0.0 and acv[lev]):
+                zc = z[lev]
+                break
         zc_out[p] = zc
     return zc_out

@@ -258,8 +258,11 @@ class _Block:
     rows: tuple[tuple[int, int, int], ...]
 
     def pairs(self) -> tuple[NDArray, NDArray]:
-        r = np.concatenate([np.full(j1 - j0, r) for r, j0, j1 in self.rows])
-        j = np.concatenate([np.arange(j0, j1) for _, j0, j1 in self.rows])
+        rows = np.array(self.rows, dtype=np.intp).reshape(-1, 3)
+        length = rows[:, 2] - rows[:, 1]
+        r = np.repeat(rows[:, 0], length)
+        start = np.repeat(rows[:, 1] - np.concatenate([[0], np.cumsum(length)[:-1]]), length)
+        j = start + np.arange(r.size)
         return (r, j) if self.sign == 1 else (j, r)
 
 
@@ -532,52 +535,57 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
 def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers: int,
             progress) -> dict:
     """The second pass of the adaptive method: the full grid where the coarse one is not
-    good enough, and on a sample of the rest; ``out`` is updated in place."""
-    n = order.size
+    good enough, and on a sample of the rest, entered into ``out`` in place.
+
+    A kept coarse entry's error estimate becomes the bound it was kept under,
+    ``KEEP_FRACTION × tolerance × max|A|`` (the Richardson estimate of a coarse grid
+    may be short of the error by a small factor; the bound is what the check tests).
+    """
     crit = {sgn: np.isfinite(out[sgn][2]) for sgn in (1, -1)}
     trusted = [np.abs(out[sgn][0][np.isfinite(out[sgn][1]) & ~crit[sgn]]) for sgn in (1, -1)]
     scale = max([float(t.max()) for t in trusted if t.size] + [0.0])
+    del trusted
     threshold = refinement.KEEP_FRACTION * tolerance * scale
-    est, refine, check = {}, {}, {}
+    refine, check, kept_at = {}, {}, {}
     for sgn in (1, -1):
-        est[sgn] = out[sgn][1].copy()
-        solver.neighbourhood_estimate(est[sgn], order, zero_diagonal=sgn == -1)
-        refine[sgn] = refinement.refine_mask(est[sgn], crit[sgn], threshold)
+        est = out[sgn][1].copy()
+        solver.neighbourhood_estimate(est, order, zero_diagonal=sgn == -1)
+        refine[sgn] = refinement.refine_mask(est, crit[sgn], threshold)
+        del est
         kept = ~crit[sgn] & ~refine[sgn]
         if sgn == -1:
             np.fill_diagonal(refine[sgn], False)
             np.fill_diagonal(kept, False)
+        out[sgn][1][kept] = threshold
         check[sgn] = refinement.sample_mask(kept, order, strict=sgn == -1)
-    full = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
-                  np.full((n, n), np.inf)] for sgn in (1, -1)}
+        kept_at[sgn] = out[sgn][0][check[sgn]]
 
     def run(masks):
         blocks = [b for sgn in (1, -1)
                   for b in _pair_blocks(sgn, *refinement.sorted_pairs(
                       masks[sgn], order, strict=sgn == -1), size)]
         if blocks:
-            solver.run_blocks(solve_full, blocks, min(n_workers, len(blocks)), full, n * n,
+            total = sum(int(m.sum()) for m in masks.values())
+            solver.run_blocks(solve_full, blocks, min(n_workers, len(blocks)), out, total,
                               progress)
 
     run({sgn: refine[sgn] | check[sgn] for sgn in (1, -1)})
     more, failed = {}, {}
     for sgn in (1, -1):
-        diff = np.abs(out[sgn][0] - full[sgn][0])
-        failed[sgn] = check[sgn] & ~(diff <= est[sgn] + full[sgn][1])
+        diff = np.abs(kept_at[sgn] - out[sgn][0][check[sgn]])
+        failed[sgn] = np.zeros_like(check[sgn])
+        failed[sgn][check[sgn]] = ~(diff <= threshold + out[sgn][1][check[sgn]])
         more[sgn] = (refinement.failed_checks(failed[sgn], order) & ~crit[sgn]
                      & ~refine[sgn] & ~check[sgn])
         if sgn == -1:
             np.fill_diagonal(more[sgn], False)
-    run(more)
-    for sgn in (1, -1):
-        m = refine[sgn] | check[sgn] | more[sgn]
-        for i in (0, 1, 3):
-            out[sgn][i][m] = full[sgn][i][m]
+    if any(m.any() for m in more.values()):
+        run(more)
 
     def pairs(masks):
         return int(np.triu(masks[1]).sum() + np.triu(masks[-1], 1).sum())
 
-    return {"coarse_steps": 1, "refined": pairs({s_: refine[s_] | more[s_] for s_ in (1, -1)}),
+    return {"refined": pairs({s_: refine[s_] | more[s_] for s_ in (1, -1)}),
             "checked": pairs(check), "failed": pairs(failed)}
 
 
