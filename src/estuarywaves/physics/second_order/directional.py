@@ -98,6 +98,10 @@ class DirectionalKernelInfo(KernelInfo):
         Kept coarse entries solved again on the full grid as an a-posteriori check,
         and those whose difference exceeded their error estimate (their
         neighbourhoods were then solved on the full grid).
+    full_plus, full_minus : ndarray of bool, shape (N, N), or None
+        Adaptive method: the entries solved on the full grid (refined or checked);
+        the others (critical ones aside) are the coarse values.  ``None`` for
+        ``"direct"``.
     """
 
     theta: NDArray[np.float64] | None = None
@@ -106,6 +110,8 @@ class DirectionalKernelInfo(KernelInfo):
     n_refined: int = 0
     n_checked: int = 0
     n_check_failed: int = 0
+    full_plus: NDArray[np.bool_] | None = None
+    full_minus: NDArray[np.bool_] | None = None
 
 
 def check_directions(omega: ArrayLike, theta: ArrayLike) -> tuple[NDArray, NDArray]:
@@ -585,8 +591,9 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
     def pairs(masks):
         return int(np.triu(masks[1]).sum() + np.triu(masks[-1], 1).sum())
 
+    full = {s_: refine[s_] | more[s_] | check[s_] for s_ in (1, -1)}
     return {"refined": pairs({s_: refine[s_] | more[s_] for s_ in (1, -1)}),
-            "checked": pairs(check), "failed": pairs(failed)}
+            "checked": pairs(check), "failed": pairs(failed), "full": full}
 
 
 def directional_kernels(
@@ -643,6 +650,37 @@ def directional_kernels(
         :mod:`estuarywaves.physics.second_order.compiled_pairs` (numba; default when numba is
         installed) or with vectorised numpy (``False``).  The two agree to
         round-off.
+    method : {"direct", "adaptive"}
+        How the vertical problem of each pair is resolved.
+
+        ``"direct"`` (default): every pair on the RK4 grid of ``n_steps`` steps
+        (and, with ``estimate_error``, on its every other level for the Richardson
+        estimate ``E = 2|A_h − A_{2h}|/15``).
+
+        ``"adaptive"``: every pair first on a grid of ``n_steps/4`` steps and its
+        half; the coarse value ``A_c`` is kept where its estimate
+        ``E_c = 2|A_c − A_{2c}|/15`` (the largest of its 3 × 3 neighbourhood of
+        sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
+        largest entry of both kernels; every other pair is solved as ``"direct"``
+        does, and so is a deterministic sample of one kept pair in 61, as an
+        a-posteriori check: where a sampled ``|A_c − A|`` exceeds the bound
+        plus the full grid's estimate, the pairs within two components of it are
+        solved on the full grid too.  Critical levels are searched on the levels of the
+        full grid for every pair, so that the pairs flagged critical (and their
+        ``z_critical``) are those of ``"direct"``; a coarse residual below
+        ``2 × RESONANCE_TOL``, a coarse grid that sees a critical level, or a
+        value that is not finite sends the pair to the full grid, so that the
+        resonant pairs are judged on it too.  Error contract: a refined entry is
+        the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
+        from it by at most ``0.1 · tolerance · max|A|`` (its reported error), so every
+        entry is within ``tolerance · max|A|`` of the exact kernel wherever the
+        direct estimate is.  The
+        error estimate is always computed (``estimate_error`` is ignored).  It
+        needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
+        current without curvature or forcing (a closed form), it is
+        ``"direct"`` (``info.method`` says which ran).
+    tolerance : float
+        Relative accuracy of ``"adaptive"`` (see above), in (0, 1); default 1e-6.
 
     Returns
     -------
@@ -738,7 +776,8 @@ def directional_kernels(
                                  n_steps if curved else 0, h, r_plus, r_minus, th,
                                  "adaptive" if counts else "direct",
                                  counts.get("coarse_steps", 0), counts.get("refined", 0),
-                                 counts.get("checked", 0), counts.get("failed", 0))
+                                 counts.get("checked", 0), counts.get("failed", 0),
+                                 *(counts["full"][sgn] for sgn in (1, -1)) if counts else ())
     if curved and not (estimate_error or counts):
         e_plus[:] = np.nan
         e_minus[:] = np.nan
