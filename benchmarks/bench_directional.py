@@ -39,6 +39,59 @@ def _profile():
     return profiles.vector(profiles.exponential(2.5, 0.25), profiles.exponential(1.2, 0.15))
 
 
+def _sampled_profile(bins: int = 41):
+    """The veering current of :func:`_profile` measured in ``bins`` bins from the bed up."""
+    from estuarywaves.physics import profiles
+
+    z = np.linspace(-DEPTH, 0.0, bins)
+    ux, uy = _profile().components
+    return profiles.vector(profiles.sampled(z, ux.U(z)), profiles.sampled(z, uy.U(z)))
+
+
+def _timed(comps, prof, method: str):
+    from estuarywaves.physics import second_order
+
+    t0 = time.perf_counter()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = second_order.directional_kernels(comps.omega, comps.theta, prof, 1.0, DEPTH,
+                                               return_info=True, method=method)
+    return time.perf_counter() - t0, out
+
+
+def bench_directional_targets(quick: bool) -> None:
+    """Direct against adaptive kernels, 64 x 16 and 64 x 64 components, sampled 41-bin veering
+    profile on depth 3, measured one after the other in this run on the same cores."""
+    from estuarywaves.physics import second_order
+
+    prof = _sampled_profile()
+    cases = ((16, 8, None), (16, 16, None)) if quick else ((64, 16, 10.0), (64, 64, 60.0))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for method in ("direct", "adaptive"):
+            c = _sea(4, 2)
+            second_order.directional_kernels(c.omega, c.theta, prof, 1.0, DEPTH, method=method)
+    for n_freq, n_dir, target in cases:
+        comps = _sea(n_freq, n_dir)
+        t_d, (dp, dm, di) = _timed(comps, prof, "direct")
+        t_a, (ap, am, ai) = _timed(comps, prof, "adaptive")
+        scale = max(np.abs(dp).max(), np.abs(dm).max())
+        err = max(np.abs(ap - dp).max(), np.abs(am - dm).max()) / scale
+        same = all(np.array_equal(getattr(di, x), getattr(ai, x)) for x in (
+            "critical_plus", "critical_minus", "resonant_plus", "resonant_minus"))
+        n = comps.n_components
+        pairs = n * (n + 1) // 2
+        met = "met" if target and t_a <= target else "NOT met"
+        goal = f" (target <= {target:g} s: {met})" if target else ""
+        print(f"   {n} components ({n_freq} x {n_dir}): direct {t_d:.1f} s, adaptive {t_a:.1f} s"
+              f"{goal}; direct / adaptive = {t_d / t_a:.2f}")
+        print(f"      adaptive - direct: {err:.1e} of the largest entry (bound "
+              f"{0.1 * 1e-6:.0e}); flagged pairs identical: {same} ({di.n_critical} critical, "
+              f"{di.n_resonant} resonant); {ai.n_refined} of {pairs} pairs refined, "
+              f"{ai.n_checked} checked, {ai.n_check_failed} checks failed")
+        del dp, dm, di, ap, am, ai
+
+
 def bench_directional_kernels(quick: bool) -> None:
     """Directional kernels of 64 × 16 components on a curved, veering current on finite depth."""
     from estuarywaves.physics import second_order
@@ -102,4 +155,5 @@ def bench_short_crested_ensemble(quick: bool) -> None:
           "ensemble")
 
 
-BENCHMARKS = [bench_directional_kernels, bench_short_crested_ensemble]
+BENCHMARKS = [bench_directional_targets, bench_directional_kernels,
+              bench_short_crested_ensemble]

@@ -74,6 +74,8 @@ _ACTIVE_TOL = 1e-8
 #: the coarse vertical grid of the adaptive method has this many times fewer steps
 _COARSE_FACTOR = 4
 METHODS = ("direct", "adaptive")
+#: the residual a first adaptive pass gives the pairs the full grid must solve
+_MUST_REFINE = -1.0
 
 
 @dataclass(frozen=True)
@@ -507,6 +509,10 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
     estimate.  An estimate is infinite where
     the coarse grid cannot be trusted to judge: it sees a critical level, a
     residual within twice the resonance tolerance, or a value that is not finite.
+    A pair whose ``Ω₂`` changes sign or vanishes without a critical level (at
+    levels where neither the current curves nor the waves carry vorticity, or
+    ``W = 0``) is sent to the full grid (its residual is set to ``_MUST_REFINE``):
+    both coarse grids may miss where ``Ω₂`` is small and agree with each other.
     """
     sign = block.sign
     ia, ib = block.pairs()
@@ -532,9 +538,13 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
         e = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
         doubt = (np.isfinite(zc_first) | ~(r_first >= 2.0 * solver.RESONANCE_TOL)
                  | ~np.isfinite(vals[0]) | ~np.isfinite(e))
+        # Ω₂ changes sign (or vanishes, as for W = 0) at levels where nothing is singular:
+        # the coarse grids may both miss where it is small, and agree with each other
+        crossed = np.zeros(K.size, dtype=bool)
+        crossed[maybe] = True
         val[live] = np.where(doubt, 0.0, vals[0])
         err[live] = np.where(doubt, np.inf, e)
-        res[live] = r_first
+        res[live] = np.where(crossed[live], _MUST_REFINE, r_first)
     return sign, order[ia], order[ib], val, err, zc, res
 
 
@@ -548,6 +558,7 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
     may be short of the error by a small factor; the bound is what the check tests).
     """
     crit = {sgn: np.isfinite(out[sgn][2]) for sgn in (1, -1)}
+    must = {sgn: out[sgn][3] == _MUST_REFINE for sgn in (1, -1)}
     trusted = [np.abs(out[sgn][0][np.isfinite(out[sgn][1]) & ~crit[sgn]]) for sgn in (1, -1)]
     scale = max([float(t.max()) for t in trusted if t.size] + [0.0])
     del trusted
@@ -556,7 +567,7 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
     for sgn in (1, -1):
         est = out[sgn][1].copy()
         solver.neighbourhood_estimate(est, order, zero_diagonal=sgn == -1)
-        refine[sgn] = refinement.refine_mask(est, crit[sgn], threshold)
+        refine[sgn] = refinement.refine_mask(est, crit[sgn], threshold) | must[sgn]
         del est
         kept = ~crit[sgn] & ~refine[sgn]
         if sgn == -1:
