@@ -4,7 +4,8 @@ Each case runs in a fresh process (its peak resident memory is the case's own):
 
 * long-crested kernels ``A±`` on ``exponential(2.5, 0.3)`` in deep water, N = 128, 512, 1024;
 * directional kernels on the veering current of :mod:`bench_directional` on depth 3,
-  N = 16 × 8, 32 × 16, 64 × 16 components;
+  N = 16 × 8, 32 × 16, 64 × 16 and 64 × 64 components, by the direct and by the adaptive
+  method (``directional_kernels(method=...)``);
 * ensembles of the paper's record (``t ≤ 5638``, ``dt = 0.1``) with N = 128, 512, 1024
   components, on one worker, time per realisation (the difference of two runs, so that
   the set-up of a run cancels).
@@ -37,11 +38,14 @@ elif kind == "directional":
     sys.path.insert(0, sys.argv[3])
     from bench_directional import DEPTH, _profile, _sea
     from estuarywaves.physics import second_order
-    n_dir = 8 if n <= 128 else 16
+    method = sys.argv[5]
+    n_dir = 8 if n <= 128 else (16 if n <= 1024 else 64)
     comps = _sea(n // n_dir, n_dir)
-    second_order.directional_kernels(comps.omega[:4], comps.theta[:4], _profile(), 1.0, DEPTH)
+    second_order.directional_kernels(comps.omega[:4], comps.theta[:4], _profile(), 1.0, DEPTH,
+                                     method=method)
     t0 = time.perf_counter()
-    second_order.directional_kernels(comps.omega, comps.theta, _profile(), 1.0, DEPTH)
+    second_order.directional_kernels(comps.omega, comps.theta, _profile(), 1.0, DEPTH,
+                                     method=method)
     out["seconds"] = time.perf_counter() - t0
 else:
     from estuarywaves.seas import random_sea as simulate, spectra
@@ -65,11 +69,11 @@ print(json.dumps(out))
 """
 
 
-def _case(kind: str, n: int, reps: int = 20) -> dict:
+def _case(kind: str, n: int, reps: int = 20, method: str = "direct") -> dict:
     from pathlib import Path
 
     here = str(Path(__file__).resolve().parent)
-    res = subprocess.run([sys.executable, "-c", _CASE, kind, str(n), here, str(reps)],
+    res = subprocess.run([sys.executable, "-c", _CASE, kind, str(n), here, str(reps), method],
                          check=True, capture_output=True, text=True)
     return json.loads(res.stdout.strip().splitlines()[-1])
 
@@ -90,8 +94,15 @@ def bench_scaling(quick: bool) -> None:
     sizes = (32, 64, 128) if quick else (128, 512, 1024)
     _table("long-crested kernels, exponential(2.5, 0.3), deep water:", sizes,
            [_case("kernels", n) for n in sizes], "s")
-    _table("directional kernels, veering current, depth 3 (16x8, 32x16, 64x16 components):",
-           sizes, [_case("directional", n) for n in sizes], "s")
+    d_sizes = (32, 64, 128, 256) if quick else (128, 512, 1024, 4096)
+    rows = {}
+    for method in ("direct", "adaptive"):
+        rows[method] = [_case("directional", n, method=method) for n in d_sizes]
+        _table(f"directional kernels, {method}, veering current, depth 3 (16x8, 32x16, 64x16, "
+               "64x64 components):", d_sizes, rows[method], "s")
+    print("   direct / adaptive, same cores, this run: " + ", ".join(
+        f"N = {n}: {d['seconds'] / a['seconds']:.2f}"
+        for n, d, a in zip(d_sizes, rows["direct"], rows["adaptive"], strict=True)))
     _table("ensemble of the paper's record, one worker, per realisation:", sizes,
            [_case("ensemble", n, 4 if quick else 10) for n in sizes], "ms")
 

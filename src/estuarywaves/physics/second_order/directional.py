@@ -274,21 +274,39 @@ class _Block:
         return (r, j) if self.sign == 1 else (j, r)
 
 
-def _blocks(n: int, size: int) -> list[_Block]:
-    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of whole
-    rows, about ``size`` pairs each."""
+def _blocks(n: int, size: int, width: int | None = None) -> list[_Block]:
+    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of about
+    ``size`` pairs.
+
+    Without ``width``, a block holds whole rows.  With ``width``, the triangle is cut
+    into column strips ``width`` partners wide and each strip into blocks of rows, so
+    that a block's partners, whose fields every row reads again, stay in the cache.
+    The blocks do not change any pair's arithmetic.
+    """
     out = []
+    strips = [(0, n)] if width is None or width >= n else [
+        (c0, min(c0 + width, n)) for c0 in range(0, n, width)]
     for sign, first in ((1, 0), (-1, 1)):
-        rows, count = [], 0
-        for r in range(n - first):
-            rows.append((r, r + first, n))
-            count += n - r - first
-            if count >= size:
+        for c0, c1 in strips:
+            rows, count = [], 0
+            for r in range(min(n - first, c1 - first)):
+                j0 = max(c0, r + first)
+                rows.append((r, j0, c1))
+                count += c1 - j0
+                if count >= size:
+                    out.append(_Block(sign, tuple(rows)))
+                    rows, count = [], 0
+            if rows:
                 out.append(_Block(sign, tuple(rows)))
-                rows, count = [], 0
-        if rows:
-            out.append(_Block(sign, tuple(rows)))
     return out
+
+
+def _strip_width(levels: int, n: int) -> int | None:
+    """Partners per strip of :func:`_blocks`: their fields (seven rows of ``levels``
+    values each) about 256 kB, between 16 and 512; ``None`` when one strip holds all."""
+    width = int(2 ** np.floor(np.log2(max(256_000 / (56.0 * levels), 1.0))))
+    width = min(max(width, 16), 512)
+    return None if width >= n else width
 
 
 def _pair_geometry(om, th, k, ia, ib, sign):
@@ -405,13 +423,15 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
 
 
 def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, has_y,
-                 compiled=None, rows=None):
+                 compiled=None, rows=None, geometry=None):
     """Kernel values, critical levels and free-wave residuals of the pairs ``(ia, ib)``.
 
     ``rows`` are the rows of :class:`_Block` that hold the pairs (the numpy solve
     forms the coefficients row by row); they are found from the pairs if not given.
+    ``geometry`` is ``(K, Θ, W)`` of the pairs if already known.
     """
-    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    K, Theta, W = geometry if geometry is not None else _pair_geometry(om, th, k, ia, ib,
+                                                                        sign)
     ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
     zc = np.full(K.shape, np.nan)
     adm = column.admittance(K)
@@ -509,10 +529,11 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
     estimate.  An estimate is infinite where
     the coarse grid cannot be trusted to judge: it sees a critical level, a
     residual within twice the resonance tolerance, or a value that is not finite.
-    A pair whose ``Ω₂`` changes sign or vanishes without a critical level (at
-    levels where neither the current curves nor the waves carry vorticity, or
-    ``W = 0``) is sent to the full grid (its residual is set to ``_MUST_REFINE``):
-    both coarse grids may miss where ``Ω₂`` is small and agree with each other.
+    A pair that fails the test above without a critical level (``Ω₂`` may change
+    sign where neither the current curves nor the waves carry vorticity, or vanish,
+    as for ``W = 0``) is not solved here but sent to the full grid (its residual is
+    set to ``_MUST_REFINE``): both coarse grids may miss where ``Ω₂`` is small and
+    agree with each other.
     """
     sign = block.sign
     ia, ib = block.pairs()
@@ -525,26 +546,30 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
         zc[maybe] = engine.critical_scan(z, ia[maybe], ib[maybe], K[maybe], cK, sK, W[maybe],
                                          f.rows()[6], cur, _ACTIVE_TOL * curv_scale)
     zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
-    live = np.flatnonzero(~np.isfinite(zc))
+    # Ω₂ may change sign (or vanish, as for W = 0) at levels where nothing is singular:
+    # both coarse grids may miss where it is small, and agree with each other; such a
+    # pair goes to the full grid without a coarse solve
+    crossed = np.zeros(K.size, dtype=bool)
+    crossed[maybe] = True
     val, err, res = np.zeros(K.size), np.zeros(K.size), np.full(K.size, np.inf)
+    res[crossed & ~np.isfinite(zc)] = _MUST_REFINE
+    live = np.flatnonzero(~np.isfinite(zc) & ~crossed)
     if live.size:
         vals = []
+        geometry = (K[live], Theta[live], W[live])
         for zz, ff in coarse_grids:
             _, _, v, zc_c, r_c = _solve_pairs(om, th, k, ff, column, g, zz, sign, ia[live],
-                                              ib[live], curv_scale, has_y, engine)
+                                              ib[live], curv_scale, has_y, engine,
+                                              geometry=geometry)
             if not vals:
                 zc_first, r_first = zc_c, r_c
             vals.append(v)
         e = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
         doubt = (np.isfinite(zc_first) | ~(r_first >= 2.0 * solver.RESONANCE_TOL)
                  | ~np.isfinite(vals[0]) | ~np.isfinite(e))
-        # Ω₂ changes sign (or vanishes, as for W = 0) at levels where nothing is singular:
-        # the coarse grids may both miss where it is small, and agree with each other
-        crossed = np.zeros(K.size, dtype=bool)
-        crossed[maybe] = True
         val[live] = np.where(doubt, 0.0, vals[0])
         err[live] = np.where(doubt, np.inf, e)
-        res[live] = np.where(crossed[live], _MUST_REFINE, r_first)
+        res[live] = r_first
     return sign, order[ia], order[ib], val, err, zc, res
 
 
@@ -673,7 +698,7 @@ def directional_kernels(
         ``E_c = 2|A_c − A_{2c}|/15`` (the largest of its 3 × 3 neighbourhood of
         sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
         largest entry of both kernels; every other pair is solved as ``"direct"``
-        does, and so is a deterministic sample of one kept pair in 61, as an
+        does, and so is a deterministic sample of one kept pair in 127, as an
         a-posteriori check: where a sampled ``|A_c − A|`` exceeds the bound
         plus the full grid's estimate, the pairs within two components of it are
         solved on the full grid too.  Critical levels are searched on the levels of the
@@ -747,7 +772,9 @@ def directional_kernels(
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = thread_count(workers)
     size = _COMPILED_BLOCK if engine is not None else _BLOCK
-    blocks = _blocks(n, size)
+    adaptive = curved and adaptive and engine is not None
+    solved_levels = _levels(profile, h, k_s, coarse_steps).size if adaptive else z.size
+    blocks = _blocks(n, size, _strip_width(solved_levels, n) if engine is not None else None)
 
     def solver_of(grids_):
         def solve(block: _Block):
@@ -763,7 +790,7 @@ def directional_kernels(
         return solve
 
     counts = {}
-    if curved and adaptive and engine is not None:
+    if adaptive:
         coarse = _levels(profile, h, k_s, coarse_steps)
         coarse_grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz))
                         for zz in (coarse, coarse[::2])]

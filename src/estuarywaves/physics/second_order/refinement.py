@@ -25,7 +25,7 @@ __all__ = ["KEEP_FRACTION", "SAMPLE_EVERY", "CHECK_REACH", "refine_mask", "sampl
 #: the coarse value is kept where its estimate is at most this fraction of the tolerance
 KEEP_FRACTION = 0.1
 #: one kept pair in this many (in the sorted pair triangle) is checked on the full grid
-SAMPLE_EVERY = 61
+SAMPLE_EVERY = 127
 #: a failed check refines the pairs within this many components (sorted) of it
 CHECK_REACH = 2
 
