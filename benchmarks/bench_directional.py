@@ -76,7 +76,12 @@ def bench_directional_targets(quick: bool) -> None:
         t_d, (dp, dm, di) = _timed(comps, prof, "direct")
         t_a, (ap, am, ai) = _timed(comps, prof, "adaptive")
         scale = max(np.abs(dp).max(), np.abs(dm).max())
+        bound = 0.1 * 1e-6 * scale
         err = max(np.abs(ap - dp).max(), np.abs(am - dm).max()) / scale
+        # the contract holds where the direct kernels are themselves that accurate
+        err_in = max(np.abs(ap - dp)[di.error_plus <= bound].max(),
+                     np.abs(am - dm)[di.error_minus <= bound].max()) / scale
+        loose = int(np.triu(di.error_plus > bound).sum() + np.triu(di.error_minus > bound, 1).sum())
         same = all(np.array_equal(getattr(di, x), getattr(ai, x)) for x in (
             "critical_plus", "critical_minus", "resonant_plus", "resonant_minus"))
         n = comps.n_components
@@ -85,8 +90,10 @@ def bench_directional_targets(quick: bool) -> None:
         goal = f" (target <= {target:g} s: {met})" if target else ""
         print(f"   {n} components ({n_freq} x {n_dir}): direct {t_d:.1f} s, adaptive {t_a:.1f} s"
               f"{goal}; direct / adaptive = {t_d / t_a:.2f}")
-        print(f"      adaptive - direct: {err:.1e} of the largest entry (bound "
-              f"{0.1 * 1e-6:.0e}); flagged pairs identical: {same} ({di.n_critical} critical, "
+        print(f"      adaptive - direct: {err_in:.1e} of the largest entry where the direct "
+              f"estimate is within the bound {0.1 * 1e-6:.0e} ({err:.1e} over all, {loose} pairs "
+              f"have a larger direct estimate); flagged pairs identical: {same} "
+              f"({di.n_critical} critical, "
               f"{di.n_resonant} resonant); {ai.n_refined} of {pairs} pairs refined, "
               f"{ai.n_checked} checked, {ai.n_check_failed} checks failed")
         del dp, dm, di, ap, am, ai
