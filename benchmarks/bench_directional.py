@@ -91,8 +91,8 @@ def bench_directional_targets(quick: bool) -> None:
         print(f"   {n} components ({n_freq} x {n_dir}): direct {t_d:.1f} s, adaptive {t_a:.1f} s"
               f"{goal}; direct / adaptive = {t_d / t_a:.2f}")
         print(f"      adaptive - direct: {err_in:.1e} of the largest entry where the direct "
-              f"estimate is within the bound {0.1 * 1e-6:.0e} ({err:.1e} over all, {loose} pairs "
-              f"have a larger direct estimate); flagged pairs identical: {same} "
+              f"estimate is below {0.1 * 1e-6:.0e} (contract 1e-06; {err:.1e} over all, {loose} "
+              f"pairs have a larger direct estimate); flagged pairs identical: {same} "
               f"({di.n_critical} critical, "
               f"{di.n_resonant} resonant); {ai.n_refined} of {pairs} pairs refined, "
               f"{ai.n_checked} checked, {ai.n_check_failed} checks failed")

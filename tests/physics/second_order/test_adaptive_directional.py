@@ -47,6 +47,8 @@ def _check_contract(d, a, tol=TOL):
     for name in ("z_critical_plus", "z_critical_minus"):
         assert np.array_equal(getattr(di, name), getattr(ai, name), equal_nan=True), name
     scale = max(np.abs(d[0]).max(), np.abs(d[1]).max())
+    # kept entries report the contract; on these small seas they stay within the tenth of
+    # it that their coarse estimate was kept under
     bound = 0.1 * tol * scale
     for x, (e_a, e_d) in enumerate(((ai.error_plus, di.error_plus),
                                     (ai.error_minus, di.error_minus))):
@@ -102,6 +104,18 @@ def test_adaptive_with_critical_layers_among_the_difference_components():
     near[ix] = ndimage.binary_dilation(crit[ix]) & ~crit[ix]
     scale = max(np.abs(d[0]).max(), np.abs(d[1]).max())
     assert np.abs(a[1] - d[1])[near].max() <= 0.1 * TOL * scale + d[2].error_minus[near].max()
+
+
+def test_the_comparison_fails_when_the_coarse_grid_is_kept_everywhere(monkeypatch):
+    # the contract check above is tight enough to see the coarse grid's own error
+    monkeypatch.setattr(refinement, "refine_mask",
+                        lambda estimate, omitted, threshold: np.zeros_like(omitted))
+    monkeypatch.setattr(refinement, "SAMPLE_EVERY", 10**9)
+    prof = profiles.vector(profiles.exponential(2.0, 0.6), profiles.exponential(1.0, 0.35))
+    om, th = _grid(14, 5, lo=0.8, hi=3.0, spread=0.9, mean=0.2)
+    d, a = _both(om, th, prof, 2.5)
+    with pytest.raises(AssertionError):
+        _check_contract(d, a)
 
 
 def test_adaptive_on_a_sampled_41_bin_veering_profile(veer):

@@ -7,7 +7,9 @@
   short-crested seas on a current that may turn with depth;
 * :mod:`.entries` — a few entries without the full matrices;
 * :mod:`.coefficients` — the narrow-band coefficients (Stokes, set-down);
-* :mod:`.compiled_pairs` — the compiled per-pair solves (numba).
+* :mod:`.compiled_pairs` — the compiled per-pair solves (numba);
+* :mod:`.refinement` — which pairs the adaptive directional kernels solve on the full
+  vertical grid.
 """
 
 from __future__ import annotations

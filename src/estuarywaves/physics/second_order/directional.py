@@ -73,6 +73,8 @@ _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
 #: the coarse vertical grid of the adaptive method has this many times fewer steps
 _COARSE_FACTOR = 4
+#: the coarse grid follows a sampled profile's bending to this tolerance (profile_nodes)
+_COARSE_PROFILE_TOL = 1e-5
 METHODS = ("direct", "adaptive")
 #: the residual a first adaptive pass gives the pairs the full grid must solve
 _MUST_REFINE = -1.0
@@ -159,8 +161,12 @@ def _components(profile) -> tuple[Profile, Profile | None]:
     return profile, None
 
 
-def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
-    """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing)."""
+def _levels(profile, depth, k: NDArray, n: int, tol: float | None = None) -> NDArray | None:
+    """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing).
+
+    ``tol`` is the tolerance of the nodes a sampled profile adds
+    (:func:`~estuarywaves.physics.dispersion.profile_nodes`; default its own).
+    """
     comps = [c for c in _components(profile)
              if c is not None and not (c.is_linear and float(c.dU(np.array(0.0))) == 0.0)]
     if not comps:
@@ -174,7 +180,8 @@ def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
     ell = min([1.0 / (2.0 * k.max())]
               + [dispersion.profile_length_scale(c, samples=False) for c in comps])
     base = solver.geometric_levels(z_b, ell, n // 2)
-    extra = np.concatenate([dispersion.profile_nodes(c, z_b, float(k.min()), base=base)
+    kw = {} if tol is None else {"tol": tol}
+    extra = np.concatenate([dispersion.profile_nodes(c, z_b, float(k.min()), base=base, **kw)
                             for c in comps])
     return solver.grid_levels(z_b, ell, extra, n)
 
@@ -578,9 +585,10 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
     """The second pass of the adaptive method: the full grid where the coarse one is not
     good enough, and on a sample of the rest, entered into ``out`` in place.
 
-    A kept coarse entry's error estimate becomes the bound it was kept under,
-    ``KEEP_FRACTION × tolerance × max|A|`` (the Richardson estimate of a coarse grid
-    may be short of the error by a small factor; the bound is what the check tests).
+    A kept coarse entry's error estimate becomes the contract, ``tolerance × max|A|``:
+    it was kept because its Richardson estimate was below ``KEEP_FRACTION`` of that,
+    and the estimate of a coarse grid may be short of its error by a small factor (the
+    checks test the estimate's own threshold, so that they see such a factor).
     """
     crit = {sgn: np.isfinite(out[sgn][2]) for sgn in (1, -1)}
     must = {sgn: out[sgn][3] == _MUST_REFINE for sgn in (1, -1)}
@@ -598,7 +606,7 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
         if sgn == -1:
             np.fill_diagonal(refine[sgn], False)
             np.fill_diagonal(kept, False)
-        out[sgn][1][kept] = threshold
+        out[sgn][1][kept] = tolerance * scale
         check[sgn] = refinement.sample_mask(kept, order, strict=sgn == -1)
         kept_at[sgn] = out[sgn][0][check[sgn]]
 
@@ -699,19 +707,21 @@ def directional_kernels(
         sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
         largest entry of both kernels; every other pair is solved as ``"direct"``
         does, and so is a deterministic sample of one kept pair in 127, as an
-        a-posteriori check: where a sampled ``|A_c − A|`` exceeds the bound
-        plus the full grid's estimate, the pairs within two components of it are
-        solved on the full grid too.  Critical levels are searched on the levels of the
-        full grid for every pair, so that the pairs flagged critical (and their
-        ``z_critical``) are those of ``"direct"``; a coarse residual below
+        a-posteriori check: where a sampled ``|A_c − A|`` exceeds
+        ``0.1 · tolerance · max|A|`` plus the full grid's estimate, the pairs
+        within two components of it are solved on the full grid too.  Critical
+        levels are searched on the levels of the full grid for every pair, so that
+        the pairs flagged critical (and their ``z_critical``) are those of
+        ``"direct"``; a coarse residual below
         ``2 × RESONANCE_TOL``, a coarse grid that sees a critical level, or a
         value that is not finite sends the pair to the full grid, so that the
         resonant pairs are judged on it too.  Error contract: a refined entry is
         the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
-        from it by at most ``0.1 · tolerance · max|A|`` (its reported error), so every
-        entry is within ``tolerance · max|A|`` of the exact kernel wherever the
-        direct estimate is.  The
-        error estimate is always computed (``estimate_error`` is ignored).  It
+        from it by at most ``tolerance · max|A|``, its reported error (its coarse
+        estimate was ten times smaller; measured differences stay below
+        ``0.15 · tolerance · max|A|``), so every entry is within
+        ``tolerance · max|A|`` of the exact kernel wherever the direct estimate is
+        well within it.  The error estimate is always computed (``estimate_error`` is ignored).  It
         needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
         current without curvature or forcing (a closed form), it is
         ``"direct"`` (``info.method`` says which ran).
@@ -773,7 +783,8 @@ def directional_kernels(
     n_workers = thread_count(workers)
     size = _COMPILED_BLOCK if engine is not None else _BLOCK
     adaptive = curved and adaptive and engine is not None
-    solved_levels = _levels(profile, h, k_s, coarse_steps).size if adaptive else z.size
+    solved_levels = (_levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL).size
+                     if adaptive else z.size)
     blocks = _blocks(n, size, _strip_width(solved_levels, n) if engine is not None else None)
 
     def solver_of(grids_):
@@ -791,7 +802,7 @@ def directional_kernels(
 
     counts = {}
     if adaptive:
-        coarse = _levels(profile, h, k_s, coarse_steps)
+        coarse = _levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL)
         coarse_grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz))
                         for zz in (coarse, coarse[::2])]
         umax = _along_bound(f0.cur[0], f0.cur[3])
