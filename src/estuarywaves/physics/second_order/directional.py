@@ -718,8 +718,8 @@ def directional_kernels(
         resonant pairs are judged on it too.  Error contract: a refined entry is
         the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
         from it by at most ``tolerance · max|A|``, its reported error (its coarse
-        estimate was ten times smaller; measured differences stay below
-        ``0.15 · tolerance · max|A|``), so every entry is within
+        estimate was ten times smaller; measured differences reach
+        ``0.22 · tolerance · max|A|`` on 4096 components), so every entry is within
         ``tolerance · max|A|`` of the exact kernel wherever the direct estimate is
         well within it.  The error estimate is always computed (``estimate_error`` is ignored).  It
         needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
