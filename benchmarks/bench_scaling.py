@@ -69,6 +69,11 @@ print(json.dumps(out))
 """
 
 
+def _directions(n: int) -> int:
+    """Directions of the grid sea of ``n`` components in the directional cases."""
+    return 8 if n <= 128 else (16 if n <= 1024 else 64)
+
+
 def _case(kind: str, n: int, reps: int = 20, method: str = "direct") -> dict:
     from pathlib import Path
 
@@ -98,8 +103,9 @@ def bench_scaling(quick: bool) -> None:
     rows = {}
     for method in ("direct", "adaptive"):
         rows[method] = [_case("directional", n, method=method) for n in d_sizes]
-        _table(f"directional kernels, {method}, veering current, depth 3 (16x8, 32x16, 64x16, "
-               "64x64 components):", d_sizes, rows[method], "s")
+        shapes = ", ".join(f"{n // _directions(n)}x{_directions(n)}" for n in d_sizes)
+        _table(f"directional kernels, {method}, veering current, depth 3 ({shapes} components):",
+               d_sizes, rows[method], "s")
     print("   direct / adaptive, same cores, this run: " + ", ".join(
         f"N = {n}: {d['seconds'] / a['seconds']:.2f}"
         for n, d, a in zip(d_sizes, rows["direct"], rows["adaptive"], strict=True)))
