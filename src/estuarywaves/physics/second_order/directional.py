@@ -56,6 +56,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+import estuarywaves.physics.second_order.refinement as refinement
 import estuarywaves.physics.second_order.solver as solver
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.dispersion import CriticalLayerError, CriticalLayerWarning
@@ -64,12 +65,19 @@ from estuarywaves.physics.second_order.long_crested import KernelInfo
 from estuarywaves.physics.water_column import water_column
 from estuarywaves.runtime.threads import thread_count
 
-__all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions"]
+__all__ = ["DirectionalKernelInfo", "directional_kernels", "check_directions", "METHODS"]
 
 _BLOCK = 4096
 _COMPILED_BLOCK = 1 << 14
 _TINY_K = 1e-9
 _ACTIVE_TOL = 1e-8
+#: the coarse vertical grid of the adaptive method has this many times fewer steps
+_COARSE_FACTOR = 4
+#: the coarse grid follows a sampled profile's bending to this tolerance (profile_nodes)
+_COARSE_PROFILE_TOL = 1e-5
+METHODS = ("direct", "adaptive")
+#: the residual a first adaptive pass gives the pairs the full grid must solve
+_MUST_REFINE = -1.0
 
 
 @dataclass(frozen=True)
@@ -80,9 +88,34 @@ class DirectionalKernelInfo(KernelInfo):
     ----------
     theta : ndarray, shape (N,)
         Directions of travel (radians, counter-clockwise from +x).
+    method : str
+        ``"direct"`` or ``"adaptive"``: how the kernels were computed (see
+        :func:`directional_kernels`; ``"direct"`` also where the adaptive method
+        had nothing to gain, on a current without curvature or forcing).
+    coarse_steps : int
+        RK4 steps of the coarse vertical grid of the adaptive method (0: none).
+    n_refined : int
+        Entries (of both matrices, each pair once) that the adaptive method solved
+        again on the full grid because the coarse estimate exceeded its share of the
+        tolerance, or the coarse residual was near the free-wave resonance.
+    n_checked, n_check_failed : int
+        Kept coarse entries solved again on the full grid as an a-posteriori check,
+        and those whose difference exceeded their error estimate (their
+        neighbourhoods were then solved on the full grid).
+    full_plus, full_minus : ndarray of bool, shape (N, N), or None
+        Adaptive method: the entries solved on the full grid (refined or checked);
+        the others (critical ones aside) are the coarse values.  ``None`` for
+        ``"direct"``.
     """
 
     theta: NDArray[np.float64] | None = None
+    method: str = "direct"
+    coarse_steps: int = 0
+    n_refined: int = 0
+    n_checked: int = 0
+    n_check_failed: int = 0
+    full_plus: NDArray[np.bool_] | None = None
+    full_minus: NDArray[np.bool_] | None = None
 
 
 def check_directions(omega: ArrayLike, theta: ArrayLike) -> tuple[NDArray, NDArray]:
@@ -128,8 +161,12 @@ def _components(profile) -> tuple[Profile, Profile | None]:
     return profile, None
 
 
-def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
-    """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing)."""
+def _levels(profile, depth, k: NDArray, n: int, tol: float | None = None) -> NDArray | None:
+    """Shared RK4 levels, or ``None`` when the current vanishes (no interior forcing).
+
+    ``tol`` is the tolerance of the nodes a sampled profile adds
+    (:func:`~estuarywaves.physics.dispersion.profile_nodes`; default its own).
+    """
     comps = [c for c in _components(profile)
              if c is not None and not (c.is_linear and float(c.dU(np.array(0.0))) == 0.0)]
     if not comps:
@@ -143,7 +180,8 @@ def _levels(profile, depth, k: NDArray, n: int) -> NDArray | None:
     ell = min([1.0 / (2.0 * k.max())]
               + [dispersion.profile_length_scale(c, samples=False) for c in comps])
     base = solver.geometric_levels(z_b, ell, n // 2)
-    extra = np.concatenate([dispersion.profile_nodes(c, z_b, float(k.min()), base=base)
+    kw = {} if tol is None else {"tol": tol}
+    extra = np.concatenate([dispersion.profile_nodes(c, z_b, float(k.min()), base=base, **kw)
                             for c in comps])
     return solver.grid_levels(z_b, ell, extra, n)
 
@@ -235,26 +273,47 @@ class _Block:
     rows: tuple[tuple[int, int, int], ...]
 
     def pairs(self) -> tuple[NDArray, NDArray]:
-        r = np.concatenate([np.full(j1 - j0, r) for r, j0, j1 in self.rows])
-        j = np.concatenate([np.arange(j0, j1) for _, j0, j1 in self.rows])
+        rows = np.array(self.rows, dtype=np.intp).reshape(-1, 3)
+        length = rows[:, 2] - rows[:, 1]
+        r = np.repeat(rows[:, 0], length)
+        start = np.repeat(rows[:, 1] - np.concatenate([[0], np.cumsum(length)[:-1]]), length)
+        j = start + np.arange(r.size)
         return (r, j) if self.sign == 1 else (j, r)
 
 
-def _blocks(n: int, size: int) -> list[_Block]:
-    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of whole
-    rows, about ``size`` pairs each."""
+def _blocks(n: int, size: int, width: int | None = None) -> list[_Block]:
+    """Split the sum (``j ≥ r``) and difference (``j > r``) triangles into blocks of about
+    ``size`` pairs.
+
+    Without ``width``, a block holds whole rows.  With ``width``, the triangle is cut
+    into column strips ``width`` partners wide and each strip into blocks of rows, so
+    that a block's partners, whose fields every row reads again, stay in the cache.
+    The blocks do not change any pair's arithmetic.
+    """
     out = []
+    strips = [(0, n)] if width is None or width >= n else [
+        (c0, min(c0 + width, n)) for c0 in range(0, n, width)]
     for sign, first in ((1, 0), (-1, 1)):
-        rows, count = [], 0
-        for r in range(n - first):
-            rows.append((r, r + first, n))
-            count += n - r - first
-            if count >= size:
+        for c0, c1 in strips:
+            rows, count = [], 0
+            for r in range(min(n - first, c1 - first)):
+                j0 = max(c0, r + first)
+                rows.append((r, j0, c1))
+                count += c1 - j0
+                if count >= size:
+                    out.append(_Block(sign, tuple(rows)))
+                    rows, count = [], 0
+            if rows:
                 out.append(_Block(sign, tuple(rows)))
-                rows, count = [], 0
-        if rows:
-            out.append(_Block(sign, tuple(rows)))
     return out
+
+
+def _strip_width(levels: int, n: int) -> int | None:
+    """Partners per strip of :func:`_blocks`: their fields (seven rows of ``levels``
+    values each) about 256 kB, between 16 and 512; ``None`` when one strip holds all."""
+    width = int(2 ** np.floor(np.log2(max(256_000 / (56.0 * levels), 1.0))))
+    width = min(max(width, 16), 512)
+    return None if width >= n else width
 
 
 def _pair_geometry(om, th, k, ia, ib, sign):
@@ -340,12 +399,46 @@ def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv
     return c, s1, s2, Om, active
 
 
+def _rows_of(ia, ib, sign: int) -> tuple[tuple[int, int, int], ...]:
+    """The rows ``(r, j0, j1)`` of :class:`_Block` that hold the pairs ``(ia, ib)`` in order."""
+    r, j = (ia, ib) if sign == 1 else (ib, ia)
+    if r.size == 0:
+        return ()
+    brk = np.flatnonzero((np.diff(r) != 0) | (np.diff(j) != 1)) + 1
+    starts = np.concatenate([[0], brk])
+    ends = np.concatenate([brk, [r.size]])
+    return tuple((int(r[a]), int(j[a]), int(j[b - 1]) + 1) for a, b in zip(starts, ends,
+                                                                         strict=True))
+
+
+def _pair_blocks(sign: int, p: NDArray, q: NDArray, size: int) -> list[_Block]:
+    """Blocks of about ``size`` of the pairs ``(p, q)`` of sorted components (``p ≤ q``)."""
+    out = []
+    for s0 in range(0, p.size, size):
+        sl = slice(s0, s0 + size)
+        a, b = (p[sl], q[sl]) if sign == 1 else (q[sl], p[sl])
+        out.append(_Block(sign, _rows_of(a, b, sign)))
+    return out
+
+
 def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
                  compiled=None):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
-    sign = block.sign
     ia, ib = block.pairs()
-    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    return _solve_pairs(om, th, k, f, column, g, z, block.sign, ia, ib, curv_scale, has_y,
+                        compiled, block.rows)
+
+
+def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, has_y,
+                 compiled=None, rows=None, geometry=None):
+    """Kernel values, critical levels and free-wave residuals of the pairs ``(ia, ib)``.
+
+    ``rows`` are the rows of :class:`_Block` that hold the pairs (the numpy solve
+    forms the coefficients row by row); they are found from the pairs if not given.
+    ``geometry`` is ``(K, Θ, W)`` of the pairs if already known.
+    """
+    K, Theta, W = geometry if geometry is not None else _pair_geometry(om, th, k, ia, ib,
+                                                                        sign)
     ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
     zc = np.full(K.shape, np.nan)
     adm = column.admittance(K)
@@ -369,7 +462,7 @@ def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale,
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
     o = 0
-    for r, j0, j1 in block.rows:
+    for r, j0, j1 in (rows if rows is not None else _rows_of(ia, ib, sign)):
         sl = slice(o, o + j1 - j0)
         cr, s1r, s2r, Om, act = _interior(f, r, j0, j1, sign, K[sl], Theta[sl], W[sl],
                                           curv_scale, has_y)
@@ -406,6 +499,147 @@ def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh
     return ia, ib, np.where(crit | (res < solver.RESONANCE_TOL), 0.0, A), zc, res
 
 
+def _coarse_steps(n_steps: int) -> int | None:
+    """RK4 steps of the adaptive method's coarse grid (even, ≥ 16), or ``None``."""
+    m = n_steps // _COARSE_FACTOR
+    m -= m % 2
+    return m if m >= 16 else None
+
+
+def _along_bound(ux: NDArray, uy: NDArray, m: int = 2048) -> Callable[[NDArray], NDArray]:
+    """A bound ``b(Θ) ≥ max_z (cos Θ u_x(z) + sin Θ u_y(z))`` over the levels.
+
+    The largest projection is tabulated at ``m`` directions; between them it
+    changes by at most ``|ΔΘ| max|U|`` (a support function is Lipschitz with the
+    largest radius), which is added, with a margin for round-off.
+    """
+    ang = np.arange(m) * (2.0 * np.pi / m)
+    table = np.max(ux[:, None] * np.cos(ang) + uy[:, None] * np.sin(ang), axis=0)
+    radius = float(np.max(np.hypot(ux, uy)))
+    slack = (np.pi / m + 1e-12) * radius + 1e-300
+
+    def bound(theta: NDArray) -> NDArray:
+        i = np.rint(np.mod(theta, 2.0 * np.pi) * (m / (2.0 * np.pi))).astype(np.intp) % m
+        return table[i] + slack
+
+    return bound
+
+
+def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Block,
+                  curv_scale, has_y, engine, umax, order):
+    """The first pass of the adaptive method over a block of pairs.
+
+    Critical levels are found on the full grid ``z`` (as the direct solve finds
+    them; a pair whose bound component is faster than the current along it at every
+    level, ``W > K umax(Θ)`` with ``umax`` a bound of ``max_z K̂·U``, has none); the
+    other pairs are solved on the coarse grid and its half, with the Richardson
+    estimate.  An estimate is infinite where
+    the coarse grid cannot be trusted to judge: it sees a critical level, a
+    residual within twice the resonance tolerance, or a value that is not finite.
+    A pair that fails the test above without a critical level (``Ω₂`` may change
+    sign where neither the current curves nor the waves carry vorticity, or vanish,
+    as for ``W = 0``) is not solved here but sent to the full grid (its residual is
+    set to ``_MUST_REFINE``): both coarse grids may miss where ``Ω₂`` is small and
+    agree with each other.
+    """
+    sign = block.sign
+    ia, ib = block.pairs()
+    K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
+    zc = np.full(K.shape, np.nan)
+    maybe = np.flatnonzero(~(W > K * umax(Theta) * (1.0 + 1e-9)))
+    if maybe.size:
+        cK, sK = np.cos(Theta[maybe]), np.sin(Theta[maybe])
+        cur = np.ascontiguousarray(np.stack(f.cur))
+        zc[maybe] = engine.critical_scan(z, ia[maybe], ib[maybe], K[maybe], cK, sK, W[maybe],
+                                         f.rows()[6], cur, _ACTIVE_TOL * curv_scale)
+    zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
+    # Ω₂ may change sign (or vanish, as for W = 0) at levels where nothing is singular:
+    # both coarse grids may miss where it is small, and agree with each other; such a
+    # pair goes to the full grid without a coarse solve
+    crossed = np.zeros(K.size, dtype=bool)
+    crossed[maybe] = True
+    val, err, res = np.zeros(K.size), np.zeros(K.size), np.full(K.size, np.inf)
+    res[crossed & ~np.isfinite(zc)] = _MUST_REFINE
+    live = np.flatnonzero(~np.isfinite(zc) & ~crossed)
+    if live.size:
+        vals = []
+        geometry = (K[live], Theta[live], W[live])
+        for zz, ff in coarse_grids:
+            _, _, v, zc_c, r_c = _solve_pairs(om, th, k, ff, column, g, zz, sign, ia[live],
+                                              ib[live], curv_scale, has_y, engine,
+                                              geometry=geometry)
+            if not vals:
+                zc_first, r_first = zc_c, r_c
+            vals.append(v)
+        e = 2.0 * np.abs(vals[0] - vals[1]) / 15.0
+        doubt = (np.isfinite(zc_first) | ~(r_first >= 2.0 * solver.RESONANCE_TOL)
+                 | ~np.isfinite(vals[0]) | ~np.isfinite(e))
+        val[live] = np.where(doubt, 0.0, vals[0])
+        err[live] = np.where(doubt, np.inf, e)
+        res[live] = r_first
+    return sign, order[ia], order[ib], val, err, zc, res
+
+
+def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers: int,
+            progress) -> dict:
+    """The second pass of the adaptive method: the full grid where the coarse one is not
+    good enough, and on a sample of the rest, entered into ``out`` in place.
+
+    A kept coarse entry's error estimate becomes the contract, ``tolerance × max|A|``:
+    it was kept because its Richardson estimate was below ``KEEP_FRACTION`` of that,
+    and the estimate of a coarse grid may be short of its error by a small factor (the
+    checks test the estimate's own threshold, so that they see such a factor).
+    """
+    crit = {sgn: np.isfinite(out[sgn][2]) for sgn in (1, -1)}
+    must = {sgn: out[sgn][3] == _MUST_REFINE for sgn in (1, -1)}
+    trusted = [np.abs(out[sgn][0][np.isfinite(out[sgn][1]) & ~crit[sgn]]) for sgn in (1, -1)]
+    scale = max([float(t.max()) for t in trusted if t.size] + [0.0])
+    del trusted
+    threshold = refinement.KEEP_FRACTION * tolerance * scale
+    refine, check, kept_at = {}, {}, {}
+    for sgn in (1, -1):
+        est = out[sgn][1].copy()
+        solver.neighbourhood_estimate(est, order, zero_diagonal=sgn == -1)
+        refine[sgn] = refinement.refine_mask(est, crit[sgn], threshold) | must[sgn]
+        del est
+        kept = ~crit[sgn] & ~refine[sgn]
+        if sgn == -1:
+            np.fill_diagonal(refine[sgn], False)
+            np.fill_diagonal(kept, False)
+        out[sgn][1][kept] = tolerance * scale
+        check[sgn] = refinement.sample_mask(kept, order, strict=sgn == -1)
+        kept_at[sgn] = out[sgn][0][check[sgn]]
+
+    def run(masks):
+        blocks = [b for sgn in (1, -1)
+                  for b in _pair_blocks(sgn, *refinement.sorted_pairs(
+                      masks[sgn], order, strict=sgn == -1), size)]
+        if blocks:
+            total = sum(int(m.sum()) for m in masks.values())
+            solver.run_blocks(solve_full, blocks, min(n_workers, len(blocks)), out, total,
+                              progress)
+
+    run({sgn: refine[sgn] | check[sgn] for sgn in (1, -1)})
+    more, failed = {}, {}
+    for sgn in (1, -1):
+        diff = np.abs(kept_at[sgn] - out[sgn][0][check[sgn]])
+        failed[sgn] = np.zeros_like(check[sgn])
+        failed[sgn][check[sgn]] = ~(diff <= threshold + out[sgn][1][check[sgn]])
+        more[sgn] = (refinement.failed_checks(failed[sgn], order) & ~crit[sgn]
+                     & ~refine[sgn] & ~check[sgn])
+        if sgn == -1:
+            np.fill_diagonal(more[sgn], False)
+    if any(m.any() for m in more.values()):
+        run(more)
+
+    def pairs(masks):
+        return int(np.triu(masks[1]).sum() + np.triu(masks[-1], 1).sum())
+
+    full = {s_: refine[s_] | more[s_] | check[s_] for s_ in (1, -1)}
+    return {"refined": pairs({s_: refine[s_] | more[s_] for s_ in (1, -1)}),
+            "checked": pairs(check), "failed": pairs(failed), "full": full}
+
+
 def directional_kernels(
     omega: ArrayLike,
     theta: ArrayLike,
@@ -420,6 +654,8 @@ def directional_kernels(
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
     compiled: bool | None = None,
+    method: str = "direct",
+    tolerance: float = 1e-6,
 ):
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
@@ -458,6 +694,39 @@ def directional_kernels(
         :mod:`estuarywaves.physics.second_order.compiled_pairs` (numba; default when numba is
         installed) or with vectorised numpy (``False``).  The two agree to
         round-off.
+    method : {"direct", "adaptive"}
+        How the vertical problem of each pair is resolved.
+
+        ``"direct"`` (default): every pair on the RK4 grid of ``n_steps`` steps
+        (and, with ``estimate_error``, on its every other level for the Richardson
+        estimate ``E = 2|A_h − A_{2h}|/15``).
+
+        ``"adaptive"``: every pair first on a grid of ``n_steps/4`` steps and its
+        half; the coarse value ``A_c`` is kept where its estimate
+        ``E_c = 2|A_c − A_{2c}|/15`` (the largest of its 3 × 3 neighbourhood of
+        sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
+        largest entry of both kernels; every other pair is solved as ``"direct"``
+        does, and so is a deterministic sample of one kept pair in 127, as an
+        a-posteriori check: where a sampled ``|A_c − A|`` exceeds
+        ``0.1 · tolerance · max|A|`` plus the full grid's estimate, the pairs
+        within two components of it are solved on the full grid too.  Critical
+        levels are searched on the levels of the full grid for every pair, so that
+        the pairs flagged critical (and their ``z_critical``) are those of
+        ``"direct"``; a coarse residual below
+        ``2 × RESONANCE_TOL``, a coarse grid that sees a critical level, or a
+        value that is not finite sends the pair to the full grid, so that the
+        resonant pairs are judged on it too.  Error contract: a refined entry is
+        the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
+        from it by at most ``tolerance · max|A|``, its reported error (its coarse
+        estimate was ten times smaller; measured differences reach
+        ``0.22 · tolerance · max|A|`` on 4096 components), so every entry is within
+        ``tolerance · max|A|`` of the exact kernel wherever the direct estimate is
+        well within it.  The error estimate is always computed (``estimate_error`` is ignored).  It
+        needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
+        current without curvature or forcing (a closed form), it is
+        ``"direct"`` (``info.method`` says which ran).
+    tolerance : float
+        Relative accuracy of ``"adaptive"`` (see above), in (0, 1); default 1e-6.
 
     Returns
     -------
@@ -470,6 +739,10 @@ def directional_kernels(
     """
     if on_critical not in ("omit", "raise"):
         raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if not (np.isfinite(tolerance) and 0 < tolerance < 1):
+        raise ValueError(f"tolerance must be in (0, 1), got {tolerance!r}")
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     om, th = check_directions(omega, theta)
@@ -490,8 +763,10 @@ def directional_kernels(
         levels = [z]
         curved = False
     else:
-        levels = [z, z[::2]] if estimate_error else [z]
         curved = True
+        coarse_steps = _coarse_steps(n_steps)
+        adaptive = method == "adaptive" and coarse_steps is not None
+        levels = [z, z[::2]] if estimate_error or adaptive else [z]
     grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
     f0 = grids[0][1]
     curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
@@ -500,30 +775,59 @@ def directional_kernels(
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
+    if not curved:
+        coarse_steps, adaptive = None, False
     engine = solver.compiled_engine() if compiled is not False else None
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
     n_workers = thread_count(workers)
-    blocks = _blocks(n, _COMPILED_BLOCK if engine is not None else _BLOCK)
-    def solve(block: _Block):
-        vals = []
-        for zz, fields in grids:
-            ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
-                                                    block, curv_scale, has_y, engine)
-            vals.append(val)
-            if len(vals) == 1:
-                zc, res = zc_g, res_g
-        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
-        return block.sign, order[ia], order[ib], vals[0], err, zc, res
+    size = _COMPILED_BLOCK if engine is not None else _BLOCK
+    adaptive = curved and adaptive and engine is not None
+    solved_levels = (_levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL).size
+                     if adaptive else z.size)
+    blocks = _blocks(n, size, _strip_width(solved_levels, n) if engine is not None else None)
 
-    solver.run_blocks(solve, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+    def solver_of(grids_):
+        def solve(block: _Block):
+            vals = []
+            for zz, fields in grids_:
+                ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
+                                                        block, curv_scale, has_y, engine)
+                vals.append(val)
+                if len(vals) == 1:
+                    zc, res = zc_g, res_g
+            err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+            return block.sign, order[ia], order[ib], vals[0], err, zc, res
+        return solve
+
+    counts = {}
+    if adaptive:
+        coarse = _levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL)
+        coarse_grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz))
+                        for zz in (coarse, coarse[::2])]
+        umax = _along_bound(f0.cur[0], f0.cur[3])
+
+        def first(block: _Block):
+            return _coarse_block(om_s, th_s, k_s, f0, grids[0][0], coarse_grids, column, g,
+                                 block, curv_scale, has_y, engine, umax, order)
+
+        solver.run_blocks(first, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+        counts = _refine(out, order, tolerance, size, solver_of(grids), n_workers, progress)
+        counts["coarse_steps"] = coarse_steps
+    else:
+        solver.run_blocks(solver_of(grids), blocks, min(n_workers, len(blocks)), out, n * n,
+                          progress)
     a_plus, e_plus, zc_plus, r_plus = out[1]
     a_minus, e_minus, zc_minus, r_minus = out[-1]
     crit_p = np.isfinite(zc_plus)
     crit_m = np.isfinite(zc_minus)
     info = DirectionalKernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
-                                 n_steps if curved else 0, h, r_plus, r_minus, th)
-    if curved and not estimate_error:
+                                 n_steps if curved else 0, h, r_plus, r_minus, th,
+                                 "adaptive" if counts else "direct",
+                                 counts.get("coarse_steps", 0), counts.get("refined", 0),
+                                 counts.get("checked", 0), counts.get("failed", 0),
+                                 *(counts["full"][sgn] for sgn in (1, -1)) if counts else ())
+    if curved and not (estimate_error or counts):
         e_plus[:] = np.nan
         e_minus[:] = np.nan
     elif curved:
