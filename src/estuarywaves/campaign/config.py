@@ -49,6 +49,7 @@ Example (every key but the two file lists has a default)::
     max_ensembles = 12               # sea states given a Monte Carlo ensemble
     short_crested = true             # also the short-crested sea on the vector current
     directions = 8                   # short-crested: components per frequency bin
+    short_crested_frequencies = "file"  # frequency bins: the file's in the band, or a number
     spreading = "mem"                # D(θ; f) from a1..b2: "mem" or "cos2s"
     spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
 
@@ -137,6 +138,7 @@ class CampaignConfig:
     max_ensembles: int = 12
     short_crested: bool = True
     directions: int = 8
+    short_crested_frequencies: str | int = "file"
     spreading: str = "mem"
     spread_s: float | None = None
     workers: int = 1
@@ -279,6 +281,7 @@ def config_from_dict(
         max_ensembles=sim.max_ensembles,
         short_crested=sim.short_crested,
         directions=sim.directions,
+        short_crested_frequencies=sim.short_crested_frequencies,
         spreading=sim.spreading,
         spread_s=sim.spread_s,
         workers=run.workers,

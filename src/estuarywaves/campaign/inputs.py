@@ -397,7 +397,7 @@ def sea_state_spreading(
         d = spreading.cos2s(theta, np.full(f.size, theta_mean), np.full(f.size, cfg.spread_s))
         return (short_crested.SeaStateSpread(2 * np.pi * f, theta, d, theta_mean,
                                         f"cos-2s, s = {cfg.spread_s:g} (assumed)",
-                                        cfg.directions), "")
+                                        cfg.directions, _frequency_bins(cfg, f.size)), "")
     missing = ~np.all(np.isfinite(d), axis=1)
     note = ""
     if missing.any():
@@ -407,7 +407,14 @@ def sea_state_spreading(
         note = (f"{int(missing.sum())} of {f.size} frequencies without directional data "
                 "take the nearest frequency's distribution")
     return short_crested.SeaStateSpread(2 * np.pi * f, theta, d, theta_mean, source,
-                                   cfg.directions), note
+                                   cfg.directions, _frequency_bins(cfg, f.size)), note
+
+
+def _frequency_bins(cfg: CampaignConfig, in_band: int) -> int:
+    """Frequency bins of the short-crested Monte Carlo sea: the file's ``in_band``
+    frequencies (``short_crested_frequencies = "file"``), or the configured number."""
+    n = cfg.short_crested_frequencies
+    return max(2, int(in_band)) if n == "file" else int(n)
 
 
 def vector_continuation(cfg: CampaignConfig, state: SeaStateInput):

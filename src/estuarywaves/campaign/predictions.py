@@ -378,5 +378,5 @@ def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_creste
         dist = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
     spread = short_crested.SeaStateSpread(grid, thf, dist, spreading.theta_mean,
                                           spreading.source + ", mapped from the Earth frame",
-                                          spreading.directions)
+                                          spreading.directions, spreading.frequencies)
     return grid, total, spread, share

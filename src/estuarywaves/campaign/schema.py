@@ -256,6 +256,7 @@ class SimulationSection(_Section):
     max_ensembles: int = Field(12, ge=0)
     short_crested: bool = True
     directions: int = Field(8, ge=1, le=64)
+    short_crested_frequencies: Literal["file"] | Annotated[int, Field(ge=2, le=512)] = "file"
     spreading: Literal["mem", "cos2s"] = "mem"
     spread_s: FiniteFloat | None = Field(None, gt=0.0)
 

@@ -90,6 +90,10 @@ class SeaStateSpread:
         Where ``D`` comes from (e.g. ``"mem from a1..b2"``, ``"cos-2s, s = 10 (assumed)"``).
     directions : int
         Components per frequency bin of the Monte Carlo sea.
+    frequencies : int or None
+        Frequency bins of the Monte Carlo sea (``[simulation]
+        short_crested_frequencies``: by default the file's frequencies in the
+        band); None: ``n_components // directions``.
     """
 
     omega: NDArray[np.float64]
@@ -98,6 +102,7 @@ class SeaStateSpread:
     theta_mean: float
     source: str = ""
     directions: int = 8
+    frequencies: int | None = None
 
     def at(self, omega: float) -> NDArray[np.float64]:
         """``D(θ; ω)`` on ``theta`` at one frequency (linear interpolation between rows)."""
@@ -160,7 +165,7 @@ def earth_frame_sea(
     """
     n_comp = int(components if components is not None else n_frequencies * n_directions)
     om_a, dens_a = spectra.check_density(earth.omega, earth.density)
-    om_a, dens_a = resample(om_a, dens_a, 16 * n_comp)
+    om_a, dens_a = resample(om_a, dens_a, 16 * n_comp)  # as analyse_short_crested resamples
     sp = earth.spreading
     comps = directional_components(
         om_a, dens_a, sp.density, n_frequencies=n_frequencies, n_directions=n_directions,
@@ -173,12 +178,17 @@ def earth_frame_sea(
         raise ValueError(f"only {keep.size} of {comps.omega.size} components have a wave on "
                          "the current")
     omega, theta = fs.omega[keep], comps.theta[keep]
-    a_plus, a_minus, info = _kernels(omega, theta, profile, g, depth)
+    a_plus, a_minus, info = _kernels(omega, theta, profile, g, depth, method=KERNEL_METHOD)
     sea = SeaState(omega=omega, energy=comps.energy[keep], a_plus=a_plus, a_minus=a_minus,
                    params=params, k=info.k, profile=profile, g=float(g),
                    depth=None if depth is None else float(depth), theta=theta,
                    draws=keep.astype(np.int64), draw_size=int(comps.omega.size))
     return earth_fixed(sea, comps.omega[keep] - omega), info
+
+
+#: Method of the Monte Carlo sea's directional kernels (error ≤ 1e-6 of the largest entry,
+#: critical and resonant pairs as the direct solve flags them).
+KERNEL_METHOD = "adaptive"
 
 
 def _kernels(omega, theta, profile, g, depth, **kw):
@@ -276,7 +286,8 @@ def analyse_short_crested(
     if settings.realisations == 0:
         return out
     n_dir = max(1, int(spreading.directions))
-    n_freq = max(2, settings.n_components // n_dir)
+    n_freq = (int(spreading.frequencies) if spreading.frequencies
+              else max(2, settings.n_components // n_dir))
     if earth is not None:
         sea, info = earth_frame_sea(earth, vec, n_freq, n_dir, settings.seed, params, g, depth,
                                     components=settings.n_components)
@@ -285,7 +296,8 @@ def analyse_short_crested(
         om, dens, spreading.density, n_frequencies=n_freq, n_directions=n_dir, method="grid",
         theta_grid=spreading.theta, spreading_omega=spreading.omega, seed=settings.seed,
         random_amplitudes=False)
-    a_plus, a_minus, info = _kernels(comps.omega, comps.theta, vec, g, depth)
+    a_plus, a_minus, info = _kernels(comps.omega, comps.theta, vec, g, depth,
+                                     method=KERNEL_METHOD)
     sea = SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus, a_minus=a_minus,
                    params=params, k=info.k, profile=vec, g=float(g),
                    depth=None if depth is None else float(depth), theta=comps.theta)

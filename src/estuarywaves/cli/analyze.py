@@ -119,6 +119,18 @@ def _cost_check(cfg, states, selected) -> None:
     )
     print(est.describe(), flush=True)
     est.check(force=cfg.force, what=f"{len(selected)} ensemble(s) of {cfg.realisations} records")
+    spread = [by_index[i] for i in selected if by_index[i].spreading is not None]
+    if cfg.short_crested and spread:
+        sp = spread[0].spreading
+        n_sc = max((s.spreading.frequencies or max(2, cfg.n_components // sp.directions))
+                   * s.spreading.directions for s in spread)
+        n_prof = 3 if any(s.frame == "earth" for s in spread) else 2
+        est = cost.estimate(
+            records=len(spread) * n_prof * cfg.realisations, samples=samples,
+            components=n_sc, profiles=len(spread) * n_prof, workers=max(cfg.workers, 1))
+        print(f"short-crested ({n_sc} components): {est.describe()}", flush=True)
+        est.check(force=cfg.force, what=f"{len(spread)} short-crested ensemble(s) of "
+                  f"{cfg.realisations} records on {n_sc} components")
 
 
 def _run_campaign_and_report(cfg, args, log) -> int:
