@@ -45,6 +45,31 @@ branch) or without a wave are blocked.
 
 ``dk/dω`` is a central difference of the dispersion solve (relative step
 1e-6, error about 1e-12 relative); the roots are solved to 1e-13 of ``ω_a``.
+
+**How the roots are found.**  The mapping depends on the current only through
+``k(ω)`` along the waves.  On a depth-uniform current (the engine's profile
+``U ≡ 0``) ``k(ω)`` is the still-water root of ``ω² = gk tanh kh``
+(:func:`~estuarywaves.physics.still_water.no_current_wavenumber`, to round-off)
+and ``dk/dω = 1/c_g = (c/c_g)\,k/ω`` in closed form: no Rayleigh solve.  On a
+sheared current one dispersion solve on ``_GRID_NODES`` Chebyshev nodes in
+``ln ω`` spanning the roots gives an interpolant of ``r(ω) = k(ω)/k₀(ω)``
+(``k₀`` the still-water wavenumber, so that ``r`` is smooth and close to 1);
+``ω_a = ω + u₀ k₀ r`` is inverted on it by Newton's method, and every root is
+then polished by Newton steps on the dispersion solve itself (the exact
+``G(ω) = ω + u₀ k(ω) − ω_a`` of all components in one solve, ``dG/dω`` from
+the central difference above, which the Jacobian needs anyway) until
+``|G| ≤ 10⁻¹³ ω_a``; a last step below 1e-11 of ``ω`` is taken on the
+tangent.  The interpolant sets only the start: ``ω``, ``k`` (the last solve,
+of all components together) and the Jacobian are those of the dispersion
+solve at the root (within 1e-11 relative, below the central difference's
+round-off, after a last step on the tangent).
+The interpolant is used only where it can be trusted: every node has a wave,
+the nodes' ``ω_a`` increase and cover the measured ones (on an opposing
+current: the roots lie below the blocking frequency, which is then not
+needed), and the polish converges within ``_POLISH_STEPS`` steps.  Otherwise
+(a critical layer among the nodes, blocking within the spectrum, a
+non-monotone ``ω_a(ω)``) the roots are bracketed on ``(0, ω*]`` and found by
+Illinois false position, each iteration one dispersion solve.
 """
 
 from __future__ import annotations
@@ -57,6 +82,7 @@ from scipy import optimize
 
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector, to_surface_frame
+from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_group_ratio
 
 __all__ = [
     "BLOCKED_LIMIT",
@@ -74,6 +100,17 @@ _DERIVATIVE_STEP = 1e-6
 _BLOCKING_SCAN = 161
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
+#: Chebyshev nodes (in ``ln ω``) of the interpolant that starts the roots on a sheared current.
+_GRID_NODES = 48
+#: Newton steps on the dispersion solve that polish the interpolant's roots (at most).
+_POLISH_STEPS = 6
+#: The polish ends on the tangent when every step is below this share of ``ω``.
+_LINEAR_STEP = 1e-11
+#: The interpolant's nodes span the roots' estimate widened by this factor on either side.
+_GRID_MARGIN = 1.15
+#: ``True``: every current by the bracketed iteration of full dispersion solves (the
+#: reference path, kept for tests and benchmarks); the roots agree to ``_ROOT_RTOL``.
+_BRACKETED_ONLY = False
 
 
 @dataclass(frozen=True)
@@ -137,12 +174,25 @@ def _quadrature_weights(x: NDArray[np.float64]) -> NDArray[np.float64]:
     return w
 
 
+def _is_uniform(profile: Profile) -> bool:
+    """Whether ``profile`` (surface frame) is ``U ≡ 0``: no curvature and no shear."""
+    return bool(getattr(profile, "is_linear", False)
+                and float(profile.dU(np.array(0.0))) == 0.0
+                and float(profile.U(np.array(0.0))) == 0.0)
+
+
 def _wavenumbers(omega: NDArray, profile: Profile, g: float, depth: float | None):
-    """``k(ω)`` and a status per entry: 0 a wave, 2 a critical layer, 3 no wave."""
+    """``k(ω)`` and a status per entry: 0 a wave, 2 a critical layer, 3 no wave.
+
+    ``U ≡ 0``: the still-water root of ``ω² = gk tanh kh`` (no Rayleigh solve).
+    """
     out = np.full(omega.shape, np.nan)
     status = np.full(omega.shape, 3, dtype=np.int8)
     ok = np.isfinite(omega) & (omega > 0)
-    if ok.any():
+    if ok.any() and not _BRACKETED_ONLY and _is_uniform(profile):
+        out[ok] = no_current_wavenumber(omega[ok], g, depth)
+        status[ok] = 0
+    elif ok.any():
         res = dispersion.solve(omega[ok], profile, g, depth=depth)
         good = res.converged & ~res.critical
         k = np.where(good, res.k, np.nan)
@@ -152,7 +202,13 @@ def _wavenumbers(omega: NDArray, profile: Profile, g: float, depth: float | None
 
 
 def _dk_domega(omega: NDArray, profile: Profile, g: float, depth: float | None) -> NDArray:
-    """``dk/dω = 1/c_g`` by a central difference of the dispersion solve."""
+    """``dk/dω = 1/c_g`` by a central difference of the dispersion solve.
+
+    ``U ≡ 0``: ``1/c_g = (c/c_g) k/ω`` with ``c/c_g = 2/(1 + 2kh/sinh 2kh)``.
+    """
+    if not _BRACKETED_ONLY and _is_uniform(profile):
+        k = no_current_wavenumber(omega, g, depth)
+        return phase_to_group_ratio(k, depth) * k / omega
     h = _DERIVATIVE_STEP * omega
     kp, _ = _wavenumbers(omega + h, profile, g, depth)
     km, _ = _wavenumbers(omega - h, profile, g, depth)
@@ -206,11 +262,142 @@ def blocking_frequency(
 
 def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
                      depth: float | None):
-    """Intrinsic ``ω`` of every ``ω_a`` on one direction: ``(ω, k, status)``.
+    """Intrinsic ``ω`` of every ``ω_a`` on one direction: ``(ω, k, status, dk/dω)``.
 
-    Status 0 a wave, 1 blocked, 2 a critical layer, 3 no wave.  The first
-    branch on an opposing current (module docstring); Illinois false position
-    on the bracket, vectorised.
+    Status 0 a wave, 1 blocked, 2 a critical layer, 3 no wave; ``dk/dω`` (of
+    :func:`_dk_domega`, at the roots) or None where it is still to be
+    computed.  The first branch on an opposing current (module docstring): on a sheared current
+    started from an interpolant of ``k(ω)`` and polished on the dispersion
+    solve (:func:`_solve_interpolated`) where it applies, else bracketed
+    (:func:`_solve_bracketed`).
+    """
+    if u0 != 0.0 and not _BRACKETED_ONLY and not _is_uniform(profile):
+        found = _solve_interpolated(omega_abs, u0, profile, g, depth)
+        if found is not None:
+            return found
+    return (*_solve_bracketed(omega_abs, u0, profile, g, depth), None)
+
+
+def _chebyshev_nodes(lo: float, hi: float, n: int) -> NDArray:
+    """``n`` Chebyshev points of the second kind on ``[lo, hi]``, ends included, ascending."""
+    return 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * np.arange(n) / (n - 1))
+
+
+def _uniform_roots(omega_abs: NDArray, u0: float, g: float, depth: float | None) -> NDArray:
+    """First-branch roots of ``ω + u₀ k₀(ω) = ω_a`` on a uniform current (NaN: blocked).
+
+    Newton's method in ``k`` on ``√(gk tanh kh) + u₀ k = ω_a`` from the
+    still-water ``k``, clipped below the blocking wavenumber: an estimate of
+    where a sheared current's roots lie, nothing more.
+    """
+    k = no_current_wavenumber(omega_abs, g, depth)
+    for _ in range(60):
+        w = np.sqrt(g * k * (1.0 if depth is None else np.tanh(k * depth)))
+        dwdk = w / (phase_to_group_ratio(k, depth) * k)            # c_g
+        f = w + u0 * k - omega_abs
+        d = dwdk + u0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = np.where(d > 0, f / d, np.nan)
+        k = np.where(np.isfinite(step), np.maximum(k - step, 0.5 * k), np.nan)
+        if not np.any(np.abs(step) > 1e-12 * k):
+            break
+    return np.sqrt(g * k * (1.0 if depth is None else np.tanh(k * depth)))
+
+
+def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: float,
+                        depth: float | None):
+    r"""The roots of :func:`_solve_intrinsic` started from an interpolant of ``k(ω)``.
+
+    One dispersion solve on ``_GRID_NODES`` Chebyshev nodes in ``ln ω`` (over
+    the uniform-current roots widened by ``_GRID_MARGIN``) gives the
+    polynomial interpolant ``r̃`` of ``r = k/k₀``.  Newton's method on
+    ``ω + u₀ k₀(ω) r̃(ω) = ω_a`` gives the start; then Newton steps
+    ``ω ← ω − G(ω)/G'(ω)`` with the exact ``G = ω + u₀ k(ω) − ω_a`` (one
+    dispersion solve of all components) and ``G' = 1 + u₀ dk/dω``
+    (:func:`_dk_domega`, which the Jacobian needs at the root anyway) until
+    ``|G| ≤ _ROOT_RTOL ω_a`` for every component of that solve, or until every
+    step is below ``_LINEAR_STEP ω``: that last step is taken on the tangent
+    (``k`` moved by ``k'Δω``; the residual left is ``½G''Δω²``, about 1e-22
+    of ``ω_a``).  Returns ``(ω, k, status, dk/dω)``.  ``None`` where this does not apply
+    (a node without a wave, the nodes' ``ω_a`` not increasing or not covering
+    the measured ones, the polish not converged): the caller brackets the
+    roots instead.
+    """
+    est = _uniform_roots(omega_abs, u0, g, depth)
+    if not np.all(np.isfinite(est)):
+        return None                       # near blocking: bracket on (0, ω*]
+    lo = float(est.min()) / _GRID_MARGIN
+    hi = float(est.max()) * _GRID_MARGIN
+    if u0 < 0:
+        lo = max(lo, float(omega_abs.min()))    # ω = ω_a − u₀k > ω_a
+    else:
+        hi = min(hi, float(omega_abs.max()))    # ω < ω_a
+    if not hi > lo:
+        return None
+    x = _chebyshev_nodes(np.log(lo), np.log(hi), _GRID_NODES)
+    nodes = np.exp(x)
+    nodes[0], nodes[-1] = lo, hi
+    k_nodes, st = _wavenumbers(nodes, profile, g, depth)
+    if np.any(st != 0):
+        return None                       # a critical layer or no wave among the nodes
+    wa_nodes = nodes + u0 * k_nodes
+    if not (np.all(np.diff(wa_nodes) > 0) and wa_nodes[0] <= omega_abs.min()
+            and wa_nodes[-1] >= omega_abs.max()):
+        return None
+    ratio = np.polynomial.Chebyshev.fit(x, k_nodes / no_current_wavenumber(nodes, g, depth),
+                                        _GRID_NODES - 1, domain=[x[0], x[-1]])
+    dratio = ratio.deriv()
+
+    def model(w):
+        """``(ω + u₀k̃, dω_a/dω)`` on the interpolant ``k̃ = k₀ r̃``."""
+        k0 = no_current_wavenumber(w, g, depth)
+        dk0 = phase_to_group_ratio(k0, depth) * k0 / w
+        lw = np.log(w)
+        r, dr = ratio(lw), dratio(lw) / w
+        return w + u0 * k0 * r, 1.0 + u0 * (dk0 * r + k0 * dr)
+
+    # start: the tabulated inverse, then Newton on the interpolant
+    w = np.interp(omega_abs, wa_nodes, nodes)
+    for _ in range(30):
+        wa, dwa = model(w)
+        if not np.all(dwa > 0):
+            return None
+        step = (wa - omega_abs) / dwa
+        w = np.clip(w - step, lo, hi)
+        if np.all(np.abs(step) <= 1e-15 * w):
+            break
+    # polish on the dispersion solve: k of every component in one solve, dk/dω by the
+    # central difference that the Jacobian takes anyway, Newton steps with it
+    for _ in range(_POLISH_STEPS):
+        k, st = _wavenumbers(w, profile, g, depth)
+        if np.any(st != 0):
+            return None
+        dk = _dk_domega(w, profile, g, depth)
+        dwa = 1.0 + u0 * dk
+        if not np.all(np.isfinite(dk) & (dwa > 0)):
+            return None
+        resid = w + u0 * k - omega_abs
+        step = resid / dwa
+        if np.all(np.abs(resid) <= _ROOT_RTOL * omega_abs):
+            return w, k, np.zeros(w.size, dtype=np.int8), dk
+        if np.all(np.abs(step) <= _LINEAR_STEP * w):
+            # the last step to the root, on the tangent: k and dk/dω move by
+            # k'Δω and k''Δω, of relative size |Δω/ω| ≤ _LINEAR_STEP (below the
+            # central difference's round-off); the residual left is ½ G''Δω²
+            return w - step, k - dk * step, np.zeros(w.size, dtype=np.int8), dk
+        w = w - step
+        if not np.all((w > 0) & np.isfinite(w)):
+            return None
+    return None
+
+
+def _solve_bracketed(omega_abs: NDArray, u0: float, profile: Profile, g: float,
+                     depth: float | None):
+    """:func:`_solve_intrinsic` by Illinois false position on the bracket, vectorised.
+
+    ``(0, ω_a]`` on a following current, ``(0, ω*]`` below the blocking
+    frequency (:func:`blocking_frequency`) on an opposing one; each iteration
+    one dispersion solve of the components not yet converged.
     """
     n = omega_abs.size
     omega = np.full(n, np.nan)
@@ -333,15 +520,17 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
     for sel, along in groups:
         u0 = float(along.U(np.array(0.0)))
         engine = to_surface_frame(along)
+        dk = None
         if absolute:
-            w, kk, st = _solve_intrinsic(freq[sel], u0, engine, g, depth)
+            w, kk, st, dk = _solve_intrinsic(freq[sel], u0, engine, g, depth)
         else:
             w = freq[sel]
             kk, st = _wavenumbers(w, engine, g, depth)
         ok = st == 0
         jj = np.full(sel.size, np.nan)
         if ok.any():
-            jj[ok] = 1.0 + u0 * _dk_domega(w[ok], engine, g, depth)
+            jj[ok] = 1.0 + u0 * (dk[ok] if dk is not None else
+                                 _dk_domega(w[ok], engine, g, depth))
         st = np.where(ok & ~(jj > 0), 1, st)
         omega[sel], k[sel], status[sel], jac[sel], u_along[sel] = w, kk, st, jj, u0
     return th, omega, k, u_along, status, jac
