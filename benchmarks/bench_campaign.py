@@ -1,7 +1,12 @@
 """Campaign: demo wall time, a 1000-sea-state narrow-band screening pass, 1 vs 2 workers.
 
 The screening pass runs in deep water and on a 25 m depth (where the campaign
-also screens the deep-water reference of the shear-free and primary profiles).
+also screens the deep-water reference of the shear-free and primary profiles),
+on spectra in the surface frame; then on 25 m depth with the spectra measured
+in the Earth frame (a moored buoy: every prediction maps the spectrum to the
+surface-current frame), against the bracketed mapping of every prediction on
+full dispersion solves (``frames._BRACKETED_ONLY``, the previous code path)
+on every tenth of the same sea states, in the same run on the same two workers.
 """
 
 from __future__ import annotations
@@ -14,8 +19,9 @@ import warnings
 
 import numpy as np
 
-from estuarywaves.campaign import config
+from estuarywaves.campaign import config, predictions
 from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.seas import spectra
@@ -48,9 +54,85 @@ def _synthetic_payloads(n: int, depth: float | None = None):
     return out
 
 
+def _earth_payloads(n: int, depth: float):
+    """The sea states of :func:`_synthetic_payloads` measured in the Earth frame: the
+    payloads of ``pipeline._screen_plan_task`` (no_current, no_shear, the profile and
+    the deep-water references of both, each mapped on its Earth-frame current)."""
+    rng = np.random.default_rng(11)
+    z = -np.arange(1.35, 25.0, 0.5)[::-1]
+    out = []
+    for _ in range(n):
+        tp = rng.uniform(6.0, 12.0)
+        wp = 2 * np.pi / tp
+        om = np.linspace(0.6 * wp, 2.6 * wp, 64)
+        dens = spectra.jonswap(om, rng.uniform(0.5, 3.0), wp, 3.3)
+        amp = rng.uniform(-0.8, 0.8)
+        u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
+        earth = profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
+        u0 = float(earth.U(np.array(0.0)))
+        plan = predictions.plan_for({"shifted_like": profiles.to_surface_frame(earth)},
+                                    {"shifted_like": u0}, "shifted_like", "earth", depth,
+                                    ("no_shear", "shifted_like"))
+        out.append((om, dens, plan, "earth"))
+    return out
+
+
 def bench_screening(quick: bool) -> None:
     for depth in (None, 25.0):
         _screening(40 if quick else 1000, depth)
+    _screening_earth(40 if quick else 1000, 25.0)
+
+
+def _largest_change(new, ref) -> float:
+    """Largest relative change of a narrow-band number between two screenings."""
+    worst = 0.0
+    for rn, rr in zip(new, ref, strict=True):
+        for a, b in zip(rn[0], rr[0], strict=True):
+            for key in ("nb_skewness", "nb_rogue", "a_plus_mm", "kp_shift", "steepness"):
+                x, y = getattr(a, key), getattr(b, key)
+                if np.isnan(x) and np.isnan(y):
+                    continue
+                worst = max(worst, abs(x - y) / max(abs(y), 1e-300))
+    return worst
+
+
+def _screening_earth(n: int, depth: float) -> None:
+    payloads = _earth_payloads(n, depth)
+    sub = payloads[::10]
+    times, cpu, out = {}, {}, {}
+    for label, reference, items in (("new", False, payloads), ("new, every 10th", False, sub),
+                                    ("bracketed, every 10th", True, sub)):
+        frames._BRACKETED_ONLY = reference
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore")
+                c0 = _cpu_seconds()
+                t0 = time.perf_counter()
+                out[label] = map_tasks(campaign._screen_plan_task, items, workers=2,
+                                       progress=False)
+                times[label] = time.perf_counter() - t0
+                cpu[label] = _cpu_seconds() - c0
+        finally:
+            frames._BRACKETED_ONLY = False
+    blocked = sum(m.blocked_share > 0 for r in out["new"] for m in r[1])
+    same_blocked = all(a.blocked_share == b.blocked_share and a.error == b.error
+                       for rn, rr in zip(out["new, every 10th"], out["bracketed, every 10th"],
+                                         strict=True)
+                       for a, b in zip(rn[1], rr[1], strict=True))
+    change = _largest_change(out["new, every 10th"], out["bracketed, every 10th"])
+    ref = times["bracketed, every 10th"]
+    print(f"   narrow-band screening of {n} sea states measured in the Earth frame, depth "
+          f"{depth:g} m, {len(payloads[0][2])} predictions each (no_current, no_shear, one "
+          "sampled profile, the deep-water references of both), 2 workers:")
+    print(f"     all {n}: {times['new']:.1f} s (CPU {1e3 * cpu['new'] / n:.0f} ms per sea "
+          f"state); {blocked} predictions with blocked components")
+    print(f"     every 10th ({len(sub)}): {times['new, every 10th']:.1f} s; bracketed "
+          f"mapping on full dispersion solves {ref:.1f} s (CPU "
+          f"{1e3 * cpu['bracketed, every 10th'] / len(sub):.0f} ms per sea state), "
+          f"{ref / times['new, every 10th']:.2f}x; all {n} at its pace: "
+          f"{ref * n / len(sub):.0f} s")
+    print(f"     largest relative change of a narrow-band number {change:.1e}; "
+          f"identical blocked shares and errors: {same_blocked}")
 
 
 def _screening(n: int, depth: float | None) -> None:

@@ -101,7 +101,7 @@ _BLOCKING_SCAN = 161
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
 #: Chebyshev nodes (in ``ln ω``) of the interpolant that starts the roots on a sheared current.
-_GRID_NODES = 48
+_GRID_NODES = 47
 #: Newton steps on the dispersion solve that polish the interpolant's roots (at most).
 _POLISH_STEPS = 6
 #: The polish ends on the tangent when every step is below this share of ``ω``.
@@ -215,6 +215,20 @@ def _dk_domega(omega: NDArray, profile: Profile, g: float, depth: float | None) 
     return (kp - km) / (2.0 * h)
 
 
+def _slopes(omega: NDArray, profile: Profile, g: float, depth: float | None):
+    """``(k, status, dk/dω)`` of :func:`_wavenumbers` and :func:`_dk_domega` in one solve.
+
+    ``ω`` and ``ω(1 ± _DERIVATIVE_STEP)`` go to the dispersion solve together:
+    a solve's cost hardly grows with its number of frequencies, and the three
+    share one integration grid.
+    """
+    h = _DERIVATIVE_STEP * omega
+    k3, st3 = _wavenumbers(np.concatenate([omega, omega + h, omega - h]), profile, g, depth)
+    k, kp, km = np.split(k3, 3)
+    st = np.split(st3, 3)[0]
+    return k, st, (kp - km) / (2.0 * h)
+
+
 def blocking_frequency(
     current_along: float,
     profile: Profile,
@@ -314,7 +328,8 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
     ``ω + u₀ k₀(ω) r̃(ω) = ω_a`` gives the start; then Newton steps
     ``ω ← ω − G(ω)/G'(ω)`` with the exact ``G = ω + u₀ k(ω) − ω_a`` (one
     dispersion solve of all components) and ``G' = 1 + u₀ dk/dω``
-    (:func:`_dk_domega`, which the Jacobian needs at the root anyway) until
+    (:func:`_slopes`: the central difference the Jacobian needs at the root
+    anyway, in the same solve) until
     ``|G| ≤ _ROOT_RTOL ω_a`` for every component of that solve, or until every
     step is below ``_LINEAR_STEP ω``: that last step is taken on the tangent
     (``k`` moved by ``k'Δω``; the residual left is ``½G''Δω²``, about 1e-22
@@ -369,10 +384,9 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
     # polish on the dispersion solve: k of every component in one solve, dk/dω by the
     # central difference that the Jacobian takes anyway, Newton steps with it
     for _ in range(_POLISH_STEPS):
-        k, st = _wavenumbers(w, profile, g, depth)
+        k, st, dk = _slopes(w, profile, g, depth)
         if np.any(st != 0):
             return None
-        dk = _dk_domega(w, profile, g, depth)
         dwa = 1.0 + u0 * dk
         if not np.all(np.isfinite(dk) & (dwa > 0)):
             return None
