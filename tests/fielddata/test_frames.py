@@ -213,3 +213,72 @@ def test_bad_input_names_the_variable():
         frames.absolute_spectrum(np.ones(2), np.array([1.0, -1.0]), P.uniform())
     with pytest.raises(TypeError, match="needs theta"):
         frames.intrinsic_spectrum(np.ones(2), np.ones(2), P.vector(P.uniform(), P.uniform()))
+
+
+def _sampled_current(u_surface, depth):
+    """A smooth measured-like Earth-frame profile: ``U₀ (0.3 + 0.7 e^{z/6})`` in 0.5 m bins."""
+    z = -np.arange(1.35, min(depth or 25.0, 25.0), 0.5)[::-1]
+    u = u_surface * (0.3 + 0.7 * np.exp(z / 6.0))
+    return P.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
+
+
+def _both_paths(monkeypatch, wa, sa, cur, depth):
+    """``(fast, bracketed, calls of the bracketed iteration by the fast path)``."""
+    calls = []
+    bracketed = frames._solve_bracketed
+
+    def counted(*args):
+        calls.append(args[1])
+        return bracketed(*args)
+
+    monkeypatch.setattr(frames, "_solve_bracketed", counted)
+    fast = frames.intrinsic_spectrum(wa, sa, cur, g=G, depth=depth)
+    n_calls = len(calls)
+    monkeypatch.setattr(frames, "_BRACKETED_ONLY", True)
+    ref = frames.intrinsic_spectrum(wa, sa, cur, g=G, depth=depth)
+    return fast, ref, n_calls
+
+
+@pytest.mark.parametrize("depth", [None, 25.0])
+@pytest.mark.parametrize("u_surface", [-0.6, 0.5])
+def test_interpolated_roots_match_the_bracketed_iteration(monkeypatch, u_surface, depth):
+    """On a sheared measured profile the roots started from the interpolant and polished on
+    the dispersion solve are those of the bracketed iteration of full solves: ω to 1e-12,
+    the residual ω + u₀k − ω_a to 1e-13 of ω_a, the Jacobian to the central difference's
+    round-off; the bracketed iteration is not needed."""
+    f = np.linspace(0.06, 0.3, 47)
+    wa, sa = 2 * np.pi * f, _jonswap_f(f)
+    cur = _sampled_current(u_surface, depth)
+    fast, ref, calls = _both_paths(monkeypatch, wa, sa, cur, depth)
+    assert calls == 0
+    assert not fast.blocked.any() and not ref.blocked.any()
+    np.testing.assert_allclose(fast.omega, ref.omega, rtol=1e-12)
+    np.testing.assert_allclose(fast.k, ref.k, rtol=1e-11)
+    np.testing.assert_allclose(fast.omega + fast.doppler, wa, rtol=1e-13)
+    np.testing.assert_allclose(fast.density, ref.density, rtol=1e-8, atol=1e-12 * sa.max())
+
+
+def test_blocking_within_the_spectrum_keeps_the_bracketed_detection(monkeypatch):
+    """Where the opposing current blocks part of the spectrum the roots are bracketed below
+    the blocking frequency: the same components are blocked, for the same reason."""
+    f = np.linspace(0.05, 0.35, 61)
+    wa, sa = 2 * np.pi * f, _jonswap_f(f, fp=0.12)
+    cur = _sampled_current(-1.2, 20.0)
+    fast, ref, calls = _both_paths(monkeypatch, wa, sa, cur, 20.0)
+    assert calls == 1
+    assert fast.blocked.any() and np.array_equal(fast.blocked, ref.blocked)
+    assert fast.reason.tolist() == ref.reason.tolist()
+    assert fast.blocked_fraction == ref.blocked_fraction
+    ok = ~fast.blocked
+    np.testing.assert_allclose(fast.omega[ok], ref.omega[ok], rtol=1e-12)
+
+
+@pytest.mark.parametrize("depth", [None, 3.0, 40.0])
+def test_uniform_current_slope_in_closed_form(depth):
+    """``dk/dω = (c/c_g) k/ω`` of the still-water relation equals the central difference of
+    the Rayleigh solve on ``U = 0`` (whose round-off is about 1e-10)."""
+    w = np.linspace(0.3, 3.0, 40)
+    exact = frames._dk_domega(w, P.uniform(), G, depth)
+    h = frames._DERIVATIVE_STEP * w
+    k = [dispersion.solve(x, P.linear(1e-300), G, depth=depth).k for x in (w + h, w - h)]
+    np.testing.assert_allclose(exact, (k[0] - k[1]) / (2 * h), rtol=1e-8)

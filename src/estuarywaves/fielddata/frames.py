@@ -346,7 +346,7 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
     if u0 < 0:
         lo = max(lo, float(omega_abs.min()))    # ω = ω_a − u₀k > ω_a
     else:
-        hi = min(hi, float(omega_abs.max()))    # ω < ω_a
+        hi = float(omega_abs.max())             # ω < ω_a: the top is covered
     if not hi > lo:
         return None
     x = _chebyshev_nodes(np.log(lo), np.log(hi), _GRID_NODES)
