@@ -6,7 +6,7 @@ on spectra in the surface frame; then on 25 m depth with the spectra measured
 in the Earth frame (a moored buoy: every prediction maps the spectrum to the
 surface-current frame), against the bracketed mapping of every prediction on
 full dispersion solves (``frames._BRACKETED_ONLY``, the previous code path)
-on every tenth of the same sea states, in the same run on the same two workers.
+on every twentieth of the same sea states, in the same run on the same two workers.
 """
 
 from __future__ import annotations
@@ -84,7 +84,8 @@ def bench_screening(quick: bool) -> None:
 
 
 def _largest_change(new, ref) -> float:
-    """Largest relative change of a narrow-band number between two screenings."""
+    """Largest relative change of a narrow-band number between two screenings (of
+    ``k_p/k₀ − 1``, itself relative and 0 without shear, the absolute change)."""
     worst = 0.0
     for rn, rr in zip(new, ref, strict=True):
         for a, b in zip(rn[0], rr[0], strict=True):
@@ -92,16 +93,20 @@ def _largest_change(new, ref) -> float:
                 x, y = getattr(a, key), getattr(b, key)
                 if np.isnan(x) and np.isnan(y):
                     continue
-                worst = max(worst, abs(x - y) / max(abs(y), 1e-300))
+                scale = 1.0 if key == "kp_shift" else max(abs(y), 1e-300)
+                worst = max(worst, abs(x - y) / scale)
     return worst
+
+
+NEW_SUB, REF_SUB = "new, every 20th", "bracketed, every 20th"
 
 
 def _screening_earth(n: int, depth: float) -> None:
     payloads = _earth_payloads(n, depth)
-    sub = payloads[::10]
+    sub = payloads[::20]
     times, cpu, out = {}, {}, {}
-    for label, reference, items in (("new", False, payloads), ("new, every 10th", False, sub),
-                                    ("bracketed, every 10th", True, sub)):
+    for label, reference, items in (("new", False, payloads), (NEW_SUB, False, sub),
+                                    (REF_SUB, True, sub)):
         frames._BRACKETED_ONLY = reference
         try:
             with warnings.catch_warnings():
@@ -116,20 +121,20 @@ def _screening_earth(n: int, depth: float) -> None:
             frames._BRACKETED_ONLY = False
     blocked = sum(m.blocked_share > 0 for r in out["new"] for m in r[1])
     same_blocked = all(a.blocked_share == b.blocked_share and a.error == b.error
-                       for rn, rr in zip(out["new, every 10th"], out["bracketed, every 10th"],
+                       for rn, rr in zip(out[NEW_SUB], out[REF_SUB],
                                          strict=True)
                        for a, b in zip(rn[1], rr[1], strict=True))
-    change = _largest_change(out["new, every 10th"], out["bracketed, every 10th"])
-    ref = times["bracketed, every 10th"]
+    change = _largest_change(out[NEW_SUB], out[REF_SUB])
+    ref = times[REF_SUB]
     print(f"   narrow-band screening of {n} sea states measured in the Earth frame, depth "
           f"{depth:g} m, {len(payloads[0][2])} predictions each (no_current, no_shear, one "
           "sampled profile, the deep-water references of both), 2 workers:")
     print(f"     all {n}: {times['new']:.1f} s (CPU {1e3 * cpu['new'] / n:.0f} ms per sea "
           f"state); {blocked} predictions with blocked components")
-    print(f"     every 10th ({len(sub)}): {times['new, every 10th']:.1f} s; bracketed "
+    print(f"     every 20th ({len(sub)}): {times[NEW_SUB]:.1f} s; bracketed "
           f"mapping on full dispersion solves {ref:.1f} s (CPU "
-          f"{1e3 * cpu['bracketed, every 10th'] / len(sub):.0f} ms per sea state), "
-          f"{ref / times['new, every 10th']:.2f}x; all {n} at its pace: "
+          f"{1e3 * cpu[REF_SUB] / len(sub):.0f} ms per sea state), "
+          f"{ref / times[NEW_SUB]:.2f}x; all {n} at its pace: "
           f"{ref * n / len(sub):.0f} s")
     print(f"     largest relative change of a narrow-band number {change:.1e}; "
           f"identical blocked shares and errors: {same_blocked}")
