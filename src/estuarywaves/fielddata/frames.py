@@ -44,7 +44,9 @@ and ``S_a = S/(1 + u₀/c_g)``; components with ``1 + u₀/c_g ≤ 0`` (the seco
 branch) or without a wave are blocked.
 
 ``dk/dω`` is a central difference of the dispersion solve (relative step
-1e-6, error about 1e-12 relative); the roots are solved to 1e-13 of ``ω_a``.
+1e-6, truncation error about 1e-12 relative, round-off about 1e-10: it differs
+by 2e-10 from the closed form on a uniform current, which is taken there); the
+roots are solved to 1e-13 of ``ω_a``.
 
 **How the roots are found.**  The mapping depends on the current only through
 ``k(ω)`` along the waves.  On a depth-uniform current (the engine's profile
@@ -60,9 +62,10 @@ then polished by Newton steps on the dispersion solve itself (the exact
 the central difference above, which the Jacobian needs anyway) until
 ``|G| ≤ 10⁻¹³ ω_a``; a last step below 1e-11 of ``ω`` is taken on the
 tangent.  The interpolant sets only the start: ``ω``, ``k`` (the last solve,
-of all components together) and the Jacobian are those of the dispersion
-solve at the root (within 1e-11 relative, below the central difference's
-round-off, after a last step on the tangent).
+of all components and the neighbours of their central difference together)
+and the Jacobian are those of the dispersion solve at the root (within 1e-11
+relative, below the central difference's round-off, after a last step on the
+tangent).
 The interpolant is used only where it can be trusted: every node has a wave,
 the nodes' ``ω_a`` increase and cover the measured ones (on an opposing
 current: the roots lie below the blocking frequency, which is then not
@@ -280,10 +283,10 @@ def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
 
     Status 0 a wave, 1 blocked, 2 a critical layer, 3 no wave; ``dk/dω`` (of
     :func:`_dk_domega`, at the roots) or None where it is still to be
-    computed.  The first branch on an opposing current (module docstring): on a sheared current
-    started from an interpolant of ``k(ω)`` and polished on the dispersion
-    solve (:func:`_solve_interpolated`) where it applies, else bracketed
-    (:func:`_solve_bracketed`).
+    computed.  The first branch on an opposing current (module docstring):
+    on a sheared current started from an interpolant of ``k(ω)`` and polished
+    on the dispersion solve (:func:`_solve_interpolated`) where it applies,
+    else bracketed (:func:`_solve_bracketed`).
     """
     if u0 != 0.0 and not _BRACKETED_ONLY and not _is_uniform(profile):
         found = _solve_interpolated(omega_abs, u0, profile, g, depth)
