@@ -282,3 +282,28 @@ def test_uniform_current_slope_in_closed_form(depth):
     h = frames._DERIVATIVE_STEP * w
     k = [dispersion.solve(x, P.linear(1e-300), G, depth=depth).k for x in (w + h, w - h)]
     np.testing.assert_allclose(exact, (k[0] - k[1]) / (2 * h), rtol=1e-8)
+
+
+@pytest.mark.parametrize("depth", [None, 12.0])
+@pytest.mark.parametrize("u0_east", [-0.6, -1.5])
+def test_components_on_their_own_directions_share_their_solves(monkeypatch, depth, u0_east):
+    """A short-crested sea maps every component on its own direction: solved together
+    (secant on the vectorised dispersion solve) they give the roots of the bracketed
+    solve of each direction, to 1e-12 in ω and k, and the same blocked components for the
+    same reasons (on -1.5 m/s many are blocked)."""
+    rng = np.random.default_rng(0)
+    n = 60
+    wa, th = rng.uniform(0.3, 2.8, n), rng.uniform(0, 2 * np.pi, n)
+    cur = P.vector(P.ShiftedProfile(P.exponential(0.5, 0.25), u0_east),
+                   P.ShiftedProfile(P.exponential(0.3, 0.2), 0.4))
+    new = frames.intrinsic_spectrum(wa, np.ones(n), cur, theta=th, g=G, depth=depth)
+    monkeypatch.setattr(frames, "_BRACKETED_ONLY", True)
+    old = frames.intrinsic_spectrum(wa, np.ones(n), cur, theta=th, g=G, depth=depth)
+    np.testing.assert_array_equal(new.blocked, old.blocked)
+    np.testing.assert_array_equal(new.reason, old.reason)
+    assert old.blocked.any() == (u0_east < -1)
+    ok = ~old.blocked
+    np.testing.assert_allclose(new.omega[ok], old.omega[ok], rtol=1e-12)
+    np.testing.assert_allclose(new.k[ok], old.k[ok], rtol=1e-12)
+    np.testing.assert_allclose(new.density[ok], old.density[ok], rtol=1e-8)
+    assert new.blocked_fraction == pytest.approx(old.blocked_fraction, rel=1e-12)

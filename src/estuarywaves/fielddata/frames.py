@@ -114,6 +114,8 @@ _GRID_MARGIN = 1.15
 #: ``True``: every current by the bracketed iteration of full dispersion solves (the
 #: reference path, kept for tests and benchmarks); the roots agree to ``_ROOT_RTOL``.
 _BRACKETED_ONLY = False
+#: More distinct directions than this are solved together (:func:`_towards_roots`).
+_SHARED_DIRECTIONS = 8
 
 
 @dataclass(frozen=True)
@@ -520,13 +522,77 @@ def _blocked_share(x: NDArray, dens: NDArray, blocked: NDArray, th: NDArray) -> 
     return float(np.sum((w * dens)[blocked]) / total) if total > 0 else 0.0
 
 
+def _towards_roots(omega_abs: NDArray, theta: NDArray, current: VectorProfile, g: float,
+                   depth: float | None):
+    r"""Intrinsic roots of components that each travel their own way, all solves shared.
+
+    ``G(ω) = ω + u₀(θ) k(ω, θ) − ω_a`` with ``k`` from
+    :func:`~estuarywaves.physics.dispersion.solve_towards` (every component on
+    its own direction, one vectorised solve per step), by the secant method
+    from the first-branch root of the uniform current ``u₀(θ)``
+    (:func:`_uniform_roots`) and its closed-form Newton step; converged when
+    ``|G| ≤ 10⁻¹³ ω_a`` or the step is below ``10⁻¹³ ω``.  ``k`` and the
+    Jacobian ``1 + u₀ dk/dω`` (central difference, one more solve) are those of
+    the dispersion solve at the root.  Returns ``(ω, k, u₀, jac, done)``;
+    components not ``done`` (no uniform-current root, a critical layer, no
+    convergence, or a root on the second branch) are left to the bracketed
+    solve of their direction.
+    """
+    eng = to_surface_frame(current)
+    c, s = np.cos(theta), np.sin(theta)
+    u0 = (c * float(current.u_x.U(np.array(0.0))) + s * float(current.u_y.U(np.array(0.0))))
+    n = omega_abs.size
+
+    def k_of(w, sel):
+        res = dispersion.solve_towards(w, theta[sel], eng, g, depth=depth)
+        return np.where(res.converged & ~res.critical, res.k, np.nan)
+
+    w0 = _uniform_roots(omega_abs, u0, g, depth)
+    active = np.flatnonzero(np.isfinite(w0))
+    omega = np.full(n, np.nan)
+    if active.size == 0:
+        return omega, omega.copy(), u0, omega.copy(), np.zeros(n, bool)
+    a = w0[active]
+    fa = a + u0[active] * k_of(a, active) - omega_abs[active]
+    k_u = no_current_wavenumber(a, g, depth)
+    slope = 1.0 + u0[active] * phase_to_group_ratio(k_u, depth) * k_u / a
+    b = a - fa / slope
+    for _ in range(_MAX_ITER):
+        good = np.isfinite(fa) & np.isfinite(b) & (b > 0)
+        idx, a, fa, b = active[good], a[good], fa[good], b[good]
+        if idx.size == 0:
+            break
+        fb = b + u0[idx] * k_of(b, idx) - omega_abs[idx]
+        done = np.isfinite(fb) & ((np.abs(fb) <= _ROOT_RTOL * omega_abs[idx])
+                                  | (np.abs(b - a) <= _ROOT_RTOL * b))
+        omega[idx[done]] = b[done]
+        keep = ~done & np.isfinite(fb) & (fb != fa)
+        nxt = b[keep] - fb[keep] * (b[keep] - a[keep]) / (fb[keep] - fa[keep])
+        active, a, fa, b = idx[keep], b[keep], fb[keep], nxt
+    found = np.flatnonzero(np.isfinite(omega))
+    k = np.full(n, np.nan)
+    jac = np.full(n, np.nan)
+    if found.size:
+        w = omega[found]
+        h = _DERIVATIVE_STEP * w
+        k3 = k_of(np.concatenate([w, w + h, w - h]), np.tile(found, 3))
+        kk, kp, km = np.split(k3, 3)
+        k[found] = kk
+        jac[found] = 1.0 + u0[found] * (kp - km) / (2.0 * h)
+    done = np.isfinite(k) & (jac > 0)
+    return omega, k, u0, jac, done
+
+
 def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None, *,
                    absolute: bool):
     """Both frames of every component, direction by direction.
 
     ``freq`` are absolute frequencies (``absolute``: the intrinsic ones are
     solved for) or intrinsic ones.  Returns ``(θ, ω, k, k̂·U₀, status, dω_a/dω)``;
-    a component whose Jacobian is not positive is blocked (status 1).
+    a component whose Jacobian is not positive is blocked (status 1).  Absolute
+    frequencies on more than :data:`_SHARED_DIRECTIONS` directions of a vector
+    current are first solved together (:func:`_towards_roots`); the components
+    that leave, and the other cases, are solved direction by direction.
     """
     th, groups = _directions(current, theta, freq.size)
     omega = np.full(freq.size, np.nan)
@@ -534,6 +600,12 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
     u_along = np.zeros(freq.size)
     status = np.zeros(freq.size, dtype=np.int8)
     jac = np.full(freq.size, np.nan)
+    if (absolute and not _BRACKETED_ONLY and isinstance(current, VectorProfile)
+            and len(groups) > _SHARED_DIRECTIONS):
+        w, kk, uu, jj, done = _towards_roots(freq, th, current, g, depth)
+        omega[done], k[done], u_along[done], jac[done] = w[done], kk[done], uu[done], jj[done]
+        groups = [(sel[~done[sel]], along) for sel, along in groups]
+        groups = [(sel, along) for sel, along in groups if sel.size]
     for sel, along in groups:
         u0 = float(along.U(np.array(0.0)))
         engine = to_surface_frame(along)
