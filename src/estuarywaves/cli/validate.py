@@ -82,7 +82,7 @@ def build_validate(parser: argparse.ArgumentParser):
                         "states it)")
     parser.add_argument("--sensor-height", type=float, default=None, metavar="M",
                         help="height of the pressure sensor above the bed, m (--source "
-                        "pressure)")
+                        "pressure; default: the file's h_deploy, else an error)")
     parser.add_argument("--realisations", type=int, default=16,
                         help="Monte Carlo records per block (default: 16)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
