@@ -96,7 +96,7 @@ def _table(title: str, sizes, rows, unit: str) -> None:
 
 def bench_scaling(quick: bool) -> None:
     """Kernels (2-D and directional) and ensembles against N, each in its own process."""
-    sizes = (32, 64, 128) if quick else (128, 512, 1024)
+    sizes = (32, 64, 128) if quick else (128, 512, 1024, 4096)
     _table("long-crested kernels, exponential(2.5, 0.3), deep water:", sizes,
            [_case("kernels", n) for n in sizes], "s")
     d_sizes = (32, 64, 128, 256) if quick else (128, 512, 1024, 4096)
@@ -110,7 +110,8 @@ def bench_scaling(quick: bool) -> None:
         f"N = {n}: {d['seconds'] / a['seconds']:.2f}"
         for n, d, a in zip(d_sizes, rows["direct"], rows["adaptive"], strict=True)))
     _table("ensemble of the paper's record, one worker, per realisation:", sizes,
-           [_case("ensemble", n, 4 if quick else 10) for n in sizes], "ms")
+           [_case("ensemble", n, 4 if quick else (10 if n <= 1024 else 2)) for n in sizes],
+           "ms")
 
 
 BENCHMARKS = [bench_scaling]
