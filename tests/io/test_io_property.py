@@ -201,6 +201,48 @@ def test_truncated_elevation_records_never_crash(name):
     run()
 
 
+def _other_layouts(folder: Path) -> list[Path]:
+    """The 067 displacements in CDIP's flat archive layout, and a CF laser record."""
+    import netCDF4
+    import pandas as pd
+
+    flat = folder / "067p1_d01.nc"
+    with netCDF4.Dataset(SAMPLE / "067.20201225_1200.20201225_1600.nc") as nc, \
+            netCDF4.Dataset(flat, "w") as out:
+        g = nc.groups["XYZ"]
+        g.set_auto_mask(False)
+        out.createDimension("xyzCount", g["z"].size)
+        for src, dst in (("z", "xyzZDisplacement"), ("FlagPrimary", "xyzFlagPrimary")):
+            out.createVariable(dst, g[src].dtype, ("xyzCount",))[:] = g[src][:]
+        out.createVariable("xyzSampleRate", "f4", ())[...] = 1.28
+        start = out.createVariable("xyzStartTime", "i4", ())
+        start[...] = 1608897600
+        start.units = "seconds since 1970-01-01 00:00:00 UTC"
+    laser = folder / "laser.nc"
+    t = pd.date_range("2022-01-01", periods=4000, freq="250ms")
+    xr.Dataset({"eta": ("time", np.sin(np.arange(4000) / 7.0), {"units": "m"})},
+               coords={"time": t}).to_netcdf(laser)
+    return [flat, laser]
+
+
+def test_truncated_records_of_other_layouts_never_crash(tmp_path):
+    """Cut CDIP flat-layout and CF netCDF records: read whole or one ReadError naming them."""
+    for path in _other_layouts(tmp_path):
+        _cut_and_read(path.read_bytes(), path.name)
+
+
+def _cut_and_read(data: bytes, name: str) -> None:
+    @settings(max_examples=12, deadline=None)
+    @given(cut=st.integers(0, len(data) - 1))
+    def run(cut: int) -> None:
+        with tempfile.TemporaryDirectory() as d:
+            p = Path(d) / name
+            p.write_bytes(data[:cut])
+            _check(eio.read_elevation, p)
+
+    run()
+
+
 def test_elevation_record_without_its_variables_is_one_error(tmp_path):
     """A Spotter file whose ``z`` is gone, or whose ``z`` is text, names the file and variable."""
     src = SAMPLE / "clallam.spotter-pos-400ms.a1.20210903.160801_first1h.nc"
