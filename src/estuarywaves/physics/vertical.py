@@ -35,6 +35,7 @@ path, which follows NumPy's rules for infinities and NaN.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 from numpy.typing import NDArray
 
 __all__ = ["homogeneous", "homogeneous_by_propagators", "forced", "SCALAR_MAX_COLUMNS"]
@@ -149,6 +150,58 @@ def homogeneous(
         out = _homogeneous_columns(c_nodes, c_mid, h, y0, v0, scale, keep)
         if out is not None:
             return out
+    elif not keep and _compiled_columns(c_nodes, c_mid, h, y0, v0, scale):
+        m = c_nodes.shape[1]
+        return _homogeneous_compiled(
+            c_nodes, c_mid, np.broadcast_to(h.reshape(n, -1), (n, m)),
+            *(np.broadcast_to(np.asarray(x, dtype=float), (m,)) for x in (y0, v0, scale)))
+    return _homogeneous_arrays(c_nodes, c_mid, h, y0, v0, scale, keep)
+
+
+def _compiled_columns(c_nodes: NDArray, *arrays) -> bool:
+    """Whether the compiled path applies: real float64 data on a (n + 1, m) grid."""
+    return c_nodes.ndim == 2 and all(np.asarray(a).dtype == np.float64
+                                     for a in (c_nodes, *arrays))
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def _homogeneous_compiled(c_nodes, c_mid, h, y0, v0, scale):  # pragma: no cover - compiled
+    """:func:`homogeneous` without ``keep``, column by column: the operations of the array
+    path in the same order, so the same numbers to the last bit (IEEE, no fast math)."""
+    n, m = c_mid.shape
+    w_out = np.empty(m)
+    d_out = np.empty(m)
+    for j in range(m):
+        w = y0[j]
+        dw = v0[j]
+        sc = scale[j]
+        for i in range(n):
+            hi = h[i, j]
+            a0 = c_nodes[i, j]
+            am = c_mid[i, j]
+            a1 = c_nodes[i + 1, j]
+            half = 0.5 * hi
+            k1w = dw
+            k1d = a0 * w
+            k2w = dw + half * k1d
+            k2d = am * (w + half * k1w)
+            k3w = dw + half * k2d
+            k3d = am * (w + half * k2w)
+            k4w = dw + hi * k3d
+            k4d = a1 * (w + hi * k3w)
+            w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
+            dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
+            s = np.abs(w) + np.abs(dw) / sc
+            w = w / s
+            dw = dw / s
+        w_out[j] = w
+        d_out[j] = dw
+    return w_out, d_out
+
+
+def _homogeneous_arrays(c_nodes, c_mid, h, y0, v0, scale, keep):
+    """:func:`homogeneous` with NumPy arrays, all columns at once."""
+    n = c_mid.shape[0]
     w, dw = y0, v0
     if keep:
         W = np.empty(c_nodes.shape)
