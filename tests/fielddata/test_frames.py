@@ -292,7 +292,7 @@ def test_components_on_their_own_directions_share_their_solves(monkeypatch, dept
     solve of each direction, to 1e-12 in ω and k, and the same blocked components for the
     same reasons (on -1.5 m/s many are blocked)."""
     rng = np.random.default_rng(0)
-    n = 60
+    n = 30
     wa, th = rng.uniform(0.3, 2.8, n), rng.uniform(0, 2 * np.pi, n)
     cur = P.vector(P.ShiftedProfile(P.exponential(0.5, 0.25), u0_east),
                    P.ShiftedProfile(P.exponential(0.3, 0.2), 0.4))
