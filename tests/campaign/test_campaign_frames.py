@@ -49,6 +49,7 @@ realisations = 4
 duration_peak_periods = 60
 max_ensembles = 2
 directions = 4
+short_crested_frequencies = 8
 spread_s = 6
 [run]
 workers = 1

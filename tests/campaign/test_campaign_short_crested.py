@@ -45,6 +45,7 @@ realisations = 4
 duration_peak_periods = 60
 max_ensembles = 2
 directions = 4
+short_crested_frequencies = 8
 spread_s = 6
 [run]
 workers = 1
@@ -151,6 +152,20 @@ def test_spreading_from_moments_reproduces_them_in_the_engine_convention():
     want = directions.moments_nautical_to_engine(*(mom[k] for k in ("a1", "b1", "a2", "b2")))
     for g, w in zip(got, want, strict=True):
         assert np.allclose(g, w, atol=1e-5)
+
+
+def test_short_crested_frequency_bins_follow_the_file_by_default():
+    """One bin per frequency of the file in the band (26 from 0.05 to 0.30 Hz), or the
+    configured number; the schema's default is "file"."""
+    from estuarywaves.campaign.schema import SimulationSection
+
+    assert SimulationSection().short_crested_frequencies == "file"
+    spec = _spec(dir=250.0, spread=30.0)
+    spr, _ = campaign_inputs.sea_state_spreading(_cfg(), spec, 0, 250.0)
+    assert spr.frequencies == 26 == spr.omega.size
+    spr, _ = campaign_inputs.sea_state_spreading(_cfg(short_crested_frequencies=12), spec, 0,
+                                                 250.0)
+    assert spr.frequencies == 12
 
 
 def test_spreading_assumption_only_when_configured():
