@@ -38,7 +38,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["homogeneous", "homogeneous_by_propagators", "forced", "SCALAR_MAX_COLUMNS"]
+__all__ = ["homogeneous", "homogeneous_by_propagators", "forced", "rk4_homogeneous_step",
+           "SCALAR_MAX_COLUMNS"]
 
 SCALAR_MAX_COLUMNS = 12
 
@@ -164,6 +165,26 @@ def _compiled_columns(c_nodes: NDArray, *arrays) -> bool:
                                      for a in (c_nodes, *arrays))
 
 
+@njit(inline="always", error_model="numpy")
+def rk4_homogeneous_step(w, dw, hi, a0, am, a1, scale):  # pragma: no cover - compiled
+    """One rescaled RK4 step of ``Y' = V, V' = c Y`` in compiled code: the operations of
+    :func:`homogeneous` in the same order; returns ``(w, dw)`` divided by
+    ``|w| + |dw|/scale`` and that factor."""
+    half = 0.5 * hi
+    k1w = dw
+    k1d = a0 * w
+    k2w = dw + half * k1d
+    k2d = am * (w + half * k1w)
+    k3w = dw + half * k2d
+    k3d = am * (w + half * k2w)
+    k4w = dw + hi * k3d
+    k4d = a1 * (w + hi * k3w)
+    w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
+    dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
+    s = np.abs(w) + np.abs(dw) / scale
+    return w / s, dw / s, s
+
+
 @njit(nogil=True, cache=True, error_model="numpy")
 def _homogeneous_compiled(c_nodes, c_mid, h, y0, v0, scale):  # pragma: no cover - compiled
     """:func:`homogeneous` without ``keep``, column by column: the operations of the array
@@ -176,24 +197,8 @@ def _homogeneous_compiled(c_nodes, c_mid, h, y0, v0, scale):  # pragma: no cover
         dw = v0[j]
         sc = scale[j]
         for i in range(n):
-            hi = h[i, j]
-            a0 = c_nodes[i, j]
-            am = c_mid[i, j]
-            a1 = c_nodes[i + 1, j]
-            half = 0.5 * hi
-            k1w = dw
-            k1d = a0 * w
-            k2w = dw + half * k1d
-            k2d = am * (w + half * k1w)
-            k3w = dw + half * k2d
-            k3d = am * (w + half * k2w)
-            k4w = dw + hi * k3d
-            k4d = a1 * (w + hi * k3w)
-            w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
-            dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
-            s = np.abs(w) + np.abs(dw) / sc
-            w = w / s
-            dw = dw / s
+            w, dw, _ = rk4_homogeneous_step(w, dw, h[i, j], c_nodes[i, j], c_mid[i, j],
+                                            c_nodes[i + 1, j], sc)
         w_out[j] = w
         d_out[j] = dw
     return w_out, d_out

@@ -43,6 +43,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from estuarywaves.physics.vertical import rk4_homogeneous_step
+
 __all__ = ["solve", "critical_scan", "LANES"]
 
 #: pairs integrated side by side (the vector width the RK4 recurrence is spread over)
@@ -206,19 +208,7 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
                 Y[lane] = Yl + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
                 V[lane] = Vl + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
                 # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
-                q1w = dwl
-                q1d = c0 * wl
-                q2w = dwl + half * q1d
-                q2d = cm * (wl + half * q1w)
-                q3w = dwl + half * q2d
-                q3d = cm * (wl + half * q2w)
-                q4w = dwl + hh * q3d
-                q4d = c1 * (wl + hh * q3w)
-                wn = wl + hh / 6.0 * (q1w + 2.0 * (q2w + q3w) + q4w)
-                dwn = dwl + hh / 6.0 * (q1d + 2.0 * (q2d + q3d) + q4d)
-                scale = abs(wn) + abs(dwn) / kk[lane]
-                w[lane] = wn / scale
-                dw[lane] = dwn / scale
+                w[lane], dw[lane], _ = rk4_homogeneous_step(wl, dwl, hh, c0, cm, c1, kk[lane])
         for lane in range(nlane):
             p = p0 + lane
             Y_out[p] = Y[lane]
