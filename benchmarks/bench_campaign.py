@@ -35,11 +35,11 @@ def _cpu_seconds() -> float:
                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
 
 
-def _synthetic_payloads(n: int, depth: float | None = None):
-    """``n`` sea states: JONSWAP spectra and sampled, measured-like profiles (SI units)."""
+def _synthetic_sea_states(n: int):
+    """``n`` sea states ``(ω, S, Earth-frame profile)``: JONSWAP spectra and sampled,
+    measured-like profiles (SI units), the same for every seed-11 call."""
     rng = np.random.default_rng(11)
     z = -np.arange(1.35, 25.0, 0.5)[::-1]
-    out = []
     for _ in range(n):
         tp = rng.uniform(6.0, 12.0)
         wp = 2 * np.pi / tp
@@ -47,28 +47,23 @@ def _synthetic_payloads(n: int, depth: float | None = None):
         dens = spectra.jonswap(om, rng.uniform(0.5, 3.0), wp, 3.3)
         amp = rng.uniform(-0.8, 0.8)
         u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
-        prof = profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
-        prof = profiles.to_surface_frame(prof)
-        deep_reference = ("no_shear", "shifted_like") if depth is not None else ()
-        out.append((om, dens, {"shifted_like": prof}, depth, deep_reference))
-    return out
+        yield om, dens, profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
+
+
+def _synthetic_payloads(n: int, depth: float | None = None):
+    """Payloads of ``pipeline._screen_task`` for :func:`_synthetic_sea_states` (the
+    surface frame: the profiles shifted to ``U(0) = 0``)."""
+    deep_reference = ("no_shear", "shifted_like") if depth is not None else ()
+    return [(om, dens, {"shifted_like": profiles.to_surface_frame(prof)}, depth, deep_reference)
+            for om, dens, prof in _synthetic_sea_states(n)]
 
 
 def _earth_payloads(n: int, depth: float):
-    """The sea states of :func:`_synthetic_payloads` measured in the Earth frame: the
+    """The sea states of :func:`_synthetic_sea_states` measured in the Earth frame: the
     payloads of ``pipeline._screen_plan_task`` (no_current, no_shear, the profile and
     the deep-water references of both, each mapped on its Earth-frame current)."""
-    rng = np.random.default_rng(11)
-    z = -np.arange(1.35, 25.0, 0.5)[::-1]
     out = []
-    for _ in range(n):
-        tp = rng.uniform(6.0, 12.0)
-        wp = 2 * np.pi / tp
-        om = np.linspace(0.6 * wp, 2.6 * wp, 64)
-        dens = spectra.jonswap(om, rng.uniform(0.5, 3.0), wp, 3.3)
-        amp = rng.uniform(-0.8, 0.8)
-        u = amp * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
-        earth = profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
+    for om, dens, earth in _synthetic_sea_states(n):
         u0 = float(earth.U(np.array(0.0)))
         plan = predictions.plan_for({"shifted_like": profiles.to_surface_frame(earth)},
                                     {"shifted_like": u0}, "shifted_like", "earth", depth,
