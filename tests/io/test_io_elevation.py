@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 
 from estuarywaves.io import ReadError, read_elevation
 from estuarywaves.io.signature_ast import ast_from_dolfyn
+from support.cdip_layouts import write_flat_cdip
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 CDIP = SAMPLE / "067.20201225_1200.20201225_1600.nc"
@@ -41,37 +42,11 @@ def test_cdip_xyz_against_raw_variables():
     np.testing.assert_array_equal(undelayed["time"].values, raw)
 
 
-def _write_flat_cdip(src, dst, drop=()):
-    """The XYZ group of ``src`` in the flat layout of CDIP's archive ``p1`` files."""
-    from estuarywaves.io.cdip_xyz import FLAT_NAMES
-
-    with netCDF4.Dataset(src) as nc, netCDF4.Dataset(dst, "w") as out:
-        g = nc.groups["XYZ"]
-        g.set_auto_mask(False)
-        out.createDimension("xyzCount", g["z"].size)
-        for name in ("z", "x", "y", "FlagPrimary"):
-            v = g[name]
-            w = out.createVariable(FLAT_NAMES[name], v.dtype, ("xyzCount",))
-            w[:] = v[:]
-            w.long_name = {"z": "vertical displacement", "x": "north/south displacement",
-                           "y": "east/west displacement"}.get(name, name)
-        for name in ("SampleRate", "FilterDelay"):
-            if name in drop:
-                continue
-            w = out.createVariable(FLAT_NAMES[name], "f4", ())
-            w[...] = np.asarray(g[name][...]).ravel()[0]
-        start = out.createVariable("xyzStartTime", "i4", ())
-        t0 = xr.open_dataset(src, group="XYZ")["t"].values[0]
-        start[...] = int((t0 - np.datetime64("1970-01-01T00:00:00", "ns")).astype("int64")
-                         // 10**9)
-        start.units = "seconds since 1970-01-01 00:00:00 UTC"
-
-
 def test_cdip_flat_archive_layout_reads_as_the_group_layout(tmp_path):
     """CDIP's archive and realtime p1 files keep the displacements at the root as
     ``xyzZDisplacement`` ... with ``xyzStartTime``: detected by content, read alike."""
     flat = tmp_path / "067p1_d01.nc"
-    _write_flat_cdip(CDIP, flat)
+    write_flat_cdip(CDIP, flat)
     grouped, ds = read_elevation(CDIP), read_elevation(flat)
     assert ds.attrs["source_format"] == "cdip_xyz" and ds.attrs["cdip_layout"] == "flat"
     assert ds.attrs["sample_rate_hz"] == 1.28 and ds.attrs["filter_delay_s"] == pytest.approx(
@@ -83,7 +58,7 @@ def test_cdip_flat_archive_layout_reads_as_the_group_layout(tmp_path):
     assert np.abs(dt).max() < 1.0
     assert "north/south" in ds.attrs["displacement_convention"]
     bad = tmp_path / "no_rate.nc"
-    _write_flat_cdip(CDIP, bad, drop=("SampleRate",))
+    write_flat_cdip(CDIP, bad, drop=("SampleRate",))
     with pytest.raises(ReadError, match=r"no_rate\.nc.*xyzSampleRate: variable is missing"):
         read_elevation(bad)
 

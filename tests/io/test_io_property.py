@@ -19,6 +19,7 @@ from hypothesis import strategies as st
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError
+from support.cdip_layouts import write_flat_cdip
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 SETTINGS = settings(
@@ -188,36 +189,15 @@ def test_gzip_truncated(tmp_path):
              "clallam.spotter-pos-400ms.a1.20210903.160801_first1h.nc"])
 def test_truncated_elevation_records_never_crash(name):
     """A cut netCDF elevation record is read whole or refused with a ReadError naming it."""
-    data = (SAMPLE / name).read_bytes()
-
-    @settings(max_examples=12, deadline=None)
-    @given(cut=st.integers(0, len(data) - 1))
-    def run(cut: int) -> None:
-        with tempfile.TemporaryDirectory() as d:
-            p = Path(d) / name
-            p.write_bytes(data[:cut])
-            _check(eio.read_elevation, p)
-
-    run()
+    _cut_and_read((SAMPLE / name).read_bytes(), name)
 
 
 def _other_layouts(folder: Path) -> list[Path]:
     """The 067 displacements in CDIP's flat archive layout, and a CF laser record."""
-    import netCDF4
     import pandas as pd
 
     flat = folder / "067p1_d01.nc"
-    with netCDF4.Dataset(SAMPLE / "067.20201225_1200.20201225_1600.nc") as nc, \
-            netCDF4.Dataset(flat, "w") as out:
-        g = nc.groups["XYZ"]
-        g.set_auto_mask(False)
-        out.createDimension("xyzCount", g["z"].size)
-        for src, dst in (("z", "xyzZDisplacement"), ("FlagPrimary", "xyzFlagPrimary")):
-            out.createVariable(dst, g[src].dtype, ("xyzCount",))[:] = g[src][:]
-        out.createVariable("xyzSampleRate", "f4", ())[...] = 1.28
-        start = out.createVariable("xyzStartTime", "i4", ())
-        start[...] = 1608897600
-        start.units = "seconds since 1970-01-01 00:00:00 UTC"
+    write_flat_cdip(SAMPLE / "067.20201225_1200.20201225_1600.nc", flat)
     laser = folder / "laser.nc"
     t = pd.date_range("2022-01-01", periods=4000, freq="250ms")
     xr.Dataset({"eta": ("time", np.sin(np.arange(4000) / 7.0), {"units": "m"})},
@@ -232,6 +212,8 @@ def test_truncated_records_of_other_layouts_never_crash(tmp_path):
 
 
 def _cut_and_read(data: bytes, name: str) -> None:
+    """Twelve cuts of ``data``, each written as ``name`` and read (:func:`_check`)."""
+
     @settings(max_examples=12, deadline=None)
     @given(cut=st.integers(0, len(data) - 1))
     def run(cut: int) -> None:
