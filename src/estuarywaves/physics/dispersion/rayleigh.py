@@ -26,6 +26,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics import vertical
@@ -129,9 +130,41 @@ def _surface_residual(k, omega, column, col, g, du0):
 
 
 def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
+    """Secant iteration on ``ln k`` of every column: ``(k, converged)``.
+
+    Each column iterates on its own (its steps depend on its values only), in
+    compiled code (:func:`_secant_compiled`) unless the profile is flat there
+    (``U'' ≡ 0``: the bed solution, no integration).
+    """
     if du0 is None:
         du0 = column.profile.dU(np.zeros_like(k_guess))
-    x0 = np.log(k_guess)
+    omega = np.asarray(omega, dtype=float)
+    shape = omega.shape
+    du0 = np.broadcast_to(np.asarray(du0, dtype=float), shape)
+    x0 = np.log(np.broadcast_to(np.asarray(k_guess, dtype=float), shape))
+    if col.flat:
+        return _secant_arrays(omega, column, g, x0, col, tol, maxiter, du0)
+    m = omega.size
+    z = np.asarray(col.z, dtype=float)
+    z = np.broadcast_to(z.reshape(z.shape[0], -1), (z.shape[0], m))
+    n = z.shape[0] - 1
+
+    def cols(x, rows):
+        # one contiguous row per column: (m, rows)
+        return np.ascontiguousarray(np.broadcast_to(
+            np.asarray(x, dtype=float).reshape(rows, -1), (rows, m)).T)
+
+    h = cols(col.h, n)
+    depth = np.nan if column.depth is None else float(column.depth)
+    k, ok = _secant_compiled(omega.ravel(), x0.ravel(), np.ascontiguousarray(z[0]),
+                             cols(col.U0, n + 1), cols(col.d2U0, n + 1), cols(col.Um, n),
+                             cols(col.d2Um, n), h, depth, float(g), du0.ravel(), tol,
+                             int(maxiter))
+    return k.reshape(shape), ok.reshape(shape)
+
+
+def _secant_arrays(omega, column, g, x0, col, tol, maxiter, du0):
+    """:func:`_secant` vectorised over columns in NumPy (the flat case)."""
     x1 = x0 + 1e-3
     f0 = _surface_residual(np.exp(x0), omega, column, col, g, du0)
     f1 = _surface_residual(np.exp(x1), omega, column, col, g, du0)
@@ -149,3 +182,66 @@ def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
             break
     ok = done & np.isfinite(x1) & (np.abs(f1) < 1e-9)
     return np.exp(x1), ok
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def _residual_compiled(k, om, j, z_bottom, U0, d2U0, Um, d2Um, h, depth, g,
+                       du0):  # pragma: no cover - compiled
+    """Surface residual of column ``j`` at wavenumber ``k`` (:func:`_surface_residual`):
+    the bed state, the rescaled RK4 steps of :func:`estuarywaves.physics.vertical.homogeneous`
+    on the Rayleigh coefficient of :func:`_rayleigh_coefficient`, the surface condition."""
+    if np.isnan(depth):
+        w = 1.0
+    else:
+        w = np.tanh(max(k * (z_bottom + depth), 0.0))
+    dw = k
+    scale = max(k, 1e-300)
+    kk = k * k
+    a1 = kk + k * d2U0[j, 0] / (k * U0[j, 0] - om)
+    for i in range(h.shape[1]):
+        a0 = a1
+        am = kk + k * d2Um[j, i] / (k * Um[j, i] - om)
+        a1 = kk + k * d2U0[j, i + 1] / (k * U0[j, i + 1] - om)
+        w, dw, _ = vertical.rk4_homogeneous_step(w, dw, h[j, i], a0, am, a1, scale)
+    num = om * om * dw - (g * kk - om * k * du0) * w
+    den = om * om * np.abs(dw) + g * kk * np.abs(w)
+    return num / den
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def _secant_compiled(omega, x_start, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0, tol,
+                     maxiter):  # pragma: no cover - compiled
+    """:func:`_secant` of every column in compiled code: ``(k, converged)``.
+
+    Column ``j`` iterates ``x ← x − f·Δx/Δf`` on ``x = ln k`` (steps clipped to
+    ±0.5) from ``x_start[j]`` and ``x_start[j] + 1e-3`` until a step is below
+    ``tol``; converged also needs a finite root and ``|f| < 1e-9``.
+    """
+    m = omega.size
+    k_out = np.empty(m)
+    ok = np.zeros(m, dtype=np.bool_)
+    for j in range(m):
+        om = omega[j]
+        x0 = x_start[j]
+        x1 = x0 + 1e-3
+        f0 = _residual_compiled(np.exp(x0), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h, depth,
+                                g, du0[j])
+        f1 = _residual_compiled(np.exp(x1), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h, depth,
+                                g, du0[j])
+        done = False
+        for _ in range(maxiter):
+            denom = f1 - f0
+            step = 0.0 if denom == 0 else -f1 * (x1 - x0) / denom
+            if not np.isfinite(step):
+                break                      # no root from here (NaN/inf residual)
+            step = min(max(step, -0.5), 0.5)
+            x0, f0 = x1, f1
+            x1 = x1 + step
+            f1 = _residual_compiled(np.exp(x1), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h,
+                                    depth, g, du0[j])
+            if np.abs(step) < tol:
+                done = True
+                break
+        k_out[j] = np.exp(x1)
+        ok[j] = done and np.isfinite(x1) and np.abs(f1) < 1e-9
+    return k_out, ok
