@@ -1,9 +1,9 @@
 """The fast narrow-band path against the full kernel matrices on the array path.
 
 :func:`estuarywaves.physics.second_order.entries.kernel_entries` solves only the requested
-pairs, and :mod:`estuarywaves.physics.vertical` steps few columns in Python floats;
+pairs, and :mod:`estuarywaves.physics.vertical` steps the columns in compiled code;
 both must reproduce :func:`estuarywaves.physics.second_order.kernels` computed
-entirely on the array path (``SCALAR_MAX_COLUMNS = 0``) to rounding.
+entirely on the array path (``COMPILED = False``) to rounding.
 """
 
 import warnings
@@ -40,7 +40,7 @@ CASES = [
 
 def _reference_kernels(monkeypatch, om, prof, g, depth):
     with monkeypatch.context() as m:
-        m.setattr(vertical, "SCALAR_MAX_COLUMNS", 0)
+        m.setattr(vertical, "COMPILED", False)
         return second_order.kernels(om, prof, g, depth, estimate_error=False)
 
 
@@ -94,7 +94,7 @@ def test_difference_pair_needs_distinct_frequencies():
         kernel_entries(np.array([1.0, 1.1]), profiles.uniform(), 1.0, minus=[(1, 1)])
 
 
-# ------------------------------------------------------------ scalar steps of vertical
+# ---------------------------------------------------------- compiled steps of vertical
 
 
 def _random_problem(m, n=64, seed=0):
@@ -106,13 +106,13 @@ def _random_problem(m, n=64, seed=0):
     return cn, cm, h, y0, v0, scale, s
 
 
-@pytest.mark.parametrize("m", [1, 3, vertical.SCALAR_MAX_COLUMNS])
-def test_scalar_steps_equal_array_steps(monkeypatch, m):
+@pytest.mark.parametrize("m", [1, 3, 12, 60])
+def test_compiled_steps_equal_array_steps(monkeypatch, m):
     cn, cm, h, y0, v0, scale, s = _random_problem(m)
     fast = [vertical.homogeneous(cn, cm, h, y0, v0, scale, keep=keep) for keep in (False, True)]
     fast_f = vertical.forced(cn, cm, *s, h)
     fast_h2 = vertical.homogeneous(cn, cm, np.repeat(h[:, None], m, 1), y0, v0, scale)
-    monkeypatch.setattr(vertical, "SCALAR_MAX_COLUMNS", 0)
+    monkeypatch.setattr(vertical, "COMPILED", False)
     ref = [vertical.homogeneous(cn, cm, h, y0, v0, scale, keep=keep) for keep in (False, True)]
     for a, b in zip(fast, ref, strict=True):
         for x, y in zip(a, b, strict=True):
@@ -123,13 +123,13 @@ def test_scalar_steps_equal_array_steps(monkeypatch, m):
         np.testing.assert_array_equal(x, y)
 
 
-def test_scalar_steps_fall_back_on_division_by_zero(monkeypatch):
+def test_compiled_steps_on_division_by_zero_equal_array_steps(monkeypatch):
     cn, cm, h, y0, v0, scale, _ = _random_problem(2)
     zero = np.zeros(2)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         fast = vertical.homogeneous(cn, cm, h, zero, zero, scale, keep=True)
-        monkeypatch.setattr(vertical, "SCALAR_MAX_COLUMNS", 0)
+        monkeypatch.setattr(vertical, "COMPILED", False)
         ref = vertical.homogeneous(cn, cm, h, zero, zero, scale, keep=True)
     for x, y in zip(fast, ref, strict=True):
         np.testing.assert_array_equal(x, y)

@@ -56,16 +56,20 @@ and ``dk/dω = 1/c_g = (c/c_g)\,k/ω`` in closed form: no Rayleigh solve.  On a
 sheared current one dispersion solve on ``_GRID_NODES`` Chebyshev nodes in
 ``ln ω`` spanning the roots gives an interpolant of ``r(ω) = k(ω)/k₀(ω)``
 (``k₀`` the still-water wavenumber, so that ``r`` is smooth and close to 1);
-``ω_a = ω + u₀ k₀ r`` is inverted on it by Newton's method, and every root is
-then polished by Newton steps on the dispersion solve itself (the exact
+``ω_a = ω + u₀ k₀ r`` is inverted on it by Newton's method.  Where the
+interpolant is converged, the sum of its last two Chebyshev coefficients at
+most ``_INTERPOLANT_RTOL`` (``r ≈ 1``: a relative error of ``k``; on the 65
+nodes it is about 1e-15 on measured profiles, at 25 m depth and in deep
+water), the roots, ``k = k₀ r̃`` and ``dk/dω = k₀' r̃ + k₀ r̃'`` are those of
+the interpolant: ``ω + u₀k − ω_a`` vanishes to round-off, and ``k`` differs
+from a dispersion solve at the root by the solves' own round-off (about
+1e-13, well below their Richardson error).  Otherwise every root is
+polished by Newton steps on the dispersion solve itself (the exact
 ``G(ω) = ω + u₀ k(ω) − ω_a`` of all components in one solve, ``dG/dω`` from
 the central difference above, which the Jacobian needs anyway) until
 ``|G| ≤ 10⁻¹³ ω_a``; a last step below 1e-11 of ``ω`` is taken on the
-tangent.  The interpolant sets only the start: ``ω``, ``k`` (the last solve,
-of all components and the neighbours of their central difference together)
-and the Jacobian are those of the dispersion solve at the root (within 1e-11
-relative, below the central difference's round-off, after a last step on the
-tangent).
+tangent, and ``ω``, ``k`` and the Jacobian are those of the dispersion solve
+at the root.
 The interpolant is used only where it can be trusted: every node has a wave,
 the nodes' ``ω_a`` increase and cover the measured ones (on an opposing
 current: the roots lie below the blocking frequency, which is then not
@@ -103,8 +107,11 @@ _DERIVATIVE_STEP = 1e-6
 _BLOCKING_SCAN = 161
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
-#: Chebyshev nodes (in ``ln ω``) of the interpolant that starts the roots on a sheared current.
-_GRID_NODES = 47
+#: Chebyshev nodes (in ``ln ω``) of the interpolant of the roots on a sheared current.
+_GRID_NODES = 65
+#: The interpolant gives the roots where its last two Chebyshev coefficients sum to at most
+#: this (a relative error of ``k``); else they are polished on the dispersion solve.
+_INTERPOLANT_RTOL = 1e-12
 #: Newton steps on the dispersion solve that polish the interpolant's roots (at most).
 _POLISH_STEPS = 6
 #: The polish ends on the tangent when every step is below this share of ``ω``.
@@ -325,16 +332,18 @@ def _uniform_roots(omega_abs: NDArray, u0: float, g: float, depth: float | None)
 
 def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: float,
                         depth: float | None):
-    r"""The roots of :func:`_solve_intrinsic` started from an interpolant of ``k(ω)``.
+    r"""The roots of :func:`_solve_intrinsic` from an interpolant of ``k(ω)``.
 
     One dispersion solve on ``_GRID_NODES`` Chebyshev nodes in ``ln ω`` (over
     the uniform-current roots widened by ``_GRID_MARGIN``) gives the
     polynomial interpolant ``r̃`` of ``r = k/k₀``.  Newton's method on
-    ``ω + u₀ k₀(ω) r̃(ω) = ω_a`` gives the start; then Newton steps
-    ``ω ← ω − G(ω)/G'(ω)`` with the exact ``G = ω + u₀ k(ω) − ω_a`` (one
-    dispersion solve of all components) and ``G' = 1 + u₀ dk/dω``
+    ``ω + u₀ k₀(ω) r̃(ω) = ω_a`` gives the roots.  Where ``r̃`` is converged
+    (its last two coefficients sum to at most ``_INTERPOLANT_RTOL``), ``k =
+    k₀ r̃`` and ``dk/dω = k₀' r̃ + k₀ r̃'/ω`` there are returned.  Otherwise
+    Newton steps ``ω ← ω − G(ω)/G'(ω)`` with the exact ``G = ω + u₀ k(ω) −
+    ω_a`` (one dispersion solve of all components) and ``G' = 1 + u₀ dk/dω``
     (:func:`_slopes`: the central difference the Jacobian needs at the root
-    anyway, in the same solve) until
+    anyway, in the same solve) polish them until
     ``|G| ≤ _ROOT_RTOL ω_a`` for every component of that solve, or until every
     step is below ``_LINEAR_STEP ω``: that last step is taken on the tangent
     (``k`` moved by ``k'Δω``; the residual left is ``½G''Δω²``, about 1e-22
@@ -378,6 +387,7 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
 
     # start: the tabulated inverse, then Newton on the interpolant
     w = np.interp(omega_abs, wa_nodes, nodes)
+    on_interpolant = False
     for _ in range(30):
         wa, dwa = model(w)
         if not np.all(dwa > 0):
@@ -385,7 +395,13 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         step = (wa - omega_abs) / dwa
         w = np.clip(w - step, lo, hi)
         if np.all(np.abs(step) <= 1e-15 * w):
+            on_interpolant = True
             break
+    if on_interpolant and abs(ratio.coef[-1]) + abs(ratio.coef[-2]) <= _INTERPOLANT_RTOL:
+        k0 = no_current_wavenumber(w, g, depth)
+        lw = np.log(w)
+        dk = phase_to_group_ratio(k0, depth) * k0 / w * ratio(lw) + k0 * dratio(lw) / w
+        return w, k0 * ratio(lw), np.zeros(w.size, dtype=np.int8), dk
     # polish on the dispersion solve: k of every component in one solve, dk/dω by the
     # central difference that the Jacobian takes anyway, Newton steps with it
     for _ in range(_POLISH_STEPS):

@@ -86,21 +86,12 @@ def _rayleigh_coefficient(k, omega, U, d2U):
         return k**2 + k * d2U / (k * U - omega)
 
 
-#: Fewer columns than this take the surface values from the pairwise product of the step
-#: propagators (:func:`estuarywaves.physics.vertical.homogeneous_by_propagators`).
-_TREE_MAX_COLUMNS = 48
-
-
 def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m).
 
-    Without ``keep`` and for few columns only the surface values are needed:
-    :func:`estuarywaves.physics.vertical.homogeneous_by_propagators` forms the step
-    propagators for all steps at once and multiplies them pairwise (the same
-    RK4 solution up to a positive factor, which the surface condition does not
-    see), avoiding a Python loop over steps.  Otherwise
-    :func:`estuarywaves.physics.vertical.homogeneous` steps level by level, vectorised
-    over columns.
+    :func:`estuarywaves.physics.vertical.homogeneous`, vectorised over columns;
+    with ``keep`` the solution at every level, else the surface values (up to
+    a positive factor, which the surface condition does not see).
     """
     z, h = col.z, col.h
     if col.flat:
@@ -111,8 +102,6 @@ def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
     w, dw = column.bed_state(k, z[0])
     c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
     cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
-    if not keep and k.size < _TREE_MAX_COLUMNS:
-        return vertical.homogeneous_by_propagators(c0, cm, h, w, dw)
     out = vertical.homogeneous(c0, cm, h, w, dw, np.maximum(k, 1e-300), keep=keep)
     if keep:
         W, D, logs = out
