@@ -355,3 +355,37 @@ def test_hermite_quintic_reproduces_a_quintic() -> None:
     zz = np.linspace(-5.0, 0.0, 101)
     for nu in (0, 1, 2):
         np.testing.assert_allclose(f(zz, nu), p.deriv(nu)(zz) if nu else p(zz), atol=1e-13)
+
+
+@pytest.mark.parametrize("depth", [None, 25.0])
+def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> None:
+    """``∫ U'(z) w(z) dz`` of a sampled profile (exponential tail of 0.5 m below the
+    samples), for 24 wavenumbers in one call and one at a time, equals an independent
+    quadrature (8-point Gauss on 8000 equal cells between the breakpoints) to 1e-13 of the
+    largest value; the longest waves see all of the tail, whose panels must resolve its
+    e-folding length (a single panel over the tail is off by 1e-9)."""
+    from estuarywaves.physics.profiles import breakpoints, weighted_shear
+
+    rng = np.random.default_rng(5)
+    z = -np.arange(1.35, 25.0, 0.5)[::-1]
+    u = 0.6 * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
+    prof = P.to_surface_frame(P.sampled(z, u, smoothing=z.size * 0.01**2, taper=0.5,
+                                        warn=False))
+    k = np.geomspace(0.005, 3.0, 24)
+    lo = prof.z_min if depth is None else max(prof.z_min, -depth)
+    cuts = np.unique(np.concatenate([breakpoints(prof), np.linspace(lo, 0.0, 8001)]))
+    cuts = cuts[(cuts >= lo) & (cuts <= 0.0)]
+    x, w = np.polynomial.legendre.leggauss(8)
+    a, b = cuts[:-1, None], cuts[1:, None]
+    zq = (0.5 * (a + b) + 0.5 * (b - a) * x).ravel()
+    wq = (0.5 * (b - a) * w).ravel() * prof.dU(zq)
+    if depth is None:
+        weight = np.exp(2 * k[:, None] * zq)
+    else:
+        weight = np.sinh(2 * k[:, None] * (zq + depth)) / np.sinh(2 * k[:, None] * depth)
+    ref = weight @ wq
+    scale = np.max(np.abs(ref))
+    together = weighted_shear(k, prof, depth=depth)
+    alone = np.array([weighted_shear(np.array([q]), prof, depth=depth)[0] for q in k])
+    np.testing.assert_allclose(together, ref, rtol=0, atol=1e-13 * scale)
+    np.testing.assert_allclose(alone, ref, rtol=0, atol=1e-13 * scale)

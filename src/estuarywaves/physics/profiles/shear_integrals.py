@@ -22,13 +22,43 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics.profiles.analytic import LinearProfile, Profile
-from estuarywaves.physics.profiles.structure import breakpoints
+from estuarywaves.physics.profiles.measured import SampledProfile
+from estuarywaves.physics.profiles.structure import breakpoints, profile_tree
 from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_group_ratio
 
 __all__ = ["weighted_shear", "weak_shear_delta", "weak_shear_delta_omega"]
 
 
 _GAUSS_16 = np.polynomial.legendre.leggauss(16)
+
+
+#: Wavenumbers per block of :func:`weighted_shear` (bounds the weight matrix's memory).
+_BLOCK = 256
+#: Edges in a sampled profile's exponential tail, in taper lengths below its deepest sample:
+#: no panel there spans more than 8 of the tail's e-folding lengths.
+_TAIL_EDGES = np.array([1.0, 2.0, 4.0, 8.0, 16.0, 24.0, 32.0, 40.0])
+
+
+def _tail_edges(profile: Profile) -> NDArray:
+    """Panel edges in the exponential tails below the samples of the sampled parts."""
+    tails = [p.z_bottom - p.taper * _TAIL_EDGES for p in profile_tree(profile)
+             if isinstance(p, SampledProfile)]
+    return np.concatenate(tails) if tails else np.empty(0)
+
+
+def _panel_edges(k_min: float, k_max: float, z_bot: float, z_top: float,
+                 breaks: NDArray) -> NDArray:
+    """Edges of the Gauss panels shared by every ``k`` of one call, ascending in ``z``.
+
+    ``z = −0.25·2^j/(2 k_max)`` for ``j = −20, −19, …`` down past ``−40/k_min``
+    (in ``s = −2kz`` these are the edges ``0.25·2^j`` of the largest ``k``, and
+    finer for every other), the profile's breakpoints and edges in the
+    exponential tails of its sampled parts (:func:`_tail_edges`), and the limits.
+    """
+    j_max = int(np.ceil(np.log2(320.0 * k_max / k_min))) + 1
+    geometric = -0.125 * 2.0 ** np.arange(-20, j_max + 1) / k_max
+    cuts = np.concatenate([geometric, breaks, [z_bot, z_top]])
+    return np.unique(cuts[(cuts >= z_bot) & (cuts <= z_top)])
 
 
 def weighted_shear(
@@ -42,14 +72,18 @@ def weighted_shear(
 
     The weight is ``w = e^{2kz}`` in deep water and
     ``w = sinh 2k(z + h)/sinh 2kh`` on depth ``h`` (the first-order Doppler
-    weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``).
-    In ``s = −2kz`` the deep weight is ``e^{−s}`` (times
-    ``(1 − e^{−(4kh − 2s)})/(1 − e^{−4kh})`` on depth ``h``); the integral is taken on
-    Gauss-Legendre panels (16 nodes) with edges at ``s = 0.25·2^j``,
-    ``j = −20 … 8`` (resolving shear confined to a layer much thinner than the
-    wavelength) and at the profile's :func:`breakpoints` (spline knots and
-    joins, where ``U''`` may be rough), truncated at ``s = 80`` and at the
-    profile's uniform level ``z_min``.  About 1e-14 relative for smooth ``U'``.
+    weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``),
+    written ``e^{2kz} (1 − e^{−4k(z + h)})/(1 − e^{−4kh})``.  The integral is
+    taken on Gauss-Legendre panels (16 nodes) shared by all ``k`` of the call:
+    edges at ``z = −0.25·2^j/(2k_max)``, ``j = −20, −19, …`` (in ``s = −2kz``
+    the edges ``0.25·2^j`` of the largest ``k``, finer for the others:
+    resolving shear confined to a layer much thinner than the wavelength) and
+    at the profile's :func:`breakpoints` (spline knots and joins, where ``U''``
+    may be rough) and at 1, 2, 4, 8, 16, 24, 32 and 40 taper lengths below the
+    deepest sample of a sampled profile (its exponential tail), truncated at
+    ``z = −40/k_min`` (``s = 80`` of the longest wave) and at the profile's
+    uniform level ``z_min``.  ``U'`` is evaluated
+    once, on the shared nodes.  About 1e-14 relative for smooth ``U'``.
 
     Parameters
     ----------
@@ -58,7 +92,7 @@ def weighted_shear(
     profile : Profile
     lower, upper : float
         Integration limits in ``z`` (``lower`` is raised to
-        ``max(z_min, −40/k, −h)``).
+        ``max(z_min, −40/k_min, −h)``).
     depth : float or None
         Water depth ``h`` (``None``: deep water).
 
@@ -72,40 +106,31 @@ def weighted_shear(
         raise ValueError("weighted_shear: k must be > 0")
     if isinstance(profile, LinearProfile) and profile.shear == 0.0:
         return np.zeros(k.shape)
-    nodes, weights = _GAUSS_16
-    base_edges = np.concatenate([[0.0], 0.25 * 2.0 ** np.arange(-20, 9), [80.0]])
-    breaks = breakpoints(profile)
+    flat = k.ravel()
+    out = np.zeros(flat.size)
+    if flat.size == 0:
+        return out.reshape(k.shape)
     z_lo = max(float(lower), float(profile.z_min)) if np.isfinite(profile.z_min) else lower
     if depth is not None:
         z_lo = max(float(z_lo), -float(depth))
-    flat = k.ravel()
-    out = np.zeros(flat.size)
-    # panels of every k first, then one evaluation of U' at all nodes
-    panels, rows = [], []
-    for i, kk in enumerate(flat):
-        s_top = -2.0 * kk * min(float(upper), 0.0)
-        s_bot = 80.0 if not np.isfinite(z_lo) else min(80.0, -2.0 * kk * z_lo)
-        if not s_bot > s_top:
-            continue
-        cuts = np.concatenate([base_edges, -2.0 * kk * breaks, [s_top, s_bot]])
-        edges = np.unique(cuts[(cuts >= s_top) & (cuts <= s_bot)])
-        panels.append(edges)
-        rows.append(i)
-    if not rows:
+    k_min, k_max = float(flat.min()), float(flat.max())
+    z_top = min(float(upper), 0.0)
+    z_bot = max(float(z_lo), -40.0 / k_min)
+    if not z_bot < z_top:
         return out.reshape(k.shape)
-    a = np.concatenate([e[:-1] for e in panels])[:, None]
-    b = np.concatenate([e[1:] for e in panels])[:, None]
-    counts = np.array([e.size - 1 for e in panels])
-    kk_rows = np.repeat(flat[rows], counts)[:, None]
-    sq = 0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]
-    vals = profile.dU(-sq / (2.0 * kk_rows)) * np.exp(-sq)
-    if depth is not None:
-        two_kh = 2.0 * kk_rows * float(depth)
-        vals = vals * np.expm1(-(2.0 * two_kh - 2.0 * sq)) / np.expm1(-2.0 * two_kh)
-    terms = 0.5 * (b - a) * weights[None, :] * vals
-    stops = np.cumsum(counts)
-    for i, start, stop in zip(rows, stops - counts, stops, strict=True):
-        out[i] = float(np.sum(terms[start:stop])) / (2.0 * flat[i])
+    edges = _panel_edges(k_min, k_max, z_bot, z_top,
+                         np.concatenate([breakpoints(profile), _tail_edges(profile)]))
+    nodes, weights = _GAUSS_16
+    a, b = edges[:-1, None], edges[1:, None]
+    zq = (0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]).ravel()
+    wq = (0.5 * (b - a) * weights[None, :]).ravel() * np.asarray(profile.dU(zq), dtype=float)
+    for start in range(0, flat.size, _BLOCK):
+        kk = flat[start:start + _BLOCK, None]
+        w = np.exp(2.0 * kk * zq[None, :])
+        if depth is not None:
+            w *= np.expm1(-4.0 * kk * (zq[None, :] + float(depth))) / np.expm1(
+                -4.0 * kk * float(depth))
+        out[start:start + _BLOCK] = w @ wq
     return out.reshape(k.shape)
 
 
