@@ -54,13 +54,16 @@ roots are solved to 1e-13 of ``ω_a``.
 (:func:`~estuarywaves.physics.still_water.no_current_wavenumber`, to round-off)
 and ``dk/dω = 1/c_g = (c/c_g)\,k/ω`` in closed form: no Rayleigh solve.  On a
 sheared current one dispersion solve on ``_GRID_NODES`` Chebyshev nodes in
-``ln ω`` spanning the roots gives an interpolant of ``r(ω) = k(ω)/k₀(ω)``
-(``k₀`` the still-water wavenumber, so that ``r`` is smooth and close to 1);
+``ln k₀`` spanning the roots (``k₀(ω)`` the still-water wavenumber) gives an
+interpolant of ``r = k(ω)/k₀(ω)`` as a function of ``ln k₀``: ``r`` is close
+to 1 and, as a function of the still-water wavenumber rather than of ``ω``,
+free of the still-water relation's own curvature on finite depth (at 25 m its
+coefficients fall below 1e-14 on 47 nodes, against 5e-13 in ``ln ω``);
 ``ω_a = ω + u₀ k₀ r`` is inverted on it by Newton's method.  Where the
 interpolant is converged, the sum of its last two Chebyshev coefficients at
-most ``_INTERPOLANT_RTOL`` (``r ≈ 1``: a relative error of ``k``; on the 65
-nodes it is about 1e-15 on measured profiles, at 25 m depth and in deep
-water), the roots, ``k = k₀ r̃`` and ``dk/dω = k₀' r̃ + k₀ r̃'`` are those of
+most ``_INTERPOLANT_RTOL`` (``r ≈ 1``: a relative error of ``k``; on the 47
+nodes it is about 1e-14 on measured profiles, at 25 m depth and in deep
+water), the roots, ``k = k₀ r̃`` and ``dk/dω = k₀' (r̃ + dr̃/d ln k₀)`` are those of
 the interpolant: ``ω + u₀k − ω_a`` vanishes to round-off, and ``k`` differs
 from a dispersion solve at the root by the solves' own round-off (about
 1e-13, well below their Richardson error).  Otherwise every root is
@@ -107,8 +110,8 @@ _DERIVATIVE_STEP = 1e-6
 _BLOCKING_SCAN = 161
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
-#: Chebyshev nodes (in ``ln ω``) of the interpolant of the roots on a sheared current.
-_GRID_NODES = 65
+#: Chebyshev nodes (in ``ln k₀``) of the interpolant of the roots on a sheared current.
+_GRID_NODES = 47
 #: The interpolant gives the roots where its last two Chebyshev coefficients sum to at most
 #: this (a relative error of ``k``); else they are polished on the dispersion solve.
 _INTERPOLANT_RTOL = 1e-12
@@ -205,7 +208,8 @@ def _wavenumbers(omega: NDArray, profile: Profile, g: float, depth: float | None
         out[ok] = no_current_wavenumber(omega[ok], g, depth)
         status[ok] = 0
     elif ok.any():
-        res = dispersion.solve(omega[ok], profile, g, depth=depth)
+        # k of the finer grid; the mapping does not use the Richardson estimate
+        res = dispersion.solve(omega[ok], profile, g, depth=depth, estimate_error=False)
         good = res.converged & ~res.critical
         k = np.where(good, res.k, np.nan)
         out[ok] = k
@@ -334,12 +338,13 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
                         depth: float | None):
     r"""The roots of :func:`_solve_intrinsic` from an interpolant of ``k(ω)``.
 
-    One dispersion solve on ``_GRID_NODES`` Chebyshev nodes in ``ln ω`` (over
-    the uniform-current roots widened by ``_GRID_MARGIN``) gives the
-    polynomial interpolant ``r̃`` of ``r = k/k₀``.  Newton's method on
-    ``ω + u₀ k₀(ω) r̃(ω) = ω_a`` gives the roots.  Where ``r̃`` is converged
-    (its last two coefficients sum to at most ``_INTERPOLANT_RTOL``), ``k =
-    k₀ r̃`` and ``dk/dω = k₀' r̃ + k₀ r̃'/ω`` there are returned.  Otherwise
+    One dispersion solve on ``_GRID_NODES`` Chebyshev nodes in ``ln k₀`` (over
+    the uniform-current roots widened by ``_GRID_MARGIN``; ``k₀(ω)`` the
+    still-water wavenumber) gives the polynomial interpolant ``r̃(ln k₀)`` of
+    ``r = k/k₀``.  Newton's method on ``ω + u₀ k₀(ω) r̃ = ω_a`` gives the
+    roots.  Where ``r̃`` is converged (its last two coefficients sum to at
+    most ``_INTERPOLANT_RTOL``), ``k = k₀ r̃`` and ``dk/dω = k₀'(r̃ + dr̃/d ln
+    k₀)`` (``k₀' = 1/c_g``) there are returned.  Otherwise
     Newton steps ``ω ← ω − G(ω)/G'(ω)`` with the exact ``G = ω + u₀ k(ω) −
     ω_a`` (one dispersion solve of all components) and ``G' = 1 + u₀ dk/dω``
     (:func:`_slopes`: the central difference the Jacobian needs at the root
@@ -363,8 +368,10 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         hi = float(omega_abs.max())             # ω < ω_a: the top is covered
     if not hi > lo:
         return None
-    x = _chebyshev_nodes(np.log(lo), np.log(hi), _GRID_NODES)
-    nodes = np.exp(x)
+    x = _chebyshev_nodes(*np.log(no_current_wavenumber(np.array([lo, hi]), g, depth)),
+                         _GRID_NODES)
+    k0_nodes = np.exp(x)
+    nodes = np.sqrt(g * k0_nodes * (1.0 if depth is None else np.tanh(k0_nodes * depth)))
     nodes[0], nodes[-1] = lo, hi
     k_nodes, st = _wavenumbers(nodes, profile, g, depth)
     if np.any(st != 0):
@@ -377,13 +384,17 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
                                         _GRID_NODES - 1, domain=[x[0], x[-1]])
     dratio = ratio.deriv()
 
-    def model(w):
-        """``(ω + u₀k̃, dω_a/dω)`` on the interpolant ``k̃ = k₀ r̃``."""
+    def interpolated(w):
+        """``(k̃, dk̃/dω)`` of the interpolant ``k̃ = k₀ r̃(ln k₀)``."""
         k0 = no_current_wavenumber(w, g, depth)
-        dk0 = phase_to_group_ratio(k0, depth) * k0 / w
-        lw = np.log(w)
-        r, dr = ratio(lw), dratio(lw) / w
-        return w + u0 * k0 * r, 1.0 + u0 * (dk0 * r + k0 * dr)
+        dk0 = phase_to_group_ratio(k0, depth) * k0 / w           # 1/c_g
+        lk = np.log(k0)
+        return k0 * ratio(lk), dk0 * (ratio(lk) + dratio(lk))
+
+    def model(w):
+        """``(ω + u₀k̃, dω_a/dω)`` on the interpolant."""
+        kt, dkt = interpolated(w)
+        return w + u0 * kt, 1.0 + u0 * dkt
 
     # start: the tabulated inverse, then Newton on the interpolant
     w = np.interp(omega_abs, wa_nodes, nodes)
@@ -398,10 +409,8 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
             on_interpolant = True
             break
     if on_interpolant and abs(ratio.coef[-1]) + abs(ratio.coef[-2]) <= _INTERPOLANT_RTOL:
-        k0 = no_current_wavenumber(w, g, depth)
-        lw = np.log(w)
-        dk = phase_to_group_ratio(k0, depth) * k0 / w * ratio(lw) + k0 * dratio(lw) / w
-        return w, k0 * ratio(lw), np.zeros(w.size, dtype=np.int8), dk
+        kt, dkt = interpolated(w)
+        return w, kt, np.zeros(w.size, dtype=np.int8), dkt
     # polish on the dispersion solve: k of every component in one solve, dk/dω by the
     # central difference that the Jacobian takes anyway, Newton steps with it
     for _ in range(_POLISH_STEPS):

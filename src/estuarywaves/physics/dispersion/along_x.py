@@ -13,8 +13,11 @@ starts from the weak-shear estimate ``k₀(1 + δ_ω)``
 the no-current wavenumber, ``ω² = gk₀ tanh k₀h``.  Each ω is solved on ``n``
 and ``n/2`` steps of the grid of :mod:`.grids`; the RK4 scheme converges as
 ``n⁻⁴``, so the Richardson estimate ``2 |k_n − k_{n/2}| / (2⁴ − 1)`` (safety
-factor 2) is the ``error`` returned.  Frequencies with a critical level
-(:mod:`.critical_levels`) have ``k = NaN``.
+factor 2) is the ``error`` returned (the coarser solve is skipped with
+``estimate_error=False``; ``k`` is that of the finer grid either way).
+Frequencies with a critical level (:mod:`.critical_levels`) have ``k = NaN``.
+Without current (``U ≡ 0``) ``k`` is the still-water root of ``ω² = gk tanh kh``
+(:func:`~estuarywaves.physics.still_water.no_current_wavenumber`) and the error 0.
 """
 
 from __future__ import annotations
@@ -28,7 +31,7 @@ from numpy.typing import ArrayLike, NDArray
 from estuarywaves.physics.dispersion.critical_levels import (
     CriticalLayerError,
     CriticalLayerWarning,
-    _critical_levels,
+    _critical_levels_of,
 )
 from estuarywaves.physics.dispersion.grids import (
     DEFAULT_STEPS,
@@ -45,7 +48,12 @@ from estuarywaves.physics.dispersion.rayleigh import (
     _secant,
     check_profile,
 )
-from estuarywaves.physics.profiles import Profile, require_surface_frame, weak_shear_delta_omega
+from estuarywaves.physics.profiles import (
+    LinearProfile,
+    Profile,
+    require_surface_frame,
+    weak_shear_delta_omega,
+)
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import water_column
 from estuarywaves.runtime.chunking import chunked_over
@@ -90,6 +98,7 @@ def solve(
     *,
     depth: float | None = None,
     n_steps: int = DEFAULT_STEPS,
+    estimate_error: bool = True,
 ) -> DispersionResult:
     """Solve the Rayleigh dispersion problem for every ω (no exceptions on failure).
 
@@ -105,6 +114,9 @@ def solve(
         Still-water depth ``h`` (flat bed at ``z = −h``), ``None`` for deep water.
     n_steps : int
         RK4 steps on the geometric grid (even, ≥ 16).
+    estimate_error : bool
+        Also solve on the coarser grid for the Richardson estimate (``error``;
+        NaN without it).  ``k`` is the same either way: that of the finer grid.
 
     Returns
     -------
@@ -120,6 +132,12 @@ def solve(
     shape = om.shape
     om = om.ravel()
     k0 = no_current_wavenumber(om, g, column.depth)
+    if isinstance(profile, LinearProfile) and profile.shear == 0.0:
+        # U ≡ 0: the still-water root ω² = gk tanh kh, exact (no integration, no error)
+        return DispersionResult(
+            omega=om.reshape(shape), k=k0.reshape(shape), error=np.zeros(shape),
+            critical=np.zeros(shape, bool), z_critical=np.full(shape, np.nan),
+            converged=np.ones(shape, bool))
     try:
         dw = weak_shear_delta_omega(om, profile, g, column.depth)
         guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
@@ -129,18 +147,24 @@ def solve(
     z_b = _bottom(guess, column)
     nodes = _nodes_above(profile_nodes(profile, float(z_b.min()), float(guess.min())), column)
     zf = _grid(z_b, ell, n_steps, bisected(nodes))
-    k_f, ok_f = _secant(om, column, g, guess, _column(profile, zf))
-    zc = _grid(z_b, ell, n_steps // 2, nodes)
-    k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), _column(profile, zc))
-    ok = ok_f & ok_c & (k_f > 0)
-    err = 2.0 * np.abs(k_f - k_c) / 15.0
-    zcrit = _critical_levels(np.where(ok, k_f, guess), om, profile, zf)
+    fine = _column(profile, zf)
+    k_f, ok_f = _secant(om, column, g, guess, fine)
+    ok = ok_f & (k_f > 0)
+    if estimate_error:
+        zc = _grid(z_b, ell, n_steps // 2, nodes)
+        k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), _column(profile, zc))
+        ok &= ok_c
+        err = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
+    else:
+        err = np.full(om.shape, np.nan)
+    zcrit = _critical_levels_of(np.where(ok, k_f, guess), om, fine.U0, profile.dU(zf), fine.d2U0,
+                                zf)
     crit = np.isfinite(zcrit)
     k = np.where(ok & ~crit, k_f, np.nan)
     return DispersionResult(
         omega=om.reshape(shape),
         k=k.reshape(shape),
-        error=np.where(ok, err, np.nan).reshape(shape),
+        error=err.reshape(shape),
         critical=crit.reshape(shape),
         z_critical=zcrit.reshape(shape),
         converged=ok.reshape(shape),

@@ -36,6 +36,7 @@ from estuarywaves.physics.profiles import (
     Profile,
     SampledProfile,
     breakpoints,
+    derived,
     profile_chain,
     profile_parts,
     profile_tree,
@@ -68,7 +69,15 @@ def profile_length_scale(profile: Profile, samples: bool = True) -> float:
     ``samples=False`` it is that of its bending, ``max|U'|/max|U''|`` over the
     fitted range, for grids that resolve the samples where they need to by
     :func:`profile_nodes`.
+
+    Kept with the profile (:func:`~estuarywaves.physics.profiles.derived`).
     """
+    return derived(profile, ("length_scale", bool(samples)),
+                   lambda: _length_scale(profile, samples))
+
+
+def _length_scale(profile: Profile, samples: bool = True) -> float:
+    """:func:`profile_length_scale`, computed."""
     parts = profile_parts(profile)
     if parts:
         return min(profile_length_scale(p, samples) for p in parts)
@@ -101,7 +110,15 @@ def sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
     sample, and the joins of a continued profile (the bottom and top of a
     zero-shear taper layer).  Empty for analytic profiles; for a combination
     of profiles, the union over its parts.
+
+    Kept with the profile (:func:`~estuarywaves.physics.profiles.derived`); read-only.
     """
+    return derived(profile, ("sample_nodes", int(per_spacing)),
+                   lambda: _sample_nodes(profile, per_spacing))
+
+
+def _sample_nodes(profile: Profile, per_spacing: int) -> NDArray:
+    """:func:`sample_nodes`, computed."""
     parts = profile_parts(profile)
     if parts:
         return np.unique(np.concatenate([sample_nodes(p, per_spacing) for p in parts]))
@@ -127,7 +144,14 @@ def profile_joins(profile: Profile) -> NDArray:
     :func:`~estuarywaves.physics.profiles.breakpoints`, the sample depths
     themselves are not joins: there the fit is C² and :func:`profile_nodes`
     decides whether the grid needs them.
+
+    Kept with the profile (:func:`~estuarywaves.physics.profiles.derived`); read-only.
     """
+    return derived(profile, ("joins",), lambda: _profile_joins(profile))
+
+
+def _profile_joins(profile: Profile) -> NDArray:
+    """:func:`profile_joins`, computed."""
     pts: list[float] = []
     for p in profile_tree(profile):
         if isinstance(p, SampledProfile):

@@ -70,6 +70,7 @@ from estuarywaves.physics.profiles.shear_integrals import (
 )
 from estuarywaves.physics.profiles.structure import (
     breakpoints,
+    derived,
     profile_chain,
     profile_parts,
     profile_tree,
@@ -97,6 +98,7 @@ __all__ = [
     "weak_shear_delta_omega",
     "weighted_shear",
     "breakpoints",
+    "derived",
     "profile_chain",
     "profile_parts",
     "profile_tree",

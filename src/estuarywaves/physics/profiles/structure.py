@@ -20,7 +20,23 @@ from numpy.typing import NDArray
 from estuarywaves.physics.profiles.analytic import Profile
 from estuarywaves.physics.profiles.horizontal import ProjectedProfile
 
-__all__ = ["profile_chain", "profile_parts", "profile_tree", "breakpoints"]
+__all__ = ["profile_chain", "profile_parts", "profile_tree", "breakpoints", "derived"]
+
+
+def derived(profile: Profile, key: tuple, compute):
+    """``compute()``, computed once per profile and ``key`` and kept on the profile.
+
+    Profiles are immutable, so what is derived from one alone (its breakpoints,
+    the candidate levels of a grid, its length scale) can be kept with it; the
+    result is returned as stored, so callers must not modify it.
+    """
+    store = profile.__dict__.setdefault("_derived", {})
+    if key not in store:
+        value = compute()
+        if isinstance(value, np.ndarray):
+            value.setflags(write=False)
+        store[key] = value
+    return store[key]
 
 
 def profile_chain(profile: Profile) -> list[Profile]:
@@ -66,6 +82,10 @@ def breakpoints(profile: Profile) -> NDArray[np.float64]:
     (``z_top``, ``z_top + taper``); for a :class:`ProjectedProfile`, the union
     over its parts.  Empty for analytic profiles.
     """
+    return derived(profile, ("breakpoints",), lambda: _breakpoints(profile))
+
+
+def _breakpoints(profile: Profile) -> NDArray[np.float64]:
     pts: list[float] = []
     for p in profile_tree(profile):
         zs = getattr(p, "z", None)
