@@ -37,9 +37,10 @@ def test_dispersion_solve_is_chunked_and_unchanged_by_it() -> None:
     chunked = D.solve(om, p, 1.0)
     for name in ("critical", "converged"):
         np.testing.assert_array_equal(getattr(chunked, name), getattr(whole, name))
-    # blocks of other lengths round differently in the last bit, nothing more
+    # a block rounds differently in the last bit, nothing more: the secant's weak-shear
+    # start integrates every frequency of a call on the same Gauss panels (set by the
+    # call's shortest and longest waves), so it moves by round-off with the block
     np.testing.assert_allclose(chunked.k, whole.k, rtol=1e-14)
-    np.testing.assert_array_equal(chunked.k[: D.solve.chunk_size], whole.k[: D.solve.chunk_size])
     np.testing.assert_allclose(chunked.error, whole.error, rtol=1e-4, atol=1e-16)
 
 
