@@ -139,9 +139,8 @@ def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
     n = z.shape[0] - 1
 
     def cols(x, rows):
-        # one contiguous row per column: (m, rows)
         return np.ascontiguousarray(np.broadcast_to(
-            np.asarray(x, dtype=float).reshape(rows, -1), (rows, m)).T)
+            np.asarray(x, dtype=float).reshape(rows, -1), (rows, m)))
 
     h = cols(col.h, n)
     depth = np.nan if column.depth is None else float(column.depth)
@@ -174,27 +173,58 @@ def _secant_arrays(omega, column, g, x0, col, tol, maxiter, du0):
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
-def _residual_compiled(k, om, j, z_bottom, U0, d2U0, Um, d2Um, h, depth, g,
-                       du0):  # pragma: no cover - compiled
-    """Surface residual of column ``j`` at wavenumber ``k`` (:func:`_surface_residual`):
-    the bed state, the rescaled RK4 steps of :func:`estuarywaves.physics.vertical.homogeneous`
-    on the Rayleigh coefficient of :func:`_rayleigh_coefficient`, the surface condition."""
-    if np.isnan(depth):
-        w = 1.0
-    else:
-        w = np.tanh(max(k * (z_bottom + depth), 0.0))
-    dw = k
-    scale = max(k, 1e-300)
-    kk = k * k
-    a1 = kk + k * d2U0[j, 0] / (k * U0[j, 0] - om)
-    for i in range(h.shape[1]):
-        a0 = a1
-        am = kk + k * d2Um[j, i] / (k * Um[j, i] - om)
-        a1 = kk + k * d2U0[j, i + 1] / (k * U0[j, i + 1] - om)
-        w, dw, _ = vertical.rk4_homogeneous_step(w, dw, h[j, i], a0, am, a1, scale)
-    num = om * om * dw - (g * kk - om * k * du0) * w
-    den = om * om * np.abs(dw) + g * kk * np.abs(w)
-    return num / den
+def _residuals_compiled(k, omega, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0,
+                        out):  # pragma: no cover - compiled
+    """Surface residuals of :func:`_surface_residual` of every column at wavenumbers ``k``.
+
+    The bed state, then RK4 steps of ``ŵ'' = (k² + kU''/(kU − ω)) ŵ`` level by
+    level, all columns in one inner loop (independent chains that the
+    processor overlaps and vectorises), each step rescaled by
+    ``|ŵ| + |ŵ'|/k`` (a positive factor, which the surface condition does not
+    see); arrays are (levels, columns).
+    """
+    n = h.shape[0]
+    m = k.size
+    w = np.empty(m)
+    dw = np.empty(m)
+    a1 = np.empty(m)
+    kk = np.empty(m)
+    inv_scale = np.empty(m)
+    for j in range(m):
+        if np.isnan(depth):
+            w[j] = 1.0
+        else:
+            w[j] = np.tanh(max(k[j] * (z_bottom[j] + depth), 0.0))
+        dw[j] = k[j]
+        kk[j] = k[j] * k[j]
+        inv_scale[j] = 1.0 / max(k[j], 1e-300)
+        a1[j] = kk[j] + k[j] * d2U0[0, j] / (k[j] * U0[0, j] - omega[j])
+    for i in range(n):
+        for j in range(m):
+            kj = k[j]
+            a0 = a1[j]
+            am = kk[j] + kj * d2Um[i, j] / (kj * Um[i, j] - omega[j])
+            an = kk[j] + kj * d2U0[i + 1, j] / (kj * U0[i + 1, j] - omega[j])
+            hi = h[i, j]
+            half = 0.5 * hi
+            ww = w[j]
+            dd = dw[j]
+            k2w = dd + half * a0 * ww
+            k2d = am * (ww + half * dd)
+            k3w = dd + half * k2d
+            k3d = am * (ww + half * k2w)
+            k4w = dd + hi * k3d
+            k4d = an * (ww + hi * k3w)
+            ww = ww + hi / 6.0 * (dd + 2.0 * (k2w + k3w) + k4w)
+            dd = dd + hi / 6.0 * (a0 * w[j] + 2.0 * (k2d + k3d) + k4d)
+            inv = 1.0 / (np.abs(ww) + np.abs(dd) * inv_scale[j])
+            w[j] = ww * inv
+            dw[j] = dd * inv
+            a1[j] = an
+    for j in range(m):
+        om2 = omega[j] * omega[j]
+        num = om2 * dw[j] - (g * kk[j] - omega[j] * k[j] * du0[j]) * w[j]
+        out[j] = num / (om2 * np.abs(dw[j]) + g * kk[j] * np.abs(w[j]))
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -204,33 +234,45 @@ def _secant_compiled(omega, x_start, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, 
 
     Column ``j`` iterates ``x ← x − f·Δx/Δf`` on ``x = ln k`` (steps clipped to
     ±0.5) from ``x_start[j]`` and ``x_start[j] + 1e-3`` until a step is below
-    ``tol``; converged also needs a finite root and ``|f| < 1e-9``.
+    ``tol``; converged also needs a finite root and ``|f| < 1e-9``.  The
+    columns step together (:func:`_residuals_compiled`); a finished column
+    keeps its root.
     """
     m = omega.size
-    k_out = np.empty(m)
-    ok = np.zeros(m, dtype=np.bool_)
-    for j in range(m):
-        om = omega[j]
-        x0 = x_start[j]
-        x1 = x0 + 1e-3
-        f0 = _residual_compiled(np.exp(x0), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h, depth,
-                                g, du0[j])
-        f1 = _residual_compiled(np.exp(x1), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h, depth,
-                                g, du0[j])
-        done = False
-        for _ in range(maxiter):
-            denom = f1 - f0
-            step = 0.0 if denom == 0 else -f1 * (x1 - x0) / denom
+    x0 = x_start.copy()
+    x1 = x0 + 1e-3
+    f0 = np.empty(m)
+    f1 = np.empty(m)
+    _residuals_compiled(np.exp(x0), omega, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0, f0)
+    _residuals_compiled(np.exp(x1), omega, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0, f1)
+    active = np.ones(m, dtype=np.bool_)
+    done = np.zeros(m, dtype=np.bool_)
+    f_new = np.empty(m)
+    for _ in range(maxiter):
+        for j in range(m):
+            if not active[j]:
+                continue
+            denom = f1[j] - f0[j]
+            step = 0.0 if denom == 0 else -f1[j] * (x1[j] - x0[j]) / denom
             if not np.isfinite(step):
-                break                      # no root from here (NaN/inf residual)
+                active[j] = False          # no root from here (NaN/inf residual)
+                continue
             step = min(max(step, -0.5), 0.5)
-            x0, f0 = x1, f1
-            x1 = x1 + step
-            f1 = _residual_compiled(np.exp(x1), om, j, z_bottom[j], U0, d2U0, Um, d2Um, h,
-                                    depth, g, du0[j])
+            x0[j] = x1[j]
+            f0[j] = f1[j]
+            x1[j] = x1[j] + step
             if np.abs(step) < tol:
-                done = True
-                break
-        k_out[j] = np.exp(x1)
-        ok[j] = done and np.isfinite(x1) and np.abs(f1) < 1e-9
-    return k_out, ok
+                done[j] = True
+        _residuals_compiled(np.exp(x1), omega, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0,
+                            f_new)
+        for j in range(m):
+            if active[j]:
+                f1[j] = f_new[j]
+                if done[j]:
+                    active[j] = False
+        if not active.any():
+            break
+    ok = np.empty(m, dtype=np.bool_)
+    for j in range(m):
+        ok[j] = done[j] and np.isfinite(x1[j]) and np.abs(f1[j]) < 1e-9
+    return np.exp(x1), ok
