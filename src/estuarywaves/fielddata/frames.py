@@ -384,33 +384,31 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
                                         _GRID_NODES - 1, domain=[x[0], x[-1]])
     dratio = ratio.deriv()
 
-    def interpolated(w):
-        """``(k̃, dk̃/dω)`` of the interpolant ``k̃ = k₀ r̃(ln k₀)``."""
-        k0 = no_current_wavenumber(w, g, depth)
-        dk0 = phase_to_group_ratio(k0, depth) * k0 / w           # 1/c_g
-        lk = np.log(k0)
-        return k0 * ratio(lk), dk0 * (ratio(lk) + dratio(lk))
+    def on_interpolant(lk):
+        """``(ω, k̃, dω/d ln k₀, dk̃/d ln k₀)`` at ``ln k₀`` on the interpolant ``k̃ = k₀ r̃``."""
+        k0 = np.exp(lk)
+        w = np.sqrt(g * k0 * (1.0 if depth is None else np.tanh(k0 * depth)))
+        r = ratio(lk)
+        return w, k0 * r, w / phase_to_group_ratio(k0, depth), k0 * (r + dratio(lk))
 
-    def model(w):
-        """``(ω + u₀k̃, dω_a/dω)`` on the interpolant."""
-        kt, dkt = interpolated(w)
-        return w + u0 * kt, 1.0 + u0 * dkt
-
-    # start: the tabulated inverse, then Newton on the interpolant
-    w = np.interp(omega_abs, wa_nodes, nodes)
-    on_interpolant = False
+    # start: the tabulated inverse, then Newton in ln k₀ on ω + u₀k̃ = ω_a
+    lk = np.interp(omega_abs, wa_nodes, x)
+    converged = False
     for _ in range(30):
-        wa, dwa = model(w)
+        w, kt, dw, dkt = on_interpolant(lk)
+        dwa = dw + u0 * dkt                       # dω_a/d ln k₀
         if not np.all(dwa > 0):
             return None
-        step = (wa - omega_abs) / dwa
-        w = np.clip(w - step, lo, hi)
-        if np.all(np.abs(step) <= 1e-15 * w):
-            on_interpolant = True
+        step = (w + u0 * kt - omega_abs) / dwa
+        lk = np.clip(lk - step, x[0], x[-1])
+        if np.all(np.abs(step) <= 2e-15):
+            converged = True
             break
-    if on_interpolant and abs(ratio.coef[-1]) + abs(ratio.coef[-2]) <= _INTERPOLANT_RTOL:
-        kt, dkt = interpolated(w)
-        return w, kt, np.zeros(w.size, dtype=np.int8), dkt
+    if converged and abs(ratio.coef[-1]) + abs(ratio.coef[-2]) <= _INTERPOLANT_RTOL:
+        w, kt, dw, dkt = on_interpolant(lk)
+        return w, kt, np.zeros(w.size, dtype=np.int8), dkt / dw
+    w = np.clip(np.sqrt(g * np.exp(lk) * (1.0 if depth is None else np.tanh(np.exp(lk) * depth))),
+                lo, hi)
     # polish on the dispersion solve: k of every component in one solve, dk/dω by the
     # central difference that the Jacobian takes anyway, Newton steps with it
     for _ in range(_POLISH_STEPS):
