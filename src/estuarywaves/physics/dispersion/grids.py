@@ -72,8 +72,11 @@ def profile_length_scale(profile: Profile, samples: bool = True) -> float:
 
     Kept with the profile (:func:`~estuarywaves.physics.profiles.derived`).
     """
-    return derived(profile, ("length_scale", bool(samples)),
-                   lambda: _length_scale(profile, samples))
+    parts = profile_parts(profile)
+    # a wrapped profile has the length of the profile it wraps: kept with that one
+    owner = profile if parts else _base(profile)
+    return derived(owner, ("length_scale", bool(samples)),
+                   lambda: _length_scale(owner, samples))
 
 
 def _length_scale(profile: Profile, samples: bool = True) -> float:

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import interpolate
 
 from estuarywaves.physics.profiles.analytic import Profile
-from estuarywaves.physics.profiles.structure import profile_chain
+from estuarywaves.physics.profiles.structure import derived, profile_chain
 from estuarywaves.physics.profiles.surface_frame import to_surface_frame
 from estuarywaves.runtime.errors import EstuaryWavesWarning
 
@@ -232,6 +232,9 @@ class SampledProfile(Profile):
 
     @property
     def is_linear(self) -> bool:
+        return derived(self, ("is_linear",), self._is_linear)
+
+    def _is_linear(self) -> bool:
         zz = np.linspace(self.z_min, 0.0, 201)
         scale = max(np.max(np.abs(self.dU(zz))), 1e-300) / max(abs(self.z_min), 1e-300)
         return bool(np.max(np.abs(self.d2U(zz))) <= 1e-12 * scale)
