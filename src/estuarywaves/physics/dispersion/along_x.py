@@ -199,7 +199,8 @@ def wavenumber(
     on_critical : {"raise", "nan"}
         What to do where a critical level lies in the column.
     return_error : bool
-        Also return the per-ω error estimate.
+        Also return the per-ω error estimate (the coarser Richardson solve is
+        made only then; ``k`` is the same either way).
 
     Returns
     -------
@@ -218,7 +219,7 @@ def wavenumber(
     """
     if on_critical not in ("raise", "nan"):
         raise ValueError(f"on_critical must be 'raise' or 'nan', got {on_critical!r}")
-    res = solve(omega, profile, g, depth=depth, n_steps=n_steps)
+    res = solve(omega, profile, g, depth=depth, n_steps=n_steps, estimate_error=return_error)
     om = np.asarray(res.omega)
     if res.critical.any():
         bad = om[res.critical].ravel()
