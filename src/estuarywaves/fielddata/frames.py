@@ -87,8 +87,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
-from scipy import optimize
+from scipy import fft, optimize
 
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector, to_surface_frame
@@ -313,6 +314,33 @@ def _chebyshev_nodes(lo: float, hi: float, n: int) -> NDArray:
     return 0.5 * (lo + hi) - 0.5 * (hi - lo) * np.cos(np.pi * np.arange(n) / (n - 1))
 
 
+def _chebyshev_coefficients(values: NDArray) -> NDArray:
+    """Chebyshev coefficients of the polynomial through ``values`` at :func:`_chebyshev_nodes`
+    (ascending), by the type-I discrete cosine transform."""
+    n = values.size
+    c = fft.dct(values[::-1], type=1) / (n - 1)
+    c[0] *= 0.5
+    c[-1] *= 0.5
+    return c
+
+
+@njit(nogil=True, cache=True)
+def _clenshaw(coef, t):  # pragma: no cover - compiled
+    """``Σ_j coef_j T_j(t)`` at every ``t`` (Clenshaw's recurrence)."""
+    out = np.empty(t.size)
+    n = coef.size
+    for p in range(t.size):
+        tt = t[p]
+        b1 = 0.0
+        b2 = 0.0
+        for j in range(n - 1, 0, -1):
+            b0 = coef[j] + 2.0 * tt * b1 - b2
+            b2 = b1
+            b1 = b0
+        out[p] = coef[0] + tt * b1 - b2
+    return out
+
+
 def _uniform_roots(omega_abs: NDArray, u0: float, g: float, depth: float | None) -> NDArray:
     """First-branch roots of ``ω + u₀ k₀(ω) = ω_a`` on a uniform current (NaN: blocked).
 
@@ -380,16 +408,17 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
     if not (np.all(np.diff(wa_nodes) > 0) and wa_nodes[0] <= omega_abs.min()
             and wa_nodes[-1] >= omega_abs.max()):
         return None
-    ratio = np.polynomial.Chebyshev.fit(x, k_nodes / no_current_wavenumber(nodes, g, depth),
-                                        _GRID_NODES - 1, domain=[x[0], x[-1]])
-    dratio = ratio.deriv()
+    coef = _chebyshev_coefficients(k_nodes / no_current_wavenumber(nodes, g, depth))
+    dcoef = np.polynomial.chebyshev.chebder(coef) * (2.0 / (x[-1] - x[0]))
+    mid, half = 0.5 * (x[0] + x[-1]), 0.5 * (x[-1] - x[0])
 
     def on_interpolant(lk):
         """``(ω, k̃, dω/d ln k₀, dk̃/d ln k₀)`` at ``ln k₀`` on the interpolant ``k̃ = k₀ r̃``."""
         k0 = np.exp(lk)
         w = np.sqrt(g * k0 * (1.0 if depth is None else np.tanh(k0 * depth)))
-        r = ratio(lk)
-        return w, k0 * r, w / phase_to_group_ratio(k0, depth), k0 * (r + dratio(lk))
+        t = (lk - mid) / half
+        r = _clenshaw(coef, t)
+        return w, k0 * r, w / phase_to_group_ratio(k0, depth), k0 * (r + _clenshaw(dcoef, t))
 
     # start: the tabulated inverse, then Newton in ln k₀ on ω + u₀k̃ = ω_a
     lk = np.interp(omega_abs, wa_nodes, x)
@@ -404,7 +433,7 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         if np.all(np.abs(step) <= 2e-15):
             converged = True
             break
-    if converged and abs(ratio.coef[-1]) + abs(ratio.coef[-2]) <= _INTERPOLANT_RTOL:
+    if converged and abs(coef[-1]) + abs(coef[-2]) <= _INTERPOLANT_RTOL:
         w, kt, dw, dkt = on_interpolant(lk)
         return w, kt, np.zeros(w.size, dtype=np.int8), dkt / dw
     w = np.clip(np.sqrt(g * np.exp(lk) * (1.0 if depth is None else np.tanh(np.exp(lk) * depth))),
