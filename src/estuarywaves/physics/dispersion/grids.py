@@ -210,12 +210,31 @@ def profile_nodes(profile: Profile, z_b: float, k_min: float, tol: float = PROFI
     if pts.size < 3:
         return np.setdiff1d(cand, given)
 
-    def f(z):
-        z = np.asarray(z, dtype=float)
-        return np.asarray(profile.d2U(z), dtype=float) * np.exp(2.0 * k_min * z)
-
-    fp = f(pts)
-    fm = f(0.5 * (pts[1:] + pts[:-1]))
+    # every cell the splitting can reach: it splits a cell at the candidate nearest the
+    # cell's midpoint, whatever f is, so the cells, level by level, with each one's
+    # parent, are known before f is (and f is evaluated once, at all of them)
+    first = np.zeros(pts.size, dtype=bool)
+    first[np.searchsorted(pts, np.unique(start))] = True
+    idx = np.flatnonzero(first)
+    lo, hi, parent = idx[:-1], idx[1:], np.full(idx.size - 1, -1)
+    levels = []
+    count = 0
+    while lo.size:
+        wide = hi - lo > 1                              # a single sub-step needs no test
+        lo, hi, parent = lo[wide], hi[wide], parent[wide]
+        if not lo.size:
+            break
+        mid = np.clip(np.searchsorted(pts, 0.5 * (pts[lo] + pts[hi])), lo + 1, hi - 1)
+        levels.append((lo, hi, mid, parent))
+        ids = count + np.arange(lo.size)
+        count += lo.size
+        lo, hi, parent = (np.concatenate([lo, mid]), np.concatenate([mid, hi]),
+                          np.concatenate([ids, ids]))
+    c_lo, c_hi, c_mid, c_parent = (np.concatenate([lv[i] for lv in levels]) if levels
+                                   else np.zeros(0, dtype=int) for i in range(4))
+    z_all = np.concatenate([pts, 0.5 * (pts[1:] + pts[:-1]), 0.5 * (pts[c_lo] + pts[c_hi])])
+    f_all = np.asarray(profile.d2U(z_all), dtype=float) * np.exp(2.0 * k_min * z_all)
+    fp, fm, fmid = np.split(f_all, [pts.size, 2 * pts.size - 1])
     h = np.diff(pts)
     cum = np.concatenate([[0.0], np.cumsum(h / 6.0 * (fp[:-1] + 4.0 * fm + fp[1:]))])
     cab = np.concatenate([[0.0], np.cumsum(h / 6.0 * (np.abs(fp[:-1]) + 4.0 * np.abs(fm)
@@ -223,26 +242,21 @@ def profile_nodes(profile: Profile, z_b: float, k_min: float, tol: float = PROFI
     if cab[-1] == 0.0:
         return np.setdiff1d(joins, given)
     per_length = tol * cab[-1] / abs(z_b)
-    keep = np.zeros(pts.size, dtype=bool)
-    keep[np.searchsorted(pts, np.unique(start))] = True
-    idx = np.flatnonzero(keep)
-    lo, hi = idx[:-1], idx[1:]
-    while lo.size:
-        lo, hi = lo[hi - lo > 1], hi[hi - lo > 1]   # a single sub-step needs no test
-        if not lo.size:
-            break
-        a, b = pts[lo], pts[hi]
-        fmid = f(0.5 * (a + b))
-        s = (b - a) / 6.0 * (fp[lo] + 4.0 * fmid + fp[hi])
-        sa = (b - a) / 6.0 * (np.abs(fp[lo]) + 4.0 * np.abs(fmid) + np.abs(fp[hi]))
-        allowed = per_length * (b - a)
-        bad = (np.abs(s - (cum[hi] - cum[lo])) > allowed) | (np.abs(sa - (cab[hi] - cab[lo]))
-                                                             > allowed)
-        lo, hi = lo[bad], hi[bad]
-        mid = np.searchsorted(pts, 0.5 * (pts[lo] + pts[hi]))
-        mid = np.clip(mid, lo + 1, hi - 1)
-        keep[mid] = True
-        lo, hi = np.concatenate([lo, mid]), np.concatenate([mid, hi])
+    a, b = pts[c_lo], pts[c_hi]
+    s = (b - a) / 6.0 * (fp[c_lo] + 4.0 * fmid + fp[c_hi])
+    sa = (b - a) / 6.0 * (np.abs(fp[c_lo]) + 4.0 * np.abs(fmid) + np.abs(fp[c_hi]))
+    allowed = per_length * (b - a)
+    bad = (np.abs(s - (cum[c_hi] - cum[c_lo])) > allowed) | (
+        np.abs(sa - (cab[c_hi] - cab[c_lo])) > allowed)
+    # a cell is tested when it is a first cell or its parent was tested and failed
+    tested = c_parent < 0
+    start_of = np.cumsum([0] + [lv[0].size for lv in levels])
+    for i in range(1, len(levels)):
+        rows = slice(start_of[i], start_of[i + 1])
+        par = c_parent[rows]
+        tested[rows] = tested[par] & bad[par]
+    keep = first.copy()
+    keep[c_mid[tested & bad]] = True
     return np.setdiff1d(pts[keep], given)
 
 
