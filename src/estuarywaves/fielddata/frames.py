@@ -298,9 +298,10 @@ def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
     Status 0 a wave, 1 blocked, 2 a critical layer, 3 no wave; ``dk/dω`` (of
     :func:`_dk_domega`, at the roots) or None where it is still to be
     computed.  The first branch on an opposing current (module docstring):
-    on a sheared current started from an interpolant of ``k(ω)`` and polished
-    on the dispersion solve (:func:`_solve_interpolated`) where it applies,
-    else bracketed (:func:`_solve_bracketed`).
+    on a sheared current from an interpolant of ``k(ω)``, polished on the
+    dispersion solve where the interpolant is not converged
+    (:func:`_solve_interpolated`), where it applies, else bracketed
+    (:func:`_solve_bracketed`).
     """
     if u0 != 0.0 and not _BRACKETED_ONLY and not _is_uniform(profile):
         found = _solve_interpolated(omega_abs, u0, profile, g, depth)
