@@ -239,18 +239,33 @@ def _both_paths(monkeypatch, wa, sa, cur, depth):
     return fast, ref, n_calls
 
 
+@pytest.mark.parametrize("polish", [False, True], ids=["interpolant", "polished"])
 @pytest.mark.parametrize("depth", [None, 25.0])
 @pytest.mark.parametrize("u_surface", [-0.6, 0.5])
-def test_interpolated_roots_match_the_bracketed_iteration(monkeypatch, u_surface, depth):
-    """On a sheared measured profile the roots started from the interpolant and polished on
-    the dispersion solve are those of the bracketed iteration of full solves: ω to 1e-12,
-    the residual ω + u₀k − ω_a to 1e-13 of ω_a, the Jacobian to the central difference's
-    round-off; the bracketed iteration is not needed."""
+def test_interpolated_roots_match_the_bracketed_iteration(monkeypatch, u_surface, depth,
+                                                          polish):
+    """On a sheared measured profile the roots of the interpolant (converged: its
+    coefficients below ``_INTERPOLANT_RTOL``, no further solve) and the roots polished on
+    the dispersion solve (forced by ``_INTERPOLANT_RTOL = 0``) are those of the bracketed
+    iteration of full solves: ω to 1e-12, k to 1e-11, the residual ω + u₀k − ω_a to 1e-13
+    of ω_a, the density (the Jacobian) to the central difference's round-off; the bracketed
+    iteration is not needed."""
     f = np.linspace(0.06, 0.3, 47)
     wa, sa = 2 * np.pi * f, _jonswap_f(f)
     cur = _sampled_current(u_surface, depth)
+    polished = []
+    slopes = frames._slopes
+
+    def counted(*args):
+        polished.append(1)
+        return slopes(*args)
+
+    monkeypatch.setattr(frames, "_slopes", counted)
+    if polish:
+        monkeypatch.setattr(frames, "_INTERPOLANT_RTOL", 0.0)
     fast, ref, calls = _both_paths(monkeypatch, wa, sa, cur, depth)
     assert calls == 0
+    assert bool(polished) == polish
     assert not fast.blocked.any() and not ref.blocked.any()
     np.testing.assert_allclose(fast.omega, ref.omega, rtol=1e-12)
     np.testing.assert_allclose(fast.k, ref.k, rtol=1e-11)
