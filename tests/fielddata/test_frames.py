@@ -322,3 +322,35 @@ def test_components_on_their_own_directions_share_their_solves(monkeypatch, dept
     np.testing.assert_allclose(new.k[ok], old.k[ok], rtol=1e-12)
     np.testing.assert_allclose(new.density[ok], old.density[ok], rtol=1e-8)
     assert new.blocked_fraction == pytest.approx(old.blocked_fraction, rel=1e-12)
+
+
+@pytest.mark.parametrize("depth", [None, 15.0])
+@pytest.mark.parametrize("u0", [0.8, -0.5, -1.2])
+def test_uniform_current_roots_by_newton_match_the_bracketed_iteration(monkeypatch, u0, depth):
+    """On a depth-uniform current the roots come from Newton's method on the still-water
+    relation where all are on the first branch: the ω, k and density of the bracketed
+    iteration (to 1e-12, 1e-11 and 1e-8: the bracketed roots are converged to 1e-13 of ω_a
+    and its Jacobian is a central difference), the residual ω + u₀k − ω_a to 1e-13; where
+    the opposing current blocks part of the spectrum (-1.2 m/s) the bracketed iteration
+    decides, with the same blocked components."""
+    f = np.linspace(0.05, 0.35, 61)
+    wa, sa = 2 * np.pi * f, _jonswap_f(f, fp=0.12)
+    cur = P.ShiftedProfile(P.uniform(), u0)
+    calls = []
+    newton = frames._uniform_intrinsic
+
+    def counted(*args):
+        out = newton(*args)
+        calls.append(out is not None)
+        return out
+
+    monkeypatch.setattr(frames, "_uniform_intrinsic", counted)
+    fast, ref, _ = _both_paths(monkeypatch, wa, sa, cur, depth)
+    assert calls == [not ref.blocked.any()]
+    np.testing.assert_array_equal(fast.blocked, ref.blocked)
+    ok = ~ref.blocked
+    np.testing.assert_allclose(fast.omega[ok], ref.omega[ok], rtol=1e-12)
+    np.testing.assert_allclose(fast.k[ok], ref.k[ok], rtol=1e-11)
+    np.testing.assert_allclose(fast.omega[ok] + fast.doppler[ok], wa[ok], rtol=1e-13)
+    np.testing.assert_allclose(fast.density[ok], ref.density[ok], rtol=1e-8)
+    assert fast.blocked_fraction == ref.blocked_fraction

@@ -301,13 +301,33 @@ def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
     on a sheared current from an interpolant of ``k(ω)``, polished on the
     dispersion solve where the interpolant is not converged
     (:func:`_solve_interpolated`), where it applies, else bracketed
-    (:func:`_solve_bracketed`).
+    (:func:`_solve_bracketed`); on a depth-uniform current Newton's method on
+    the still-water relation (:func:`_uniform_roots`) where every root is found
+    on the first branch to ``_ROOT_RTOL``, else bracketed.
     """
-    if u0 != 0.0 and not _BRACKETED_ONLY and not _is_uniform(profile):
-        found = _solve_interpolated(omega_abs, u0, profile, g, depth)
+    if u0 != 0.0 and not _BRACKETED_ONLY:
+        if _is_uniform(profile):
+            found = _uniform_intrinsic(omega_abs, u0, g, depth)
+        else:
+            found = _solve_interpolated(omega_abs, u0, profile, g, depth)
         if found is not None:
             return found
     return (*_solve_bracketed(omega_abs, u0, profile, g, depth), None)
+
+
+def _uniform_intrinsic(omega_abs: NDArray, u0: float, g: float, depth: float | None):
+    """``(ω, k, status, dk/dω)`` on a depth-uniform current by :func:`_uniform_roots`, or
+    None unless every root is on the first branch (``1 + u₀ dk/dω > 0``) with
+    ``|ω + u₀k − ω_a| ≤ _ROOT_RTOL ω_a`` (near blocking: the bracketed iteration decides)."""
+    w = _uniform_roots(omega_abs, u0, g, depth)
+    if not np.all(np.isfinite(w) & (w > 0)):
+        return None
+    k = no_current_wavenumber(w, g, depth)
+    dk = phase_to_group_ratio(k, depth) * k / w
+    if not (np.all(1.0 + u0 * dk > 0)
+            and np.all(np.abs(w + u0 * k - omega_abs) <= _ROOT_RTOL * omega_abs)):
+        return None
+    return w, k, np.zeros(w.size, dtype=np.int8), dk
 
 
 def _chebyshev_nodes(lo: float, hi: float, n: int) -> NDArray:
