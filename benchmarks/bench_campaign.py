@@ -125,7 +125,7 @@ def _screening_earth(n: int, depth: float) -> None:
           f"{depth:g} m, {len(payloads[0][2])} predictions each (no_current, no_shear, one "
           "sampled profile, the deep-water references of both), 2 workers:")
     print(f"     all {n}: {times['new']:.1f} s (CPU {1e3 * cpu['new'] / n:.0f} ms per sea "
-          f"state); {blocked} predictions with blocked components")
+          f"state; aim for 1000: 10 s); {blocked} predictions with blocked components")
     print(f"     every 20th ({len(sub)}): {times[NEW_SUB]:.1f} s; bracketed "
           f"mapping on full dispersion solves {ref:.1f} s (CPU "
           f"{1e3 * cpu[REF_SUB] / len(sub):.0f} ms per sea state), "
@@ -161,7 +161,8 @@ def _screening(n: int, depth: float | None) -> None:
     print(f"     1 worker : {times[1]:.1f} s ({1e3 * times[1] / n:.0f} ms per sea state; "
           f"CPU {1e3 * cpu[1] / n:.0f} ms per sea state)")
     print(f"     2 workers: {times[2]:.1f} s (speed-up {times[1] / times[2]:.2f}x, worker "
-          f"start-up included; CPU {cpu[2]:.1f} s in all); identical numbers: {same}")
+          f"start-up included; CPU {cpu[2]:.1f} s in all; aim for 1000: 10 s); identical "
+          f"numbers: {same}")
 
 
 def bench_demo(quick: bool) -> None:
