@@ -1,21 +1,30 @@
 """Bad input on the command line: one line naming the problem, an exit status, no traceback.
 
-Every case runs ``python -m estuarywaves.cli`` as a subprocess and checks the
-exit status (2 usage, 1 data/config/runtime), that no traceback is printed and
-that stderr names the problem.
+Every case runs the command line's ``main(argv)`` in this process, with its
+stdout and stderr captured, and checks the exit status (2 usage, 1
+data/config/runtime, whether returned or raised by the option parser as
+``SystemExit``), that no traceback is printed and that stderr names the problem.
+An exception escaping ``main`` fails the test.  The entry point
+``python -m estuarywaves.cli`` is run as a subprocess by
+:func:`test_module_entry_point_in_a_process`.
 """
 
 from __future__ import annotations
 
+import contextlib
 import gzip
 import os
 import subprocess
 import sys
+from dataclasses import dataclass
+from io import StringIO
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import pytest
+
+from estuarywaves.cli.app import main
 
 ROOT = Path(__file__).resolve().parents[2]
 SAMPLE = ROOT / "sample_data"
@@ -24,16 +33,38 @@ CMAR = SAMPLE / "2019-01-17_Long_Beach.txt"
 GEOMETRY = 'geometry = { instrument_height = 0.5, first_bin_range = 1.0, bin_size = 1.0 }'
 
 
-def run_cli(*args: object, cwd: Path | None = None,
-            timeout: float = 300) -> subprocess.CompletedProcess:
+@dataclass
+class Completed:
+    """The exit status and the text a command printed on stdout and stderr."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def run_cli(*args: object) -> Completed:
+    """``estuarywaves ARGS`` through ``main(argv)`` in this process, its output captured."""
+    out, err = StringIO(), StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            status = main([str(a) for a in args])
+        except SystemExit as exc:
+            code = exc.code
+            status = code if isinstance(code, int) else (0 if code is None else 1)
+    return Completed(int(status), out.getvalue(), err.getvalue())
+
+
+def run_cli_process(*args: object, timeout: float = 300) -> subprocess.CompletedProcess:
+    """``python -m estuarywaves.cli ARGS`` as a subprocess."""
     env = dict(os.environ, PYTHONPATH=str(ROOT / "src"))
     return subprocess.run(
         [sys.executable, "-m", "estuarywaves.cli", *map(str, args)],
-        capture_output=True, text=True, env=env, cwd=cwd or ROOT, timeout=timeout,
+        capture_output=True, text=True, env=env, cwd=ROOT, timeout=timeout,
     )
 
 
-def assert_clean_error(res: subprocess.CompletedProcess, status: int, *needles: str) -> str:
+def assert_clean_error(res: Completed | subprocess.CompletedProcess, status: int,
+                       *needles: str) -> str:
     err = res.stderr
     assert res.returncode == status, (res.returncode, err[-2000:])
     assert "Traceback" not in err and "Traceback" not in res.stdout, err[-2000:]
@@ -258,10 +289,23 @@ def test_demo_missing_sample_data(tmp_path: Path) -> None:
 
 
 def test_debug_shows_the_traceback(tmp_path: Path) -> None:
+    """``--debug``, before or after the command, prints the traceback above the error."""
     res = run_cli("--debug", "analyze", tmp_path / "nope.toml")
     assert res.returncode == 1 and "Traceback" in res.stderr and "does not exist" in res.stderr
     res = run_cli("analyze", tmp_path / "nope.toml", "--debug")
     assert res.returncode == 1 and "Traceback" in res.stderr
+
+
+def test_module_entry_point_in_a_process(tmp_path: Path) -> None:
+    """``python -m estuarywaves.cli`` in its own process: the exit status of a data error (1)
+    and of a usage error (2), each one line on stderr without a traceback; ``--debug`` prints
+    the traceback."""
+    assert_clean_error(run_cli_process("analyze", tmp_path / "nope.toml"), 1, "nope.toml",
+                       "does not exist")
+    assert_clean_error(run_cli_process("kernels", "--components", "0"), 2,
+                       "option --components")
+    res = run_cli_process("--debug", "analyze", tmp_path / "nope.toml")
+    assert res.returncode == 1 and "Traceback" in res.stderr and "does not exist" in res.stderr
 
 
 # ------------------------------------------------------------------ read / fit
