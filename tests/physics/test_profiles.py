@@ -389,3 +389,22 @@ def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> N
     alone = np.array([weighted_shear(np.array([q]), prof, depth=depth)[0] for q in k])
     np.testing.assert_allclose(together, ref, rtol=0, atol=1e-13 * scale)
     np.testing.assert_allclose(alone, ref, rtol=0, atol=1e-13 * scale)
+
+
+@pytest.mark.parametrize("method", ["monotone", "spline"])
+def test_derivatives_in_one_pass_are_the_three_methods(method) -> None:
+    """``derivatives(z)`` of a sampled profile (and of one shifted to the surface frame)
+    gives the bits of ``U``, ``dU`` and ``d2U``: between, at and beyond the samples, in the
+    exponential tail, on a grid of columns and at NaN."""
+    rng = np.random.default_rng(3)
+    z = -np.arange(1.35, 25.0, 0.5)[::-1]
+    u = 0.6 * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
+    base = P.sampled(z, u, method=method, smoothing=z.size * 0.01**2, warn=False)
+    grid = np.sort(rng.uniform(-60.0, 1.0, (300, 7)), axis=0)
+    points = np.concatenate([grid.ravel(), z, [0.0, z[0], np.nan]])
+    for prof in (base, P.to_surface_frame(base)):
+        for zz in (grid, points, np.array(-3.3)):
+            got = prof.derivatives(zz)
+            for value, ref in zip(got, (prof.U(zz), prof.dU(zz), prof.d2U(zz)), strict=True):
+                assert value.shape == np.shape(zz)
+                np.testing.assert_array_equal(value, ref)

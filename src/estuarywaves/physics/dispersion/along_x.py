@@ -157,8 +157,7 @@ def solve(
         err = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
     else:
         err = np.full(om.shape, np.nan)
-    zcrit = _critical_levels_of(np.where(ok, k_f, guess), om, fine.U0, profile.dU(zf), fine.d2U0,
-                                zf)
+    zcrit = _critical_levels_of(np.where(ok, k_f, guess), om, fine.U0, fine.dU0, fine.d2U0, zf)
     crit = np.isfinite(zcrit)
     k = np.where(ok & ~crit, k_f, np.nan)
     return DispersionResult(

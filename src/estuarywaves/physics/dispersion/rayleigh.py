@@ -70,14 +70,15 @@ class _Column:
     d2Um: NDArray
     h: NDArray
     flat: bool
+    dU0: NDArray
 
 
 def _column(profile: Profile, z: NDArray) -> _Column:
     zm = 0.5 * (z[1:] + z[:-1])
-    d20 = profile.d2U(z)
-    d2m = profile.d2U(zm)
+    u0, du0, d20 = profile.derivatives(z)
+    um, _, d2m = profile.derivatives(zm)
     flat = bool(np.all(d20 == 0) and np.all(d2m == 0))
-    return _Column(z, profile.U(z), d20, profile.U(zm), d2m, np.diff(z, axis=0), flat)
+    return _Column(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
 
 
 def _rayleigh_coefficient(k, omega, U, d2U):

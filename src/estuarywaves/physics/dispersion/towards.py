@@ -78,16 +78,16 @@ def _direction_groups(vec, theta: NDArray) -> list[tuple[NDArray, float]]:
 def _projected_values(vec, cos_t, sin_t, z):
     """``U, U', U''`` of ``cos θ u_x + sin θ u_y`` on ``z`` (columns along the last axis)."""
     ux, uy = vec.components
-    return tuple(cos_t * getattr(ux, f)(z) + sin_t * getattr(uy, f)(z)
-                 for f in ("U", "dU", "d2U"))
+    return tuple(cos_t * a + sin_t * b
+                 for a, b in zip(ux.derivatives(z), uy.derivatives(z), strict=True))
 
 
 def _projected_column(vec, cos_t, sin_t, z) -> _Column:
     zm = 0.5 * (z[1:] + z[:-1])
-    u0, _, d20 = _projected_values(vec, cos_t, sin_t, z)
+    u0, du0, d20 = _projected_values(vec, cos_t, sin_t, z)
     um, _, d2m = _projected_values(vec, cos_t, sin_t, zm)
     flat = bool(np.all(d20 == 0) and np.all(d2m == 0))
-    return _Column(z, u0, d20, um, d2m, np.diff(z, axis=0), flat)
+    return _Column(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
 
 
 def solve_towards(
@@ -141,13 +141,14 @@ def solve_towards(
         z_b = _bottom(guess, column)
         nodes = _nodes_above(profile_nodes(rep, float(z_b.min()), float(guess.min())), column)
         zf = _grid(z_b, ell, n_steps, bisected(nodes))
-        k_f, ok_f = _secant(w, column, g, guess, _projected_column(vec, c, s, zf), du0=du0)
+        fine = _projected_column(vec, c, s, zf)
+        k_f, ok_f = _secant(w, column, g, guess, fine, du0=du0)
         zc = _grid(z_b, ell, n_steps // 2, nodes)
         k_c, ok_c = _secant(w, column, g, np.where(ok_f, k_f, guess),
                             _projected_column(vec, c, s, zc), du0=du0)
         ok = ok_f & ok_c & (k_f > 0)
-        zcrit = _critical_levels_of(np.where(ok, k_f, guess), w,
-                                    *_projected_values(vec, c, s, zf), zf)
+        zcrit = _critical_levels_of(np.where(ok, k_f, guess), w, fine.U0, fine.dU0, fine.d2U0,
+                                    zf)
         crit = np.isfinite(zcrit)
         out["k"][idx] = np.where(ok & ~crit, k_f, np.nan)
         out["error"][idx] = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)

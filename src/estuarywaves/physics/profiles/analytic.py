@@ -61,6 +61,11 @@ class Profile:
     def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
         raise NotImplementedError
 
+    def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+        """``(U, U', U'')`` at ``z`` (the same values as the three methods; a profile may
+        compute them in one pass)."""
+        return self.U(z), self.dU(z), self.d2U(z)
+
     @property
     def is_linear(self) -> bool:
         """True when ``U'' = 0`` everywhere (no critical-layer singularity)."""
@@ -163,6 +168,10 @@ class ShiftedProfile(Profile):
 
     def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
         return self.base.d2U(z)
+
+    def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+        u, du, d2u = self.base.derivatives(z)
+        return u + self.offset, du, d2u
 
     @property
     def is_linear(self) -> bool:

@@ -30,6 +30,7 @@ import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
+from numba import njit
 from numpy.typing import ArrayLike, NDArray
 from scipy import interpolate
 
@@ -200,26 +201,48 @@ class SampledProfile(Profile):
             object.__setattr__(self, "_tail_cache", cached)
         return cached
 
+    def _tail(self, sd: NDArray, nu: int) -> NDArray[np.float64]:
+        """Derivative ``nu`` of the exponential tail at ``sd = z_b − z > 0`` below the samples."""
+        ell = self.taper
+        u_b, du_b, d2u_b = self._tail_constants()
+        c = d2u_b - du_b / ell
+        decay = np.exp(-sd / ell)
+        if nu == 0:
+            return u_b - du_b * ell * (1.0 - decay) + c * (ell**2 - ell * (sd + ell) * decay)
+        if nu == 1:
+            return (du_b - c * sd) * decay
+        return (c + (du_b - c * sd) / ell) * decay
+
     def _eval(self, z: ArrayLike, nu: int) -> NDArray[np.float64]:
         z = np.asarray(z, dtype=float)
         zb = self.z_bottom
         out = self._fitted(np.maximum(z, zb), nu)
         below = z < zb
         if np.any(below):
-            ell = self.taper
-            u_b, du_b, d2u_b = self._tail_constants()
-            c = d2u_b - du_b / ell
-            sd = zb - z[below]
-            decay = np.exp(-sd / ell)
-            if nu == 0:
-                tail = u_b - du_b * ell * (1.0 - decay) + c * (ell**2 - ell * (sd + ell) * decay)
-            elif nu == 1:
-                tail = (du_b - c * sd) * decay
-            else:
-                tail = (c + (du_b - c * sd) / ell) * decay
             out = np.array(out, dtype=float, copy=True)
-            out[below] = tail
+            out[below] = self._tail(zb - z[below], nu)
         return out
+
+    def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+        """``(U, U', U'')`` in one pass over ``z`` for a piecewise-polynomial fit
+        (:func:`_ppoly_derivatives`: the values of ``PPoly.__call__``), else by the three
+        methods."""
+        fit = self._fit
+        if not (isinstance(fit, interpolate.PPoly) and fit.c.ndim == 2 and fit.extrapolate
+                and fit.c.shape[0] >= 3):
+            return self.U(z), self.dU(z), self.d2U(z)
+        z = np.asarray(z, dtype=float)
+        zb = self.z_bottom
+        # column by column (Fortran order): a grid's levels ascend down its columns, and the
+        # interval search starts from the last interval found
+        values = _ppoly_derivatives(fit.c, fit.x, np.maximum(z, zb).ravel(order="F"))
+        out = [v.reshape(z.shape, order="F") for v in values]
+        below = z < zb
+        if np.any(below):
+            sd = zb - z[below]
+            for nu in range(3):
+                out[nu][below] = self._tail(sd, nu)
+        return out[0], out[1], out[2]
 
     def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
         return self._eval(z, 0)
@@ -238,6 +261,72 @@ class SampledProfile(Profile):
         zz = np.linspace(self.z_min, 0.0, 201)
         scale = max(np.max(np.abs(self.dU(zz))), 1e-300) / max(abs(self.z_min), 1e-300)
         return bool(np.max(np.abs(self.d2U(zz))) <= 1e-12 * scale)
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def _ppoly_derivatives(c, x, z):  # pragma: no cover - compiled
+    """Values and first two derivatives of the piecewise polynomial ``(c, x)`` of
+    ``scipy.interpolate.PPoly`` at ``z`` (extrapolated with the end pieces; NaN at NaN).
+
+    The interval search (from the last interval found, closed on the right at
+    the end) and the sums are those of PPoly's own evaluation, term by term, so
+    the three values are those of ``PPoly.__call__(z, nu)``, ``nu = 0, 1, 2``.
+    """
+    order = c.shape[0]
+    nx = x.size
+    out = np.empty((3, z.size))
+    interval = 0
+    a = x[0]
+    b = x[nx - 1]
+    for p in range(z.size):
+        zp = z[p]
+        if not (a <= zp <= b):
+            if zp < a:
+                i = 0
+            elif zp > b:
+                i = nx - 2
+            else:
+                out[0, p] = np.nan
+                out[1, p] = np.nan
+                out[2, p] = np.nan
+                continue
+        elif zp == b:
+            i = nx - 2
+        else:
+            if zp >= x[interval]:
+                low = interval
+                high = nx - 2
+            else:
+                low = 0
+                high = interval
+            if zp < x[low + 1]:
+                high = low
+            while low < high:
+                mid = (high + low) // 2
+                if zp < x[mid]:
+                    high = mid
+                elif zp >= x[mid + 1]:
+                    low = mid + 1
+                else:
+                    low = mid
+                    break
+            i = low
+        interval = i
+        s = zp - x[i]
+        for nu in range(3):
+            res = 0.0
+            power = 1.0
+            for kp in range(order):
+                if kp < nu:
+                    continue
+                prefactor = 1.0
+                for q in range(kp, kp - nu, -1):
+                    prefactor *= q
+                res = res + c[order - kp - 1, i] * power * prefactor
+                if kp < order - 1:
+                    power *= s
+            out[nu, p] = res
+    return out[0], out[1], out[2]
 
 
 def _hermite_quintic(
