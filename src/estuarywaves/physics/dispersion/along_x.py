@@ -23,7 +23,7 @@ Without current (``U ≡ 0``) ``k`` is the still-water root of ``ω² = gk tanh 
 from __future__ import annotations
 
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -90,6 +90,27 @@ class DispersionResult:
     converged: NDArray[np.bool_]
 
 
+def _grids(profile: Profile, z_b: NDArray, ell: NDArray, n: int, extra: NDArray):
+    """The grids of every frequency (:func:`~.grids._grid`) and the profile on them.
+
+    A grid depends only on its bottom ``z_b`` and scale ``ℓ``: frequencies that share
+    both (long waves on finite depth, or above a profile's uniform level) share one
+    grid and one evaluation of the profile; the values are the same.
+    """
+    keys = np.stack([z_b, ell], axis=1)
+    distinct, inverse = np.unique(keys, axis=0, return_inverse=True)
+    if distinct.shape[0] == keys.shape[0]:
+        z = _grid(z_b, ell, n, extra)
+        return z, _column(profile, z)
+    inverse = np.ravel(inverse)
+    z_d = _grid(distinct[:, 0], distinct[:, 1], n, extra)
+    col = _column(profile, z_d)
+    z = z_d[:, inverse]
+    return z, replace(col, z=z, U0=col.U0[:, inverse], d2U0=col.d2U0[:, inverse],
+                      Um=col.Um[:, inverse], d2Um=col.d2Um[:, inverse], h=col.h[:, inverse],
+                      dU0=col.dU0[:, inverse])
+
+
 @chunked_over(4096)
 def solve(
     omega: ArrayLike,
@@ -146,13 +167,12 @@ def solve(
     ell = np.minimum(1.0 / guess, profile_length_scale(profile, samples=False))
     z_b = _bottom(guess, column)
     nodes = _nodes_above(profile_nodes(profile, float(z_b.min()), float(guess.min())), column)
-    zf = _grid(z_b, ell, n_steps, bisected(nodes))
-    fine = _column(profile, zf)
+    zf, fine = _grids(profile, z_b, ell, n_steps, bisected(nodes))
     k_f, ok_f = _secant(om, column, g, guess, fine)
     ok = ok_f & (k_f > 0)
     if estimate_error:
-        zc = _grid(z_b, ell, n_steps // 2, nodes)
-        k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), _column(profile, zc))
+        _, coarse = _grids(profile, z_b, ell, n_steps // 2, nodes)
+        k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), coarse)
         ok &= ok_c
         err = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
     else:
