@@ -23,7 +23,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics.profiles.analytic import LinearProfile, Profile
 from estuarywaves.physics.profiles.measured import SampledProfile
-from estuarywaves.physics.profiles.structure import breakpoints, profile_tree
+from estuarywaves.physics.profiles.structure import breakpoints, derived, profile_tree
 from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_group_ratio
 
 __all__ = ["weighted_shear", "weak_shear_delta", "weak_shear_delta_omega"]
@@ -40,10 +40,15 @@ _TAIL_EDGES = np.array([1.0, 2.0, 4.0, 8.0, 16.0, 24.0, 32.0, 40.0])
 
 
 def _tail_edges(profile: Profile) -> NDArray:
-    """Panel edges in the exponential tails below the samples of the sampled parts."""
-    tails = [p.z_bottom - p.taper * _TAIL_EDGES for p in profile_tree(profile)
-             if isinstance(p, SampledProfile)]
-    return np.concatenate(tails) if tails else np.empty(0)
+    """Panel edges in the exponential tails below the samples of the sampled parts, and the
+    profile's breakpoints: kept with the profile."""
+
+    def compute():
+        tails = [p.z_bottom - p.taper * _TAIL_EDGES for p in profile_tree(profile)
+                 if isinstance(p, SampledProfile)]
+        return np.concatenate([breakpoints(profile), *tails])
+
+    return derived(profile, ("shear panel edges",), compute)
 
 
 def _panel_edges(k_min: float, k_max: float, z_bot: float, z_top: float,
@@ -118,8 +123,7 @@ def weighted_shear(
     z_bot = max(float(z_lo), -40.0 / k_min)
     if not z_bot < z_top:
         return out.reshape(k.shape)
-    edges = _panel_edges(k_min, k_max, z_bot, z_top,
-                         np.concatenate([breakpoints(profile), _tail_edges(profile)]))
+    edges = _panel_edges(k_min, k_max, z_bot, z_top, _tail_edges(profile))
     nodes, weights = _GAUSS_16
     a, b = edges[:-1, None], edges[1:, None]
     zq = (0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]).ravel()

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from estuarywaves.physics.profiles.analytic import Profile
+from estuarywaves.physics.profiles.analytic import Profile, ShiftedProfile
 from estuarywaves.physics.profiles.horizontal import ProjectedProfile
 
 __all__ = ["profile_chain", "profile_parts", "profile_tree", "breakpoints", "derived"]
@@ -28,8 +28,14 @@ def derived(profile: Profile, key: tuple, compute):
 
     Profiles are immutable, so what is derived from one alone (its breakpoints,
     the candidate levels of a grid, its length scale) can be kept with it; the
-    result is returned as stored, so callers must not modify it.
+    result is returned as stored (arrays read-only).  For what does not change
+    when a constant is added (the levels, ``U'`` and ``U''``: all that is kept
+    this way), a :class:`~estuarywaves.physics.profiles.analytic.ShiftedProfile`
+    shares the store of the profile it wraps, so that the profiles shifted to
+    and from the surface frame do not compute it again.
     """
+    while type(profile) is ShiftedProfile:
+        profile = profile.base
     store = profile.__dict__.setdefault("_derived", {})
     if key not in store:
         value = compute()
