@@ -78,7 +78,7 @@ def weighted_shear(
     The weight is ``w = e^{2kz}`` in deep water and
     ``w = sinh 2k(z + h)/sinh 2kh`` on depth ``h`` (the first-order Doppler
     weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``),
-    written ``e^{2kz} (1 − e^{−4k(z + h)})/(1 − e^{−4kh})``.  The integral is
+    written ``(E − q/E)/(1 − q)`` with ``E = e^{2kz}``, ``q = e^{−4kh}``.  The integral is
     taken on Gauss-Legendre panels (16 nodes) shared by all ``k`` of the call:
     edges at ``z = −0.25·2^j/(2k_max)``, ``j = −20, −19, …`` (in ``s = −2kz``
     the edges ``0.25·2^j`` of the largest ``k``, finer for the others:
@@ -132,8 +132,9 @@ def weighted_shear(
         kk = flat[start:start + _BLOCK, None]
         w = np.exp(2.0 * kk * zq[None, :])
         if depth is not None:
-            w *= np.expm1(-4.0 * kk * (zq[None, :] + float(depth))) / np.expm1(
-                -4.0 * kk * float(depth))
+            # sinh 2k(z + h)/sinh 2kh = (E − q/E)/(1 − q), E = e^{2kz}, q = e^{−4kh}
+            q = np.exp(-4.0 * kk * float(depth))
+            w = (w - q / w) / -np.expm1(-4.0 * kk * float(depth))
         out[start:start + _BLOCK] = w @ wq
     return out.reshape(k.shape)
 
