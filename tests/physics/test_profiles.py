@@ -360,7 +360,8 @@ def test_hermite_quintic_reproduces_a_quintic() -> None:
 @pytest.mark.parametrize("depth", [None, 25.0])
 def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> None:
     """``∫ U'(z) w(z) dz`` of a sampled profile (exponential tail of 0.5 m below the
-    samples), for 24 wavenumbers in one call and one at a time, equals an independent
+    samples), for 24 wavenumbers in one call and one at a time (to 30 /m: 2kh = 1500 on
+    25 m, where sinh overflows), equals an independent
     quadrature (8-point Gauss on 8000 equal cells between the breakpoints) to 1e-13 of the
     largest value; the longest waves see all of the tail, whose panels must resolve its
     e-folding length (a single panel over the tail is off by 1e-9)."""
@@ -371,7 +372,7 @@ def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> N
     u = 0.6 * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
     prof = P.to_surface_frame(P.sampled(z, u, smoothing=z.size * 0.01**2, taper=0.5,
                                         warn=False))
-    k = np.geomspace(0.005, 3.0, 24)
+    k = np.geomspace(0.005, 30.0, 24)
     lo = prof.z_min if depth is None else max(prof.z_min, -depth)
     cuts = np.unique(np.concatenate([breakpoints(prof), np.linspace(lo, 0.0, 8001)]))
     cuts = cuts[(cuts >= lo) & (cuts <= 0.0)]
@@ -382,7 +383,9 @@ def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> N
     if depth is None:
         weight = np.exp(2 * k[:, None] * zq)
     else:
-        weight = np.sinh(2 * k[:, None] * (zq + depth)) / np.sinh(2 * k[:, None] * depth)
+        kk = k[:, None]
+        weight = (np.exp(2 * kk * zq) * np.expm1(-4 * kk * (zq + depth))
+                  / np.expm1(-4 * kk * depth))
     ref = weight @ wq
     scale = np.max(np.abs(ref))
     together = weighted_shear(k, prof, depth=depth)

@@ -78,7 +78,7 @@ def weighted_shear(
     The weight is ``w = e^{2kz}`` in deep water and
     ``w = sinh 2k(z + h)/sinh 2kh`` on depth ``h`` (the first-order Doppler
     weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``),
-    written ``(E − q/E)/(1 − q)`` with ``E = e^{2kz}``, ``q = e^{−4kh}``.  The integral is
+    taken as ``e^{2kz}`` where ``2kh > 700``.  The integral is
     taken on Gauss-Legendre panels (16 nodes) shared by all ``k`` of the call:
     edges at ``z = −0.25·2^j/(2k_max)``, ``j = −20, −19, …`` (in ``s = −2kz``
     the edges ``0.25·2^j`` of the largest ``k``, finer for the others:
@@ -128,13 +128,25 @@ def weighted_shear(
     a, b = edges[:-1, None], edges[1:, None]
     zq = (0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]).ravel()
     wq = (0.5 * (b - a) * weights[None, :]).ravel() * np.asarray(profile.dU(zq), dtype=float)
+    buffer = np.empty((min(flat.size, _BLOCK), zq.size))
     for start in range(0, flat.size, _BLOCK):
         kk = flat[start:start + _BLOCK, None]
-        w = np.exp(2.0 * kk * zq[None, :])
-        if depth is not None:
-            # sinh 2k(z + h)/sinh 2kh = (E − q/E)/(1 − q), E = e^{2kz}, q = e^{−4kh}
-            q = np.exp(-4.0 * kk * float(depth))
-            w = (w - q / w) / -np.expm1(-4.0 * kk * float(depth))
+        w = buffer[:kk.shape[0]]
+        if depth is None:
+            np.multiply(2.0 * kk, zq[None, :], out=w)
+            np.exp(w, out=w)
+        else:
+            # sinh 2k(z + h)/sinh 2kh in place; beyond 2kh = 700 (sinh overflows) e^{2kz},
+            # equal to it there to e^{-1400}
+            h = float(depth)
+            np.multiply(2.0 * kk, zq[None, :] + h, out=w)
+            deep = (2.0 * kk[:, 0] * h) > 700.0
+            if deep.any():
+                w[deep] = np.exp(2.0 * kk[deep] * zq[None, :])
+            rows = ~deep[:, None]
+            np.sinh(w, out=w, where=rows)
+            np.multiply(w, 1.0 / np.sinh(np.where(deep, 1.0, 2.0 * kk[:, 0] * h))[:, None],
+                        out=w, where=rows)
         out[start:start + _BLOCK] = w @ wq
     return out.reshape(k.shape)
 
