@@ -3,10 +3,10 @@
 Profiles: a sampled profile (the exponential profile ``α = 2.5, β = 0.3``
 sampled every 0.05 down to ``z = −8``, quintic spline) and the analytic
 ``exponential(2.5, 0.3)``; ``g = 1``, ``0.3 ≤ ω ≤ 3``.  Each call solves every
-ω on two grids (``n`` and ``n/2`` RK4 steps, for the error estimate),
-vectorised over the frequencies.  Every case is timed in deep water and on
-depth ``h = 8`` (the sampled profile's column; ``kh`` from 0.95 to 72) in
-the same run.
+ω on one grid of ``n`` RK4 steps (the Richardson solve on ``n/2`` steps is made
+only when the error is asked for), all frequencies together.  Every case is
+timed in deep water and on depth ``h = 8`` (the sampled profile's column;
+``kh`` from 0.95 to 72) in the same run.
 """
 
 from __future__ import annotations
