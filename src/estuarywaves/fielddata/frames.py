@@ -43,16 +43,19 @@ component.
 and ``S_a = S/(1 + u₀/c_g)``; components with ``1 + u₀/c_g ≤ 0`` (the second
 branch) or without a wave are blocked.
 
-``dk/dω`` is a central difference of the dispersion solve (relative step
-1e-6, truncation error about 1e-12 relative, round-off about 1e-10: it differs
-by 2e-10 from the closed form on a uniform current, which is taken there); the
-roots are solved to 1e-13 of ``ω_a``.
+``dk/dω`` is in closed form on a depth-uniform current, the derivative of the
+interpolant below where that gives the roots, and otherwise a central
+difference of the dispersion solve (relative step 1e-6, truncation error
+about 1e-12 relative, round-off about 1e-10: it differs by 2e-10 from the
+closed form on a uniform current); the roots are solved to 1e-13 of ``ω_a``.
 
 **How the roots are found.**  The mapping depends on the current only through
 ``k(ω)`` along the waves.  On a depth-uniform current (the engine's profile
 ``U ≡ 0``) ``k(ω)`` is the still-water root of ``ω² = gk tanh kh``
 (:func:`~estuarywaves.physics.still_water.no_current_wavenumber`, to round-off)
-and ``dk/dω = 1/c_g = (c/c_g)\,k/ω`` in closed form: no Rayleigh solve.  On a
+and ``dk/dω = 1/c_g = (c/c_g)\,k/ω`` in closed form: no Rayleigh solve (the
+roots by Newton's method on it where all lie on the first branch, else
+bracketed).  On a
 sheared current one dispersion solve on ``_GRID_NODES`` Chebyshev nodes in
 ``ln k₀`` spanning the roots (``k₀(ω)`` the still-water wavenumber) gives an
 interpolant of ``r = k(ω)/k₀(ω)`` as a function of ``ln k₀``: ``r`` is close
@@ -76,7 +79,8 @@ at the root.
 The interpolant is used only where it can be trusted: every node has a wave,
 the nodes' ``ω_a`` increase and cover the measured ones (on an opposing
 current: the roots lie below the blocking frequency, which is then not
-needed), and the polish converges within ``_POLISH_STEPS`` steps.  Otherwise
+needed), and Newton's method on it, or the polish, converges (the polish
+within ``_POLISH_STEPS`` steps).  Otherwise
 (a critical layer among the nodes, blocking within the spectrum, a
 non-monotone ``ω_a(ω)``) the roots are bracketed on ``(0, ω*]`` and found by
 Illinois false position, each iteration one dispersion solve.
