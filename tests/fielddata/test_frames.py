@@ -354,3 +354,31 @@ def test_uniform_current_roots_by_newton_match_the_bracketed_iteration(monkeypat
     np.testing.assert_allclose(fast.omega[ok] + fast.doppler[ok], wa[ok], rtol=1e-13)
     np.testing.assert_allclose(fast.density[ok], ref.density[ok], rtol=1e-8)
     assert fast.blocked_fraction == ref.blocked_fraction
+
+
+@pytest.mark.parametrize("depth", [None, 25.0])
+def test_the_mapping_interpolant_is_the_dispersion_relation(depth):
+    """A long-crested mapping on a sheared current carries the interpolant it found its
+    roots on: within its range it gives the dispersion solve's k to 1e-11 (the solve's own
+    accuracy is about 1e-11), it says what it covers, it pickles (for the workers); a
+    uniform current and a spread sea carry none."""
+    import pickle
+
+    f = np.linspace(0.06, 0.3, 47)
+    wa, sa = 2 * np.pi * f, _jonswap_f(f)
+    cur = _sampled_current(-0.6, depth)
+    fs = frames.intrinsic_spectrum(wa, sa, cur, g=G, depth=depth)
+    interp = fs.dispersion
+    assert interp is not None
+    w = np.linspace(interp.omega_lo, interp.omega_hi, 31)
+    assert interp.covers(w) and not interp.covers([interp.omega_hi * 1.01])
+    engine = P.to_surface_frame(cur)
+    np.testing.assert_allclose(interp(w), dispersion.solve(w, engine, G, depth=depth).k,
+                               rtol=1e-11)
+    np.testing.assert_allclose(interp(fs.omega), fs.k, rtol=1e-14)
+    np.testing.assert_array_equal(pickle.loads(pickle.dumps(interp))(w), interp(w))
+    assert frames.intrinsic_spectrum(wa, sa, P.ShiftedProfile(P.uniform(), -0.6), g=G,
+                                     depth=depth).dispersion is None
+    vec = P.vector(cur, P.ShiftedProfile(P.uniform(), 0.0))
+    assert frames.intrinsic_spectrum(wa, sa, vec, theta=np.zeros(wa.size), g=G,
+                                     depth=depth).dispersion is None

@@ -149,3 +149,23 @@ def test_kernels_without_error_estimate_are_the_same_to_the_last_bit(depth):
         np.testing.assert_array_equal(a, b)
     for name in ("critical_plus", "critical_minus", "resonance_plus", "resonance_minus"):
         np.testing.assert_array_equal(getattr(full[2], name), getattr(fast[2], name))
+
+
+@pytest.mark.parametrize("depth", [None, 25.0])
+def test_given_wavenumbers_are_those_used(depth):
+    """``kernel_entries(wavenumbers=k)`` with the solved ``k`` gives the same bits as
+    solving them; wavenumbers of the wrong size or not positive are refused."""
+    from estuarywaves.physics import dispersion
+
+    prof = _sampled()
+    eps = second_order.SETDOWN_STEP
+    om = 0.7 * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
+    k = dispersion.wavenumber(om, prof, G, depth)
+    solved = kernel_entries(om, prof, G, depth, plus=[(2, 2)], minus=[(1, 3), (0, 4)])
+    given = kernel_entries(om, prof, G, depth, plus=[(2, 2)], minus=[(1, 3), (0, 4)],
+                           wavenumbers=k)
+    for a, b in zip(solved, given, strict=True):
+        np.testing.assert_array_equal(a, b)
+    for bad in (k[:4], -k):
+        with pytest.raises(ValueError, match="wavenumbers"):
+            kernel_entries(om, prof, G, depth, plus=[(2, 2)], wavenumbers=bad)

@@ -115,7 +115,10 @@ class Mapped:
     ``omega`` (rad/s) and ``density`` (m²·s) are the unblocked components;
     ``doppler_peak`` is ``k_p U(0)/ω_p`` at the intrinsic peak, ``tp_intrinsic``
     and ``tp_absolute`` (s) the peak periods in the two frames,
-    ``blocked_share`` the share of the measured variance omitted.
+    ``blocked_share`` the share of the measured variance omitted; ``interpolant``
+    the ``k(ω)`` the mapping found its roots on
+    (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`), for the
+    narrow-band analysis, or None.
     """
 
     omega: NDArray[np.float64]
@@ -127,6 +130,7 @@ class Mapped:
     blocked_share: float = 0.0
     error: str = ""
     notes: list[str] = field(default_factory=list)
+    interpolant: frames.InterpolatedDispersion | None = None
 
 
 def earth_current(profile: Profile, u0: float) -> Profile:
@@ -213,7 +217,7 @@ def analyse_plan(plan: Plan, mapped: Mapped, settings: shear_effect.SimulationSe
         try:
             res = shear_effect.analyse_job(mapped.omega, mapped.density, plan.name,
                                            plan.profile, settings, g=g, depth=plan.depth,
-                                           surface_current=u0)
+                                           surface_current=u0, interpolant=mapped.interpolant)
         except ValueError as exc:
             res = error_result(plan.name, plan.profile, plan.depth, str(exc))
     return frame_fields(res, mapped, frame)
@@ -249,7 +253,7 @@ def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
     keep = ~fs.blocked
     order = np.argsort(fs.omega[keep])
     out = Mapped(fs.omega[keep][order], fs.density[keep][order], plan.u_along,
-                 blocked_share=float(fs.blocked_fraction))
+                 blocked_share=float(fs.blocked_fraction), interpolant=fs.dispersion)
     if keep.sum() < MIN_COMPONENTS or not np.any(out.density > 0):
         out.error = (f"only {int(keep.sum())} of {keep.size} components have a wave on the "
                      f"current (blocked share {fs.blocked_fraction:.0%})")

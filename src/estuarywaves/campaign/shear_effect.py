@@ -207,6 +207,7 @@ def narrowband(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
+    interpolant=None,
 ):
     """Narrow-band skewness and rogue probability on ``profile``.
 
@@ -215,14 +216,19 @@ def narrowband(
     from :func:`estuarywaves.theory.crest_exceedance` with both terms (in deep
     water ``exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``).
 
+    ``interpolant`` (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`,
+    optional) gives the wavenumbers where it covers them.
+
     Returns
     -------
     (A, A⁻₀, λ₃, P)
     """
     if depth is None:
-        a, a0 = second_order.narrowband_coefficient(params.omega_m, profile, g), 0.0
+        a, a0 = second_order.narrowband_coefficient(params.omega_m, profile, g,
+                                                    interpolant=interpolant), 0.0
     else:
-        a, a0 = second_order.narrowband_coefficients(params.omega_m, profile, g, depth)
+        a, a0 = second_order.narrowband_coefficients(params.omega_m, profile, g, depth,
+                                                     interpolant=interpolant)
     lam = theory.narrowband_skewness(params.sigma, a + a0)
     rogue = float(theory.crest_exceedance(np.array(ROGUE_THRESHOLD), a * params.sigma,
                                           a0 * params.sigma))
@@ -248,14 +254,19 @@ def shear_summary(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
+    interpolant=None,
 ) -> dict[str, float]:
     """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
     steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
     over the band (signed value, on the same depth), and
-    ``U'(0)``; ``km`` is ``k(ω_m)`` on the profile."""
+    ``U'(0)``; ``km`` is ``k(ω_m)`` on the profile (from ``interpolant`` where it
+    covers both frequencies, else solved)."""
     wp = params.omega_peak
-    kp, km = (float(x) for x in dispersion.wavenumber(
-        np.array([wp, params.omega_m]), profile, g, depth))
+    both = np.array([wp, params.omega_m])
+    if interpolant is not None and interpolant.covers(both):
+        kp, km = (float(x) for x in interpolant(both))
+    else:
+        kp, km = (float(x) for x in dispersion.wavenumber(both, profile, g, depth))
     k0 = float(dispersion.no_current_wavenumber(np.array([wp]), g, depth)[0])
     om = np.linspace(band[0], band[1], 64)
     d = weak_shear_delta_omega(om, profile, g, depth)
@@ -324,6 +335,7 @@ def analyse_profile(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
+    interpolant=None,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -350,13 +362,17 @@ def analyse_profile(
         depend on the frame).  0 (default): a point moving with the surface
         current (the paper's records; a drifter).  The narrow-band values are
         one-point statistics, the same in both frames.
+    interpolant : InterpolatedDispersion, optional
+        ``k(ω)`` of the spectrum's mapping
+        (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`, to 1e-12 of the
+        dispersion solve): the narrow-band wavenumbers where it covers them.
     """
     om, dens = spectra.check_density(omega, density)
     om, dens = resample(om, dens, 16 * settings.n_components)
     params = spectra.spectral_parameters(om, dens)
     band = band or (float(om[0]), float(om[-1]))
-    diag = shear_summary(params, band, profile, g, depth)
-    a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth)
+    diag = shear_summary(params, band, profile, g, depth, interpolant)
+    a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth, interpolant)
     out = ProfileResult(
         profile=name,
         kp_shift=diag["kp_shift"],
@@ -471,13 +487,14 @@ def analyse_or_report(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
+    interpolant=None,
 ) -> ProfileResult:
     """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
     are NaN and whose ``error`` says why."""
     try:
         return analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                               surface_current)
+                               surface_current, interpolant)
     except ValueError as exc:
         return ProfileResult(
             profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
@@ -521,6 +538,7 @@ def analyse_job(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
+    interpolant=None,
 ) -> ProfileResult:
     """One analysis of :func:`sea_state_jobs` (``surface_current``: :func:`analyse_profile`).
 
@@ -531,12 +549,12 @@ def analyse_job(
     """
     if name.split(DEEP_SUFFIX)[0] in ("no_shear", "no_current"):
         res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                              surface_current)
+                              surface_current, interpolant)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))
         res.forristall_rogue = forristall_rogue(params, g, depth)
         return res
     return analyse_or_report(omega, density, profile, name, settings, band, g, depth,
-                             surface_current)
+                             surface_current, interpolant)
 
 
 def analyse_sea_state(

@@ -102,6 +102,7 @@ from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_gro
 __all__ = [
     "BLOCKED_LIMIT",
     "FrameSpectrum",
+    "InterpolatedDispersion",
     "intrinsic_spectrum",
     "absolute_spectrum",
     "blocking_frequency",
@@ -134,6 +135,36 @@ _SHARED_DIRECTIONS = 8
 
 
 @dataclass(frozen=True)
+class InterpolatedDispersion:
+    """``k(ω)`` in the engine's frame from the interpolant a mapping found its roots on.
+
+    ``k = k₀(ω) r̃(ln k₀)`` (module docstring), within ``_INTERPOLANT_RTOL`` of
+    ``k`` on ``omega_lo ≤ ω ≤ omega_hi`` (rad/s); ``coef`` are the Chebyshev
+    coefficients of ``r̃`` on ``[lk_lo, lk_hi]`` in ``ln k₀``.
+    """
+
+    coef: NDArray[np.float64]
+    lk_lo: float
+    lk_hi: float
+    omega_lo: float
+    omega_hi: float
+    g: float
+    depth: float | None
+
+    def covers(self, omega: ArrayLike) -> bool:
+        """Whether every ``omega`` lies in the interpolant's range."""
+        om = np.asarray(omega, dtype=float)
+        return bool(np.all((om >= self.omega_lo) & (om <= self.omega_hi)))
+
+    def __call__(self, omega: ArrayLike) -> NDArray[np.float64]:
+        """``k`` (1/m) at ``omega`` (rad/s, within the range; any shape)."""
+        om = np.asarray(omega, dtype=float)
+        k0 = no_current_wavenumber(om.ravel(), self.g, self.depth)
+        t = (np.log(k0) - 0.5 * (self.lk_lo + self.lk_hi)) / (0.5 * (self.lk_hi - self.lk_lo))
+        return (k0 * _clenshaw(self.coef, np.ascontiguousarray(t))).reshape(om.shape)
+
+
+@dataclass(frozen=True)
 class FrameSpectrum:
     """A spectrum in both frames, component by component.
 
@@ -163,6 +194,9 @@ class FrameSpectrum:
         second branch), ``"critical layer"`` or ``"no wave"``.
     blocked_fraction : float
         Share of the measured variance carried by blocked components.
+    dispersion : InterpolatedDispersion or None
+        ``k(ω)`` of the interpolant the roots were found on (one direction on a
+        sheared current, the interpolant converged); None otherwise.
     """
 
     omega: NDArray[np.float64]
@@ -176,6 +210,7 @@ class FrameSpectrum:
     blocked: NDArray[np.bool_]
     reason: NDArray[np.str_]
     blocked_fraction: float
+    dispersion: InterpolatedDispersion | None = None
 
     @property
     def flagged(self) -> bool:
@@ -297,13 +332,14 @@ def blocking_frequency(
 
 def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
                      depth: float | None):
-    """Intrinsic ``ω`` of every ``ω_a`` on one direction: ``(ω, k, status, dk/dω)``.
+    """Intrinsic ``ω`` of every ``ω_a`` on one direction: ``(ω, k, status, dk/dω, interp)``.
 
     Status 0 a wave, 1 blocked, 2 a critical layer, 3 no wave; ``dk/dω`` (of
     :func:`_dk_domega`, at the roots) or None where it is still to be
-    computed.  The first branch on an opposing current (module docstring):
-    on a sheared current from an interpolant of ``k(ω)``, polished on the
-    dispersion solve where the interpolant is not converged
+    computed; ``interp`` the :class:`InterpolatedDispersion` the roots were
+    found on, or None.  The first branch on an opposing current (module
+    docstring): on a sheared current from an interpolant of ``k(ω)``, polished
+    on the dispersion solve where the interpolant is not converged
     (:func:`_solve_interpolated`), where it applies, else bracketed
     (:func:`_solve_bracketed`); on a depth-uniform current Newton's method on
     the still-water relation (:func:`_uniform_roots`) where every root is found
@@ -312,11 +348,13 @@ def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
     if u0 != 0.0 and not _BRACKETED_ONLY:
         if _is_uniform(profile):
             found = _uniform_intrinsic(omega_abs, u0, g, depth)
+            if found is not None:
+                return (*found, None)
         else:
             found = _solve_interpolated(omega_abs, u0, profile, g, depth)
-        if found is not None:
-            return found
-    return (*_solve_bracketed(omega_abs, u0, profile, g, depth), None)
+            if found is not None:
+                return found
+    return (*_solve_bracketed(omega_abs, u0, profile, g, depth), None, None)
 
 
 def _uniform_intrinsic(omega_abs: NDArray, u0: float, g: float, depth: float | None):
@@ -405,7 +443,8 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
     ``|G| ≤ _ROOT_RTOL ω_a`` for every component of that solve, or until every
     step is below ``_LINEAR_STEP ω``: that last step is taken on the tangent
     (``k`` moved by ``k'Δω``; the residual left is ``½G''Δω²``, about 1e-22
-    of ``ω_a``).  Returns ``(ω, k, status, dk/dω)``.  ``None`` where this does not apply
+    of ``ω_a``).  Returns ``(ω, k, status, dk/dω, interpolant or None)``.  ``None`` where
+    this does not apply
     (a node without a wave, the nodes' ``ω_a`` not increasing or not covering
     the measured ones, the polish not converged): the caller brackets the
     roots instead.
@@ -460,7 +499,9 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
             break
     if converged and abs(coef[-1]) + abs(coef[-2]) <= _INTERPOLANT_RTOL:
         w, kt, dw, dkt = on_interpolant(lk)
-        return w, kt, np.zeros(w.size, dtype=np.int8), dkt / dw
+        found = InterpolatedDispersion(coef, float(x[0]), float(x[-1]), float(lo), float(hi),
+                                       float(g), depth)
+        return w, kt, np.zeros(w.size, dtype=np.int8), dkt / dw, found
     w = np.clip(np.sqrt(g * np.exp(lk) * (1.0 if depth is None else np.tanh(np.exp(lk) * depth))),
                 lo, hi)
     # polish on the dispersion solve: k of every component in one solve, dk/dω by the
@@ -475,12 +516,12 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         resid = w + u0 * k - omega_abs
         step = resid / dwa
         if np.all(np.abs(resid) <= _ROOT_RTOL * omega_abs):
-            return w, k, np.zeros(w.size, dtype=np.int8), dk
+            return w, k, np.zeros(w.size, dtype=np.int8), dk, None
         if np.all(np.abs(step) <= _LINEAR_STEP * w):
             # the last step to the root, on the tangent: k and dk/dω move by
             # k'Δω and k''Δω, of relative size |Δω/ω| ≤ _LINEAR_STEP (below the
             # central difference's round-off); the residual left is ½ G''Δω²
-            return w - step, k - dk * step, np.zeros(w.size, dtype=np.int8), dk
+            return w - step, k - dk * step, np.zeros(w.size, dtype=np.int8), dk, None
         w = w - step
         if not np.all((w > 0) & np.isfinite(w)):
             return None
@@ -665,7 +706,9 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
     """Both frames of every component, direction by direction.
 
     ``freq`` are absolute frequencies (``absolute``: the intrinsic ones are
-    solved for) or intrinsic ones.  Returns ``(θ, ω, k, k̂·U₀, status, dω_a/dω)``;
+    solved for) or intrinsic ones.  Returns ``(θ, ω, k, k̂·U₀, status, dω_a/dω,
+    dispersion)``, the last the :class:`InterpolatedDispersion` of a single direction
+    (None for several, or where the roots were not found on an interpolant);
     a component whose Jacobian is not positive is blocked (status 1).  Absolute
     frequencies on more than :data:`_SHARED_DIRECTIONS` directions of a vector
     current are first solved together (:func:`_towards_roots`); the components
@@ -677,6 +720,7 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
     u_along = np.zeros(freq.size)
     status = np.zeros(freq.size, dtype=np.int8)
     jac = np.full(freq.size, np.nan)
+    found = []
     if (absolute and not _BRACKETED_ONLY and isinstance(current, VectorProfile)
             and len(groups) > _SHARED_DIRECTIONS):
         w, kk, uu, jj, done = _towards_roots(freq, th, current, g, depth)
@@ -688,7 +732,8 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
         engine = to_surface_frame(along)
         dk = None
         if absolute:
-            w, kk, st, dk = _solve_intrinsic(freq[sel], u0, engine, g, depth)
+            w, kk, st, dk, interp = _solve_intrinsic(freq[sel], u0, engine, g, depth)
+            found.append(interp)
         else:
             w = freq[sel]
             kk, st = _wavenumbers(w, engine, g, depth)
@@ -699,7 +744,7 @@ def _per_direction(freq: NDArray, current, theta, g: float, depth: float | None,
                                  _dk_domega(w[ok], engine, g, depth))
         st = np.where(ok & ~(jj > 0), 1, st)
         omega[sel], k[sel], status[sel], jac[sel], u_along[sel] = w, kk, st, jj, u0
-    return th, omega, k, u_along, status, jac
+    return th, omega, k, u_along, status, jac, found[0] if len(found) == 1 else None
 
 
 def intrinsic_spectrum(
@@ -739,8 +784,8 @@ def intrinsic_spectrum(
         equations), beside the Earth-frame input.
     """
     om_a, dens_a = _check("intrinsic_spectrum", omega_abs, density)
-    th, omega, k, u_along, status, jac = _per_direction(om_a, current, theta, g, depth,
-                                                        absolute=True)
+    th, omega, k, u_along, status, jac, interp = _per_direction(om_a, current, theta, g,
+                                                                depth, absolute=True)
     blocked = status != 0
     omega = np.where(blocked, np.nan, omega)
     k = np.where(blocked, np.nan, k)
@@ -750,6 +795,7 @@ def intrinsic_spectrum(
         density_abs=np.where(blocked, 0.0, dens_a), k=k, doppler=k * u_along, theta=th,
         surface_current=u_along, blocked=blocked, reason=_REASONS[status],
         blocked_fraction=_blocked_share(om_a, dens_a, blocked, th),
+        dispersion=interp if theta is None else None,
     )
 
 
@@ -770,8 +816,8 @@ def absolute_spectrum(
     (``1 + u₀/c_g ≤ 0``) or without a wave are blocked.
     """
     om, dens = _check("absolute_spectrum", omega, density)
-    th, _, k, u_along, status, jac = _per_direction(om, current, theta, g, depth,
-                                                    absolute=False)
+    th, _, k, u_along, status, jac, _ = _per_direction(om, current, theta, g, depth,
+                                                       absolute=False)
     om_a = om + u_along * k
     blocked = status != 0
     dens_a = np.where(blocked, 0.0, dens / np.where(blocked, 1.0, jac))

@@ -28,13 +28,16 @@ def stokes_coefficient(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
+    interpolant=None,
 ) -> NDArray[np.float64]:
     """Second-order Stokes coefficient ``A⁺(ω, ω)`` for each ω (any order).
 
     ``ζ = a cos ψ + A⁺ a² cos 2ψ``; without current ``A⁺ = k/2`` in deep water
     and ``(k/4) cosh kh (2 + cosh 2kh)/sinh³ kh`` on depth ``h``.  This solves
     the monochromatic problem for every ω independently (the diagonal of
-    :func:`kernels`), so ω need not be sorted or distinct.
+    :func:`kernels`), so ω need not be sorted or distinct.  ``interpolant``, a callable
+    ``k(ω)`` with ``covers(ω)`` (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`),
+    gives ``k`` where it covers ω instead of a dispersion solve.
 
     Returns
     -------
@@ -47,10 +50,18 @@ def stokes_coefficient(
     flat = om.ravel()
     out = np.empty_like(flat)
     for i, w in enumerate(flat):
-        ap, _, bad, _ = kernel_entries(np.array([w]), profile, g, depth, plus=[(0, 0)],
-                                       n_steps=n_steps)
+        one = np.array([w])
+        ap, _, bad, _ = kernel_entries(one, profile, g, depth, plus=[(0, 0)], n_steps=n_steps,
+                                       wavenumbers=_known(interpolant, one))
         out[i] = np.nan if bad[0] else ap[0]
     return out.reshape(om.shape)
+
+
+def _known(interpolant, omega: NDArray) -> NDArray | None:
+    """``interpolant(omega)`` where ``interpolant`` covers every ``omega``, else None."""
+    if interpolant is None or not interpolant.covers(omega):
+        return None
+    return np.asarray(interpolant(omega), dtype=float)
 
 
 SETDOWN_STEP = 1e-3
@@ -93,6 +104,7 @@ def narrowband_coefficients(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
+    interpolant=None,
 ) -> tuple[float, float]:
     """``(A⁺(ω, ω), A⁻₀(ω))`` from one kernel computation.
 
@@ -103,12 +115,14 @@ def narrowband_coefficients(
     (:func:`estuarywaves.physics.second_order.entries.kernel_entries`).
     Either is NaN when a component it needs meets a critical layer or the
     free-wave resonance (omitted by :func:`kernels`, with its warning).
+    ``interpolant``: as for :func:`stokes_coefficient`.
     """
     w = float(omega)
     eps = SETDOWN_STEP
     om = w * np.array([1.0 - 2.0 * eps, 1.0 - eps, 1.0, 1.0 + eps, 1.0 + 2.0 * eps])
     ap, am, bad_p, bad_m = kernel_entries(om, profile, g, depth, plus=[(2, 2)],
-                                          minus=[(1, 3), (0, 4)], n_steps=n_steps)
+                                          minus=[(1, 3), (0, 4)], n_steps=n_steps,
+                                          wavenumbers=_known(interpolant, om))
     a_plus = np.nan if bad_p[0] else float(ap[0])
     a_minus = np.nan if bad_m.any() else float((4.0 * am[0] - am[1]) / 3.0)
     return a_plus, a_minus
@@ -121,13 +135,14 @@ def narrowband_coefficient(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
+    interpolant=None,
 ) -> float:
     """``A⁺(ω_m, ω_m)``, the superharmonic coefficient of the spectral mean wave.
 
     Enters the narrow-band skewness ``λ₃ = 6 σ (A⁺(ω_m, ω_m) + A⁻₀(ω_m))``
     (with :func:`setdown_coefficient`) and the shear-modified
-    Tayfun/Forristall crest distribution.
+    Tayfun/Forristall crest distribution.  ``interpolant``: as for
+    :func:`stokes_coefficient`.
     """
-    return float(
-        stokes_coefficient(np.array([float(omega_m)]), profile, g, depth, n_steps=n_steps)[0]
-    )
+    return float(stokes_coefficient(np.array([float(omega_m)]), profile, g, depth,
+                                    n_steps=n_steps, interpolant=interpolant)[0])

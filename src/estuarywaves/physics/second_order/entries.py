@@ -50,6 +50,7 @@ def kernel_entries(
     minus: Sequence[tuple[int, int]] = (),
     n_steps: int = solver.DEFAULT_STEPS,
     on_critical: str = "omit",
+    wavenumbers: ArrayLike | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_]]:
     """Entries ``A⁺[i, j]`` and ``A⁻[i, j]`` of :func:`~estuarywaves.physics.second_order.kernels`.
 
@@ -72,6 +73,12 @@ def kernel_entries(
         Requested pairs with a critical layer or near the free-wave resonance
         are set to 0 with a :class:`~estuarywaves.physics.dispersion.CriticalLayerWarning`
         (``"omit"``) or raise :class:`~estuarywaves.physics.dispersion.CriticalLayerError`.
+    wavenumbers : array_like, shape (N,), optional
+        ``k`` of ``omega`` where already known (e.g. from the interpolant of a
+        spectrum's mapping, :class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`);
+        else solved (:func:`~estuarywaves.physics.dispersion.wavenumber`).  The
+        entries are those of :func:`~estuarywaves.physics.second_order.kernels` to
+        the last bit only with the solved ``k``.
 
     Returns
     -------
@@ -89,7 +96,13 @@ def kernel_entries(
     om = solver.check_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
-    k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
+    if wavenumbers is None:
+        k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
+    else:
+        k = np.asarray(wavenumbers, dtype=float)
+        if k.shape != om.shape or not np.all(np.isfinite(k) & (k > 0)):
+            raise ValueError(f"kernel_entries: wavenumbers must be {om.size} finite values "
+                             "> 0, one per frequency")
     curved = solver.is_curved(profile)
     if curved:
         z = solver.pair_grid(column, k, n_steps)
