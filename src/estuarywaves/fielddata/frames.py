@@ -138,9 +138,12 @@ _SHARED_DIRECTIONS = 8
 class InterpolatedDispersion:
     """``k(ω)`` in the engine's frame from the interpolant a mapping found its roots on.
 
-    ``k = k₀(ω) r̃(ln k₀)`` (module docstring), within ``_INTERPOLANT_RTOL`` of
-    ``k`` on ``omega_lo ≤ ω ≤ omega_hi`` (rad/s); ``coef`` are the Chebyshev
-    coefficients of ``r̃`` on ``[lk_lo, lk_hi]`` in ``ln k₀``.
+    ``k = k₀(ω) r̃(ln k₀)`` (module docstring) on ``omega_lo ≤ ω ≤ omega_hi``
+    (rad/s): within ``_INTERPOLANT_RTOL`` of the dispersion solves at its nodes;
+    a solve at other frequencies, on its own grids, differs from it by that
+    solve's discretization error (at most 5 % of its Richardson estimate, measured
+    on the demo's sea states).  ``coef`` are the Chebyshev coefficients of ``r̃``
+    on ``[lk_lo, lk_hi]`` in ``ln k₀``.
     """
 
     coef: NDArray[np.float64]
