@@ -224,12 +224,12 @@ class SampledProfile(Profile):
         return out
 
     def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
-        """``(U, U', U'')`` in one pass over ``z`` for a piecewise-polynomial fit
-        (:func:`_ppoly_derivatives`: the values of ``PPoly.__call__``), else by the three
-        methods."""
+        """``(U, U', U'')`` in one pass over ``z`` for a piecewise-polynomial fit on
+        ascending breakpoints (:func:`_ppoly_derivatives`: the values of
+        ``PPoly.__call__``), else by the three methods."""
         fit = self._fit
         if not (isinstance(fit, interpolate.PPoly) and fit.c.ndim == 2 and fit.extrapolate
-                and fit.c.shape[0] >= 3):
+                and fit.c.shape[0] >= 3 and fit.x[-1] > fit.x[0]):
             return self.U(z), self.dU(z), self.d2U(z)
         z = np.asarray(z, dtype=float)
         zb = self.z_bottom
