@@ -37,7 +37,8 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["homogeneous", "forced", "rk4_homogeneous_step", "COMPILED"]
+__all__ = ["homogeneous", "forced", "rk4_step", "rk4_homogeneous_step", "rk4_forced_step",
+           "COMPILED"]
 
 #: Whether real float64 problems are stepped in compiled code (else on the array path,
 #: which gives the same bits; kept for tests).
@@ -105,10 +106,10 @@ def _compiled_columns(c_nodes: NDArray, *arrays) -> bool:
 
 
 @njit(inline="always", error_model="numpy")
-def rk4_homogeneous_step(w, dw, hi, a0, am, a1, scale):  # pragma: no cover - compiled
-    """One rescaled RK4 step of ``Y' = V, V' = c Y`` in compiled code: the operations of
-    :func:`homogeneous` in the same order; returns ``(w, dw)`` divided by
-    ``|w| + |dw|/scale`` and that factor."""
+def rk4_step(w, dw, hi, a0, am, a1):  # pragma: no cover - compiled
+    """One RK4 step of ``Y' = V, V' = c Y`` (``c`` = ``a0``, ``am``, ``a1`` at the start,
+    middle and end) in compiled code: the operations of :func:`homogeneous` in the same
+    order, without its rescaling."""
     half = 0.5 * hi
     k1w = dw
     k1d = a0 * w
@@ -118,10 +119,35 @@ def rk4_homogeneous_step(w, dw, hi, a0, am, a1, scale):  # pragma: no cover - co
     k3d = am * (w + half * k2w)
     k4w = dw + hi * k3d
     k4d = a1 * (w + hi * k3w)
-    w = w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w)
-    dw = dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d)
+    return (w + hi / 6.0 * (k1w + 2.0 * (k2w + k3w) + k4w),
+            dw + hi / 6.0 * (k1d + 2.0 * (k2d + k3d) + k4d))
+
+
+@njit(inline="always", error_model="numpy")
+def rk4_homogeneous_step(w, dw, hi, a0, am, a1, scale):  # pragma: no cover - compiled
+    """One rescaled RK4 step of ``Y' = V, V' = c Y`` in compiled code (:func:`rk4_step`);
+    returns ``(w, dw)`` divided by ``|w| + |dw|/scale`` and that factor."""
+    w, dw = rk4_step(w, dw, hi, a0, am, a1)
     s = np.abs(w) + np.abs(dw) / scale
     return w / s, dw / s, s
+
+
+@njit(inline="always", error_model="numpy")
+def rk4_forced_step(Y, V, hh, c0, cm, c1, a0, am, a1, b0, bm, b1):  # pragma: no cover
+    """One RK4 step of ``Y' = V − s₁, V' = c Y + s₂`` in compiled code (``c``, ``s₁ = a``,
+    ``s₂ = b`` at the start, middle and end): the operations of :func:`forced` in the
+    same order."""
+    half = 0.5 * hh
+    k1y = V - a0
+    k1v = c0 * Y + b0
+    k2y = V + half * k1v - am
+    k2v = cm * (Y + half * k1y) + bm
+    k3y = V + half * k2v - am
+    k3v = cm * (Y + half * k2y) + bm
+    k4y = V + hh * k3v - a1
+    k4v = c1 * (Y + hh * k3y) + b1
+    return (Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y),
+            V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v))
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -251,21 +277,9 @@ def _forced_compiled(c_n, c_m, a_n, a_m, b_n, b_m, h):  # pragma: no cover - com
         Y = 0.0
         V = 0.0
         for i in range(n):
-            hh = h[i, j]
-            half = 0.5 * hh
-            c0, cm, c1 = c_n[i, j], c_m[i, j], c_n[i + 1, j]
-            a0, am, a1 = a_n[i, j], a_m[i, j], a_n[i + 1, j]
-            b0, bm, b1 = b_n[i, j], b_m[i, j], b_n[i + 1, j]
-            k1y = V - a0
-            k1v = c0 * Y + b0
-            k2y = V + half * k1v - am
-            k2v = cm * (Y + half * k1y) + bm
-            k3y = V + half * k2v - am
-            k3v = cm * (Y + half * k2y) + bm
-            k4y = V + hh * k3v - a1
-            k4v = c1 * (Y + hh * k3y) + b1
-            Y = Y + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
-            V = V + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+            Y, V = rk4_forced_step(Y, V, h[i, j], c_n[i, j], c_m[i, j], c_n[i + 1, j],
+                                   a_n[i, j], a_m[i, j], a_n[i + 1, j], b_n[i, j], b_m[i, j],
+                                   b_n[i + 1, j])
         Y_out[j] = Y
         D_out[j] = V - a_n[n, j]
     return Y_out, D_out

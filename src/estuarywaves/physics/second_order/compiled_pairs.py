@@ -43,7 +43,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from estuarywaves.physics.vertical import rk4_homogeneous_step
+from estuarywaves.physics.vertical import rk4_forced_step, rk4_homogeneous_step
 
 __all__ = ["solve", "critical_scan", "LANES"]
 
@@ -184,29 +184,13 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
         for i in range(n):
             l0, lm, l1 = 2 * i, 2 * i + 1, 2 * i + 2
             hh = z[l1] - z[l0]
-            half = 0.5 * hh
             for lane in range(L):
-                c0, a0, b0 = cc[l0, lane], s1[l0, lane], s2[l0, lane]
-                cm, am, bm = cc[lm, lane], s1[lm, lane], s2[lm, lane]
-                c1, a1, b1 = cc[l1, lane], s1[l1, lane], s2[l1, lane]
-                Yl, Vl, wl, dwl = Y[lane], V[lane], w[lane], dw[lane]
+                c0, cm, c1 = cc[l0, lane], cc[lm, lane], cc[l1, lane]
                 # forced: Y' = V − s₁, V' = cY + s₂
-                k1y = Vl - a0
-                k1v = c0 * Yl + b0
-                y2 = Yl + half * k1y
-                v2 = Vl + half * k1v
-                k2y = v2 - am
-                k2v = cm * y2 + bm
-                y3 = Yl + half * k2y
-                v3 = Vl + half * k2v
-                k3y = v3 - am
-                k3v = cm * y3 + bm
-                y4 = Yl + hh * k3y
-                v4 = Vl + hh * k3v
-                k4y = v4 - a1
-                k4v = c1 * y4 + b1
-                Y[lane] = Yl + hh / 6.0 * (k1y + 2.0 * (k2y + k3y) + k4y)
-                V[lane] = Vl + hh / 6.0 * (k1v + 2.0 * (k2v + k3v) + k4v)
+                Y[lane], V[lane] = rk4_forced_step(
+                    Y[lane], V[lane], hh, c0, cm, c1, s1[l0, lane], s1[lm, lane],
+                    s1[l1, lane], s2[l0, lane], s2[lm, lane], s2[l1, lane])
+                wl, dwl = w[lane], dw[lane]
                 # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
                 w[lane], dw[lane], _ = rk4_homogeneous_step(wl, dwl, hh, c0, cm, c1, kk[lane])
         for lane in range(nlane):
