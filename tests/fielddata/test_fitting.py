@@ -104,7 +104,8 @@ def test_real_fit_at_gamma_bound_with_large_m0_error_is_flagged():
     ds = eio.read_spectra(SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc")
     f, e = ds.freq.values, ds.efth.values[70]
     r = fit_jonswap_1d(f, e, band=(0.04, 0.45))
-    assert r.r2 > 0.9 and r.params["gamma"] == pytest.approx(20.0)
+    # "on its bound" as the fit decides it: within 1e-4 of the bounds' span (1 to 20)
+    assert r.r2 > 0.9 and r.params["gamma"] == pytest.approx(20.0, abs=1e-4 * 19.0)
     assert r.m0_rel_error == pytest.approx(-0.23, abs=0.01)
     assert {"shape_at_bound", "m0_mismatch"} <= set(r.flag_names())
     assert not r.ok
