@@ -1,0 +1,481 @@
+r"""Exact second-order elevation and crest tails of a sea state with any kernels.
+
+The elevation ``ζ`` and its time derivative ``ζ_t`` at a point are quadratic
+forms in ``2N`` standard normals (:mod:`estuarywaves.theory.quadratic_form`),
+whatever the kernels: shear, finite depth, spreading, a sensor's filter.
+With ``X = ζ/σ``, ``Y = ζ_t/σ`` and their cumulant generating function
+``K(s, t)``:
+
+**Elevation.**  ``P(ζ > xσ)`` is the inversion of the characteristic function
+along the vertical line through the saddlepoint ``ŝ`` (``K'(ŝ) = x``),
+
+.. math:: P(X > x) = \frac{1}{2πi}\int_{c-i∞}^{c+i∞} \frac{e^{K(s) - sx}}{s}\, ds
+          \quad (c > 0;\ 1 + \text{the same for } c < 0),
+
+computed by the trapezoidal rule after ``y = a sinh u`` (``s = c + iy``),
+which converges exponentially for an integrand analytic in a strip: it is
+exact to round-off, not an asymptotic approximation.
+
+**Up-crossing rate** (Rice 1944): ``ν⁺(xσ) = E[ζ_t⁺ δ(ζ − xσ)] =
+E[Y⁺ δ(X − x)]``, and exactly
+
+.. math:: ν^+ = \frac{1}{2πi}\int e^{K(s, 0) - sx}\, G(s)\, ds, \qquad
+          G(s) = \tilde E_s[Y^+],
+
+the mean positive part of ``Y`` under the exponential tilt ``e^{sX − K(s)}``
+(under a real tilt the ``y_k`` stay independent normals with variances
+``τ_k = 1/(1 − 2sλ_k)`` and means ``s b_k τ_k``, and ``Y`` stays a quadratic
+form).  The saddlepoint step (after Butler, Machado & Rychlik 2009, who apply
+the saddlepoint method to the Rice formula of a quadratic sea) is
+
+.. math:: G(s) ≈ F(κ_1(s), κ_2(s)) \, \frac{G(ŝ)}{F(κ_1(ŝ), κ_2(ŝ))},
+          \qquad F(μ, V) = μΦ(μ/\sqrt V) + \sqrt V φ(μ/\sqrt V),
+
+``κ_1 = ∂_tK(s, 0)`` and ``κ_2 = ∂²_tK(s, 0)`` the tilted mean and variance of
+``Y`` in closed form (``F`` is ``E[Y⁺]`` of a normal ``Y``), and ``G(ŝ)``
+itself exact at the real saddlepoint (``E[Y⁺] = (1/2πi)∫ e^{K_Y(t)} t^{−2} dt``
+by the same quadrature).  Only the non-Gaussian shape factor of the tilted
+``Y`` is taken constant along the contour: the rate is exact for Gaussian
+``Y`` (zero kernels), and the shape factor varies slowly with ``s``.  The
+error is measured against an unbiased line-sampling estimator
+(:mod:`estuarywaves.theory.line_sampling`); see ``docs/rogue_probability.md``.
+
+**Crests.** ``P(ζ_c > h) = ν⁺(h)/ν⁺(0)``: the share of zero up-crossing waves
+whose crest exceeds ``h``, exact for waves with one crest above ``h``; stated
+valid for ``h ≥ 0.5 Hs`` (below, waves with several local maxima above ``h``
+are counted once per crossing).
+
+**Largest crest.**  With up-crossings of high levels as a Poisson process
+(Rice–Poisson), the largest crest of a record of duration ``T`` has
+``P(max ≤ h) = exp(−T ν⁺(h))``, and among ``n`` waves ``T = n/ν⁺(0)``.
+
+``Hs = 4σ``, ``σ² = Σ E_i`` the linear variance of the components (of the
+record the sensor writes, for a sensor's sea state).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy import integrate, special
+from scipy.interpolate import PchipInterpolator
+
+from estuarywaves.theory.quadratic_form import SeaQuadraticForm, sea_quadratic_form
+
+__all__ = [
+    "CREST_VALID_FROM",
+    "SecondOrderTails",
+    "second_order_tails",
+    "form_tails",
+    "elevation_exceedance",
+    "upcrossing_rate",
+    "expected_largest_crest_exact",
+]
+
+#: Lowest crest level (in Hs) for which ``ν⁺(h)/ν⁺(0)`` is the crest exceedance.
+CREST_VALID_FROM = 0.5
+
+_STEP = 0.125  # trapezoidal step in u, y = a sinh(u)
+_CHUNK = 16
+_MAX_NODES = 4000
+_TOL = 1e-17
+
+
+@dataclass(frozen=True)
+class _Diagonal:
+    """``c₀ + Σ_k (b_k y_k + λ_k y_k²) + r`` with ``y_k`` and ``r`` independent normals.
+
+    ``r`` has variance ``extra``.  Its cumulant generating function is
+    ``K(t) = c₀t + Σ[−½ log(1 − 2tλ) + t²b²/(2(1 − 2tλ))] + extra·t²/2``.
+    """
+
+    lam: NDArray[np.float64]
+    b: NDArray[np.float64]
+    const: float = 0.0
+    extra: float = 0.0
+
+    def domain(self) -> tuple[float, float]:
+        lam = self.lam
+        hi = 0.5 / lam.max() if lam.size and lam.max() > 0 else np.inf
+        lo = 0.5 / lam.min() if lam.size and lam.min() < 0 else -np.inf
+        return float(lo), float(hi)
+
+    def cgf(self, s: NDArray) -> NDArray:
+        s = np.asarray(s)
+        if not np.iscomplexobj(s):
+            sk = s[..., None]
+            d = 1.0 - 2.0 * sk * self.lam
+            return (self.const * s + 0.5 * self.extra * s**2
+                    + np.sum(-0.5 * np.log(d) + sk**2 * self.b**2 / (2.0 * d), -1))
+        # complex s in real arithmetic: log d = ½ log|d|² + i arg d, 1/d = d̄/|d|²
+        c, y = s.real[..., None], s.imag[..., None]
+        dr, di = 1.0 - 2.0 * c * self.lam, -2.0 * y * self.lam
+        mod2 = dr * dr + di * di
+        s2r, s2i = c * c - y * y, 2.0 * c * y
+        half_b2 = 0.5 * self.b**2
+        real = np.sum(-0.25 * np.log(mod2) + half_b2 * (s2r * dr + s2i * di) / mod2, -1)
+        imag = np.sum(-0.5 * np.arctan2(di, dr) + half_b2 * (s2i * dr - s2r * di) / mod2, -1)
+        return (self.const * s + 0.5 * self.extra * s**2) + (real + 1j * imag)
+
+    def derivatives(self, s: float) -> tuple[float, float, float]:
+        lam, b2 = self.lam, self.b**2
+        d = 1.0 - 2.0 * s * lam
+        k0 = self.const * s + 0.5 * self.extra * s**2 + float(
+            np.sum(-0.5 * np.log(d) + s**2 * b2 / (2.0 * d)))
+        k1 = self.const + self.extra * s + float(
+            np.sum(lam / d + s * b2 / d + s**2 * lam * b2 / d**2))
+        k2 = self.extra + float(np.sum(2.0 * lam**2 / d**2 + b2 / d + 4.0 * s * lam * b2 / d**2
+                                       + 4.0 * s**2 * lam**2 * b2 / d**3))
+        return k0, k1, k2
+
+
+def _solve(diag: _Diagonal, target: float, *, pole_order: int = 0, start: float = 0.0) -> float:
+    """Real root ``s`` of ``K'(s) − pole_order/s = target`` inside the domain (safeguarded Newton).
+
+    ``pole_order = 0``: the saddlepoint of ``K(s) − s·target``; ``2``: that of
+    ``K(t) − 2 log t`` on ``t > 0`` (``target = 0``).  The left side increases
+    with ``s`` (``K`` is convex), so a bracket is kept and Newton steps that
+    leave it are replaced by bisection or, towards an open end, by doubling.
+    """
+    lo, hi = diag.domain()
+    if pole_order:
+        lo = 0.0
+    a, b = lo, hi
+    s = start
+    if not lo < s < hi:
+        if np.isfinite(lo) and np.isfinite(hi):
+            s = 0.5 * (lo + hi)
+        else:
+            s = lo + 1.0 if np.isfinite(lo) else hi - 1.0
+    for _ in range(300):
+        _, k1, k2 = diag.derivatives(s)
+        f = k1 - target - (pole_order / s if pole_order else 0.0)
+        fp = k2 + (pole_order / s**2 if pole_order else 0.0)
+        if f > 0:
+            b = s
+        else:
+            a = s
+        new = s - f / fp
+        if not a < new < b:
+            if np.isfinite(a) and np.isfinite(b):
+                new = 0.5 * (a + b)
+            elif np.isfinite(a):
+                new = s + max(1.0, 2.0 * abs(s - a))
+            else:
+                new = s - max(1.0, 2.0 * abs(b - s))
+        if abs(new - s) <= 1e-11 * max(1.0, abs(s)):
+            return float(new)
+        s = new
+    return float(s)
+
+
+def _line_integral(values, c: float, width: float, distance: float) -> float:
+    """``(1/π) ∫_0^∞ Re f(c + iy) dy`` by the trapezoidal rule in ``u``, ``y = a sinh u``.
+
+    ``values(s)`` gives ``f`` at complex nodes; ``a = min(width, distance)``
+    with ``width = 1/sqrt(K''(c))`` and ``distance`` that of the nearest
+    singularity from ``c``; nodes are added until a block of them adds less
+    than 1e-17 of the sum.
+    """
+    a = min(width, distance)
+    total = 0.5 * a * float(values(np.array([complex(c)]))[0].real)
+    start = 1
+    while start < _MAX_NODES:
+        u = _STEP * np.arange(start, start + _CHUNK)
+        f = values(c + 1j * a * np.sinh(u)).real * a * np.cosh(u)
+        f = np.where(np.isfinite(f), f, 0.0)
+        total += float(f.sum())
+        if np.max(np.abs(f)) <= _TOL * abs(total):
+            break
+        start += _CHUNK
+    return total * _STEP / np.pi
+
+
+def _exceedance(diag: _Diagonal, x: float, start: float = 0.0, s_hat: float | None = None,
+                ) -> tuple[float, float]:
+    """``P(X > x)`` by inversion through the saddlepoint, and that saddlepoint.
+
+    The inversion is exact on any vertical line inside the domain; the
+    saddlepoint only makes the integrand narrow and smooth there.
+    """
+    if s_hat is None:
+        s_hat = _solve(diag, x, start=start)
+    _, _, k2 = diag.derivatives(s_hat)
+    width = 1.0 / np.sqrt(k2)
+    lo, hi = diag.domain()
+    c = s_hat
+    if abs(c) < 0.5 * width:  # keep the contour off the pole at 0
+        c = min(0.5 * width, 0.5 * (s_hat + hi)) if c >= 0 else max(-0.5 * width,
+                                                                    0.5 * (s_hat + lo))
+    k0c, _, k2c = diag.derivatives(c)
+    scale = k0c - c * x
+    distance = min(hi - c, c - lo, abs(c))
+
+    def values(s):
+        return np.exp(diag.cgf(s) - s * x - scale) / s
+
+    val = _line_integral(values, c, 1.0 / np.sqrt(k2c), distance) * np.exp(scale)
+    return (val if c > 0 else 1.0 + val), s_hat
+
+
+def _positive_mean(diag: _Diagonal) -> float:
+    """``E[Y⁺]`` for ``Y`` of a :class:`_Diagonal`, by inversion: ``(1/2πi)∫ e^{K(t)} t⁻² dt``."""
+    t_hat = _solve(diag, 0.0, pole_order=2, start=1.0 / np.sqrt(
+        diag.extra + np.sum(diag.b**2) + 2.0 * np.sum(diag.lam**2)))
+    k0, _, k2 = diag.derivatives(t_hat)
+    lo, hi = diag.domain()
+    distance = min(hi - t_hat, t_hat)
+
+    def values(t):
+        return np.exp(diag.cgf(t) - k0) / t**2
+
+    width = 1.0 / np.sqrt(k2 + 2.0 / t_hat**2)
+    return _line_integral(values, t_hat, width, distance) * np.exp(k0)
+
+
+def _normal_positive_mean(mu, var):
+    """``E[Y⁺] = μΦ(μ/√V) + √V φ(μ/√V)`` of a normal ``Y``, continued to complex ``μ``, ``V``."""
+    sd = np.sqrt(var)
+    z = mu / sd
+    return mu * special.ndtr(z) + sd * np.exp(-0.5 * z * z) / np.sqrt(2.0 * np.pi)
+
+
+def _tilted_rate_moments(form: SeaQuadraticForm, s: NDArray) -> tuple[NDArray, NDArray]:
+    """Tilted mean ``κ₁(s) = ∂_tK(s, 0)`` and variance ``κ₂(s) = ∂²_tK(s, 0)`` of ``Y``.
+
+    With ``D = 1/(1 − 2sλ)``, ``m = s b D``, ``R'`` and ``g`` of the form:
+    ``κ₁ = Σ R'_kk D_k + gᵀm + mᵀR'm`` and
+    ``κ₂ = 2 Σ_jk R'_jk² D_j D_k + Σ_k (g + 2R'm)_k² D_k``.
+    """
+    r, rr = form.rate_quadratic, form.rate_quadratic**2
+    d = 1.0 / (1.0 - 2.0 * s[:, None] * form.eigenvalues)
+    m = s[:, None] * form.linear * d
+    if np.iscomplexobj(d):  # real matrices times complex vectors, in two real products
+        rm = m.real @ r + 1j * (m.imag @ r)
+        drr = d.real @ rr + 1j * (d.imag @ rr)
+    else:
+        rm, drr = m @ r, d @ rr
+    k1 = d @ np.diag(r) + m @ form.rate_linear + np.sum(rm * m, 1)
+    gg = form.rate_linear + 2.0 * rm
+    k2 = 2.0 * np.sum(drr * d, 1) + np.sum(gg * gg * d, 1)
+    return k1, k2
+
+
+def _tilted_rate(form: SeaQuadraticForm, s: float) -> _Diagonal:
+    """``Y`` under the real tilt ``s`` as a :class:`_Diagonal` (its exact distribution)."""
+    lam, r = form.eigenvalues, form.rate_quadratic
+    tau = 1.0 / (1.0 - 2.0 * s * lam)
+    mu = s * form.linear * tau
+    rt = np.sqrt(tau)
+    const = float(form.rate_linear @ mu + mu @ r @ mu)
+    lin = rt * (form.rate_linear + 2.0 * r @ mu)
+    n = lam.size // 2
+    if form.in_phase:  # B = [[0, W], [Wᵀ, 0]]: eigenvalues ± the singular values of W
+        w = rt[:n, None] * r[:n, n:] * rt[None, n:]
+        sv2, v = np.linalg.eigh(w.T @ w)
+        keep = sv2 > 1e-16 * max(float(sv2.max()), 0.0) if sv2.size else sv2 > 0
+        sv, v = np.sqrt(sv2[keep]), v[:, keep]
+        u = (w @ v) / sv  # left singular vectors; pairs with σ ≈ 0 stay linear (in extra)
+        pu, pv = u.T @ lin[:n], v.T @ lin[n:]
+        mu_k = np.concatenate([sv, -sv])
+        b_k = np.concatenate([pu + pv, pu - pv]) / np.sqrt(2.0)
+    else:
+        bmat = rt[:, None] * r * rt[None, :]
+        mu_k, vecs = np.linalg.eigh(0.5 * (bmat + bmat.T))
+        b_k = vecs.T @ lin
+    extra = max(float(lin @ lin - b_k @ b_k), 0.0)
+    return _Diagonal(mu_k, b_k, const, extra)
+
+
+def _upcrossing(form: SeaQuadraticForm, x: float, s_hat: float) -> float:
+    """``ν⁺(xσ)``, 1/s, by the saddlepoint form of the Rice formula (module docstring)."""
+    marginal = _Diagonal(form.eigenvalues, form.linear)
+    k0, _, k2 = marginal.derivatives(s_hat)
+    scale = k0 - s_hat * x
+    lo, hi = marginal.domain()
+    exact = _positive_mean(_tilted_rate(form, s_hat))
+    k1h, k2h = _tilted_rate_moments(form, np.array([s_hat]))
+    factor = exact / float(_normal_positive_mean(k1h[0], k2h[0]))
+
+    def values(s):
+        m1, m2 = _tilted_rate_moments(form, s)
+        return np.exp(marginal.cgf(s) - s * x - scale) * _normal_positive_mean(m1, m2)
+
+    distance = min(hi - s_hat, s_hat - lo)
+    return _line_integral(values, s_hat, 1.0 / np.sqrt(k2), distance) * np.exp(scale) * factor
+
+
+def elevation_exceedance(form: SeaQuadraticForm, h: ArrayLike) -> NDArray[np.float64]:
+    """``P(ζ > h)`` of a :class:`SeaQuadraticForm`, exact (module docstring); ``h`` in m."""
+    h = np.atleast_1d(np.asarray(h, dtype=float))
+    marginal = _Diagonal(form.eigenvalues, form.linear)
+    out, s = np.empty(h.size), 0.0
+    for i in np.argsort(h):
+        out[i], s = _exceedance(marginal, h[i] / form.sigma, start=s)
+    return out
+
+
+def upcrossing_rate(form: SeaQuadraticForm, h: ArrayLike) -> NDArray[np.float64]:
+    """Rice up-crossing rate ``ν⁺(h)`` of level ``h`` (m), 1/s (module docstring)."""
+    h = np.atleast_1d(np.asarray(h, dtype=float))
+    marginal = _Diagonal(form.eigenvalues, form.linear)
+    out, s = np.empty(h.size), 0.0
+    for i in np.argsort(h):
+        x = h[i] / form.sigma
+        s = _solve(marginal, x, start=s)
+        out[i] = _upcrossing(form, x, s)
+    return out
+
+
+@dataclass(frozen=True)
+class SecondOrderTails:
+    """Exact second-order tails of a sea state (:func:`second_order_tails`).
+
+    Attributes
+    ----------
+    levels : ndarray, shape (L,)
+        Levels ``x``, in units of ``hs``.
+    hs : float
+        ``Hs = 4 sqrt(m₀)`` of the linear components, m.
+    elevation : ndarray, shape (L,)
+        ``P(ζ > x·Hs)``.
+    upcrossing_rate : ndarray, shape (L,)
+        ``ν⁺(x·Hs)``, 1/s.
+    zero_upcrossing_rate : float
+        ``ν⁺(0)``, 1/s.
+    crest : ndarray, shape (L,)
+        ``P(ζ_c > x·Hs) = ν⁺(x·Hs)/ν⁺(0)``; NaN below :data:`CREST_VALID_FROM`.
+    cutoff : float
+        Highest angular frequency of the components (the top bin edge where
+        known), rad/s: the bound-wave variance and so every statistic beyond
+        leading order depend on it.
+    n_components : int
+        Number of components ``N``.
+    """
+
+    levels: NDArray[np.float64]
+    hs: float
+    elevation: NDArray[np.float64]
+    upcrossing_rate: NDArray[np.float64]
+    zero_upcrossing_rate: float
+    crest: NDArray[np.float64]
+    cutoff: float
+    n_components: int
+
+    def at(self, level: float) -> float:
+        """``crest`` at one of the ``levels`` (KeyError-free: ValueError if absent)."""
+        hit = np.flatnonzero(np.isclose(self.levels, level, rtol=0, atol=1e-12))
+        if not hit.size:
+            raise ValueError(f"level {level} is not among the tails' levels {self.levels}")
+        return float(self.crest[hit[0]])
+
+
+def _hs_of(sea: object, form: SeaQuadraticForm, hs: float | None) -> float:
+    if hs is None:
+        return 4.0 * form.sigma
+    hs = float(hs)
+    if not (np.isfinite(hs) and hs > 0):
+        raise ValueError(f"second_order_tails: hs must be a positive number of metres, got {hs!r}")
+    return hs
+
+
+def form_tails(form: SeaQuadraticForm, levels: ArrayLike, hs: float, *, cutoff: float = np.nan,
+               ) -> SecondOrderTails:
+    """:func:`second_order_tails` of a prepared :class:`SeaQuadraticForm` (``hs`` in m)."""
+    x = np.atleast_1d(np.asarray(levels, dtype=float))
+    if x.ndim != 1 or not np.all(np.isfinite(x)):
+        raise ValueError(
+            f"second_order_tails: levels must be finite numbers (in Hs), got {levels!r}")
+    marginal = _Diagonal(form.eigenvalues, form.linear)
+    scaled = np.concatenate([[0.0], x]) * hs / form.sigma
+    rates, elevation, s = np.empty(scaled.size), np.empty(scaled.size), 0.0
+    for i in np.argsort(scaled, kind="stable"):
+        s = _solve(marginal, scaled[i], start=s)
+        rates[i] = _upcrossing(form, scaled[i], s)
+        elevation[i] = _exceedance(marginal, scaled[i], s_hat=s)[0]
+    zero, up, elevation = float(rates[0]), rates[1:], elevation[1:]
+    crest = np.where(x >= CREST_VALID_FROM - 1e-12, up / zero, np.nan)
+    return SecondOrderTails(levels=x, hs=float(hs), elevation=elevation, upcrossing_rate=up,
+                            zero_upcrossing_rate=zero, crest=crest, cutoff=float(cutoff),
+                            n_components=form.size // 2)
+
+
+def second_order_tails(sea: object, levels: ArrayLike, *, hs: float | None = None,
+                       ) -> SecondOrderTails:
+    """Exact second-order tails of a sea state with any kernels (module docstring).
+
+    Parameters
+    ----------
+    sea : SeaState
+        Any :class:`~estuarywaves.seas.random_sea.SeaState`: long- or
+        short-crested, any depth, any kernels, a sensor's
+        (:func:`~estuarywaves.seas.sensors.sensor_sea`, with its quadrature
+        kernels where its filter has them).
+    levels : array_like, shape (L,)
+        Levels in units of ``hs``.
+    hs : float, optional
+        Significant wave height the levels are in, m; default ``4 sqrt(m₀)`` of
+        the linear components (the convention of the Monte Carlo statistics
+        and of measured records: near 1.25 Hs the crest exceedance moves by
+        about 18 % per 1 % of Hs).
+
+    Returns
+    -------
+    SecondOrderTails
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> from estuarywaves.theory import second_order_tails
+    >>> w = np.linspace(0.3, 4.0, 600)
+    >>> sea = ew.sea_state(w, ew.jonswap(w, 0.2, 1.0), ew.uniform(), n_components=32, g=1.0)
+    >>> tails = second_order_tails(sea, [1.0, 1.25])
+    >>> bool(tails.crest[1] > np.exp(-8 * 1.25**2))   # higher than Rayleigh
+    True
+    """
+    form = sea_quadratic_form(sea)
+    edges = getattr(sea, "edges", None)
+    cutoff = float(edges[-1]) if edges is not None else float(np.max(sea.omega))
+    return form_tails(form, levels, _hs_of(sea, form, hs), cutoff=cutoff)
+
+
+def expected_largest_crest_exact(
+    form: SeaQuadraticForm, *, duration: float | None = None, n_waves: float | None = None,
+    hs: float | None = None, step: float = 0.05,
+) -> float:
+    """Expected largest crest of a record, in units of ``hs``, from the exact up-crossing rate.
+
+    ``E[max] = ∫_0^∞ [1 − exp(−T ν⁺(x·Hs))] dx`` (Rice–Poisson, module
+    docstring) with ``T = duration`` (s) or ``T = n_waves/ν⁺(0)``; ``ν⁺`` is
+    computed from ``0.5 Hs`` upwards in steps of ``step`` until
+    ``T ν⁺ < 1e-9`` and interpolated monotonically in ``log ν⁺``; below ``0.5 Hs``
+    the integrand is taken as 1 (it differs from 1 by ``exp(−T ν⁺(0.5 Hs))``,
+    and the function refuses records too short for that to be below 1e-6).
+    """
+    if (duration is None) == (n_waves is None):
+        raise ValueError("expected_largest_crest_exact: give one of duration or n_waves")
+    hs = 4.0 * form.sigma if hs is None else float(hs)
+    zero = float(upcrossing_rate(form, [0.0])[0])
+    t = float(duration) if duration is not None else float(n_waves) / zero
+    if not (np.isfinite(t) and t > 0):
+        raise ValueError(f"expected_largest_crest_exact: duration / n_waves must be > 0, got {t}")
+    xs, rates = [], []
+    x = CREST_VALID_FROM
+    while True:
+        rate = float(upcrossing_rate(form, [x * hs])[0])
+        xs.append(x)
+        rates.append(rate)
+        if t * rate < 1e-9 or x > 20.0:
+            break
+        x += step
+    if np.exp(-t * rates[0]) > 1e-6:
+        raise ValueError(f"expected_largest_crest_exact: a record of {t * zero:.3g} waves is too "
+                         "short for the Rice-Poisson form")
+    xs_a = np.asarray(xs)
+    log_rate = PchipInterpolator(xs_a, np.log(np.maximum(rates, 1e-300)))
+    fine = np.linspace(xs_a[0], xs_a[-1], 64 * xs_a.size)
+    integrand = 1.0 - np.exp(-t * np.exp(log_rate(fine)))
+    return float(xs_a[0] + integrate.trapezoid(integrand, fine))
