@@ -213,6 +213,13 @@ class SeaState:
         numbers component by component.  ``None``: the components are the draws.
     draw_size : int or None
         Number of components of that larger discretisation.
+    b_plus, b_minus : ndarray, shape (N, N) or None
+        Quadrature kernels of ``sin(ψ_i ± ψ_j)``, 1/m, of a record behind a
+        filter without linear phase (:func:`estuarywaves.seas.sensors.sensor_sea`);
+        ``None`` otherwise.  The exact tails
+        (:func:`estuarywaves.theory.second_order_tails`) include them; the
+        synthesis, the Monte Carlo ensemble and the skewness do not need them
+        (they add nothing to the leading-order skewness).
     """
 
     omega: NDArray[np.float64]
@@ -228,6 +235,8 @@ class SeaState:
     theta: NDArray[np.float64] | None = None
     draws: NDArray[np.int64] | None = None
     draw_size: int | None = None
+    b_plus: NDArray[np.float64] | None = field(default=None, repr=False)
+    b_minus: NDArray[np.float64] | None = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
         if (self.draws is None) != (self.draw_size is None):

@@ -39,7 +39,9 @@ quadrature part (``sin δ``) adds nothing to the leading-order skewness,
 since ``E[ζ₁² sin(ψ_i ± ψ_j)] = 0`` for uniform phases, and
 :func:`filter_kernels` returns it on request.  A sea state built from the
 in-phase kernels therefore has the filtered record's exact second-order
-skewness; its crests (Monte Carlo) lack the quadrature part.
+skewness; its crests (Monte Carlo) lack the quadrature part.  :func:`sensor_sea`
+keeps the quadrature kernels too (``b_plus``, ``b_minus``), so that the exact
+tails of :func:`estuarywaves.theory.second_order_tails` have them.
 
 The filter is an :class:`InstrumentResponse`: Butterworth magnitudes
 ``|H| = [1 + (f_c/f)^{2n}]^{−1/2}`` (high-pass) and ``[1 + (f/f_c)^{2n}]^{−1/2}``
@@ -299,7 +301,9 @@ def sensor_sea(
     Returns
     -------
     SeaState
-        A copy with ``energy``, ``a_plus`` and ``a_minus`` of the sensor's record.
+        A copy with ``energy``, ``a_plus`` and ``a_minus`` of the sensor's
+        record, and ``b_plus``, ``b_minus`` its quadrature kernels where the
+        filter's phase is not linear (else ``None``).
     """
     if sensor not in SENSOR_MODELS:
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
@@ -313,9 +317,13 @@ def sensor_sea(
     k = sea.k if sea.k is not None else wavenumber(sea.omega, profile, g=sea.g, depth=sea.depth)
     ap, am = lagrangian_kernels(sea.omega, sea.a_plus, sea.a_minus, profile, sea.g, sea.depth,
                                 k=k, omega_hull=omega_hull)
-    energy = sea.energy
+    energy, bp, bm = sea.energy, None, None
     if sensor in ("waverider", "spotter") or response is not None:
         default = SPOTTER if sensor == "spotter" else DATAWELL_MKIII
         w = sea.omega if omega_record is None else np.asarray(omega_record, dtype=float)
-        energy, ap, am = filter_kernels(w, energy, ap, am, response or default)
-    return dataclasses.replace(sea, energy=energy, a_plus=ap, a_minus=am)
+        energy, ap, am, bp, bm = filter_kernels(w, energy, ap, am, response or default,
+                                                quadrature=True)
+        size = max(float(np.max(np.abs(ap))), float(np.max(np.abs(am))), 1e-300)
+        if max(float(np.max(np.abs(bp))), float(np.max(np.abs(bm)))) <= 1e-12 * size:
+            bp = bm = None  # phase-linear: no quadrature part (to round-off of the phases)
+    return dataclasses.replace(sea, energy=energy, a_plus=ap, a_minus=am, b_plus=bp, b_minus=bm)

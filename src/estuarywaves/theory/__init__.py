@@ -5,7 +5,7 @@ Closed forms that need no simulation, one job a module: :mod:`.narrow_band`
 shear-free Stokes and set-down coefficients), :mod:`.forristall` (Forristall's
 (2000) Weibull crest distribution), :mod:`.validity` (steepness flags,
 second-order validity, long-wave resonance) and :mod:`.critical_omission`
-(what the omitted critical-layer entries are worth), :mod:`.quadratic_form`
+(what the omitted critical-layer entries are worth), :mod:`.quadratic_sea`
 (a sea state at a point as quadratic forms in Gaussian variables),
 :mod:`.exact_tails` (exact second-order elevation and crest tails, the rogue
 probability of any kernels) and :mod:`.line_sampling` (their unbiased
@@ -39,9 +39,9 @@ __getattr__, __dir__, __all__ = attach(__name__, {
         "PAPER_STEEPNESS", "STEEPNESS_LIMIT",
     ],
     "critical_omission": ["omission_effect", "OmissionEffect"],
-    "quadratic_form": ["SeaQuadraticForm", "quadratic_form", "sea_quadratic_form"],
+    "quadratic_sea": ["SeaQuadraticForm", "quadratic_form", "sea_quadratic_form"],
     "exact_tails": [
-        "CREST_VALID_FROM", "SecondOrderTails", "second_order_tails", "form_tails",
+        "CREST_VALID_FROM", "RATE_ERROR_BOUND", "SecondOrderTails", "second_order_tails", "form_tails",
         "elevation_exceedance", "upcrossing_rate", "expected_largest_crest_exact",
     ],
     "line_sampling": ["LineSampling", "line_sampling"],
@@ -51,6 +51,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
     from .critical_omission import OmissionEffect, omission_effect
     from .exact_tails import (
         CREST_VALID_FROM,
+        RATE_ERROR_BOUND,
         SecondOrderTails,
         elevation_exceedance,
         expected_largest_crest_exact,
@@ -83,7 +84,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
         spread_kernel_deep_water,
     )
     from .no_current import setdown_coefficient_no_current, stokes_coefficient_no_current
-    from .quadratic_form import SeaQuadraticForm, quadratic_form, sea_quadratic_form
+    from .quadratic_sea import SeaQuadraticForm, quadratic_form, sea_quadratic_form
     from .validity import (
         PAPER_STEEPNESS,
         STEEPNESS_LIMIT,

@@ -1,7 +1,7 @@
 r"""Exact second-order elevation and crest tails of a sea state with any kernels.
 
 The elevation ``ζ`` and its time derivative ``ζ_t`` at a point are quadratic
-forms in ``2N`` standard normals (:mod:`estuarywaves.theory.quadratic_form`),
+forms in ``2N`` standard normals (:mod:`estuarywaves.theory.quadratic_sea`),
 whatever the kernels: shear, finite depth, spreading, a sensor's filter.
 With ``X = ζ/σ``, ``Y = ζ_t/σ`` and their cumulant generating function
 ``K(s, t)``:
@@ -62,10 +62,11 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import integrate, special
 from scipy.interpolate import PchipInterpolator
 
-from estuarywaves.theory.quadratic_form import SeaQuadraticForm, sea_quadratic_form
+from estuarywaves.theory.quadratic_sea import SeaQuadraticForm, sea_quadratic_form
 
 __all__ = [
     "CREST_VALID_FROM",
+    "RATE_ERROR_BOUND",
     "SecondOrderTails",
     "second_order_tails",
     "form_tails",
@@ -76,6 +77,11 @@ __all__ = [
 
 #: Lowest crest level (in Hs) for which ``ν⁺(h)/ν⁺(0)`` is the crest exceedance.
 CREST_VALID_FROM = 0.5
+
+#: Stated bound on the relative error of the saddlepoint up-crossing rate for
+#: seas of moderate steepness (``A⁺σ ≤ 0.05``, ``k_p Hs/2 ≲ 0.2``), and so of
+#: the crest exceedance; the elevation exceedance is exact to round-off.
+RATE_ERROR_BOUND = 5e-3
 
 _STEP = 0.125  # trapezoidal step in u, y = a sinh(u)
 _CHUNK = 16

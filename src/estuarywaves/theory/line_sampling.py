@@ -2,7 +2,7 @@ r"""Unbiased line-sampling estimates of second-order tails, on common random num
 
 The reference against which the saddlepoint tails of
 :mod:`estuarywaves.theory.exact_tails` are checked.  With ``X = ζ/σ`` and
-``Y = ζ_t/σ`` the quadratic forms of :mod:`estuarywaves.theory.quadratic_form`
+``Y = ζ_t/σ`` the quadratic forms of :mod:`estuarywaves.theory.quadratic_sea`
 in the components' standard normals ``z``, split ``z = r e + z_⊥`` along the
 unit vector ``e = β/|β|`` of the linear part of ``X`` (Koutsourelakis et al.
 2004; the linear direction dominates a weakly nonlinear sea).  Given
@@ -28,7 +28,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy import special, stats
 
-from estuarywaves.theory.quadratic_form import SeaQuadraticForm
+from estuarywaves.theory.quadratic_sea import SeaQuadraticForm
 
 __all__ = ["LineSampling", "line_sampling"]
 
@@ -137,7 +137,7 @@ def line_sampling(
     Parameters
     ----------
     forms : list of SeaQuadraticForm
-        The sea states (:func:`~estuarywaves.theory.quadratic_form.sea_quadratic_form`),
+        The sea states (:func:`~estuarywaves.theory.quadratic_sea.sea_quadratic_form`),
         all with the same number of components.
     levels : array_like, shape (L,)
         Levels in units of each sea state's ``Hs = 4σ``.
