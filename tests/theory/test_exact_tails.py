@@ -1,4 +1,4 @@
-"""Exact second-order tails: closed-form limits, quadrature, direct sampling and Monte Carlo counts."""
+"""Exact second-order tails: closed forms, quadrature, direct sampling, Monte Carlo counts."""
 
 from __future__ import annotations
 
@@ -72,7 +72,8 @@ def test_one_component_marginal_and_crest_law(a_sigma):
     assert np.allclose(t.elevation, exact, rtol=1e-8, atol=0)
     law = crest_exceedance(x, a_sigma)
     assert np.all(np.abs(t.crest / law - 1) < exact_tails.RATE_ERROR_BOUND)
-    assert t.zero_upcrossing_rate * 2 * np.pi == pytest.approx(1.0, rel=exact_tails.RATE_ERROR_BOUND)
+    bound = exact_tails.RATE_ERROR_BOUND
+    assert t.zero_upcrossing_rate * 2 * np.pi == pytest.approx(1.0, rel=bound)
 
 
 def test_quadrature_is_converged():
@@ -119,7 +120,8 @@ def test_against_line_sampling(profile):
     sea = deep_sea(48, profile)
     t = second_order_tails(sea, LEVELS)
     ls = line_sampling([sea_quadratic_form(sea)], LEVELS, samples=40_000, seed=2)
-    assert np.all(np.abs(t.elevation / ls.elevation[0] - 1) < 4 * ls.elevation_se[0] / ls.elevation[0])
+    rel_se = ls.elevation_se[0] / ls.elevation[0]
+    assert np.all(np.abs(t.elevation / ls.elevation[0] - 1) < 4 * rel_se)
     rel = np.abs(t.upcrossing_rate / ls.upcrossing_rate[0] - 1)
     assert np.all(rel < np.maximum(4 * ls.upcrossing_se[0] / ls.upcrossing_rate[0], 0.005)), rel
 

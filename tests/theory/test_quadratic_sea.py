@@ -73,7 +73,8 @@ def test_eigenbasis_reproduces_the_form_and_the_joint_cgf_its_moments():
     cov = (k[1, 1] - k[1, -1] - k[-1, 1] + k[-1, -1]) / (4 * eps**2)
     assert var_x == pytest.approx(beta @ beta + 2 * np.trace(p @ p), rel=1e-6)
     assert var_y == pytest.approx(gamma @ gamma + 2 * np.trace(r @ r), rel=1e-6)
-    assert cov == pytest.approx(beta @ gamma + 2 * np.trace(p @ r), abs=1e-6 * np.sqrt(var_x * var_y))
+    scale = np.sqrt(var_x * var_y)
+    assert cov == pytest.approx(beta @ gamma + 2 * np.trace(p @ r), abs=1e-6 * scale)
     # stationarity: ζ and ζ_t are uncorrelated, both have zero mean
     assert abs(beta @ gamma + 2 * np.trace(p @ r)) < 1e-12
     assert abs(np.trace(p)) < 1e-12 and abs(np.trace(r)) < 1e-12

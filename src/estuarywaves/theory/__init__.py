@@ -41,7 +41,8 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "critical_omission": ["omission_effect", "OmissionEffect"],
     "quadratic_sea": ["SeaQuadraticForm", "quadratic_form", "sea_quadratic_form"],
     "exact_tails": [
-        "CREST_VALID_FROM", "RATE_ERROR_BOUND", "SecondOrderTails", "second_order_tails", "form_tails",
+        "CREST_VALID_FROM", "RATE_ERROR_BOUND", "SecondOrderTails", "second_order_tails",
+        "form_tails",
         "elevation_exceedance", "upcrossing_rate", "expected_largest_crest_exact",
     ],
     "line_sampling": ["LineSampling", "line_sampling"],
