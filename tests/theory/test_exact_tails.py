@@ -181,8 +181,16 @@ def test_largest_crest_of_a_gaussian_sea_by_quadrature():
     assert got == pytest.approx(ref, rel=1e-5)
     nonlinear = expected_largest_crest_exact(sea_quadratic_form(sea), n_waves=n)
     assert nonlinear > got * 1.03
-    with pytest.raises(ValueError, match="too short"):
-        expected_largest_crest_exact(form, n_waves=2)
+    few = expected_largest_crest_exact(form, n_waves=10)
+    ref = integrate.quad(lambda x: 1 - np.exp(-10 * np.exp(-8 * x * x)), 0, 5, epsabs=1e-12)[0]
+    assert few == pytest.approx(ref, rel=1e-4)
+    tails = second_order_tails(sea, np.round(np.arange(0.5, 1.61, 0.1), 2))
+    assert expected_largest_crest_exact(sea_quadratic_form(sea), n_waves=n, known=tails) == (
+        pytest.approx(nonlinear, rel=1e-9))
+    finer = expected_largest_crest_exact(sea_quadratic_form(sea), n_waves=n, step=0.05)
+    assert finer == pytest.approx(nonlinear, rel=2e-4)
+    with pytest.raises(ValueError, match="one of"):
+        expected_largest_crest_exact(form)
 
 
 def test_levels_and_hs_are_checked():

@@ -450,38 +450,67 @@ def second_order_tails(sea: object, levels: ArrayLike, *, hs: float | None = Non
 
 def expected_largest_crest_exact(
     form: SeaQuadraticForm, *, duration: float | None = None, n_waves: float | None = None,
-    hs: float | None = None, step: float = 0.05,
+    hs: float | None = None, step: float = 0.1, known: SecondOrderTails | None = None,
 ) -> float:
     """Expected largest crest of a record, in units of ``hs``, from the exact up-crossing rate.
 
     ``E[max] = ∫_0^∞ [1 − exp(−T ν⁺(x·Hs))] dx`` (Rice–Poisson, module
-    docstring) with ``T = duration`` (s) or ``T = n_waves/ν⁺(0)``; ``ν⁺`` is
-    computed from ``0.5 Hs`` upwards in steps of ``step`` until
-    ``T ν⁺ < 1e-9`` and interpolated monotonically in ``log ν⁺``; below ``0.5 Hs``
-    the integrand is taken as 1 (it differs from 1 by ``exp(−T ν⁺(0.5 Hs))``,
-    and the function refuses records too short for that to be below 1e-6).
+    docstring) with ``T = duration`` (s) or ``T = n_waves/ν⁺(0)``.  ``ν⁺`` is
+    taken from ``known`` (tails of the same form and ``hs``) where given and
+    computed in steps of ``step`` beyond them, down to where
+    ``exp(−T ν⁺) < 1e-12`` and up to where ``T ν⁺ < 1e-9``, and interpolated
+    monotonically in ``log ν⁺``; below the lowest level the integrand is 1.
+
+    Parameters
+    ----------
+    form : SeaQuadraticForm
+    duration : float, optional
+        Record length ``T``, s.
+    n_waves : float, optional
+        Number of zero up-crossing waves (instead of ``duration``).
+    hs : float, optional
+        Unit of the result, m (default ``4σ``).
+    step : float
+        Level step, in Hs, of the rates computed here.
+    known : SecondOrderTails, optional
+        Rates already computed (their ``hs`` must be ``hs``).
+
+    Returns
+    -------
+    float
+        ``E[max ζ_c]/Hs``.
     """
     if (duration is None) == (n_waves is None):
         raise ValueError("expected_largest_crest_exact: give one of duration or n_waves")
     hs = 4.0 * form.sigma if hs is None else float(hs)
-    zero = float(upcrossing_rate(form, [0.0])[0])
+    rates = {}
+    if known is not None:
+        if not np.isclose(known.hs, hs, rtol=1e-12):
+            raise ValueError("expected_largest_crest_exact: known tails are in another Hs")
+        rates.update(zip(np.round(known.levels, 12), known.upcrossing_rate, strict=True))
+        rates[0.0] = known.zero_upcrossing_rate
+    if 0.0 not in rates:
+        rates[0.0] = float(upcrossing_rate(form, [0.0])[0])
+    zero = rates[0.0]
     t = float(duration) if duration is not None else float(n_waves) / zero
     if not (np.isfinite(t) and t > 0):
         raise ValueError(f"expected_largest_crest_exact: duration / n_waves must be > 0, got {t}")
-    xs, rates = [], []
-    x = CREST_VALID_FROM
-    while True:
-        rate = float(upcrossing_rate(form, [x * hs])[0])
-        xs.append(x)
-        rates.append(rate)
-        if t * rate < 1e-9 or x > 20.0:
-            break
-        x += step
-    if np.exp(-t * rates[0]) > 1e-6:
-        raise ValueError(f"expected_largest_crest_exact: a record of {t * zero:.3g} waves is too "
-                         "short for the Rice-Poisson form")
-    xs_a = np.asarray(xs)
-    log_rate = PchipInterpolator(xs_a, np.log(np.maximum(rates, 1e-300)))
-    fine = np.linspace(xs_a[0], xs_a[-1], 64 * xs_a.size)
+
+    def rate(x):
+        key = round(float(x), 12)
+        if key not in rates:
+            rates[key] = float(upcrossing_rate(form, [key * hs])[0])
+        return rates[key]
+
+    top = max(rates)
+    while t * rate(top) > 1e-9 and top < 20.0:
+        top = round(top + step, 12)
+    positive = sorted(x for x in rates if x > 0)
+    bottom = positive[0] if positive else step
+    while np.exp(-t * rate(bottom)) > 1e-12 and bottom > step / 2:
+        bottom = round(bottom - step, 12)
+    xs = np.array(sorted(x for x in rates if bottom - 1e-12 <= x <= top + 1e-12))
+    log_rate = PchipInterpolator(xs, np.log(np.maximum([rates[x] for x in xs], 1e-300)))
+    fine = np.linspace(xs[0], xs[-1], 64 * xs.size)
     integrand = 1.0 - np.exp(-t * np.exp(log_rate(fine)))
-    return float(xs_a[0] + integrate.trapezoid(integrand, fine))
+    return float(xs[0] + integrate.trapezoid(integrand, fine))
