@@ -52,6 +52,8 @@ Example (every key but the two file lists has a default)::
     short_crested_frequencies = "file"  # frequency bins: the file's in the band, or a number
     spreading = "mem"                # D(θ; f) from a1..b2: "mem" or "cos2s"
     spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
+    exact_tails = true               # exact rogue probabilities of every prediction
+    exact_components = 64            # components of the exact statistics
 
     [run]
     workers = 1                      # > 1: a local dask cluster
@@ -141,6 +143,8 @@ class CampaignConfig:
     short_crested_frequencies: str | int = "file"
     spreading: str = "mem"
     spread_s: float | None = None
+    exact_tails: bool = True
+    exact_components: int = 64
     workers: int = 1
     scheduler: str = ""
     source: Path | None = None
@@ -284,6 +288,8 @@ def config_from_dict(
         short_crested_frequencies=sim.short_crested_frequencies,
         spreading=sim.spreading,
         spread_s=sim.spread_s,
+        exact_tails=sim.exact_tails,
+        exact_components=sim.exact_components,
         workers=run.workers,
         scheduler=run.scheduler,
         source=source,

@@ -30,7 +30,7 @@ import contextlib
 import re
 import warnings
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
@@ -86,6 +86,7 @@ class CampaignResult:
     profiles: dict[int, dict[str, extrapolation.Extrapolation]]
     inputs: CampaignInputs
     elevation: ElevationRecords | None = None
+    predictions: dict[int, list[shear_comparison.ProfileResult]] = field(default_factory=dict)
 
 
 def sea_state_label(time) -> str:
@@ -157,8 +158,9 @@ def _screen_task(payload):
 
 def _screen_plan_task(payload):
     """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
-    omega, density, plan, frame = payload
-    settings = shear_comparison.SimulationSettings(realisations=0)
+    omega, density, plan, frame, exact = payload
+    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=exact[0],
+                                                   exact_components=exact[1])
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
     results = [predictions.analyse_plan(p, m, settings, frame, g=G)
                for p, m in zip(plan, mapped, strict=True)]
@@ -216,7 +218,8 @@ def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None
     (:mod:`estuarywaves.campaign.predictions`); ``mapped_out``, if given, receives
     ``{index: [Mapped, ...]}`` in plan order for the ensembles.
     """
-    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame)
+    exact = (cfg.exact_tails, cfg.exact_components)
+    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame, exact)
                 for s in states]
     out = map_tasks(_screen_plan_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="screening", progress=progress, client=client)
@@ -275,6 +278,8 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
             steps_per_peak_period=cfg.steps_per_peak_period,
             seed=sea_state_seed(cfg.seed, i),
             workers=1,
+            exact_tails=cfg.exact_tails,
+            exact_components=cfg.exact_components,
         )
         # one task per prediction (the shear-free reference first), so that the workers
         # share the ensembles evenly; each prediction's numbers depend only on the seed
@@ -430,5 +435,6 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes,
                                           sensed=sensed)
+    every = {s.index: simulated.get(s.index, screened[s.index]) for s in states}
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs,
-                          records)
+                          records, every)

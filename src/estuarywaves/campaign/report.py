@@ -115,7 +115,15 @@ def provenance(config, inputs: list[Path], extra: dict | None = None) -> dict:
 
 
 def risk_table_markdown(per_phase: pd.DataFrame) -> str:
-    """The ebb / flood / slack risk table in words and numbers (Markdown)."""
+    """The ebb / flood / slack risk table in words and numbers (Markdown).
+
+    The skewness change is the exact leading-order one of every sea state's
+    kernels, the narrow band its labelled reference and the Monte Carlo its
+    check on the ensembles; the rogue probabilities are the exact ones of every
+    sea state (mean and t-interval over sea states), their shear effect the
+    mean per-sea-state ratio, and the last column the z-scores of the Monte
+    Carlo counts against the exact probabilities, without / with shear.
+    """
     if per_phase.empty:
         return "No sea state was analysed.\n"
 
@@ -135,20 +143,27 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
             s += f" [{lo:.1e}, {hi:.1e}]"
         return s
 
+    def get(r, key):
+        return (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
+
+    def z(v):
+        return f"{v:+.1f}" if np.isfinite(v) else "n/a"
+
     lines = [
-        "| phase | sea states (ensembles) | mean Hs (m) | skewness change, narrow band | "
-        "skewness change, Monte Carlo | P(crest > 1.25 Hs), no shear | "
-        "P(crest > 1.25 Hs), shear |",
-        "|---|---|---|---|---|---|---|",
+        "| phase | sea states (ensembles) | mean Hs (m) | skewness change | "
+        "skewness change, narrow band (reference) | skewness change, Monte Carlo | "
+        "P(crest > 1.25 Hs), no shear | P(crest > 1.25 Hs), shear | "
+        "shear effect on P(crest > 1.25 Hs) | Monte Carlo count against exact (z) |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in per_phase.iterrows():
-        nb = pct(r["nb_skewness_change"], r["nb_skewness_change_lo"], r["nb_skewness_change_hi"])
-        mc = pct(r["mc_skewness_change"], r["mc_skewness_change_lo"], r["mc_skewness_change_hi"])
-        p0 = prob(r["mc_rogue_no_shear"], r["mc_rogue_no_shear_lo"], r["mc_rogue_no_shear_hi"])
-        p1 = prob(r["mc_rogue_shear"], r["mc_rogue_shear_lo"], r["mc_rogue_shear_hi"])
+        ratio, lo, hi = get(r, "exact_rogue_ratio")
         lines.append(
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
-            f"{nb} | {mc} | {p0} | {p1} |"
+            f"{pct(*get(r, 'exact_skewness_change'))} | {pct(*get(r, 'nb_skewness_change'))} | "
+            f"{pct(*get(r, 'mc_skewness_change'))} | {prob(*get(r, 'exact_rogue_no_shear'))} | "
+            f"{prob(*get(r, 'exact_rogue_shear'))} | {pct(ratio - 1, lo - 1, hi - 1)} | "
+            f"{z(r.get('mc_rogue_z_no_shear', np.nan))} / {z(r.get('mc_rogue_z_shear', np.nan))} |"
         )
     from estuarywaves.campaign.measured_columns import risk_table_columns
 
@@ -188,27 +203,41 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
     def num(v, fmt):
         return format(v, fmt) if np.isfinite(v) else "n/a"
 
+    def ratio(r, key):
+        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
+        if not np.isfinite(v):
+            return "n/a"
+        out = f"{100 * (v - 1):+.1f}%"
+        if np.isfinite(lo) and np.isfinite(hi):
+            out += f" [{100 * (lo - 1):+.1f}, {100 * (hi - 1):+.1f}]"
+        return out
+
     lines = [
         "| phase | sea | frame | mean U(0) along (m/s) | mean k_p U(0)/ω_p | "
-        "current effect, narrow band | current effect, Monte Carlo | "
-        "shear effect, narrow band | shear effect, Monte Carlo | largest blocked share |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "current effect | current effect, narrow band | current effect, Monte Carlo | "
+        "shear effect | shear effect, narrow band | shear effect, Monte Carlo | "
+        "shear effect on P(crest > 1.25 Hs) | largest blocked share |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in per_phase.iterrows():
         common = (f"| {r['phase']} | {{sea}} | {r.get('frame', '')} | "
                   f"{num(r.get('surface_current_along_mean_m_s', np.nan), '+.2f')} | "
                   f"{num(r.get('doppler_peak_mean', np.nan), '+.3f')} | ")
         lines.append(common.format(sea="long-crested")
-                     + f"{pct(r, 'current_nb_skewness_change')} | "
-                     f"{pct(r, 'current_mc_skewness_change')} | {pct(r, 'nb_skewness_change')} | "
-                     f"{pct(r, 'mc_skewness_change')} | "
+                     + f"{pct(r, 'current_exact_skewness_change')} | "
+                     f"{pct(r, 'current_nb_skewness_change')} | "
+                     f"{pct(r, 'current_mc_skewness_change')} | "
+                     f"{pct(r, 'exact_skewness_change')} | {pct(r, 'nb_skewness_change')} | "
+                     f"{pct(r, 'mc_skewness_change')} | {ratio(r, 'exact_rogue_ratio')} | "
                      f"{num(r.get('blocked_share_max', np.nan), '.1%')} |")
         if np.isfinite(r.get("sc_mc_skewness_change", np.nan)):
             lines.append(common.format(sea="short-crested")
-                         + f"{pct(r, 'sc_current_nb_skewness_change')} | "
+                         + f"{pct(r, 'sc_current_exact_skewness_change')} | "
+                         f"{pct(r, 'sc_current_nb_skewness_change')} | "
                          f"{pct(r, 'sc_current_mc_skewness_change')} | "
+                         f"{pct(r, 'sc_exact_skewness_change')} | "
                          f"{pct(r, 'sc_nb_skewness_change')} | {pct(r, 'sc_mc_skewness_change')} "
-                         "| |")
+                         f"| {ratio(r, 'sc_exact_rogue_ratio')} | |")
     return "\n".join(lines) + "\n"
 
 
@@ -222,9 +251,10 @@ def split_notes(notes: list[str]) -> tuple[list[str], list[str]]:
 def depth_table_markdown(per_phase: pd.DataFrame) -> str:
     """Finite depth against the deep-water assumption, by tidal phase (Markdown).
 
-    Empty when no sea state had a finite depth.  Monte Carlo skewness and
-    pooled rogue probabilities on the measured depth and in deep water, on the
-    same random components, and Forristall's (2000) shear-free reference.
+    Empty when no sea state had a finite depth.  Monte Carlo skewness on the
+    measured depth and in deep water, on the same random components, the exact
+    rogue probabilities (mean over sea states) and Forristall's (2000)
+    shear-free reference.
     """
     if per_phase.empty or "deep_mc_rogue_no_shear" not in per_phase:
         return ""
@@ -249,9 +279,10 @@ def depth_table_markdown(per_phase: pd.DataFrame) -> str:
             f"{num(r['mc_skewness_no_shear'], '.3f')} / "
             f"{num(r['deep_mc_skewness_no_shear'], '.3f')} | "
             f"{pct(r['mc_skewness_change'])} / {pct(r['deep_mc_skewness_change'])} | "
-            f"{num(r['mc_rogue_no_shear'], '.2e')} / {num(r['deep_mc_rogue_no_shear'], '.2e')} / "
+            f"{num(r['exact_rogue_no_shear'], '.2e')} / "
+            f"{num(r['deep_exact_rogue_no_shear'], '.2e')} / "
             f"{num(r['forristall_rogue_no_shear'], '.2e')} | "
-            f"{num(r['mc_rogue_shear'], '.2e')} / {num(r['deep_mc_rogue_shear'], '.2e')} | "
+            f"{num(r['exact_rogue_shear'], '.2e')} / {num(r['deep_exact_rogue_shear'], '.2e')} | "
             f"{int(r['invalid_sea_states'])} of {int(r['sea_states'])} |"
         )
     return "\n".join(lines) + "\n"
@@ -261,8 +292,9 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
     """Long-crested and short-crested predictions side by side, by tidal phase (Markdown).
 
     Empty when no sea state had a short-crested ensemble.  Monte Carlo
-    skewness without shear and its change by the shear, pooled rogue
-    probabilities with and without shear (95% Wilson intervals), for the
+    skewness without shear and its change by the shear, exact rogue
+    probabilities with and without shear (95% t-intervals over sea states; the
+    short-crested ones on the ensembles' sea states), for the
     long-crested sea along the mean direction and for the measured spread on
     the vector current, with Forristall's (2000) long- and short-crested
     shear-free references.
@@ -295,10 +327,10 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
             f"{num(r['mc_skewness_no_shear'], '.3f')} / "
             f"{num(r['sc_mc_skewness_no_shear'], '.3f')} | "
             f"{pct(r['mc_skewness_change'])} / {pct(r['sc_mc_skewness_change'])} | "
-            f"{ci(r, 'mc_rogue_no_shear')} / {ci(r, 'sc_mc_rogue_no_shear')} | "
+            f"{ci(r, 'exact_rogue_no_shear')} / {ci(r, 'sc_exact_rogue_no_shear')} | "
             f"{num(r['forristall_rogue_no_shear'], '.2e')} / "
             f"{num(r['sc_forristall_rogue_no_shear'], '.2e')} | "
-            f"{ci(r, 'mc_rogue_shear')} / {ci(r, 'sc_mc_rogue_shear')} |"
+            f"{ci(r, 'exact_rogue_shear')} / {ci(r, 'sc_exact_rogue_shear')} |"
         )
     return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 

@@ -259,6 +259,8 @@ class SimulationSection(_Section):
     short_crested_frequencies: Literal["file"] | Annotated[int, Field(ge=2, le=512)] = "file"
     spreading: Literal["mem", "cos2s"] = "mem"
     spread_s: FiniteFloat | None = Field(None, gt=0.0)
+    exact_tails: bool = True
+    exact_components: int = Field(64, ge=8, le=MAX_COMPONENTS)
 
 
 class RunSection(_Section):

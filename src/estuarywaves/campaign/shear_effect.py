@@ -33,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 import estuarywaves.theory as theory
+from estuarywaves.campaign import exact_statistics
 from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
@@ -85,6 +86,15 @@ class SimulationSettings:
         Processes for the ensemble (1: in this process).
     largest_n : tuple of int
         N of the expected-largest-crest estimate.
+    exact_tails : bool
+        Compute the exact second-order statistics of every prediction
+        (:mod:`estuarywaves.campaign.exact_statistics`): its kernels on
+        ``exact_components`` components, then the exact crest tails, rogue
+        probability, largest crest and leading-order skewness.
+    exact_components : int
+        Components of the exact statistics (the kernels' cost grows as their
+        square; the shear effect on the rogue probability is converged in
+        them long before the probability itself, docs/rogue_probability.md).
     """
 
     n_components: int = 128
@@ -94,10 +104,14 @@ class SimulationSettings:
     seed: int = 0
     workers: int = 1
     largest_n: tuple[int, ...] = (10, 100, 1000)
+    exact_tails: bool = True
+    exact_components: int = 64
 
     def __post_init__(self) -> None:
         if self.n_components < 2:
             raise ValueError(f"n_components must be >= 2, got {self.n_components}")
+        if self.exact_components < 2:
+            raise ValueError(f"exact_components must be >= 2, got {self.exact_components}")
         if self.realisations < 0:
             raise ValueError(f"realisations must be >= 0, got {self.realisations}")
         if not self.duration_peak_periods > 0:
@@ -134,6 +148,11 @@ class ProfileResult:
     ``blocked_share``: the frame of the spectrum and its mapping to the
     engine's frame (:mod:`estuarywaves.campaign.predictions`; empty / NaN
     outside a campaign).
+    ``exact_*``: the exact second-order statistics of the prediction
+    (:mod:`estuarywaves.campaign.exact_statistics`; NaN / empty when not
+    computed).  ``mc_rogue_exact`` is the exact ``P(ζ_c > 1.25 Hs)`` of the
+    ensemble's own components and kernels, and ``mc_rogue_z`` the z-score of
+    the Monte Carlo count against it.
     """
 
     profile: str
@@ -183,6 +202,16 @@ class ProfileResult:
     tp_intrinsic: float = np.nan
     tp_absolute: float = np.nan
     blocked_share: float = 0.0
+    exact_skewness: float = np.nan
+    exact_rogue: float = np.nan
+    exact_largest_crest_1000: float = np.nan
+    exact_components: int = 0
+    exact_cutoff_hz: float = np.nan
+    exact_crest_levels: list[float] = field(default_factory=list)
+    exact_crest: list[float] = field(default_factory=list)
+    exact_largest_crest: list[float] = field(default_factory=list)
+    mc_rogue_exact: float = np.nan
+    mc_rogue_z: float = np.nan
 
     @property
     def validity(self) -> str:
@@ -197,7 +226,8 @@ class ProfileResult:
     def as_row(self) -> dict[str, object]:
         """Scalar fields only (for tables)."""
         d = asdict(self)
-        for key in ("crest_levels", "crest_exceedance", "largest_n", "largest_crest"):
+        for key in ("crest_levels", "crest_exceedance", "largest_n", "largest_crest",
+                    "exact_crest_levels", "exact_crest", "exact_largest_crest"):
             d.pop(key)
         return d
 
@@ -395,20 +425,45 @@ def analyse_profile(
                           "spectral-mean wave meets a critical layer or the free-wave resonance")
     out.valid = bool(validity.valid) and not reasons
     out.validity_note = "; ".join(reasons)
-    if settings.realisations == 0:
+    ensemble = settings.realisations > 0
+    sea = info = None
+    if ensemble:
+        sea, info = prediction_sea(om, dens, profile, settings.n_components, g, depth,
+                                   surface_current)
+    if settings.exact_tails:
+        exact_sea = sea
+        if not ensemble or settings.exact_components != settings.n_components:
+            exact_sea, _ = prediction_sea(om, dens, profile, settings.exact_components, g, depth,
+                                          surface_current)
+        largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
+        for key, value in exact_statistics.tail_columns(exact_sea, largest_n).items():
+            setattr(out, key, value)
+    if not ensemble:
         return out
-    w, _, _ = simulate.equal_energy_components(om, dens, settings.n_components)
+    return ensemble_statistics(out, sea, info, params, settings)
+
+
+def prediction_sea(
+    omega: NDArray, density: NDArray, profile: Profile, n_components: int, g: float,
+    depth: float | None, surface_current: float = 0.0,
+) -> tuple[simulate.SeaState, second_order.KernelInfo]:
+    """The long-crested sea state of a prediction on ``n_components`` components, and its
+    kernels' :class:`~estuarywaves.physics.second_order.KernelInfo`.
+
+    Kernels with critical-layer entries omitted (counted in the info); recorded at
+    a point fixed in the Earth frame when ``surface_current`` is not 0
+    (:func:`earth_fixed`).
+    """
+    w, _, _ = simulate.equal_energy_components(omega, density, n_components)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
                                                      estimate_error=False)
-    sea = simulate.sea_state(
-        om, dens, profile, settings.n_components, g, depth, kernels=(a_plus, a_minus),
-        wavenumbers=info.k,
-    )
+        sea = simulate.sea_state(omega, density, profile, n_components, g, depth,
+                                 kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:
         sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
-    return ensemble_statistics(out, sea, info, params, settings)
+    return sea, info
 
 
 def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
@@ -469,12 +524,31 @@ def ensemble_statistics(
     )
     for key, value in _ensemble_stats(res).items():
         setattr(out, key, value)
+    if settings.exact_tails:
+        exact_check(out, sea, settings)
     half_ci = 0.5 * (out.mc_rogue_hi - out.mc_rogue_lo)
     out.omission_flag = bool(
         effect.n_pairs > 0
         and (effect.skewness_bound > out.mc_skewness_se or effect.exceedance_bound > half_ci)
     )
     return out
+
+
+def exact_check(out: ProfileResult, sea: simulate.SeaState, settings: SimulationSettings) -> None:
+    """The exact rogue probability of the ensemble's own sea and the count's z-score.
+
+    A prediction without exact statistics yet (a short-crested one, which has
+    no screening) takes them from this sea.
+    """
+    if not out.exact_components:
+        for key, value in exact_statistics.tail_columns(sea, settings.largest_n).items():
+            setattr(out, key, value)
+    if out.exact_components == sea.n_components:
+        p = out.exact_rogue
+    else:
+        p = theory.second_order_tails(sea, [ROGUE_THRESHOLD], hs=sea.hs).crest[0]
+    out.mc_rogue_exact = float(p)
+    out.mc_rogue_z = exact_statistics.count_z_score(out.mc_rogue_count, out.mc_crests, p)
 
 
 def analyse_or_report(

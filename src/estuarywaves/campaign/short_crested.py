@@ -265,7 +265,7 @@ def analyse_short_crested(
     vec = as_vector(profile)
     along = vec.along(spreading.theta_mean)
     screen = SimulationSettings(n_components=settings.n_components, realisations=0,
-                                seed=settings.seed)
+                                seed=settings.seed, exact_tails=False)
     out = analyse_or_report(omega, density, along, name, screen, band, g, depth)
     if out.error:
         return out

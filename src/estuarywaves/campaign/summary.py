@@ -60,7 +60,14 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
 
     Mean narrow-band and Monte Carlo skewness changes with t-intervals over sea
     states, pooled rogue probabilities with Wilson intervals, Forristall's
-    shear-free reference; keys prefixed with ``prefix``.
+    shear-free reference; keys prefixed with ``prefix``.  The exact statistics
+    of every sea state (``exact_*``): the mean leading-order skewness change,
+    the mean rogue probabilities with and without shear and the mean of their
+    per-sea-state ratio (``exact_rogue_ratio``: the shear effect on the rogue
+    probability), the mean change of the largest crest among 1000 waves, each
+    with its t-interval over sea states; and the pooled z-score of the Monte
+    Carlo rogue counts against the exact probabilities of the ensembles' own
+    components (``mc_rogue_z_*``, ``Σ(k − np)/sqrt(Σ np(1 − p))``).
     """
     ens = sel["ensemble"].to_numpy(dtype=bool)
     fens = free["ensemble"].to_numpy(dtype=bool)
@@ -85,7 +92,31 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
         "mc_crests": int(rs[4]),
         "forristall_rogue_no_shear": float(free["forristall_rogue"].mean()),
     }
+    for key, values in (("exact_skewness_change", sel[f"exact_skewness{tag}_change"]),
+                        ("exact_rogue_shear", sel["exact_rogue"]),
+                        ("exact_rogue_no_shear", free["exact_rogue"]),
+                        ("exact_rogue_ratio", sel[f"exact_rogue{tag}_ratio"]),
+                        ("exact_largest_crest_change",
+                         sel[f"exact_largest_crest_1000{tag}_change"])):
+        mean, lo, hi = _mean_ci(values.to_numpy(dtype=float))
+        out.update({key: mean, key + "_lo": lo, key + "_hi": hi})
+    out["exact_skewness_no_shear"] = float(free["exact_skewness"].mean())
+    out["exact_largest_crest_shear"] = float(sel["exact_largest_crest_1000"].mean())
+    out["exact_components"] = int(sel["exact_components"].max()) if len(sel) else 0
+    out["mc_rogue_z_shear"] = _pooled_z(sel.loc[ens])
+    out["mc_rogue_z_no_shear"] = _pooled_z(free.loc[fens])
     return {prefix + k: v for k, v in out.items()}
+
+
+def _pooled_z(rows: pd.DataFrame) -> float:
+    """``Σ(k − np)/sqrt(Σ np(1 − p))`` of the rows' Monte Carlo rogue counts ``k`` of ``n``
+    crests against their exact probabilities ``p`` (NaN without any)."""
+    p = rows["mc_rogue_exact"].to_numpy(dtype=float)
+    k = rows["mc_rogue_count"].to_numpy(dtype=float)
+    n = rows["mc_crests"].to_numpy(dtype=float)
+    ok = np.isfinite(p) & (n > 0)
+    var = float(np.sum(n[ok] * p[ok] * (1.0 - p[ok])))
+    return float(np.sum(k[ok] - n[ok] * p[ok]) / np.sqrt(var)) if var > 0 else np.nan
 
 
 def _veering_columns(state: SeaStateInput) -> dict[str, float]:
@@ -215,7 +246,10 @@ def summarise(cfg, states, extraps, screened, simulated):
         for col, ratio in (("nb_skewness", "nb_skewness_change"),
                            ("nb_rogue", "nb_rogue_ratio"),
                            ("mc_skewness", "mc_skewness_change"),
-                           ("mc_rogue", "mc_rogue_ratio")):
+                           ("mc_rogue", "mc_rogue_ratio"),
+                           ("exact_skewness", "exact_skewness_change"),
+                           ("exact_rogue", "exact_rogue_ratio"),
+                           ("exact_largest_crest_1000", "exact_largest_crest_1000_change")):
             ref = free[col].reindex(keys).to_numpy(dtype=float)
             with np.errstate(divide="ignore", invalid="ignore"):
                 value = per[col].to_numpy(dtype=float) / ref
@@ -285,7 +319,8 @@ def summarise(cfg, states, extraps, screened, simulated):
                  "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
                  "critical_pairs", "omission_skewness", "omission_skewness_lo",
                  "omission_skewness_hi", "omission_flag",
-                 "mc_skewness_change", "mc_rogue", "mc_rogue_ratio"]
+                 "mc_skewness_change", "mc_rogue", "mc_rogue_ratio", "exact_skewness",
+                 "exact_skewness_change", "exact_rogue", "exact_rogue_ratio"]
     comp = per[per["profile"].isin(cfg.methods) & ~deep_row & ~spread_row]
     comp = comp[comp_cols + ["frame", "surface_current_along_m_s", "doppler_peak",
                              "nb_skewness_current_change", "mc_skewness_current_change"]].copy()
@@ -294,7 +329,7 @@ def summarise(cfg, states, extraps, screened, simulated):
     keys = [(i, predictions.UNIFORM_PREFIX + m if m != cfg.primary else "no_shear")
             for i, m in zip(comp["index"], comp["profile"], strict=True)]
     base = [(i, "no_shear") for i in comp["index"]]
-    for col in ("nb_skewness", "mc_skewness"):
+    for col in ("nb_skewness", "mc_skewness", "exact_skewness", "exact_rogue"):
         own = free[col].reindex(keys).to_numpy(dtype=float)
         ref = free[col].reindex(base).to_numpy(dtype=float)
         with np.errstate(divide="ignore", invalid="ignore"):

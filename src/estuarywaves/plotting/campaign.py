@@ -49,39 +49,86 @@ def timeseries_figure(result):
     return fig
 
 
+#: Line styles of the exact curves, by prediction (other continuations: solid, thin).
+EXACT_STYLES = {"no_current": ":", "no_shear": "--"}
+
+
+def _exact_curves(result, phase_of, phase):
+    """``{prediction: (levels, mean exact crest exceedance)}`` over the phase's sea states."""
+    curves: dict[str, list] = {}
+    levels: dict[str, np.ndarray] = {}
+    for i, res in (result.predictions or result.curves).items():
+        if phase_of[i] != phase:
+            continue
+        for r in res:
+            if r.exact_crest and "@" not in r.profile and not r.profile.endswith("_spread"):
+                curves.setdefault(r.profile, []).append(np.asarray(r.exact_crest))
+                levels[r.profile] = np.asarray(r.exact_crest_levels)
+    return {k: (levels[k], np.nanmean(v, axis=0)) for k, v in curves.items()}
+
+
+def _monte_carlo_points(result, phase_of, phase, name, at):
+    """Pooled Monte Carlo crest exceedance of prediction ``name`` at levels ``at``, with
+    95 % Wilson intervals: ``(p, lo, hi)`` (NaN without ensembles)."""
+    from statsmodels.stats.proportion import proportion_confint
+
+    k = np.zeros(at.size)
+    n = 0
+    for i, res in result.curves.items():
+        if phase_of[i] != phase:
+            continue
+        for r in res:
+            if r.profile == name and r.crest_exceedance and r.mc_crests:
+                k += np.interp(at, r.crest_levels, r.crest_exceedance) * r.mc_crests
+                n += r.mc_crests
+    if n == 0:
+        return np.full((3, at.size), np.nan)
+    k = np.round(k)
+    lo, hi = proportion_confint(k, n, alpha=0.05, method="wilson")
+    return np.vstack([k / n, lo, hi])
+
+
 def exceedance_figure(result):
-    """Mean Monte Carlo crest exceedance per tidal phase, with and without shear."""
+    """Exact crest exceedance per tidal phase for every prediction, with Monte Carlo checks.
+
+    Lines: the mean over the phase's sea states of the exact
+    ``P(crest > x·Hs)`` (:mod:`estuarywaves.theory.exact_tails`) of each
+    long-crested prediction on the measured depth, 0.5 to 1.6 Hs.  Points: the
+    pooled Monte Carlo counts of the shear-free and primary predictions on the
+    ensembles' sea states, with 95 % Wilson intervals (the exact curves are
+    means over all the phase's sea states, the points over its ensembles').
+    """
     cfg = result.config
-    phases = sorted({s.phase for s in result.sea_states if s.index in result.curves})
-    fig, axes = plt.subplots(1, max(len(phases), 1), figsize=(4.5 * max(len(phases), 1), 4),
-                             squeeze=False)
     phase_of = {s.index: s.phase for s in result.sea_states}
+    source = result.predictions or result.curves
+    phases = sorted({phase_of[i] for i in source})
+    fig, axes = plt.subplots(1, max(len(phases), 1), figsize=(4.8 * max(len(phases), 1), 4.2),
+                             squeeze=False)
+    at = np.array([0.5, 0.75, 1.0, 1.25, 1.5])
     for ax, phase in zip(axes[0], phases, strict=False):
-        for name, style in (("no_shear", "--"), (cfg.primary, "-")):
-            curves = [
-                np.asarray(r.crest_exceedance)
-                for i, res in result.curves.items() if phase_of[i] == phase
-                for r in res if r.profile == name and r.crest_exceedance
-            ]
-            levels = [
-                np.asarray(r.crest_levels)
-                for i, res in result.curves.items() if phase_of[i] == phase
-                for r in res if r.profile == name and r.crest_levels
-            ]
-            if not curves:
-                continue
-            mean = np.mean(curves, axis=0)
-            ax.semilogy(levels[0], np.where(mean > 0, mean, np.nan), style,
-                        color="k" if name == "no_shear" else PHASE_COLOURS.get(phase),
-                        label=name.replace("_", " "))
+        colour = PHASE_COLOURS.get(phase, "k")
+        for name, (x, mean) in sorted(_exact_curves(result, phase_of, phase).items()):
+            primary = name == cfg.primary
+            style = EXACT_STYLES.get(name, "-")
+            ax.semilogy(x, np.where(mean > 0, mean, np.nan), style,
+                        color=colour if primary else ("k" if name in EXACT_STYLES else "0.5"),
+                        lw=2.0 if primary else 1.0, label=name.replace("_", " "))
+        for name, marker in (("no_shear", "s"), (cfg.primary, "o")):
+            p, lo, hi = _monte_carlo_points(result, phase_of, phase, name, at)
+            ok = p > 0
+            if ok.any():
+                ax.errorbar(at[ok], p[ok], yerr=[p[ok] - lo[ok], hi[ok] - p[ok]], fmt=marker,
+                            mfc="none", ms=5, color=colour if name == cfg.primary else "k",
+                            label=f"{name.replace('_', ' ')}, Monte Carlo")
         x = np.linspace(0, 1.6, 100)
-        ax.semilogy(x, np.exp(-8 * x**2), ":", color="gray", label="Rayleigh")
+        ax.semilogy(x, np.exp(-8 * x**2), ":", color="gray", lw=0.8, label="Rayleigh")
         ax.axvline(1.25, color="gray", lw=0.5)
-        ax.set_ylim(1e-6, 1.5)
+        ax.set_ylim(1e-7, 1.5)
+        ax.set_xlim(0.4, 1.65)
         ax.set_xlabel("crest height / Hs")
         ax.set_title(phase)
-        ax.legend(fontsize=8)
-    axes[0][0].set_ylabel("P(crest > x)")
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("P(crest > x·Hs), exact (lines)")
     fig.tight_layout()
     return fig
 

@@ -44,6 +44,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
         "CREST_VALID_FROM", "RATE_ERROR_BOUND", "SecondOrderTails", "second_order_tails",
         "form_tails",
         "elevation_exceedance", "upcrossing_rate", "expected_largest_crest_exact",
+        "largest_crests",
     ],
     "line_sampling": ["LineSampling", "line_sampling"],
 })
@@ -57,6 +58,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
         elevation_exceedance,
         expected_largest_crest_exact,
         form_tails,
+        largest_crests,
         second_order_tails,
         upcrossing_rate,
     )

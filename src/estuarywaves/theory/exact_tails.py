@@ -62,6 +62,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import integrate, special
 from scipy.interpolate import PchipInterpolator
 
+from estuarywaves.theory import compiled_tails
 from estuarywaves.theory.quadratic_sea import SeaQuadraticForm, sea_quadratic_form
 
 __all__ = [
@@ -73,6 +74,7 @@ __all__ = [
     "elevation_exceedance",
     "upcrossing_rate",
     "expected_largest_crest_exact",
+    "largest_crests",
 ]
 
 #: Lowest crest level (in Hs) for which ``ν⁺(h)/ν⁺(0)`` is the crest exceedance.
@@ -84,9 +86,9 @@ CREST_VALID_FROM = 0.5
 RATE_ERROR_BOUND = 5e-3
 
 _STEP = 0.125  # trapezoidal step in u, y = a sinh(u)
-_CHUNK = 16
+_CHUNK = 24
 _MAX_NODES = 4000
-_TOL = 1e-17
+_TOL = 1e-16
 
 
 @dataclass(frozen=True)
@@ -94,13 +96,18 @@ class _Diagonal:
     """``c₀ + Σ_k (b_k y_k + λ_k y_k²) + r`` with ``y_k`` and ``r`` independent normals.
 
     ``r`` has variance ``extra``.  Its cumulant generating function is
-    ``K(t) = c₀t + Σ[−½ log(1 − 2tλ) + t²b²/(2(1 − 2tλ))] + extra·t²/2``.
+    ``K(t) = c₀t + Σ[−½ log(1 − 2tλ) + t²b²/(2(1 − 2tλ))] + extra·t²/2``
+    (:mod:`estuarywaves.theory.compiled_tails`).
     """
 
     lam: NDArray[np.float64]
     b: NDArray[np.float64]
     const: float = 0.0
     extra: float = 0.0
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "lam", np.ascontiguousarray(self.lam, dtype=float))
+        object.__setattr__(self, "b2", np.ascontiguousarray(self.b, dtype=float) ** 2)
 
     def domain(self) -> tuple[float, float]:
         lam = self.lam
@@ -109,72 +116,31 @@ class _Diagonal:
         return float(lo), float(hi)
 
     def cgf(self, s: NDArray) -> NDArray:
-        s = np.asarray(s)
-        if not np.iscomplexobj(s):
-            sk = s[..., None]
-            d = 1.0 - 2.0 * sk * self.lam
-            return (self.const * s + 0.5 * self.extra * s**2
-                    + np.sum(-0.5 * np.log(d) + sk**2 * self.b**2 / (2.0 * d), -1))
-        # complex s in real arithmetic: log d = ½ log|d|² + i arg d, 1/d = d̄/|d|²
-        c, y = s.real[..., None], s.imag[..., None]
-        dr, di = 1.0 - 2.0 * c * self.lam, -2.0 * y * self.lam
-        mod2 = dr * dr + di * di
-        s2r, s2i = c * c - y * y, 2.0 * c * y
-        half_b2 = 0.5 * self.b**2
-        real = np.sum(-0.25 * np.log(mod2) + half_b2 * (s2r * dr + s2i * di) / mod2, -1)
-        imag = np.sum(-0.5 * np.arctan2(di, dr) + half_b2 * (s2i * dr - s2r * di) / mod2, -1)
-        return (self.const * s + 0.5 * self.extra * s**2) + (real + 1j * imag)
+        """``K`` at complex ``s`` on one vertical line (all of the same real part)."""
+        s = np.asarray(s, dtype=complex)
+        re, im = compiled_tails.cgf_on_line(float(s.real[0]), np.ascontiguousarray(s.imag),
+                                            self.lam, self.b2, float(self.const),
+                                            float(self.extra))
+        return re + 1j * im
 
     def derivatives(self, s: float) -> tuple[float, float, float]:
-        lam, b2 = self.lam, self.b**2
-        d = 1.0 - 2.0 * s * lam
-        k0 = self.const * s + 0.5 * self.extra * s**2 + float(
-            np.sum(-0.5 * np.log(d) + s**2 * b2 / (2.0 * d)))
-        k1 = self.const + self.extra * s + float(
-            np.sum(lam / d + s * b2 / d + s**2 * lam * b2 / d**2))
-        k2 = self.extra + float(np.sum(2.0 * lam**2 / d**2 + b2 / d + 4.0 * s * lam * b2 / d**2
-                                       + 4.0 * s**2 * lam**2 * b2 / d**3))
-        return k0, k1, k2
+        return compiled_tails.cgf_derivatives(float(s), self.lam, self.b2, float(self.const),
+                                              float(self.extra))
 
 
 def _solve(diag: _Diagonal, target: float, *, pole_order: int = 0, start: float = 0.0) -> float:
-    """Real root ``s`` of ``K'(s) − pole_order/s = target`` inside the domain (safeguarded Newton).
+    """Real root ``s`` of ``K'(s) − pole_order/s = target`` inside the domain.
 
     ``pole_order = 0``: the saddlepoint of ``K(s) − s·target``; ``2``: that of
-    ``K(t) − 2 log t`` on ``t > 0`` (``target = 0``).  The left side increases
-    with ``s`` (``K`` is convex), so a bracket is kept and Newton steps that
-    leave it are replaced by bisection or, towards an open end, by doubling.
+    ``K(t) − 2 log t`` on ``t > 0`` (``target = 0``); safeguarded Newton
+    (:func:`~estuarywaves.theory.compiled_tails.solve_saddlepoint`).
     """
     lo, hi = diag.domain()
     if pole_order:
         lo = 0.0
-    a, b = lo, hi
-    s = start
-    if not lo < s < hi:
-        if np.isfinite(lo) and np.isfinite(hi):
-            s = 0.5 * (lo + hi)
-        else:
-            s = lo + 1.0 if np.isfinite(lo) else hi - 1.0
-    for _ in range(300):
-        _, k1, k2 = diag.derivatives(s)
-        f = k1 - target - (pole_order / s if pole_order else 0.0)
-        fp = k2 + (pole_order / s**2 if pole_order else 0.0)
-        if f > 0:
-            b = s
-        else:
-            a = s
-        new = s - f / fp
-        if not a < new < b:
-            if np.isfinite(a) and np.isfinite(b):
-                new = 0.5 * (a + b)
-            elif np.isfinite(a):
-                new = s + max(1.0, 2.0 * abs(s - a))
-            else:
-                new = s - max(1.0, 2.0 * abs(b - s))
-        if abs(new - s) <= 1e-11 * max(1.0, abs(s)):
-            return float(new)
-        s = new
-    return float(s)
+    return float(compiled_tails.solve_saddlepoint(diag.lam, diag.b2, float(diag.const),
+                                                  float(diag.extra), float(target),
+                                                  int(pole_order), float(start), lo, hi))
 
 
 def _line_integral(values, c: float, width: float, distance: float) -> float:
@@ -182,18 +148,19 @@ def _line_integral(values, c: float, width: float, distance: float) -> float:
 
     ``values(s)`` gives ``f`` at complex nodes; ``a = min(width, distance)``
     with ``width = 1/sqrt(K''(c))`` and ``distance`` that of the nearest
-    singularity from ``c``; nodes are added until a block of them adds less
-    than 1e-17 of the sum.
+    singularity from ``c``; nodes are added, a block at a time, until a block
+    adds less than 1e-16 of the sum.
     """
     a = min(width, distance)
-    total = 0.5 * a * float(values(np.array([complex(c)]))[0].real)
-    start = 1
+    total, start = 0.0, 0
     while start < _MAX_NODES:
         u = _STEP * np.arange(start, start + _CHUNK)
         f = values(c + 1j * a * np.sinh(u)).real * a * np.cosh(u)
         f = np.where(np.isfinite(f), f, 0.0)
+        if start == 0:
+            f[0] *= 0.5
         total += float(f.sum())
-        if np.max(np.abs(f)) <= _TOL * abs(total):
+        if np.max(np.abs(f[1:] if start == 0 else f)) <= _TOL * abs(total):
             break
         start += _CHUNK
     return total * _STEP / np.pi
@@ -255,7 +222,7 @@ def _tilted_rate_moments(form: SeaQuadraticForm, s: NDArray) -> tuple[NDArray, N
     ``κ₁ = Σ R'_kk D_k + gᵀm + mᵀR'm`` and
     ``κ₂ = 2 Σ_jk R'_jk² D_j D_k + Σ_k (g + 2R'm)_k² D_k``.
     """
-    r, rr = form.rate_quadratic, form.rate_quadratic**2
+    r, rr = form.rate_quadratic, form.rate_quadratic_squared
     d = 1.0 / (1.0 - 2.0 * s[:, None] * form.eigenvalues)
     m = s[:, None] * form.linear * d
     if np.iscomplexobj(d):  # real matrices times complex vectors, in two real products
@@ -482,35 +449,51 @@ def expected_largest_crest_exact(
     """
     if (duration is None) == (n_waves is None):
         raise ValueError("expected_largest_crest_exact: give one of duration or n_waves")
-    hs = 4.0 * form.sigma if hs is None else float(hs)
-    rates = {}
-    if known is not None:
-        if not np.isclose(known.hs, hs, rtol=1e-12):
-            raise ValueError("expected_largest_crest_exact: known tails are in another Hs")
-        rates.update(zip(np.round(known.levels, 12), known.upcrossing_rate, strict=True))
-        rates[0.0] = known.zero_upcrossing_rate
-    if 0.0 not in rates:
-        rates[0.0] = float(upcrossing_rate(form, [0.0])[0])
-    zero = rates[0.0]
-    t = float(duration) if duration is not None else float(n_waves) / zero
-    if not (np.isfinite(t) and t > 0):
-        raise ValueError(f"expected_largest_crest_exact: duration / n_waves must be > 0, got {t}")
+    rates = _RateTable(form, 4.0 * form.sigma if hs is None else float(hs), known)
+    t = float(duration) if duration is not None else float(n_waves) / rates.zero
+    return rates.largest(t, step)
 
-    def rate(x):
+
+class _RateTable:
+    """``ν⁺(x·Hs)`` by level ``x``, computed once each (for :func:`largest_crests`)."""
+
+    def __init__(self, form: SeaQuadraticForm, hs: float, known: SecondOrderTails | None):
+        self.form, self.hs, self.rates = form, hs, {}
+        if known is not None:
+            if not np.isclose(known.hs, hs, rtol=1e-12):
+                raise ValueError("expected_largest_crest_exact: known tails are in another Hs")
+            self.rates.update(zip(np.round(known.levels, 12), known.upcrossing_rate, strict=True))
+            self.rates[0.0] = known.zero_upcrossing_rate
+        self.zero = self.rate(0.0)
+
+    def rate(self, x: float) -> float:
         key = round(float(x), 12)
-        if key not in rates:
-            rates[key] = float(upcrossing_rate(form, [key * hs])[0])
-        return rates[key]
+        if key not in self.rates:
+            self.rates[key] = float(upcrossing_rate(self.form, [key * self.hs])[0])
+        return self.rates[key]
 
-    top = max(rates)
-    while t * rate(top) > 1e-9 and top < 20.0:
-        top = round(top + step, 12)
-    positive = sorted(x for x in rates if x > 0)
-    bottom = positive[0] if positive else step
-    while np.exp(-t * rate(bottom)) > 1e-12 and bottom > step / 2:
-        bottom = round(bottom - step, 12)
-    xs = np.array(sorted(x for x in rates if bottom - 1e-12 <= x <= top + 1e-12))
-    log_rate = PchipInterpolator(xs, np.log(np.maximum([rates[x] for x in xs], 1e-300)))
-    fine = np.linspace(xs[0], xs[-1], 64 * xs.size)
-    integrand = 1.0 - np.exp(-t * np.exp(log_rate(fine)))
-    return float(xs[0] + integrate.trapezoid(integrand, fine))
+    def largest(self, t: float, step: float) -> float:
+        if not (np.isfinite(t) and t > 0):
+            raise ValueError(
+                f"expected_largest_crest_exact: duration / n_waves must be > 0, got {t}")
+        top = max(self.rates)
+        while t * self.rate(top) > 1e-9 and top < 20.0:
+            top = round(top + step, 12)
+        positive = sorted(x for x in self.rates if x > 0)
+        bottom = positive[0] if positive else step
+        while np.exp(-t * self.rate(bottom)) > 1e-12 and bottom > step / 2:
+            bottom = round(bottom - step, 12)
+        xs = np.array(sorted(x for x in self.rates if bottom - 1e-12 <= x <= top + 1e-12))
+        log_rate = PchipInterpolator(xs, np.log(np.maximum([self.rates[x] for x in xs],
+                                                           1e-300)))
+        fine = np.linspace(xs[0], xs[-1], 64 * xs.size)
+        integrand = 1.0 - np.exp(-t * np.exp(log_rate(fine)))
+        return float(xs[0] + integrate.trapezoid(integrand, fine))
+
+
+def largest_crests(form: SeaQuadraticForm, n_waves, *, hs: float | None = None,
+                   known: SecondOrderTails | None = None, step: float = 0.1,
+                   ) -> NDArray[np.float64]:
+    """:func:`expected_largest_crest_exact` for several numbers of waves, sharing the rates."""
+    rates = _RateTable(form, 4.0 * form.sigma if hs is None else float(hs), known)
+    return np.array([rates.largest(float(n) / rates.zero, step) for n in np.atleast_1d(n_waves)])

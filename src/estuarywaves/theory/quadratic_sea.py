@@ -50,6 +50,7 @@ complex ``(s, t)``.  Derivation and checks: ``docs/rogue_probability.md``.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -87,6 +88,11 @@ class SeaQuadraticForm:
     rate_quadratic: NDArray[np.float64]
     basis: NDArray[np.float64]
     in_phase: bool
+
+    @cached_property
+    def rate_quadratic_squared(self) -> NDArray[np.float64]:
+        """``R'²`` elementwise (the tilted variance of ``ζ_t`` needs it at every node)."""
+        return self.rate_quadratic**2
 
     @property
     def size(self) -> int:
