@@ -92,6 +92,15 @@ COLUMN_UNITS: dict[str, str] = {
     "nb_skewness_current_change": _DIMLESS, "mc_skewness_current_change": _DIMLESS,
     "nb_rogue_current_ratio": _DIMLESS, "mc_rogue_current_ratio": _DIMLESS,
     "nb_skewness_u0_change": _DIMLESS, "mc_skewness_u0_change": _DIMLESS,
+    # exact second-order statistics (estuarywaves.campaign.exact_statistics)
+    "exact_skewness": _DIMLESS, "exact_rogue": _DIMLESS, "exact_largest_crest_1000": _DIMLESS,
+    "exact_components": _DIMLESS, "exact_cutoff_hz": "Hz", "mc_rogue_exact": _DIMLESS,
+    "mc_rogue_z": _DIMLESS, "exact_skewness_change": _DIMLESS, "exact_rogue_ratio": _DIMLESS,
+    "exact_largest_crest_1000_change": _DIMLESS, "exact_skewness_current_change": _DIMLESS,
+    "exact_rogue_current_ratio": _DIMLESS, "exact_largest_crest_1000_current_change": _DIMLESS,
+    "exact_skewness_u0_change": _DIMLESS, "exact_rogue_u0_change": _DIMLESS,
+    "exact_largest_crest_change": _DIMLESS, "exact_largest_crest": _DIMLESS,
+    "mc_rogue_z_shear": _DIMLESS, "mc_rogue_z_no_shear": _DIMLESS,
 }
 
 # measured elevation records beside the predictions (estuarywaves.campaign.measured_columns)

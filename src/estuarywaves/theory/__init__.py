@@ -8,7 +8,7 @@ second-order validity, long-wave resonance) and :mod:`.critical_omission`
 (what the omitted critical-layer entries are worth), :mod:`.quadratic_sea`
 (a sea state at a point as quadratic forms in Gaussian variables),
 :mod:`.exact_tails` (exact second-order elevation and crest tails, the rogue
-probability of any kernels) and :mod:`.line_sampling` (their unbiased
+probability of any kernels) and :mod:`.unbiased_tails` (their unbiased
 reference on common random numbers).
 
 Imports :mod:`estuarywaves.physics` and :mod:`estuarywaves.runtime`, never the seas.
@@ -46,7 +46,7 @@ __getattr__, __dir__, __all__ = attach(__name__, {
         "elevation_exceedance", "upcrossing_rate", "expected_largest_crest_exact",
         "largest_crests",
     ],
-    "line_sampling": ["LineSampling", "line_sampling"],
+    "unbiased_tails": ["LineSampling", "line_sampling"],
 })
 
 if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
@@ -69,7 +69,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
         forristall_rogue_probability,
         forristall_weibull,
     )
-    from .line_sampling import LineSampling, line_sampling
+    from .unbiased_tails import LineSampling, line_sampling
     from .narrow_band import (
         EULER_GAMMA,
         cartwright_longuet_higgins_pdf,

@@ -38,7 +38,7 @@ by the same quadrature).  Only the non-Gaussian shape factor of the tilted
 ``Y`` is taken constant along the contour: the rate is exact for Gaussian
 ``Y`` (zero kernels), and the shape factor varies slowly with ``s``.  The
 error is measured against an unbiased line-sampling estimator
-(:mod:`estuarywaves.theory.line_sampling`); see ``docs/rogue_probability.md``.
+(:mod:`estuarywaves.theory.unbiased_tails`); see ``docs/rogue_probability.md``.
 
 **Crests.** ``P(ζ_c > h) = ν⁺(h)/ν⁺(0)``: the share of zero up-crossing waves
 whose crest exceeds ``h``, exact for waves with one crest above ``h``; stated
