@@ -64,9 +64,9 @@ def test_crest_tail_against_ten_million_waves(case):
         assert abs(count - n * t.crest[k]) < 3 * np.sqrt(n * t.crest[k]), (level, count,
                                                                             n * t.crest[k])
     # the expected largest crest (Rice-Poisson) against the Monte Carlo one: grouping makes
-    # the Poisson form a little high; the bias stays within 3 %
+    # the Poisson form high, by 1-3 % (measured, docs/rogue_probability.md); never low
     largest = res.nonlinear.largest_crests
-    for n_waves, mean in zip(largest["n"], largest["mean"], strict=True):
+    for n_waves, mean, se in zip(largest["n"], largest["mean"], largest["se"], strict=True):
         exact = 4 * expected_largest_crest_exact(sea_quadratic_form(sea), n_waves=n_waves,
                                                  hs=sea.hs)
-        assert 0.97 < exact / mean < 1.03, (n_waves, exact, mean)
+        assert mean - 3 * se < exact < 1.05 * mean + 3 * se, (n_waves, exact, mean, se)

@@ -14,7 +14,10 @@ sea state it is made for (the frame of the point that records it included):
   and ``exact_largest_crest``, in σ, among each of the ensemble's ``largest_n``;
 * ``exact_components`` and ``exact_cutoff_hz``: the number of components and
   the highest frequency of the spectrum they cover: every statistic beyond
-  leading order depends on both (``docs/rogue_probability.md``).
+  leading order depends on both (``docs/rogue_probability.md``);
+* ``exact_nonlinearity``: ``max |λ_k|`` of the quadratic form, against which
+  the saddlepoint's error is stated
+  (:data:`~estuarywaves.theory.exact_tails.NONLINEARITY_LIMIT`).
 
 ``Hs`` is ``4 sqrt(m₀)`` of the components, as in the Monte Carlo statistics.
 :func:`count_z_score` sets a Monte Carlo count against the exact probability.
@@ -63,6 +66,7 @@ def tail_columns(sea: object, largest_n: tuple[int, ...] = ()) -> dict[str, obje
         "exact_rogue": tails.at(ROGUE_LEVEL),
         "exact_largest_crest_1000": float(largest[0]),
         "exact_components": int(sea.omega.size),
+        "exact_nonlinearity": tails.nonlinearity,
         "exact_cutoff_hz": cutoff / (2.0 * np.pi),
         "exact_crest_levels": [float(x) for x in tails.levels],
         "exact_crest": [float(x) for x in tails.crest],

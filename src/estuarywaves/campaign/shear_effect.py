@@ -206,6 +206,7 @@ class ProfileResult:
     exact_rogue: float = np.nan
     exact_largest_crest_1000: float = np.nan
     exact_components: int = 0
+    exact_nonlinearity: float = np.nan
     exact_cutoff_hz: float = np.nan
     exact_crest_levels: list[float] = field(default_factory=list)
     exact_crest: list[float] = field(default_factory=list)
@@ -438,6 +439,11 @@ def analyse_profile(
         largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
         for key, value in exact_statistics.tail_columns(exact_sea, largest_n).items():
             setattr(out, key, value)
+        if out.exact_nonlinearity > theory.NONLINEARITY_LIMIT:
+            note = (f"exact tails: nonlinearity max|lambda| = {out.exact_nonlinearity:.2f} "
+                    f"exceeds {theory.NONLINEARITY_LIMIT}, where the saddlepoint's error "
+                    f"exceeds {theory.RATE_ERROR_BOUND:.1%}")
+            out.validity_note = "; ".join(x for x in (out.validity_note, note) if x)
     if not ensemble:
         return out
     return ensemble_statistics(out, sea, info, params, settings)

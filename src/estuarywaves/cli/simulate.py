@@ -1,7 +1,9 @@
 """The ``simulate`` subcommand: a Monte Carlo ensemble of one sea, with and without shear.
 
 ``simulate`` prints one row per profile (skewness, rogue-wave probability, the
-narrow-band predictions and the validity flags) and writes it as CSV
+exact second-order ones of the same components and kernels with the z-score of
+the Monte Carlo count against them, the narrow-band predictions and the
+validity flags) and writes it as CSV
 (``--csv``); the estimated cost is printed, and checked, before the ensemble
 starts.
 """
@@ -42,7 +44,8 @@ def _framed(om, dens, prof, args, opts, settings, depth, deep_reference):
 
 def build_simulate(parser: argparse.ArgumentParser):
     parser.description = ("Monte Carlo ensemble of a JONSWAP sea on a current profile, with "
-                          "and without shear: skewness, rogue-wave probability and the "
+                          "and without shear: skewness and rogue-wave probability, beside "
+                          "their exact second-order values for the same components and the "
                           "narrow-band predictions, with the validity flags of each row.")
     _add_sea_options(parser)
     parser.add_argument("--realisations", type=int, default=100,
@@ -88,6 +91,7 @@ def build_simulate(parser: argparse.ArgumentParser):
         settings = shear_comparison.SimulationSettings(
             n_components=opts.components, realisations=opts.realisations,
             duration_peak_periods=opts.duration, seed=opts.seed, workers=workers,
+            exact_components=opts.components,
         )
         bar = ProgressBar("ensemble", enabled=not args.quiet, numbered=True)
         token = default_progress.set(bar)
@@ -105,8 +109,9 @@ def build_simulate(parser: argparse.ArgumentParser):
             bar.close()
         rows = pd.DataFrame([r.as_row() for r in res])
         cols = ["profile", "depth", "kp_h", "steepness", "kp_shift", "a_plus_mm", "a_minus_mm",
-                "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "forristall_rogue",
-                "mc_rogue", "mc_rogue_lo", "mc_rogue_hi", "mc_crests", "critical_pairs",
+                "exact_skewness", "nb_skewness", "mc_skewness", "mc_skewness_se", "exact_rogue",
+                "nb_rogue", "forristall_rogue", "mc_rogue", "mc_rogue_lo", "mc_rogue_hi",
+                "mc_crests", "mc_rogue_z", "exact_largest_crest_1000", "critical_pairs",
                 "critical_energy", "resonant_pairs", "omission_skewness", "omission_flag",
                 "valid"]
         if args.frame == "earth" or opts.surface_current != 0.0:

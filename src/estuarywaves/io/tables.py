@@ -94,7 +94,8 @@ COLUMN_UNITS: dict[str, str] = {
     "nb_skewness_u0_change": _DIMLESS, "mc_skewness_u0_change": _DIMLESS,
     # exact second-order statistics (estuarywaves.campaign.exact_statistics)
     "exact_skewness": _DIMLESS, "exact_rogue": _DIMLESS, "exact_largest_crest_1000": _DIMLESS,
-    "exact_components": _DIMLESS, "exact_cutoff_hz": "Hz", "mc_rogue_exact": _DIMLESS,
+    "exact_components": _DIMLESS, "exact_cutoff_hz": "Hz",
+    "exact_nonlinearity": _DIMLESS, "mc_rogue_exact": _DIMLESS,
     "mc_rogue_z": _DIMLESS, "exact_skewness_change": _DIMLESS, "exact_rogue_ratio": _DIMLESS,
     "exact_largest_crest_1000_change": _DIMLESS, "exact_skewness_current_change": _DIMLESS,
     "exact_rogue_current_ratio": _DIMLESS, "exact_largest_crest_1000_current_change": _DIMLESS,

@@ -41,7 +41,8 @@ __getattr__, __dir__, __all__ = attach(__name__, {
     "critical_omission": ["omission_effect", "OmissionEffect"],
     "quadratic_sea": ["SeaQuadraticForm", "quadratic_form", "sea_quadratic_form"],
     "exact_tails": [
-        "CREST_VALID_FROM", "RATE_ERROR_BOUND", "SecondOrderTails", "second_order_tails",
+        "CREST_VALID_FROM", "RATE_ERROR_BOUND", "NONLINEARITY_LIMIT",
+        "SecondOrderTails", "second_order_tails",
         "form_tails",
         "elevation_exceedance", "upcrossing_rate", "expected_largest_crest_exact",
         "largest_crests",
@@ -53,6 +54,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
     from .critical_omission import OmissionEffect, omission_effect
     from .exact_tails import (
         CREST_VALID_FROM,
+        NONLINEARITY_LIMIT,
         RATE_ERROR_BOUND,
         SecondOrderTails,
         elevation_exceedance,
@@ -69,7 +71,6 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
         forristall_rogue_probability,
         forristall_weibull,
     )
-    from .unbiased_tails import LineSampling, line_sampling
     from .narrow_band import (
         EULER_GAMMA,
         cartwright_longuet_higgins_pdf,
@@ -88,6 +89,7 @@ if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
     )
     from .no_current import setdown_coefficient_no_current, stokes_coefficient_no_current
     from .quadratic_sea import SeaQuadraticForm, quadratic_form, sea_quadratic_form
+    from .unbiased_tails import LineSampling, line_sampling
     from .validity import (
         PAPER_STEEPNESS,
         STEEPNESS_LIMIT,

@@ -68,6 +68,7 @@ from estuarywaves.theory.quadratic_sea import SeaQuadraticForm, sea_quadratic_fo
 __all__ = [
     "CREST_VALID_FROM",
     "RATE_ERROR_BOUND",
+    "NONLINEARITY_LIMIT",
     "SecondOrderTails",
     "second_order_tails",
     "form_tails",
@@ -80,10 +81,16 @@ __all__ = [
 #: Lowest crest level (in Hs) for which ``ν⁺(h)/ν⁺(0)`` is the crest exceedance.
 CREST_VALID_FROM = 0.5
 
-#: Stated bound on the relative error of the saddlepoint up-crossing rate for
-#: seas of moderate steepness (``A⁺σ ≤ 0.05``, ``k_p Hs/2 ≲ 0.2``), and so of
-#: the crest exceedance; the elevation exceedance is exact to round-off.
+#: Stated bound on the relative error of the saddlepoint up-crossing rate, and so
+#: of the crest exceedance, for seas whose quadratic part has
+#: ``max |λ_k| ≤ NONLINEARITY_LIMIT`` (in units of σ); the elevation exceedance
+#: is exact to round-off whatever the sea.
 RATE_ERROR_BOUND = 5e-3
+
+#: Largest ``max |λ_k|`` (``SecondOrderTails.nonlinearity``) for which
+#: :data:`RATE_ERROR_BOUND` is stated: beyond it (steep seas on strong opposing
+#: shear, ``k_p Hs/2 ≳ 0.3``) the error grows, to about 2 % at 0.24 and 7 % at 0.34.
+NONLINEARITY_LIMIT = 0.17
 
 _STEP = 0.125  # trapezoidal step in u, y = a sinh(u)
 _CHUNK = 24
@@ -326,6 +333,10 @@ class SecondOrderTails:
         leading order depend on it.
     n_components : int
         Number of components ``N``.
+    nonlinearity : float
+        ``max |λ_k|``, the largest coefficient of the quadratic part of ``ζ/σ``
+        in its eigenbasis: the saddlepoint's error is within
+        :data:`RATE_ERROR_BOUND` up to :data:`NONLINEARITY_LIMIT`.
     """
 
     levels: NDArray[np.float64]
@@ -336,6 +347,7 @@ class SecondOrderTails:
     crest: NDArray[np.float64]
     cutoff: float
     n_components: int
+    nonlinearity: float = np.nan
 
     def at(self, level: float) -> float:
         """``crest`` at one of the ``levels`` (KeyError-free: ValueError if absent)."""
@@ -372,7 +384,8 @@ def form_tails(form: SeaQuadraticForm, levels: ArrayLike, hs: float, *, cutoff: 
     crest = np.where(x >= CREST_VALID_FROM - 1e-12, up / zero, np.nan)
     return SecondOrderTails(levels=x, hs=float(hs), elevation=elevation, upcrossing_rate=up,
                             zero_upcrossing_rate=zero, crest=crest, cutoff=float(cutoff),
-                            n_components=form.size // 2)
+                            n_components=form.size // 2,
+                            nonlinearity=float(np.max(np.abs(form.eigenvalues))))
 
 
 def second_order_tails(sea: object, levels: ArrayLike, *, hs: float | None = None,
