@@ -54,6 +54,7 @@ Example (every key but the two file lists has a default)::
     spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
     exact_tails = true               # exact rogue probabilities of every prediction
     exact_components = 64            # components of the exact statistics
+    reference_samples = 0            # > 0: line-sampling check of each exact rogue probability
 
     [run]
     workers = 1                      # > 1: a local dask cluster
@@ -145,6 +146,7 @@ class CampaignConfig:
     spread_s: float | None = None
     exact_tails: bool = True
     exact_components: int = 64
+    reference_samples: int = 0
     workers: int = 1
     scheduler: str = ""
     source: Path | None = None
@@ -290,6 +292,7 @@ def config_from_dict(
         spread_s=sim.spread_s,
         exact_tails=sim.exact_tails,
         exact_components=sim.exact_components,
+        reference_samples=sim.reference_samples,
         workers=run.workers,
         scheduler=run.scheduler,
         source=source,

@@ -30,7 +30,7 @@ import contextlib
 import re
 import warnings
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
@@ -160,7 +160,8 @@ def _screen_plan_task(payload):
     """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
     omega, density, plan, frame, exact = payload
     settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=exact[0],
-                                                   exact_components=exact[1])
+                                                   exact_components=exact[1],
+                                                   reference_samples=exact[2], seed=exact[3])
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
     results = [predictions.analyse_plan(p, m, settings, frame, g=G)
                for p, m in zip(plan, mapped, strict=True)]
@@ -218,8 +219,9 @@ def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None
     (:mod:`estuarywaves.campaign.predictions`); ``mapped_out``, if given, receives
     ``{index: [Mapped, ...]}`` in plan order for the ensembles.
     """
-    exact = (cfg.exact_tails, cfg.exact_components)
-    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame, exact)
+    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame,
+                 (cfg.exact_tails, cfg.exact_components, cfg.reference_samples,
+                  sea_state_seed(cfg.seed, s.index)))
                 for s in states]
     out = map_tasks(_screen_plan_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="screening", progress=progress, client=client)
@@ -280,14 +282,16 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
             workers=1,
             exact_tails=cfg.exact_tails,
             exact_components=cfg.exact_components,
+            reference_samples=cfg.reference_samples,
         )
         # one task per prediction (the shear-free reference first), so that the workers
         # share the ensembles evenly; each prediction's numbers depend only on the seed
         plan = sea_state_plan(cfg, s, extraps[i])
         spectra_i = (mapped or {}).get(i) or [predictions.map_plan(s.omega, s.density, p,
                                                                    s.frame, g=G) for p in plan]
-        payloads += [(m.omega, m.density, p.name, p.profile, settings, p.depth, None,
-                      (p, m, s.frame)) for p, m in zip(plan, spectra_i, strict=True)]
+        payloads += [(m.omega, m.density, p.name, p.profile,
+                      replace(settings, exact_sensitivity=p.name in ("no_shear", cfg.primary)),
+                      p.depth, None, (p, m, s.frame)) for p, m in zip(plan, spectra_i, strict=True)]
         # the short-crested sea on the vector current (the same seed)
         sc_jobs = short_crested_jobs(cfg, s)
         payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading,

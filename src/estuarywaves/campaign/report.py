@@ -241,6 +241,31 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def sensitivity_table_markdown(per_phase: pd.DataFrame) -> str:
+    """How the exact rogue probability and its shear effect move with the spectrum's
+    cut-off (3 and 4 peak frequencies) and with twice the components, by tidal phase
+    (Markdown; empty without the columns)."""
+    if per_phase.empty or "sensitivity_cut3_rogue_change" not in per_phase:
+        return ""
+
+    def pct(v):
+        return f"{100 * v:+.1f}%" if np.isfinite(v) else "n/a"
+
+    lines = ["| phase | sea states | P(crest > 1.25 Hs): cut at 3 f_p / 4 f_p / 2N | "
+             "shear effect on it: cut at 3 f_p / 4 f_p / 2N |", "|---|---|---|---|"]
+    for _, r in per_phase.iterrows():
+        n = int(r.get("sensitivity_double_n_sea_states", 0) or 0)
+        if not n:
+            continue
+        lines.append(
+            f"| {r['phase']} | {n} | " + " / ".join(
+                pct(r[f"sensitivity_{c}_rogue_change"]) for c in ("cut3", "cut4", "double_n"))
+            + " | " + " / ".join(
+                pct(r[f"sensitivity_{c}_ratio_change"]) for c in ("cut3", "cut4", "double_n"))
+            + " |")
+    return "\n".join(lines) + "\n" if len(lines) > 2 else ""
+
+
 def split_notes(notes: list[str]) -> tuple[list[str], list[str]]:
     """``(notes, warnings)``: the campaign's notes, and its ``"warning: "`` lines' texts."""
     plain = [n for n in notes if not n.startswith("warning: ")]
@@ -365,12 +390,29 @@ def write_campaign(
         f"# {cfg.name}: shear effects on second-order wave statistics",
         "",
         f"Primary surface continuation: `{cfg.primary}`. Changes are relative to the "
-        "shear-free prediction from the same spectrum; brackets are 95% confidence intervals "
-        "(t-interval over sea states for skewness changes, Wilson interval for pooled rogue "
-        "probabilities).",
+        "shear-free prediction from the same spectrum; brackets are 95% t-intervals over the "
+        "phase's sea states. The skewness change is the exact leading-order one of every sea "
+        "state's second-order kernels, with the narrow-band value as a labelled reference and "
+        "the Monte Carlo ensembles as a check. The rogue probabilities are exact: the "
+        "second-order crest tail of every sea state's own kernels (docs/rogue_probability.md), "
+        "not a count; their shear effect is the mean per-sea-state ratio, and the last column "
+        "sets the Monte Carlo counts of the ensembles against the exact probabilities of the "
+        "same components (z-scores without / with shear).",
         "",
         risk_table_markdown(result.per_phase),
     ]
+    sensitivity = sensitivity_table_markdown(result.per_phase)
+    if sensitivity:
+        summary += [
+            "What the exact rogue probability owes to the spectrum's high-frequency tail and "
+            "to the number of components (the primary continuation and no shear, on the "
+            "ensembles' sea states; mean relative changes against the full spectrum on "
+            f"{int(result.per_phase['exact_components'].max())} components, each in units of "
+            "its own Hs): bound waves grow with the components' wavenumbers, so every "
+            "statistic beyond leading order depends on the cut-off.",
+            "",
+            sensitivity,
+        ]
     effects = effects_table_markdown(result.per_phase)
     if effects:
         frames_used = sorted(set(result.inputs.frames)) or ["earth"]

@@ -95,6 +95,14 @@ class SimulationSettings:
         Components of the exact statistics (the kernels' cost grows as their
         square; the shear effect on the rogue probability is converged in
         them long before the probability itself, docs/rogue_probability.md).
+    exact_sensitivity : bool
+        Also the exact rogue probability with the spectrum cut at 3 and 4 peak
+        frequencies and on twice the components
+        (:func:`exact_sensitivity`).
+    reference_samples : int
+        Draws of the unbiased line-sampling reference of the exact rogue
+        probability (:func:`estuarywaves.theory.line_sampling`, the seed of
+        the ensemble); 0 (default): none.
     """
 
     n_components: int = 128
@@ -106,12 +114,16 @@ class SimulationSettings:
     largest_n: tuple[int, ...] = (10, 100, 1000)
     exact_tails: bool = True
     exact_components: int = 64
+    exact_sensitivity: bool = False
+    reference_samples: int = 0
 
     def __post_init__(self) -> None:
         if self.n_components < 2:
             raise ValueError(f"n_components must be >= 2, got {self.n_components}")
         if self.exact_components < 2:
             raise ValueError(f"exact_components must be >= 2, got {self.exact_components}")
+        if self.reference_samples < 0 or self.reference_samples == 1:
+            raise ValueError(f"reference_samples must be 0 or >= 2, got {self.reference_samples}")
         if self.realisations < 0:
             raise ValueError(f"realisations must be >= 0, got {self.realisations}")
         if not self.duration_peak_periods > 0:
@@ -152,7 +164,11 @@ class ProfileResult:
     (:mod:`estuarywaves.campaign.exact_statistics`; NaN / empty when not
     computed).  ``mc_rogue_exact`` is the exact ``P(ζ_c > 1.25 Hs)`` of the
     ensemble's own components and kernels, and ``mc_rogue_z`` the z-score of
-    the Monte Carlo count against it.
+    the Monte Carlo count against it.  ``exact_rogue_cut3``, ``_cut4`` and
+    ``_double_n``: the exact rogue probability with the spectrum cut at 3 and 4
+    peak frequencies and on twice the components (:func:`exact_sensitivity`;
+    NaN when not asked); ``exact_rogue_reference`` and ``_se``: its unbiased
+    line-sampling estimate and standard error (NaN when not asked).
     """
 
     profile: str
@@ -213,6 +229,11 @@ class ProfileResult:
     exact_largest_crest: list[float] = field(default_factory=list)
     mc_rogue_exact: float = np.nan
     mc_rogue_z: float = np.nan
+    exact_rogue_cut3: float = np.nan
+    exact_rogue_cut4: float = np.nan
+    exact_rogue_double_n: float = np.nan
+    exact_rogue_reference: float = np.nan
+    exact_rogue_reference_se: float = np.nan
 
     @property
     def validity(self) -> str:
@@ -439,6 +460,14 @@ def analyse_profile(
         largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
         for key, value in exact_statistics.tail_columns(exact_sea, largest_n).items():
             setattr(out, key, value)
+        if settings.exact_sensitivity:
+            exact_sensitivity(out, om, dens, profile, settings, g, depth, surface_current,
+                              params.omega_peak)
+        if settings.reference_samples:
+            ref = theory.line_sampling([theory.sea_quadratic_form(exact_sea)], [ROGUE_THRESHOLD],
+                                       samples=settings.reference_samples, seed=settings.seed)
+            out.exact_rogue_reference = float(ref.crest[0, 0])
+            out.exact_rogue_reference_se = ref.crest_se(0, 0)
         if out.exact_nonlinearity > theory.NONLINEARITY_LIMIT:
             note = (f"exact tails: nonlinearity max|lambda| = {out.exact_nonlinearity:.2f} "
                     f"exceeds {theory.NONLINEARITY_LIMIT}, where the saddlepoint's error "
@@ -447,6 +476,35 @@ def analyse_profile(
     if not ensemble:
         return out
     return ensemble_statistics(out, sea, info, params, settings)
+
+
+def exact_sensitivity(
+    out: ProfileResult, omega: NDArray, density: NDArray, profile: Profile,
+    settings: SimulationSettings, g: float, depth: float | None, surface_current: float,
+    omega_peak: float,
+) -> None:
+    """How the exact rogue probability moves with the spectrum's cut-off and with ``N``.
+
+    ``exact_rogue_cut3`` and ``exact_rogue_cut4``: the spectrum cut at 3 and 4
+    times the peak frequency (NaN where it already ends below), on
+    ``exact_components`` components; ``exact_rogue_double_n``: the whole
+    spectrum on twice the components.  Each in units of its own ``Hs = 4 sqrt(m₀)``
+    (the convention of every crest statistic), so that the columns show what
+    the bound waves of the high-frequency tail add, not the tail's linear
+    variance.
+    """
+    n = settings.exact_components
+    for name, cut, comps in (("exact_rogue_cut3", 3.0, n), ("exact_rogue_cut4", 4.0, n),
+                             ("exact_rogue_double_n", None, 2 * n)):
+        om, dens = omega, density
+        if cut is not None:
+            if cut * omega_peak >= om[-1]:
+                continue
+            keep = om <= cut * omega_peak
+            om, dens = om[keep], dens[keep]
+        sea, _ = prediction_sea(om, dens, profile, comps, g, depth, surface_current)
+        setattr(out, name, float(theory.second_order_tails(sea, [ROGUE_THRESHOLD],
+                                                           hs=sea.hs).crest[0]))
 
 
 def prediction_sea(

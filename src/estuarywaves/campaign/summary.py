@@ -108,6 +108,37 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
     return {prefix + k: v for k, v in out.items()}
 
 
+#: The exact rogue probability's sensitivity columns (shear_effect.exact_sensitivity).
+SENSITIVITY = ("cut3", "cut4", "double_n")
+
+
+def _sensitivity(sel: pd.DataFrame, free: pd.DataFrame) -> dict[str, float]:
+    """Mean relative change of the exact rogue probability, and of its shear ratio, when the
+    spectrum is cut at 3 or 4 peak frequencies or doubled in components (the sea states
+    that have them: ``sensitivity_<case>_rogue_change``, ``sensitivity_<case>_ratio_change``
+    and ``sensitivity_<case>_sea_states``)."""
+    base = free.set_index("index")
+    out: dict[str, float] = {}
+    for case in SENSITIVITY:
+        col = f"exact_rogue_{case}"
+        s = sel.set_index("index")
+        idx = s.index[np.isfinite(s[col].to_numpy(dtype=float))]
+        idx = [i for i in idx if i in base.index and np.isfinite(base.at[i, col])]
+        if not idx:
+            out.update({f"sensitivity_{case}_rogue_change": np.nan,
+                        f"sensitivity_{case}_ratio_change": np.nan,
+                        f"sensitivity_{case}_sea_states": 0})
+            continue
+        moved = s.loc[idx, col].to_numpy(float)
+        full = s.loc[idx, "exact_rogue"].to_numpy(float)
+        ratio = moved / base.loc[idx, col].to_numpy(float)
+        full_ratio = full / base.loc[idx, "exact_rogue"].to_numpy(float)
+        out[f"sensitivity_{case}_rogue_change"] = float(np.mean(moved / full - 1.0))
+        out[f"sensitivity_{case}_ratio_change"] = float(np.mean(ratio / full_ratio - 1.0))
+        out[f"sensitivity_{case}_sea_states"] = len(idx)
+    return out
+
+
 def _pooled_z(rows: pd.DataFrame) -> float:
     """``Σ(k − np)/sqrt(Σ np(1 − p))`` of the rows' Monte Carlo rogue counts ``k`` of ``n``
     crests against their exact probabilities ``p`` (NaN without any)."""
@@ -303,6 +334,7 @@ def summarise(cfg, states, extraps, screened, simulated):
                                & in_phase["index"].isin(sc_free["index"])]
             row["sc_spreading_skewness_ratio"] = float(
                 sc_free["mc_skewness"].mean() / lc_free["mc_skewness"].mean())
+        row.update(_sensitivity(sel, in_phase[in_phase["profile"] == "no_shear"]))
         row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
         row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
             [[0.0], sel.loc[ens, "omission_skewness_lo"].values,

@@ -36,6 +36,7 @@ RUN_OPTIONS: dict[str, tuple[str, str, str]] = {
     "max_ensembles": ("simulation", "max_ensembles", "--max-ensembles"),
     "seed": ("campaign", "seed", "--seed"),
     "depth": ("site", "depth", "--depth"),
+    "reference_samples": ("simulation", "reference_samples", "--reference-samples"),
 }
 
 
@@ -80,6 +81,10 @@ def _add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", type=int, default=None,
                         help="campaign seed, >= 0 (default: the config's [campaign] seed)")
     add_depth_option(parser, campaign=True)
+    parser.add_argument("--reference-samples", dest="reference_samples", type=int, default=None,
+                        metavar="N", help="check every exact rogue probability against an "
+                        "unbiased line-sampling estimate of N draws, >= 2; 0: none (default: "
+                        "the config's [simulation] reference_samples)")
     parser.add_argument("--force", action="store_true",
                         help="run even when the estimated memory exceeds what is available")
     parser.add_argument("--no-figures", action="store_true", help="tables and provenance only")

@@ -102,6 +102,10 @@ COLUMN_UNITS: dict[str, str] = {
     "exact_skewness_u0_change": _DIMLESS, "exact_rogue_u0_change": _DIMLESS,
     "exact_largest_crest_change": _DIMLESS, "exact_largest_crest": _DIMLESS,
     "mc_rogue_z_shear": _DIMLESS, "mc_rogue_z_no_shear": _DIMLESS,
+    "exact_rogue_cut3": _DIMLESS, "exact_rogue_cut4": _DIMLESS,
+    "exact_rogue_double_n": _DIMLESS, "exact_rogue_reference": _DIMLESS,
+    **{f"sensitivity_{case}_{what}": _DIMLESS for case in ("cut3", "cut4", "double_n")
+       for what in ("rogue_change", "ratio_change", "sea_states")},
 }
 
 # measured elevation records beside the predictions (estuarywaves.campaign.measured_columns)

@@ -66,6 +66,16 @@ class LineSampling:
         """``ν⁺(x·Hs)/ν⁺(0)``, shape (S, L)."""
         return self.upcrossing_rate / self.zero_upcrossing_rate[:, None]
 
+    def crest_se(self, i: int, level: int) -> float:
+        """Standard error of ``crest[i, level]`` (delta method on the joint means)."""
+        n_levels = self.levels.size + 1
+        idx = [i * n_levels + level + 1, i * n_levels]
+        n = self.samples
+        means = self._sums.ravel()[idx] / n
+        cov = (self._cross[np.ix_(idx, idx)] / n - np.outer(means, means)) / (n - 1)
+        grad = np.array([1.0, -1.0]) / means
+        return float(means[0] / means[1] * np.sqrt(max(grad @ cov @ grad, 0.0)))
+
     def crest_ratio(self, i: int, j: int, level: int, confidence: float = 0.95,
                     ) -> tuple[float, float, float]:
         """Ratio of the crest exceedance of sea state ``i`` to that of ``j`` at ``levels[level]``.
