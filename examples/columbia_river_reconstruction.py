@@ -301,6 +301,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         duration_peak_periods=args.duration,
         seed=args.seed,
         workers=args.workers,
+        exact_components=args.components,
     )
     cont = shear_comparison.SimulationSettings(
         n_components=args.components,
@@ -308,6 +309,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         duration_peak_periods=args.duration,
         seed=args.seed,
         workers=args.workers,
+        exact_components=args.components,
     )
     cases: list[tuple[str, str, str, Profile, shear_comparison.SimulationSettings]] = [
         ("no_shear", "none", "none", profiles.uniform(), main)
@@ -604,7 +606,8 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
                 f"{PAPER[key]:.3g}",
                 f"{r.nb_rogue:.3g}",
                 f"{r.mc_rogue:.3g} [{r.mc_rogue_lo:.3g}, {r.mc_rogue_hi:.3g}]",
-                f"{r.mc_rogue_count} of {r.mc_crests} crests",
+                f"{r.mc_rogue_count} of {r.mc_crests} crests; exact {r.exact_rogue:.3g} "
+                f"(count z = {r.mc_rogue_z:+.1f})",
             ]
         )
     for label, r, key in (("ebb", eb, "rogue_ebb"), ("flood", fl, "rogue_flood")):
@@ -616,7 +619,9 @@ def comparison_rows(runs: dict[str, dict], rec: Reconstruction) -> list[list[obj
                 pct(paper),
                 pct(r.nb_rogue / r0.nb_rogue - 1),
                 f"{pct(mc)} ± {100 * se:.0f}% (1 SE)",
-                "SE from Poisson counts as if independent (overstated: common random numbers)",
+                "SE from Poisson counts as if independent (overstated: common random numbers); "
+                f"exact second-order tails {pct(r.exact_rogue / r0.exact_rogue - 1)} (the paper: "
+                "2000 Monte Carlo realisations)",
             ]
         )
     for tide in ("ebb", "flood"):

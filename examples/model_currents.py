@@ -46,6 +46,7 @@ from estuarywaves.physics import profiles, second_order
 from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
 from estuarywaves.seas import ensemble, spectra
 from estuarywaves.seas import random_sea as simulate
+from estuarywaves.theory import exact_tails
 from estuarywaves.theory import narrow_band as theory
 
 G = 1.0
@@ -140,6 +141,10 @@ def markdown_table(header: list[str], rows: list[list]) -> str:
 # computation
 
 
+#: Crest levels (in Hs) of the exact second-order tails.
+EXACT_LEVELS = np.round(np.arange(0.5, 1.6001, 0.05), 2)
+
+
 def run_case(case: Case, omega, density, args) -> dict:
     t0 = time.perf_counter()
     wi, energy, _ = simulate.equal_energy_components(omega, density, args.components)
@@ -156,6 +161,7 @@ def run_case(case: Case, omega, density, args) -> dict:
     a_mm = second_order.narrowband_coefficient(p.omega_m, case.profile, G)
     lo = theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     exact = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    tails = exact_tails.second_order_tails(sea, EXACT_LEVELS, hs=sea.hs)
     k_p = float(np.interp(OMEGA_P, sea.omega, sea.k))
     return dict(
         case=case,
@@ -167,6 +173,7 @@ def run_case(case: Case, omega, density, args) -> dict:
         nb_skewness=theory.narrowband_skewness(p.sigma, a_mm),
         lo_skewness=lo,
         exact_skewness=exact,
+        tails=tails,
         critical=crit,
         warnings=[str(w.message) for w in caught],
         seconds=time.perf_counter() - t0,
@@ -292,7 +299,12 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     for r in exp_runs:
         ex = r["result"].nonlinear.crests.exceedance()
         cols[f"2nd_order {r['case'].name}"] = ex
-        ax[0, 1].semilogy(xe, np.where(ex > 0, ex, np.nan), lw=1, label=r["case"].name)
+        cols[f"exact {r['case'].name}"] = np.interp(xe, r["tails"].levels, r["tails"].crest,
+                                                    left=np.nan, right=np.nan)
+        line, = ax[0, 1].semilogy(r["tails"].levels, r["tails"].crest, lw=1,
+                                  label=f"{r['case'].name}, exact")
+        ax[0, 1].semilogy(xe[::8], np.where(ex > 0, ex, np.nan)[::8], ".", ms=3,
+                          color=line.get_color())
     for r in strong:
         nb = theory.crest_exceedance(xe, r["a_mm"] * params.sigma)
         cols[f"narrow_band {r['case'].name}"] = nb
@@ -306,7 +318,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
         a.set_xlabel("ζ_c/Hs")
         a.set_ylabel("P(crest > ζ_c)")
         a.legend(fontsize=6)
-    ax[0, 1].set_title("(b) crest exceedance, exponential profiles")
+    ax[0, 1].set_title("(b) crest exceedance: exact (lines), Monte Carlo (dots)")
     ax[1, 0].set_title("(c) narrow band vs simulation")
     write_csv(out / "fig_crest_exceedance.csv", cols)
     betas = np.array([r["case"].value for r in exp_runs])
@@ -319,9 +331,12 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
         fmt="o",
         capsize=3,
     )
+    exact_rogue = np.array([r["tails"].at(1.25) for r in exp_runs])
+    ax[1, 1].semilogy(betas, exact_rogue, "k-", lw=1, label="exact")
+    ax[1, 1].legend(fontsize=7)
     ax[1, 1].set_xlabel("β")
     ax[1, 1].set_ylabel("P(crest > 1.25 Hs)")
-    ax[1, 1].set_title("(d) rogue-wave probability (95 % Wilson CI)")
+    ax[1, 1].set_title("(d) rogue-wave probability: exact, Monte Carlo (95 % Wilson CI)")
     fig.tight_layout()
     save_figure(fig, out / "fig_crests.png")
     plt.close(fig)
@@ -332,6 +347,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
             "p": rog[:, 0],
             "ci_low": rog[:, 1],
             "ci_high": rog[:, 2],
+            "exact": exact_rogue,
             "n_rogue": np.array([r["result"].nonlinear.n_rogue for r in exp_runs]),
             "n_crests": np.array([r["result"].nonlinear.n_crests for r in exp_runs]),
         },
@@ -441,6 +457,7 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
         "P(crest>1.25Hs)",
         "CI low",
         "CI high",
+        "exact P(crest>1.25Hs)",
         "crests",
         "critical pairs",
         "time [s]",
@@ -467,6 +484,7 @@ def summary_rows(runs: list[dict]) -> tuple[list[str], list[list]]:
                 p,
                 lo,
                 hi,
+                r["tails"].at(1.25),
                 r["result"].nonlinear.n_crests,
                 r["critical"]["pairs"],
                 round(r["seconds"], 1),
