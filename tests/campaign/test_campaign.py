@@ -361,3 +361,39 @@ def test_map_tasks_batches_keep_payload_order() -> None:
 
     with LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as lc:
         assert map_tasks(abs, payloads, scheduler=lc.scheduler_address, progress=False) == here
+
+
+def test_exact_statistics_in_every_row_and_phase(analysed) -> None:
+    _, out = analysed
+    per = tables.read_table(out / "per_sea_state.csv")
+    phases = tables.read_table(out / "per_phase.csv").set_index("phase")
+    ok = per["error"].fillna("") == ""
+    rows = per[ok]
+    assert (rows["exact_rogue"] > 0).all() and (rows["exact_rogue"] < 1e-2).all()
+    assert (rows["exact_components"] == 64).all()
+    assert (rows["exact_cutoff_hz"] > 0.3).all()
+    # the shear effect has the sign of the shear: opposing at flood, following at ebb
+    shifted = rows[rows["profile"] == "shifted"]
+    flood, ebb = shifted[shifted["phase"] == "flood"], shifted[shifted["phase"] == "ebb"]
+    assert (flood["exact_rogue_ratio"] > 1).all() and (ebb["exact_rogue_ratio"] < 1).all()
+    assert (np.sign(shifted["exact_skewness_change"]) == np.sign(
+        shifted["nb_skewness_change"])).all()
+    assert (flood["exact_largest_crest_1000_change"] > 0).all()
+    # per phase: the mean of the per-sea-state ratios, inside its t-interval
+    for phase in ("ebb", "flood"):
+        sel = shifted[shifted["phase"] == phase]
+        r = phases.loc[phase]
+        assert r["exact_rogue_ratio"] == pytest.approx(sel["exact_rogue_ratio"].mean(), rel=1e-12)
+        assert r["exact_rogue_ratio_lo"] < r["exact_rogue_ratio"] < r["exact_rogue_ratio_hi"]
+        assert r["exact_rogue_shear"] == pytest.approx(sel["exact_rogue"].mean(), rel=1e-12)
+    # the Monte Carlo counts of the ensembles against the exact probability of their own sea
+    ens = rows[rows["ensemble"].astype(bool) & ~rows["profile"].str.endswith("@deep")]
+    assert ens["mc_rogue_z"].notna().all() and (ens["mc_rogue_z"].abs() < 5).all()
+    assert (ens["mc_rogue_exact"] > 0).all()
+    # the cut-off and N sensitivity on the ensembles' primary and shear-free rows
+    sens = ens[ens["profile"].isin(["shifted", "no_shear"])]
+    assert sens["exact_rogue_double_n"].notna().all()
+    assert (sens["exact_rogue_double_n"] / sens["exact_rogue"] - 1).abs().max() < 0.05
+    summary = (out / "summary.md").read_text()
+    assert "shear effect on P(crest > 1.25 Hs)" in summary
+    assert "cut at 3 f_p / 4 f_p / 2N" in summary

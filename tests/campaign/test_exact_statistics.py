@@ -1,0 +1,48 @@
+"""The exact columns of one prediction against the theory they come from."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import estuarywaves as ew
+from estuarywaves.campaign import exact_statistics
+from estuarywaves.theory import (
+    leading_order_skewness,
+    line_sampling,
+    sea_quadratic_form,
+    second_order_tails,
+)
+
+
+def _sea():
+    w = np.linspace(0.3, 2.5, 800)
+    return ew.sea_state(w, ew.jonswap(w, 2.0, 2 * np.pi / 9), ew.exponential(0.3, 0.2),
+                        n_components=48, depth=25.0)
+
+
+def test_tail_columns_are_the_theory_of_the_same_sea():
+    sea = _sea()
+    cols = exact_statistics.tail_columns(sea, largest_n=(100,))
+    tails = second_order_tails(sea, exact_statistics.EXACT_LEVELS, hs=sea.hs)
+    assert cols["exact_rogue"] == pytest.approx(tails.at(1.25), rel=1e-12)
+    assert np.allclose(cols["exact_crest"], tails.crest, rtol=1e-12)
+    assert cols["exact_skewness"] == pytest.approx(
+        leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus), rel=1e-12)
+    assert cols["exact_components"] == 48
+    assert cols["exact_cutoff_hz"] == pytest.approx(sea.edges[-1] / (2 * np.pi))
+    # the largest crest among 1000 waves lies above the Rayleigh-Poisson one, and among
+    # 100 waves (σ units) below it
+    rayleigh_1000 = np.sqrt(np.log(1000) / 8)
+    assert cols["exact_largest_crest_1000"] > rayleigh_1000
+    assert cols["exact_largest_crest"][0] < 4 * cols["exact_largest_crest_1000"]
+    # the exact probability against its unbiased reference
+    ls = line_sampling([sea_quadratic_form(sea)], [1.25], samples=20_000, seed=3)
+    assert abs(cols["exact_rogue"] / ls.crest[0, 0] - 1) < 4 * ls.crest_se(0, 0) / ls.crest[0, 0]
+
+
+def test_count_z_score():
+    assert exact_statistics.count_z_score(110, 10_000, 0.01) == pytest.approx(
+        10 / np.sqrt(10_000 * 0.01 * 0.99))
+    assert np.isnan(exact_statistics.count_z_score(0, 0, 0.01))
+    assert np.isnan(exact_statistics.count_z_score(3, 10, np.nan))
