@@ -68,7 +68,7 @@ def _earth_payloads(n: int, depth: float):
         plan = predictions.plan_for({"shifted_like": profiles.to_surface_frame(earth)},
                                     {"shifted_like": u0}, "shifted_like", "earth", depth,
                                     ("no_shear", "shifted_like"))
-        out.append((om, dens, plan, "earth"))
+        out.append((om, dens, plan, "earth", (False, 64, 0, 0)))  # narrow band only
     return out
 
 

@@ -8,7 +8,7 @@ sea state it is made for (the frame of the point that records it included):
   (:func:`estuarywaves.theory.leading_order_skewness`), converged in the
   number of components;
 * ``exact_rogue``: ``P(ζ_c > 1.25 Hs)``, and ``exact_crest`` at
-  :data:`EXACT_LEVELS` (0.5 to 1.6 Hs), from the exact crest tails;
+  :data:`EXACT_LEVELS` (0.5 to 2.2 Hs), from the exact crest tails;
 * ``exact_largest_crest_1000``: the expected largest crest among 1000 waves,
   in Hs (Rice–Poisson; :func:`estuarywaves.theory.expected_largest_crest_exact`),
   and ``exact_largest_crest``, in σ, among each of the ensemble's ``largest_n``;
@@ -33,14 +33,21 @@ from estuarywaves.theory.quadratic_sea import sea_quadratic_form
 
 __all__ = ["EXACT_LEVELS", "ROGUE_LEVEL", "LARGEST_WAVES", "tail_columns", "count_z_score"]
 
-#: Crest levels of the exact exceedance, in Hs (the exceedance figure's range).
-EXACT_LEVELS = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.25, 1.3, 1.4, 1.5, 1.6)
+#: Crest levels of the exact exceedance, in Hs: the exceedance figure's range, then the
+#: levels the largest crest among 1000 waves needs (interpolated between them in log ν⁺).
+EXACT_LEVELS = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.25, 1.4, 1.6, 1.8, 2.0, 2.2)
+
+#: Level step of any further rates the largest crest needs, in Hs.
+LARGEST_STEP = 0.2
 
 #: The rogue-wave level, in Hs.
 ROGUE_LEVEL = 1.25
 
 #: Waves of the tabulated expected largest crest.
 LARGEST_WAVES = 1000
+
+#: Relative accuracy of the tails' quadratures (far below the saddlepoint's own error).
+RTOL = 1e-7
 
 
 def tail_columns(sea: object, largest_n: tuple[int, ...] = ()) -> dict[str, object]:
@@ -57,10 +64,11 @@ def tail_columns(sea: object, largest_n: tuple[int, ...] = ()) -> dict[str, obje
     """
     form = sea_quadratic_form(sea)
     hs = float(sea.hs)
-    tails = exact_tails.form_tails(form, EXACT_LEVELS, hs)
+    tails = exact_tails.form_tails(form, EXACT_LEVELS, hs, elevation=False, rtol=RTOL)
     edges = getattr(sea, "edges", None)
     cutoff = float(edges[-1]) if edges is not None else float(np.max(sea.omega))
-    largest = exact_tails.largest_crests(form, (LARGEST_WAVES, *largest_n), hs=hs, known=tails)
+    largest = exact_tails.largest_crests(form, (LARGEST_WAVES, *largest_n), hs=hs, known=tails,
+                                         rtol=RTOL, step=LARGEST_STEP)
     return {
         "exact_skewness": float(leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)),
         "exact_rogue": tails.at(ROGUE_LEVEL),

@@ -151,7 +151,7 @@ def _screen_task(payload):
     """Narrow-band results of one sea state's profiles on its measured spectrum
     (``(omega, density, {name: profile}, depth, deep_reference)``; the surface frame)."""
     omega, density, profs, depth, deep_ref = payload
-    settings = shear_comparison.SimulationSettings(realisations=0)
+    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=False)
     return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
                                               deep_reference=deep_ref)
 

@@ -92,7 +92,13 @@ RATE_ERROR_BOUND = 5e-3
 #: shear, ``k_p Hs/2 ≳ 0.3``) the error grows, to about 2 % at 0.24 and 7 % at 0.34.
 NONLINEARITY_LIMIT = 0.17
 
-_STEP = 0.125  # trapezoidal step in u, y = a sinh(u)
+_STEP = 0.125  # trapezoidal step in u, y = a sinh(u): relative error below 1e-12
+_COARSE_STEP = 0.2  # below 1e-8 (the worst case measured: one component)
+
+
+def _step(rtol: float) -> float:
+    """Trapezoidal step in ``u`` for a relative accuracy ``rtol`` of every inversion."""
+    return _STEP if rtol < 1e-8 else _COARSE_STEP
 _CHUNK = 24
 _MAX_NODES = 4000
 _TOL = 1e-16
@@ -150,7 +156,8 @@ def _solve(diag: _Diagonal, target: float, *, pole_order: int = 0, start: float 
                                                   int(pole_order), float(start), lo, hi))
 
 
-def _line_integral(values, c: float, width: float, distance: float) -> float:
+def _line_integral(values, c: float, width: float, distance: float, step: float | None = None,
+                   ) -> float:
     """``(1/π) ∫_0^∞ Re f(c + iy) dy`` by the trapezoidal rule in ``u``, ``y = a sinh u``.
 
     ``values(s)`` gives ``f`` at complex nodes; ``a = min(width, distance)``
@@ -159,9 +166,10 @@ def _line_integral(values, c: float, width: float, distance: float) -> float:
     adds less than 1e-16 of the sum.
     """
     a = min(width, distance)
+    h = _STEP if step is None else step
     total, start = 0.0, 0
     while start < _MAX_NODES:
-        u = _STEP * np.arange(start, start + _CHUNK)
+        u = h * np.arange(start, start + _CHUNK)
         f = values(c + 1j * a * np.sinh(u)).real * a * np.cosh(u)
         f = np.where(np.isfinite(f), f, 0.0)
         if start == 0:
@@ -170,11 +178,11 @@ def _line_integral(values, c: float, width: float, distance: float) -> float:
         if np.max(np.abs(f[1:] if start == 0 else f)) <= _TOL * abs(total):
             break
         start += _CHUNK
-    return total * _STEP / np.pi
+    return total * h / np.pi
 
 
 def _exceedance(diag: _Diagonal, x: float, start: float = 0.0, s_hat: float | None = None,
-                ) -> tuple[float, float]:
+                step: float | None = None) -> tuple[float, float]:
     """``P(X > x)`` by inversion through the saddlepoint, and that saddlepoint.
 
     The inversion is exact on any vertical line inside the domain; the
@@ -196,11 +204,11 @@ def _exceedance(diag: _Diagonal, x: float, start: float = 0.0, s_hat: float | No
     def values(s):
         return np.exp(diag.cgf(s) - s * x - scale) / s
 
-    val = _line_integral(values, c, 1.0 / np.sqrt(k2c), distance) * np.exp(scale)
+    val = _line_integral(values, c, 1.0 / np.sqrt(k2c), distance, step) * np.exp(scale)
     return (val if c > 0 else 1.0 + val), s_hat
 
 
-def _positive_mean(diag: _Diagonal) -> float:
+def _positive_mean(diag: _Diagonal, step: float | None = None) -> float:
     """``E[Y⁺]`` for ``Y`` of a :class:`_Diagonal`, by inversion: ``(1/2πi)∫ e^{K(t)} t⁻² dt``."""
     t_hat = _solve(diag, 0.0, pole_order=2, start=1.0 / np.sqrt(
         diag.extra + np.sum(diag.b**2) + 2.0 * np.sum(diag.lam**2)))
@@ -212,7 +220,7 @@ def _positive_mean(diag: _Diagonal) -> float:
         return np.exp(diag.cgf(t) - k0) / t**2
 
     width = 1.0 / np.sqrt(k2 + 2.0 / t_hat**2)
-    return _line_integral(values, t_hat, width, distance) * np.exp(k0)
+    return _line_integral(values, t_hat, width, distance, step) * np.exp(k0)
 
 
 def _normal_positive_mean(mu, var):
@@ -269,44 +277,76 @@ def _tilted_rate(form: SeaQuadraticForm, s: float) -> _Diagonal:
     return _Diagonal(mu_k, b_k, const, extra)
 
 
-def _upcrossing(form: SeaQuadraticForm, x: float, s_hat: float) -> float:
-    """``ν⁺(xσ)``, 1/s, by the saddlepoint form of the Rice formula (module docstring)."""
+def _upcrossings(form: SeaQuadraticForm, xs: NDArray, s_hats: NDArray, step: float | None = None,
+                 ) -> NDArray[np.float64]:
+    """:func:`_upcrossing` of several levels at once: the nodes of every level's contour
+    in one evaluation of the tilted moments, a block of nodes at a time, until every
+    level's block adds less than 1e-16 of its sum."""
     marginal = _Diagonal(form.eigenvalues, form.linear)
-    k0, _, k2 = marginal.derivatives(s_hat)
-    scale = k0 - s_hat * x
     lo, hi = marginal.domain()
-    exact = _positive_mean(_tilted_rate(form, s_hat))
-    k1h, k2h = _tilted_rate_moments(form, np.array([s_hat]))
-    factor = exact / float(_normal_positive_mean(k1h[0], k2h[0]))
+    h = _STEP if step is None else step
+    n = xs.size
+    k0 = np.empty(n)
+    k2 = np.empty(n)
+    factor = np.empty(n)
+    for i in range(n):
+        k0[i], _, k2[i] = marginal.derivatives(s_hats[i])
+        factor[i] = _positive_mean(_tilted_rate(form, s_hats[i]), step)
+    k1h, k2h = _tilted_rate_moments(form, s_hats)
+    factor /= _normal_positive_mean(k1h, k2h).real
+    scale = k0 - s_hats * xs
+    a = np.minimum(1.0 / np.sqrt(k2), np.minimum(hi - s_hats, s_hats - lo))
+    total = np.zeros(n)
+    active = np.arange(n)
+    start = 0
+    while active.size and start < _MAX_NODES:
+        u = h * np.arange(start, start + _CHUNK)
+        y = a[active, None] * np.sinh(u)
+        nodes = s_hats[active, None] + 1j * y
+        kk = np.empty(nodes.shape, dtype=complex)
+        for row in range(active.size):
+            kk[row] = marginal.cgf(nodes[row])
+        m1, m2 = _tilted_rate_moments(form, nodes.ravel())
+        f = (np.exp(kk - nodes * xs[active, None] - scale[active, None])
+             * _normal_positive_mean(m1, m2).reshape(nodes.shape)).real
+        f = np.where(np.isfinite(f), f * a[active, None] * np.cosh(u), 0.0)
+        if start == 0:
+            f[:, 0] *= 0.5
+        total[active] += f.sum(1)
+        tail = np.max(np.abs(f[:, 1:] if start == 0 else f), axis=1)
+        active = active[tail > _TOL * np.abs(total[active])]
+        start += _CHUNK
+    return total * h / np.pi * np.exp(scale) * factor
 
-    def values(s):
-        m1, m2 = _tilted_rate_moments(form, s)
-        return np.exp(marginal.cgf(s) - s * x - scale) * _normal_positive_mean(m1, m2)
 
-    distance = min(hi - s_hat, s_hat - lo)
-    return _line_integral(values, s_hat, 1.0 / np.sqrt(k2), distance) * np.exp(scale) * factor
+def elevation_exceedance(form: SeaQuadraticForm, h: ArrayLike, *, rtol: float = 1e-10,
+                         ) -> NDArray[np.float64]:
+    """``P(ζ > h)`` of a :class:`SeaQuadraticForm`, exact (module docstring); ``h`` in m.
 
-
-def elevation_exceedance(form: SeaQuadraticForm, h: ArrayLike) -> NDArray[np.float64]:
-    """``P(ζ > h)`` of a :class:`SeaQuadraticForm`, exact (module docstring); ``h`` in m."""
+    ``rtol``: relative accuracy of the quadrature (below 1e-8: to about 1e-12).
+    """
     h = np.atleast_1d(np.asarray(h, dtype=float))
     marginal = _Diagonal(form.eigenvalues, form.linear)
     out, s = np.empty(h.size), 0.0
     for i in np.argsort(h):
-        out[i], s = _exceedance(marginal, h[i] / form.sigma, start=s)
+        out[i], s = _exceedance(marginal, h[i] / form.sigma, start=s, step=_step(rtol))
     return out
 
 
-def upcrossing_rate(form: SeaQuadraticForm, h: ArrayLike) -> NDArray[np.float64]:
-    """Rice up-crossing rate ``ν⁺(h)`` of level ``h`` (m), 1/s (module docstring)."""
+def upcrossing_rate(form: SeaQuadraticForm, h: ArrayLike, *, rtol: float = 1e-10,
+                    ) -> NDArray[np.float64]:
+    """Rice up-crossing rate ``ν⁺(h)`` of level ``h`` (m), 1/s (module docstring).
+
+    ``rtol``: relative accuracy of the quadratures (the saddlepoint step has the
+    error of :data:`RATE_ERROR_BOUND`, whatever ``rtol``).
+    """
     h = np.atleast_1d(np.asarray(h, dtype=float))
     marginal = _Diagonal(form.eigenvalues, form.linear)
-    out, s = np.empty(h.size), 0.0
+    xs = h / form.sigma
+    s_hats, s = np.empty(h.size), 0.0
     for i in np.argsort(h):
-        x = h[i] / form.sigma
-        s = _solve(marginal, x, start=s)
-        out[i] = _upcrossing(form, x, s)
-    return out
+        s_hats[i] = s = _solve(marginal, xs[i], start=s)
+    return _upcrossings(form, xs, s_hats, _step(rtol))
 
 
 @dataclass(frozen=True)
@@ -367,22 +407,28 @@ def _hs_of(sea: object, form: SeaQuadraticForm, hs: float | None) -> float:
 
 
 def form_tails(form: SeaQuadraticForm, levels: ArrayLike, hs: float, *, cutoff: float = np.nan,
-               ) -> SecondOrderTails:
-    """:func:`second_order_tails` of a prepared :class:`SeaQuadraticForm` (``hs`` in m)."""
+               elevation: bool = True, rtol: float = 1e-10) -> SecondOrderTails:
+    """:func:`second_order_tails` of a prepared :class:`SeaQuadraticForm` (``hs`` in m).
+
+    ``elevation=False`` leaves the elevation exceedance out (NaN); ``rtol`` is the
+    relative accuracy of the quadratures (below 1e-8: to about 1e-12; else 1e-8).
+    """
     x = np.atleast_1d(np.asarray(levels, dtype=float))
     if x.ndim != 1 or not np.all(np.isfinite(x)):
         raise ValueError(
             f"second_order_tails: levels must be finite numbers (in Hs), got {levels!r}")
     marginal = _Diagonal(form.eigenvalues, form.linear)
     scaled = np.concatenate([[0.0], x]) * hs / form.sigma
-    rates, elevation, s = np.empty(scaled.size), np.empty(scaled.size), 0.0
+    step = _step(rtol)
+    exceed, s_hats, s = np.full(scaled.size, np.nan), np.empty(scaled.size), 0.0
     for i in np.argsort(scaled, kind="stable"):
-        s = _solve(marginal, scaled[i], start=s)
-        rates[i] = _upcrossing(form, scaled[i], s)
-        elevation[i] = _exceedance(marginal, scaled[i], s_hat=s)[0]
-    zero, up, elevation = float(rates[0]), rates[1:], elevation[1:]
+        s_hats[i] = s = _solve(marginal, scaled[i], start=s)
+        if elevation and i > 0:
+            exceed[i] = _exceedance(marginal, scaled[i], s_hat=s, step=step)[0]
+    rates = _upcrossings(form, scaled, s_hats, step)
+    zero, up, exceed = float(rates[0]), rates[1:], exceed[1:]
     crest = np.where(x >= CREST_VALID_FROM - 1e-12, up / zero, np.nan)
-    return SecondOrderTails(levels=x, hs=float(hs), elevation=elevation, upcrossing_rate=up,
+    return SecondOrderTails(levels=x, hs=float(hs), elevation=exceed, upcrossing_rate=up,
                             zero_upcrossing_rate=zero, crest=crest, cutoff=float(cutoff),
                             n_components=form.size // 2,
                             nonlinearity=float(np.max(np.abs(form.eigenvalues))))
@@ -470,8 +516,9 @@ def expected_largest_crest_exact(
 class _RateTable:
     """``ν⁺(x·Hs)`` by level ``x``, computed once each (for :func:`largest_crests`)."""
 
-    def __init__(self, form: SeaQuadraticForm, hs: float, known: SecondOrderTails | None):
-        self.form, self.hs, self.rates = form, hs, {}
+    def __init__(self, form: SeaQuadraticForm, hs: float, known: SecondOrderTails | None,
+                 rtol: float = 1e-10):
+        self.form, self.hs, self.rates, self.rtol = form, hs, {}, rtol
         if known is not None:
             if not np.isclose(known.hs, hs, rtol=1e-12):
                 raise ValueError("expected_largest_crest_exact: known tails are in another Hs")
@@ -482,7 +529,8 @@ class _RateTable:
     def rate(self, x: float) -> float:
         key = round(float(x), 12)
         if key not in self.rates:
-            self.rates[key] = float(upcrossing_rate(self.form, [key * self.hs])[0])
+            self.rates[key] = float(upcrossing_rate(self.form, [key * self.hs],
+                                                    rtol=self.rtol)[0])
         return self.rates[key]
 
     def largest(self, t: float, step: float) -> float:
@@ -506,7 +554,8 @@ class _RateTable:
 
 def largest_crests(form: SeaQuadraticForm, n_waves, *, hs: float | None = None,
                    known: SecondOrderTails | None = None, step: float = 0.1,
-                   ) -> NDArray[np.float64]:
-    """:func:`expected_largest_crest_exact` for several numbers of waves, sharing the rates."""
-    rates = _RateTable(form, 4.0 * form.sigma if hs is None else float(hs), known)
+                   rtol: float = 1e-10) -> NDArray[np.float64]:
+    """:func:`expected_largest_crest_exact` for several numbers of waves, sharing the rates
+    (``rtol``: that of :func:`upcrossing_rate`)."""
+    rates = _RateTable(form, 4.0 * form.sigma if hs is None else float(hs), known, rtol)
     return np.array([rates.largest(float(n) / rates.zero, step) for n in np.atleast_1d(n_waves)])
