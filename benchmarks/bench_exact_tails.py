@@ -4,11 +4,12 @@
   and the exact tails (13 crest levels and the largest crest among 1000 waves)
   on the same components, each timed on one core in this run, at 64 and 128
   components.
-* The demo's screening (its 73 sea states, every long-crested prediction: no
-  current, no shear, three continuations and their uniform currents, the
-  deep-water references), on 2 workers with the exact tails and without, one
-  after the other in this run; the CPU per sea state, and the wall time it
-  implies for a year of half-hourly sea states (17,520) on 2 cores.
+* The demo's screening (its 73 sea states four times over, every long-crested
+  prediction: no current, no shear, three continuations and their uniform
+  currents, the deep-water references), on 2 workers without the exact tails
+  and with them on 32 and 64 components, one after the other in this run; the
+  CPU per sea state, and the wall time it implies for a year of half-hourly sea
+  states (17,520) on 2 cores.
 """
 
 from __future__ import annotations
@@ -81,21 +82,26 @@ def bench_screening_with_tails(quick: bool) -> None:
         if quick:
             states = states[:8]
         extraps = {s.index: continuations(cfg, s) for s in states}
+        # four passes over the sea states, so that the workers' start-up weighs little
+        states = states * (1 if quick else 4)
         n = len(states)
         predictions = len(pipeline.sea_state_plan(cfg, states[0], extraps[states[0].index]))
-        rows = {}
-        for label, exact in (("without the exact tails", False), ("with the exact tails", True)):
-            c = dataclasses.replace(cfg, exact_tails=exact, workers=2)
-            rows[label] = _screen(c, states, extraps)
+        rows = {"without the exact tails": _screen(dataclasses.replace(
+            cfg, exact_tails=False, workers=2), states, extraps)}
+        for comps in (32, 64):
+            c = dataclasses.replace(cfg, exact_tails=True, exact_components=comps, workers=2)
+            rows[f"with the exact tails on {comps} components"] = _screen(c, states, extraps)
     print(f"   the demo's screening: {n} sea states, {predictions} long-crested predictions "
-          f"each, 2 workers, {cfg.exact_components} components for the exact statistics:")
+          "each, 2 workers (the default: 32 components for the exact statistics):")
+    _, c0 = rows["without the exact tails"]
     for label, (wall, cpu) in rows.items():
-        print(f"     {label}: {wall:.1f} s, CPU {1e3 * cpu / n:.0f} ms per sea state; a year "
-              f"({YEAR} sea states) on 2 cores at this pace: {wall * YEAR / n / 60:.0f} min")
-    (w0, c0), (w1, c1) = rows.values()
-    print(f"     the tails add {1e3 * (c1 - c0) / n:.0f} ms CPU per sea state "
-          f"({(c1 - c0) / n / predictions * 1e3:.0f} ms per prediction); aim for the year "
-          "with exact tails on every prediction: 30 min")
+        added = "" if cpu == c0 else (f"; the tails add {1e3 * (cpu - c0) / n:.0f} ms CPU per "
+                                      f"sea state, {1e3 * (cpu - c0) / n / predictions:.0f} ms "
+                                      "per prediction")
+        print(f"     {label}: {wall:.1f} s, CPU {1e3 * cpu / n:.0f} ms per sea state{added}; "
+              f"a year ({YEAR} sea states) on 2 cores at this pace: "
+              f"{wall * YEAR / n / 60:.0f} min (aim with exact tails on every prediction: "
+              "30 min)")
 
 
 BENCHMARKS = [bench_tails_against_kernels, bench_screening_with_tails]

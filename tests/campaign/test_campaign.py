@@ -370,7 +370,7 @@ def test_exact_statistics_in_every_row_and_phase(analysed) -> None:
     ok = per["error"].fillna("") == ""
     rows = per[ok]
     assert (rows["exact_rogue"] > 0).all() and (rows["exact_rogue"] < 1e-2).all()
-    assert (rows["exact_components"] == 64).all()
+    assert (rows["exact_components"] == 32).all()
     assert (rows["exact_cutoff_hz"] > 0.3).all()
     # the shear effect has the sign of the shear: opposing at flood, following at ebb
     shifted = rows[rows["profile"] == "shifted"]

@@ -53,7 +53,7 @@ Example (every key but the two file lists has a default)::
     spreading = "mem"                # D(θ; f) from a1..b2: "mem" or "cos2s"
     spread_s = 10                    # optional: cos-2s s where the spectra carry no spread
     exact_tails = true               # exact rogue probabilities of every prediction
-    exact_components = 64            # components of the exact statistics
+    exact_components = 32            # components of the exact statistics
     reference_samples = 0            # > 0: line-sampling check of each exact rogue probability
 
     [run]
@@ -145,7 +145,7 @@ class CampaignConfig:
     spreading: str = "mem"
     spread_s: float | None = None
     exact_tails: bool = True
-    exact_components: int = 64
+    exact_components: int = 32
     reference_samples: int = 0
     workers: int = 1
     scheduler: str = ""

@@ -260,7 +260,7 @@ class SimulationSection(_Section):
     spreading: Literal["mem", "cos2s"] = "mem"
     spread_s: FiniteFloat | None = Field(None, gt=0.0)
     exact_tails: bool = True
-    exact_components: int = Field(64, ge=8, le=MAX_COMPONENTS)
+    exact_components: int = Field(32, ge=8, le=MAX_COMPONENTS)
     reference_samples: int = Field(0, ge=0)
 
 

@@ -113,7 +113,7 @@ class SimulationSettings:
     workers: int = 1
     largest_n: tuple[int, ...] = (10, 100, 1000)
     exact_tails: bool = True
-    exact_components: int = 64
+    exact_components: int = 32
     exact_sensitivity: bool = False
     reference_samples: int = 0
 
