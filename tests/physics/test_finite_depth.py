@@ -368,7 +368,12 @@ def test_resonance_flags_match_the_shear_free_diagnostic():
     i, j = np.triu_indices(om.size, 1)
     diag = theory.long_wave_resonance(info.k[j] - info.k[i], om[j] - om[i], h, G1)
     assert 0 < diag.near_resonance.sum() < i.size
-    assert np.array_equal(diag.near_resonance, info.resonant_minus[i, j])
+    # near the diagonal (|W| <= ω_i) the kernels' residual is the diagnostic's; for a
+    # long-short pair it is the mismatch in units of the lower frequency, larger by |W|/ω_i
+    near = (om[j] - om[i]) <= om[i]
+    assert near.sum() > 10
+    assert np.array_equal(diag.near_resonance[near], info.resonant_minus[i, j][near])
+    assert not np.any(info.resonant_minus[i, j][~near] & ~diag.near_resonance[~near])
 
 
 class _GuardedProfile(P.Profile):

@@ -96,7 +96,8 @@ LONG_WAVE_RESONANCE_THRESHOLD = float(np.sqrt((1.0 - RESONANCE_TOL) / (1.0 + RES
 """Phase speed of a difference component over the free-wave speed, flagged as near resonance.
 
 ``sqrt((1 − tol)/(1 + tol)) ≈ 0.951`` with the kernels' ``RESONANCE_TOL = 0.05``: without
-current the two criteria flag the same pairs."""
+current the two criteria flag the same near-diagonal pairs (``|W| ≤ min(ω_a, ω_b)``, where
+the long-wave resonance lies)."""
 
 
 def ursell_number(hs: ArrayLike, k: ArrayLike, depth: float | None) -> NDArray[np.float64]:
@@ -242,8 +243,8 @@ def long_wave_resonance(
     value.  For a narrow-band group ``W/K → c_g`` and the set-down carries
     ``1/(g d − c_g²)``.  The default threshold ≈ 0.951 (amplification ≥ 10.5)
     is a choice, the one the kernels use to omit such pairs
-    (:data:`estuarywaves.physics.second_order.RESONANCE_TOL`: the relative free-wave
-    residual ``(1 − r²)/(1 + r²)`` below 0.05): beyond it the second-order
+    (:data:`estuarywaves.physics.second_order.RESONANCE_TOL`: for a near-diagonal pair the
+    relative free-wave residual ``(1 − r²)/(1 + r²)`` below 0.05): beyond it the second-order
     bound wave grows fast and is sensitive to depth, dissipation and the
     neglected free long waves.  On a sheared
     current the long-wave speed changes (on ``U = S z``:

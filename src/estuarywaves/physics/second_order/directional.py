@@ -444,7 +444,8 @@ def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, 
     adm = column.admittance(K)
     if z.size == 2:
         den = W**2 * adm - beta0
-        res = np.abs(den) / (W**2 * np.abs(adm) + np.abs(beta0))
+        res = solver.free_wave_residual(den, W, W**2 * np.abs(adm), np.abs(beta0), om[ia],
+                                        om[ib])
         B = rhs / den
         A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
         return ia, ib, np.where(res < solver.RESONANCE_TOL, 0.0, A), zc, res
@@ -456,7 +457,7 @@ def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, 
             z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
             _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0),
             False)
-        return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
+        return _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
                        dYh, zc, active)
     nl, m = z.size, K.size
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
@@ -474,11 +475,11 @@ def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, 
     with np.errstate(invalid="ignore", over="ignore"):
         Yp, dYp, Yh, dYh = solver.integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
     del c, s1, s2
-    return _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
+    return _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
                    zc, active)
 
 
-def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
+def _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
             active):
     """Kernel values from the top values of the vertical solutions (see :func:`_solve_block`)."""
     # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
@@ -492,7 +493,8 @@ def _finish(ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh
     dYh = np.where(active, dYh, adm)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
         den = W**2 * dYh - beta0 * Yh
-        res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+        res = solver.free_wave_residual(den, W, W**2 * np.abs(dYh), np.abs(beta0) * np.abs(Yh),
+                                        om[ia], om[ib])
         B = (rhs - W**2 * dYp + beta0 * Yp) / den
         A = _elevation(Yp + B * Yh, dYp + B * dYh, K, W, ck, nx, cdyn, duK0, g)
     res = np.where(crit, np.inf, res)

@@ -74,15 +74,23 @@ The homogeneous amplitude is ``B = (rhs − ...)/D`` with
 free wave evaluated at the bound component's ``(K, W)``.  On finite depth a
 difference component of long waves travels at nearly the shallow-water speed
 (``W/K → sqrt(gh)`` as ``kh → 0``), ``D → 0`` and the bound response grows
-without bound.  The relative residual
-``|D| / (W²|Yh'(0)| + |gK² − WKU'(0)||Yh(0)|)`` is computed for every pair;
-pairs where it is below ``RESONANCE_TOL = 0.05`` are treated like critical
-layers.  Without current the residual is ``(1 − r²)/(1 + r²)`` with
-``r = W/sqrt(gK tanh Kh)`` the phase speed over the free-wave speed, so the
-flag is ``r > 0.951``, a response amplified more than ``1/(1 − r²) = 10.5``
-times (:func:`estuarywaves.theory.validity.long_wave_resonance`); these pairs are omitted with a
-warning (``on_critical="omit"``) or an error (``"raise"``), and listed in
-:class:`KernelInfo`.
+without bound.  The residual of every pair is ``D`` relative to its two terms,
+``|D| / (W²|Yh'(0)| + |gK² − WKU'(0)||Yh(0)|)`` (the bound component's
+frequency mismatch relative to ``W``), times ``|W|/min(ω_a, ω_b, |W|)``: the
+mismatch in units of the triad's smallest frequency
+(:func:`estuarywaves.physics.second_order.solver.free_wave_residual`).  The
+factor keeps regular long-short pairs away from the threshold: in deep water
+without current the residual is at least 2/3 (sum) and 1/2 (difference) at
+every frequency ratio, so their kernels are the closed forms
+``(k_i + k_j)/4`` and ``−|k_i − k_j|/4``.  Pairs where it is below
+``RESONANCE_TOL = 0.05`` are treated like critical layers.  For a
+near-diagonal difference pair (``|W| ≤ min(ω_a, ω_b)``) without current the
+residual is ``(1 − r²)/(1 + r²)`` with ``r = W/sqrt(gK tanh Kh)`` the phase
+speed over the free-wave speed, so the flag is ``r > 0.951``, a response
+amplified more than ``1/(1 − r²) = 10.5`` times
+(:func:`estuarywaves.theory.validity.long_wave_resonance`); these pairs are
+omitted with a warning (``on_critical="omit"``) or an error (``"raise"``), and
+listed in :class:`KernelInfo`.
 
 Critical layers
 ---------------

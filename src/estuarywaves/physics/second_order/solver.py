@@ -31,7 +31,7 @@ __all__ = [
     "surface_terms", "pair_grid", "geometric_levels", "grid_levels", "integrate", "pair_surface",
     "kernel_values",
     "wave_fields", "solve_pairs", "CompiledGrid", "solve_pairs_compiled", "run_blocks",
-    "compiled_engine", "check_frequencies", "neighbourhood_estimate",
+    "compiled_engine", "check_frequencies", "neighbourhood_estimate", "free_wave_residual",
 ]
 
 DEFAULT_STEPS = 256
@@ -39,6 +39,53 @@ BLOCK = 2048
 COMPILED_BLOCK = 4096
 CURVED_TOL = 1e-8
 RESONANCE_TOL = 0.05
+
+
+def free_wave_residual(den, W, first, second, omega_a, omega_b):
+    r"""How far the bound component ``(K, W)`` of a pair is from a free wave.
+
+    The kernel's denominator ``D = W² Y_h'(0) − (gK² − WKU'(0)) Y_h(0)`` is
+    the free-wave surface condition at ``(K, W)``; ``first`` and ``second``
+    are the magnitudes of its two terms.  Shifting ``W`` by ``δW`` moves ``D``
+    by about ``2 δW/W`` times ``first``, so ``|D| / (first + second)`` is the
+    bound component's frequency mismatch relative to ``W``.  Relative to ``W``
+    this mismatch shrinks with the frequency ratio of a regular pair (a long
+    wave modulating a short one: ``x/(1 + x + x²)`` for a sum and ``x`` for a
+    difference in deep water, ``x = ω_low/ω_high``), while the pair's forcing
+    shrinks at the same rate.  The residual therefore measures the mismatch
+    in units of the smallest frequency of the triad ``(ω_a, ω_b, |W|)``:
+
+    .. math:: r = \frac{|D|}{|W^2 Y_h'| + |β_0 Y_h|}
+              \frac{|W|}{\min(ω_a, ω_b, |W|)}.
+
+    In deep water without current ``r = (1 + x)/(1 + x + x²) ≥ 2/3`` for a sum
+    and ``r = max(x, 1 − x) ≥ 1/2`` for a difference pair at every frequency
+    ratio; a near-diagonal difference pair (``|W| ≤ ω_b``) keeps the
+    shear-free ``(1 − q²)/(1 + q²)``, ``q`` the bound component's phase speed
+    over the free-wave speed, which vanishes at the long-wave resonance
+    ``W/K → sqrt(gh)``.  Pairs with ``r < RESONANCE_TOL`` are omitted.
+
+    Parameters
+    ----------
+    den : ndarray
+        ``D`` of the pairs.
+    W : ndarray
+        Bound frequencies ``ω_a ± ω_b``, rad/s.
+    first, second : ndarray
+        ``|W² Y_h'(0)|`` and ``|(gK² − WKU'(0)) Y_h(0)|``.
+    omega_a, omega_b : ndarray
+        The pair's frequencies, rad/s.
+
+    Returns
+    -------
+    ndarray
+        ``r`` (``|D|/(first + second)`` where ``W = 0``).
+    """
+    aw = np.abs(W)
+    low = np.minimum(np.minimum(np.abs(omega_a), np.abs(omega_b)), aw)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rel = np.abs(den) / (first + second)
+        return np.where(low > 0, rel * aw / np.where(low > 0, low, 1.0), rel)
 
 
 def is_curved(profile: Profile) -> bool:
@@ -151,11 +198,12 @@ def pair_surface(om, k, modes, profile, g, ia, ib, sign):
     return K, W, ck, rhs, beta0
 
 
-def kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit):
+def kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om_a, om_b):
     """``A`` of the pairs from the top values of the particular and homogeneous solutions,
     0 where critical or near the free-wave resonance; and the free-wave residual."""
     den = W**2 * dYh - beta0 * Yh
-    res = np.abs(den) / (W**2 * np.abs(dYh) + np.abs(beta0) * np.abs(Yh))
+    res = free_wave_residual(den, W, W**2 * np.abs(dYh), np.abs(beta0) * np.abs(Yh),
+                             om_a, om_b)
     B = (rhs - W**2 * dYp + beta0 * Yp) / den
     A = (Yp + B * Yh + ck) / W
     return np.where(crit | (res < RESONANCE_TOL), 0.0, A), res
@@ -179,7 +227,7 @@ def solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
         # Y = B φ_K(z) with φ_K'(0) = K coth Kh: (W² K coth Kh − gK² + WKU'₀) B = rhs
         adm = column.admittance(K)
         den = W**2 * adm - beta0
-        res = np.abs(den) / (W**2 * np.abs(adm) + np.abs(beta0))
+        res = free_wave_residual(den, W, W**2 * np.abs(adm), np.abs(beta0), om[ia], om[ib])
         B = rhs / den
         A = (B + ck) / W
         return np.where(res < RESONANCE_TOL, 0.0, A), zc, res
@@ -196,7 +244,7 @@ def solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
     s2 = K**2 * H / Om_safe + K**2 * dU[:, None] * G / Om_safe**2
     Yh0, Vh0 = column.bed_state(K, z[0])
     Yp, dYp, Yh, dYh = integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
-    A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit)
+    A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om[ia], om[ib])
     return A, zc, res
 
 
@@ -258,7 +306,7 @@ def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, ia
         sel = np.flatnonzero(crit)
         Yp[sel], dYp[sel], Yh[sel], dYh[sel], _, _ = solve(sel, one, grid.still)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit)
+        A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om[ia], om[ib])
     return A, zc, res
 
 
