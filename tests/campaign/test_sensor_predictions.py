@@ -10,7 +10,7 @@ from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.profiles import uniform
 from estuarywaves.seas import random_sea, spectra
 from estuarywaves.seas.sensors import InstrumentResponse
-from estuarywaves.theory import second_order_skewness
+from estuarywaves.theory import leading_order_skewness, second_order_skewness
 
 OMEGA = np.linspace(0.3, 3.0, 400)
 
@@ -25,12 +25,29 @@ def _skewness(sensor, u0=0.0, hs=1.0, **kw):
                            **kw)
 
 
-def test_fixed_sensor_is_the_exact_skewness_of_the_eulerian_sea_in_any_frame():
+def test_fixed_sensor_is_the_leading_order_skewness_of_the_eulerian_sea_in_any_frame():
     om, dens = resample(*_spectrum(), 16 * 64)
     sea = random_sea.sea_state(om, dens, uniform(), n_components=64)
+    leading = leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     for u0 in (0.0, 1.0, -0.5):
-        assert _skewness("fixed", u0) == pytest.approx(exact, rel=1e-12)
+        assert _skewness("fixed", u0) == pytest.approx(leading, rel=1e-12)
+        assert _skewness("fixed", u0, method="exact") == pytest.approx(exact, rel=1e-12)
+    # σ³ of a measured variance: the third moment is the same, the normalisation is not
+    sigma = 1.1 * float(np.sqrt(sea.energy.sum()))
+    assert _skewness("fixed", sigma=sigma) == pytest.approx(leading / 1.1**3, rel=1e-12)
+
+
+def test_leading_order_converges_with_the_number_of_components():
+    """The leading order is a double integral over the spectrum: 32 and 1024 components agree
+    within 1 %; in deep water without current on a JONSWAP spectrum it tends to the
+    narrow-band ``3 k_m σ`` only for a narrow spectrum, so it lies below it here."""
+    om, dens = _spectrum(hs=4.0)
+    lam = {n: sensor_skewness(om, dens, uniform(), "fixed", n_components=n)
+           for n in (32, 1024)}
+    assert abs(lam[32] / lam[1024] - 1) < 0.01
+    p = spectra.spectral_parameters(om, dens)
+    assert 0.5 * 3 * p.omega_m**2 / 9.81 * p.sigma < lam[1024] < 3 * p.omega_m**2 / 9.81 * p.sigma
 
 
 @pytest.mark.parametrize("u0", [0.0, 1.0, -0.5])

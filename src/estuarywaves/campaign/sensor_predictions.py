@@ -23,30 +23,73 @@ analysed (mapped to the engine's frame,
 * a filtered sensor filters what it records, at the frequencies it records:
   the absolute ones of a moored buoy
   (:func:`estuarywaves.seas.sensors.filter_kernels` on ``ω_a``);
-* the skewness is exact from the record's kernels,
-  :func:`estuarywaves.theory.second_order_skewness` (one-point statistics
-  do not depend on the frame otherwise).
+* the skewness held against a measurement is the converged leading order
+  ``λ₃ = 3 E[ζ₁²ζ₂]/σ³`` of the record's kernels
+  (:func:`estuarywaves.theory.narrow_band.leading_order_skewness`; with
+  ``sigma`` the measured standard deviation, else that of the components).
+  It converges with the number of components (the third moment is a double
+  integral over the spectrum).  The exact skewness of the finite-``N``
+  second-order model (:func:`estuarywaves.theory.second_order_skewness`,
+  ``method="exact"``) adds the bound-wave variance and a cubic trace term:
+  both grow with ``∫ S k² dω``, which a measured spectrum's noise floor
+  dominates, and they are of the order of the third-order terms the model
+  lacks; it is a sensitivity, not the prediction (one-point statistics do not
+  depend on the frame otherwise).
+
+:func:`sensor_record` is the one implementation of the sensor's record,
+called by the campaign (:func:`sensor_skewness`) and by
+:func:`estuarywaves.campaign.validation.validate_block`.  It silences only the
+:class:`~estuarywaves.physics.dispersion.CriticalLayerWarning` of the kernels
+and returns its message instead.
 """
 
 from __future__ import annotations
 
 import warnings
+from dataclasses import dataclass
 
 import numpy as np
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.seas import spectra
-from estuarywaves.seas.random_sea import sea_state
+from estuarywaves.seas.random_sea import SeaState, sea_state
 from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
-from estuarywaves.theory.narrow_band import second_order_skewness
+from estuarywaves.theory.narrow_band import leading_order_skewness, second_order_skewness
 
-__all__ = ["sensor_skewness", "sensor_task"]
+__all__ = ["SKEWNESS_METHODS", "SensorRecord", "sensor_record", "record_skewness",
+           "sensor_skewness", "sensor_task"]
+
+#: How a skewness is computed from a record's kernels.
+SKEWNESS_METHODS = ("leading_order", "exact")
 
 
-def sensor_skewness(
+@dataclass
+class SensorRecord:
+    """The discrete sea of the record a sensor writes (:func:`sensor_record`).
+
+    Attributes
+    ----------
+    sea : SeaState
+        Component variances and kernels of the sensor's record.
+    eulerian : SeaState
+        The engine's (Eulerian, surface-frame) sea before the sensor.
+    omega_record : ndarray, shape (N,)
+        Frequencies of the components in the record, rad/s (absolute for a
+        moored sensor on a current).
+    warning : str
+        The kernels' critical-layer or resonance warning (``""`` if none).
+    """
+
+    sea: SeaState
+    eulerian: SeaState
+    omega_record: NDArray[np.float64]
+    warning: str = ""
+
+
+def sensor_record(
     omega: ArrayLike,
     density: ArrayLike,
     profile: Profile,
@@ -57,8 +100,8 @@ def sensor_skewness(
     g: float = 9.81,
     n_components: int = 128,
     response: Response | None = None,
-) -> float:
-    """Second-order skewness of the record ``sensor`` writes of one sea state.
+) -> SensorRecord:
+    """The record ``sensor`` writes of one sea state (module docstring).
 
     Parameters
     ----------
@@ -81,25 +124,81 @@ def sensor_skewness(
         The filter of a ``waverider`` (default the Datawell DWR-MkIII) or a
         ``spotter`` (default :data:`~estuarywaves.seas.sensors.SPOTTER`).
 
-    Returns
-    -------
-    float
-        ``λ₃ = E[ζ³]/(Var ζ)^{3/2}`` of the sensor's record (module docstring).
+    Raises
+    ------
+    ValueError
+        An unknown sensor, or a component whose absolute frequency is not positive.
     """
     if sensor not in SENSOR_MODELS:
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
     om, dens = spectra.check_density(omega, density)
     om, dens = resample(om, dens, 16 * int(n_components))
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CriticalLayerWarning)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", CriticalLayerWarning)
         sea = sea_state(om, dens, profile, n_components=n_components, g=g, depth=depth)
+    note = ""
+    for w in caught:
+        if issubclass(w.category, CriticalLayerWarning):
+            note = str(w.message)
+        else:
+            warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
     omega_abs = sea.omega + np.asarray(sea.k) * float(surface_current)
     if not np.all(omega_abs > 0):
         raise ValueError("sensor_skewness: a component's absolute frequency omega + k U(0) is "
                          "not positive")
     rec = sensor_sea(sea, sensor, response=response, omega_hull=omega_abs,
                      omega_record=omega_abs)
-    return float(second_order_skewness(rec.energy, rec.a_plus, rec.a_minus))
+    return SensorRecord(rec, sea, omega_abs, note)
+
+
+def record_skewness(sea: SeaState, method: str = "leading_order",
+                    sigma: float | None = None) -> float:
+    """``λ₃`` of a record's sea: leading order (with ``σ = sigma`` if given) or exact."""
+    if method == "leading_order":
+        lam = leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+        if sigma is None:
+            return float(lam)
+        return float(lam * (float(np.sum(sea.energy)) / float(sigma) ** 2) ** 1.5)
+    if method == "exact":
+        return float(second_order_skewness(sea.energy, sea.a_plus, sea.a_minus))
+    raise ValueError(f"method must be one of {', '.join(SKEWNESS_METHODS)}, got {method!r}")
+
+
+def sensor_skewness(
+    omega: ArrayLike,
+    density: ArrayLike,
+    profile: Profile,
+    sensor: str,
+    *,
+    surface_current: float = 0.0,
+    depth: float | None = None,
+    g: float = 9.81,
+    n_components: int = 128,
+    response: Response | None = None,
+    method: str = "leading_order",
+    sigma: float | None = None,
+) -> float:
+    """Skewness of the record ``sensor`` writes of one sea state.
+
+    Parameters
+    ----------
+    omega, density, profile, sensor, surface_current, depth, g, n_components, response
+        See :func:`sensor_record`.
+    method : {"leading_order", "exact"}
+        ``3 E[ζ₁²ζ₂]/σ³`` (default) or the exact finite-N skewness of the
+        second-order model (module docstring).
+    sigma : float, optional
+        Standard deviation of the leading order's ``σ³``, m (e.g. the measured
+        one); default that of the record's components.
+
+    Returns
+    -------
+    float
+        ``λ₃`` of the sensor's record (module docstring).
+    """
+    rec = sensor_record(omega, density, profile, sensor, surface_current=surface_current,
+                        depth=depth, g=g, n_components=n_components, response=response)
+    return record_skewness(rec.sea, method, sigma)
 
 
 def sensor_task(payload) -> tuple[float, str]:
