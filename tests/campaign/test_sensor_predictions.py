@@ -5,7 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from estuarywaves.campaign.sensor_predictions import sensor_skewness, sensor_task
+from estuarywaves.campaign.sensor_predictions import (
+    RESAMPLE_POINTS,
+    sensor_skewness,
+    sensor_task,
+)
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.profiles import uniform
 from estuarywaves.seas import random_sea, spectra
@@ -26,7 +30,7 @@ def _skewness(sensor, u0=0.0, hs=1.0, **kw):
 
 
 def test_fixed_sensor_is_the_leading_order_skewness_of_the_eulerian_sea_in_any_frame():
-    om, dens = resample(*_spectrum(), 16 * 64)
+    om, dens = resample(*_spectrum(), RESAMPLE_POINTS)
     sea = random_sea.sea_state(om, dens, uniform(), n_components=64)
     leading = leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)

@@ -46,6 +46,8 @@ __all__ = [
     "SeaStateInput",
     "load_inputs",
     "build_sea_states",
+    "continuations",
+    "continue_profile",
 ]
 
 #: Gravity of every campaign computation, m/s².
@@ -326,21 +328,31 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
 def continuations(
     cfg: CampaignConfig, state: SeaStateInput
 ) -> dict[str, extrapolation.Extrapolation]:
-    """The configured surface continuations of the sea state's profile.
+    """The configured surface continuations of the sea state's profile
+    (:func:`continue_profile` with the campaign's methods, degree and noise)."""
+    return continue_profile(state.z, state.u, state.tp, cfg.methods, cfg.polynomial_degree,
+                            cfg.noise_m_s)
+
+
+def continue_profile(
+    z: NDArray[np.float64], u: NDArray[np.float64], tp: float, methods: tuple[str, ...],
+    degree: int, noise_m_s: float,
+) -> dict[str, extrapolation.Extrapolation]:
+    """Surface continuations of one profile's good bins, by method.
 
     The shifted and zero-shear continuations represent the bins by a smoothing
     spline with ``s = n σ²`` (``σ = noise_m_s``, ``n`` bins): measured profiles are
-    noisy and an interpolating spline turns noise into spurious shear.
+    noisy and an interpolating spline turns noise into spurious shear.  ``tp``
+    (s) is the peak period of the diagnostics, ``degree`` the polynomial's.
     """
-    wp = 2 * np.pi / state.tp
+    wp = 2 * np.pi / tp
     out = {}
-    smoothing = state.z.size * cfg.noise_m_s**2
-    for m in cfg.methods:
-        kw = {"degree": cfg.polynomial_degree} if m == "polynomial" else {"smoothing": smoothing}
+    smoothing = z.size * noise_m_s**2
+    for m in methods:
+        kw = {"degree": degree} if m == "polynomial" else {"smoothing": smoothing}
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
-            out[m] = extrapolation.extrapolate(state.z, state.u, m, omega=np.array([wp]), g=G,
-                                               **kw)
+            out[m] = extrapolation.extrapolate(z, u, m, omega=np.array([wp]), g=G, **kw)
     return out
 
 

@@ -14,8 +14,8 @@ analysed (mapped to the engine's frame,
 
 * the sea is discretised into ``n_components`` equal-energy components with
   their kernels (:func:`estuarywaves.seas.random_sea.sea_state`), on the
-  spectrum resampled as the campaign's ensembles resample it
-  (:func:`estuarywaves.campaign.shear_effect.resample`);
+  spectrum resampled (:func:`estuarywaves.campaign.shear_effect.resample`) to
+  :data:`RESAMPLE_POINTS` frequencies or 16 per component;
 * a surface-following hull of a moored buoy (spectrum measured in the Earth
   frame) makes its excursion at the absolute frequency ``ω_a = ω + k U(0)``
   (``omega_hull`` of :func:`~estuarywaves.seas.sensors.sensor_sea`); a drifter's
@@ -59,8 +59,12 @@ from estuarywaves.seas.random_sea import SeaState, sea_state
 from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
 from estuarywaves.theory.narrow_band import leading_order_skewness, second_order_skewness
 
-__all__ = ["SKEWNESS_METHODS", "SensorRecord", "sensor_record", "record_skewness",
+__all__ = ["RESAMPLE_POINTS", "SKEWNESS_METHODS", "SensorRecord", "sensor_record", "record_skewness",
            "sensor_skewness", "sensor_task"]
+
+#: Fewest frequencies the spectrum is resampled to before its equal-energy discretisation
+#: (or 16 per component, if more).
+RESAMPLE_POINTS = 4096
 
 #: How a skewness is computed from a record's kernels.
 SKEWNESS_METHODS = ("leading_order", "exact")
@@ -132,7 +136,7 @@ def sensor_record(
     if sensor not in SENSOR_MODELS:
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
     om, dens = spectra.check_density(omega, density)
-    om, dens = resample(om, dens, 16 * int(n_components))
+    om, dens = resample(om, dens, max(RESAMPLE_POINTS, 16 * int(n_components)))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CriticalLayerWarning)
         sea = sea_state(om, dens, profile, n_components=n_components, g=g, depth=depth)

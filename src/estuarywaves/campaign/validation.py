@@ -4,16 +4,37 @@
 the block's spectrum and its paired current profile); :func:`validate_record`
 cuts a record into blocks, pools them and states the power of the test.
 
-Per block, from the block's spectrum (the spectra file's at the block start,
-else the block's own Welch spectrum) and the current profile (surface frame;
-none: no current), for the sensor that measured:
+Per block, from the block's full-band spectrum (the spectra file's at the block
+start, else the block's own Welch spectrum) and the current profile (surface
+frame; none: no current), for the sensor that measured
+(:func:`estuarywaves.campaign.sensor_predictions.sensor_record`, the one
+implementation the campaign uses too):
 
-* the second-order skewness, exact from the kernels of the sensor's record
-  (:func:`estuarywaves.seas.sensors.sensor_sea`,
-  :func:`estuarywaves.theory.second_order_skewness`), for ``fixed``,
-  ``surface_following``, ``waverider``, ``spotter`` and the shear-free sea;
+* the predicted skewness is the converged leading order
+  ``λ₃ = 3 E[ζ₁²ζ₂]/σ³`` of the kernels of the sensor's record, with ``σ²``
+  the block's measured variance, for ``fixed``, ``surface_following``,
+  ``waverider``, ``spotter`` and the shear-free sea; the exact finite-``N``
+  skewness of the second-order model on the wave band alone
+  (``predicted_skewness_exact_band``) is a labelled sensitivity;
+* the same band on both sides (:mod:`estuarywaves.seas.band_split`,
+  :mod:`estuarywaves.theory.band_skewness`): the wave band
+  ``[band_lo_hz, band_hi_hz)`` (edges from the spectrum,
+  :func:`~estuarywaves.seas.band_split.band_edges`, or given) and the
+  low-frequency part below it, measured on the record and predicted with the
+  same zero-phase filters on the model: the wave band's skewness and the
+  low-frequency contribution ``3 E[η_W² η_L]/σ³``, long-crested and, with a
+  directional spread, short-crested (Eulerian kernels of the directional sea,
+  filtered like the sensor's record);
+* with a current (:mod:`estuarywaves.campaign.validation_current`): the
+  sheared current, the depth-uniform current of the same ``U(0)`` and no
+  current, the spectrum mapped to the engine's frame as the campaign maps it;
+* the plausibility of the block as a sea
+  (:mod:`estuarywaves.seas.block_plausibility`): a block that fails is
+  ``suspect`` with its reason; by default it is left out of every pooled
+  statistic;
 * the crest exceedance by Monte Carlo (an ensemble of records of the block's
-  length and sample rate, for the chosen sensor), Forristall 2-D and 3-D,
+  length and sample rate, for the chosen sensor, on the components of the
+  full-band spectrum, whose band the row states), Forristall 2-D and 3-D,
   Tayfun (``A⁺(ω_m, ω_m)``) and Rayleigh.
 
 Pooled: per model, ``χ² = Σ ((λ₃ − λ̂₃)/SE)²`` over the blocks (with its
@@ -25,7 +46,6 @@ blocks separate them at 2σ.
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,7 +53,11 @@ import pandas as pd
 import xarray as xr
 from scipy.stats import chi2
 
+from estuarywaves.campaign import validation_current
+from estuarywaves.campaign.sensor_predictions import record_skewness, sensor_record
 from estuarywaves.physics.profiles import uniform
+from estuarywaves.seas.band_split import band_edges, band_moments
+from estuarywaves.seas.block_plausibility import PlausibilityOptions, block_plausibility
 from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
 from estuarywaves.seas.measured import (
     EXCEEDANCE_LEVELS,
@@ -41,21 +65,27 @@ from estuarywaves.seas.measured import (
     block_edges,
     block_statistics,
 )
-from estuarywaves.seas.random_sea import sea_state
 from estuarywaves.seas.record_statistics import rogue_probability
-from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
+from estuarywaves.seas.sensors import SENSOR_MODELS, Response
+from estuarywaves.theory.band_skewness import band_skewness
 from estuarywaves.theory.forristall import forristall_crest_exceedance, forristall_parameters
-from estuarywaves.theory.narrow_band import (
-    crest_exceedance,
-    rayleigh_crest_exceedance,
-    second_order_skewness,
-)
+from estuarywaves.theory.narrow_band import crest_exceedance, rayleigh_crest_exceedance
 
 __all__ = ["BlockValidation", "ValidationResult", "validate_block", "validate_record",
-           "CREST_MODELS"]
+           "CREST_MODELS", "BAND_MODELS"]
 
 #: Crest-exceedance predictions, by column suffix.
 CREST_MODELS = ("mc", "forristall_2d", "forristall_3d", "tayfun", "rayleigh")
+#: Band comparisons of the pooled table: (model, measured column, its SE, predicted column).
+BAND_MODELS = (
+    ("wave_band", "measured_wave_band_skewness", "measured_wave_band_skewness_se",
+     "predicted_wave_band_skewness"),
+    ("low_frequency", "measured_low_frequency_contribution",
+     "measured_low_frequency_contribution_se", "predicted_low_frequency_contribution"),
+    ("low_frequency_short_crested", "measured_low_frequency_contribution",
+     "measured_low_frequency_contribution_se",
+     "predicted_low_frequency_contribution_short_crested"),
+)
 
 
 @dataclass
@@ -87,9 +117,17 @@ def _spectrum_omega(freq, density):
     f, e = f[ok], np.maximum(e[ok], 0.0)
     if f.size < 4 or not np.any(e > 0):
         raise ValueError("spectrum has fewer than 4 valid bins")
-    w = 2.0 * np.pi * f
-    fine = np.linspace(w[0], w[-1], 4000)
-    return fine, np.interp(fine, w, e / (2.0 * np.pi))
+    return 2.0 * np.pi * f, e / (2.0 * np.pi)
+
+
+def _band_rows(row: dict, rec, sigma: float, sigma_wave: float, lo: float, hi: float,
+               suffix: str = "") -> None:
+    """The predicted band columns of one record's sea (``suffix`` names the prediction)."""
+    b = band_skewness(rec.omega_record, rec.sea.energy, rec.sea.a_plus, rec.sea.a_minus, lo, hi,
+                      sigma=sigma, sigma_wave=sigma_wave)
+    row[f"predicted_wave_band_skewness{suffix}"] = b.wave_band_skewness
+    row[f"predicted_wave_band_contribution{suffix}"] = b.wave_band_contribution
+    row[f"predicted_low_frequency_contribution{suffix}"] = b.low_frequency_contribution
 
 
 def validate_block(
@@ -99,6 +137,9 @@ def validate_block(
     response: Response | None = None, n_components: int = 64,
     n_realisations: int = 16, seed: int = 0, g: float = 9.81,
     levels: tuple[float, ...] = EXCEEDANCE_LEVELS, min_good_fraction: float = 0.5,
+    band: tuple[float, float] | None = None, spread: object | None = None,
+    current: validation_current.BlockCurrent | None = None,
+    plausibility: PlausibilityOptions | None = None,
 ) -> BlockValidation:
     """Measured statistics of one block and every prediction for it (module docstring).
 
@@ -118,6 +159,18 @@ def validate_block(
         Spotter's documented processing for a spotter; none otherwise).
     n_components, n_realisations, seed
         Random-sea discretisation and Monte Carlo ensemble (seed of this block).
+    band : (lo_hz, hi_hz), optional
+        The wave band; default from the spectrum
+        (:func:`~estuarywaves.seas.band_split.band_edges`).
+    spread : callable or (theta, omega, D), optional
+        Directional spreading ``D(θ; ω)`` about the mean direction (engine
+        convention, as :func:`estuarywaves.seas.directional_sampling.directional_components`
+        takes it): short-crested predictions too.
+    current : BlockCurrent, optional
+        The block's paired current (:func:`estuarywaves.campaign.validation_current.
+        block_currents`): predictions on the sheared current, the uniform one and none.
+    plausibility : PlausibilityOptions, optional
+        Thresholds of the block's plausibility tests.
 
     Returns
     -------
@@ -132,7 +185,8 @@ def validate_block(
                  "measured_skewness_se": m.skewness_se, "measured_kurtosis": m.kurtosis,
                  "measured_kurtosis_se": m.kurtosis_se, "n_crests": m.n_crests,
                  "largest_crest_m": m.largest_crest, "largest_crest_over_hs":
-                 m.largest_crest_over_hs, "welch_dof": m.dof, "valid": False, "reason": ""}
+                 m.largest_crest_over_hs, "welch_dof": m.dof, "valid": False,
+                 "suspect": False, "suspect_reason": "", "reason": ""}
     crest_rows = pd.DataFrame({"level": np.asarray(levels, dtype=float)})
     if not np.isfinite(m.hs) or m.n_good < min_good_fraction * n_block:
         row["reason"] = (f"only {m.n_good} of {n_block} samples good "
@@ -144,35 +198,77 @@ def validate_block(
     else:
         row["spectrum_source"] = "spectra file"
     w, s = _spectrum_omega(*spectrum)
+    sigma = m.hs / 4.0
     prof = profile if profile is not None else uniform()
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", UserWarning)
-        sea = sea_state(w, s, prof, n_components=n_components, g=g, depth=depth)
-        free = sea if profile is None else sea_state(w, s, uniform(), n_components=n_components,
-                                                     g=g, depth=depth)
+    kw = {"depth": depth, "g": g, "n_components": n_components}
+    notes = []
+    recs = {}
+    for name in SENSOR_MODELS:
+        recs[name] = sensor_record(w, s, prof, name, response=response if name == sensor
+                                   else None, **kw)
+        row[f"predicted_skewness_{name}"] = record_skewness(recs[name].sea, sigma=sigma)
+    notes += [recs[sensor].warning] if recs[sensor].warning else []
+    free = recs[sensor] if profile is None else sensor_record(w, s, uniform(), sensor,
+                                                              response=response, **kw)
+    row["predicted_skewness_shear_free"] = record_skewness(free.sea, sigma=sigma)
+    row["predicted_skewness"] = row[f"predicted_skewness_{sensor}"]
+    sea = recs[sensor].eulerian
     p = sea.params
     kp = float(np.interp(p.omega_peak, sea.omega, sea.k)) if sea.k is not None else np.nan
     row.update({"hs_spectrum_m": p.hs, "tp_s": 2 * np.pi / p.omega_peak,
                 "steepness": kp * p.hs / 2.0})
-    preds = {}
-    for name in SENSOR_MODELS:
-        q = sensor_sea(sea, name, response=response if name == sensor != "fixed" else None)
-        preds[name] = (q, second_order_skewness(q.energy, q.a_plus, q.a_minus))
-        row[f"predicted_skewness_{name}"] = preds[name][1]
-    qf = sensor_sea(free, sensor, response=response if sensor != "fixed" else None)
-    row["predicted_skewness_shear_free"] = second_order_skewness(qf.energy, qf.a_plus,
-                                                                 qf.a_minus)
-    row["predicted_skewness"] = preds[sensor][1]
+    # the same band on both sides
+    lo, hi, how = (band[0], band[1], "given") if band is not None else band_edges(
+        *spectrum, fs=fs)
+    bm = band_moments(m.segments, fs, lo, hi)
+    row.update({"band_lo_hz": lo, "band_hi_hz": hi, "band_edges": how,
+                "measured_wave_band_skewness": bm.wave_band_skewness,
+                "measured_wave_band_skewness_se": bm.wave_band_skewness_se,
+                "measured_wave_band_contribution": bm.wave_band_contribution,
+                "measured_low_frequency_contribution": bm.low_frequency_contribution,
+                "measured_low_frequency_contribution_se": bm.low_frequency_contribution_se,
+                "measured_low_envelope_correlation": bm.envelope_correlation,
+                "measured_low_std_m": bm.sigma_low})
+    _band_rows(row, recs[sensor], sigma, bm.sigma_wave, lo, hi)
+    inband = (w >= 2 * np.pi * lo) & (w < 2 * np.pi * hi)
+    if inband.sum() >= 4:
+        exact = sensor_record(w[inband], s[inband], prof, sensor, response=response, **kw)
+        row["predicted_skewness_exact_band"] = record_skewness(exact.sea, "exact")
+    if spread is not None:
+        from estuarywaves.campaign.validation_spread import short_crested_record
+
+        sc = short_crested_record(w, s, spread, prof, sensor, response=response, **kw)
+        row["predicted_skewness_short_crested"] = record_skewness(sc.sea, sigma=sigma)
+        _band_rows(row, sc, sigma, bm.sigma_wave, lo, hi, "_short_crested")
+    if current is not None:
+        for name, rec in validation_current.current_records(current, w, s, sensor,
+                                                            response=response, **kw).items():
+            if isinstance(rec, str):
+                notes.append(f"{name}: {rec}")
+                continue
+            row[f"predicted_skewness_{name}"] = record_skewness(rec.sea, sigma=sigma)
+            _band_rows(row, rec, sigma, bm.sigma_wave, lo, hi, f"_{name}")
+        row.update(current.columns())
+        if np.isfinite(row.get("predicted_skewness_sheared", np.nan)):
+            row["predicted_skewness"] = row["predicted_skewness_sheared"]
+    # is it a sea?
+    pl = block_plausibility(m.segments, fs, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp,
+                            plausibility)
+    row.update({f"qc_{k}": v for k, v in pl.counts.items()})
+    row["suspect"], row["suspect_reason"] = pl.suspect, pl.reason
     # crest exceedance predictions
     x = crest_rows["level"].to_numpy()
     edges = np.unique(np.concatenate([np.linspace(0.0, 2.0, 401), x]))
     opts = StatisticsOptions(crest_edges=tuple(edges))
     # crests of the synthesis need dt <= π/(6 ω_max) (3 samples per sum-frequency half period);
     # a coarser record is simulated at 1/(m fs), the smallest integer m that does it
-    sub = int(np.floor(6.0 * float(sea.omega.max()) / (np.pi * fs))) + 1
-    ens = run_ensemble(preds[sensor][0], n_realisations, (n_block - 1) / fs, 1.0 / (sub * fs),
+    mc_sea = recs[sensor].sea
+    sub = int(np.floor(6.0 * float(mc_sea.omega.max()) / (np.pi * fs))) + 1
+    ens = run_ensemble(mc_sea, n_realisations, (n_block - 1) / fs, 1.0 / (sub * fs),
                        seed=seed, workers=1, options=opts)
     row["mc_dt_s"] = 1.0 / (sub * fs)
+    row["mc_band_lo_hz"] = float(mc_sea.omega.min() / (2 * np.pi))
+    row["mc_band_hi_hz"] = float(mc_sea.omega.max() / (2 * np.pi))
     h = ens.nonlinear.crests
     tail = np.concatenate([np.cumsum(h.counts[::-1])[::-1], [0]])
     total = max(int(ens.nonlinear.n_crests), 1)
@@ -193,28 +289,51 @@ def validate_block(
     crest_rows["measured_lo"] = exc["p_lo"].to_numpy()
     crest_rows["measured_hi"] = exc["p_hi"].to_numpy()
     row["mc_skewness"] = float(ens.nonlinear.moments.get("skewness", np.nan))
+    row["notes"] = "; ".join(notes)
     row["valid"] = True
     return BlockValidation(row, crest_rows, m)
 
 
-def _pooled(blocks: pd.DataFrame) -> pd.DataFrame:
-    ok = blocks[blocks["valid"]]
+def _pooled_row(model: str, meas: pd.Series, se: pd.Series, pred: pd.Series) -> dict | None:
+    ok = np.isfinite(meas) & np.isfinite(se) & (se > 0) & np.isfinite(pred)
+    if not ok.any():
+        return None
+    d = (meas - pred)[ok]
+    se = se[ok]
+    z = d / se
+    w = 1.0 / se**2
+    mean = float((d * w).sum() / w.sum())
+    se_mean = float(1.0 / np.sqrt(w.sum()))
+    c2 = float((z**2).sum())
+    return {"model": model, "n_blocks": int(ok.sum()), "chi2": c2,
+            "chi2_p": float(chi2.sf(c2, int(ok.sum()))), "mean_measured": float(meas[ok].mean()),
+            "mean_predicted": float(pred[ok].mean()), "mean_difference": mean,
+            "mean_difference_se": se_mean, "z_score": mean / se_mean}
+
+
+def _pooled(blocks: pd.DataFrame, include_suspect: bool = False) -> pd.DataFrame:
+    """χ² and z per model over the valid blocks (not the suspect ones unless asked)."""
+    ok = _pooled_blocks(blocks, include_suspect)
     rows = []
-    for model in (*SENSOR_MODELS, "shear_free"):
+    models = [*SENSOR_MODELS, "shear_free", "short_crested", *validation_current.PREDICTIONS]
+    for model in models:
         col = f"predicted_skewness_{model}"
-        if ok.empty or col not in ok:
-            continue
-        d = ok["measured_skewness"] - ok[col]
-        se = ok["measured_skewness_se"]
-        z = d / se
-        w = 1.0 / se**2
-        mean = float((d * w).sum() / w.sum())
-        se_mean = float(1.0 / np.sqrt(w.sum()))
-        c2 = float((z**2).sum())
-        rows.append({"model": model, "n_blocks": int(len(ok)), "chi2": c2,
-                     "chi2_p": float(chi2.sf(c2, len(ok))), "mean_difference": mean,
-                     "mean_difference_se": se_mean, "z_score": mean / se_mean})
-    return pd.DataFrame(rows)
+        if col in ok:
+            rows.append(_pooled_row(model, ok["measured_skewness"], ok["measured_skewness_se"],
+                                    ok[col]))
+    for model, meas, se, pred in BAND_MODELS:
+        if pred in ok:
+            rows.append(_pooled_row(model, ok[meas], ok[se], ok[pred]))
+    return pd.DataFrame([r for r in rows if r is not None])
+
+
+def _pooled_blocks(blocks: pd.DataFrame, include_suspect: bool) -> pd.DataFrame:
+    if blocks.empty:
+        return blocks
+    keep = blocks["valid"].astype(bool)
+    if not include_suspect:
+        keep &= ~blocks["suspect"].astype(bool)
+    return blocks[keep]
 
 
 def _blocks_needed(se_rms: float, delta: float) -> float:
@@ -226,6 +345,9 @@ def validate_record(
     sensor: str | None = None, block_s: float = 1800.0, profile: object | None = None,
     response: Response | None = None, n_components: int = 64,
     n_realisations: int = 16, seed: int = 0, g: float = 9.81,
+    band: tuple[float, float] | None = None, spread: object | None = None,
+    currents: validation_current.RecordCurrents | None = None,
+    include_suspect: bool = False, plausibility: PlausibilityOptions | None = None,
 ) -> ValidationResult:
     """Validate the predictions for a record's sensor over its blocks (module docstring).
 
@@ -239,8 +361,15 @@ def validate_record(
         ``block_s`` grid, each with its own Welch spectrum.
     sensor : str, optional
         Default the record's ``sensor_kind``.
-    depth, block_s, profile, response, n_components, n_realisations, seed, g
-        See :func:`validate_block`; block ``i`` uses seed ``seed + i``.
+    depth, block_s, profile, response, n_components, n_realisations, seed, g, band, spread
+        See :func:`validate_block`; block ``i`` uses seed ``seed + i``.  ``spread`` may
+        also be a function of the block start returning the block's spreading (or None).
+    currents : RecordCurrents, optional
+        ADCP profiles paired with the blocks
+        (:func:`estuarywaves.campaign.validation_current.record_currents`).
+    include_suspect : bool
+        Pool the suspect blocks too (default: they are left out and counted).
+    plausibility : PlausibilityOptions, optional
     """
     sensor = sensor or str(record.attrs.get("sensor_kind", "fixed"))
     fs = float(record.attrs["sample_rate_hz"])
@@ -263,12 +392,15 @@ def validate_record(
         if spectra is not None:
             e = spectra["efth"].sel(time=a).values
             spec = (spectra["freq"].values, e)
+        block_spread = spread(a) if callable(spread) else spread
+        cur = currents.block(a, b) if currents is not None else None
         bv = validate_block(eta[sel], good[sel], fs, time=t[sel], start=a, spectrum=spec,
                             profile=profile, depth=depth, sensor=sensor, response=response,
                             n_components=n_components, n_realisations=n_realisations,
-                            seed=seed + i, g=g)
+                            seed=seed + i, g=g, band=band, spread=block_spread, current=cur,
+                            plausibility=plausibility)
         rows.append(bv.row)
-        if bv.row["valid"]:
+        if bv.row["valid"] and (include_suspect or not bv.row["suspect"]):
             c = bv.crest.copy()
             c.insert(0, "block_start", a)
             crests.append(c)
@@ -290,8 +422,11 @@ def validate_record(
             col = f"pred_{model}"
             wsum = crest_blocks[col] * crest_blocks["n_crests"]
             pooled_crest[col] = (wsum.groupby(crest_blocks["level"]).sum() / n_tot).to_numpy()
-    ok = blocks[blocks["valid"]] if not blocks.empty else blocks
-    power: dict = {"n_valid_blocks": int(len(ok))}
+    ok = _pooled_blocks(blocks, include_suspect)
+    valid = blocks[blocks["valid"].astype(bool)] if not blocks.empty else blocks
+    suspect = valid[valid["suspect"].astype(bool)] if len(valid) else valid
+    power: dict = {"n_valid_blocks": int(len(valid)), "n_suspect_blocks": int(len(suspect)),
+                   "n_pooled_blocks": int(len(ok)), "include_suspect": bool(include_suspect)}
     if len(ok):
         se_rms = float(np.sqrt(np.mean(ok["measured_skewness_se"] ** 2)))
         power.update({
@@ -308,78 +443,26 @@ def validate_record(
                 delta
             power[f"blocks_fixed_vs_{key}" if key != "shear" else
                   "blocks_shear_vs_shear_free"] = _blocks_needed(se_rms, delta)
+        if "predicted_skewness_sheared" in ok and "predicted_skewness_uniform_current" in ok:
+            delta = float((ok["predicted_skewness_sheared"]
+                           - ok["predicted_skewness_uniform_current"]).mean())
+            power["delta_sheared_vs_uniform_current"] = delta
+            power["blocks_sheared_vs_uniform_current"] = _blocks_needed(se_rms, delta)
         power["blocks_detect_second_order"] = _blocks_needed(
             se_rms, float(ok["predicted_skewness"].mean()))
     params = {"sensor": sensor, "depth": depth, "block_s": block_s,
               "n_components": n_components, "n_realisations": n_realisations, "seed": seed,
               "g": g, "spectra": None if spectra is None else spectra.attrs.get("source_file"),
               "profile": None if profile is None else repr(profile),
-              "response": None if response is None else repr(response)}
-    res = ValidationResult(blocks, crest_blocks, pooled_crest, _pooled(blocks) if len(ok)
-                           else pd.DataFrame(), power, params)
+              "response": None if response is None else repr(response),
+              "band_hz": None if band is None else list(band),
+              "spread": None if spread is None else getattr(spread, "source", "given"),
+              "adcp": None if currents is None else currents.source,
+              "prediction": "leading order 3E[z1^2 z2]/sigma^3, sigma^2 the block's variance",
+              "include_suspect": include_suspect}
+    res = ValidationResult(blocks, crest_blocks, pooled_crest, _pooled(blocks, include_suspect)
+                           if len(ok) else pd.DataFrame(), power, params)
+    from estuarywaves.campaign.validation_report import summary_markdown
+
     res.summary = summary_markdown(res, record)
     return res
-
-
-def _fmt_blocks(n: float) -> str:
-    if not np.isfinite(n):
-        return "no number of blocks (the models predict the same skewness)"
-    return f"about {n:,.0f} blocks" if n >= 10 else f"{n:.1f} blocks"
-
-
-def summary_markdown(res: ValidationResult, record: xr.Dataset) -> str:
-    """The report: what was measured, what was predicted, and whether the data can tell."""
-    p = res.power
-    lines = [f"# Validation of {record.attrs.get('source_file', 'the record')}", "",
-             f"Sensor: **{res.parameters['sensor']}** (record's kind: "
-             f"{record.attrs.get('sensor_kind')}); sample rate {record.attrs['sample_rate_hz']:g}"
-             f" Hz; blocks of {res.parameters['block_s'] / 60:g} min; depth "
-             f"{res.parameters['depth'] or 'deep water'}; current profile: "
-             f"{res.parameters['profile'] or 'none (shear-free)'}.", "",
-             "QC: " + ", ".join(f"{record.attrs.get('qc_count_' + k, 0)} {k}" for k in
-                                ("missing", "file_flag", "gap", "spike", "flat",
-                                 "acceleration", "range"))
-             + f" of {record.attrs.get('n_samples')} samples.", ""]
-    b = res.blocks
-    nb = len(b)
-    lines.append(f"{p['n_valid_blocks']} of {nb} blocks valid.")
-    if p["n_valid_blocks"] == 0:
-        return "\n".join(lines) + "\n"
-    lines += ["", "## Power", "",
-              f"Mean Hs {p['hs_mean_m']:.2f} m, mean steepness k_p Hs/2 = "
-              f"{p['steepness_mean']:.4f}; predicted skewness {p['predicted_skewness_mean']:.4f} "
-              f"against a per-block standard error of {p['se_rms']:.3f}.", "",
-              f"* Detecting second order at all (skewness ≠ 0) at 2σ needs "
-              f"{_fmt_blocks(p['blocks_detect_second_order'])} of this steepness.",
-              f"* fixed vs surface_following (Δλ₃ = {p['delta_fixed_vs_surface_following']:.2e})"
-              f": {_fmt_blocks(p['blocks_fixed_vs_surface_following'])}.",
-              f"* fixed vs waverider (Δλ₃ = {p['delta_fixed_vs_waverider']:.2e}): "
-              f"{_fmt_blocks(p['blocks_fixed_vs_waverider'])}.",
-              f"* fixed vs spotter (Δλ₃ = {p['delta_fixed_vs_spotter']:.2e}): "
-              f"{_fmt_blocks(p['blocks_fixed_vs_spotter'])}.",
-              f"* sheared vs shear-free (Δλ₃ = {p['delta_shear_vs_shear_free']:.2e}): "
-              f"{_fmt_blocks(p['blocks_shear_vs_shear_free'])}.", ""]
-    n_ok = p["n_valid_blocks"]
-    if p["blocks_detect_second_order"] > n_ok:
-        lines.append(f"**This record cannot test second-order theory**: its {n_ok} blocks are "
-                     f"fewer than the {p['blocks_detect_second_order']:,.0f} needed to tell "
-                     "the predicted skewness from zero, let alone one sensor model from "
-                     "another. Agreement below is agreement with Gaussian noise, not a "
-                     "confirmation.")
-    else:
-        lines.append(f"The record has enough blocks ({n_ok}) to detect second order.")
-    lines += ["", "## Pooled skewness", "", "| model | χ² (n) | p | mean meas − pred | z |",
-              "|---|---|---|---|---|"]
-    for _, r in res.pooled.iterrows():
-        lines.append(f"| {r['model']} | {r['chi2']:.1f} ({r['n_blocks']}) | {r['chi2_p']:.2f} "
-                     f"| {r['mean_difference']:+.4f} ± {r['mean_difference_se']:.4f} | "
-                     f"{r['z_score']:+.2f} |")
-    lines += ["", "## Blocks", "", "| start | Hs [m] | λ₃ measured ± SE | predicted |",
-              "|---|---|---|---|"]
-    for _, r in b.iterrows():
-        if r["valid"]:
-            lines.append(f"| {r['block_start']} | {r['hs_m']:.2f} | {r['measured_skewness']:+.3f}"
-                         f" ± {r['measured_skewness_se']:.3f} | {r['predicted_skewness']:.4f} |")
-        else:
-            lines.append(f"| {r['block_start']} | – | skipped: {r['reason']} | – |")
-    return "\n".join(lines) + "\n"

@@ -3,9 +3,10 @@
 Writes, atomically into ``--output``: ``validation_blocks.csv`` (one row per
 block), ``validation_crest_blocks.csv`` and ``validation_crest.csv`` (crest
 exceedance per block and pooled, measured with Wilson intervals and each
-prediction), ``validation_pooled.csv`` (χ² and z per model),
-``crest_exceedance.png``, ``skewness_blocks.png``, ``summary.md`` (with the power
-statement) and ``provenance.json``.  See :mod:`estuarywaves.campaign.validation`.
+prediction), ``validation_pooled.csv`` (χ² and z per model and band),
+``crest_exceedance.png``, ``skewness_blocks.png``, ``skewness_bands.png``,
+``summary.md`` (the band table, the suspect blocks, the power statement) and
+``provenance.json``.  See :mod:`estuarywaves.campaign.validation`.
 """
 
 from __future__ import annotations
@@ -83,6 +84,30 @@ def build_validate(parser: argparse.ArgumentParser):
     parser.add_argument("--sensor-height", type=float, default=None, metavar="M",
                         help="height of the pressure sensor above the bed, m (--source "
                         "pressure; default: the file's h_deploy, else an error)")
+    parser.add_argument("--components", type=int, default=64, metavar="N",
+                        help="components of the discrete sea of each prediction (default: 64; "
+                        "the leading-order prediction is converged by about 32)")
+    parser.add_argument("--band", type=float, nargs=2, default=None, metavar=("LO", "HI"),
+                        help="wave band in Hz (default: from each block's spectrum, 0.5 f_p to "
+                        "where the spectrum falls below 1e-3 of its peak)")
+    parser.add_argument("--spread", type=float, default=None, metavar="S",
+                        help="cos-2s spreading parameter s about the mean direction: "
+                        "short-crested predictions too (default: the --spectra file's "
+                        "directional moments, if it has them)")
+    parser.add_argument("--adcp", type=Path, default=None, metavar="FILE",
+                        help="ADCP profiles paired with the blocks: predictions on the "
+                        "sheared current, the uniform current of the same U(0) and no current")
+    parser.add_argument("--wave-direction", type=float, default=None, metavar="DEG",
+                        help="mean wave direction, degrees coming from, to project the ADCP "
+                        "current on (default: the --spectra file's mean direction)")
+    parser.add_argument("--frame", choices=("earth", "surface"), default="earth",
+                        help="with --adcp: 'earth' for a moored sensor (default), 'surface' "
+                        "for a drifter")
+    parser.add_argument("--adcp-tolerance", default="30min", metavar="DURATION",
+                        help="largest time between a block's middle and its ADCP ensemble "
+                        "(default: 30min)")
+    parser.add_argument("--include-suspect", action="store_true",
+                        help="pool the blocks that fail the plausibility tests too")
     parser.add_argument("--realisations", type=int, default=16,
                         help="Monte Carlo records per block (default: 16)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
@@ -93,25 +118,46 @@ def build_validate(parser: argparse.ArgumentParser):
         from estuarywaves._version import __version__
         from estuarywaves.campaign.report import file_sha256
         from estuarywaves.campaign.validation import validate_record
+        from estuarywaves.cli.validate_inputs import validation_inputs
         from estuarywaves.io import read_elevation, read_spectra
+        from estuarywaves.io._common import MissingUnitError
         from estuarywaves.io.tables import write_csv
         from estuarywaves.plotting.common import save_figure
-        from estuarywaves.plotting.validation import plot_crest_exceedance, plot_skewness_blocks
+        from estuarywaves.plotting.validation import (
+            plot_crest_exceedance,
+            plot_skewness_bands,
+            plot_skewness_blocks,
+        )
         from estuarywaves.runtime.atomic import atomic_write_bytes, staged_folder
         from estuarywaves.runtime.errors import DataError, UsageError
 
         if args.realisations < 1:
             raise UsageError(f"option --realisations: must be >= 1, got {args.realisations}")
+        if args.components < 4:
+            raise UsageError(f"option --components: must be >= 4, got {args.components}")
+        if args.band is not None and not 0 < args.band[0] < args.band[1]:
+            raise UsageError(f"option --band: need 0 < LO < HI, got {args.band}")
+        if args.spread is not None and not args.spread > 0:
+            raise UsageError(f"option --spread: must be > 0, got {args.spread}")
+        if (args.wave_direction is not None or args.frame != "earth") and args.adcp is None:
+            raise UsageError("options --wave-direction and --frame: only with --adcp")
         t0 = time.perf_counter()
         if args.sensor_height is not None and args.source != "pressure":
             raise UsageError("option --sensor-height: only with --source pressure")
-        rec = read_elevation(args.record, start=args.start, units=args.units,
-                             source=args.source, sensor_height=args.sensor_height)
+        try:
+            rec = read_elevation(args.record, start=args.start, units=args.units,
+                                 source=args.source, sensor_height=args.sensor_height)
+        except MissingUnitError as exc:
+            raise DataError(f"{exc.path}: {exc.what}; give --units m (or cm, mm, ft)") from exc
         spectra = read_spectra(args.spectra) if args.spectra else None
         try:
+            spread, currents = validation_inputs(args, spectra)
             res = validate_record(rec, spectra=spectra, depth=args.depth, sensor=args.sensor,
                                   block_s=args.block, n_realisations=args.realisations,
-                                  seed=args.seed)
+                                  seed=args.seed, n_components=args.components,
+                                  band=None if args.band is None else tuple(args.band),
+                                  spread=spread, currents=currents,
+                                  include_suspect=args.include_suspect)
         except ValueError as exc:
             raise DataError(f"{args.record}: {exc}") from exc
         units = {"block_start": "UTC", "n_samples": "-", "n_good": "-", "hs_m": "m",
@@ -120,10 +166,13 @@ def build_validate(parser: argparse.ArgumentParser):
                  "mc_dt_s": "s", "level": "-", "n_exceed": "-", "measured": "-",
                  "measured_lo": "-", "measured_hi": "-", "n_blocks": "-", "chi2": "-",
                  "chi2_p": "-", "mean_difference": "-", "mean_difference_se": "-",
-                 "z_score": "-", "mc_skewness": "-"}
+                 "z_score": "-", "mc_skewness": "-", "band_lo_hz": "Hz", "band_hi_hz": "Hz",
+                 "mc_band_lo_hz": "Hz", "mc_band_hi_hz": "Hz", "adcp_time": "UTC",
+                 "adcp_dt_s": "s", "adcp_z_top_m": "m", "current_u0_m_s": "m/s",
+                 "current_surface_shear_1_s": "1/s", "adcp_bins": "-", "measured_low_std_m": "m"}
         for df in (res.blocks, res.crest, res.crest_blocks, res.pooled):
             for c in df.columns:
-                if c.startswith(("measured_", "predicted_", "pred_")):
+                if c.startswith(("measured_", "predicted_", "pred_", "qc_")):
                     units.setdefault(c, "-")
         with staged_folder(args.output, "option --output") as out:
             write_csv(out.path / "validation_blocks.csv", res.blocks, units=units)
@@ -135,11 +184,14 @@ def build_validate(parser: argparse.ArgumentParser):
                 valid = res.blocks[res.blocks["valid"]]
                 save_figure(plot_skewness_blocks(valid, res.parameters["sensor"]),
                             out.path / "skewness_blocks.png")
+                save_figure(plot_skewness_bands(valid), out.path / "skewness_bands.png")
             atomic_write_bytes(out.path / "summary.md", res.summary.encode())
-            inputs = [args.record] + ([args.spectra] if args.spectra else [])
+            inputs = [args.record] + [p for p in (args.spectra, args.adcp) if p]
             prov = {"command": "estuarywaves validate", "version": __version__,
                     "inputs": [{"path": str(p), "sha256": file_sha256(p)} for p in inputs],
                     "parameters": {**res.parameters, "start": args.start,
+                                   "wave_direction_from_deg": args.wave_direction,
+                                   "frame": args.frame,
                                    "source": args.source,
                                    "sensor_height_m": args.sensor_height},
                     "power": res.power, "elapsed_s": round(time.perf_counter() - t0, 2),

@@ -20,6 +20,7 @@ from estuarywaves.runtime.errors import DataError, EstuaryWavesWarning
 
 __all__ = [
     "ReadError",
+    "MissingUnitError",
     "ReadWarning",
     "open_text",
     "read_head",
@@ -58,6 +59,18 @@ class ReadError(DataError):
         self.line = line
         where = f"{self.path}, line {line}" if line is not None else self.path
         super().__init__(f"{where}: {message}")
+
+
+class MissingUnitError(ReadError):
+    """An elevation record that does not state its length unit.
+
+    ``what`` says where the unit was looked for; the message asks for the
+    reader's ``units=`` keyword (a command line names its own option instead).
+    """
+
+    def __init__(self, path: PathLike, what: str, line: int | None = None) -> None:
+        self.what = what
+        super().__init__(path, f"{what}: give units='m' (or cm, mm, ft)", line)
 
 
 class WrongKindError(ReadError):

@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from estuarywaves.io._common import PathLike, ReadError
+from estuarywaves.io._common import MissingUnitError, PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
 from estuarywaves.seas.record_qc import QCOptions
 
@@ -151,7 +151,7 @@ def read_cf_elevation(
             raise ReadError(path, f"{name}: {var.ndim}-D, expected 1-D along time")
         unit = str(var.attrs.get("units", "")).strip() or units
         if unit is None:
-            raise ReadError(path, f"{name}: no units attribute; give units='m' (or cm, mm, ft)")
+            raise MissingUnitError(path, f"{name}: no units attribute")
         if unit.lower() not in _UNITS:
             raise ReadError(path, f"{name}: units {unit!r}, expected a length "
                             f"({', '.join(sorted(_UNITS))})")

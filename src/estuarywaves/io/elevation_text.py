@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from estuarywaves.io._common import PathLike, ReadError, open_text
+from estuarywaves.io._common import MissingUnitError, PathLike, ReadError, open_text
 from estuarywaves.io.elevation_common import elevation_dataset
 from estuarywaves.io.timezones import parse_timezone
 from estuarywaves.seas.record_qc import QCOptions
@@ -144,8 +144,8 @@ def read_elevation_text(
         rows = rows[1:]
     unit = units or header_unit
     if unit is None:
-        raise ReadError(path, "the elevation unit is not stated: give units='m' (or cm, mm, ft) "
-                        "or a header such as 'time, eta [m]'")
+        raise MissingUnitError(path, "the elevation unit is not stated (no header such as "
+                               "'time, eta [m]')")
     if unit not in LENGTH_UNITS:
         raise ReadError(path, f"elevation unit {unit!r}, expected one of {sorted(LENGTH_UNITS)}",
                         first_i if header_unit and not units else None)

@@ -10,7 +10,7 @@ import pandas as pd
 if TYPE_CHECKING:
     from matplotlib.figure import Figure
 
-__all__ = ["plot_crest_exceedance", "plot_skewness_blocks"]
+__all__ = ["plot_crest_exceedance", "plot_skewness_blocks", "plot_skewness_bands"]
 
 
 def plot_crest_exceedance(crest: pd.DataFrame, title: str = "") -> Figure:
@@ -57,4 +57,42 @@ def plot_skewness_blocks(blocks: pd.DataFrame, sensor: str, title: str = "") -> 
     ax.set_title(title or "skewness per block")
     ax.legend(fontsize=8)
     fig.autofmt_xdate()
+    return fig
+
+
+def plot_skewness_bands(blocks: pd.DataFrame, title: str = "") -> Figure:
+    """Per block, measured (with SE) and predicted: full-band skewness, wave-band skewness and
+    the low-frequency contribution ``3E[η_W²η_L]/σ³`` (columns of ``validation_blocks``)."""
+    from matplotlib.figure import Figure
+
+    panels = (("full band λ₃", "measured_skewness", "measured_skewness_se",
+               "predicted_skewness"),
+              ("wave band E[η_W³]/σ_W³", "measured_wave_band_skewness",
+               "measured_wave_band_skewness_se", "predicted_wave_band_skewness"),
+              ("low-frequency contribution 3E[η_W²η_L]/σ³",
+               "measured_low_frequency_contribution", "measured_low_frequency_contribution_se",
+               "predicted_low_frequency_contribution"))
+    fig = Figure(figsize=(7.0, 7.5))
+    axes = fig.subplots(3, 1, sharex=True)
+    x = np.arange(len(blocks))
+    suspect = blocks["suspect"].to_numpy(dtype=bool) if "suspect" in blocks else \
+        np.zeros(len(blocks), bool)
+    for ax, (name, meas, se, pred) in zip(axes, panels, strict=True):
+        if meas not in blocks:
+            continue
+        y, e = blocks[meas].to_numpy(dtype=float), blocks[se].to_numpy(dtype=float)
+        ax.errorbar(x[~suspect], y[~suspect], yerr=e[~suspect], fmt="ko", capsize=2,
+                    label="measured ± SE")
+        if suspect.any():
+            ax.plot(x[suspect], y[suspect], "x", color="0.6", label="suspect (not pooled)")
+        ax.plot(x, blocks[pred].to_numpy(dtype=float), "s-", mfc="none", label="predicted")
+        if f"{pred}_short_crested" in blocks:
+            ax.plot(x, blocks[f"{pred}_short_crested"].to_numpy(dtype=float), "^--", mfc="none",
+                    label="short-crested")
+        ax.axhline(0.0, color="0.8", lw=0.8)
+        ax.set_ylabel(name, fontsize=8)
+        ax.grid(True, alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[0].set_title(title or "skewness by band, per block")
+    axes[-1].set_xlabel("block")
     return fig

@@ -45,7 +45,8 @@ from scipy.signal import welch
 from estuarywaves.seas.record_qc import runs_of
 from estuarywaves.seas.record_statistics import crests, rogue_probability
 
-__all__ = ["BlockStatistics", "block_statistics", "good_runs", "moment_standard_errors",
+__all__ = ["BlockStatistics", "block_statistics", "block_segments", "good_runs",
+           "moment_standard_errors",
            "welch_spectrum", "block_edges", "EXCEEDANCE_LEVELS"]
 
 #: Crest heights (in units of Hs) at which the exceedance is tabulated.
@@ -164,6 +165,7 @@ class BlockStatistics:
     freq: NDArray[np.float64] = field(repr=False)
     density: NDArray[np.float64] = field(repr=False)
     dof: float = 0.0
+    segments: list = field(default_factory=list, repr=False)
 
     def exceedance(self, levels: ArrayLike = EXCEEDANCE_LEVELS, alpha: float = 0.05
                    ) -> pd.DataFrame:
@@ -198,19 +200,13 @@ def block_statistics(
     min_run_s, max_lag_s, segment_s : float
         Shortest run kept; lag cut of the SE sums; Welch segment, s.
     """
-    z = np.asarray(eta, dtype=float)
-    runs = good_runs(z, good, time, fs)
-    n_min = int(np.ceil(min_run_s * fs))
-    kept = [(a, b) for a, b in runs if b - a >= n_min]
-    dropped = len(runs) - len(kept)
-    segs = [z[a:b] for a, b in kept]
+    segs, n_runs, dropped = block_segments(eta, good, fs, time=time, min_run_s=min_run_s)
     n = sum(s.size for s in segs)
+    n_min = int(np.ceil(min_run_s * fs))
     nan = float("nan")
     if n < max(10, n_min):
-        return BlockStatistics(start, n, len(kept), dropped, nan, nan, nan, nan, nan, nan, 0,
+        return BlockStatistics(start, n, n_runs, dropped, nan, nan, nan, nan, nan, nan, 0,
                                nan, nan, np.empty(0), np.empty(0), np.empty(0), np.empty(0), 0.0)
-    mean = float(np.concatenate(segs).mean())
-    segs = [s - mean for s in segs]
     allz = np.concatenate(segs)
     m2 = float(np.mean(allz**2))
     sk = float(np.mean(allz**3) / m2**1.5)
@@ -221,8 +217,30 @@ def block_statistics(
     f, p, dof = welch_spectrum(segs, fs, segment_s)
     hs = 4.0 * np.sqrt(m2)
     big = float(cr.max()) if cr.size else nan
-    return BlockStatistics(start, n, len(kept), dropped, hs, sk, se3, ku, se4, neff, int(cr.size),
-                           big, big / hs, cr, tr, f, p, dof)
+    return BlockStatistics(start, n, n_runs, dropped, hs, sk, se3, ku, se4, neff, int(cr.size),
+                           big, big / hs, cr, tr, f, p, dof, segs)
+
+
+def block_segments(eta: ArrayLike, good: ArrayLike, fs: float, *, time: ArrayLike | None = None,
+                   min_run_s: float = 60.0) -> tuple[list[NDArray[np.float64]], int, int]:
+    """The block's good runs of at least ``min_run_s`` with the block's mean removed.
+
+    Returns
+    -------
+    segments : list of ndarray
+        m.
+    n_runs, n_short_dropped : int
+        Runs kept and runs dropped as too short.
+    """
+    z = np.asarray(eta, dtype=float)
+    runs = good_runs(z, good, time, fs)
+    n_min = int(np.ceil(min_run_s * fs))
+    kept = [(a, b) for a, b in runs if b - a >= n_min]
+    segs = [z[a:b] for a, b in kept]
+    if segs:
+        mean = float(np.concatenate(segs).mean())
+        segs = [s - mean for s in segs]
+    return segs, len(kept), len(runs) - len(kept)
 
 
 def block_edges(time: ArrayLike, block_s: float = 1800.0,
