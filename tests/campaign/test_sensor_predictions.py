@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 
 from estuarywaves.campaign.sensor_predictions import (
     RESAMPLE_POINTS,
@@ -13,6 +14,7 @@ from estuarywaves.campaign.sensor_predictions import (
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.profiles import uniform
 from estuarywaves.seas import random_sea, spectra
+from estuarywaves.seas.kernel_quadrature import QUADRATURE_COMPONENTS
 from estuarywaves.seas.sensors import InstrumentResponse
 from estuarywaves.theory import leading_order_skewness, second_order_skewness
 
@@ -29,29 +31,37 @@ def _skewness(sensor, u0=0.0, hs=1.0, **kw):
                            **kw)
 
 
-def test_fixed_sensor_is_the_leading_order_skewness_of_the_eulerian_sea_in_any_frame():
-    om, dens = resample(*_spectrum(), RESAMPLE_POINTS)
-    sea = random_sea.sea_state(om, dens, uniform(), n_components=64)
-    leading = leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
-    exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
-    for u0 in (0.0, 1.0, -0.5):
-        assert _skewness("fixed", u0) == pytest.approx(leading, rel=1e-12)
-        assert _skewness("fixed", u0, method="exact") == pytest.approx(exact, rel=1e-12)
-    # σ³ of a measured variance: the third moment is the same, the normalisation is not
-    sigma = 1.1 * float(np.sqrt(sea.energy.sum()))
-    assert _skewness("fixed", sigma=sigma) == pytest.approx(leading / 1.1**3, rel=1e-12)
+def _continuum_deep_water(om, dens, g=9.81):
+    """``3·2∫∫ S S (A⁺ + A⁻) dω dω' / σ³`` in deep water without current, where
+    ``A⁺ + A⁻ = (k + k' − |k − k'|)/4 = min(k, k')/2``: a trapezoidal double integral."""
+    k = om**2 / g
+    inner = trapezoid(dens[None, :] * np.minimum(k[:, None], k[None, :]) / 2, om, axis=1)
+    third = 2.0 * trapezoid(dens * inner, om)
+    return 3.0 * third / trapezoid(dens, om) ** 1.5
 
 
-def test_leading_order_converges_with_the_number_of_components():
-    """The leading order is a double integral over the spectrum: 32 and 1024 components agree
-    within 1 %; in deep water without current on a JONSWAP spectrum it tends to the
-    narrow-band ``3 k_m σ`` only for a narrow spectrum, so it lies below it here."""
+@pytest.mark.parametrize("n", [32, 128, 1024])
+def test_fixed_sensor_is_the_continuum_leading_order_in_any_frame(n):
     om, dens = _spectrum(hs=4.0)
-    lam = {n: sensor_skewness(om, dens, uniform(), "fixed", n_components=n)
-           for n in (32, 1024)}
-    assert abs(lam[32] / lam[1024] - 1) < 0.01
-    p = spectra.spectral_parameters(om, dens)
-    assert 0.5 * 3 * p.omega_m**2 / 9.81 * p.sigma < lam[1024] < 3 * p.omega_m**2 / 9.81 * p.sigma
+    ref = _continuum_deep_water(om, dens)
+    for u0 in (0.0, 1.0, -0.5):
+        lam = sensor_skewness(om, dens, uniform(), "fixed", surface_current=u0, n_components=n)
+        assert lam == pytest.approx(ref, rel=2e-3)
+    # σ³ of a measured variance: the third moment is the same, the normalisation is not
+    sigma = 1.1 * float(np.sqrt(trapezoid(dens, om)))
+    assert sensor_skewness(om, dens, uniform(), "fixed", sigma=sigma, n_components=n) == \
+        pytest.approx(ref / 1.1**3, rel=2e-3)
+
+
+def test_exact_method_is_the_finite_n_second_order_skewness():
+    n = 64
+    om, dens = resample(*_spectrum(), max(RESAMPLE_POINTS, 16 * QUADRATURE_COMPONENTS))
+    sea = random_sea.sea_state(om, dens, uniform(), n_components=n)
+    exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    assert _skewness("fixed", method="exact") == pytest.approx(exact, rel=1e-12)
+    # the finite-N model's bound-wave variance and cubic term: not the leading order
+    assert exact != pytest.approx(leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus),
+                                  rel=1e-3)
 
 
 @pytest.mark.parametrize("u0", [0.0, 1.0, -0.5])

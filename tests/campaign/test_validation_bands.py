@@ -112,7 +112,9 @@ def test_validate_block_reports_both_bands(sea):
     sigma = r["hs_m"] / 4
     setdown = 6.0 * float(np.sum(np.outer(v, v) * np.where(low, sea.a_minus, 0.0))) / sigma**3
     setup = 6.0 * c * float(np.sum(np.outer(v, v)[low])) / sigma**3
-    assert r["predicted_low_frequency_contribution"] == pytest.approx(setdown, rel=1e-3)
+    # the prediction is the continuum integral of the spectrum; the simulated sea is its
+    # discretisation on 128 components, whose set-down differs from it by about 1 %
+    assert r["predicted_low_frequency_contribution"] == pytest.approx(setdown, rel=0.02)
     assert r["measured_low_frequency_contribution"] == pytest.approx(setdown + setup,
                                                                      abs=3 * se)
     assert r["band_lo_hz"] == LO and r["band_hi_hz"] == HI and not r["suspect"]

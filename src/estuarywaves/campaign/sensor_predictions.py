@@ -24,11 +24,13 @@ analysed (mapped to the engine's frame,
   the absolute ones of a moored buoy
   (:func:`estuarywaves.seas.sensors.filter_kernels` on ``ω_a``);
 * the skewness held against a measurement is the converged leading order
-  ``λ₃ = 3 E[ζ₁²ζ₂]/σ³`` of the record's kernels
-  (:func:`estuarywaves.theory.narrow_band.leading_order_skewness`; with
-  ``sigma`` the measured standard deviation, else that of the components).
-  It converges with the number of components (the third moment is a double
-  integral over the spectrum).  The exact skewness of the finite-``N``
+  ``λ₃ = 3 E[ζ₁²ζ₂]/σ³`` of the record's kernels, with ``sigma`` the measured
+  standard deviation (else that of the components): the double integral over
+  the spectrum, by the quadrature of :mod:`estuarywaves.seas.kernel_quadrature`
+  (at least :data:`~estuarywaves.seas.kernel_quadrature.QUADRATURE_COMPONENTS`
+  equal-energy components with their own kernels, the hull and the filter
+  applied there, the diagonal at its continuum limit): the continuum
+  integral, whatever ``n_components`` the discrete sea has.  The exact skewness of the finite-``N``
   second-order model (:func:`estuarywaves.theory.second_order_skewness`,
   ``method="exact"``) adds the bound-wave variance and a cubic trace term:
   both grow with ``∫ S k² dω``, which a measured spectrum's noise floor
@@ -55,12 +57,14 @@ from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.seas import spectra
+from estuarywaves.seas.kernel_quadrature import QUADRATURE_COMPONENTS, continuum_diagonal
 from estuarywaves.seas.random_sea import SeaState, sea_state
 from estuarywaves.seas.sensors import SENSOR_MODELS, Response, sensor_sea
-from estuarywaves.theory.narrow_band import leading_order_skewness, second_order_skewness
+from estuarywaves.theory.band_skewness import filtered_third_moment
+from estuarywaves.theory.narrow_band import second_order_skewness
 
-__all__ = ["RESAMPLE_POINTS", "SKEWNESS_METHODS", "SensorRecord", "sensor_record", "record_skewness",
-           "sensor_skewness", "sensor_task"]
+__all__ = ["RESAMPLE_POINTS", "SKEWNESS_METHODS", "SensorRecord", "sensor_record",
+           "record_skewness", "sensor_skewness", "sensor_task"]
 
 #: Fewest frequencies the spectrum is resampled to before its equal-energy discretisation
 #: (or 16 per component, if more).
@@ -77,19 +81,27 @@ class SensorRecord:
     Attributes
     ----------
     sea : SeaState
-        Component variances and kernels of the sensor's record.
-    eulerian : SeaState
-        The engine's (Eulerian, surface-frame) sea before the sensor.
-    omega_record : ndarray, shape (N,)
-        Frequencies of the components in the record, rad/s (absolute for a
+        Component variances and kernels of the sensor's record on the
+        quadrature's ``M`` components (module docstring).
+    omega_record : ndarray, shape (M,)
+        Frequencies of those components in the record, rad/s (absolute for a
         moored sensor on a current).
+    diagonal : ndarray, shape (M,)
+        Continuum limit of the record's ``A⁻`` on the diagonal, 1/m.
+    discrete : SeaState
+        The record of the ``n_components`` components themselves (for the exact
+        finite-N skewness and the Monte Carlo ensembles).
+    eulerian : SeaState
+        The engine's (Eulerian, surface-frame) sea of ``n_components`` components.
     warning : str
         The kernels' critical-layer or resonance warning (``""`` if none).
     """
 
     sea: SeaState
-    eulerian: SeaState
     omega_record: NDArray[np.float64]
+    diagonal: NDArray[np.float64]
+    discrete: SeaState
+    eulerian: SeaState
     warning: str = ""
 
 
@@ -136,35 +148,49 @@ def sensor_record(
     if sensor not in SENSOR_MODELS:
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
     om, dens = spectra.check_density(omega, density)
-    om, dens = resample(om, dens, max(RESAMPLE_POINTS, 16 * int(n_components)))
+    n_fine = max(int(n_components), QUADRATURE_COMPONENTS)
+    om, dens = resample(om, dens, max(RESAMPLE_POINTS, 16 * n_fine))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CriticalLayerWarning)
         sea = sea_state(om, dens, profile, n_components=n_components, g=g, depth=depth)
+        fine = sea if n_fine == sea.n_components else sea_state(
+            om, dens, profile, n_components=n_fine, g=g, depth=depth)
     note = ""
     for w in caught:
         if issubclass(w.category, CriticalLayerWarning):
             note = str(w.message)
         else:
             warnings.warn_explicit(w.message, w.category, w.filename, w.lineno)
-    omega_abs = sea.omega + np.asarray(sea.k) * float(surface_current)
-    if not np.all(omega_abs > 0):
-        raise ValueError("sensor_skewness: a component's absolute frequency omega + k U(0) is "
-                         "not positive")
-    rec = sensor_sea(sea, sensor, response=response, omega_hull=omega_abs,
-                     omega_record=omega_abs)
-    return SensorRecord(rec, sea, omega_abs, note)
+    records = []
+    for s in (sea, fine):
+        omega_abs = s.omega + np.asarray(s.k) * float(surface_current)
+        if not np.all(omega_abs > 0):
+            raise ValueError("sensor_skewness: a component's absolute frequency omega + k U(0) "
+                             "is not positive")
+        records.append((sensor_sea(s, sensor, response=response, omega_hull=omega_abs,
+                                   omega_record=omega_abs), omega_abs))
+    (discrete, _), (rec, omega_abs) = records
+    return SensorRecord(rec, omega_abs, continuum_diagonal(rec.a_minus), discrete, sea, note)
 
 
-def record_skewness(sea: SeaState, method: str = "leading_order",
-                    sigma: float | None = None) -> float:
-    """``λ₃`` of a record's sea: leading order (with ``σ = sigma`` if given) or exact."""
+def record_skewness(record, method: str = "leading_order", sigma: float | None = None) -> float:
+    """``λ₃`` of a :class:`SensorRecord` (module docstring).
+
+    ``"leading_order"``: ``3 E[ζ₁²ζ₂]/σ³`` of the quadrature (``σ = sigma`` if
+    given); ``"exact"``: the exact skewness of the ``n_components`` components'
+    second-order model.
+    """
     if method == "leading_order":
-        lam = leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
-        if sigma is None:
-            return float(lam)
-        return float(lam * (float(np.sum(sea.energy)) / float(sigma) ** 2) ** 1.5)
+        sea = record.sea
+        v = np.asarray(sea.energy, dtype=float)
+        one, ones = np.ones(v.size), np.ones((v.size, v.size))
+        third = filtered_third_moment(v, sea.a_plus, sea.a_minus, one, one, ones, ones,
+                                      diagonal_minus=record.diagonal)
+        s = float(np.sqrt(v.sum())) if sigma is None else float(sigma)
+        return float(3.0 * third / s**3)
     if method == "exact":
-        return float(second_order_skewness(sea.energy, sea.a_plus, sea.a_minus))
+        d = record.discrete
+        return float(second_order_skewness(d.energy, d.a_plus, d.a_minus))
     raise ValueError(f"method must be one of {', '.join(SKEWNESS_METHODS)}, got {method!r}")
 
 
@@ -202,7 +228,7 @@ def sensor_skewness(
     """
     rec = sensor_record(omega, density, profile, sensor, surface_current=surface_current,
                         depth=depth, g=g, n_components=n_components, response=response)
-    return record_skewness(rec.sea, method, sigma)
+    return record_skewness(rec, method, sigma)
 
 
 def sensor_task(payload) -> tuple[float, str]:

@@ -124,7 +124,7 @@ def _band_rows(row: dict, rec, sigma: float, sigma_wave: float, lo: float, hi: f
                suffix: str = "") -> None:
     """The predicted band columns of one record's sea (``suffix`` names the prediction)."""
     b = band_skewness(rec.omega_record, rec.sea.energy, rec.sea.a_plus, rec.sea.a_minus, lo, hi,
-                      sigma=sigma, sigma_wave=sigma_wave)
+                      sigma=sigma, sigma_wave=sigma_wave, diagonal_minus=rec.diagonal)
     row[f"predicted_wave_band_skewness{suffix}"] = b.wave_band_skewness
     row[f"predicted_wave_band_contribution{suffix}"] = b.wave_band_contribution
     row[f"predicted_low_frequency_contribution{suffix}"] = b.low_frequency_contribution
@@ -197,7 +197,11 @@ def validate_block(
         row["spectrum_source"] = "block Welch"
     else:
         row["spectrum_source"] = "spectra file"
-    w, s = _spectrum_omega(*spectrum)
+    try:
+        w, s = _spectrum_omega(*spectrum)
+    except ValueError as exc:
+        row["reason"] = f"{row['spectrum_source']} spectrum: {exc}"
+        return BlockValidation(row, crest_rows, m)
     sigma = m.hs / 4.0
     prof = profile if profile is not None else uniform()
     kw = {"depth": depth, "g": g, "n_components": n_components}
@@ -206,11 +210,11 @@ def validate_block(
     for name in SENSOR_MODELS:
         recs[name] = sensor_record(w, s, prof, name, response=response if name == sensor
                                    else None, **kw)
-        row[f"predicted_skewness_{name}"] = record_skewness(recs[name].sea, sigma=sigma)
+        row[f"predicted_skewness_{name}"] = record_skewness(recs[name], sigma=sigma)
     notes += [recs[sensor].warning] if recs[sensor].warning else []
     free = recs[sensor] if profile is None else sensor_record(w, s, uniform(), sensor,
                                                               response=response, **kw)
-    row["predicted_skewness_shear_free"] = record_skewness(free.sea, sigma=sigma)
+    row["predicted_skewness_shear_free"] = record_skewness(free, sigma=sigma)
     row["predicted_skewness"] = row[f"predicted_skewness_{sensor}"]
     sea = recs[sensor].eulerian
     p = sea.params
@@ -233,12 +237,12 @@ def validate_block(
     inband = (w >= 2 * np.pi * lo) & (w < 2 * np.pi * hi)
     if inband.sum() >= 4:
         exact = sensor_record(w[inband], s[inband], prof, sensor, response=response, **kw)
-        row["predicted_skewness_exact_band"] = record_skewness(exact.sea, "exact")
+        row["predicted_skewness_exact_band"] = record_skewness(exact, "exact")
     if spread is not None:
         from estuarywaves.campaign.validation_spread import short_crested_record
 
         sc = short_crested_record(w, s, spread, prof, sensor, response=response, **kw)
-        row["predicted_skewness_short_crested"] = record_skewness(sc.sea, sigma=sigma)
+        row["predicted_skewness_short_crested"] = record_skewness(sc, sigma=sigma)
         _band_rows(row, sc, sigma, bm.sigma_wave, lo, hi, "_short_crested")
     if current is not None:
         for name, rec in validation_current.current_records(current, w, s, sensor,
@@ -246,7 +250,7 @@ def validate_block(
             if isinstance(rec, str):
                 notes.append(f"{name}: {rec}")
                 continue
-            row[f"predicted_skewness_{name}"] = record_skewness(rec.sea, sigma=sigma)
+            row[f"predicted_skewness_{name}"] = record_skewness(rec, sigma=sigma)
             _band_rows(row, rec, sigma, bm.sigma_wave, lo, hi, f"_{name}")
         row.update(current.columns())
         if np.isfinite(row.get("predicted_skewness_sheared", np.nan)):
@@ -262,7 +266,7 @@ def validate_block(
     opts = StatisticsOptions(crest_edges=tuple(edges))
     # crests of the synthesis need dt <= π/(6 ω_max) (3 samples per sum-frequency half period);
     # a coarser record is simulated at 1/(m fs), the smallest integer m that does it
-    mc_sea = recs[sensor].sea
+    mc_sea = recs[sensor].discrete
     sub = int(np.floor(6.0 * float(mc_sea.omega.max()) / (np.pi * fs))) + 1
     ens = run_ensemble(mc_sea, n_realisations, (n_block - 1) / fs, 1.0 / (sub * fs),
                        seed=seed, workers=1, options=opts)

@@ -60,11 +60,23 @@ class _Sea:
 
 @dataclass
 class DirectionalRecord:
-    """Variances and kernels of a short-crested record, and its frequencies (rad/s)."""
+    """Variances and kernels of a short-crested record, and its frequencies (rad/s).
+
+    ``diagonal`` is the discrete sea's ``A⁻_ii = 0`` (a component's neighbours in the
+    arrays are other directions, not a continuum); ``discrete`` the sea itself.
+    """
 
     sea: _Sea
     omega_record: NDArray[np.float64]
     warning: str = ""
+
+    @property
+    def diagonal(self) -> NDArray[np.float64]:
+        return np.zeros(self.omega_record.size)
+
+    @property
+    def discrete(self) -> _Sea:
+        return self.sea
 
 
 def cos2s_spread(s: float, n_theta: int = 360) -> Spread:

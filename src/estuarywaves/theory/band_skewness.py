@@ -49,6 +49,7 @@ def band_gain(omega: ArrayLike, lo_hz: float, hi_hz: float) -> NDArray[np.float6
 def filtered_third_moment(
     variance: ArrayLike, a_plus: ArrayLike, a_minus: ArrayLike, gain_a: ArrayLike,
     gain_b: ArrayLike, gain_plus: ArrayLike, gain_minus: ArrayLike,
+    diagonal_minus: ArrayLike | None = None,
 ) -> float:
     """Leading-order ``E[ζ₁^a ζ₁^b ζ₂^c]`` (module docstring), m³.
 
@@ -62,6 +63,10 @@ def filtered_third_moment(
         Gains of the two linear factors at ``ω_i``.
     gain_plus, gain_minus : array_like, shape (N, N)
         Gain of the second-order factor at ``ω_i + ω_j`` and ``|ω_i − ω_j|``.
+    diagonal_minus : array_like, shape (N,), optional
+        ``A⁻_ii`` to use (the continuum limit of a quadrature,
+        :func:`estuarywaves.seas.kernel_quadrature.continuum_diagonal`); default 0,
+        the discrete sea's constant level.
     """
     v = np.asarray(variance, dtype=float)
     ap = np.asarray(a_plus, dtype=float)
@@ -70,7 +75,8 @@ def filtered_third_moment(
     if ap.shape != (n, n) or am.shape != (n, n):
         raise ValueError(f"filtered_third_moment: variance (N,) and kernels (N, N) expected, "
                          f"got {v.shape}, {ap.shape}, {am.shape}")
-    np.fill_diagonal(am, 0.0)
+    np.fill_diagonal(am, 0.0 if diagonal_minus is None else np.asarray(diagonal_minus,
+                                                                        dtype=float))
     a = np.asarray(gain_a, dtype=float)
     b = np.asarray(gain_b, dtype=float)
     lin = np.outer(a, b)
@@ -113,7 +119,7 @@ class BandSkewness:
 def band_skewness(
     omega: ArrayLike, variance: ArrayLike, a_plus: ArrayLike, a_minus: ArrayLike,
     lo_hz: float, hi_hz: float, *, sigma: float | None = None,
-    sigma_wave: float | None = None,
+    sigma_wave: float | None = None, diagonal_minus: ArrayLike | None = None,
 ) -> BandSkewness:
     """The leading-order skewness of a sea's record, whole and split at ``lo_hz``, ``hi_hz``.
 
@@ -128,6 +134,8 @@ def band_skewness(
     sigma, sigma_wave : float, optional
         Standard deviations (m) to normalise by (e.g. the measured ones);
         default those of the components (all of them; those in the band).
+    diagonal_minus : array_like, shape (N,), optional
+        See :func:`filtered_third_moment`.
     """
     w = np.asarray(omega, dtype=float)
     v = np.asarray(variance, dtype=float)
@@ -143,10 +151,11 @@ def band_skewness(
     low_p, low_m = band_gain(wp, 0.0, lo_hz), band_gain(wm, 0.0, lo_hz)
     s = float(np.sqrt(v.sum())) if sigma is None else float(sigma)
     sw = float(np.sqrt(np.sum(v * wave))) if sigma_wave is None else float(sigma_wave)
-    full = 3.0 * filtered_third_moment(v, a_plus, a_minus, one, one, ones, ones)
-    www = 3.0 * filtered_third_moment(v, a_plus, a_minus, wave, wave, wave_p, wave_m)
-    wwl = (filtered_third_moment(v, a_plus, a_minus, wave, wave, low_p, low_m)
-           + 2.0 * filtered_third_moment(v, a_plus, a_minus, wave, low, wave_p, wave_m))
+    d = diagonal_minus
+    full = 3.0 * filtered_third_moment(v, a_plus, a_minus, one, one, ones, ones, d)
+    www = 3.0 * filtered_third_moment(v, a_plus, a_minus, wave, wave, wave_p, wave_m, d)
+    wwl = (filtered_third_moment(v, a_plus, a_minus, wave, wave, low_p, low_m, d)
+           + 2.0 * filtered_third_moment(v, a_plus, a_minus, wave, low, wave_p, wave_m, d))
     return BandSkewness(float(lo_hz), float(hi_hz), s, sw, full / s**3,
                         www / sw**3 if sw > 0 else float("nan"), www / s**3,
                         3.0 * wwl / s**3)
