@@ -55,7 +55,7 @@ def test_fixed_sensor_is_the_continuum_leading_order_in_any_frame(n):
 
 def test_exact_method_is_the_finite_n_second_order_skewness():
     n = 64
-    om, dens = resample(*_spectrum(), max(RESAMPLE_POINTS, 16 * QUADRATURE_COMPONENTS))
+    om, dens = resample(*_spectrum(), max(RESAMPLE_POINTS, 64 * QUADRATURE_COMPONENTS))
     sea = random_sea.sea_state(om, dens, uniform(), n_components=n)
     exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     assert _skewness("fixed", method="exact") == pytest.approx(exact, rel=1e-12)

@@ -15,7 +15,7 @@ analysed (mapped to the engine's frame,
 * the sea is discretised into ``n_components`` equal-energy components with
   their kernels (:func:`estuarywaves.seas.random_sea.sea_state`), on the
   spectrum resampled (:func:`estuarywaves.campaign.shear_effect.resample`) to
-  :data:`RESAMPLE_POINTS` frequencies or 16 per component;
+  :data:`RESAMPLE_POINTS` frequencies or 64 per component of the quadrature;
 * a surface-following hull of a moored buoy (spectrum measured in the Earth
   frame) makes its excursion at the absolute frequency ``ω_a = ω + k U(0)``
   (``omega_hull`` of :func:`~estuarywaves.seas.sensors.sensor_sea`); a drifter's
@@ -67,8 +67,8 @@ __all__ = ["RESAMPLE_POINTS", "SKEWNESS_METHODS", "SensorRecord", "sensor_record
            "record_skewness", "sensor_skewness", "sensor_task"]
 
 #: Fewest frequencies the spectrum is resampled to before its equal-energy discretisation
-#: (or 16 per component, if more).
-RESAMPLE_POINTS = 4096
+#: (or 64 per component of the quadrature, if more).
+RESAMPLE_POINTS = 16384
 
 #: How a skewness is computed from a record's kernels.
 SKEWNESS_METHODS = ("leading_order", "exact")
@@ -149,7 +149,7 @@ def sensor_record(
         raise ValueError(f"sensor must be one of {', '.join(SENSOR_MODELS)}, got {sensor!r}")
     om, dens = spectra.check_density(omega, density)
     n_fine = max(int(n_components), QUADRATURE_COMPONENTS)
-    om, dens = resample(om, dens, max(RESAMPLE_POINTS, 16 * n_fine))
+    om, dens = resample(om, dens, max(RESAMPLE_POINTS, 64 * n_fine))
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CriticalLayerWarning)
         sea = sea_state(om, dens, profile, n_components=n_components, g=g, depth=depth)

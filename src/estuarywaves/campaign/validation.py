@@ -257,7 +257,7 @@ def validate_block(
             row["predicted_skewness"] = row["predicted_skewness_sheared"]
     # is it a sea?
     pl = block_plausibility(m.segments, fs, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp,
-                            plausibility)
+                            2 * np.pi / p.omega_peak, plausibility)
     row.update({f"qc_{k}": v for k, v in pl.counts.items()})
     row["suspect"], row["suspect_reason"] = pl.suspect, pl.reason
     # crest exceedance predictions

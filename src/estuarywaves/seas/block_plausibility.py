@@ -8,12 +8,19 @@ samples that are smooth enough to pass a spike test.  A block is marked
 nothing is removed or filled, and suspect blocks stay in the block tables.
 
 ``trough``
-    a trough (the lowest elevation between a zero down-crossing and the next
-    up-crossing) deeper than ``trough_limit · Hs`` (default 1.5).  Troughs of a
-    linear sea are Rayleigh distributed (Longuet-Higgins 1952):
+    an *isolated* trough (the lowest elevation between a zero down-crossing
+    and the next up-crossing) deeper than ``trough_limit · Hs`` (default 1.5).
+    Troughs of a linear sea are Rayleigh distributed (Longuet-Higgins 1952):
     ``P(trough > x Hs) = exp(−8x²)``, ``1.5·10⁻⁸`` per wave at 1.5 Hs, and
     second-order bound waves make troughs *shallower* (Tayfun 1980), so the
-    linear value is an upper bound.
+    linear value is an upper bound.  An extreme of a Gaussian sea is, on
+    average, the centre of a wave group shaped like the autocorrelation
+    function (Lindgren 1970; Boccotti 1983; the NewWave of Tromans, Anaturk &
+    Hagemeijer 1991): a deep trough of depth ``d`` lies between crests of
+    about ``0.6 d`` to ``0.75 d`` for wind-sea spectra, as the troughs beside a
+    crest of 2.5 Hs are 1.7 Hs deep.  A trough counts only where the highest
+    elevation within one peak period either side is below ``isolation · d``
+    (default 0.4): a dip of the buoy, not the trough of a group.
 ``crest``
     a crest higher than ``crest_limit · Hs`` (default 3.0).  The limit is
     asymmetric on purpose: second order raises crests, and the crests of
@@ -22,8 +29,8 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
 ``excursion``
     a run of samples below the block's median by more than
     ``excursion_sigma`` (default 6) robust standard deviations
-    (``1.4826 MAD`` of the block, which a few excursions do not inflate), or
-    above it by more than twice as many.  This is QARTOD's "mean ± N standard
+    (``1.4826 MAD`` of the block, which a few excursions do not inflate),
+    isolated as a trough is, or above it by more than twice as many.  This is QARTOD's "mean ± N standard
     deviations" test of wave displacement records (U.S. IOOS, *Manual for
     Real-Time Quality Control of In-situ Surface Wave Data*), on a robust
     scale and with the asymmetry of a second-order sea; it counts
@@ -31,16 +38,26 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
     Gaussian sample is 6σ below its mean with probability ``10⁻⁹``.
 ``acceleration``
     more than ``acceleration_share`` (default 10⁻³) of the block's samples
-    with ``|Δ²η|/Δt² > acceleration_limit · g`` (default 1/2): the limit of
-    WAFO's ``findoutliers`` (its default critical second difference is
-    ``g Δt²/2``; Brodtkorb et al. 2000) and the downward acceleration of a
-    limiting Stokes crest.
+    with ``|Δ²η|/Δt² > acceleration_limit · g`` (default 1).  The crest of a
+    limiting Stokes wave accelerates downward at ``g/2`` (Longuet-Higgins
+    1963), the critical second difference ``g Δt²/2`` of WAFO's
+    ``findoutliers`` (Brodtkorb et al. 2000); QARTOD's wave-data manual
+    (U.S. IOOS) lists an acceleration limit among its tests of displacement
+    records, the limit left to the operator.  The second-order model of a
+    steep sea (``k_p Hs/2 ≈ 0.17``) with its sum harmonics passes ``g/2`` in
+    about 1 % of its samples, so the default is twice that limit: only
+    motions that no wave makes are counted.
 ``kurtosis``
-    a kurtosis ``λ₄ > 3 + 24 μ² + kurtosis_margin + 4 SE(λ₄)`` with
-    ``μ = k_p σ``: second-order theory gives an excess kurtosis of about
-    ``24 μ²`` (Tayfun & Fedele 2007, with ``λ₃ ≈ 3μ``); the margin (default 1)
-    covers third-order (quasi-resonant) effects, whose excess kurtosis stays
-    below about 1 even in long-crested tank seas (Janssen 2003).
+    the kurtosis of the block with its most extreme wave group left out
+    (two peak periods either side of the largest ``|η|``) above
+    ``3 + 24 μ² + kurtosis_margin + 4 SE(λ₄)`` with ``μ = k_p σ``.
+    Second-order theory gives an excess kurtosis of about ``24 μ²`` (Tayfun &
+    Fedele 2007, with ``λ₃ ≈ 3μ``); the margin (default 1) covers third-order
+    (quasi-resonant) effects, whose excess kurtosis stays below about 1 even
+    in long-crested tank seas (Janssen 2003).  One group is left out because a
+    single real extreme crest raises its block's kurtosis by itself (a crest
+    of 2.5 Hs takes a half-hour's kurtosis above 6); several implausible
+    excursions do not go away with one group.
 """
 
 from __future__ import annotations
@@ -64,9 +81,10 @@ class PlausibilityOptions:
     """Thresholds of :func:`block_plausibility` (module docstring)."""
 
     trough_limit: float = 1.5
+    isolation: float = 0.4
     crest_limit: float = 3.0
     excursion_sigma: float = 6.0
-    acceleration_limit: float = 0.5
+    acceleration_limit: float = 1.0
     acceleration_share: float = 1e-3
     kurtosis_margin: float = 1.0
     g: float = 9.81
@@ -93,21 +111,45 @@ class Plausibility:
 def troughs(x: ArrayLike) -> NDArray[np.float64]:
     """Depths (> 0, m) of the troughs of a zero-mean run: ``−min`` between a zero
     down-crossing and the next up-crossing."""
-    z = np.asarray(x, dtype=float)
-    s = np.signbit(z)
-    down = np.flatnonzero(~s[:-1] & s[1:]) + 1
-    up = np.flatnonzero(s[:-1] & ~s[1:]) + 1
+    return np.asarray([d for _, d in _trough_minima(np.asarray(x, dtype=float))])
+
+
+def _isolated(s: NDArray, i: int, depth: float, window: int, isolation: float) -> bool:
+    """True if no elevation within ``window`` samples of ``i`` reaches ``isolation · depth``."""
+    a, b = max(0, i - window), min(s.size, i + window + 1)
+    return float(s[a:b].max()) < isolation * depth
+
+
+def _trough_minima(s: NDArray) -> list[tuple[int, float]]:
+    """``(index, depth)`` of each trough of a zero-mean run (as :func:`troughs`)."""
+    neg = np.signbit(s)
+    down = np.flatnonzero(~neg[:-1] & neg[1:]) + 1
+    up = np.flatnonzero(neg[:-1] & ~neg[1:]) + 1
     out = []
     for a in down:
         j = np.searchsorted(up, a)
         if j < up.size:
-            out.append(-float(z[a:up[j]].min()))
-    return np.asarray(out)
+            i = a + int(np.argmin(s[a:up[j]]))
+            out.append((i, -float(s[i])))
+    return out
+
+
+def _without_largest_group(segments: list[NDArray], width: int) -> NDArray:
+    """The block's samples with ``width`` samples either side of its largest ``|η|`` left out."""
+    best = max(range(len(segments)), key=lambda j: float(np.abs(segments[j]).max()))
+    out = []
+    for j, s in enumerate(segments):
+        if j == best:
+            i = int(np.argmax(np.abs(s)))
+            s = np.concatenate([s[:max(0, i - width)], s[i + width + 1:]])
+        out.append(s)
+    return np.concatenate(out)
 
 
 def block_plausibility(
     segments: list[NDArray], fs: float, hs: float, crests: ArrayLike, kurtosis: float,
-    kurtosis_se: float, kp: float | None = None, options: PlausibilityOptions | None = None,
+    kurtosis_se: float, kp: float | None = None, tp: float | None = None,
+    options: PlausibilityOptions | None = None,
 ) -> Plausibility:
     """The plausibility tests of the module docstring on one block.
 
@@ -125,18 +167,25 @@ def block_plausibility(
         The block's ``λ₄`` and its standard error.
     kp : float, optional
         Peak wavenumber, rad/m (no kurtosis test without it).
+    tp : float, optional
+        Peak period, s (default ``2π sqrt(1/(g k_p))``, else 10 s): the window of
+        the isolation and of the left-out group.
     options : PlausibilityOptions, optional
     """
     o = options or PlausibilityOptions()
     out = Plausibility()
+    if tp is None:
+        tp = 2 * np.pi / np.sqrt(o.g * kp) if kp is not None and kp > 0 else 10.0
+    window = max(2, int(round(tp * fs)))
     allz = np.concatenate(segments) if segments else np.empty(0)
-    tr = np.concatenate([troughs(s) for s in segments]) if segments else np.empty(0)
-    n_tr = int(np.sum(tr > o.trough_limit * hs))
+    deep = [(s, i, d) for s in segments for i, d in _trough_minima(s)
+            if d > o.trough_limit * hs]
+    lone = [d for s, i, d in deep if _isolated(s, i, d, window, o.isolation)]
     n_cr = int(np.sum(np.asarray(crests, dtype=float) > o.crest_limit * hs))
-    out.counts.update(trough=n_tr, crest=n_cr)
-    if n_tr:
-        out.reasons.append(f"{n_tr} trough(s) deeper than {o.trough_limit:g} Hs "
-                           f"(deepest {tr.max() / hs:.2f} Hs)")
+    out.counts.update(trough=len(lone), crest=n_cr)
+    if lone:
+        out.reasons.append(f"{len(lone)} isolated trough(s) deeper than {o.trough_limit:g} Hs "
+                           f"(deepest {max(lone) / hs:.2f} Hs)")
     if n_cr:
         out.reasons.append(f"{n_cr} crest(s) higher than {o.crest_limit:g} Hs")
     med = float(np.median(allz)) if allz.size else 0.0
@@ -144,15 +193,19 @@ def block_plausibility(
     n_exc, longest = 0, 0
     for s in segments:
         d = s - med
-        bad = (d < -o.excursion_sigma * scale) | (d > 2.0 * o.excursion_sigma * scale)
-        r = runs_of(bad)
-        n_exc += len(r)
-        if len(r):
-            longest = max(longest, int((r[:, 1] - r[:, 0]).max()))
+        for a, b in runs_of(d < -o.excursion_sigma * scale):
+            i = a + int(np.argmin(d[a:b]))
+            if _isolated(d, i, -float(d[i]), window, o.isolation):
+                n_exc += 1
+                longest = max(longest, int(b - a))
+        high = runs_of(d > 2.0 * o.excursion_sigma * scale)
+        n_exc += len(high)
+        if len(high):
+            longest = max(longest, int((high[:, 1] - high[:, 0]).max()))
     out.counts["excursion"] = n_exc
     if n_exc:
         out.reasons.append(f"{n_exc} excursion(s) beyond {o.excursion_sigma:g} robust σ below "
-                           f"or {2 * o.excursion_sigma:g} above the median (longest "
+                           f"(isolated) or {2 * o.excursion_sigma:g} above the median (longest "
                            f"{longest} samples, {longest / fs:.1f} s)")
     limit = o.acceleration_limit * o.g
     n_acc = sum(int(np.sum(np.abs(np.diff(s, 2)) * fs**2 > limit)) for s in segments
@@ -163,12 +216,16 @@ def block_plausibility(
                            f"{o.acceleration_limit:g} g (more than "
                            f"{o.acceleration_share:.1%} of the block)")
     out.counts["kurtosis"] = 0
-    if kp is not None and np.isfinite(kp) and np.isfinite(kurtosis):
+    if kp is not None and np.isfinite(kp) and allz.size > 4 * window:
         mu = kp * hs / 4.0
+        rest = _without_largest_group(segments, 2 * window)
+        rest = rest - rest.mean()
+        k_rest = float(np.mean(rest**4) / np.mean(rest**2) ** 2)
         allowed = 3.0 + 24.0 * mu**2 + o.kurtosis_margin + 4.0 * (
             kurtosis_se if np.isfinite(kurtosis_se) else 0.0)
-        if kurtosis > allowed:
+        if k_rest > allowed:
             out.counts["kurtosis"] = 1
-            out.reasons.append(f"kurtosis {kurtosis:.2f} above the {allowed:.2f} the "
-                               f"steepness k_p σ = {mu:.3f} allows")
+            out.reasons.append(f"kurtosis {k_rest:.2f} without the largest group (with it "
+                               f"{kurtosis:.2f}) above the {allowed:.2f} the steepness "
+                               f"k_p σ = {mu:.3f} allows")
     return out
