@@ -4,9 +4,9 @@ The current is ``U(z) = β(e^{αz} − 1)`` along the waves (α = 0.5 1/m, β = 
 shear of 0.25 1/s at the surface, ``U(0) = 0``, so the Earth and surface frames coincide),
 measured by an up-looking ADCP from 19 m to 1.5 m below the surface every 10 min.  The
 record is the package's second-order sea simulated on that current in 20 m of water
-(JONSWAP, Hs 3 m, Tp 6 s, to 0.45 Hz, its linear spectrum given as the spectra file; 128 components, a new realisation per 2-h block; a
-steep sea whose tail to higher frequencies would give crest accelerations beyond g/2, which
-a real sea does not have), read back from
+(JONSWAP, Hs 3 m, Tp 6 s, to 0.45 Hz, its linear spectrum given as the spectra file; 128
+components, a new realisation per 2-h block; a steep sea whose tail to higher frequencies
+would give crest accelerations beyond g/2, which a real sea does not have), read back from
 a CF netCDF file.  ``validate`` continues the ADCP profile to the surface (the campaign's
 polynomial) and predicts with the sheared current, the uniform current of the same ``U(0)``
 and no current: the measured skewness agrees with the sheared prediction, and its excess
