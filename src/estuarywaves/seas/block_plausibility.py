@@ -31,10 +31,11 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
     ``excursion_sigma`` (default 6) robust standard deviations
     (``1.4826 MAD`` of the block, which a few excursions do not inflate),
     isolated as a trough is, or above it by more than twice as many.  This
-    is QARTOD's "mean ± N standard deviations" test of wave displacement records (U.S. IOOS, *Manual for
-    Real-Time Quality Control of In-situ Surface Wave Data*), on a robust
-    scale and with the asymmetry of a second-order sea; it counts
-    excursions of any length, not only one- or two-sample spikes.  A
+    is QARTOD's "mean ± N standard deviations" test of wave displacement
+    records (U.S. IOOS, *Manual for Real-Time Quality Control of In-situ
+    Surface Wave Data*), on a robust scale and with the asymmetry of a
+    second-order sea; it counts excursions of any length, not only one- or
+    two-sample spikes.  A
     Gaussian sample is 6σ below its mean with probability ``10⁻⁹``.
 ``acceleration``
     more than ``acceleration_share`` (default 10⁻³) of the block's samples
