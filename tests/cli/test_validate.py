@@ -31,9 +31,47 @@ def test_validate_cdip_067(tmp_path, capsys):
     assert ok["predicted_skewness_fixed [-]"].mean() == pytest.approx(0.016, abs=0.004)
     text = (out / "summary.md").read_text()
     assert "cannot test second-order theory" in text
-    for name in ("crest_exceedance.png", "skewness_blocks.png", "provenance.json",
-                 "validation_pooled.csv"):
+    for name in ("crest_exceedance.png", "skewness_blocks.png", "skewness_bands.png",
+                 "provenance.json", "validation_pooled.csv"):
         assert (out / name).exists()
+    # the same band on both sides, its edges stated; the spectra's moments give the spread
+    for col in ("band_lo_hz [Hz]", "band_hi_hz [Hz]", "measured_wave_band_skewness [-]",
+                "predicted_wave_band_skewness [-]", "measured_low_frequency_contribution [-]",
+                "predicted_low_frequency_contribution [-]",
+                "predicted_low_frequency_contribution_short_crested [-]",
+                "predicted_skewness_exact_band [-]", "suspect", "suspect_reason",
+                "mc_band_lo_hz [Hz]"):
+        assert col in df.columns, col
+    assert (ok["band_lo_hz [Hz]"] < ok["band_hi_hz [Hz]"]).all()
+    assert "## Skewness by band" in text and "Prediction: the leading-order skewness" in text
+    assert "Plausibility:" in text
+
+
+def test_validate_components_and_spread_options(tmp_path, capsys):
+    """``--components`` sets the discrete sea (the exact finite-N sensitivity moves with it,
+    the default prediction does not); ``--spread`` adds the short-crested predictions."""
+    rows = {}
+    for n in (32, 128):
+        out = tmp_path / f"v{n}"
+        assert main(["validate", str(CDIP), "--depth", "262", "--realisations", "1",
+                     "--components", str(n), "--spread", "10", "--output", str(out)]) == 0
+        rows[n] = pd.read_csv(out / "validation_blocks.csv").dropna(
+            subset=["predicted_skewness [-]"])
+    a, b = rows[32], rows[128]
+    assert ((a["predicted_skewness [-]"] / b["predicted_skewness [-]"] - 1).abs() < 0.01).all()
+    assert "predicted_skewness_short_crested [-]" in a.columns
+    assert (a["predicted_skewness_short_crested [-]"] > 0).all()
+    assert main(["validate", str(CDIP), "--components", "2"]) == 2
+    assert "--components" in capsys.readouterr().err
+
+
+def test_missing_elevation_unit_names_the_option(tmp_path, capsys):
+    rec = tmp_path / "record.csv"
+    rec.write_text("time,eta\n" + "\n".join(f"{i * 0.5},{0.1 * (i % 7)}" for i in range(50))
+                   + "\n")
+    assert main(["validate", str(rec), "--start", "2024-01-01T00:00Z"]) == 1
+    err = capsys.readouterr().err
+    assert "--units" in err and "units=" not in err and "\n" == err[-1] and err.count("\n") == 1
 
 
 def test_validate_bad_option_is_one_line(tmp_path, capsys):

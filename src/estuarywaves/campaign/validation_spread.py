@@ -28,6 +28,8 @@ import numpy as np
 import xarray as xr
 from numpy.typing import NDArray
 
+from estuarywaves.campaign.sensor_predictions import RESAMPLE_POINTS
+from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.second_order.directional import directional_kernels
 from estuarywaves.seas import spreading as spreading_functions
@@ -123,7 +125,9 @@ def short_crested_record(omega, density, spread: Spread, profile, sensor: str, *
         m (None deep), m/s², components (``n_components // DIRECTIONS`` frequency bins).
     """
     n_f = max(4, int(n_components) // DIRECTIONS)
-    comp = directional_components(omega, density, spread.density, n_frequencies=n_f,
+    om, dens = resample(np.asarray(omega, dtype=float), np.asarray(density, dtype=float),
+                        RESAMPLE_POINTS)
+    comp = directional_components(om, dens, spread.density, n_frequencies=n_f,
                                   n_directions=DIRECTIONS, theta_grid=spread.theta,
                                   spreading_omega=spread.omega)
     note = ""
