@@ -46,8 +46,6 @@ __all__ = [
     "SeaStateInput",
     "load_inputs",
     "build_sea_states",
-    "continuations",
-    "continue_profile",
 ]
 
 #: Gravity of every campaign computation, m/s².

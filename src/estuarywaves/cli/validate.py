@@ -96,7 +96,8 @@ def build_validate(parser: argparse.ArgumentParser):
                         "directional moments, if it has them)")
     parser.add_argument("--adcp", type=Path, default=None, metavar="FILE",
                         help="ADCP profiles paired with the blocks: predictions on the "
-                        "sheared current, the uniform current of the same U(0) and no current")
+                        "sheared current, the uniform current of the same U(0) and no current "
+                        "(default: none)")
     parser.add_argument("--wave-direction", type=float, default=None, metavar="DEG",
                         help="mean wave direction, degrees coming from, to project the ADCP "
                         "current on (default: the --spectra file's mean direction)")
@@ -107,7 +108,8 @@ def build_validate(parser: argparse.ArgumentParser):
                         help="largest time between a block's middle and its ADCP ensemble "
                         "(default: 30min)")
     parser.add_argument("--include-suspect", action="store_true",
-                        help="pool the blocks that fail the plausibility tests too")
+                        help="pool the blocks that fail the plausibility tests too (default: "
+                        "they are left out and counted)")
     parser.add_argument("--realisations", type=int, default=16,
                         help="Monte Carlo records per block (default: 16)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (default: 0)")
