@@ -195,24 +195,14 @@ def record_skewness(record, method: str = "leading_order", sigma: float | None =
 
 
 def sensor_skewness(
-    omega: ArrayLike,
-    density: ArrayLike,
-    profile: Profile,
-    sensor: str,
-    *,
-    surface_current: float = 0.0,
-    depth: float | None = None,
-    g: float = 9.81,
-    n_components: int = 128,
-    response: Response | None = None,
-    method: str = "leading_order",
-    sigma: float | None = None,
+    omega: ArrayLike, density: ArrayLike, profile: Profile, sensor: str, *,
+    method: str = "leading_order", sigma: float | None = None, **options: object,
 ) -> float:
     """Skewness of the record ``sensor`` writes of one sea state.
 
     Parameters
     ----------
-    omega, density, profile, sensor, surface_current, depth, g, n_components, response
+    omega, density, profile, sensor
         See :func:`sensor_record`.
     method : {"leading_order", "exact"}
         ``3 E[ζ₁²ζ₂]/σ³`` (default) or the exact finite-N skewness of the
@@ -220,15 +210,17 @@ def sensor_skewness(
     sigma : float, optional
         Standard deviation of the leading order's ``σ³``, m (e.g. the measured
         one); default that of the record's components.
+    **options
+        ``surface_current``, ``depth``, ``g``, ``n_components``, ``response`` of
+        :func:`sensor_record`.
 
     Returns
     -------
     float
         ``λ₃`` of the sensor's record (module docstring).
     """
-    rec = sensor_record(omega, density, profile, sensor, surface_current=surface_current,
-                        depth=depth, g=g, n_components=n_components, response=response)
-    return record_skewness(rec, method, sigma)
+    return record_skewness(sensor_record(omega, density, profile, sensor, **options), method,
+                           sigma)
 
 
 def sensor_task(payload) -> tuple[float, str]:

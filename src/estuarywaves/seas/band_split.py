@@ -29,6 +29,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import hilbert
 
+from estuarywaves.seas.measured import lagged_products
+
 __all__ = ["BandMoments", "split_run", "band_moments", "band_edges"]
 
 
@@ -49,17 +51,7 @@ def _mean_se(series: list[NDArray], fs: float, max_lag_s: float) -> tuple[float,
     n = allp.size
     mean = float(allp.mean())
     lag = max(1, int(round(max_lag_s * fs)))
-    num = np.zeros(lag + 1)
-    cnt = np.zeros(lag + 1)
-    for s in series:
-        d = s - mean
-        m = d.size
-        L = min(lag, m - 1)
-        nfft = 1 << int(np.ceil(np.log2(2 * m)))
-        sp = np.fft.rfft(d, nfft)
-        ac = np.fft.irfft(sp * np.conj(sp), nfft)[: L + 1]
-        num[: L + 1] += ac
-        cnt[: L + 1] += m - np.arange(L + 1)
+    num, cnt = lagged_products([s - mean for s in series], lag)
     gamma = np.where(cnt > 0, num / np.maximum(cnt, 1), 0.0)
     var = (gamma[0] + 2.0 * float(np.sum(gamma[1:]))) / n
     return mean, float(np.sqrt(max(var, gamma[0] / n)))

@@ -156,10 +156,9 @@ def block_plausibility(
 
     Parameters
     ----------
-    segments : list of ndarray
-        The block's good runs, m, with the block's mean removed.
-    fs : float
-        Sample rate, Hz.
+    segments, fs
+        The block's good runs (m, its mean removed) and the sample rate (Hz), as
+        :func:`estuarywaves.seas.measured.block_segments` gives them.
     hs : float
         The block's ``4σ``, m.
     crests : array_like

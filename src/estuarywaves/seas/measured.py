@@ -46,6 +46,7 @@ from estuarywaves.seas.record_qc import runs_of
 from estuarywaves.seas.record_statistics import crests, rogue_probability
 
 __all__ = ["BlockStatistics", "block_statistics", "block_segments", "good_runs",
+           "lagged_products",
            "moment_standard_errors",
            "welch_spectrum", "block_edges", "EXCEEDANCE_LEVELS"]
 
@@ -73,21 +74,27 @@ def good_runs(eta: ArrayLike, good: ArrayLike, time: ArrayLike | None = None,
     return out
 
 
-def _autocorrelation(segments: list[NDArray], max_lag: int) -> NDArray[np.float64]:
-    """``ρ_k``, k = 0 … max_lag, from zero-mean segments (pairs within segments)."""
+def lagged_products(segments: list[NDArray], max_lag: int
+                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(Σ x_t x_{t+k}, number of pairs)`` for k = 0 … max_lag, pairs within segments."""
     num = np.zeros(max_lag + 1)
     cnt = np.zeros(max_lag + 1)
-    var_sum, n = 0.0, 0
     for s in segments:
         m = s.size
-        var_sum += float(np.dot(s, s))
-        n += m
         L = min(max_lag, m - 1)
         nfft = 1 << int(np.ceil(np.log2(2 * m)))
         f = np.fft.rfft(s, nfft)
         ac = np.fft.irfft(f * np.conj(f), nfft)[: L + 1]
         num[: L + 1] += ac
         cnt[: L + 1] += m - np.arange(L + 1)
+    return num, cnt
+
+
+def _autocorrelation(segments: list[NDArray], max_lag: int) -> NDArray[np.float64]:
+    """``ρ_k``, k = 0 … max_lag, from zero-mean segments (pairs within segments)."""
+    num, cnt = lagged_products(segments, max_lag)
+    var_sum = sum(float(np.dot(s, s)) for s in segments)
+    n = sum(s.size for s in segments)
     with np.errstate(invalid="ignore", divide="ignore"):
         rho = (num / np.maximum(cnt, 1)) / (var_sum / max(n, 1))
     rho[cnt == 0] = 0.0
