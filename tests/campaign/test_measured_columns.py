@@ -151,7 +151,7 @@ def test_risk_table_gains_measured_columns(runs) -> None:
     assert r["predicted_skewness_nb"] == pytest.approx(m["nb_skewness"])
     assert r["measured_minus_predicted_skewness"] == pytest.approx(
         m["measured_skewness"] - m["nb_skewness"])
-    # the fixed sensor's skewness, exact from the kernels of the analysed spectrum: near the
+    # the fixed sensor's leading-order skewness from the analysed spectrum: near the
     # narrow-band value of the same sea state, and its difference from the measured one
     assert m["measured_sensor"] == "fixed"
     assert m["predicted_skewness_sensor"] == pytest.approx(m["nb_skewness"], rel=0.3)

@@ -307,7 +307,8 @@ def add_measured_columns(cfg: CampaignConfig, records: ElevationRecords | None, 
             f"{n_ok} of "
             f"{len(cols)} sea states have a measured block (measured_reason in per_sea_state "
             "says why the others have none); predicted_skewness_sensor is the skewness that "
-            "sensor records (exact from the kernels of its record), the other predictions are "
+            "sensor records (the leading order 3E[z1^2 z2]/sigma^3 of the kernels of its record, "
+            "the continuum integral), the other predictions are "
             "for a fixed sensor (Eulerian elevation)"
         )
     return per, per_phase
