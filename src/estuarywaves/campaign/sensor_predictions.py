@@ -33,9 +33,9 @@ analysed (mapped to the engine's frame,
   integral, whatever ``n_components`` the discrete sea has.  The exact
   skewness of the finite-``N`` second-order model
   (:func:`estuarywaves.theory.second_order_skewness`, ``method="exact"``)
-  adds the bound-wave variance and a cubic trace term: both grow with ``∫ S k² dω``, which a measured spectrum's noise floor
-  dominates, and they are of the order of the third-order terms the model
-  lacks; it is a sensitivity, not the prediction (one-point statistics do not
+  adds the bound-wave variance and a cubic trace term: both grow with
+  ``∫ S k² dω``, which a measured spectrum's noise floor dominates, and they
+  are of the order of the third-order terms the model lacks; it is a sensitivity, not the prediction (one-point statistics do not
   depend on the frame otherwise).
 
 :func:`sensor_record` is the one implementation of the sensor's record,
