@@ -23,8 +23,8 @@ analysed (mapped to the engine's frame,
 * a filtered sensor filters what it records, at the frequencies it records:
   the absolute ones of a moored buoy
   (:func:`estuarywaves.seas.sensors.filter_kernels` on ``ω_a``);
-* the skewness held against a measurement is the converged leading order ``λ₃
-  = 3 E[ζ₁²ζ₂]/σ³`` of the record's kernels, with ``sigma`` the measured
+* the skewness held against a measurement is the converged leading order
+  ``λ₃ = 3 E[ζ₁²ζ₂]/σ³`` of the record's kernels, with ``sigma`` the measured
   standard deviation (else that of the components): the double integral over
   the spectrum, by the quadrature of
   :mod:`estuarywaves.seas.kernel_quadrature` (at least
@@ -34,8 +34,8 @@ analysed (mapped to the engine's frame,
   whatever ``n_components`` the discrete sea has. The exact skewness of the
   finite-``N`` second-order model
   (:func:`estuarywaves.theory.second_order_skewness`, ``method="exact"``) adds
-  the bound-wave variance and a cubic trace term: both grow with ``∫ S k²
-  dω``, which a measured spectrum's noise floor dominates, and they are of the
+  the bound-wave variance and a cubic trace term: both grow with
+  ``∫ S k² dω``, which a measured spectrum's noise floor dominates, and they are of the
   order of the third-order terms the model lacks; it is a sensitivity, not the
   prediction (one-point statistics do not depend on the frame otherwise).
 
