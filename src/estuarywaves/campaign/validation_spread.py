@@ -32,7 +32,7 @@ from estuarywaves.campaign.sensor_predictions import RESAMPLE_POINTS
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.second_order.directional import directional_kernels
-from estuarywaves.seas import spreading as spreading_functions
+from estuarywaves.seas.spreading import cos2s
 from estuarywaves.seas.directional_sampling import directional_components
 from estuarywaves.seas.sensors import DATAWELL_MKIII, SPOTTER, filter_kernels
 
@@ -86,7 +86,7 @@ def cos2s_spread(s: float, n_theta: int = 360) -> Spread:
     if not s > 0:
         raise ValueError(f"the spreading parameter s must be > 0, got {s}")
     theta = np.arange(n_theta) * (2 * np.pi / n_theta)
-    d = spreading_functions.cos2s(theta, np.zeros(2), np.full(2, float(s)))
+    d = cos2s(theta, np.zeros(2), np.full(2, float(s)))
     return Spread(theta, np.array([0.0, 1e3]), d, f"cos-2s, s = {s:g} (given)")
 
 
