@@ -32,9 +32,9 @@ from estuarywaves.campaign.sensor_predictions import RESAMPLE_POINTS
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.second_order.directional import directional_kernels
-from estuarywaves.seas.spreading import cos2s
 from estuarywaves.seas.directional_sampling import directional_components
 from estuarywaves.seas.sensors import DATAWELL_MKIII, SPOTTER, filter_kernels
+from estuarywaves.seas.spreading import cos2s
 
 __all__ = ["DIRECTIONS", "Spread", "cos2s_spread", "file_spread", "short_crested_record"]
 
