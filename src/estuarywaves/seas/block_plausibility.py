@@ -17,8 +17,8 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
     average, the centre of a wave group shaped like the autocorrelation
     function (Lindgren 1970; Boccotti 1983; the NewWave of Tromans, Anaturk &
     Hagemeijer 1991): a deep trough of depth ``d`` lies between crests of
-    about ``0.6 d`` to ``0.75 d`` for wind-sea spectra, as the troughs beside a
-    crest of 2.5 Hs are 1.7 Hs deep.  A trough counts only where the highest
+    about ``0.6 d`` to ``0.75 d`` for wind-sea spectra (and the troughs beside
+    a real extreme crest are deep).  A trough counts only where the highest
     elevation within one peak period either side is below ``isolation · d``
     (default 0.4): a dip of the buoy, not the trough of a group.
 ``crest``
@@ -44,10 +44,9 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
     1963), the critical second difference ``g Δt²/2`` of WAFO's
     ``findoutliers`` (Brodtkorb et al. 2000); QARTOD's wave-data manual
     (U.S. IOOS) lists an acceleration limit among its tests of displacement
-    records, the limit left to the operator.  The second-order model of a
-    steep sea (``k_p Hs/2 ≈ 0.17``) with its sum harmonics passes ``g/2`` in
-    about 1 % of its samples, so the default is twice that limit: only
-    motions that no wave makes are counted.
+    records, the limit left to the operator.  A second-order sea that steep
+    with its sum harmonics passes ``g/2`` at some crests, so the default is
+    twice that limit: only motions that no wave makes are counted.
 ``kurtosis``
     the kurtosis of the block with its most extreme wave group left out
     (two peak periods either side of the largest ``|η|``) above
@@ -56,9 +55,8 @@ nothing is removed or filled, and suspect blocks stay in the block tables.
     Fedele 2007, with ``λ₃ ≈ 3μ``); the margin (default 1) covers third-order
     (quasi-resonant) effects, whose excess kurtosis stays below about 1 even
     in long-crested tank seas (Janssen 2003).  One group is left out because a
-    single real extreme crest raises its block's kurtosis by itself (a crest
-    of 2.5 Hs takes a half-hour's kurtosis above 6); several implausible
-    excursions do not go away with one group.
+    single real extreme crest raises its block's kurtosis far by itself;
+    several implausible excursions do not go away with one group.
 """
 
 from __future__ import annotations
