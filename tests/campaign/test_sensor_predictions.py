@@ -4,13 +4,19 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.integrate import trapezoid
 
-from estuarywaves.campaign.sensor_predictions import sensor_skewness, sensor_task
+from estuarywaves.campaign.sensor_predictions import (
+    RESAMPLE_POINTS,
+    sensor_skewness,
+    sensor_task,
+)
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.profiles import uniform
 from estuarywaves.seas import random_sea, spectra
+from estuarywaves.seas.kernel_quadrature import QUADRATURE_COMPONENTS
 from estuarywaves.seas.sensors import InstrumentResponse
-from estuarywaves.theory import second_order_skewness
+from estuarywaves.theory import leading_order_skewness, second_order_skewness
 
 OMEGA = np.linspace(0.3, 3.0, 400)
 
@@ -25,12 +31,37 @@ def _skewness(sensor, u0=0.0, hs=1.0, **kw):
                            **kw)
 
 
-def test_fixed_sensor_is_the_exact_skewness_of_the_eulerian_sea_in_any_frame():
-    om, dens = resample(*_spectrum(), 16 * 64)
-    sea = random_sea.sea_state(om, dens, uniform(), n_components=64)
-    exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+def _continuum_deep_water(om, dens, g=9.81):
+    """``3·2∫∫ S S (A⁺ + A⁻) dω dω' / σ³`` in deep water without current, where
+    ``A⁺ + A⁻ = (k + k' − |k − k'|)/4 = min(k, k')/2``: a trapezoidal double integral."""
+    k = om**2 / g
+    inner = trapezoid(dens[None, :] * np.minimum(k[:, None], k[None, :]) / 2, om, axis=1)
+    third = 2.0 * trapezoid(dens * inner, om)
+    return 3.0 * third / trapezoid(dens, om) ** 1.5
+
+
+@pytest.mark.parametrize("n", [32, 128, 1024])
+def test_fixed_sensor_is_the_continuum_leading_order_in_any_frame(n):
+    om, dens = _spectrum(hs=4.0)
+    ref = _continuum_deep_water(om, dens)
     for u0 in (0.0, 1.0, -0.5):
-        assert _skewness("fixed", u0) == pytest.approx(exact, rel=1e-12)
+        lam = sensor_skewness(om, dens, uniform(), "fixed", surface_current=u0, n_components=n)
+        assert lam == pytest.approx(ref, rel=2e-3)
+    # σ³ of a measured variance: the third moment is the same, the normalisation is not
+    sigma = 1.1 * float(np.sqrt(trapezoid(dens, om)))
+    assert sensor_skewness(om, dens, uniform(), "fixed", sigma=sigma, n_components=n) == \
+        pytest.approx(ref / 1.1**3, rel=2e-3)
+
+
+def test_exact_method_is_the_finite_n_second_order_skewness():
+    n = 64
+    om, dens = resample(*_spectrum(), max(RESAMPLE_POINTS, 64 * QUADRATURE_COMPONENTS))
+    sea = random_sea.sea_state(om, dens, uniform(), n_components=n)
+    exact = second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    assert _skewness("fixed", method="exact") == pytest.approx(exact, rel=1e-12)
+    # the finite-N model's bound-wave variance and cubic term: not the leading order
+    assert exact != pytest.approx(leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus),
+                                  rel=1e-3)
 
 
 @pytest.mark.parametrize("u0", [0.0, 1.0, -0.5])

@@ -45,7 +45,9 @@ from scipy.signal import welch
 from estuarywaves.seas.record_qc import runs_of
 from estuarywaves.seas.record_statistics import crests, rogue_probability
 
-__all__ = ["BlockStatistics", "block_statistics", "good_runs", "moment_standard_errors",
+__all__ = ["BlockStatistics", "block_statistics", "block_segments", "good_runs",
+           "lagged_products",
+           "moment_standard_errors",
            "welch_spectrum", "block_edges", "EXCEEDANCE_LEVELS"]
 
 #: Crest heights (in units of Hs) at which the exceedance is tabulated.
@@ -72,21 +74,27 @@ def good_runs(eta: ArrayLike, good: ArrayLike, time: ArrayLike | None = None,
     return out
 
 
-def _autocorrelation(segments: list[NDArray], max_lag: int) -> NDArray[np.float64]:
-    """``ρ_k``, k = 0 … max_lag, from zero-mean segments (pairs within segments)."""
+def lagged_products(segments: list[NDArray], max_lag: int
+                    ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """``(Σ x_t x_{t+k}, number of pairs)`` for k = 0 … max_lag, pairs within segments."""
     num = np.zeros(max_lag + 1)
     cnt = np.zeros(max_lag + 1)
-    var_sum, n = 0.0, 0
     for s in segments:
         m = s.size
-        var_sum += float(np.dot(s, s))
-        n += m
         L = min(max_lag, m - 1)
         nfft = 1 << int(np.ceil(np.log2(2 * m)))
         f = np.fft.rfft(s, nfft)
         ac = np.fft.irfft(f * np.conj(f), nfft)[: L + 1]
         num[: L + 1] += ac
         cnt[: L + 1] += m - np.arange(L + 1)
+    return num, cnt
+
+
+def _autocorrelation(segments: list[NDArray], max_lag: int) -> NDArray[np.float64]:
+    """``ρ_k``, k = 0 … max_lag, from zero-mean segments (pairs within segments)."""
+    num, cnt = lagged_products(segments, max_lag)
+    var_sum = sum(float(np.dot(s, s)) for s in segments)
+    n = sum(s.size for s in segments)
     with np.errstate(invalid="ignore", divide="ignore"):
         rho = (num / np.maximum(cnt, 1)) / (var_sum / max(n, 1))
     rho[cnt == 0] = 0.0
@@ -164,6 +172,7 @@ class BlockStatistics:
     freq: NDArray[np.float64] = field(repr=False)
     density: NDArray[np.float64] = field(repr=False)
     dof: float = 0.0
+    segments: list = field(default_factory=list, repr=False)
 
     def exceedance(self, levels: ArrayLike = EXCEEDANCE_LEVELS, alpha: float = 0.05
                    ) -> pd.DataFrame:
@@ -198,19 +207,13 @@ def block_statistics(
     min_run_s, max_lag_s, segment_s : float
         Shortest run kept; lag cut of the SE sums; Welch segment, s.
     """
-    z = np.asarray(eta, dtype=float)
-    runs = good_runs(z, good, time, fs)
-    n_min = int(np.ceil(min_run_s * fs))
-    kept = [(a, b) for a, b in runs if b - a >= n_min]
-    dropped = len(runs) - len(kept)
-    segs = [z[a:b] for a, b in kept]
+    segs, n_runs, dropped = block_segments(eta, good, fs, time=time, min_run_s=min_run_s)
     n = sum(s.size for s in segs)
+    n_min = int(np.ceil(min_run_s * fs))
     nan = float("nan")
     if n < max(10, n_min):
-        return BlockStatistics(start, n, len(kept), dropped, nan, nan, nan, nan, nan, nan, 0,
+        return BlockStatistics(start, n, n_runs, dropped, nan, nan, nan, nan, nan, nan, 0,
                                nan, nan, np.empty(0), np.empty(0), np.empty(0), np.empty(0), 0.0)
-    mean = float(np.concatenate(segs).mean())
-    segs = [s - mean for s in segs]
     allz = np.concatenate(segs)
     m2 = float(np.mean(allz**2))
     sk = float(np.mean(allz**3) / m2**1.5)
@@ -221,8 +224,30 @@ def block_statistics(
     f, p, dof = welch_spectrum(segs, fs, segment_s)
     hs = 4.0 * np.sqrt(m2)
     big = float(cr.max()) if cr.size else nan
-    return BlockStatistics(start, n, len(kept), dropped, hs, sk, se3, ku, se4, neff, int(cr.size),
-                           big, big / hs, cr, tr, f, p, dof)
+    return BlockStatistics(start, n, n_runs, dropped, hs, sk, se3, ku, se4, neff, int(cr.size),
+                           big, big / hs, cr, tr, f, p, dof, segs)
+
+
+def block_segments(eta: ArrayLike, good: ArrayLike, fs: float, *, time: ArrayLike | None = None,
+                   min_run_s: float = 60.0) -> tuple[list[NDArray[np.float64]], int, int]:
+    """The block's good runs of at least ``min_run_s`` with the block's mean removed.
+
+    Returns
+    -------
+    segments : list of ndarray
+        m.
+    n_runs, n_short_dropped : int
+        Runs kept and runs dropped as too short.
+    """
+    z = np.asarray(eta, dtype=float)
+    runs = good_runs(z, good, time, fs)
+    n_min = int(np.ceil(min_run_s * fs))
+    kept = [(a, b) for a, b in runs if b - a >= n_min]
+    segs = [z[a:b] for a, b in kept]
+    if segs:
+        mean = float(np.concatenate(segs).mean())
+        segs = [s - mean for s in segs]
+    return segs, len(kept), len(runs) - len(kept)
 
 
 def block_edges(time: ArrayLike, block_s: float = 1800.0,
