@@ -45,6 +45,13 @@ def test_validate_cdip_067(tmp_path, capsys):
     assert (ok["band_lo_hz [Hz]"] < ok["band_hi_hz [Hz]"]).all()
     assert "## Skewness by band" in text and "Prediction: the leading-order skewness" in text
     assert "Plausibility:" in text
+    # the exact second-order crest tail of the sensor's record, from 0.5 Hs up
+    crest = pd.read_csv(out / "validation_crest.csv").set_index("level [-]")
+    assert crest.loc[crest.index < 0.5, "pred_exact [-]"].isna().all()
+    exact = crest.loc[[0.6, 0.8, 1.0], "pred_exact [-]"]
+    assert (exact > 0).all() and exact.is_monotonic_decreasing
+    # Rayleigh's tail for the levels in the block's linear Hs is not the sensor's
+    assert (exact != crest.loc[[0.6, 0.8, 1.0], "pred_rayleigh [-]"]).all()
 
 
 def test_validate_components_and_spread_options(tmp_path, capsys):

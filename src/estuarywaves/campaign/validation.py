@@ -32,10 +32,14 @@ implementation the campaign uses too):
   (:mod:`estuarywaves.seas.block_plausibility`): a block that fails is
   ``suspect`` with its reason; by default it is left out of every pooled
   statistic;
-* the crest exceedance by Monte Carlo (an ensemble of records of the block's
-  length and sample rate, for the chosen sensor, on the components of the
-  full-band spectrum, whose band the row states), Forristall 2-D and 3-D,
-  Tayfun (``A⁺(ω_m, ω_m)``) and Rayleigh.
+* the crest exceedance: exact, the second-order crest tail of the sensor's
+  record on the components of the ensemble
+  (:func:`estuarywaves.theory.second_order_tails`, with the quadrature
+  kernels of a filter without linear phase); by Monte Carlo (an ensemble of
+  records of the block's length and sample rate, for the chosen sensor, on
+  the components of the full-band spectrum, whose band the row states);
+  Forristall 2-D and 3-D, Tayfun (``A⁺(ω_m, ω_m)``) and Rayleigh as
+  references.
 
 Pooled: per model, ``χ² = Σ ((λ₃ − λ̂₃)/SE)²`` over the blocks (with its
 p-value, ``n`` degrees of freedom) and the z-score of the inverse-variance
@@ -68,6 +72,7 @@ from estuarywaves.seas.measured import (
 from estuarywaves.seas.record_statistics import rogue_probability
 from estuarywaves.seas.sensors import SENSOR_MODELS, Response
 from estuarywaves.theory.band_skewness import band_skewness
+from estuarywaves.theory.exact_tails import second_order_tails
 from estuarywaves.theory.forristall import forristall_crest_exceedance, forristall_parameters
 from estuarywaves.theory.narrow_band import crest_exceedance, rayleigh_crest_exceedance
 
@@ -75,7 +80,7 @@ __all__ = ["BlockValidation", "ValidationResult", "validate_block", "validate_re
            "CREST_MODELS", "BAND_MODELS"]
 
 #: Crest-exceedance predictions, by column suffix.
-CREST_MODELS = ("mc", "forristall_2d", "forristall_3d", "tayfun", "rayleigh")
+CREST_MODELS = ("exact", "mc", "forristall_2d", "forristall_3d", "tayfun", "rayleigh")
 #: Band comparisons of the pooled table: (model, measured column, its SE, predicted column).
 BAND_MODELS = (
     ("wave_band", "measured_wave_band_skewness", "measured_wave_band_skewness_se",
@@ -286,6 +291,8 @@ def validate_block(
     a_mm = float(np.interp(p.omega_m, sea.omega, np.diag(sea.a_plus)))
     crest_rows["pred_tayfun"] = crest_exceedance(x, a_mm * p.sigma)
     crest_rows["pred_rayleigh"] = rayleigh_crest_exceedance(x)
+    # the exact second-order tail of the sensor's record (the components of the ensemble)
+    crest_rows["pred_exact"] = second_order_tails(mc_sea, x).crest
     exc = m.exceedance(x)
     crest_rows["n_exceed"] = exc["n_exceed"].to_numpy()
     crest_rows["n_crests"] = m.n_crests
@@ -425,7 +432,9 @@ def validate_record(
         for model in CREST_MODELS:
             col = f"pred_{model}"
             wsum = crest_blocks[col] * crest_blocks["n_crests"]
-            pooled_crest[col] = (wsum.groupby(crest_blocks["level"]).sum() / n_tot).to_numpy()
+            # NaN where a model has no value (the exact crest tail below 0.5 Hs)
+            pooled_crest[col] = (wsum.groupby(crest_blocks["level"]).sum(min_count=1)
+                                 / n_tot).to_numpy()
     ok = _pooled_blocks(blocks, include_suspect)
     valid = blocks[blocks["valid"].astype(bool)] if not blocks.empty else blocks
     suspect = valid[valid["suspect"].astype(bool)] if len(valid) else valid
