@@ -397,3 +397,31 @@ def test_exact_statistics_in_every_row_and_phase(analysed) -> None:
     summary = (out / "summary.md").read_text()
     assert "shear effect on P(crest > 1.25 Hs)" in summary
     assert "cut at 3 f_p / 4 f_p / 2N" in summary
+
+
+def test_input_intervals_collapse_to_the_sampling_ones_without_input_noise(campaign_files):
+    from dataclasses import replace as dc_replace
+
+    from estuarywaves.campaign import uncertainty_summary
+
+    cfg = config.load_config(campaign_files / "campaign.toml")
+    quiet = dc_replace(cfg.uncertainty, scale=0.0)
+    res = campaign.run_campaign(config.replace(cfg, realisations=0, uncertainty=quiet))
+    prim = res.per_sea_state[res.per_sea_state["profile"] == cfg.primary]
+    for effect in ("exact_skewness_change", "exact_rogue_ratio", "exact_rogue"):
+        np.testing.assert_array_equal(prim[effect + "_input_lo"], prim[effect])
+        np.testing.assert_array_equal(prim[effect + "_input_hi"], prim[effect])
+    for key in uncertainty_summary.PHASE_EFFECTS:
+        np.testing.assert_array_equal(res.per_phase[key + "_input_lo"], res.per_phase[key + "_lo"])
+        np.testing.assert_array_equal(res.per_phase[key + "_input_hi"], res.per_phase[key + "_hi"])
+    d = res.differences.set_index("effect")
+    np.testing.assert_array_equal(d["difference_lo"], d["difference_sampling_lo"])
+    np.testing.assert_array_equal(d["p_value"], d["p_value_sampling"])
+    # with the noise, the per-sea-state intervals open and the sources are recorded
+    noisy = campaign.run_campaign(config.replace(cfg, realisations=0))
+    prim = noisy.per_sea_state[noisy.per_sea_state["profile"] == cfg.primary]
+    assert np.all(prim["exact_skewness_change_input_hi"] > prim["exact_skewness_change"])
+    assert set(prim["input_spectrum_source"]) == {"default"}
+    assert set(prim["input_pairing_source"]) == {"data"}
+    shares = noisy.budget.filter(like="share_").sum(axis=1)
+    np.testing.assert_allclose(shares, 1.0, rtol=1e-12)

@@ -56,6 +56,19 @@ Example (every key but the two file lists has a default)::
     exact_components = 32            # components of the exact statistics
     reference_samples = 0            # > 0: line-sampling check of each exact rogue probability
 
+    [uncertainty]                    # input uncertainties where the files do not state them
+    spectrum_dof = 32                # degrees of freedom of each band density
+    velocity_std_m_s = 0.02          # ensemble-mean noise of an ADCP bin
+    bin_depth_m = 0.1                # height of the bins below the surface
+    depth_adcp_m = 0.1               # water depth, by its source (adcp, buoy, config)
+    depth_buoy_m = 0.5
+    depth_config_m = 1.0
+    direction_deg = 5.0              # mean wave direction against the current
+    pairing = true                   # the current's change over the pairing offset
+    scale = 1.0                      # multiplies every standard deviation (0: exact inputs)
+    spectrum_draws = 8               # draws of the spectrum's chi-squared noise per sea state
+    enabled = true                   # false: no input intervals
+
     [run]
     workers = 1                      # > 1: a local dask cluster
     scheduler = ""                   # address of an existing dask scheduler
@@ -94,6 +107,7 @@ import pandas as pd
 from pydantic import ValidationError
 
 from estuarywaves.campaign.schema import METHOD_NAMES, CampaignFile, format_errors
+from estuarywaves.fielddata.input_uncertainty import UncertaintyDefaults
 from estuarywaves.runtime.errors import ConfigError, UsageError
 
 __all__ = ["ConfigError", "CampaignConfig", "load_config", "config_from_dict"]
@@ -163,6 +177,9 @@ class CampaignConfig:
     elevation_block: pd.Timedelta | None = None
     elevation_align: str = "start"
     frames: tuple[str | None, ...] = ()
+    uncertainty: UncertaintyDefaults = field(default_factory=UncertaintyDefaults)
+    input_uncertainty: bool = True
+    uncertainty_draws: int = 8
 
     def spectra_frame(self, i: int, file_frame: str | None = None) -> str:
         """Frame of spectra file ``i``: the configuration's, else the file's, else ``"earth"``."""
@@ -181,6 +198,8 @@ class CampaignConfig:
                 value = str(value)
             elif isinstance(value, tuple):
                 value = list(value)
+            elif isinstance(value, UncertaintyDefaults):
+                value = dataclasses.asdict(value)
             out[key] = value
         return out
 
@@ -302,8 +321,20 @@ def config_from_dict(
         adcp_timezone=adcp.timezone,
         force=run.force,
         frames=_frames(spec),
+        uncertainty=_uncertainty(model.uncertainty),
+        input_uncertainty=model.uncertainty.enabled,
+        uncertainty_draws=model.uncertainty.spectrum_draws,
         **_elevation(model, where, base),
     )
+
+
+def _uncertainty(section) -> UncertaintyDefaults:
+    return UncertaintyDefaults(
+        spectrum_dof=section.spectrum_dof, velocity_std_m_s=section.velocity_std_m_s,
+        bin_depth_m=section.bin_depth_m,
+        depth_m={"adcp": section.depth_adcp_m, "buoy": section.depth_buoy_m,
+                 "config": section.depth_config_m},
+        direction_deg=section.direction_deg, pairing=section.pairing, scale=section.scale)
 
 
 def _frames(spec) -> tuple[str | None, ...]:

@@ -12,6 +12,9 @@ Steps (each a plain function; :func:`run_campaign` chains them):
    surface continuation (fast), and :func:`select_for_ensembles` picks the sea
    states where the shear changes the narrow-band skewness most, phase by
    phase, for the Monte Carlo ensembles.
+   :func:`estuarywaves.campaign.uncertainty.propagate` then moves every input
+   of every sea state by one standard deviation per mode and screens again the
+   predictions of the effects (the delta method of the input intervals).
 4. :func:`simulate_selected` runs the ensembles (every profile of a sea state
    on the same random components), in this process or on dask.
 5. :func:`~estuarywaves.campaign.summary.summarise` builds the tables
@@ -35,7 +38,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pandas as pd
 
-from estuarywaves.campaign import predictions, short_crested
+from estuarywaves.campaign import predictions, short_crested, uncertainty, uncertainty_summary
 from estuarywaves.campaign import shear_effect as shear_comparison
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.inputs import (
@@ -87,6 +90,12 @@ class CampaignResult:
     inputs: CampaignInputs
     elevation: ElevationRecords | None = None
     predictions: dict[int, list[shear_comparison.ProfileResult]] = field(default_factory=dict)
+    #: Ebb − flood of every effect, with and without the input uncertainty.
+    differences: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: Shares of each input in the variance of each phase mean.
+    budget: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: ``{index: uncertainty.Propagated}`` of every sea state (empty when off).
+    propagated: dict = field(default_factory=dict)
 
 
 def sea_state_label(time) -> str:
@@ -428,6 +437,10 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
         mapped: dict = {}
         screened = screen(cfg, states, extraps, progress=progress, client=client,
                           mapped_out=mapped)
+        propagated, sources = ({}, {})
+        if cfg.input_uncertainty and cfg.exact_tails:
+            propagated, sources = uncertainty.propagate(cfg, states, inputs, progress=progress,
+                                                        client=client)
         selected = select_for_ensembles(cfg, states, screened)
         if before_ensembles is not None:
             before_ensembles(cfg, states, selected)
@@ -439,6 +452,12 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
     per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes,
                                           sensed=sensed)
+    differences, budget = pd.DataFrame(), pd.DataFrame()
+    if propagated and not per_phase.empty:
+        per = uncertainty_summary.sea_state_columns(per, cfg.primary, propagated, sources)
+        per_phase = uncertainty_summary.phase_columns(per_phase, per, cfg.primary, propagated)
+        differences = uncertainty_summary.phase_differences(per, cfg.primary, propagated)
+        budget = uncertainty_summary.budget(per, cfg.primary, propagated)
     every = {s.index: simulated.get(s.index, screened[s.index]) for s in states}
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs,
-                          records, every)
+                          records, every, differences, budget, propagated)

@@ -19,6 +19,11 @@ import numpy as np
 import pandas as pd
 
 from estuarywaves._version import __version__
+from estuarywaves.campaign.uncertainty_report import (
+    budget_markdown,
+    differences_markdown,
+    input_interval,
+)
 from estuarywaves.campaign.warning_summary import (
     group_warnings,
     warning_groups_markdown,
@@ -158,11 +163,15 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     ]
     for _, r in per_phase.iterrows():
         ratio, lo, hi = get(r, "exact_rogue_ratio")
+        with_inputs = input_interval(r, "exact_skewness_change")
         lines.append(
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
-            f"{pct(*get(r, 'exact_skewness_change'))} | {pct(*get(r, 'nb_skewness_change'))} | "
+            f"{pct(*get(r, 'exact_skewness_change'))}{with_inputs} | "
+            f"{pct(*get(r, 'nb_skewness_change'))} | "
             f"{pct(*get(r, 'mc_skewness_change'))} | {prob(*get(r, 'exact_rogue_no_shear'))} | "
-            f"{prob(*get(r, 'exact_rogue_shear'))} | {pct(ratio - 1, lo - 1, hi - 1)} | "
+            f"{prob(*get(r, 'exact_rogue_shear'))}"
+            f"{input_interval(r, 'exact_rogue_shear', 1.0, 0.0, '.1e')} | "
+            f"{pct(ratio - 1, lo - 1, hi - 1)}{input_interval(r, 'exact_rogue_ratio', 100, 1)} | "
             f"{z(r.get('mc_rogue_z_no_shear', np.nan))} / {z(r.get('mc_rogue_z_shear', np.nan))} |"
         )
     from estuarywaves.campaign.measured_columns import risk_table_columns
@@ -386,6 +395,11 @@ def write_campaign(
     written["tables"] += write_table(result.per_phase, out, "per_phase")
     written["tables"] += write_table(result.extrapolation, out, "extrapolation_comparison")
     written["tables"] += write_table(result.skipped, out, "skipped")
+    for name in ("differences", "budget"):
+        table = getattr(result, name, None)
+        if table is not None and not table.empty:
+            written["tables"] += write_table(table, out, {"differences": "ebb_flood_differences",
+                                                          "budget": "uncertainty_budget"}[name])
     summary = [
         f"# {cfg.name}: shear effects on second-order wave statistics",
         "",
@@ -401,6 +415,34 @@ def write_campaign(
         "",
         risk_table_markdown(result.per_phase),
     ]
+    if "exact_skewness_change_input_lo" in result.per_phase:
+        summary[-1:-1] = [
+            "\"With inputs\": the interval of the phase mean when the measurement's own "
+            "uncertainty is added (spectrum, ADCP noise, bin depth, water depth, direction, "
+            "pairing; docs/uncertainty.md): the sea states' scatter already holds the errors "
+            "independent between sea states, and the common ones (the bins' height, the "
+            "depth datum) are added to it.",
+            "",
+        ]
+    differences = differences_markdown(getattr(result, "differences", pd.DataFrame()))
+    if differences:
+        summary += [
+            "Ebb − flood, per effect (the primary continuation): the difference of the phase "
+            "means with its 95% interval and p-value, with the input uncertainty and with the "
+            "sea states' scatter only (Welch).",
+            "",
+            differences,
+        ]
+    budget = budget_markdown(getattr(result, "budget", pd.DataFrame()))
+    if budget:
+        summary += [
+            "Variance budget: the share of each input, and of the variation between sea "
+            "states, in the variance of each phase mean (`uncertainty_budget.csv`; the "
+            "per-sea-state input intervals are the `_input_lo` / `_input_hi` columns of "
+            "per_sea_state, and `<effect>_input_dominant` names the input that dominates each).",
+            "",
+            budget,
+        ]
     sensitivity = sensitivity_table_markdown(result.per_phase)
     if sensitivity:
         summary += [

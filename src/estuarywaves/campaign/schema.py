@@ -264,6 +264,27 @@ class SimulationSection(_Section):
     reference_samples: int = Field(0, ge=0)
 
 
+class UncertaintySection(_Section):
+    """``[uncertainty]``: the input uncertainties where the files do not state them.
+
+    See :class:`estuarywaves.fielddata.input_uncertainty.UncertaintyDefaults`
+    (the defaults and their sources in docs/uncertainty.md).  ``scale``
+    multiplies every standard deviation (0: the inputs are exact).
+    """
+
+    spectrum_dof: FiniteFloat = Field(32.0, gt=0.0)
+    velocity_std_m_s: FiniteFloat = Field(0.02, ge=0.0)
+    bin_depth_m: FiniteFloat = Field(0.1, ge=0.0)
+    depth_adcp_m: FiniteFloat = Field(0.1, ge=0.0)
+    depth_buoy_m: FiniteFloat = Field(0.5, ge=0.0)
+    depth_config_m: FiniteFloat = Field(1.0, ge=0.0)
+    direction_deg: FiniteFloat = Field(5.0, ge=0.0, le=90.0)
+    pairing: bool = True
+    scale: FiniteFloat = Field(1.0, ge=0.0)
+    spectrum_draws: int = Field(8, ge=2, le=1000)
+    enabled: bool = True
+
+
 class RunSection(_Section):
     """``[run]``: workers and dask scheduler."""
 
@@ -317,6 +338,7 @@ class CampaignFile(_Section):
     profiles: ProfilesSection = Field(default_factory=ProfilesSection)
     simulation: SimulationSection = Field(default_factory=SimulationSection)
     run: RunSection = Field(default_factory=RunSection)
+    uncertainty: UncertaintySection = Field(default_factory=UncertaintySection)
     elevation: ElevationSection = Field(default_factory=ElevationSection)
 
 

@@ -122,6 +122,20 @@ COLUMN_UNITS.update({
         "missing", "file_flag", "gap", "spike", "flat", "acceleration", "range")},
 })
 
+# input uncertainty (estuarywaves.fielddata.input_uncertainty, estuarywaves.campaign.uncertainty)
+COLUMN_UNITS.update({
+    "input_spectrum_dof": _DIMLESS, "input_velocity_std_m_s": "{L}/{T}",
+    "input_bin_depth_m": "{L}", "input_depth_m": "{L}", "input_direction_deg": "deg",
+    "input_pairing_m_s": "{L}/{T}", "input_scale": _DIMLESS,
+    "exact_rogue_current_ratio": _DIMLESS, "exact_rogue_shear": _DIMLESS,
+    "exact_largest_crest_current_change": _DIMLESS,
+    "difference": _DIMLESS, "df": _DIMLESS, "p_value": _DIMLESS,
+    "ebb_sea_states": _DIMLESS, "flood_sea_states": _DIMLESS, "sea_states": _DIMLESS,
+    "input_std_mean": _DIMLESS, "interval_half_width": _DIMLESS,
+    **{f"share_{k}": _DIMLESS for k in ("spectrum", "adcp", "bin_depth", "depth", "direction",
+                                        "pairing", "sea_states")},
+})
+
 #: True/false and text columns: never a unit, even when every value is missing (NaN).
 NO_UNIT: frozenset[str] = frozenset({
     "valid", "ensemble", "jonswap_ok", "ok", "omission_flag", "omitted_sum",
@@ -133,7 +147,8 @@ NO_UNIT: frozenset[str] = frozenset({
 
 #: Prefixes and suffixes that keep the unit of the column they qualify.
 _PREFIXES = ("deep_", "sc_", "current_")
-_SUFFIXES = ("_lo", "_hi", "_se", "_std", "_mean", "_max", "_no_shear", "_shear")
+_SUFFIXES = ("_lo", "_hi", "_se", "_std", "_mean", "_max", "_no_shear", "_shear", "_input",
+             "_sampling")
 
 _LABEL = re.compile(r"^(?P<name>.*?) \[(?P<unit>[^\[\]]*)\]$")
 

@@ -13,7 +13,8 @@ import pandas as pd  # noqa: E402
 
 from estuarywaves.plotting.common import save_figure
 
-__all__ = ["timeseries_figure", "exceedance_figure", "profiles_figure", "save_campaign_figures"]
+__all__ = ["timeseries_figure", "exceedance_figure", "profiles_figure", "input_uncertainty_figure",
+           "save_campaign_figures"]
 
 PHASE_COLOURS = {"ebb": "tab:red", "flood": "tab:blue", "slack": "tab:gray", "unknown": "k"}
 
@@ -163,14 +164,49 @@ def profiles_figure(result, max_profiles: int = 2):
     return fig
 
 
+#: The effects of the input-uncertainty figure: (column, label, scale, offset).
+INPUT_PANELS = (("exact_skewness_change", "shear effect on\nskewness (%)", 100.0, 0.0),
+                ("exact_rogue_ratio", "shear effect on\nP(crest > 1.25 Hs) (%)", 100.0, 1.0),
+                ("exact_skewness_current_change", "current effect on\nskewness (%)", 100.0,
+                 0.0))
+
+
+def input_uncertainty_figure(result):
+    """The effects of every sea state against time, with their 95 % input intervals as error
+    bars, coloured by tidal phase (the primary continuation); None without the columns."""
+    per = result.per_sea_state
+    if "exact_skewness_change_input_lo" not in per:
+        return None
+    prim = per[per["profile"] == result.config.primary].sort_values("time")
+    fig, axes = plt.subplots(len(INPUT_PANELS), 1, figsize=(10, 8), sharex=True)
+    for ax, (col, label, scale, offset) in zip(axes, INPUT_PANELS, strict=True):
+        for phase, grp in prim.groupby("phase"):
+            y = scale * (grp[col].to_numpy(float) - offset)
+            lo = scale * (grp[col + "_input_lo"].to_numpy(float) - offset)
+            hi = scale * (grp[col + "_input_hi"].to_numpy(float) - offset)
+            ax.errorbar(grp["time"], y, yerr=np.vstack([y - lo, hi - y]), fmt="o", ms=3,
+                        capsize=2, color=PHASE_COLOURS.get(phase, "k"), label=phase)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_ylabel(label)
+    axes[0].legend(loc="best", fontsize=8, ncol=4)
+    axes[0].set_title(f"{result.config.name}: effects with their 95% input intervals "
+                      f"({result.config.primary} continuation)")
+    fig.autofmt_xdate()
+    fig.tight_layout()
+    return fig
+
+
 def save_campaign_figures(result, folder: str | Path) -> list[Path]:
-    """Save the three figures as PNG (atomically) and return their paths."""
+    """Save the figures as PNG (atomically) and return their paths."""
     folder = Path(folder)
     out = []
     for name, make in (("timeseries", timeseries_figure), ("exceedance_by_phase",
                                                            exceedance_figure),
-                       ("profiles", profiles_figure)):
+                       ("profiles", profiles_figure),
+                       ("input_uncertainty", input_uncertainty_figure)):
         fig = make(result)
+        if fig is None:
+            continue
         out.append(save_figure(fig, folder / f"{name}.png"))
         plt.close(fig)
     return out

@@ -1,0 +1,421 @@
+r"""The input uncertainty of every sea state's effects: a linearised (delta-method) propagation.
+
+Each input of a sea state (:mod:`estuarywaves.fielddata.input_uncertainty`) is
+moved by one standard deviation along each of its independent shapes (modes),
+and the screening's exact statistics are recomputed on the moved inputs
+(continuation, frame mapping, kernels, tails) for the three predictions the
+reported effects need: the primary continuation, its shear-free reference and
+its no-current reference.  With ``Δ_{km}`` the change of an effect for mode
+``m`` of input ``k``, the input variance of the effect is
+
+.. math::
+
+    \sigma^2 = \sum_k \sigma_k^2, \qquad \sigma_k^2 = \sum_m \Delta_{km}^2 ,
+
+and its 95 % input interval ``y ± q σ``, ``q`` the t-quantile of the
+Satterthwaite degrees of freedom of ``σ²`` (:meth:`Propagated.quantile`;
+:data:`Z95` when every part is a mode).  The modes:
+
+* ``spectrum`` (:data:`DRAWN`): the band noise has as many dimensions as the
+  spectrum has bands, and the effects respond to all of them (through the
+  components' frequencies), so it is not reduced to a few shapes but drawn:
+  ``cfg.uncertainty_draws`` spectra with every band density times
+  ``χ²_ν/ν``; ``σ²`` is the draws' mean square change, an estimate with as
+  many degrees of freedom as draws, which the t-quantile accounts for;
+* ``adcp``: the leading shapes of the bins' noise in the continuation's
+  response (:func:`adcp_modes`);
+* ``bin_depth``: every bin shifted in height; ``depth``: the water depth;
+  ``direction``: the mean wave direction (the along-wave current of the same
+  bins); ``pairing``: the current's change over the pairing offset.
+
+The effects are smooth in these inputs, so a step of one standard deviation
+measures the slope (a secant).  :func:`bootstrap_effects` draws every input
+at once (every band from its χ², every bin's noise, the direction, depth and
+bins' height from their normal errors) for the check against a parametric
+bootstrap.  Every screening is deterministic given its inputs, so the three
+predictions of one draw share their random numbers (common random numbers).
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from dataclasses import dataclass, replace
+
+import numpy as np
+from numpy.typing import NDArray
+from scipy import stats
+
+from estuarywaves.campaign import predictions
+from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile
+from estuarywaves.fielddata import input_uncertainty, pairing
+from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
+from estuarywaves.runtime.scaleout import map_tasks
+from estuarywaves.theory.validity import validity_flags
+
+__all__ = [
+    "EFFECTS",
+    "Z95",
+    "Propagated",
+    "sea_state_uncertainty",
+    "modes",
+    "effects_of",
+    "propagate_sea_state",
+    "bootstrap_effects",
+    "input_columns",
+    "propagate",
+]
+
+#: The propagated effects of the primary continuation (per-sea-state column names).
+EFFECTS = ("exact_skewness_change", "exact_rogue", "exact_rogue_ratio",
+           "exact_largest_crest_1000_change", "exact_skewness_current_change",
+           "exact_rogue_current_ratio", "exact_largest_crest_1000_current_change")
+
+#: The standard normal 97.5 % quantile of the 95 % input intervals.
+Z95 = 1.959963984540054
+
+
+@dataclass
+class Propagated:
+    """One sea state's effects and their input variances.
+
+    Attributes
+    ----------
+    effects : dict
+        ``{effect: value}`` of the unperturbed inputs.
+    deltas : dict
+        ``{input: {effect: ndarray (modes,)}}``: the change of each effect
+        under each one-standard-deviation mode.
+    validity_changes : str
+        The validity flags that a one-standard-deviation mode adds or removes
+        (``"<input>: <flag>"``; empty when none does).
+    """
+
+    effects: dict[str, float]
+    deltas: dict[str, dict[str, NDArray[np.float64]]]
+    validity_changes: str = ""
+
+    def variance(self, effect: str, name: str | None = None) -> float:
+        """Input variance of ``effect`` (of input ``name`` alone, or of all): the mean
+        square of the draws of a :data:`DRAWN` input, the sum of squares of the modes
+        of the others."""
+        names = INPUTS if name is None else (name,)
+        total = 0.0
+        for n in names:
+            d = self.deltas.get(n, {}).get(effect)
+            if d is None or not d.size:
+                continue
+            total += float(np.mean(d**2) if n in DRAWN else np.sum(d**2))
+        return total
+
+    def dof(self, effect: str) -> float:
+        """Satterthwaite degrees of freedom of the input variance of ``effect`` (the
+        draws' part estimated with as many degrees of freedom as draws; inf without)."""
+        drawn = [(self.variance(effect, n), self.deltas[n][effect].size) for n in DRAWN
+                 if n in self.deltas and self.deltas[n][effect].size]
+        den = sum(v**2 / k for v, k in drawn)
+        return self.variance(effect) ** 2 / den if den > 0 else np.inf
+
+    def quantile(self, effect: str) -> float:
+        """The 97.5 % quantile of the effect's input interval (t with :meth:`dof`)."""
+        df = self.dof(effect)
+        return Z95 if not np.isfinite(df) else float(stats.t.ppf(0.975, df))
+
+    def signed(self, effect: str, name: str) -> float:
+        """The change of ``effect`` under the single mode of a common input (0 without)."""
+        d = self.deltas.get(name, {}).get(effect)
+        return float(d[0]) if d is not None and d.size else 0.0
+
+
+def sea_state_uncertainty(cfg, state: SeaStateInput, spectra, adcp) -> InputUncertainty:
+    """The input uncertainty of one sea state, from its files or ``cfg.uncertainty``.
+
+    ``spectra`` is the campaign's spectra Dataset and ``adcp`` the paired
+    ADCP record (:class:`~estuarywaves.campaign.inputs.CampaignInputs`).
+    """
+    d = cfg.uncertainty
+    freq = state.omega / (2 * np.pi)
+    dof, dof_src = input_uncertainty.spectrum_dof(spectra, state.index, freq, d.spectrum_dof)
+    std, std_src = input_uncertainty.velocity_std(adcp, state.ensemble, state.z.size,
+                                                  d.velocity_std_m_s)
+    depth_m = 0.0 if state.depth is None else float(d.depth_m.get(state.depth_source, 0.0))
+    shift = (input_uncertainty.pairing_shift(adcp, state.ensemble, state.z, state.wave_dir_from,
+                                             state.dt_pair)
+             if d.pairing else np.zeros(state.z.size))
+    sources = {"spectrum": dof_src, "adcp": std_src, "bin_depth": "default",
+               "depth": "default" if state.depth is not None else "deep",
+               "direction": "default", "pairing": "data" if d.pairing else "off"}
+    return InputUncertainty(dof, std, float(d.bin_depth_m), depth_m, float(d.direction_deg),
+                            shift, sources, float(d.scale))
+
+
+def _currents(state: SeaStateInput, du: NDArray) -> SeaStateInput:
+    return replace(state, u=state.u + du)
+
+
+#: Inputs propagated by a few random draws (their variance is the draws' mean square,
+#: with as many degrees of freedom as draws); the others by one-standard-deviation modes.
+DRAWN = ("spectrum",)
+
+#: Modes of the ADCP noise: the leading shapes of the continuation's response.
+ADCP_MODES = 3
+
+#: Heights of the continuation's response, as fractions of the measured span above the
+#: deepest bin, then up to the surface.
+RESPONSE_POINTS = 40
+
+
+def _density_draw(state: SeaStateInput, unc: InputUncertainty,
+                  rng: np.random.Generator) -> SeaStateInput:
+    """The spectrum with every band density times ``1 + scale (χ²_ν/ν − 1)``."""
+    dof = unc.spectrum_dof
+    chi = rng.chisquare(dof) / dof
+    return replace(state, density=state.density * (1.0 + unc.scale * (chi - 1.0)))
+
+
+def _response(cfg, state: SeaStateInput, u: NDArray, zg: NDArray, weight: NDArray) -> NDArray:
+    """The weighted continued current on ``zg`` (surface frame: less its ``U(0)``)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        e = continue_profile(state.z, u, state.tp, (cfg.primary,), cfg.polynomial_degree,
+                             cfg.noise_m_s)[cfg.primary]
+    earth = e.surface_current if state.frame == "earth" else 0.0
+    return weight * (np.asarray(e.profile.U(zg), dtype=float) + earth)
+
+
+def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> list[NDArray]:
+    r"""The leading independent one-standard-deviation shapes of the bins' noise.
+
+    The continuation's response to each bin's noise, ``R_{gj}`` (the continued
+    current on heights ``z_g`` from the deepest bin to the surface, weighted by
+    ``exp(k_p z_g)``, per standard deviation ``σ_j`` of bin ``j``), is
+    decomposed ``R = U S Vᵀ``; the modes are ``σ ⊙ V_m`` for the
+    :data:`ADCP_MODES` largest singular values: independent, each of one
+    standard deviation, and the directions of the noise that move the
+    continued profile most where the waves feel it.
+    """
+    sd = np.asarray(std, dtype=float)
+    if not np.any(sd > 0):
+        return []
+    wp = 2 * np.pi / state.tp
+    kp = wp**2 / G
+    zg = np.linspace(float(state.z[0]), 0.0, RESPONSE_POINTS)
+    weight = np.exp(kp * zg)
+    base = _response(cfg, state, state.u, zg, weight)
+    cols = []
+    for j in range(state.z.size):
+        du = np.zeros(state.z.size)
+        du[j] = sd[j]
+        cols.append(_response(cfg, state, state.u + du, zg, weight) - base)
+    _, sv, vt = np.linalg.svd(np.stack(cols, axis=1), full_matrices=False)
+    keep = [m for m in range(min(ADCP_MODES, sv.size)) if sv[m] > 1e-12 * sv[0]]
+    return [sd * vt[m] for m in keep]
+
+
+def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0
+          ) -> dict[str, list[SeaStateInput]]:
+    """``{input: [moved sea state, ...]}``: the draws of :data:`DRAWN` inputs
+    (``cfg.uncertainty_draws`` of them, draw ``b`` from ``SeedSequence(seed,
+    spawn_key=(b,))``), one sea state per one-standard-deviation mode of the others."""
+    s = unc.scale
+    out: dict[str, list[SeaStateInput]] = {name: [] for name in INPUTS}
+    if s == 0:
+        return out
+    out["spectrum"] = [_density_draw(state, unc, np.random.default_rng(
+        np.random.SeedSequence(int(seed), spawn_key=(b,)))) for b in range(cfg.uncertainty_draws)]
+    for shape in adcp_modes(cfg, state, s * unc.velocity_std):
+        out["adcp"].append(_currents(state, shape))
+    if unc.bin_depth_m:
+        dz = s * unc.bin_depth_m
+        # deeper bins (the surface higher above the sensor); every bin stays below the surface
+        out["bin_depth"].append(replace(state, z=state.z - dz))
+    if unc.depth_m and state.depth is not None:
+        out["depth"].append(replace(state, depth=state.depth + s * unc.depth_m))
+    if unc.direction_deg:
+        wdir = state.wave_dir_from + s * unc.direction_deg
+        u = pairing.along_wave_component(state.u_east, state.u_north, wdir)
+        out["direction"].append(replace(state, u=np.asarray(u, dtype=float),
+                                        wave_dir_from=wdir))
+    if np.any(unc.pairing_shift):
+        out["pairing"].append(_currents(state, s * unc.pairing_shift))
+    return out
+
+
+def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
+    """The predictions of the effects: the primary continuation and its two references."""
+    ext = {cfg.primary: extraps[cfg.primary]}
+    return predictions.long_crested_plan(state, ext, cfg.primary, ())
+
+
+def _settings(cfg) -> shear_comparison.SimulationSettings:
+    return shear_comparison.SimulationSettings(realisations=0, exact_tails=True,
+                                               exact_components=cfg.exact_components)
+
+
+def _screen(cfg, state: SeaStateInput, keep: dict | None = None) -> dict:
+    """``{name: ProfileResult}`` of the effects' predictions on ``state``'s inputs.
+
+    ``keep`` holds results that the move cannot change (the no-current
+    prediction when only the current moved), reused as they are.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ext = continue_profile(state.z, state.u, state.tp, (cfg.primary,),
+                               cfg.polynomial_degree, cfg.noise_m_s)
+        out = {}
+        for p in _plan(cfg, state, ext):
+            if keep and p.name in keep:
+                out[p.name] = keep[p.name]
+                continue
+            m = predictions.map_plan(state.omega, state.density, p, state.frame, g=G)
+            out[p.name] = predictions.analyse_plan(p, m, _settings(cfg), state.frame, g=G)
+    return out
+
+
+def effects_of(cfg, results: dict, frame: str) -> tuple[dict[str, float], str]:
+    """The :data:`EFFECTS` of the primary continuation, and its validity flags.
+
+    The same ratios as :func:`estuarywaves.campaign.summary.summarise`: the
+    shear effect against ``no_shear``, the current effect against
+    ``no_current`` (``no_shear`` in the surface frame).
+    """
+    prim = results[cfg.primary]
+    shear = results[predictions.NO_SHEAR]
+    current = results[predictions.NO_CURRENT if frame == "earth" else predictions.NO_SHEAR]
+    out = {"exact_rogue": float(prim.exact_rogue)}
+    with np.errstate(divide="ignore", invalid="ignore"):
+        for ref, tag in ((shear, ""), (current, "_current")):
+            out[f"exact_skewness{tag}_change"] = float(prim.exact_skewness / ref.exact_skewness
+                                                       - 1.0)
+            out[f"exact_rogue{tag}_ratio"] = float(prim.exact_rogue / ref.exact_rogue)
+            out[f"exact_largest_crest_1000{tag}_change"] = float(
+                prim.exact_largest_crest_1000 / ref.exact_largest_crest_1000 - 1.0)
+    return out, validity_flags(prim)
+
+
+def _kinds(flags: str) -> set[str]:
+    """Validity flags without their numbers (a flag that only moves is not a change)."""
+    return {re.sub(r"[-+]?\d[\d.eE+-]*%?", "#", f.strip()) for f in flags.split(";")
+            if f.strip()}
+
+
+def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
+                        seed: int = 0) -> Propagated:
+    """The effects of one sea state and their change under every input draw and mode
+    (the draws from ``seed``, :func:`modes`)."""
+    base = _screen(cfg, state)
+    effects, flags = effects_of(cfg, base, state.frame)
+    kinds = _kinds(flags)
+    deltas: dict[str, dict[str, NDArray]] = {}
+    changes = []
+    same_spectrum = {predictions.NO_CURRENT: base[predictions.NO_CURRENT]} if (
+        predictions.NO_CURRENT in base) else {}
+    for name, moved in modes(cfg, state, unc, seed).items():
+        rows = []
+        keep = same_spectrum if name in ("adcp", "bin_depth", "direction", "pairing") else None
+        for s in moved:
+            eff, fl = effects_of(cfg, _screen(cfg, s, keep), s.frame)
+            rows.append([eff[e] - effects[e] for e in EFFECTS])
+            for k in sorted(_kinds(fl) ^ kinds):
+                changes.append(f"{name}: {k}")
+        arr = np.asarray(rows, dtype=float).reshape(len(rows), len(EFFECTS))
+        deltas[name] = {e: arr[:, j] for j, e in enumerate(EFFECTS)}
+    return Propagated(effects, deltas, "; ".join(dict.fromkeys(changes)))
+
+
+def draw_inputs(state: SeaStateInput, unc: InputUncertainty, rng: np.random.Generator,
+                common: dict[str, float] | None = None) -> SeaStateInput:
+    """One parametric-bootstrap draw of a sea state's inputs.
+
+    Every band density times ``χ²_ν/ν``; every bin's current plus
+    ``N(0, σ_b²)``; the bins' height, the depth and the direction moved by
+    normal errors of their standard deviations (``common`` gives the standard
+    normal values of the common inputs, drawn once per campaign); the
+    pairing error ``N(0, 1)`` times the current's change over the offset.
+    """
+    s = unc.scale
+    common = common or {}
+    dof = unc.spectrum_dof
+    dens = state.density * (rng.chisquare(dof) / dof if s else 1.0)
+    if s and s != 1.0:
+        dens = state.density + s * (dens - state.density)
+    u = state.u + s * unc.velocity_std * rng.standard_normal(state.z.size)
+    zb = common.get("bin_depth", rng.standard_normal())
+    zh = common.get("depth", rng.standard_normal())
+    zd = rng.standard_normal()
+    u = u + s * unc.pairing_shift * rng.standard_normal()
+    wdir = state.wave_dir_from + s * unc.direction_deg * zd
+    du = (np.asarray(pairing.along_wave_component(state.u_east, state.u_north, wdir))
+          - np.asarray(pairing.along_wave_component(state.u_east, state.u_north,
+                                                    state.wave_dir_from)))
+    depth = None if state.depth is None else state.depth + s * unc.depth_m * zh
+    return replace(state, density=np.maximum(dens, 0.0), u=u + du,
+                   z=state.z - s * unc.bin_depth_m * zb, depth=depth, wave_dir_from=wdir)
+
+
+def bootstrap_effects(cfg, state: SeaStateInput, unc: InputUncertainty, draws: int,
+                      seed: int) -> NDArray[np.float64]:
+    """The :data:`EFFECTS` of ``draws`` parametric-bootstrap draws, shape (draws, effects).
+
+    Draw ``b`` uses ``SeedSequence(seed, spawn_key=(b,))``.
+    """
+    out = np.empty((draws, len(EFFECTS)))
+    for b in range(draws):
+        rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(b,)))
+        eff, _ = effects_of(cfg, _screen(cfg, draw_inputs(state, unc, rng)), state.frame)
+        out[b] = [eff[e] for e in EFFECTS]
+    return out
+
+
+def input_columns(prop: Propagated, values: dict[str, float]) -> dict[str, object]:
+    """Per-sea-state columns of the primary row: ``<effect>_input_lo/_hi/_std``, the input
+    that dominates each, and the validity flags the inputs can change.
+
+    ``values`` are the row's own effects (the screening's), about which the
+    intervals are centred: with no input noise they are the point itself.
+    """
+    out: dict[str, object] = {}
+    for e in EFFECTS:
+        var = prop.variance(e)
+        sd = float(np.sqrt(var))
+        v = float(values[e])
+        q = prop.quantile(e)
+        out[f"{e}_input_std"] = sd
+        out[f"{e}_input_lo"] = v - q * sd
+        out[f"{e}_input_hi"] = v + q * sd
+        shares = {n: prop.variance(e, n) for n in INPUTS}
+        out[f"{e}_input_dominant"] = max(shares, key=shares.get) if var > 0 else ""
+    out["validity_input_changes"] = prop.validity_changes
+    return out
+
+
+def _propagate_task(payload) -> Propagated:
+    cfg, state, unc, seed = payload
+    return propagate_sea_state(cfg, state, unc, seed)
+
+
+def sea_state_seed(seed: int, index: int) -> int:
+    """Seed of sea state ``index``'s draws: ``SeedSequence(seed, spawn_key=(index, 28))``
+    (apart from the ensembles' ``spawn_key=(index,)``)."""
+    ss = np.random.SeedSequence(int(seed), spawn_key=(int(index), 28))
+    return int(ss.generate_state(1, dtype=np.uint32)[0])
+
+
+def propagate(cfg, states: list[SeaStateInput], inputs, *, progress: bool = False,
+              client=None) -> tuple[dict[int, Propagated], dict[int, dict]]:
+    """Every sea state's propagation, and its input columns (values and sources).
+
+    Returns ``({index: Propagated}, {index: InputUncertainty.columns()})``; one
+    task per sea state through :func:`~estuarywaves.runtime.scaleout.map_tasks`.
+    """
+    uncs = [sea_state_uncertainty(cfg, s, inputs.spectra, inputs.adcp[s.adcp_file])
+            for s in states]
+    light = [replace(s, spreading=None, vector=None) for s in states]
+    seeds = [sea_state_seed(cfg.seed, s.index) for s in states]
+    out = map_tasks(_propagate_task, [(cfg, s, u, k) for s, u, k in zip(light, uncs, seeds,
+                                                                         strict=True)],
+                    workers=cfg.workers, scheduler=cfg.scheduler, label="input uncertainty",
+                    progress=progress, client=client)
+    return ({s.index: p for s, p in zip(states, out, strict=True)},
+            {s.index: u.columns() for s, u in zip(states, uncs, strict=True)})

@@ -1,0 +1,162 @@
+"""The input uncertainty of the effects: its pieces against closed forms and independent
+methods, and its coverage on a synthetic campaign with a known truth."""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import replace
+
+import numpy as np
+import pandas as pd
+import pytest
+from statsmodels.stats.weightstats import DescrStatsW, ttest_ind
+
+from estuarywaves.campaign import predictions, uncertainty, uncertainty_summary
+from estuarywaves.campaign.config import replace as config_replace
+from estuarywaves.campaign.inputs import G
+from estuarywaves.campaign.pipeline import screen
+from support import synthetic_campaign as synthetic
+
+
+def test_the_effects_restricted_to_three_predictions_are_the_screenings() -> None:
+    cfg = synthetic.config(8)
+    state = synthetic.truth(0, 1)
+    ext = {state.index: {"zero_shear": __import__(
+        "estuarywaves.campaign.inputs", fromlist=["x"]).continue_profile(
+            state.z, state.u, state.tp, ("zero_shear",), cfg.polynomial_degree,
+            cfg.noise_m_s)["zero_shear"]}}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        full = {r.profile: r for r in screen(cfg, [state], ext)[state.index]}
+        eff, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, state), state.frame)
+    prim, ref = full["zero_shear"], full[predictions.NO_SHEAR]
+    assert eff["exact_skewness_change"] == prim.exact_skewness / ref.exact_skewness - 1.0
+    assert eff["exact_rogue_ratio"] == prim.exact_rogue / ref.exact_rogue
+    assert eff["exact_rogue"] == prim.exact_rogue
+    assert G == 9.81
+
+
+def test_adcp_modes_hold_the_whole_response_of_a_polynomial_continuation() -> None:
+    """A polynomial continuation of degree 2 is linear in the bins; in the surface frame its
+    response (less U(0)) has rank 2, and the modes give its covariance exactly."""
+    cfg = config_replace(synthetic.config(8), methods=("polynomial",), primary="polynomial",
+                         polynomial_degree=2)
+    state = synthetic.truth(0, 0)
+    std = np.linspace(0.01, 0.04, state.z.size)
+    zg = np.linspace(state.z[0], 0.0, uncertainty.RESPONSE_POINTS)
+    w = np.exp((2 * np.pi / state.tp) ** 2 / G * zg)
+    base = uncertainty._response(cfg, state, state.u, zg, w)
+
+    def response(du):
+        return uncertainty._response(cfg, state, state.u + du, zg, w) - base
+
+    full = sum(np.outer(r, r) for r in (response(np.eye(state.z.size)[j] * std[j])
+                                       for j in range(state.z.size)))
+    modes = uncertainty.adcp_modes(cfg, state, std)
+    assert len(modes) == 2
+    approx = sum(np.outer(r, r) for r in (response(m) for m in modes))
+    np.testing.assert_allclose(approx, full, atol=1e-10 * np.abs(full).max())
+
+
+def _prop(values: dict) -> uncertainty.Propagated:
+    deltas = {name: {e: np.asarray(values.get(name, []), dtype=float)
+                     for e in uncertainty.EFFECTS} for name in uncertainty.INPUTS}
+    return uncertainty.Propagated({e: 0.0 for e in uncertainty.EFFECTS}, deltas)
+
+
+def test_variance_degrees_of_freedom_and_quantile() -> None:
+    e = uncertainty.EFFECTS[0]
+    p = _prop({"spectrum": [0.1, -0.3, 0.2, 0.2], "adcp": [0.1, 0.2], "depth": [0.5]})
+    spec = np.mean(np.square([0.1, -0.3, 0.2, 0.2]))
+    assert p.variance(e, "spectrum") == pytest.approx(spec)
+    assert p.variance(e) == pytest.approx(spec + 0.05 + 0.25)
+    assert p.dof(e) == pytest.approx((spec + 0.3) ** 2 / (spec**2 / 4))
+    only = _prop({"spectrum": [0.1, -0.3, 0.2, 0.2]})
+    assert only.dof(e) == pytest.approx(4.0)
+    from scipy import stats
+    assert only.quantile(e) == pytest.approx(stats.t.ppf(0.975, 4))
+    assert _prop({"adcp": [0.1]}).quantile(e) == uncertainty.Z95
+
+
+def test_phase_interval_is_the_t_interval_without_common_errors_and_wider_with() -> None:
+    rng = np.random.default_rng(5)
+    v = rng.normal(0.02, 0.01, 9)
+    props = [_prop({"adcp": [0.003]}) for _ in v]
+    e = uncertainty.EFFECTS[0]
+    mean, lo, hi, _ = uncertainty_summary.phase_interval(v, props, e)
+    assert (lo, hi) == DescrStatsW(v).tconfint_mean(0.05)
+    common = [_prop({"bin_depth": [0.004]}) for _ in v]
+    _, lo2, hi2, var = uncertainty_summary.phase_interval(v, common, e)
+    assert var == pytest.approx(v.var(ddof=1) / v.size + 0.004**2)
+    assert lo2 < lo and hi2 > hi
+
+
+def test_ebb_flood_difference_is_welch_without_common_errors() -> None:
+    rng = np.random.default_rng(6)
+    rows = [{"index": i, "phase": "ebb" if i < 7 else "flood", "profile": "p",
+             **{e: rng.normal(0.03 if i < 7 else 0.0, 0.02) for e in uncertainty.EFFECTS}}
+            for i in range(16)]
+    per = pd.DataFrame(rows)
+    props = {i: _prop({"adcp": [0.001]}) for i in range(16)}
+    d = uncertainty_summary.phase_differences(per, "p", props).set_index("effect")
+    a, b = per.loc[per.phase == "ebb", "exact_rogue"], per.loc[per.phase == "flood", "exact_rogue"]
+    _, p_welch, df = ttest_ind(a, b, usevar="unequal")
+    assert d.at["exact_rogue_shear", "p_value"] == pytest.approx(p_welch, rel=1e-10)
+    assert d.at["exact_rogue_shear", "df"] == pytest.approx(df, rel=1e-10)
+    # a common error that moves both phases alike cancels; one that moves them apart does not
+    alike = {i: _prop({"depth": [0.01]}) for i in range(16)}
+    d2 = uncertainty_summary.phase_differences(per, "p", alike).set_index("effect")
+    assert d2.at["exact_rogue_shear", "p_value"] == pytest.approx(p_welch, rel=1e-10)
+    apart = {i: _prop({"depth": [0.01 if i < 7 else -0.01]}) for i in range(16)}
+    d3 = uncertainty_summary.phase_differences(per, "p", apart).set_index("effect")
+    assert d3.at["exact_rogue_shear", "p_value"] > p_welch
+
+
+def test_zero_scale_has_no_modes() -> None:
+    cfg = synthetic.config(8, scale=0.0)
+    state = synthetic.truth(0, 0)
+    unc = synthetic.uncertainty_of(state, cfg.uncertainty)
+    assert not any(uncertainty.modes(cfg, state, unc).values())
+    p = uncertainty.propagate_sea_state(cfg, state, unc)
+    cols = uncertainty.input_columns(p, p.effects)
+    for e in uncertainty.EFFECTS:
+        assert cols[f"{e}_input_lo"] == cols[f"{e}_input_hi"] == p.effects[e]
+
+
+def _coverage(campaigns: int, per_campaign: int, components: int, scale: float = 1.0):
+    """``(z, effects)``: ``(y − truth)/(q σ)`` of every synthetic sea state and effect."""
+    cfg = synthetic.config(components, scale)
+    out = []
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for c in range(campaigns):
+            truths, measured = synthetic.campaign(c, per_campaign, cfg)
+            for t, m in zip(truths, measured, strict=True):
+                true, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, t), t.frame)
+                p = uncertainty.propagate_sea_state(
+                    cfg, m, synthetic.uncertainty_of(m, cfg.uncertainty), seed=1000 * c + m.index)
+                out.append([(p.effects[e] - true[e]) / (p.quantile(e) * np.sqrt(p.variance(e)))
+                            for e in uncertainty.EFFECTS[:4]])
+    return np.asarray(out)
+
+
+def test_input_intervals_cover_the_truth_of_a_synthetic_campaign() -> None:
+    """16 sea states, 4 effects: the 95 % intervals cover the true effect in at least 85 % of
+    the 64 cases (binomial: 3.6 standard errors below 95 %); intervals half as wide would
+    cover about 67 % (3 standard errors below 85 %) and fail."""
+    z = _coverage(4, 4, 8)
+    assert np.mean(np.abs(z) <= 1.0) >= 0.85
+    assert np.mean(np.abs(z) <= 0.5) < 0.85
+
+
+def test_bootstrap_draws_are_reproducible_and_centred() -> None:
+    cfg = synthetic.config(8)
+    state = synthetic.truth(1, 0)
+    unc = synthetic.uncertainty_of(state, cfg.uncertainty)
+    a = uncertainty.bootstrap_effects(cfg, state, unc, 3, seed=4)
+    b = uncertainty.bootstrap_effects(cfg, state, unc, 3, seed=4)
+    np.testing.assert_array_equal(a, b)
+    quiet = replace(unc, scale=0.0)
+    base, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, state), state.frame)
+    same = uncertainty.bootstrap_effects(cfg, state, quiet, 2, seed=4)
+    np.testing.assert_array_equal(same[0], [base[e] for e in uncertainty.EFFECTS])
