@@ -50,7 +50,8 @@ LARGEST_WAVES = 1000
 RTOL = 1e-7
 
 
-def tail_columns(sea: object, largest_n: tuple[int, ...] = ()) -> dict[str, object]:
+def tail_columns(sea: object, largest_n: tuple[int, ...] = (),
+                 levels: tuple[float, ...] = EXACT_LEVELS) -> dict[str, object]:
     """The ``exact_*`` fields of a prediction from its sea state (module docstring).
 
     Parameters
@@ -61,10 +62,14 @@ def tail_columns(sea: object, largest_n: tuple[int, ...] = ()) -> dict[str, obje
         the Earth frame).
     largest_n : tuple of int
         Numbers of waves of ``exact_largest_crest`` (σ units).
+    levels : tuple of float
+        Crest levels of the tails, in Hs; must hold :data:`ROGUE_LEVEL`.  The
+        largest crest interpolates between them (and computes the further rates
+        it needs), so fewer levels move it within the interpolation's accuracy.
     """
     form = sea_quadratic_form(sea)
     hs = float(sea.hs)
-    tails = exact_tails.form_tails(form, EXACT_LEVELS, hs, elevation=False, rtol=RTOL)
+    tails = exact_tails.form_tails(form, levels, hs, elevation=False, rtol=RTOL)
     edges = getattr(sea, "edges", None)
     cutoff = float(edges[-1]) if edges is not None else float(np.max(sea.omega))
     largest = exact_tails.largest_crests(form, (LARGEST_WAVES, *largest_n), hs=hs, known=tails,

@@ -103,6 +103,9 @@ class SimulationSettings:
         Draws of the unbiased line-sampling reference of the exact rogue
         probability (:func:`estuarywaves.theory.line_sampling`, the seed of
         the ensemble); 0 (default): none.
+    exact_levels : tuple of float
+        Crest levels of the exact tails, in Hs
+        (:func:`estuarywaves.campaign.exact_statistics.tail_columns`).
     """
 
     n_components: int = 128
@@ -116,6 +119,7 @@ class SimulationSettings:
     exact_components: int = 32
     exact_sensitivity: bool = False
     reference_samples: int = 0
+    exact_levels: tuple[float, ...] = exact_statistics.EXACT_LEVELS
 
     def __post_init__(self) -> None:
         if self.n_components < 2:
@@ -458,7 +462,8 @@ def analyse_profile(
             exact_sea, _ = prediction_sea(om, dens, profile, settings.exact_components, g, depth,
                                           surface_current)
         largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
-        for key, value in exact_statistics.tail_columns(exact_sea, largest_n).items():
+        for key, value in exact_statistics.tail_columns(exact_sea, largest_n,
+                                                        settings.exact_levels).items():
             setattr(out, key, value)
         if settings.exact_sensitivity:
             exact_sensitivity(out, om, dens, profile, settings, g, depth, surface_current,

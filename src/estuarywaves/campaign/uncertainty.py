@@ -248,9 +248,15 @@ def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
     return predictions.long_crested_plan(state, ext, cfg.primary, ())
 
 
+#: Crest levels (in Hs) of the perturbed screenings: the rogue level and those about
+#: the largest of 1000 crests (the base and every move on the same levels).
+LEVELS = (1.25, 1.6, 2.0)
+
+
 def _settings(cfg) -> shear_comparison.SimulationSettings:
     return shear_comparison.SimulationSettings(realisations=0, exact_tails=True,
-                                               exact_components=cfg.exact_components)
+                                               exact_components=cfg.exact_components,
+                                               exact_levels=LEVELS)
 
 
 def _screen(cfg, state: SeaStateInput, keep: dict | None = None) -> dict:
@@ -325,45 +331,42 @@ def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
 
 
 def draw_inputs(state: SeaStateInput, unc: InputUncertainty, rng: np.random.Generator,
-                common: dict[str, float] | None = None) -> SeaStateInput:
-    """One parametric-bootstrap draw of a sea state's inputs.
+                inputs: tuple[str, ...] = INPUTS) -> SeaStateInput:
+    """One parametric-bootstrap draw of a sea state's ``inputs``.
 
-    Every band density times ``χ²_ν/ν``; every bin's current plus
-    ``N(0, σ_b²)``; the bins' height, the depth and the direction moved by
-    normal errors of their standard deviations (``common`` gives the standard
-    normal values of the common inputs, drawn once per campaign); the
-    pairing error ``N(0, 1)`` times the current's change over the offset.
+    Every band density times ``1 + scale (χ²_ν/ν − 1)``; every bin's current
+    plus ``N(0, σ_b²)``; the bins' height, the depth and the direction moved by
+    normal errors of their standard deviations; the pairing error ``N(0, 1)``
+    times the current's change over the offset.  The normal values are drawn
+    for every input, in this order, whether it is drawn or not (a draw's
+    numbers do not depend on the selection).
     """
     s = unc.scale
-    common = common or {}
-    dof = unc.spectrum_dof
-    dens = state.density * (rng.chisquare(dof) / dof if s else 1.0)
-    if s and s != 1.0:
-        dens = state.density + s * (dens - state.density)
-    u = state.u + s * unc.velocity_std * rng.standard_normal(state.z.size)
-    zb = common.get("bin_depth", rng.standard_normal())
-    zh = common.get("depth", rng.standard_normal())
-    zd = rng.standard_normal()
-    u = u + s * unc.pairing_shift * rng.standard_normal()
-    wdir = state.wave_dir_from + s * unc.direction_deg * zd
-    du = (np.asarray(pairing.along_wave_component(state.u_east, state.u_north, wdir))
-          - np.asarray(pairing.along_wave_component(state.u_east, state.u_north,
-                                                    state.wave_dir_from)))
-    depth = None if state.depth is None else state.depth + s * unc.depth_m * zh
-    return replace(state, density=np.maximum(dens, 0.0), u=u + du,
-                   z=state.z - s * unc.bin_depth_m * zb, depth=depth, wave_dir_from=wdir)
+    chi = rng.chisquare(unc.spectrum_dof) / unc.spectrum_dof
+    noise = rng.standard_normal(state.z.size)
+    zb, zh, zd, zp = rng.standard_normal(4)
+    use = {k: (s if k in inputs else 0.0) for k in INPUTS}
+    density = state.density * (1.0 + use["spectrum"] * (chi - 1.0))
+    wdir = state.wave_dir_from + use["direction"] * unc.direction_deg * zd
+    turn = (np.asarray(pairing.along_wave_component(state.u_east, state.u_north, wdir))
+            - np.asarray(pairing.along_wave_component(state.u_east, state.u_north,
+                                                      state.wave_dir_from)))
+    u = (state.u + use["adcp"] * unc.velocity_std * noise + turn
+         + use["pairing"] * unc.pairing_shift * zp)
+    depth = None if state.depth is None else state.depth + use["depth"] * unc.depth_m * zh
+    return replace(state, density=density, u=u, z=state.z - use["bin_depth"] * unc.bin_depth_m * zb,
+                   depth=depth, wave_dir_from=wdir)
 
 
 def bootstrap_effects(cfg, state: SeaStateInput, unc: InputUncertainty, draws: int,
-                      seed: int) -> NDArray[np.float64]:
-    """The :data:`EFFECTS` of ``draws`` parametric-bootstrap draws, shape (draws, effects).
-
-    Draw ``b`` uses ``SeedSequence(seed, spawn_key=(b,))``.
-    """
+                      seed: int, inputs: tuple[str, ...] = INPUTS) -> NDArray[np.float64]:
+    """The :data:`EFFECTS` of ``draws`` parametric-bootstrap draws of ``inputs``, shape
+    (draws, effects); draw ``b`` uses ``SeedSequence(seed, spawn_key=(b,))``."""
     out = np.empty((draws, len(EFFECTS)))
     for b in range(draws):
         rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(b,)))
-        eff, _ = effects_of(cfg, _screen(cfg, draw_inputs(state, unc, rng)), state.frame)
+        moved = draw_inputs(state, unc, rng, inputs)
+        eff, _ = effects_of(cfg, _screen(cfg, moved), state.frame)
         out[b] = [eff[e] for e in EFFECTS]
     return out
 

@@ -1,0 +1,58 @@
+"""The input uncertainty's cost against the demo's screening.
+
+The demo's sea states (its configuration: 32 components for the exact
+statistics, 2 workers): the screening of every long-crested prediction, then
+the propagation of the input uncertainty (the spectrum's draws and every other
+input's modes, each a screening of the three predictions of the effects),
+one after the other in this run; the wall and CPU times and their ratio (the
+target: at most 3).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+import resource
+import time
+import warnings
+
+from estuarywaves.campaign import config, pipeline, uncertainty
+from estuarywaves.campaign.inputs import build_sea_states, continuations, load_inputs
+
+ROOT = pathlib.Path(__file__).resolve().parents[1]
+
+
+def _cpu_seconds() -> float:
+    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+
+def _timed(fn) -> tuple[float, float]:
+    c0 = _cpu_seconds()
+    t0 = time.perf_counter()
+    fn()
+    return time.perf_counter() - t0, _cpu_seconds() - c0
+
+
+def bench_uncertainty_against_screening(quick: bool) -> None:
+    cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
+    cfg = dataclasses.replace(cfg, workers=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        inputs = load_inputs(cfg)
+        states, _ = build_sea_states(cfg, inputs)
+        if quick:
+            states = states[:8]
+        extraps = {s.index: continuations(cfg, s) for s in states}
+        screen = _timed(lambda: pipeline.screen(cfg, states, extraps))
+        prop = _timed(lambda: uncertainty.propagate(cfg, states, inputs))
+    n = len(states)
+    print(f"   the demo's {n} sea states, 2 workers, {cfg.exact_components} components, "
+          f"{cfg.uncertainty_draws} draws of the spectrum:")
+    for label, (wall, cpu) in (("screening", screen), ("input uncertainty", prop)):
+        print(f"     {label}: {wall:.1f} s, CPU {1e3 * cpu / n:.0f} ms per sea state")
+    print(f"     input uncertainty / screening: wall {prop[0] / screen[0]:.2f}, "
+          f"CPU {prop[1] / screen[1]:.2f} (target: at most 3)")
+
+
+BENCHMARKS = [bench_uncertainty_against_screening]
