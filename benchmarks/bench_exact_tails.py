@@ -73,7 +73,9 @@ def _screen(cfg, states, extraps) -> tuple[float, float]:
     return time.perf_counter() - t0, _cpu_seconds() - c0
 
 
-def bench_screening_with_tails(quick: bool) -> None:
+def demo_sea_states(quick: bool):
+    """``(cfg, inputs, states, extraps)`` of the demo campaign (its first 8 sea states when
+    ``quick``)."""
     cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -82,6 +84,13 @@ def bench_screening_with_tails(quick: bool) -> None:
         if quick:
             states = states[:8]
         extraps = {s.index: continuations(cfg, s) for s in states}
+    return cfg, inputs, states, extraps
+
+
+def bench_screening_with_tails(quick: bool) -> None:
+    cfg, _, states, extraps = demo_sea_states(quick)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
         # four passes over the sea states, so that the workers' start-up weighs little
         states = states * (1 if quick else 4)
         n = len(states)

@@ -11,20 +11,12 @@ target: at most 3).
 from __future__ import annotations
 
 import dataclasses
-import pathlib
-import resource
 import time
 import warnings
 
-from estuarywaves.campaign import config, pipeline, uncertainty
-from estuarywaves.campaign.inputs import build_sea_states, continuations, load_inputs
+from bench_exact_tails import _cpu_seconds, demo_sea_states
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
-
-
-def _cpu_seconds() -> float:
-    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
-                                                resource.getrusage(resource.RUSAGE_CHILDREN)))
+from estuarywaves.campaign import pipeline, uncertainty
 
 
 def _timed(fn) -> tuple[float, float]:
@@ -35,15 +27,10 @@ def _timed(fn) -> tuple[float, float]:
 
 
 def bench_uncertainty_against_screening(quick: bool) -> None:
-    cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
+    cfg, inputs, states, extraps = demo_sea_states(quick)
     cfg = dataclasses.replace(cfg, workers=2)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        inputs = load_inputs(cfg)
-        states, _ = build_sea_states(cfg, inputs)
-        if quick:
-            states = states[:8]
-        extraps = {s.index: continuations(cfg, s) for s in states}
         screen = _timed(lambda: pipeline.screen(cfg, states, extraps))
         prop = _timed(lambda: uncertainty.propagate(cfg, states, inputs))
     n = len(states)

@@ -12,16 +12,20 @@ from estuarywaves.fielddata import input_uncertainty, pairing
 FREQ = np.linspace(0.05, 0.4, 8)
 
 
-def _spectra(**extra) -> xr.Dataset:
-    t = pd.date_range("2020-01-01", periods=3, freq="30min").values
-    ds = xr.Dataset({"efth": (("time", "freq"), np.ones((3, FREQ.size)))},
-                    coords={"time": t, "freq": FREQ})
+def _with(ds: xr.Dataset, extra: dict) -> xr.Dataset:
+    """``ds`` with ``extra``: tuples as variables, anything else as attributes."""
     for name, value in extra.items():
         if isinstance(value, tuple):
             ds[name] = value
         else:
             ds.attrs[name] = value
     return ds
+
+
+def _spectra(**extra) -> xr.Dataset:
+    t = pd.date_range("2020-01-01", periods=3, freq="30min").values
+    return _with(xr.Dataset({"efth": (("time", "freq"), np.ones((3, FREQ.size)))},
+                            coords={"time": t, "freq": FREQ}), extra)
 
 
 def test_spectrum_dof_default_when_the_file_states_none() -> None:
@@ -59,12 +63,7 @@ def _adcp(n_time: int = 5, slope: float = 0.0, **extra) -> xr.Dataset:
                      "z": (("time", "bin"), np.broadcast_to(z, ue.shape).copy()),
                      "good": (("time", "bin"), np.ones(ue.shape, bool))},
                     coords={"time": t, "bin": np.arange(1, 5)})
-    for name, value in extra.items():
-        if isinstance(value, tuple):
-            ds[name] = value
-        else:
-            ds.attrs[name] = value
-    return ds
+    return _with(ds, extra)
 
 
 def test_velocity_std_default_file_variable_and_pings() -> None:
