@@ -318,8 +318,8 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
 
     Empty when no sea state had a short-crested ensemble.  Monte Carlo
     skewness without shear and its change by the shear, exact rogue
-    probabilities with and without shear (95% t-intervals over sea states; the
-    short-crested ones on the ensembles' sea states), for the
+    probabilities with and without shear (95% t-intervals over the sea states
+    with a short-crested ensemble, long- and short-crested alike), for the
     long-crested sea along the mean direction and for the measured spread on
     the vector current, with Forristall's (2000) long- and short-crested
     shear-free references.
@@ -352,10 +352,10 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
             f"{num(r['mc_skewness_no_shear'], '.3f')} / "
             f"{num(r['sc_mc_skewness_no_shear'], '.3f')} | "
             f"{pct(r['mc_skewness_change'])} / {pct(r['sc_mc_skewness_change'])} | "
-            f"{ci(r, 'exact_rogue_no_shear')} / {ci(r, 'sc_exact_rogue_no_shear')} | "
+            f"{ci(r, 'sc_lc_exact_rogue_no_shear')} / {ci(r, 'sc_exact_rogue_no_shear')} | "
             f"{num(r['forristall_rogue_no_shear'], '.2e')} / "
             f"{num(r['sc_forristall_rogue_no_shear'], '.2e')} | "
-            f"{ci(r, 'exact_rogue_shear')} / {ci(r, 'sc_exact_rogue_shear')} |"
+            f"{ci(r, 'sc_lc_exact_rogue_shear')} / {ci(r, 'sc_exact_rogue_shear')} |"
         )
     return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 

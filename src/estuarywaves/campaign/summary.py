@@ -325,6 +325,11 @@ def summarise(cfg, states, extraps, screened, simulated):
         row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
         if len(sc_sel) and len(sc_free):
             row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+            # the long-crested sea on the same sea states, like with like
+            same = in_phase["index"].isin(sc_sel["index"])
+            row.update(_phase_statistics(in_phase[same & (in_phase["profile"] == cfg.primary)],
+                                         in_phase[same & (in_phase["profile"] == "no_shear")],
+                                         "sc_lc_"))
             # the current effect: the Earth-frame ensembles share the no-current one's
             # components (short_crested.earth_frame_sea), so the difference is paired
             row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel),

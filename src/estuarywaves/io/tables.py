@@ -132,7 +132,7 @@ NO_UNIT: frozenset[str] = frozenset({
 }) | {"measured_file", "measured_sensor", "measured_reason", "sensor_prediction_note"}
 
 #: Prefixes and suffixes that keep the unit of the column they qualify.
-_PREFIXES = ("deep_", "sc_", "current_")
+_PREFIXES = ("deep_", "sc_", "lc_", "current_")
 _SUFFIXES = ("_lo", "_hi", "_se", "_std", "_mean", "_max", "_no_shear", "_shear")
 
 _LABEL = re.compile(r"^(?P<name>.*?) \[(?P<unit>[^\[\]]*)\]$")
@@ -142,8 +142,9 @@ def unit_of(name: str) -> str | None:
     """The unit template of column ``name``, or ``None`` when it is not known.
 
     A name not in :data:`COLUMN_UNITS` takes the unit of the column it
-    qualifies: ``deep_`` or ``sc_`` (short-crested) in front, ``_lo``, ``_hi``, ``_se``, ``_std``,
-    ``_mean``, ``_max``, ``_no_shear`` or ``_shear`` behind.
+    qualifies: ``deep_``, ``sc_`` (short-crested), ``lc_`` (long-crested) or ``current_`` in
+    front, ``_lo``, ``_hi``, ``_se``, ``_std``, ``_mean``, ``_max``, ``_no_shear`` or
+    ``_shear`` behind.
     """
     if name in COLUMN_UNITS:
         return COLUMN_UNITS[name]
