@@ -241,6 +241,36 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def largest_crest_table_markdown(per_phase: pd.DataFrame) -> str:
+    """The expected largest crest among 1000 waves, exact, by tidal phase (Markdown; empty
+    without the columns): without and with shear, long- and short-crested, and the change."""
+    if per_phase.empty or "exact_largest_crest_change" not in per_phase:
+        return ""
+
+    def num(v):
+        return f"{v:.3f}" if np.isfinite(v) else "n/a"
+
+    def pct(r, key):
+        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
+        if not np.isfinite(v):
+            return "n/a"
+        out = f"{100 * v:+.2f}%"
+        if np.isfinite(lo) and np.isfinite(hi):
+            out += f" [{100 * lo:+.2f}, {100 * hi:+.2f}]"
+        return out
+
+    lines = ["| phase | largest crest / Hs, no shear | shear | change by shear | "
+             "short-crested: no shear / shear / change |", "|---|---|---|---|---|"]
+    for _, r in per_phase.iterrows():
+        sc = (f"{num(r.get('sc_exact_largest_crest_no_shear', np.nan))} / "
+              f"{num(r.get('sc_exact_largest_crest_shear', np.nan))} / "
+              f"{pct(r, 'sc_exact_largest_crest_change')}")
+        lines.append(f"| {r['phase']} | {num(r['exact_largest_crest_no_shear'])} | "
+                     f"{num(r['exact_largest_crest_shear'])} | "
+                     f"{pct(r, 'exact_largest_crest_change')} | {sc} |")
+    return "\n".join(lines) + "\n"
+
+
 def sensitivity_table_markdown(per_phase: pd.DataFrame) -> str:
     """How the exact rogue probability and its shear effect move with the spectrum's
     cut-off (3 and 4 peak frequencies) and with twice the components, by tidal phase
@@ -401,6 +431,16 @@ def write_campaign(
         "",
         risk_table_markdown(result.per_phase),
     ]
+    largest = largest_crest_table_markdown(result.per_phase)
+    if largest:
+        summary += [
+            "The expected largest crest among 1000 waves (exact up-crossing rates, Rice–Poisson: "
+            "about 2 % above the Monte Carlo mean, the grouping of high crests, "
+            "docs/rogue_probability.md), in units of each sea state's Hs; mean over the "
+            "phase's sea states, the change with its 95% t-interval:",
+            "",
+            largest,
+        ]
     sensitivity = sensitivity_table_markdown(result.per_phase)
     if sensitivity:
         summary += [

@@ -102,6 +102,7 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
         out.update({key: mean, key + "_lo": lo, key + "_hi": hi})
     out["exact_skewness_no_shear"] = float(free["exact_skewness"].mean())
     out["exact_largest_crest_shear"] = float(sel["exact_largest_crest_1000"].mean())
+    out["exact_largest_crest_no_shear"] = float(free["exact_largest_crest_1000"].mean())
     out["exact_components"] = int(sel["exact_components"].max()) if len(sel) else 0
     out["mc_rogue_z_shear"] = _pooled_z(sel.loc[ens])
     out["mc_rogue_z_no_shear"] = _pooled_z(free.loc[fens])

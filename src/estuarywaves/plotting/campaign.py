@@ -54,17 +54,19 @@ EXACT_STYLES = {"no_current": ":", "no_shear": "--"}
 
 
 def _exact_curves(result, phase_of, phase):
-    """``{prediction: (levels, mean exact crest exceedance)}`` over the phase's sea states."""
+    """``{prediction: (levels, mean exact crest exceedance, rows)}`` over the phase's sea
+    states: long-crested predictions on the measured depth, valid rows only."""
     curves: dict[str, list] = {}
     levels: dict[str, np.ndarray] = {}
     for i, res in (result.predictions or result.curves).items():
         if phase_of[i] != phase:
             continue
         for r in res:
-            if r.exact_crest and "@" not in r.profile and not r.profile.endswith("_spread"):
+            if (r.exact_crest and r.valid and "@" not in r.profile
+                    and "~" not in r.profile):
                 curves.setdefault(r.profile, []).append(np.asarray(r.exact_crest))
                 levels[r.profile] = np.asarray(r.exact_crest_levels)
-    return {k: (levels[k], np.nanmean(v, axis=0)) for k, v in curves.items()}
+    return {k: (levels[k], np.nanmean(v, axis=0), len(v)) for k, v in curves.items()}
 
 
 def _monte_carlo_points(result, phase_of, phase, name, at):
@@ -93,7 +95,9 @@ def exceedance_figure(result):
 
     Lines: the mean over the phase's sea states of the exact
     ``P(crest > x·Hs)`` (:mod:`estuarywaves.theory.exact_tails`) of each
-    long-crested prediction on the measured depth, 0.5 to 1.6 Hs.  Points: the
+    long-crested prediction on the measured depth, 0.5 to 1.6 Hs, over its valid
+    rows (the legend gives their number); the uniform currents of the other
+    continuations' ``U(0)`` thin and dashed.  Points: the
     pooled Monte Carlo counts of the shear-free and primary predictions on the
     ensembles' sea states, with 95 % Wilson intervals (the exact curves are
     means over all the phase's sea states, the points over its ensembles').
@@ -107,19 +111,27 @@ def exceedance_figure(result):
     at = np.array([0.5, 0.75, 1.0, 1.25, 1.5])
     for ax, phase in zip(axes[0], phases, strict=False):
         colour = PHASE_COLOURS.get(phase, "k")
-        for name, (x, mean) in sorted(_exact_curves(result, phase_of, phase).items()):
+        uniform_label = "uniform currents of the others' U(0)"
+        palette = iter(("tab:green", "tab:purple", "tab:olive", "tab:cyan", "tab:brown"))
+        for name, (x, mean, rows) in sorted(_exact_curves(result, phase_of, phase).items()):
             primary = name == cfg.primary
+            if name.startswith("no_shear/"):
+                ax.semilogy(x, np.where(mean > 0, mean, np.nan), "--", color="0.7", lw=0.7,
+                            label=uniform_label)
+                uniform_label = None
+                continue
             style = EXACT_STYLES.get(name, "-")
+            other = "k" if name in EXACT_STYLES else next(palette)
             ax.semilogy(x, np.where(mean > 0, mean, np.nan), style,
-                        color=colour if primary else ("k" if name in EXACT_STYLES else "0.5"),
-                        lw=2.0 if primary else 1.0, label=name.replace("_", " "))
+                        color=colour if primary else other, lw=2.2 if primary else 1.0,
+                        label=f"{name.replace('_', ' ')} ({rows})")
         for name, marker in (("no_shear", "s"), (cfg.primary, "o")):
             p, lo, hi = _monte_carlo_points(result, phase_of, phase, name, at)
             ok = p > 0
             if ok.any():
                 ax.errorbar(at[ok], p[ok], yerr=[p[ok] - lo[ok], hi[ok] - p[ok]], fmt=marker,
                             mfc="none", ms=5, color=colour if name == cfg.primary else "k",
-                            label=f"{name.replace('_', ' ')}, Monte Carlo")
+                            label=f"{name.replace('_', ' ')}, Monte Carlo (95 %)")
         x = np.linspace(0, 1.6, 100)
         ax.semilogy(x, np.exp(-8 * x**2), ":", color="gray", lw=0.8, label="Rayleigh")
         ax.axvline(1.25, color="gray", lw=0.5)
@@ -127,7 +139,7 @@ def exceedance_figure(result):
         ax.set_xlim(0.4, 1.65)
         ax.set_xlabel("crest height / Hs")
         ax.set_title(phase)
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=6, loc="lower left")
     axes[0][0].set_ylabel("P(crest > x·Hs), exact (lines)")
     fig.tight_layout()
     return fig
