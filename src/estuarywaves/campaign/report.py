@@ -127,14 +127,6 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     if per_phase.empty:
         return "No sea state was analysed.\n"
 
-    def pct(v, lo=np.nan, hi=np.nan):
-        if not np.isfinite(v):
-            return "n/a"
-        s = f"{100 * v:+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            s += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
-        return s
-
     def prob(v, lo=np.nan, hi=np.nan):
         if not np.isfinite(v):
             return "n/a"
@@ -157,12 +149,12 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in per_phase.iterrows():
-        ratio, lo, hi = get(r, "exact_rogue_ratio")
         lines.append(
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
-            f"{pct(*get(r, 'exact_skewness_change'))} | {pct(*get(r, 'nb_skewness_change'))} | "
-            f"{pct(*get(r, 'mc_skewness_change'))} | {prob(*get(r, 'exact_rogue_no_shear'))} | "
-            f"{prob(*get(r, 'exact_rogue_shear'))} | {pct(ratio - 1, lo - 1, hi - 1)} | "
+            f"{change_text(r, 'exact_skewness_change')} | "
+            f"{change_text(r, 'nb_skewness_change')} | {change_text(r, 'mc_skewness_change')} | "
+            f"{prob(*get(r, 'exact_rogue_no_shear'))} | {prob(*get(r, 'exact_rogue_shear'))} | "
+            f"{change_text(r, 'exact_rogue_ratio', offset=1.0)} | "
             f"{z(r.get('mc_rogue_z_no_shear', np.nan))} / {z(r.get('mc_rogue_z_shear', np.nan))} |"
         )
     from estuarywaves.campaign.measured_columns import risk_table_columns
@@ -192,25 +184,13 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
         return ""
 
     def pct(r, key):
-        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
-        if not np.isfinite(v):
-            return "n/a"
-        out = f"{100 * v:+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            out += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
-        return out
+        return change_text(r, key)
 
     def num(v, fmt):
         return format(v, fmt) if np.isfinite(v) else "n/a"
 
     def ratio(r, key):
-        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
-        if not np.isfinite(v):
-            return "n/a"
-        out = f"{100 * (v - 1):+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            out += f" [{100 * (lo - 1):+.1f}, {100 * (hi - 1):+.1f}]"
-        return out
+        return change_text(r, key, offset=1.0)
 
     lines = [
         "| phase | sea | frame | mean U(0) along (m/s) | mean k_p U(0)/ω_p | "
@@ -241,6 +221,17 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+def change_text(row, key: str, *, offset: float = 0.0, digits: int = 1) -> str:
+    """``row[key] − offset`` in percent with its ``_lo``/``_hi`` interval ("n/a" if missing)."""
+    v, lo, hi = (row.get(key, np.nan), row.get(key + "_lo", np.nan), row.get(key + "_hi", np.nan))
+    if not np.isfinite(v):
+        return "n/a"
+    out = f"{100 * (v - offset):+.{digits}f}%"
+    if np.isfinite(lo) and np.isfinite(hi):
+        out += f" [{100 * (lo - offset):+.{digits}f}, {100 * (hi - offset):+.{digits}f}]"
+    return out
+
+
 def largest_crest_table_markdown(per_phase: pd.DataFrame) -> str:
     """The expected largest crest among 1000 waves, exact, by tidal phase (Markdown; empty
     without the columns): without and with shear, long- and short-crested, and the change."""
@@ -251,13 +242,7 @@ def largest_crest_table_markdown(per_phase: pd.DataFrame) -> str:
         return f"{v:.3f}" if np.isfinite(v) else "n/a"
 
     def pct(r, key):
-        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
-        if not np.isfinite(v):
-            return "n/a"
-        out = f"{100 * v:+.2f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            out += f" [{100 * lo:+.2f}, {100 * hi:+.2f}]"
-        return out
+        return change_text(r, key, digits=2)
 
     lines = ["| phase | largest crest / Hs, no shear | shear | change by shear | "
              "short-crested: no shear / shear / change |", "|---|---|---|---|---|"]
