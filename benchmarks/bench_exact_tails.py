@@ -62,7 +62,7 @@ def bench_tails_against_kernels(quick: bool) -> None:
                              shear_effect.prediction_sea(w, s, prof, n, 9.81, 30.0)), repeats)
             tails = _median_time(lambda sea=sea: exact_statistics.tail_columns(sea), repeats)
             print(f"   {n} components, one core: kernels {1e3 * kernels:.0f} ms, exact tails "
-                  f"(13 levels and the largest crest) {1e3 * tails:.0f} ms: tails / kernels "
+                  f"(the campaign's levels and the largest crest) {1e3 * tails:.0f} ms: tails / kernels "
                   f"{tails / kernels:.2f} (medians of {repeats})")
 
 

@@ -35,10 +35,11 @@ __all__ = ["EXACT_LEVELS", "ROGUE_LEVEL", "LARGEST_WAVES", "tail_columns", "coun
 
 #: Crest levels of the exact exceedance, in Hs: the exceedance figure's range, then the
 #: levels the largest crest among 1000 waves needs (interpolated between them in log ν⁺).
-EXACT_LEVELS = (0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.25, 1.4, 1.6, 1.8, 2.0, 2.2)
+EXACT_LEVELS = (0.5, 0.75, 1.0, 1.25, 1.5, 1.8, 2.2)
 
-#: Level step of any further rates the largest crest needs, in Hs.
-LARGEST_STEP = 0.2
+#: Level step of any further rates the largest crest needs, in Hs (with these levels the
+#: largest crest among 100 to 10⁴ waves is within 3e-4 of that on levels 0.05 Hs apart).
+LARGEST_STEP = 0.3
 
 #: The rogue-wave level, in Hs.
 ROGUE_LEVEL = 1.25

@@ -10,6 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
+from scipy.interpolate import PchipInterpolator  # noqa: E402
 
 from estuarywaves.plotting.common import save_figure
 
@@ -111,20 +112,24 @@ def exceedance_figure(result):
     at = np.array([0.5, 0.75, 1.0, 1.25, 1.5])
     for ax, phase in zip(axes[0], phases, strict=False):
         colour = PHASE_COLOURS.get(phase, "k")
+        def smooth(x, mean):
+            # the exact curve between its levels: monotone in log P
+            ok = mean > 0
+            fine = np.linspace(x[ok][0], min(x[ok][-1], 1.6), 120)
+            return fine, np.exp(PchipInterpolator(x[ok], np.log(mean[ok]))(fine))
+
         uniform_label = "uniform currents of the others' U(0)"
         palette = iter(("tab:green", "tab:purple", "tab:olive", "tab:cyan", "tab:brown"))
         for name, (x, mean, rows) in sorted(_exact_curves(result, phase_of, phase).items()):
             primary = name == cfg.primary
             if name.startswith("no_shear/"):
-                ax.semilogy(x, np.where(mean > 0, mean, np.nan), "--", color="0.7", lw=0.7,
-                            label=uniform_label)
+                ax.semilogy(*smooth(x, mean), "--", color="0.7", lw=0.7, label=uniform_label)
                 uniform_label = None
                 continue
             style = EXACT_STYLES.get(name, "-")
             other = "k" if name in EXACT_STYLES else next(palette)
-            ax.semilogy(x, np.where(mean > 0, mean, np.nan), style,
-                        color=colour if primary else other, lw=2.2 if primary else 1.0,
-                        label=f"{name.replace('_', ' ')} ({rows})")
+            ax.semilogy(*smooth(x, mean), style, color=colour if primary else other,
+                        lw=2.2 if primary else 1.0, label=f"{name.replace('_', ' ')} ({rows})")
         for name, marker in (("no_shear", "s"), (cfg.primary, "o")):
             p, lo, hi = _monte_carlo_points(result, phase_of, phase, name, at)
             ok = p > 0
