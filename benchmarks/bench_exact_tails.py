@@ -1,7 +1,7 @@
 """Exact second-order tails: their cost against the kernels, and the screening with them.
 
 * One sea state (a sampled, measured-like profile on 30 m depth): the kernels
-  and the exact tails (13 crest levels and the largest crest among 1000 waves)
+  and the exact tails (the campaign's crest levels and the largest crest among 1000 waves)
   on the same components, each timed on one core in this run, at 64 and 128
   components.
 * The demo's screening (its 73 sea states four times over, every long-crested
@@ -62,8 +62,8 @@ def bench_tails_against_kernels(quick: bool) -> None:
                              shear_effect.prediction_sea(w, s, prof, n, 9.81, 30.0)), repeats)
             tails = _median_time(lambda sea=sea: exact_statistics.tail_columns(sea), repeats)
             print(f"   {n} components, one core: kernels {1e3 * kernels:.0f} ms, exact tails "
-                  f"(the campaign's levels and the largest crest) {1e3 * tails:.0f} ms: tails / kernels "
-                  f"{tails / kernels:.2f} (medians of {repeats})")
+                  f"(the campaign's levels and the largest crest) {1e3 * tails:.0f} ms: "
+                  f"tails / kernels {tails / kernels:.2f} (medians of {repeats})")
 
 
 def _screen(cfg, states, extraps) -> tuple[float, float]:
@@ -99,9 +99,9 @@ def bench_screening_with_tails(quick: bool) -> None:
                                       f"sea state, {1e3 * (cpu - c0) / n / predictions:.0f} ms "
                                       "per prediction")
         print(f"     {label}: {wall:.1f} s, CPU {1e3 * cpu / n:.0f} ms per sea state{added}; "
-              f"a year ({YEAR} sea states) on 2 cores at this pace: "
-              f"{wall * YEAR / n / 60:.0f} min (aim with exact tails on every prediction: "
-              "30 min)")
+              f"a year ({YEAR} sea states) on 2 cores: {wall * YEAR / n / 60:.0f} min at this "
+              f"run's pace, {cpu * YEAR / n / 2 / 60:.0f} min from its CPU time on 2 busy cores "
+              "(aim with exact tails on every prediction: 30 min)")
 
 
 BENCHMARKS = [bench_tails_against_kernels, bench_screening_with_tails]
