@@ -132,14 +132,6 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
     if per_phase.empty:
         return "No sea state was analysed.\n"
 
-    def pct(v, lo=np.nan, hi=np.nan):
-        if not np.isfinite(v):
-            return "n/a"
-        s = f"{100 * v:+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            s += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
-        return s
-
     def prob(v, lo=np.nan, hi=np.nan):
         if not np.isfinite(v):
             return "n/a"
@@ -162,16 +154,15 @@ def risk_table_markdown(per_phase: pd.DataFrame) -> str:
         "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in per_phase.iterrows():
-        ratio, lo, hi = get(r, "exact_rogue_ratio")
-        with_inputs = input_interval(r, "exact_skewness_change")
         lines.append(
             f"| {r['phase']} | {r['sea_states']} ({r['ensembles']}) | {r['hs_mean_m']:.2f} | "
-            f"{pct(*get(r, 'exact_skewness_change'))}{with_inputs} | "
-            f"{pct(*get(r, 'nb_skewness_change'))} | "
-            f"{pct(*get(r, 'mc_skewness_change'))} | {prob(*get(r, 'exact_rogue_no_shear'))} | "
-            f"{prob(*get(r, 'exact_rogue_shear'))}"
+            f"{change_text(r, 'exact_skewness_change')}"
+            f"{input_interval(r, 'exact_skewness_change')} | "
+            f"{change_text(r, 'nb_skewness_change')} | {change_text(r, 'mc_skewness_change')} | "
+            f"{prob(*get(r, 'exact_rogue_no_shear'))} | {prob(*get(r, 'exact_rogue_shear'))}"
             f"{input_interval(r, 'exact_rogue_shear', 1.0, 0.0, '.1e')} | "
-            f"{pct(ratio - 1, lo - 1, hi - 1)}{input_interval(r, 'exact_rogue_ratio', 100, 1)} | "
+            f"{change_text(r, 'exact_rogue_ratio', offset=1.0)}"
+            f"{input_interval(r, 'exact_rogue_ratio', 100, 1)} | "
             f"{z(r.get('mc_rogue_z_no_shear', np.nan))} / {z(r.get('mc_rogue_z_shear', np.nan))} |"
         )
     from estuarywaves.campaign.measured_columns import risk_table_columns
@@ -201,25 +192,13 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
         return ""
 
     def pct(r, key):
-        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
-        if not np.isfinite(v):
-            return "n/a"
-        out = f"{100 * v:+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            out += f" [{100 * lo:+.1f}, {100 * hi:+.1f}]"
-        return out
+        return change_text(r, key)
 
     def num(v, fmt):
         return format(v, fmt) if np.isfinite(v) else "n/a"
 
     def ratio(r, key):
-        v, lo, hi = (r.get(key, np.nan), r.get(key + "_lo", np.nan), r.get(key + "_hi", np.nan))
-        if not np.isfinite(v):
-            return "n/a"
-        out = f"{100 * (v - 1):+.1f}%"
-        if np.isfinite(lo) and np.isfinite(hi):
-            out += f" [{100 * (lo - 1):+.1f}, {100 * (hi - 1):+.1f}]"
-        return out
+        return change_text(r, key, offset=1.0)
 
     lines = [
         "| phase | sea | frame | mean U(0) along (m/s) | mean k_p U(0)/ω_p | "
@@ -247,6 +226,41 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
                          f"{pct(r, 'sc_exact_skewness_change')} | "
                          f"{pct(r, 'sc_nb_skewness_change')} | {pct(r, 'sc_mc_skewness_change')} "
                          f"| {ratio(r, 'sc_exact_rogue_ratio')} | |")
+    return "\n".join(lines) + "\n"
+
+
+def change_text(row, key: str, *, offset: float = 0.0, digits: int = 1) -> str:
+    """``row[key] − offset`` in percent with its ``_lo``/``_hi`` interval ("n/a" if missing)."""
+    v, lo, hi = (row.get(key, np.nan), row.get(key + "_lo", np.nan), row.get(key + "_hi", np.nan))
+    if not np.isfinite(v):
+        return "n/a"
+    out = f"{100 * (v - offset):+.{digits}f}%"
+    if np.isfinite(lo) and np.isfinite(hi):
+        out += f" [{100 * (lo - offset):+.{digits}f}, {100 * (hi - offset):+.{digits}f}]"
+    return out
+
+
+def largest_crest_table_markdown(per_phase: pd.DataFrame) -> str:
+    """The expected largest crest among 1000 waves, exact, by tidal phase (Markdown; empty
+    without the columns): without and with shear, long- and short-crested, and the change."""
+    if per_phase.empty or "exact_largest_crest_change" not in per_phase:
+        return ""
+
+    def num(v):
+        return f"{v:.3f}" if np.isfinite(v) else "n/a"
+
+    def pct(r, key):
+        return change_text(r, key, digits=2)
+
+    lines = ["| phase | largest crest / Hs, no shear | shear | change by shear | "
+             "short-crested: no shear / shear / change |", "|---|---|---|---|---|"]
+    for _, r in per_phase.iterrows():
+        sc = (f"{num(r.get('sc_exact_largest_crest_no_shear', np.nan))} / "
+              f"{num(r.get('sc_exact_largest_crest_shear', np.nan))} / "
+              f"{pct(r, 'sc_exact_largest_crest_change')}")
+        lines.append(f"| {r['phase']} | {num(r['exact_largest_crest_no_shear'])} | "
+                     f"{num(r['exact_largest_crest_shear'])} | "
+                     f"{pct(r, 'exact_largest_crest_change')} | {sc} |")
     return "\n".join(lines) + "\n"
 
 
@@ -327,8 +341,8 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
 
     Empty when no sea state had a short-crested ensemble.  Monte Carlo
     skewness without shear and its change by the shear, exact rogue
-    probabilities with and without shear (95% t-intervals over sea states; the
-    short-crested ones on the ensembles' sea states), for the
+    probabilities with and without shear (95% t-intervals over the sea states
+    with a short-crested ensemble, long- and short-crested alike), for the
     long-crested sea along the mean direction and for the measured spread on
     the vector current, with Forristall's (2000) long- and short-crested
     shear-free references.
@@ -361,10 +375,10 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
             f"{num(r['mc_skewness_no_shear'], '.3f')} / "
             f"{num(r['sc_mc_skewness_no_shear'], '.3f')} | "
             f"{pct(r['mc_skewness_change'])} / {pct(r['sc_mc_skewness_change'])} | "
-            f"{ci(r, 'exact_rogue_no_shear')} / {ci(r, 'sc_exact_rogue_no_shear')} | "
+            f"{ci(r, 'sc_lc_exact_rogue_no_shear')} / {ci(r, 'sc_exact_rogue_no_shear')} | "
             f"{num(r['forristall_rogue_no_shear'], '.2e')} / "
             f"{num(r['sc_forristall_rogue_no_shear'], '.2e')} | "
-            f"{ci(r, 'exact_rogue_shear')} / {ci(r, 'sc_exact_rogue_shear')} |"
+            f"{ci(r, 'sc_lc_exact_rogue_shear')} / {ci(r, 'sc_exact_rogue_shear')} |"
         )
     return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 
@@ -442,6 +456,16 @@ def write_campaign(
             "per_sea_state, and `<effect>_input_dominant` names the input that dominates each).",
             "",
             budget,
+        ]
+    largest = largest_crest_table_markdown(result.per_phase)
+    if largest:
+        summary += [
+            "The expected largest crest among 1000 waves (exact up-crossing rates, Rice–Poisson: "
+            "about 2 % above the Monte Carlo mean, the grouping of high crests, "
+            "docs/rogue_probability.md), in units of each sea state's Hs; mean over the "
+            "phase's sea states, the change with its 95% t-interval:",
+            "",
+            largest,
         ]
     sensitivity = sensitivity_table_markdown(result.per_phase)
     if sensitivity:

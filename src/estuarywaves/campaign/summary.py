@@ -102,6 +102,7 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
         out.update({key: mean, key + "_lo": lo, key + "_hi": hi})
     out["exact_skewness_no_shear"] = float(free["exact_skewness"].mean())
     out["exact_largest_crest_shear"] = float(sel["exact_largest_crest_1000"].mean())
+    out["exact_largest_crest_no_shear"] = float(free["exact_largest_crest_1000"].mean())
     out["exact_components"] = int(sel["exact_components"].max()) if len(sel) else 0
     out["mc_rogue_z_shear"] = _pooled_z(sel.loc[ens])
     out["mc_rogue_z_no_shear"] = _pooled_z(free.loc[fens])
@@ -325,6 +326,11 @@ def summarise(cfg, states, extraps, screened, simulated):
         row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
         if len(sc_sel) and len(sc_free):
             row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+            # the long-crested sea on the same sea states, like with like
+            same = in_phase["index"].isin(sc_sel["index"])
+            row.update(_phase_statistics(in_phase[same & (in_phase["profile"] == cfg.primary)],
+                                         in_phase[same & (in_phase["profile"] == "no_shear")],
+                                         "sc_lc_"))
             # the current effect: the Earth-frame ensembles share the no-current one's
             # components (short_crested.earth_frame_sea), so the difference is paired
             row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel),

@@ -250,7 +250,7 @@ def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
 
 #: Crest levels (in Hs) of the perturbed screenings: the rogue level and those about
 #: the largest of 1000 crests (the base and every move on the same levels).
-LEVELS = (1.25, 1.6, 2.0)
+LEVELS = (1.25, 1.5, 1.8)
 
 
 def _settings(cfg) -> shear_comparison.SimulationSettings:
