@@ -52,8 +52,8 @@ def test_adcp_modes_hold_the_whole_response_of_a_polynomial_continuation() -> No
 
     full = sum(np.outer(r, r) for r in (response(np.eye(state.z.size)[j] * std[j])
                                        for j in range(state.z.size)))
-    modes = uncertainty.adcp_modes(cfg, state, std)
-    assert len(modes) == 2
+    modes, held = uncertainty.adcp_modes(cfg, state, std)
+    assert len(modes) == 2 and held == pytest.approx(1.0, abs=1e-12)
     approx = sum(np.outer(r, r) for r in (response(m) for m in modes))
     np.testing.assert_allclose(approx, full, atol=1e-10 * np.abs(full).max())
 

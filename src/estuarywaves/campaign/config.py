@@ -66,7 +66,7 @@ Example (every key but the two file lists has a default)::
     direction_deg = 5.0              # mean wave direction against the current
     pairing = true                   # the current's change over the pairing offset
     scale = 1.0                      # multiplies every standard deviation (0: exact inputs)
-    spectrum_draws = 6               # draws of the spectrum's chi-squared noise per sea state
+    spectrum_draws = 4               # draws of the spectrum's chi-squared noise per sea state
     enabled = true                   # false: no input intervals
 
     [run]
@@ -179,7 +179,7 @@ class CampaignConfig:
     frames: tuple[str | None, ...] = ()
     uncertainty: UncertaintyDefaults = field(default_factory=UncertaintyDefaults)
     input_uncertainty: bool = True
-    uncertainty_draws: int = 6
+    uncertainty_draws: int = 4
 
     def spectra_frame(self, i: int, file_frame: str | None = None) -> str:
         """Frame of spectra file ``i``: the configuration's, else the file's, else ``"earth"``."""

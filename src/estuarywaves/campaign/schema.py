@@ -281,7 +281,7 @@ class UncertaintySection(_Section):
     direction_deg: FiniteFloat = Field(5.0, ge=0.0, le=90.0)
     pairing: bool = True
     scale: FiniteFloat = Field(1.0, ge=0.0)
-    spectrum_draws: int = Field(6, ge=2, le=1000)
+    spectrum_draws: int = Field(4, ge=2, le=1000)
     enabled: bool = True
 
 

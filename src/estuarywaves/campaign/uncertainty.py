@@ -40,7 +40,7 @@ from __future__ import annotations
 
 import re
 import warnings
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -90,23 +90,28 @@ class Propagated:
     validity_changes : str
         The validity flags that a one-standard-deviation mode adds or removes
         (``"<input>: <flag>"``; empty when none does).
+    held : dict
+        ``{input: share}``: the share of the input's response its modes hold
+        (:func:`adcp_modes`); its modes' variance is divided by it.
     """
 
     effects: dict[str, float]
     deltas: dict[str, dict[str, NDArray[np.float64]]]
     validity_changes: str = ""
+    held: dict[str, float] = field(default_factory=dict)
 
     def variance(self, effect: str, name: str | None = None) -> float:
         """Input variance of ``effect`` (of input ``name`` alone, or of all): the mean
         square of the draws of a :data:`DRAWN` input, the sum of squares of the modes
-        of the others."""
+        of the others over the share of the response they hold (the shapes left out
+        taken to move the effect in proportion)."""
         names = INPUTS if name is None else (name,)
         total = 0.0
         for n in names:
             d = self.deltas.get(n, {}).get(effect)
             if d is None or not d.size:
                 continue
-            total += float(np.mean(d**2) if n in DRAWN else np.sum(d**2))
+            total += float(np.mean(d**2) if n in DRAWN else np.sum(d**2) / self.held.get(n, 1.0))
         return total
 
     def dof(self, effect: str) -> float:
@@ -158,8 +163,11 @@ def _currents(state: SeaStateInput, du: NDArray) -> SeaStateInput:
 #: with as many degrees of freedom as draws); the others by one-standard-deviation modes.
 DRAWN = ("spectrum",)
 
+#: Inputs whose modes are central differences (a move of +1 and of −1 standard deviation).
+CENTRAL = ("adcp",)
+
 #: Modes of the ADCP noise: the leading shapes of the continuation's response.
-ADCP_MODES = 3
+ADCP_MODES = 2
 
 #: Heights of the continuation's response, as fractions of the measured span above the
 #: deepest bin, then up to the surface.
@@ -184,7 +192,7 @@ def _response(cfg, state: SeaStateInput, u: NDArray, zg: NDArray, weight: NDArra
     return weight * (np.asarray(e.profile.U(zg), dtype=float) + earth)
 
 
-def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> list[NDArray]:
+def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> tuple[list[NDArray], float]:
     r"""The leading independent one-standard-deviation shapes of the bins' noise.
 
     The continuation's response to each bin's noise, ``R_{gj}`` (the continued
@@ -193,11 +201,13 @@ def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> list[NDArray]:
     decomposed ``R = U S Vᵀ``; the modes are ``σ ⊙ V_m`` for the
     :data:`ADCP_MODES` largest singular values: independent, each of one
     standard deviation, and the directions of the noise that move the
-    continued profile most where the waves feel it.
+    continued profile most where the waves feel it.  Also returns the share
+    ``Σ_{m ≤ M} S_m² / Σ S_m²`` of the response's variance they hold (1
+    without noise).
     """
     sd = np.asarray(std, dtype=float)
     if not np.any(sd > 0):
-        return []
+        return [], 1.0
     wp = 2 * np.pi / state.tp
     kp = wp**2 / G
     zg = np.linspace(float(state.z[0]), 0.0, RESPONSE_POINTS)
@@ -210,22 +220,28 @@ def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> list[NDArray]:
         cols.append(_response(cfg, state, state.u + du, zg, weight) - base)
     _, sv, vt = np.linalg.svd(np.stack(cols, axis=1), full_matrices=False)
     keep = [m for m in range(min(ADCP_MODES, sv.size)) if sv[m] > 1e-12 * sv[0]]
-    return [sd * vt[m] for m in keep]
+    held = float(np.sum(sv[keep] ** 2) / np.sum(sv**2)) if keep else 1.0
+    return [sd * vt[m] for m in keep], held
 
 
-def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0
-          ) -> dict[str, list[SeaStateInput]]:
+def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
+          held: dict | None = None) -> dict[str, list[SeaStateInput]]:
     """``{input: [moved sea state, ...]}``: the draws of :data:`DRAWN` inputs
     (``cfg.uncertainty_draws`` of them, draw ``b`` from ``SeedSequence(seed,
-    spawn_key=(b,))``), one sea state per one-standard-deviation mode of the others."""
+    spawn_key=(b,))``), one sea state per one-standard-deviation mode of the others
+    (two, +1 and −1, for :data:`CENTRAL` inputs).  ``held``, if given, receives the
+    share of the ADCP response the modes hold (:func:`adcp_modes`)."""
     s = unc.scale
     out: dict[str, list[SeaStateInput]] = {name: [] for name in INPUTS}
     if s == 0:
         return out
     out["spectrum"] = [_density_draw(state, unc, np.random.default_rng(
         np.random.SeedSequence(int(seed), spawn_key=(b,)))) for b in range(cfg.uncertainty_draws)]
-    for shape in adcp_modes(cfg, state, s * unc.velocity_std):
-        out["adcp"].append(_currents(state, shape))
+    shapes, share = adcp_modes(cfg, state, s * unc.velocity_std)
+    if held is not None:
+        held["adcp"] = share
+    for shape in shapes:
+        out["adcp"] += [_currents(state, shape), _currents(state, -shape)]
     if unc.bin_depth_m:
         dz = s * unc.bin_depth_m
         # deeper bins (the surface higher above the sensor); every bin stays below the surface
@@ -317,7 +333,8 @@ def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
     changes = []
     same_spectrum = {predictions.NO_CURRENT: base[predictions.NO_CURRENT]} if (
         predictions.NO_CURRENT in base) else {}
-    for name, moved in modes(cfg, state, unc, seed).items():
+    held: dict[str, float] = {}
+    for name, moved in modes(cfg, state, unc, seed, held).items():
         rows = []
         keep = same_spectrum if name in ("adcp", "bin_depth", "direction", "pairing") else None
         for s in moved:
@@ -326,8 +343,10 @@ def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
             for k in sorted(_kinds(fl) ^ kinds):
                 changes.append(f"{name}: {k}")
         arr = np.asarray(rows, dtype=float).reshape(len(rows), len(EFFECTS))
+        if name in CENTRAL:
+            arr = 0.5 * (arr[0::2] - arr[1::2])
         deltas[name] = {e: arr[:, j] for j, e in enumerate(EFFECTS)}
-    return Propagated(effects, deltas, "; ".join(dict.fromkeys(changes)))
+    return Propagated(effects, deltas, "; ".join(dict.fromkeys(changes)), held)
 
 
 def draw_inputs(state: SeaStateInput, unc: InputUncertainty, rng: np.random.Generator,
