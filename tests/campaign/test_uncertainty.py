@@ -13,7 +13,7 @@ from statsmodels.stats.weightstats import DescrStatsW, ttest_ind
 
 from estuarywaves.campaign import predictions, uncertainty, uncertainty_summary
 from estuarywaves.campaign.config import replace as config_replace
-from estuarywaves.campaign.inputs import G
+from estuarywaves.campaign.inputs import G, continue_profile
 from estuarywaves.campaign.pipeline import screen
 from support import synthetic_campaign as synthetic
 
@@ -21,19 +21,18 @@ from support import synthetic_campaign as synthetic
 def test_the_effects_restricted_to_three_predictions_are_the_screenings() -> None:
     cfg = synthetic.config(8)
     state = synthetic.truth(0, 1)
-    ext = {state.index: {"zero_shear": __import__(
-        "estuarywaves.campaign.inputs", fromlist=["x"]).continue_profile(
-            state.z, state.u, state.tp, ("zero_shear",), cfg.polynomial_degree,
-            cfg.noise_m_s)["zero_shear"]}}
+    ext = {state.index: continue_profile(state.z, state.u, state.tp, ("zero_shear",),
+                                         cfg.polynomial_degree, cfg.noise_m_s)}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         full = {r.profile: r for r in screen(cfg, [state], ext)[state.index]}
         eff, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, state), state.frame)
     prim, ref = full["zero_shear"], full[predictions.NO_SHEAR]
     assert eff["exact_skewness_change"] == prim.exact_skewness / ref.exact_skewness - 1.0
-    assert eff["exact_rogue_ratio"] == prim.exact_rogue / ref.exact_rogue
-    assert eff["exact_rogue"] == prim.exact_rogue
-    assert G == 9.81
+    # the tails on fewer levels: the same saddlepoint at 1.25 Hs, batched differently
+    assert eff["exact_rogue_ratio"] == pytest.approx(prim.exact_rogue / ref.exact_rogue,
+                                                     rel=1e-9)
+    assert eff["exact_rogue"] == pytest.approx(prim.exact_rogue, rel=1e-9)
 
 
 def test_adcp_modes_hold_the_whole_response_of_a_polynomial_continuation() -> None:

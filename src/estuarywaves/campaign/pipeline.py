@@ -450,14 +450,14 @@ def _run_campaign(cfg, progress, before_ensembles) -> CampaignResult:
                   predict_for_sensors(cfg, records, states, extraps, mapped, progress=progress,
                                       client=client))
     per, per_phase, comp = summarise(cfg, states, extraps, screened, simulated)
-    per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes,
-                                          sensed=sensed)
     differences, budget = pd.DataFrame(), pd.DataFrame()
     if propagated and not per_phase.empty:
         per = uncertainty_summary.sea_state_columns(per, cfg.primary, propagated, sources)
         per_phase = uncertainty_summary.phase_columns(per_phase, per, cfg.primary, propagated)
         differences = uncertainty_summary.phase_differences(per, cfg.primary, propagated)
         budget = uncertainty_summary.budget(per, cfg.primary, propagated)
+    per, per_phase = add_measured_columns(cfg, records, states, per, per_phase, inputs.notes,
+                                          sensed=sensed)
     every = {s.index: simulated.get(s.index, screened[s.index]) for s in states}
     return CampaignResult(cfg, states, skipped, per, per_phase, comp, simulated, extraps, inputs,
                           records, every, differences, budget, propagated)

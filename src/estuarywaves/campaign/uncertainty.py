@@ -163,8 +163,11 @@ def _currents(state: SeaStateInput, du: NDArray) -> SeaStateInput:
 #: with as many degrees of freedom as draws); the others by one-standard-deviation modes.
 DRAWN = ("spectrum",)
 
-#: Inputs whose modes are central differences (a move of +1 and of −1 standard deviation).
-CENTRAL = ("adcp",)
+#: Inputs whose modes are moved by +1 and −1 standard deviation: the slope ``f'`` of the
+#: central difference and the curvature ``f''`` give ``Var ≈ f'²σ² + f''²σ⁴/2`` (the
+#: second-order delta method: the effects are curved in the profile's shapes, and the
+#: along-wave current is stationary in the direction where the current runs along the waves).
+CENTRAL = ("adcp", "direction")
 
 #: Modes of the ADCP noise: the leading shapes of the continuation's response.
 ADCP_MODES = 2
@@ -249,10 +252,11 @@ def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
     if unc.depth_m and state.depth is not None:
         out["depth"].append(replace(state, depth=state.depth + s * unc.depth_m))
     if unc.direction_deg:
-        wdir = state.wave_dir_from + s * unc.direction_deg
-        u = pairing.along_wave_component(state.u_east, state.u_north, wdir)
-        out["direction"].append(replace(state, u=np.asarray(u, dtype=float),
-                                        wave_dir_from=wdir))
+        for sign in (1.0, -1.0):
+            wdir = state.wave_dir_from + sign * s * unc.direction_deg
+            u = pairing.along_wave_component(state.u_east, state.u_north, wdir)
+            out["direction"].append(replace(state, u=np.asarray(u, dtype=float),
+                                            wave_dir_from=wdir))
     if np.any(unc.pairing_shift):
         out["pairing"].append(_currents(state, s * unc.pairing_shift))
     return out
@@ -266,7 +270,7 @@ def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
 
 #: Crest levels (in Hs) of the perturbed screenings: the rogue level and those about
 #: the largest of 1000 crests (the base and every move on the same levels).
-LEVELS = (1.25, 1.5, 1.8)
+LEVELS = (1.25, 1.8)
 
 
 def _settings(cfg) -> shear_comparison.SimulationSettings:
@@ -344,7 +348,9 @@ def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
                 changes.append(f"{name}: {k}")
         arr = np.asarray(rows, dtype=float).reshape(len(rows), len(EFFECTS))
         if name in CENTRAL:
-            arr = 0.5 * (arr[0::2] - arr[1::2])
+            # second-order delta method: Var ≈ f'²σ² + f''²σ⁴/2 from g(±σ) − g(0)
+            plus, minus = arr[0::2], arr[1::2]
+            arr = np.concatenate([0.5 * (plus - minus), (plus + minus) / np.sqrt(2.0)])
         deltas[name] = {e: arr[:, j] for j, e in enumerate(EFFECTS)}
     return Propagated(effects, deltas, "; ".join(dict.fromkeys(changes)), held)
 
