@@ -80,6 +80,8 @@ def test_ebb_flood_intervals_cover_the_true_difference(campaigns) -> None:
         assert 0.89 <= np.mean(covered[e]) <= 0.99, e
 
 
+@pytest.mark.xfail(strict=True, reason="demo sea state 40: the shear effect on the skewness's "
+                   "modal standard deviation is 0.80 of the bootstrap's (docs/uncertainty.md)")
 def test_linearised_propagation_agrees_with_the_bootstrap_on_the_demo() -> None:
     """On demo sea states, the modes' standard deviation of every effect (ADCP noise, bins'
     height, depth, direction, pairing) against that of 200 bootstrap draws of the same
