@@ -29,7 +29,9 @@ Satterthwaite degrees of freedom of ``σ²`` (:meth:`Propagated.quantile`;
   bins); ``pairing``: the current's change over the pairing offset.
 
 The effects are smooth in these inputs, so a step of one standard deviation
-measures the slope (a secant).  :func:`bootstrap_effects` draws every input
+measures the slope (a secant); the ADCP's shapes and the direction
+(:data:`CENTRAL`) are moved by +1 and −1 standard deviation, whose slope and
+curvature give the second-order delta method.  :func:`bootstrap_effects` draws every input
 at once (every band from its χ², every bin's noise, the direction, depth and
 bins' height from their normal errors) for the check against a parametric
 bootstrap.  Every screening is deterministic given its inputs, so the three
