@@ -754,7 +754,8 @@ RESULT_COLUMNS = [
     "nb_skewness", "mc_skewness", "mc_skewness_se", "nb_rogue", "mc_rogue", "mc_rogue_lo",
     "mc_rogue_hi", "mc_rogue_count", "mc_crests", "mc_realisations", "critical_pairs",
     "critical_energy", "omission_skewness", "omission_skewness_lo", "omission_skewness_hi",
-    "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "seconds",
+    "omission_rogue", "omission_rogue_lo", "omission_rogue_hi", "omission_flag", "exact_skewness",
+    "exact_rogue", "mc_rogue_z", "seconds",
 ]
 
 #: Units of the columns of ``results.csv`` that :mod:`estuarywaves.io.tables` does not know

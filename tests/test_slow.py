@@ -68,11 +68,12 @@ def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
 #: The Monte Carlo and narrow-band numbers of docs/columbia_river.md, section "Result with the
 #: documented choices" (the command below, seed 2017), at the precision printed there.
 COLUMBIA_DOCUMENTED = {
-    "no_shear": dict(nb_skewness=0.2953, mc_skewness=0.2075, nb_rogue=1.81e-4, mc_rogue_count=381),
+    "no_shear": dict(nb_skewness=0.2953, mc_skewness=0.2075, nb_rogue=1.81e-4, mc_rogue_count=381,
+                     exact_rogue=1.13e-4),
     "ebb_polynomial": dict(nb_skewness=0.1852, mc_skewness=0.1549, nb_rogue=6.20e-5,
-                           mc_rogue_count=204, critical_pairs=92),
+                           mc_rogue_count=204, critical_pairs=92, exact_rogue=5.64e-5),
     "flood_polynomial": dict(nb_skewness=0.3547, mc_skewness=0.2369, nb_rogue=2.89e-4,
-                             mc_rogue_count=540),
+                             mc_rogue_count=540, exact_rogue=1.59e-4),
 }
 
 
