@@ -46,3 +46,23 @@ def test_count_z_score():
         10 / np.sqrt(10_000 * 0.01 * 0.99))
     assert np.isnan(exact_statistics.count_z_score(0, 0, 0.01))
     assert np.isnan(exact_statistics.count_z_score(3, 10, np.nan))
+
+
+def test_a_prediction_with_its_reference_and_sensitivity():
+    from estuarywaves.campaign import shear_effect
+
+    w = np.linspace(0.3, 3.5, 1000)  # beyond 4 f_p
+    s = ew.jonswap(w, 2.0, 2 * np.pi / 9)
+    settings = shear_effect.SimulationSettings(realisations=0, exact_components=32,
+                                               reference_samples=20_000, seed=5,
+                                               exact_sensitivity=True)
+    r = shear_effect.analyse_profile(w, s, ew.exponential(0.3, 0.2), "exp", settings, depth=25.0)
+    assert r.exact_components == 32 and np.isfinite(r.exact_rogue)
+    assert abs(r.exact_rogue / r.exact_rogue_reference - 1) < 4 * (
+        r.exact_rogue_reference_se / r.exact_rogue_reference)
+    # the tail above 3 f_p adds bound waves: cutting it lowers the probability; 2N moves it little
+    assert r.exact_rogue_cut3 < r.exact_rogue_cut4 < r.exact_rogue * 1.001
+    assert abs(r.exact_rogue_double_n / r.exact_rogue - 1) < 0.03
+    off = shear_effect.analyse_profile(w, s, ew.uniform(), "u", shear_effect.SimulationSettings(
+        realisations=0, exact_tails=False))
+    assert np.isnan(off.exact_rogue) and off.exact_components == 0
