@@ -87,6 +87,9 @@ CREST_VALID_FROM = 0.5
 #: is exact to round-off whatever the sea.
 RATE_ERROR_BOUND = 5e-3
 
+#: Highest level, in Hs, to which the expected largest crest follows the up-crossing rate.
+LARGEST_CREST_LIMIT = 4.0
+
 #: Largest ``max |λ_k|`` (``SecondOrderTails.nonlinearity``) for which
 #: :data:`RATE_ERROR_BOUND` is stated: beyond it (steep seas on strong opposing
 #: shear, ``k_p Hs/2 ≳ 0.3``) the error grows, to about 2 % at 0.24 and 7 % at 0.34.
@@ -484,7 +487,8 @@ def expected_largest_crest_exact(
     docstring) with ``T = duration`` (s) or ``T = n_waves/ν⁺(0)``.  ``ν⁺`` is
     taken from ``known`` (tails of the same form and ``hs``) where given and
     computed in steps of ``step`` beyond them, down to where
-    ``exp(−T ν⁺) < 1e-12`` and up to where ``T ν⁺ < 1e-9``, and interpolated
+    ``exp(−T ν⁺) < 1e-9`` and up to where ``T ν⁺ < 1e-7`` (what lies beyond adds less than
+    about 1e-8 Hs), and interpolated
     monotonically in ``log ν⁺``; below the lowest level the integrand is 1.
 
     Parameters
@@ -504,7 +508,8 @@ def expected_largest_crest_exact(
     Returns
     -------
     float
-        ``E[max ζ_c]/Hs``.
+        ``E[max ζ_c]/Hs``; NaN when ``T ν⁺`` still exceeds 1e-7 at
+        :data:`LARGEST_CREST_LIMIT` (a crest tail far outside second-order theory).
     """
     if (duration is None) == (n_waves is None):
         raise ValueError("expected_largest_crest_exact: give one of duration or n_waves")
@@ -538,11 +543,13 @@ class _RateTable:
             raise ValueError(
                 f"expected_largest_crest_exact: duration / n_waves must be > 0, got {t}")
         top = max(self.rates)
-        while t * self.rate(top) > 1e-9 and top < 20.0:
+        while t * self.rate(top) > 1e-7:
+            if top >= LARGEST_CREST_LIMIT:
+                return np.nan  # a tail this heavy is far outside second-order theory
             top = round(top + step, 12)
         positive = sorted(x for x in self.rates if x > 0)
         bottom = positive[0] if positive else step
-        while np.exp(-t * self.rate(bottom)) > 1e-12 and bottom > step / 2:
+        while np.exp(-t * self.rate(bottom)) > 1e-9 and bottom > step / 2:
             bottom = round(bottom - step, 12)
         xs = np.array(sorted(x for x in self.rates if bottom - 1e-12 <= x <= top + 1e-12))
         log_rate = PchipInterpolator(xs, np.log(np.maximum([self.rates[x] for x in xs],
