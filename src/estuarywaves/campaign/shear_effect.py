@@ -610,7 +610,7 @@ def exact_check(out: ProfileResult, sea: simulate.SeaState, settings: Simulation
     no screening) takes them from this sea.
     """
     if not out.exact_components:
-        for key, value in exact_statistics.tail_columns(sea, settings.largest_n).items():
+        for key, value in exact_statistics.tail_columns(sea).items():
             setattr(out, key, value)
     if out.exact_components == sea.n_components:
         p = out.exact_rogue
