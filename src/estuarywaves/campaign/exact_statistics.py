@@ -37,8 +37,8 @@ __all__ = ["EXACT_LEVELS", "ROGUE_LEVEL", "LARGEST_WAVES", "tail_columns", "coun
 #: levels the largest crest among 1000 waves needs (interpolated between them in log ν⁺).
 EXACT_LEVELS = (0.5, 0.75, 1.0, 1.25, 1.5, 1.8, 2.2)
 
-#: Level step of any further rates the largest crest needs, in Hs (with these levels the
-#: largest crest among 100 to 10⁴ waves is within 3e-4 of that on levels 0.05 Hs apart).
+#: Level step of any further rates the largest crest needs, in Hs (between the levels
+#: ``log ν⁺`` is interpolated monotonically).
 LARGEST_STEP = 0.3
 
 #: The rogue-wave level, in Hs.

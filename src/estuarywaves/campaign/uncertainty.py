@@ -48,8 +48,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import stats
 
-from estuarywaves.campaign import predictions
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import predictions, shear_effect
 from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile
 from estuarywaves.fielddata import input_uncertainty, pairing
 from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
@@ -275,8 +274,8 @@ def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
 LEVELS = (1.25, 1.8)
 
 
-def _settings(cfg) -> shear_comparison.SimulationSettings:
-    return shear_comparison.SimulationSettings(realisations=0, exact_tails=True,
+def _settings(cfg) -> shear_effect.SimulationSettings:
+    return shear_effect.SimulationSettings(realisations=0, exact_tails=True,
                                                exact_components=cfg.exact_components,
                                                exact_levels=LEVELS)
 

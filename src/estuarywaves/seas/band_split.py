@@ -5,7 +5,7 @@ block's mean removed) is split by zero-phase band indicators in the Fourier
 domain: ``η_L`` the part below ``lo_hz``, ``η_W`` the part in
 ``[lo_hz, hi_hz)``.  These are the filters the predictions apply to the model's
 record (:mod:`estuarywaves.theory.band_skewness`), so both sides see the same
-band.  Measured:
+band.  From them:
 
 * ``E[η_W³]/σ_W³``, the wave band's own skewness, and ``E[η_W³]/σ³``;
 * ``3 E[η_W² η_L]/σ³``, the low-frequency contribution to the skewness of the

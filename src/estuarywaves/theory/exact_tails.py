@@ -92,7 +92,7 @@ LARGEST_CREST_LIMIT = 4.0
 
 #: Largest ``max |λ_k|`` (``SecondOrderTails.nonlinearity``) for which
 #: :data:`RATE_ERROR_BOUND` is stated: beyond it (steep seas on strong opposing
-#: shear, ``k_p Hs/2 ≳ 0.3``) the error grows, to about 2 % at 0.24 and 7 % at 0.34.
+#: shear, ``k_p Hs/2 ≳ 0.3``) the error grows (docs/rogue_probability.md, §6).
 NONLINEARITY_LIMIT = 0.17
 
 _STEP = 0.125  # trapezoidal step in u, y = a sinh(u): relative error below 1e-12
