@@ -202,3 +202,33 @@ def test_levels_and_hs_are_checked():
     t = second_order_tails(sea, [0.3, 1.0])
     assert np.isnan(t.crest[0]) and t.crest[1] > 0
     assert t.at(1.0) == t.crest[1]
+
+
+@pytest.mark.parametrize("which", ["sheared, in phase", "sensor, with quadrature kernels"])
+def test_tilted_positive_mean_against_direct_sampling(which):
+    # E_s[Y⁺] of the rate form under the tilt of the elevation's saddlepoint at 1.25 Hs:
+    # y_k independent normals of mean s b_k τ_k and variance τ_k = 1/(1 − 2sλ_k), Y = gᵀy +
+    # yᵀR'y sampled 4·10⁵ times; a 2 % error would be more than 5 standard errors
+    from estuarywaves.theory import compiled_tails
+
+    if which.startswith("sheared"):
+        sea = deep_sea(24, ew.exponential(2.5, -0.3))
+    else:
+        w = np.linspace(0.2, 3.0, 800)
+        sea = sensor_sea(ew.sea_state(w, ew.jonswap(w, 2.0, 2 * np.pi / 8), ew.uniform(),
+                                      n_components=24, depth=12.0), "spotter")
+    form = sea_quadratic_form(sea)
+    assert form.in_phase is which.startswith("sheared")
+    marginal = exact_tails._Diagonal(form.eigenvalues, form.linear)
+    s = exact_tails._solve(marginal, 1.25 * 4.0)
+    exact = compiled_tails.tilted_positive_means(
+        np.array([s]), marginal.lam, form.linear, form.rate_linear, form.rate_quadratic,
+        form.in_phase, 0.125, 1e-16, 24, 4000)[0]
+    tau = 1.0 / (1.0 - 2.0 * s * form.eigenvalues)
+    rng = np.random.default_rng(5)
+    y = s * form.linear * tau + np.sqrt(tau) * rng.standard_normal((400_000, tau.size))
+    rate = y @ form.rate_linear + np.einsum("ij,jk,ik->i", y, form.rate_quadratic, y)
+    positive = np.maximum(rate, 0.0)
+    se = positive.std() / np.sqrt(positive.size)
+    assert abs(exact - positive.mean()) < 4 * se
+    assert 5 * se < 0.02 * exact

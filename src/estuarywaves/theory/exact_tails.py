@@ -103,6 +103,7 @@ def _step(rtol: float) -> float:
     """Trapezoidal step in ``u`` for a relative accuracy ``rtol`` of every inversion."""
     return _STEP if rtol < 1e-8 else _COARSE_STEP
 _CHUNK = 24
+_TAIL_FROM = 16  # a block ends the sum once its last third adds less than _TOL of it
 _MAX_NODES = 4000
 _TOL = 1e-16
 
@@ -165,8 +166,8 @@ def _line_integral(values, c: float, width: float, distance: float, step: float 
 
     ``values(s)`` gives ``f`` at complex nodes; ``a = min(width, distance)``
     with ``width = 1/sqrt(K''(c))`` and ``distance`` that of the nearest
-    singularity from ``c``; nodes are added, a block at a time, until a block
-    adds less than 1e-16 of the sum.
+    singularity from ``c``; nodes are added, a block at a time, until the last
+    third of a block adds less than 1e-16 of the sum.
     """
     a = min(width, distance)
     h = _STEP if step is None else step
@@ -178,7 +179,7 @@ def _line_integral(values, c: float, width: float, distance: float, step: float 
         if start == 0:
             f[0] *= 0.5
         total += float(f.sum())
-        if np.max(np.abs(f[1:] if start == 0 else f)) <= _TOL * abs(total):
+        if np.max(np.abs(f[_TAIL_FROM:])) <= _TOL * abs(total):
             break
         start += _CHUNK
     return total * h / np.pi
@@ -211,21 +212,6 @@ def _exceedance(diag: _Diagonal, x: float, start: float = 0.0, s_hat: float | No
     return (val if c > 0 else 1.0 + val), s_hat
 
 
-def _positive_mean(diag: _Diagonal, step: float | None = None) -> float:
-    """``E[Y⁺]`` for ``Y`` of a :class:`_Diagonal`, by inversion: ``(1/2πi)∫ e^{K(t)} t⁻² dt``."""
-    t_hat = _solve(diag, 0.0, pole_order=2, start=1.0 / np.sqrt(
-        diag.extra + np.sum(diag.b**2) + 2.0 * np.sum(diag.lam**2)))
-    k0, _, k2 = diag.derivatives(t_hat)
-    lo, hi = diag.domain()
-    distance = min(hi - t_hat, t_hat)
-
-    def values(t):
-        return np.exp(diag.cgf(t) - k0) / t**2
-
-    width = 1.0 / np.sqrt(k2 + 2.0 / t_hat**2)
-    return _line_integral(values, t_hat, width, distance, step) * np.exp(k0)
-
-
 def _normal_positive_mean(mu, var):
     """``E[Y⁺] = μΦ(μ/√V) + √V φ(μ/√V)`` of a normal ``Y``, continued to complex ``μ``, ``V``."""
     sd = np.sqrt(var)
@@ -254,47 +240,25 @@ def _tilted_rate_moments(form: SeaQuadraticForm, s: NDArray) -> tuple[NDArray, N
     return k1, k2
 
 
-def _tilted_rate(form: SeaQuadraticForm, s: float) -> _Diagonal:
-    """``Y`` under the real tilt ``s`` as a :class:`_Diagonal` (its exact distribution)."""
-    lam, r = form.eigenvalues, form.rate_quadratic
-    tau = 1.0 / (1.0 - 2.0 * s * lam)
-    mu = s * form.linear * tau
-    rt = np.sqrt(tau)
-    const = float(form.rate_linear @ mu + mu @ r @ mu)
-    lin = rt * (form.rate_linear + 2.0 * r @ mu)
-    n = lam.size // 2
-    if form.in_phase:  # B = [[0, W], [Wᵀ, 0]]: eigenvalues ± the singular values of W
-        w = rt[:n, None] * r[:n, n:] * rt[None, n:]
-        sv2, v = np.linalg.eigh(w.T @ w)
-        keep = sv2 > 1e-16 * max(float(sv2.max()), 0.0) if sv2.size else sv2 > 0
-        sv, v = np.sqrt(sv2[keep]), v[:, keep]
-        u = (w @ v) / sv  # left singular vectors; pairs with σ ≈ 0 stay linear (in extra)
-        pu, pv = u.T @ lin[:n], v.T @ lin[n:]
-        mu_k = np.concatenate([sv, -sv])
-        b_k = np.concatenate([pu + pv, pu - pv]) / np.sqrt(2.0)
-    else:
-        bmat = rt[:, None] * r * rt[None, :]
-        mu_k, vecs = np.linalg.eigh(0.5 * (bmat + bmat.T))
-        b_k = vecs.T @ lin
-    extra = max(float(lin @ lin - b_k @ b_k), 0.0)
-    return _Diagonal(mu_k, b_k, const, extra)
-
-
 def _upcrossings(form: SeaQuadraticForm, xs: NDArray, s_hats: NDArray, step: float | None = None,
                  ) -> NDArray[np.float64]:
     """:func:`_upcrossing` of several levels at once: the nodes of every level's contour
-    in one evaluation of the tilted moments, a block of nodes at a time, until every
-    level's block adds less than 1e-16 of its sum."""
+    in one evaluation of the tilted moments, a block of nodes at a time, until the last
+    third of every level's block adds less than 1e-16 of its sum."""
     marginal = _Diagonal(form.eigenvalues, form.linear)
     lo, hi = marginal.domain()
     h = _STEP if step is None else step
     n = xs.size
     k0 = np.empty(n)
     k2 = np.empty(n)
-    factor = np.empty(n)
     for i in range(n):
         k0[i], _, k2[i] = marginal.derivatives(s_hats[i])
-        factor[i] = _positive_mean(_tilted_rate(form, s_hats[i]), step)
+    factor = compiled_tails.tilted_positive_means(
+        np.ascontiguousarray(s_hats, dtype=float), marginal.lam,
+        np.ascontiguousarray(form.linear, dtype=float),
+        np.ascontiguousarray(form.rate_linear, dtype=float),
+        np.ascontiguousarray(form.rate_quadratic, dtype=float), bool(form.in_phase), h, _TOL,
+        _CHUNK, _MAX_NODES)
     k1h, k2h = _tilted_rate_moments(form, s_hats)
     factor /= _normal_positive_mean(k1h, k2h).real
     scale = k0 - s_hats * xs
@@ -306,9 +270,9 @@ def _upcrossings(form: SeaQuadraticForm, xs: NDArray, s_hats: NDArray, step: flo
         u = h * np.arange(start, start + _CHUNK)
         y = a[active, None] * np.sinh(u)
         nodes = s_hats[active, None] + 1j * y
-        kk = np.empty(nodes.shape, dtype=complex)
-        for row in range(active.size):
-            kk[row] = marginal.cgf(nodes[row])
+        re, im = compiled_tails.cgf_on_lines(np.ascontiguousarray(s_hats[active]), y,
+                                             marginal.lam, marginal.b2, 0.0, 0.0)
+        kk = re + 1j * im
         m1, m2 = _tilted_rate_moments(form, nodes.ravel())
         f = (np.exp(kk - nodes * xs[active, None] - scale[active, None])
              * _normal_positive_mean(m1, m2).reshape(nodes.shape)).real
@@ -316,7 +280,7 @@ def _upcrossings(form: SeaQuadraticForm, xs: NDArray, s_hats: NDArray, step: flo
         if start == 0:
             f[:, 0] *= 0.5
         total[active] += f.sum(1)
-        tail = np.max(np.abs(f[:, 1:] if start == 0 else f), axis=1)
+        tail = np.max(np.abs(f[:, _TAIL_FROM:]), axis=1)
         active = active[tail > _TOL * np.abs(total[active])]
         start += _CHUNK
     return total * h / np.pi * np.exp(scale) * factor
