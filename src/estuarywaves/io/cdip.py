@@ -44,6 +44,7 @@ from estuarywaves.io._common import (
     warn,
 )
 from estuarywaves.io.netcdf_util import as_float, netcdf_groups, open_netcdf, require
+from estuarywaves.io.spectrum_dof import band_dof, record_seconds
 from estuarywaves.io.timezones import apply_time_zone, zone_from_units
 
 __all__ = ["read_cdip"]
@@ -198,6 +199,10 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     else:
         df = band_widths(freq)
         df_source = "midpoint rule on the centre frequencies"
+    if df_source == v_bw:
+        rec = record_seconds(path, ds, v_t, ("TimeBounds", "waveTimeBounds"))
+        if rec is not None:
+            extra["dof"] = band_dof(path, rec[0], df, rec[1], v_bw)
     attrs: dict[str, object] = {}
     if layout == "cdip_grouped" and meta is not None:
         for src, key in (
