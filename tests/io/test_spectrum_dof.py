@@ -48,3 +48,14 @@ def test_bad_record_length_or_band_width_is_an_error_naming_the_variable() -> No
         record_seconds("x.nc", ds, "t", ("TimeBounds",))
     with pytest.raises(ReadError, match=r"Bandwidth.*band 1"):
         band_dof("x.nc", np.array([1600.0]), np.array([0.01, np.nan]), "TimeBounds", "Bandwidth")
+
+
+def test_trdi_binary_states_its_pings_per_ensemble_and_nothing_of_the_noise() -> None:
+    """RDI_withBT.000: one ping per ensemble in the fixed leader; no per-ping noise, so the
+    ensemble noise is the default, recorded as such."""
+    pytest.importorskip("mhkit")
+    ds = eio.read_adcp(SAMPLE / "RDI_withBT.000")
+    assert ds.attrs["pings"] == 1.0
+    std, src = input_uncertainty.velocity_std(ds, 0, 3, 0.02)
+    assert src == "default"
+    np.testing.assert_array_equal(std, 0.02)

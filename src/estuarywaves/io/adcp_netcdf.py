@@ -192,6 +192,13 @@ def from_dolfyn_dataset(
             bottom = bt
     attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
     attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
+    if "pings_per_ensemble" in ds.attrs:
+        # what the file states of its averaging (TRDI fixed leader); the per-ping noise it
+        # does not state, so the ensemble noise stays the campaign's default
+        pings = float(ds.attrs["pings_per_ensemble"])
+        if not (np.isfinite(pings) and pings >= 1):
+            raise ReadError(path, f"attribute pings_per_ensemble: {pings!r} is not >= 1")
+        attrs["pings"] = pings
     text = " ".join(str(ds.attrs.get(k, "")) for k in ("comments", "comment"))
     found = zone_from_text(text)
     file_zone = None
