@@ -145,45 +145,70 @@ class ZeroSurfaceShearProfile(Profile):
     def z_min(self) -> float:  # type: ignore[override]
         return self.base.z_min
 
+    def _top(self) -> tuple[float, float, float]:
+        """``(s, q, U_base(z_top))`` of the class docstring, computed once."""
+        cached = self.__dict__.get("_top_cache")
+        if cached is None:
+            zt = np.array(self.z_top)
+            cached = (float(self.base.dU(zt)),
+                      float(self.base.d2U(zt)) if self.taper > 0 else 0.0,
+                      float(self.base.U(zt)))
+            object.__setattr__(self, "_top_cache", cached)
+        return cached
+
     def _parts(self, z: ArrayLike):
         z = np.asarray(z, dtype=float)
         if self.taper > 0:
             xi = np.clip((z - self.z_top) / self.taper, 0.0, 1.0)
         else:
             xi = np.where(z > self.z_top, 1.0, 0.0)
-        zt = np.array(self.z_top)
-        s = float(self.base.dU(zt))
-        q = float(self.base.d2U(zt)) if self.taper > 0 else 0.0
-        u0 = float(self.base.U(zt))
+        s, q, u0 = self._top()
         return z, xi, s, q, u0
 
-    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, q, u0 = self._parts(z)
+    def _above(self, xi: NDArray, s: float, q: float, u0: float, nu: int) -> NDArray:
+        """Derivative ``nu`` of ``U`` in and above the taper layer (class docstring)."""
         tau = self.taper
-        above = u0 + tau * (
-            s * (xi - xi**3 + 0.5 * xi**4) + q * tau * (0.5 * xi**2 - 2.0 * xi**3 / 3.0
-                                                         + 0.25 * xi**4)
-        )
-        return np.where(z <= self.z_top, self.base.U(np.minimum(z, self.z_top)), above)
+        if nu == 0:
+            return u0 + tau * (
+                s * (xi - xi**3 + 0.5 * xi**4) + q * tau * (0.5 * xi**2 - 2.0 * xi**3 / 3.0
+                                                             + 0.25 * xi**4)
+            )
+        if tau <= 0:
+            return np.zeros_like(xi)
+        if nu == 1:
+            return s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) + q * tau * (xi - 2.0 * xi**2 + xi**3)
+        return (s * (6.0 * xi**2 - 6.0 * xi) + q * tau * (1.0 - 4.0 * xi + 3.0 * xi**2)) / tau
+
+    def _join(self, z: NDArray, xi: NDArray, below: NDArray, nu: int) -> NDArray:
+        """``below`` (the base's derivative ``nu``) up to ``z_top``, the layer's above it."""
+        out = np.array(below, dtype=float, copy=True)
+        up = z > self.z_top
+        if np.any(up):
+            s, q, u0 = self._top()
+            out[up] = self._above(xi[up], s, q, u0, nu)
+        return out
+
+    def _value(self, z: ArrayLike, nu: int) -> NDArray[np.float64]:
+        z, xi, _, _, _ = self._parts(z)
+        below = (self.base.U, self.base.dU, self.base.d2U)[nu](np.minimum(z, self.z_top))
+        return self._join(z, xi, below, nu)
+
+    def U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
+        return self._value(z, 0)
 
     def dU(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, q, _ = self._parts(z)
-        if self.taper > 0:
-            above = s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) + q * self.taper * (
-                xi - 2.0 * xi**2 + xi**3
-            )
-        else:
-            above = np.zeros_like(z)
-        return np.where(z <= self.z_top, self.base.dU(np.minimum(z, self.z_top)), above)
+        return self._value(z, 1)
 
     def d2U(self, z: ArrayLike) -> NDArray[np.float64]:  # noqa: N802
-        z, xi, s, q, _ = self._parts(z)
-        if self.taper > 0:
-            above = (s * (6.0 * xi**2 - 6.0 * xi) + q * self.taper * (1.0 - 4.0 * xi
-                                                                       + 3.0 * xi**2)) / self.taper
-        else:
-            above = np.zeros_like(z)
-        return np.where(z <= self.z_top, self.base.d2U(np.minimum(z, self.z_top)), above)
+        return self._value(z, 2)
+
+    def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
+        """``(U, U', U'')`` with the base profile's in one pass (the values of the three
+        methods)."""
+        z, xi, _, _, _ = self._parts(z)
+        below = self.base.derivatives(np.minimum(z, self.z_top))
+        u, du, d2u = (self._join(z, xi, b, nu) for nu, b in enumerate(below))
+        return u, du, d2u
 
 
 def _clean(z: ArrayLike, u: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
