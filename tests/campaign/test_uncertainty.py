@@ -159,3 +159,69 @@ def test_bootstrap_draws_are_reproducible_and_centred() -> None:
     base, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, state), state.frame)
     same = uncertainty.bootstrap_effects(cfg, state, quiet, 2, seed=4)
     np.testing.assert_array_equal(same[0], [base[e] for e in uncertainty.EFFECTS])
+
+
+def test_moment_matched_adcp_noise_has_exact_moments_and_is_reproducible() -> None:
+    eps = uncertainty.adcp_noise(7, 40, seed=3)
+    np.testing.assert_allclose(eps.mean(axis=0), 0.0, atol=1e-13)
+    np.testing.assert_allclose(eps.T @ eps / 39, np.eye(7), atol=1e-12)
+    np.testing.assert_array_equal(eps, uncertainty.adcp_noise(7, 40, seed=3))
+    with pytest.raises(ValueError, match="whiten"):
+        uncertainty.adcp_noise(7, 8, seed=3)
+
+
+def test_profile_modes_of_a_polynomial_continuation_are_its_exact_linear_propagation(
+        monkeypatch) -> None:
+    """A polynomial continuation is linear in the bins, U = J u: with moment-matched draws the
+    components' Σ_m φ_m φ_mᵀ is J diag(σ²) Jᵀ to round-off, on every level (tail included),
+    and in the surface frame its rank is that of the fit less U(0) (degree 2: 2 components)."""
+    cfg = config_replace(synthetic.config(8), methods=("polynomial",), primary="polynomial",
+                         polynomial_degree=2)
+    state = synthetic.truth(0, 0)
+    std = np.linspace(0.01, 0.04, state.z.size)
+    monkeypatch.setattr(uncertainty, "ADCP_SHARE", 1.0)  # every component
+    moves, held = uncertainty.adcp_profile_modes(cfg, state, std, seed=5)
+    assert len(moves) == 2 and held == pytest.approx(1.0, abs=1e-12)
+    zg = np.linspace(state.z[0] - 5.0, 0.0, 61)
+
+    def surface(u):
+        p = continue_profile(state.z, u, state.tp, ("polynomial",), 2, cfg.noise_m_s)
+        return np.asarray(p["polynomial"].profile.U(zg))
+
+    base = surface(state.u)
+    jac = np.stack([surface(state.u + np.eye(state.z.size)[j] * std[j]) - base
+                    for j in range(state.z.size)], axis=1)
+    exact = jac @ jac.T
+    phi = [0.5 * (np.asarray(p.profile.U(zg)) - np.asarray(m.profile.U(zg))) for p, m in moves]
+    approx = sum(np.outer(f, f) for f in phi)
+    np.testing.assert_allclose(approx, exact, atol=1e-9 * np.abs(exact).max())
+    # the moves are symmetric about the measured continuation
+    mid = 0.5 * (np.asarray(moves[0][0].profile.U(zg)) + np.asarray(moves[0][1].profile.U(zg)))
+    np.testing.assert_allclose(mid, base, atol=1e-12)
+
+
+def test_profile_moves_are_twice_differentiable_continuations() -> None:
+    """The moved zero-shear continuation is the exact linear combination of continuations, C²:
+    U' and U'' agree with central differences of U and U' (second-order convergence), and U,
+    U', U'' are continuous across the bins and the taper layer's joins."""
+    cfg = synthetic.config(8)
+    state = synthetic.truth(0, 0)
+    moves, held = uncertainty.adcp_profile_modes(cfg, state, np.full(state.z.size, 0.02), seed=2)
+    assert moves and 0.0 < held <= 1.0 and held >= uncertainty.ADCP_SHARE - 1e-12
+    prof = moves[0][0].profile
+    assert prof.surface_value == pytest.approx(0.0, abs=1e-14)
+    z_top = float(state.z[-1])
+    taper = 0.5 * float(np.median(np.diff(state.z)))
+    joins = np.concatenate([state.z, [z_top + taper]])
+    for zj in joins:
+        for f in (prof.U, prof.dU, prof.d2U):
+            lo, hi = float(f(np.array(zj - 1e-9))), float(f(np.array(zj + 1e-9)))
+            assert abs(hi - lo) <= 1e-6 * (1.0 + abs(lo)), (zj, f)
+    z = np.linspace(state.z[0] - 3.0, -0.05, 300)
+    errs = []
+    for h in (1e-2, 5e-3):
+        d1 = (prof.U(z + h) - prof.U(z - h)) / (2 * h)
+        d2 = (prof.dU(z + h) - prof.dU(z - h)) / (2 * h)
+        errs.append((np.max(np.abs(d1 - prof.dU(z))), np.max(np.abs(d2 - prof.d2U(z)))))
+    for (e1a, e2a), (e1b, e2b) in zip(errs[:-1], errs[1:], strict=True):
+        assert e1b <= 0.3 * e1a + 1e-12 and e2b <= 0.3 * e2a + 1e-10

@@ -148,3 +148,38 @@ def test_real_cmar_profile():
     assert res["polynomial"].degree == 7
     exact = ex.zero_shear(z, u, taper=0.0, omega=[0.5])
     assert exact.shear_fraction_above[0] == pytest.approx(0.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("method", ["polynomial", "shifted", "zero_shear"])
+def test_continued_is_the_extrapolation_without_diagnostics(method) -> None:
+    rng = np.random.default_rng(1)
+    z = np.linspace(-20.0, -4.0, 17)
+    u = 0.4 * np.exp(z / 8.0) + 0.02 * rng.standard_normal(z.size)
+    kw = {"degree": 5} if method == "polynomial" else {"smoothing": z.size * 1e-4}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        full = ex.extrapolate(z, u, method, **kw)
+    raw = ex.continued(z, u, method, **kw)
+    zz = np.linspace(-30.0, 0.0, 301)
+    np.testing.assert_array_equal(np.asarray(raw.U(zz)) - full.surface_current,
+                                  full.profile.U(zz))
+    np.testing.assert_array_equal(raw.d2U(zz), full.profile.d2U(zz))
+
+
+@pytest.mark.parametrize("method", ["polynomial", "shifted", "zero_shear"])
+def test_combined_continuations_are_the_combination_of_their_values(method) -> None:
+    """Σ w_b U_b of continuations of noisy copies of one profile (different smoothing knots and
+    tail lengths) is one continuation whose U, U', U'' are the combination, to round-off."""
+    rng = np.random.default_rng(2)
+    z = np.linspace(-20.0, -4.0, 17)
+    u0 = 0.4 * np.exp(z / 8.0)
+    kw = {"degree": 5} if method == "polynomial" else {"smoothing": z.size * 1e-4}
+    parts = [ex.continued(z, u0 + 0.03 * rng.standard_normal(z.size), method, **kw)
+             for _ in range(12)]
+    w = rng.standard_normal(12)
+    comb = ex.combine_continued(parts, w)
+    zz = np.linspace(-40.0, 0.0, 801)
+    for name in ("U", "dU", "d2U"):
+        want = sum(wi * np.asarray(getattr(p, name)(zz)) for wi, p in zip(w, parts, strict=True))
+        np.testing.assert_allclose(getattr(comb, name)(zz), want, rtol=1e-10,
+                                   atol=1e-12 * np.abs(want).max())

@@ -38,6 +38,7 @@ from estuarywaves.fielddata import (
     water_depth,
 )
 from estuarywaves.fielddata import jonswap_fit as fitting
+from estuarywaves.physics.profiles import Profile
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.seas import directions, spectra, spreading
 
@@ -352,6 +353,16 @@ def continue_profile(
             warnings.simplefilter("ignore", RuntimeWarning)
             out[m] = extrapolation.extrapolate(z, u, m, omega=np.array([wp]), g=G, **kw)
     return out
+
+
+def continued_profile(z: NDArray[np.float64], u: NDArray[np.float64], method: str, degree: int,
+                      noise_m_s: float) -> Profile:
+    """The profile of ``continue_profile(z, u, tp, (method,), degree, noise_m_s)[method]``
+    in the bins' frame (before the surface shift), without its diagnostics
+    (:func:`estuarywaves.fielddata.extrapolation.continued`)."""
+    kw = ({"degree": degree} if method == "polynomial"
+          else {"smoothing": z.size * noise_m_s**2})
+    return extrapolation.continued(z, u, method, **kw)
 
 
 #: Directions of the campaign's ``D(θ; f)`` grid (uniform on ``[0, 2π)``).

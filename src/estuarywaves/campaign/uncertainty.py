@@ -49,9 +49,11 @@ from numpy.typing import NDArray
 from scipy import stats
 
 from estuarywaves.campaign import predictions, shear_effect
-from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile
+from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile, continued_profile
 from estuarywaves.fielddata import input_uncertainty, pairing
+from estuarywaves.fielddata.extrapolation import Extrapolation, combine_continued
 from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
+from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.theory.validity import validity_flags
 
@@ -61,6 +63,10 @@ __all__ = [
     "Propagated",
     "sea_state_uncertainty",
     "modes",
+    "adcp_modes",
+    "adcp_noise",
+    "adcp_profile_modes",
+    "ProfileMove",
     "effects_of",
     "propagate_sea_state",
     "bootstrap_effects",
@@ -228,24 +234,163 @@ def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> tuple[list[NDArray], 
     return [sd * vt[m] for m in keep], held
 
 
+#: Continuations of noisy bins whose covariance gives the ADCP's shapes (at least four per
+#: bin).  The standard deviation of an effect from ``B`` independent draws has a relative
+#: standard error ``1/sqrt(2(B − 1))`` (5 % at 200); the draws are moment-matched
+#: (:func:`adcp_noise`), so the part of the response linear in the bins carries none.
+ADCP_DRAWS = 200
+
+#: The kept principal components hold at least this share of the weighted variance of
+#: the continued profile (:func:`adcp_profile_modes`).
+ADCP_SHARE = 0.95
+
+#: ``spawn_key`` of the ADCP draws under a sea state's seed (the spectrum's draws use
+#: ``(b,)`` with ``b < uncertainty_draws``).
+ADCP_STREAM = 2**20
+
+#: Levels per bin spacing of the grid on which the weighted variance is measured.
+GRID_PER_SPACING = 4
+
+
+@dataclass(frozen=True)
+class ProfileMove:
+    """A move of the continued profile itself: ``state`` with its primary continuation
+    replaced by ``primary`` (an :class:`~estuarywaves.fielddata.extrapolation.Extrapolation`
+    without diagnostics)."""
+
+    state: SeaStateInput
+    primary: Extrapolation
+
+
+def adcp_noise(bins: int, draws: int, seed: int) -> NDArray[np.float64]:
+    r"""Moment-matched standard normal draws of the bins' noise, shape (draws, bins).
+
+    ``Z`` from ``SeedSequence(seed, spawn_key=(ADCP_STREAM,))``, centred and
+    whitened, ``ε = (Z − \bar Z) L^{-T}`` with ``L Lᵀ`` the sample covariance
+    of ``Z``: the draws' mean is exactly 0 and their sample covariance
+    ``εᵀε/(draws − 1)`` exactly the identity (moment matching), so a
+    continuation linear in the bins gets its exact covariance ``J Σ Jᵀ`` from
+    the draws.  Needs ``draws > bins + 1``.
+    """
+    if draws <= bins + 1:
+        raise ValueError(f"adcp_noise: {draws} draws cannot whiten {bins} bins")
+    rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(ADCP_STREAM,)))
+    z = rng.standard_normal((draws, bins))
+    z -= z.mean(axis=0)
+    chol = np.linalg.cholesky(z.T @ z / (draws - 1))
+    return np.linalg.solve(chol, z.T).T
+
+
+def _grid(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
+    """Levels from the bed (deep water: ``min(z_b − 10 h, −3/k_p)``) to the surface,
+    :data:`GRID_PER_SPACING` per bin spacing ``h`` and every bin, and their trapezoid
+    weights times ``exp(2 k_p z)``."""
+    zb = float(state.z[0])
+    h = float(np.median(np.diff(state.z))) if state.z.size > 1 else 1.0
+    lo = -float(state.depth) if state.depth is not None else min(zb - 10.0 * h, -3.0 / kp)
+    n = int(np.ceil(-lo / h * GRID_PER_SPACING)) + 1
+    zg = np.unique(np.concatenate([np.linspace(lo, 0.0, n), state.z[state.z > lo]]))
+    dz = np.diff(zg)
+    q = np.zeros(zg.size)
+    q[:-1] += 0.5 * dz
+    q[1:] += 0.5 * dz
+    return zg, q * np.exp(2.0 * kp * zg)
+
+
+def adcp_profile_modes(cfg, state: SeaStateInput, std: NDArray, seed: int = 0
+                       ) -> tuple[list[tuple[Extrapolation, Extrapolation]], float]:
+    r"""The principal components of the continued profile under the bins' noise, ±1 σ.
+
+    ``B = max(ADCP_DRAWS, 4 n)`` continuations ``U_b`` of the bins plus
+    ``σ ⊙ ε_b`` (:func:`adcp_noise`; the primary method, without diagnostics;
+    in the surface frame less their ``U_b(0)``) estimate the covariance of the
+    continued profile, ``C = Σ_b (U_b − Ū)(U_b − Ū)ᵀ/(B − 1)``, in the metric
+    ``⟨f, g⟩ = ∫ f g e^{2 k_p z} dz`` (:func:`_grid`): with ``X = D W/sqrt(B − 1)``,
+    ``D`` the deviations on the grid and ``W² `` the quadrature weights,
+    ``X = P S Qᵀ``, and component ``m`` is
+
+    .. math::
+
+        φ_m(z) = \sum_b a_{bm} U_b(z), \qquad a_{bm} = (P_{bm} − \bar P_m)/\sqrt{B − 1},
+
+    of weighted variance ``S_m²`` (``Σ_m φ_m φ_mᵀ = C``).  The kept components
+    are the fewest whose ``Σ S_m² / Σ S²`` reaches :data:`ADCP_SHARE`.  Each
+    move is the continued profile of the measured bins ``U_0`` plus or minus
+    one component, ``U_0 ± φ_m`` (exactly, as one continuation:
+    :func:`~estuarywaves.fielddata.extrapolation.combine_continued`; C² as the
+    continuations are), shifted to the surface frame.
+
+    Returns
+    -------
+    moves : list of (Extrapolation, Extrapolation)
+        ``(U_0 + φ_m, U_0 − φ_m)`` per kept component.
+    held : float
+        The share of the weighted variance they hold (1 without noise).
+    """
+    sd = np.asarray(std, dtype=float)
+    if not np.any(sd > 0):
+        return [], 1.0
+    method = cfg.primary
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        e0 = continue_profile(state.z, state.u, state.tp, (method,), cfg.polynomial_degree,
+                              cfg.noise_m_s)[method]
+        base = continued_profile(state.z, state.u, method, cfg.polynomial_degree, cfg.noise_m_s)
+        draws = max(ADCP_DRAWS, 4 * state.z.size)
+        eps = adcp_noise(state.z.size, draws, seed)
+        parts = [continued_profile(state.z, state.u + sd * e, method, cfg.polynomial_degree,
+                                   cfg.noise_m_s) for e in eps]
+    kp = (2 * np.pi / state.tp) ** 2 / G
+    zg, q = _grid(state, kp)
+    v = np.stack([np.asarray(p.U(zg), dtype=float) for p in parts])
+    if state.frame != "earth":
+        v = v - v[:, -1:]
+    x = (v - v.mean(axis=0)) * np.sqrt(q) / np.sqrt(draws - 1)
+    pm, sv, _ = np.linalg.svd(x, full_matrices=False)
+    total = float(np.sum(sv**2))
+    if not total > 0:
+        return [], 1.0
+    share = np.cumsum(sv**2) / total
+    kept = int(np.searchsorted(share, ADCP_SHARE - 1e-12)) + 1
+    moves = []
+    for m in range(kept):
+        a = (pm[:, m] - pm[:, m].mean()) / np.sqrt(draws - 1)
+        pair = []
+        for sign in (1.0, -1.0):
+            raw = combine_continued([base, *parts], np.concatenate([[1.0], sign * a]))
+            pair.append(replace(e0, profile=profiles.to_surface_frame(raw),
+                                surface_current=float(raw.surface_value),
+                                omega=np.empty(0), delta_k=np.empty(0),
+                                delta_omega=np.empty(0), shear_fraction_above=np.empty(0)))
+        moves.append((pair[0], pair[1]))
+    return moves, float(share[kept - 1])
+
+
 def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
-          held: dict | None = None) -> dict[str, list[SeaStateInput]]:
+          held: dict | None = None, adcp_shapes: str = "response"
+          ) -> dict[str, list[SeaStateInput | ProfileMove]]:
     """``{input: [moved sea state, ...]}``: the draws of :data:`DRAWN` inputs
     (``cfg.uncertainty_draws`` of them, draw ``b`` from ``SeedSequence(seed,
     spawn_key=(b,))``), one sea state per one-standard-deviation mode of the others
     (two, +1 and −1, for :data:`CENTRAL` inputs).  ``held``, if given, receives the
-    share of the ADCP response the modes hold (:func:`adcp_modes`)."""
+    share of the ADCP response the modes hold.  ``adcp_shapes``: ``"response"``
+    (:func:`adcp_modes`, the default) or ``"profile"`` (:func:`adcp_profile_modes`:
+    the continued profile moved along its principal components)."""
     s = unc.scale
     out: dict[str, list[SeaStateInput]] = {name: [] for name in INPUTS}
     if s == 0:
         return out
     out["spectrum"] = [_density_draw(state, unc, np.random.default_rng(
         np.random.SeedSequence(int(seed), spawn_key=(b,)))) for b in range(cfg.uncertainty_draws)]
-    shapes, share = adcp_modes(cfg, state, s * unc.velocity_std)
+    if adcp_shapes == "profile":
+        moves, share = adcp_profile_modes(cfg, state, s * unc.velocity_std, seed)
+        out["adcp"] = [ProfileMove(state, m) for pair in moves for m in pair]
+    else:
+        shapes, share = adcp_modes(cfg, state, s * unc.velocity_std)
+        for shape in shapes:
+            out["adcp"] += [_currents(state, shape), _currents(state, -shape)]
     if held is not None:
         held["adcp"] = share
-    for shape in shapes:
-        out["adcp"] += [_currents(state, shape), _currents(state, -shape)]
     if unc.bin_depth_m:
         dz = s * unc.bin_depth_m
         # deeper bins (the surface higher above the sensor); every bin stays below the surface
@@ -280,16 +425,19 @@ def _settings(cfg) -> shear_effect.SimulationSettings:
                                                exact_levels=LEVELS)
 
 
-def _screen(cfg, state: SeaStateInput, keep: dict | None = None) -> dict:
+def _screen(cfg, state: SeaStateInput, keep: dict | None = None,
+            primary: Extrapolation | None = None) -> dict:
     """``{name: ProfileResult}`` of the effects' predictions on ``state``'s inputs.
 
     ``keep`` holds results that the move cannot change (the no-current
-    prediction when only the current moved), reused as they are.
+    prediction when only the current moved), reused as they are; ``primary``,
+    if given, is the primary continuation (a :class:`ProfileMove`'s).
     """
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        ext = continue_profile(state.z, state.u, state.tp, (cfg.primary,),
-                               cfg.polynomial_degree, cfg.noise_m_s)
+        ext = ({cfg.primary: primary} if primary is not None else
+               continue_profile(state.z, state.u, state.tp, (cfg.primary,),
+                                cfg.polynomial_degree, cfg.noise_m_s))
         out = {}
         for p in _plan(cfg, state, ext):
             if keep and p.name in keep:
@@ -328,9 +476,9 @@ def _kinds(flags: str) -> set[str]:
 
 
 def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
-                        seed: int = 0) -> Propagated:
+                        seed: int = 0, adcp_shapes: str = "response") -> Propagated:
     """The effects of one sea state and their change under every input draw and mode
-    (the draws from ``seed``, :func:`modes`)."""
+    (the draws from ``seed``, :func:`modes` with ``adcp_shapes``)."""
     base = _screen(cfg, state)
     effects, flags = effects_of(cfg, base, state.frame)
     kinds = _kinds(flags)
@@ -339,11 +487,12 @@ def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
     same_spectrum = {predictions.NO_CURRENT: base[predictions.NO_CURRENT]} if (
         predictions.NO_CURRENT in base) else {}
     held: dict[str, float] = {}
-    for name, moved in modes(cfg, state, unc, seed, held).items():
+    for name, moved in modes(cfg, state, unc, seed, held, adcp_shapes).items():
         rows = []
         keep = same_spectrum if name in ("adcp", "bin_depth", "direction", "pairing") else None
         for s in moved:
-            eff, fl = effects_of(cfg, _screen(cfg, s, keep), s.frame)
+            st, prim = (s.state, s.primary) if isinstance(s, ProfileMove) else (s, None)
+            eff, fl = effects_of(cfg, _screen(cfg, st, keep, prim), st.frame)
             rows.append([eff[e] - effects[e] for e in EFFECTS])
             for k in sorted(_kinds(fl) ^ kinds):
                 changes.append(f"{name}: {k}")

@@ -71,6 +71,8 @@ __all__ = [
     "shifted",
     "zero_shear",
     "extrapolate",
+    "continued",
+    "combine_continued",
     "compare_methods",
     "surface_shear_fraction",
     "VectorExtrapolation",
@@ -435,6 +437,100 @@ def extrapolate(
             f"extrapolation: method must be one of {', '.join(METHODS)}, got {method!r}"
         )
     return funcs[method](z, u, **kwargs)  # type: ignore[operator]
+
+
+def continued(
+    z: ArrayLike,
+    u: ArrayLike,
+    method: str = "polynomial",
+    *,
+    degree: int = 7,
+    smoothing: float = 0.0,
+    taper: float | None = None,
+) -> Profile:
+    """The continued profile of :func:`extrapolate` alone, in the frame of the bins.
+
+    The same profile as ``extrapolate(z, u, method, ...).profile`` before its
+    shift to the surface frame (``U(0)`` is the continuation's
+    ``surface_current``), without the diagnostics, the fit's departure report
+    or any warning: for many continuations of noisy copies of one profile.
+
+    Parameters
+    ----------
+    z, u : array_like, shape (n,)
+        Bin heights (m, < 0) and along-wave current (m/s), all finite.
+    method : {"polynomial", "shifted", "zero_shear"}
+    degree : int
+        Requested polynomial degree (lowered as :func:`polynomial` does).
+    smoothing, taper : float
+        As :func:`shifted` and :func:`zero_shear`.
+
+    Returns
+    -------
+    Profile
+        A :class:`~estuarywaves.physics.profiles.SampledProfile` (polynomial,
+        shifted) or a :class:`ZeroSurfaceShearProfile` over one.
+    """
+    z, u = _clean(z, u)
+    if method == "polynomial":
+        deg = min(int(degree), z.size // 2 - 1)
+        if deg < 1:
+            raise ValueError(f"extrapolation: a polynomial continuation needs at least 4 valid "
+                             f"bins, got {z.size}")
+        return profiles.sampled(z, u, method="polynomial", degree=deg, warn=False, report=False)
+    if z.size < 4:
+        raise ValueError(f"extrapolation: the {method} profile needs at least 4 valid bins, "
+                         f"got {z.size}")
+    k = 5 if z.size >= 6 else 3
+    z_top = float(z[-1])
+    if method == "shifted":
+        zs = z - z_top
+        zs[-1] = 0.0
+        return profiles.sampled(zs, u, method="monotone", degree=k, smoothing=smoothing,
+                                warn=False, report=False)
+    if method != "zero_shear":
+        raise ValueError(
+            f"extrapolation: method must be one of {', '.join(METHODS)}, got {method!r}"
+        )
+    if taper is None:
+        taper = 0.5 * float(np.median(np.diff(z))) if z.size > 1 else 0.0
+    taper = float(min(max(taper, 0.0), abs(z_top)))
+    base = profiles.sampled(z, u, method="monotone", degree=k, smoothing=smoothing, warn=False,
+                            report=False)
+    return ZeroSurfaceShearProfile(base, z_top, taper)
+
+
+def combine_continued(parts: list[Profile], weights: ArrayLike) -> Profile:
+    r"""``U(z) = Σ_b w_b U_b(z)`` of continuations of the same bins by the same method, exactly.
+
+    Every continuation is linear in its fit: a polynomial or shifted profile
+    is a :class:`~estuarywaves.physics.profiles.SampledProfile`, combined by
+    :func:`~estuarywaves.physics.profiles.combine_sampled`; a zero-shear
+    profile's taper layer is linear in its base's ``(U'(z_top), U''(z_top),
+    U(z_top))`` (:class:`ZeroSurfaceShearProfile`), and every part shares
+    ``z_top`` and the taper (they depend on the bins alone), so the
+    combination is the zero-shear profile of the combined bases.  ``U``,
+    ``U'`` and ``U''`` are the combinations of the parts' to round-off, and
+    the result is C² where the parts are.
+
+    Parameters
+    ----------
+    parts : list of Profile, length B
+        Outputs of :func:`continued` on the same bins and method.
+    weights : array_like, shape (B,)
+
+    Returns
+    -------
+    Profile
+    """
+    if all(isinstance(p, ZeroSurfaceShearProfile) for p in parts):
+        first = parts[0]
+        if any(p.z_top != first.z_top or p.taper != first.taper for p in parts):
+            raise ValueError("extrapolation: zero-shear parts must share z_top and the taper")
+        return ZeroSurfaceShearProfile(
+            profiles.combine_sampled([p.base for p in parts], weights), first.z_top,
+            first.taper)
+    return profiles.combine_sampled(parts, weights)  # type: ignore[arg-type]
 
 
 def compare_methods(z: ArrayLike, u: ArrayLike, **kwargs: object) -> dict[str, Extrapolation]:

@@ -27,6 +27,7 @@ tolerance ``overshoot · (max u − min u)``; :func:`departures` and
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -45,6 +46,7 @@ __all__ = [
     "FitReport",
     "DEFAULT_OVERSHOOT",
     "sampled",
+    "combine_sampled",
     "departures",
     "warn_departures",
 ]
@@ -427,6 +429,7 @@ def sampled(
     name: str = "u",
     overshoot: float = DEFAULT_OVERSHOOT,
     warn: bool = True,
+    report: bool = True,
 ) -> SampledProfile:
     """A profile from samples ``u(z)``, with continuous first and second derivatives.
 
@@ -478,6 +481,10 @@ def sampled(
         the tolerance (and, for a smoothing fit, than ``3 sqrt(s/n)``), or its
         continuation to ``z = 0`` leaves the samples' range, by more than the
         tolerance.
+    report : bool
+        Measure the departures from the samples (:class:`FitReport`); False
+        skips them (``report`` None, no warning): the same fit, for callers
+        that fit many noisy copies of one profile.
 
     Returns
     -------
@@ -580,6 +587,9 @@ def sampled(
         ell *= 0.5
     t_lo, t_hi = _tail_range(u_b, du_b, d2u_b, ell)
     tail_excess = max(0.0, float(u.min()) - t_lo, t_hi - float(u.max()))
+    if not report:
+        prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell)
+        return to_surface_frame(prof) if surface_frame else prof  # type: ignore[return-value]
     # departures from the samples
     # a smoothing fit is compared with its own values at the samples (its residuals below)
     u_ref = u if smoothing == 0 else prof._fitted(z, 0)
@@ -656,3 +666,79 @@ def warn_departures(
             stacklevel=stacklevel + 1,
         )
     return problems
+
+
+def combine_sampled(parts: Sequence[SampledProfile], weights: ArrayLike) -> Profile:
+    r"""The linear combination ``U(z) = Σ_b w_b U_b(z)`` of sampled profiles of the same samples.
+
+    Every part must be a fit of the same sample depths ``z`` by the same method:
+    a piecewise polynomial on the same breakpoints (``"monotone"``), or a
+    polynomial of the same domain (``"polynomial"``).  Above the deepest sample
+    the combination is then one fit of the same kind, with coefficients
+    ``Σ_b w_b c_b``.  Below it, every tail of the class docstring is linear in
+    ``(U(z_b), U'(z_b), U''(z_b))`` for a given taper length ``ℓ``, so the
+    parts are grouped by ``ℓ`` and each group is one :class:`SampledProfile`
+    with the group's combined fit and taper ``ℓ``; several groups are summed in
+    a :class:`~estuarywaves.physics.profiles.horizontal.ProjectedProfile` of
+    unit weights.  The combination is exact (``U``, ``U'``, ``U''`` to
+    round-off) and C² wherever every part is.
+
+    Parameters
+    ----------
+    parts : sequence of SampledProfile, length B
+        The fits; samples ``u`` of the result are ``Σ_b w_b u_b``.
+    weights : array_like, shape (B,)
+        ``w_b`` (nondimensional).
+
+    Returns
+    -------
+    Profile
+        A :class:`SampledProfile` (one taper length) or a ``ProjectedProfile``
+        of them; ``report`` is None.
+
+    Raises
+    ------
+    ValueError
+        Parts of different samples, methods, breakpoints or domains, or
+        mismatched lengths.
+    """
+    from estuarywaves.physics.profiles.horizontal import ProjectedProfile
+
+    parts = list(parts)
+    w = np.asarray(weights, dtype=float).ravel()
+    if not parts or len(parts) != w.size:
+        raise ValueError(f"combine_sampled: {len(parts)} parts but {w.size} weights")
+    first = parts[0]
+    for p in parts:
+        if not isinstance(p, SampledProfile):
+            raise ValueError(f"combine_sampled: parts must be sampled profiles, got "
+                             f"{type(p).__name__}")
+        if p.method != first.method or not np.array_equal(p.z, first.z):
+            raise ValueError("combine_sampled: parts must fit the same samples by the same method")
+    groups: dict[float, list[int]] = {}
+    for i, p in enumerate(parts):
+        groups.setdefault(float(p.taper), []).append(i)
+    out = []
+    for ell, idx in groups.items():
+        fits = [parts[i]._fit for i in idx]
+        if all(isinstance(f, interpolate.PPoly) for f in fits):
+            x = fits[0].x
+            if any(f.x.shape != x.shape or not np.array_equal(f.x, x) for f in fits):
+                raise ValueError("combine_sampled: parts must share their breakpoints")
+            c = np.tensordot(w[idx], np.stack([f.c for f in fits]), axes=1)
+            fit: object = interpolate.PPoly(c, x, extrapolate=True)
+        elif all(isinstance(f, np.polynomial.Polynomial) for f in fits):
+            if any(not (np.array_equal(f.domain, fits[0].domain)
+                        and np.array_equal(f.window, fits[0].window)) for f in fits):
+                raise ValueError("combine_sampled: polynomial parts must share their domain")
+            size = max(f.coef.size for f in fits)
+            coef = sum(wi * np.pad(f.coef, (0, size - f.coef.size))
+                       for wi, f in zip(w[idx], fits, strict=True))
+            fit = np.polynomial.Polynomial(coef, domain=fits[0].domain, window=fits[0].window)
+        else:
+            raise ValueError("combine_sampled: parts must be piecewise-polynomial or "
+                             "polynomial fits")
+        u = np.tensordot(w[idx], np.stack([parts[i].u for i in idx]), axes=1)
+        out.append(SampledProfile(first.z, u, first.method, first.degree, first.smoothing, fit,
+                                  ell))
+    return out[0] if len(out) == 1 else ProjectedProfile(tuple(out), (1.0,) * len(out))
