@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -225,3 +226,26 @@ def test_profile_moves_are_twice_differentiable_continuations() -> None:
         errs.append((np.max(np.abs(d1 - prof.dU(z))), np.max(np.abs(d2 - prof.d2U(z)))))
     for (e1a, e2a), (e1b, e2b) in zip(errs[:-1], errs[1:], strict=True):
         assert e1b <= 0.3 * e1a + 1e-12 and e2b <= 0.3 * e2a + 1e-10
+
+
+def test_the_adcp_shapes_key_is_read_and_checked(tmp_path):
+    from estuarywaves.campaign import config
+    from estuarywaves.runtime.errors import ConfigError
+
+    root = Path(__file__).resolve().parents[2]
+    data = root / "sample_data"
+    text = (data / "demo_campaign.toml").read_text()
+    for name in ("cdip.036.c1.20200210.180000_first10days.nc", "2019-01-17_Long_Beach.txt"):
+        text = text.replace(f'"{name}"', f'"{(data / name).as_posix()}"')
+    assert config.load_config(root / "sample_data" / "demo_campaign.toml"
+                              ).uncertainty_adcp_shapes == "response"
+    for value, ok in (("profile", True), ("svd", False)):
+        path = tmp_path / f"{value}.toml"
+        path.write_text(text.replace("[uncertainty]", f'[uncertainty]\nadcp_shapes = "{value}"')
+                        if "[uncertainty]" in text else
+                        text + f'\n[uncertainty]\nadcp_shapes = "{value}"\n')
+        if ok:
+            assert config.load_config(path).uncertainty_adcp_shapes == value
+        else:
+            with pytest.raises(ConfigError, match="adcp_shapes"):
+                config.load_config(path)

@@ -570,7 +570,8 @@ def input_columns(prop: Propagated, values: dict[str, float]) -> dict[str, objec
 
 def _propagate_task(payload) -> Propagated:
     cfg, state, unc, seed = payload
-    return propagate_sea_state(cfg, state, unc, seed)
+    return propagate_sea_state(cfg, state, unc, seed,
+                               adcp_shapes=cfg.uncertainty_adcp_shapes)
 
 
 def sea_state_seed(seed: int, index: int) -> int:
