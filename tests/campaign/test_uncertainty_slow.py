@@ -18,12 +18,16 @@ from support import synthetic_campaign as synthetic
 pytestmark = pytest.mark.slow
 
 ROOT = Path(__file__).resolve().parents[2]
-CAMPAIGNS, PER_CAMPAIGN, COMPONENTS = 100, 4, 8
+#: 100 campaigns of 16 sea states (8 ebb, 8 flood); the first 4 of each fully propagated
+#: (the 400 sea states of the per-sea-state coverage), the others through the common
+#: inputs only (all the ebb − flood interval reads of them).
+CAMPAIGNS, PER_CAMPAIGN, PROPAGATED, COMPONENTS = 100, 16, 4, 8
 SHOWN = uncertainty.EFFECTS[:4]
 
 
 def _one_campaign(c: int):
-    """Truths, effects and propagations of synthetic campaign ``c``."""
+    """``(index, phase, true effects, propagation, fully propagated)`` of every sea state of
+    synthetic campaign ``c``."""
     cfg = synthetic.config(COMPONENTS)
     rows = []
     with warnings.catch_warnings():
@@ -31,9 +35,11 @@ def _one_campaign(c: int):
         truths, measured = synthetic.campaign(c, PER_CAMPAIGN, cfg)
         for t, m in zip(truths, measured, strict=True):
             true, _ = uncertainty.effects_of(cfg, uncertainty._screen(cfg, t), t.frame)
-            p = uncertainty.propagate_sea_state(
-                cfg, m, synthetic.uncertainty_of(m, cfg.uncertainty), seed=1000 * c + m.index)
-            rows.append((m.index, m.phase, true, p))
+            unc = synthetic.uncertainty_of(m, cfg.uncertainty)
+            full = m.index < PROPAGATED
+            run_cfg, run_unc = (cfg, unc) if full else synthetic.common_only(cfg, unc)
+            p = uncertainty.propagate_sea_state(run_cfg, m, run_unc, seed=1000 * c + m.index)
+            rows.append((m.index, m.phase, true, p, full))
     return rows
 
 
@@ -44,40 +50,49 @@ def campaigns():
 
 
 def test_input_intervals_cover_the_true_effect_in_93_to_97_percent(campaigns) -> None:
-    rows = [r for c in campaigns for r in c]
+    rows = [r for c in campaigns for r in c if r[4]]
     assert len(rows) == 400
     for e in SHOWN:
         inside = [abs(p.effects[e] - true[e]) <= p.quantile(e) * np.sqrt(p.variance(e))
-                  for _, _, true, p in rows]
+                  for _, _, true, p, _ in rows]
         print(f"{e}: {np.mean(inside):.3f}")
         assert 0.93 <= np.mean(inside) <= 0.97, e
 
 
-def test_ebb_flood_intervals_cover_the_true_difference(campaigns) -> None:
-    """The true difference is that of the phases' populations (the mean true effect of the
-    400 sea states by phase).  Over 100 campaigns an exact 95 % interval covers in 89-99 %
-    of them with probability 0.99 (binomial)."""
+def test_ebb_flood_intervals_cover_the_true_difference_in_93_to_97_percent(campaigns) -> None:
+    """The true difference is that of the phases' populations: the mean true effect of the
+    800 ebb sea states less that of the 800 flood ones (its own standard error a tenth of a
+    campaign's).  Each campaign has 8 sea states per phase; with 2 per phase Welch's
+    interval has 1-2 degrees of freedom and covers 97 % of such campaigns even when the
+    sea states are resampled from these 1600 (docs/uncertainty.md, section 5).
+
+    Over 100 campaigns an exact 95 % interval covers in 93-97 of them with probability
+    0.75 only (binomial; 89-99 with probability 0.99), so this window can fail an exact
+    method one time in four; at this seed the measured coverage is printed.
+    """
     import pandas as pd
 
     rows = [r for c in campaigns for r in c]
+    assert len(rows) == CAMPAIGNS * PER_CAMPAIGN
     truth = {}
     for e in SHOWN:
-        ebb = np.mean([t[e] for _, ph, t, _ in rows if ph == "ebb"])
-        flood = np.mean([t[e] for _, ph, t, _ in rows if ph == "flood"])
+        ebb = np.mean([t[e] for _, ph, t, _, _ in rows if ph == "ebb"])
+        flood = np.mean([t[e] for _, ph, t, _, _ in rows if ph == "flood"])
         truth[e] = ebb - flood
     keys = {v: k for k, v in uncertainty_summary.PHASE_EFFECTS.items()}
     covered = {e: [] for e in SHOWN}
     for c in campaigns:
         per = pd.DataFrame([{"index": i, "phase": ph, "profile": "zero_shear", **p.effects}
-                            for i, ph, _, p in c])
-        props = {i: p for i, _, _, p in c}
+                            for i, ph, _, p, _ in c])
+        props = {i: p for i, _, _, p, _ in c}
         d = uncertainty_summary.phase_differences(per, "zero_shear", props).set_index("effect")
+        assert (d["ebb_sea_states"] == PER_CAMPAIGN // 2).all()
         for e in SHOWN:
             lo, hi = d.at[keys[e], "difference_lo"], d.at[keys[e], "difference_hi"]
             covered[e].append(lo <= truth[e] <= hi)
     for e in SHOWN:
         print(f"ebb - flood {e}: {np.mean(covered[e]):.2f}")
-        assert 0.89 <= np.mean(covered[e]) <= 0.99, e
+        assert 0.93 <= np.mean(covered[e]) <= 0.97, e
 
 
 @pytest.mark.xfail(strict=True, reason="demo sea state 40: the shear effect on the skewness's "

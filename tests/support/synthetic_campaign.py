@@ -8,6 +8,11 @@ band density times ``χ²_ν/ν``, every ADCP bin's two components ``N(0, σ_b²
 the mean wave direction ``N(0, σ_θ²)``, the water depth ``N(0, σ_h²)``, and one
 shift of the bins' height per campaign ``N(0, σ_z²)``.  The true effect of a
 sea state is that of its noise-free inputs through the same processing.
+
+The ebb − flood interval reads from each sea state's propagation only the moves
+of the inputs common to the campaign; :func:`common_only` propagates those alone
+(three screenings of the thirteen a sea state needs here), which gives the same
+difference and interval at about a quarter of the cost.
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ from dataclasses import replace
 import numpy as np
 
 from estuarywaves.campaign.config import CampaignConfig
+from estuarywaves.campaign.config import replace as config_replace
 from estuarywaves.campaign.inputs import SeaStateInput
 from estuarywaves.fielddata import pairing
 from estuarywaves.fielddata.input_uncertainty import InputUncertainty, UncertaintyDefaults
@@ -90,3 +96,17 @@ def campaign(c: int, n: int, cfg: CampaignConfig, seed: int = 28):
     shift = d.bin_depth_m * rng.standard_normal()
     truths = [truth(c, i, seed) for i in range(n)]
     return truths, [measured(t, c, d, shift, seed) for t in truths]
+
+
+def common_only(cfg: CampaignConfig,
+                unc: InputUncertainty) -> tuple[CampaignConfig, InputUncertainty]:
+    """``(cfg, unc)`` that propagate only the inputs common to the campaign.
+
+    No draws of the spectrum, and no ADCP noise, direction or pairing error: the
+    propagation then holds the effects and the moves of the bins' height and of
+    the depth, the same as the full propagation's (a test checks it), and nothing
+    of the independent inputs, which the ebb − flood interval does not read.
+    """
+    quiet = replace(unc, velocity_std=np.zeros_like(unc.velocity_std), direction_deg=0.0,
+                    pairing_shift=np.zeros_like(unc.pairing_shift))
+    return config_replace(cfg, uncertainty_draws=0), quiet
