@@ -148,6 +148,71 @@ def test_input_intervals_cover_the_truth_of_a_synthetic_campaign() -> None:
     assert np.mean(np.abs(z) <= 0.5) < 0.85
 
 
+def test_common_only_propagation_gives_the_full_ebb_flood_interval() -> None:
+    """The ebb − flood interval reads only the effects and the common inputs' moves, and the
+    propagation of the common inputs alone gives those of the full one, bit for bit."""
+    cfg = synthetic.config(8)
+    _, measured = synthetic.campaign(3, 4, cfg)
+    full, common = {}, {}
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        for m in measured[:2]:
+            unc = synthetic.uncertainty_of(m, cfg.uncertainty)
+            full[m.index] = uncertainty.propagate_sea_state(cfg, m, unc, seed=m.index)
+            run_cfg, run_unc = synthetic.common_only(cfg, unc)
+            common[m.index] = uncertainty.propagate_sea_state(run_cfg, m, run_unc, seed=m.index)
+    for i in full:
+        assert full[i].effects == common[i].effects
+        for k in uncertainty_summary.COMMON_INPUTS:
+            for e in uncertainty.EFFECTS:
+                np.testing.assert_array_equal(full[i].deltas[k][e], common[i].deltas[k][e])
+        assert all(not common[i].deltas[k][e].size for k in ("spectrum", "adcp", "direction")
+                   for e in uncertainty.EFFECTS)
+
+
+def _differences(campaigns: range, per_phase: int, truth_campaigns: range) -> np.ndarray:
+    """``(d − truth)/half-width`` of the ebb − flood interval of every campaign and of the
+    four effects; the truth the population difference, from the true effects of
+    ``truth_campaigns`` (other sea states than the campaigns')."""
+    cfg = synthetic.config(8)
+    n = 2 * per_phase
+    keys = {v: k for k, v in uncertainty_summary.PHASE_EFFECTS.items()}
+    shown = uncertainty.EFFECTS[:4]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        true = [(t.phase, uncertainty.effects_of(cfg, uncertainty._screen(cfg, t), t.frame)[0])
+                for c in truth_campaigns for t in (synthetic.truth(c, i) for i in range(n))]
+        truth = {e: np.mean([x[e] for ph, x in true if ph == "ebb"])
+                 - np.mean([x[e] for ph, x in true if ph == "flood"]) for e in shown}
+        out = []
+        for c in campaigns:
+            _, measured = synthetic.campaign(c, n, cfg)
+            props = {}
+            for m in measured:
+                run_cfg, run_unc = synthetic.common_only(
+                    cfg, synthetic.uncertainty_of(m, cfg.uncertainty))
+                props[m.index] = uncertainty.propagate_sea_state(run_cfg, m, run_unc)
+            per = pd.DataFrame([{"index": m.index, "phase": m.phase, "profile": "zero_shear",
+                                 **props[m.index].effects} for m in measured])
+            d = uncertainty_summary.phase_differences(per, "zero_shear", props)
+            d = d.set_index("effect")
+            out.append([(d.at[keys[e], "difference"] - truth[e])
+                        / (d.at[keys[e], "difference_hi"] - d.at[keys[e], "difference"])
+                        for e in shown])
+    return np.asarray(out)
+
+
+def test_ebb_flood_intervals_cover_the_true_difference_of_synthetic_campaigns() -> None:
+    """12 campaigns of 4 ebb and 4 flood sea states, 4 effects: the 95 % ebb − flood
+    intervals cover the population's difference (from 240 other sea states) in at least
+    85 % of the 48 cases (3.2 binomial standard errors below 95 %); intervals half as wide
+    (Welch with 3-6 degrees of freedom: an exact method's would cover 73-79 %) cover fewer
+    than 85 % and fail."""
+    z = _differences(range(12), 4, range(12, 42))
+    assert np.mean(np.abs(z) <= 1.0) >= 0.85
+    assert np.mean(np.abs(z) <= 0.5) < 0.85
+
+
 def test_bootstrap_draws_are_reproducible_and_centred() -> None:
     cfg = synthetic.config(8)
     state = synthetic.truth(1, 0)
