@@ -68,7 +68,9 @@ def test_ebb_flood_intervals_cover_the_true_difference_in_93_to_97_percent(campa
 
     Over 100 campaigns an exact 95 % interval covers in 93-97 of them with probability
     0.75 only (binomial; 89-99 with probability 0.99), so this window can fail an exact
-    method one time in four; at this seed the measured coverage is printed.
+    method one time in four.  Measured at this seed (printed): 95, 97, 96 and 96 % for the
+    shear effect on the skewness, P(crest > 1.25 Hs), its shear ratio and the shear effect
+    on the largest of 1000 crests.
     """
     import pandas as pd
 
