@@ -2,7 +2,7 @@
 
 The roles, lowest first (docs/architecture.md)::
 
-    runtime < physics < seas, theory < io, fielddata, plotting < campaign < cli
+    runtime < physics < seas, theory < records < io, fielddata, plotting < campaign < cli
 
 A module may import its own role and the roles below it, never one above it nor
 a sibling at its own level.  The graph is read from the source (every
@@ -20,8 +20,12 @@ import pytest
 SRC = Path(__file__).resolve().parents[1] / "src" / "estuarywaves"
 
 #: Role → level; roles at one level are siblings and do not import each other.
-ROLES = {"runtime": 0, "physics": 1, "seas": 2, "theory": 2, "io": 3, "fielddata": 3,
-         "plotting": 3, "campaign": 4, "cli": 5}
+ROLES = {"runtime": 0, "physics": 1, "seas": 2, "theory": 2, "records": 3, "io": 4,
+         "fielddata": 4, "plotting": 4, "campaign": 5, "cli": 6}
+
+#: Roles that a role never imports although they lie below it: io reads and writes, and
+#: reaches the measured records' QC and conversions through ``records``, never ``seas``.
+FORBIDDEN = {"io": ("seas",)}
 
 
 def _module_name(path: Path) -> str:
@@ -118,6 +122,15 @@ def test_no_import_runs_up_or_sideways(module: str) -> None:
     assert bad == []
 
 
+@pytest.mark.parametrize("role", sorted(FORBIDDEN))
+def test_no_import_skips_to_a_forbidden_role(role: str) -> None:
+    """``io`` imports no module of ``seas`` (it goes through ``records``)."""
+    bad = [f"{module} ({role}) imports {target}"
+           for module in sorted(GRAPH) if _role(module) == role
+           for target in sorted(GRAPH[module]) if _role(target) in FORBIDDEN[role]]
+    assert bad == [], f"{role} must not import {', '.join(FORBIDDEN[role])}: {bad}"
+
+
 def test_no_import_circle() -> None:
     """Depth-first search of the module graph; a back edge is a circle."""
     state: dict[str, int] = {}
@@ -163,6 +176,18 @@ def test_the_checker_sees_a_circle_and_an_upward_import(monkeypatch) -> None:
     planted["estuarywaves.physics.profiles"] = {"estuarywaves.io.tables"}
     with pytest.raises(AssertionError):
         test_no_import_runs_up_or_sideways("estuarywaves.physics.profiles")
+
+
+def test_the_checker_sees_io_import_seas(monkeypatch) -> None:
+    """A planted import of ``seas`` by an io module fails the check, though ``seas`` is lower."""
+    test_no_import_skips_to_a_forbidden_role("io")
+    planted = dict(GRAPH)
+    planted["estuarywaves.io.elevation_common"] = (
+        GRAPH["estuarywaves.io.elevation_common"] | {"estuarywaves.seas.record_statistics"})
+    monkeypatch.setitem(globals(), "GRAPH", planted)
+    test_no_import_runs_up_or_sideways("estuarywaves.io.elevation_common")
+    with pytest.raises(AssertionError, match="io must not import seas"):
+        test_no_import_skips_to_a_forbidden_role("io")
 
 
 def test_no_public_name_hides_a_module() -> None:

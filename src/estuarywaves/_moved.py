@@ -4,6 +4,9 @@ Before 0.2 every module sat directly in ``estuarywaves/``.  Each old dotted
 name (``estuarywaves.dispersion``, ``from estuarywaves.synthesis import …``)
 still imports, as the very module that now lives in its role's subpackage,
 with a :class:`DeprecationWarning` that names the new place, once per name.
+The modules of measured records that sat in ``estuarywaves.seas`` until 0.2
+(``estuarywaves.seas.record_qc``, ``estuarywaves.seas.measured``, …) are aliased
+the same way to their places in ``estuarywaves.records``.
 """
 
 from __future__ import annotations
@@ -66,6 +69,11 @@ MOVED: dict[str, str] = {
     "commands": "estuarywaves.cli.commands",
     "io.ndbc_text": "estuarywaves.io",
     "console": "estuarywaves.cli.console",
+    "seas.record_qc": "estuarywaves.records.qc",
+    "seas.measured": "estuarywaves.records.block_statistics",
+    "seas.pressure_records": "estuarywaves.records.pressure_elevation",
+    "seas.block_plausibility": "estuarywaves.records.block_plausibility",
+    "seas.band_split": "estuarywaves.records.band_split",
 }
 
 _warned: set[str] = set()

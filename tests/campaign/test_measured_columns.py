@@ -15,8 +15,8 @@ from estuarywaves.campaign import config, measured_columns, report
 from estuarywaves.campaign import pipeline as campaign
 from estuarywaves.io import tables
 from estuarywaves.io.elevation_records import read_elevation
+from estuarywaves.records.block_statistics import block_statistics
 from estuarywaves.runtime.atomic import staged_folder
-from estuarywaves.seas.measured import block_statistics
 from support.table_readback import assert_reads_back
 
 TOML = """

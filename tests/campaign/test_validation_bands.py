@@ -16,8 +16,8 @@ import pytest
 
 from estuarywaves.campaign.validation import validate_block
 from estuarywaves.physics.profiles import uniform
+from estuarywaves.records.band_split import band_moments
 from estuarywaves.seas import spectra
-from estuarywaves.seas.band_split import band_moments
 from estuarywaves.seas.random_sea import elevation, random_components, sea_state
 from estuarywaves.theory.band_skewness import band_skewness, filtered_third_moment
 

@@ -15,7 +15,7 @@ import pytest
 from estuarywaves.campaign.sensor_predictions import record_skewness, sensor_record
 from estuarywaves.campaign.validation import _spectrum_omega
 from estuarywaves.io import read_elevation
-from estuarywaves.seas.measured import block_edges, block_statistics
+from estuarywaves.records.block_statistics import block_edges, block_statistics
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 RECORDS = {"cdip_067": SAMPLE / "067.20201225_1200.20201225_1600.nc",

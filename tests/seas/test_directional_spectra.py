@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 from scipy import integrate
 
+from estuarywaves.records.directional_moments import from_2d
 from estuarywaves.seas import directional_sampling as dsamp
 from estuarywaves.seas import directions, spectra
 from estuarywaves.seas import random_sea as simulate
@@ -279,7 +280,7 @@ def _two_d(s=6.0, theta_from_deg=250.0, dirs=None):
 
 def test_from_2d_against_closed_form():
     two, e = _two_d()
-    one = sp.from_2d(two)
+    one = from_2d(two)
     assert one["efth"].dims == ("time", "freq")
     assert one["efth"].values[1] == pytest.approx(e, rel=1e-10)
     r1, r2 = sp.cos2s_moments(6.0)
@@ -291,15 +292,15 @@ def test_from_2d_against_closed_form():
 
 def test_to_2d_round_trip_mem():
     two, _ = _two_d(s=3.0)
-    one = sp.from_2d(two)
-    back = sp.from_2d(sp.to_2d(one, np.arange(0.0, 360.0, 1.0)))
+    one = from_2d(two)
+    back = from_2d(sp.to_2d(one, np.arange(0.0, 360.0, 1.0)))
     assert back["efth"].values == pytest.approx(one["efth"].values, rel=1e-12)
     for v in ("a1", "b1", "a2", "b2"):  # quadrature of the MEM on a 1° grid
         assert np.max(np.abs(back[v].values - one[v].values)) < 1e-4
     with pytest.raises(ValueError, match="no b2"):
         sp.to_2d(one.drop_vars("b2"))
     with pytest.raises(ValueError, match="expected degrees"):
-        sp.from_2d(two.assign_coords(dir=("dir", two.dir.values, {"units": "rad"})))
+        from_2d(two.assign_coords(dir=("dir", two.dir.values, {"units": "rad"})))
 
 
 # ----------------------------------------------------------------------------------------------

@@ -12,7 +12,7 @@ computation (:func:`read_records`), and after the tables are built
   defaults to the median interval of the spectra (30 min for a single
   spectrum).  Where several records cover the block, the one with the most good
   samples in it is used.  The block's statistics are those of
-  :func:`estuarywaves.seas.measured.block_statistics` on its samples: ``Hs =
+  :func:`estuarywaves.records.block_statistics.block_statistics` on its samples: ``Hs =
   4σ``, skewness and kurtosis with their standard errors for correlated
   samples, the zero up-crossing crests and ``P(crest > 1.25 Hs)`` with its
   Wilson interval, and the QC counts of the block's samples.  A block with no
@@ -50,8 +50,8 @@ import xarray as xr
 
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.summary import _mean_ci, _pooled_rogue
-from estuarywaves.seas.measured import block_statistics
-from estuarywaves.seas.record_qc import QC_REASONS
+from estuarywaves.records.block_statistics import block_statistics
+from estuarywaves.records.qc import QC_REASONS
 
 __all__ = ["MIN_GOOD_FRACTION", "ROGUE_LEVEL", "ElevationRecords", "read_records",
            "block_interval", "block_sensor", "sea_state_columns", "phase_columns",

@@ -16,10 +16,10 @@ implementation the campaign uses too):
   ``waverider``, ``spotter`` and the shear-free sea; the exact finite-``N``
   skewness of the second-order model on the wave band alone
   (``predicted_skewness_exact_band``) is a labelled sensitivity;
-* the same band on both sides (:mod:`estuarywaves.seas.band_split`,
+* the same band on both sides (:mod:`estuarywaves.records.band_split`,
   :mod:`estuarywaves.theory.band_skewness`): the wave band
   ``[band_lo_hz, band_hi_hz)`` (edges from the spectrum,
-  :func:`~estuarywaves.seas.band_split.band_edges`, or given) and the
+  :func:`~estuarywaves.records.band_split.band_edges`, or given) and the
   low-frequency part below it, measured on the record and predicted with the
   same zero-phase filters on the model: the wave band's skewness and the
   low-frequency contribution ``3 E[η_W² η_L]/σ³``, long-crested and, with a
@@ -29,7 +29,7 @@ implementation the campaign uses too):
   sheared current, the depth-uniform current of the same ``U(0)`` and no
   current, the spectrum mapped to the engine's frame as the campaign maps it;
 * the plausibility of the block as a sea
-  (:mod:`estuarywaves.seas.block_plausibility`): a block that fails is
+  (:mod:`estuarywaves.records.block_plausibility`): a block that fails is
   ``suspect`` with its reason; by default it is left out of every pooled
   statistic;
 * the crest exceedance: exact, the second-order crest tail of the sensor's
@@ -60,15 +60,15 @@ from scipy.stats import chi2
 from estuarywaves.campaign import validation_current
 from estuarywaves.campaign.sensor_predictions import record_skewness, sensor_record
 from estuarywaves.physics.profiles import uniform
-from estuarywaves.seas.band_split import band_edges, band_moments
-from estuarywaves.seas.block_plausibility import PlausibilityOptions, block_plausibility
-from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
-from estuarywaves.seas.measured import (
+from estuarywaves.records.band_split import band_edges, band_moments
+from estuarywaves.records.block_plausibility import PlausibilityOptions, block_plausibility
+from estuarywaves.records.block_statistics import (
     EXCEEDANCE_LEVELS,
     BlockStatistics,
     block_edges,
     block_statistics,
 )
+from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
 from estuarywaves.seas.record_statistics import rogue_probability
 from estuarywaves.seas.sensors import SENSOR_MODELS, Response
 from estuarywaves.theory.band_skewness import band_skewness
@@ -166,7 +166,7 @@ def validate_block(
         Random-sea discretisation and Monte Carlo ensemble (seed of this block).
     band : (lo_hz, hi_hz), optional
         The wave band; default from the spectrum
-        (:func:`~estuarywaves.seas.band_split.band_edges`).
+        (:func:`~estuarywaves.records.band_split.band_edges`).
     spread : callable or (theta, omega, D), optional
         Directional spreading ``D(θ; ω)`` about the mean direction (engine
         convention, as :func:`estuarywaves.seas.directional_sampling.directional_components`

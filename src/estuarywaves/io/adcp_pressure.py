@@ -7,7 +7,7 @@ Dataset whose ``pressure(time)`` carries its unit in ``attrs["units"]``
 understood).  The pressure is taken as gauge (relative to the atmosphere: the
 instruments subtract an atmospheric offset set at deployment); give
 ``atmospheric_pressure`` (dbar) to subtract one.  The conversion to elevation
-is :func:`estuarywaves.seas.pressure_records.pressure_to_elevation` (the
+is :func:`estuarywaves.records.pressure_elevation.pressure_to_elevation` (the
 linear transfer function with a stated cut-off); this module only reads,
 checks units and geometry, and builds the elevation Dataset.
 
@@ -25,8 +25,8 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import add_qc, elevation_dataset
-from estuarywaves.seas.pressure_records import pressure_to_elevation
-from estuarywaves.seas.record_qc import QC_REASONS, QCOptions
+from estuarywaves.records.pressure_elevation import pressure_to_elevation
+from estuarywaves.records.qc import QC_REASONS, QCOptions
 
 __all__ = ["read_pressure_elevation", "pressure_from_dolfyn", "PRESSURE_UNITS"]
 

@@ -38,7 +38,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import decode_cf_time, elevation_dataset
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_cdip_xyz", "cdip_layout", "CDIP_MISSING", "CDIP_BAD_FLAGS", "FLAT_NAMES"]
 
@@ -109,7 +109,7 @@ def read_cdip_xyz(
     apply_filter_delay : bool
         Shift the times back by ``FilterDelay`` (see the module docstring).
     qc : bool or QCOptions
-        Run the record QC (:mod:`estuarywaves.seas.record_qc`).
+        Run the record QC (:mod:`estuarywaves.records.qc`).
     sensor_kind : str
         ``"waverider"`` (CDIP's buoys are Datawell Waveriders).
 

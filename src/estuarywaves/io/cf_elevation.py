@@ -26,7 +26,7 @@ import xarray as xr
 
 from estuarywaves.io._common import MissingUnitError, PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_cf_elevation", "find_elevation_variable", "ELEVATION_STANDARD_NAMES",
            "ELEVATION_NAMES", "RATE_ATTRIBUTES"]

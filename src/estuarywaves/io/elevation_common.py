@@ -34,7 +34,7 @@ import xarray as xr
 from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.io._common import PathLike, ReadError, warn
-from estuarywaves.seas.record_qc import QC_REASONS, QCOptions, qc_masks
+from estuarywaves.records.qc import QC_REASONS, QCOptions, qc_masks
 
 __all__ = ["SENSOR_KINDS", "elevation_dataset", "add_qc"]
 
@@ -124,7 +124,7 @@ def elevation_dataset(
     attrs : mapping, optional
         Further global attributes.
     qc : bool or QCOptions
-        Run :func:`estuarywaves.seas.record_qc.qc_masks` (default), with these options.
+        Run :func:`estuarywaves.records.qc.qc_masks` (default), with these options.
     """
     fs = float(sample_rate)
     if not np.isfinite(fs) or fs <= 0:

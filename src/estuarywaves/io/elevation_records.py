@@ -19,7 +19,7 @@ from estuarywaves.io.elevation_text import (
 )
 from estuarywaves.io.signature_ast import read_signature_ast
 from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_elevation", "ELEVATION_FORMATS", "ELEVATION_SOURCES", "sniff_elevation"]
 
@@ -147,7 +147,7 @@ def read_elevation(
         Override the kind implied by the format (CDIP: waverider, Spotter:
         spotter, text, AST and pressure: fixed).
     qc : bool or QCOptions
-        Run the record QC (:mod:`estuarywaves.seas.record_qc`; default on).
+        Run the record QC (:mod:`estuarywaves.records.qc`; default on).
     apply_filter_delay : bool
         CDIP: shift the times by ``FilterDelay`` (see :mod:`estuarywaves.io.cdip_xyz`).
     source : {"surface", "pressure"}

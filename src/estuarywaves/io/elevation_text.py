@@ -30,7 +30,7 @@ import xarray as xr
 from estuarywaves.io._common import MissingUnitError, PathLike, ReadError, open_text
 from estuarywaves.io.elevation_common import elevation_dataset
 from estuarywaves.io.timezones import parse_timezone
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_elevation_text", "LENGTH_UNITS", "TIME_COLUMNS", "ELEVATION_COLUMNS",
            "text_columns", "text_fields", "has_time_column"]

@@ -6,7 +6,7 @@ the directional variables ``dir2, r1, r2, a1, b1, a2, b2, spread(time, freq)``,
 which are kept.  A wavespectra-style file with ``efth(time, freq, dir)``
 (m²/Hz/degree, ``dir`` in degrees, coming from) is read too: it is integrated
 over direction into ``efth(time, freq)`` and the moments ``a1 … b2``
-(:func:`estuarywaves.seas.spreading.from_2d`).
+(:func:`estuarywaves.records.directional_moments.from_2d`).
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Da
         raise ReadError(path, f"cannot be opened as netCDF ({exc})") from exc
     two_d = "efth" in ds and set(ds["efth"].dims) == {"time", "freq", "dir"}
     if two_d:
-        from estuarywaves.seas.spreading import from_2d
+        from estuarywaves.records.directional_moments import from_2d
 
         try:
             ds = from_2d(ds.transpose("time", "freq", "dir", ...))

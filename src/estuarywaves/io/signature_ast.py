@@ -25,7 +25,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_signature_ast", "AST_VARIABLES"]
 

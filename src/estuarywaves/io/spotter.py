@@ -28,7 +28,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, open_text
 from estuarywaves.io.elevation_common import decode_cf_time, elevation_dataset
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_spotter_netcdf", "read_spotter_csv", "is_spotter_csv_header"]
 

@@ -1,7 +1,7 @@
 """Quality control of surface-elevation records: every rejected sample counted by its reason.
 
 Nothing is filled or interpolated: a rejected sample becomes a hole in the
-record, and the statistics (:mod:`estuarywaves.seas.measured`) are computed on
+record, and the statistics (:mod:`estuarywaves.records.block_statistics`) are computed on
 the contiguous good runs only.  The tests, each on the samples not yet
 rejected by the file's own flags:
 
@@ -21,7 +21,7 @@ rejected by the file's own flags:
     or more times a period the ratio stays below 0.45 (measured on crests of 2
     to 3 Hs at 1 to 10 Hz and peak periods of 4 to 10 s), for a spike added to
     the record it is above 0.66 (6σ spikes at random places of the same
-    records; ``tests/seas/test_measured.py``).  Runs longer than
+    records; ``tests/records/test_block_statistics.py``).  Runs longer than
     ``spike_seconds`` are not spikes; a run without two good samples on a side
     is judged by the first test alone.
 ``flat``

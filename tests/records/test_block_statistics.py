@@ -9,8 +9,8 @@ import pytest
 import xarray as xr
 from scipy.integrate import trapezoid
 
-from estuarywaves.seas.measured import block_statistics, moment_standard_errors
-from estuarywaves.seas.record_qc import qc_masks
+from estuarywaves.records.block_statistics import block_statistics, moment_standard_errors
+from estuarywaves.records.qc import qc_masks
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 CDIP = SAMPLE / "067.20201225_1200.20201225_1600.nc"

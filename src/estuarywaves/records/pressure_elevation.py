@@ -45,7 +45,7 @@ from estuarywaves.physics.pressure_transfer import (
     pressure_cutoff,
     pressure_response,
 )
-from estuarywaves.seas.record_qc import runs_of
+from estuarywaves.records.qc import runs_of
 
 __all__ = ["PressureElevation", "pressure_to_elevation", "elevation_gain"]
 

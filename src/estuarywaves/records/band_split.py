@@ -1,6 +1,6 @@
 r"""A measured record split into its low-frequency part and its wave band, and their moments.
 
-Each good run of a block (:func:`estuarywaves.seas.measured.good_runs`, the
+Each good run of a block (:func:`estuarywaves.records.block_statistics.good_runs`, the
 block's mean removed) is split by zero-phase band indicators in the Fourier
 domain: ``η_L`` the part below ``lo_hz``, ``η_W`` the part in
 ``[lo_hz, hi_hz)``.  These are the filters the predictions apply to the model's
@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import hilbert
 
-from estuarywaves.seas.measured import lagged_products
+from estuarywaves.records.block_statistics import lagged_products
 
 __all__ = ["BandMoments", "split_run", "band_moments", "band_edges"]
 

@@ -42,7 +42,7 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 from scipy.signal import welch
 
-from estuarywaves.seas.record_qc import runs_of
+from estuarywaves.records.qc import runs_of
 from estuarywaves.seas.record_statistics import crests, rogue_probability
 
 __all__ = ["BlockStatistics", "block_statistics", "block_segments", "good_runs",

@@ -1,6 +1,6 @@
 """Plausibility of whole blocks: planted buoy excursions are suspect, real extreme crests are not.
 
-The sea is linear and Gaussian (as tests/seas/test_measured.py builds it), 2 h at 2 Hz;
+The sea is linear and Gaussian (as tests/records/test_block_statistics.py builds it), 2 h at 2 Hz;
 the excursions are troughs of 2 Hs lasting 2 to 5 s (a smooth half-cosine dip, which the
 sample spike test passes); the real crests are NewWave groups focused to 2 and 2.5 Hs.
 """
@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from estuarywaves.campaign.validation import validate_record
-from estuarywaves.seas.block_plausibility import block_plausibility, troughs
-from estuarywaves.seas.measured import block_statistics
-from estuarywaves.seas.record_qc import qc_masks
+from estuarywaves.records.block_plausibility import block_plausibility, troughs
+from estuarywaves.records.block_statistics import block_statistics
+from estuarywaves.records.qc import qc_masks
 
 FS, HS, TP = 2.0, 2.0, 10.0
 

@@ -10,7 +10,7 @@ from estuarywaves.physics.pressure_transfer import (
     pressure_cutoff,
     pressure_response,
 )
-from estuarywaves.seas.pressure_records import pressure_to_elevation
+from estuarywaves.records.pressure_elevation import pressure_to_elevation
 
 RHO, G = 1025.0, 9.81
 

@@ -1,6 +1,6 @@
 r"""Is a block of an elevation record a sea?  Plausibility tests of whole blocks.
 
-The sample tests of :mod:`estuarywaves.seas.record_qc` remove spikes, flat
+The sample tests of :mod:`estuarywaves.records.qc` remove spikes, flat
 runs and jumps.  What they pass may still not be the surface: a buoy that
 dips, snags its mooring or loses its GPS fix writes excursions of several
 samples that are smooth enough to pass a spike test.  A block is marked
@@ -66,7 +66,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.seas.record_qc import runs_of
+from estuarywaves.records.qc import runs_of
 
 __all__ = ["PlausibilityOptions", "Plausibility", "block_plausibility", "PLAUSIBILITY_TESTS",
            "troughs"]
@@ -156,7 +156,7 @@ def block_plausibility(
     ----------
     segments, fs
         The block's good runs (m, its mean removed) and the sample rate (Hz), as
-        :func:`estuarywaves.seas.measured.block_segments` gives them.
+        :func:`estuarywaves.records.block_statistics.block_segments` gives them.
     hs : float
         The block's ``4σ``, m.
     crests : array_like
