@@ -29,6 +29,11 @@ Elevation records (:func:`read_elevation`): ``eta(time)`` in m, a QC mask
 ``qc_flag`` with its reasons and ``good``; the sensor kind and the sample rate in
 ``attrs``.  See :mod:`estuarywaves.io.elevation_common`.
 
+Every format is declared once, by the module of its reader, as a
+:class:`~estuarywaves.io.formats.Format` (key, description, how to recognise the
+file, reader); :data:`REGISTRY` (:mod:`estuarywaves.io.registry`) holds them all, and
+the three readers above dispatch on it.
+
 Times are UTC, and ``attrs["time_zone"]`` says ``"UTC"``, when the file or its
 format's documentation states the zone or the user gives it (``timezone=``);
 otherwise ``"unknown"`` (see :mod:`estuarywaves.io.timezones`).
@@ -59,6 +64,7 @@ from estuarywaves.io.ndbc_historical import read_ndbc_swden
 from estuarywaves.io.ndbc_netcdf import read_ndbc_netcdf
 from estuarywaves.io.ndbc_realtime import read_ndbc_realtime
 from estuarywaves.io.own_netcdf import read_spectra_netcdf
+from estuarywaves.io.registry import REGISTRY, formats
 from estuarywaves.io.timezones import parse_timezone
 
 __all__ = [
@@ -86,17 +92,8 @@ __all__ = [
     "parse_timezone",
     "SPECTRA_FORMATS",
     "ADCP_FORMATS",
+    "REGISTRY",
 ]
-
-_SPECTRA_READERS = {
-    "ndbc_swden": read_ndbc_swden,
-    "ndbc_realtime": read_ndbc_realtime,
-    "ndbc_netcdf": read_ndbc_netcdf,
-    "cdip": read_cdip,
-    "csv": read_csv,
-    "estuarywaves_netcdf": read_spectra_netcdf,
-}
-
 
 def _known(formats: dict[str, str]) -> str:
     return "; ".join(f"{k}: {v}" for k, v in formats.items())
@@ -141,18 +138,13 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
             "NDBC's name) holds no spectral density; read the station's 'w' file "
             "(e.g. 41010w2019.txt.gz), which picks up this file when it lies next to it",
         )
-    reader = _SPECTRA_READERS.get(kind)
-    if reader is not None:
-        return reader(path, timezone=timezone)  # type: ignore[operator]
     if kind == "empty":
         raise ReadError(path, "empty file")
-    if kind == "ndbc_companion":
-        raise ReadError(
-            path,
-            "an NDBC directional companion file (.swdir/.swdir2/.swr1/.swr2) "
-            "holds no spectral density; read the station's .data_spec file, which "
-            "picks up this file when it lies next to it",
-        )
+    fmt = formats("spectra").get(kind)
+    if fmt is not None and fmt.reader is None:
+        raise ReadError(path, fmt.refusal)
+    if fmt is not None:
+        return fmt.reader(path, timezone=timezone)
     if kind in ADCP_FORMATS:
         raise WrongKindError(path, "adcp", ADCP_FORMATS[kind])
     raise ReadError(
@@ -195,14 +187,11 @@ def read_adcp(path: PathLike, *, timezone: str | None = None, **geometry: object
         A binary format and ``mhkit`` is not installed.
     """
     kind = sniff(path)
-    if kind == "cmar":
-        return read_cmar(path, timezone=timezone, **geometry)  # type: ignore[arg-type]
-    if kind == "adcp_netcdf":
-        return read_adcp_netcdf(path, timezone=timezone, **geometry)
-    if kind in ("trdi_pd0", "nortek_ad2cp", "nortek_awac"):
-        return read_dolfyn(path, timezone=timezone, **geometry)
     if kind == "empty":
         raise ReadError(path, "empty file")
+    fmt = formats("adcp").get(kind)
+    if fmt is not None:
+        return fmt.reader(path, timezone=timezone, **geometry)
     if kind in SPECTRA_FORMATS:
         raise WrongKindError(path, "spectra", SPECTRA_FORMATS[kind])
     raise ReadError(

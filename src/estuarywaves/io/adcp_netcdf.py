@@ -35,6 +35,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, warn
 from estuarywaves.io.adcp_common import adcp_dataset, depth_from_pressure
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.netcdf_util import open_netcdf
 from estuarywaves.io.timezones import UTC, apply_time_zone, zone_from_text
 
@@ -299,3 +300,14 @@ def _from_common_layout(path: PathLike, ds: xr.Dataset, geometry: dict[str, obje
     out.attrs["source_file"] = str(path)
     out.attrs["source_format"] = "adcp_netcdf"
     return out
+
+
+def _is_adcp_netcdf(probe: Probe) -> bool:
+    return probe.container == "netcdf" and (
+        "vel" in probe.names or {"u_east", "u_north"} <= probe.names)
+
+
+FORMATS = (
+    Format("adcp_netcdf", "adcp", "netCDF ADCP profiles (dolfyn layout: vel(dir, range, time))",
+           read_adcp_netcdf, _is_adcp_netcdf, order=40, options=("timezone",)),
+)

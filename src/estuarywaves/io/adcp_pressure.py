@@ -25,6 +25,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import add_qc, elevation_dataset
+from estuarywaves.io.formats import Format
 from estuarywaves.records.pressure_elevation import pressure_to_elevation
 from estuarywaves.records.qc import QC_REASONS, QCOptions
 
@@ -202,3 +203,12 @@ def _finish_flags(ds: xr.Dataset) -> xr.Dataset:
     from estuarywaves.io.elevation_common import _finish
 
     return _finish(ds)
+
+
+FORMATS = (
+    Format("adcp_pressure", "elevation",
+           "an ADCP's pressure record (Nortek .ad2cp/.wpr, TRDI PD0, dolfyn netCDF) "
+           "converted by the linear transfer function: read_elevation(..., source='pressure', "
+           "sensor_height=...) (needs estuarywaves[adcp])",
+           read_pressure_elevation, None),
+)

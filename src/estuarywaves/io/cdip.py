@@ -43,6 +43,7 @@ from estuarywaves.io._common import (
     spectra_dataset,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.netcdf_util import as_float, netcdf_groups, open_netcdf, require
 from estuarywaves.io.spectrum_dof import band_dof, record_seconds
 from estuarywaves.io.timezones import apply_time_zone, zone_from_units
@@ -284,3 +285,14 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         df=("freq", df, {"units": "Hz", "long_name": f"band width ({df_source})"})
     )
     return mark_moored(out)
+
+
+def _is_cdip(probe: Probe) -> bool:
+    return probe.container == "netcdf" and (
+        "Wave" in probe.groups or bool({"waveEnergyDensity", "wave_energy_density"} & probe.names))
+
+
+FORMATS = (
+    Format("cdip", "spectra", "CDIP netCDF (grouped realtime product, archive or tsdat flat files)",
+           read_cdip, _is_cdip, order=10, options=("timezone",)),
+)

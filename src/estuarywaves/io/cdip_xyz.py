@@ -38,6 +38,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import decode_cf_time, elevation_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_cdip_xyz", "cdip_layout", "CDIP_MISSING", "CDIP_BAD_FLAGS", "FLAT_NAMES"]
@@ -202,3 +203,15 @@ def _numbers(path, lay: _Layout, name: str) -> np.ndarray:
     except (TypeError, ValueError):
         raise ReadError(path, f"{lay.label(name)}: values of type {v.dtype}, expected numbers "
                         "(displacement, m)") from None
+
+
+def _is_cdip_xyz(probe: Probe) -> bool:
+    return probe.container == "netcdf" and bool(cdip_layout(probe.groups, probe.names))
+
+
+FORMATS = (
+    Format("cdip_xyz", "elevation",
+           "CDIP netCDF with an XYZ group or the flat xyzZDisplacement ... variables "
+           "(Waverider displacements z, x, y)",
+           read_cdip_xyz, _is_cdip_xyz, order=10, options=("apply_filter_delay", "qc")),
+)

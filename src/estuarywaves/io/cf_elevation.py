@@ -26,6 +26,7 @@ import xarray as xr
 
 from estuarywaves.io._common import MissingUnitError, PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_cf_elevation", "find_elevation_variable", "ELEVATION_STANDARD_NAMES",
@@ -184,3 +185,26 @@ def read_cf_elevation(
         fmt="cf_elevation", file_flag=flagged & ~out, out_of_range=out,
         attrs={"time_zone": zone, "time_note": note, "elevation_variable": name,
                "elevation_unit_in_file": unit}, qc=qc)
+
+
+def _has_cf_elevation(path: PathLike) -> bool:
+    """Whether a netCDF file has one surface-elevation variable."""
+    try:
+        with xr.open_dataset(path, decode_times=False) as ds:
+            find_elevation_variable(ds, path)
+    except (ReadError, OSError, ValueError):
+        return False
+    return True
+
+
+def _is_cf_elevation(probe: Probe) -> bool:
+    return probe.container == "netcdf" and _has_cf_elevation(probe.path)
+
+
+FORMATS = (
+    Format("cf_elevation", "elevation",
+           "CF netCDF of one surface elevation (by standard_name or name: eta, "
+           "elevation, water_level, heave, ...) along a CF time coordinate",
+           read_cf_elevation, _is_cf_elevation, order=40,
+           options=("units", "sample_rate", "qc")),
+)

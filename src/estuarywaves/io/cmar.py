@@ -27,6 +27,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, open_text, warn
 from estuarywaves.io.adcp_common import adcp_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = ["read_cmar"]
@@ -238,3 +239,14 @@ def _ensemble_number(line: str) -> int:
         return int(float(line.split(",", 1)[0]))
     except (ValueError, OverflowError):
         return -1
+
+
+def _is_cmar(probe: Probe) -> bool:
+    return probe.container == "text" and probe.first.startswith("Num,Year,Month,Day,Hour,Min,Sec")
+
+
+FORMATS = (
+    Format("cmar", "adcp",
+           "CMAR ADCP text export (SensorDepth/WaterSpeed/WaterDirection row triplets)",
+           read_cmar, _is_cmar, order=10, options=("timezone",)),
+)

@@ -46,6 +46,7 @@ from estuarywaves.io._common import (
     spectra_dataset,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = ["read_csv", "TIME_NAMES", "FREQ_NAMES", "DENSITY_NAMES"]
@@ -225,3 +226,19 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         attrs=zone,
         extra=moment_variables(mom_grid, f"file columns {', '.join(mom_grid)}"),
     )
+
+
+def _is_csv(probe: Probe) -> bool:
+    first = probe.first
+    if probe.container != "text" or "," not in first:
+        return False
+    # a name may carry its unit, "frequency [Hz]"
+    cols = {c.strip().lower().partition(" [")[0].strip() for c in first.split(",")}
+    return bool(cols & {"time", "datetime", "date"}
+                and cols & {"frequency", "freq", "f", "frequency_hz"})
+
+
+FORMATS = (
+    Format("csv", "spectra", "CSV with columns time, frequency, density",
+           read_csv, _is_csv, order=50, options=("timezone",)),
+)

@@ -1,88 +1,51 @@
-"""Format detection from a file's content (magic bytes, header, variables)."""
+"""Format detection of spectra and ADCP files from their content (magic bytes, header, variables).
+
+The container is judged here (netCDF/HDF5, binary, text); the formats of
+:mod:`estuarywaves.io.registry` then say which of them the file is.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
 
 from estuarywaves.io._common import PathLike, ReadError, is_gzip, read_head
+from estuarywaves.io.formats import Probe
+from estuarywaves.io.registry import descriptions, recognise
 
 __all__ = ["sniff", "SPECTRA_FORMATS", "ADCP_FORMATS"]
 
 #: Spectra formats known to :func:`estuarywaves.io.read_spectra`, with a description.
-SPECTRA_FORMATS: dict[str, str] = {
-    "ndbc_swden": "NDBC historical spectral density text (swden; 2/4-digit year, "
-    "with or without minutes, optionally gzip; with d/i/j/k directional companions)",
-    "ndbc_realtime": "NDBC realtime .data_spec text (with .swdir/.swdir2/.swr1/.swr2 companions)",
-    "ndbc_netcdf": "NDBC spectral wave netCDF (DODS, spectral_wave_density)",
-    "cdip": "CDIP netCDF (grouped realtime product, archive or tsdat flat files)",
-    "csv": "CSV with columns time, frequency, density",
-    "estuarywaves_netcdf": "netCDF spectra written by estuarywaves (efth(time, freq)), "
-    "or wavespectra-style efth(time, freq, dir)",
-}
+SPECTRA_FORMATS: dict[str, str] = descriptions("spectra")
 
 #: ADCP formats known to :func:`estuarywaves.io.read_adcp`.
-ADCP_FORMATS: dict[str, str] = {
-    "cmar": "CMAR ADCP text export (SensorDepth/WaterSpeed/WaterDirection row triplets)",
-    "adcp_netcdf": "netCDF ADCP profiles (dolfyn layout: vel(dir, range, time))",
-    "trdi_pd0": "Teledyne RDI PD0 binary (needs estuarywaves[adcp])",
-    "nortek_ad2cp": "Nortek Signature AD2CP binary (needs estuarywaves[adcp])",
-    "nortek_awac": "Nortek AWAC/Aquadopp profiler .wpr/.prf binary (needs estuarywaves[adcp])",
-}
+ADCP_FORMATS: dict[str, str] = descriptions("adcp")
 
 _HDF5 = b"\x89HDF\r\n\x1a\n"
 
+#: The families :func:`sniff` recognises.
+_FAMILIES = ("spectra", "adcp")
 
-def _netcdf_kind(path: PathLike) -> str:
+
+def netcdf_probe(path: PathLike, head: bytes) -> Probe:
+    """The :class:`~estuarywaves.io.formats.Probe` of a netCDF/HDF5 file (groups, variables)."""
     import netCDF4
 
     try:
         with netCDF4.Dataset(path) as nc:
-            groups = set(nc.groups)
-            names = set(nc.variables)
+            groups = frozenset(nc.groups)
+            names = frozenset(nc.variables)
     except (OSError, RuntimeError, ValueError) as exc:
         raise ReadError(path, f"looks like netCDF/HDF5 but cannot be opened ({exc})") from exc
-    if "Wave" in groups or {"waveEnergyDensity", "wave_energy_density"} & names:
-        return "cdip"
-    if "spectral_wave_density" in names:
-        return "ndbc_netcdf"
-    if "efth" in names and "freq" in names:
-        return "estuarywaves_netcdf"
-    if "vel" in names or {"u_east", "u_north"} <= names:
-        return "adcp_netcdf"
-    return "netcdf_unknown"
+    return Probe(path, "netcdf", head, groups=groups, names=names)
 
 
-def _text_kind(head: bytes) -> str:
+def _text_lines(head: bytes) -> list[str]:
     head = head.removeprefix(b"\xef\xbb\xbf")  # UTF-8 byte-order mark (spreadsheets)
     try:
         text = head.decode("utf-8", errors="strict")
     except UnicodeDecodeError:
         text = head[: max(0, len(head) - 3)].decode("utf-8", errors="replace")
-    lines = [ln for ln in text.splitlines() if ln.strip()]
-    if not lines:
-        return "empty"
-    first = lines[0].strip()
-    up = first.upper().replace("#", " ").split()
-    if first.startswith("Num,Year,Month,Day,Hour,Min,Sec"):
-        return "cmar"
-    if first.startswith("#") and up[:5] == ["YY", "MM", "DD", "HH", "MM"]:
-        if len(up) > 5 and up[5] == "SEP_FREQ":
-            return "ndbc_realtime"
-        if "(FREQ_1)" in up:
-            return "ndbc_companion"
-    if up[:4] in (["YY", "MM", "DD", "HH"], ["YYYY", "MM", "DD", "HH"]):
-        return "ndbc_swden"
-    if "," in first:
-        # a name may carry its unit, "frequency [Hz]"
-        cols = {c.strip().lower().partition(" [")[0].strip() for c in first.split(",")}
-        if cols & {"time", "datetime", "date"} and cols & {
-            "frequency",
-            "freq",
-            "f",
-            "frequency_hz",
-        }:
-            return "csv"
-    return "text_unknown"
+    return [ln for ln in text.splitlines() if ln.strip()]
 
 
 def sniff(path: PathLike) -> str:
@@ -104,15 +67,15 @@ def sniff(path: PathLike) -> str:
     if head.startswith(_HDF5) or head[:4] in (b"CDF\x01", b"CDF\x02", b"CDF\x05"):
         if is_gzip(raw):
             return "binary_unknown"
-        return _netcdf_kind(path)
-    if head[:2] == b"\x7f\x7f":
-        return "trdi_pd0"
-    if head[:1] == b"\xa5":
-        # Nortek: AD2CP headers are 0xA5 0x0A/0x0C; older instruments (AWAC, Aquadopp)
-        # start with the hardware/head configuration block 0xA5 0x05 / 0x04.
-        return "nortek_ad2cp" if head[1:2] in (b"\x0a", b"\x0c") else "nortek_awac"
+        return recognise(netcdf_probe(path, head), *_FAMILIES) or "netcdf_unknown"
+    kind = recognise(Probe(path, "binary", head), *_FAMILIES)
+    if kind is not None:
+        return kind
     sample = head.removeprefix(b"\xef\xbb\xbf")[:4096]
     printable = sum(32 <= b < 127 or b in (9, 10, 13) for b in sample)
     if printable < 0.95 * len(sample):
         return "binary_unknown"
-    return _text_kind(head)
+    lines = _text_lines(head)
+    if not lines:
+        return "empty"
+    return recognise(Probe(path, "text", head, lines=lines), *_FAMILIES) or "text_unknown"

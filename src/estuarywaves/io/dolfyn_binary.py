@@ -15,6 +15,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.adcp_netcdf import from_dolfyn_dataset
+from estuarywaves.io.formats import Format, Probe
 
 __all__ = ["read_dolfyn", "have_dolfyn"]
 
@@ -89,3 +90,30 @@ def read_dolfyn(path: PathLike, **geometry: object) -> xr.Dataset:
             ) from exc
     kind = {"Nortek": "nortek", "TRDI": "trdi"}.get(str(ds.attrs.get("inst_make")), "dolfyn")
     return from_dolfyn_dataset(path, ds, fmt=f"{kind}_binary", **geometry)  # type: ignore[arg-type]
+
+
+def _is_trdi_pd0(probe: Probe) -> bool:
+    return probe.container == "binary" and probe.head[:2] == b"\x7f\x7f"
+
+
+def _is_nortek_ad2cp(probe: Probe) -> bool:
+    # AD2CP headers are 0xA5 0x0A/0x0C
+    return (probe.container == "binary" and probe.head[:1] == b"\xa5"
+            and probe.head[1:2] in (b"\x0a", b"\x0c"))
+
+
+def _is_nortek_awac(probe: Probe) -> bool:
+    # older instruments (AWAC, Aquadopp) start with the hardware/head configuration
+    # block 0xA5 0x05 / 0x04 (tried after the AD2CP)
+    return probe.container == "binary" and probe.head[:1] == b"\xa5"
+
+
+FORMATS = (
+    Format("trdi_pd0", "adcp", "Teledyne RDI PD0 binary (needs estuarywaves[adcp])",
+           read_dolfyn, _is_trdi_pd0, order=10, options=("timezone",)),
+    Format("nortek_ad2cp", "adcp", "Nortek Signature AD2CP binary (needs estuarywaves[adcp])",
+           read_dolfyn, _is_nortek_ad2cp, order=20, options=("timezone",)),
+    Format("nortek_awac", "adcp",
+           "Nortek AWAC/Aquadopp profiler .wpr/.prf binary (needs estuarywaves[adcp])",
+           read_dolfyn, _is_nortek_awac, order=30, options=("timezone",)),
+)

@@ -1,4 +1,7 @@
-"""``read_elevation``: any supported surface-elevation record, format detected from content."""
+"""``read_elevation``: any supported surface-elevation record, format detected from content.
+
+The formats are those of the family ``"elevation"`` in :mod:`estuarywaves.io.registry`.
+"""
 
 from __future__ import annotations
 
@@ -9,36 +12,15 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, read_head
 from estuarywaves.io.adcp_pressure import pressure_from_dolfyn, read_pressure_elevation
-from estuarywaves.io.cdip_xyz import cdip_layout, read_cdip_xyz
-from estuarywaves.io.cf_elevation import find_elevation_variable, read_cf_elevation
-from estuarywaves.io.elevation_text import (
-    has_time_column,
-    read_elevation_text,
-    text_columns,
-    text_fields,
-)
-from estuarywaves.io.signature_ast import read_signature_ast
-from estuarywaves.io.spotter import is_spotter_csv_header, read_spotter_csv, read_spotter_netcdf
+from estuarywaves.io.detect import netcdf_probe
+from estuarywaves.io.formats import Probe
+from estuarywaves.io.registry import descriptions, formats, recognise
 from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_elevation", "ELEVATION_FORMATS", "ELEVATION_SOURCES", "sniff_elevation"]
 
 #: Elevation-record formats known to :func:`read_elevation`.
-ELEVATION_FORMATS: dict[str, str] = {
-    "cdip_xyz": "CDIP netCDF with an XYZ group or the flat xyzZDisplacement ... variables "
-    "(Waverider displacements z, x, y)",
-    "spotter_netcdf": "Spotter displacement netCDF (tsdat layout: time, x, y, z, qc_z, fs)",
-    "spotter_csv": "Spotter FLT CSV (millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm))",
-    "cf_elevation": "CF netCDF of one surface elevation (by standard_name or name: eta, "
-    "elevation, water_level, heave, ...) along a CF time coordinate",
-    "elevation_text": "text/CSV of time (seconds or ISO) and elevation, optional header; more "
-    "columns under a header naming the time and elevation columns",
-    "signature_ast": "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
-    "(needs estuarywaves[adcp])",
-    "adcp_pressure": "an ADCP's pressure record (Nortek .ad2cp/.wpr, TRDI PD0, dolfyn netCDF) "
-    "converted by the linear transfer function: read_elevation(..., source='pressure', "
-    "sensor_height=...) (needs estuarywaves[adcp])",
-}
+ELEVATION_FORMATS: dict[str, str] = descriptions("elevation")
 
 #: Where an elevation comes from: the surface itself, or a pressure record.
 ELEVATION_SOURCES = ("surface", "pressure")
@@ -65,16 +47,6 @@ def _cf_pressure_variable(path: PathLike) -> str | None:
     return found[0] if len(found) == 1 else None
 
 
-def _has_cf_elevation(path: PathLike) -> bool:
-    """Whether a netCDF file has one surface-elevation variable (:mod:`~.cf_elevation`)."""
-    try:
-        with xr.open_dataset(path, decode_times=False) as ds:
-            find_elevation_variable(ds, path)
-    except (ReadError, OSError, ValueError):
-        return False
-    return True
-
-
 def sniff_elevation(path: PathLike) -> str:
     """The format of an elevation record, from its content (a key of :data:`ELEVATION_FORMATS`,
     or ``"empty"``, ``"netcdf_unknown"``, ``"unknown"``)."""
@@ -85,24 +57,10 @@ def sniff_elevation(path: PathLike) -> str:
     if not head:
         return "empty"
     if head.startswith(_HDF5) or head[:4] in (b"CDF\x01", b"CDF\x02", b"CDF\x05"):
-        import netCDF4
-
-        try:
-            with netCDF4.Dataset(path) as nc:
-                groups, names = set(nc.groups), set(nc.variables)
-        except (OSError, RuntimeError, ValueError) as exc:
-            raise ReadError(path, f"looks like netCDF/HDF5 but cannot be opened ({exc})") from exc
-        if cdip_layout(groups, names):
-            return "cdip_xyz"
-        if "dist_ast" in names:
-            return "signature_ast"
-        if {"time", "z"} <= names and ({"x", "y"} <= names or "qc_z" in names):
-            return "spotter_netcdf"
-        if _has_cf_elevation(path):
-            return "cf_elevation"
-        return "netcdf_unknown"
-    if head[:2] == b"\xa5\x0a" or head[:2] == b"\xa5\x0c":
-        return "signature_ast"
+        return recognise(netcdf_probe(path, head), "elevation") or "netcdf_unknown"
+    kind = recognise(Probe(path, "binary", head), "elevation")
+    if kind is not None:
+        return kind
     try:
         text = head.decode("utf-8-sig", errors="strict")
     except UnicodeDecodeError:
@@ -110,19 +68,7 @@ def sniff_elevation(path: PathLike) -> str:
     lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
     if not lines:
         return "empty"
-    if is_spotter_csv_header(lines[0]):
-        return "spotter_csv"
-    fields = text_fields(lines[1 if len(lines) > 1 else 0])
-    if len(fields) == 2:
-        return "elevation_text"
-    header = text_fields(lines[0])
-    try:
-        float(header[-1])
-    except (ValueError, IndexError):
-        if len(header) == len(fields) and (text_columns(header) is not None
-                                           or has_time_column(header)):
-            return "elevation_text"
-    return "unknown"
+    return recognise(Probe(path, "text", head, lines=lines), "elevation") or "unknown"
 
 
 def read_elevation(
@@ -209,25 +155,16 @@ def read_elevation(
         if has_p:
             raise ReadError(path, "no surface-elevation variable, but a pressure record: read "
                             "it with source='pressure' and the sensor_height (m above the bed)")
-    if kind == "cdip_xyz":
-        ds = read_cdip_xyz(path, apply_filter_delay=apply_filter_delay, qc=qc)
-    elif kind == "spotter_netcdf":
-        ds = read_spotter_netcdf(path, qc=qc)
-    elif kind == "spotter_csv":
-        ds = read_spotter_csv(path, qc=qc, sample_rate=sample_rate)
-    elif kind == "elevation_text":
-        ds = read_elevation_text(path, units=units, start=start, sample_rate=sample_rate,
-                                 timezone=timezone, qc=qc)
-    elif kind == "cf_elevation":
-        ds = read_cf_elevation(path, units=units, sample_rate=sample_rate, qc=qc)
-    elif kind == "signature_ast":
-        ds = read_signature_ast(path, timezone=timezone, qc=qc)
-    elif kind == "empty":
+    if kind == "empty":
         raise ReadError(path, "empty file")
-    else:
+    fmt = formats("elevation").get(kind)
+    if fmt is None or fmt.reader is None or fmt.guess_can_open is None:
         known = "; ".join(f"{k}: {v}" for k, v in ELEVATION_FORMATS.items())
         raise ReadError(path, f"unrecognised elevation-record format ({kind}); known formats: "
                         f"{known}")
+    given = {"units": units, "start": start, "sample_rate": sample_rate, "timezone": timezone,
+             "qc": qc, "apply_filter_delay": apply_filter_delay}
+    ds = fmt.reader(path, **{name: given[name] for name in fmt.options})
     return _override_kind(ds, sensor_kind)
 
 

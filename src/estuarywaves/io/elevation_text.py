@@ -29,6 +29,7 @@ import xarray as xr
 
 from estuarywaves.io._common import MissingUnitError, PathLike, ReadError, open_text
 from estuarywaves.io.elevation_common import elevation_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.timezones import parse_timezone
 from estuarywaves.records.qc import QCOptions
 
@@ -217,3 +218,29 @@ def read_elevation_text(
         path, t, z, sample_rate=fs, sensor_kind=sensor_kind, fmt="elevation_text",
         attrs={"time_zone": zone, "time_note": note, "elevation_unit_in_file": unit,
                "sample_rate_source": "given" if sample_rate else "1 / median time step"}, qc=qc)
+
+
+def _is_elevation_text(probe: Probe) -> bool:
+    if probe.container != "text":
+        return False
+    lines = probe.lines
+    fields = text_fields(lines[1 if len(lines) > 1 else 0])
+    if len(fields) == 2:
+        return True
+    header = text_fields(lines[0])
+    try:
+        float(header[-1])
+    except (ValueError, IndexError):
+        if len(header) == len(fields) and (text_columns(header) is not None
+                                           or has_time_column(header)):
+            return True
+    return False
+
+
+FORMATS = (
+    Format("elevation_text", "elevation",
+           "text/CSV of time (seconds or ISO) and elevation, optional header; more "
+           "columns under a header naming the time and elevation columns",
+           read_elevation_text, _is_elevation_text, order=60,
+           options=("units", "start", "sample_rate", "timezone", "qc")),
+)

@@ -52,6 +52,7 @@ from estuarywaves.io._common import (
     read_head,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.ndbc_records import parse_historical, parse_realtime
 
 __all__ = [
@@ -291,3 +292,19 @@ def attach_companions(ds: xr.Dataset, path: PathLike, files: Mapping[str, Path])
     for name, da in moment_variables(values, src).items():
         ds[name] = da
     return ds
+
+
+def _is_ndbc_companion(probe: Probe) -> bool:
+    up = probe.tokens
+    return (probe.container == "text" and probe.first.startswith("#")
+            and up[:5] == ["YY", "MM", "DD", "HH", "MM"] and "(FREQ_1)" in up)
+
+
+FORMATS = (
+    Format("ndbc_companion", "spectra",
+           "NDBC realtime directional companion text (.swdir/.swdir2/.swr1/.swr2)",
+           None, _is_ndbc_companion, order=30,
+           refusal="an NDBC directional companion file (.swdir/.swdir2/.swr1/.swr2) "
+           "holds no spectral density; read the station's .data_spec file, which "
+           "picks up this file when it lies next to it"),
+)

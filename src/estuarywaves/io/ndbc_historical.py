@@ -27,6 +27,7 @@ from estuarywaves.io._common import (
     spectra_dataset,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.ndbc_companions import attach_companions, find_companions
 from estuarywaves.io.ndbc_records import NDBC_UTC, parse_historical, station_from_name
 from estuarywaves.io.timezones import apply_time_zone
@@ -94,3 +95,16 @@ def read_ndbc_swden(
     ds.attrs["records_skipped"] = skipped
     return mark_moored(
         attach_companions(ds, path, find_companions(path, companions, historical=True)))
+
+
+def _is_ndbc_swden(probe: Probe) -> bool:
+    return probe.container == "text" and probe.tokens[:4] in (["YY", "MM", "DD", "HH"],
+                                                              ["YYYY", "MM", "DD", "HH"])
+
+
+FORMATS = (
+    Format("ndbc_swden", "spectra",
+           "NDBC historical spectral density text (swden; 2/4-digit year, "
+           "with or without minutes, optionally gzip; with d/i/j/k directional companions)",
+           read_ndbc_swden, _is_ndbc_swden, order=40, options=("timezone",)),
+)

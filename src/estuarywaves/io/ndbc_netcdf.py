@@ -31,6 +31,7 @@ from estuarywaves.io._common import (
     spectra_dataset,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.netcdf_util import as_float, open_netcdf, require
 from estuarywaves.io.timezones import apply_time_zone, zone_from_units
 
@@ -197,3 +198,13 @@ def _water_depth(path: PathLike, ds: xr.Dataset) -> xr.DataArray | None:
             "source": where,
         },
     )
+
+
+def _is_ndbc_netcdf(probe: Probe) -> bool:
+    return probe.container == "netcdf" and "spectral_wave_density" in probe.names
+
+
+FORMATS = (
+    Format("ndbc_netcdf", "spectra", "NDBC spectral wave netCDF (DODS, spectral_wave_density)",
+           read_ndbc_netcdf, _is_ndbc_netcdf, order=20, options=("timezone",)),
+)

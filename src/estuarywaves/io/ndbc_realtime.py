@@ -27,6 +27,7 @@ from estuarywaves.io._common import (
     spectra_dataset,
     warn,
 )
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.ndbc_companions import attach_companions, find_companions
 from estuarywaves.io.ndbc_records import NDBC_UTC, parse_realtime, station_from_name
 from estuarywaves.io.timezones import apply_time_zone
@@ -90,3 +91,16 @@ def read_ndbc_realtime(
     ds.attrs["records_skipped"] = skipped
     return mark_moored(
         attach_companions(ds, path, find_companions(path, companions, historical=False)))
+
+
+def _is_ndbc_realtime(probe: Probe) -> bool:
+    up = probe.tokens
+    return (probe.container == "text" and probe.first.startswith("#")
+            and up[:5] == ["YY", "MM", "DD", "HH", "MM"] and len(up) > 5 and up[5] == "SEP_FREQ")
+
+
+FORMATS = (
+    Format("ndbc_realtime", "spectra",
+           "NDBC realtime .data_spec text (with .swdir/.swdir2/.swr1/.swr2 companions)",
+           read_ndbc_realtime, _is_ndbc_realtime, order=20, options=("timezone",)),
+)

@@ -15,6 +15,7 @@ import numpy as np
 import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, spectra_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.io.timezones import apply_time_zone
 
 __all__ = ["read_spectra_netcdf"]
@@ -75,3 +76,15 @@ def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Da
         fmt="estuarywaves_netcdf", direction=direction, attrs=keep, extra=extra,
     )
     return out
+
+
+def _is_estuarywaves_netcdf(probe: Probe) -> bool:
+    return probe.container == "netcdf" and "efth" in probe.names and "freq" in probe.names
+
+
+FORMATS = (
+    Format("estuarywaves_netcdf", "spectra",
+           "netCDF spectra written by estuarywaves (efth(time, freq)), "
+           "or wavespectra-style efth(time, freq, dir)",
+           read_spectra_netcdf, _is_estuarywaves_netcdf, order=30, options=("timezone",)),
+)

@@ -25,6 +25,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_signature_ast", "AST_VARIABLES"]
@@ -89,3 +90,17 @@ def ast_from_dolfyn(path: PathLike, ds: xr.Dataset, *, timezone: str | None = No
     return elevation_dataset(path, t, eta, sample_rate=float(fs), sensor_kind="fixed",
                              fmt="signature_ast", attrs={"time_zone": zone,
                              "time_note": f"dolfyn {tdim}"}, qc=qc)
+
+
+def _is_signature_ast(probe: Probe) -> bool:
+    if probe.container == "netcdf":
+        return "dist_ast" in probe.names
+    return probe.container == "binary" and probe.head[:2] in (b"\xa5\x0a", b"\xa5\x0c")
+
+
+FORMATS = (
+    Format("signature_ast", "elevation",
+           "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
+           "(needs estuarywaves[adcp])",
+           read_signature_ast, _is_signature_ast, order=20, options=("timezone", "qc")),
+)

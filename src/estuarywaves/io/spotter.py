@@ -28,6 +28,7 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError, open_text
 from estuarywaves.io.elevation_common import decode_cf_time, elevation_dataset
+from estuarywaves.io.formats import Format, Probe
 from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_spotter_netcdf", "read_spotter_csv", "is_spotter_csv_header"]
@@ -210,3 +211,23 @@ def read_spotter_csv(path: PathLike, *, qc: bool | QCOptions = True,
         y=None if iy is None else a[:, 3] * scale["outy"],
         attrs={"time_zone": "UTC", "sample_rate_source": src,
                "time_note": "GPS_Epoch_Time seconds (Unix time, UTC)"}, qc=qc)
+
+
+def _is_spotter_netcdf(probe: Probe) -> bool:
+    names = probe.names
+    return probe.container == "netcdf" and {"time", "z"} <= names and (
+        {"x", "y"} <= names or "qc_z" in names)
+
+
+def _is_spotter_csv(probe: Probe) -> bool:
+    return probe.container == "text" and is_spotter_csv_header(probe.lines[0])
+
+
+FORMATS = (
+    Format("spotter_netcdf", "elevation",
+           "Spotter displacement netCDF (tsdat layout: time, x, y, z, qc_z, fs)",
+           read_spotter_netcdf, _is_spotter_netcdf, order=30, options=("qc",)),
+    Format("spotter_csv", "elevation",
+           "Spotter FLT CSV (millis,GPS_Epoch_Time(s),outx(mm),outy(mm),outz(mm))",
+           read_spotter_csv, _is_spotter_csv, order=50, options=("qc", "sample_rate")),
+)
