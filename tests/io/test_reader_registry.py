@@ -1,0 +1,112 @@
+"""Every file format is declared in one place and known everywhere it must be.
+
+A format is declared by the module of its reader (``FORMATS``).  It must be in
+the registry (:data:`estuarywaves.io.registry.REGISTRY`), in the table of
+formats of ``docs/field_data.md``, and its reader in its module's ``__all__``
+(and, for spectra and ADCP readers, in ``estuarywaves.io.__all__``).
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+import re
+from pathlib import Path
+
+import pytest
+
+import estuarywaves.io as eio
+from estuarywaves.io import registry
+from estuarywaves.io.formats import FAMILIES, Format
+
+DOCS_TABLE = Path(__file__).resolve().parents[2] / "docs" / "field_data.md"
+SECTION = "## Formats known to the readers"
+
+
+def _declared() -> dict[str, tuple[str, Format]]:
+    """Every format declared by a module of ``estuarywaves.io``: key → (module, format)."""
+    out = {}
+    for info in pkgutil.iter_modules(eio.__path__):
+        module = importlib.import_module(f"estuarywaves.io.{info.name}")
+        for fmt in getattr(module, "FORMATS", ()):
+            out[fmt.key] = (module.__name__, fmt)
+    return out
+
+
+DECLARED = _declared()
+
+
+def _docs_rows(text: str) -> dict[str, str]:
+    """Key → the row of the table of formats (the section "Formats known to the readers")."""
+    section = text.partition(SECTION)[2].partition("\n## ")[0]
+    return {m.group(1): m.group(0)
+            for m in re.finditer(r"^\| `([a-z0-9_]+)` \|.*$", section, re.M)}
+
+
+def problems(key: str, module: str, fmt: Format, reg: tuple[Format, ...], docs: str,
+             io_all: list[str]) -> list[str]:
+    """What is missing for the format ``key`` declared in ``module``."""
+    out = []
+    if fmt.family not in FAMILIES:
+        out.append(f"{key}: family {fmt.family!r} is not one of {FAMILIES}")
+    if fmt not in reg:
+        out.append(f"{key} ({module}.FORMATS) is not in estuarywaves.io.registry.REGISTRY")
+    row = _docs_rows(docs).get(key)
+    if row is None:
+        out.append(f"{key} has no row in the table of formats of docs/field_data.md")
+    elif fmt.reader is not None and fmt.reader.__name__ not in row:
+        out.append(f"{key}: the row of docs/field_data.md does not name {fmt.reader.__name__}")
+    if fmt.reader is not None:
+        name = fmt.reader.__name__
+        reader_module = importlib.import_module(fmt.reader.__module__)
+        if name not in getattr(reader_module, "__all__", []):
+            out.append(f"{key}: {name} is not in {fmt.reader.__module__}.__all__")
+        if fmt.family in ("spectra", "adcp") and name not in io_all:
+            out.append(f"{key}: {name} is not in estuarywaves.io.__all__")
+        if fmt.description != registry.descriptions(fmt.family).get(key):
+            out.append(f"{key}: not in the list of known {fmt.family} formats")
+    elif not fmt.refusal:
+        out.append(f"{key}: a format without a reader needs a refusal message")
+    return out
+
+
+@pytest.mark.parametrize("key", sorted(DECLARED))
+def test_every_format_is_known_everywhere(key: str) -> None:
+    module, fmt = DECLARED[key]
+    found = problems(key, module, fmt, registry.REGISTRY, DOCS_TABLE.read_text("utf-8"),
+                     eio.__all__)
+    assert found == [], "; ".join(found)
+
+
+def test_the_registry_holds_only_declared_formats_once() -> None:
+    keys = [f.key for f in registry.REGISTRY]
+    assert len(keys) == len(set(keys)), "a key is registered twice"
+    assert set(keys) == set(DECLARED), (
+        f"registered but declared by no module: {sorted(set(keys) - set(DECLARED))}")
+    docs = set(_docs_rows(DOCS_TABLE.read_text("utf-8")))
+    assert docs == set(keys), f"docs/field_data.md rows for no format: {sorted(docs - set(keys))}"
+
+
+def test_the_families_lists_are_the_registry() -> None:
+    """``SPECTRA_FORMATS``, ``ADCP_FORMATS`` and ``ELEVATION_FORMATS`` come from the registry."""
+    assert list(eio.SPECTRA_FORMATS) == ["ndbc_swden", "ndbc_realtime", "ndbc_netcdf", "cdip",
+                                         "csv", "estuarywaves_netcdf"]
+    assert list(eio.ADCP_FORMATS) == ["cmar", "adcp_netcdf", "trdi_pd0", "nortek_ad2cp",
+                                      "nortek_awac"]
+    assert list(eio.ELEVATION_FORMATS) == ["cdip_xyz", "spotter_netcdf", "spotter_csv",
+                                           "cf_elevation", "elevation_text", "signature_ast",
+                                           "adcp_pressure"]
+
+
+def test_the_check_fails_on_a_planted_omission() -> None:
+    """A format left out of the registry, the docs table or ``__all__`` is reported."""
+    module, fmt = DECLARED["cmar"]
+    docs = DOCS_TABLE.read_text("utf-8")
+    reg = tuple(f for f in registry.REGISTRY if f.key != "cmar")
+    assert any("REGISTRY" in p for p in problems("cmar", module, fmt, reg, docs, eio.__all__))
+    no_row = "\n".join(ln for ln in docs.splitlines() if not ln.startswith("| `cmar`"))
+    assert any("docs/field_data.md" in p
+               for p in problems("cmar", module, fmt, registry.REGISTRY, no_row, eio.__all__))
+    io_all = [n for n in eio.__all__ if n != "read_cmar"]
+    assert any("estuarywaves.io.__all__" in p
+               for p in problems("cmar", module, fmt, registry.REGISTRY, docs, io_all))
