@@ -297,3 +297,18 @@ def test_ndbc_moments_from_the_coming_from_angles():
     np.testing.assert_allclose(ds["b1"].values[ok], (r1 * np.sin(a1))[ok], atol=1e-12)
     np.testing.assert_allclose(ds["a2"].values[ok], (r2 * np.cos(2 * a2))[ok], atol=1e-12)
     np.testing.assert_allclose(ds["b2"].values[ok], (r2 * np.sin(2 * a2))[ok], atol=1e-12)
+
+
+def test_sentinels_are_missing_values_not_out_of_range_values(tmp_path):
+    # a documented sentinel is counted as missing; it is not reported as a value out of range
+    p = _cdip_archive(tmp_path / "cdip.nc", -999.99)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        eio.read_cdip(p)
+    assert not [w for w in caught if "outside its range" in str(w.message)]
+    _ndbc_realtime(tmp_path)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        da = eio.read_ndbc_directional_companion(tmp_path / "99999.swdir")
+    assert not [w for w in caught if "outside 0-360" in str(w.message)]
+    assert da.attrs["missing_values_replaced"] == 1
