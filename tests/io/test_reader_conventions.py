@@ -312,3 +312,35 @@ def test_sentinels_are_missing_values_not_out_of_range_values(tmp_path):
         da = eio.read_ndbc_directional_companion(tmp_path / "99999.swdir")
     assert not [w for w in caught if "outside 0-360" in str(w.message)]
     assert da.attrs["missing_values_replaced"] == 1
+
+
+def _eta_lines(times: list[str]) -> list[str]:
+    return ["time, eta [m]"] + [f"{t}, {0.1 * np.sin(i / 3):.5f}" for i, t in enumerate(times)]
+
+
+@pytest.mark.parametrize("offset", ["-03:30", "-0330"])
+def test_elevation_text_iso_offsets_are_converted_to_utc(tmp_path, offset):
+    t0 = np.datetime64("2020-06-01T20:45:00", "ms")
+    stamps = [np.datetime_as_string(t0 + i * np.timedelta64(500, "ms"), unit="ms") + offset
+              for i in range(64)]
+    p = tmp_path / "eta.csv"
+    p.write_text("\n".join(_eta_lines(stamps)) + "\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_elevation(p)
+    assert ds["time"].values[0] == np.datetime64("2020-06-02T00:15:00", "ns")
+    assert ds.attrs["time_zone"] == "UTC"
+
+
+@pytest.mark.parametrize(
+    ("start", "timezone"),
+    [("2020-06-01T20:45:00-03:30", None), ("2020-06-01T20:45:00", "UTC−03:30")],
+)
+def test_elevation_text_seconds_from_a_local_start(tmp_path, start, timezone):
+    p = tmp_path / "eta.csv"
+    p.write_text("\n".join(_eta_lines([f"{0.5 * i:.1f}" for i in range(64)])) + "\n")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_elevation(p, start=start, timezone=timezone)
+    assert ds["time"].values[0] == np.datetime64("2020-06-02T00:15:00", "ns")
+    assert ds["time"].values[-1] == np.datetime64("2020-06-02T00:15:31.5", "ns")
