@@ -344,3 +344,62 @@ def test_elevation_text_seconds_from_a_local_start(tmp_path, start, timezone):
         ds = eio.read_elevation(p, start=start, timezone=timezone)
     assert ds["time"].values[0] == np.datetime64("2020-06-02T00:15:00", "ns")
     assert ds["time"].values[-1] == np.datetime64("2020-06-02T00:15:31.5", "ns")
+
+
+# --------------------------------------------------------------------------- dolfyn netCDF
+
+
+def _dolfyn_file(path: Path, orientation: str, *, bottom=None, comments="") -> Path:
+    nt, nr = 3, 4
+    r = 1.0 + np.arange(nr, dtype=float)
+    to = np.deg2rad(30.0)  # the water goes to 030°
+    e = np.full((nt, nr), 0.6 * np.sin(to))
+    n = np.full((nt, nr), 0.6 * np.cos(to))
+    # stored (time, range, dir): the reader goes by the dims' names, not their order
+    vel = np.stack([e, n, np.full((nt, nr), 0.01)], axis=-1)
+    ds = xr.Dataset(
+        {
+            "vel": (("time", "range", "dir"), vel),
+            "pressure": ("time", np.full(nt, 10.0)),
+        },
+        coords={
+            "time": np.datetime64("2020-01-15T22:00", "ns") + np.arange(nt) * np.timedelta64(
+                10, "m"),
+            "range": r,
+            "dir": ["E", "N", "U"],
+        },
+        attrs={"coord_sys": "earth", "orientation": orientation, "beam_angle": 20.0,
+               "cell_size": 1.0, "h_deploy": 0.7, "comments": comments},
+    )
+    if bottom is not None:
+        ds["dist_bt"] = (("beam", "time"), np.asarray(bottom, dtype=float))
+    ds.to_netcdf(path)
+    return path
+
+
+def test_dolfyn_netcdf_components_depth_and_zone(tmp_path):
+    p = _dolfyn_file(tmp_path / "up.nc", "up", comments="mooring; times NST")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_adcp(p)
+    np.testing.assert_allclose(ds["u_east"].values, 0.3, atol=1e-12)
+    np.testing.assert_allclose(ds["u_north"].values, 0.6 * np.cos(np.deg2rad(30.0)), atol=1e-12)
+    d = 10.0 * 1.0e4 / (1025.0 * 9.81)  # 10 dbar of sea water
+    np.testing.assert_allclose(ds["transducer_depth"].values, d, rtol=1e-12)
+    np.testing.assert_allclose(ds["z"].values[0], -(d - (1.0 + np.arange(4))), rtol=1e-12)
+    np.testing.assert_allclose(ds["water_depth"].values, d + 0.7, rtol=1e-12)  # h_deploy
+    assert ds["time"].values[0] == np.datetime64("2020-01-16T01:30", "ns")
+    assert ds.attrs["source_time_zone"] == "UTC-03:30"
+
+
+def test_dolfyn_netcdf_down_looking_bottom_track_is_the_beam_median(tmp_path):
+    bottom = [[20.0, 20.0, 20.0], [21.0, 21.0, 21.0], [22.0, 22.0, 22.0], [90.0, 0.0, -1.0]]
+    p = _dolfyn_file(tmp_path / "down.nc", "down", bottom=bottom)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_adcp(p, timezone="UTC")
+    d = 10.0 * 1.0e4 / (1025.0 * 9.81)
+    # beams 1-4 of ensemble 0: 20, 21, 22, 90 -> median 21.5; ensembles 1 and 2: one beam
+    # has no bottom track (0, -1) -> median of the other three, 21
+    np.testing.assert_allclose(ds["water_depth"].values, d + np.array([21.5, 21.0, 21.0]))
+    np.testing.assert_allclose(ds["z"].values[0], -(d + 1.0 + np.arange(4)), rtol=1e-12)
