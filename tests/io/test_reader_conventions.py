@@ -403,3 +403,50 @@ def test_dolfyn_netcdf_down_looking_bottom_track_is_the_beam_median(tmp_path):
     # has no bottom track (0, -1) -> median of the other three, 21
     np.testing.assert_allclose(ds["water_depth"].values, d + np.array([21.5, 21.0, 21.0]))
     np.testing.assert_allclose(ds["z"].values[0], -(d + 1.0 + np.arange(4)), rtol=1e-12)
+
+
+# --------------------------------------------------------------------------- CF elevation
+
+
+def _reason(ds: xr.Dataset, reason: str) -> np.ndarray:
+    attrs = ds["qc_flag"].attrs
+    bit = dict(zip(attrs["flag_meanings"].split(), attrs["flag_masks"], strict=True))[reason]
+    return (ds["qc_flag"].values & bit) != 0
+
+
+def test_cf_elevation_fill_values_and_valid_range_in_file_units(tmp_path):
+    n = 128
+    eta = 30.0 * np.sin(2 * np.pi * np.arange(n) / 32.0)  # cm
+    eta[10] = -9999.0  # _FillValue
+    eta[20] = -8888.0  # missing_value
+    eta[30], eta[31] = 50.5, 50.0  # valid_max 50 (cm): out, and on the limit
+    eta[40], eta[41] = -50.5, -50.0  # valid_min −50 (cm): out, and on the limit
+    t = np.datetime64("2020-06-01T00:00", "ns") + np.arange(n) * np.timedelta64(500, "ms")
+    import netCDF4
+
+    p = tmp_path / "eta.nc"
+    with netCDF4.Dataset(p, "w") as nc:
+        nc.createDimension("time", n)
+        tv = nc.createVariable("time", "f8", ("time",))
+        tv.units = "seconds since 2020-06-01 00:00:00"
+        tv[:] = (t - t[0]) / np.timedelta64(1, "s")
+        v = nc.createVariable("eta", "f8", ("time",), fill_value=-9999.0)
+        v.units = "cm"
+        v.standard_name = "sea_surface_height"
+        v.missing_value = -8888.0
+        v.valid_min = -50.0
+        v.valid_max = 50.0
+        v.set_auto_mask(False)
+        v[:] = eta
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = eio.read_elevation(p, qc=False)
+    missing, bad_range = _reason(out, "missing"), _reason(out, "range")
+    assert missing[10] and missing[20]
+    assert bad_range[30] and bad_range[40]
+    assert not (bad_range[31] or bad_range[41] or missing[31] or missing[41])
+    assert missing.sum() == 2 and bad_range.sum() == 2
+    assert out["eta"].values[31] == pytest.approx(0.5)
+    assert out["eta"].values[41] == pytest.approx(-0.5)
+    good = out["good"].values
+    np.testing.assert_array_equal(np.flatnonzero(~good), [10, 20, 30, 40])
