@@ -118,7 +118,10 @@ def test_down_looking_geometry_and_bottom_track_depth():
 
 
 def _flags(ds: xr.Dataset, name: str) -> np.ndarray:
-    return (ds["qc_flag"].values & eio.adcp_common.QC_FLAGS[name]) != 0
+    """Where the ``qc_flag`` bit of ``name`` is set, by the CF attributes of the variable."""
+    attrs = ds["qc_flag"].attrs
+    bit = dict(zip(attrs["flag_meanings"].split(), attrs["flag_masks"], strict=True))[name]
+    return (ds["qc_flag"].values & bit) != 0
 
 
 def test_surface_side_lobe_threshold_is_exclusive():
@@ -408,12 +411,6 @@ def test_dolfyn_netcdf_down_looking_bottom_track_is_the_beam_median(tmp_path):
 # --------------------------------------------------------------------------- CF elevation
 
 
-def _reason(ds: xr.Dataset, reason: str) -> np.ndarray:
-    attrs = ds["qc_flag"].attrs
-    bit = dict(zip(attrs["flag_meanings"].split(), attrs["flag_masks"], strict=True))[reason]
-    return (ds["qc_flag"].values & bit) != 0
-
-
 def test_cf_elevation_fill_values_and_valid_range_in_file_units(tmp_path):
     n = 128
     eta = 30.0 * np.sin(2 * np.pi * np.arange(n) / 32.0)  # cm
@@ -441,7 +438,7 @@ def test_cf_elevation_fill_values_and_valid_range_in_file_units(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = eio.read_elevation(p, qc=False)
-    missing, bad_range = _reason(out, "missing"), _reason(out, "range")
+    missing, bad_range = _flags(out, "missing"), _flags(out, "range")
     assert missing[10] and missing[20]
     assert bad_range[30] and bad_range[40]
     assert not (bad_range[31] or bad_range[41] or missing[31] or missing[41])
