@@ -19,8 +19,7 @@ import warnings
 
 import numpy as np
 
-from estuarywaves.campaign import config, predictions
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import config, pipeline, predictions
 from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import map_tasks
@@ -108,7 +107,7 @@ def _screening_earth(n: int, depth: float) -> None:
                 warnings.simplefilter("ignore")
                 c0 = _cpu_seconds()
                 t0 = time.perf_counter()
-                out[label] = map_tasks(campaign._screen_plan_task, items, workers=2,
+                out[label] = map_tasks(pipeline._screen_plan_task, items, workers=2,
                                        progress=False)
                 times[label] = time.perf_counter() - t0
                 cpu[label] = _cpu_seconds() - c0
@@ -145,7 +144,7 @@ def _screening(n: int, depth: float | None) -> None:
             warnings.simplefilter("ignore")
             c0 = _cpu_seconds()
             t0 = time.perf_counter()
-            results[workers] = map_tasks(campaign._screen_task, payloads, workers=workers,
+            results[workers] = map_tasks(pipeline._screen_task, payloads, workers=workers,
                                          progress=False)
             times[workers] = time.perf_counter() - t0
             cpu[workers] = _cpu_seconds() - c0
@@ -177,7 +176,7 @@ def bench_demo(quick: bool) -> None:
             warnings.simplefilter("ignore")
             c0 = _cpu_seconds()
             t0 = time.perf_counter()
-            res = campaign.run_campaign(c, progress=False)
+            res = pipeline.run_campaign(c, progress=False)
             times[workers] = time.perf_counter() - t0
             cpu = _cpu_seconds() - c0
         tables[workers] = res.per_sea_state

@@ -127,8 +127,7 @@ def bench_directional_kernels(quick: bool) -> None:
 def bench_short_crested_ensemble(quick: bool) -> None:
     """200 short-crested realisations of the paper's record against the direct double sum."""
     from estuarywaves.physics import second_order
-    from estuarywaves.seas import ensemble, spectra
-    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import ensemble, random_sea, spectra
 
     n_freq, n_dir = (16, 8) if quick else (64, 16)
     n_real = 20 if quick else 200
@@ -141,7 +140,7 @@ def bench_short_crested_ensemble(quick: bool) -> None:
     t_kernels = time.perf_counter() - t0
     w = spectra.omega_grid(1.0, 20001)
     params = spectra.spectral_parameters(w, spectra.jonswap(w, 0.28, 1.0))
-    sea = simulate.SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus,
+    sea = random_sea.SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus,
                             a_minus=a_minus, params=params, g=1.0, depth=DEPTH,
                             theta=comps.theta)
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -149,8 +148,8 @@ def bench_short_crested_ensemble(quick: bool) -> None:
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     from direct_baseline import baseline, describe
 
-    a, ph = simulate.random_components(sea, 1, 0)
-    base = baseline(simulate.time_axis(DURATION / 100, DT), sea.omega, a, ph, a_plus, a_minus,
+    a, ph = random_sea.random_components(sea, 1, 0)
+    base = baseline(random_sea.time_axis(DURATION / 100, DT), sea.omega, a, ph, a_plus, a_minus,
                     int(DURATION / DT) + 1, res.workers, reps=1)
     direct = base["all_cores"]
     print(f"   kernels (no error estimate) {t_kernels:.1f} s; ensemble of {n_real} x "

@@ -48,14 +48,14 @@ elif kind == "directional":
                                      method=method)
     out["seconds"] = time.perf_counter() - t0
 else:
-    from estuarywaves.seas import random_sea as simulate, spectra
+    from estuarywaves.seas import random_sea, spectra
     from estuarywaves.seas.ensemble import run_ensemble
     w = spectra.omega_grid(1.0, 20001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    wi, _, _ = random_sea.equal_energy_components(w, s, n)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    sea = simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+    sea = random_sea.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
     reps = int(sys.argv[4])
     run_ensemble(sea, 2, 5638.0, 0.1, seed=1, workers=1)
     # the set-up of a run (plans, kept kernel values) cancels in the difference

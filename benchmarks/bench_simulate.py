@@ -23,14 +23,15 @@ N_REALISATIONS = 2000
 _ENSEMBLE_SCRIPT = r"""
 import json, resource, sys, time, warnings
 import numpy as np
-from estuarywaves import ensemble, profiles, simulate, spectra
+from estuarywaves.physics import profiles
+from estuarywaves.seas import ensemble, random_sea, spectra
 n_real, duration, dt, n = int(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3]), int(sys.argv[4])
 t0 = time.perf_counter()
 w = spectra.omega_grid(1.0, 20001)
 s = spectra.jonswap(w, 0.28, 1.0)
 with warnings.catch_warnings():
     warnings.simplefilter("ignore")
-    sea = simulate.sea_state(w, s, profiles.exponential(2.5, 0.3), n, g=1.0)
+    sea = random_sea.sea_state(w, s, profiles.exponential(2.5, 0.3), n, g=1.0)
 t_kernels = time.perf_counter() - t0
 res = ensemble.run_ensemble(sea, n_real, duration, dt, seed=1)
 total = time.perf_counter() - t0
@@ -61,15 +62,14 @@ def _run_ensemble_subprocess(n_real: int, duration: float) -> dict:
 
 
 def _sea(n: int = N_COMPONENTS):
-    from estuarywaves.seas import random_sea as simulate
-    from estuarywaves.seas import spectra
+    from estuarywaves.seas import random_sea, spectra
 
     w = spectra.omega_grid(1.0, 20001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    wi, _, _ = random_sea.equal_energy_components(w, s, n)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+    return random_sea.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
 def _direct_baseline(sea, workers: int) -> dict[str, float]:
@@ -77,28 +77,28 @@ def _direct_baseline(sea, workers: int) -> dict[str, float]:
     (:mod:`direct_baseline`; a tenth of the paper's record, scaled)."""
     from direct_baseline import baseline
 
-    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import random_sea
 
-    a, th = simulate.random_components(sea, 0, 0)
-    t_stretch = simulate.time_axis(DURATION / 10, DT)
+    a, th = random_sea.random_components(sea, 0, 0)
+    t_stretch = random_sea.time_axis(DURATION / 10, DT)
     return baseline(t_stretch, sea.omega, a, th, sea.a_plus, sea.a_minus,
                     int(DURATION / DT) + 1, workers)
 
 
 def _elevation_seconds_per_call(sea, reps: int) -> float:
-    """``simulate.elevation`` on the paper's record (cached plan), best of 3 batches."""
-    from estuarywaves.seas import random_sea as simulate
+    """``random_sea.elevation`` on the paper's record (cached plan), best of 3 batches."""
+    from estuarywaves.seas import random_sea
 
-    a, th = simulate.random_components(sea, 0, 0)
-    t_full = simulate.time_axis(DURATION, DT)
+    a, th = random_sea.random_components(sea, 0, 0)
+    t_full = random_sea.time_axis(DURATION, DT)
     kern = (sea.a_plus, sea.a_minus)
-    simulate.clear_cache()
-    simulate.elevation(t_full, sea.omega, a, th, kernels=kern)  # plan set-up, cached
+    random_sea.clear_cache()
+    random_sea.elevation(t_full, sea.omega, a, th, kernels=kern)  # plan set-up, cached
     best = np.inf
     for _ in range(3):
         t0 = time.perf_counter()
         for _ in range(reps):
-            simulate.elevation(t_full, sea.omega, a, th, kernels=kern)
+            random_sea.elevation(t_full, sea.omega, a, th, kernels=kern)
         best = min(best, (time.perf_counter() - t0) / reps)
     return best
 
@@ -106,7 +106,7 @@ def _elevation_seconds_per_call(sea, reps: int) -> float:
 def bench_full_ensemble(quick: bool) -> None:
     """Paper ensemble wall time including kernels against the direct sum on the same cores:
     three rounds, each the direct sum then the ensemble, alternated; medians of three both
-    sides.  And ``simulate.elevation`` per call on one core."""
+    sides.  And ``random_sea.elevation`` per call on one core."""
     from direct_baseline import describe
 
     from estuarywaves.seas.ensemble import default_workers
@@ -145,14 +145,14 @@ def bench_full_ensemble(quick: bool) -> None:
     print("   rounds (direct sum, then ensemble): "
           + ", ".join(f"{r:.0f}x" for r in per_round))
     print(
-        f"   simulate.elevation, one realisation of the same record on one core: "
+        f"   random_sea.elevation, one realisation of the same record on one core: "
         f"{1e3 * per_call:.2f} ms per call -> {base['one_core'] / per_call:.0f}x the direct sum "
         f"on one core ({direct / per_call:.0f}x its time on {workers} cores)"
     )
     print(
         f"   target 3: paper ensemble {n_real * direct / total:.0f}x the direct sum (medians of "
         f"{rounds}, kernels included, {workers} cores each; target >= 150x), "
-        f"simulate.elevation {base['one_core'] / per_call:.0f}x per realisation (one core each)"
+        f"random_sea.elevation {base['one_core'] / per_call:.0f}x per realisation (one core each)"
     )
     print(
         f"   peak RSS main/worker: {big['rss_main']:.0f}/{big['rss_worker']:.0f} MB with "
@@ -161,18 +161,18 @@ def bench_full_ensemble(quick: bool) -> None:
 
 
 def bench_speedup_over_direct(quick: bool) -> None:
-    """Per realisation on one core: the public ``simulate.elevation`` (cached plan) and the
+    """Per realisation on one core: the public ``random_sea.elevation`` (cached plan) and the
     synthesizer against the direct sum."""
-    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import random_sea
     from estuarywaves.seas.synthesis import Synthesizer, elevation_direct
 
     sea = _sea()
-    a, th = simulate.random_components(sea, 0, 0)
-    t_short = simulate.time_axis(200.0 if quick else 564.0, DT)
+    a, th = random_sea.random_components(sea, 0, 0)
+    t_short = random_sea.time_axis(200.0 if quick else 564.0, DT)
     z1d, z2d = elevation_direct(t_short, sea.omega, a, th, sea.a_plus, sea.a_minus)
     z1, z2 = Synthesizer(t_short, sea.omega, sea.a_plus, sea.a_minus)(a, th)
     err = max(np.max(np.abs(z1 - z1d)), np.max(np.abs(z2 - z2d))) / sea.hs
-    t_full = simulate.time_axis(DURATION, DT)
+    t_full = random_sea.time_axis(DURATION, DT)
     kern = (sea.a_plus, sea.a_minus)
     reps = 5 if quick else 20
     timings: dict[str, float] = {}
@@ -188,8 +188,8 @@ def bench_speedup_over_direct(quick: bool) -> None:
         timings[label] = best
 
     direct = _direct_baseline(sea, 1)["one_core"]
-    simulate.clear_cache()
-    measure("elevation", lambda: simulate.elevation(t_full, sea.omega, a, th, kernels=kern))
+    random_sea.clear_cache()
+    measure("elevation", lambda: random_sea.elevation(t_full, sea.omega, a, th, kernels=kern))
     syn = Synthesizer(t_full, sea.omega, *kern)
     measure("Synthesizer", lambda: syn(a, th))
     direct = min(direct, _direct_baseline(sea, 1)["one_core"])

@@ -29,7 +29,7 @@ import warnings
 import numpy as np
 
 from estuarywaves import io
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import shear_effect
 from estuarywaves.cli.console import HelpFormatter
 from estuarywaves.fielddata import extrapolation, pairing, tidal
 from estuarywaves.fielddata.jonswap_fit import fit_jonswap_1d, jonswap_f
@@ -207,14 +207,14 @@ def main(argv: list[str] | None = None) -> dict[str, object]:
 
     # %%
     omega, density = spectra.density_omega_from_f(freq, efth)
-    settings = shear_comparison.SimulationSettings(
+    settings = shear_effect.SimulationSettings(
         n_components=64, realisations=args.realisations,
         duration_peak_periods=args.duration, seed=args.seed, workers=args.workers,
     )
     chosen = {k: cont[k].profile for k in ("ebb_polynomial", "flood_polynomial")}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
-        results = shear_comparison.analyse_sea_state(omega, density, chosen, settings, g=G)
+        results = shear_effect.analyse_sea_state(omega, density, chosen, settings, g=G)
     print("[9] profile            k_p shift  N.B. skew   MC skew ± SE     N.B. P(>1.25Hs)")
     for r in results:
         print(f"    {r.profile:17s} {r.kp_shift:+9.4f} {r.nb_skewness:10.4f} "

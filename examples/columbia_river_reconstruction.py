@@ -70,8 +70,7 @@ from numpy.typing import NDArray
 from scipy import optimize
 
 import estuarywaves
-from estuarywaves.campaign import shear_effect as shear_comparison
-from estuarywaves.campaign import short_crested
+from estuarywaves.campaign import shear_effect, short_crested
 from estuarywaves.cli.console import HelpFormatter
 from estuarywaves.fielddata import extrapolation
 from estuarywaves.io.tables import write_csv
@@ -79,7 +78,7 @@ from estuarywaves.physics import dispersion, profiles
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.seas import ensemble, spectra, spreading
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
@@ -295,7 +294,7 @@ def reconstruct(choices: Choices = DEFAULT) -> Reconstruction:
 
 def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
     """Narrow-band and Monte Carlo statistics of every case; keyed by case name."""
-    main = shear_comparison.SimulationSettings(
+    main = shear_effect.SimulationSettings(
         n_components=args.components,
         realisations=args.realisations,
         duration_peak_periods=args.duration,
@@ -303,7 +302,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         workers=args.workers,
         exact_components=args.components,
     )
-    cont = shear_comparison.SimulationSettings(
+    cont = shear_effect.SimulationSettings(
         n_components=args.components,
         realisations=args.continuation_realisations,
         duration_peak_periods=args.duration,
@@ -311,7 +310,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         workers=args.workers,
         exact_components=args.components,
     )
-    cases: list[tuple[str, str, str, Profile, shear_comparison.SimulationSettings]] = [
+    cases: list[tuple[str, str, str, Profile, shear_effect.SimulationSettings]] = [
         ("no_shear", "none", "none", profiles.uniform(), main)
     ]
     for tide, u in (("ebb", rec.u_ebb), ("flood", rec.u_flood)):
@@ -324,7 +323,7 @@ def analyse(rec: Reconstruction, args: argparse.Namespace) -> dict[str, dict]:
         t0 = time.perf_counter()
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", RuntimeWarning)
-            res = shear_comparison.analyse_profile(
+            res = shear_effect.analyse_profile(
                 rec.omega, rec.density, prof, name, settings, g=G, depth=rec.choices.depth
             )
         out[name] = dict(
@@ -365,7 +364,7 @@ def analyse_spread(rec: Reconstruction, args: argparse.Namespace) -> dict[str, d
     spread = short_crested.SeaStateSpread(np.array([rec.choices.omega_p]), theta, d, 0.0,
                                      f"cos-2s, s = {args.spread_s:g} (assumed)",
                                      args.directions)
-    settings = shear_comparison.SimulationSettings(
+    settings = shear_effect.SimulationSettings(
         n_components=args.components, realisations=args.continuation_realisations,
         duration_peak_periods=args.duration, seed=args.seed, workers=args.workers)
     cases = [("no_shear", profiles.uniform())]
@@ -432,7 +431,7 @@ def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
 
     w = np.linspace(rec.omega[0], rec.omega[-1], MOORED_POINTS)
     dens = np.interp(w, rec.omega, rec.density)
-    settings = shear_comparison.SimulationSettings(
+    settings = shear_effect.SimulationSettings(
         n_components=args.components, realisations=args.continuation_realisations,
         duration_peak_periods=args.duration, seed=args.seed, workers=args.workers)
     depth = rec.choices.depth
@@ -725,14 +724,15 @@ def figures(runs: dict[str, dict], rec: Reconstruction, out: pathlib.Path) -> No
     fig, ax = plt.subplots(figsize=(6, 4.5))
     xs = np.linspace(0, 1.6, 161)
     sigma = rec.params.sigma
-    ax.semilogy(xs, theory.rayleigh_crest_exceedance(xs), color="gray", lw=0.8, label="Rayleigh")
+    ax.semilogy(xs, narrow_band.rayleigh_crest_exceedance(xs), color="gray", lw=0.8,
+                label="Rayleigh")
     for name, tide in (("no_shear", "none"), ("ebb_polynomial", "ebb"),
                        ("flood_polynomial", "flood")):
         r = runs[name]["result"]
         ex = np.asarray(r.crest_exceedance)
         ax.semilogy(r.crest_levels, np.where(ex > 0, ex, np.nan), "o", ms=3,
                     color=colours[tide], label=f"MC, {name.replace('_', ' ')}")
-        ax.semilogy(xs, theory.crest_exceedance(xs, r.a_plus_mm * sigma), "--",
+        ax.semilogy(xs, narrow_band.crest_exceedance(xs, r.a_plus_mm * sigma), "--",
                     color=colours[tide], lw=1, label=f"narrow band, {name.replace('_', ' ')}")
     for key, tide in (("rogue_no_shear", "none"), ("rogue_ebb", "ebb"), ("rogue_flood", "flood")):
         ax.plot(1.25, PAPER[key], "*", color=colours[tide], ms=9)

@@ -38,9 +38,9 @@ import pandas as pd
 
 from estuarywaves.campaign import report
 from estuarywaves.physics import profiles, second_order
-from estuarywaves.runtime import atomic as outputs
+from estuarywaves.runtime import atomic
 from estuarywaves.seas import directional_sampling, spectra, spreading
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 
 DEPTH = 3.0
 S_SPREAD = 8.0
@@ -87,7 +87,7 @@ def _row(method, n_freq, n_dir, seed, current, prof):
         "n_frequencies": n_freq,
         "n_directions": n_dir,
         "components": comps.n_components,
-        "skewness_leading_order": theory.leading_order_skewness(comps.energy, a_plus, a_minus),
+        "skewness_leading_order": narrow_band.leading_order_skewness(comps.energy, a_plus, a_minus),
         "a1_error": a1 - r1 * np.cos(THETA_MEAN),
         "b1_error": b1 - r1 * np.sin(THETA_MEAN),
         "critical_pair_energy": share["difference"] + share["sum"],
@@ -120,7 +120,7 @@ def main(argv: list[str] | None = None) -> int:
     table = pd.DataFrame(rows).drop_duplicates(
         subset=["current", "method", "seed", "n_frequencies", "n_directions"])
     out = args.output
-    with outputs.staged_folder(out, "--output") as stage:
+    with atomic.staged_folder(out, "--output") as stage:
         report.write_table(table, stage.path, "convergence")
     print(table.to_string(index=False))
     print(f"wrote {out / 'convergence.csv'} and {out / 'convergence.md'}")

@@ -44,10 +44,8 @@ import estuarywaves
 from estuarywaves.cli.console import HelpFormatter
 from estuarywaves.physics import profiles, second_order
 from estuarywaves.plotting.common import atomic_write_bytes, figure_png_bytes
-from estuarywaves.seas import ensemble, spectra
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.theory import exact_tails
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.seas import ensemble, random_sea, spectra
+from estuarywaves.theory import exact_tails, narrow_band
 
 G = 1.0
 OMEGA_P = 1.0
@@ -147,20 +145,20 @@ EXACT_LEVELS = np.round(np.arange(0.5, 1.6001, 0.05), 2)
 
 def run_case(case: Case, omega, density, args) -> dict:
     t0 = time.perf_counter()
-    wi, energy, _ = simulate.equal_energy_components(omega, density, args.components)
+    wi, energy, _ = random_sea.equal_energy_components(omega, density, args.components)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         ap, am, info = second_order.kernels(wi, case.profile, G, return_info=True)
     crit = second_order.critical_energy_fraction(info, np.sqrt(2 * energy))
-    sea = simulate.sea_state(omega, density, case.profile, args.components, G, kernels=(ap, am))
+    sea = random_sea.sea_state(omega, density, case.profile, args.components, G, kernels=(ap, am))
     t_kernels = time.perf_counter() - t0
     res = ensemble.run_ensemble(
         sea, args.realisations, args.duration, args.dt, seed=args.seed, workers=args.workers
     )
     p = sea.params
     a_mm = second_order.narrowband_coefficient(p.omega_m, case.profile, G)
-    lo = theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
-    exact = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    lo = narrow_band.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    exact = narrow_band.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
     tails = exact_tails.second_order_tails(sea, EXACT_LEVELS, hs=sea.hs)
     k_p = float(np.interp(OMEGA_P, sea.omega, sea.k))
     return dict(
@@ -170,7 +168,7 @@ def run_case(case: Case, omega, density, args) -> dict:
         a_mm=a_mm,
         k_p=k_p,
         eps=spectra.bulk_steepness(p.hs, OMEGA_P, k_p=k_p),
-        nb_skewness=theory.narrowband_skewness(p.sigma, a_mm),
+        nb_skewness=narrow_band.narrowband_skewness(p.sigma, a_mm),
         lo_skewness=lo,
         exact_skewness=exact,
         tails=tails,
@@ -223,18 +221,18 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     cols = {
         "zeta_over_sigma": x,
         "linear_no_current": h.density(),
-        "gaussian": theory.gaussian_pdf(x),
+        "gaussian": narrow_band.gaussian_pdf(x),
     }
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     ax[0].semilogy(x, h.density(), "kd", ms=3, label="linear, no current")
-    ax[0].semilogy(x, theory.gaussian_pdf(x), "k-", lw=1, label="Gaussian")
+    ax[0].semilogy(x, narrow_band.gaussian_pdf(x), "k-", lw=1, label="Gaussian")
     for r in sel:
         d = r["result"].nonlinear.elevation.density()
         cols[f"2nd_order {r['case'].name}"] = d
         ax[0].semilogy(x, d, ".", ms=4, label=f"2nd order, {r['case'].name}")
     for r in strong:
         lam = r["nb_skewness"]
-        gc = theory.gram_charlier_pdf(x, lam)
+        gc = narrow_band.gram_charlier_pdf(x, lam)
         cols[f"gram_charlier {r['case'].name}"] = gc
         ax[1].semilogy(
             x, r["result"].nonlinear.elevation.density(), ".", ms=4, label=f"sim. {r['case'].name}"
@@ -258,7 +256,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     # -- maxima PDF
     h = base["result"].linear.maxima
     x = h.centres
-    clh = theory.cartwright_longuet_higgins_pdf(x, nu)
+    clh = narrow_band.cartwright_longuet_higgins_pdf(x, nu)
     cols = {"maxima_over_sigma": x, "linear_no_current": h.density(), "clh_theory": clh}
     fig, ax = plt.subplots(figsize=(6, 4.2))
     ax.plot(x, h.density(), "kd", ms=3, label="linear, no current")
@@ -282,7 +280,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     fig, ax = plt.subplots(2, 2, figsize=(11, 8))
     xc = hc.centres
     ax[0, 0].plot(xc, hc.density(), "kd", ms=2, label="linear, no current")
-    ax[0, 0].plot(xc, theory.rayleigh_crest_pdf(xc), "k-", lw=1, label="Rayleigh")
+    ax[0, 0].plot(xc, narrow_band.rayleigh_crest_pdf(xc), "k-", lw=1, label="Rayleigh")
     ax[0, 0].set_xlim(0, 1.0)
     ax[0, 0].set_xlabel("ζ_c/Hs")
     ax[0, 0].set_ylabel("PDF")
@@ -290,9 +288,9 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     ax[0, 0].set_title("(a) crest PDF, linear")
     cols = {
         "crest_over_hs": xe,
-        "rayleigh": theory.rayleigh_crest_exceedance(xe),
+        "rayleigh": narrow_band.rayleigh_crest_exceedance(xe),
         "linear_no_current": hc.exceedance(),
-        "tayfun_no_current": theory.crest_exceedance(xe, base["a_mm"] * params.sigma),
+        "tayfun_no_current": narrow_band.crest_exceedance(xe, base["a_mm"] * params.sigma),
     }
     ax[0, 1].semilogy(xe, cols["rayleigh"], "k-", lw=1, label="Rayleigh")
     ax[0, 1].semilogy(xe, cols["tayfun_no_current"], "k--", lw=1, label="Tayfun (no current)")
@@ -306,7 +304,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
         ax[0, 1].semilogy(xe[::8], np.where(ex > 0, ex, np.nan)[::8], ".", ms=3,
                           color=line.get_color())
     for r in strong:
-        nb = theory.crest_exceedance(xe, r["a_mm"] * params.sigma)
+        nb = narrow_band.crest_exceedance(xe, r["a_mm"] * params.sigma)
         cols[f"narrow_band {r['case'].name}"] = nb
         ex = r["result"].nonlinear.crests.exceedance()
         ax[1, 0].semilogy(xe, np.where(ex > 0, ex, np.nan), lw=1, label=f"sim. {r['case'].name}")
@@ -358,7 +356,7 @@ def figures_and_tables(runs: list[dict], out: pathlib.Path, params) -> dict:
     n = lg["n"]
     cols = {
         "N": n,
-        "formula": theory.expected_largest_crest(n, nu),
+        "formula": narrow_band.expected_largest_crest(n, nu),
         "linear_no_current": lg["mean"],
         "linear_no_current_se": lg["se"],
     }
@@ -557,7 +555,7 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
             "",
             f"(MC − exact)/SE from {min(z_mc):+.1f} to {max(z_mc):+.1f}; paired estimate "
             f"{min(z_paired):+.1f} to {max(z_paired):+.1f}",
-            "theory.second_order_skewness; cases share random numbers",
+            "narrow_band.second_order_skewness; cases share random numbers",
         ]
     )
     exp_runs = [r for r in runs if r["case"].family == "exponential"]
@@ -611,7 +609,7 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
     edges = lin.crests.edges
     n_c = lin.crests.total
     i = np.searchsorted(edges, [0.5, 0.75, 1.0])
-    ray = theory.rayleigh_crest_exceedance(edges[i])
+    ray = narrow_band.rayleigh_crest_exceedance(edges[i])
     se_c = np.sqrt(ray * (1 - ray) / max(n_c, 1))
     rows.append(
         [
@@ -627,7 +625,7 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
     lg = lin.largest
     n_min = min(100, int(lg["n"].max()))
     big = lg["n"] >= n_min
-    f = theory.expected_largest_crest(lg["n"], params.nu)
+    f = narrow_band.expected_largest_crest(lg["n"], params.nu)
     z = (lg["mean"] - f) / lg["se"]
     j = int(np.nanargmax(np.where(big, np.abs(z), -np.inf)))
     rows.append(
@@ -660,7 +658,7 @@ def comparison(runs: list[dict], params, numbers: dict) -> list[list]:
 
 def largest_among_n_crests_formula(n: np.ndarray) -> np.ndarray:
     """Eq. 5.2 with ``N`` counting zero-crossing waves: ``sqrt(2 ln N) + γ_E/sqrt(2 ln N)``."""
-    return theory.expected_largest_crest(np.asarray(n, dtype=float), 0.0)
+    return narrow_band.expected_largest_crest(np.asarray(n, dtype=float), 0.0)
 
 
 def cartwright_longuet_higgins_bins(edges: np.ndarray, nu: float) -> np.ndarray:
@@ -668,7 +666,7 @@ def cartwright_longuet_higgins_bins(edges: np.ndarray, nu: float) -> np.ndarray:
     out = np.empty(edges.size - 1)
     for b in range(out.size):
         x = np.linspace(edges[b], edges[b + 1], 33)
-        out[b] = trapezoid(theory.cartwright_longuet_higgins_pdf(x, nu), x)
+        out[b] = trapezoid(narrow_band.cartwright_longuet_higgins_pdf(x, nu), x)
     return out
 
 

@@ -40,8 +40,7 @@ import numpy as np
 import pandas as pd
 
 import estuarywaves
-from estuarywaves.campaign import predictions
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import predictions, shear_effect
 from estuarywaves.cli.console import HelpFormatter
 from estuarywaves.fielddata import frames
 from estuarywaves.io.tables import write_csv
@@ -90,7 +89,7 @@ def peak_wavenumber(omega_abs: float, earth: profiles.Profile, depth: float | No
     return float(fs.k[0])
 
 
-def analyse(u0: float, settings: shear_comparison.SimulationSettings,
+def analyse(u0: float, settings: shear_effect.SimulationSettings,
             depth: float | None) -> list[list[object]]:
     """The three predictions on the surface current ``u0`` (module docstring)."""
     om, dens = buoy_spectrum()
@@ -139,7 +138,7 @@ def main(argv: list[str] | None = None) -> int:
     """Run the example; returns the exit code."""
     args = parse_args(argv)
     t0 = time.perf_counter()
-    settings = shear_comparison.SimulationSettings(
+    settings = shear_effect.SimulationSettings(
         n_components=64 if args.quick else 128, realisations=12 if args.quick else 200,
         duration_peak_periods=200.0 if args.quick else 897.0, seed=args.seed,
         workers=args.workers)

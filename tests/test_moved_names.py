@@ -41,8 +41,8 @@ def test_old_module_paths_are_the_new_modules_and_warn_once() -> None:
     assert set(seen) == set(_moved.MOVED)
     for old, (same, again, msgs) in seen.items():
         assert same and again, old
-        assert msgs == [f"estuarywaves.{old} has moved to {_moved.MOVED[old]}; the old name "
-                        "will be removed in the next release"], (old, msgs)
+        assert msgs == [f"estuarywaves.{old} is deprecated and will be removed in estuarywaves "
+                        f"{_moved.REMOVED_IN}; use {_moved.MOVED[old]} instead"], (old, msgs)
 
 
 def test_old_dotted_attribute_and_from_import() -> None:

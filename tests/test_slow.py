@@ -9,10 +9,9 @@ import pytest
 
 from estuarywaves.physics import profiles, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, spectra
 from estuarywaves.seas.ensemble import run_ensemble
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 from support.example_loader import load_example
 
 pytestmark = pytest.mark.slow
@@ -22,7 +21,7 @@ pytestmark = pytest.mark.slow
 def test_production_kernels_accurate_to_1e_6(beta: float) -> None:
     om = spectra.omega_grid(1.0)
     dens = spectra.jonswap(om, 0.28, 1.0)
-    w, _, _ = simulate.equal_energy_components(om, dens, 128)
+    w, _, _ = random_sea.equal_energy_components(om, dens, 128)
     prof = profiles.exponential(2.5, beta)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
@@ -36,7 +35,7 @@ def test_production_kernels_accurate_to_1e_6(beta: float) -> None:
 def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
     """β = 0.3 raises the second-order skewness by the exact value from the kernels (ε = 0.14).
 
-    The independent value is :func:`theory.second_order_skewness` (the exact
+    The independent value is :func:`narrow_band.second_order_skewness` (the exact
     skewness of the simulated second-order sea, from the kernels and the
     component variances) of each profile: +82.1 %.  The paper quotes +86 % for
     the same case from its own simulation (with |A±| instead of signed kernels).
@@ -47,11 +46,11 @@ def test_opposing_shear_skewness_increase_matches_exact_value() -> None:
     dens = spectra.jonswap(om, 0.28, 1.0)
     out, exact, lo = {}, {}, {}
     for name, prof in (("free", profiles.uniform()), ("opp", profiles.exponential(2.5, 0.3))):
-        sea = simulate.sea_state(om, dens, prof, 128, g=1.0)
+        sea = random_sea.sea_state(om, dens, prof, 128, g=1.0)
         res = run_ensemble(sea, 200, 5638.0, 0.1, seed=11)
         out[name] = res
-        exact[name] = theory.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
-        lo[name] = theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+        exact[name] = narrow_band.second_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+        lo[name] = narrow_band.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
         m = res.nonlinear.moments
         assert abs(m["skewness"] - exact[name]) < 3 * m["skewness_se"], name
     f, o = (out[k].paired_skewness for k in ("free", "opp"))

@@ -3,7 +3,8 @@
 Before 0.2 every module sat directly in ``estuarywaves/``.  Each old dotted
 name (``estuarywaves.dispersion``, ``from estuarywaves.synthesis import …``)
 still imports, as the very module that now lives in its role's subpackage,
-with a :class:`DeprecationWarning` that names the new place, once per name.
+with a :class:`DeprecationWarning` that names the new place and the release that
+removes the old name (:data:`REMOVED_IN`), once per name.
 """
 
 from __future__ import annotations
@@ -14,7 +15,10 @@ import importlib.util
 import sys
 import warnings
 
-__all__ = ["MOVED", "install", "module_for"]
+__all__ = ["MOVED", "REMOVED_IN", "deprecation_message", "install", "module_for"]
+
+#: The release that removes the old names: the minor release after the current one (0.1.x).
+REMOVED_IN = "0.2.0"
 
 #: Old module (below ``estuarywaves``) → its new dotted path.
 MOVED: dict[str, str] = {
@@ -71,16 +75,19 @@ MOVED: dict[str, str] = {
 _warned: set[str] = set()
 
 
+def deprecation_message(old: str) -> str:
+    """The warning for the old name ``estuarywaves.<old>``: its new place and its removal."""
+    return (
+        f"estuarywaves.{old} is deprecated and will be removed in estuarywaves {REMOVED_IN}; "
+        f"use {MOVED[old]} instead"
+    )
+
+
 def _warn(old: str, new: str, stacklevel: int) -> None:
     if old in _warned:
         return
     _warned.add(old)
-    warnings.warn(
-        f"estuarywaves.{old} has moved to {new}; the old name will be removed in the next "
-        "release",
-        DeprecationWarning,
-        stacklevel=stacklevel,
-    )
+    warnings.warn(deprecation_message(old), DeprecationWarning, stacklevel=stacklevel)
 
 
 class _Alias(importlib.abc.Loader):

@@ -12,10 +12,8 @@ import pandas as pd
 import pytest
 
 from estuarywaves import cli, theory
-from estuarywaves.campaign import config
+from estuarywaves.campaign import config, pipeline, shear_effect
 from estuarywaves.campaign import inputs as campaign_inputs
-from estuarywaves.campaign import pipeline as campaign
-from estuarywaves.campaign import shear_effect as shear_comparison
 from estuarywaves.io import tables
 from estuarywaves.io.adcp_common import adcp_dataset
 from estuarywaves.physics import profiles
@@ -190,13 +188,13 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     inputs = campaign_inputs.load_inputs(cfg)
     states, _ = campaign_inputs.build_sea_states(cfg, inputs)
     s = states[2]
-    settings = shear_comparison.SimulationSettings(
+    settings = shear_effect.SimulationSettings(
         n_components=cfg.n_components, realisations=cfg.realisations,
         duration_peak_periods=cfg.duration_peak_periods,
-        seed=campaign.sea_state_seed(cfg.seed, s.index),
+        seed=pipeline.sea_state_seed(cfg.seed, s.index),
     )
     assert s.depth == 20.5
-    direct = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
+    direct = shear_effect.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
                                               settings, depth=s.depth)
     row = per[(per["index"] == s.index) & (per["profile"] == "no_shear")].iloc[0]
     assert row["mc_skewness"] == pytest.approx(direct.mc_skewness, rel=1e-12)
@@ -204,14 +202,14 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     assert row["nb_skewness"] == pytest.approx(direct.nb_skewness, rel=1e-12)
     # the shear-free narrow-band skewness on depth h is 6σ(A⁺ + A⁻₀) with the finite-depth
     # Stokes and set-down coefficients; in deep water it is 3 k_m σ
-    om, dens = shear_comparison.resample(s.omega, s.density, 16 * cfg.n_components)
+    om, dens = shear_effect.resample(s.omega, s.density, 16 * cfg.n_components)
     p = spectra.spectral_parameters(om, dens)
     a_fd = theory.stokes_coefficient_no_current(p.omega_m, s.depth)
     a0_fd = theory.setdown_coefficient_no_current(p.omega_m, s.depth)
     assert row["nb_skewness"] == pytest.approx(6 * p.sigma * (a_fd + a0_fd), rel=1e-7)
     deep = per[(per["index"] == s.index) & (per["profile"] == "no_shear@deep")].iloc[0]
     assert deep["nb_skewness"] == pytest.approx(3 * p.omega_m**2 / 9.81 * p.sigma, rel=1e-9)
-    direct_deep = shear_comparison.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
+    direct_deep = shear_effect.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
                                                    settings)
     assert deep["mc_skewness"] == pytest.approx(direct_deep.mc_skewness, rel=1e-12)
 
@@ -222,7 +220,7 @@ def test_same_numbers_with_two_dask_workers_and_on_rerun(analysed, campaign_file
     import dataclasses
 
     cfg2 = dataclasses.replace(cfg, workers=2, output=campaign_files / "out2")
-    res = campaign.run_campaign(cfg2, progress=False)
+    res = pipeline.run_campaign(cfg2, progress=False)
     again = res.per_sea_state.reset_index(drop=True)
     numeric = [c for c in again.columns if again[c].dtype.kind in "fi"]
     assert len(numeric) > 20
@@ -236,7 +234,7 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, ca
     def boom(*a, **k):
         raise AssertionError("computation started")
 
-    monkeypatch.setattr(campaign, "screen", boom)
+    monkeypatch.setattr(pipeline, "screen", boom)
     base = (campaign_files / "campaign.toml").read_text()
     cases = {
         "missing": (base.replace('"spectra.csv"', '"nope.csv"'), "does not exist"),
@@ -262,7 +260,7 @@ def test_bad_configs_fail_before_computing(campaign_files: Path, monkeypatch, ca
                                  'band_hz = [0.04, 0.45]\ntime_offset = "400days"'))
     t0 = time.perf_counter()
     with pytest.raises(config.ConfigError, match="no spectrum lies within"):
-        campaign.run_campaign(config.load_config(path), progress=False)
+        pipeline.run_campaign(config.load_config(path), progress=False)
     assert time.perf_counter() - t0 < 30
     assert cli.main(["analyze", str(campaign_files / "bad_method.toml")]) == 1
     err = capsys.readouterr().err
@@ -406,7 +404,7 @@ def test_input_intervals_collapse_to_the_sampling_ones_without_input_noise(campa
 
     cfg = config.load_config(campaign_files / "campaign.toml")
     quiet = dc_replace(cfg.uncertainty, scale=0.0)
-    res = campaign.run_campaign(config.replace(cfg, realisations=0, uncertainty=quiet))
+    res = pipeline.run_campaign(config.replace(cfg, realisations=0, uncertainty=quiet))
     prim = res.per_sea_state[res.per_sea_state["profile"] == cfg.primary]
     for effect in ("exact_skewness_change", "exact_rogue_ratio", "exact_rogue"):
         np.testing.assert_array_equal(prim[effect + "_input_lo"], prim[effect])
@@ -418,7 +416,7 @@ def test_input_intervals_collapse_to_the_sampling_ones_without_input_noise(campa
     np.testing.assert_array_equal(d["difference_lo"], d["difference_sampling_lo"])
     np.testing.assert_array_equal(d["p_value"], d["p_value_sampling"])
     # with the noise, the per-sea-state intervals open and the sources are recorded
-    noisy = campaign.run_campaign(config.replace(cfg, realisations=0))
+    noisy = pipeline.run_campaign(config.replace(cfg, realisations=0))
     prim = noisy.per_sea_state[noisy.per_sea_state["profile"] == cfg.primary]
     assert np.all(prim["exact_skewness_change_input_hi"] > prim["exact_skewness_change"])
     assert set(prim["input_spectrum_source"]) == {"default"}

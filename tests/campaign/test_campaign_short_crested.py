@@ -194,33 +194,32 @@ def test_veering_columns_follow_the_synthetic_east_west_tide(analysed):
 
 def _spread_sea(theta_mean: float = 0.3):
     """A JONSWAP (Hs 2 m, Tp 8 s) spread cos-2s (s = 6) about ``theta_mean``."""
-    from estuarywaves.campaign import short_crested as sc
+    from estuarywaves.campaign import short_crested
 
     omega = 2 * np.pi * np.linspace(0.05, 0.4, 60)
     density = spectra.jonswap(omega, hs=2.0, omega_p=2 * np.pi / 8.0)
     theta = np.arange(72) * (2 * np.pi / 72)
     d = np.cos((theta - theta_mean) / 2) ** 12
     d = np.tile(d / (d.sum() * 2 * np.pi / 72), (omega.size, 1))
-    return omega, density, sc.SeaStateSpread(omega, theta, d, theta_mean, "cos-2s", 4)
+    return omega, density, short_crested.SeaStateSpread(omega, theta, d, theta_mean, "cos-2s", 4)
 
 
 def _earth_and_reference(u_along: float, theta_mean: float = 0.3):
-    from estuarywaves.campaign import predictions
-    from estuarywaves.campaign import short_crested as sc
+    from estuarywaves.campaign import predictions, short_crested
     from estuarywaves.campaign.shear_effect import SimulationSettings
     from estuarywaves.physics.profiles import uniform
 
     omega, density, spread = _spread_sea(theta_mean)
     settings = SimulationSettings(n_components=32, realisations=40, duration_peak_periods=60,
                                   seed=3, workers=1)
-    ref = sc.analyse_short_crested(omega, density, "no_current" + SPREAD_SUFFIX, uniform(),
-                                   spread, settings)
+    ref = short_crested.analyse_short_crested(omega, density, "no_current" + SPREAD_SUFFIX,
+                                              uniform(), spread, settings)
     current = predictions.uniform_vector(u_along * np.array([np.cos(theta_mean),
                                                              np.sin(theta_mean)]))
     om, dens, mapped, _ = predictions.map_spread(omega, density, spread, current)
-    earth = sc.EarthFrameSea(omega, density, spread, current)
-    res = sc.analyse_short_crested(om, dens, "no_shear" + SPREAD_SUFFIX, uniform(), mapped,
-                                   settings, earth=earth)
+    earth = short_crested.EarthFrameSea(omega, density, spread, current)
+    res = short_crested.analyse_short_crested(om, dens, "no_shear" + SPREAD_SUFFIX, uniform(),
+                                              mapped, settings, earth=earth)
     return ref, res, earth, settings
 
 
@@ -244,7 +243,7 @@ def test_earth_frame_components_solve_the_doppler_dispersion_relation():
     ``ω_a = √(gk) + k U₀ cos(θ − θ_U)`` on a uniform opposing current of 0.5 m/s to 1e-10;
     the ensemble's skewness is the exact skewness of its kernels within 3 standard errors."""
     from estuarywaves import theory
-    from estuarywaves.campaign import short_crested as sc
+    from estuarywaves.campaign import short_crested
     from estuarywaves.campaign.shear_effect import resample
     from estuarywaves.physics.profiles import uniform
     from estuarywaves.seas import spectra as sp
@@ -258,7 +257,7 @@ def test_earth_frame_components_solve_the_doppler_dispersion_relation():
                                    spreading_omega=earth.spreading.omega, seed=3,
                                    random_amplitudes=False)
     params = sp.spectral_parameters(om_a, dens_a)
-    sea, _ = sc.earth_frame_sea(earth, uniform(), 8, 4, 3, params, components=32)
+    sea, _ = short_crested.earth_frame_sea(earth, uniform(), 8, 4, 3, params, components=32)
     keep = sea.draws
     assert keep.size == comps.omega.size  # 0.5 m/s blocks none of an 8 s sea
     np.testing.assert_allclose(sea.omega, comps.omega[keep], rtol=1e-12)

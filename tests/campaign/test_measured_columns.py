@@ -11,8 +11,7 @@ import pytest
 from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
-from estuarywaves.campaign import config, measured_columns, report
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import config, measured_columns, pipeline, report
 from estuarywaves.io import tables
 from estuarywaves.io.elevation_records import read_elevation
 from estuarywaves.runtime.atomic import staged_folder
@@ -85,7 +84,7 @@ def runs(root: Path):
     out = {}
     for name in ("plain", "measured"):
         cfg = config.load_config(root / f"{name}.toml")
-        result = campaign.run_campaign(cfg, progress=False)
+        result = pipeline.run_campaign(cfg, progress=False)
         with staged_folder(cfg.output) as st:
             report.write_campaign(result, figures=False, folder=st.path)
         out[name] = (cfg, result)

@@ -15,8 +15,7 @@ import pandas as pd
 import pytest
 from test_campaign import _write_adcp_nc, _write_spectra_csv
 
-from estuarywaves.campaign import config, report
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import config, pipeline, report
 from estuarywaves.io import tables
 from estuarywaves.runtime.atomic import check_file_target, staged_folder, write_via_temporary
 from estuarywaves.runtime.errors import OutputError
@@ -107,7 +106,7 @@ max_ensembles = 1
 """
     )
     cfg = config.load_config(root / "tiny.toml")
-    result = campaign.run_campaign(cfg, progress=False)
+    result = pipeline.run_campaign(cfg, progress=False)
     with staged_folder(cfg.output) as st:
         report.write_campaign(result, figures=False, folder=st.path)
     return cfg, result
@@ -131,7 +130,7 @@ import signal, sys, time
 # a shell that starts the test run in the background leaves SIGINT ignored, and a child
 # inherits that; the user's Ctrl-C reaches a foreground run, which this restores
 signal.signal(signal.SIGINT, signal.default_int_handler)
-from estuarywaves import report
+from estuarywaves.campaign import report
 real = report.write_table
 def slow(df, folder, name):
     out = real(df, folder, name)
@@ -224,7 +223,7 @@ def test_huge_ensembles_get_an_estimate_before_they_start(tiny, tmp_path: Path, 
     def not_started(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(campaign, "simulate_selected", not_started)
+    monkeypatch.setattr(pipeline, "simulate_selected", not_started)
     cfg, _ = tiny
     out = tmp_path / "o"
     assert cli.main(["analyze", str(cfg.source), "--quiet", "--realisations", "10000000000",
@@ -335,7 +334,7 @@ def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) ->
     from estuarywaves import cli
 
     cfg, result = tiny
-    again = campaign.run_campaign(cfg)  # the library is silent by default
+    again = pipeline.run_campaign(cfg)  # the library is silent by default
     assert capsys.readouterr().err == ""
     pd.testing.assert_frame_equal(again.per_sea_state, result.per_sea_state)
     args = ["analyze", str(cfg.source), "--output", str(tmp_path / "o"), "--no-figures"]
@@ -356,7 +355,7 @@ def test_progress_bars_on_the_command_line_only(tiny, tmp_path: Path, capsys) ->
 def test_screening_only_tables_read_back(tiny, tmp_path: Path) -> None:
     """Without ensembles the Monte Carlo and true/false columns are all missing: still written."""
     cfg, _ = tiny
-    result = campaign.run_campaign(config.replace(cfg, realisations=0))
+    result = pipeline.run_campaign(config.replace(cfg, realisations=0))
     assert result.per_sea_state["mc_skewness"].isna().all()
     report.write_campaign(result, figures=False, folder=tmp_path)
     assert_reads_back(tmp_path / "per_sea_state.csv", result.per_sea_state)

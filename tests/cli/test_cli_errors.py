@@ -500,10 +500,10 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     spectra.write_text("time,frequency,density\n" + "\n".join(rows) + "\n")
     assert run_cli("fit", spectra, "--csv", csv, "--quiet").returncode == 0
     from estuarywaves import io
-    from estuarywaves.fielddata import jonswap_fit as fitting
+    from estuarywaves.fielddata import jonswap_fit
     from estuarywaves.io.tables import read_table
 
-    fits = fitting.fit_jonswap(io.read_spectra(spectra))
+    fits = jonswap_fit.fit_jonswap(io.read_spectra(spectra))
     df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
     assert pd.read_csv(csv).columns[:2].tolist() == ["time [UTC]", "hs [m]"]
     back = read_table(csv)

@@ -2,9 +2,9 @@
 
 Every Monte Carlo skewness is compared with values computed from the kernels
 and the component variances alone (no simulation): the exact skewness of the
-simulated second-order sea, :func:`theory.second_order_skewness`, at the
+simulated second-order sea, :func:`narrow_band.second_order_skewness`, at the
 paper's steepness, and the exact leading-order skewness
-``3E[ζ₁²ζ₂]/σ³``, :func:`theory.leading_order_skewness`, at a small steepness
+``3E[ζ₁²ζ₂]/σ³``, :func:`narrow_band.leading_order_skewness`, at a small steepness
 where the higher orders are below the Monte Carlo error.  Tolerances are
 3 standard errors of the estimate being checked.
 """
@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 from support.example_loader import load_example
 
 Z = 3.0  # tolerance in standard errors
@@ -120,8 +120,9 @@ def test_leading_order_skewness_single_component_closed_forms():
     # one component of variance v and kernel A: λ₃ = 6 sqrt(v) A (Rayleigh) and
     # 3 sqrt(v) A (fixed amplitude, a Stokes wave a cos ψ + A a² cos 2ψ with a = sqrt(2v))
     v, a = np.array([0.01]), np.array([[0.5]])
-    assert theory.leading_order_skewness(v, a, np.zeros((1, 1))) == pytest.approx(6 * 0.1 * 0.5)
-    assert theory.leading_order_skewness(v, a, np.zeros((1, 1)), random_amplitudes=False) == (
+    assert narrow_band.leading_order_skewness(v, a, np.zeros((1, 1))) == pytest.approx(
+        6 * 0.1 * 0.5)
+    assert narrow_band.leading_order_skewness(v, a, np.zeros((1, 1)), random_amplitudes=False) == (
         pytest.approx(3 * 0.1 * 0.5)
     )
 

@@ -12,11 +12,10 @@ import pytest
 from estuarywaves import cli, io
 from estuarywaves.cli.kernels import kernel_pairs
 from estuarywaves.cli.read import spectra_table
-from estuarywaves.fielddata import jonswap_fit as fitting
+from estuarywaves.fielddata import jonswap_fit
 from estuarywaves.io.tables import read_table, strip_units, unit_of, unit_system, with_units
 from estuarywaves.physics import profiles, second_order
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, spectra
 from support.table_readback import assert_reads_back
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -50,7 +49,7 @@ def test_fit_csv_reads_back_to_the_fits(tmp_path: Path, capsys) -> None:
                      "--quiet"]) == 0
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        fits = fitting.fit_jonswap(io.read_spectra(SPEC), band=(0.04, 0.45))
+        fits = jonswap_fit.fit_jonswap(io.read_spectra(SPEC), band=(0.04, 0.45))
     expected = fits.drop_dims("freq").to_dataframe().reset_index()
     back = pd.read_csv(out)
     assert back.columns[:3].tolist() == ["time [UTC]", "hs [m]", "hs_std [m]"]
@@ -67,7 +66,7 @@ def test_fit_csv_reads_back_to_the_fits(tmp_path: Path, capsys) -> None:
 def _components(n: int) -> np.ndarray:
     om = spectra.omega_grid(1.0, n=max(4001, 32 * n))
     dens = spectra.jonswap(om, 0.56, 1.0, 3.3)
-    return simulate.equal_energy_components(om, dens, n)[0]
+    return random_sea.equal_energy_components(om, dens, n)[0]
 
 
 def test_kernels_csv_reads_back_to_the_kernels(tmp_path: Path, capsys) -> None:
@@ -157,6 +156,6 @@ def test_fit_summary_counts_every_spectrum_of_a_long_file(tmp_path: Path, capsys
     calls: list[tuple[int, int]] = []
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        fitting.fit_jonswap(io.read_spectra(path).isel(time=slice(0, 3)),
+        jonswap_fit.fit_jonswap(io.read_spectra(path).isel(time=slice(0, 3)),
                             progress=lambda d, t: calls.append((d, t)))
     assert calls == [(1, 3), (2, 3), (3, 3)]

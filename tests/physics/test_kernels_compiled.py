@@ -2,7 +2,7 @@
 
 Both solve the same RK4 problem on the same levels; the compiled loop forms
 the coefficients with the numpy solve's order of operations
-(``bound_pairs.solve(..., divide=True)``), and on the development machine the
+(``compiled_pairs.solve(..., divide=True)``), and on the development machine the
 two gave the same numbers to the last bit in every case below (measured
 maximum difference 0).  The tolerances are the required agreement, far below
 any real defect: dropping a forcing term or a sign changes the kernels by
@@ -17,9 +17,8 @@ import pytest
 
 from estuarywaves.physics import profiles, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
-from estuarywaves.physics.second_order import entries as kernel_entries
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.physics.second_order import entries
+from estuarywaves.seas import random_sea, spectra
 
 pytest.importorskip("numba")
 
@@ -34,7 +33,7 @@ ERROR_RTOL = 1e-10
 def _jonswap_omega(n=128):
     w = spectra.omega_grid(1.0, 20001)
     zero = np.zeros((n, n))
-    st = simulate.sea_state(w, spectra.jonswap(w, 0.28, 1.0), None, n, g=1.0,
+    st = random_sea.sea_state(w, spectra.jonswap(w, 0.28, 1.0), None, n, g=1.0,
                             kernels=(zero, zero))
     return st.omega
 
@@ -138,7 +137,7 @@ def test_default_is_compiled_and_entries_agree(jonswap_omega):
     fast = second_order.kernels(om, prof, 1.0, estimate_error=False, compiled=True)
     assert np.array_equal(default[0], fast[0]) and np.array_equal(default[1], fast[1])
     # the single-entry solver (numpy) gives the same entries
-    ap, am, _, _ = kernel_entries.kernel_entries(om, prof, 1.0, plus=[(3, 20), (7, 7)],
+    ap, am, _, _ = entries.kernel_entries(om, prof, 1.0, plus=[(3, 20), (7, 7)],
                                                  minus=[(20, 3)])
     scale = np.max(np.abs(fast[0]))
     assert abs(ap[0] - fast[0][3, 20]) <= KERNEL_RTOL * scale

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign import pipeline
 from estuarywaves.runtime import scaleout, threads
 
 
@@ -52,15 +52,15 @@ def test_dask_batches_run_on_one_thread():
 
 def test_campaign_runs_on_one_thread_per_process_and_restores(monkeypatch):
     seen = []
-    monkeypatch.setattr(campaign, "_run_campaign", lambda *a: seen.append(
+    monkeypatch.setattr(pipeline, "_run_campaign", lambda *a: seen.append(
         (threads.thread_count(None), _blas_threads())))
     before = _blas_threads()
-    campaign.run_campaign(None)
+    pipeline.run_campaign(None)
     assert seen == [(1, [1])]
     assert threads.solver_threads.get() is None and _blas_threads() == before
     token = threads.solver_threads.set(2)  # a caller's own setting is kept
     try:
-        campaign.run_campaign(None)
+        pipeline.run_campaign(None)
         assert seen[1] == (2, before)
     finally:
         threads.solver_threads.reset(token)

@@ -64,19 +64,19 @@ def test_estimate_scales_and_refuses_what_cannot_fit(monkeypatch) -> None:
 
 def test_long_records_are_synthesised_in_blocks() -> None:
     """Blocks of a long record agree with the direct double sum as the whole record does."""
-    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import random_sea
     from estuarywaves.seas.synthesis import elevation_direct
 
-    n = simulate.elevation.chunk_size + 1000
+    n = random_sea.elevation.chunk_size + 1000
     t = np.arange(n) * 0.1
     omega = np.linspace(0.8, 1.6, 6)
     amp = np.full(6, 0.02)
     phase = np.linspace(0.0, 3.0, 6)
     ap = 0.25 * (omega[:, None] ** 2 + omega[None, :] ** 2)
     am = -0.25 * np.abs(omega[:, None] ** 2 - omega[None, :] ** 2)
-    whole = simulate.elevation.__wrapped__(t, omega, amp, phase, kernels=(ap, am))
-    blocks = simulate.elevation(t, omega, amp, phase, kernels=(ap, am))
-    idx = np.array([0, 1, 1000, n // 2, simulate.elevation.chunk_size, n - 10, n - 1])
+    whole = random_sea.elevation.__wrapped__(t, omega, amp, phase, kernels=(ap, am))
+    blocks = random_sea.elevation(t, omega, amp, phase, kernels=(ap, am))
+    idx = np.array([0, 1, 1000, n // 2, random_sea.elevation.chunk_size, n - 10, n - 1])
     direct = elevation_direct(t[idx], omega, amp, phase, ap, am)
     for a, b, d in zip(blocks, whole, direct, strict=True):
         assert a.shape == (n,)
@@ -102,15 +102,14 @@ def test_validity_flags_in_the_python_api() -> None:
 
 
 def _small_sea(n: int = 24):
-    from estuarywaves.seas import random_sea as simulate
-    from estuarywaves.seas import spectra
+    from estuarywaves.seas import random_sea, spectra
 
     w = spectra.omega_grid(1.0, 4001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    wi, _, _ = random_sea.equal_energy_components(w, s, n)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+    return random_sea.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
 @pytest.mark.parametrize("finufft", [False, True])
@@ -118,14 +117,13 @@ def _small_sea(n: int = 24):
 def test_synthesis_in_time_blocks_equals_one_transform(finufft, block, monkeypatch) -> None:
     """Blocks of ``block`` samples: the one-transform record within the NUFFT tolerance, with
     the kept kernel values and with FINUFFT (the transform of point sets too large to keep)."""
-    from estuarywaves.seas import random_sea as simulate
-    from estuarywaves.seas import synthesis
+    from estuarywaves.seas import random_sea, synthesis
     from estuarywaves.seas.synthesis import Synthesizer
 
     if finufft:
         monkeypatch.setattr(synthesis, "PLAN_MEMORY", 0)
     sea = _small_sea()
-    a, th = simulate.random_components(sea, 3, 0)
+    a, th = random_sea.random_components(sea, 3, 0)
     t = 3.0 + 0.1 * np.arange(5001)
     whole = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus)
     assert not whole.blocked
@@ -141,11 +139,11 @@ def test_synthesis_in_time_blocks_equals_one_transform(finufft, block, monkeypat
 
 
 def test_synthesis_in_time_blocks_on_irregular_times() -> None:
-    from estuarywaves.seas import random_sea as simulate
+    from estuarywaves.seas import random_sea
     from estuarywaves.seas.synthesis import Synthesizer, elevation_direct
 
     sea = _small_sea()
-    a, th = simulate.random_components(sea, 3, 1)
+    a, th = random_sea.random_components(sea, 3, 1)
     t = np.sort(np.random.default_rng(5).uniform(0.0, 400.0, 3000))
     blocks = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus, block=700)
     assert blocks.blocked and blocks.dt is None
@@ -172,19 +170,18 @@ def test_ensemble_statistics_unchanged_by_time_blocks() -> None:
 
 @pytest.mark.parametrize("block", [3, 50, 997, 4096])
 def test_block_summary_equals_the_summary_of_the_whole_record(block) -> None:
-    from estuarywaves.seas import random_sea as simulate
-    from estuarywaves.seas import record_statistics as statistics
+    from estuarywaves.seas import random_sea, record_statistics
     from estuarywaves.seas.block_summary import BlockSummary
     from estuarywaves.seas.ensemble import StatisticsOptions
 
     sea = _small_sea()
-    a, th = simulate.random_components(sea, 2, 0)
+    a, th = random_sea.random_components(sea, 2, 0)
     t = 0.1 * np.arange(6000)
-    z1, z2 = simulate.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
+    z1, z2 = random_sea.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
     z = z1 + z2
     opts = StatisticsOptions()
     edges = (opts.elevation_edges, opts.maxima_edges, opts.crest_edges)
-    whole = statistics.summarise_record(z, sea.sigma, sea.hs, *edges)
+    whole = record_statistics.summarise_record(z, sea.sigma, sea.hs, *edges)
     acc = BlockSummary(sea.sigma, sea.hs, *edges)
     for s in range(0, z.size, block):
         acc.add(z[s:s + block])

@@ -9,10 +9,8 @@ import numpy as np
 
 from estuarywaves.physics import profiles
 from estuarywaves.physics.dispersion import CriticalLayerWarning
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import record_statistics as statistics
-from estuarywaves.seas import spectra
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.seas import random_sea, record_statistics, spectra
+from estuarywaves.theory import narrow_band
 
 
 def _components(n, seed=5):
@@ -25,11 +23,11 @@ def _components(n, seed=5):
 
 def test_all_directions_zero_is_the_long_crested_elevation():
     omega, amplitude, phase, _ = _components(24)
-    t = simulate.time_axis(200.0, 0.2)
+    t = random_sea.time_axis(200.0, 0.2)
     prof = profiles.exponential(2.5, 0.2)
-    simulate.clear_cache()
-    z1, z2 = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0)
-    y1, y2 = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0,
+    random_sea.clear_cache()
+    z1, z2 = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0)
+    y1, y2 = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0,
                                 np.zeros_like(omega))
     # ζ₁ shares its transform with ζ₂ (synthesis.Synthesizer), so the two kernel sets give ζ₁
     # equal to round-off of the transform (measured 6e-15), not bit for bit
@@ -41,12 +39,12 @@ def test_short_crested_fast_synthesis_equals_the_direct_double_sum():
     omega, amplitude, phase, theta = _components(40)
     # equal frequencies in different directions are allowed
     omega[1::2] = omega[::2]
-    t = simulate.time_axis(300.0, 0.25)
+    t = random_sea.time_axis(300.0, 0.25)
     prof = profiles.exponential(2.5, -0.15)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
-        fast = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta)
-        direct = simulate.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta,
+        fast = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta)
+        direct = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta,
                                     method="direct")
     assert np.max(np.abs(fast[0] - direct[0])) < 1e-12 * np.max(np.abs(direct[0]))
     assert np.max(np.abs(fast[1] - direct[1])) < 1e-9 * np.max(np.abs(direct[1]))
@@ -54,25 +52,25 @@ def test_short_crested_fast_synthesis_equals_the_direct_double_sum():
 
 def test_short_crested_skewness_matches_the_kernels_without_current():
     # U = 0, deep water: Monte Carlo skewness of a spread sea against the exact leading-order
-    # value 3E[ζ₁²ζ₂]/σ³ from the kernels (theory.leading_order_skewness), at a steepness where
+    # value 3E[ζ₁²ζ₂]/σ³ from the kernels (narrow_band.leading_order_skewness), at a steepness where
     # higher orders are below the standard error; and spreading lowers it below long-crested
     om_grid = np.linspace(0.3, 3.0, 600)
     density = spectra.jonswap(om_grid, 0.08, 1.0)
-    w, energy, _ = simulate.equal_energy_components(om_grid, density, 48)
+    w, energy, _ = random_sea.equal_energy_components(om_grid, density, 48)
     rng = np.random.default_rng(11)
     theta = rng.normal(0.0, 0.5, w.size)
-    a_plus, a_minus = simulate.compute_kernels(w, profiles.uniform(), 1.0, None, theta)
-    exact = theory.leading_order_skewness(energy, a_plus, a_minus)
-    long_p, long_m = simulate.compute_kernels(w, profiles.uniform(), 1.0)
-    assert exact < theory.leading_order_skewness(energy, long_p, long_m)
-    t = simulate.time_axis(600.0, 0.25)
+    a_plus, a_minus = random_sea.compute_kernels(w, profiles.uniform(), 1.0, None, theta)
+    exact = narrow_band.leading_order_skewness(energy, a_plus, a_minus)
+    long_p, long_m = random_sea.compute_kernels(w, profiles.uniform(), 1.0)
+    assert exact < narrow_band.leading_order_skewness(energy, long_p, long_m)
+    t = random_sea.time_axis(600.0, 0.25)
     skews = []
     for r in range(120):
         g = np.random.default_rng(np.random.SeedSequence(7, spawn_key=(r,)))
         amp = g.rayleigh(np.sqrt(energy))
         ph = g.uniform(0, 2 * np.pi, w.size)
-        z1, z2 = simulate.elevation(t, w, amp, ph, kernels=(a_plus, a_minus))
-        skews.append(statistics.skewness_kurtosis(z1 + z2)[0])
+        z1, z2 = random_sea.elevation(t, w, amp, ph, kernels=(a_plus, a_minus))
+        skews.append(record_statistics.skewness_kurtosis(z1 + z2)[0])
     skews = np.array(skews)
     se = skews.std(ddof=1) / np.sqrt(skews.size)
     assert abs(skews.mean() - exact) < 3.0 * se
@@ -83,16 +81,16 @@ def test_exact_skewness_values_are_what_the_monte_carlo_measured():
     # that a change of the kernels shows up as a change of numbers
     om_grid = np.linspace(0.3, 3.0, 600)
     density = spectra.jonswap(om_grid, 0.08, 1.0)
-    w, energy, _ = simulate.equal_energy_components(om_grid, density, 48)
+    w, energy, _ = random_sea.equal_energy_components(om_grid, density, 48)
     theta = np.random.default_rng(11).normal(0.0, 0.5, w.size)
-    spread = theory.leading_order_skewness(
-        energy, *simulate.compute_kernels(w, profiles.uniform(), 1.0, None, theta))
-    long = theory.leading_order_skewness(
-        energy, *simulate.compute_kernels(w, profiles.uniform(), 1.0))
+    spread = narrow_band.leading_order_skewness(
+        energy, *random_sea.compute_kernels(w, profiles.uniform(), 1.0, None, theta))
+    long = narrow_band.leading_order_skewness(
+        energy, *random_sea.compute_kernels(w, profiles.uniform(), 1.0))
     # deep water without current the long-crested value is 3E[ζ₁²ζ₂]/σ³ with
     # A⁺ = (k_i + k_j)/4, A⁻ = −|k_i − k_j|/4, k = ω²
     k = w**2
-    ref = theory.leading_order_skewness(
+    ref = narrow_band.leading_order_skewness(
         energy, 0.25 * (k[:, None] + k[None, :]), -0.25 * np.abs(k[:, None] - k[None, :]))
     assert abs(long - ref) < 1e-12 * ref
     assert 0.5 * long < spread < 0.98 * long
@@ -103,18 +101,18 @@ def test_narrowband_spread_skewness_limits_and_closed_form():
 
     sigma, k = 0.02, 1.0
     # one direction: the long-crested narrow-band value 3kσ
-    assert theory.narrowband_skewness_spread(sigma, [1.0], [[k / 2]]) == 3 * k * sigma
+    assert narrow_band.narrowband_skewness_spread(sigma, [1.0], [[k / 2]]) == 3 * k * sigma
     # the closed form of the kernel sum against the published directional kernels
     for delta in (0.3, 1.0, 2.0, 3.0):
         ap, am = kernels_sharma_dean_directional(np.array([1.0, 1.0]), np.array([0.0, delta]),
                                                  np.inf, 1.0)
-        assert abs(ap[0, 1] + am[0, 1] - theory.spread_kernel_deep_water(delta, k)) < 1e-14
+        assert abs(ap[0, 1] + am[0, 1] - narrow_band.spread_kernel_deep_water(delta, k)) < 1e-14
     # a cos-2s spread: the value falls as the spread widens and tends to 3kσ as s → ∞
     theta = np.linspace(-np.pi, np.pi, 361)[:-1]
     values = []
     for s in (2.0, 10.0, 1000.0):
         w = np.cos(0.5 * theta) ** (2 * s)
-        kern = theory.spread_kernel_deep_water(theta[:, None] - theta[None, :], k)
-        values.append(theory.narrowband_skewness_spread(sigma, w, kern))
+        kern = narrow_band.spread_kernel_deep_water(theta[:, None] - theta[None, :], k)
+        values.append(narrow_band.narrowband_skewness_spread(sigma, w, kern))
     assert values[0] < values[1] < values[2] < 3 * k * sigma
     assert abs(values[2] / (3 * k * sigma) - 1) < 2e-3

@@ -16,8 +16,7 @@ import pytest
 from scipy import integrate
 
 from estuarywaves.seas import directional_sampling as dsamp
-from estuarywaves.seas import directions, spectra
-from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import directions, random_sea, spectra
 from estuarywaves.seas import spreading as sp
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
@@ -395,8 +394,8 @@ def test_long_crested_limit_is_exact(jonswap):
     w, s, _ = jonswap
     n = 64
     zero = np.zeros((n, n))
-    sea = simulate.sea_state(w, s, n_components=n, kernels=(zero, zero))
-    amp, phase = simulate.random_components(sea, 7, 3)
+    sea = random_sea.sea_state(w, s, n_components=n, kernels=(zero, zero))
+    amp, phase = random_sea.random_components(sea, 7, 3)
     for method, nf, nd in (("grid", n, 1), ("random", 16, 4)):
         c = dsamp.directional_components(w, s, 0.4, n_frequencies=nf, n_directions=nd,
                                          method=method, seed=7, index=3)

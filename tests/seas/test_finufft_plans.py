@@ -9,8 +9,7 @@ import types
 import numpy as np
 import pytest
 
-from estuarywaves.seas import finufft_plans, spectra, synthesis
-from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import finufft_plans, random_sea, spectra, synthesis
 from estuarywaves.seas.synthesis import Synthesizer, elevation_direct
 
 
@@ -81,10 +80,10 @@ def test_other_library_errors_pass_through(monkeypatch):
 def _deep_sea(n: int):
     w = spectra.omega_grid(1.0, max(4001, 32 * n))
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, _, _ = simulate.equal_energy_components(w, s, n)
+    wi, _, _ = random_sea.equal_energy_components(w, s, n)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    return simulate.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
+    return random_sea.sea_state(w, s, n_components=n, g=1.0, kernels=kern)
 
 
 @pytest.mark.parametrize("scattered", [False, True])
@@ -97,7 +96,7 @@ def test_synthesis_is_within_its_reported_bound(tol, finufft, scattered, monkeyp
     if finufft:
         monkeypatch.setattr(synthesis, "PLAN_MEMORY", 0)
     sea = _deep_sea(32)
-    a, th = simulate.random_components(sea, 5, 0)
+    a, th = random_sea.random_components(sea, 5, 0)
     t = 2.0 + 0.25 * np.arange(4096)
     if scattered:
         t = np.sort(t + np.random.default_rng(1).uniform(0, 0.1, t.size))
@@ -118,10 +117,10 @@ def test_thousand_components_within_the_documented_bound():
     """``simulate --components 1000``: point sets above :data:`PLAN_MEMORY` take FINUFFT; the
     record agrees with the direct sum within :meth:`Synthesizer.error_bound`."""
     sea = _deep_sea(1000)
-    t = simulate.time_axis(60.0, 0.35)
+    t = random_sea.time_axis(60.0, 0.35)
     synth = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus)
     assert synth._real is None  # too many points to keep their kernel values
-    a, th = simulate.random_components(sea, 0, 0)
+    a, th = random_sea.random_components(sea, 0, 0)
     z1, z2 = synth(a, th)
     d1, d2 = elevation_direct(t, sea.omega, a, th, sea.a_plus, sea.a_minus)
     b1, b2 = synth.error_bound(a)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from estuarywaves.seas import record_statistics as st
+from estuarywaves.seas import record_statistics
 from estuarywaves.seas.ensemble import StatisticsOptions
 from estuarywaves.seas.histograms import count_uniform
 
@@ -34,8 +34,8 @@ def test_one_pass_summary_equals_the_array_summary(z):
     opts = StatisticsOptions()
     edges = (opts.elevation_edges, opts.maxima_edges, opts.crest_edges)
     sigma, hs = 0.1, 0.4
-    one = st.summarise_record(z, sigma, hs, *edges)
-    ref = st.summarise_record(_strided(z), sigma, hs, *edges)
+    one = record_statistics.summarise_record(z, sigma, hs, *edges)
+    ref = record_statistics.summarise_record(_strided(z), sigma, hs, *edges)
     assert (one.n, one.n_crests, one.n_rogue) == (ref.n, ref.n_crests, ref.n_rogue)
     np.testing.assert_array_equal(one.maxima, ref.maxima)
     np.testing.assert_array_equal(one.crest_values, ref.crest_values)
@@ -53,7 +53,7 @@ def test_one_pass_summary_rejects_non_finite_values():
     z = np.sin(0.1 * np.arange(100))
     z[40] = np.nan
     with pytest.raises(ValueError, match="NaN"):
-        st.summarise_record(z, 1.0, 4.0, opts.elevation_edges, opts.maxima_edges,
+        record_statistics.summarise_record(z, 1.0, 4.0, opts.elevation_edges, opts.maxima_edges,
                             opts.crest_edges)
 
 

@@ -4,9 +4,7 @@ import numpy as np
 import pytest
 from scipy import stats
 
-from estuarywaves.seas import ensemble, spectra
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import record_statistics as st
+from estuarywaves.seas import ensemble, random_sea, record_statistics, spectra
 from estuarywaves.seas.synthesis import Synthesizer, elevation_direct
 
 G = 1.0
@@ -26,14 +24,14 @@ def paper_spectrum():
 @pytest.fixture(scope="module")
 def sea(paper_spectrum):
     w, s = paper_spectrum
-    wi, _, _ = simulate.equal_energy_components(w, s, 128)
-    return simulate.sea_state(w, s, n_components=128, g=G, kernels=deep_water_kernels(wi))
+    wi, _, _ = random_sea.equal_energy_components(w, s, 128)
+    return random_sea.sea_state(w, s, n_components=128, g=G, kernels=deep_water_kernels(wi))
 
 
 def test_equal_energy_bins(paper_spectrum):
     w, s = paper_spectrum
     p = spectra.spectral_parameters(w, s)
-    wi, e, edges = simulate.equal_energy_components(w, s, 128)
+    wi, e, edges = random_sea.equal_energy_components(w, s, 128)
     assert e.sum() == pytest.approx(p.m0, rel=1e-12)
     np.testing.assert_allclose(e, p.m0 / 128)
     assert np.all((wi > edges[:-1]) & (wi < edges[1:]))
@@ -43,14 +41,14 @@ def test_equal_energy_bins(paper_spectrum):
 
 def _record(sea, seed=4, n=1500, dt=0.1, t0=37.0):
     t = t0 + dt * np.arange(n)
-    a, th = simulate.random_components(sea, seed, 0)
+    a, th = random_sea.random_components(sea, seed, 0)
     return t, a, th
 
 
 def test_fast_equals_direct_no_current(sea):
     t, a, th = _record(sea)
     z1, z2 = elevation_direct(t, sea.omega, a, th, sea.a_plus, sea.a_minus)
-    f1, f2 = simulate.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
+    f1, f2 = random_sea.elevation(t, sea.omega, a, th, kernels=(sea.a_plus, sea.a_minus))
     assert np.max(np.abs(f1 - z1)) < 1e-9 * sea.hs
     assert np.max(np.abs(f2 - z2)) < 1e-9 * sea.hs
     assert np.std(z2) > 1e-3 * sea.hs  # the second-order part is not trivially small
@@ -75,13 +73,13 @@ def test_fast_equals_direct_with_shear(paper_spectrum):
 
     w, s = paper_spectrum
     for prof in (profiles.exponential(2.5, 0.3), profiles.linear(-0.3)):
-        wi, _, _ = simulate.equal_energy_components(w, s, 24)
+        wi, _, _ = random_sea.equal_energy_components(w, s, 24)
         ap, am = so.kernels(wi, prof, g=G)
         a = np.sqrt(2 * 0.0049 / 24) * np.ones(24)
         th = np.linspace(0, 6, 24)
         t = 5.0 + 0.1 * np.arange(800)
         z1, z2 = elevation_direct(t, wi, a, th, ap, am)
-        f1, f2 = simulate.elevation(t, wi, a, th, prof, g=G)
+        f1, f2 = random_sea.elevation(t, wi, a, th, prof, g=G)
         assert np.max(np.abs(f2 - z2)) < 1e-9 * 0.28
         assert np.max(np.abs(f1 - z1)) < 1e-9 * 0.28
 
@@ -91,7 +89,7 @@ def test_single_component_is_second_order_stokes():
     k = w**2 / G
     ap, am = deep_water_kernels(w)
     t = np.linspace(0, 30, 301)
-    z1, z2 = simulate.elevation(t, w, np.array([0.1]), np.array([0.4]), kernels=(ap, am))
+    z1, z2 = random_sea.elevation(t, w, np.array([0.1]), np.array([0.4]), kernels=(ap, am))
     psi = -w[0] * t + 0.4
     np.testing.assert_allclose(z1, 0.1 * np.cos(psi), atol=1e-13)
     np.testing.assert_allclose(z2, 0.5 * k[0] * 0.01 * np.cos(2 * psi), atol=1e-13)
@@ -107,31 +105,31 @@ def test_kernels_computed_once_per_frequency_set(monkeypatch):
     from estuarywaves.physics import second_order
 
     monkeypatch.setattr(second_order, "kernels", kernels)
-    simulate.clear_cache()
+    random_sea.clear_cache()
     w = np.linspace(0.8, 1.5, 16)
     t = np.arange(200) * 0.1
     prof = object()
     for seed in range(5):
         rng = np.random.default_rng(seed)
-        simulate.elevation(t, w, rng.rayleigh(0.01, 16), rng.uniform(0, 6, 16), prof, g=G)
+        random_sea.elevation(t, w, rng.rayleigh(0.01, 16), rng.uniform(0, 6, 16), prof, g=G)
     assert calls == [16]
-    simulate.elevation(t, w * 1.01, np.ones(16), np.zeros(16), prof, g=G)
+    random_sea.elevation(t, w * 1.01, np.ones(16), np.zeros(16), prof, g=G)
     assert calls == [16, 16]
     # a different water depth is a different set of kernels; the same depth is cached
     for _ in range(2):
-        simulate.elevation(t, w, np.ones(16), np.zeros(16), prof, g=G, depth=20.0)
+        random_sea.elevation(t, w, np.ones(16), np.zeros(16), prof, g=G, depth=20.0)
     assert calls == [16, 16, 16]
-    simulate.clear_cache()
+    random_sea.clear_cache()
 
 
 def test_realisations_do_not_depend_on_order(sea):
-    a5, th5 = simulate.random_components(sea, 7, 5)
+    a5, th5 = random_sea.random_components(sea, 7, 5)
     for r in (0, 1, 2):
-        simulate.random_components(sea, 7, r)
-    b5, ph5 = simulate.random_components(sea, 7, 5)
+        random_sea.random_components(sea, 7, r)
+    b5, ph5 = random_sea.random_components(sea, 7, 5)
     np.testing.assert_array_equal(a5, b5)
     np.testing.assert_array_equal(th5, ph5)
-    a6, _ = simulate.random_components(sea, 7, 6)
+    a6, _ = random_sea.random_components(sea, 7, 6)
     assert not np.array_equal(a5, a6)
 
 
@@ -139,11 +137,11 @@ def test_linear_elevation_is_gaussian(sea):
     """Hotelling T² test of the mean bin fractions of 200 independent records against N(0, 1)."""
     edges = np.array([-np.inf, -2, -1.5, -1, -0.5, 0, 0.5, 1, 1.5, 2, np.inf])
     p0 = np.diff(stats.norm.cdf(edges))
-    t = simulate.time_axis(2000, 0.2)
+    t = random_sea.time_axis(2000, 0.2)
     syn = Synthesizer(t, sea.omega, sea.a_plus, sea.a_minus)
     rows = []
     for r in range(200):
-        z = syn.linear(*simulate.random_components(sea, 21, r)) / sea.sigma
+        z = syn.linear(*random_sea.random_components(sea, 21, r)) / sea.sigma
         rows.append(np.histogram(z, edges)[0] / z.size)
     f = np.array(rows)[:, :-1]
     d = f.mean(0) - p0[:-1]
@@ -184,43 +182,43 @@ def test_same_seed_same_numbers_any_workers_and_chunking(sea):
 def test_bad_input_errors_and_warnings(paper_spectrum, sea):
     w, s = paper_spectrum
     with pytest.raises(ValueError, match="at least 2 components"):
-        simulate.sea_state(w, s, n_components=1, kernels=(np.ones((1, 1)), np.zeros((1, 1))))
-    wi, _, _ = simulate.equal_energy_components(w, s, 8)
+        random_sea.sea_state(w, s, n_components=1, kernels=(np.ones((1, 1)), np.zeros((1, 1))))
+    wi, _, _ = random_sea.equal_energy_components(w, s, 8)
     with pytest.warns(UserWarning, match="only 8 components"):
-        simulate.sea_state(w, s, n_components=8, g=G, kernels=deep_water_kernels(wi))
+        random_sea.sea_state(w, s, n_components=8, g=G, kernels=deep_water_kernels(wi))
     bad = s.copy()
     bad[100] = -1e-3
     with pytest.raises(ValueError, match="negative"):
-        simulate.sea_state(w, bad, kernels=deep_water_kernels(wi))
+        random_sea.sea_state(w, bad, kernels=deep_water_kernels(wi))
     bad[100] = np.nan
     with pytest.raises(ValueError, match="NaN"):
-        simulate.equal_energy_components(w, bad, 128)
+        random_sea.equal_energy_components(w, bad, 128)
     with pytest.raises(ValueError, match="peak periods"):
         ensemble.run_ensemble(sea, 2, duration=20.0, dt=0.1)
     with pytest.raises(ValueError, match="does not resolve the highest sum frequency"):
         ensemble.run_ensemble(sea, 2, duration=600.0, dt=0.7)
     with pytest.warns(UserWarning, match="under-resolved"):
-        simulate.check_sampling(sea, 600.0, 0.5)
+        random_sea.check_sampling(sea, 600.0, 0.5)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        simulate.check_sampling(sea, 600.0, 0.1)
+        random_sea.check_sampling(sea, 600.0, 0.1)
     with pytest.raises(ValueError, match="symmetric"):
-        simulate.elevation([0.0, 1.0], [1.0, 2.0], [1.0, 1.0], [0.0, 0.0],
+        random_sea.elevation([0.0, 1.0], [1.0, 2.0], [1.0, 1.0], [0.0, 0.0],
                            kernels=(np.array([[1.0, 2.0], [0.0, 1.0]]), np.zeros((2, 2))))
     with pytest.raises(ValueError, match="profile or explicit kernels"):
-        simulate.elevation([0.0], [1.0], [1.0], [0.0])
+        random_sea.elevation([0.0], [1.0], [1.0], [0.0])
 
 
 def test_ensemble_skewness_matches_summary_of_records(sea):
     res = ensemble.run_ensemble(sea, 3, 600.0, 0.2, seed=2, workers=1,
                                 options=ensemble.StatisticsOptions(largest_n=(5,)))
-    t = simulate.time_axis(600.0, 0.2)
-    zs = [sum(simulate.realisation(sea, t, 2, r)) for r in range(3)]
+    t = random_sea.time_axis(600.0, 0.2)
+    zs = [sum(random_sea.realisation(sea, t, 2, r)) for r in range(3)]
     z = np.concatenate(zs) / sea.sigma
     assert res.nonlinear.moments["skewness"] == pytest.approx(stats.skew(z), rel=1e-9)
     assert res.nonlinear.moments["kurtosis"] == pytest.approx(stats.kurtosis(z, fisher=False),
                                                               rel=1e-9)
-    assert res.nonlinear.n_crests == sum(st.crests(zz).size for zz in zs)
+    assert res.nonlinear.n_crests == sum(record_statistics.crests(zz).size for zz in zs)
 
 
 def test_elevation_accepts_components_in_any_order() -> None:
@@ -233,10 +231,10 @@ def test_elevation_accepts_components_in_any_order() -> None:
     th = rng.uniform(0.0, 2 * np.pi, 20)
     t = np.linspace(0.0, 100.0, 2001)
     prof = profiles.exponential(2.5, 0.3)
-    z1, z2 = simulate.elevation(t, om, amp, th, prof, g=1.0)
+    z1, z2 = random_sea.elevation(t, om, amp, th, prof, g=1.0)
     o = np.argsort(om)
-    y1, y2 = simulate.elevation(t, om[o], amp[o], th[o], prof, g=1.0)
-    d1, d2 = simulate.elevation(t, om, amp, th, prof, g=1.0, method="direct")
+    y1, y2 = random_sea.elevation(t, om[o], amp[o], th[o], prof, g=1.0)
+    d1, d2 = random_sea.elevation(t, om, amp, th, prof, g=1.0, method="direct")
     scale = np.abs(z2).max()
     assert scale > 1e-3
     np.testing.assert_allclose(z1, y1, atol=1e-14)
@@ -246,39 +244,39 @@ def test_elevation_accepts_components_in_any_order() -> None:
 
 def test_synthesis_plan_is_cached_and_follows_the_arrays(monkeypatch, sea):
     built = []
-    real = simulate.Synthesizer
+    real = random_sea.Synthesizer
 
     def counting(*args, **kwargs):
         built.append(1)
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(simulate, "Synthesizer", counting)
-    simulate.clear_cache()
-    t = simulate.time_axis(300.0, 0.1)
+    monkeypatch.setattr(random_sea, "Synthesizer", counting)
+    random_sea.clear_cache()
+    t = random_sea.time_axis(300.0, 0.1)
     kern = (np.array(sea.a_plus), np.array(sea.a_minus))
     outs = []
     for r in range(4):
-        a, th = simulate.random_components(sea, 7, r)
-        outs.append(simulate.elevation(t, sea.omega, a, th, kernels=kern))
+        a, th = random_sea.random_components(sea, 7, r)
+        outs.append(random_sea.elevation(t, sea.omega, a, th, kernels=kern))
     assert len(built) == 1
     # the cached plan gives the numbers of a fresh one, bit for bit
-    a, th = simulate.random_components(sea, 7, 3)
+    a, th = random_sea.random_components(sea, 7, 3)
     fresh = real(t, sea.omega, *kern)(a, th)
     assert np.array_equal(outs[3][0], fresh[0]) and np.array_equal(outs[3][1], fresh[1])
     # changed contents (same objects) are noticed
     t2 = t.copy()
     t2 += 1.0
-    simulate.elevation(t2, sea.omega, a, th, kernels=kern)
+    random_sea.elevation(t2, sea.omega, a, th, kernels=kern)
     kern[0][0, 0] *= 1.5
-    z1, z2 = simulate.elevation(t, sea.omega, a, th, kernels=kern)
+    z1, z2 = random_sea.elevation(t, sea.omega, a, th, kernels=kern)
     assert len(built) == 3
     d1, d2 = elevation_direct(t, sea.omega, a, th, *kern)
     assert np.max(np.abs(z2 - d2)) < 1e-9 * sea.hs
     with pytest.raises(ValueError, match="symmetric"):
         bad = kern[0].copy()
         bad[0, 1] += 1.0
-        simulate.elevation(t, sea.omega, a, th, kernels=(bad, kern[1]))
-    simulate.clear_cache()
+        random_sea.elevation(t, sea.omega, a, th, kernels=(bad, kern[1]))
+    random_sea.clear_cache()
 
 
 @pytest.mark.parametrize("finufft", [False, True])
@@ -287,14 +285,14 @@ def test_one_transform_for_both_orders_equals_direct_sum(sea, finufft, monkeypat
 
     if finufft:  # the transform of point sets too large to keep their kernel values
         monkeypatch.setattr(synthesis, "PLAN_MEMORY", 0)
-    t = simulate.time_axis(400.0, 0.1) + 3.0
+    t = random_sea.time_axis(400.0, 0.1) + 3.0
     rng = np.random.default_rng(2)
     n = sea.n_components
     ap = rng.normal(size=(n, n)) * 0.1
     ap = ap + ap.T
     am = rng.normal(size=(n, n)) * 0.1
     am = am + am.T
-    a, th = simulate.random_components(sea, 3, 0)
+    a, th = random_sea.random_components(sea, 3, 0)
     synth = Synthesizer(t, sea.omega, ap, am)
     assert synth.one_transform == (not finufft) and (synth._real is None) == finufft
     z1, z2 = synth(a, th)
@@ -306,7 +304,7 @@ def test_one_transform_for_both_orders_equals_direct_sum(sea, finufft, monkeypat
     assert np.max(np.abs(synth.second_order(a, th) - d2)) < 1e-9 * sea.hs
     # scattered times: the type-3 path, one transform per order
     assert not Synthesizer(t + rng.uniform(0, 0.01, t.size), sea.omega, ap, am).one_transform
-    simulate.clear_cache()
+    random_sea.clear_cache()
 
 
 def test_components_of_a_larger_discretisation_keep_their_random_numbers(sea):
@@ -320,13 +318,13 @@ def test_components_of_a_larger_discretisation_keep_their_random_numbers(sea):
                    draws=keep, draw_size=sea.n_components)
     for random_amplitudes in (True, False):
         for index in (0, 5):
-            a, th = simulate.random_components(sea, 11, index, random_amplitudes)
-            a_part, th_part = simulate.random_components(part, 11, index, random_amplitudes)
+            a, th = random_sea.random_components(sea, 11, index, random_amplitudes)
+            a_part, th_part = random_sea.random_components(part, 11, index, random_amplitudes)
             np.testing.assert_array_equal(a_part, a[keep])
             np.testing.assert_array_equal(th_part, th[keep])
     full = replace(sea, draws=np.arange(sea.n_components), draw_size=sea.n_components)
-    np.testing.assert_array_equal(simulate.random_components(full, 2, 1)[0],
-                                  simulate.random_components(sea, 2, 1)[0])
+    np.testing.assert_array_equal(random_sea.random_components(full, 2, 1)[0],
+                                  random_sea.random_components(sea, 2, 1)[0])
     with pytest.raises(ValueError, match="draws and draw_size"):
         replace(sea, draws=np.arange(sea.n_components))
     with pytest.raises(ValueError, match="distinct integers"):

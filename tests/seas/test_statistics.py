@@ -3,27 +3,25 @@ import pytest
 from scipy import integrate, stats
 from statsmodels.stats.proportion import proportion_confint
 
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import record_statistics as st
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, record_statistics, spectra
 from estuarywaves.seas.synthesis import Synthesizer
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 
 
 def test_maxima_refined_on_a_sampled_cosine():
     t = np.arange(0, 20 * np.pi, 0.3)
-    idx, val = st.maxima(np.cos(t + 0.1))
+    idx, val = record_statistics.maxima(np.cos(t + 0.1))
     assert idx.size == 9  # peaks at t = 2πn − 0.1, n = 1..9
     np.testing.assert_allclose(val, 1.0, atol=2e-3)
-    _, raw = st.maxima(np.cos(t + 0.1), refine=False)
+    _, raw = record_statistics.maxima(np.cos(t + 0.1), refine=False)
     assert np.all(val >= raw) and np.max(1 - raw) > 5e-3
 
 
 def test_negative_maxima_are_maxima_but_not_crests():
     t = np.linspace(0, 4 * np.pi, 4001)
     z = np.cos(t) + 0.3 * np.cos(7 * t)
-    _, mv = st.maxima(z)
-    c = st.crests(z)
+    _, mv = record_statistics.maxima(z)
+    c = record_statistics.crests(z)
     assert np.any(mv < 0)
     assert np.all(c > 0)
     # one crest per positive run; first and last runs are incomplete
@@ -35,7 +33,7 @@ def test_negative_maxima_are_maxima_but_not_crests():
 def test_crests_match_a_brute_force_definition():
     rng = np.random.default_rng(0)
     z = np.convolve(rng.standard_normal(20000), np.ones(15) / 15, "same")
-    c = st.crests(z, refine=False)
+    c = record_statistics.crests(z, refine=False)
     pos = z >= 0
     ref = []
     i = 1
@@ -55,13 +53,14 @@ def test_crests_match_a_brute_force_definition():
 def test_histogram_and_exceedance():
     rng = np.random.default_rng(1)
     v = np.concatenate([rng.standard_normal(50000) * 2, np.linspace(-3, 3, 61)])
-    h = st.Histogram(np.linspace(-3, 3, 61))
+    h = record_statistics.Histogram(np.linspace(-3, 3, 61))
     h.add(v[:1000])
     h.add(v[1000:])
     np.testing.assert_array_equal(h.counts, np.histogram(v, h.edges)[0])
     assert h.total == v.size
     ex = h.exceedance()
-    np.testing.assert_allclose(ex[1:-1], st.exceedance(v, h.edges[1:-1]), atol=1.5 / v.size)
+    np.testing.assert_allclose(ex[1:-1], record_statistics.exceedance(v, h.edges[1:-1]),
+                               atol=1.5 / v.size)
     assert np.sum(h.density() * np.diff(h.edges)) == pytest.approx(1 - (h.below + h.above) / v.size)
 
 
@@ -75,7 +74,7 @@ def test_histogram_bins_every_value_as_numpy_histogram(edges):
     on = rng.choice(edges, 3000)
     v = np.concatenate([rng.standard_normal(20000) * 4.0, on, np.nextafter(on, np.inf),
                         np.nextafter(on, -np.inf), [np.inf, -np.inf]])
-    h = st.Histogram(edges)
+    h = record_statistics.Histogram(edges)
     h.add(v[:7000])
     h.add(v[7000:])
     np.testing.assert_array_equal(h.counts, np.histogram(v[np.isfinite(v)], edges)[0])
@@ -87,12 +86,12 @@ def test_histogram_bins_every_value_as_numpy_histogram(edges):
 def test_moments_pooled_and_standard_error_from_records():
     rng = np.random.default_rng(3)
     records = [rng.gamma(4.0, size=3000) for _ in range(30)]
-    acc = st.MomentAccumulator()
+    acc = record_statistics.MomentAccumulator()
     per = []
     for r in records:
         acc.add(r.size, [r.sum(), (r**2).sum(), (r**3).sum(), (r**4).sum()],
-                st.skewness_kurtosis(r))
-        per.append(st.skewness_kurtosis(r))
+                record_statistics.skewness_kurtosis(r))
+        per.append(record_statistics.skewness_kurtosis(r))
     res = acc.result()
     allv = np.concatenate(records)
     assert res["skewness"] == pytest.approx(stats.skew(allv), rel=1e-10)
@@ -104,10 +103,10 @@ def test_moments_pooled_and_standard_error_from_records():
 
 
 def test_rogue_probability_interval():
-    p, lo, hi = st.rogue_probability(12, 40000)
+    p, lo, hi = record_statistics.rogue_probability(12, 40000)
     assert p == 12 / 40000
     assert (lo, hi) == pytest.approx(proportion_confint(12, 40000, 0.05, "wilson"))
-    _, lo_b, hi_b = st.rogue_probability(0, 1000, method="beta")
+    _, lo_b, hi_b = record_statistics.rogue_probability(0, 1000, method="beta")
     # Clopper-Pearson upper limit for 0 of 1000: 1 − 0.025^(1/1000) = 0.00368
     assert lo_b == 0 and hi_b == pytest.approx(1 - 0.025 ** (1 / 1000), rel=1e-6)
 
@@ -115,10 +114,10 @@ def test_rogue_probability_interval():
 def test_largest_among_n_streams_like_one_shot():
     rng = np.random.default_rng(5)
     seq = rng.standard_normal(12345)
-    a = st.LargestAmongN([1, 10, 100], 500, seed=3)
+    a = record_statistics.LargestAmongN([1, 10, 100], 500, seed=3)
     for piece in np.array_split(seq, 37):
         a.add(piece)
-    b = st.LargestAmongN([1, 10, 100], 500, seed=3)
+    b = record_statistics.LargestAmongN([1, 10, 100], 500, seed=3)
     b.add(seq)
     ra, rb = a.result(), b.result()
     np.testing.assert_array_equal(ra["mean"], rb["mean"])
@@ -126,7 +125,7 @@ def test_largest_among_n_streams_like_one_shot():
     # N = 1 picks a random element: mean ~ 0 within its SE
     assert abs(ra["mean"][0]) < 4 * ra["se"][0]
     with pytest.raises(ValueError):
-        st.LargestAmongN([600], 500)
+        record_statistics.LargestAmongN([600], 500)
 
 
 # --- linear random sea without current: the classical distributions ------------------------
@@ -136,34 +135,36 @@ def test_largest_among_n_streams_like_one_shot():
 def linear_records():
     w = spectra.omega_grid(1.0, 20001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, _, _ = simulate.equal_energy_components(w, s, 128)
+    wi, _, _ = random_sea.equal_energy_components(w, s, 128)
     z0 = np.zeros((128, 128))
-    sea = simulate.sea_state(w, s, n_components=128, g=1.0, kernels=(z0, z0))
-    t = simulate.time_axis(4000.0, 0.1)
+    sea = random_sea.sea_state(w, s, n_components=128, g=1.0, kernels=(z0, z0))
+    t = random_sea.time_axis(4000.0, 0.1)
     syn = Synthesizer(t, sea.omega, z0, z0)
-    recs = [syn.linear(*simulate.random_components(sea, 11, r)) for r in range(400)]
+    recs = [syn.linear(*random_sea.random_components(sea, 11, r)) for r in range(400)]
     return sea, recs
 
 
 def test_crest_tail_follows_rayleigh(linear_records):
     sea, recs = linear_records
     x = np.array([0.5, 0.7, 0.9, 1.1])
-    ex = np.array([st.exceedance(st.crests(z) / sea.hs, x) for z in recs])
+    ex = np.array([record_statistics.exceedance(record_statistics.crests(z) / sea.hs, x)
+                   for z in recs])
     mean, se = ex.mean(0), ex.std(0, ddof=1) / np.sqrt(len(recs))
-    ray = theory.rayleigh_crest_exceedance(x)
+    ray = narrow_band.rayleigh_crest_exceedance(x)
     assert np.all(np.abs(mean - ray) < 4 * se), (mean, ray, se)
     # and the test can tell a 5 % error in Hs
-    assert np.any(np.abs(mean - theory.rayleigh_crest_exceedance(x / 1.05)) > 4 * se)
+    assert np.any(np.abs(mean - narrow_band.rayleigh_crest_exceedance(x / 1.05)) > 4 * se)
 
 
 def test_maxima_follow_cartwright_longuet_higgins_with_spectrum_nu(linear_records):
     sea, recs = linear_records
     xm = np.array([-1.0, 0.0, 1.0, 2.0, 3.0])
-    cdf = np.array([np.mean(st.maxima(z)[1][:, None] / sea.sigma <= xm, axis=0) for z in recs])
+    cdf = np.array([np.mean(record_statistics.maxima(z)[1][:, None] / sea.sigma <= xm, axis=0)
+                    for z in recs])
     mean, se = cdf.mean(0), cdf.std(0, ddof=1) / np.sqrt(len(recs))
 
     def clh_cdf(nu):
-        pdf = theory.cartwright_longuet_higgins_pdf
+        pdf = narrow_band.cartwright_longuet_higgins_pdf
         return np.array([integrate.quad(pdf, -12, b, args=(nu,))[0] for b in xm])
 
     assert np.all(np.abs(mean - clh_cdf(sea.params.nu)) < 4 * se)
@@ -173,10 +174,10 @@ def test_maxima_follow_cartwright_longuet_higgins_with_spectrum_nu(linear_record
 def test_largest_crest_among_n_follows_formula(linear_records):
     """Formula (paper eq. 5.2) is asymptotic in ln N: test N >= 1000, within 3 standard errors."""
     sea, recs = linear_records
-    seq = np.concatenate([st.maxima(z)[1] for z in recs]) / sea.sigma
+    seq = np.concatenate([record_statistics.maxima(z)[1] for z in recs]) / sea.sigma
     n = np.array([1000, 3000])
-    res = st.largest_crest_among_n(seq, n, n_segments=seq.size // 3000, seed=1)
-    theo = theory.expected_largest_crest(n, sea.params.nu)
+    res = record_statistics.largest_crest_among_n(seq, n, n_segments=seq.size // 3000, seed=1)
+    theo = narrow_band.expected_largest_crest(n, sea.params.nu)
     assert res["segments"] > 100
     assert np.all(np.abs(res["mean"] - theo) < 3 * res["se"]), (res, theo)
     assert np.all(np.abs(res["mean"] - 1.05 * theo) > 3 * res["se"])

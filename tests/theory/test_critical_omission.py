@@ -10,8 +10,7 @@ import pytest
 
 from estuarywaves.physics import profiles, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, spectra
 from estuarywaves.theory import critical_omission as co
 
 
@@ -76,7 +75,7 @@ def test_kernel_skewness_narrow_band_limit() -> None:
 def _components(n=48):
     w = spectra.omega_grid(1.0, 8001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    wi, e, _ = simulate.equal_energy_components(w, s, n)
+    wi, e, _ = random_sea.equal_energy_components(w, s, n)
     return wi, np.sqrt(2 * e)
 
 
@@ -145,15 +144,15 @@ def test_real_critical_layers_give_a_finite_effect() -> None:
 
 
 def test_sea_state_results_carry_the_omission_effect() -> None:
-    from estuarywaves.campaign import shear_effect as sc
+    from estuarywaves.campaign import shear_effect
 
     w = spectra.omega_grid(1.0, 4001)
     s = spectra.jonswap(w, 0.28, 1.0)
-    settings = sc.SimulationSettings(n_components=64, realisations=3, duration_peak_periods=60,
-                                     seed=4)
+    settings = shear_effect.SimulationSettings(n_components=64, realisations=3,
+                                               duration_peak_periods=60, seed=4)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = sc.analyse_sea_state(w, s, {"following": profiles.exponential(2.5, -0.3)},
+        res = shear_effect.analyse_sea_state(w, s, {"following": profiles.exponential(2.5, -0.3)},
                                    settings, g=1.0)
     free, fol = res
     assert free.critical_pairs == 0 and free.omission_skewness == 0.0 and not free.omission_flag

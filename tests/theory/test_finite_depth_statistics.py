@@ -20,12 +20,11 @@ import numpy as np
 import pytest
 from scipy.integrate import trapezoid
 
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import shear_effect
 from estuarywaves.physics import profiles
 from estuarywaves.physics import second_order as S
-from estuarywaves.seas import ensemble, spectra
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.seas import ensemble, random_sea, spectra
+from estuarywaves.theory import narrow_band
 
 G = 9.81
 
@@ -38,7 +37,7 @@ def gaussian_spectrum(wp, rel_width, hs, n=4001):
 
 
 def kernel_skewness(sea):
-    return theory.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+    return narrow_band.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
 
 
 @pytest.mark.parametrize("profile", [profiles.uniform(), profiles.exponential(0.4, 0.4)])
@@ -50,11 +49,11 @@ def test_narrowband_limit_of_kernel_skewness(profile):
     for width in (0.04, 0.02):
         om, dens = gaussian_spectrum(wp, width, hs)
         params = spectra.spectral_parameters(om, dens)
-        sea = simulate.sea_state(om, dens, profile, n, G, h)
-        a, a0, lam_nb, _ = shear_comparison.narrowband(params, profile, G, h)
+        sea = random_sea.sea_state(om, dens, profile, n, G, h)
+        a, a0, lam_nb, _ = shear_effect.narrowband(params, profile, G, h)
         assert a0 < 0 and abs(a0) > 0.2 * a  # the set-down matters at this depth
-        assert lam_nb == theory.narrowband_skewness(params.sigma, a + a0)
-        lam_discrete = theory.narrowband_skewness(params.sigma, a + (1 - 1 / n) * a0)
+        assert lam_nb == narrow_band.narrowband_skewness(params.sigma, a + a0)
+        lam_discrete = narrow_band.narrowband_skewness(params.sigma, a + (1 - 1 / n) * a0)
         gaps.append(kernel_skewness(sea) / lam_discrete - 1.0)
     # the narrow-band value is the zero-width limit: the gap shrinks as width²
     assert abs(gaps[1]) < 0.003
@@ -66,15 +65,15 @@ def test_narrowband_skewness_against_monte_carlo_on_finite_depth():
     om, dens = gaussian_spectrum(wp, 0.03, hs)
     params = spectra.spectral_parameters(om, dens)
     prof = profiles.uniform()
-    sea = simulate.sea_state(om, dens, prof, 64, G, h)
-    a, a0, lam_nb, _ = shear_comparison.narrowband(params, prof, G, h)
-    lam_deep_formula = theory.narrowband_skewness(params.sigma, a)  # no set-down
+    sea = random_sea.sea_state(om, dens, prof, 64, G, h)
+    a, a0, lam_nb, _ = shear_effect.narrowband(params, prof, G, h)
+    lam_deep_formula = narrow_band.narrowband_skewness(params.sigma, a)  # no set-down
     tp = 2 * np.pi / wp
     res = ensemble.run_ensemble(sea, 48, 400 * tp, tp / 16, seed=3, workers=1)
     mom = res.nonlinear.moments
     lam_mc, se = float(mom["skewness"]), float(mom["skewness_se"])
     lam_k = kernel_skewness(sea)
-    lam_discrete = theory.narrowband_skewness(params.sigma, a + (1 - 1 / 64) * a0)
+    lam_discrete = narrow_band.narrowband_skewness(params.sigma, a + (1 - 1 / 64) * a0)
     # small steepness (k_p Hs/2 ≈ 0.01): the Monte Carlo skewness is the leading-order one
     assert abs(lam_mc - lam_k) < 4 * se
     assert abs(lam_mc - lam_discrete) < 4 * se
@@ -92,21 +91,21 @@ def test_crest_exceedance_with_setdown():
     hs = 4 * sigma
     x = np.array([0.2, 0.5, 0.8, 1.0])
     emp = np.array([(crest > xi * hs).mean() for xi in x])
-    th = theory.crest_exceedance(x, a * sigma, a0 * sigma)
+    th = narrow_band.crest_exceedance(x, a * sigma, a0 * sigma)
     se = np.sqrt(th * (1 - th) / eta.size)
     assert np.all(np.abs(emp - th) < 4 * se + 1e-12)
     # below the minimum crest height the exceedance is 1
-    assert theory.crest_exceedance(np.array([0.01]), a * sigma, a0 * sigma)[0] == 1.0
+    assert narrow_band.crest_exceedance(np.array([0.01]), a * sigma, a0 * sigma)[0] == 1.0
     # zero set-down is the deep-water form
-    assert np.allclose(theory.crest_exceedance(x, a * sigma, 0.0),
-                       theory.crest_exceedance(x, a * sigma))
+    assert np.allclose(narrow_band.crest_exceedance(x, a * sigma, 0.0),
+                       narrow_band.crest_exceedance(x, a * sigma))
 
 
 def test_deep_water_narrowband_unchanged():
     om, dens = gaussian_spectrum(1.0, 0.05, 0.1)
     params = spectra.spectral_parameters(om, dens)
     prof = profiles.exponential(2.5, 0.3)
-    a, a0, lam, rogue = shear_comparison.narrowband(params, prof, 1.0)
+    a, a0, lam, rogue = shear_effect.narrowband(params, prof, 1.0)
     assert a0 == 0.0
     assert a == S.narrowband_coefficient(params.omega_m, prof, 1.0)
-    assert lam == theory.narrowband_skewness(params.sigma, a)
+    assert lam == narrow_band.narrowband_skewness(params.sigma, a)

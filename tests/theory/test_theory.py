@@ -4,8 +4,7 @@ from scipy import integrate
 from scipy.integrate import trapezoid
 
 from estuarywaves import theory
-from estuarywaves.seas import ensemble
-from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import ensemble, random_sea
 from estuarywaves.theory import no_current, validity
 
 
@@ -83,10 +82,10 @@ def test_narrowband_skewness_matches_a_simulated_narrow_sea():
     w = np.linspace(0.9, 1.1, 4001)
     s = np.exp(-0.5 * ((w - 1.0) / 0.01) ** 2)
     s *= 0.07**2 / trapezoid(s, w)
-    wi, _, _ = simulate.equal_energy_components(w, s, 64)
+    wi, _, _ = random_sea.equal_energy_components(w, s, 64)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    sea = simulate.sea_state(w, s, n_components=64, g=1.0, kernels=kern)
+    sea = random_sea.sea_state(w, s, n_components=64, g=1.0, kernels=kern)
     res = ensemble.run_ensemble(sea, 240, 3000.0, 0.25, seed=1, workers=2,
                                 options=ensemble.StatisticsOptions(largest_n=(10,)))
     m = res.nonlinear.moments

@@ -33,11 +33,11 @@ from estuarywaves.campaign import short_crested
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.fielddata import (
     extrapolation,
+    jonswap_fit,
     pairing,
     tidal,
     water_depth,
 )
-from estuarywaves.fielddata import jonswap_fit as fitting
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.seas import directions, spectra, spreading
@@ -222,7 +222,7 @@ def _fit_task(payload):
     f, e, band = payload
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return fitting.fit_jonswap_1d(f, e, band=band)
+        return jonswap_fit.fit_jonswap_1d(f, e, band=band)
 
 
 def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,

@@ -38,8 +38,13 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 import pandas as pd
 
-from estuarywaves.campaign import predictions, short_crested, uncertainty, uncertainty_summary
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import (
+    predictions,
+    shear_effect,
+    short_crested,
+    uncertainty,
+    uncertainty_summary,
+)
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.inputs import (
     CampaignInputs,
@@ -85,11 +90,11 @@ class CampaignResult:
     per_sea_state: pd.DataFrame
     per_phase: pd.DataFrame
     extrapolation: pd.DataFrame
-    curves: dict[int, list[shear_comparison.ProfileResult]]
+    curves: dict[int, list[shear_effect.ProfileResult]]
     profiles: dict[int, dict[str, extrapolation.Extrapolation]]
     inputs: CampaignInputs
     elevation: ElevationRecords | None = None
-    predictions: dict[int, list[shear_comparison.ProfileResult]] = field(default_factory=dict)
+    predictions: dict[int, list[shear_effect.ProfileResult]] = field(default_factory=dict)
     #: Ebb − flood of every effect, with and without the input uncertainty.
     differences: pd.DataFrame = field(default_factory=pd.DataFrame)
     #: Shares of each input in the variance of each phase mean.
@@ -160,15 +165,15 @@ def _screen_task(payload):
     """Narrow-band results of one sea state's profiles on its measured spectrum
     (``(omega, density, {name: profile}, depth, deep_reference)``; the surface frame)."""
     omega, density, profs, depth, deep_ref = payload
-    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=False)
-    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
+    settings = shear_effect.SimulationSettings(realisations=0, exact_tails=False)
+    return shear_effect.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
                                               deep_reference=deep_ref)
 
 
 def _screen_plan_task(payload):
     """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
     omega, density, plan, frame, exact = payload
-    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=exact[0],
+    settings = shear_effect.SimulationSettings(realisations=0, exact_tails=exact[0],
                                                    exact_components=exact[1],
                                                    reference_samples=exact[2], seed=exact[3])
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
@@ -282,7 +287,7 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
     payloads, counts = [], []
     for i in selected:
         s = by_index[i]
-        settings = shear_comparison.SimulationSettings(
+        settings = shear_effect.SimulationSettings(
             n_components=cfg.n_components,
             realisations=cfg.realisations,
             duration_peak_periods=cfg.duration_peak_periods,

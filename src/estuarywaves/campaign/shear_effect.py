@@ -38,8 +38,7 @@ from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
 from estuarywaves.physics.still_water import steepness
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, spectra
 from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
 from estuarywaves.theory import critical_omission
 
@@ -515,7 +514,7 @@ def exact_sensitivity(
 def prediction_sea(
     omega: NDArray, density: NDArray, profile: Profile, n_components: int, g: float,
     depth: float | None, surface_current: float = 0.0,
-) -> tuple[simulate.SeaState, second_order.KernelInfo]:
+) -> tuple[random_sea.SeaState, second_order.KernelInfo]:
     """The long-crested sea state of a prediction on ``n_components`` components, and its
     kernels' :class:`~estuarywaves.physics.second_order.KernelInfo`.
 
@@ -523,19 +522,19 @@ def prediction_sea(
     a point fixed in the Earth frame when ``surface_current`` is not 0
     (:func:`earth_fixed`).
     """
-    w, _, _ = simulate.equal_energy_components(omega, density, n_components)
+    w, _, _ = random_sea.equal_energy_components(omega, density, n_components)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
                                                      estimate_error=False)
-        sea = simulate.sea_state(omega, density, profile, n_components, g, depth,
+        sea = random_sea.sea_state(omega, density, profile, n_components, g, depth,
                                  kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:
         sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return sea, info
 
 
-def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
+def earth_fixed(sea: random_sea.SeaState, doppler: NDArray) -> random_sea.SeaState:
     """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
 
     ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
@@ -551,7 +550,7 @@ def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
 
 def ensemble_statistics(
     out: ProfileResult,
-    sea: simulate.SeaState,
+    sea: random_sea.SeaState,
     info: second_order.KernelInfo,
     params: spectra.SpectralParameters,
     settings: SimulationSettings,
@@ -603,7 +602,7 @@ def ensemble_statistics(
     return out
 
 
-def exact_check(out: ProfileResult, sea: simulate.SeaState, settings: SimulationSettings) -> None:
+def exact_check(out: ProfileResult, sea: random_sea.SeaState, settings: SimulationSettings) -> None:
     """The exact rogue probability of the ensemble's own sea and the count's z-score.
 
     A prediction without exact statistics yet (a short-crested one, which has

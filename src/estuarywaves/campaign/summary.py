@@ -14,8 +14,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
-from estuarywaves.campaign import predictions, short_crested
-from estuarywaves.campaign import shear_effect as shear_comparison
+from estuarywaves.campaign import predictions, shear_effect, short_crested
 from estuarywaves.campaign.inputs import G, SeaStateInput
 from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles, veering
@@ -194,7 +193,7 @@ def references(per: pd.DataFrame, cfg) -> tuple[NDArray, NDArray]:
     own ``no_shear``).  Current effect: ``no_current`` (Earth frame; surface
     frame: ``no_shear``, which coincides with it).
     """
-    deep = shear_comparison.DEEP_SUFFIX
+    deep = shear_effect.DEEP_SUFFIX
     spread = short_crested.SPREAD_SUFFIX
     shear, current = [], []
     for name, frame in zip(per["profile"], per["frame"], strict=True):
@@ -269,7 +268,7 @@ def summarise(cfg, states, extraps, screened, simulated):
         return per, pd.DataFrame(), pd.DataFrame()
     # changes relative to the shear-free reference on the same depth (deep rows: deep):
     # the shear effect (same U(0), uniform) and the current effect (no current)
-    deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
+    deep_row = per["profile"].str.endswith(shear_effect.DEEP_SUFFIX)
     spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
     shear_ref, current_ref = references(per, cfg)
     free = per.set_index(["index", "profile"])
@@ -291,7 +290,7 @@ def summarise(cfg, states, extraps, screened, simulated):
     per["current_reference"] = current_ref
     # per-phase risk table for the primary continuation
     phase_rows = []
-    deep = shear_comparison.DEEP_SUFFIX
+    deep = shear_effect.DEEP_SUFFIX
     for phase in ("ebb", "flood", "slack", "unknown"):
         sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
         if sel.empty:

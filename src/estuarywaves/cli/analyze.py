@@ -139,8 +139,7 @@ def _cost_check(cfg, states, selected) -> None:
 
 
 def _run_campaign_and_report(cfg, args, log) -> int:
-    from estuarywaves.campaign import pipeline as campaign
-    from estuarywaves.campaign import report
+    from estuarywaves.campaign import pipeline, report
     from estuarywaves.runtime.atomic import staged_folder
 
     t0 = time.perf_counter()
@@ -148,7 +147,7 @@ def _run_campaign_and_report(cfg, args, log) -> int:
     with staged_folder(cfg.output, "output folder") as stage:
         print(f"campaign {cfg.name!r}: {len(cfg.spectra_files)} spectra file(s), "
               f"{len(cfg.adcp_files)} ADCP file(s); output {cfg.output}", flush=True)
-        result = campaign.run_campaign(cfg, progress=not args.quiet,
+        result = pipeline.run_campaign(cfg, progress=not args.quiet,
                                        before_ensembles=_cost_check)
         notes = result.inputs.notes
         notes += [f"warning: {m}" for m in log.messages if f"warning: {m}" not in notes]

@@ -46,7 +46,7 @@ def build_fit(parser: argparse.ArgumentParser):
 
         import estuarywaves.io as io
         from estuarywaves.campaign.report import write_text
-        from estuarywaves.fielddata import jonswap_fit as fitting
+        from estuarywaves.fielddata import jonswap_fit
         from estuarywaves.io.tables import with_units
         from estuarywaves.runtime.atomic import check_file_target
         from estuarywaves.runtime.errors import DataError
@@ -66,20 +66,20 @@ def build_fit(parser: argparse.ArgumentParser):
         try:
             with warnings.catch_warnings():
                 warnings.simplefilter("ignore")
-                fits = fitting.fit_jonswap(ds, band=band, progress=bar)
+                fits = jonswap_fit.fit_jonswap(ds, band=band, progress=bar)
         finally:
             bar.close()
         df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
         df["flags"] = [
-            "|".join(k for k, v in fitting.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
+            "|".join(k for k, v in jonswap_fit.FIT_FLAGS.items() if int(f) & v) for f in df["flag"]
         ]
         text = with_units(df).to_csv(index=False)
-        counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in fitting.FIT_FLAGS
+        counts = ", ".join(f"{k} {fits.attrs[f'n_{k}']}" for k in jonswap_fit.FIT_FLAGS
                            if fits.attrs[f"n_{k}"])
         summary = (f"{fits.attrs['n_ok']} of {fits.attrs['n_fits']} fits ok"
                    + (f"; flagged: {counts}" if counts else "")
                    + "\nflag bits ('ok' is false when any bit but 8 is set):\n"
-                   + fitting.flag_legend())
+                   + jonswap_fit.flag_legend())
         if args.csv:
             write_text(args.csv, text)
             print(f"wrote {args.csv}\n{summary}")

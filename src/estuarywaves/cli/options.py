@@ -151,14 +151,13 @@ def _sea(args, profile=None):
     ``U(0) + profile`` (:func:`estuarywaves.fielddata.frames.intrinsic_spectrum`),
     blocked components left out; a line says what the mapping did.
     """
-    from estuarywaves.seas import random_sea as simulate
-    from estuarywaves.seas import spectra
+    from estuarywaves.seas import random_sea, spectra
 
     om = spectra.omega_grid(args.omega_p, n=max(4001, 32 * args.components))
     dens = spectra.jonswap(om, args.hs, args.omega_p, args.gamma)
     if profile is not None:
         om, dens = _frame_sea(args, profile, om, dens)
-    w, energy, _ = simulate.equal_energy_components(om, dens, args.components)
+    w, energy, _ = random_sea.equal_energy_components(om, dens, args.components)
     return om, dens, w, energy
 
 

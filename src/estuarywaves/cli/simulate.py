@@ -66,8 +66,7 @@ def build_simulate(parser: argparse.ArgumentParser):
     def run(args, log):
         import pandas as pd
 
-        from estuarywaves.campaign import cost
-        from estuarywaves.campaign import shear_effect as shear_comparison
+        from estuarywaves.campaign import cost, shear_effect
         from estuarywaves.io.tables import unit_system, write_csv
         from estuarywaves.runtime.atomic import check_file_target
         from estuarywaves.runtime.progress import ProgressBar
@@ -88,7 +87,7 @@ def build_simulate(parser: argparse.ArgumentParser):
         print(est.describe(), flush=True)
         est.check(force=args.force, what=f"{opts.realisations} records of {opts.duration:g} "
                   "peak periods")
-        settings = shear_comparison.SimulationSettings(
+        settings = shear_effect.SimulationSettings(
             n_components=opts.components, realisations=opts.realisations,
             duration_peak_periods=opts.duration, seed=opts.seed, workers=workers,
             exact_components=opts.components,
@@ -99,7 +98,7 @@ def build_simulate(parser: argparse.ArgumentParser):
             depth = physics_depth(opts.depth)
             deep_reference = ("no_shear", args.profile) if depth is not None else ()
             if args.frame == "surface" and opts.surface_current == 0.0:
-                res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof},
+                res = shear_effect.analyse_sea_state(om, dens, {args.profile: prof},
                                                          settings, g=args.g, depth=depth,
                                                          deep_reference=deep_reference)
             else:

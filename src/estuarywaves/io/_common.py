@@ -417,7 +417,7 @@ def check_unit_interval(
 #: ``attrs["frame_comment"]`` of a moored buoy's spectra (CF-style comment on ``attrs["frame"]``).
 MOORED_FRAME_COMMENT = (
     "moored buoy: frequencies are absolute (Earth frame), omega_a = omega + k.U(0); "
-    "map them to the surface-current frame with estuarywaves.frames.intrinsic_spectrum"
+    "map them to the surface-current frame with estuarywaves.fielddata.frames.intrinsic_spectrum"
 )
 
 

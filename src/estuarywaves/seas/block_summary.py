@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.seas import record_statistics as st
+from estuarywaves.seas import record_statistics
 from estuarywaves.seas.record_statistics import (
     ROGUE_THRESHOLD,
     Histogram,
@@ -32,7 +32,7 @@ __all__ = ["BlockSummary"]
 def _crests(up: NDArray[np.intp], down: NDArray[np.intp], mi: NDArray[np.intp],
             mv: NDArray[np.float64]) -> NDArray[np.float64]:
     """Highest maximum of every complete run ``[up, down)`` with one (the crests)."""
-    return st.crests_between(up, down, mi, mv)
+    return record_statistics.crests_between(up, down, mi, mv)
 
 
 class BlockSummary:

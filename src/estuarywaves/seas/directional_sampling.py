@@ -40,8 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.seas import directions, spreading
-from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import directions, random_sea, spreading
 
 __all__ = [
     "DirectionalComponents",
@@ -98,7 +97,7 @@ class DirectionalComponents:
 
 @dataclass(frozen=True)
 class _Bins:
-    """The part of a sea state :func:`simulate.random_components` draws from."""
+    """The part of a sea state :func:`random_sea.random_components` draws from."""
 
     energy: NDArray[np.float64]
 
@@ -326,7 +325,7 @@ def directional_components(
     n_theta : int
         Points of the uniform direction grid on which ``D`` is integrated (>= 64).
     seed, index : int
-        Realisation ``index`` of ``seed`` (as :func:`simulate.random_components`).
+        Realisation ``index`` of ``seed`` (as :func:`random_sea.random_components`).
     random_amplitudes : bool
         Rayleigh amplitudes (default) or the deterministic ``sqrt(2 E)``.
 
@@ -351,7 +350,7 @@ def directional_components(
     if int(n_theta) < 64:
         raise ValueError(f"directional_components: n_theta must be >= 64, got {n_theta}")
     n_bins = n_f if method == "grid" else n_f * n_d
-    w_i, e_i, _ = simulate.equal_energy_components(omega, density, max(n_bins, 2))
+    w_i, e_i, _ = random_sea.equal_energy_components(omega, density, max(n_bins, 2))
     if n_bins == 1:  # one bin: the energy centroid of the whole spectrum
         w_i, e_i = np.array([np.sum(w_i * e_i) / np.sum(e_i)]), np.array([np.sum(e_i)])
     s_omega = np.asarray(omega if spreading_omega is None else spreading_omega, dtype=float)
@@ -382,7 +381,7 @@ def directional_components(
             u = rng.uniform(0.0, 1.0, omega_c.size)
             theta_c = _invert(ang, cdf, u[:, None])[:, 0]
         n_f, n_d = omega_c.size, 1
-    amplitude, phase = simulate.random_components(_Bins(energy), seed, index, random_amplitudes)
+    amplitude, phase = random_sea.random_components(_Bins(energy), seed, index, random_amplitudes)
     return DirectionalComponents(
         omega=omega_c,
         theta=np.mod(theta_c, _TWO_PI),

@@ -27,7 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from estuarywaves.runtime.threads import available_cores
-from estuarywaves.seas import record_statistics as st
+from estuarywaves.seas import record_statistics
 from estuarywaves.seas.block_summary import BlockSummary
 from estuarywaves.seas.random_sea import SeaState, check_sampling, random_components, time_axis
 from estuarywaves.seas.synthesis import NUFFT_TOLERANCE, Synthesizer
@@ -73,7 +73,7 @@ class StatisticsOptions:
     windows_per_segment : int
         Random windows per segment and ``N`` (the paper: 1).
     alpha, ci_method : float, str
-        Rogue-probability confidence interval (see :func:`statistics.rogue_probability`).
+        Rogue-probability confidence interval (see :func:`record_statistics.rogue_probability`).
     """
 
     elevation_edges: Sequence[float] = field(
@@ -96,9 +96,9 @@ class EnsembleResult:
 
     Attributes
     ----------
-    linear : statistics.SeriesResult
+    linear : record_statistics.SeriesResult
         Of ``ζ₁``.
-    nonlinear : statistics.SeriesResult or None
+    nonlinear : record_statistics.SeriesResult or None
         Of ``ζ₁ + ζ₂`` (None for a linear-only run).
     n_realisations, duration, dt, seed : as run
     segment_length : int
@@ -118,8 +118,8 @@ class EnsembleResult:
         one, or the installed FINUFFT's floor above it.
     """
 
-    linear: st.SeriesResult
-    nonlinear: st.SeriesResult | None
+    linear: record_statistics.SeriesResult
+    nonlinear: record_statistics.SeriesResult | None
     n_realisations: int
     duration: float
     dt: float
@@ -154,8 +154,10 @@ def _init_worker(
     )
 
 
-def _summarise(z: NDArray, sea: SeaState, opts: StatisticsOptions) -> st.RecordSummary:
-    return st.summarise_record(
+def _summarise(
+    z: NDArray, sea: SeaState, opts: StatisticsOptions
+) -> record_statistics.RecordSummary:
+    return record_statistics.summarise_record(
         z, sea.sigma, sea.hs, opts.elevation_edges, opts.maxima_edges, opts.crest_edges
     )
 
@@ -217,7 +219,7 @@ def run_ensemble(
     n_realisations : int
         Number of independent records ``R``.
     duration, dt : float
-        Record length and time step, s (checked by :func:`simulate.check_sampling`).
+        Record length and time step, s (checked by :func:`random_sea.check_sampling`).
     seed : int
         Ensemble seed; realisation ``r`` uses ``SeedSequence(seed, spawn_key=(r,))``.
     workers : int, optional
@@ -271,18 +273,18 @@ def run_ensemble(
     seg_len_c = max(1, int(expected_crests / opts.n_segments))
     n_values_c = [n for n in opts.largest_n if n <= seg_len_c]
 
-    def make_series() -> st.SeriesStatistics:
+    def make_series() -> record_statistics.SeriesStatistics:
         largest = (
-            st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
+            record_statistics.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
             if n_values
             else None
         )
         largest_c = (
-            st.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
+            record_statistics.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
             if n_values_c
             else None
         )
-        return st.SeriesStatistics(
+        return record_statistics.SeriesStatistics(
             opts.elevation_edges,
             opts.maxima_edges,
             opts.crest_edges,
@@ -299,7 +301,8 @@ def run_ensemble(
     chunks = (range(s, min(s + step, n_real)) for s in range(0, n_real, step))
     initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), time_block)
     done = 0
-    paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
+    # per-record skewness differences (second minus linear)
+    paired = record_statistics.MomentAccumulator()
 
     used = [0.0, 0.0]
 

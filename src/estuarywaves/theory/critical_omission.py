@@ -58,7 +58,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.theory import narrow_band as theory
+from estuarywaves.theory import narrow_band
 
 __all__ = [
     "OmissionEffect",
@@ -142,7 +142,7 @@ def kernel_skewness(
         raise ValueError(f"amplitude must be 1-D, got shape {a2.shape}")
     if not a2.sum() > 0:
         raise ValueError("amplitude: all zero")
-    return theory.leading_order_skewness(0.5 * a2, a_plus, a_minus,
+    return narrow_band.leading_order_skewness(0.5 * a2, a_plus, a_minus,
                                          random_amplitudes=random_amplitudes)
 
 
@@ -262,7 +262,7 @@ def omission_effect(
     n_pairs = int((np.triu(crit_p) | np.triu(crit_m, 1)).sum())
 
     def exceed(lam3: float) -> float:
-        return float(theory.crest_exceedance(np.array(level), lam3 / 6.0))
+        return float(narrow_band.crest_exceedance(np.array(level), lam3 / 6.0))
 
     p0 = exceed(lam)
     if n_pairs == 0:

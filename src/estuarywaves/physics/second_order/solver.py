@@ -356,10 +356,10 @@ def run_blocks(solve, blocks, n_workers: int, out: dict, total: int,
 def compiled_engine():
     """The compiled pair solver :mod:`.compiled_pairs`, or ``None`` without numba."""
     try:
-        from estuarywaves.physics.second_order import compiled_pairs as bound_pairs
+        from estuarywaves.physics.second_order import compiled_pairs
     except ImportError:  # pragma: no cover - numba missing
         return None
-    return bound_pairs
+    return compiled_pairs
 
 
 def check_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
