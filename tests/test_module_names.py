@@ -5,8 +5,9 @@ import for users through the deprecation layer only.  Within ``src``, ``tests``,
 ``examples``, ``benchmarks`` and ``docs`` no import re-labels a module with an old
 name (``random_sea`` imported under the name ``simulate``), no import goes through
 an old path (``estuarywaves.simulate``), and no string of the source other than a
-docstring (an attribute, a message written into a file) names an old path.  Each
-check is also run on a planted mistake; the planted statements are assembled from
+docstring (an attribute, a message written into a file) names an old path.  A
+public constant is defined in one module and imported by the others.  Each check
+is also run on a planted mistake; the planted statements are assembled from
 their parts, so that a search of the repository for an old name finds none here.
 """
 
@@ -159,3 +160,39 @@ def test_old_names_are_removed_in_the_next_minor_release() -> None:
     major, minor = (int(x) for x in version.split(".")[:2])
     assert _moved.REMOVED_IN == f"{major}.{minor + 1}.0"
     assert f"removed in estuarywaves {_moved.REMOVED_IN}" in _moved.deprecation_message("simulate")
+
+
+def constant_definitions(source: str) -> dict[str, object]:
+    """The module-level public constants of Python ``source`` with a literal value."""
+    out = {}
+    for node in ast.parse(source).body:
+        targets = (node.targets if isinstance(node, ast.Assign)
+                   else [node.target] if isinstance(node, ast.AnnAssign) and node.value else [])
+        for target in targets:
+            if isinstance(target, ast.Name) and re.fullmatch(r"[A-Z][A-Z0-9_]*", target.id):
+                try:
+                    out[target.id] = ast.literal_eval(node.value)
+                except ValueError:
+                    continue
+    return out
+
+
+def duplicated_constants(sources: dict[str, str]) -> dict[str, list[str]]:
+    """Public constants defined with the same name and value in more than one module."""
+    seen: dict[tuple[str, str], list[str]] = {}
+    for where, source in sources.items():
+        for name, value in constant_definitions(source).items():
+            seen.setdefault((name, repr(value)), []).append(where)
+    return {name: places for (name, _), places in seen.items() if len(places) > 1}
+
+
+def test_each_constant_is_defined_once() -> None:
+    sources = {str(p.relative_to(ROOT)): p.read_text(encoding="utf-8")
+               for p in sorted(SRC.rglob("*.py"))}
+    assert duplicated_constants(sources) == {}
+
+
+def test_a_planted_duplicate_constant_is_found() -> None:
+    sources = {"a.py": "ROGUE_THRESHOLD = 1.25\n", "b.py": "x = 1\nROGUE_THRESHOLD = 1.25\n",
+               "c.py": "LANES = 16\n", "d.py": "LANES = 4\n"}
+    assert duplicated_constants(sources) == {"ROGUE_THRESHOLD": ["a.py", "b.py"]}

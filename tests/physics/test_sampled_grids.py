@@ -43,7 +43,7 @@ def _every_sample_grid(column, k, n):
 
 def _levels(prof, om):
     k = dispersion.wavenumber(om, prof, 1.0, DEPTH)
-    return solver.pair_grid(water_column(prof, DEPTH), k, solver.DEFAULT_STEPS).size
+    return solver.pair_grid(water_column(prof, DEPTH), k, solver.PAIR_STEPS).size
 
 
 def test_nodes_follow_curvature_not_sampling():

@@ -113,8 +113,6 @@ from estuarywaves.runtime.errors import ConfigError, UsageError
 
 __all__ = ["ConfigError", "CampaignConfig", "load_config", "config_from_dict"]
 
-METHODS = METHOD_NAMES
-
 
 @dataclass(frozen=True)
 class CampaignConfig:
@@ -144,7 +142,7 @@ class CampaignConfig:
     drop_top_bins: int = 0
     tolerance: pd.Timedelta = pd.Timedelta("30min")
     wave_direction: float | None = None
-    methods: tuple[str, ...] = METHODS
+    methods: tuple[str, ...] = METHOD_NAMES
     primary: str = "polynomial"
     polynomial_degree: int = 7
     noise_m_s: float = 0.01

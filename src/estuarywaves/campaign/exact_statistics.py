@@ -27,11 +27,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 from estuarywaves.theory import exact_tails
 from estuarywaves.theory.narrow_band import leading_order_skewness
 from estuarywaves.theory.quadratic_sea import sea_quadratic_form
 
-__all__ = ["EXACT_LEVELS", "ROGUE_LEVEL", "LARGEST_WAVES", "tail_columns", "count_z_score"]
+__all__ = ["EXACT_LEVELS", "LARGEST_WAVES", "tail_columns", "count_z_score"]
 
 #: Crest levels of the exact exceedance, in Hs: the exceedance figure's range, then the
 #: levels the largest crest among 1000 waves needs (interpolated between them in log ν⁺).
@@ -40,9 +41,6 @@ EXACT_LEVELS = (0.5, 0.75, 1.0, 1.25, 1.5, 1.8, 2.2)
 #: Level step of any further rates the largest crest needs, in Hs (between the levels
 #: ``log ν⁺`` is interpolated monotonically).
 LARGEST_STEP = 0.3
-
-#: The rogue-wave level, in Hs.
-ROGUE_LEVEL = 1.25
 
 #: Waves of the tabulated expected largest crest.
 LARGEST_WAVES = 1000
@@ -64,7 +62,8 @@ def tail_columns(sea: object, largest_n: tuple[int, ...] = (),
     largest_n : tuple of int
         Numbers of waves of ``exact_largest_crest`` (σ units).
     levels : tuple of float
-        Crest levels of the tails, in Hs; must hold :data:`ROGUE_LEVEL`.  The
+        Crest levels of the tails, in Hs; must hold the rogue-wave level
+        (:data:`~estuarywaves.seas.record_statistics.ROGUE_THRESHOLD`).  The
         largest crest interpolates between them (and computes the further rates
         it needs), so fewer levels move it within the interpolation's accuracy.
     """
@@ -77,7 +76,7 @@ def tail_columns(sea: object, largest_n: tuple[int, ...] = (),
                                          rtol=RTOL, step=LARGEST_STEP)
     return {
         "exact_skewness": float(leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)),
-        "exact_rogue": tails.at(ROGUE_LEVEL),
+        "exact_rogue": tails.at(ROGUE_THRESHOLD),
         "exact_largest_crest_1000": float(largest[0]),
         "exact_components": int(sea.omega.size),
         "exact_nonlinearity": tails.nonlinearity,

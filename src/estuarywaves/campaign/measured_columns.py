@@ -52,16 +52,15 @@ from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.summary import _mean_ci, _pooled_rogue
 from estuarywaves.seas.measured import block_statistics
 from estuarywaves.seas.record_qc import QC_REASONS
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 
-__all__ = ["MIN_GOOD_FRACTION", "ROGUE_LEVEL", "ElevationRecords", "read_records",
+__all__ = ["MIN_GOOD_FRACTION", "ElevationRecords", "read_records",
            "block_interval", "block_sensor", "sea_state_columns", "phase_columns",
            "add_measured_columns",
            "risk_table_columns", "SEA_STATE_COLUMNS", "PHASE_COLUMNS"]
 
 #: Smallest fraction of a block's samples that must be good for its statistics.
 MIN_GOOD_FRACTION = 0.5
-#: Crest height (in units of the measured Hs) of a rogue wave.
-ROGUE_LEVEL = 1.25
 
 #: Columns added to ``per_sea_state`` (in this order, after the existing ones).
 SEA_STATE_COLUMNS = (
@@ -207,7 +206,7 @@ def _block(records: ElevationRecords, time) -> dict:
             f"{pd.Timestamp(b)} good in runs of at least a minute (< {MIN_GOOD_FRACTION:.0%})"
             + (f"; {detail}" if detail else ""))
         return row
-    exc = stats.exceedance([ROGUE_LEVEL]).iloc[0]
+    exc = stats.exceedance([ROGUE_THRESHOLD]).iloc[0]
     row.update({
         "measured_hs_m": stats.hs, "measured_skewness": stats.skewness,
         "measured_skewness_se": stats.skewness_se, "measured_kurtosis": stats.kurtosis,

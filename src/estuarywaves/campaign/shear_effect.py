@@ -40,10 +40,10 @@ from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_ome
 from estuarywaves.physics.still_water import steepness
 from estuarywaves.seas import random_sea, spectra
 from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 from estuarywaves.theory import critical_omission
 
 __all__ = [
-    "ROGUE_THRESHOLD",
     "DEEP_SUFFIX",
     "SimulationSettings",
     "ProfileResult",
@@ -56,9 +56,6 @@ __all__ = [
     "analyse_job",
     "analyse_sea_state",
 ]
-
-#: Rogue-wave criterion: crest height above this multiple of Hs.
-ROGUE_THRESHOLD = 1.25
 
 #: Suffix of the deep-water reference results of a finite-depth sea state.
 DEEP_SUFFIX = "@deep"

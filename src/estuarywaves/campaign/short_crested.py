@@ -46,7 +46,6 @@ from numpy.typing import ArrayLike, NDArray
 
 import estuarywaves.theory as theory
 from estuarywaves.campaign.shear_effect import (
-    ROGUE_THRESHOLD,
     ProfileResult,
     SimulationSettings,
     analyse_or_report,
@@ -61,6 +60,7 @@ from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector
 from estuarywaves.seas import spectra
 from estuarywaves.seas.directional_sampling import directional_components
 from estuarywaves.seas.random_sea import SeaState
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 
 __all__ = ["SPREAD_SUFFIX", "EarthFrameSea", "SeaStateSpread", "analyse_short_crested",
            "earth_frame_sea", "narrowband_spread"]

@@ -188,8 +188,11 @@ def band_widths(freq: ArrayLike) -> NDArray[np.float64]:
     return np.diff(edges)
 
 
-def check_frequencies(path: PathLike, freq: NDArray[np.float64], where: str) -> None:
-    """Raise :class:`ReadError` unless ``freq`` is finite, > 0 and strictly increasing."""
+def check_frequency_axis(path: PathLike, freq: NDArray[np.float64], where: str) -> None:
+    """Check the frequency axis of a file, Hz: non-empty, finite, > 0, strictly increasing.
+
+    Raises :class:`ReadError` naming ``path``, ``where`` and the first offending value.
+    """
     if freq.size == 0:
         raise ReadError(path, f"{where}: no frequencies")
     if not np.all(np.isfinite(freq)) or np.any(freq <= 0):
@@ -254,7 +257,7 @@ def spectra_dataset(
         raise ReadError(
             path, f"efth has shape {e.shape}, expected (time, freq) = {(t.size, f.size)}"
         )
-    check_frequencies(path, f, "frequency axis")
+    check_frequency_axis(path, f, "frequency axis")
     if t.size == 0:
         raise ReadError(path, "no spectra in file")
     if np.isnat(t).any():

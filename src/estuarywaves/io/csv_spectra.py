@@ -40,7 +40,7 @@ from estuarywaves.io._common import (
     MOMENT_NAMES,
     PathLike,
     ReadError,
-    check_frequencies,
+    check_frequency_axis,
     moment_variables,
     open_text,
     spectra_dataset,
@@ -191,7 +191,7 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         sel = np.flatnonzero(inv == j)
         fj = f_arr[sel]
         try:
-            check_frequencies(path, fj, f"frequencies at time {uniq_t[j]}")
+            check_frequency_axis(path, fj, f"frequencies at time {uniq_t[j]}")
         except ReadError as exc:
             bad = np.flatnonzero(np.diff(fj) <= 0)
             line = rows[1 + sel[bad[0] + 1]][0] if bad.size else rows[1 + sel[0]][0]

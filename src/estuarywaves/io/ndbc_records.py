@@ -33,7 +33,7 @@ from numpy.typing import NDArray
 from estuarywaves.io._common import (
     PathLike,
     ReadError,
-    check_frequencies,
+    check_frequency_axis,
     count_missing,
     open_text,
     warn,
@@ -116,7 +116,7 @@ def parse_historical(
     if freq.size == 0:
         raise ReadError(path, "header has no frequency columns", ih + 1)
     try:
-        check_frequencies(path, freq, "header")
+        check_frequency_axis(path, freq, "header")
     except ReadError as exc:
         raise ReadError(path, str(exc).split(": ", 1)[1], ih + 1) from None
     n_col = n_date + freq.size
@@ -228,7 +228,7 @@ def parse_realtime(
         v = [_to_float(path, p[0], ln, what) for p in pairs]
         if freq_ref is None:
             try:
-                check_frequencies(path, f, "frequencies")
+                check_frequency_axis(path, f, "frequencies")
             except ReadError as exc:
                 raise ReadError(path, str(exc).split(": ", 1)[1], ln) from None
             freq_ref = f

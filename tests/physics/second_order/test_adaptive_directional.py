@@ -71,7 +71,7 @@ def test_adaptive_matches_direct_on_a_veering_current_on_finite_depth(veer):
     d, a = _both(om, th, veer, 3.0)
     _check_contract(d, a)
     info = a[2]
-    assert info.coarse_steps == second_order.DEFAULT_STEPS // 4
+    assert info.coarse_steps == second_order.PAIR_STEPS // 4
     assert info.n_checked > 0
     # the coarse grid alone is not good enough everywhere: some pairs were refined ...
     assert 0 < info.n_refined < om.size * (om.size + 1) // 2

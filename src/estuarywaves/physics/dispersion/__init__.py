@@ -83,8 +83,8 @@ from estuarywaves.physics.dispersion.critical_levels import (
     highest_sign_change,
 )
 from estuarywaves.physics.dispersion.grids import (
-    DEFAULT_STEPS,
     DEPTH_FACTOR,
+    DISPERSION_STEPS,
     profile_joins,
     profile_length_scale,
     profile_nodes,
@@ -120,5 +120,5 @@ __all__ = [
     "wavenumber_towards",
     "linear_modes_towards",
     "DEPTH_FACTOR",
-    "DEFAULT_STEPS",
+    "DISPERSION_STEPS",
 ]

@@ -34,7 +34,7 @@ from estuarywaves.physics.dispersion.critical_levels import (
     _critical_levels_of,
 )
 from estuarywaves.physics.dispersion.grids import (
-    DEFAULT_STEPS,
+    DISPERSION_STEPS,
     _bottom,
     _grid,
     _nodes_above,
@@ -118,7 +118,7 @@ def solve(
     g: float = 9.81,
     *,
     depth: float | None = None,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = DISPERSION_STEPS,
     estimate_error: bool = True,
 ) -> DispersionResult:
     """Solve the Rayleigh dispersion problem for every ω (no exceptions on failure).
@@ -196,7 +196,7 @@ def wavenumber(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = DISPERSION_STEPS,
     on_critical: str = "raise",
     return_error: bool = False,
 ):

@@ -43,14 +43,14 @@ from estuarywaves.physics.profiles import (
 )
 from estuarywaves.physics.water_column import WaterColumn
 
-__all__ = ["DEPTH_FACTOR", "DEFAULT_STEPS", "PROFILE_TOL", "profile_length_scale", "sample_nodes",
-           "profile_joins", "profile_nodes", "bisected"]
+__all__ = ["DEPTH_FACTOR", "DISPERSION_STEPS", "PROFILE_TOL", "profile_length_scale",
+           "sample_nodes", "profile_joins", "profile_nodes", "bisected"]
 
 #: Deep-water truncation: a wave ``k`` is integrated from no deeper than ``z = −DEPTH_FACTOR/k``
 #: (the weight ``e^{−2·DEPTH_FACTOR}`` of the water below is left out).
 DEPTH_FACTOR = 20.0
-#: RK4 steps of the finer of the two grids of every frequency.
-DEFAULT_STEPS = 400
+#: RK4 steps of the finer of the two dispersion grids of every frequency.
+DISPERSION_STEPS = 400
 #: Relative tolerance of :func:`profile_nodes`: the weighted curvature integral of every cell
 #: by Simpson's rule on its ends and midpoint, against the same integral on every sub-step.
 PROFILE_TOL = 1e-6

@@ -31,7 +31,7 @@ from estuarywaves.physics.dispersion.critical_levels import (
     _critical_levels_of,
 )
 from estuarywaves.physics.dispersion.grids import (
-    DEFAULT_STEPS,
+    DISPERSION_STEPS,
     _bottom,
     _grid,
     _nodes_above,
@@ -97,7 +97,7 @@ def solve_towards(
     g: float = 9.81,
     *,
     depth: float | None = None,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = DISPERSION_STEPS,
 ) -> DispersionResult:
     """:func:`solve` for waves travelling towards ``theta`` on a horizontal current.
 
@@ -167,7 +167,7 @@ def wavenumber_towards(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = DISPERSION_STEPS,
     on_critical: str = "raise",
 ) -> NDArray[np.float64]:
     """Wavenumbers ``k_i`` of waves of frequency ``ω_i`` travelling towards ``θ_i``.

@@ -24,7 +24,7 @@ from .coefficients import (
 from .directional import DirectionalKernelInfo, check_directions, directional_kernels
 from .entries import kernel_entries
 from .long_crested import KernelInfo, critical_energy_fraction, kernels
-from .solver import DEFAULT_STEPS, RESONANCE_TOL, check_frequencies, grid_levels
+from .solver import PAIR_STEPS, RESONANCE_TOL, check_component_frequencies, grid_levels
 
 __all__ = [
     "kernels",
@@ -38,9 +38,9 @@ __all__ = [
     "narrowband_coefficients",
     "narrowband_coefficient",
     "SETDOWN_STEP",
-    "DEFAULT_STEPS",
+    "PAIR_STEPS",
     "RESONANCE_TOL",
-    "check_frequencies",
+    "check_component_frequencies",
     "check_directions",
     "grid_levels",
 ]

@@ -15,7 +15,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.second_order.entries import kernel_entries
-from estuarywaves.physics.second_order.solver import DEFAULT_STEPS
+from estuarywaves.physics.second_order.solver import PAIR_STEPS
 
 __all__ = ["stokes_coefficient", "setdown_coefficient", "narrowband_coefficients",
            "narrowband_coefficient", "SETDOWN_STEP"]
@@ -27,7 +27,7 @@ def stokes_coefficient(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = PAIR_STEPS,
     interpolant=None,
 ) -> NDArray[np.float64]:
     """Second-order Stokes coefficient ``A⁺(ω, ω)`` for each ω (any order).
@@ -73,7 +73,7 @@ def setdown_coefficient(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = PAIR_STEPS,
 ) -> float:
     """Near-diagonal limit ``A⁻₀(ω) = lim_{ω_j → ω_i = ω} A⁻_ij`` (the group set-down).
 
@@ -103,7 +103,7 @@ def narrowband_coefficients(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = PAIR_STEPS,
     interpolant=None,
 ) -> tuple[float, float]:
     """``(A⁺(ω, ω), A⁻₀(ω))`` from one kernel computation.
@@ -134,7 +134,7 @@ def narrowband_coefficient(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = PAIR_STEPS,
     interpolant=None,
 ) -> float:
     """``A⁺(ω_m, ω_m)``, the superharmonic coefficient of the spectral mean wave.

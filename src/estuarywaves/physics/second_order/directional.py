@@ -649,7 +649,7 @@ def directional_kernels(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = solver.DEFAULT_STEPS,
+    n_steps: int = solver.PAIR_STEPS,
     on_critical: str = "omit",
     return_info: bool = False,
     estimate_error: bool = True,

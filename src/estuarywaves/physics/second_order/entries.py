@@ -48,7 +48,7 @@ def kernel_entries(
     *,
     plus: Sequence[tuple[int, int]] = (),
     minus: Sequence[tuple[int, int]] = (),
-    n_steps: int = solver.DEFAULT_STEPS,
+    n_steps: int = solver.PAIR_STEPS,
     on_critical: str = "omit",
     wavenumbers: ArrayLike | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_]]:
@@ -93,7 +93,7 @@ def kernel_entries(
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     dispersion.check_profile(profile)
-    om = solver.check_frequencies(omega)
+    om = solver.check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
     if wavenumbers is None:

@@ -120,10 +120,10 @@ from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.second_order.solver import (
     BLOCK,
     COMPILED_BLOCK,
-    DEFAULT_STEPS,
+    PAIR_STEPS,
     RESONANCE_TOL,
     CompiledGrid,
-    check_frequencies,
+    check_component_frequencies,
     compiled_engine,
     is_curved,
     neighbourhood_estimate,
@@ -139,7 +139,6 @@ __all__ = [
     "KernelInfo",
     "kernels",
     "critical_energy_fraction",
-    "check_frequencies",
 ]
 
 
@@ -224,7 +223,7 @@ def kernels(
     g: float = 9.81,
     depth: float | None = None,
     *,
-    n_steps: int = DEFAULT_STEPS,
+    n_steps: int = PAIR_STEPS,
     on_critical: str = "omit",
     return_info: bool = False,
     estimate_error: bool = True,
@@ -288,7 +287,7 @@ def kernels(
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     dispersion.check_profile(profile)
-    om = check_frequencies(omega)
+    om = check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
     k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)

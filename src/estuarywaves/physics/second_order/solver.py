@@ -27,14 +27,16 @@ from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.water_column import WaterColumn
 
 __all__ = [
-    "DEFAULT_STEPS", "BLOCK", "COMPILED_BLOCK", "CURVED_TOL", "RESONANCE_TOL", "is_curved",
+    "PAIR_STEPS", "BLOCK", "COMPILED_BLOCK", "CURVED_TOL", "RESONANCE_TOL", "is_curved",
     "surface_terms", "pair_grid", "geometric_levels", "grid_levels", "integrate", "pair_surface",
     "kernel_values",
     "wave_fields", "solve_pairs", "CompiledGrid", "solve_pairs_compiled", "run_blocks",
-    "compiled_engine", "check_frequencies", "neighbourhood_estimate", "free_wave_residual",
+    "compiled_engine", "check_component_frequencies", "neighbourhood_estimate",
+    "free_wave_residual",
 ]
 
-DEFAULT_STEPS = 256
+#: RK4 steps of the vertical grid of every pair problem (the pair grid).
+PAIR_STEPS = 256
 BLOCK = 2048
 COMPILED_BLOCK = 4096
 CURVED_TOL = 1e-8
@@ -362,8 +364,12 @@ def compiled_engine():
     return compiled_pairs
 
 
-def check_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
-    """Validate component frequencies: 1-D, finite, > 0, strictly increasing."""
+def check_component_frequencies(omega: ArrayLike, name: str = "omega") -> NDArray[np.float64]:
+    """Validate the angular frequencies of wave components, rad/s, as a float array.
+
+    They must be 1-D, finite, > 0 and strictly increasing (so distinct); a
+    :class:`ValueError` names ``name`` and the first offending index otherwise.
+    """
     om = np.asarray(omega, dtype=float)
     if om.ndim != 1 or om.size == 0:
         raise ValueError(f"{name} must be a non-empty 1-D array, got shape {om.shape}")
