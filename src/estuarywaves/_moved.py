@@ -2,7 +2,7 @@
 
 Before 0.2 every module sat directly in ``estuarywaves/``.  Each old dotted
 name (``estuarywaves.dispersion``, ``from estuarywaves.synthesis import …``)
-still imports, as the very module that now lives in its role's subpackage,
+still imports, as the very module that lives in its role's subpackage,
 with a :class:`DeprecationWarning` that names the new place and the release that
 removes the old name (:data:`REMOVED_IN`), once per name.
 """

@@ -1,8 +1,9 @@
-"""Cost before commitment: time and memory of a Monte Carlo run, estimated before it starts.
+r"""Cost before commitment: time and memory of a Monte Carlo run, estimated before it starts.
 
-The model counts the work of a run in three units whose costs were measured
-on a 2-core reference machine (128 components on a curved profile, one
-worker, process CPU time):
+The model counts the work of a run in three units, each with a constant cost
+in process CPU time and memory (128 components on a curved profile, one worker;
+the calibration of the constants and the command that reproduces it are in
+``docs/campaign.md``, "The cost model"):
 
 * a *sample*: one time step of one second-order record — about
   :data:`SECONDS_PER_SAMPLE` of CPU and :data:`BYTES_PER_SAMPLE` of memory
@@ -21,12 +22,15 @@ worker, process CPU time):
   (``8 w`` bytes each, :mod:`estuarywaves.seas.kept_points_nufft`, at most
   :data:`estuarywaves.seas.synthesis.PLAN_MEMORY`).
 
-Measured: 1.56, 1.85 and about 5.0 ms of CPU per record of 1109, 11 081 and
-56 381 samples (128 components); the demo's ensembles (1440 records of 99 362
-samples, 36 kernel sets of 128 components, with their short-crested
-analyses) 45.5 s.  The workers share the CPU time; on the reference machine
-the workers of a pool of two spent up to half as much CPU again per record
-as one process in some runs (none in others), which the model leaves out.
+The CPU time of ``R`` records of ``n_t`` samples on ``N`` components with ``P``
+kernel sets is
+
+.. math::
+
+    t_{CPU} = R\,(n_t\, s_{sample} + N^2 s_{record\ point}) + P N^2 s_{pair},
+
+with ``s`` the constants above, in seconds; the wall time is ``t_CPU`` over the
+workers (the overhead of a pool of workers is left out).
 
 :func:`estimate` turns a request into an :class:`Estimate`;
 :meth:`Estimate.check` refuses a request whose peak memory exceeds the memory

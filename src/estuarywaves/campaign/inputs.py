@@ -137,7 +137,7 @@ class SeaStateInput:
 
 
 
-# ---------------------------------------------------------------- 1. inputs
+# ---------------------------------------------------------------- inputs
 
 
 def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
@@ -208,7 +208,7 @@ def _require_utc(ds: xr.Dataset, what: str) -> None:
         raise ConfigError(str(exc).removeprefix("pair: ")) from None
 
 
-# ---------------------------------------------------------------- 2. sea states
+# ---------------------------------------------------------------- sea states
 
 
 def _band(ds: xr.Dataset, i: int, band_hz: tuple[float, float]):

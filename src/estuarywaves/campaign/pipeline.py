@@ -112,7 +112,7 @@ def sea_state_label(time) -> str:
 def sea_state_warnings(time):
     """Re-issue the block's warnings with ``"sea state <time>: "`` in front, in their category.
 
-    The warnings pass the caller's filters as before; only their text gains the
+    The warnings pass the caller's filters; only their text gains the
     sea state they concern (:data:`estuarywaves.campaign.warning_summary.SEA_STATE_PREFIX`).
     """
     with warnings.catch_warnings(record=True) as caught:
@@ -158,7 +158,7 @@ def sea_state_seed(seed: int, index: int) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
-# ---------------------------------------------------------------- 3. screening
+# ---------------------------------------------------------------- screening
 
 
 def _screen_task(payload):

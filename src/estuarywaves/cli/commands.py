@@ -1,7 +1,7 @@
 """The names of the former ``estuarywaves.commands``, kept for the release that deprecates it.
 
 The old path ``estuarywaves.commands`` (:mod:`estuarywaves._moved`) imports this
-module.  Each subcommand now has its own module — :mod:`.analyze` (``analyze``
+module.  Each subcommand has its own module — :mod:`.analyze` (``analyze``
 and ``demo``), :mod:`.read`, :mod:`.fit`, :mod:`.kernels`, :mod:`.simulate` —
 and the shared options are in :mod:`.options`; nothing in the package imports
 this module.

@@ -12,8 +12,7 @@ statistics anyway.  The instrument's clock zone is not in the file: give
 ``timezone=`` (default unknown).
 
 No sample file with AST is shipped (the shared Signature file has no
-``dist_ast``): the reader is written to dolfyn's documented names and tested
-on a dolfyn-layout netCDF file built in the tests.  The ADCP's pressure
+``dist_ast``): the reader follows dolfyn's documented names.  The ADCP's pressure
 record, converted to elevation with the linear transfer function, is read by
 :mod:`estuarywaves.io.adcp_pressure` (``read_elevation(..., source="pressure")``).
 """

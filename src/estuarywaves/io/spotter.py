@@ -16,7 +16,7 @@ Sofar; the tsdat pipelines read it as ``ms, time, x, y, z``): a header line
 sample.  The unit of each displacement is read from its header (``mm`` or
 ``m``); times are GPS epoch seconds, taken as UTC (the Spotter's
 ``GPS_Epoch_Time`` is Unix time from the GPS clock).  No sample file of this
-layout is shipped: the reader is tested on files written in it.
+layout is shipped.
 """
 
 from __future__ import annotations

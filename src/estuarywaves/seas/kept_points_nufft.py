@@ -29,9 +29,9 @@ The kernel parameters follow FINUFFT's rule for an upsampling factor
 ``w = ⌈ln(10/tol)/(π√(1 − 1/σ))⌉`` and ``β = 0.97 π w (1 − 1/(2σ))``; for
 ``tol = 1e-13`` that is ``w = 18`` and a fine grid of 1.5 N points (FINUFFT's
 default ``σ = 2`` needs 2 N at ``w = 14``, and evaluates the kernel at every
-execution).  The measured error is below ``tol · Σ|s_p|`` down to 1e-12 and
-about ``3e-13 Σ|s_p|`` at 1e-13 for 5000 modes, where the round-off of the
-FFT sets the floor (FINUFFT: 1.2e-13 on the same points).  ``φ̂`` is
+execution).  The error is about ``tol · Σ|s_p|`` down to the floor that the
+round-off of the FFT sets near 1e-13 (``docs/campaign.md``, "Accuracy of the
+synthesis").  ``φ̂`` is
 computed by Gauss–Legendre quadrature of ``∫ φ(2y/w) cos(2πky/n_f) dy`` over
 the kernel's support.
 """

@@ -451,8 +451,7 @@ def _synthesizer(
     """The cached :class:`Synthesizer` for these times, frequencies and kernels.
 
     An entry is found by comparing the arrays with the stored copies
-    (``numpy.array_equal``, a memory comparison: about 0.1 ms for the paper's
-    record) instead of hashing them; the kernels are validated
+    (``numpy.array_equal``, a memory comparison) instead of hashing them; the kernels are validated
     (:func:`check_kernels`) only when an entry is made, unless ``checked``.
     """
     for key, (tc, wc, apc, amc, synth) in _SYNTH_CACHE.items():

@@ -17,11 +17,9 @@ rejected by the file's own flags:
     consecutive candidates is predicted from the two good samples on either
     side by the cubic through them; the run is a spike if, at one of its
     samples, the departure from that prediction exceeds ``spike_isolation``
-    (default 0.55) of the departure from the median.  For a crest sampled five
-    or more times a period the ratio stays below 0.45 (measured on crests of 2
-    to 3 Hs at 1 to 10 Hz and peak periods of 4 to 10 s), for a spike added to
-    the record it is above 0.66 (6σ spikes at random places of the same
-    records; ``tests/seas/test_measured.py``).  Runs longer than
+    (default 0.55) of the departure from the median: between the ratio of a
+    smooth crest sampled five or more times a period and that of a spike added
+    to the record (``docs/validation.md``, "QC").  Runs longer than
     ``spike_seconds`` are not spikes; a run without two good samples on a side
     is judged by the first test alone.
 ``flat``

@@ -26,9 +26,9 @@ Two evaluations are provided:
   requested relative tolerance 1e-13) of the ``N`` linear and ``N²`` pair
   strengths: ``O(N² + N_t log N_t)`` per realisation.  The points and their
   kernel values are set once per frequency set and grid and reused for every
-  realisation.  The NUFFT error is bounded by about ``tol · Σ_p |s_p|``; for
-  the paper's record the measured error is 6e-12 Hs, as with FINUFFT (tested
-  to 1e-10 Hs for ζ₁ and 1e-9 Hs for ζ₂ against the direct sum).  Point sets too large to keep their
+  realisation.  The NUFFT error is bounded by about ``tol · Σ_p |s_p|``
+  (:meth:`Synthesizer.error_bound`; its errors against the direct sum are in
+  ``docs/campaign.md``, "Accuracy of the synthesis").  Point sets too large to keep their
   kernel values (:data:`PLAN_MEMORY`) and non-uniform times use FINUFFT
   (type 1 and type 3).  Records longer than :data:`TIME_BLOCK` samples are
   synthesised block by block, so that the transforms' memory does not grow
@@ -200,9 +200,8 @@ class Synthesizer:
         record: on a uniform grid block ``b`` starting at sample ``o`` is the
         same transform of ``block`` modes, its strengths multiplied by
         ``e^{−i o x_p}`` (``o x_p`` reduced modulo 2π in extended precision).
-        A record of at most ``block`` samples is one transform, as before;
-        a blocked record equals the one-transform record within the NUFFT
-        tolerance.
+        A record of at most ``block`` samples is one transform; a blocked
+        record equals the one-transform record within the NUFFT tolerance.
     """
 
     def __init__(
@@ -299,9 +298,9 @@ class Synthesizer:
         transform's modes (the round-off of its FFT, which sets the floor near
         1e-13) and ``s_p`` the strengths: ``a_i`` for ``ζ₁``;
         ``w_ij |A⁺_ij| a_i a_j`` and ``2 |A⁻_ij| a_i a_j`` for ``ζ₂``.  The
-        transforms' relative error is about ``tol``; the largest error measured
-        against the direct sum is 1.3 ``tol Σ|s_p|`` (tolerances 1e-13 to
-        1e-8, both transforms), and the factor 2 is the margin over it.
+        transforms' relative error is about ``tol``; the factor 2 is a margin
+        over it (the errors against the direct sum: ``docs/campaign.md``,
+        "Accuracy of the synthesis").
         """
         a = np.abs(np.asarray(amplitude, dtype=float))
         strengths1 = float(np.sum(a))

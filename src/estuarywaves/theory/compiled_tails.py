@@ -13,7 +13,7 @@ arithmetic (``log d = ½ log|d|² + i arg d``, ``1/d = d̄/|d|²``).
 :func:`tilted_positive_means` gives ``E[Y⁺]`` of the rate form ``Y`` under
 real tilts of the elevation: the tilted ``Y`` in its eigenbasis, then the
 inversion ``E[Y⁺] = (1/2πi)∫ e^{K_Y(t)} t⁻² dt`` through its saddlepoint.
-Used by :mod:`estuarywaves.theory.exact_tails`; tested through it.
+Used by :mod:`estuarywaves.theory.exact_tails`.
 """
 
 from __future__ import annotations

@@ -37,8 +37,8 @@ itself exact at the real saddlepoint (``E[Y⁺] = (1/2πi)∫ e^{K_Y(t)} t^{−2
 by the same quadrature).  Only the non-Gaussian shape factor of the tilted
 ``Y`` is taken constant along the contour: the rate is exact for Gaussian
 ``Y`` (zero kernels), and the shape factor varies slowly with ``s``.  The
-error is measured against an unbiased line-sampling estimator
-(:mod:`estuarywaves.theory.unbiased_tails`); see ``docs/rogue_probability.md``.
+reference for its error is the unbiased line-sampling estimator of
+:mod:`estuarywaves.theory.unbiased_tails`; see ``docs/rogue_probability.md``.
 
 **Crests.** ``P(ζ_c > h) = ν⁺(h)/ν⁺(0)``: the share of zero up-crossing waves
 whose crest exceeds ``h``, exact for waves with one crest above ``h``; stated
@@ -96,7 +96,7 @@ LARGEST_CREST_LIMIT = 4.0
 NONLINEARITY_LIMIT = 0.17
 
 _STEP = 0.125  # trapezoidal step in u, y = a sinh(u): relative error below 1e-12
-_COARSE_STEP = 0.2  # below 1e-8 (the worst case measured: one component)
+_COARSE_STEP = 0.2  # below 1e-8 (largest for a single component)
 
 
 def _step(rtol: float) -> float:

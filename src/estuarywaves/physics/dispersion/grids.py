@@ -20,8 +20,8 @@ profile_length_scale)``: waves and profile are resolved near the surface where
 they matter.  A measured profile can bend at any sampled depth, so the levels
 where it does, under the waves, are merged into every grid
 (:func:`profile_nodes`: a subset of the sample levels of :func:`sample_nodes`,
-chosen by the curvature, so that a smooth profile measured in 201 bins costs
-what it costs measured in 25); the finer grid of a Richardson pair takes them
+chosen by the curvature, so that the cost of a smooth profile is set by its
+shape, not by the number of its bins); the finer grid of a Richardson pair takes them
 bisected (:func:`bisected`).
 """
 

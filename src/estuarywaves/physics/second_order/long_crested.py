@@ -272,7 +272,7 @@ def kernels(
         imported, ``True`` to require it (``ImportError`` otherwise),
         ``False`` for the vectorised numpy solve, the reference.  Both form
         the same coefficients in the same order and run the same RK4 steps;
-        they agree to round-off (to the last bit where tested).  Profiles
+        they agree to round-off.  Profiles
         without curvature have the closed form either way.
 
     Returns
