@@ -141,8 +141,8 @@ def bench_short_crested_ensemble(quick: bool) -> None:
     w = spectra.omega_grid(1.0, 20001)
     params = spectra.spectral_parameters(w, spectra.jonswap(w, 0.28, 1.0))
     sea = random_sea.SeaState(omega=comps.omega, energy=comps.energy, a_plus=a_plus,
-                            a_minus=a_minus, params=params, g=1.0, depth=DEPTH,
-                            theta=comps.theta)
+                              a_minus=a_minus, params=params, g=1.0, depth=DEPTH,
+                              theta=comps.theta)
     rss0 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
     res = ensemble.run_ensemble(sea, n_real, DURATION, DT, seed=1)
     rss1 = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024

@@ -195,7 +195,7 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     )
     assert s.depth == 20.5
     direct = shear_effect.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
-                                              settings, depth=s.depth)
+                                          settings, depth=s.depth)
     row = per[(per["index"] == s.index) & (per["profile"] == "no_shear")].iloc[0]
     assert row["mc_skewness"] == pytest.approx(direct.mc_skewness, rel=1e-12)
     assert row["mc_crests"] == direct.mc_crests
@@ -210,7 +210,7 @@ def test_shear_free_rows_equal_the_no_current_simulation(analysed) -> None:
     deep = per[(per["index"] == s.index) & (per["profile"] == "no_shear@deep")].iloc[0]
     assert deep["nb_skewness"] == pytest.approx(3 * p.omega_m**2 / 9.81 * p.sigma, rel=1e-9)
     direct_deep = shear_effect.analyse_profile(s.omega, s.density, profiles.uniform(), "x",
-                                                   settings)
+                                               settings)
     assert deep["mc_skewness"] == pytest.approx(direct_deep.mc_skewness, rel=1e-12)
 
 

@@ -157,5 +157,5 @@ def test_fit_summary_counts_every_spectrum_of_a_long_file(tmp_path: Path, capsys
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         jonswap_fit.fit_jonswap(io.read_spectra(path).isel(time=slice(0, 3)),
-                            progress=lambda d, t: calls.append((d, t)))
+                                progress=lambda d, t: calls.append((d, t)))
     assert calls == [(1, 3), (2, 3), (3, 3)]

@@ -34,7 +34,7 @@ def _jonswap_omega(n=128):
     w = spectra.omega_grid(1.0, 20001)
     zero = np.zeros((n, n))
     st = random_sea.sea_state(w, spectra.jonswap(w, 0.28, 1.0), None, n, g=1.0,
-                            kernels=(zero, zero))
+                              kernels=(zero, zero))
     return st.omega
 
 
@@ -138,7 +138,7 @@ def test_default_is_compiled_and_entries_agree(jonswap_omega):
     assert np.array_equal(default[0], fast[0]) and np.array_equal(default[1], fast[1])
     # the single-entry solver (numpy) gives the same entries
     ap, am, _, _ = entries.kernel_entries(om, prof, 1.0, plus=[(3, 20), (7, 7)],
-                                                 minus=[(20, 3)])
+                                          minus=[(20, 3)])
     scale = np.max(np.abs(fast[0]))
     assert abs(ap[0] - fast[0][3, 20]) <= KERNEL_RTOL * scale
     assert abs(ap[1] - fast[0][7, 7]) <= KERNEL_RTOL * scale

@@ -28,7 +28,7 @@ def test_all_directions_zero_is_the_long_crested_elevation():
     random_sea.clear_cache()
     z1, z2 = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0)
     y1, y2 = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 3.0,
-                                np.zeros_like(omega))
+                                  np.zeros_like(omega))
     # ζ₁ shares its transform with ζ₂ (synthesis.Synthesizer), so the two kernel sets give ζ₁
     # equal to round-off of the transform (measured 6e-15), not bit for bit
     assert np.max(np.abs(z1 - y1)) < 1e-13 * np.max(np.abs(z1))
@@ -45,7 +45,7 @@ def test_short_crested_fast_synthesis_equals_the_direct_double_sum():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         fast = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta)
         direct = random_sea.elevation(t, omega, amplitude, phase, prof, 1.0, 4.0, theta,
-                                    method="direct")
+                                      method="direct")
     assert np.max(np.abs(fast[0] - direct[0])) < 1e-12 * np.max(np.abs(direct[0]))
     assert np.max(np.abs(fast[1] - direct[1])) < 1e-9 * np.max(np.abs(direct[1]))
 

@@ -54,7 +54,7 @@ def test_one_pass_summary_rejects_non_finite_values():
     z[40] = np.nan
     with pytest.raises(ValueError, match="NaN"):
         record_statistics.summarise_record(z, 1.0, 4.0, opts.elevation_edges, opts.maxima_edges,
-                            opts.crest_edges)
+                                           opts.crest_edges)
 
 
 def test_uniform_counts_equal_numpy_histogram():

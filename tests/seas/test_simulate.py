@@ -204,7 +204,7 @@ def test_bad_input_errors_and_warnings(paper_spectrum, sea):
         random_sea.check_sampling(sea, 600.0, 0.1)
     with pytest.raises(ValueError, match="symmetric"):
         random_sea.elevation([0.0, 1.0], [1.0, 2.0], [1.0, 1.0], [0.0, 0.0],
-                           kernels=(np.array([[1.0, 2.0], [0.0, 1.0]]), np.zeros((2, 2))))
+                             kernels=(np.array([[1.0, 2.0], [0.0, 1.0]]), np.zeros((2, 2))))
     with pytest.raises(ValueError, match="profile or explicit kernels"):
         random_sea.elevation([0.0], [1.0], [1.0], [0.0])
 

@@ -153,7 +153,7 @@ def test_sea_state_results_carry_the_omission_effect() -> None:
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         res = shear_effect.analyse_sea_state(w, s, {"following": profiles.exponential(2.5, -0.3)},
-                                   settings, g=1.0)
+                                             settings, g=1.0)
     free, fol = res
     assert free.critical_pairs == 0 and free.omission_skewness == 0.0 and not free.omission_flag
     assert fol.critical_pairs > 0

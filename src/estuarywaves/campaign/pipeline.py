@@ -167,15 +167,15 @@ def _screen_task(payload):
     omega, density, profs, depth, deep_ref = payload
     settings = shear_effect.SimulationSettings(realisations=0, exact_tails=False)
     return shear_effect.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
-                                              deep_reference=deep_ref)
+                                          deep_reference=deep_ref)
 
 
 def _screen_plan_task(payload):
     """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
     omega, density, plan, frame, exact = payload
     settings = shear_effect.SimulationSettings(realisations=0, exact_tails=exact[0],
-                                                   exact_components=exact[1],
-                                                   reference_samples=exact[2], seed=exact[3])
+                                               exact_components=exact[1],
+                                               reference_samples=exact[2], seed=exact[3])
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
     results = [predictions.analyse_plan(p, m, settings, frame, g=G)
                for p, m in zip(plan, mapped, strict=True)]

@@ -525,7 +525,7 @@ def prediction_sea(
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
                                                      estimate_error=False)
         sea = random_sea.sea_state(omega, density, profile, n_components, g, depth,
-                                 kernels=(a_plus, a_minus), wavenumbers=info.k)
+                                   kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:
         sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return sea, info

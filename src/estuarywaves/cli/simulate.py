@@ -99,8 +99,8 @@ def build_simulate(parser: argparse.ArgumentParser):
             deep_reference = ("no_shear", args.profile) if depth is not None else ()
             if args.frame == "surface" and opts.surface_current == 0.0:
                 res = shear_effect.analyse_sea_state(om, dens, {args.profile: prof},
-                                                         settings, g=args.g, depth=depth,
-                                                         deep_reference=deep_reference)
+                                                     settings, g=args.g, depth=depth,
+                                                     deep_reference=deep_reference)
             else:
                 res = _framed(om, dens, prof, args, opts, settings, depth, deep_reference)
         finally:

@@ -143,7 +143,7 @@ def kernel_skewness(
     if not a2.sum() > 0:
         raise ValueError("amplitude: all zero")
     return narrow_band.leading_order_skewness(0.5 * a2, a_plus, a_minus,
-                                         random_amplitudes=random_amplitudes)
+                                              random_amplitudes=random_amplitudes)
 
 
 def _nearest_regular(ratio: NDArray, regular: NDArray, targets: NDArray) -> list[NDArray]:
