@@ -33,11 +33,11 @@ from estuarywaves.campaign import short_crested
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.fielddata import (
     extrapolation,
+    jonswap_fit,
     pairing,
     tidal,
     water_depth,
 )
-from estuarywaves.fielddata import jonswap_fit as fitting
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.seas import directions, spectra, spreading
@@ -137,7 +137,7 @@ class SeaStateInput:
 
 
 
-# ---------------------------------------------------------------- 1. inputs
+# ---------------------------------------------------------------- inputs
 
 
 def load_inputs(cfg: CampaignConfig) -> CampaignInputs:
@@ -208,7 +208,7 @@ def _require_utc(ds: xr.Dataset, what: str) -> None:
         raise ConfigError(str(exc).removeprefix("pair: ")) from None
 
 
-# ---------------------------------------------------------------- 2. sea states
+# ---------------------------------------------------------------- sea states
 
 
 def _band(ds: xr.Dataset, i: int, band_hz: tuple[float, float]):
@@ -222,7 +222,7 @@ def _fit_task(payload):
     f, e, band = payload
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return fitting.fit_jonswap_1d(f, e, band=band)
+        return jonswap_fit.fit_jonswap_1d(f, e, band=band)
 
 
 def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,
