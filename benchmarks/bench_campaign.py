@@ -54,7 +54,8 @@ def _synthetic_payloads(n: int, depth: float | None = None):
     """Payloads of ``pipeline._screen_task`` for :func:`_synthetic_sea_states` (the
     surface frame: the profiles shifted to ``U(0) = 0``)."""
     deep_reference = ("no_shear", "shifted_like") if depth is not None else ()
-    return [(om, dens, {"shifted_like": profiles.to_surface_frame(prof)}, depth, deep_reference)
+    return [campaign.ScreenTask(om, dens, {"shifted_like": profiles.to_surface_frame(prof)},
+                                depth, deep_reference)
             for om, dens, prof in _synthetic_sea_states(n)]
 
 
@@ -68,7 +69,7 @@ def _earth_payloads(n: int, depth: float):
         plan = predictions.plan_for({"shifted_like": profiles.to_surface_frame(earth)},
                                     {"shifted_like": u0}, "shifted_like", "earth", depth,
                                     ("no_shear", "shifted_like"))
-        out.append((om, dens, plan, "earth", (False, 64, 0, 0)))  # narrow band only
+        out.append(campaign.PlanScreenTask(om, dens, plan, "earth", False, 64, 0, 0))  # narrow band
     return out
 
 

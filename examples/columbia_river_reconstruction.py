@@ -442,7 +442,7 @@ def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
         prof = runs[f"{tide}_polynomial"]["profile"]
         truth = runs[f"{tide}_polynomial"]["result"]
         u0 = surface_current(prof)
-        earth = predictions.earth_current(prof, u0)
+        earth = frames.earth_current(prof, u0)
         buoy = frames.absolute_spectrum(w, dens, earth, g=G, depth=depth)
         keep = ~buoy.blocked
         wa, sa = buoy.omega_abs[keep], buoy.density_abs[keep]
@@ -462,7 +462,7 @@ def analyse_moored(rec: Reconstruction, runs: dict[str, dict],
             res = {}
             for key, pp, ep in (("shear", p, earth_p),
                                 ("free", ref_p, None if earth_p is None else
-                                 predictions.earth_current(profiles.uniform(), u0))):
+                                 frames.earth_current(profiles.uniform(), u0))):
                 # skipping the Doppler step ignores the current: U(0) = 0
                 plan = predictions.Plan(key, pp, depth, ep, u0 if ep is not None else 0.0)
                 mapped = predictions.map_plan(wa, sa, plan, "earth", g=G)

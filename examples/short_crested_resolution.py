@@ -36,8 +36,9 @@ import warnings
 import numpy as np
 import pandas as pd
 
-from estuarywaves.campaign import config, inputs, predictions, short_crested
+from estuarywaves.campaign import config, inputs, short_crested
 from estuarywaves.campaign.shear_effect import resample
+from estuarywaves.fielddata import frames
 from estuarywaves.io.tables import write_csv
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.atomic import atomic_write_bytes
@@ -76,10 +77,10 @@ def main(argv: list[str] | None = None) -> int:
     for s in _states(cfg, args.states):
         spread = s.spreading
         n_file = int(spread.frequencies)
-        earth = predictions.earth_vector(s.vector)
+        earth = frames.earth_vector(s.vector)
         measured = short_crested.EarthFrameSea(s.omega, s.density, spread, earth)
         still = short_crested.EarthFrameSea(s.omega, s.density, spread,
-                                            predictions.uniform_vector(np.zeros(2)))
+                                            frames.uniform_vector(np.zeros(2)))
         om, dens = resample(*spectra.check_density(s.omega, s.density), 16 * cfg.n_components)
         params = spectra.spectral_parameters(om, dens)
         for factor in FACTORS:

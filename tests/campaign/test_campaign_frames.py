@@ -210,7 +210,7 @@ def test_spread_mapping_conserves_variance_and_is_the_identity_without_current()
     # up to the share of the directions below 10⁻⁴ of the peak, given to the others
     np.testing.assert_allclose(sp.at(float(om[20])), d, rtol=1e-4, atol=1e-4 * d.max())
     # a following uniform current along the waves: variance kept, frequencies lowered
-    moving = predictions.uniform_vector(np.array([0.5 * np.cos(0.3), 0.5 * np.sin(0.3)]))
+    moving = frames.uniform_vector(np.array([0.5 * np.cos(0.3), 0.5 * np.sin(0.3)]))
     w, s, sp, share = predictions.map_spread(om, dens, spread, moving)
     assert share == 0
     assert trapezoid(s, w) == pytest.approx(trapezoid(dens, om), rel=2e-3)

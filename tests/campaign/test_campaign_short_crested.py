@@ -208,6 +208,7 @@ def _earth_and_reference(u_along: float, theta_mean: float = 0.3):
     from estuarywaves.campaign import predictions
     from estuarywaves.campaign import short_crested as sc
     from estuarywaves.campaign.shear_effect import SimulationSettings
+    from estuarywaves.fielddata import frames
     from estuarywaves.physics.profiles import uniform
 
     omega, density, spread = _spread_sea(theta_mean)
@@ -215,7 +216,7 @@ def _earth_and_reference(u_along: float, theta_mean: float = 0.3):
                                   seed=3, workers=1)
     ref = sc.analyse_short_crested(omega, density, "no_current" + SPREAD_SUFFIX, uniform(),
                                    spread, settings)
-    current = predictions.uniform_vector(u_along * np.array([np.cos(theta_mean),
+    current = frames.uniform_vector(u_along * np.array([np.cos(theta_mean),
                                                              np.sin(theta_mean)]))
     om, dens, mapped, _ = predictions.map_spread(omega, density, spread, current)
     earth = sc.EarthFrameSea(omega, density, spread, current)

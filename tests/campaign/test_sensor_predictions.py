@@ -8,6 +8,7 @@ from scipy.integrate import trapezoid
 
 from estuarywaves.campaign.sensor_predictions import (
     RESAMPLE_POINTS,
+    SensorTask,
     sensor_skewness,
     sensor_task,
 )
@@ -103,5 +104,5 @@ def test_bad_sensor_and_a_backwards_wave_are_one_line_errors():
     with pytest.raises(ValueError, match="sensor must be one of"):
         _skewness("laser")
     om, dens = _spectrum()
-    lam, why = sensor_task((om, dens, uniform(), "fixed", -20.0, None, 32))
+    lam, why = sensor_task(SensorTask(om, dens, uniform(), "fixed", -20.0, None, 32))
     assert np.isnan(lam) and "absolute frequency" in why

@@ -37,6 +37,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
+from numpy.typing import NDArray
 
 from estuarywaves.campaign import predictions, short_crested, uncertainty, uncertainty_summary
 from estuarywaves.campaign import shear_effect as shear_comparison
@@ -56,10 +57,10 @@ from estuarywaves.campaign.measured_columns import (
     block_sensor,
     read_records,
 )
-from estuarywaves.campaign.sensor_predictions import sensor_task
+from estuarywaves.campaign.sensor_predictions import SensorTask, sensor_task
 from estuarywaves.campaign.summary import summarise
 from estuarywaves.campaign.warning_summary import SEA_STATE_PREFIX
-from estuarywaves.fielddata import extrapolation
+from estuarywaves.fielddata import extrapolation, frames
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import cluster, map_tasks
 from estuarywaves.runtime.threads import single_threaded, solver_threads
@@ -142,8 +143,8 @@ def short_crested_jobs(cfg: CampaignConfig, state: SeaStateInput) -> list:
     th = state.spreading.theta_mean
     along = float(np.cos(th) * u0[0] + np.sin(th) * u0[1])
     return [(predictions.NO_CURRENT + sfx, profiles.uniform(), None, 0.0),
-            ("no_shear" + sfx, profiles.uniform(), predictions.uniform_vector(u0), along),
-            (cfg.primary + sfx, state.vector.profile, predictions.earth_vector(state.vector),
+            ("no_shear" + sfx, profiles.uniform(), frames.uniform_vector(u0), along),
+            (cfg.primary + sfx, state.vector.profile, frames.earth_vector(state.vector),
              along)]
 
 
@@ -156,31 +157,97 @@ def sea_state_seed(seed: int, index: int) -> int:
 # ---------------------------------------------------------------- 3. screening
 
 
-def _screen_task(payload):
-    """Narrow-band results of one sea state's profiles on its measured spectrum
-    (``(omega, density, {name: profile}, depth, deep_reference)``; the surface frame)."""
-    omega, density, profs, depth, deep_ref = payload
+@dataclass(frozen=True, eq=False)
+class ScreenTask:
+    """One sea state's profiles on its measured spectrum (the surface frame).
+
+    ``omega`` (rad/s) and ``density`` (m²·s) the spectrum, ``profiles`` the
+    surface-frame profiles by name, ``depth`` (m or None) and
+    ``deep_reference`` the profiles also analysed in deep water.
+    """
+
+    omega: NDArray
+    density: NDArray
+    profiles: dict
+    depth: float | None
+    deep_reference: tuple[str, ...]
+
+
+@dataclass(frozen=True, eq=False)
+class PlanScreenTask:
+    """One sea state's predictions (:func:`sea_state_plan`) to map and screen.
+
+    ``omega``, ``density`` the measured spectrum, ``plan`` its
+    :class:`~estuarywaves.campaign.predictions.Plan` list, ``frame`` the
+    spectrum's frame; ``exact_tails``, ``exact_components``,
+    ``reference_samples`` and ``seed`` those of
+    :class:`~estuarywaves.campaign.shear_effect.SimulationSettings`.
+    """
+
+    omega: NDArray
+    density: NDArray
+    plan: list
+    frame: str
+    exact_tails: bool
+    exact_components: int
+    reference_samples: int
+    seed: int
+
+
+@dataclass(frozen=True, eq=False)
+class EnsembleTask:
+    """One prediction's Monte Carlo ensemble.
+
+    ``omega``, ``density`` the spectrum (mapped for a long-crested prediction,
+    measured for a short-crested one), ``name`` and ``profile`` the prediction,
+    ``settings`` its :class:`~estuarywaves.campaign.shear_effect.SimulationSettings`,
+    ``depth`` (m or None) and ``frame`` the spectrum's frame.  A long-crested
+    prediction (``spreading`` None) carries its ``plan`` and ``mapped`` spectrum;
+    a short-crested one its ``spreading``, the Earth-frame current ``earth``
+    (None in the surface frame) and ``u_along``, ``U(0)`` along the mean
+    direction (m/s).
+    """
+
+    omega: NDArray
+    density: NDArray
+    name: str
+    profile: object
+    settings: shear_comparison.SimulationSettings
+    depth: float | None
+    frame: str
+    spreading: object = None
+    earth: object = None
+    u_along: float = 0.0
+    plan: object = None
+    mapped: object = None
+
+
+def _screen_task(task: ScreenTask):
+    """Narrow-band results of one sea state's profiles on its measured spectrum."""
     settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=False)
-    return shear_comparison.analyse_sea_state(omega, density, profs, settings, g=G, depth=depth,
-                                              deep_reference=deep_ref)
+    return shear_comparison.analyse_sea_state(task.omega, task.density, task.profiles, settings,
+                                              g=G, depth=task.depth,
+                                              deep_reference=task.deep_reference)
 
 
-def _screen_plan_task(payload):
+def _screen_plan_task(task: PlanScreenTask):
     """One sea state's predictions (:func:`sea_state_plan`), mapped and screened."""
-    omega, density, plan, frame, exact = payload
-    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=exact[0],
-                                                   exact_components=exact[1],
-                                                   reference_samples=exact[2], seed=exact[3])
+    omega, density, plan, frame = task.omega, task.density, task.plan, task.frame
+    settings = shear_comparison.SimulationSettings(realisations=0, exact_tails=task.exact_tails,
+                                                   exact_components=task.exact_components,
+                                                   reference_samples=task.reference_samples,
+                                                   seed=task.seed)
     mapped = [predictions.map_plan(omega, density, p, frame, g=G) for p in plan]
     results = [predictions.analyse_plan(p, m, settings, frame, g=G)
                for p, m in zip(plan, mapped, strict=True)]
     return results, mapped
 
 
-def _simulate_task(payload):
-    omega, density, name, prof, settings, depth, spread, extra = payload
+def _simulate_task(task: EnsembleTask):
+    omega, density, name, prof = task.omega, task.density, task.name, task.profile
+    settings, depth, spread, frame = task.settings, task.depth, task.spreading, task.frame
     if spread is not None:
-        earth, u_along, frame = extra
+        earth, u_along = task.earth, task.u_along
         measured = None if earth is None else short_crested.EarthFrameSea(omega, density,
                                                                           spread, earth)
         mapped = predictions.Mapped(omega, density, u_along)
@@ -190,11 +257,11 @@ def _simulate_task(payload):
                                                                  g=G, depth=depth)
                 mapped = predictions.Mapped(om, dens, u_along, blocked_share=share)
             along = profiles.as_vector(prof).along(spread.theta_mean)
-            mapped.doppler_peak, mapped.tp_intrinsic, mapped.tp_absolute = predictions.peak(
+            mapped.doppler_peak, mapped.tp_intrinsic, mapped.tp_absolute = frames.peak(
                 mapped.omega, mapped.density, along, u_along, G, depth)
             if name.startswith(predictions.NO_CURRENT):
                 mapped.doppler_peak, mapped.tp_absolute = 0.0, mapped.tp_intrinsic
-            mapped.notes = predictions.frame_notes(mapped.doppler_peak, mapped.blocked_share,
+            mapped.notes = frames.frame_notes(mapped.doppler_peak, mapped.blocked_share,
                                                    frame if earth is not None else "surface")
         except ValueError as exc:
             return predictions.frame_fields(predictions.error_result(name, prof, depth, str(exc)),
@@ -206,8 +273,7 @@ def _simulate_task(payload):
         except ValueError as exc:
             res = predictions.error_result(name, prof, depth, str(exc))
         return predictions.frame_fields(res, mapped, frame)
-    plan, mapped, frame = extra
-    return predictions.analyse_plan(plan, mapped, settings, frame, g=G)
+    return predictions.analyse_plan(task.plan, task.mapped, settings, frame, g=G)
 
 
 def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
@@ -228,9 +294,9 @@ def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None
     (:mod:`estuarywaves.campaign.predictions`); ``mapped_out``, if given, receives
     ``{index: [Mapped, ...]}`` in plan order for the ensembles.
     """
-    payloads = [(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]), s.frame,
-                 (cfg.exact_tails, cfg.exact_components, cfg.reference_samples,
-                  sea_state_seed(cfg.seed, s.index)))
+    payloads = [PlanScreenTask(s.omega, s.density, sea_state_plan(cfg, s, extraps[s.index]),
+                               s.frame, cfg.exact_tails, cfg.exact_components,
+                               cfg.reference_samples, sea_state_seed(cfg.seed, s.index))
                 for s in states]
     out = map_tasks(_screen_plan_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="screening", progress=progress, client=client)
@@ -263,12 +329,12 @@ def select_for_ensembles(cfg, states, screened) -> list[int]:
     return sorted(chosen)
 
 
-def _ensemble_cost(payload) -> float:
+def _ensemble_cost(task: EnsembleTask) -> float:
     """Relative cost of an ensemble task: the kernels dominate it, the directional ones most,
     those of a curved profile more than the closed form of an uncurved one."""
-    if payload[6] is not None:
+    if task.spreading is not None:
         return 8.0
-    return 1.0 if getattr(payload[3], "is_linear", False) else 4.0
+    return 1.0 if getattr(task.profile, "is_linear", False) else 4.0
 
 
 def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None,
@@ -298,13 +364,16 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
         plan = sea_state_plan(cfg, s, extraps[i])
         spectra_i = (mapped or {}).get(i) or [predictions.map_plan(s.omega, s.density, p,
                                                                    s.frame, g=G) for p in plan]
-        payloads += [(m.omega, m.density, p.name, p.profile,
-                      replace(settings, exact_sensitivity=p.name in ("no_shear", cfg.primary)),
-                      p.depth, None, (p, m, s.frame)) for p, m in zip(plan, spectra_i, strict=True)]
+        payloads += [EnsembleTask(m.omega, m.density, p.name, p.profile,
+                                  replace(settings,
+                                          exact_sensitivity=p.name in ("no_shear", cfg.primary)),
+                                  p.depth, s.frame, plan=p, mapped=m)
+                     for p, m in zip(plan, spectra_i, strict=True)]
         # the short-crested sea on the vector current (the same seed)
         sc_jobs = short_crested_jobs(cfg, s)
-        payloads += [(s.omega, s.density, name, prof, settings, s.depth, s.spreading,
-                      (earth, u_along, s.frame)) for name, prof, earth, u_along in sc_jobs]
+        payloads += [EnsembleTask(s.omega, s.density, name, prof, settings, s.depth, s.frame,
+                                  spreading=s.spreading, earth=earth, u_along=u_along)
+                     for name, prof, earth, u_along in sc_jobs]
         counts.append(len(plan) + len(sc_jobs))
     # longest tasks first, so that no worker is left with a long one at the end; the
     # results come back in payload order whatever the order of execution
@@ -348,8 +417,8 @@ def predict_for_sensors(cfg: CampaignConfig, records: ElevationRecords, states, 
             if m.error:
                 continue
             u0 = m.u_along if (s.frame == "earth" and plan[i].earth is not None) else 0.0
-            payloads.append((m.omega, m.density, plan[i].profile, sensor, u0, plan[i].depth,
-                             cfg.n_components))
+            payloads.append(SensorTask(m.omega, m.density, plan[i].profile, sensor, u0,
+                                       plan[i].depth, cfg.n_components))
             keys.append((s.index, name, sensor))
     out = map_tasks(sensor_task, payloads, workers=cfg.workers, scheduler=cfg.scheduler,
                     label="sensor predictions", progress=progress, client=client)

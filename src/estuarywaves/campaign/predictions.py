@@ -47,22 +47,19 @@ from numpy.typing import NDArray
 
 from estuarywaves.campaign import shear_effect, short_crested
 from estuarywaves.fielddata import frames
-from estuarywaves.physics import dispersion
-from estuarywaves.physics.profiles import (
-    Profile,
-    ShiftedProfile,
-    VectorProfile,
-    as_vector,
-    uniform,
-    vector,
+from estuarywaves.fielddata.frames import (  # noqa: F401
+    DOPPLER_NOTE,
+    SPREAD_MAP_DIRECTIONS,
+    earth_current,
+    frame_notes,
+    peak,
 )
+from estuarywaves.physics.profiles import Profile, VectorProfile, uniform
 
 __all__ = [
     "NO_CURRENT",
     "NO_SHEAR",
     "UNIFORM_PREFIX",
-    "DOPPLER_NOTE",
-    "SPREAD_MAP_DIRECTIONS",
     "Plan",
     "Mapped",
     "plan_for",
@@ -78,19 +75,6 @@ NO_CURRENT = "no_current"
 NO_SHEAR = "no_shear"
 #: ``no_shear/<method>``: the uniform current of another continuation's ``U(0)``.
 UNIFORM_PREFIX = "no_shear/"
-
-#: ``|k_p U(0)/ω_p|`` above which a row of an Earth-frame sea state carries a note.
-DOPPLER_NOTE = 0.1
-
-#: Directions on which a short-crested Earth-frame spectrum is mapped (uniform on 2π).
-SPREAD_MAP_DIRECTIONS = 24
-
-#: Most frequencies of a mapped short-crested spectrum's common grid.
-MAX_SPREAD_GRID = 2048
-
-#: Fewest unblocked components a mapped spectrum needs to be analysed.
-MIN_COMPONENTS = 8
-
 
 @dataclass(frozen=True)
 class Plan:
@@ -131,11 +115,6 @@ class Mapped:
     error: str = ""
     notes: list[str] = field(default_factory=list)
     interpolant: frames.InterpolatedDispersion | None = None
-
-
-def earth_current(profile: Profile, u0: float) -> Profile:
-    """The Earth-frame current of a surface-frame profile whose surface value is ``u0``."""
-    return ShiftedProfile(profile, float(u0))
 
 
 def plan_for(profs: dict, u0: dict, primary: str, frame: str, depth: float | None,
@@ -223,14 +202,6 @@ def analyse_plan(plan: Plan, mapped: Mapped, settings: shear_effect.SimulationSe
     return frame_fields(res, mapped, frame)
 
 
-def peak(omega: NDArray, density: NDArray, profile: Profile, u0: float, g: float,
-          depth: float | None) -> tuple[float, float, float]:
-    """``(k_p U(0)/ω_p, T_p intrinsic, T_p absolute)`` at the largest density."""
-    wp = float(omega[int(np.argmax(density))])
-    kp = float(dispersion.wavenumber(np.array([wp]), profile, g, depth)[0])
-    return kp * u0 / wp, 2 * np.pi / wp, 2 * np.pi / (wp + kp * u0)
-
-
 def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
              g: float = 9.81) -> Mapped:
     """The spectrum of one :class:`Plan`: mapped on ``plan.earth`` (or the measured one).
@@ -254,7 +225,7 @@ def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
     order = np.argsort(fs.omega[keep])
     out = Mapped(fs.omega[keep][order], fs.density[keep][order], plan.u_along,
                  blocked_share=float(fs.blocked_fraction), interpolant=fs.dispersion)
-    if keep.sum() < MIN_COMPONENTS or not np.any(out.density > 0):
+    if keep.sum() < frames.MIN_MAPPED_COMPONENTS or not np.any(out.density > 0):
         out.error = (f"only {int(keep.sum())} of {keep.size} components have a wave on the "
                      f"current (blocked share {fs.blocked_fraction:.0%})")
         return out
@@ -264,22 +235,6 @@ def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
     out.tp_intrinsic, out.tp_absolute = 2 * np.pi / wp, 2 * np.pi / (wp + kp * plan.u_along)
     out.notes = frame_notes(out.doppler_peak, out.blocked_share, frame)
     return out
-
-
-def frame_notes(doppler_peak: float, blocked_share: float, frame: str) -> list[str]:
-    """Validity notes of the frame mapping (Doppler shift, blocked variance)."""
-    notes = []
-    if frame == "earth" and abs(doppler_peak) > DOPPLER_NOTE:
-        notes.append(f"Doppler shift at the peak k_p U(0)/omega_p = {doppler_peak:+.2f}: "
-                     "the frame of the spectrum matters")
-    if blocked_share > frames.BLOCKED_LIMIT:
-        notes.append(f"blocked share {blocked_share:.1%} of the measured variance exceeds "
-                     f"{frames.BLOCKED_LIMIT:.0%}: waves blocked by the opposing current; "
-                     "not a valid prediction")
-    elif blocked_share >= 1e-3:
-        notes.append(f"{blocked_share:.1%} of the measured variance is blocked by the current "
-                     "and omitted")
-    return notes
 
 
 def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str):
@@ -297,89 +252,19 @@ def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str)
     return result
 
 
-def earth_vector(vec_extrapolation) -> VectorProfile:
-    """The Earth-frame vector current of a :class:`VectorExtrapolation`."""
-    p = vec_extrapolation.profile
-    u0 = vec_extrapolation.surface_current
-    return vector(ShiftedProfile(p.u_x, float(u0[0])), ShiftedProfile(p.u_y, float(u0[1])))
-
-
-def uniform_vector(u0: NDArray) -> VectorProfile:
-    """A depth-uniform Earth-frame vector current ``(u_east, u_north)``."""
-    return vector(ShiftedProfile(uniform(), float(u0[0])), ShiftedProfile(uniform(), float(u0[1])))
-
-
 def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_crested.SeaStateSpread,
                earth: Profile | VectorProfile, g: float = 9.81, depth: float | None = None):
     """A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, spread, share)``.
 
-    The mapping of every ``ω_a`` (its intrinsic ``ω`` and Jacobian ``dω_a/dω``)
-    depends on the direction only through the current along it: it is computed
-    by :func:`~estuarywaves.fielddata.frames.intrinsic_spectrum` on
-    ``SPREAD_MAP_DIRECTIONS`` directions (those within one of a direction with
-    more than 10⁻⁴ of the largest density) and interpolated linearly in ``θ``
-    onto the spread's own direction grid, where the measured ``D(θ; ω_a)`` is
-    kept as it is (directions outside the mapped ones carry less than 10⁻⁴ of
-    the peak and give their share to the others).  A direction next to a
-    blocked one is blocked.  ``S(ω, θ) = S_a(ω_a) D(θ; ω_a) dω_a/dω`` of every
-    direction is interpolated (linearly, 0 outside its range) on a common
-    intrinsic grid, the union of the mapped frequencies (thinned to at most
-    ``MAX_SPREAD_GRID``; without a current the measured grid, and the mapping
-    the identity); then ``S(ω) = Σ S(ω, θ) Δθ`` and ``D(θ; ω) = S(ω, θ)/S(ω)``.
-    ``share`` is the blocked share of the variance.
+    ``D(θ; ω_a)`` of ``spreading`` at every measured frequency, mapped by
+    :func:`~estuarywaves.fielddata.frames.intrinsic_spread`; ``spread`` is the
+    mapped :class:`~estuarywaves.campaign.short_crested.SeaStateSpread` on the
+    common intrinsic grid, ``share`` the blocked share of the variance.
     """
-    n = SPREAD_MAP_DIRECTIONS
-    dth = 2 * np.pi / n
-    th = np.arange(n) * dth
     thf = np.asarray(spreading.theta, dtype=float)
-    dthf = 2 * np.pi / thf.size
     dfine = np.array([spreading.at(w) for w in omega_abs])                 # (nω, nθ)
-    coarse = np.array([np.interp(th, thf, row, period=2 * np.pi) for row in dfine])
-    e = density_abs[:, None] * coarse
-    used = e.max(axis=0) > 1e-4 * e.max()
-    used = used | np.roll(used, 1) | np.roll(used, -1)
-    idx = np.flatnonzero(used)
-    fs = frames.intrinsic_spectrum(np.repeat(omega_abs, idx.size), np.ones(omega_abs.size
-                                   * idx.size), as_vector(earth),
-                                   theta=np.tile(th[idx], omega_abs.size), g=g, depth=depth)
-    w_c = fs.omega.reshape(omega_abs.size, idx.size)                    # NaN where blocked
-    jac_c = fs.density.reshape(omega_abs.size, idx.size)                # dω_a/dω
-    pos = np.full(n, -1)
-    pos[idx] = np.arange(idx.size)
-    j0 = np.floor(thf / dth + 1e-12).astype(int) % n
-    j1 = (j0 + 1) % n
-    frac = (thf - j0 * dth) / dth
-    inside = used[j0] & used[j1]
-    cols = np.flatnonzero(inside)
-    a, b, f = pos[j0[cols]], pos[j1[cols]], frac[cols][None, :]
-    same = w_c[:, a] == w_c[:, b]  # the same current along both (e.g. none): exact
-    w = np.where(same, w_c[:, a], (1 - f) * w_c[:, a] + f * w_c[:, b])
-    jac = np.where(same & (jac_c[:, a] == jac_c[:, b]), jac_c[:, a],
-                   (1 - f) * jac_c[:, a] + f * jac_c[:, b])
-    d = dfine[:, cols]
-    d = d / np.maximum(d.sum(axis=1, keepdims=True) * dthf, np.finfo(float).tiny)
-    weights = frames._quadrature_weights(np.asarray(omega_abs, dtype=float))
-    var = density_abs[:, None] * d * weights[:, None] * dthf
-    blocked = ~np.isfinite(w)
-    share = float(var[blocked].sum() / var.sum()) if var.sum() > 0 else 0.0
-    s = np.where(blocked, 0.0, density_abs[:, None] * d * np.where(blocked, 0.0, jac))
-    if (~blocked).sum() < MIN_COMPONENTS:
-        raise ValueError(f"short-crested spectrum blocked by the current: blocked share "
-                         f"{share:.0%}")
-    grid = np.unique(w[~blocked])
-    if grid.size > MAX_SPREAD_GRID:
-        grid = np.unique(np.concatenate([grid[:: grid.size // MAX_SPREAD_GRID + 1],
-                                         grid[-1:]]))
-    on_grid = np.zeros((grid.size, thf.size))
-    for c, col in enumerate(cols):
-        ok = ~blocked[:, c]
-        if ok.sum() >= 2:
-            order = np.argsort(w[ok, c])
-            on_grid[:, col] = np.interp(grid, w[ok, c][order], s[ok, c][order], left=0.0,
-                                        right=0.0)
-    total = on_grid.sum(axis=1) * dthf
-    with np.errstate(invalid="ignore", divide="ignore"):
-        dist = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
+    grid, total, dist, share = frames.intrinsic_spread(omega_abs, density_abs, thf, dfine,
+                                                       earth, g=g, depth=depth)
     spread = short_crested.SeaStateSpread(grid, thf, dist, spreading.theta_mean,
                                           spreading.source + ", mapped from the Earth frame",
                                           spreading.directions, spreading.frequencies)

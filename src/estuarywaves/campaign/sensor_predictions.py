@@ -65,7 +65,7 @@ from estuarywaves.theory.band_skewness import filtered_third_moment
 from estuarywaves.theory.narrow_band import second_order_skewness
 
 __all__ = ["RESAMPLE_POINTS", "SKEWNESS_METHODS", "SensorRecord", "sensor_record",
-           "record_skewness", "sensor_skewness", "sensor_task"]
+           "record_skewness", "sensor_skewness", "SensorTask", "sensor_task"]
 
 #: Fewest frequencies the spectrum is resampled to before its equal-energy discretisation
 #: (or 64 per component of the quadrature, if more).
@@ -224,12 +224,27 @@ def sensor_skewness(
                            sigma)
 
 
-def sensor_task(payload) -> tuple[float, str]:
-    """:func:`sensor_skewness` of one payload ``(omega, density, profile, sensor, u0, depth,
-    n_components)``: ``(λ₃, "")``, or ``(NaN, why)`` if it cannot be computed."""
-    omega, density, profile, sensor, u0, depth, n = payload
+@dataclass(frozen=True, eq=False)
+class SensorTask:
+    """One prediction for a sensor: the spectrum ``omega`` (rad/s), ``density`` (m²·s) in
+    the engine's frame, the surface-frame ``profile``, the ``sensor`` kind, ``u0`` the
+    surface current along the waves (m/s), ``depth`` (m or None) and ``n_components``."""
+
+    omega: NDArray
+    density: NDArray
+    profile: Profile
+    sensor: str
+    u0: float
+    depth: float | None
+    n_components: int
+
+
+def sensor_task(task: SensorTask) -> tuple[float, str]:
+    """:func:`sensor_skewness` of one :class:`SensorTask`: ``(λ₃, "")``, or ``(NaN, why)``
+    if it cannot be computed."""
     try:
-        return sensor_skewness(omega, density, profile, sensor, surface_current=u0,
-                               depth=depth, n_components=n), ""
+        return sensor_skewness(task.omega, task.density, task.profile, task.sensor,
+                               surface_current=task.u0, depth=task.depth,
+                               n_components=task.n_components), ""
     except ValueError as exc:
         return np.nan, str(exc)

@@ -27,13 +27,14 @@ dimensionless.  Durations and time steps are given in peak periods.
 from __future__ import annotations
 
 import warnings
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 import estuarywaves.theory as theory
 from estuarywaves.campaign import exact_statistics
+from estuarywaves.fielddata.frames import earth_fixed
 from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
@@ -263,7 +264,7 @@ def narrowband(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ):
     """Narrow-band skewness and rogue probability on ``profile``.
 
@@ -272,7 +273,7 @@ def narrowband(
     from :func:`estuarywaves.theory.crest_exceedance` with both terms (in deep
     water ``exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``).
 
-    ``interpolant`` (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`,
+    ``interpolant`` (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`,
     optional) gives the wavenumbers where it covers them.
 
     Returns
@@ -310,7 +311,7 @@ def shear_summary(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> dict[str, float]:
     """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
     steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
@@ -391,7 +392,7 @@ def analyse_profile(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -420,7 +421,7 @@ def analyse_profile(
         one-point statistics, the same in both frames.
     interpolant : InterpolatedDispersion, optional
         ``k(ω)`` of the spectrum's mapping
-        (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`, to 1e-12 of the
+        (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`, to 1e-12 of the
         dispersion solve): the narrow-band wavenumbers where it covers them.
     """
     om, dens = spectra.check_density(omega, density)
@@ -521,7 +522,7 @@ def prediction_sea(
 
     Kernels with critical-layer entries omitted (counted in the info); recorded at
     a point fixed in the Earth frame when ``surface_current`` is not 0
-    (:func:`earth_fixed`).
+    (:func:`~estuarywaves.fielddata.frames.earth_fixed`).
     """
     w, _, _ = simulate.equal_energy_components(omega, density, n_components)
     with warnings.catch_warnings():
@@ -533,20 +534,6 @@ def prediction_sea(
     if surface_current:
         sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return sea, info
-
-
-def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
-    """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
-
-    ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
-    of the intrinsic frequencies.  Raises ``ValueError`` if a component's absolute
-    frequency is not positive.
-    """
-    omega_abs = sea.omega + np.asarray(doppler, dtype=float)
-    if not np.all(omega_abs > 0):
-        raise ValueError("a component's absolute frequency omega + k.U(0) is not positive "
-                         "(a wave carried backwards by the current)")
-    return replace(sea, omega=omega_abs)
 
 
 def ensemble_statistics(
@@ -630,7 +617,7 @@ def analyse_or_report(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
@@ -681,7 +668,7 @@ def analyse_job(
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """One analysis of :func:`sea_state_jobs` (``surface_current``: :func:`analyse_profile`).
 

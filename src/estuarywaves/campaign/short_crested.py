@@ -50,11 +50,11 @@ from estuarywaves.campaign.shear_effect import (
     ProfileResult,
     SimulationSettings,
     analyse_or_report,
-    earth_fixed,
     ensemble_statistics,
     resample,
 )
 from estuarywaves.fielddata import frames
+from estuarywaves.fielddata.frames import earth_fixed
 from estuarywaves.physics import second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector
@@ -154,7 +154,7 @@ def earth_frame_sea(
     ``earth.current`` along their direction (``ω_a = ω + k k̂·U₀``, their
     energy unchanged), and given the kernels of ``(ω, θ)`` on the surface-frame
     ``profile``; the returned sea has the absolute frequencies ``ω_a``
-    (:func:`estuarywaves.campaign.shear_effect.earth_fixed`) and the random
+    (:func:`estuarywaves.fielddata.frames.earth_fixed`) and the random
     numbers of its components' positions (``draws``).  ``params`` are those of
     the intrinsic spectrum.
 

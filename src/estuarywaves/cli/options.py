@@ -165,11 +165,12 @@ def _sea(args, profile=None):
 def _frame_sea(args, profile, om, dens):
     """The options' spectrum in the engine's frame, and one printed line on its frame."""
     from estuarywaves.campaign import predictions
+    from estuarywaves.fielddata import frames
     from estuarywaves.runtime.errors import DataError
 
     u0 = float(args.surface_current)
     frame = args.frame
-    earth = predictions.earth_current(profile, u0) if frame == "earth" else None
+    earth = frames.earth_current(profile, u0) if frame == "earth" else None
     plan = predictions.Plan(args.profile, profile, physics_depth(_depth(args)), earth, u0)
     mapped = predictions.map_plan(om, dens, plan, frame, g=args.g)
     if mapped.error:

@@ -88,24 +88,43 @@ Illinois false position, each iteration one dispersion solve.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
-from numba import njit
 from numpy.typing import ArrayLike, NDArray
 from scipy import fft, optimize
 
 from estuarywaves.physics import dispersion
-from estuarywaves.physics.profiles import Profile, VectorProfile, as_vector, to_surface_frame
+from estuarywaves.physics.dispersion.interpolated import InterpolatedDispersion, clenshaw
+from estuarywaves.physics.profiles import (
+    Profile,
+    ShiftedProfile,
+    VectorProfile,
+    as_vector,
+    to_surface_frame,
+    uniform,
+    vector,
+)
 from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_group_ratio
+from estuarywaves.seas.random_sea import SeaState
 
 __all__ = [
     "BLOCKED_LIMIT",
     "FrameSpectrum",
-    "InterpolatedDispersion",
     "intrinsic_spectrum",
     "absolute_spectrum",
     "blocking_frequency",
+    "DOPPLER_NOTE",
+    "SPREAD_MAP_DIRECTIONS",
+    "MAX_SPREAD_GRID",
+    "MIN_MAPPED_COMPONENTS",
+    "earth_current",
+    "earth_vector",
+    "uniform_vector",
+    "peak",
+    "frame_notes",
+    "earth_fixed",
+    "intrinsic_spread",
 ]
 
 #: Blocked share of the variance above which a sea state is flagged (not analysed silently).
@@ -132,39 +151,6 @@ _GRID_MARGIN = 1.15
 _BRACKETED_ONLY = False
 #: More distinct directions than this are solved together (:func:`_towards_roots`).
 _SHARED_DIRECTIONS = 8
-
-
-@dataclass(frozen=True)
-class InterpolatedDispersion:
-    """``k(ω)`` in the engine's frame from the interpolant a mapping found its roots on.
-
-    ``k = k₀(ω) r̃(ln k₀)`` (module docstring) on ``omega_lo ≤ ω ≤ omega_hi``
-    (rad/s): within ``_INTERPOLANT_RTOL`` of the dispersion solves at its nodes;
-    a solve at other frequencies, on its own grids, differs from it by that
-    solve's discretization error (at most 5 % of its Richardson estimate, measured
-    on the demo's sea states).  ``coef`` are the Chebyshev coefficients of ``r̃``
-    on ``[lk_lo, lk_hi]`` in ``ln k₀``.
-    """
-
-    coef: NDArray[np.float64]
-    lk_lo: float
-    lk_hi: float
-    omega_lo: float
-    omega_hi: float
-    g: float
-    depth: float | None
-
-    def covers(self, omega: ArrayLike) -> bool:
-        """Whether every ``omega`` lies in the interpolant's range."""
-        om = np.asarray(omega, dtype=float)
-        return bool(np.all((om >= self.omega_lo) & (om <= self.omega_hi)))
-
-    def __call__(self, omega: ArrayLike) -> NDArray[np.float64]:
-        """``k`` (1/m) at ``omega`` (rad/s, within the range; any shape)."""
-        om = np.asarray(omega, dtype=float)
-        k0 = no_current_wavenumber(om.ravel(), self.g, self.depth)
-        t = (np.log(k0) - 0.5 * (self.lk_lo + self.lk_hi)) / (0.5 * (self.lk_hi - self.lk_lo))
-        return (k0 * _clenshaw(self.coef, np.ascontiguousarray(t))).reshape(om.shape)
 
 
 @dataclass(frozen=True)
@@ -390,23 +376,6 @@ def _chebyshev_coefficients(values: NDArray) -> NDArray:
     return c
 
 
-@njit(nogil=True, cache=True)
-def _clenshaw(coef, t):  # pragma: no cover - compiled
-    """``Σ_j coef_j T_j(t)`` at every ``t`` (Clenshaw's recurrence)."""
-    out = np.empty(t.size)
-    n = coef.size
-    for p in range(t.size):
-        tt = t[p]
-        b1 = 0.0
-        b2 = 0.0
-        for j in range(n - 1, 0, -1):
-            b0 = coef[j] + 2.0 * tt * b1 - b2
-            b2 = b1
-            b1 = b0
-        out[p] = coef[0] + tt * b1 - b2
-    return out
-
-
 def _uniform_roots(omega_abs: NDArray, u0: float, g: float, depth: float | None) -> NDArray:
     """First-branch roots of ``ω + u₀ k₀(ω) = ω_a`` on a uniform current (NaN: blocked).
 
@@ -484,8 +453,8 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         k0 = np.exp(lk)
         w = np.sqrt(g * k0 * (1.0 if depth is None else np.tanh(k0 * depth)))
         t = (lk - mid) / half
-        r = _clenshaw(coef, t)
-        return w, k0 * r, w / phase_to_group_ratio(k0, depth), k0 * (r + _clenshaw(dcoef, t))
+        r = clenshaw(coef, t)
+        return w, k0 * r, w / phase_to_group_ratio(k0, depth), k0 * (r + clenshaw(dcoef, t))
 
     # start: the tabulated inverse, then Newton in ln k₀ on ω + u₀k̃ = ω_a
     lk = np.interp(omega_abs, wa_nodes, x)
@@ -831,3 +800,176 @@ def absolute_spectrum(
         theta=th, surface_current=u_along, blocked=blocked, reason=_REASONS[status],
         blocked_fraction=_blocked_share(om, dens, blocked, th),
     )
+
+
+# --- the mappings of one prediction: its Earth-frame current, its peak, its notes, its spread
+
+#: ``|k_p U(0)/ω_p|`` above which a row of an Earth-frame sea state carries a note.
+DOPPLER_NOTE = 0.1
+
+#: Directions on which a short-crested Earth-frame spectrum is mapped (uniform on 2π).
+SPREAD_MAP_DIRECTIONS = 24
+
+#: Most frequencies of a mapped short-crested spectrum's common grid.
+MAX_SPREAD_GRID = 2048
+
+#: Fewest unblocked components a mapped spectrum needs to be analysed.
+MIN_MAPPED_COMPONENTS = 8
+
+
+def earth_current(profile: Profile, u0: float) -> Profile:
+    """The Earth-frame current of a surface-frame profile whose surface value is ``u0``."""
+    return ShiftedProfile(profile, float(u0))
+
+
+def earth_vector(vec_extrapolation) -> VectorProfile:
+    """The Earth-frame vector current of a :class:`VectorExtrapolation`."""
+    p = vec_extrapolation.profile
+    u0 = vec_extrapolation.surface_current
+    return vector(ShiftedProfile(p.u_x, float(u0[0])), ShiftedProfile(p.u_y, float(u0[1])))
+
+
+def uniform_vector(u0: NDArray) -> VectorProfile:
+    """A depth-uniform Earth-frame vector current ``(u_east, u_north)``."""
+    return vector(ShiftedProfile(uniform(), float(u0[0])), ShiftedProfile(uniform(), float(u0[1])))
+
+
+def peak(omega: NDArray, density: NDArray, profile: Profile, u0: float, g: float,
+         depth: float | None) -> tuple[float, float, float]:
+    """``(k_p U(0)/ω_p, T_p intrinsic, T_p absolute)`` at the largest density."""
+    wp = float(omega[int(np.argmax(density))])
+    kp = float(dispersion.wavenumber(np.array([wp]), profile, g, depth)[0])
+    return kp * u0 / wp, 2 * np.pi / wp, 2 * np.pi / (wp + kp * u0)
+
+
+def frame_notes(doppler_peak: float, blocked_share: float, frame: str) -> list[str]:
+    """Validity notes of the frame mapping (Doppler shift, blocked variance)."""
+    notes = []
+    if frame == "earth" and abs(doppler_peak) > DOPPLER_NOTE:
+        notes.append(f"Doppler shift at the peak k_p U(0)/omega_p = {doppler_peak:+.2f}: "
+                     "the frame of the spectrum matters")
+    if blocked_share > BLOCKED_LIMIT:
+        notes.append(f"blocked share {blocked_share:.1%} of the measured variance exceeds "
+                     f"{BLOCKED_LIMIT:.0%}: waves blocked by the opposing current; "
+                     "not a valid prediction")
+    elif blocked_share >= 1e-3:
+        notes.append(f"{blocked_share:.1%} of the measured variance is blocked by the current "
+                     "and omitted")
+    return notes
+
+
+def earth_fixed(sea: SeaState, doppler: NDArray) -> SeaState:
+    """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
+
+    ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
+    of the intrinsic frequencies.  Raises ``ValueError`` if a component's absolute
+    frequency is not positive.
+    """
+    omega_abs = sea.omega + np.asarray(doppler, dtype=float)
+    if not np.all(omega_abs > 0):
+        raise ValueError("a component's absolute frequency omega + k.U(0) is not positive "
+                         "(a wave carried backwards by the current)")
+    return replace(sea, omega=omega_abs)
+
+
+def intrinsic_spread(omega_abs: NDArray, density_abs: NDArray, theta: NDArray,
+                     spread_abs: NDArray, earth: Profile | VectorProfile, g: float = 9.81,
+                     depth: float | None = None
+                     ) -> tuple[NDArray, NDArray, NDArray, float]:
+    r"""A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, D, share)``.
+
+    Parameters
+    ----------
+    omega_abs : ndarray, shape (M,)
+        Absolute angular frequencies ``ω_a`` (rad/s), increasing.
+    density_abs : ndarray, shape (M,)
+        ``S_a(ω_a)``, m²·s.
+    theta : ndarray, shape (L,)
+        The spread's direction grid (radians from +x, uniform on 2π).
+    spread_abs : ndarray, shape (M, L)
+        ``D(θ; ω_a)`` at every measured frequency (1/rad).
+    earth : Profile or VectorProfile
+        The Earth-frame current.
+    g : float
+    depth : float or None
+
+    Returns
+    -------
+    (grid, total, distribution, share)
+        The common intrinsic grid ``ω`` (rad/s, shape (K,)), ``S(ω)`` (shape (K,)),
+        ``D(θ; ω)`` (shape (K, L)) and the blocked share of the variance.
+
+    Notes
+    -----
+    The mapping of every ``ω_a`` (its intrinsic ``ω`` and Jacobian ``dω_a/dω``)
+    depends on the direction only through the current along it: it is computed
+    by :func:`intrinsic_spectrum` on ``SPREAD_MAP_DIRECTIONS`` directions (those
+    within one of a direction with more than 10⁻⁴ of the largest density) and
+    interpolated linearly in ``θ`` onto the spread's own direction grid, where
+    the measured ``D(θ; ω_a)`` is kept as it is (directions outside the mapped
+    ones carry less than 10⁻⁴ of the peak and give their share to the others).
+    A direction next to a blocked one is blocked.
+    ``S(ω, θ) = S_a(ω_a) D(θ; ω_a) dω_a/dω`` of every direction is interpolated
+    (linearly, 0 outside its range) on a common intrinsic grid, the union of the
+    mapped frequencies (thinned to at most ``MAX_SPREAD_GRID``; without a current
+    the measured grid, and the mapping the identity); then
+    ``S(ω) = Σ S(ω, θ) Δθ`` and ``D(θ; ω) = S(ω, θ)/S(ω)``.
+
+    Raises
+    ------
+    ValueError
+        Fewer than ``MIN_MAPPED_COMPONENTS`` components have a wave on the current.
+    """
+    n = SPREAD_MAP_DIRECTIONS
+    dth = 2 * np.pi / n
+    th = np.arange(n) * dth
+    thf = np.asarray(theta, dtype=float)
+    dthf = 2 * np.pi / thf.size
+    dfine = spread_abs                                                    # (nω, nθ)
+    coarse = np.array([np.interp(th, thf, row, period=2 * np.pi) for row in dfine])
+    e = density_abs[:, None] * coarse
+    used = e.max(axis=0) > 1e-4 * e.max()
+    used = used | np.roll(used, 1) | np.roll(used, -1)
+    idx = np.flatnonzero(used)
+    fs = intrinsic_spectrum(np.repeat(omega_abs, idx.size), np.ones(omega_abs.size
+                            * idx.size), as_vector(earth),
+                            theta=np.tile(th[idx], omega_abs.size), g=g, depth=depth)
+    w_c = fs.omega.reshape(omega_abs.size, idx.size)                    # NaN where blocked
+    jac_c = fs.density.reshape(omega_abs.size, idx.size)                # dω_a/dω
+    pos = np.full(n, -1)
+    pos[idx] = np.arange(idx.size)
+    j0 = np.floor(thf / dth + 1e-12).astype(int) % n
+    j1 = (j0 + 1) % n
+    frac = (thf - j0 * dth) / dth
+    inside = used[j0] & used[j1]
+    cols = np.flatnonzero(inside)
+    a, b, f = pos[j0[cols]], pos[j1[cols]], frac[cols][None, :]
+    same = w_c[:, a] == w_c[:, b]  # the same current along both (e.g. none): exact
+    w = np.where(same, w_c[:, a], (1 - f) * w_c[:, a] + f * w_c[:, b])
+    jac = np.where(same & (jac_c[:, a] == jac_c[:, b]), jac_c[:, a],
+                   (1 - f) * jac_c[:, a] + f * jac_c[:, b])
+    d = dfine[:, cols]
+    d = d / np.maximum(d.sum(axis=1, keepdims=True) * dthf, np.finfo(float).tiny)
+    weights = _quadrature_weights(np.asarray(omega_abs, dtype=float))
+    var = density_abs[:, None] * d * weights[:, None] * dthf
+    blocked = ~np.isfinite(w)
+    share = float(var[blocked].sum() / var.sum()) if var.sum() > 0 else 0.0
+    s = np.where(blocked, 0.0, density_abs[:, None] * d * np.where(blocked, 0.0, jac))
+    if (~blocked).sum() < MIN_MAPPED_COMPONENTS:
+        raise ValueError(f"short-crested spectrum blocked by the current: blocked share "
+                         f"{share:.0%}")
+    grid = np.unique(w[~blocked])
+    if grid.size > MAX_SPREAD_GRID:
+        grid = np.unique(np.concatenate([grid[:: grid.size // MAX_SPREAD_GRID + 1],
+                                         grid[-1:]]))
+    on_grid = np.zeros((grid.size, thf.size))
+    for c, col in enumerate(cols):
+        ok = ~blocked[:, c]
+        if ok.sum() >= 2:
+            order = np.argsort(w[ok, c])
+            on_grid[:, col] = np.interp(grid, w[ok, c][order], s[ok, c][order], left=0.0,
+                                        right=0.0)
+    total = on_grid.sum(axis=1) * dthf
+    with np.errstate(invalid="ignore", divide="ignore"):
+        dist = np.where(total[:, None] > 0, on_grid / total[:, None], 1.0 / (2 * np.pi))
+    return grid, total, dist, share

@@ -72,6 +72,8 @@ Modules
     :func:`linear_modes_towards`, waves towards directions on a current vector.
 ``modes``
     :func:`linear_modes`, the eigenfunctions normalised to a unit surface elevation.
+``interpolated``
+    :class:`InterpolatedDispersion`, ``k(ω)`` from a Chebyshev interpolant of solves.
 """
 
 from __future__ import annotations
@@ -90,6 +92,7 @@ from estuarywaves.physics.dispersion.grids import (
     profile_nodes,
     sample_nodes,
 )
+from estuarywaves.physics.dispersion.interpolated import InterpolatedDispersion
 from estuarywaves.physics.dispersion.modes import LinearModes, linear_modes
 from estuarywaves.physics.dispersion.rayleigh import check_profile
 from estuarywaves.physics.dispersion.towards import (
@@ -104,6 +107,7 @@ __all__ = [
     "CriticalLayerError",
     "CriticalLayerWarning",
     "DispersionResult",
+    "InterpolatedDispersion",
     "LinearModes",
     "solve",
     "wavenumber",

@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from estuarywaves.physics.dispersion.interpolated import InterpolatedDispersion
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.second_order.entries import kernel_entries
 from estuarywaves.physics.second_order.solver import DEFAULT_STEPS
@@ -28,15 +29,15 @@ def stokes_coefficient(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
-    interpolant=None,
+    interpolant: InterpolatedDispersion | None = None,
 ) -> NDArray[np.float64]:
     """Second-order Stokes coefficient ``A⁺(ω, ω)`` for each ω (any order).
 
     ``ζ = a cos ψ + A⁺ a² cos 2ψ``; without current ``A⁺ = k/2`` in deep water
     and ``(k/4) cosh kh (2 + cosh 2kh)/sinh³ kh`` on depth ``h``.  This solves
     the monochromatic problem for every ω independently (the diagonal of
-    :func:`kernels`), so ω need not be sorted or distinct.  ``interpolant``, a callable
-    ``k(ω)`` with ``covers(ω)`` (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`),
+    :func:`kernels`), so ω need not be sorted or distinct.  ``interpolant``, the
+    ``k(ω)`` of a frame mapping (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`),
     gives ``k`` where it covers ω instead of a dispersion solve.
 
     Returns
@@ -57,7 +58,7 @@ def stokes_coefficient(
     return out.reshape(om.shape)
 
 
-def _known(interpolant, omega: NDArray) -> NDArray | None:
+def _known(interpolant: InterpolatedDispersion | None, omega: NDArray) -> NDArray | None:
     """``interpolant(omega)`` where ``interpolant`` covers every ``omega``, else None."""
     if interpolant is None or not interpolant.covers(omega):
         return None
@@ -104,7 +105,7 @@ def narrowband_coefficients(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
-    interpolant=None,
+    interpolant: InterpolatedDispersion | None = None,
 ) -> tuple[float, float]:
     """``(A⁺(ω, ω), A⁻₀(ω))`` from one kernel computation.
 
@@ -135,7 +136,7 @@ def narrowband_coefficient(
     depth: float | None = None,
     *,
     n_steps: int = DEFAULT_STEPS,
-    interpolant=None,
+    interpolant: InterpolatedDispersion | None = None,
 ) -> float:
     """``A⁺(ω_m, ω_m)``, the superharmonic coefficient of the spectral mean wave.
 

@@ -75,7 +75,7 @@ def kernel_entries(
         (``"omit"``) or raise :class:`~estuarywaves.physics.dispersion.CriticalLayerError`.
     wavenumbers : array_like, shape (N,), optional
         ``k`` of ``omega`` where already known (e.g. from the interpolant of a
-        spectrum's mapping, :class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`);
+        spectrum's mapping, :class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`);
         else solved (:func:`~estuarywaves.physics.dispersion.wavenumber`).  The
         entries are those of :func:`~estuarywaves.physics.second_order.kernels` to
         the last bit only with the solved ``k``.
