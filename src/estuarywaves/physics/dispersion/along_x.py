@@ -31,22 +31,22 @@ from numpy.typing import ArrayLike, NDArray
 from estuarywaves.physics.dispersion.critical_levels import (
     CriticalLayerError,
     CriticalLayerWarning,
-    _critical_levels_of,
+    critical_levels_of,
 )
 from estuarywaves.physics.dispersion.grids import (
     DEFAULT_STEPS,
-    _bottom,
-    _grid,
-    _nodes_above,
     bisected,
+    bottom_level,
+    integration_grid,
+    nodes_above,
     profile_length_scale,
     profile_nodes,
 )
 from estuarywaves.physics.dispersion.rayleigh import (
-    _check_omega,
-    _column,
-    _secant,
+    check_omega,
     check_profile,
+    sample_column,
+    secant_roots,
 )
 from estuarywaves.physics.profiles import (
     LinearProfile,
@@ -100,11 +100,11 @@ def _grids(profile: Profile, z_b: NDArray, ell: NDArray, n: int, extra: NDArray)
     keys = np.stack([z_b, ell], axis=1)
     distinct, inverse = np.unique(keys, axis=0, return_inverse=True)
     if distinct.shape[0] == keys.shape[0]:
-        z = _grid(z_b, ell, n, extra)
-        return z, _column(profile, z)
+        z = integration_grid(z_b, ell, n, extra)
+        return z, sample_column(profile, z)
     inverse = np.ravel(inverse)
-    z_d = _grid(distinct[:, 0], distinct[:, 1], n, extra)
-    col = _column(profile, z_d)
+    z_d = integration_grid(distinct[:, 0], distinct[:, 1], n, extra)
+    col = sample_column(profile, z_d)
     z = z_d[:, inverse]
     return z, replace(col, z=z, U0=col.U0[:, inverse], d2U0=col.d2U0[:, inverse],
                       Um=col.Um[:, inverse], d2Um=col.d2Um[:, inverse], h=col.h[:, inverse],
@@ -144,7 +144,7 @@ def solve(
     DispersionResult
         ``k`` is NaN where no wave along +x exists or a critical level was found.
     """
-    om = _check_omega(omega)
+    om = check_omega(omega)
     check_profile(profile)
     require_surface_frame(profile)
     column = water_column(profile, depth)
@@ -165,19 +165,19 @@ def solve(
     except Exception:  # pragma: no cover - exotic user profiles
         guess = k0
     ell = np.minimum(1.0 / guess, profile_length_scale(profile, samples=False))
-    z_b = _bottom(guess, column)
-    nodes = _nodes_above(profile_nodes(profile, float(z_b.min()), float(guess.min())), column)
+    z_b = bottom_level(guess, column)
+    nodes = nodes_above(profile_nodes(profile, float(z_b.min()), float(guess.min())), column)
     zf, fine = _grids(profile, z_b, ell, n_steps, bisected(nodes))
-    k_f, ok_f = _secant(om, column, g, guess, fine)
+    k_f, ok_f = secant_roots(om, column, g, guess, fine)
     ok = ok_f & (k_f > 0)
     if estimate_error:
         _, coarse = _grids(profile, z_b, ell, n_steps // 2, nodes)
-        k_c, ok_c = _secant(om, column, g, np.where(ok_f, k_f, guess), coarse)
+        k_c, ok_c = secant_roots(om, column, g, np.where(ok_f, k_f, guess), coarse)
         ok &= ok_c
         err = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
     else:
         err = np.full(om.shape, np.nan)
-    zcrit = _critical_levels_of(np.where(ok, k_f, guess), om, fine.U0, fine.dU0, fine.d2U0, zf)
+    zcrit = critical_levels_of(np.where(ok, k_f, guess), om, fine.U0, fine.dU0, fine.d2U0, zf)
     crit = np.isfinite(zcrit)
     k = np.where(ok & ~crit, k_f, np.nan)
     return DispersionResult(

@@ -21,7 +21,8 @@ from numpy.typing import NDArray
 
 from estuarywaves.runtime.errors import DataError, EstuaryWavesWarning
 
-__all__ = ["CriticalLayerError", "CriticalLayerWarning", "highest_sign_change"]
+__all__ = ["CriticalLayerError", "CriticalLayerWarning", "highest_sign_change",
+           "critical_levels_of"]
 
 
 class CriticalLayerError(DataError):
@@ -67,10 +68,10 @@ def highest_sign_change(values: NDArray, curved: NDArray, z: NDArray) -> NDArray
 
 def _critical_levels(k, omega, profile, z):
     """Highest depth where ``ω − kU`` changes sign with ``U'' ≠ 0`` (NaN if none)."""
-    return _critical_levels_of(k, omega, profile.U(z), profile.dU(z), profile.d2U(z), z)
+    return critical_levels_of(k, omega, profile.U(z), profile.dU(z), profile.d2U(z), z)
 
 
-def _critical_levels_of(k, omega, U, dU, d2U, z):
+def critical_levels_of(k, omega, U, dU, d2U, z):
     """:func:`_critical_levels` from the profile's values on the levels ``z``."""
     omz = omega - k * U
     scale = np.max(np.abs(dU), axis=0) / np.maximum(np.abs(z[0]), 1e-300)

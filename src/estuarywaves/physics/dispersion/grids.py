@@ -44,7 +44,8 @@ from estuarywaves.physics.profiles import (
 from estuarywaves.physics.water_column import WaterColumn
 
 __all__ = ["DEPTH_FACTOR", "DEFAULT_STEPS", "PROFILE_TOL", "profile_length_scale", "sample_nodes",
-           "profile_joins", "profile_nodes", "bisected"]
+           "profile_joins", "profile_nodes", "bisected", "bottom_level", "integration_grid",
+           "nodes_above"]
 
 #: Deep-water truncation: a wave ``k`` is integrated from no deeper than ``z = −DEPTH_FACTOR/k``
 #: (the weight ``e^{−2·DEPTH_FACTOR}`` of the water below is left out).
@@ -272,7 +273,7 @@ def bisected(nodes: NDArray) -> NDArray:
     return np.unique(np.concatenate([nodes, 0.5 * (top[1:] + top[:-1])]))
 
 
-def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> NDArray:
+def integration_grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> NDArray:
     """Geometric grids from ``z_b`` (row 0) up to 0 (last row), one column per ``z_b``.
 
     Shape (n + 1 + len(extra), m): ``extra`` levels (clipped to ``z_b``; a
@@ -290,10 +291,10 @@ def _grid(z_b: NDArray, ell: NDArray, n: int, extra: NDArray | None = None) -> N
     return z
 
 
-def _nodes_above(nodes: NDArray, column: WaterColumn) -> NDArray:
+def nodes_above(nodes: NDArray, column: WaterColumn) -> NDArray:
     """The levels of ``nodes`` inside the column (above the bed)."""
     return nodes[nodes > column.bed]
 
 
-def _bottom(k: NDArray, column: WaterColumn) -> NDArray:
+def bottom_level(k: NDArray, column: WaterColumn) -> NDArray:
     return column.start_level(-DEPTH_FACTOR / k)

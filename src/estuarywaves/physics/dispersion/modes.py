@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.physics.dispersion.rayleigh import _column, _propagate, _rayleigh_coefficient
+from estuarywaves.physics.dispersion.rayleigh import propagate, rayleigh_coefficient, sample_column
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.water_column import water_column
 
@@ -128,13 +128,13 @@ def linear_modes(
         raise ValueError(
             f"linear_modes: z[0] = {zz[0].min():g} lies below the bed at {column.bed:g}"
         )
-    col = _column(profile, zz)
-    W, D = _propagate(kk, om, column, col, keep=True)
+    col = sample_column(profile, zz)
+    W, D = propagate(kk, om, column, col, keep=True)
     phi = W / W[-1]
     dphi = D / W[-1]
     U = col.U0
     d2U = col.d2U0
-    coef = _rayleigh_coefficient(kk, om, U, d2U)
+    coef = rayleigh_coefficient(kk, om, U, d2U)
     return LinearModes(
         z=zz,
         omega=om,

@@ -33,10 +33,11 @@ from estuarywaves.physics import vertical
 from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.water_column import WaterColumn
 
-__all__ = ["check_profile"]
+__all__ = ["check_profile", "check_omega", "sample_column", "SampledColumn", "secant_roots",
+           "propagate", "rayleigh_coefficient"]
 
 
-def _check_omega(omega: ArrayLike) -> NDArray[np.float64]:
+def check_omega(omega: ArrayLike) -> NDArray[np.float64]:
     om = np.asarray(omega, dtype=float)
     if om.size == 0:
         raise ValueError("omega is empty; expected at least one frequency")
@@ -60,7 +61,7 @@ def check_profile(profile: Profile) -> None:
 
 
 @dataclass(frozen=True)
-class _Column:
+class SampledColumn:
     """Profile sampled on the integration grids (nodes and midpoints)."""
 
     z: NDArray
@@ -73,21 +74,21 @@ class _Column:
     dU0: NDArray
 
 
-def _column(profile: Profile, z: NDArray) -> _Column:
+def sample_column(profile: Profile, z: NDArray) -> SampledColumn:
     zm = 0.5 * (z[1:] + z[:-1])
     u0, du0, d20 = profile.derivatives(z)
     um, _, d2m = profile.derivatives(zm)
     flat = bool(np.all(d20 == 0) and np.all(d2m == 0))
-    return _Column(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
+    return SampledColumn(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
 
 
-def _rayleigh_coefficient(k, omega, U, d2U):
+def rayleigh_coefficient(k, omega, U, d2U):
     """``k² + kU''/(kU − ω)``."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return k**2 + k * d2U / (k * U - omega)
 
 
-def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
+def propagate(k, omega, column: WaterColumn, col: SampledColumn, *, keep=False):
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m).
 
     :func:`estuarywaves.physics.vertical.homogeneous`, vectorised over columns;
@@ -101,8 +102,8 @@ def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
             return column.flat_modes(k, z)
         return column.bed_state(k, np.zeros_like(k))
     w, dw = column.bed_state(k, z[0])
-    c0 = _rayleigh_coefficient(k, omega, col.U0, col.d2U0)
-    cm = _rayleigh_coefficient(k, omega, col.Um, col.d2Um)
+    c0 = rayleigh_coefficient(k, omega, col.U0, col.d2U0)
+    cm = rayleigh_coefficient(k, omega, col.Um, col.d2Um)
     out = vertical.homogeneous(c0, cm, h, w, dw, np.maximum(k, 1e-300), keep=keep)
     if keep:
         W, D, logs = out
@@ -113,13 +114,13 @@ def _propagate(k, omega, column: WaterColumn, col: _Column, *, keep=False):
 
 
 def _surface_residual(k, omega, column, col, g, du0):
-    w, dw = _propagate(k, omega, column, col)
+    w, dw = propagate(k, omega, column, col)
     num = omega**2 * dw - (g * k**2 - omega * k * du0) * w
     den = omega**2 * np.abs(dw) + g * k**2 * np.abs(w)
     return num / den
 
 
-def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
+def secant_roots(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
     """Secant iteration on ``ln k`` of every column: ``(k, converged)``.
 
     Each column iterates on its own (its steps depend on its values only), in
@@ -153,7 +154,7 @@ def _secant(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
 
 
 def _secant_arrays(omega, column, g, x0, col, tol, maxiter, du0):
-    """:func:`_secant` vectorised over columns in NumPy (the flat case)."""
+    """:func:`secant_roots` vectorised over columns in NumPy (the flat case)."""
     x1 = x0 + 1e-3
     f0 = _surface_residual(np.exp(x0), omega, column, col, g, du0)
     f1 = _surface_residual(np.exp(x1), omega, column, col, g, du0)
@@ -220,7 +221,7 @@ def _residuals_compiled(k, omega, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0
 @njit(nogil=True, cache=True, error_model="numpy")
 def _secant_compiled(omega, x_start, z_bottom, U0, d2U0, Um, d2Um, h, depth, g, du0, tol,
                      maxiter):  # pragma: no cover - compiled
-    """:func:`_secant` of every column in compiled code: ``(k, converged)``.
+    """:func:`secant_roots` of every column in compiled code: ``(k, converged)``.
 
     Column ``j`` iterates ``x ← x − f·Δx/Δf`` on ``x = ln k`` (steps clipped to
     ±0.5) from ``x_start[j]`` and ``x_start[j] + 1e-3`` until a step is below

@@ -28,24 +28,24 @@ from estuarywaves.physics.dispersion.along_x import DispersionResult
 from estuarywaves.physics.dispersion.critical_levels import (
     CriticalLayerError,
     CriticalLayerWarning,
-    _critical_levels_of,
+    critical_levels_of,
 )
 from estuarywaves.physics.dispersion.grids import (
     DEFAULT_STEPS,
-    _bottom,
-    _grid,
-    _nodes_above,
     bisected,
+    bottom_level,
+    integration_grid,
+    nodes_above,
     profile_length_scale,
     profile_nodes,
 )
 from estuarywaves.physics.dispersion.modes import LinearModes
 from estuarywaves.physics.dispersion.rayleigh import (
-    _check_omega,
-    _Column,
-    _propagate,
-    _rayleigh_coefficient,
-    _secant,
+    SampledColumn,
+    check_omega,
+    propagate,
+    rayleigh_coefficient,
+    secant_roots,
 )
 from estuarywaves.physics.profiles import (
     as_vector,
@@ -82,12 +82,12 @@ def _projected_values(vec, cos_t, sin_t, z):
                  for a, b in zip(ux.derivatives(z), uy.derivatives(z), strict=True))
 
 
-def _projected_column(vec, cos_t, sin_t, z) -> _Column:
+def _projected_column(vec, cos_t, sin_t, z) -> SampledColumn:
     zm = 0.5 * (z[1:] + z[:-1])
     u0, du0, d20 = _projected_values(vec, cos_t, sin_t, z)
     um, _, d2m = _projected_values(vec, cos_t, sin_t, zm)
     flat = bool(np.all(d20 == 0) and np.all(d2m == 0))
-    return _Column(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
+    return SampledColumn(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
 
 
 def solve_towards(
@@ -111,7 +111,7 @@ def solve_towards(
     than one with a single direction.
     """
     vec = as_vector(profile)
-    om = _check_omega(omega).ravel()
+    om = check_omega(omega).ravel()
     th = np.asarray(theta, dtype=float).ravel()
     if th.shape != om.shape or not np.all(np.isfinite(th)):
         raise ValueError(f"theta must be finite with the shape of omega {om.shape}")
@@ -138,16 +138,16 @@ def solve_towards(
             guess = k0
         du0 = _projected_values(vec, c, s, np.zeros(w.size))[1]
         ell = np.minimum(1.0 / guess, profile_length_scale(rep, samples=False))
-        z_b = _bottom(guess, column)
-        nodes = _nodes_above(profile_nodes(rep, float(z_b.min()), float(guess.min())), column)
-        zf = _grid(z_b, ell, n_steps, bisected(nodes))
+        z_b = bottom_level(guess, column)
+        nodes = nodes_above(profile_nodes(rep, float(z_b.min()), float(guess.min())), column)
+        zf = integration_grid(z_b, ell, n_steps, bisected(nodes))
         fine = _projected_column(vec, c, s, zf)
-        k_f, ok_f = _secant(w, column, g, guess, fine, du0=du0)
-        zc = _grid(z_b, ell, n_steps // 2, nodes)
-        k_c, ok_c = _secant(w, column, g, np.where(ok_f, k_f, guess),
+        k_f, ok_f = secant_roots(w, column, g, guess, fine, du0=du0)
+        zc = integration_grid(z_b, ell, n_steps // 2, nodes)
+        k_c, ok_c = secant_roots(w, column, g, np.where(ok_f, k_f, guess),
                             _projected_column(vec, c, s, zc), du0=du0)
         ok = ok_f & ok_c & (k_f > 0)
-        zcrit = _critical_levels_of(np.where(ok, k_f, guess), w, fine.U0, fine.dU0, fine.d2U0,
+        zcrit = critical_levels_of(np.where(ok, k_f, guess), w, fine.U0, fine.dU0, fine.d2U0,
                                     zf)
         crit = np.isfinite(zcrit)
         out["k"][idx] = np.where(ok & ~crit, k_f, np.nan)
@@ -233,9 +233,9 @@ def linear_modes_towards(
         )
     c, s = np.cos(th), np.sin(th)
     col = _projected_column(vec, c, s, zz)
-    W, D = _propagate(kk, om, column, col, keep=True)
+    W, D = propagate(kk, om, column, col, keep=True)
     phi = W / W[-1]
     dphi = D / W[-1]
-    coef = _rayleigh_coefficient(kk, om, col.U0, col.d2U0)
+    coef = rayleigh_coefficient(kk, om, col.U0, col.d2U0)
     return LinearModes(z=zz, omega=om, k=kk, phi=phi, dphi=dphi, d2phi=coef * phi,
                        U=col.U0, dU=_projected_values(vec, c, s, zz)[1], d2U=col.d2U0)
