@@ -111,4 +111,5 @@ def __getattr__(name: str):
 
 
 def __dir__() -> list[str]:
-    return sorted(set(globals()) | set(__all__))
+    """The public names (:data:`__all__`)."""
+    return list(__all__)

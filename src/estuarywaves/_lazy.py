@@ -38,7 +38,9 @@ def attach(
             return value
         raise AttributeError(f"module {package!r} has no attribute {name!r}")
 
-    def __dir__() -> list[str]:
-        return sorted(set(vars(sys.modules[package])) | set(where))
+    public = list(where)
 
-    return __getattr__, __dir__, list(where)
+    def __dir__() -> list[str]:
+        return list(public)
+
+    return __getattr__, __dir__, public
