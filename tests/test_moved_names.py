@@ -6,7 +6,6 @@ is the object its module defines.
 
 from __future__ import annotations
 
-import importlib
 import subprocess
 import sys
 import warnings
@@ -72,11 +71,16 @@ def test_packages_that_were_modules_keep_their_public_names() -> None:
     assert callable(cli.main) and callable(cli.build_parser)
 
 
-@pytest.mark.parametrize("name", sorted(estuarywaves.FRONT_DOOR))
-def test_front_door_names_are_the_modules_objects(name: str) -> None:
-    module = importlib.import_module(estuarywaves.FRONT_DOOR[name])
-    assert getattr(estuarywaves, name) is getattr(module, name)
-    assert name in estuarywaves.__all__ and name in dir(estuarywaves)
+#: The role subpackages, attributes of the front door (``ew.physics``).
+SUBPACKAGES = ("runtime", "physics", "seas", "theory", "io", "fielddata", "plotting",
+               "campaign", "cli")
+
+
+@pytest.mark.parametrize("name", sorted(set(estuarywaves.__all__) - set(SUBPACKAGES)))
+def test_front_door_names_are_not_old_module_names(name: str) -> None:
+    """A front-door name is its function, not the module of an old name (directional_kernels)."""
+    assert not isinstance(getattr(estuarywaves, name), type(sys))
+    assert name in dir(estuarywaves)
 
 
 def test_front_door_is_cheap_and_complete() -> None:
@@ -85,8 +89,8 @@ def test_front_door_is_cheap_and_complete() -> None:
             "print(sorted(m for m in sys.modules if m.startswith('estuarywaves.')))")
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                             check=True).stdout.strip()
-    assert loaded == "['estuarywaves._moved', 'estuarywaves._version']"
-    for sub in estuarywaves.SUBPACKAGES:
+    assert loaded == "['estuarywaves._lazy', 'estuarywaves._moved']"
+    for sub in SUBPACKAGES:
         assert getattr(estuarywaves, sub).__name__ == f"estuarywaves.{sub}"
     with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
         estuarywaves.nonexistent  # noqa: B018

@@ -11,32 +11,6 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from estuarywaves._lazy import attach
 
-__getattr__, __dir__, __all__ = attach(__name__, {
-    "inputs": ["CampaignInputs", "SeaStateInput", "load_inputs", "build_sea_states"],
-    "pipeline": [
-        "CampaignResult", "sea_state_seed", "screen", "select_for_ensembles", "simulate_selected",
-        "run_campaign", "reasons_summary",
-    ],
-    "summary": ["summarise"],
-    "config": ["CampaignConfig", "load_config", "config_from_dict"],
-    "report": ["write_campaign"],
-})
-
-if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
-    from .config import CampaignConfig, config_from_dict, load_config
-    from .inputs import CampaignInputs, SeaStateInput, build_sea_states, load_inputs
-    from .pipeline import (
-        CampaignResult,
-        reasons_summary,
-        run_campaign,
-        screen,
-        sea_state_seed,
-        select_for_ensembles,
-        simulate_selected,
-    )
-    from .report import write_campaign
-    from .summary import summarise
+__getattr__, __dir__, __all__ = attach(__name__, __file__)

@@ -11,13 +11,6 @@
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from estuarywaves._lazy import attach
 
-__getattr__, __dir__, __all__ = attach(__name__, {
-    "app": ["SUBCOMMANDS", "build_parser", "main"],
-})
-
-if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
-    from .app import SUBCOMMANDS, build_parser, main
+__getattr__, __dir__, __all__ = attach(__name__, __file__)

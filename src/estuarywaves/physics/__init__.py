@@ -7,31 +7,6 @@ integration of the Rayleigh equation, and the second-order kernels ``A±``.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from estuarywaves._lazy import attach
 
-__getattr__, __dir__, __all__ = attach(__name__, {
-    "profiles": [
-        "Profile", "linear", "exponential", "uniform", "sampled", "vector", "VectorProfile",
-        "ProfileFitWarning",
-    ],
-    "dispersion": ["wavenumber", "linear_modes", "CriticalLayerError", "CriticalLayerWarning"],
-    "second_order": ["kernels", "directional_kernels", "KernelInfo", "DirectionalKernelInfo"],
-    "still_water": ["no_current_wavenumber"],
-})
-
-if TYPE_CHECKING:  # for static analysis; loaded on first use at run time
-    from .dispersion import CriticalLayerError, CriticalLayerWarning, linear_modes, wavenumber
-    from .profiles import (
-        Profile,
-        ProfileFitWarning,
-        VectorProfile,
-        exponential,
-        linear,
-        sampled,
-        uniform,
-        vector,
-    )
-    from .second_order import DirectionalKernelInfo, KernelInfo, directional_kernels, kernels
-    from .still_water import no_current_wavenumber
+__getattr__, __dir__, __all__ = attach(__name__, __file__)

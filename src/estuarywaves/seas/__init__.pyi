@@ -1,0 +1,30 @@
+"""The public names of :mod:`estuarywaves.seas`, loaded on first use."""
+
+from .directional_sampling import DirectionalComponents as DirectionalComponents
+from .directional_sampling import directional_components as directional_components
+from .ensemble import EnsembleResult as EnsembleResult
+from .ensemble import StatisticsOptions as StatisticsOptions
+from .ensemble import run_ensemble as run_ensemble
+from .random_sea import SeaState as SeaState
+from .random_sea import elevation as elevation
+from .random_sea import equal_energy_components as equal_energy_components
+from .random_sea import random_components as random_components
+from .random_sea import sea_state as sea_state
+from .random_sea import time_axis as time_axis
+from .record_statistics import crests as crests
+from .record_statistics import maxima as maxima
+from .record_statistics import rogue_probability as rogue_probability
+from .record_statistics import skewness_kurtosis as skewness_kurtosis
+from .record_statistics import summarise_record as summarise_record
+from .spectra import SpectralParameters as SpectralParameters
+from .spectra import bulk_steepness as bulk_steepness
+from .spectra import jonswap as jonswap
+from .spectra import moments as moments
+from .spectra import omega_grid as omega_grid
+from .spectra import spectral_parameters as spectral_parameters
+from .spreading import SpreadingWarning as SpreadingWarning
+from .spreading import cos2s as cos2s
+from .spreading import from_moments as from_moments
+from .spreading import mem as mem
+from .synthesis import Synthesizer as Synthesizer
+from .synthesis import elevation_direct as elevation_direct
