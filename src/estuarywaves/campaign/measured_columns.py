@@ -49,7 +49,7 @@ import pandas as pd
 import xarray as xr
 
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
-from estuarywaves.campaign.summary import _mean_ci, _pooled_rogue
+from estuarywaves.campaign.intervals import mean_ci, pooled_rogue
 from estuarywaves.seas.measured import block_statistics
 from estuarywaves.seas.record_qc import QC_REASONS
 
@@ -258,16 +258,16 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
         pred = ok["nb_skewness"].to_numpy(dtype=float)
         meas = ok["measured_skewness"].to_numpy(dtype=float)
         free_ok = free[free["index"].isin(ok["index"])]
-        sk, ku, diff = (_mean_ci(meas), _mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
-                        _mean_ci(meas - pred))
+        sk, ku, diff = (mean_ci(meas), mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
+                        mean_ci(meas - pred))
         nan = pd.Series(np.nan, index=ok.index)
         sensed = ok.get("predicted_skewness_sensor", nan).to_numpy(dtype=float)
         sensed_free = ok.get("predicted_skewness_sensor_no_shear", nan).to_numpy(dtype=float)
         has = np.isfinite(sensed)
         sensor = (float(np.mean(sensed[has])) if has.any() else np.nan,
                   float(np.nanmean(sensed_free)) if np.isfinite(sensed_free).any() else np.nan,
-                  *_mean_ci(meas[has] - sensed[has]))
-        rogue = _pooled_rogue([(int(k), int(n)) for k, n in
+                  *mean_ci(meas[has] - sensed[has]))
+        rogue = pooled_rogue([(int(k), int(n)) for k, n in
                                zip(ok["measured_rogue_count"], ok["measured_crests"],
                                    strict=True)])
         rows[phase] = dict(zip(PHASE_COLUMNS, (

@@ -17,37 +17,13 @@ from numpy.typing import NDArray
 from estuarywaves.campaign import predictions, short_crested
 from estuarywaves.campaign import shear_effect as shear_comparison
 from estuarywaves.campaign.inputs import G, SeaStateInput
+from estuarywaves.campaign.intervals import mean_ci, pooled_rogue
 from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles, veering
 from estuarywaves.seas import directions
 from estuarywaves.theory.validity import validity_flags
 
 __all__ = ["summarise"]
-
-
-def _mean_ci(values: NDArray[np.float64], alpha: float = 0.05) -> tuple[float, float, float]:
-    v = np.asarray(values, dtype=float)
-    v = v[np.isfinite(v)]
-    if v.size == 0:
-        return (np.nan, np.nan, np.nan)
-    if v.size == 1:
-        return (float(v[0]), np.nan, np.nan)
-    from statsmodels.stats.weightstats import DescrStatsW
-
-    d = DescrStatsW(v)
-    lo, hi = d.tconfint_mean(alpha)
-    return (float(d.mean), float(lo), float(hi))
-
-
-def _pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
-    from statsmodels.stats.proportion import proportion_confint
-
-    k = sum(c for c, _ in counts)
-    n = sum(m for _, m in counts)
-    if n == 0:
-        return (np.nan, np.nan, np.nan, 0, 0)
-    lo, hi = proportion_confint(k, n, alpha=alpha, method="wilson")
-    return (k / n, float(np.clip(lo, 0.0, 1.0)), float(np.clip(hi, 0.0, 1.0)), k, n)
 
 
 def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
@@ -71,11 +47,11 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
     """
     ens = sel["ensemble"].to_numpy(dtype=bool)
     fens = free["ensemble"].to_numpy(dtype=bool)
-    nb = _mean_ci(sel[f"nb_skewness{tag}_change"].values)
-    mc = _mean_ci(sel.loc[ens, f"mc_skewness{tag}_change"].values)
-    rs = _pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
+    nb = mean_ci(sel[f"nb_skewness{tag}_change"].values)
+    mc = mean_ci(sel.loc[ens, f"mc_skewness{tag}_change"].values)
+    rs = pooled_rogue(list(zip(sel.loc[ens, "mc_rogue_count"], sel.loc[ens, "mc_crests"],
                                 strict=True)))
-    rf = _pooled_rogue(list(zip(free.loc[fens, "mc_rogue_count"], free.loc[fens, "mc_crests"],
+    rf = pooled_rogue(list(zip(free.loc[fens, "mc_rogue_count"], free.loc[fens, "mc_crests"],
                                 strict=True)))
     out = {
         "nb_skewness_change": nb[0], "nb_skewness_change_lo": nb[1],
@@ -98,7 +74,7 @@ def _phase_statistics(sel: pd.DataFrame, free: pd.DataFrame, prefix: str = "",
                         ("exact_rogue_ratio", sel[f"exact_rogue{tag}_ratio"]),
                         ("exact_largest_crest_change",
                          sel[f"exact_largest_crest_1000{tag}_change"])):
-        mean, lo, hi = _mean_ci(values.to_numpy(dtype=float))
+        mean, lo, hi = mean_ci(values.to_numpy(dtype=float))
         out.update({key: mean, key + "_lo": lo, key + "_hi": hi})
     out["exact_skewness_no_shear"] = float(free["exact_skewness"].mean())
     out["exact_largest_crest_shear"] = float(sel["exact_largest_crest_1000"].mean())
