@@ -431,10 +431,10 @@ def test_kernels_profile_file_with_header_and_bad_save(files: dict[str, Path]) -
 def test_many_components_refine_the_grid_instead_of_failing() -> None:
     import argparse
 
-    from estuarywaves.cli.options import _sea
+    from estuarywaves.cli.options import sea_from_args
 
     args = argparse.Namespace(omega_p=1.0, hs=0.56, gamma=3.3, components=1000)
-    _, _, w, energy = _sea(args)
+    _, _, w, energy = sea_from_args(args)
     assert w.size == 1000 and np.all(np.diff(w) > 0)
     assert np.allclose(energy, energy[0])
 

@@ -340,7 +340,7 @@ def _run_diagnose(args: argparse.Namespace, log: WarningLog) -> int:
         wave_from=args.wave_from,
         measured=not args.no_measured,
         figure=not args.no_figure,
-        depth=options._depth(args),
+        depth=options.depth_from_args(args),
     )
     print("Linear dispersion and weak-shear diagnostics (model rows: g = 1, ωp = 1)")
     print(res.text)

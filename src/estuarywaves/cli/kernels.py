@@ -15,11 +15,11 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from estuarywaves.cli.options import (
-    _add_sea_options,
-    _profile_from_args,
-    _sea,
-    _sea_options,
+    add_sea_options,
     physics_depth,
+    profile_from_args,
+    sea_from_args,
+    sea_options,
 )
 
 if TYPE_CHECKING:
@@ -57,7 +57,7 @@ def build_kernels(parser: argparse.ArgumentParser):
                           "JONSWAP spectrum on a current profile; prints a summary, the "
                           "steepness and the critical-layer pairs omitted, and optionally "
                           "saves the matrices (.npz).")
-    _add_sea_options(parser)
+    add_sea_options(parser)
     parser.add_argument("--save", type=Path, default=None,
                         help="write omega, k, A+ and A- to this .npz file (default: do not save)")
     parser.add_argument("--csv", type=Path, default=None,
@@ -78,14 +78,14 @@ def build_kernels(parser: argparse.ArgumentParser):
         from estuarywaves.seas import spectra
         from estuarywaves.theory.validity import steepness_flag
 
-        opts = _sea_options(args)
+        opts = sea_options(args)
         if args.save:
             check_file_target(args.save, "option --save")
         if args.csv:
             check_file_target(args.csv, "option --csv")
-        prof = _profile_from_args(args)
+        prof = profile_from_args(args)
         framed = args.frame == "earth" or args.surface_current != 0.0
-        om, dens, w, energy = _sea(args, prof if framed else None)
+        om, dens, w, energy = sea_from_args(args, prof if framed else None)
         est = cost.estimate(records=0, samples=0, components=opts.components, profiles=1)
         if est.seconds > 10:
             print(est.describe(), flush=True)

@@ -1,10 +1,11 @@
 """Options and option parsers shared by the subcommands of the ``estuarywaves`` command line.
 
-``--depth`` (:func:`add_depth_option`, read by :func:`_depth` and handed to the
-physics as :func:`physics_depth`), the sea and profile options of ``kernels``
-and ``simulate`` (:func:`_add_sea_options`, validated by :func:`_sea_options`;
-:func:`_profile_from_args`, :func:`_sea`) and the ``--geometry KEY=VALUE`` list
-of ``read`` (:func:`_parse_geometry`).  A bad value is a
+``--depth`` (:func:`add_depth_option`, read by :func:`depth_from_args` and
+handed to the physics as :func:`physics_depth`), the sea and profile options of
+``kernels`` and ``simulate`` (:func:`add_sea_options`, validated by
+:func:`sea_options`; :func:`profile_from_args`, :func:`sea_from_args`,
+:func:`frame_line`) and the ``--geometry KEY=VALUE`` list of ``read``
+(:func:`parse_geometry`).  A bad value is a
 :class:`~estuarywaves.runtime.errors.UsageError` naming the option.
 """
 
@@ -12,10 +13,17 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import NDArray
 
-__all__ = ["add_depth_option", "physics_depth"]
+if TYPE_CHECKING:
+    from estuarywaves.campaign.schema import SeaOptions
+    from estuarywaves.physics.profiles import Profile
+
+__all__ = ["add_depth_option", "physics_depth", "depth_from_args", "parse_geometry",
+           "profile_from_args", "add_sea_options", "sea_options", "sea_from_args", "frame_line"]
 
 
 def add_depth_option(parser: argparse.ArgumentParser, *, campaign: bool = False,
@@ -43,7 +51,8 @@ def physics_depth(value: float | str | None) -> float | None:
     return value if isinstance(value, float) else None
 
 
-def _depth(args: argparse.Namespace) -> float | str | None:
+def depth_from_args(args: argparse.Namespace) -> float | str | None:
+    """The ``--depth`` option, parsed: a depth in m, ``"deep"`` or ``None``; else a usage error."""
     from estuarywaves.campaign.schema import parse_depth
     from estuarywaves.runtime.errors import UsageError
 
@@ -53,7 +62,8 @@ def _depth(args: argparse.Namespace) -> float | str | None:
         raise UsageError(f"option --depth: {exc}") from None
 
 
-def _parse_geometry(items: list[str]) -> dict[str, object]:
+def parse_geometry(items: list[str]) -> dict[str, object]:
+    """The ``--geometry KEY=VALUE`` items as keywords of the ADCP readers (numbers as floats)."""
     from estuarywaves.runtime.errors import UsageError
 
     geometry: dict[str, object] = {}
@@ -71,7 +81,8 @@ def _parse_geometry(items: list[str]) -> dict[str, object]:
     return geometry
 
 
-def _profile_from_args(args):
+def profile_from_args(args: argparse.Namespace) -> Profile:
+    """The current profile of ``--profile`` and its parameters (surface frame)."""
     from estuarywaves.io.profile_file import read_profile_csv
     from estuarywaves.physics import profiles
     from estuarywaves.runtime.errors import UsageError
@@ -88,7 +99,8 @@ def _profile_from_args(args):
     return profiles.sampled(z, u, surface_frame=True)
 
 
-def _add_sea_options(parser):
+def add_sea_options(parser: argparse.ArgumentParser) -> None:
+    """The sea, profile and frame options of ``kernels`` and ``simulate``, and ``--depth``."""
     parser.add_argument("--hs", type=float, default=0.14 * 2 * 2,
                         help="significant wave height Hs, > 0 (default: %(default)s, "
                         "ε = 0.14 at ωp = 1, g = 1)")
@@ -123,7 +135,7 @@ def _add_sea_options(parser):
     add_depth_option(parser)
 
 
-def _sea_options(args, **extra):
+def sea_options(args: argparse.Namespace, **extra: object) -> SeaOptions:
     """Validate the sea options through the schema; a bad one is a usage error."""
     from pydantic import ValidationError
 
@@ -143,7 +155,9 @@ def _sea_options(args, **extra):
         raise UsageError(msg) from None
 
 
-def _sea(args, profile=None):
+def sea_from_args(
+    args: argparse.Namespace, profile: Profile | None = None
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
     """Frequency grid, JONSWAP density and equal-energy components of the options' sea.
 
     With ``--frame earth`` and a ``profile`` (surface frame), the JONSWAP is an
@@ -171,7 +185,8 @@ def _frame_sea(args, profile, om, dens):
     u0 = float(args.surface_current)
     frame = args.frame
     earth = frames.earth_current(profile, u0) if frame == "earth" else None
-    plan = predictions.Plan(args.profile, profile, physics_depth(_depth(args)), earth, u0)
+    depth = physics_depth(depth_from_args(args))
+    plan = predictions.Plan(args.profile, profile, depth, earth, u0)
     mapped = predictions.map_plan(om, dens, plan, frame, g=args.g)
     if mapped.error:
         raise DataError(f"option --surface-current {u0:g}: {mapped.error}")

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from estuarywaves.cli.options import _parse_geometry
+from estuarywaves.cli.options import parse_geometry
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -97,7 +97,7 @@ def build_read(parser: argparse.ArgumentParser):
         from estuarywaves.runtime.atomic import check_file_target, write_via_temporary
         from estuarywaves.runtime.errors import UsageError
 
-        geometry = _parse_geometry(args.geometry)
+        geometry = parse_geometry(args.geometry)
         if geometry and not args.adcp:
             raise UsageError("option --geometry applies to ADCP files; add --adcp")
         if args.netcdf:

@@ -15,11 +15,11 @@ import sys
 from pathlib import Path
 
 from estuarywaves.cli.options import (
-    _add_sea_options,
-    _profile_from_args,
-    _sea,
-    _sea_options,
+    add_sea_options,
     physics_depth,
+    profile_from_args,
+    sea_from_args,
+    sea_options,
 )
 
 __all__ = ["build_simulate"]
@@ -47,7 +47,7 @@ def build_simulate(parser: argparse.ArgumentParser):
                           "and without shear: skewness and rogue-wave probability, beside "
                           "their exact second-order values for the same components and the "
                           "narrow-band predictions, with the validity flags of each row.")
-    _add_sea_options(parser)
+    add_sea_options(parser)
     parser.add_argument("--realisations", type=int, default=100,
                         help="records per profile, >= 1 (default: %(default)s)")
     parser.add_argument("--duration", type=float, default=897.0,
@@ -74,12 +74,12 @@ def build_simulate(parser: argparse.ArgumentParser):
         from estuarywaves.seas.ensemble import default_progress, default_workers
         from estuarywaves.theory.validity import validity_flags
 
-        opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
+        opts = sea_options(args, realisations=args.realisations, duration=args.duration,
                             seed=args.seed, workers=args.workers)
         if args.csv:
             check_file_target(args.csv, "option --csv")
-        prof = _profile_from_args(args)
-        om, dens, w, _ = _sea(args)
+        prof = profile_from_args(args)
+        om, dens, w, _ = sea_from_args(args)
         workers = opts.workers or default_workers()
         samples = cost.samples_per_record(opts.duration, None, float(w.max()) / opts.omega_p)
         est = cost.estimate(records=2 * opts.realisations, samples=samples,
