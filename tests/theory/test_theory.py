@@ -273,7 +273,7 @@ def test_shear_free_coefficients_match_references():
 
     om = 2 * np.pi / np.linspace(3.0, 20.0, 18)
     for d in (1.0, 8.0, 40.0, 1e4):
-        np.testing.assert_allclose(no_current._wavenumber_no_current(om, d, 9.81),
+        np.testing.assert_allclose(no_current.wavenumber_no_current(om, d, 9.81),
                                    wavenumber_no_current(om, d, 9.81), rtol=2e-15)
         np.testing.assert_allclose(theory.stokes_coefficient_no_current(om, d),
                                    stokes_coefficient_no_current(om, d, 9.81), rtol=1e-13)
@@ -377,7 +377,7 @@ def test_second_order_validity_flags():
     v = theory.second_order_validity(0.6, kp, kp / 2)
     assert not v.weakly_nonlinear and v.no_secondary_crest and not v.valid
     # shallow: Hs = 1 m, T = 12 s, d = 3 m
-    k = float(no_current._wavenumber_no_current(2 * np.pi / 12, 3.0, g))
+    k = float(no_current.wavenumber_no_current(2 * np.pi / 12, 3.0, g))
     a = float(theory.stokes_coefficient_no_current(2 * np.pi / 12, 3.0, g))
     v = theory.second_order_validity(1.0, k, a, depth=3.0)
     assert v.ursell_hl2 > validity.URSELL_HL2_LIMIT and not v.stokes_regime

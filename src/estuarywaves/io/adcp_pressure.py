@@ -199,6 +199,6 @@ def pressure_from_dolfyn(
 
 
 def _finish_flags(ds: xr.Dataset) -> xr.Dataset:
-    from estuarywaves.io.elevation_common import _finish
+    from estuarywaves.io.elevation_common import finish_flags
 
-    return _finish(ds)
+    return finish_flags(ds)

@@ -36,7 +36,7 @@ from numpy.typing import ArrayLike, NDArray
 from estuarywaves.io._common import PathLike, ReadError, warn
 from estuarywaves.seas.record_qc import QC_REASONS, QCOptions, qc_masks
 
-__all__ = ["SENSOR_KINDS", "elevation_dataset", "add_qc"]
+__all__ = ["SENSOR_KINDS", "elevation_dataset", "add_qc", "finish_flags"]
 
 #: Sensor kinds and what they record (see docs/validation.md).
 SENSOR_KINDS: dict[str, str] = {
@@ -178,10 +178,11 @@ def elevation_dataset(
     ds.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
     if ds.attrs["time_zone"] == "UTC":
         ds["time"].attrs["long_name"] = "time of the sample (UTC)"
-    return add_qc(ds, qc) if qc is not False else _finish(ds)
+    return add_qc(ds, qc) if qc is not False else finish_flags(ds)
 
 
-def _finish(ds: xr.Dataset) -> xr.Dataset:
+def finish_flags(ds: xr.Dataset) -> xr.Dataset:
+    """``ds`` with its ``qc_flag`` attributes, the mask ``good`` and the counts per QC reason."""
     flags = ds["qc_flag"].values
     ds["qc_flag"].attrs = {
         "standard_name": "quality_flag", "long_name": "QC bit mask of eta (0: good)",
@@ -212,7 +213,7 @@ def add_qc(ds: xr.Dataset, qc: bool | QCOptions = True) -> xr.Dataset:
     for name, m in masks.items():
         flags[m] |= QC_REASONS[name][0]
     out["qc_flag"] = ("time", flags)
-    out = _finish(out)
+    out = finish_flags(out)
     out.attrs["qc_options"] = str(opts)
     counts = {k: out.attrs[f"qc_count_{k}"] for k in QC_REASONS if out.attrs[f"qc_count_{k}"]}
     if any(k in counts for k in ("spike", "flat", "acceleration", "range", "file_flag")):

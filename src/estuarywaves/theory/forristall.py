@@ -20,7 +20,7 @@ from typing import Literal, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from estuarywaves.theory.no_current import _wavenumber_no_current
+from estuarywaves.theory.no_current import wavenumber_no_current
 from estuarywaves.theory.validity import ursell_number
 
 __all__ = [
@@ -71,7 +71,7 @@ def forristall_parameters(
         Gravity, m/s².
     """
     s1 = 2.0 * np.pi * hs / (g * t1**2)
-    k1 = float(_wavenumber_no_current(2.0 * np.pi / t1, depth, g))
+    k1 = float(wavenumber_no_current(2.0 * np.pi / t1, depth, g))
     return ForristallParameters(float(s1), float(ursell_number(hs, k1, depth)), k1)
 
 

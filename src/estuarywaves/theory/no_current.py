@@ -24,13 +24,14 @@ from numpy.typing import ArrayLike, NDArray
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import check_depth
 
-__all__ = ["stokes_coefficient_no_current", "setdown_coefficient_no_current"]
+__all__ = ["stokes_coefficient_no_current", "setdown_coefficient_no_current",
+           "wavenumber_no_current"]
 
 
-def _wavenumber_no_current(
+def wavenumber_no_current(
     omega: ArrayLike, depth: float | None, g: float
 ) -> NDArray[np.float64]:
-    """``k`` of ``ω² = g k tanh(k d)``.
+    """``k`` (1/m) of ``ω² = g k tanh(k d)``; an infinite ``depth`` is deep water.
 
     :func:`estuarywaves.physics.still_water.no_current_wavenumber`.
     """
@@ -57,7 +58,7 @@ def stokes_coefficient_no_current(
     g : float
         Gravity, m/s².
     """
-    k = _wavenumber_no_current(omega, depth, g)
+    k = wavenumber_no_current(omega, depth, g)
     if depth is None:
         return k / 2.0
     t = np.tanh(k * float(depth))
@@ -81,7 +82,7 @@ def setdown_coefficient_no_current(
     if depth is None:
         return np.zeros_like(om)
     d = float(depth)
-    k = _wavenumber_no_current(om, d, g)
+    k = wavenumber_no_current(om, d, g)
     c = om / k
     e = np.exp(-4.0 * k * d)
     two_kd_over_sinh = np.where(k * d < 300.0, 4.0 * k * d * np.exp(-2.0 * k * d) / (1.0 - e), 0.0)

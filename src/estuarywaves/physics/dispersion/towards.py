@@ -53,7 +53,7 @@ from estuarywaves.physics.profiles import (
     require_surface_frame,
     weak_shear_delta_omega,
 )
-from estuarywaves.physics.profiles.horizontal import _ZERO_WEIGHT
+from estuarywaves.physics.profiles.horizontal import ZERO_WEIGHT
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import water_column
 
@@ -127,8 +127,8 @@ def solve_towards(
         c, s = np.cos(th[idx]), np.sin(th[idx])
         # the weights the projection keeps (VectorProfile.along drops those below round-off)
         big = np.maximum(np.abs(c), np.abs(s))
-        c = np.where(np.abs(c) > _ZERO_WEIGHT * big, c, 0.0)
-        s = np.where(np.abs(s) > _ZERO_WEIGHT * big, s, 0.0)
+        c = np.where(np.abs(c) > ZERO_WEIGHT * big, c, 0.0)
+        s = np.where(np.abs(s) > ZERO_WEIGHT * big, s, 0.0)
         k0 = no_current_wavenumber(w, g, column.depth)
         try:
             dw = (c * weak_shear_delta_omega(w, vec.u_x, g, column.depth)

@@ -26,12 +26,12 @@ from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics.profiles.analytic import LinearProfile, Profile, shifted_to_surface
 
-__all__ = ["ProjectedProfile", "VectorProfile", "vector", "as_vector"]
+__all__ = ["ProjectedProfile", "VectorProfile", "vector", "as_vector", "ZERO_WEIGHT"]
 
 
 #: Weights of a projection smaller than this fraction of the largest are exactly zero
 #: (``cos(π/2)`` evaluates to 6e-17), so that a direction along an axis gives that component.
-_ZERO_WEIGHT = 4.0 * np.finfo(float).eps
+ZERO_WEIGHT = 4.0 * np.finfo(float).eps
 
 
 @dataclass(frozen=True, eq=False)
@@ -114,7 +114,7 @@ def _projection(parts: tuple[Profile, ...], weights: tuple[float, ...]) -> Proje
                 flat.append(q)
                 flat_w.append(v)
     big = max(abs(v) for v in flat_w)
-    keep = [i for i, v in enumerate(flat_w) if abs(v) > _ZERO_WEIGHT * big]
+    keep = [i for i, v in enumerate(flat_w) if abs(v) > ZERO_WEIGHT * big]
     if not keep:
         return ProjectedProfile((LinearProfile(0.0),), (1.0,))
     return ProjectedProfile(tuple(flat[i] for i in keep), tuple(flat_w[i] for i in keep))
