@@ -218,11 +218,19 @@ def _band(ds: xr.Dataset, i: int, band_hz: tuple[float, float]):
     return f[keep], np.maximum(e[keep], 0.0)
 
 
-def _fit_task(payload):
-    f, e, band = payload
+@dataclass(frozen=True, eq=False)
+class FitTask:
+    """One spectrum's JONSWAP fit: ``freq`` (Hz), ``density`` (m²/Hz) and the fit ``band`` (Hz)."""
+
+    freq: NDArray[np.float64]
+    density: NDArray[np.float64]
+    band: tuple[float, float]
+
+
+def _fit_task(task: FitTask):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        return fitting.fit_jonswap_1d(f, e, band=band)
+        return fitting.fit_jonswap_1d(task.freq, task.density, band=task.band)
 
 
 def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,
@@ -288,7 +296,7 @@ def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: b
             continue
         phase = str(inputs.phases[j]["phase"].values[ens])
         candidates.append((i, f, e, wdir, (z, u, ue, un), j, ens, dt_pair, phase, depth))
-    fits = map_tasks(_fit_task, [(c[1], c[2], cfg.band_hz) for c in candidates],
+    fits = map_tasks(_fit_task, [FitTask(c[1], c[2], cfg.band_hz) for c in candidates],
                      workers=cfg.workers, scheduler=cfg.scheduler, label="JONSWAP fits",
                      progress=progress, client=client)
     for (i, f, e, wdir, bins, j, ens, dt_pair, phase, depth), fit in zip(candidates, fits,

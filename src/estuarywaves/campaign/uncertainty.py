@@ -49,6 +49,7 @@ from numpy.typing import NDArray
 from scipy import stats
 
 from estuarywaves.campaign import predictions, shear_effect
+from estuarywaves.campaign.config import CampaignConfig
 from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile, continued_profile
 from estuarywaves.fielddata import input_uncertainty, pairing
 from estuarywaves.fielddata.extrapolation import Extrapolation, combine_continued
@@ -568,10 +569,20 @@ def input_columns(prop: Propagated, values: dict[str, float]) -> dict[str, objec
     return out
 
 
-def _propagate_task(payload) -> Propagated:
-    cfg, state, unc, seed = payload
-    return propagate_sea_state(cfg, state, unc, seed,
-                               adcp_shapes=cfg.uncertainty_adcp_shapes)
+@dataclass(frozen=True, eq=False)
+class PropagateTask:
+    """One sea state's input propagation: the campaign ``cfg``, the ``state`` (without its
+    spreading and current vector), its input uncertainty ``unc`` and the ``seed`` of its draws."""
+
+    cfg: CampaignConfig
+    state: SeaStateInput
+    unc: InputUncertainty
+    seed: int
+
+
+def _propagate_task(task: PropagateTask) -> Propagated:
+    return propagate_sea_state(task.cfg, task.state, task.unc, task.seed,
+                               adcp_shapes=task.cfg.uncertainty_adcp_shapes)
 
 
 def sea_state_seed(seed: int, index: int) -> int:
@@ -592,8 +603,8 @@ def propagate(cfg, states: list[SeaStateInput], inputs, *, progress: bool = Fals
             for s in states]
     light = [replace(s, spreading=None, vector=None) for s in states]
     seeds = [sea_state_seed(cfg.seed, s.index) for s in states]
-    out = map_tasks(_propagate_task, [(cfg, s, u, k) for s, u, k in zip(light, uncs, seeds,
-                                                                         strict=True)],
+    tasks = [PropagateTask(cfg, s, u, k) for s, u, k in zip(light, uncs, seeds, strict=True)]
+    out = map_tasks(_propagate_task, tasks,
                     workers=cfg.workers, scheduler=cfg.scheduler, label="input uncertainty",
                     progress=progress, client=client)
     return ({s.index: p for s, p in zip(states, out, strict=True)},
