@@ -19,8 +19,9 @@ import warnings
 
 import numpy as np
 
-from estuarywaves.campaign import config, predictions
+from estuarywaves.campaign import config, predictions, shear_effect
 from estuarywaves.campaign import pipeline as campaign
+from estuarywaves.campaign.inputs import G
 from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import map_tasks
@@ -50,8 +51,31 @@ def _synthetic_sea_states(n: int):
         yield om, dens, profiles.sampled(z, u, smoothing=z.size * 0.01**2, warn=False)
 
 
+def _screen(task):
+    """Narrow-band results of one sea state's profiles on its measured spectrum, as the
+    campaign screens it (:func:`estuarywaves.campaign.shear_effect.analyse_sea_state`)."""
+    settings = shear_effect.SimulationSettings(realisations=0, exact_tails=False)
+    return shear_effect.analyse_sea_state(task.omega, task.density, task.profiles, settings,
+                                          g=G, depth=task.depth,
+                                          deep_reference=task.deep_reference)
+
+
+def _screen_plan(task):
+    """One sea state's predictions mapped to the surface frame and screened, as the campaign
+    screens them (:func:`estuarywaves.campaign.predictions.map_plan`, ``analyse_plan``)."""
+    settings = shear_effect.SimulationSettings(realisations=0, exact_tails=task.exact_tails,
+                                               exact_components=task.exact_components,
+                                               reference_samples=task.reference_samples,
+                                               seed=task.seed)
+    mapped = [predictions.map_plan(task.omega, task.density, p, task.frame, g=G)
+              for p in task.plan]
+    results = [predictions.analyse_plan(p, m, settings, task.frame, g=G)
+               for p, m in zip(task.plan, mapped, strict=True)]
+    return results, mapped
+
+
 def _synthetic_payloads(n: int, depth: float | None = None):
-    """Payloads of ``pipeline._screen_task`` for :func:`_synthetic_sea_states` (the
+    """Payloads of :func:`_screen` for :func:`_synthetic_sea_states` (the
     surface frame: the profiles shifted to ``U(0) = 0``)."""
     deep_reference = ("no_shear", "shifted_like") if depth is not None else ()
     return [campaign.ScreenTask(om, dens, {"shifted_like": profiles.to_surface_frame(prof)},
@@ -61,7 +85,7 @@ def _synthetic_payloads(n: int, depth: float | None = None):
 
 def _earth_payloads(n: int, depth: float):
     """The sea states of :func:`_synthetic_sea_states` measured in the Earth frame: the
-    payloads of ``pipeline._screen_plan_task`` (no_current, no_shear, the profile and
+    payloads of :func:`_screen_plan` (no_current, no_shear, the profile and
     the deep-water references of both, each mapped on its Earth-frame current)."""
     out = []
     for om, dens, earth in _synthetic_sea_states(n):
@@ -109,7 +133,7 @@ def _screening_earth(n: int, depth: float) -> None:
                 warnings.simplefilter("ignore")
                 c0 = _cpu_seconds()
                 t0 = time.perf_counter()
-                out[label] = map_tasks(campaign._screen_plan_task, items, workers=2,
+                out[label] = map_tasks(_screen_plan, items, workers=2,
                                        progress=False)
                 times[label] = time.perf_counter() - t0
                 cpu[label] = _cpu_seconds() - c0
@@ -146,7 +170,7 @@ def _screening(n: int, depth: float | None) -> None:
             warnings.simplefilter("ignore")
             c0 = _cpu_seconds()
             t0 = time.perf_counter()
-            results[workers] = map_tasks(campaign._screen_task, payloads, workers=workers,
+            results[workers] = map_tasks(_screen, payloads, workers=workers,
                                          progress=False)
             times[workers] = time.perf_counter() - t0
             cpu[workers] = _cpu_seconds() - c0
