@@ -24,8 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import check_depth
 
-__all__ = ["stokes_coefficient_no_current", "setdown_coefficient_no_current",
-           "wavenumber_no_current"]
+__all__ = ["stokes_coefficient_no_current", "setdown_coefficient_no_current"]
 
 
 def wavenumber_no_current(
