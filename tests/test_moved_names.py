@@ -72,7 +72,7 @@ def test_packages_that_were_modules_keep_their_public_names() -> None:
 
 
 #: The role subpackages, attributes of the front door (``ew.physics``).
-SUBPACKAGES = ("runtime", "physics", "seas", "theory", "io", "fielddata", "plotting",
+SUBPACKAGES = ("runtime", "physics", "seas", "theory", "records", "io", "fielddata", "plotting",
                "campaign", "cli")
 
 
