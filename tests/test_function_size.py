@@ -1,0 +1,163 @@
+"""Functions a reader can hold in mind.
+
+Outside compiled kernels (functions decorated with numba's ``njit``/``jit``),
+no function of the package is longer than :data:`MAX_LINES` lines or takes more
+than :data:`MAX_POSITIONAL` positional parameters, and no private helper (a name
+with one leading underscore) takes more than :data:`MAX_PARAMETERS` parameters
+in all. Keyword-only options on a public function are allowed. The source is
+read with :mod:`ast`; methods count without ``self`` or ``cls``.
+"""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "estuarywaves"
+
+MAX_LINES = 120
+MAX_POSITIONAL = 8
+MAX_PARAMETERS = 8
+
+#: Decorator names that mark a compiled kernel.
+COMPILED = ("njit", "jit", "vectorize", "guvectorize", "cfunc")
+
+#: Functions over the limits that have still to be split, as ``module:qualified name``.
+PENDING: frozenset[str] = frozenset({
+    "campaign/report.py:write_campaign",
+    "campaign/shear_effect.py:analyse_job",
+    "campaign/shear_effect.py:analyse_or_report",
+    "campaign/shear_effect.py:analyse_profile",
+    "campaign/shear_effect.py:exact_sensitivity",
+    "campaign/short_crested.py:analyse_short_crested",
+    "campaign/short_crested.py:earth_frame_sea",
+    "campaign/summary.py:summarise",
+    "campaign/validation.py:validate_block",
+    "campaign/validation.py:validate_record",
+    "cli/validate.py:build_validate",
+    "fielddata/jonswap_fit.py:fit_jonswap_1d",
+    "io/adcp_common.py:adcp_dataset",
+    "io/adcp_netcdf.py:from_dolfyn_dataset",
+    "io/cdip.py:read_cdip",
+    "io/cmar.py:read_cmar",
+    "io/csv_spectra.py:read_csv",
+    "io/elevation_text.py:read_elevation_text",
+    "physics/profiles/measured.py:sampled",
+    "physics/second_order/directional.py:_coarse_block",
+    "physics/second_order/directional.py:_elevation",
+    "physics/second_order/directional.py:_finish",
+    "physics/second_order/directional.py:_interior",
+    "physics/second_order/directional.py:_solve_block",
+    "physics/second_order/directional.py:_solve_pairs",
+    "physics/second_order/directional.py:_surface",
+    "physics/second_order/directional.py:directional_kernels",
+    "physics/second_order/long_crested.py:kernels",
+    "physics/second_order/solver.py:kernel_values",
+    "physics/second_order/solver.py:solve_pairs",
+    "physics/second_order/solver.py:solve_pairs_compiled",
+    "physics/second_order/solver.py:surface_terms",
+    "seas/block_plausibility.py:block_plausibility",
+    "seas/ensemble.py:run_ensemble",
+})
+
+
+def _is_compiled(node: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
+    for decorator in node.decorator_list:
+        target = decorator.func if isinstance(decorator, ast.Call) else decorator
+        name = target.attr if isinstance(target, ast.Attribute) else getattr(target, "id", "")
+        if name in COMPILED:
+            return True
+    return False
+
+
+def offenders(source: str, module: str) -> list[str]:
+    """The functions of ``source`` over the limits, one line each naming the function and why.
+
+    Parameters
+    ----------
+    source : str
+        Python source text.
+    module : str
+        Name printed before each function (a path or a dotted name).
+
+    Returns
+    -------
+    list of str
+        ``"<module>:<qualified name>: <reason>"`` for every function longer than
+        :data:`MAX_LINES` lines, with more than :data:`MAX_POSITIONAL` positional
+        parameters, or private with more than :data:`MAX_PARAMETERS` parameters.
+    """
+    found: list[str] = []
+
+    def visit(node: ast.AST, prefix: str) -> None:
+        for child in ast.iter_child_nodes(node):
+            if isinstance(child, ast.ClassDef):
+                visit(child, f"{prefix}{child.name}.")
+            elif isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                name = f"{prefix}{child.name}"
+                if not _is_compiled(child):
+                    args = child.args
+                    positional = [a.arg for a in (*args.posonlyargs, *args.args)]
+                    if prefix and positional[:1] in (["self"], ["cls"]):
+                        positional = positional[1:]
+                    total = len(positional) + len(args.kwonlyargs)
+                    lines = child.end_lineno - child.lineno + 1
+                    private = child.name.startswith("_") and not child.name.startswith("__")
+                    reasons = []
+                    if lines > MAX_LINES:
+                        reasons.append(f"{lines} lines")
+                    if len(positional) > MAX_POSITIONAL:
+                        reasons.append(f"{len(positional)} positional parameters")
+                    if private and total > MAX_PARAMETERS:
+                        reasons.append(f"private with {total} parameters")
+                    if reasons:
+                        found.append(f"{module}:{name}: {', '.join(reasons)}")
+                visit(child, f"{name}.")
+
+    visit(ast.parse(source), "")
+    return found
+
+
+def _package_offenders() -> list[str]:
+    out = []
+    for path in sorted(SRC.rglob("*.py")):
+        module = path.relative_to(SRC).as_posix()
+        out.extend(offenders(path.read_text(encoding="utf-8"), module))
+    return out
+
+
+def test_no_long_or_wide_function():
+    found = [o for o in _package_offenders() if o.split(": ")[0] not in PENDING]
+    assert not found, "functions over the limits:\n" + "\n".join(found)
+
+
+def test_pending_list_is_current():
+    current = {o.split(": ")[0] for o in _package_offenders()}
+    stale = sorted(PENDING - current)
+    assert not stale, "no longer over the limits, remove from PENDING: " + ", ".join(stale)
+
+
+def _long_function(n_lines: int) -> str:
+    body = "".join(f"    x{i} = {i}\n" for i in range(n_lines - 2))
+    return f"def planted():\n{body}    return 0\n"
+
+
+def test_planted_long_function_is_found():
+    assert offenders(_long_function(MAX_LINES), "m") == []
+    assert offenders(_long_function(MAX_LINES + 1), "m") == [f"m:planted: {MAX_LINES + 1} lines"]
+
+
+@pytest.mark.parametrize(("source", "expected"), [
+    ("def f(a, b, c, d, e, f, g, h):\n    pass\n", []),
+    ("def f(a, b, c, d, e, f, g, h, i):\n    pass\n", ["m:f: 9 positional parameters"]),
+    ("def f(a, *, b, c, d, e, f, g, h, i, j):\n    pass\n", []),
+    ("def _f(a, *, b, c, d, e, f, g, h, i):\n    pass\n", ["m:_f: private with 9 parameters"]),
+    ("class C:\n    def m(self, a, b, c, d, e, f, g, h):\n        pass\n", []),
+    ("class C:\n    def m(self, a, b, c, d, e, f, g, h, i):\n        pass\n",
+     ["m:C.m: 9 positional parameters"]),
+    ("@njit(cache=True)\ndef _k(a, b, c, d, e, f, g, h, i):\n    pass\n", []),
+])
+def test_planted_wide_signatures(source, expected):
+    assert offenders(source, "m") == expected
