@@ -38,7 +38,6 @@ PENDING: frozenset[str] = frozenset({
     "campaign/validation.py:validate_record",
     "cli/validate.py:build_validate",
     "fielddata/jonswap_fit.py:fit_jonswap_1d",
-    "io/adcp_common.py:adcp_dataset",
     "io/adcp_netcdf.py:from_dolfyn_dataset",
     "io/cdip.py:read_cdip",
     "io/cmar.py:read_cmar",

@@ -42,6 +42,7 @@ Per-flag counts are in ``attrs`` (``qc_count_<name>``).
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -137,6 +138,77 @@ def adcp_dataset(
     xarray.Dataset
         The layout in the module docstring.
     """
+    t, r, ue, un = _checked_arrays(
+        path, time, distance, u_east, u_north, orientation, beam_angle, cell_size
+    )
+    nt = t.size
+    beams = _Beams(orientation, beam_angle, cell_size, min_depth, max_speed)
+    depth = np.broadcast_to(np.asarray(transducer_depth, dtype=float), (nt,)).copy()
+    depth[depth < 0] = np.where(depth[depth < 0] > -0.5, 0.0, np.nan)
+    sign = -1.0 if orientation == "up" else 1.0
+    z = -(depth[:, None] + sign * r[None, :])
+    flag, oow, z = _qc_flags(r, depth, z, ue, un, bad, bottom_range, beams)
+    coords = _coordinates(t, r, z, depth, sign, instrument_height, bottom_range)
+    water_depth, wd_method = _water_depth(
+        depth, oow, orientation, instrument_height, instrument_height_note, bottom_range, nt
+    )
+    ds = xr.Dataset(coords=coords)
+    _add_variables(ds, ue, un, u_up, flag, water_depth, wd_method)
+    ds.attrs = _attributes(path, fmt, beams, oow, flag, water_depth, wd_method)
+    ds.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
+    if np.count_nonzero(oow):
+        warn(
+            path,
+            f"{int(np.count_nonzero(oow))} of {nt} ensembles out of the water or with "
+            "unknown depth (flagged, not removed)",
+        )
+    if not np.any(flag == 0):
+        warn(path, "no bin passes QC")
+    return ds
+
+
+@dataclass(frozen=True)
+class _Beams:
+    """The beam geometry and QC limits of one instrument.
+
+    Attributes
+    ----------
+    orientation : {"up", "down"}
+        Beam direction.
+    beam_angle : float
+        Beam angle from the vertical, degrees.
+    cell_size : float
+        Bin (cell) size, m.
+    min_depth : float
+        An up-looking instrument shallower than this (m) is out of the water.
+    max_speed : float
+        Horizontal speeds above this (m/s) are flagged bad.
+    """
+
+    orientation: str
+    beam_angle: float
+    cell_size: float
+    min_depth: float
+    max_speed: float
+
+
+def _checked_arrays(
+    path: PathLike,
+    time: ArrayLike,
+    distance: ArrayLike,
+    u_east: ArrayLike,
+    u_north: ArrayLike,
+    orientation: str,
+    beam_angle: float,
+    cell_size: float,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Times (datetime64[ns]), bin distances (m) and the two velocity components (m/s).
+
+    Raises :class:`ReadError` naming ``path`` when the shapes are not ``(time, bin)``,
+    there are no ensembles or bins, the orientation is neither ``"up"`` nor ``"down"``,
+    the distances are not finite, positive and increasing, or the beam angle (degrees)
+    is outside [0, 90) or the cell size (m) is not positive.
+    """
     t = pd.to_datetime(np.asarray(time)).values.astype("datetime64[ns]")
     r = np.asarray(distance, dtype=float)
     ue = np.asarray(u_east, dtype=float)
@@ -162,21 +234,58 @@ def adcp_dataset(
             f"beam_angle must be in [0, 90) degrees and cell_size > 0 m, got "
             f"{beam_angle}, {cell_size}",
         )
-    depth = np.broadcast_to(np.asarray(transducer_depth, dtype=float), (nt,)).copy()
-    depth[depth < 0] = np.where(depth[depth < 0] > -0.5, 0.0, np.nan)
-    sign = -1.0 if orientation == "up" else 1.0
-    z = -(depth[:, None] + sign * r[None, :])
+    return t, r, ue, un
+
+
+def _qc_flags(
+    r: np.ndarray,
+    depth: np.ndarray,
+    z: np.ndarray,
+    ue: np.ndarray,
+    un: np.ndarray,
+    bad: ArrayLike | None,
+    bottom_range: ArrayLike | None,
+    beams: _Beams,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The QC bit mask ``(time, bin)``, the out-of-water ensembles and ``z`` with NaN above.
+
+    Parameters
+    ----------
+    r : ndarray, shape (nb,)
+        Vertical distance of each bin centre from the transducer, m.
+    depth : ndarray, shape (nt,)
+        Transducer depth below the surface, m (NaN when unknown).
+    z : ndarray, shape (nt, nb)
+        Height of the bin centres relative to the surface, m.
+    ue, un : ndarray, shape (nt, nb)
+        Velocity components, m/s.
+    bad : array_like of bool, shape (nt, nb), optional
+        Bins the instrument file marks bad.
+    bottom_range : array_like, shape (nt,), optional
+        Bottom-track range to the bed, m.
+    beams : _Beams
+        Beam geometry and QC limits.
+
+    Returns
+    -------
+    flag : ndarray of int16, shape (nt, nb)
+        Bits of :data:`QC_FLAGS` (the table in the module docstring).
+    out_of_water : ndarray of bool, shape (nt,)
+    z : ndarray, shape (nt, nb)
+        ``z`` where ``z <= 0``, NaN elsewhere.
+    """
+    nt, nb = z.shape
     flag = np.zeros((nt, nb), dtype=np.int16)
-    cos = np.cos(np.deg2rad(beam_angle))
-    if orientation == "up":
-        flag[r[None, :] > depth[:, None] * cos - cell_size] |= QC_FLAGS["surface_sidelobe"]
-        oow = ~(depth >= min_depth)
+    cos = np.cos(np.deg2rad(beams.beam_angle))
+    if beams.orientation == "up":
+        flag[r[None, :] > depth[:, None] * cos - beams.cell_size] |= QC_FLAGS["surface_sidelobe"]
+        oow = ~(depth >= beams.min_depth)
         flag[oow, :] |= QC_FLAGS["out_of_water"]
     else:
         oow = ~np.isfinite(depth)
         flag[oow, :] |= QC_FLAGS["out_of_water"]
     speed = np.hypot(ue, un)
-    badv = ~np.isfinite(speed) | (speed > max_speed)
+    badv = ~np.isfinite(speed) | (speed > beams.max_speed)
     if bad is not None:
         badv |= np.asarray(bad, dtype=bool)
     flag[badv] |= QC_FLAGS["bad_velocity"]
@@ -188,8 +297,27 @@ def adcp_dataset(
     if bottom_range is not None:
         b = np.broadcast_to(np.asarray(bottom_range, dtype=float), (nt,))
         with np.errstate(invalid="ignore"):
-            bed = r[None, :] > (b[:, None] * cos - cell_size)
+            bed = r[None, :] > (b[:, None] * cos - beams.cell_size)
         flag[bed & np.isfinite(b)[:, None]] |= QC_FLAGS["bed_sidelobe"]
+    return flag, oow, z
+
+
+def _coordinates(
+    t: np.ndarray,
+    r: np.ndarray,
+    z: np.ndarray,
+    depth: np.ndarray,
+    sign: float,
+    instrument_height: float | None,
+    bottom_range: ArrayLike | None,
+) -> dict[str, object]:
+    """The coordinates of the ADCP Dataset with their CF attributes.
+
+    ``time``, ``bin``, ``range`` (m), ``z(time, bin)`` (m), ``transducer_depth(time)``
+    (m), and, when given, ``height_above_bed(bin) = instrument_height − sign·r`` (m;
+    ``sign`` is −1 up-looking, +1 down-looking) and ``bottom_range(time)`` (m).
+    """
+    nt, nb = t.size, r.size
     coords: dict[str, object] = {
         "time": ("time", t, {"standard_name": "time"}),
         "bin": (
@@ -229,9 +357,6 @@ def adcp_dataset(
             instrument_height - sign * r,
             {"units": "m", "long_name": "height of the bin centre above the bed"},
         )
-    water_depth, wd_method = _water_depth(
-        depth, oow, orientation, instrument_height, instrument_height_note, bottom_range, nt
-    )
     if bottom_range is not None:
         coords["bottom_range"] = (
             "time",
@@ -241,7 +366,23 @@ def adcp_dataset(
                 "long_name": "vertical distance from the transducer to the bed (bottom track)",
             },
         )
-    ds = xr.Dataset(coords=coords)
+    return coords
+
+
+def _add_variables(
+    ds: xr.Dataset,
+    ue: np.ndarray,
+    un: np.ndarray,
+    u_up: ArrayLike | None,
+    flag: np.ndarray,
+    water_depth: np.ndarray,
+    wd_method: str,
+) -> None:
+    """Add ``u_east``, ``u_north``, ``u_up``, ``qc_flag``, ``good`` and ``water_depth`` to ``ds``.
+
+    Velocities in m/s (``(time, bin)``), the QC bit mask and its pass mask, and the
+    water depth (m, ``(time,)``) with ``wd_method`` as its comment.
+    """
     vel_attrs = {"units": "m s-1"}
     ds["u_east"] = (
         ("time", "bin"),
@@ -280,16 +421,28 @@ def adcp_dataset(
             "comment": wd_method,
         },
     )
+
+
+def _attributes(
+    path: PathLike,
+    fmt: str,
+    beams: _Beams,
+    out_of_water: np.ndarray,
+    flag: np.ndarray,
+    water_depth: np.ndarray,
+    wd_method: str,
+) -> dict[str, object]:
+    """The Dataset's ``attrs``: source, geometry, QC limits and the per-flag counts."""
     counts = {f"qc_count_{k}": int(np.count_nonzero(flag & v)) for k, v in QC_FLAGS.items()}
-    ds.attrs = {
+    return {
         "source_file": str(path),
         "source_format": fmt,
-        "orientation": orientation,
-        "beam_angle_deg": float(beam_angle),
-        "cell_size_m": float(cell_size),
-        "min_depth_m": float(min_depth),
-        "max_speed_m_s": float(max_speed),
-        "n_out_of_water_ensembles": int(np.count_nonzero(oow)),
+        "orientation": beams.orientation,
+        "beam_angle_deg": float(beams.beam_angle),
+        "cell_size_m": float(beams.cell_size),
+        "min_depth_m": float(beams.min_depth),
+        "max_speed_m_s": float(beams.max_speed),
+        "n_out_of_water_ensembles": int(np.count_nonzero(out_of_water)),
         "n_good_bins": int(np.count_nonzero(flag == 0)),
         "water_depth_method": wd_method,
         "n_water_depth": int(np.count_nonzero(np.isfinite(water_depth))),
@@ -298,16 +451,6 @@ def adcp_dataset(
         "velocity_convention": "components of the direction the water goes to",
         **counts,
     }
-    ds.attrs.update({k: v for k, v in (attrs or {}).items() if v is not None})
-    if np.count_nonzero(oow):
-        warn(
-            path,
-            f"{int(np.count_nonzero(oow))} of {nt} ensembles out of the water or with "
-            "unknown depth (flagged, not removed)",
-        )
-    if not np.any(flag == 0):
-        warn(path, "no bin passes QC")
-    return ds
 
 
 def _water_depth(
