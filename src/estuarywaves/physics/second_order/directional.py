@@ -45,6 +45,33 @@ Degenerate components
   ``W → 0``.
 * Opposite wavevectors of equal length give ``K = 0``; the problem is solved
   at ``K = 10⁻⁹ max k``, whose kernel is the limit to that accuracy.
+
+The adaptive method
+-------------------
+With ``method="adaptive"`` every pair is first solved on a grid of ``n_steps/4`` steps and its
+half; the coarse value ``A_c`` is kept where its estimate
+``E_c = 2|A_c − A_{2c}|/15`` (the largest of its 3 × 3 neighbourhood of
+sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
+largest entry of both kernels; every other pair is solved as ``"direct"``
+does, and so is a deterministic sample of one kept pair in 127, as an
+a-posteriori check: where a sampled ``|A_c − A|`` exceeds
+``0.1 · tolerance · max|A|`` plus the full grid's estimate, the pairs
+within two components of it are solved on the full grid too.  Critical
+levels are searched on the levels of the full grid for every pair, so that
+the pairs flagged critical (and their ``z_critical``) are those of
+``"direct"``; a coarse residual below
+``2 × RESONANCE_TOL``, a coarse grid that sees a critical level, or a
+value that is not finite sends the pair to the full grid, so that the
+resonant pairs are judged on it too.  Error contract: a refined entry is
+the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
+from it by at most ``tolerance · max|A|``, its reported error (its coarse
+estimate was ten times smaller; measured differences reach
+``0.22 · tolerance · max|A|`` on 4096 components), so every entry is within
+``tolerance · max|A|`` of the exact kernel wherever the direct estimate is
+well within it.  The error estimate is always computed (``estimate_error`` is ignored).  It
+needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
+current without curvature or forcing (a closed form), it is
+``"direct"`` (``info.method`` says which ran).
 """
 
 from __future__ import annotations
@@ -327,8 +354,69 @@ def _pair_geometry(om, th, k, ia, ib, sign):
     return K, Theta, om[ia] + sign * om[ib]
 
 
-def _surface(om, th, k, f: _Fields, ia, ib, sign, K, Theta, W, g):
+@dataclass(frozen=True)
+class _Problem:
+    """What every pair of one call of :func:`directional_kernels` shares.
+
+    Attributes
+    ----------
+    om, th, k : ndarray, shape (N,)
+        Sorted component frequencies (rad/s), directions (rad) and wavenumbers (1/m).
+    column : WaterColumn
+        The water column of the current's x component.
+    g : float
+        Gravitational acceleration.
+    curv_scale : float
+        Largest current curvature ``|U''|`` over the levels (``inf`` if none).
+    has_y : bool
+        Whether the current has a y component.
+    engine : module or None
+        The compiled pair solver, or ``None`` for the numpy solve.
+    """
+
+    om: NDArray
+    th: NDArray
+    k: NDArray
+    column: object
+    g: float
+    curv_scale: float
+    has_y: bool
+    engine: object = None
+
+
+@dataclass(frozen=True)
+class _Pairs:
+    """A set of pairs ``(ia, ib)`` of one sign and their bound component.
+
+    ``K`` (1/m), ``Theta`` (rad) and ``W`` (rad/s) are the wavenumber, direction
+    and frequency of the bound component ``k_a ± k_b``, ``ω_a ± ω_b``.
+    """
+
+    ia: NDArray
+    ib: NDArray
+    sign: int
+    K: NDArray
+    Theta: NDArray
+    W: NDArray
+
+
+@dataclass(frozen=True)
+class _SurfaceTerms:
+    """The surface terms of :func:`_surface`: quadratic terms ``ck``, ``nx``, ``cdyn``,
+    the surface shear along ``K̂`` (``duK0``), the forcing ``rhs`` and ``beta0``."""
+
+    ck: NDArray
+    nx: NDArray
+    cdyn: NDArray
+    duK0: NDArray
+    rhs: NDArray
+    beta0: NDArray
+
+
+def _surface(prob: _Problem, f: _Fields, pairs: _Pairs) -> _SurfaceTerms:
     """Quadratic surface terms and the surface-condition coefficients of the pairs."""
+    om, th, k, g = prob.om, prob.th, prob.k, prob.g
+    ia, ib, sign, K, Theta, W = pairs.ia, pairs.ib, pairs.sign, pairs.K, pairs.Theta, pairs.W
     ka, kb = k[ia], k[ib]
     cK, sK = np.cos(Theta), np.sin(Theta)
     ca, sa = np.cos(th[ia] - Theta), np.sin(th[ia] - Theta)
@@ -351,24 +439,27 @@ def _surface(om, th, k, f: _Fields, ia, ib, sign, K, Theta, W, g):
     duK0 = f.cur[1][-1] * cK + f.cur[4][-1] * sK
     rhs = g * K**2 * ck + W * K * nx - W * K**2 * cdyn
     beta0 = g * K**2 - W * K * duK0
-    return ck, nx, cdyn, duK0, rhs, beta0
+    return _SurfaceTerms(ck, nx, cdyn, duK0, rhs, beta0)
 
 
-def _elevation(Y0, dY0, K, W, ck, nx, cdyn, duK0, g):
+def _elevation(Y0, dY0, pairs: _Pairs, surf: _SurfaceTerms, g):
     """``A`` from the kinematic condition, or from the dynamic one as ``W → 0``."""
+    K, W = pairs.K, pairs.W
+    ck, nx, cdyn, duK0 = surf.ck, surf.nx, surf.cdyn, surf.duK0
     kin = (Y0 + ck) / np.where(W > 0, W, 1.0)
     dyn = ((W * dY0 / K + duK0 * Y0 - nx) / K + cdyn) / g
     return np.where(W**2 > 0.01 * g * K, kin, dyn)
 
 
-def _interior(f: _Fields, r: int, j0: int, j1: int, sign: int, K, Theta, W, curv_scale,
+def _interior(f: _Fields, row_range: tuple[int, int, int], sign: int, K, Theta, W, curv_scale,
               has_y):
     """Coefficients ``c, s₁, s₂`` of the pairs of row ``r``, partners ``j0 …``, and their
-    intrinsic frequency and active levels, each (nl, m).
+    intrinsic frequency and active levels, each (nl, m); ``row_range`` is ``(r, j0, j1)``.
 
     ``H = ¼[(u_a × ξ_b)_z + (u_b × ξ_a)_z]`` (independent of ``K̂``) and
     ``G = ¼ K̂⊥·[w_a ξ_b + s w_b ξ_a − zr_a u_b − s zr_b u_a]``, ``K̂⊥ = (−sin Θ, cos Θ)``.
     """
+    r, j0, j1 = row_range
     row = slice(r, r + 1)
     part = slice(j0, j1)
     a, b = (row, part) if sign == 1 else (part, row)
@@ -421,33 +512,33 @@ def _pair_blocks(sign: int, p: NDArray, q: NDArray, size: int) -> list[_Block]:
     return out
 
 
-def _solve_block(om, th, k, f: _Fields, column, g, z, block: _Block, curv_scale, has_y,
-                 compiled=None):
+def _solve_block(prob: _Problem, f: _Fields, z, block: _Block):
     """Kernel values, critical levels and free-wave residuals of the pairs of a block."""
     ia, ib = block.pairs()
-    return _solve_pairs(om, th, k, f, column, g, z, block.sign, ia, ib, curv_scale, has_y,
-                        compiled, block.rows)
+    return _solve_pairs(prob, f, z, block.sign, ia, ib, block.rows)
 
 
-def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, has_y,
-                 compiled=None, rows=None, geometry=None):
+def _solve_pairs(prob: _Problem, f: _Fields, z, sign, ia, ib, rows=None, geometry=None):
     """Kernel values, critical levels and free-wave residuals of the pairs ``(ia, ib)``.
 
     ``rows`` are the rows of :class:`_Block` that hold the pairs (the numpy solve
     forms the coefficients row by row); they are found from the pairs if not given.
     ``geometry`` is ``(K, Θ, W)`` of the pairs if already known.
     """
+    om, th, k, column, g = prob.om, prob.th, prob.k, prob.column, prob.g
+    compiled = prob.engine
     K, Theta, W = geometry if geometry is not None else _pair_geometry(om, th, k, ia, ib,
                                                                         sign)
-    ck, nx, cdyn, duK0, rhs, beta0 = _surface(om, th, k, f, ia, ib, sign, K, Theta, W, g)
+    pairs = _Pairs(ia, ib, sign, K, Theta, W)
+    surf = _surface(prob, f, pairs)
     zc = np.full(K.shape, np.nan)
     adm = column.admittance(K)
     if z.size == 2:
-        den = W**2 * adm - beta0
-        res = solver.free_wave_residual(den, W, W**2 * np.abs(adm), np.abs(beta0), om[ia],
+        den = W**2 * adm - surf.beta0
+        res = solver.free_wave_residual(den, W, W**2 * np.abs(adm), np.abs(surf.beta0), om[ia],
                                         om[ib])
-        B = rhs / den
-        A = _elevation(B, B * adm, K, W, ck, nx, cdyn, duK0, g)
+        B = surf.rhs / den
+        A = _elevation(B, B * adm, pairs, surf, g)
         return ia, ib, np.where(res < solver.RESONANCE_TOL, 0.0, A), zc, res
     if compiled is not None:
         cur = np.ascontiguousarray(np.stack(f.cur))
@@ -455,18 +546,17 @@ def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, 
         rows = f.rows()
         Yp, dYp, Yh, dYh, zc, active = compiled.solve(
             z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W, *rows, cur,
-            _ACTIVE_TOL * curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0),
+            _ACTIVE_TOL * prob.curv_scale, np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0),
             False)
-        return _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh,
-                       dYh, zc, active)
+        return _finish(prob, f, pairs, surf, adm, (Yp, dYp, Yh, dYh), zc, active)
     nl, m = z.size, K.size
     c, s1, s2 = np.empty((nl, m)), np.empty((nl, m)), np.empty((nl, m))
     active = np.zeros(m, dtype=bool)
     o = 0
     for r, j0, j1 in (rows if rows is not None else _rows_of(ia, ib, sign)):
         sl = slice(o, o + j1 - j0)
-        cr, s1r, s2r, Om, act = _interior(f, r, j0, j1, sign, K[sl], Theta[sl], W[sl],
-                                          curv_scale, has_y)
+        cr, s1r, s2r, Om, act = _interior(f, (r, j0, j1), sign, K[sl], Theta[sl], W[sl],
+                                          prob.curv_scale, prob.has_y)
         c[:, sl], s1[:, sl], s2[:, sl] = cr, s1r, s2r
         zc[sl] = dispersion.highest_sign_change(Om, act, z)
         active[sl] = act.any(axis=0)
@@ -475,13 +565,17 @@ def _solve_pairs(om, th, k, f: _Fields, column, g, z, sign, ia, ib, curv_scale, 
     with np.errstate(invalid="ignore", over="ignore"):
         Yp, dYp, Yh, dYh = solver.integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
     del c, s1, s2
-    return _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh,
-                   zc, active)
+    return _finish(prob, f, pairs, surf, adm, (Yp, dYp, Yh, dYh), zc, active)
 
 
-def _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp, Yh, dYh, zc,
+def _finish(prob: _Problem, f: _Fields, pairs: _Pairs, surf: _SurfaceTerms, adm, top, zc,
             active):
-    """Kernel values from the top values of the vertical solutions (see :func:`_solve_block`)."""
+    """Kernel values from the top values ``top = (Yp, dYp, Yh, dYh)`` of the vertical
+    solutions (see :func:`_solve_block`)."""
+    om, g = prob.om, prob.g
+    ia, ib, W = pairs.ia, pairs.ib, pairs.W
+    beta0, rhs = surf.beta0, surf.rhs
+    Yp, dYp, Yh, dYh = top
     # a linear wave whose intrinsic frequency vanishes where it has a transverse velocity
     # (a current across it that is sheared) is singular there, and so is its forcing
     zc = np.fmax(zc, np.fmax(f.z_critical[ia], f.z_critical[ib]))
@@ -496,7 +590,7 @@ def _finish(om, ia, ib, f, K, W, ck, nx, cdyn, duK0, rhs, beta0, adm, g, Yp, dYp
         res = solver.free_wave_residual(den, W, W**2 * np.abs(dYh), np.abs(beta0) * np.abs(Yh),
                                         om[ia], om[ib])
         B = (rhs - W**2 * dYp + beta0 * Yp) / den
-        A = _elevation(Yp + B * Yh, dYp + B * dYh, K, W, ck, nx, cdyn, duK0, g)
+        A = _elevation(Yp + B * Yh, dYp + B * dYh, pairs, surf, g)
     res = np.where(crit, np.inf, res)
     return ia, ib, np.where(crit | (res < solver.RESONANCE_TOL), 0.0, A), zc, res
 
@@ -527,8 +621,7 @@ def _along_bound(ux: NDArray, uy: NDArray, m: int = 2048) -> Callable[[NDArray],
     return bound
 
 
-def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Block,
-                  curv_scale, has_y, engine, umax, order):
+def _coarse_block(prob: _Problem, f: _Fields, z, coarse_grids, block: _Block, umax, order):
     """The first pass of the adaptive method over a block of pairs.
 
     Critical levels are found on the full grid ``z`` (as the direct solve finds
@@ -544,6 +637,7 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
     set to ``_MUST_REFINE``): both coarse grids may miss where ``Ω₂`` is small and
     agree with each other.
     """
+    om, th, k, engine, curv_scale = prob.om, prob.th, prob.k, prob.engine, prob.curv_scale
     sign = block.sign
     ia, ib = block.pairs()
     K, Theta, W = _pair_geometry(om, th, k, ia, ib, sign)
@@ -567,8 +661,7 @@ def _coarse_block(om, th, k, f: _Fields, z, coarse_grids, column, g, block: _Blo
         vals = []
         geometry = (K[live], Theta[live], W[live])
         for zz, ff in coarse_grids:
-            _, _, v, zc_c, r_c = _solve_pairs(om, th, k, ff, column, g, zz, sign, ia[live],
-                                              ib[live], curv_scale, has_y, engine,
+            _, _, v, zc_c, r_c = _solve_pairs(prob, ff, zz, sign, ia[live], ib[live],
                                               geometry=geometry)
             if not vals:
                 zc_first, r_first = zc_c, r_c
@@ -703,30 +796,8 @@ def directional_kernels(
         (and, with ``estimate_error``, on its every other level for the Richardson
         estimate ``E = 2|A_h − A_{2h}|/15``).
 
-        ``"adaptive"``: every pair first on a grid of ``n_steps/4`` steps and its
-        half; the coarse value ``A_c`` is kept where its estimate
-        ``E_c = 2|A_c − A_{2c}|/15`` (the largest of its 3 × 3 neighbourhood of
-        sorted components) is at most ``0.1 · tolerance · max|A|``, ``max|A|`` the
-        largest entry of both kernels; every other pair is solved as ``"direct"``
-        does, and so is a deterministic sample of one kept pair in 127, as an
-        a-posteriori check: where a sampled ``|A_c − A|`` exceeds
-        ``0.1 · tolerance · max|A|`` plus the full grid's estimate, the pairs
-        within two components of it are solved on the full grid too.  Critical
-        levels are searched on the levels of the full grid for every pair, so that
-        the pairs flagged critical (and their ``z_critical``) are those of
-        ``"direct"``; a coarse residual below
-        ``2 × RESONANCE_TOL``, a coarse grid that sees a critical level, or a
-        value that is not finite sends the pair to the full grid, so that the
-        resonant pairs are judged on it too.  Error contract: a refined entry is
-        the ``"direct"`` one (to round-off) with its estimate; a kept entry differs
-        from it by at most ``tolerance · max|A|``, its reported error (its coarse
-        estimate was ten times smaller; measured differences reach
-        ``0.22 · tolerance · max|A|`` on 4096 components), so every entry is within
-        ``tolerance · max|A|`` of the exact kernel wherever the direct estimate is
-        well within it.  The error estimate is always computed (``estimate_error`` is ignored).  It
-        needs the compiled solver and ``n_steps ≥ 64``; otherwise, and on a
-        current without curvature or forcing (a closed form), it is
-        ``"direct"`` (``info.method`` says which ran).
+        ``"adaptive"``: a coarse grid first, the full one where it is not good
+        enough (module docstring, "The adaptive method").
     tolerance : float
         Relative accuracy of ``"adaptive"`` (see above), in (0, 1); default 1e-6.
 
@@ -739,14 +810,7 @@ def directional_kernels(
         its component along +x).
     info : DirectionalKernelInfo, optional
     """
-    if on_critical not in ("omit", "raise"):
-        raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
-    if method not in METHODS:
-        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
-    if not (np.isfinite(tolerance) and 0 < tolerance < 1):
-        raise ValueError(f"tolerance must be in (0, 1), got {tolerance!r}")
-    if n_steps < 16 or n_steps % 2:
-        raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
+    _check_options(on_critical, method, tolerance, n_steps)
     om, th = check_directions(omega, theta)
     ux_p, uy_p = _components(profile)
     column = water_column(ux_p, depth)
@@ -759,76 +823,26 @@ def directional_kernels(
     k = np.empty(om.size)
     k[order] = k_s
     n = om.size
-    z = _levels(profile, h, k_s, n_steps)
-    if z is None:
-        z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
-        levels = [z]
-        curved = False
-    else:
-        curved = True
-        coarse_steps = _coarse_steps(n_steps)
-        adaptive = method == "adaptive" and coarse_steps is not None
-        levels = [z, z[::2]] if estimate_error or adaptive else [z]
+    z, levels, curved, coarse_steps, adaptive = _vertical_grids(
+        profile, h, k_s, k, column, n_steps, method, estimate_error)
     grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz)) for zz in levels]
     f0 = grids[0][1]
     curv_scale = max(float(np.max(np.abs(f0.cur[2]))), float(np.max(np.abs(f0.cur[5]))))
     curv_scale = curv_scale if curv_scale > 0 else np.inf
-
     has_y = uy_p is not None
     out = {sgn: [np.zeros((n, n)), np.zeros((n, n)), np.full((n, n), np.nan),
                  np.full((n, n), np.inf)] for sgn in (1, -1)}
-    if not curved:
-        coarse_steps, adaptive = None, False
     engine = solver.compiled_engine() if compiled is not False else None
     if compiled is True and engine is None:
         raise ImportError("directional_kernels: compiled=True needs numba")
-    n_workers = thread_count(workers)
-    size = _COMPILED_BLOCK if engine is not None else _BLOCK
-    adaptive = curved and adaptive and engine is not None
-    solved_levels = (_levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL).size
-                     if adaptive else z.size)
-    blocks = _blocks(n, size, _strip_width(solved_levels, n) if engine is not None else None)
-
-    def solver_of(grids_):
-        def solve(block: _Block):
-            vals = []
-            for zz, fields in grids_:
-                ia, ib, val, zc_g, res_g = _solve_block(om_s, th_s, k_s, fields, column, g, zz,
-                                                        block, curv_scale, has_y, engine)
-                vals.append(val)
-                if len(vals) == 1:
-                    zc, res = zc_g, res_g
-            err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
-            return block.sign, order[ia], order[ib], vals[0], err, zc, res
-        return solve
-
-    counts = {}
-    if adaptive:
-        coarse = _levels(profile, h, k_s, coarse_steps, _COARSE_PROFILE_TOL)
-        coarse_grids = [(zz, _fields(om_s, th_s, k_s, profile, h, zz))
-                        for zz in (coarse, coarse[::2])]
-        umax = _along_bound(f0.cur[0], f0.cur[3])
-
-        def first(block: _Block):
-            return _coarse_block(om_s, th_s, k_s, f0, grids[0][0], coarse_grids, column, g,
-                                 block, curv_scale, has_y, engine, umax, order)
-
-        solver.run_blocks(first, blocks, min(n_workers, len(blocks)), out, n * n, progress)
-        counts = _refine(out, order, tolerance, size, solver_of(grids), n_workers, progress)
-        counts["coarse_steps"] = coarse_steps
-    else:
-        solver.run_blocks(solver_of(grids), blocks, min(n_workers, len(blocks)), out, n * n,
-                          progress)
+    run = _Run(profile, h, coarse_steps, curved and adaptive and engine is not None,
+               _COMPILED_BLOCK if engine is not None else _BLOCK, thread_count(workers),
+               progress, tolerance)
+    prob = _Problem(om_s, th_s, k_s, column, g, curv_scale, has_y, engine)
+    counts = _solve_all(prob, grids, out, order, run)
     a_plus, e_plus, zc_plus, r_plus = out[1]
     a_minus, e_minus, zc_minus, r_minus = out[-1]
-    crit_p = np.isfinite(zc_plus)
-    crit_m = np.isfinite(zc_minus)
-    info = DirectionalKernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
-                                 n_steps if curved else 0, h, r_plus, r_minus, th,
-                                 "adaptive" if counts else "direct",
-                                 counts.get("coarse_steps", 0), counts.get("refined", 0),
-                                 counts.get("checked", 0), counts.get("failed", 0),
-                                 *(counts["full"][sgn] for sgn in (1, -1)) if counts else ())
+    info = _info(out, counts, om, k, th, h, n_steps if curved else 0)
     if curved and not (estimate_error or counts):
         e_plus[:] = np.nan
         e_minus[:] = np.nan
@@ -841,6 +855,136 @@ def directional_kernels(
     if return_info:
         return a_plus, a_minus, info
     return a_plus, a_minus
+
+
+def _check_options(on_critical: str, method: str, tolerance: float, n_steps: int) -> None:
+    """Raise :class:`ValueError` on an option :func:`directional_kernels` does not take."""
+    if on_critical not in ("omit", "raise"):
+        raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
+    if method not in METHODS:
+        raise ValueError(f"method must be one of {METHODS}, got {method!r}")
+    if not (np.isfinite(tolerance) and 0 < tolerance < 1):
+        raise ValueError(f"tolerance must be in (0, 1), got {tolerance!r}")
+    if n_steps < 16 or n_steps % 2:
+        raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
+
+
+def _vertical_grids(profile, h, k_s, k, column, n_steps: int, method: str,
+                    estimate_error: bool):
+    """The vertical levels of the solve and whether the adaptive method may run.
+
+    Returns ``(z, levels, curved, coarse_steps, adaptive)``: ``z`` the full grid
+    (m, upward, its two end levels only on a current without curvature or forcing,
+    ``curved`` false), ``levels`` the grids solved on (``z`` and, for the Richardson
+    estimate or the adaptive method, its every other level), ``coarse_steps`` the
+    steps of the adaptive method's coarse grid (``None`` if too few), ``adaptive``
+    whether ``method`` asks for it and it can run.
+    """
+    z = _levels(profile, h, k_s, n_steps)
+    if z is None:
+        z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
+        return z, [z], False, None, False
+    coarse_steps = _coarse_steps(n_steps)
+    adaptive = method == "adaptive" and coarse_steps is not None
+    levels = [z, z[::2]] if estimate_error or adaptive else [z]
+    return z, levels, True, coarse_steps, adaptive
+
+
+@dataclass(frozen=True)
+class _Run:
+    """How :func:`_solve_all` runs the blocks of pairs.
+
+    Attributes
+    ----------
+    profile : Profile or vector profile
+        The current (surface frame).
+    h : float or None
+        Still-water depth, m (``None`` deep water).
+    coarse_steps : int or None
+        RK4 steps of the adaptive method's coarse grid.
+    adaptive : bool
+        Whether the adaptive method runs.
+    size : int
+        Pairs per block.
+    n_workers : int
+        Threads solving blocks at once.
+    progress : callable or None
+        ``progress(done, total)``.
+    tolerance : float
+        Relative accuracy of the adaptive method.
+    """
+
+    profile: object
+    h: float | None
+    coarse_steps: int | None
+    adaptive: bool
+    size: int
+    n_workers: int
+    progress: Callable[[int, int], None] | None
+    tolerance: float
+
+
+def _solver_of(prob: _Problem, grids_, order):
+    """The solve of one block on each of the grids ``grids_``, with its Richardson estimate."""
+    def solve(block: _Block):
+        vals = []
+        for zz, fields in grids_:
+            ia, ib, val, zc_g, res_g = _solve_block(prob, fields, zz, block)
+            vals.append(val)
+            if len(vals) == 1:
+                zc, res = zc_g, res_g
+        err = 2.0 * np.abs(vals[0] - vals[1]) / 15.0 if len(vals) > 1 else None
+        return block.sign, order[ia], order[ib], vals[0], err, zc, res
+    return solve
+
+
+def _solve_all(prob: _Problem, grids, out: dict, order, run: _Run) -> dict:
+    """Solve every pair, directly or by the adaptive method, into ``out`` in place.
+
+    Returns the counts of the adaptive method (:func:`_refine`, and ``coarse_steps``),
+    empty when the direct method ran.
+    """
+    n = prob.om.size
+    z, f0 = grids[0]
+    engine = prob.engine
+    solved_levels = (_levels(run.profile, run.h, prob.k, run.coarse_steps,
+                             _COARSE_PROFILE_TOL).size
+                     if run.adaptive else z.size)
+    blocks = _blocks(n, run.size,
+                     _strip_width(solved_levels, n) if engine is not None else None)
+    n_workers, progress = run.n_workers, run.progress
+    counts = {}
+    if run.adaptive:
+        coarse = _levels(run.profile, run.h, prob.k, run.coarse_steps, _COARSE_PROFILE_TOL)
+        coarse_grids = [(zz, _fields(prob.om, prob.th, prob.k, run.profile, run.h, zz))
+                        for zz in (coarse, coarse[::2])]
+        umax = _along_bound(f0.cur[0], f0.cur[3])
+
+        def first(block: _Block):
+            return _coarse_block(prob, f0, z, coarse_grids, block, umax, order)
+
+        solver.run_blocks(first, blocks, min(n_workers, len(blocks)), out, n * n, progress)
+        counts = _refine(out, order, run.tolerance, run.size, _solver_of(prob, grids, order),
+                         n_workers, progress)
+        counts["coarse_steps"] = run.coarse_steps
+    else:
+        solver.run_blocks(_solver_of(prob, grids, order), blocks, min(n_workers, len(blocks)),
+                          out, n * n, progress)
+    return counts
+
+
+def _info(out: dict, counts: dict, om, k, th, h, n_steps: int) -> DirectionalKernelInfo:
+    """The :class:`DirectionalKernelInfo` of the solved kernels ``out``."""
+    _, e_plus, zc_plus, r_plus = out[1]
+    _, e_minus, zc_minus, r_minus = out[-1]
+    crit_p = np.isfinite(zc_plus)
+    crit_m = np.isfinite(zc_minus)
+    return DirectionalKernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
+                                 n_steps, h, r_plus, r_minus, th,
+                                 "adaptive" if counts else "direct",
+                                 counts.get("coarse_steps", 0), counts.get("refined", 0),
+                                 counts.get("checked", 0), counts.get("failed", 0),
+                                 *(counts["full"][sgn] for sgn in (1, -1)) if counts else ())
 
 
 def _report(info: DirectionalKernelInfo, om, th, on_critical: str) -> None:
