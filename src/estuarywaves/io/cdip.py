@@ -71,6 +71,36 @@ def _layout(path: PathLike) -> tuple[str, xr.Dataset, xr.Dataset | None]:
     )
 
 
+#: Per layout: energy density, frequency, time, band width, mean direction, Hs.
+_NAMES: dict[str, tuple[str, ...]] = {
+    "cdip_grouped": ("EnergyDensity", "f", "t", "Bandwidth", "MeanDirection", "Hs"),
+    "cdip_archive": (
+        "waveEnergyDensity",
+        "waveFrequency",
+        "waveTime",
+        "waveBandwidth",
+        "waveMeanDirection",
+        "waveHs",
+    ),
+    "cdip_tsdat": (
+        "wave_energy_density",
+        "frequency",
+        "time",
+        "wave_bandwidth",
+        "wave_mean_direction",
+        "wave_hs",
+    ),
+}
+
+#: Per layout: the variables of a1, b1, a2, b2 and the spread.
+_MOMENT_SOURCES: dict[str, tuple[str, ...]] = {
+    "cdip_grouped": ("A1", "B1", "A2", "B2", "Spread"),
+    "cdip_archive": ("waveA1Value", "waveB1Value", "waveA2Value", "waveB2Value", "waveSpread"),
+    "cdip_tsdat": ("wave_a1_value", "wave_b1_value", "wave_a2_value", "wave_b2_value",
+                   "wave_spread"),
+}
+
+
 def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     """Read a CDIP netCDF wave file (grouped or flat).
 
@@ -96,26 +126,7 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         Not a CDIP layout, missing variables, or bad frequency axis.
     """
     layout, ds, meta = _layout(path)
-    names = {
-        "cdip_grouped": ("EnergyDensity", "f", "t", "Bandwidth", "MeanDirection", "Hs"),
-        "cdip_archive": (
-            "waveEnergyDensity",
-            "waveFrequency",
-            "waveTime",
-            "waveBandwidth",
-            "waveMeanDirection",
-            "waveHs",
-        ),
-        "cdip_tsdat": (
-            "wave_energy_density",
-            "frequency",
-            "time",
-            "wave_bandwidth",
-            "wave_mean_direction",
-            "wave_hs",
-        ),
-    }[layout]
-    v_e, v_f, v_t, v_bw, v_dir, v_hs = names
+    v_e, v_f, v_t, v_bw, v_dir, v_hs = _NAMES[layout]
     dens = require(path, ds, (v_e,), "energy density")
     freq = as_float(require(path, ds, (v_f,), "frequency"))
     tvar = require(path, ds, (v_t,), "time")
@@ -135,29 +146,9 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         direction, n = count_missing(as_float(ds[v_dir]), _SENTINELS)
         n_missing += n
     extra: dict[str, xr.DataArray] = {}
-    moment_names = {
-        "cdip_grouped": ("A1", "B1", "A2", "B2", "Spread"),
-        "cdip_archive": ("waveA1Value", "waveB1Value", "waveA2Value", "waveB2Value", "waveSpread"),
-        "cdip_tsdat": ("wave_a1_value", "wave_b1_value", "wave_a2_value", "wave_b2_value",
-                       "wave_spread"),
-    }[layout]
-    found: dict[str, np.ndarray] = {}
-    for name, src in zip((*MOMENT_NAMES, "spread"), moment_names, strict=True):
-        if src not in ds.variables:
-            continue
-        if ds[src].shape != dens.shape:
-            raise ReadError(
-                path,
-                f"variable {src}: shape {ds[src].shape}, expected (time, frequency) {dens.shape}",
-            )
-        vals, n = count_missing(as_float(ds[src]), _SENTINELS)
-        limit = 180.0 if name == "spread" else 1.0
-        bad = np.isfinite(vals) & ((vals < (0.0 if name == "spread" else -limit)) | (vals > limit))
-        if bad.any():
-            warn(path, f"variable {src}: {int(bad.sum())} value(s) outside its range set to NaN")
-            vals = np.where(bad, np.nan, vals)
-        n_missing += n + int(bad.sum())
-        found[name] = vals
+    moment_names = _MOMENT_SOURCES[layout]
+    found, n = _moments(path, ds, moment_names, dens.shape)
+    n_missing += n
     extra.update(moment_variables(found, f"file variables {', '.join(moment_names[:4])}"))
     if "spread" in found:
         extra["spread"] = xr.DataArray(
@@ -203,6 +194,79 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         rec = record_seconds(path, ds, v_t, ("TimeBounds", "waveTimeBounds"))
         if rec is not None:
             extra["dof"] = band_dof(path, rec[0], df, rec[1], v_bw)
+    attrs = _station_attrs(path, ds, meta, layout)
+    attrs.update(zone)
+    depth = _nominal_depth(path, attrs, layout)
+    if depth is not None:
+        extra["water_depth"] = depth
+    attrs["df_source"] = df_source
+    out = spectra_dataset(
+        path,
+        time,
+        freq,
+        efth,
+        fmt=layout,
+        direction=direction,
+        n_missing=n_missing,
+        attrs=attrs,
+        extra=extra,
+    )
+    out = out.assign_coords(
+        df=("freq", df, {"units": "Hz", "long_name": f"band width ({df_source})"})
+    )
+    return mark_moored(out)
+
+
+def _moments(
+    path: PathLike, ds: xr.Dataset, sources: tuple[str, ...], shape: tuple[int, ...]
+) -> tuple[dict[str, np.ndarray], int]:
+    """The directional moments and the spread (degrees) the file has, and the values missing.
+
+    Parameters
+    ----------
+    path : path
+        The file, for messages.
+    ds : xarray.Dataset
+        Its wave group.
+    sources : tuple of str
+        The variables of a1, b1, a2, b2 and the spread (:data:`_MOMENT_SOURCES`).
+    shape : tuple of int
+        ``(time, frequency)``, the shape of the energy density.
+
+    Returns
+    -------
+    found : dict
+        ``a1, b1, a2, b2`` (in [−1, 1]) and ``spread`` (in [0, 180]), shape ``shape``,
+        with fill values and values outside the range set to NaN (a warning counts them).
+    n_missing : int
+        Fill values and values outside the range.
+    """
+    n_missing = 0
+    found: dict[str, np.ndarray] = {}
+    for name, src in zip((*MOMENT_NAMES, "spread"), sources, strict=True):
+        if src not in ds.variables:
+            continue
+        if ds[src].shape != shape:
+            raise ReadError(
+                path,
+                f"variable {src}: shape {ds[src].shape}, expected (time, frequency) {shape}",
+            )
+        vals, n = count_missing(as_float(ds[src]), _SENTINELS)
+        limit = 180.0 if name == "spread" else 1.0
+        bad = np.isfinite(vals) & ((vals < (0.0 if name == "spread" else -limit)) | (vals > limit))
+        if bad.any():
+            warn(path, f"variable {src}: {int(bad.sum())} value(s) outside its range set to NaN")
+            vals = np.where(bad, np.nan, vals)
+        n_missing += n + int(bad.sum())
+        found[name] = vals
+    return found, n_missing
+
+
+def _station_attrs(
+    path: PathLike, ds: xr.Dataset, meta: xr.Dataset | None, layout: str
+) -> dict[str, object]:
+    """The station's metadata: name, latitude and longitude (degrees), nominal water depth
+    (m), CDIP and WMO identifiers, title, institution and the layout of the file."""
     attrs: dict[str, object] = {}
     if layout == "cdip_grouped" and meta is not None:
         for src, key in (
@@ -250,37 +314,30 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     attrs["station_id"] = f"CDIP {sid}" if sid else None
     attrs["institution"] = "Coastal Data Information Program (CDIP), SIO/UCSD"
     attrs["cdip_layout"] = layout
-    attrs.update(zone)
+    return attrs
+
+
+def _nominal_depth(path: PathLike, attrs: dict[str, object], layout: str) -> xr.DataArray | None:
+    """The nominal water depth at the buoy (m) as a variable, or ``None``.
+
+    A depth in ``attrs["water_depth"]`` that is not finite and positive is removed from
+    ``attrs`` (in place) with a warning naming the file's variable.
+    """
     depth_var = {"cdip_grouped": "Meta/WaterDepth", "cdip_archive": "metaWaterDepth"}.get(layout)
     depth = attrs.get("water_depth")
     if depth is not None and not (np.isfinite(depth) and depth > 0):
         warn(path, f"variable {depth_var}: water depth {depth!r} is not > 0; not used")
         attrs.pop("water_depth")
         depth = None
-    if depth is not None:
-        extra["water_depth"] = xr.DataArray(
-            float(depth),
-            attrs={
-                "units": "m",
-                "standard_name": "sea_floor_depth_below_mean_sea_level",
-                "long_name": "water depth at the buoy, nominal (at deployment; "
-                "does not follow the tide)",
-                "source": f"{depth_var}",
-            },
-        )
-    attrs["df_source"] = df_source
-    out = spectra_dataset(
-        path,
-        time,
-        freq,
-        efth,
-        fmt=layout,
-        direction=direction,
-        n_missing=n_missing,
-        attrs=attrs,
-        extra=extra,
+    if depth is None:
+        return None
+    return xr.DataArray(
+        float(depth),
+        attrs={
+            "units": "m",
+            "standard_name": "sea_floor_depth_below_mean_sea_level",
+            "long_name": "water depth at the buoy, nominal (at deployment; "
+            "does not follow the tide)",
+            "source": f"{depth_var}",
+        },
     )
-    out = out.assign_coords(
-        df=("freq", df, {"units": "Hz", "long_name": f"band width ({df_source})"})
-    )
-    return mark_moored(out)
