@@ -92,37 +92,12 @@ def read_cmar(
         Missing geometry (names the keyword), bad header, broken triplets,
         inconsistent bin counts, or text in numeric fields (names the line).
     """
-    missing = [
-        k
-        for k, v in (
-            ("instrument_height", instrument_height),
-            ("first_bin_range", first_bin_range),
-            ("bin_size", bin_size),
-        )
-        if v is None
-    ]
-    if missing:
-        raise ReadError(
-            path,
-            "the CMAR export carries no bin geometry; pass "
-            + ", ".join(f"{k}=<metres>" for k in missing)
-            + " (e.g. read_adcp(path, instrument_height=0.5, first_bin_range=1.0, "
-            "bin_size=1.0))",
-        )
+    _check_geometry(path, instrument_height, first_bin_range, bin_size)
     assert instrument_height is not None and first_bin_range is not None and bin_size is not None
     lines = open_text(path)
     if not lines or not any(ln.strip() for ln in lines):
         raise ReadError(path, "empty file")
-    for i, kind in enumerate(_KINDS):
-        if i >= len(lines):
-            raise ReadError(path, f"truncated header: expected 3 lines, got {len(lines)}", i + 1)
-        cols = [c.strip() for c in lines[i].split(",")]
-        if tuple(cols[:7]) != _HEAD or len(cols) < 8 or cols[7] != kind:
-            raise ReadError(
-                path,
-                f"expected header 'Num,Year,Month,Day,Hour,Min,Sec,{kind}', got {lines[i][:60]!r}",
-                i + 1,
-            )
+    _check_header(path, lines)
     body = [(i, ln) for i, ln in enumerate(lines[3:], start=4) if ln.strip()]
     n_full = len(body) // 3
     skipped = 0
@@ -133,73 +108,10 @@ def read_cmar(
             f"line {body[-1][0]}: incomplete last ensemble ({len(body) % 3} of 3 rows) "
             "skipped; 1 ensemble dropped",
         )
-    nb: int | None = None
-    times: list[pd.Timestamp] = []
-    depth = np.empty(n_full)
-    speed: list[list[float]] = []
-    direc: list[list[float]] = []
-    for e in range(n_full):
-        rows = body[3 * e : 3 * e + 3]
-        parts = [ln.split(",") for _, ln in rows]
-        stamp = None
-        for (ln, _), p, kind in zip(rows, parts, _KINDS, strict=True):
-            if len(p) < 8:
-                raise ReadError(
-                    path,
-                    f"{kind} row: expected 7 time fields and values, got {len(p)} field(s)",
-                    ln,
-                )
-            s = tuple(x.strip() for x in p[:7])
-            if stamp is None:
-                stamp = s
-            elif s != stamp:
-                raise ReadError(
-                    path,
-                    f"{kind} row: ensemble/time {','.join(s)} differs from the "
-                    f"SensorDepth row's {','.join(stamp)} (rows must come in "
-                    "SensorDepth/WaterSpeed/WaterDirection triplets)",
-                    ln,
-                )
-        assert stamp is not None
-        ln0 = rows[0][0]
-        try:
-            y, mo, d, h, mi = (int(x) for x in stamp[1:6])
-            sec = float(stamp[6])
-            times.append(
-                pd.Timestamp(year=y, month=mo, day=d, hour=h, minute=mi) + pd.Timedelta(seconds=sec)
-            )
-        except ValueError as exc:
-            raise ReadError(path, f"invalid time {','.join(stamp[1:])} ({exc})", ln0) from None
-        if len(parts[0]) != 8:
-            raise ReadError(path, f"SensorDepth row: expected 8 fields, got {len(parts[0])}", ln0)
-        depth[e] = _float(path, parts[0][7], ln0, "SensorDepth")
-        for (ln, _), p, kind in zip(rows[1:], parts[1:], _KINDS[1:], strict=True):
-            if nb is None:
-                nb = len(p) - 7
-            if len(p) - 7 != nb:
-                raise ReadError(
-                    path,
-                    f"{kind} row: {len(p) - 7} bins, expected {nb} as in the first ensemble",
-                    ln,
-                )
-        speed.append([_float(path, x, rows[1][0], "WaterSpeed") for x in parts[1][7:]])
-        direc.append([_float(path, x, rows[2][0], "WaterDirection") for x in parts[2][7:]])
+    times, depth, speed, direc, nb = _triplets(path, body, n_full)
     if n_full == 0 or nb is None:
         raise ReadError(path, "no complete ensemble after the header")
-    s = np.asarray(speed)
-    dd = np.asarray(direc)
-    bad_dir = np.isfinite(dd) & ((dd < -360) | (dd > 720))
-    bad_speed = np.isfinite(s) & (s < 0)
-    if bad_dir.any() or bad_speed.any():
-        warn(
-            path,
-            f"{int(bad_dir.sum())} direction(s) outside [-360, 720] and "
-            f"{int(bad_speed.sum())} negative speed(s) set to NaN",
-        )
-        dd[bad_dir] = np.nan
-        s[bad_speed] = np.nan
-    rad = np.deg2rad(dd)
-    ue, un = s * np.sin(rad), s * np.cos(rad)
+    ue, un = _velocities(path, speed, direc)
     t, zone_attrs = apply_time_zone(path, pd.DatetimeIndex(times).values, timezone)
     r = first_bin_range + bin_size * np.arange(nb)
     ds = adcp_dataset(
@@ -238,3 +150,143 @@ def _ensemble_number(line: str) -> int:
         return int(float(line.split(",", 1)[0]))
     except (ValueError, OverflowError):
         return -1
+
+
+def _check_geometry(
+    path: PathLike,
+    instrument_height: float | None,
+    first_bin_range: float | None,
+    bin_size: float | None,
+) -> None:
+    """Raise :class:`ReadError` naming each bin-geometry keyword (m) that was not given."""
+    missing = [
+        k
+        for k, v in (
+            ("instrument_height", instrument_height),
+            ("first_bin_range", first_bin_range),
+            ("bin_size", bin_size),
+        )
+        if v is None
+    ]
+    if missing:
+        raise ReadError(
+            path,
+            "the CMAR export carries no bin geometry; pass "
+            + ", ".join(f"{k}=<metres>" for k in missing)
+            + " (e.g. read_adcp(path, instrument_height=0.5, first_bin_range=1.0, "
+            "bin_size=1.0))",
+        )
+
+
+def _check_header(path: PathLike, lines: list[str]) -> None:
+    """Raise :class:`ReadError` (naming the line) unless the three header lines are
+    ``Num,Year,Month,Day,Hour,Min,Sec,<kind>`` for SensorDepth, WaterSpeed, WaterDirection."""
+    for i, kind in enumerate(_KINDS):
+        if i >= len(lines):
+            raise ReadError(path, f"truncated header: expected 3 lines, got {len(lines)}", i + 1)
+        cols = [c.strip() for c in lines[i].split(",")]
+        if tuple(cols[:7]) != _HEAD or len(cols) < 8 or cols[7] != kind:
+            raise ReadError(
+                path,
+                f"expected header 'Num,Year,Month,Day,Hour,Min,Sec,{kind}', got {lines[i][:60]!r}",
+                i + 1,
+            )
+
+
+def _triplets(
+    path: PathLike, body: list[tuple[int, str]], n_full: int
+) -> tuple[list[pd.Timestamp], np.ndarray, list[list[float]], list[list[float]], int | None]:
+    """Times, sensor depths (m), speeds (m/s) and going-to directions (degrees) per ensemble.
+
+    ``body`` holds the numbered non-blank lines after the header; its first ``3·n_full``
+    rows are the SensorDepth/WaterSpeed/WaterDirection triplets.  Also returns the bins
+    per ensemble (``None`` when there is no ensemble).  Raises :class:`ReadError` naming
+    the line on a broken triplet, an invalid time, a changing bin count or text in a
+    numeric field.
+    """
+    nb: int | None = None
+    times: list[pd.Timestamp] = []
+    depth = np.empty(n_full)
+    speed: list[list[float]] = []
+    direc: list[list[float]] = []
+    for e in range(n_full):
+        time, depth[e], speed_e, direc_e, nb = _triplet(path, body[3 * e : 3 * e + 3], nb)
+        times.append(time)
+        speed.append(speed_e)
+        direc.append(direc_e)
+    return times, depth, speed, direc, nb
+
+
+def _triplet(
+    path: PathLike, rows: list[tuple[int, str]], nb: int | None
+) -> tuple[pd.Timestamp, float, list[float], list[float], int]:
+    """One ensemble from its three numbered ``rows``: time, sensor depth (m), speeds (m/s),
+    going-to directions (degrees) and its bins (``nb``, that of the first ensemble)."""
+    parts = [ln.split(",") for _, ln in rows]
+    stamp = None
+    for (ln, _), p, kind in zip(rows, parts, _KINDS, strict=True):
+        if len(p) < 8:
+            raise ReadError(
+                path,
+                f"{kind} row: expected 7 time fields and values, got {len(p)} field(s)",
+                ln,
+            )
+        s = tuple(x.strip() for x in p[:7])
+        if stamp is None:
+            stamp = s
+        elif s != stamp:
+            raise ReadError(
+                path,
+                f"{kind} row: ensemble/time {','.join(s)} differs from the "
+                f"SensorDepth row's {','.join(stamp)} (rows must come in "
+                "SensorDepth/WaterSpeed/WaterDirection triplets)",
+                ln,
+            )
+    assert stamp is not None
+    ln0 = rows[0][0]
+    try:
+        y, mo, d, h, mi = (int(x) for x in stamp[1:6])
+        sec = float(stamp[6])
+        time = (
+            pd.Timestamp(year=y, month=mo, day=d, hour=h, minute=mi) + pd.Timedelta(seconds=sec)
+        )
+    except ValueError as exc:
+        raise ReadError(path, f"invalid time {','.join(stamp[1:])} ({exc})", ln0) from None
+    if len(parts[0]) != 8:
+        raise ReadError(path, f"SensorDepth row: expected 8 fields, got {len(parts[0])}", ln0)
+    depth = _float(path, parts[0][7], ln0, "SensorDepth")
+    for (ln, _), p, kind in zip(rows[1:], parts[1:], _KINDS[1:], strict=True):
+        if nb is None:
+            nb = len(p) - 7
+        if len(p) - 7 != nb:
+            raise ReadError(
+                path,
+                f"{kind} row: {len(p) - 7} bins, expected {nb} as in the first ensemble",
+                ln,
+            )
+    speed = [_float(path, x, rows[1][0], "WaterSpeed") for x in parts[1][7:]]
+    direc = [_float(path, x, rows[2][0], "WaterDirection") for x in parts[2][7:]]
+    return time, depth, speed, direc, nb
+
+
+def _velocities(
+    path: PathLike, speed: list[list[float]], direc: list[list[float]]
+) -> tuple[np.ndarray, np.ndarray]:
+    """``u_east = s·sin(d)``, ``u_north = s·cos(d)`` (m/s) from speeds ``s`` (m/s) and
+    going-to directions ``d`` (degrees from north); directions outside [−360, 720] and
+    negative speeds are set to NaN, with a warning counting them."""
+    s = np.asarray(speed)
+    dd = np.asarray(direc)
+    bad_dir = np.isfinite(dd) & ((dd < -360) | (dd > 720))
+    bad_speed = np.isfinite(s) & (s < 0)
+    if bad_dir.any() or bad_speed.any():
+        warn(
+            path,
+            f"{int(bad_dir.sum())} direction(s) outside [-360, 720] and "
+            f"{int(bad_speed.sum())} negative speed(s) set to NaN",
+        )
+        dd[bad_dir] = np.nan
+        s[bad_speed] = np.nan
+    rad = np.deg2rad(dd)
+    ue, un = s * np.sin(rad), s * np.cos(rad)
+    return ue, un
