@@ -292,8 +292,48 @@ def kernels(
     column = water_column(profile, depth)
     h = column.depth
     k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
-    n = om.size
     curved = is_curved(profile)
+    grids = _grids(om, k, profile, column, n_steps, curved, estimate_error)
+    engine = compiled_engine() if curved and compiled is not False else None
+    if compiled is True and compiled_engine() is None:
+        raise ImportError("kernels: compiled=True needs numba")
+    n_workers = thread_count(workers)
+    if engine is not None:
+        grids = [(zz, modes, CompiledGrid.of(modes, zz)) for zz, modes in grids]
+    else:
+        grids = [(zz, modes, None) for zz, modes in grids]
+    problem = _Problem(om, k, column, g, curved, engine)
+    out = _solve_all(problem, grids, n_workers, progress)
+    a_plus, e_plus, zc_plus, r_plus = out[1]
+    a_minus, e_minus, zc_minus, r_minus = out[-1]
+    crit_p = np.isfinite(zc_plus)
+    crit_m = np.isfinite(zc_minus)
+    info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
+                      n_steps if curved else 0, h, r_plus, r_minus)
+    if curved and not estimate_error:
+        e_plus[:] = np.nan
+        e_minus[:] = np.nan
+    elif curved:
+        neighbourhood_estimate(e_plus)
+        neighbourhood_estimate(e_minus, zero_diagonal=True)
+    # a pair omitted on the fine grid has no meaningful error estimate
+    e_plus[info.omitted_plus] = 0.0
+    e_minus[info.omitted_minus] = 0.0
+    _report(info, om, on_critical)
+    if return_info:
+        return a_plus, a_minus, info
+    return a_plus, a_minus
+
+
+def _grids(om: NDArray, k: NDArray, profile: Profile, column, n_steps: int, curved: bool,
+           estimate_error: bool) -> list:
+    """The vertical grids of the solve, each ``(z, linear modes on z)``.
+
+    On a curved profile the fine grid of ``n_steps`` RK4 steps and, with
+    ``estimate_error``, its every other level (half the steps, its own linear modes)
+    for the Richardson estimate; otherwise the two end levels of the closed form.
+    """
+    h = column.depth
     if curved:
         # fine solve on all levels; coarse solve (half the steps, its own linear
         # modes) on every other level, for the Richardson error estimate
@@ -304,14 +344,34 @@ def kernels(
     else:
         z = np.array([float(column.start_level(-dispersion.DEPTH_FACTOR / k.min())), 0.0])
         grids = [(z, dispersion.linear_modes(om, k, profile, z, h))]
-    engine = compiled_engine() if curved and compiled is not False else None
-    if compiled is True and compiled_engine() is None:
-        raise ImportError("kernels: compiled=True needs numba")
-    n_workers = thread_count(workers)
-    if engine is not None:
-        grids = [(zz, modes, CompiledGrid.of(modes, zz)) for zz, modes in grids]
-    else:
-        grids = [(zz, modes, None) for zz, modes in grids]
+    return grids
+
+
+@dataclass(frozen=True)
+class _Problem:
+    """What every pair of one call of :func:`kernels` shares: the frequencies ``om``
+    (rad/s) and wavenumbers ``k`` (1/m), the water column, ``g``, whether the profile
+    curves, and the compiled pair solver (``None`` for the numpy solve)."""
+
+    om: NDArray
+    k: NDArray
+    column: object
+    g: float
+    curved: bool
+    engine: object = None
+
+
+def _solve_all(problem: _Problem, grids: list, n_workers: int,
+               progress: Callable[[int, int], None] | None) -> dict:
+    """Solve every sum pair ``i ≤ j`` and difference pair ``i < j`` in blocks.
+
+    Returns ``{1: (A⁺, E⁺, z_c⁺, r⁺), −1: (A⁻, E⁻, z_c⁻, r⁻)}``, each (N, N): kernel
+    values (1/m), their Richardson estimates (on the first grid against the second),
+    critical levels (m, NaN if none) and free-wave residuals (``inf`` if not solved).
+    """
+    om, k, column, g = problem.om, problem.k, problem.column, problem.g
+    curved, engine = problem.curved, problem.engine
+    n = om.size
     a_plus = np.zeros((n, n))
     a_minus = np.zeros((n, n))
     e_plus = np.zeros((n, n))
@@ -349,19 +409,12 @@ def kernels(
 
     n_workers = min(n_workers, len(blocks)) if engine is not None else 1
     run_blocks(solve, blocks, n_workers, out, total_pairs, progress)
-    crit_p = np.isfinite(zc_plus)
-    crit_m = np.isfinite(zc_minus)
-    info = KernelInfo(om, k, e_plus, e_minus, crit_p, crit_m, zc_plus, zc_minus,
-                      n_steps if curved else 0, h, r_plus, r_minus)
-    if curved and not estimate_error:
-        e_plus[:] = np.nan
-        e_minus[:] = np.nan
-    elif curved:
-        neighbourhood_estimate(e_plus)
-        neighbourhood_estimate(e_minus, zero_diagonal=True)
-    # a pair omitted on the fine grid has no meaningful error estimate
-    e_plus[info.omitted_plus] = 0.0
-    e_minus[info.omitted_minus] = 0.0
+    return out
+
+
+def _report(info: KernelInfo, om: NDArray, on_critical: str) -> None:
+    """Warn about (or, with ``on_critical="raise"``, refuse) the omitted pairs, naming a few."""
+    crit_p, crit_m = info.critical_plus, info.critical_minus
     if info.n_critical:
         pairs = np.argwhere(np.triu(crit_p) | np.triu(crit_m, 1))
         msg = (
@@ -373,7 +426,7 @@ def kernels(
         if on_critical == "raise":
             raise CriticalLayerError(msg)
         warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
-                      stacklevel=2)
+                      stacklevel=3)
     if info.n_resonant:
         pairs = np.argwhere(np.triu(info.resonant_plus) | np.triu(info.resonant_minus, 1))
         msg = (
@@ -386,10 +439,7 @@ def kernels(
         if on_critical == "raise":
             raise CriticalLayerError(msg)
         warnings.warn(msg + "; their kernel entries are set to 0", CriticalLayerWarning,
-                      stacklevel=2)
-    if return_info:
-        return a_plus, a_minus, info
-    return a_plus, a_minus
+                      stacklevel=3)
 
 
 def critical_energy_fraction(info: KernelInfo, amplitude: ArrayLike) -> dict[str, float]:
