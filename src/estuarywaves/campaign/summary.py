@@ -10,6 +10,9 @@ and short-crested counterparts) and the surface continuations side by side.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING
+
 import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
@@ -21,6 +24,11 @@ from estuarywaves.fielddata import frames
 from estuarywaves.physics import profiles, veering
 from estuarywaves.seas import directions
 from estuarywaves.theory.validity import validity_flags
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.config import CampaignConfig
+    from estuarywaves.campaign.shear_effect import ProfileResult
+    from estuarywaves.fielddata.extrapolation import Extrapolation
 
 __all__ = ["summarise"]
 
@@ -211,8 +219,82 @@ def references(per: pd.DataFrame, cfg) -> tuple[NDArray, NDArray]:
     return np.array(shear, dtype=object), np.array(current, dtype=object)
 
 
-def summarise(cfg, states, extraps, screened, simulated):
-    """Per-sea-state, per-phase and continuation-comparison tables."""
+def summarise(
+    cfg: CampaignConfig,
+    states: Sequence[SeaStateInput],
+    extraps: Mapping[int, Mapping[str, Extrapolation]],
+    screened: Mapping[int, Sequence[ProfileResult]],
+    simulated: Mapping[int, Sequence[ProfileResult]],
+) -> tuple[pd.DataFrame, pd.DataFrame, pd.DataFrame]:
+    """A campaign's three tables: per sea state, per tidal phase, and the continuations.
+
+    Parameters
+    ----------
+    cfg : CampaignConfig
+        The campaign: its continuations (``methods``) and the primary one.
+    states : sequence of SeaStateInput
+        The paired sea states.
+    extraps : mapping
+        Sea-state index → continuation name → its surface continuation.
+    screened : mapping
+        Sea-state index → the screened predictions (one per profile).
+    simulated : mapping
+        Sea-state index → the predictions with ensembles, for the sea states simulated;
+        they replace the screened ones.
+
+    Returns
+    -------
+    per_sea_state : pandas.DataFrame
+        One row per sea state and profile, with the changes against the shear-free
+        reference (``*_change = x / x_ref − 1``, ``*_ratio = x / x_ref``) and against
+        no current (``*_current_change``, ``*_current_ratio``), and the references named
+        (``shear_reference``, ``current_reference``).
+    per_phase : pandas.DataFrame
+        One row per tidal phase (ebb, flood, slack, unknown) with sea states of the
+        primary continuation: means with t-intervals and pooled rogue-wave
+        probabilities (:func:`_phase_row`).
+    continuations : pandas.DataFrame
+        The continuations side by side, with the change their ``U(0)`` alone makes
+        (``*_u0_change``, 0 in the surface frame).
+
+    All three are empty when there are no predictions.
+    """
+    per = pd.DataFrame(_sea_state_rows(states, extraps, screened, simulated))
+    if per.empty:
+        return per, pd.DataFrame(), pd.DataFrame()
+    # changes relative to the shear-free reference on the same depth (deep rows: deep):
+    # the shear effect (same U(0), uniform) and the current effect (no current)
+    deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
+    spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
+    shear_ref, current_ref = references(per, cfg)
+    free = per.set_index(["index", "profile"])
+    _add_changes(per, free, shear_ref, current_ref)
+    per["shear_reference"] = shear_ref
+    per["current_reference"] = current_ref
+    # per-phase risk table for the primary continuation
+    phase_rows = []
+    for phase in ("ebb", "flood", "slack", "unknown"):
+        row = _phase_row(per, cfg, phase)
+        if row is not None:
+            phase_rows.append(row)
+    per_phase = pd.DataFrame(phase_rows)
+    comp = _continuations(per, cfg, free, deep_row, spread_row)
+    return per, per_phase, comp
+
+
+def _sea_state_rows(
+    states: Sequence[SeaStateInput],
+    extraps: Mapping[int, Mapping[str, Extrapolation]],
+    screened: Mapping[int, Sequence[ProfileResult]],
+    simulated: Mapping[int, Sequence[ProfileResult]],
+) -> list[dict[str, object]]:
+    """The rows of the per-sea-state table before the changes: one per sea state and profile.
+
+    Each row has the sea state (time, phase, Hs in m, Tp in s, direction, depth in m,
+    JONSWAP fit, spreading), the veering of its current, the prediction's columns
+    (:meth:`ProfileResult.as_row`), the cross-wave surface current (m/s), the validity
+    flags and, for a continued profile, its surface current (m/s) and notes.
+    """
     rows = []
     for s in states:
         results = simulated.get(s.index, screened[s.index])
@@ -264,15 +346,17 @@ def summarise(cfg, states, extraps, screened, simulated):
                 notes += profiles.departures(e.profile, above=r.profile == "polynomial")
                 row["continuation_note"] = "; ".join(notes)
             rows.append(row)
-    per = pd.DataFrame(rows)
-    if per.empty:
-        return per, pd.DataFrame(), pd.DataFrame()
-    # changes relative to the shear-free reference on the same depth (deep rows: deep):
-    # the shear effect (same U(0), uniform) and the current effect (no current)
-    deep_row = per["profile"].str.endswith(shear_comparison.DEEP_SUFFIX)
-    spread_row = per["profile"].str.endswith(short_crested.SPREAD_SUFFIX)
-    shear_ref, current_ref = references(per, cfg)
-    free = per.set_index(["index", "profile"])
+    return rows
+
+
+def _add_changes(per: pd.DataFrame, free: pd.DataFrame, shear_ref: NDArray,
+                 current_ref: NDArray) -> None:
+    """Add to ``per`` the changes of each statistic against its two references, in place.
+
+    ``free`` is ``per`` indexed by ``(index, profile)``; ``shear_ref`` and ``current_ref``
+    name each row's reference (:func:`references`).  A change is ``x / x_ref − 1``, a
+    ratio ``x / x_ref``; the current effect's columns carry ``_current``.
+    """
     for reference, tag in ((shear_ref, ""), (current_ref, "_current")):
         keys = list(zip(per["index"], reference, strict=True))
         for col, ratio in (("nb_skewness", "nb_skewness_change"),
@@ -287,72 +371,84 @@ def summarise(cfg, states, extraps, screened, simulated):
                 value = per[col].to_numpy(dtype=float) / ref
             name = ratio.replace("_change", tag + "_change").replace("_ratio", tag + "_ratio")
             per[name] = value - (1.0 if "change" in ratio else 0.0)
-    per["shear_reference"] = shear_ref
-    per["current_reference"] = current_ref
-    # per-phase risk table for the primary continuation
-    phase_rows = []
+
+
+def _phase_row(per: pd.DataFrame, cfg: CampaignConfig, phase: str) -> dict[str, object] | None:
+    """One row of the per-phase risk table, or ``None`` when the phase has no sea state.
+
+    The primary continuation's sea states in ``phase``: counts, means of Hs (m), depth
+    (m), ``k_p h``, surface shear (1/s) and ``k_p`` shift; the statistics against the
+    shear-free sea on the measured depth and in deep water, against no current, and
+    short-crested where there are spread sea states (:func:`_phase_statistics`); the
+    sensitivity, omission, frame, Doppler and blocking columns.
+    """
     deep = shear_comparison.DEEP_SUFFIX
-    for phase in ("ebb", "flood", "slack", "unknown"):
-        sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
-        if sel.empty:
-            continue
-        in_phase = per[per["phase"] == phase]
-        ens = sel["ensemble"].values
-        row = {
-            "phase": phase,
-            "sea_states": int(len(sel)),
-            "ensembles": int(ens.sum()),
-            "hs_mean_m": float(sel["hs_m"].mean()),
-            "depth_mean_m": float(sel["depth_m"].mean()),
-            "kp_h_mean": float(sel["kp_h"].mean()),
-            "invalid_sea_states": int((~sel["valid"].astype(bool)).sum()),
-            "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
-            "kp_shift_mean": float(sel["kp_shift"].mean()),
-        }
-        # the measured depth, and the deep-water assumption for the same sea states
-        for prefix, suffix in (("", ""), ("deep_", deep)):
-            row.update(_phase_statistics(
-                in_phase[in_phase["profile"] == cfg.primary + suffix],
-                in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
-        # the current effect: against no current (surface frame: the same as no_shear)
-        row.update(_phase_statistics(sel, reference_rows(in_phase, sel), "current_", "_current"))
-        # short-crested: the measured spread on the vector current, against the
-        # shear-free short-crested sea, on the sea states that have both
-        spread = short_crested.SPREAD_SUFFIX
-        sc_sel = in_phase[in_phase["profile"] == cfg.primary + spread]
-        sc_free = in_phase[in_phase["profile"] == "no_shear" + spread]
-        row["short_crested_sea_states"] = int(len(sc_sel))
-        row["shear_wave_angle_mean_deg"] = float(sel["shear_wave_angle_deg"].mean())
-        row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
-        if len(sc_sel) and len(sc_free):
-            row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
-            # the long-crested sea on the same sea states, like with like
-            same = in_phase["index"].isin(sc_sel["index"])
-            row.update(_phase_statistics(in_phase[same & (in_phase["profile"] == cfg.primary)],
-                                         in_phase[same & (in_phase["profile"] == "no_shear")],
-                                         "sc_lc_"))
-            # the current effect: the Earth-frame ensembles share the no-current one's
-            # components (short_crested.earth_frame_sea), so the difference is paired
-            row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel),
-                                         "sc_current_", "_current"))
-            # what spreading alone does to the shear-free skewness (same sea states)
-            lc_free = in_phase[(in_phase["profile"] == "no_shear")
-                               & in_phase["index"].isin(sc_free["index"])]
-            row["sc_spreading_skewness_ratio"] = float(
-                sc_free["mc_skewness"].mean() / lc_free["mc_skewness"].mean())
-        row.update(_sensitivity(sel, in_phase[in_phase["profile"] == "no_shear"]))
-        row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
-        row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
-            [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
-             sel.loc[ens, "omission_skewness_hi"].values]))))
-        row["frame"] = "/".join(sorted(set(sel["frame"])))
-        row["surface_current_along_mean_m_s"] = float(sel["surface_current_along_m_s"].mean())
-        row["doppler_peak_mean"] = float(sel["doppler_peak"].mean())
-        row["blocked_share_max"] = float(sel["blocked_share"].max())
-        row["blocked_flagged"] = int((sel["blocked_share"] > frames.BLOCKED_LIMIT).sum())
-        phase_rows.append(row)
-    per_phase = pd.DataFrame(phase_rows)
-    # continuation comparison
+    sel = per[(per["phase"] == phase) & (per["profile"] == cfg.primary)]
+    if sel.empty:
+        return None
+    in_phase = per[per["phase"] == phase]
+    ens = sel["ensemble"].values
+    row = {
+        "phase": phase,
+        "sea_states": int(len(sel)),
+        "ensembles": int(ens.sum()),
+        "hs_mean_m": float(sel["hs_m"].mean()),
+        "depth_mean_m": float(sel["depth_m"].mean()),
+        "kp_h_mean": float(sel["kp_h"].mean()),
+        "invalid_sea_states": int((~sel["valid"].astype(bool)).sum()),
+        "surface_shear_mean_1_s": float(sel["surface_shear"].mean()),
+        "kp_shift_mean": float(sel["kp_shift"].mean()),
+    }
+    # the measured depth, and the deep-water assumption for the same sea states
+    for prefix, suffix in (("", ""), ("deep_", deep)):
+        row.update(_phase_statistics(
+            in_phase[in_phase["profile"] == cfg.primary + suffix],
+            in_phase[in_phase["profile"] == "no_shear" + suffix], prefix))
+    # the current effect: against no current (surface frame: the same as no_shear)
+    row.update(_phase_statistics(sel, reference_rows(in_phase, sel), "current_", "_current"))
+    # short-crested: the measured spread on the vector current, against the
+    # shear-free short-crested sea, on the sea states that have both
+    spread = short_crested.SPREAD_SUFFIX
+    sc_sel = in_phase[in_phase["profile"] == cfg.primary + spread]
+    sc_free = in_phase[in_phase["profile"] == "no_shear" + spread]
+    row["short_crested_sea_states"] = int(len(sc_sel))
+    row["shear_wave_angle_mean_deg"] = float(sel["shear_wave_angle_deg"].mean())
+    row["veering_total_mean_deg"] = float(sel["veering_total_deg"].mean())
+    if len(sc_sel) and len(sc_free):
+        row.update(_phase_statistics(sc_sel, sc_free, "sc_"))
+        # the long-crested sea on the same sea states, like with like
+        same = in_phase["index"].isin(sc_sel["index"])
+        row.update(_phase_statistics(in_phase[same & (in_phase["profile"] == cfg.primary)],
+                                     in_phase[same & (in_phase["profile"] == "no_shear")],
+                                     "sc_lc_"))
+        # the current effect: the Earth-frame ensembles share the no-current one's
+        # components (short_crested.earth_frame_sea), so the difference is paired
+        row.update(_phase_statistics(sc_sel, reference_rows(in_phase, sc_sel),
+                                     "sc_current_", "_current"))
+        # what spreading alone does to the shear-free skewness (same sea states)
+        lc_free = in_phase[(in_phase["profile"] == "no_shear")
+                           & in_phase["index"].isin(sc_free["index"])]
+        row["sc_spreading_skewness_ratio"] = float(
+            sc_free["mc_skewness"].mean() / lc_free["mc_skewness"].mean())
+    row.update(_sensitivity(sel, in_phase[in_phase["profile"] == "no_shear"]))
+    row["omission_flagged"] = int(sel.loc[ens, "omission_flag"].astype(bool).sum())
+    row["omission_skewness_max"] = float(np.nanmax(np.abs(np.concatenate(
+        [[0.0], sel.loc[ens, "omission_skewness_lo"].values,
+         sel.loc[ens, "omission_skewness_hi"].values]))))
+    row["frame"] = "/".join(sorted(set(sel["frame"])))
+    row["surface_current_along_mean_m_s"] = float(sel["surface_current_along_m_s"].mean())
+    row["doppler_peak_mean"] = float(sel["doppler_peak"].mean())
+    row["blocked_share_max"] = float(sel["blocked_share"].max())
+    row["blocked_flagged"] = int((sel["blocked_share"] > frames.BLOCKED_LIMIT).sum())
+    return row
+
+
+def _continuations(per: pd.DataFrame, cfg: CampaignConfig, free: pd.DataFrame,
+                   deep_row: pd.Series, spread_row: pd.Series) -> pd.DataFrame:
+    """The continuation comparison: the rows of each continuation, without the deep-water
+    and short-crested ones, and the change its ``U(0)`` alone makes (``*_u0_change``,
+    the uniform current of its ``U(0)`` against that of the primary, 0 in the surface frame).
+    """
     comp_cols = ["index", "time", "phase", "profile", "kp_shift", "delta_max", "surface_shear",
                  "nb_skewness", "nb_skewness_change", "mc_skewness", "mc_skewness_se",
                  "critical_pairs", "omission_skewness", "omission_skewness_lo",
@@ -374,7 +470,7 @@ def summarise(cfg, states, extraps, screened, simulated):
             change = own / ref - 1.0
         comp[f"{col}_u0_change"] = np.where(comp["frame"].to_numpy() == "earth", change, 0.0)
     comp = comp.reset_index(drop=True)
-    return per, per_phase, comp
+    return comp
 
 
 def reference_rows(rows: pd.DataFrame, sel: pd.DataFrame,
