@@ -36,7 +36,6 @@ PENDING: frozenset[str] = frozenset({
     "campaign/validation.py:validate_block",
     "campaign/validation.py:validate_record",
     "cli/validate.py:build_validate",
-    "fielddata/jonswap_fit.py:fit_jonswap_1d",
     "io/adcp_netcdf.py:from_dolfyn_dataset",
     "io/csv_spectra.py:read_csv",
     "io/elevation_text.py:read_elevation_text",

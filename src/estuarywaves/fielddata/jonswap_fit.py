@@ -240,17 +240,7 @@ def fit_jonswap_1d(
     """
     f = np.asarray(freq, dtype=float)
     e = np.asarray(density, dtype=float)
-    if f.ndim != 1 or e.shape != f.shape:
-        raise ValueError(
-            f"fit_jonswap_1d: freq and density must be 1-D of equal length, got "
-            f"{f.shape} and {e.shape}"
-        )
-    if f.size < 2 or np.any(~np.isfinite(f)) or np.any(np.diff(f) <= 0) or f[0] <= 0:
-        raise ValueError("fit_jonswap_1d: freq must be finite, > 0 and strictly increasing (Hz)")
-    if weighting not in ("uniform", "relative"):
-        raise ValueError(
-            f"fit_jonswap_1d: weighting must be 'uniform' or 'relative', got {weighting!r}"
-        )
+    _check_inputs(f, e, weighting)
     lo, hi = (float(f[0]), float(f[-1])) if band is None else (float(band[0]), float(band[1]))
     inband = (f >= lo) & (f <= hi)
     if inband.sum() < 2:
@@ -288,70 +278,14 @@ def fit_jonswap_1d(
 
     ss_tot = float(np.sum((ev - ev.mean()) ** 2))
     gammas = [start["gamma"]] if p0 and "gamma" in p0 else list(gamma_starts or (3.3,))
-    best: tuple[float, NDArray[np.float64], NDArray[np.float64]] | None = None
-    error = ""
-    for g0 in gammas:
-        trial = dict(start, gamma=g0)
-        x0 = np.clip(
-            [trial[p] for p in PARAMETERS],
-            lower + 1e-9 * (upper - lower),
-            upper - 1e-9 * (upper - lower),
-        )
-        try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", optimize.OptimizeWarning)
-                popt, pcov = optimize.curve_fit(
-                    model,
-                    fv,
-                    ev,
-                    p0=x0,
-                    sigma=sigma,
-                    bounds=(lower, upper),
-                    method="trf",
-                    x_scale="jac",
-                    max_nfev=2000,
-                )
-        except (RuntimeError, ValueError) as exc:
-            error = str(exc)
-            continue
-        resid = ev - model(fv, *popt)
-        ss = float(np.sum((resid / (1.0 if sigma is None else sigma)) ** 2))
-        if best is None or ss < best[0]:
-            best = (ss, popt, pcov)
-        if ss_tot > 0 and 1.0 - float(np.sum(resid**2)) / ss_tot > 0.95:
-            break
+    best, error = _best_fit(model, fv, ev, sigma, (lower, upper), start, gammas, ss_tot)
     if best is None:
         return _failed(FIT_FLAGS["no_convergence"], bnd, n, error)
     _, popt, pcov = best
-    flag = 0
-    msgs: list[str] = []
     fit = model(fv, *popt)
     res = ev - fit
-    r2 = 1.0 - float(np.sum(res**2)) / ss_tot if ss_tot > 0 else np.nan
-    nrmse = float(np.sqrt(np.mean(res**2)) / ev.max())
-    m0_fit = (popt[0] / 4.0) ** 2
-    m0_rel = float(m0_fit / m0_obs - 1.0) if m0_obs > 0 else np.nan
-    if not (r2 >= min_r2):
-        flag |= FIT_FLAGS["poor_fit"]
-        msgs.append(f"r2 = {r2:.3f} < {min_r2}")
-    span = upper - lower
-    at_bound = (np.abs(popt - lower) <= 1e-4 * span) | (np.abs(popt - upper) <= 1e-4 * span)
-    if at_bound.any():
-        flag |= FIT_FLAGS["at_bound"]
-        msgs.append(
-            "at bound: " + ", ".join(p for p, b in zip(PARAMETERS, at_bound, strict=True) if b)
-        )
-    if at_bound[:3].any():
-        flag |= FIT_FLAGS["shape_at_bound"]
-    if not (abs(m0_rel) <= max_m0_error):
-        flag |= FIT_FLAGS["m0_mismatch"]
-        msgs.append(f"m0 error {m0_rel:+.1%} beyond ±{max_m0_error:.0%}")
-    std = np.sqrt(np.abs(np.diag(pcov))) if np.all(np.isfinite(np.diag(pcov))) else None
-    if std is None:
-        flag |= FIT_FLAGS["no_covariance"]
-        std = np.full(5, np.nan)
-        msgs.append("covariance not finite")
-    std = np.where(at_bound, np.nan, std)
+    flag, msgs, r2, nrmse, m0_rel, std = _judge(popt, pcov, res, ev, ss_tot, m0_obs,
+                                                (lower, upper), (min_r2, max_m0_error))
     return JonswapFit(
         params={p: float(v) for p, v in zip(PARAMETERS, popt, strict=True)},
         std={p: float(v) for p, v in zip(PARAMETERS, std, strict=True)},
@@ -477,3 +411,122 @@ def fit_jonswap(
             stacklevel=2,
         )
     return ds
+
+
+def _check_inputs(f: NDArray[np.float64], e: NDArray[np.float64], weighting: str) -> None:
+    """Raise :class:`ValueError` unless ``f`` (Hz) is 1-D, finite, > 0 and strictly
+    increasing, ``e`` has its shape, and ``weighting`` is ``"uniform"`` or ``"relative"``."""
+    if f.ndim != 1 or e.shape != f.shape:
+        raise ValueError(
+            f"fit_jonswap_1d: freq and density must be 1-D of equal length, got "
+            f"{f.shape} and {e.shape}"
+        )
+    if f.size < 2 or np.any(~np.isfinite(f)) or np.any(np.diff(f) <= 0) or f[0] <= 0:
+        raise ValueError("fit_jonswap_1d: freq must be finite, > 0 and strictly increasing (Hz)")
+    if weighting not in ("uniform", "relative"):
+        raise ValueError(
+            f"fit_jonswap_1d: weighting must be 'uniform' or 'relative', got {weighting!r}"
+        )
+
+
+def _best_fit(
+    model: Callable[..., NDArray[np.float64]],
+    fv: NDArray[np.float64],
+    ev: NDArray[np.float64],
+    sigma: NDArray[np.float64] | None,
+    bounds: tuple[NDArray[np.float64], NDArray[np.float64]],
+    start: dict[str, float],
+    gammas: list[float],
+    ss_tot: float,
+) -> tuple[tuple[float, NDArray[np.float64], NDArray[np.float64]] | None, str]:
+    """Least-squares fits of ``model`` to ``ev`` at ``fv`` (Hz), one per starting ``γ``.
+
+    Each start is ``start`` with its ``γ``, clipped inside ``bounds = (lower, upper)``;
+    the fits run in the order of ``gammas`` and stop at the first whose
+    ``r² = 1 − Σ res² / ss_tot`` exceeds 0.95.  Returns the fit of the smallest
+    weighted sum of squares ``Σ (res/σ)²`` as ``(sum, popt, pcov)`` (``None`` if none
+    converged) and the message of the last failure.
+    """
+    lower, upper = bounds
+    best: tuple[float, NDArray[np.float64], NDArray[np.float64]] | None = None
+    error = ""
+    for g0 in gammas:
+        trial = dict(start, gamma=g0)
+        x0 = np.clip(
+            [trial[p] for p in PARAMETERS],
+            lower + 1e-9 * (upper - lower),
+            upper - 1e-9 * (upper - lower),
+        )
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", optimize.OptimizeWarning)
+                popt, pcov = optimize.curve_fit(
+                    model,
+                    fv,
+                    ev,
+                    p0=x0,
+                    sigma=sigma,
+                    bounds=(lower, upper),
+                    method="trf",
+                    x_scale="jac",
+                    max_nfev=2000,
+                )
+        except (RuntimeError, ValueError) as exc:
+            error = str(exc)
+            continue
+        resid = ev - model(fv, *popt)
+        ss = float(np.sum((resid / (1.0 if sigma is None else sigma)) ** 2))
+        if best is None or ss < best[0]:
+            best = (ss, popt, pcov)
+        if ss_tot > 0 and 1.0 - float(np.sum(resid**2)) / ss_tot > 0.95:
+            break
+    return best, error
+
+
+def _judge(
+    popt: NDArray[np.float64],
+    pcov: NDArray[np.float64],
+    res: NDArray[np.float64],
+    ev: NDArray[np.float64],
+    ss_tot: float,
+    m0_obs: float,
+    bounds: tuple[NDArray[np.float64], NDArray[np.float64]],
+    limits: tuple[float, float],
+) -> tuple[int, list[str], float, float, float, NDArray[np.float64]]:
+    """The quality of a fit: flag bits, messages, ``r²``, normalised RMSE, the relative
+    error of ``m₀`` and the standard errors of the parameters (NaN at a bound).
+
+    ``res`` are the residuals at the valid bins, ``ev`` the densities there (m²/Hz),
+    ``m0_obs`` the observed ``m₀`` (m²), ``bounds = (lower, upper)`` of the parameters
+    and ``limits = (min_r2, max_m0_error)``.
+    """
+    lower, upper = bounds
+    min_r2, max_m0_error = limits
+    flag = 0
+    msgs: list[str] = []
+    r2 = 1.0 - float(np.sum(res**2)) / ss_tot if ss_tot > 0 else np.nan
+    nrmse = float(np.sqrt(np.mean(res**2)) / ev.max())
+    m0_fit = (popt[0] / 4.0) ** 2
+    m0_rel = float(m0_fit / m0_obs - 1.0) if m0_obs > 0 else np.nan
+    if not (r2 >= min_r2):
+        flag |= FIT_FLAGS["poor_fit"]
+        msgs.append(f"r2 = {r2:.3f} < {min_r2}")
+    span = upper - lower
+    at_bound = (np.abs(popt - lower) <= 1e-4 * span) | (np.abs(popt - upper) <= 1e-4 * span)
+    if at_bound.any():
+        flag |= FIT_FLAGS["at_bound"]
+        msgs.append(
+            "at bound: " + ", ".join(p for p, b in zip(PARAMETERS, at_bound, strict=True) if b)
+        )
+    if at_bound[:3].any():
+        flag |= FIT_FLAGS["shape_at_bound"]
+    if not (abs(m0_rel) <= max_m0_error):
+        flag |= FIT_FLAGS["m0_mismatch"]
+        msgs.append(f"m0 error {m0_rel:+.1%} beyond ±{max_m0_error:.0%}")
+    std = np.sqrt(np.abs(np.diag(pcov))) if np.all(np.isfinite(np.diag(pcov))) else None
+    if std is None:
+        flag |= FIT_FLAGS["no_covariance"]
+        std = np.full(5, np.nan)
+        msgs.append("covariance not finite")
+    std = np.where(at_bound, np.nan, std)
+    return flag, msgs, r2, nrmse, m0_rel, std
