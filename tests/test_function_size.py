@@ -26,7 +26,6 @@ COMPILED = ("njit", "jit", "vectorize", "guvectorize", "cfunc")
 
 #: Functions over the limits that have still to be split, as ``module:qualified name``.
 PENDING: frozenset[str] = frozenset({
-    "campaign/report.py:write_campaign",
     "campaign/shear_effect.py:analyse_job",
     "campaign/shear_effect.py:analyse_or_report",
     "campaign/shear_effect.py:analyse_profile",
@@ -39,7 +38,6 @@ PENDING: frozenset[str] = frozenset({
     "io/adcp_netcdf.py:from_dolfyn_dataset",
     "io/csv_spectra.py:read_csv",
     "io/elevation_text.py:read_elevation_text",
-    "physics/profiles/measured.py:sampled",
     "physics/second_order/solver.py:kernel_values",
     "physics/second_order/solver.py:solve_pairs",
     "physics/second_order/solver.py:solve_pairs_compiled",

@@ -383,37 +383,50 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 
 
-def write_campaign(
-    result, *, figures: bool = True, folder: str | Path | None = None
-) -> dict[str, list[Path]]:
-    """Write every table, figure and the provenance of a campaign to ``config.output``.
+def _write_tables(result, out: Path) -> list[Path]:
+    """Write the campaign's data tables, each as CSV and Markdown, into ``out``.
 
     Parameters
     ----------
     result : CampaignResult
-    figures : bool
-        Also write the PNG figures.
-    folder : path, optional
-        Write here instead of ``config.output`` (the staging folder of
-        :func:`estuarywaves.runtime.atomic.staged_folder`).
+        The campaign's tables: ``per_sea_state``, ``per_phase``, ``extrapolation``,
+        ``skipped`` and, when present and not empty, ``differences`` and ``budget``.
+    out : Path
+        Output folder.
 
     Returns
     -------
-    dict
-        ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
+    list of Path
+        The files written, in order.
     """
-    cfg = result.config
-    out = Path(cfg.output) if folder is None else Path(folder)
-    written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
-    written["tables"] += write_table(result.per_sea_state, out, "per_sea_state")
-    written["tables"] += write_table(result.per_phase, out, "per_phase")
-    written["tables"] += write_table(result.extrapolation, out, "extrapolation_comparison")
-    written["tables"] += write_table(result.skipped, out, "skipped")
+    tables: list[Path] = []
+    tables += write_table(result.per_sea_state, out, "per_sea_state")
+    tables += write_table(result.per_phase, out, "per_phase")
+    tables += write_table(result.extrapolation, out, "extrapolation_comparison")
+    tables += write_table(result.skipped, out, "skipped")
     for name in ("differences", "budget"):
         table = getattr(result, name, None)
         if table is not None and not table.empty:
-            written["tables"] += write_table(table, out, {"differences": "ebb_flood_differences",
-                                                          "budget": "uncertainty_budget"}[name])
+            tables += write_table(table, out, {"differences": "ebb_flood_differences",
+                                               "budget": "uncertainty_budget"}[name])
+    return tables
+
+
+def _summary_head(result) -> list[str]:
+    """Title, method paragraph and risk table of the campaign summary.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign; its configuration names the campaign and the primary continuation.
+
+    Returns
+    -------
+    list of str
+        Markdown lines; the input-uncertainty paragraph stands before the risk table
+        when ``per_phase`` carries input intervals.
+    """
+    cfg = result.config
     summary = [
         f"# {cfg.name}: shear effects on second-order wave statistics",
         "",
@@ -438,6 +451,23 @@ def write_campaign(
             "depth datum) are added to it.",
             "",
         ]
+    return summary
+
+
+def _summary_uncertainty(result) -> list[str]:
+    """Ebb − flood differences and the variance budget of the campaign summary.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign; ``differences`` and ``budget`` may be absent or empty.
+
+    Returns
+    -------
+    list of str
+        Markdown lines, empty when neither table has rows.
+    """
+    summary: list[str] = []
     differences = differences_markdown(getattr(result, "differences", pd.DataFrame()))
     if differences:
         summary += [
@@ -457,6 +487,23 @@ def write_campaign(
             "",
             budget,
         ]
+    return summary
+
+
+def _summary_crests(result) -> list[str]:
+    """Largest-crest and tail-sensitivity sections of the campaign summary.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign; the sections appear only when ``per_phase`` has their columns.
+
+    Returns
+    -------
+    list of str
+        Markdown lines, possibly empty.
+    """
+    summary: list[str] = []
     largest = largest_crest_table_markdown(result.per_phase)
     if largest:
         summary += [
@@ -479,6 +526,23 @@ def write_campaign(
             "",
             sensitivity,
         ]
+    return summary
+
+
+def _summary_predictions(result) -> list[str]:
+    """Frame, water-depth and short-crested sections of the campaign summary.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign; each section appears only when ``per_phase`` has its columns.
+
+    Returns
+    -------
+    list of str
+        Markdown lines, possibly empty.
+    """
+    summary: list[str] = []
     effects = effects_table_markdown(result.per_phase)
     if effects:
         frames_used = sorted(set(result.inputs.frames)) or ["earth"]
@@ -516,63 +580,139 @@ def write_campaign(
             "",
             sc_table,
         ]
-    notes, warned = split_notes(result.inputs.notes)
-    if warned:
-        written["tables"].append(write_csv(out / "warnings.csv", warnings_table(warned)))
+    return summary
+
+
+def _continuation_notes(per: pd.DataFrame) -> list[str]:
+    """Notes on continuations that leave the measured range, and on steep rows.
+
+    Parameters
+    ----------
+    per : pandas.DataFrame
+        The per-sea-state table, with columns ``profile`` and ``continuation_note``
+        (``steepness`` optional).
+
+    Returns
+    -------
+    list of str
+        One note per profile with flagged rows.
+    """
+    notes: list[str] = []
+    flagged = per[per["continuation_note"].fillna("") != ""]
+    for name, grp in flagged.groupby("profile"):
+        total = int((per["profile"] == name).sum())
+        notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
+                     "range by more than its width or depart from the bins by more than "
+                     "the fit tolerance (continuation_note in per_sea_state)")
+    steep = per[per["steepness"] > 0.3] if "steepness" in per else per.iloc[:0]
+    for name, grp in steep.groupby("profile"):
+        notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
+                     "far outside second-order theory (the paper uses 0.14)")
+    return notes
+
+
+def _omission_notes(per: pd.DataFrame) -> list[str]:
+    """Notes on omitted critical-layer pairs, invalid rows and blocked components.
+
+    Parameters
+    ----------
+    per : pandas.DataFrame
+        The per-sea-state table; the columns ``omission_flag``, ``valid`` and
+        ``blocked_share`` are each optional.
+
+    Returns
+    -------
+    list of str
+        One note per profile and kind of flag.
+    """
+    notes: list[str] = []
+    if "omission_flag" in per:
+        flagged = per[per["omission_flag"].fillna(False).astype(bool)]
+        for name, grp in flagged.groupby("profile"):
+            worst = float(np.nanmax(np.abs(grp[["omission_skewness_lo",
+                                                "omission_skewness_hi"]].values)))
+            notes.append(
+                f"{len(grp)} `{name}` ensembles omit critical-layer pairs whose estimated "
+                f"effect exceeds the Monte Carlo error (up to {worst:.2g} in skewness; "
+                "columns omission_* and omission_flag in per_sea_state)"
+            )
+    if "valid" in per:
+        bad = per[~per["valid"].fillna(True).astype(bool)]
+        for name, grp in bad.groupby("profile"):
+            notes.append(
+                f"{len(grp)} `{name}` rows are outside second-order validity "
+                "(validity_note in per_sea_state: Stokes ratio A⁺Hs/2 > 0.1, a secondary "
+                "crest, or Ursell number Hs L²/d³ > 26.3); they are reported, not dropped"
+            )
+    if "blocked_share" in per:
+        blocked = per[per["blocked_share"].fillna(0) > 0]
+        for name, grp in blocked.groupby("profile"):
+            over = int((grp["blocked_share"] > BLOCKED_LIMIT).sum())
+            notes.append(
+                f"{len(grp)} `{name}` rows omit wave components blocked by the opposing "
+                f"current (up to {100 * grp['blocked_share'].max():.2g}% of the variance; "
+                f"{over} above {100 * BLOCKED_LIMIT:.0f}%, flagged invalid; blocked_share "
+                "in per_sea_state)")
+    return notes
+
+
+def _pair_notes(per: pd.DataFrame) -> list[str]:
+    """Notes on resonant and critical-layer pairs and on rows that failed.
+
+    Parameters
+    ----------
+    per : pandas.DataFrame
+        The per-sea-state table; the columns ``resonant_pairs``, ``critical_pairs``
+        (with ``critical_energy``) and ``error`` are each optional.
+
+    Returns
+    -------
+    list of str
+        One note per profile and kind of flag.
+    """
+    notes: list[str] = []
+    if "resonant_pairs" in per:
+        res = per[per["resonant_pairs"].fillna(0) > 0]
+        for name, grp in res.groupby("profile"):
+            notes.append(
+                f"{len(grp)} `{name}` ensembles omit pairs near the free long-wave "
+                "resonance (resonant_pairs, resonant_energy in per_sea_state)"
+            )
+    crit = per[per["critical_pairs"] > 0] if "critical_pairs" in per else per.iloc[:0]
+    for name, grp in crit.groupby("profile"):
+        notes.append(f"{len(grp)} `{name}` rows omit critical-layer pairs from the kernels "
+                     f"(at most {100 * grp['critical_energy'].max():.2g}% of the pair "
+                     "energy; see the validity column)")
+    failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
+    for name, grp in failed.groupby("profile"):
+        notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")
+    return notes
+
+
+def _summary_tail(result, notes: list[str], warned: list[str]) -> list[str]:
+    """Notes, grouped warnings and skipped spectra that close the campaign summary.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign; its per-sea-state flags add notes and its ``skipped`` table
+        is counted by reason.
+    notes : list of str
+        The campaign's plain notes; the per-sea-state notes are appended to it.
+    warned : list of str
+        The campaign's warnings (written to ``warnings.csv``).
+
+    Returns
+    -------
+    list of str
+        Markdown lines.
+    """
+    summary: list[str] = []
     per = result.per_sea_state
     if "continuation_note" in per:
-        flagged = per[per["continuation_note"].fillna("") != ""]
-        for name, grp in flagged.groupby("profile"):
-            total = int((per["profile"] == name).sum())
-            notes.append(f"{len(grp)} of {total} `{name}` continuations leave the measured "
-                         "range by more than its width or depart from the bins by more than "
-                         "the fit tolerance (continuation_note in per_sea_state)")
-        steep = per[per["steepness"] > 0.3] if "steepness" in per else per.iloc[:0]
-        for name, grp in steep.groupby("profile"):
-            notes.append(f"{len(grp)} `{name}` rows have a bulk steepness k_p Hs/2 above 0.3, "
-                         "far outside second-order theory (the paper uses 0.14)")
-        if "omission_flag" in per:
-            flagged = per[per["omission_flag"].fillna(False).astype(bool)]
-            for name, grp in flagged.groupby("profile"):
-                worst = float(np.nanmax(np.abs(grp[["omission_skewness_lo",
-                                                    "omission_skewness_hi"]].values)))
-                notes.append(
-                    f"{len(grp)} `{name}` ensembles omit critical-layer pairs whose estimated "
-                    f"effect exceeds the Monte Carlo error (up to {worst:.2g} in skewness; "
-                    "columns omission_* and omission_flag in per_sea_state)"
-                )
-        if "valid" in per:
-            bad = per[~per["valid"].fillna(True).astype(bool)]
-            for name, grp in bad.groupby("profile"):
-                notes.append(
-                    f"{len(grp)} `{name}` rows are outside second-order validity "
-                    "(validity_note in per_sea_state: Stokes ratio A⁺Hs/2 > 0.1, a secondary "
-                    "crest, or Ursell number Hs L²/d³ > 26.3); they are reported, not dropped"
-                )
-        if "blocked_share" in per:
-            blocked = per[per["blocked_share"].fillna(0) > 0]
-            for name, grp in blocked.groupby("profile"):
-                over = int((grp["blocked_share"] > BLOCKED_LIMIT).sum())
-                notes.append(
-                    f"{len(grp)} `{name}` rows omit wave components blocked by the opposing "
-                    f"current (up to {100 * grp['blocked_share'].max():.2g}% of the variance; "
-                    f"{over} above {100 * BLOCKED_LIMIT:.0f}%, flagged invalid; blocked_share "
-                    "in per_sea_state)")
-        if "resonant_pairs" in per:
-            res = per[per["resonant_pairs"].fillna(0) > 0]
-            for name, grp in res.groupby("profile"):
-                notes.append(
-                    f"{len(grp)} `{name}` ensembles omit pairs near the free long-wave "
-                    "resonance (resonant_pairs, resonant_energy in per_sea_state)"
-                )
-        crit = per[per["critical_pairs"] > 0] if "critical_pairs" in per else per.iloc[:0]
-        for name, grp in crit.groupby("profile"):
-            notes.append(f"{len(grp)} `{name}` rows omit critical-layer pairs from the kernels "
-                         f"(at most {100 * grp['critical_energy'].max():.2g}% of the pair "
-                         "energy; see the validity column)")
-        failed = per[per["error"].fillna("") != ""] if "error" in per else per.iloc[:0]
-        for name, grp in failed.groupby("profile"):
-            notes.append(f"{len(grp)} `{name}` rows could not be analysed (see the error column)")
+        notes += _continuation_notes(per)
+        notes += _omission_notes(per)
+        notes += _pair_notes(per)
     if notes:
         summary += ["Notes:", ""] + [f"- {n}" for n in notes] + [""]
     summary += warning_groups_markdown(group_warnings(warned), len(warned), "warnings.csv")
@@ -580,11 +720,27 @@ def write_campaign(
         counts = result.skipped["reason"].value_counts()
         summary += [f"Skipped spectra: {len(result.skipped)}", ""]
         summary += [f"- {n} × {reason}" for reason, n in counts.items()] + [""]
-    written["tables"].append(write_text(out / "summary.md", "\n".join(summary)))
-    if figures:
-        from estuarywaves.plotting import campaign as campaign_plots
+    return summary
 
-        written["figures"] = campaign_plots.save_campaign_figures(result, out)
+
+def _write_provenance(result, out: Path, written: dict[str, list[Path]]) -> Path:
+    """Write ``provenance.json``: input hashes, parameters, seed and the outputs written.
+
+    Parameters
+    ----------
+    result : CampaignResult
+        The campaign.
+    out : Path
+        Output folder.
+    written : dict
+        The files written so far, by kind; their names are listed as outputs.
+
+    Returns
+    -------
+    Path
+        The provenance file.
+    """
+    cfg = result.config
     inputs = list(cfg.spectra_files) + list(cfg.adcp_files)
     inputs += list(getattr(cfg, "elevation_files", ()))
     if cfg.source is not None:
@@ -603,5 +759,44 @@ def write_campaign(
             "outputs": [str(p.name) for v in written.values() for p in v],
         },
     )
-    written["provenance"].append(write_json(out / "provenance.json", prov))
+    return write_json(out / "provenance.json", prov)
+
+
+def write_campaign(
+    result, *, figures: bool = True, folder: str | Path | None = None
+) -> dict[str, list[Path]]:
+    """Write every table, figure and the provenance of a campaign to ``config.output``.
+
+    Parameters
+    ----------
+    result : CampaignResult
+    figures : bool
+        Also write the PNG figures.
+    folder : path, optional
+        Write here instead of ``config.output`` (the staging folder of
+        :func:`estuarywaves.runtime.atomic.staged_folder`).
+
+    Returns
+    -------
+    dict
+        ``{"tables": [...], "figures": [...], "provenance": [...]}`` paths.
+    """
+    cfg = result.config
+    out = Path(cfg.output) if folder is None else Path(folder)
+    written: dict[str, list[Path]] = {"tables": [], "figures": [], "provenance": []}
+    written["tables"] += _write_tables(result, out)
+    summary = _summary_head(result)
+    summary += _summary_uncertainty(result)
+    summary += _summary_crests(result)
+    summary += _summary_predictions(result)
+    notes, warned = split_notes(result.inputs.notes)
+    if warned:
+        written["tables"].append(write_csv(out / "warnings.csv", warnings_table(warned)))
+    summary += _summary_tail(result, notes, warned)
+    written["tables"].append(write_text(out / "summary.md", "\n".join(summary)))
+    if figures:
+        from estuarywaves.plotting import campaign as campaign_plots
+
+        written["figures"] = campaign_plots.save_campaign_figures(result, out)
+    written["provenance"].append(_write_provenance(result, out, written))
     return written

@@ -417,6 +417,230 @@ def _shape_preserving(
     return fit, int(touched.sum())
 
 
+def _checked_samples(
+    z: ArrayLike, u: ArrayLike, name: str, overshoot: float
+) -> tuple[NDArray, NDArray]:
+    """The samples of :func:`sampled` as float arrays, checked and sorted by ``z``.
+
+    Parameters
+    ----------
+    z, u : array_like, shape (n,)
+        Sample depths (``z <= 0``, strictly monotonic) and current.
+    name : str
+        Name of the velocity variable, used in error messages.
+    overshoot : float
+        Tolerance fraction; must be finite and ``>= 0``.
+
+    Returns
+    -------
+    z, u : ndarray, shape (n,)
+        The samples in increasing ``z``.
+
+    Raises
+    ------
+    ValueError
+        Wrong shapes, NaN or infinite samples, ``z > 0``, non-monotonic ``z`` or a
+        bad ``overshoot``.
+    """
+    z = np.asarray(z, dtype=float)
+    u = np.asarray(u, dtype=float)
+    if z.ndim != 1 or u.ndim != 1:
+        raise ValueError(
+            f"sampled profile: z and {name} must be 1-D, got shapes {z.shape}, {u.shape}"
+        )
+    if z.shape != u.shape:
+        raise ValueError(
+            f"sampled profile: z has {z.size} samples but {name} has {u.size}; they must match"
+        )
+    for label, arr in (("z", z), (name, u)):
+        bad = ~np.isfinite(arr)
+        if bad.any():
+            idx = np.flatnonzero(bad)[:5].tolist()
+            raise ValueError(
+                f"sampled profile: {label} has {bad.sum()} NaN/inf value(s) at index {idx}; "
+                "remove invalid bins before fitting"
+            )
+    if np.any(z > 0):
+        raise ValueError(
+            f"sampled profile: z must be <= 0 (upward, surface at 0); max z = {z.max():g}"
+        )
+    dz = np.diff(z)
+    if z.size > 1 and not (np.all(dz > 0) or np.all(dz < 0)):
+        raise ValueError("sampled profile: z must be strictly monotonic (no repeats, no reversals)")
+    if not (np.isfinite(overshoot) and overshoot >= 0):
+        raise ValueError(f"sampled profile: overshoot must be >= 0, got {overshoot!r}")
+    order = np.argsort(z)
+    z, u = z[order], u[order]
+    return z, u
+
+
+def _fit_samples(
+    z: NDArray, u: NDArray, method: str, degree: int | None, smoothing: float, tol: float
+) -> tuple[object, int, int]:
+    """The fit of :func:`sampled` through sorted samples, before its tail is bounded.
+
+    Parameters
+    ----------
+    z, u : ndarray, shape (n,)
+        Samples in increasing ``z``.
+    method : {"monotone", "spline", "polynomial"}
+        The fit (see :func:`sampled`).
+    degree : int or None
+        Spline order or polynomial degree; None for the method's default.
+    smoothing : float
+        Smoothing factor of a smoothing spline; 0 interpolates.
+    tol : float
+        Overshoot tolerance of the shape-preserving fit (units of ``u``).
+
+    Returns
+    -------
+    fit : callable
+        ``fit(z)`` (a polynomial, a spline or a :class:`scipy.interpolate.PPoly`).
+    degree : int
+        The degree used.
+    limited : int
+        Number of samples whose slope or curvature the shape-preserving fit limited.
+
+    Raises
+    ------
+    ValueError
+        Unknown method, bad spline degree or too few samples.
+    """
+    limited = 0
+    if method == "polynomial":
+        deg = 7 if degree is None else int(degree)
+        need = deg + 2
+        if z.size < need:
+            raise ValueError(
+                f"sampled profile: a degree-{deg} polynomial needs at least {need} samples, "
+                f"got {z.size}; lower `degree` or use method='spline'"
+            )
+        fit = np.polynomial.Polynomial.fit(z, u, deg)
+    elif method in ("spline", "monotone"):
+        if method == "monotone" and degree is None:
+            k = min(5, z.size - 1)
+        else:
+            k = 5 if degree is None else int(degree)
+            if k not in (3, 5):
+                raise ValueError(f"sampled profile: spline degree must be 3 or 5, got {k}")
+        need = max(k + 1, 2)
+        if z.size < need:
+            raise ValueError(
+                f"sampled profile: a degree-{k} spline needs at least {need} samples, got {z.size}"
+            )
+        if smoothing == 0:
+            fit = interpolate.make_interp_spline(z, u, k=k)
+        else:
+            fit = interpolate.UnivariateSpline(z, u, k=k, s=float(smoothing), ext=0)
+        deg = k
+        if method == "monotone":
+            y = np.asarray(fit(z), dtype=float)
+            d = np.asarray(fit(z, nu=1), dtype=float)
+            q = np.asarray(fit(z, nu=2), dtype=float) if k >= 2 else np.zeros(z.size)
+            if smoothing == 0:
+                y = u.copy()
+            fit, limited = _shape_preserving(z, y, d, q, tol)
+    else:
+        raise ValueError(
+            "sampled profile: method must be 'monotone', 'spline' or 'polynomial', "
+            f"got {method!r}"
+        )
+    return fit, deg, limited
+
+
+def _bounded_taper(
+    prof: SampledProfile, u: NDArray, tol: float, ell0: float
+) -> tuple[float, float]:
+    """The taper length below the deepest sample, halved until the tail stays in range.
+
+    Parameters
+    ----------
+    prof : SampledProfile
+        The fit with the requested taper length ``ell0``.
+    u : ndarray, shape (n,)
+        The samples' current.
+    tol : float
+        Tolerance (units of ``u``) on the tail leaving the samples' range.
+    ell0 : float
+        Requested taper length (units of ``z``).
+
+    Returns
+    -------
+    ell : float
+        The taper length used (``ell0`` halved up to 60 times).
+    tail_excess : float
+        How far the tail leaves the samples' range, ``>= 0``.
+    """
+    u_b, du_b, d2u_b = prof._tail_constants()
+    lo, hi = min(float(u.min()), u_b), max(float(u.max()), u_b)
+    ell = ell0
+    for _ in range(60):
+        t_lo, t_hi = _tail_range(u_b, du_b, d2u_b, ell)
+        if t_lo >= lo - tol and t_hi <= hi + tol:
+            break
+        ell *= 0.5
+    t_lo, t_hi = _tail_range(u_b, du_b, d2u_b, ell)
+    tail_excess = max(0.0, float(u.min()) - t_lo, t_hi - float(u.max()))
+    return ell, tail_excess
+
+
+def _fit_report(
+    prof: SampledProfile, u: NDArray, tol: float, *, tail_excess: float, ell0: float,
+    limited: int,
+) -> FitReport:
+    """The departures of a sampled fit from its samples.
+
+    Parameters
+    ----------
+    prof : SampledProfile
+        The fit, on samples ``prof.z`` in increasing order, with its smoothing factor.
+    u : ndarray, shape (n,)
+        The samples' current.
+    tol : float
+        Tolerance (units of ``u``).
+    tail_excess : float
+        How far the tail below the deepest sample leaves the samples' range.
+    ell0 : float
+        Requested taper length.
+    limited : int
+        Number of samples the shape-preserving fit limited.
+
+    Returns
+    -------
+    FitReport
+        Largest excess between samples, largest residual, excess of the
+        continuation to ``z = 0``, with their depths.
+    """
+    z, smoothing = prof.z, prof.smoothing
+    # departures from the samples
+    # a smoothing fit is compared with its own values at the samples (its residuals below)
+    u_ref = u if smoothing == 0 else prof._fitted(z, 0)
+    exc, where = (
+        _between_excess(lambda zz, nu: prof._fitted(zz, nu), z, u_ref)
+        if z.size > 1 else (np.zeros(1), z[:1])
+    )
+    ib = int(np.argmax(exc))
+    res = np.abs(prof._fitted(z, 0) - u)
+    ir = int(np.argmax(res))
+    above_excess, above_z = 0.0, 0.0
+    if z[-1] < 0:
+        za = np.linspace(z[-1], 0.0, 4 * _CHECK_POINTS + 1)
+        ua = prof._fitted(za, 0)
+        ea = np.maximum(ua - float(u.max()), float(u.min()) - ua)
+        ia = int(np.argmax(ea))
+        above_excess, above_z = max(0.0, float(ea[ia])), float(za[ia])
+    return FitReport(
+        tolerance=tol,
+        between_excess=float(exc[ib]),
+        between_z=float(where[ib]),
+        max_residual=float(res[ir]),
+        residual_z=float(z[ir]),
+        above_excess=above_excess,
+        above_z=above_z,
+        tail_excess=tail_excess,
+        taper_requested=ell0,
+        limited_nodes=limited,
+    )
 def sampled(
     z: ArrayLike,
     u: ArrayLike,
@@ -502,123 +726,19 @@ def sampled(
         NaN or infinite samples, ``z > 0``, non-monotonic or repeated ``z``,
         mismatched lengths, or fewer samples than the fit needs.
     """
-    z = np.asarray(z, dtype=float)
-    u = np.asarray(u, dtype=float)
-    if z.ndim != 1 or u.ndim != 1:
-        raise ValueError(
-            f"sampled profile: z and {name} must be 1-D, got shapes {z.shape}, {u.shape}"
-        )
-    if z.shape != u.shape:
-        raise ValueError(
-            f"sampled profile: z has {z.size} samples but {name} has {u.size}; they must match"
-        )
-    for label, arr in (("z", z), (name, u)):
-        bad = ~np.isfinite(arr)
-        if bad.any():
-            idx = np.flatnonzero(bad)[:5].tolist()
-            raise ValueError(
-                f"sampled profile: {label} has {bad.sum()} NaN/inf value(s) at index {idx}; "
-                "remove invalid bins before fitting"
-            )
-    if np.any(z > 0):
-        raise ValueError(
-            f"sampled profile: z must be <= 0 (upward, surface at 0); max z = {z.max():g}"
-        )
-    dz = np.diff(z)
-    if z.size > 1 and not (np.all(dz > 0) or np.all(dz < 0)):
-        raise ValueError("sampled profile: z must be strictly monotonic (no repeats, no reversals)")
-    if not (np.isfinite(overshoot) and overshoot >= 0):
-        raise ValueError(f"sampled profile: overshoot must be >= 0, got {overshoot!r}")
-    order = np.argsort(z)
-    z, u = z[order], u[order]
+    z, u = _checked_samples(z, u, name, overshoot)
     span = float(np.ptp(u)) if u.size else 0.0
     tol = overshoot * span + 1e-12 * max(float(np.max(np.abs(u))) if u.size else 0.0, 1e-300)
-    limited = 0
-    if method == "polynomial":
-        deg = 7 if degree is None else int(degree)
-        need = deg + 2
-        if z.size < need:
-            raise ValueError(
-                f"sampled profile: a degree-{deg} polynomial needs at least {need} samples, "
-                f"got {z.size}; lower `degree` or use method='spline'"
-            )
-        fit = np.polynomial.Polynomial.fit(z, u, deg)
-    elif method in ("spline", "monotone"):
-        if method == "monotone" and degree is None:
-            k = min(5, z.size - 1)
-        else:
-            k = 5 if degree is None else int(degree)
-            if k not in (3, 5):
-                raise ValueError(f"sampled profile: spline degree must be 3 or 5, got {k}")
-        need = max(k + 1, 2)
-        if z.size < need:
-            raise ValueError(
-                f"sampled profile: a degree-{k} spline needs at least {need} samples, got {z.size}"
-            )
-        if smoothing == 0:
-            fit = interpolate.make_interp_spline(z, u, k=k)
-        else:
-            fit = interpolate.UnivariateSpline(z, u, k=k, s=float(smoothing), ext=0)
-        deg = k
-        if method == "monotone":
-            y = np.asarray(fit(z), dtype=float)
-            d = np.asarray(fit(z, nu=1), dtype=float)
-            q = np.asarray(fit(z, nu=2), dtype=float) if k >= 2 else np.zeros(z.size)
-            if smoothing == 0:
-                y = u.copy()
-            fit, limited = _shape_preserving(z, y, d, q, tol)
-    else:
-        raise ValueError(
-            "sampled profile: method must be 'monotone', 'spline' or 'polynomial', "
-            f"got {method!r}"
-        )
+    fit, deg, limited = _fit_samples(z, u, method, degree, smoothing, tol)
     ell0 = float(np.median(np.diff(z))) if taper is None else float(taper)
     if not (np.isfinite(ell0) and ell0 > 0):
         raise ValueError(f"sampled profile: taper must be > 0, got {taper!r}")
     prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell0)
-    # bounded tail: halve the taper length until the tail stays within the samples' range
-    u_b, du_b, d2u_b = prof._tail_constants()
-    lo, hi = min(float(u.min()), u_b), max(float(u.max()), u_b)
-    ell = ell0
-    for _ in range(60):
-        t_lo, t_hi = _tail_range(u_b, du_b, d2u_b, ell)
-        if t_lo >= lo - tol and t_hi <= hi + tol:
-            break
-        ell *= 0.5
-    t_lo, t_hi = _tail_range(u_b, du_b, d2u_b, ell)
-    tail_excess = max(0.0, float(u.min()) - t_lo, t_hi - float(u.max()))
+    ell, tail_excess = _bounded_taper(prof, u, tol, ell0)
     if not report:
         prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell)
         return to_surface_frame(prof) if surface_frame else prof  # type: ignore[return-value]
-    # departures from the samples
-    # a smoothing fit is compared with its own values at the samples (its residuals below)
-    u_ref = u if smoothing == 0 else prof._fitted(z, 0)
-    exc, where = (
-        _between_excess(lambda zz, nu: prof._fitted(zz, nu), z, u_ref)
-        if z.size > 1 else (np.zeros(1), z[:1])
-    )
-    ib = int(np.argmax(exc))
-    res = np.abs(prof._fitted(z, 0) - u)
-    ir = int(np.argmax(res))
-    above_excess, above_z = 0.0, 0.0
-    if z[-1] < 0:
-        za = np.linspace(z[-1], 0.0, 4 * _CHECK_POINTS + 1)
-        ua = prof._fitted(za, 0)
-        ea = np.maximum(ua - float(u.max()), float(u.min()) - ua)
-        ia = int(np.argmax(ea))
-        above_excess, above_z = max(0.0, float(ea[ia])), float(za[ia])
-    report = FitReport(
-        tolerance=tol,
-        between_excess=float(exc[ib]),
-        between_z=float(where[ib]),
-        max_residual=float(res[ir]),
-        residual_z=float(z[ir]),
-        above_excess=above_excess,
-        above_z=above_z,
-        tail_excess=tail_excess,
-        taper_requested=ell0,
-        limited_nodes=limited,
-    )
+    report = _fit_report(prof, u, tol, tail_excess=tail_excess, ell0=ell0, limited=limited)
     prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell, report)
     if warn:
         warn_departures(prof, name=name, stacklevel=3)
