@@ -43,7 +43,6 @@ PENDING: frozenset[str] = frozenset({
     "physics/second_order/solver.py:solve_pairs_compiled",
     "physics/second_order/solver.py:surface_terms",
     "seas/block_plausibility.py:block_plausibility",
-    "seas/ensemble.py:run_ensemble",
 })
 
 

@@ -19,7 +19,7 @@ import contextvars
 import multiprocessing
 import time
 from collections import deque
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 
@@ -192,6 +192,188 @@ def _run_chunk(indices: range) -> list:
     return out, synth.tolerance
 
 
+def _segment_layout(
+    sea: SeaState, n_real: int, duration: float, opts: StatisticsOptions
+) -> tuple[tuple[list[int], int], tuple[list[int], int]]:
+    """Segment lengths of the largest-among-N statistics of maxima and of crests.
+
+    The expected count of maxima is ``R T sqrt(m₄/m₂)/(2π)`` and of crests
+    ``R T sqrt(m₂/m₀)/(2π)`` over ``R`` records of length ``T``; each is cut into
+    ``opts.n_segments`` segments, and only the ``N`` of ``opts.largest_n`` that
+    fit in a segment are kept.
+
+    Parameters
+    ----------
+    sea : SeaState
+        The sea state; its spectral moments set the expected counts.
+    n_real : int
+        Number of records ``R``.
+    duration : float
+        Record length ``T``, s.
+    opts : StatisticsOptions
+        Segments and the ``N`` asked for.
+
+    Returns
+    -------
+    maxima, crests : tuple of (list of int, int)
+        ``(N values, segment length)`` for maxima and for crests.
+    """
+    p = sea.params
+    expected_maxima = n_real * duration * np.sqrt(p.m4 / p.m2) / (2.0 * np.pi)
+    seg_len = max(1, int(expected_maxima / opts.n_segments))
+    n_values = [n for n in opts.largest_n if n <= seg_len]
+    expected_crests = n_real * duration * np.sqrt(p.m2 / p.m0) / (2.0 * np.pi)
+    seg_len_c = max(1, int(expected_crests / opts.n_segments))
+    n_values_c = [n for n in opts.largest_n if n <= seg_len_c]
+    return (n_values, seg_len), (n_values_c, seg_len_c)
+
+
+def _new_series(
+    opts: StatisticsOptions,
+    seed: int,
+    maxima: tuple[list[int], int],
+    crests: tuple[list[int], int],
+) -> st.SeriesStatistics:
+    """An empty streaming summary of records, with the options' bins and largest-crest layout.
+
+    Parameters
+    ----------
+    opts : StatisticsOptions
+        Bins, interval level and method, windows per segment.
+    seed : int
+        Seed of the largest-among-N windows.
+    maxima, crests : tuple of (list of int, int)
+        ``(N values, segment length)`` from :func:`_segment_layout`; no
+        largest-among-N statistic when the list is empty.
+
+    Returns
+    -------
+    SeriesStatistics
+    """
+    n_values, seg_len = maxima
+    n_values_c, seg_len_c = crests
+    largest = (
+        st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
+        if n_values
+        else None
+    )
+    largest_c = (
+        st.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
+        if n_values_c
+        else None
+    )
+    return st.SeriesStatistics(
+        opts.elevation_edges,
+        opts.maxima_edges,
+        opts.crest_edges,
+        largest,
+        opts.alpha,
+        opts.ci_method,
+        largest_crests=largest_c,
+    )
+
+
+class _Reduction:
+    """Adds each chunk's record summaries to the ensemble's streaming statistics.
+
+    Parameters
+    ----------
+    lin, nl : SeriesStatistics or None
+        Summaries of the linear and (unless linear only) second-order records.
+    n_real : int
+        Total number of records, passed to ``progress``.
+    progress : callable or None
+        Called as ``progress(done, total)`` after each chunk.
+
+    Attributes
+    ----------
+    paired : MomentAccumulator
+        Per-record skewness and kurtosis differences, second order minus linear.
+    used : list of float
+        Largest NUFFT tolerances reported by the chunks.
+    done : int
+        Records reduced so far.
+    """
+
+    def __init__(
+        self,
+        lin: st.SeriesStatistics,
+        nl: st.SeriesStatistics | None,
+        n_real: int,
+        progress: Callable[[int, int], None] | None,
+    ) -> None:
+        self.lin, self.nl, self.n_real, self.progress = lin, nl, n_real, progress
+        self.done = 0
+        # per-record skewness differences (second minus linear)
+        self.paired = st.MomentAccumulator()
+        self.used = [0.0, 0.0]
+
+    def __call__(self, chunk: tuple[list, tuple[float, float]]) -> None:
+        results, tolerance = chunk
+        self.used[:] = np.maximum(self.used, tolerance).tolist()
+        for _, s1, s2 in results:
+            self.lin.add(s1)
+            if self.nl is not None:
+                self.nl.add(s2)
+                self.paired.add(0, np.zeros(4), s2.skew_kurt - s1.skew_kurt)
+        self.done += len(results)
+        if self.progress is not None:
+            self.progress(self.done, self.n_real)
+
+
+def _run_chunks(
+    chunks: Iterator[range],
+    initargs: tuple,
+    workers: int,
+    start_method: str | None,
+    reduce: Callable[[tuple[list, tuple[float, float]]], None],
+) -> None:
+    """Run every chunk of realisations, in this process or a pool, reducing them in order.
+
+    Parameters
+    ----------
+    chunks : iterator of range
+        Realisation indices per task.
+    initargs : tuple
+        Arguments of :func:`_init_worker`.
+    workers : int
+        Processes; 1 runs in this process (and restores the worker state after).
+    start_method : str or None
+        ``multiprocessing`` start method (default ``"fork"`` where available).
+    reduce : callable
+        Called with each chunk's result, in the chunks' order; at most
+        ``2 workers`` chunks are in flight.
+    """
+    if workers == 1:
+        saved = dict(_STATE)
+        try:
+            _init_worker(*initargs)
+            for ch in chunks:
+                reduce(_run_chunk(ch))
+        finally:
+            _STATE.clear()
+            _STATE.update(saved)
+    else:
+        method = start_method or (
+            "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+        )
+        ctx = multiprocessing.get_context(method)
+        with ProcessPoolExecutor(
+            workers, mp_context=ctx, initializer=_init_worker, initargs=initargs
+        ) as ex:
+            pending: deque = deque()
+            it = iter(chunks)
+            for ch in it:
+                pending.append(ex.submit(_run_chunk, ch))
+                if len(pending) >= 2 * workers:
+                    break
+            while pending:
+                reduce(pending.popleft().result())
+                nxt = next(it, None)
+                if nxt is not None:
+                    pending.append(ex.submit(_run_chunk, nxt))
+
+
 def run_ensemble(
     sea: SeaState,
     n_realisations: int,
@@ -263,87 +445,17 @@ def run_ensemble(
     workers = default_workers() if workers is None else int(workers)
     workers = max(1, min(workers, -(-n_real // int(chunk_size))))
 
-    p = sea.params
-    expected_maxima = n_real * duration * np.sqrt(p.m4 / p.m2) / (2.0 * np.pi)
-    seg_len = max(1, int(expected_maxima / opts.n_segments))
-    n_values = [n for n in opts.largest_n if n <= seg_len]
-    expected_crests = n_real * duration * np.sqrt(p.m2 / p.m0) / (2.0 * np.pi)
-    seg_len_c = max(1, int(expected_crests / opts.n_segments))
-    n_values_c = [n for n in opts.largest_n if n <= seg_len_c]
-
-    def make_series() -> st.SeriesStatistics:
-        largest = (
-            st.LargestAmongN(n_values, seg_len, seed, opts.windows_per_segment)
-            if n_values
-            else None
-        )
-        largest_c = (
-            st.LargestAmongN(n_values_c, seg_len_c, seed, opts.windows_per_segment)
-            if n_values_c
-            else None
-        )
-        return st.SeriesStatistics(
-            opts.elevation_edges,
-            opts.maxima_edges,
-            opts.crest_edges,
-            largest,
-            opts.alpha,
-            opts.ci_method,
-            largest_crests=largest_c,
-        )
-
-    lin = make_series()
-    nl = None if linear_only else make_series()
+    maxima, crests = _segment_layout(sea, n_real, duration, opts)
+    seg_len = maxima[1]
+    lin = _new_series(opts, seed, maxima, crests)
+    nl = None if linear_only else _new_series(opts, seed, maxima, crests)
     # a generator: the list of a hundred million chunks alone would fill the memory
     step = int(chunk_size)
     chunks = (range(s, min(s + step, n_real)) for s in range(0, n_real, step))
     initargs = (sea, t, int(seed), bool(random_amplitudes), opts, bool(linear_only), time_block)
-    done = 0
-    paired = st.MomentAccumulator()  # per-record skewness differences (second minus linear)
-
-    used = [0.0, 0.0]
-
-    def reduce(chunk: tuple[list, tuple[float, float]]) -> None:
-        nonlocal done
-        results, tolerance = chunk
-        used[:] = np.maximum(used, tolerance).tolist()
-        for _, s1, s2 in results:
-            lin.add(s1)
-            if nl is not None:
-                nl.add(s2)
-                paired.add(0, np.zeros(4), s2.skew_kurt - s1.skew_kurt)
-        done += len(results)
-        if progress is not None:
-            progress(done, n_real)
-
-    if workers == 1:
-        saved = dict(_STATE)
-        try:
-            _init_worker(*initargs)
-            for ch in chunks:
-                reduce(_run_chunk(ch))
-        finally:
-            _STATE.clear()
-            _STATE.update(saved)
-    else:
-        method = start_method or (
-            "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-        )
-        ctx = multiprocessing.get_context(method)
-        with ProcessPoolExecutor(
-            workers, mp_context=ctx, initializer=_init_worker, initargs=initargs
-        ) as ex:
-            pending: deque = deque()
-            it = iter(chunks)
-            for ch in it:
-                pending.append(ex.submit(_run_chunk, ch))
-                if len(pending) >= 2 * workers:
-                    break
-            while pending:
-                reduce(pending.popleft().result())
-                nxt = next(it, None)
-                if nxt is not None:
-                    pending.append(ex.submit(_run_chunk, nxt))
+    reduce = _Reduction(lin, nl, n_real, progress)
+    paired, used = reduce.paired, reduce.used
+    _run_chunks(chunks, initargs, workers, start_method, reduce)
 
     lin_res = lin.result()
     nl_res = None if nl is None else nl.result()
