@@ -32,7 +32,6 @@ PENDING: frozenset[str] = frozenset({
     "campaign/shear_effect.py:exact_sensitivity",
     "campaign/short_crested.py:analyse_short_crested",
     "campaign/short_crested.py:earth_frame_sea",
-    "cli/validate.py:build_validate",
     "io/adcp_netcdf.py:from_dolfyn_dataset",
     "io/csv_spectra.py:read_csv",
     "io/elevation_text.py:read_elevation_text",

@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 __all__ = ["build_validate"]
@@ -54,11 +55,15 @@ def _depth(text: str) -> float | None:
     return v
 
 
-def build_validate(parser: argparse.ArgumentParser):
-    """Options of ``estuarywaves validate``; returns its runner."""
-    parser.description = ("Measured statistics of a surface-elevation record (format detected "
-                          "from its content) against the predictions for the sensor that "
-                          "measured it, per block, pooled, with the power of the test.")
+def _add_record_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``estuarywaves validate`` that say what was measured, where and how.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        Gains the record, ``--spectra``, ``--depth``, ``--sensor``, ``--block``,
+        ``--start``, ``--units``, ``--source`` and ``--sensor-height``.
+    """
     parser.add_argument("record", type=Path, help="the elevation record")
     parser.add_argument("--spectra", type=Path, default=None,
                         help="spectra file whose times and spectra the blocks use (default: "
@@ -84,6 +89,17 @@ def build_validate(parser: argparse.ArgumentParser):
     parser.add_argument("--sensor-height", type=float, default=None, metavar="M",
                         help="height of the pressure sensor above the bed, m (--source "
                         "pressure; default: the file's h_deploy, else an error)")
+
+
+def _add_prediction_arguments(parser: argparse.ArgumentParser) -> None:
+    """Options of ``estuarywaves validate`` that shape the predictions and the output.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        Gains ``--components``, ``--band``, ``--spread``, the ADCP options,
+        ``--include-suspect``, ``--realisations``, ``--seed`` and ``--output``.
+    """
     parser.add_argument("--components", type=int, default=64, metavar="N",
                         help="components of the discrete sea of each prediction (default: 64; "
                         "the leading-order prediction is converged by about 32)")
@@ -116,21 +132,120 @@ def build_validate(parser: argparse.ArgumentParser):
     parser.add_argument("--output", type=Path, default=Path("validation"),
                         help="output folder (default: ./validation)")
 
+
+def _units(res) -> dict[str, str]:
+    """Units of every column of the validation tables, ``"-"`` for dimensionless ones.
+
+    Parameters
+    ----------
+    res : ValidationResult
+        The tables; every ``measured_*``, ``predicted_*``, ``pred_*`` and ``qc_*``
+        column without a listed unit is dimensionless.
+
+    Returns
+    -------
+    dict
+        Column name to unit.
+    """
+    units = {"block_start": "UTC", "n_samples": "-", "n_good": "-", "hs_m": "m",
+             "hs_spectrum_m": "m", "tp_s": "s", "steepness": "-", "n_crests": "-",
+             "largest_crest_m": "m", "largest_crest_over_hs": "-", "welch_dof": "-",
+             "mc_dt_s": "s", "level": "-", "n_exceed": "-", "measured": "-",
+             "measured_lo": "-", "measured_hi": "-", "n_blocks": "-", "chi2": "-",
+             "chi2_p": "-", "mean_difference": "-", "mean_difference_se": "-",
+             "z_score": "-", "mc_skewness": "-", "band_lo_hz": "Hz", "band_hi_hz": "Hz",
+             "mc_band_lo_hz": "Hz", "mc_band_hi_hz": "Hz", "adcp_time": "UTC",
+             "adcp_dt_s": "s", "adcp_z_top_m": "m", "current_u0_m_s": "m/s",
+             "current_surface_shear_1_s": "1/s", "adcp_bins": "-", "measured_low_std_m": "m"}
+    for df in (res.blocks, res.crest, res.crest_blocks, res.pooled):
+        for c in df.columns:
+            if c.startswith(("measured_", "predicted_", "pred_", "qc_")):
+                units.setdefault(c, "-")
+    return units
+
+
+def _write_outputs(folder: Path, res, units: dict[str, str], rec, args: argparse.Namespace,
+                   t0: float) -> None:
+    """Write the validation tables, figures, summary and provenance into ``folder``.
+
+    Parameters
+    ----------
+    folder : Path
+        The staging folder of the output.
+    res : ValidationResult
+        The validation.
+    units : dict
+        Column units of the tables.
+    rec : xarray.Dataset
+        The elevation record (its QC counts go into the provenance).
+    args : argparse.Namespace
+        The command's options.
+    t0 : float
+        ``time.perf_counter()`` at the start of the run.
+    """
+    from estuarywaves._version import __version__
+    from estuarywaves.campaign.report import file_sha256
+    from estuarywaves.io.tables import write_csv
+    from estuarywaves.plotting.common import save_figure
+    from estuarywaves.plotting.validation import (
+        plot_crest_exceedance,
+        plot_skewness_bands,
+        plot_skewness_blocks,
+    )
+    from estuarywaves.runtime.atomic import atomic_write_bytes
+
+    write_csv(folder / "validation_blocks.csv", res.blocks, units=units)
+    write_csv(folder / "validation_crest_blocks.csv", res.crest_blocks, units=units)
+    write_csv(folder / "validation_crest.csv", res.crest, units=units)
+    write_csv(folder / "validation_pooled.csv", res.pooled, units=units)
+    if not res.crest.empty:
+        save_figure(plot_crest_exceedance(res.crest), folder / "crest_exceedance.png")
+        valid = res.blocks[res.blocks["valid"]]
+        save_figure(plot_skewness_blocks(valid, res.parameters["sensor"]),
+                    folder / "skewness_blocks.png")
+        save_figure(plot_skewness_bands(valid), folder / "skewness_bands.png")
+    atomic_write_bytes(folder / "summary.md", res.summary.encode())
+    inputs = [args.record] + [p for p in (args.spectra, args.adcp) if p]
+    prov = {"command": "estuarywaves validate", "version": __version__,
+            "inputs": [{"path": str(p), "sha256": file_sha256(p)} for p in inputs],
+            "parameters": {**res.parameters, "start": args.start,
+                           "wave_direction_from_deg": args.wave_direction,
+                           "frame": args.frame,
+                           "source": args.source,
+                           "sensor_height_m": args.sensor_height},
+            "power": res.power, "elapsed_s": round(time.perf_counter() - t0, 2),
+            "qc": {k: v for k, v in rec.attrs.items() if k.startswith("qc_count_")}}
+    atomic_write_bytes(folder / "provenance.json",
+                       json.dumps(prov, indent=2, default=str).encode())
+
+
+def build_validate(
+    parser: argparse.ArgumentParser,
+) -> Callable[[argparse.Namespace, object], int]:
+    """Add the options of ``estuarywaves validate`` to ``parser`` and return its runner.
+
+    Parameters
+    ----------
+    parser : argparse.ArgumentParser
+        The sub-command's parser.
+
+    Returns
+    -------
+    callable
+        ``run(args, log) -> int``, the exit status.
+    """
+    parser.description = ("Measured statistics of a surface-elevation record (format detected "
+                          "from its content) against the predictions for the sensor that "
+                          "measured it, per block, pooled, with the power of the test.")
+    _add_record_arguments(parser)
+    _add_prediction_arguments(parser)
+
     def run(args, log) -> int:
-        from estuarywaves._version import __version__
-        from estuarywaves.campaign.report import file_sha256
         from estuarywaves.campaign.validation import validate_record
         from estuarywaves.cli.validate_inputs import validation_inputs
         from estuarywaves.io import read_elevation, read_spectra
         from estuarywaves.io._common import MissingUnitError
-        from estuarywaves.io.tables import write_csv
-        from estuarywaves.plotting.common import save_figure
-        from estuarywaves.plotting.validation import (
-            plot_crest_exceedance,
-            plot_skewness_bands,
-            plot_skewness_blocks,
-        )
-        from estuarywaves.runtime.atomic import atomic_write_bytes, staged_folder
+        from estuarywaves.runtime.atomic import staged_folder
         from estuarywaves.runtime.errors import DataError, UsageError
 
         if args.realisations < 1:
@@ -162,44 +277,9 @@ def build_validate(parser: argparse.ArgumentParser):
                                   include_suspect=args.include_suspect)
         except ValueError as exc:
             raise DataError(f"{args.record}: {exc}") from exc
-        units = {"block_start": "UTC", "n_samples": "-", "n_good": "-", "hs_m": "m",
-                 "hs_spectrum_m": "m", "tp_s": "s", "steepness": "-", "n_crests": "-",
-                 "largest_crest_m": "m", "largest_crest_over_hs": "-", "welch_dof": "-",
-                 "mc_dt_s": "s", "level": "-", "n_exceed": "-", "measured": "-",
-                 "measured_lo": "-", "measured_hi": "-", "n_blocks": "-", "chi2": "-",
-                 "chi2_p": "-", "mean_difference": "-", "mean_difference_se": "-",
-                 "z_score": "-", "mc_skewness": "-", "band_lo_hz": "Hz", "band_hi_hz": "Hz",
-                 "mc_band_lo_hz": "Hz", "mc_band_hi_hz": "Hz", "adcp_time": "UTC",
-                 "adcp_dt_s": "s", "adcp_z_top_m": "m", "current_u0_m_s": "m/s",
-                 "current_surface_shear_1_s": "1/s", "adcp_bins": "-", "measured_low_std_m": "m"}
-        for df in (res.blocks, res.crest, res.crest_blocks, res.pooled):
-            for c in df.columns:
-                if c.startswith(("measured_", "predicted_", "pred_", "qc_")):
-                    units.setdefault(c, "-")
+        units = _units(res)
         with staged_folder(args.output, "option --output") as out:
-            write_csv(out.path / "validation_blocks.csv", res.blocks, units=units)
-            write_csv(out.path / "validation_crest_blocks.csv", res.crest_blocks, units=units)
-            write_csv(out.path / "validation_crest.csv", res.crest, units=units)
-            write_csv(out.path / "validation_pooled.csv", res.pooled, units=units)
-            if not res.crest.empty:
-                save_figure(plot_crest_exceedance(res.crest), out.path / "crest_exceedance.png")
-                valid = res.blocks[res.blocks["valid"]]
-                save_figure(plot_skewness_blocks(valid, res.parameters["sensor"]),
-                            out.path / "skewness_blocks.png")
-                save_figure(plot_skewness_bands(valid), out.path / "skewness_bands.png")
-            atomic_write_bytes(out.path / "summary.md", res.summary.encode())
-            inputs = [args.record] + [p for p in (args.spectra, args.adcp) if p]
-            prov = {"command": "estuarywaves validate", "version": __version__,
-                    "inputs": [{"path": str(p), "sha256": file_sha256(p)} for p in inputs],
-                    "parameters": {**res.parameters, "start": args.start,
-                                   "wave_direction_from_deg": args.wave_direction,
-                                   "frame": args.frame,
-                                   "source": args.source,
-                                   "sensor_height_m": args.sensor_height},
-                    "power": res.power, "elapsed_s": round(time.perf_counter() - t0, 2),
-                    "qc": {k: v for k, v in rec.attrs.items() if k.startswith("qc_count_")}}
-            atomic_write_bytes(out.path / "provenance.json",
-                               json.dumps(prov, indent=2, default=str).encode())
+            _write_outputs(out.path, res, units, rec, args, t0)
         print(res.summary.split("## Pooled")[0].rstrip())
         print(f"\nwritten to {args.output}/")
         return 0
