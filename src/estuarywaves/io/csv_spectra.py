@@ -76,37 +76,34 @@ def _column(path: PathLike, header: list[str], names: tuple[str, ...], what: str
     )
 
 
-def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
-    """Read a long-form CSV of spectra (time, frequency, density).
+def _header_columns(
+    path: PathLike, rows: list[tuple[int, str]]
+) -> tuple[int, int, tuple[int, int, int], dict[str, int]]:
+    """The header of a long-form spectra CSV: its line, width and the columns' indices.
 
     Parameters
     ----------
     path : path
-        The file (gzip detected from its content).
-    timezone : str, optional
-        Zone of times written without a UTC offset (``"UTC"``,
-        ``"UTC-04:00"``, an IANA name); times with offsets need none.
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of every non-blank, non-comment line; the first is the header.
 
     Returns
     -------
-    xarray.Dataset
-        ``efth(time, freq)`` m²/Hz; ``a1 … b2(time, freq)`` when the header has them.
+    hline : int
+        Line number of the header.
+    ncol : int
+        Number of fields in the header.
+    columns : (int, int, int)
+        Indices of the time, frequency and density columns.
+    imom : dict
+        Index of each directional-moment column present (``a1``, ``b1``, ``a2``, ``b2``).
 
     Raises
     ------
     ReadError
-        Empty file, missing columns, wrong number of fields, text in numeric
-        fields, unparsable times, or frequencies that differ between times or
-        do not increase; the message names the file and line.
+        A required column is missing, or one moment of a pair is given without the other.
     """
-    lines = open_text(path)
-    rows = [
-        (i, ln)
-        for i, ln in enumerate(lines, start=1)
-        if ln.strip() and not ln.lstrip().startswith("#")
-    ]
-    if not rows:
-        raise ReadError(path, "empty file: no header")
     hline, htext = rows[0]
     header = next(csv.reader([htext]))
     it = _column(path, header, TIME_NAMES, "time", hline)
@@ -119,12 +116,51 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
             have, lack = (pair[0], pair[1]) if pair[0] in imom else (pair[1], pair[0])
             raise ReadError(path, f"header has a {have} column but no {lack}: give both", hline)
     ncol = len(header)
+    return hline, ncol, (it, ifr, ide), imom
+
+
+def _data_rows(
+    path: PathLike, rows: list[tuple[int, str]], ncol: int, columns: tuple[int, int, int],
+    imom: dict[str, int],
+) -> tuple[list[str], list[float], list[float], dict[str, list[float]], tuple[int, int]]:
+    """The fields of every data row of a long-form spectra CSV, checked, in file order.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of every non-blank, non-comment line; the first is the header.
+    ncol : int
+        Fields per row.
+    columns : (int, int, int)
+        Indices of the time, frequency and density columns.
+    imom : dict
+        Index of each directional-moment column.
+
+    Returns
+    -------
+    t_raw : list of str
+        Time fields.
+    f_val, e_val : list of float
+        Frequency (Hz) and density (m²/Hz; NaN where empty).
+    m_val : dict
+        Values of each directional moment (NaN where empty).
+    empty : (int, int)
+        Counts of empty or NaN density fields and moment fields.
+
+    Raises
+    ------
+    ReadError
+        Wrong number of fields, text in a numeric field, or a moment outside -1…1.
+    """
     m_val: dict[str, list[float]] = {name: [] for name in imom}
     n_moment_empty = 0
     t_raw: list[str] = []
     f_val: list[float] = []
     e_val: list[float] = []
     n_empty = 0
+    it, ifr, ide = columns
     for ln, text in rows[1:]:
         fields = next(csv.reader([text]))
         if len(fields) != ncol:
@@ -162,8 +198,37 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         t_raw.append(fields[it].strip())
         f_val.append(f)
         e_val.append(e)
-    if not t_raw:
-        raise ReadError(path, "no data rows after the header", hline)
+    return t_raw, f_val, e_val, m_val, (n_empty, n_moment_empty)
+
+
+def _utc_times(
+    path: PathLike, rows: list[tuple[int, str]], t_raw: list[str], timezone: str | None
+) -> tuple[np.ndarray, dict]:
+    """The rows' times as UTC ``datetime64[ns]``, with the time-zone attributes.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of the header and data rows.
+    t_raw : list of str
+        ISO 8601 time fields, one per data row.
+    timezone : str or None
+        Zone of times written without a UTC offset.
+
+    Returns
+    -------
+    t : ndarray of datetime64[ns]
+        UTC times, one per data row.
+    zone : dict
+        Attributes naming the zone used and where it came from.
+
+    Raises
+    ------
+    ReadError
+        An unparsable time, or a mix of times with and without UTC offsets.
+    """
     times = pd.to_datetime(pd.Series(t_raw), errors="coerce", utc=True, format="ISO8601")
     if times.isna().any():
         k = int(np.flatnonzero(times.isna().to_numpy())[0])
@@ -181,6 +246,44 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     t = times.dt.tz_convert(None).to_numpy(dtype="datetime64[ns]")
     file_zone = ("UTC", "file: ISO 8601 times with UTC offsets") if has_offset.all() else None
     t, zone = apply_time_zone(path, t, timezone, file_zone)
+    return t, zone
+
+
+def _time_frequency_grid(
+    path: PathLike, rows: list[tuple[int, str]], t: np.ndarray, f_val: list[float],
+    e_val: list[float], m_val: dict[str, list[float]],
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict[str, np.ndarray]]:
+    """The rows on a (time, frequency) grid; every time must list the same frequencies.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of the header and data rows.
+    t : ndarray of datetime64[ns]
+        Time of each data row.
+    f_val, e_val : list of float
+        Frequency (Hz) and density (m²/Hz) of each data row.
+    m_val : dict
+        Values of each directional moment, one per data row.
+
+    Returns
+    -------
+    times : ndarray of datetime64[ns], shape (n_time,)
+        The distinct times, increasing.
+    freq : ndarray, shape (n_freq,)
+        Frequencies, Hz.
+    efth : ndarray, shape (n_time, n_freq)
+        Density, m²/Hz.
+    moments : dict
+        Each directional moment, shape (n_time, n_freq).
+
+    Raises
+    ------
+    ReadError
+        Frequencies that do not increase at a time, or differ from those of the first time.
+    """
     f_arr = np.asarray(f_val)
     uniq_t, inv = np.unique(t, return_inverse=True)
     freq: np.ndarray | None = None
@@ -211,6 +314,48 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         for name, v in mom.items():
             mom_grid[name][j] = v[sel]
     assert freq is not None
+    assert freq is not None
+    return uniq_t, freq, efth, mom_grid
+
+
+def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
+    """Read a long-form CSV of spectra (time, frequency, density).
+
+    Parameters
+    ----------
+    path : path
+        The file (gzip detected from its content).
+    timezone : str, optional
+        Zone of times written without a UTC offset (``"UTC"``,
+        ``"UTC-04:00"``, an IANA name); times with offsets need none.
+
+    Returns
+    -------
+    xarray.Dataset
+        ``efth(time, freq)`` m²/Hz; ``a1 … b2(time, freq)`` when the header has them.
+
+    Raises
+    ------
+    ReadError
+        Empty file, missing columns, wrong number of fields, text in numeric
+        fields, unparsable times, or frequencies that differ between times or
+        do not increase; the message names the file and line.
+    """
+    lines = open_text(path)
+    rows = [
+        (i, ln)
+        for i, ln in enumerate(lines, start=1)
+        if ln.strip() and not ln.lstrip().startswith("#")
+    ]
+    if not rows:
+        raise ReadError(path, "empty file: no header")
+    hline, ncol, columns, imom = _header_columns(path, rows)
+    t_raw, f_val, e_val, m_val, (n_empty, n_moment_empty) = _data_rows(
+        path, rows, ncol, columns, imom)
+    if not t_raw:
+        raise ReadError(path, "no data rows after the header", hline)
+    t, zone = _utc_times(path, rows, t_raw, timezone)
+    uniq_t, freq, efth, mom_grid = _time_frequency_grid(path, rows, t, f_val, e_val, m_val)
     if n_empty:
         warn(path, f"{n_empty} empty or NaN density field(s) kept as NaN")
     if n_moment_empty:
