@@ -93,6 +93,195 @@ def _velocity(path: PathLike, ds: xr.Dataset) -> tuple[np.ndarray, np.ndarray, n
     return v[0], v[1], up
 
 
+def _beam_angle(path: PathLike, ds: xr.Dataset, beam_angle: float | None) -> float:
+    """The beam angle, degrees from vertical: given, else the file's (25 for an AWAC).
+
+    Parameters
+    ----------
+    path : path
+        Source file, named in errors.
+    ds : xarray.Dataset
+        Dataset in the dolfyn layout.
+    beam_angle : float or None
+        The caller's value, which wins.
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    ReadError
+        Neither given nor in the file.
+    """
+    if beam_angle is None:
+        ba = ds.attrs.get("beam_angle")
+        if ba is None and str(ds.attrs.get("inst_model", "")).upper().startswith("AWAC"):
+            ba = 25.0
+        if ba is None:
+            raise ReadError(path, "the file gives no beam angle; pass beam_angle=<degrees>")
+        beam_angle = float(ba)
+    return beam_angle
+
+
+def _transducer_depth(
+    path: PathLike, ds: xr.Dataset, transducer_depth: float | None, atmospheric_pressure: float
+) -> tuple[np.ndarray, int]:
+    """Depth of the transducer below the surface per ensemble, m.
+
+    Given, or from the pressure record (dbar) as ``(p − p_atm)·10⁴/(ρ g)``, at
+    least 0; pressures outside -1…12000 dbar are unknown depths (NaN).
+
+    Parameters
+    ----------
+    path : path
+        Source file, named in errors.
+    ds : xarray.Dataset
+        Dataset in the dolfyn layout.
+    transducer_depth : float or None
+        The caller's constant depth, m.
+    atmospheric_pressure : float
+        Offset subtracted from the pressure record, dbar.
+
+    Returns
+    -------
+    depth : ndarray, shape (n_time,)
+        m.
+    n_bad : int
+        Pressure values treated as unknown.
+
+    Raises
+    ------
+    ReadError
+        No depth given and no pressure record.
+    """
+    if transducer_depth is not None:
+        return np.full(ds.sizes["time"], float(transducer_depth)), 0
+    if "pressure" not in ds.variables:
+        raise ReadError(path, "no pressure record; pass transducer_depth=<metres>")
+    p = np.asarray(ds["pressure"].values, dtype=float)
+    bad = ~np.isfinite(p) | (p < -1.0) | (p > 12000.0)
+    p = np.where(bad, np.nan, p)
+    depth = np.maximum(depth_from_pressure(p, atmospheric_dbar=atmospheric_pressure), 0.0)
+    depth = np.where(np.isnan(p), np.nan, depth)
+    return depth, int(bad.sum())
+
+
+def _bottom_range(ds: xr.Dataset) -> np.ndarray:
+    """Range to the bed of a down-looking ADCP per ensemble, from its bottom track, m.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset in the dolfyn layout with ``dist_bt`` (per beam, or one series).
+
+    Returns
+    -------
+    ndarray, shape (n_time,)
+        Median over the beams of the positive ranges (a single beam's bad bottom
+        track does not flag the column); NaN where no beam has one.
+    """
+    bt = np.asarray(ds["dist_bt"].transpose(..., "time").values, dtype=float)
+    bt = np.where(bt > 0, bt, np.nan)
+    if bt.ndim == 2:
+        allnan = ~np.isfinite(bt).any(axis=0)
+        # median over the beams: a single beam's bad bottom track does not flag the column
+        bottom = np.nanmedian(np.where(allnan[None, :], 0.0, bt), axis=0)
+        bottom[allnan] = np.nan
+    else:
+        bottom = bt
+    return bottom
+
+
+def _instrument_attrs(path: PathLike, ds: xr.Dataset) -> dict:
+    """The instrument attributes the common ADCP Dataset keeps from the file.
+
+    Parameters
+    ----------
+    path : path
+        Source file, named in errors.
+    ds : xarray.Dataset
+        Dataset in the dolfyn layout.
+
+    Returns
+    -------
+    dict
+        Make, model, type, serial number, ping rate ``fs_hz`` (Hz or None) and, when
+        the file states it, ``pings`` per ensemble.
+
+    Raises
+    ------
+    ReadError
+        ``pings_per_ensemble`` below 1 or not finite.
+    """
+    attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
+    attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
+    if "pings_per_ensemble" in ds.attrs:
+        # what the file states of its averaging (TRDI fixed leader); the per-ping noise it
+        # does not state, so the ensemble noise stays the campaign's default
+        pings = float(ds.attrs["pings_per_ensemble"])
+        if not (np.isfinite(pings) and pings >= 1):
+            raise ReadError(path, f"attribute pings_per_ensemble: {pings!r} is not >= 1")
+        attrs["pings"] = pings
+    return attrs
+
+
+def _file_zone(ds: xr.Dataset) -> tuple[str, str] | None:
+    """The instrument clock's zone stated in the file's comments, with where it was found.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset whose ``comments`` or ``comment`` attribute may name a zone.
+
+    Returns
+    -------
+    (zone, source) or None
+    """
+    text = " ".join(str(ds.attrs.get(k, "")) for k in ("comments", "comment"))
+    found = zone_from_text(text)
+    file_zone = None
+    if found is not None:
+        file_zone = (found[0], f"file comment: {text.strip()!r} ({found[1]} = {found[0]})")
+    return file_zone
+
+
+def _instrument_height(
+    ds: xr.Dataset, orient: str, instrument_height: float | None
+) -> tuple[float | None, str]:
+    """Height of an up-looking transducer above the bed, m, and where it comes from.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        Dataset whose ``h_deploy`` attribute may give the height.
+    orient : {"up", "down"}
+        Orientation.
+    instrument_height : float or None
+        The caller's value, which wins.
+
+    Returns
+    -------
+    height : float or None
+        Given, else the file's positive ``h_deploy``, else
+        :data:`DEFAULT_INSTRUMENT_HEIGHT` for an up-looking instrument.
+    note : str
+        Its source.
+    """
+    height_note = "instrument_height keyword"
+    if orient == "up" and instrument_height is None:
+        try:
+            h_deploy = float(ds.attrs.get("h_deploy", np.nan))
+        except (TypeError, ValueError):
+            h_deploy = np.nan
+        if np.isfinite(h_deploy) and h_deploy > 0:
+            instrument_height, height_note = h_deploy, "file attribute h_deploy"
+        else:
+            instrument_height = DEFAULT_INSTRUMENT_HEIGHT
+            height_note = "default for a bottom lander; pass instrument_height= otherwise"
+    return instrument_height, height_note
+
+
 def from_dolfyn_dataset(
     path: PathLike,
     ds: xr.Dataset,
@@ -149,74 +338,26 @@ def from_dolfyn_dataset(
     orient = _orientation(path, ds, orientation)
     ue, un, uu = _velocity(path, ds)
     r = np.asarray(ds["range"].values, dtype=float)
-    if beam_angle is None:
-        ba = ds.attrs.get("beam_angle")
-        if ba is None and str(ds.attrs.get("inst_model", "")).upper().startswith("AWAC"):
-            ba = 25.0
-        if ba is None:
-            raise ReadError(path, "the file gives no beam angle; pass beam_angle=<degrees>")
-        beam_angle = float(ba)
+    beam_angle = _beam_angle(path, ds, beam_angle)
     if cell_size is None:
         cs = ds.attrs.get("cell_size")
         cell_size = float(cs) if cs is not None else float(np.median(np.diff(r)))
-    if transducer_depth is not None:
-        depth = np.full(ds.sizes["time"], float(transducer_depth))
-    elif "pressure" in ds.variables:
-        p = np.asarray(ds["pressure"].values, dtype=float)
-        bad = ~np.isfinite(p) | (p < -1.0) | (p > 12000.0)
-        if bad.any():
-            warn(
-                path,
-                f"{int(bad.sum())} invalid pressure value(s) (outside -1..12000 dbar) "
-                "treated as unknown depth",
-            )
-        p = np.where(bad, np.nan, p)
-        depth = np.maximum(depth_from_pressure(p, atmospheric_dbar=atmospheric_pressure), 0.0)
-        depth = np.where(np.isnan(p), np.nan, depth)
-    else:
-        raise ReadError(path, "no pressure record; pass transducer_depth=<metres>")
+    depth, n_bad_pressure = _transducer_depth(path, ds, transducer_depth, atmospheric_pressure)
+    if n_bad_pressure:
+        warn(
+            path,
+            f"{n_bad_pressure} invalid pressure value(s) (outside -1..12000 dbar) "
+            "treated as unknown depth",
+        )
     bad_bins = None
     if min_corr is not None and "corr" in ds.variables and "beam" in ds["corr"].dims:
         corr = ds["corr"].transpose("beam", "time", "range").values.astype(float)
         bad_bins = np.nanmin(corr, axis=0) < min_corr
-    bottom = None
-    if orient == "down" and "dist_bt" in ds.variables:
-        bt = np.asarray(ds["dist_bt"].transpose(..., "time").values, dtype=float)
-        bt = np.where(bt > 0, bt, np.nan)
-        if bt.ndim == 2:
-            allnan = ~np.isfinite(bt).any(axis=0)
-            # median over the beams: a single beam's bad bottom track does not flag the column
-            bottom = np.nanmedian(np.where(allnan[None, :], 0.0, bt), axis=0)
-            bottom[allnan] = np.nan
-        else:
-            bottom = bt
-    attrs = {k: ds.attrs.get(k) for k in ("inst_make", "inst_model", "inst_type", "SerialNum")}
-    attrs["fs_hz"] = float(ds.attrs["fs"]) if "fs" in ds.attrs else None
-    if "pings_per_ensemble" in ds.attrs:
-        # what the file states of its averaging (TRDI fixed leader); the per-ping noise it
-        # does not state, so the ensemble noise stays the campaign's default
-        pings = float(ds.attrs["pings_per_ensemble"])
-        if not (np.isfinite(pings) and pings >= 1):
-            raise ReadError(path, f"attribute pings_per_ensemble: {pings!r} is not >= 1")
-        attrs["pings"] = pings
-    text = " ".join(str(ds.attrs.get(k, "")) for k in ("comments", "comment"))
-    found = zone_from_text(text)
-    file_zone = None
-    if found is not None:
-        file_zone = (found[0], f"file comment: {text.strip()!r} ({found[1]} = {found[0]})")
-    times, zone_attrs = apply_time_zone(path, ds["time"].values, timezone, file_zone)
+    bottom = _bottom_range(ds) if orient == "down" and "dist_bt" in ds.variables else None
+    attrs = _instrument_attrs(path, ds)
+    times, zone_attrs = apply_time_zone(path, ds["time"].values, timezone, _file_zone(ds))
     attrs.update(zone_attrs)
-    height_note = "instrument_height keyword"
-    if orient == "up" and instrument_height is None:
-        try:
-            h_deploy = float(ds.attrs.get("h_deploy", np.nan))
-        except (TypeError, ValueError):
-            h_deploy = np.nan
-        if np.isfinite(h_deploy) and h_deploy > 0:
-            instrument_height, height_note = h_deploy, "file attribute h_deploy"
-        else:
-            instrument_height = DEFAULT_INSTRUMENT_HEIGHT
-            height_note = "default for a bottom lander; pass instrument_height= otherwise"
+    instrument_height, height_note = _instrument_height(ds, orient, instrument_height)
     attrs["depth_source"] = (
         "transducer_depth keyword" if transducer_depth is not None else "pressure record"
     )
