@@ -32,7 +32,6 @@ PENDING: frozenset[str] = frozenset({
     "campaign/shear_effect.py:exact_sensitivity",
     "campaign/short_crested.py:analyse_short_crested",
     "campaign/short_crested.py:earth_frame_sea",
-    "io/elevation_text.py:read_elevation_text",
     "physics/second_order/solver.py:kernel_values",
     "physics/second_order/solver.py:solve_pairs",
     "physics/second_order/solver.py:solve_pairs_compiled",

@@ -93,32 +93,42 @@ def text_columns(header: list[str]) -> tuple[list[int], int] | None:
     return ([times[0]], elevation[0]) if times else None
 
 
-def read_elevation_text(
-    path: PathLike, *, units: str | None = None, start: str | None = None,
-    sample_rate: float | None = None, timezone: str | None = None,
-    sensor_kind: str = "fixed", qc: bool | QCOptions = True,
-) -> xr.Dataset:
-    """Read a two-column time/elevation text file (see the module docstring).
+def _layout(
+    path: PathLike, rows: list[tuple[int, str]], units: str | None
+) -> tuple[str | None, list[int], int, int, list[tuple[int, str]], str]:
+    """The separator, columns and elevation unit of a time/elevation text file.
 
     Parameters
     ----------
-    units : {"m", "cm", "mm", "ft"}, optional
-        Elevation unit, when the header does not state it.
-    start : str, optional
-        ISO time of ``t = 0`` when the first column is seconds; an offset or
-        ``Z`` makes it UTC.
-    sample_rate : float, optional
-        Hz.
-    timezone : str, optional
-        Zone of times without an offset (``"UTC"``, ``"UTC-04:00"``, IANA name).
-    sensor_kind : str
-        What recorded it (default ``"fixed"``).
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of every non-blank, non-comment line.
+    units : str or None
+        The caller's elevation unit, which wins over the header's.
+
+    Returns
+    -------
+    sep : str or None
+        Field separator (None: white space).
+    tcols : list of int
+        Columns whose fields, joined by a space, give the time.
+    zcol : int
+        Elevation column.
+    ncols : int
+        Fields per row.
+    rows : list of (int, str)
+        The data rows (without the header).
+    unit : str
+        Elevation unit, a key of ``LENGTH_UNITS``.
+
+    Raises
+    ------
+    ReadError
+        A header that names no time or elevation column, or an unknown unit.
+    MissingUnitError
+        No unit given or stated.
     """
-    lines = open_text(path)
-    rows = [(i, ln) for i, ln in enumerate(lines, start=1)
-            if ln.strip() and not ln.lstrip().startswith("#")]
-    if not rows:
-        raise ReadError(path, "no samples in file")
     header_unit = None
     first_i, first = rows[0]
     sep = _separator(first)
@@ -149,6 +159,39 @@ def read_elevation_text(
     if unit not in LENGTH_UNITS:
         raise ReadError(path, f"elevation unit {unit!r}, expected one of {sorted(LENGTH_UNITS)}",
                         first_i if header_unit and not units else None)
+    return sep, tcols, zcol, ncols, rows, unit
+
+
+def _samples(
+    path: PathLike, rows: list[tuple[int, str]], sep: str | None,
+    columns: tuple[list[int], int, int],
+) -> tuple[list[str], list[float]]:
+    """The time fields and elevation values of the data rows, in file order.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of the data rows.
+    sep : str or None
+        Field separator.
+    columns : (list of int, int, int)
+        Time columns, elevation column, fields per row.
+
+    Returns
+    -------
+    times : list of str
+        Time text per row.
+    elevation : list of float
+        Elevation per row, in the file's unit.
+
+    Raises
+    ------
+    ReadError
+        A row with the wrong number of fields or a non-numeric elevation.
+    """
+    tcols, zcol, ncols = columns
     tcol, zcol_values = [], []
     for i, ln in rows:
         f = _fields(ln, sep)
@@ -160,51 +203,146 @@ def read_elevation_text(
             zcol_values.append(float(f[zcol]))
         except ValueError:
             raise ReadError(path, f"elevation {f[zcol]!r} is not a number", i) from None
-    zcol = zcol_values
+    return tcol, zcol_values
+
+
+def _times_from_seconds(
+    path: PathLike, secs: np.ndarray, start: str | None, timezone: str | None
+) -> tuple[np.ndarray, str]:
+    """Sample times from seconds after ``start`` (default 1970-01-01), in UTC when known.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    secs : ndarray
+        Seconds of each sample.
+    start : str or None
+        ISO time of ``t = 0``; an offset or ``Z`` makes it UTC.
+    timezone : str or None
+        Zone of a ``start`` without an offset.
+
+    Returns
+    -------
+    t : ndarray of datetime64[ns]
+        Sample times, rounded to the nanosecond.
+    zone : str
+        ``"UTC"``, or ``"unknown"`` when neither ``start`` nor ``timezone`` fixes it.
+
+    Raises
+    ------
+    ReadError
+        ``start`` is not an ISO time.
+    """
+    zone = "unknown"
+    if start is not None:
+        try:
+            t0 = pd.Timestamp(start)
+        except ValueError:
+            raise ReadError(path, f"start {start!r} is not an ISO time") from None
+        if t0.tzinfo is not None:
+            t0, zone = t0.tz_convert("UTC").tz_localize(None), "UTC"
+        elif timezone is not None:
+            t0 = t0.tz_localize(parse_timezone(timezone)[0]).tz_convert("UTC").tz_localize(None)
+            zone = "UTC"
+    else:
+        t0 = pd.Timestamp("1970-01-01")
+    t = np.datetime64(t0.to_datetime64(), "ns") + np.rint(secs * 1e9).astype(
+        "int64").astype("timedelta64[ns]")
+    return t, zone
+
+
+def _times_from_iso(
+    path: PathLike, rows: list[tuple[int, str]], tcol: list[str], timezone: str | None
+) -> tuple[np.ndarray, str]:
+    """Sample times from ISO time texts, in UTC when they carry offsets or a zone is given.
+
+    Parameters
+    ----------
+    path : path
+        The file, named in errors.
+    rows : list of (int, str)
+        Line number and text of the data rows (for error messages).
+    tcol : list of str
+        Time text per row.
+    timezone : str or None
+        Zone of times without an offset.
+
+    Returns
+    -------
+    t : ndarray of datetime64[ns]
+        Sample times.
+    zone : str
+        ``"UTC"`` or ``"unknown"``.
+
+    Raises
+    ------
+    ReadError
+        A text that is no ISO time, or a mix of times with and without an offset.
+    """
+    zone = "unknown"
+    parsed = []
+    for (i, _), v in zip(rows, tcol, strict=True):
+        try:
+            parsed.append(pd.Timestamp(v))
+        except ValueError:
+            raise ReadError(path, f"time {v!r} is neither seconds nor an ISO time", i) from None
+    aware = {p.tzinfo is not None for p in parsed}
+    if len(aware) > 1:
+        raise ReadError(path, "times mix ISO times with and without a UTC offset")
+    if aware == {True}:
+        idx = pd.DatetimeIndex([p.tz_convert("UTC").tz_localize(None) for p in parsed])
+        zone = "UTC"
+    else:
+        idx = pd.DatetimeIndex(parsed)
+        if timezone is not None:
+            tz = parse_timezone(timezone)[0]
+            idx = idx.tz_localize(tz).tz_convert("UTC").tz_localize(None)
+            zone = "UTC"
+    t = idx.values.astype("datetime64[ns]")
+    return t, zone
+
+
+def read_elevation_text(
+    path: PathLike, *, units: str | None = None, start: str | None = None,
+    sample_rate: float | None = None, timezone: str | None = None,
+    sensor_kind: str = "fixed", qc: bool | QCOptions = True,
+) -> xr.Dataset:
+    """Read a two-column time/elevation text file (see the module docstring).
+
+    Parameters
+    ----------
+    units : {"m", "cm", "mm", "ft"}, optional
+        Elevation unit, when the header does not state it.
+    start : str, optional
+        ISO time of ``t = 0`` when the first column is seconds; an offset or
+        ``Z`` makes it UTC.
+    sample_rate : float, optional
+        Hz.
+    timezone : str, optional
+        Zone of times without an offset (``"UTC"``, ``"UTC-04:00"``, IANA name).
+    sensor_kind : str
+        What recorded it (default ``"fixed"``).
+    """
+    lines = open_text(path)
+    rows = [(i, ln) for i, ln in enumerate(lines, start=1)
+            if ln.strip() and not ln.lstrip().startswith("#")]
+    if not rows:
+        raise ReadError(path, "no samples in file")
+    sep, tcols, zcol, ncols, rows, unit = _layout(path, rows, units)
+    tcol, zcol = _samples(path, rows, sep, (tcols, zcol, ncols))
     if not tcol:
         raise ReadError(path, "no samples in file")
-    zone = "unknown"
     try:
         secs = np.array([float(v) for v in tcol])
         numeric = True
     except ValueError:
         numeric = False
     if numeric:
-        if start is not None:
-            try:
-                t0 = pd.Timestamp(start)
-            except ValueError:
-                raise ReadError(path, f"start {start!r} is not an ISO time") from None
-            if t0.tzinfo is not None:
-                t0, zone = t0.tz_convert("UTC").tz_localize(None), "UTC"
-            elif timezone is not None:
-                t0 = t0.tz_localize(parse_timezone(timezone)[0]).tz_convert("UTC").tz_localize(None)
-                zone = "UTC"
-        else:
-            t0 = pd.Timestamp("1970-01-01")
-        t = np.datetime64(t0.to_datetime64(), "ns") + np.rint(secs * 1e9).astype(
-            "int64").astype("timedelta64[ns]")
+        t, zone = _times_from_seconds(path, secs, start, timezone)
         note = "seconds from start" if start else "seconds (no start given: from 1970-01-01)"
     else:
-        parsed = []
-        for (i, _), v in zip(rows, tcol, strict=True):
-            try:
-                parsed.append(pd.Timestamp(v))
-            except ValueError:
-                raise ReadError(path, f"time {v!r} is neither seconds nor an ISO time", i) from None
-        aware = {p.tzinfo is not None for p in parsed}
-        if len(aware) > 1:
-            raise ReadError(path, "times mix ISO times with and without a UTC offset")
-        if aware == {True}:
-            idx = pd.DatetimeIndex([p.tz_convert("UTC").tz_localize(None) for p in parsed])
-            zone = "UTC"
-        else:
-            idx = pd.DatetimeIndex(parsed)
-            if timezone is not None:
-                tz = parse_timezone(timezone)[0]
-                idx = idx.tz_localize(tz).tz_convert("UTC").tz_localize(None)
-                zone = "UTC"
-        t = idx.values.astype("datetime64[ns]")
+        t, zone = _times_from_iso(path, rows, tcol, timezone)
         note = "ISO times"
     sec = (t - t.min()).astype("int64") / 1e9
     d = np.diff(np.sort(sec))
