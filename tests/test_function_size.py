@@ -26,16 +26,6 @@ COMPILED = ("njit", "jit", "vectorize", "guvectorize", "cfunc")
 
 #: Functions over the limits that have still to be split, as ``module:qualified name``.
 PENDING: frozenset[str] = frozenset({
-    "campaign/shear_effect.py:analyse_job",
-    "campaign/shear_effect.py:analyse_or_report",
-    "campaign/shear_effect.py:analyse_profile",
-    "campaign/shear_effect.py:exact_sensitivity",
-    "campaign/short_crested.py:analyse_short_crested",
-    "campaign/short_crested.py:earth_frame_sea",
-    "physics/second_order/solver.py:kernel_values",
-    "physics/second_order/solver.py:solve_pairs",
-    "physics/second_order/solver.py:solve_pairs_compiled",
-    "physics/second_order/solver.py:surface_terms",
     "seas/block_plausibility.py:block_plausibility",
 })
 

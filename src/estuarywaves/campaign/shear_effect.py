@@ -387,6 +387,7 @@ def analyse_profile(
     profile: Profile,
     name: str,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
@@ -466,8 +467,8 @@ def analyse_profile(
                                                         settings.exact_levels).items():
             setattr(out, key, value)
         if settings.exact_sensitivity:
-            exact_sensitivity(out, om, dens, profile, settings, g, depth, surface_current,
-                              params.omega_peak)
+            exact_sensitivity(out, om, dens, profile, settings, g=g, depth=depth,
+                              surface_current=surface_current, omega_peak=params.omega_peak)
         if settings.reference_samples:
             ref = theory.line_sampling([theory.sea_quadratic_form(exact_sea)], [ROGUE_THRESHOLD],
                                        samples=settings.reference_samples, seed=settings.seed)
@@ -485,7 +486,7 @@ def analyse_profile(
 
 def exact_sensitivity(
     out: ProfileResult, omega: NDArray, density: NDArray, profile: Profile,
-    settings: SimulationSettings, g: float, depth: float | None, surface_current: float,
+    settings: SimulationSettings, *, g: float, depth: float | None, surface_current: float,
     omega_peak: float,
 ) -> None:
     """How the exact rogue probability moves with the spectrum's cut-off and with ``N``.
@@ -626,6 +627,7 @@ def analyse_or_report(
     profile: Profile,
     name: str,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
@@ -636,8 +638,9 @@ def analyse_or_report(
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
     are NaN and whose ``error`` says why."""
     try:
-        return analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                               surface_current, interpolant)
+        return analyse_profile(omega, density, profile, name, settings, band=band, g=g,
+                               depth=depth, surface_current=surface_current,
+                               interpolant=interpolant)
     except ValueError as exc:
         return ProfileResult(
             profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
@@ -677,6 +680,7 @@ def analyse_job(
     name: str,
     profile: Profile,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
@@ -691,13 +695,15 @@ def analyse_job(
     :func:`analyse_or_report`.
     """
     if name.split(DEEP_SUFFIX)[0] in ("no_shear", "no_current"):
-        res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                              surface_current, interpolant)
+        res = analyse_profile(omega, density, profile, name, settings, band=band, g=g,
+                              depth=depth, surface_current=surface_current,
+                              interpolant=interpolant)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))
         res.forristall_rogue = forristall_rogue(params, g, depth)
         return res
-    return analyse_or_report(omega, density, profile, name, settings, band, g, depth,
-                             surface_current, interpolant)
+    return analyse_or_report(omega, density, profile, name, settings, band=band, g=g,
+                             depth=depth, surface_current=surface_current,
+                             interpolant=interpolant)
 
 
 def analyse_sea_state(
@@ -726,6 +732,6 @@ def analyse_sea_state(
     predicted for the same sea state, on the same random components.
     """
     return [
-        analyse_job(omega, density, name, prof, settings, band, g, h)
+        analyse_job(omega, density, name, prof, settings, band=band, g=g, depth=h)
         for name, prof, h in sea_state_jobs(profiles, depth, deep_reference)
     ]

@@ -142,6 +142,7 @@ def earth_frame_sea(
     n_directions: int,
     seed: int,
     params: spectra.SpectralParameters,
+    *,
     g: float = 9.81,
     depth: float | None = None,
     components: int | None = None,
@@ -240,6 +241,7 @@ def analyse_short_crested(
     profile: Profile | VectorProfile,
     spreading: SeaStateSpread,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
@@ -266,7 +268,7 @@ def analyse_short_crested(
     along = vec.along(spreading.theta_mean)
     screen = SimulationSettings(n_components=settings.n_components, realisations=0,
                                 seed=settings.seed, exact_tails=False)
-    out = analyse_or_report(omega, density, along, name, screen, band, g, depth)
+    out = analyse_or_report(omega, density, along, name, screen, band=band, g=g, depth=depth)
     if out.error:
         return out
     om, dens = spectra.check_density(omega, density)
@@ -289,8 +291,8 @@ def analyse_short_crested(
     n_freq = (int(spreading.frequencies) if spreading.frequencies
               else max(2, settings.n_components // n_dir))
     if earth is not None:
-        sea, info = earth_frame_sea(earth, vec, n_freq, n_dir, settings.seed, params, g, depth,
-                                    components=settings.n_components)
+        sea, info = earth_frame_sea(earth, vec, n_freq, n_dir, settings.seed, params, g=g,
+                                    depth=depth, components=settings.n_components)
         return ensemble_statistics(out, sea, info, params, settings)
     comps = directional_components(
         om, dens, spreading.density, n_frequencies=n_freq, n_directions=n_dir, method="grid",
