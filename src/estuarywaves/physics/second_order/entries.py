@@ -116,8 +116,8 @@ def kernel_entries(
             values.append(np.zeros(0))
             omitted.append(np.zeros(0, bool))
             continue
-        val, zc, res = solver.solve_pairs(om, k, modes, column, g, z, ia, ib, sign,
-                                                 curved)
+        val, zc, res = solver.solve_pairs(om, k, modes, column, g, z, ia=ia, ib=ib,
+                                          sign=sign, curved=curved)
         values.append(np.asarray(val, dtype=float))
         bad = np.isfinite(zc) | (res < solver.RESONANCE_TOL)
         omitted.append(bad)

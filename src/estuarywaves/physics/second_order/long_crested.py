@@ -396,11 +396,12 @@ def _solve_all(problem: _Problem, grids: list, n_workers: int,
         vals = []
         for zz, modes, fields in grids:
             if fields is None:
-                val, zc_g, res_g = solve_pairs(om, k, modes, column, g, zz, ia, ib, sign,
-                                                curved)
+                val, zc_g, res_g = solve_pairs(om, k, modes, column, g, zz, ia=ia, ib=ib,
+                                                sign=sign, curved=curved)
             else:
                 val, zc_g, res_g = solve_pairs_compiled(engine, om, k, modes, fields, column,
-                                                         g, ia, ib, sign, not vals)
+                                                         g, ia=ia, ib=ib, sign=sign,
+                                                         critical_residual=not vals)
             vals.append(val)
             if len(vals) == 1:
                 zc, res = zc_g, res_g

@@ -92,7 +92,7 @@ def is_curved(profile: Profile) -> bool:
     return not profile.is_linear
 
 
-def surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign):
+def surface_terms(om, k, phi0, dphi0, d2phi0, du0, *, ia, ib, sign):
     """Quadratic surface terms ``c_k``, ``n_x``, ``c_d`` for the pairs (a, b)."""
     oa, ob, ka, kb = om[ia], om[ib], k[ia], k[ib]
     ur_a, ur_b = oa * dphi0[ia] / ka, ob * dphi0[ib] / kb
@@ -192,13 +192,13 @@ def pair_surface(om, k, modes, profile, g, ia, ib, sign):
     W = om[ia] + sign * om[ib]
     du0 = float(profile.dU(np.array(0.0)))
     phi0, dphi0, d2phi0 = modes.phi[-1], modes.dphi[-1], modes.d2phi[-1]
-    ck, nx, cd = surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia, ib, sign)
+    ck, nx, cd = surface_terms(om, k, phi0, dphi0, d2phi0, du0, ia=ia, ib=ib, sign=sign)
     rhs = g * K**2 * ck + W * K * nx - W * K**2 * cd
     beta0 = g * K**2 - W * K * du0
     return K, W, ck, rhs, beta0
 
 
-def kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om_a, om_b):
+def kernel_values(K, W, ck, rhs, beta0, *, Yp, dYp, Yh, dYh, crit, om_a, om_b):
     """``A`` of the pairs from the top values of the particular and homogeneous solutions,
     0 where critical or near the free-wave resonance; and the free-wave residual."""
     den = W**2 * dYh - beta0 * Yh
@@ -219,7 +219,7 @@ def wave_fields(modes):
     return U, dU, d2U, wr, ur, qr
 
 
-def solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
+def solve_pairs(om, k, modes, column, g, z, *, ia, ib, sign, curved):
     """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
     K, W, ck, rhs, beta0 = pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
     zc = np.full(K.shape, np.nan)
@@ -244,7 +244,8 @@ def solve_pairs(om, k, modes, column, g, z, ia, ib, sign, curved):
     s2 = K**2 * H / Om_safe + K**2 * dU[:, None] * G / Om_safe**2
     Yh0, Vh0 = column.bed_state(K, z[0])
     Yp, dYp, Yh, dYh = integrate(c, s1, s2, np.diff(z[::2]), K, Yh0, Vh0)
-    A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om[ia], om[ib])
+    A, res = kernel_values(K, W, ck, rhs, beta0, Yp=Yp, dYp=dYp, Yh=Yh, dYh=dYh, crit=crit,
+                           om_a=om[ia], om_b=om[ib])
     return A, zc, res
 
 
@@ -282,7 +283,7 @@ class CompiledGrid:
                    CURVED_TOL * float(np.max(np.abs(d2U))))
 
 
-def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, ia, ib, sign,
+def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, *, ia, ib, sign,
                           critical_residual):
     """:func:`solve_pairs` on a curved profile by the compiled per-pair solver.
 
@@ -306,7 +307,8 @@ def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, ia
         sel = np.flatnonzero(crit)
         Yp[sel], dYp[sel], Yh[sel], dYh[sel], _, _ = solve(sel, one, grid.still)
     with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        A, res = kernel_values(K, W, ck, rhs, beta0, Yp, dYp, Yh, dYh, crit, om[ia], om[ib])
+        A, res = kernel_values(K, W, ck, rhs, beta0, Yp=Yp, dYp=dYp, Yh=Yh, dYh=dYh,
+                               crit=crit, om_a=om[ia], om_b=om[ib])
     return A, zc, res
 
 
