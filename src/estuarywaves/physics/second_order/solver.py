@@ -13,10 +13,11 @@ the compiled per-pair run and the threaded block runner.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from concurrent.futures import ThreadPoolExecutor
 from contextlib import nullcontext
 from dataclasses import dataclass
+from types import ModuleType
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -41,7 +42,10 @@ CURVED_TOL = 1e-8
 RESONANCE_TOL = 0.05
 
 
-def free_wave_residual(den, W, first, second, omega_a, omega_b):
+def free_wave_residual(
+    den: NDArray, W: NDArray, first: NDArray, second: NDArray, omega_a: NDArray,
+    omega_b: NDArray,
+) -> NDArray:
     r"""How far the bound component ``(K, W)`` of a pair is from a free wave.
 
     The kernel's denominator ``D = W² Y_h'(0) − (gK² − WKU'(0)) Y_h(0)`` is
@@ -92,7 +96,10 @@ def is_curved(profile: Profile) -> bool:
     return not profile.is_linear
 
 
-def surface_terms(om, k, phi0, dphi0, d2phi0, du0, *, ia, ib, sign):
+def surface_terms(
+    om: NDArray, k: NDArray, phi0: NDArray, dphi0: NDArray, d2phi0: NDArray, du0: float, *,
+    ia: NDArray, ib: NDArray, sign: int,
+) -> tuple[NDArray, NDArray, NDArray]:
     """Quadratic surface terms ``c_k``, ``n_x``, ``c_d`` for the pairs (a, b)."""
     oa, ob, ka, kb = om[ia], om[ib], k[ia], k[ib]
     ur_a, ur_b = oa * dphi0[ia] / ka, ob * dphi0[ib] / kb
@@ -173,7 +180,9 @@ def grid_levels(z_b: float, ell: float, extra: NDArray, n: int) -> NDArray:
     return levels
 
 
-def integrate(c, s1, s2, h, K, Yh, Vh):
+def integrate(
+    c: NDArray, s1: NDArray, s2: NDArray, h: NDArray, K: NDArray, Yh: NDArray, Vh: NDArray,
+) -> tuple[NDArray, NDArray, NDArray, NDArray]:
     """Particular (from rest) and homogeneous (from the bed state) solutions at the top.
 
     ``Y' = V − s1, V' = cY + s2`` and ``Yh' = Vh, Vh' = c Yh`` by
@@ -186,7 +195,10 @@ def integrate(c, s1, s2, h, K, Yh, Vh):
     return Y, dY, Yh, Vh
 
 
-def pair_surface(om, k, modes, profile, g, ia, ib, sign):
+def pair_surface(
+    om: NDArray, k: NDArray, modes: dispersion.LinearModes, profile: Profile, g: float,
+    ia: NDArray, ib: NDArray, sign: int,
+) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray]:
     """``K, W``, the kinematic term ``c_k``, the surface forcing and ``gK² − WKU'(0)``."""
     K = k[ia] + sign * k[ib]
     W = om[ia] + sign * om[ib]
@@ -198,7 +210,10 @@ def pair_surface(om, k, modes, profile, g, ia, ib, sign):
     return K, W, ck, rhs, beta0
 
 
-def kernel_values(K, W, ck, rhs, beta0, *, Yp, dYp, Yh, dYh, crit, om_a, om_b):
+def kernel_values(
+    K: NDArray, W: NDArray, ck: NDArray, rhs: NDArray, beta0: NDArray, *, Yp: NDArray,
+    dYp: NDArray, Yh: NDArray, dYh: NDArray, crit: NDArray, om_a: NDArray, om_b: NDArray,
+) -> tuple[NDArray, NDArray]:
     """``A`` of the pairs from the top values of the particular and homogeneous solutions,
     0 where critical or near the free-wave resonance; and the free-wave residual."""
     den = W**2 * dYh - beta0 * Yh
@@ -209,7 +224,9 @@ def kernel_values(K, W, ck, rhs, beta0, *, Yp, dYp, Yh, dYh, crit, om_a, om_b):
     return np.where(crit | (res < RESONANCE_TOL), 0.0, A), res
 
 
-def wave_fields(modes):
+def wave_fields(
+    modes: dispersion.LinearModes,
+) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:
     """``U, U', U''`` on the levels and the waves' ``w̃ = ωφ``, ``u = ωφ'/k`` and
     vorticity ``q = −U''ωφ/Ω``, each (levels, N)."""
     U, dU, d2U = modes.U[:, 0], modes.dU[:, 0], modes.d2U[:, 0]
@@ -219,7 +236,10 @@ def wave_fields(modes):
     return U, dU, d2U, wr, ur, qr
 
 
-def solve_pairs(om, k, modes, column, g, z, *, ia, ib, sign, curved):
+def solve_pairs(
+    om: NDArray, k: NDArray, modes: dispersion.LinearModes, column: WaterColumn, g: float,
+    z: NDArray, *, ia: NDArray, ib: NDArray, sign: int, curved: bool,
+) -> tuple[NDArray, NDArray, NDArray]:
     """Kernel values, critical levels and free-wave residuals for the pairs (ia, ib)."""
     K, W, ck, rhs, beta0 = pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
     zc = np.full(K.shape, np.nan)
@@ -270,7 +290,7 @@ class CompiledGrid:
     tol: float
 
     @classmethod
-    def of(cls, modes, z) -> CompiledGrid:
+    def of(cls, modes: dispersion.LinearModes, z: NDArray) -> CompiledGrid:
         U, dU, d2U, wr, ur, qr = wave_fields(modes)
         zero = np.zeros((modes.omega.size, z.size))
         rows = tuple(np.ascontiguousarray(x) for x in (ur.T, zero, zero, qr.T, wr.T, zero))
@@ -283,8 +303,11 @@ class CompiledGrid:
                    CURVED_TOL * float(np.max(np.abs(d2U))))
 
 
-def solve_pairs_compiled(engine, om, k, modes, grid: CompiledGrid, column, g, *, ia, ib, sign,
-                          critical_residual):
+def solve_pairs_compiled(
+    engine: ModuleType, om: NDArray, k: NDArray, modes: dispersion.LinearModes,
+    grid: CompiledGrid, column: WaterColumn, g: float, *, ia: NDArray, ib: NDArray, sign: int,
+    critical_residual: bool,
+) -> tuple[NDArray, NDArray, NDArray]:
     """:func:`solve_pairs` on a curved profile by the compiled per-pair solver.
 
     With ``critical_residual`` the pairs found critical are solved again with
@@ -331,8 +354,8 @@ def neighbourhood_estimate(err: NDArray, order: NDArray | None = None, *,
         np.fill_diagonal(err, 0.0)
 
 
-def run_blocks(solve, blocks, n_workers: int, out: dict, total: int,
-                progress: Callable[[int, int], None] | None) -> None:
+def run_blocks(solve: Callable[[object], tuple], blocks: Iterable, n_workers: int, out: dict,
+               total: int, progress: Callable[[int, int], None] | None) -> None:
     """Solve the blocks of pairs (in ``n_workers`` threads) and enter them symmetrically.
 
     ``solve(block)`` returns ``(sign, ia, ib, values, errors or None, critical levels,
@@ -355,7 +378,7 @@ def run_blocks(solve, blocks, n_workers: int, out: dict, total: int,
                 progress(min(done, total), total)
 
 
-def compiled_engine():
+def compiled_engine() -> ModuleType | None:
     """The compiled pair solver :mod:`.compiled_pairs`, or ``None`` without numba."""
     try:
         from estuarywaves.physics.second_order import compiled_pairs as bound_pairs
