@@ -17,10 +17,14 @@ from __future__ import annotations
 import argparse
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from estuarywaves.cli.options import add_depth_option
+
+if TYPE_CHECKING:
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_analyze", "build_demo", "DEMO_CONFIG", "DEMO_OUTPUT"]
 
@@ -178,7 +182,7 @@ def _run_campaign_and_report(cfg, args, log) -> int:
     return 0
 
 
-def build_analyze(parser: argparse.ArgumentParser):
+def build_analyze(parser: argparse.ArgumentParser) -> Runner:
     parser.description = (
         "Analyse a field campaign described by a TOML config file: pair spectra with ADCP "
         "profiles, classify ebb/flood/slack, continue each profile to the surface, screen "
@@ -201,7 +205,7 @@ def build_analyze(parser: argparse.ArgumentParser):
     return run
 
 
-def build_demo(parser: argparse.ArgumentParser):
+def build_demo(parser: argparse.ArgumentParser) -> Runner:
     parser.description = (
         "Run the sample campaign shipped in sample_data/ (CDIP 036 spectra and the CMAR "
         "Long Beach ADCP record, aligned in time for demonstration: they come from "

@@ -55,7 +55,8 @@ class WarningLog:
         self.messages: list[str] = []
         self._kinds: set[str] = set()
 
-    def show(self, message, category, filename, lineno, file=None, line=None) -> None:
+    def show(self, message: Warning | str, category: type[Warning], filename: str, lineno: int,
+             file: TextIO | None = None, line: str | None = None) -> None:
         """Replacement for :func:`warnings.showwarning`."""
         text = " ".join(str(message).split())
         if text in self.messages:

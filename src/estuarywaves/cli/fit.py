@@ -10,8 +10,12 @@ from __future__ import annotations
 import argparse
 import warnings
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_fit"]
 
@@ -28,7 +32,7 @@ def _band(values: list[float] | None) -> tuple[float, float] | None:
     return lo, hi
 
 
-def build_fit(parser: argparse.ArgumentParser):
+def build_fit(parser: argparse.ArgumentParser) -> Runner:
     parser.description = ("Least-squares JONSWAP fits (Hs, fp, γ, σa, σb with standard errors "
                           "and goodness of fit) of every spectrum of a file.  Column 'flag' is "
                           "a bit mask and 'flags' its names; 'ok' is false when any bit but 8 "

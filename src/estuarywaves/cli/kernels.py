@@ -25,11 +25,14 @@ from estuarywaves.cli.options import (
 if TYPE_CHECKING:
     import pandas as pd
 
+    from estuarywaves.cli.app import Runner
+    from estuarywaves.physics.second_order import KernelInfo
+
 __all__ = ["build_kernels", "kernel_pairs"]
 
 
 def kernel_pairs(omega: np.ndarray, a_plus: np.ndarray, a_minus: np.ndarray,
-                 info) -> pd.DataFrame:
+                 info: KernelInfo) -> pd.DataFrame:
     """One row per component pair ``i <= j``: ω, k, A± and whether the pair was omitted.
 
     Parameters
@@ -52,7 +55,7 @@ def kernel_pairs(omega: np.ndarray, a_plus: np.ndarray, a_minus: np.ndarray,
     })
 
 
-def build_kernels(parser: argparse.ArgumentParser):
+def build_kernels(parser: argparse.ArgumentParser) -> Runner:
     parser.description = ("Second-order kernels A± for the equal-energy components of a "
                           "JONSWAP spectrum on a current profile; prints a summary, the "
                           "steepness and the critical-layer pairs omitted, and optionally "

@@ -18,6 +18,9 @@ from estuarywaves.cli.options import _parse_geometry
 
 if TYPE_CHECKING:
     import pandas as pd
+    import xarray as xr
+
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_read", "spectra_table"]
 
@@ -56,7 +59,7 @@ def _hm0_filled(ds) -> np.ndarray:
     return out
 
 
-def spectra_table(ds) -> pd.DataFrame:
+def spectra_table(ds: xr.Dataset) -> pd.DataFrame:
     """A spectra Dataset in long form: one row per time and frequency.
 
     Columns ``time`` (ISO 8601 text with the UTC offset ``Z``), ``frequency``
@@ -72,7 +75,7 @@ def spectra_table(ds) -> pd.DataFrame:
                          "frequency": np.tile(f, len(times)), "density": e.reshape(-1)})
 
 
-def build_read(parser: argparse.ArgumentParser):
+def build_read(parser: argparse.ArgumentParser) -> Runner:
     parser.description = ("Read a wave-spectra or ADCP file (format detected from its "
                           "content) and print the resulting Dataset.")
     parser.add_argument("file", type=Path, help="the file to read")

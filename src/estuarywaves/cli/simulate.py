@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from estuarywaves.cli.options import (
     _add_sea_options,
@@ -21,6 +22,9 @@ from estuarywaves.cli.options import (
     _sea_options,
     physics_depth,
 )
+
+if TYPE_CHECKING:
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_simulate"]
 
@@ -42,7 +46,7 @@ def _framed(om, dens, prof, args, opts, settings, depth, deep_reference):
     return out
 
 
-def build_simulate(parser: argparse.ArgumentParser):
+def build_simulate(parser: argparse.ArgumentParser) -> Runner:
     parser.description = ("Monte Carlo ensemble of a JONSWAP sea on a current profile, with "
                           "and without shear: skewness and rogue-wave probability, beside "
                           "their exact second-order values for the same components and the "

@@ -14,8 +14,11 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_validate"]
 
@@ -219,9 +222,7 @@ def _write_outputs(folder: Path, res, units: dict[str, str], rec, args: argparse
                        json.dumps(prov, indent=2, default=str).encode())
 
 
-def build_validate(
-    parser: argparse.ArgumentParser,
-) -> Callable[[argparse.Namespace, object], int]:
+def build_validate(parser: argparse.ArgumentParser) -> Runner:
     """Add the options of ``estuarywaves validate`` to ``parser`` and return its runner.
 
     Parameters

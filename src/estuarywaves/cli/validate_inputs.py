@@ -3,9 +3,13 @@
 from __future__ import annotations
 
 import argparse
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.validation_current import RecordCurrents
 
 __all__ = ["validation_inputs"]
 
@@ -23,7 +27,9 @@ def _spectra_direction(spectra: xr.Dataset | None) -> float | None:
     return float(np.mod(np.rad2deg(np.arctan2(np.sin(d).mean(), np.cos(d).mean())), 360.0))
 
 
-def validation_inputs(args: argparse.Namespace, spectra: xr.Dataset | None):
+def validation_inputs(
+    args: argparse.Namespace, spectra: xr.Dataset | None,
+) -> tuple[object | None, RecordCurrents | None]:
     """``(spread, currents)`` for :func:`estuarywaves.campaign.validation.validate_record`.
 
     ``spread``: ``--spread S`` (cos-2s), else a function of the block start giving
