@@ -61,7 +61,7 @@ def homogeneous(
     scale: NDArray,
     *,
     keep: bool = False,
-):
+) -> tuple[NDArray, NDArray] | tuple[NDArray, NDArray, NDArray]:
     """RK4 for ``Y' = V, V' = c Y`` from ``(y0, v0)`` at the lowest level.
 
     Parameters
@@ -229,7 +229,7 @@ def forced(
     s2_nodes: NDArray,
     s2_mid: NDArray,
     h: NDArray,
-):
+) -> tuple[NDArray, NDArray]:
     """RK4 for ``Y' = V − s₁, V' = c Y + s₂`` started at rest at the lowest level.
 
     Shapes as in :func:`homogeneous` (``s₁``, ``s₂`` like ``c``).  No

@@ -14,6 +14,9 @@ combination a linear combination of its parts.
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import TypeVar
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -22,8 +25,11 @@ from estuarywaves.physics.profiles.horizontal import ProjectedProfile
 
 __all__ = ["profile_chain", "profile_parts", "profile_tree", "breakpoints", "derived"]
 
+#: Type of a quantity derived from a profile.
+T = TypeVar("T")
 
-def derived(profile: Profile, key: tuple, compute):
+
+def derived(profile: Profile, key: tuple, compute: Callable[[], T]) -> T:
     """``compute()``, computed once per profile and ``key`` and kept on the profile.
 
     Profiles are immutable, so what is derived from one alone (its breakpoints,

@@ -87,7 +87,7 @@ import estuarywaves.physics.second_order.refinement as refinement
 import estuarywaves.physics.second_order.solver as solver
 from estuarywaves.physics import dispersion
 from estuarywaves.physics.dispersion import CriticalLayerError, CriticalLayerWarning
-from estuarywaves.physics.profiles import Profile
+from estuarywaves.physics.profiles import Profile, VectorProfile
 from estuarywaves.physics.second_order.long_crested import KernelInfo
 from estuarywaves.physics.water_column import water_column
 from estuarywaves.runtime.threads import thread_count
@@ -738,7 +738,7 @@ def _refine(out: dict, order, tolerance: float, size: int, solve_full, n_workers
 def directional_kernels(
     omega: ArrayLike,
     theta: ArrayLike,
-    profile,
+    profile: Profile | VectorProfile,
     g: float = 9.81,
     depth: float | None = None,
     *,
@@ -751,7 +751,7 @@ def directional_kernels(
     compiled: bool | None = None,
     method: str = "direct",
     tolerance: float = 1e-6,
-):
+) -> tuple[NDArray, NDArray] | tuple[NDArray, NDArray, DirectionalKernelInfo]:
     r"""Second-order kernels ``(A_plus, A_minus)`` of components travelling towards ``theta``.
 
     Parameters

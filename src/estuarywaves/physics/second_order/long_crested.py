@@ -231,7 +231,7 @@ def kernels(
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
     compiled: bool | None = None,
-):
+) -> tuple[NDArray, NDArray] | tuple[NDArray, NDArray, KernelInfo]:
     """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
 
     Parameters
