@@ -43,6 +43,7 @@ from __future__ import annotations
 import re
 import warnings
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -56,6 +57,11 @@ from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
 from estuarywaves.physics import profiles
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.theory.validity import validity_flags
+
+if TYPE_CHECKING:
+    import xarray as xr
+
+    from estuarywaves.campaign.config import CampaignConfig
 
 __all__ = [
     "EFFECTS",
@@ -140,7 +146,9 @@ class Propagated:
         return float(d[0]) if d is not None and d.size else 0.0
 
 
-def sea_state_uncertainty(cfg, state: SeaStateInput, spectra, adcp) -> InputUncertainty:
+def sea_state_uncertainty(
+    cfg: CampaignConfig, state: SeaStateInput, spectra: xr.Dataset, adcp: xr.Dataset,
+) -> InputUncertainty:
     """The input uncertainty of one sea state, from its files or ``cfg.uncertainty``.
 
     ``spectra`` is the campaign's spectra Dataset and ``adcp`` the paired
@@ -192,7 +200,9 @@ def _density_draw(state: SeaStateInput, unc: InputUncertainty,
     return replace(state, density=state.density * (1.0 + unc.scale * (chi - 1.0)))
 
 
-def _response(cfg, state: SeaStateInput, u: NDArray, zg: NDArray, weight: NDArray) -> NDArray:
+def _response(
+    cfg: CampaignConfig, state: SeaStateInput, u: NDArray, zg: NDArray, weight: NDArray,
+) -> NDArray:
     """The weighted continued current on ``zg`` (surface frame: less its ``U(0)``)."""
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -202,7 +212,9 @@ def _response(cfg, state: SeaStateInput, u: NDArray, zg: NDArray, weight: NDArra
     return weight * (np.asarray(e.profile.U(zg), dtype=float) + earth)
 
 
-def adcp_modes(cfg, state: SeaStateInput, std: NDArray) -> tuple[list[NDArray], float]:
+def adcp_modes(
+    cfg: CampaignConfig, state: SeaStateInput, std: NDArray,
+) -> tuple[list[NDArray], float]:
     r"""The leading independent one-standard-deviation shapes of the bins' noise.
 
     The continuation's response to each bin's noise, ``R_{gj}`` (the continued
@@ -297,7 +309,7 @@ def _grid(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
     return zg, q * np.exp(2.0 * kp * zg)
 
 
-def adcp_profile_modes(cfg, state: SeaStateInput, std: NDArray, seed: int = 0
+def adcp_profile_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, seed: int = 0
                        ) -> tuple[list[tuple[Extrapolation, Extrapolation]], float]:
     r"""The principal components of the continued profile under the bins' noise, ±1 σ.
 
@@ -366,7 +378,7 @@ def adcp_profile_modes(cfg, state: SeaStateInput, std: NDArray, seed: int = 0
     return moves, float(share[kept - 1])
 
 
-def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
+def modes(cfg: CampaignConfig, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
           held: dict | None = None, adcp_shapes: str = "response"
           ) -> dict[str, list[SeaStateInput | ProfileMove]]:
     """``{input: [moved sea state, ...]}``: the draws of :data:`DRAWN` inputs
@@ -408,7 +420,7 @@ def modes(cfg, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
     return out
 
 
-def _plan(cfg, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
+def _plan(cfg: CampaignConfig, state: SeaStateInput, extraps: dict) -> list[predictions.Plan]:
     """The predictions of the effects: the primary continuation and its two references."""
     ext = {cfg.primary: extraps[cfg.primary]}
     return predictions.long_crested_plan(state, ext, cfg.primary, ())
@@ -425,7 +437,7 @@ def _settings(cfg) -> shear_effect.SimulationSettings:
                                                exact_levels=LEVELS)
 
 
-def _screen(cfg, state: SeaStateInput, keep: dict | None = None,
+def _screen(cfg: CampaignConfig, state: SeaStateInput, keep: dict | None = None,
             primary: Extrapolation | None = None) -> dict:
     """``{name: ProfileResult}`` of the effects' predictions on ``state``'s inputs.
 
@@ -448,7 +460,7 @@ def _screen(cfg, state: SeaStateInput, keep: dict | None = None,
     return out
 
 
-def effects_of(cfg, results: dict, frame: str) -> tuple[dict[str, float], str]:
+def effects_of(cfg: CampaignConfig, results: dict, frame: str) -> tuple[dict[str, float], str]:
     """The :data:`EFFECTS` of the primary continuation, and its validity flags.
 
     The same ratios as :func:`estuarywaves.campaign.summary.summarise`: the
@@ -475,7 +487,7 @@ def _kinds(flags: str) -> set[str]:
             if f.strip()}
 
 
-def propagate_sea_state(cfg, state: SeaStateInput, unc: InputUncertainty,
+def propagate_sea_state(cfg: CampaignConfig, state: SeaStateInput, unc: InputUncertainty,
                         seed: int = 0, adcp_shapes: str = "response") -> Propagated:
     """The effects of one sea state and their change under every input draw and mode
     (the draws from ``seed``, :func:`modes` with ``adcp_shapes``)."""
@@ -533,7 +545,7 @@ def draw_inputs(state: SeaStateInput, unc: InputUncertainty, rng: np.random.Gene
                    depth=depth, wave_dir_from=wdir)
 
 
-def bootstrap_effects(cfg, state: SeaStateInput, unc: InputUncertainty, draws: int,
+def bootstrap_effects(cfg: CampaignConfig, state: SeaStateInput, unc: InputUncertainty, draws: int,
                       seed: int, inputs: tuple[str, ...] = INPUTS) -> NDArray[np.float64]:
     """The :data:`EFFECTS` of ``draws`` parametric-bootstrap draws of ``inputs``, shape
     (draws, effects); draw ``b`` uses ``SeedSequence(seed, spawn_key=(b,))``."""
@@ -581,7 +593,7 @@ def sea_state_seed(seed: int, index: int) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
-def propagate(cfg, states: list[SeaStateInput], inputs, *, progress: bool = False,
+def propagate(cfg: CampaignConfig, states: list[SeaStateInput], inputs, *, progress: bool = False,
               client=None) -> tuple[dict[int, Propagated], dict[int, dict]]:
     """Every sea state's propagation, and its input columns (values and sources).
 
