@@ -28,11 +28,13 @@ from dataclasses import dataclass
 
 import numpy as np
 import xarray as xr
+from numpy.typing import ArrayLike
 
 from estuarywaves.campaign import predictions
 from estuarywaves.campaign.inputs import continue_profile
 from estuarywaves.campaign.sensor_predictions import SensorRecord, sensor_record
 from estuarywaves.fielddata import pairing
+from estuarywaves.seas.sensors import Response
 
 __all__ = ["PREDICTIONS", "BlockCurrent", "RecordCurrents", "record_currents",
            "current_records"]
@@ -95,7 +97,7 @@ class RecordCurrents:
     noise_m_s: float = 0.01
     source: str = ""
 
-    def block(self, start, stop) -> BlockCurrent | None:
+    def block(self, start: np.datetime64, stop: np.datetime64) -> BlockCurrent | None:
         """The profile paired with the block ``[start, stop)`` (None: no ensemble in
         tolerance, or no good bin)."""
         mid = np.asarray([start + (stop - start) // 2]).astype("datetime64[ns]")
@@ -113,7 +115,7 @@ class RecordCurrents:
                             self.frame, self.method, self.degree, self.noise_m_s)
 
 
-def record_currents(adcp: xr.Dataset, wave_dir_from: float, **kw) -> RecordCurrents:
+def record_currents(adcp: xr.Dataset, wave_dir_from: float, **kw: object) -> RecordCurrents:
     """:class:`RecordCurrents` of an ADCP Dataset (:func:`estuarywaves.io.read_adcp`).
 
     Raises
@@ -128,9 +130,9 @@ def record_currents(adcp: xr.Dataset, wave_dir_from: float, **kw) -> RecordCurre
     return RecordCurrents(adcp, float(wave_dir_from), **kw)
 
 
-def current_records(current: BlockCurrent, omega, density, sensor: str, *, response=None,
-                    depth: float | None = None, g: float = 9.81, n_components: int = 64
-                    ) -> dict[str, SensorRecord | str]:
+def current_records(current: BlockCurrent, omega: ArrayLike, density: ArrayLike, sensor: str, *,
+                    response: Response | None = None, depth: float | None = None,
+                    g: float = 9.81, n_components: int = 64) -> dict[str, SensorRecord | str]:
     """The sensor's record on each current of :data:`PREDICTIONS` (or why it has none).
 
     ``omega, density``: the block's spectrum as measured (rad/s, m²·s; absolute

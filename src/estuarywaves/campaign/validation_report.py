@@ -8,10 +8,14 @@ the models apart.
 from __future__ import annotations
 
 import re
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 import xarray as xr
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.validation import ValidationResult
 
 __all__ = ["summary_markdown", "band_table", "suspect_summary"]
 
@@ -97,7 +101,7 @@ def suspect_summary(blocks: pd.DataFrame, include_suspect: bool) -> list[str]:
                "they are left out of the pooled statistics and z-scores.")]
 
 
-def summary_markdown(res, record: xr.Dataset) -> str:
+def summary_markdown(res: ValidationResult, record: xr.Dataset) -> str:
     """The report: what was measured, what was predicted, and whether the data can tell."""
     p = res.power
     par = res.parameters

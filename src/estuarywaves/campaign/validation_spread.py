@@ -26,14 +26,15 @@ from pathlib import Path
 
 import numpy as np
 import xarray as xr
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.campaign.sensor_predictions import RESAMPLE_POINTS
 from estuarywaves.campaign.shear_effect import resample
 from estuarywaves.physics.dispersion import CriticalLayerWarning
+from estuarywaves.physics.profiles import Profile
 from estuarywaves.physics.second_order.directional import directional_kernels
 from estuarywaves.seas.directional_sampling import directional_components
-from estuarywaves.seas.sensors import DATAWELL_MKIII, SPOTTER, filter_kernels
+from estuarywaves.seas.sensors import DATAWELL_MKIII, SPOTTER, Response, filter_kernels
 from estuarywaves.seas.spreading import cos2s
 
 __all__ = ["DIRECTIONS", "Spread", "cos2s_spread", "file_spread", "short_crested_record"]
@@ -90,8 +91,8 @@ def cos2s_spread(s: float, n_theta: int = 360) -> Spread:
     return Spread(theta, np.array([0.0, 1e3]), d, f"cos-2s, s = {s:g} (given)")
 
 
-def file_spread(spectra: xr.Dataset, time, wave_dir_from: float, band_hz: tuple[float, float]
-                ) -> Spread | None:
+def file_spread(spectra: xr.Dataset, time: np.datetime64, wave_dir_from: float,
+                band_hz: tuple[float, float]) -> Spread | None:
     """The campaign's ``D(θ; ω)`` of the spectrum at ``time`` (None: the file has none)."""
     from estuarywaves.campaign.config import CampaignConfig
     from estuarywaves.campaign.inputs import sea_state_spreading
@@ -107,8 +108,9 @@ def file_spread(spectra: xr.Dataset, time, wave_dir_from: float, band_hz: tuple[
                   spread.source)
 
 
-def short_crested_record(omega, density, spread: Spread, profile, sensor: str, *,
-                         response=None, depth: float | None = None, g: float = 9.81,
+def short_crested_record(omega: ArrayLike, density: ArrayLike, spread: Spread, profile: Profile,
+                         sensor: str, *, response: Response | None = None,
+                         depth: float | None = None, g: float = 9.81,
                          n_components: int = 64) -> DirectionalRecord:
     """The short-crested record of a spectrum (module docstring).
 
