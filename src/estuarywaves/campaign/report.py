@@ -14,6 +14,7 @@ import hashlib
 import json
 import platform
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -32,6 +33,10 @@ from estuarywaves.campaign.warning_summary import (
 from estuarywaves.fielddata.frames import BLOCKED_LIMIT
 from estuarywaves.io.tables import with_units, write_csv
 from estuarywaves.runtime.atomic import atomic_write_bytes
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.config import CampaignConfig
+    from estuarywaves.campaign.pipeline import CampaignResult
 
 __all__ = [
     "file_sha256",
@@ -99,7 +104,7 @@ def write_table(df: pd.DataFrame, folder: str | Path, name: str) -> list[Path]:
             write_text(folder / f"{name}.md", _markdown(with_units(df)))]
 
 
-def provenance(config, inputs: list[Path], extra: dict | None = None) -> dict:
+def provenance(config: CampaignConfig, inputs: list[Path], extra: dict | None = None) -> dict:
     """The provenance record of a run."""
     import scipy
     import xarray
@@ -229,7 +234,7 @@ def effects_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
-def change_text(row, key: str, *, offset: float = 0.0, digits: int = 1) -> str:
+def change_text(row: pd.Series, key: str, *, offset: float = 0.0, digits: int = 1) -> str:
     """``row[key] − offset`` in percent with its ``_lo``/``_hi`` interval ("n/a" if missing)."""
     v, lo, hi = (row.get(key, np.nan), row.get(key + "_lo", np.nan), row.get(key + "_hi", np.nan))
     if not np.isfinite(v):
@@ -383,7 +388,7 @@ def short_crested_table_markdown(per_phase: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n" if len(lines) > 2 else ""
 
 
-def _write_tables(result, out: Path) -> list[Path]:
+def _write_tables(result: CampaignResult, out: Path) -> list[Path]:
     """Write the campaign's data tables, each as CSV and Markdown, into ``out``.
 
     Parameters
@@ -412,7 +417,7 @@ def _write_tables(result, out: Path) -> list[Path]:
     return tables
 
 
-def _summary_head(result) -> list[str]:
+def _summary_head(result: CampaignResult) -> list[str]:
     """Title, method paragraph and risk table of the campaign summary.
 
     Parameters
@@ -454,7 +459,7 @@ def _summary_head(result) -> list[str]:
     return summary
 
 
-def _summary_uncertainty(result) -> list[str]:
+def _summary_uncertainty(result: CampaignResult) -> list[str]:
     """Ebb − flood differences and the variance budget of the campaign summary.
 
     Parameters
@@ -490,7 +495,7 @@ def _summary_uncertainty(result) -> list[str]:
     return summary
 
 
-def _summary_crests(result) -> list[str]:
+def _summary_crests(result: CampaignResult) -> list[str]:
     """Largest-crest and tail-sensitivity sections of the campaign summary.
 
     Parameters
@@ -529,7 +534,7 @@ def _summary_crests(result) -> list[str]:
     return summary
 
 
-def _summary_predictions(result) -> list[str]:
+def _summary_predictions(result: CampaignResult) -> list[str]:
     """Frame, water-depth and short-crested sections of the campaign summary.
 
     Parameters
@@ -689,7 +694,7 @@ def _pair_notes(per: pd.DataFrame) -> list[str]:
     return notes
 
 
-def _summary_tail(result, notes: list[str], warned: list[str]) -> list[str]:
+def _summary_tail(result: CampaignResult, notes: list[str], warned: list[str]) -> list[str]:
     """Notes, grouped warnings and skipped spectra that close the campaign summary.
 
     Parameters
@@ -723,7 +728,7 @@ def _summary_tail(result, notes: list[str], warned: list[str]) -> list[str]:
     return summary
 
 
-def _write_provenance(result, out: Path, written: dict[str, list[Path]]) -> Path:
+def _write_provenance(result: CampaignResult, out: Path, written: dict[str, list[Path]]) -> Path:
     """Write ``provenance.json``: input hashes, parameters, seed and the outputs written.
 
     Parameters
@@ -763,7 +768,7 @@ def _write_provenance(result, out: Path, written: dict[str, list[Path]]) -> Path
 
 
 def write_campaign(
-    result, *, figures: bool = True, folder: str | Path | None = None
+    result: CampaignResult, *, figures: bool = True, folder: str | Path | None = None
 ) -> dict[str, list[Path]]:
     """Write every table, figure and the provenance of a campaign to ``config.output``.
 

@@ -193,7 +193,7 @@ def _cross_current(state: SeaStateInput) -> float:
     return -np.sin(th) * ue + np.cos(th) * un
 
 
-def references(per: pd.DataFrame, cfg) -> tuple[NDArray, NDArray]:
+def references(per: pd.DataFrame, cfg: CampaignConfig) -> tuple[NDArray, NDArray]:
     """The reference prediction of every row: ``(shear, current)`` profile names.
 
     Shear effect: the uniform current with the row's ``U(0)`` (``no_shear`` for
