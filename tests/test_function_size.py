@@ -24,12 +24,6 @@ MAX_PARAMETERS = 8
 #: Decorator names that mark a compiled kernel.
 COMPILED = ("njit", "jit", "vectorize", "guvectorize", "cfunc")
 
-#: Functions over the limits that have still to be split, as ``module:qualified name``.
-PENDING: frozenset[str] = frozenset({
-    "seas/block_plausibility.py:block_plausibility",
-})
-
-
 def _is_compiled(node: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
     for decorator in node.decorator_list:
         target = decorator.func if isinstance(decorator, ast.Call) else decorator
@@ -96,14 +90,8 @@ def _package_offenders() -> list[str]:
 
 
 def test_no_long_or_wide_function():
-    found = [o for o in _package_offenders() if o.split(": ")[0] not in PENDING]
+    found = _package_offenders()
     assert not found, "functions over the limits:\n" + "\n".join(found)
-
-
-def test_pending_list_is_current():
-    current = {o.split(": ")[0] for o in _package_offenders()}
-    stale = sorted(PENDING - current)
-    assert not stale, "no longer over the limits, remove from PENDING: " + ", ".join(stale)
 
 
 def _long_function(n_lines: int) -> str:

@@ -52,7 +52,7 @@ def _stats(z):
 
 def _check(z, kp=None):
     m = _stats(z)
-    return block_plausibility(m.segments, FS, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp)
+    return block_plausibility(m.segments, FS, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp=kp)
 
 
 def test_troughs_are_the_minima_between_down_and_up_crossings():

@@ -477,8 +477,8 @@ def validate_block(
     bm, lo, hi = _band_predictions(row, bs, recs[sensor], m, spectrum, fs, band)
     _spread_and_current_predictions(row, bs, notes, spread, current, (bm.sigma_wave, lo, hi))
     # is it a sea?
-    pl = block_plausibility(m.segments, fs, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp,
-                            2 * np.pi / p.omega_peak, plausibility)
+    pl = block_plausibility(m.segments, fs, m.hs, m.crests, m.kurtosis, m.kurtosis_se, kp=kp,
+                            tp=2 * np.pi / p.omega_peak, options=plausibility)
     row.update({f"qc_{k}": v for k, v in pl.counts.items()})
     row["suspect"], row["suspect_reason"] = pl.suspect, pl.reason
     # crest exceedance predictions

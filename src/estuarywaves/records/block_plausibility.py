@@ -147,7 +147,7 @@ def _without_largest_group(segments: list[NDArray], width: int) -> NDArray:
 
 def block_plausibility(
     segments: list[NDArray], fs: float, hs: float, crests: ArrayLike, kurtosis: float,
-    kurtosis_se: float, kp: float | None = None, tp: float | None = None,
+    kurtosis_se: float, *, kp: float | None = None, tp: float | None = None,
     options: PlausibilityOptions | None = None,
 ) -> Plausibility:
     """The plausibility tests of the module docstring on one block.
