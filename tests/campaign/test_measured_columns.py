@@ -8,7 +8,6 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
 from estuarywaves.campaign import config, measured_columns, pipeline, report
@@ -16,6 +15,7 @@ from estuarywaves.io import tables
 from estuarywaves.io.elevation_records import read_elevation
 from estuarywaves.records.block_statistics import block_statistics
 from estuarywaves.runtime.atomic import staged_folder
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 from support.table_readback import assert_reads_back
 
 TOML = """
@@ -69,9 +69,9 @@ def _write_record(path: Path) -> None:
 @pytest.fixture(scope="module")
 def root(tmp_path_factory: pytest.TempPathFactory) -> Path:
     root = tmp_path_factory.mktemp("measured")
-    _write_spectra_csv(root / "spectra.csv",
+    write_spectra_csv(root / "spectra.csv",
                        pd.date_range("2021-03-01T00:00", periods=3, freq="2h"))
-    _write_adcp_nc(root / "adcp.nc",
+    write_adcp_nc(root / "adcp.nc",
                    pd.date_range("2021-02-28T22:00", "2021-03-01T06:00", freq="10min"))
     _write_record(root / "record.csv")
     (root / "plain.toml").write_text(TOML.format(output="plain"))

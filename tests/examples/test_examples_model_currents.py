@@ -88,7 +88,7 @@ def test_narrowband_skewness_closed_forms(study):
     assert c["no current"]["nb_skewness"] == pytest.approx(3 * wm**2 * sigma, rel=1e-6)
     for s in (-0.4, 0.4):
         # linear shear U = S z: k = ω(ω + S)/g and the Stokes coefficient from the
-        # potential-flow formulation (tests/test_second_order.py) at k₁ = k₂:
+        # potential-flow formulation (tests/physics/second_order/test_long_crested.py) at k₁ = k₂:
         # A⁺(ω, ω) = k (2ω² + 4ωS + S²) / (4ω²)
         k = wm * (wm + s)
         a = k * (2 * wm**2 + 4 * wm * s + s**2) / (4 * wm**2)

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from test_second_order import potential_flow_kernels
+from test_long_crested import potential_flow_kernels
 
 from estuarywaves.physics import profiles
 from references.finite_depth import (

@@ -13,12 +13,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves.campaign import config, pipeline, report
 from estuarywaves.io import tables
 from estuarywaves.runtime.atomic import check_file_target, staged_folder, write_via_temporary
 from estuarywaves.runtime.errors import OutputError
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 from support.table_readback import assert_reads_back
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -76,9 +76,9 @@ def test_output_targets_checked_before_writing(tmp_path: Path) -> None:
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory: pytest.TempPathFactory):
     root = tmp_path_factory.mktemp("tiny")
-    _write_spectra_csv(root / "spectra.csv",
+    write_spectra_csv(root / "spectra.csv",
                        pd.date_range("2021-03-01T00:00", periods=3, freq="2h"))
-    _write_adcp_nc(root / "adcp.nc",
+    write_adcp_nc(root / "adcp.nc",
                    pd.date_range("2021-02-28T22:00", "2021-03-01T06:00", freq="10min"))
     (root / "tiny.toml").write_text(
         """

@@ -9,7 +9,6 @@ import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
-from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
 from estuarywaves.campaign import config
@@ -17,6 +16,7 @@ from estuarywaves.campaign import inputs as campaign_inputs
 from estuarywaves.campaign.short_crested import SPREAD_SUFFIX
 from estuarywaves.io import tables
 from estuarywaves.seas import directions, spectra, spreading
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 
 CONFIG = """
 [campaign]
@@ -55,9 +55,9 @@ workers = 1
 @pytest.fixture(scope="module")
 def analysed(tmp_path_factory: pytest.TempPathFactory):
     root = tmp_path_factory.mktemp("short_crested")
-    _write_spectra_csv(root / "spectra.csv", pd.date_range("2021-03-01T00:00", periods=4,
+    write_spectra_csv(root / "spectra.csv", pd.date_range("2021-03-01T00:00", periods=4,
                                                            freq="3h"))
-    _write_adcp_nc(root / "adcp.nc", pd.date_range("2021-02-28T22:00", "2021-03-01T16:00",
+    write_adcp_nc(root / "adcp.nc", pd.date_range("2021-02-28T22:00", "2021-03-01T16:00",
                                                    freq="10min"))
     (root / "campaign.toml").write_text(CONFIG)
     assert cli.main(["analyze", str(root / "campaign.toml"), "--quiet"]) == 0

@@ -15,40 +15,9 @@ from estuarywaves import cli, theory
 from estuarywaves.campaign import config, pipeline, shear_effect
 from estuarywaves.campaign import inputs as campaign_inputs
 from estuarywaves.io import tables
-from estuarywaves.io.adcp_common import adcp_dataset
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
-
-M2 = 12.42 * 3600.0  # s
-
-
-def _write_spectra_csv(path: Path, times: pd.DatetimeIndex) -> None:
-    f = np.arange(0.04, 0.4501, 0.01)
-    rows = []
-    for i, t in enumerate(times):
-        hs = 2.0 + 0.1 * np.sin(i)
-        e = 2 * np.pi * spectra.jonswap(2 * np.pi * f, hs, 2 * np.pi / 8.0, 3.3)
-        rows += [f"{t.isoformat()},{fi:.4f},{ei:.8g}" for fi, ei in zip(f, e, strict=True)]
-    path.write_text("time,frequency,density\n" + "\n".join(rows) + "\n")
-
-
-def _write_adcp_nc(path: Path, times: pd.DatetimeIndex) -> None:
-    """Up-looking ADCP in 20 m of water; east-west tide, strongest at the surface."""
-    rng = np.random.default_rng(3)
-    distance = np.arange(1.0, 19.5, 0.5)
-    depth = 20.0
-    z = -(depth - distance)
-    t = (times - times[0]).total_seconds().to_numpy()
-    amp = 0.8 * np.cos(2 * np.pi * t / M2)
-    shape = 0.3 + 0.7 * np.exp(z / 4.0)
-    ue = amp[:, None] * shape[None, :] + 2e-4 * rng.standard_normal((t.size, z.size))
-    un = 0.01 * rng.standard_normal((t.size, z.size))
-    ds = adcp_dataset(
-        path, times.values, distance, ue, un, transducer_depth=np.full(t.size, depth),
-        orientation="up", beam_angle=20.0, cell_size=0.5, fmt="synthetic",
-        instrument_height=0.5,
-    )
-    ds.to_netcdf(path)
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 
 
 @pytest.fixture(scope="module")
@@ -56,8 +25,8 @@ def campaign_files(tmp_path_factory: pytest.TempPathFactory) -> Path:
     root = tmp_path_factory.mktemp("campaign")
     t_spec = pd.date_range("2021-03-01T00:00", periods=7, freq="2h")
     t_adcp = pd.date_range("2021-02-28T22:00", "2021-03-01T16:00", freq="10min")
-    _write_spectra_csv(root / "spectra.csv", t_spec)
-    _write_adcp_nc(root / "adcp.nc", t_adcp)
+    write_spectra_csv(root / "spectra.csv", t_spec)
+    write_adcp_nc(root / "adcp.nc", t_adcp)
     (root / "campaign.toml").write_text(
         """
 [campaign]

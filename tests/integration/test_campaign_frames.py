@@ -9,7 +9,6 @@ import pandas as pd
 import pytest
 from scipy import optimize
 from scipy.integrate import trapezoid
-from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
 from estuarywaves.campaign import config, pipeline, predictions, shear_effect, short_crested
@@ -19,6 +18,7 @@ from estuarywaves.fielddata import frames
 from estuarywaves.io import tables
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 
 G = 9.81
 
@@ -59,9 +59,9 @@ workers = 1
 @pytest.fixture(scope="module")
 def analysed(tmp_path_factory: pytest.TempPathFactory):
     root = tmp_path_factory.mktemp("moored")
-    _write_spectra_csv(root / "spectra.csv",
+    write_spectra_csv(root / "spectra.csv",
                        pd.date_range("2021-03-01T00:00", periods=5, freq="3h"))
-    _write_adcp_nc(root / "adcp.nc",
+    write_adcp_nc(root / "adcp.nc",
                    pd.date_range("2021-02-28T22:00", "2021-03-01T16:00", freq="10min"))
     (root / "campaign.toml").write_text(CONFIG)
     assert cli.main(["analyze", str(root / "campaign.toml"), "--quiet"]) == 0
