@@ -71,7 +71,8 @@ def test_diagnose_model_rows_match_direct_calls(
     assert table.loc["exponential α=2.5 β=+0.3", "flags"] == "none"
     # the text table carries the same numbers: k(ω = 1)/k₀ on exponential(2.5, +0.3) and
     # (2.5, −0.3), g = 1; the independent collocation of
-    # tests/physics/second_order/test_long_crested.py (collocation_wavenumber) gives 1.42210006 and 0.73740212
+    # tests/physics/second_order/test_long_crested.py (collocation_wavenumber) gives
+    # 1.42210006 and 0.73740212
     assert "1.4221" in printed and "0.737402" in printed
     assert (out / "shear_diagnostics.txt").read_text().strip() == printed.strip()
 
