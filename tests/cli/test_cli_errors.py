@@ -431,10 +431,10 @@ def test_kernels_profile_file_with_header_and_bad_save(files: dict[str, Path]) -
 def test_many_components_refine_the_grid_instead_of_failing() -> None:
     import argparse
 
-    from estuarywaves.cli.options import _sea
+    from estuarywaves.cli.options import sea_from_args
 
     args = argparse.Namespace(omega_p=1.0, hs=0.56, gamma=3.3, components=1000)
-    _, _, w, energy = _sea(args)
+    _, _, w, energy = sea_from_args(args)
     assert w.size == 1000 and np.all(np.diff(w) > 0)
     assert np.allclose(energy, energy[0])
 
@@ -500,10 +500,10 @@ def test_tables_read_back_with_pandas(tmp_path: Path) -> None:
     spectra.write_text("time,frequency,density\n" + "\n".join(rows) + "\n")
     assert run_cli("fit", spectra, "--csv", csv, "--quiet").returncode == 0
     from estuarywaves import io
-    from estuarywaves.fielddata import jonswap_fit as fitting
+    from estuarywaves.fielddata import jonswap_fit
     from estuarywaves.io.tables import read_table
 
-    fits = fitting.fit_jonswap(io.read_spectra(spectra))
+    fits = jonswap_fit.fit_jonswap(io.read_spectra(spectra))
     df = fits.drop_dims("freq", errors="ignore").to_dataframe().reset_index()
     assert pd.read_csv(csv).columns[:2].tolist() == ["time [UTC]", "hs [m]"]
     back = read_table(csv)

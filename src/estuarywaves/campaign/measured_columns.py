@@ -12,7 +12,7 @@ computation (:func:`read_records`), and after the tables are built
   defaults to the median interval of the spectra (30 min for a single
   spectrum).  Where several records cover the block, the one with the most good
   samples in it is used.  The block's statistics are those of
-  :func:`estuarywaves.seas.measured.block_statistics` on its samples: ``Hs =
+  :func:`estuarywaves.records.block_statistics.block_statistics` on its samples: ``Hs =
   4σ``, skewness and kurtosis with their standard errors for correlated
   samples, the zero up-crossing crests and ``P(crest > 1.25 Hs)`` with its
   Wilson interval, and the QC counts of the block's samples.  A block with no
@@ -49,19 +49,18 @@ import pandas as pd
 import xarray as xr
 
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
-from estuarywaves.campaign.summary import _mean_ci, _pooled_rogue
-from estuarywaves.seas.measured import block_statistics
-from estuarywaves.seas.record_qc import QC_REASONS
+from estuarywaves.campaign.intervals import mean_ci, pooled_rogue
+from estuarywaves.records.block_statistics import block_statistics
+from estuarywaves.records.qc import QC_REASONS
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 
-__all__ = ["MIN_GOOD_FRACTION", "ROGUE_LEVEL", "ElevationRecords", "read_records",
+__all__ = ["MIN_GOOD_FRACTION", "ElevationRecords", "read_records",
            "block_interval", "block_sensor", "sea_state_columns", "phase_columns",
            "add_measured_columns",
            "risk_table_columns", "SEA_STATE_COLUMNS", "PHASE_COLUMNS"]
 
 #: Smallest fraction of a block's samples that must be good for its statistics.
 MIN_GOOD_FRACTION = 0.5
-#: Crest height (in units of the measured Hs) of a rogue wave.
-ROGUE_LEVEL = 1.25
 
 #: Columns added to ``per_sea_state`` (in this order, after the existing ones).
 SEA_STATE_COLUMNS = (
@@ -207,7 +206,7 @@ def _block(records: ElevationRecords, time) -> dict:
             f"{pd.Timestamp(b)} good in runs of at least a minute (< {MIN_GOOD_FRACTION:.0%})"
             + (f"; {detail}" if detail else ""))
         return row
-    exc = stats.exceedance([ROGUE_LEVEL]).iloc[0]
+    exc = stats.exceedance([ROGUE_THRESHOLD]).iloc[0]
     row.update({
         "measured_hs_m": stats.hs, "measured_skewness": stats.skewness,
         "measured_skewness_se": stats.skewness_se, "measured_kurtosis": stats.kurtosis,
@@ -258,16 +257,16 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
         pred = ok["nb_skewness"].to_numpy(dtype=float)
         meas = ok["measured_skewness"].to_numpy(dtype=float)
         free_ok = free[free["index"].isin(ok["index"])]
-        sk, ku, diff = (_mean_ci(meas), _mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
-                        _mean_ci(meas - pred))
+        sk, ku, diff = (mean_ci(meas), mean_ci(ok["measured_kurtosis"].to_numpy(dtype=float)),
+                        mean_ci(meas - pred))
         nan = pd.Series(np.nan, index=ok.index)
         sensed = ok.get("predicted_skewness_sensor", nan).to_numpy(dtype=float)
         sensed_free = ok.get("predicted_skewness_sensor_no_shear", nan).to_numpy(dtype=float)
         has = np.isfinite(sensed)
         sensor = (float(np.mean(sensed[has])) if has.any() else np.nan,
                   float(np.nanmean(sensed_free)) if np.isfinite(sensed_free).any() else np.nan,
-                  *_mean_ci(meas[has] - sensed[has]))
-        rogue = _pooled_rogue([(int(k), int(n)) for k, n in
+                  *mean_ci(meas[has] - sensed[has]))
+        rogue = pooled_rogue([(int(k), int(n)) for k, n in
                                zip(ok["measured_rogue_count"], ok["measured_crests"],
                                    strict=True)])
         rows[phase] = dict(zip(PHASE_COLUMNS, (

@@ -27,24 +27,24 @@ dimensionless.  Durations and time steps are given in peak periods.
 from __future__ import annotations
 
 import warnings
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 import estuarywaves.theory as theory
 from estuarywaves.campaign import exact_statistics
+from estuarywaves.fielddata.frames import earth_fixed
 from estuarywaves.physics import dispersion, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.profiles import Profile, uniform, weak_shear_delta_omega
 from estuarywaves.physics.still_water import steepness
-from estuarywaves.seas import random_sea as simulate
-from estuarywaves.seas import spectra
+from estuarywaves.seas import random_sea, spectra
 from estuarywaves.seas.ensemble import StatisticsOptions, run_ensemble
+from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
 from estuarywaves.theory import critical_omission
 
 __all__ = [
-    "ROGUE_THRESHOLD",
     "DEEP_SUFFIX",
     "SimulationSettings",
     "ProfileResult",
@@ -57,9 +57,6 @@ __all__ = [
     "analyse_job",
     "analyse_sea_state",
 ]
-
-#: Rogue-wave criterion: crest height above this multiple of Hs.
-ROGUE_THRESHOLD = 1.25
 
 #: Suffix of the deep-water reference results of a finite-depth sea state.
 DEEP_SUFFIX = "@deep"
@@ -263,7 +260,7 @@ def narrowband(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ):
     """Narrow-band skewness and rogue probability on ``profile``.
 
@@ -272,7 +269,7 @@ def narrowband(
     from :func:`estuarywaves.theory.crest_exceedance` with both terms (in deep
     water ``exp[−(sqrt(1 + 20 Aσ) − 1)² / (8 (Aσ)²)]``).
 
-    ``interpolant`` (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`,
+    ``interpolant`` (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`,
     optional) gives the wavenumbers where it covers them.
 
     Returns
@@ -310,7 +307,7 @@ def shear_summary(
     profile: Profile,
     g: float = 9.81,
     depth: float | None = None,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> dict[str, float]:
     """``k(ω_p)/k₀ − 1`` (``k₀`` without current on the same depth), bulk
     steepness ``ε = k_p Hs/2`` (k_p on the profile), ``k_p h``, ``max |δ_ω|``
@@ -387,11 +384,12 @@ def analyse_profile(
     profile: Profile,
     name: str,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """Narrow-band and Monte Carlo statistics of a spectrum on one profile.
 
@@ -420,7 +418,7 @@ def analyse_profile(
         one-point statistics, the same in both frames.
     interpolant : InterpolatedDispersion, optional
         ``k(ω)`` of the spectrum's mapping
-        (:class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`, to 1e-12 of the
+        (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`, to 1e-12 of the
         dispersion solve): the narrow-band wavenumbers where it covers them.
     """
     om, dens = spectra.check_density(omega, density)
@@ -466,8 +464,8 @@ def analyse_profile(
                                                         settings.exact_levels).items():
             setattr(out, key, value)
         if settings.exact_sensitivity:
-            exact_sensitivity(out, om, dens, profile, settings, g, depth, surface_current,
-                              params.omega_peak)
+            exact_sensitivity(out, om, dens, profile, settings, g=g, depth=depth,
+                              surface_current=surface_current, omega_peak=params.omega_peak)
         if settings.reference_samples:
             ref = theory.line_sampling([theory.sea_quadratic_form(exact_sea)], [ROGUE_THRESHOLD],
                                        samples=settings.reference_samples, seed=settings.seed)
@@ -485,7 +483,7 @@ def analyse_profile(
 
 def exact_sensitivity(
     out: ProfileResult, omega: NDArray, density: NDArray, profile: Profile,
-    settings: SimulationSettings, g: float, depth: float | None, surface_current: float,
+    settings: SimulationSettings, *, g: float, depth: float | None, surface_current: float,
     omega_peak: float,
 ) -> None:
     """How the exact rogue probability moves with the spectrum's cut-off and with ``N``.
@@ -515,43 +513,29 @@ def exact_sensitivity(
 def prediction_sea(
     omega: NDArray, density: NDArray, profile: Profile, n_components: int, g: float,
     depth: float | None, surface_current: float = 0.0,
-) -> tuple[simulate.SeaState, second_order.KernelInfo]:
+) -> tuple[random_sea.SeaState, second_order.KernelInfo]:
     """The long-crested sea state of a prediction on ``n_components`` components, and its
     kernels' :class:`~estuarywaves.physics.second_order.KernelInfo`.
 
     Kernels with critical-layer entries omitted (counted in the info); recorded at
     a point fixed in the Earth frame when ``surface_current`` is not 0
-    (:func:`earth_fixed`).
+    (:func:`~estuarywaves.fielddata.frames.earth_fixed`).
     """
-    w, _, _ = simulate.equal_energy_components(omega, density, n_components)
+    w, _, _ = random_sea.equal_energy_components(omega, density, n_components)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
                                                      estimate_error=False)
-        sea = simulate.sea_state(omega, density, profile, n_components, g, depth,
-                                 kernels=(a_plus, a_minus), wavenumbers=info.k)
+        sea = random_sea.sea_state(omega, density, profile, n_components, g, depth,
+                                   kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:
         sea = earth_fixed(sea, np.asarray(info.k) * float(surface_current))
     return sea, info
 
 
-def earth_fixed(sea: simulate.SeaState, doppler: NDArray) -> simulate.SeaState:
-    """``sea`` as recorded at a point fixed in the Earth frame: ``ω → ω + k·U(0)``.
-
-    ``doppler`` is ``k_i k̂_i·U(0)`` per component (rad/s); the kernels stay those
-    of the intrinsic frequencies.  Raises ``ValueError`` if a component's absolute
-    frequency is not positive.
-    """
-    omega_abs = sea.omega + np.asarray(doppler, dtype=float)
-    if not np.all(omega_abs > 0):
-        raise ValueError("a component's absolute frequency omega + k.U(0) is not positive "
-                         "(a wave carried backwards by the current)")
-    return replace(sea, omega=omega_abs)
-
-
 def ensemble_statistics(
     out: ProfileResult,
-    sea: simulate.SeaState,
+    sea: random_sea.SeaState,
     info: second_order.KernelInfo,
     params: spectra.SpectralParameters,
     settings: SimulationSettings,
@@ -603,7 +587,7 @@ def ensemble_statistics(
     return out
 
 
-def exact_check(out: ProfileResult, sea: simulate.SeaState, settings: SimulationSettings) -> None:
+def exact_check(out: ProfileResult, sea: random_sea.SeaState, settings: SimulationSettings) -> None:
     """The exact rogue probability of the ensemble's own sea and the count's z-score.
 
     A prediction without exact statistics yet (a short-crested one, which has
@@ -626,18 +610,20 @@ def analyse_or_report(
     profile: Profile,
     name: str,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """:func:`analyse_profile`, or, where the analysis is impossible (``ValueError``: no
     wave mode along +x, a critical layer of the linear waves), a result whose numbers
     are NaN and whose ``error`` says why."""
     try:
-        return analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                               surface_current, interpolant)
+        return analyse_profile(omega, density, profile, name, settings, band=band, g=g,
+                               depth=depth, surface_current=surface_current,
+                               interpolant=interpolant)
     except ValueError as exc:
         return ProfileResult(
             profile=name, kp_shift=np.nan, steepness=np.nan, delta_max=np.nan,
@@ -677,11 +663,12 @@ def analyse_job(
     name: str,
     profile: Profile,
     settings: SimulationSettings,
+    *,
     band: tuple[float, float] | None = None,
     g: float = 9.81,
     depth: float | None = None,
     surface_current: float = 0.0,
-    interpolant=None,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> ProfileResult:
     """One analysis of :func:`sea_state_jobs` (``surface_current``: :func:`analyse_profile`).
 
@@ -691,13 +678,15 @@ def analyse_job(
     :func:`analyse_or_report`.
     """
     if name.split(DEEP_SUFFIX)[0] in ("no_shear", "no_current"):
-        res = analyse_profile(omega, density, profile, name, settings, band, g, depth,
-                              surface_current, interpolant)
+        res = analyse_profile(omega, density, profile, name, settings, band=band, g=g,
+                              depth=depth, surface_current=surface_current,
+                              interpolant=interpolant)
         params = spectra.spectral_parameters(*spectra.check_density(omega, density))
         res.forristall_rogue = forristall_rogue(params, g, depth)
         return res
-    return analyse_or_report(omega, density, profile, name, settings, band, g, depth,
-                             surface_current, interpolant)
+    return analyse_or_report(omega, density, profile, name, settings, band=band, g=g,
+                             depth=depth, surface_current=surface_current,
+                             interpolant=interpolant)
 
 
 def analyse_sea_state(
@@ -726,6 +715,6 @@ def analyse_sea_state(
     predicted for the same sea state, on the same random components.
     """
     return [
-        analyse_job(omega, density, name, prof, settings, band, g, h)
+        analyse_job(omega, density, name, prof, settings, band=band, g=g, depth=h)
         for name, prof, h in sea_state_jobs(profiles, depth, deep_reference)
     ]

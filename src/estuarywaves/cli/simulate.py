@@ -13,14 +13,18 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from estuarywaves.cli.options import (
-    _add_sea_options,
-    _profile_from_args,
-    _sea,
-    _sea_options,
+    add_sea_options,
     physics_depth,
+    profile_from_args,
+    sea_from_args,
+    sea_options,
 )
+
+if TYPE_CHECKING:
+    from estuarywaves.cli.app import Runner
 
 __all__ = ["build_simulate"]
 
@@ -42,12 +46,12 @@ def _framed(om, dens, prof, args, opts, settings, depth, deep_reference):
     return out
 
 
-def build_simulate(parser: argparse.ArgumentParser):
+def build_simulate(parser: argparse.ArgumentParser) -> Runner:
     parser.description = ("Monte Carlo ensemble of a JONSWAP sea on a current profile, with "
                           "and without shear: skewness and rogue-wave probability, beside "
                           "their exact second-order values for the same components and the "
                           "narrow-band predictions, with the validity flags of each row.")
-    _add_sea_options(parser)
+    add_sea_options(parser)
     parser.add_argument("--realisations", type=int, default=100,
                         help="records per profile, >= 1 (default: %(default)s)")
     parser.add_argument("--duration", type=float, default=897.0,
@@ -66,20 +70,19 @@ def build_simulate(parser: argparse.ArgumentParser):
     def run(args, log):
         import pandas as pd
 
-        from estuarywaves.campaign import cost
-        from estuarywaves.campaign import shear_effect as shear_comparison
+        from estuarywaves.campaign import cost, shear_effect
         from estuarywaves.io.tables import unit_system, write_csv
         from estuarywaves.runtime.atomic import check_file_target
         from estuarywaves.runtime.progress import ProgressBar
         from estuarywaves.seas.ensemble import default_progress, default_workers
         from estuarywaves.theory.validity import validity_flags
 
-        opts = _sea_options(args, realisations=args.realisations, duration=args.duration,
+        opts = sea_options(args, realisations=args.realisations, duration=args.duration,
                             seed=args.seed, workers=args.workers)
         if args.csv:
             check_file_target(args.csv, "option --csv")
-        prof = _profile_from_args(args)
-        om, dens, w, _ = _sea(args)
+        prof = profile_from_args(args)
+        om, dens, w, _ = sea_from_args(args)
         workers = opts.workers or default_workers()
         samples = cost.samples_per_record(opts.duration, None, float(w.max()) / opts.omega_p)
         est = cost.estimate(records=2 * opts.realisations, samples=samples,
@@ -88,7 +91,7 @@ def build_simulate(parser: argparse.ArgumentParser):
         print(est.describe(), flush=True)
         est.check(force=args.force, what=f"{opts.realisations} records of {opts.duration:g} "
                   "peak periods")
-        settings = shear_comparison.SimulationSettings(
+        settings = shear_effect.SimulationSettings(
             n_components=opts.components, realisations=opts.realisations,
             duration_peak_periods=opts.duration, seed=opts.seed, workers=workers,
             exact_components=opts.components,
@@ -99,9 +102,9 @@ def build_simulate(parser: argparse.ArgumentParser):
             depth = physics_depth(opts.depth)
             deep_reference = ("no_shear", args.profile) if depth is not None else ()
             if args.frame == "surface" and opts.surface_current == 0.0:
-                res = shear_comparison.analyse_sea_state(om, dens, {args.profile: prof},
-                                                         settings, g=args.g, depth=depth,
-                                                         deep_reference=deep_reference)
+                res = shear_effect.analyse_sea_state(om, dens, {args.profile: prof},
+                                                     settings, g=args.g, depth=depth,
+                                                     deep_reference=deep_reference)
             else:
                 res = _framed(om, dens, prof, args, opts, settings, depth, deep_reference)
         finally:

@@ -7,7 +7,7 @@ Dataset whose ``pressure(time)`` carries its unit in ``attrs["units"]``
 understood).  The pressure is taken as gauge (relative to the atmosphere: the
 instruments subtract an atmospheric offset set at deployment); give
 ``atmospheric_pressure`` (dbar) to subtract one.  The conversion to elevation
-is :func:`estuarywaves.seas.pressure_records.pressure_to_elevation` (the
+is :func:`estuarywaves.records.pressure_elevation.pressure_to_elevation` (the
 linear transfer function with a stated cut-off); this module only reads,
 checks units and geometry, and builds the elevation Dataset.
 
@@ -25,8 +25,9 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import add_qc, elevation_dataset
-from estuarywaves.seas.pressure_records import pressure_to_elevation
-from estuarywaves.seas.record_qc import QC_REASONS, QCOptions
+from estuarywaves.io.formats import Format
+from estuarywaves.records.pressure_elevation import pressure_to_elevation
+from estuarywaves.records.qc import QC_REASONS, QCOptions
 
 __all__ = ["read_pressure_elevation", "pressure_from_dolfyn", "PRESSURE_UNITS"]
 
@@ -199,6 +200,15 @@ def pressure_from_dolfyn(
 
 
 def _finish_flags(ds: xr.Dataset) -> xr.Dataset:
-    from estuarywaves.io.elevation_common import _finish
+    from estuarywaves.io.elevation_common import finish_flags
 
-    return _finish(ds)
+    return finish_flags(ds)
+
+
+FORMATS = (
+    Format("adcp_pressure", "elevation",
+           "an ADCP's pressure record (Nortek .ad2cp/.wpr, TRDI PD0, dolfyn netCDF) "
+           "converted by the linear transfer function: read_elevation(..., source='pressure', "
+           "sensor_height=...) (needs estuarywaves[adcp])",
+           read_pressure_elevation, None),
+)

@@ -12,8 +12,7 @@ statistics anyway.  The instrument's clock zone is not in the file: give
 ``timezone=`` (default unknown).
 
 No sample file with AST is shipped (the shared Signature file has no
-``dist_ast``): the reader is written to dolfyn's documented names and tested
-on a dolfyn-layout netCDF file built in the tests.  The ADCP's pressure
+``dist_ast``): the reader follows dolfyn's documented names.  The ADCP's pressure
 record, converted to elevation with the linear transfer function, is read by
 :mod:`estuarywaves.io.adcp_pressure` (``read_elevation(..., source="pressure")``).
 """
@@ -25,7 +24,8 @@ import xarray as xr
 
 from estuarywaves.io._common import PathLike, ReadError
 from estuarywaves.io.elevation_common import elevation_dataset
-from estuarywaves.seas.record_qc import QCOptions
+from estuarywaves.io.formats import Format, Probe
+from estuarywaves.records.qc import QCOptions
 
 __all__ = ["read_signature_ast", "AST_VARIABLES"]
 
@@ -89,3 +89,17 @@ def ast_from_dolfyn(path: PathLike, ds: xr.Dataset, *, timezone: str | None = No
     return elevation_dataset(path, t, eta, sample_rate=float(fs), sensor_kind="fixed",
                              fmt="signature_ast", attrs={"time_zone": zone,
                              "time_note": f"dolfyn {tdim}"}, qc=qc)
+
+
+def _is_signature_ast(probe: Probe) -> bool:
+    if probe.container == "netcdf":
+        return "dist_ast" in probe.names
+    return probe.container == "binary" and probe.head[:2] in (b"\xa5\x0a", b"\xa5\x0c")
+
+
+FORMATS = (
+    Format("signature_ast", "elevation",
+           "Nortek Signature .ad2cp or dolfyn netCDF with dist_ast "
+           "(needs estuarywaves[adcp])",
+           read_signature_ast, _is_signature_ast, order=20, options=("timezone", "qc")),
+)

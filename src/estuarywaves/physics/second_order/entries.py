@@ -48,7 +48,7 @@ def kernel_entries(
     *,
     plus: Sequence[tuple[int, int]] = (),
     minus: Sequence[tuple[int, int]] = (),
-    n_steps: int = solver.DEFAULT_STEPS,
+    n_steps: int = solver.PAIR_STEPS,
     on_critical: str = "omit",
     wavenumbers: ArrayLike | None = None,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.bool_], NDArray[np.bool_]]:
@@ -75,7 +75,7 @@ def kernel_entries(
         (``"omit"``) or raise :class:`~estuarywaves.physics.dispersion.CriticalLayerError`.
     wavenumbers : array_like, shape (N,), optional
         ``k`` of ``omega`` where already known (e.g. from the interpolant of a
-        spectrum's mapping, :class:`~estuarywaves.fielddata.frames.InterpolatedDispersion`);
+        spectrum's mapping, :class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`);
         else solved (:func:`~estuarywaves.physics.dispersion.wavenumber`).  The
         entries are those of :func:`~estuarywaves.physics.second_order.kernels` to
         the last bit only with the solved ``k``.
@@ -93,7 +93,7 @@ def kernel_entries(
     if n_steps < 16 or n_steps % 2:
         raise ValueError(f"n_steps must be an even integer >= 16, got {n_steps}")
     dispersion.check_profile(profile)
-    om = solver.check_frequencies(omega)
+    om = solver.check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
     if wavenumbers is None:
@@ -116,8 +116,8 @@ def kernel_entries(
             values.append(np.zeros(0))
             omitted.append(np.zeros(0, bool))
             continue
-        val, zc, res = solver.solve_pairs(om, k, modes, column, g, z, ia, ib, sign,
-                                                 curved)
+        val, zc, res = solver.solve_pairs(om, k, modes, column, g, z, ia=ia, ib=ib,
+                                          sign=sign, curved=curved)
         values.append(np.asarray(val, dtype=float))
         bad = np.isfinite(zc) | (res < solver.RESONANCE_TOL)
         omitted.append(bad)

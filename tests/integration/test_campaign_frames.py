@@ -9,7 +9,6 @@ import pandas as pd
 import pytest
 from scipy import optimize
 from scipy.integrate import trapezoid
-from test_campaign import _write_adcp_nc, _write_spectra_csv
 
 from estuarywaves import cli
 from estuarywaves.campaign import config, pipeline, predictions, shear_effect, short_crested
@@ -19,6 +18,7 @@ from estuarywaves.fielddata import frames
 from estuarywaves.io import tables
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
+from support.campaign_files import write_adcp_nc, write_spectra_csv
 
 G = 9.81
 
@@ -59,9 +59,9 @@ workers = 1
 @pytest.fixture(scope="module")
 def analysed(tmp_path_factory: pytest.TempPathFactory):
     root = tmp_path_factory.mktemp("moored")
-    _write_spectra_csv(root / "spectra.csv",
+    write_spectra_csv(root / "spectra.csv",
                        pd.date_range("2021-03-01T00:00", periods=5, freq="3h"))
-    _write_adcp_nc(root / "adcp.nc",
+    write_adcp_nc(root / "adcp.nc",
                    pd.date_range("2021-02-28T22:00", "2021-03-01T16:00", freq="10min"))
     (root / "campaign.toml").write_text(CONFIG)
     assert cli.main(["analyze", str(root / "campaign.toml"), "--quiet"]) == 0
@@ -210,7 +210,7 @@ def test_spread_mapping_conserves_variance_and_is_the_identity_without_current()
     # up to the share of the directions below 10⁻⁴ of the peak, given to the others
     np.testing.assert_allclose(sp.at(float(om[20])), d, rtol=1e-4, atol=1e-4 * d.max())
     # a following uniform current along the waves: variance kept, frequencies lowered
-    moving = predictions.uniform_vector(np.array([0.5 * np.cos(0.3), 0.5 * np.sin(0.3)]))
+    moving = frames.uniform_vector(np.array([0.5 * np.cos(0.3), 0.5 * np.sin(0.3)]))
     w, s, sp, share = predictions.map_spread(om, dens, spread, moving)
     assert share == 0
     assert trapezoid(s, w) == pytest.approx(trapezoid(dens, om), rel=2e-3)

@@ -4,8 +4,7 @@ from scipy import integrate
 from scipy.integrate import trapezoid
 
 from estuarywaves import theory
-from estuarywaves.seas import ensemble
-from estuarywaves.seas import random_sea as simulate
+from estuarywaves.seas import ensemble, random_sea
 from estuarywaves.theory import no_current, validity
 
 
@@ -83,10 +82,10 @@ def test_narrowband_skewness_matches_a_simulated_narrow_sea():
     w = np.linspace(0.9, 1.1, 4001)
     s = np.exp(-0.5 * ((w - 1.0) / 0.01) ** 2)
     s *= 0.07**2 / trapezoid(s, w)
-    wi, _, _ = simulate.equal_energy_components(w, s, 64)
+    wi, _, _ = random_sea.equal_energy_components(w, s, 64)
     k = wi**2
     kern = ((k[:, None] + k[None, :]) / 4, -np.abs(k[:, None] - k[None, :]) / 4)
-    sea = simulate.sea_state(w, s, n_components=64, g=1.0, kernels=kern)
+    sea = random_sea.sea_state(w, s, n_components=64, g=1.0, kernels=kern)
     res = ensemble.run_ensemble(sea, 240, 3000.0, 0.25, seed=1, workers=2,
                                 options=ensemble.StatisticsOptions(largest_n=(10,)))
     m = res.nonlinear.moments
@@ -273,7 +272,7 @@ def test_shear_free_coefficients_match_references():
 
     om = 2 * np.pi / np.linspace(3.0, 20.0, 18)
     for d in (1.0, 8.0, 40.0, 1e4):
-        np.testing.assert_allclose(no_current._wavenumber_no_current(om, d, 9.81),
+        np.testing.assert_allclose(no_current.wavenumber_no_current(om, d, 9.81),
                                    wavenumber_no_current(om, d, 9.81), rtol=2e-15)
         np.testing.assert_allclose(theory.stokes_coefficient_no_current(om, d),
                                    stokes_coefficient_no_current(om, d, 9.81), rtol=1e-13)
@@ -377,7 +376,7 @@ def test_second_order_validity_flags():
     v = theory.second_order_validity(0.6, kp, kp / 2)
     assert not v.weakly_nonlinear and v.no_secondary_crest and not v.valid
     # shallow: Hs = 1 m, T = 12 s, d = 3 m
-    k = float(no_current._wavenumber_no_current(2 * np.pi / 12, 3.0, g))
+    k = float(no_current.wavenumber_no_current(2 * np.pi / 12, 3.0, g))
     a = float(theory.stokes_coefficient_no_current(2 * np.pi / 12, 3.0, g))
     v = theory.second_order_validity(1.0, k, a, depth=3.0)
     assert v.ursell_hl2 > validity.URSELL_HL2_LIMIT and not v.stokes_regime
