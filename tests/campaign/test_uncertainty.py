@@ -205,11 +205,11 @@ def _differences(campaigns: range, per_phase: int, truth_campaigns: range) -> np
 
 def test_ebb_flood_intervals_cover_the_true_difference_of_synthetic_campaigns() -> None:
     """12 campaigns of 4 ebb and 4 flood sea states, 4 effects: the 95 % ebb − flood
-    intervals cover the population's difference (from 240 other sea states) in at least
+    intervals cover the population's difference (from 96 other sea states) in at least
     85 % of the 48 cases (3.2 binomial standard errors below 95 %); intervals half as wide
     (Welch with 3-6 degrees of freedom: an exact method's would cover 73-79 %) cover fewer
     than 85 % and fail."""
-    z = _differences(range(12), 4, range(12, 42))
+    z = _differences(range(12), 4, range(12, 24))
     assert np.mean(np.abs(z) <= 1.0) >= 0.85
     assert np.mean(np.abs(z) <= 0.5) < 0.85
 
