@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import warnings
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -234,7 +235,7 @@ def _fit_task(task: FitTask):
 
 
 def build_sea_states(cfg: CampaignConfig, inputs: CampaignInputs, *, progress: bool = False,
-                     client=None):
+                     client: Any = None) -> tuple[list[SeaStateInput], pd.DataFrame]:
     """One :class:`SeaStateInput` per paired spectrum, and a table of skipped pairs.
 
     The JONSWAP fits run through :func:`~estuarywaves.runtime.scaleout.map_tasks`
@@ -446,7 +447,8 @@ def _frequency_bins(cfg: CampaignConfig, in_band: int) -> int:
     return max(2, int(in_band)) if n == "file" else int(n)
 
 
-def vector_continuation(cfg: CampaignConfig, state: SeaStateInput):
+def vector_continuation(cfg: CampaignConfig, state: SeaStateInput
+                        ) -> extrapolation.VectorExtrapolation:
     """The primary continuation of both current components (engine frame, surface frame)."""
     wp = 2 * np.pi / state.tp
     m = cfg.primary

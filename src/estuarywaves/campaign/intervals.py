@@ -44,7 +44,8 @@ def mean_ci(values: NDArray[np.float64], alpha: float = 0.05) -> tuple[float, fl
     return (float(d.mean), float(lo), float(hi))
 
 
-def pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05):
+def pooled_rogue(counts: list[tuple[int, int]], alpha: float = 0.05
+                 ) -> tuple[float, float, float, int, int]:
     """The pooled rate ``Σ k / Σ n`` of ``(k, n)`` counts and its Wilson interval.
 
     Parameters

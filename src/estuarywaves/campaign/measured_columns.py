@@ -41,18 +41,24 @@ a note says so.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
 import xarray as xr
+from numpy.typing import ArrayLike
 
 from estuarywaves.campaign.config import CampaignConfig, ConfigError
 from estuarywaves.campaign.intervals import mean_ci, pooled_rogue
 from estuarywaves.records.block_statistics import block_statistics
 from estuarywaves.records.qc import QC_REASONS
 from estuarywaves.seas.record_statistics import ROGUE_THRESHOLD
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.inputs import SeaStateInput
 
 __all__ = ["MIN_GOOD_FRACTION", "ElevationRecords", "read_records",
            "block_interval", "block_sensor", "sea_state_columns", "phase_columns",
@@ -94,7 +100,7 @@ class ElevationRecords:
     block: pd.Timedelta
     align: str
 
-    def window(self, time) -> tuple[np.datetime64, np.datetime64]:
+    def window(self, time: np.datetime64) -> tuple[np.datetime64, np.datetime64]:
         """``[start, stop)`` of the block of a sea state at spectrum time ``time``."""
         t = pd.Timestamp(time).to_datetime64().astype("datetime64[ns]")
         width = self.block.to_timedelta64().astype("timedelta64[ns]")
@@ -102,7 +108,8 @@ class ElevationRecords:
         return start, start + width
 
 
-def block_interval(spectra_times, configured: pd.Timedelta | None = None) -> pd.Timedelta:
+def block_interval(spectra_times: ArrayLike, configured: pd.Timedelta | None = None
+                   ) -> pd.Timedelta:
     """The block length: ``configured``, else the median spectra interval, else 30 min."""
     if configured is not None:
         return pd.Timedelta(configured)
@@ -112,7 +119,8 @@ def block_interval(spectra_times, configured: pd.Timedelta | None = None) -> pd.
     return pd.Timedelta(np.median(np.diff(t)).astype("timedelta64[ns]"))
 
 
-def read_records(cfg: CampaignConfig, spectra_times=None) -> ElevationRecords | None:
+def read_records(cfg: CampaignConfig, spectra_times: ArrayLike | None = None
+                 ) -> ElevationRecords | None:
     """Read every ``[elevation]`` record (``None`` when the campaign lists none).
 
     Raises
@@ -166,7 +174,7 @@ def _best_record(records: ElevationRecords, time):
     return best
 
 
-def block_sensor(records: ElevationRecords, time) -> str | None:
+def block_sensor(records: ElevationRecords, time: np.datetime64) -> str | None:
     """The ``sensor_kind`` of the record that measures the block of a sea state at ``time``
     (None: no record has :data:`MIN_GOOD_FRACTION` of the block's samples good)."""
     best = _best_record(records, time)
@@ -218,7 +226,8 @@ def _block(records: ElevationRecords, time) -> dict:
     return row
 
 
-def sea_state_columns(records: ElevationRecords, states, sensed: dict | None = None
+def sea_state_columns(records: ElevationRecords, states: Sequence[SeaStateInput],
+                      sensed: dict | None = None
                       ) -> pd.DataFrame:
     """One row of :data:`SEA_STATE_COLUMNS` per sea state, indexed by the sea state's index.
 
@@ -279,7 +288,8 @@ def phase_columns(per: pd.DataFrame, primary: str) -> pd.DataFrame:
     return pd.DataFrame.from_dict(rows, orient="index", columns=list(PHASE_COLUMNS))
 
 
-def add_measured_columns(cfg: CampaignConfig, records: ElevationRecords | None, states,
+def add_measured_columns(cfg: CampaignConfig, records: ElevationRecords | None,
+                         states: Sequence[SeaStateInput],
                          per: pd.DataFrame, per_phase: pd.DataFrame,
                          notes: list[str] | None = None, sensed: dict | None = None
                          ) -> tuple[pd.DataFrame, pd.DataFrame]:

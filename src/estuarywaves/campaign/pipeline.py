@@ -32,8 +32,9 @@ from __future__ import annotations
 import contextlib
 import re
 import warnings
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
+from typing import Any
 
 import numpy as np
 import pandas as pd
@@ -104,13 +105,13 @@ class CampaignResult:
     propagated: dict = field(default_factory=dict)
 
 
-def sea_state_label(time) -> str:
+def sea_state_label(time: np.datetime64) -> str:
     """A sea state's time as warnings and tables name it: ``YYYY-MM-DDTHH:MMZ`` (UTC)."""
     return pd.Timestamp(time).strftime("%Y-%m-%dT%H:%MZ")
 
 
 @contextlib.contextmanager
-def sea_state_warnings(time):
+def sea_state_warnings(time: np.datetime64) -> Iterator[None]:
     """Re-issue the block's warnings with ``"sea state <time>: "`` in front, in their category.
 
     The warnings pass the caller's filters; only their text gains the
@@ -287,12 +288,17 @@ def deep_reference(cfg: CampaignConfig) -> tuple[str, ...]:
     return ("no_shear", cfg.primary)
 
 
-def sea_state_plan(cfg: CampaignConfig, state: SeaStateInput, extraps) -> list:
+def sea_state_plan(cfg: CampaignConfig, state: SeaStateInput,
+                   extraps: dict[str, extrapolation.Extrapolation]) -> list[predictions.Plan]:
     """The long-crested predictions of a sea state (:func:`predictions.long_crested_plan`)."""
     return predictions.long_crested_plan(state, extraps, cfg.primary, deep_reference(cfg))
 
 
-def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None):
+def screen(cfg: CampaignConfig, states: Sequence[SeaStateInput],
+           extraps: dict[int, dict[str, extrapolation.Extrapolation]], *,
+           progress: bool = False, client: Any = None,
+           mapped_out: dict[int, list[predictions.Mapped]] | None = None
+           ) -> dict[int, list[shear_effect.ProfileResult]]:
     """Narrow-band results for every sea state: ``{index: [ProfileResult, ...]}``.
 
     Every prediction's spectrum is mapped to the engine's frame here
@@ -310,7 +316,8 @@ def screen(cfg, states, extraps, *, progress=False, client=None, mapped_out=None
     return {s.index: r[0] for s, r in zip(states, out, strict=True)}
 
 
-def select_for_ensembles(cfg, states, screened) -> list[int]:
+def select_for_ensembles(cfg: CampaignConfig, states: Sequence[SeaStateInput],
+                         screened: dict[int, list[shear_effect.ProfileResult]]) -> list[int]:
     """Sea states for the Monte Carlo ensembles (at most ``max_ensembles``).
 
     Within each tidal phase the sea states are ranked by the narrow-band
@@ -342,8 +349,11 @@ def _ensemble_cost(task: EnsembleTask) -> float:
     return 1.0 if getattr(task.profile, "is_linear", False) else 4.0
 
 
-def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=None,
-                      mapped=None):
+def simulate_selected(cfg: CampaignConfig, states: Sequence[SeaStateInput],
+                      extraps: dict[int, dict[str, extrapolation.Extrapolation]],
+                      selected: Sequence[int], *, progress: bool = False, client: Any = None,
+                      mapped: dict[int, list[predictions.Mapped]] | None = None
+                      ) -> dict[int, list[shear_effect.ProfileResult]]:
     """Monte Carlo ensembles of the selected sea states: ``{index: [ProfileResult, ...]}``.
 
     ``mapped`` are the screening's spectra in the engine's frame
@@ -399,8 +409,10 @@ def simulate_selected(cfg, states, extraps, selected, *, progress=False, client=
 # ---------------------------------------------------------------- the run
 
 
-def predict_for_sensors(cfg: CampaignConfig, records: ElevationRecords, states, extraps,
-                        mapped: dict, *, progress: bool = False, client=None) -> dict:
+def predict_for_sensors(cfg: CampaignConfig, records: ElevationRecords,
+                        states: Sequence[SeaStateInput],
+                        extraps: dict[int, dict[str, extrapolation.Extrapolation]],
+                        mapped: dict, *, progress: bool = False, client: Any = None) -> dict:
     """The skewness the record's sensor writes, for every sea state with a measured block.
 
     ``{index: {"sensor", "primary", "no_shear", "notes"}}`` (λ₃ of the primary

@@ -41,6 +41,7 @@ intrinsic frequency grid, and written again as ``S(ω) D(θ; ω)``
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -55,6 +56,9 @@ from estuarywaves.fielddata.frames import (  # noqa: F401
     peak,
 )
 from estuarywaves.physics.profiles import Profile, VectorProfile, uniform
+
+if TYPE_CHECKING:
+    from estuarywaves.campaign.inputs import SeaStateInput
 
 __all__ = [
     "NO_CURRENT",
@@ -161,7 +165,8 @@ def plan_for(profs: dict, u0: dict, primary: str, frame: str, depth: float | Non
     return plan
 
 
-def long_crested_plan(state, extraps: dict, primary: str, deep_reference: tuple[str, ...]):
+def long_crested_plan(state: SeaStateInput, extraps: dict, primary: str,
+                      deep_reference: tuple[str, ...]) -> list[Plan]:
     """:func:`plan_for` of a campaign's sea state (a
     :class:`~estuarywaves.campaign.inputs.SeaStateInput`) and its continuations."""
     return plan_for({m: e.profile for m, e in extraps.items()},
@@ -169,7 +174,7 @@ def long_crested_plan(state, extraps: dict, primary: str, deep_reference: tuple[
                     state.frame, state.depth, deep_reference)
 
 
-def error_result(name: str, profile, depth: float | None,
+def error_result(name: str, profile: Profile | VectorProfile, depth: float | None,
                  message: str) -> shear_effect.ProfileResult:
     """A prediction that could not be made: NaN numbers, ``valid`` False, ``error`` why."""
     vec = isinstance(profile, VectorProfile)
@@ -237,7 +242,8 @@ def map_plan(omega_abs: NDArray, density_abs: NDArray, plan: Plan, frame: str,
     return out
 
 
-def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str):
+def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str
+                 ) -> shear_effect.ProfileResult:
     """Copy the frame diagnostics of ``mapped`` into ``result`` (and its validity)."""
     result.frame = frame
     result.surface_current_along = float(mapped.u_along)
@@ -253,7 +259,8 @@ def frame_fields(result: shear_effect.ProfileResult, mapped: Mapped, frame: str)
 
 
 def map_spread(omega_abs: NDArray, density_abs: NDArray, spreading: short_crested.SeaStateSpread,
-               earth: Profile | VectorProfile, g: float = 9.81, depth: float | None = None):
+               earth: Profile | VectorProfile, g: float = 9.81, depth: float | None = None
+               ) -> tuple[NDArray, NDArray, short_crested.SeaStateSpread, float]:
     """A short-crested Earth-frame spectrum in the engine's frame: ``(ω, S, spread, share)``.
 
     ``D(θ; ω_a)`` of ``spreading`` at every measured frequency, mapped by

@@ -174,7 +174,8 @@ def sensor_record(
     return SensorRecord(rec, omega_abs, continuum_diagonal(rec.a_minus), discrete, sea, note)
 
 
-def record_skewness(record, method: str = "leading_order", sigma: float | None = None) -> float:
+def record_skewness(record: SensorRecord, method: str = "leading_order",
+                    sigma: float | None = None) -> float:
     """``λ₃`` of a :class:`SensorRecord` (module docstring).
 
     ``"leading_order"``: ``3 E[ζ₁²ζ₂]/σ³`` of the quadrature (``σ = sigma`` if

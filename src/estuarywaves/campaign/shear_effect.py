@@ -261,7 +261,7 @@ def narrowband(
     g: float = 9.81,
     depth: float | None = None,
     interpolant: dispersion.InterpolatedDispersion | None = None,
-):
+) -> tuple[float, float, float, float]:
     """Narrow-band skewness and rogue probability on ``profile``.
 
     ``A = A⁺(ω_m, ω_m)``, ``A⁻₀ = lim A⁻(ω_m ± δ)`` (the group set-down, 0 in

@@ -43,7 +43,7 @@ from __future__ import annotations
 import re
 import warnings
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,6 +63,7 @@ if TYPE_CHECKING:
     import xarray as xr
 
     from estuarywaves.campaign.config import CampaignConfig
+    from estuarywaves.campaign.inputs import CampaignInputs
 
 __all__ = [
     "EFFECTS",
@@ -604,8 +605,9 @@ def sea_state_seed(seed: int, index: int) -> int:
     return int(ss.generate_state(1, dtype=np.uint32)[0])
 
 
-def propagate(cfg: CampaignConfig, states: list[SeaStateInput], inputs, *, progress: bool = False,
-              client=None) -> tuple[dict[int, Propagated], dict[int, dict]]:
+def propagate(cfg: CampaignConfig, states: list[SeaStateInput], inputs: CampaignInputs, *,
+              progress: bool = False, client: Any = None
+              ) -> tuple[dict[int, Propagated], dict[int, dict]]:
     """Every sea state's propagation, and its input columns (values and sources).
 
     Returns ``({index: Propagated}, {index: InputUncertainty.columns()})``; one

@@ -30,7 +30,7 @@ def _num(v: float, fmt: str = "+.3g") -> str:
     return format(v, fmt) if np.isfinite(v) else "n/a"
 
 
-def input_interval(row, key: str, scale: float = 100.0, offset: float = 0.0,
+def input_interval(row: pd.Series, key: str, scale: float = 100.0, offset: float = 0.0,
                    fmt: str = "+.1f") -> str:
     """``" (inputs [lo, hi])"``: the phase interval with the input uncertainty, or ``""``."""
     lo, hi = row.get(key + "_input_lo", np.nan), row.get(key + "_input_hi", np.nan)

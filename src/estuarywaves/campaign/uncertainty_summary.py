@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 from scipy import stats
 
 from estuarywaves.campaign.uncertainty import EFFECTS, Z95, Propagated
@@ -65,7 +66,7 @@ def _finite(values, props):
     return v[ok], [p for p, o in zip(props, ok, strict=True) if o]
 
 
-def phase_interval(values, props: list[Propagated], effect: str,
+def phase_interval(values: ArrayLike, props: list[Propagated], effect: str,
                    alpha: float = 0.05) -> tuple[float, float, float, float]:
     """``(mean, lo, hi, V)`` of a phase mean with the input uncertainty (module docstring).
 

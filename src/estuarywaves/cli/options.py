@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 if TYPE_CHECKING:
+    from estuarywaves.campaign.predictions import Mapped
     from estuarywaves.campaign.schema import SeaOptions
     from estuarywaves.physics.profiles import Profile
 
@@ -193,7 +194,7 @@ def _frame_sea(args, profile, om, dens):
     return mapped.omega, mapped.density
 
 
-def frame_line(frame: str, mapped) -> str:
+def frame_line(frame: str, mapped: Mapped) -> str:
     """One line on the frame of a spectrum: U(0), the Doppler shift at the peak, blocking."""
     text = (f"frame: {frame}; U(0) = {mapped.u_along:+.3g} along the waves; Doppler shift at "
             f"the peak k_p U(0)/ω_p = {mapped.doppler_peak:+.3g}; peak period intrinsic "

@@ -199,7 +199,7 @@ def wavenumber(
     n_steps: int = DISPERSION_STEPS,
     on_critical: str = "raise",
     return_error: bool = False,
-):
+) -> NDArray[np.float64] | tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Wavenumber ``k(ω)`` of waves travelling along +x on ``profile``.
 
     Parameters

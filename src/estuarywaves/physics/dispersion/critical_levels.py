@@ -71,7 +71,8 @@ def _critical_levels(k, omega, profile, z):
     return critical_levels_of(k, omega, profile.U(z), profile.dU(z), profile.d2U(z), z)
 
 
-def critical_levels_of(k, omega, U, dU, d2U, z):
+def critical_levels_of(k: NDArray, omega: NDArray, U: NDArray, dU: NDArray, d2U: NDArray,
+                       z: NDArray) -> NDArray:
     """:func:`_critical_levels` from the profile's values on the levels ``z``."""
     omz = omega - k * U
     scale = np.max(np.abs(dU), axis=0) / np.maximum(np.abs(z[0]), 1e-300)

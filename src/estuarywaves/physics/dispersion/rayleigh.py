@@ -82,13 +82,14 @@ def sample_column(profile: Profile, z: NDArray) -> SampledColumn:
     return SampledColumn(z, u0, d20, um, d2m, np.diff(z, axis=0), flat, du0)
 
 
-def rayleigh_coefficient(k, omega, U, d2U):
+def rayleigh_coefficient(k: NDArray, omega: NDArray, U: NDArray, d2U: NDArray) -> NDArray:
     """``k² + kU''/(kU − ω)``."""
     with np.errstate(divide="ignore", invalid="ignore"):
         return k**2 + k * d2U / (k * U - omega)
 
 
-def propagate(k, omega, column: WaterColumn, col: SampledColumn, *, keep=False):
+def propagate(k: NDArray, omega: NDArray, column: WaterColumn, col: SampledColumn, *,
+              keep: bool = False) -> tuple[NDArray, NDArray]:
     """RK4 integration of the Rayleigh system up the grids ``col.z`` (n+1, m).
 
     :func:`estuarywaves.physics.vertical.homogeneous`, vectorised over columns;
@@ -120,7 +121,9 @@ def _surface_residual(k, omega, column, col, g, du0):
     return num / den
 
 
-def secant_roots(omega, column, g, k_guess, col, tol=1e-14, maxiter=60, du0=None):
+def secant_roots(omega: ArrayLike, column: WaterColumn, g: float, k_guess: ArrayLike,
+                 col: SampledColumn, tol: float = 1e-14, maxiter: int = 60,
+                 du0: ArrayLike | None = None) -> tuple[NDArray, NDArray]:
     """Secant iteration on ``ln k`` of every column: ``(k, converged)``.
 
     Each column iterates on its own (its steps depend on its values only), in

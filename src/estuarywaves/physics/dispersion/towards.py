@@ -48,6 +48,8 @@ from estuarywaves.physics.dispersion.rayleigh import (
     secant_roots,
 )
 from estuarywaves.physics.profiles import (
+    Profile,
+    VectorProfile,
     as_vector,
     profile_parts,
     require_surface_frame,
@@ -93,7 +95,7 @@ def _projected_column(vec, cos_t, sin_t, z) -> SampledColumn:
 def solve_towards(
     omega: ArrayLike,
     theta: ArrayLike,
-    profile,
+    profile: Profile | VectorProfile,
     g: float = 9.81,
     *,
     depth: float | None = None,
@@ -163,7 +165,7 @@ def solve_towards(
 def wavenumber_towards(
     omega: ArrayLike,
     theta: ArrayLike,
-    profile,
+    profile: Profile | VectorProfile,
     g: float = 9.81,
     depth: float | None = None,
     *,
@@ -206,7 +208,7 @@ def linear_modes_towards(
     omega: ArrayLike,
     theta: ArrayLike,
     k: ArrayLike,
-    profile,
+    profile: Profile | VectorProfile,
     z: ArrayLike,
     depth: float | None = None,
 ) -> LinearModes:
