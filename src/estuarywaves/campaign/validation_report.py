@@ -8,16 +8,22 @@ the models apart.
 from __future__ import annotations
 
 import re
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
-if TYPE_CHECKING:
-    from estuarywaves.campaign.validation import ValidationResult
-
 __all__ = ["summary_markdown", "band_table", "suspect_summary"]
+
+
+class _Validated(Protocol):
+    """What the report reads of a :class:`estuarywaves.campaign.validation.ValidationResult`:
+    its per-block table, the test's power and the run's parameters."""
+
+    blocks: pd.DataFrame
+    power: dict
+    parameters: dict
 
 
 def _fmt_blocks(n: float) -> str:
@@ -101,7 +107,7 @@ def suspect_summary(blocks: pd.DataFrame, include_suspect: bool) -> list[str]:
                "they are left out of the pooled statistics and z-scores.")]
 
 
-def summary_markdown(res: ValidationResult, record: xr.Dataset) -> str:
+def summary_markdown(res: _Validated, record: xr.Dataset) -> str:
     """The report: what was measured, what was predicted, and whether the data can tell."""
     p = res.power
     par = res.parameters

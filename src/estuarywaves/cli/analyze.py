@@ -24,7 +24,7 @@ import numpy as np
 from estuarywaves.cli.options import add_depth_option
 
 if TYPE_CHECKING:
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
 
 __all__ = ["build_analyze", "build_demo", "DEMO_CONFIG", "DEMO_OUTPUT"]
 

@@ -35,11 +35,11 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 from estuarywaves._version import __version__
 from estuarywaves.cli.analyze import build_analyze, build_demo
-from estuarywaves.cli.console import HelpFormatter, WarningLog, run_guarded, user_warnings
+from estuarywaves.cli.console import Builder, HelpFormatter, run_guarded, user_warnings
 from estuarywaves.cli.diagnose import build_diagnose
 from estuarywaves.cli.fit import build_fit
 from estuarywaves.cli.kernels import build_kernels
@@ -49,8 +49,6 @@ from estuarywaves.cli.validate import build_validate
 
 __all__ = ["SUBCOMMANDS", "build_parser", "main"]
 
-Runner = Callable[[argparse.Namespace, WarningLog], int]
-Builder = Callable[[argparse.ArgumentParser], Runner]
 
 
 #: Subcommand name → builder; add entries here to add subcommands.

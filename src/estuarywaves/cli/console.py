@@ -25,6 +25,8 @@ from estuarywaves.campaign.warning_summary import group_warnings
 from estuarywaves.runtime.errors import EstuaryWavesError, EstuaryWavesWarning, UsageError
 
 __all__ = [
+    "Builder",
+    "Runner",
     "WarningLog",
     "user_warnings",
     "run_guarded",
@@ -157,3 +159,10 @@ class HelpFormatter(argparse.HelpFormatter):
         if action.default is None:
             return text
         return text + " (default: %(default)s)"
+
+
+#: A subcommand's runner: ``runner(args, warnings) -> exit status``.
+Runner = Callable[[argparse.Namespace, WarningLog], int]
+
+#: What builds a subcommand: it adds the options to its parser and returns its runner.
+Builder = Callable[[argparse.ArgumentParser], Runner]

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 if TYPE_CHECKING:
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
 
 __all__ = ["build_fit"]
 

@@ -25,7 +25,7 @@ from estuarywaves.cli.options import (
 if TYPE_CHECKING:
     import pandas as pd
 
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
     from estuarywaves.physics.second_order import KernelInfo
 
 __all__ = ["build_kernels", "kernel_pairs"]

@@ -20,7 +20,7 @@ if TYPE_CHECKING:
     import pandas as pd
     import xarray as xr
 
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
 
 __all__ = ["build_read", "spectra_table"]
 

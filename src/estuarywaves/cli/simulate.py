@@ -24,7 +24,7 @@ from estuarywaves.cli.options import (
 )
 
 if TYPE_CHECKING:
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
 
 __all__ = ["build_simulate"]
 

@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from estuarywaves.cli.app import Runner
+    from estuarywaves.cli.console import Runner
 
 __all__ = ["build_validate"]
 
