@@ -342,11 +342,13 @@ def select_for_ensembles(cfg: CampaignConfig, states: Sequence[SeaStateInput],
 
 
 def _ensemble_cost(task: EnsembleTask) -> float:
-    """Relative cost of an ensemble task: the kernels dominate it, the directional ones most,
-    those of a curved profile more than the closed form of an uncurved one."""
+    """Relative cost of an ensemble task: the kernels and the frame mapping dominate it, the
+    directional ones most, those of a curved profile (Rayleigh solves) several times the
+    closed forms of an uncurved one."""
+    curved = not getattr(task.profile, "is_linear", False)
     if task.spreading is not None:
-        return 8.0
-    return 1.0 if getattr(task.profile, "is_linear", False) else 4.0
+        return 24.0 if curved else 4.0
+    return 2.0 if curved else 1.0
 
 
 def simulate_selected(cfg: CampaignConfig, states: Sequence[SeaStateInput],

@@ -170,16 +170,15 @@ class ZeroSurfaceShearProfile(Profile):
     def _above(self, xi: NDArray, s: float, q: float, u0: float, nu: int) -> NDArray:
         """Derivative ``nu`` of ``U`` in and above the taper layer (class docstring)."""
         tau = self.taper
-        if nu == 0:
-            return u0 + tau * (
-                s * (xi - xi**3 + 0.5 * xi**4) + q * tau * (0.5 * xi**2 - 2.0 * xi**3 / 3.0
-                                                             + 0.25 * xi**4)
-            )
+        qt = q * tau
+        if nu == 0:  # the polynomials of the class docstring in Horner form
+            return u0 + tau * xi * (s + xi * (0.5 * qt + xi * (-s - (2.0 / 3.0) * qt
+                                                               + xi * (0.5 * s + 0.25 * qt))))
         if tau <= 0:
             return np.zeros_like(xi)
         if nu == 1:
-            return s * (1.0 - 3.0 * xi**2 + 2.0 * xi**3) + q * tau * (xi - 2.0 * xi**2 + xi**3)
-        return (s * (6.0 * xi**2 - 6.0 * xi) + q * tau * (1.0 - 4.0 * xi + 3.0 * xi**2)) / tau
+            return s + xi * (qt + xi * (-3.0 * s - 2.0 * qt + xi * (2.0 * s + qt)))
+        return (qt + xi * (-6.0 * s - 4.0 * qt + xi * (6.0 * s + 3.0 * qt))) / tau
 
     def _join(self, z: NDArray, xi: NDArray, below: NDArray, nu: int) -> NDArray:
         """``below`` (the base's derivative ``nu``) up to ``z_top``, the layer's above it."""

@@ -621,9 +621,10 @@ def _towards_roots(omega_abs: NDArray, theta: NDArray, current: VectorProfile, g
     its own direction, one vectorised solve per step), by the secant method
     from the first-branch root of the uniform current ``u₀(θ)``
     (:func:`_uniform_roots`) and its closed-form Newton step; converged when
-    ``|G| ≤ 10⁻¹³ ω_a`` or the step is below ``10⁻¹³ ω``.  ``k`` and the
-    Jacobian ``1 + u₀ dk/dω`` (central difference, one more solve) are those of
-    the dispersion solve at the root.  Returns ``(ω, k, u₀, jac, done)``;
+    ``|G| ≤ 10⁻¹³ ω_a`` or the step is below ``10⁻¹³ ω``.  ``k`` is that of the
+    last iterate's dispersion solve (the finer grid, without the Richardson
+    estimate), and the Jacobian ``1 + u₀ dk/dω`` a central difference (one more
+    solve of ``ω ± δω``).  Returns ``(ω, k, u₀, jac, done)``;
     components not ``done`` (no uniform-current root, a critical layer, no
     convergence, or a root on the second branch) are left to the bracketed
     solve of their direction.
@@ -634,14 +635,16 @@ def _towards_roots(omega_abs: NDArray, theta: NDArray, current: VectorProfile, g
     n = omega_abs.size
 
     def k_of(w, sel):
-        res = dispersion.solve_towards(w, theta[sel], eng, g, depth=depth)
+        # k of the finer grid; the mapping does not use the Richardson estimate
+        res = dispersion.solve_towards(w, theta[sel], eng, g, depth=depth, estimate_error=False)
         return np.where(res.converged & ~res.critical, res.k, np.nan)
 
     w0 = _uniform_roots(omega_abs, u0, g, depth)
     active = np.flatnonzero(np.isfinite(w0))
     omega = np.full(n, np.nan)
+    k = np.full(n, np.nan)
     if active.size == 0:
-        return omega, omega.copy(), u0, omega.copy(), np.zeros(n, bool)
+        return omega, k, u0, omega.copy(), np.zeros(n, bool)
     a = w0[active]
     fa = a + u0[active] * k_of(a, active) - omega_abs[active]
     k_u = no_current_wavenumber(a, g, depth)
@@ -652,22 +655,20 @@ def _towards_roots(omega_abs: NDArray, theta: NDArray, current: VectorProfile, g
         idx, a, fa, b = active[good], a[good], fa[good], b[good]
         if idx.size == 0:
             break
-        fb = b + u0[idx] * k_of(b, idx) - omega_abs[idx]
+        kb = k_of(b, idx)
+        fb = b + u0[idx] * kb - omega_abs[idx]
         done = np.isfinite(fb) & ((np.abs(fb) <= _ROOT_RTOL * omega_abs[idx])
                                   | (np.abs(b - a) <= _ROOT_RTOL * b))
-        omega[idx[done]] = b[done]
+        omega[idx[done]], k[idx[done]] = b[done], kb[done]
         keep = ~done & np.isfinite(fb) & (fb != fa)
         nxt = b[keep] - fb[keep] * (b[keep] - a[keep]) / (fb[keep] - fa[keep])
         active, a, fa, b = idx[keep], b[keep], fb[keep], nxt
     found = np.flatnonzero(np.isfinite(omega))
-    k = np.full(n, np.nan)
     jac = np.full(n, np.nan)
     if found.size:
         w = omega[found]
         h = _DERIVATIVE_STEP * w
-        k3 = k_of(np.concatenate([w, w + h, w - h]), np.tile(found, 3))
-        kk, kp, km = np.split(k3, 3)
-        k[found] = kk
+        kp, km = np.split(k_of(np.concatenate([w + h, w - h]), np.tile(found, 2)), 2)
         jac[found] = 1.0 + u0[found] * (kp - km) / (2.0 * h)
     done = np.isfinite(k) & (jac > 0)
     return omega, k, u0, jac, done

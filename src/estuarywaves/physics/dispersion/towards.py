@@ -69,12 +69,15 @@ def _direction_groups(vec, theta: NDArray) -> list[tuple[NDArray, float]]:
     zero to round-off (:meth:`estuarywaves.physics.profiles.VectorProfile.along`), and its
     levels and length scale are those of the components it keeps.
     """
+    directions, which = np.unique(theta, return_inverse=True)
+    which = np.ravel(which)
     groups: dict[tuple[int, ...], list[int]] = {}
-    for i, th in enumerate(theta):
-        key = tuple(id(p) for p in (profile_parts(vec.along(float(th))) or
-                                    (vec.along(float(th)),)))
-        groups.setdefault(key, []).append(i)
-    return [(np.asarray(v), float(theta[v[0]])) for v in groups.values()]
+    for j, th in enumerate(directions):
+        along = vec.along(float(th))
+        key = tuple(id(p) for p in (profile_parts(along) or (along,)))
+        groups.setdefault(key, []).append(j)
+    members = [np.flatnonzero(np.isin(which, v)) for v in groups.values()]
+    return [(m, float(theta[m[0]])) for m in sorted(members, key=lambda m: int(m[0]))]
 
 
 def _projected_values(vec, cos_t, sin_t, z):
@@ -100,6 +103,7 @@ def solve_towards(
     *,
     depth: float | None = None,
     n_steps: int = DISPERSION_STEPS,
+    estimate_error: bool = True,
 ) -> DispersionResult:
     """:func:`solve` for waves travelling towards ``theta`` on a horizontal current.
 
@@ -110,7 +114,9 @@ def solve_towards(
     :func:`solve` on ``profile.along(θ_i)``, vectorised over all components
     (those whose projections keep the same current components share one
     call), so that a sea with a direction per component costs little more
-    than one with a single direction.
+    than one with a single direction.  ``estimate_error`` as in :func:`solve`:
+    without it the coarser grid's solve is skipped (``error`` NaN) and ``k``
+    is the same, that of the finer grid.
     """
     vec = as_vector(profile)
     om = check_omega(omega).ravel()
@@ -145,15 +151,19 @@ def solve_towards(
         zf = integration_grid(z_b, ell, n_steps, bisected(nodes))
         fine = _projected_column(vec, c, s, zf)
         k_f, ok_f = secant_roots(w, column, g, guess, fine, du0=du0)
-        zc = integration_grid(z_b, ell, n_steps // 2, nodes)
-        k_c, ok_c = secant_roots(w, column, g, np.where(ok_f, k_f, guess),
-                            _projected_column(vec, c, s, zc), du0=du0)
-        ok = ok_f & ok_c & (k_f > 0)
+        ok = ok_f & (k_f > 0)
+        if estimate_error:
+            zc = integration_grid(z_b, ell, n_steps // 2, nodes)
+            k_c, ok_c = secant_roots(w, column, g, np.where(ok_f, k_f, guess),
+                                     _projected_column(vec, c, s, zc), du0=du0)
+            ok &= ok_c
+            out["error"][idx] = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
+        else:
+            out["error"][idx] = np.nan
         zcrit = critical_levels_of(np.where(ok, k_f, guess), w, fine.U0, fine.dU0, fine.d2U0,
                                     zf)
         crit = np.isfinite(zcrit)
         out["k"][idx] = np.where(ok & ~crit, k_f, np.nan)
-        out["error"][idx] = np.where(ok, 2.0 * np.abs(k_f - k_c) / 15.0, np.nan)
         out["z_critical"][idx] = zcrit
         flags["critical"][idx] = crit
         flags["converged"][idx] = ok
