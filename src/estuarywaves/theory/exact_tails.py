@@ -90,6 +90,9 @@ RATE_ERROR_BOUND = 5e-3
 #: Highest level, in Hs, to which the expected largest crest follows the up-crossing rate.
 LARGEST_CREST_LIMIT = 4.0
 
+#: Levels whose rates the expected largest crest computes together, ahead of its walk.
+_PREFETCH = 8
+
 #: Largest ``max |λ_k|`` (``SecondOrderTails.nonlinearity``) for which
 #: :data:`RATE_ERROR_BOUND` is stated: beyond it (steep seas on strong opposing
 #: shear, ``k_p Hs/2 ≳ 0.3``) the error grows (docs/rogue_probability.md, §6).
@@ -502,6 +505,29 @@ class _RateTable:
                                                     rtol=self.rtol)[0])
         return self.rates[key]
 
+    def prefetch(self, start: float, step: float, ratio: float, bounds: tuple[float, float],
+                 ) -> None:
+        """Compute, in one solve, the rates of the levels of a walk from ``start`` by
+        ``step`` (rounded as the walk rounds them, within ``bounds``) up to where a
+        Gaussian tail through ``ν⁺(start)`` reaches ``ν⁺/ν⁺(0) = ratio``, and one more."""
+        now = self.rates[round(float(start), 12)] / self.zero
+        if not (0.0 < now < 1.0 and start > 0):
+            return
+        width = start / np.sqrt(-np.log(now))
+        goal = width * np.sqrt(max(-np.log(ratio), 0.0))
+        keys, x = [], start
+        while len(keys) < _PREFETCH:
+            x = round(x + step, 12)
+            if not bounds[0] - 1e-12 <= x <= bounds[1] + 1e-12:
+                break
+            if x not in self.rates:
+                keys.append(x)
+            if (x - goal) * np.sign(step) > 0:
+                break
+        if len(keys) > 1:
+            values = upcrossing_rate(self.form, np.array(keys) * self.hs, rtol=self.rtol)
+            self.rates.update(zip(keys, (float(v) for v in values), strict=True))
+
     def largest(self, t: float, step: float) -> float:
         if not (np.isfinite(t) and t > 0):
             raise ValueError(
@@ -510,10 +536,12 @@ class _RateTable:
         while t * self.rate(top) > 1e-7:
             if top >= LARGEST_CREST_LIMIT:
                 return np.nan  # a tail this heavy is far outside second-order theory
+            self.prefetch(top, step, 1e-7 / (t * self.zero), (0.0, LARGEST_CREST_LIMIT))
             top = round(top + step, 12)
         positive = sorted(x for x in self.rates if x > 0)
         bottom = positive[0] if positive else step
         while np.exp(-t * self.rate(bottom)) > 1e-9 and bottom > step / 2:
+            self.prefetch(bottom, -step, -np.log(1e-9) / (t * self.zero), (step / 2, top))
             bottom = round(bottom - step, 12)
         xs = np.array(sorted(x for x in self.rates if bottom - 1e-12 <= x <= top + 1e-12))
         log_rate = PchipInterpolator(xs, np.log(np.maximum([self.rates[x] for x in xs],

@@ -187,9 +187,17 @@ class SampledProfile(Profile):
 
     def _fitted(self, z: NDArray, nu: int) -> NDArray[np.float64]:
         if self.method == "polynomial":
-            poly = self._fit if nu == 0 else self._fit.deriv(nu)  # type: ignore[attr-defined]
-            return np.asarray(poly(z), dtype=float)
+            return np.asarray(self._polynomial(nu)(z), dtype=float)
         return np.asarray(self._fit(z, nu=nu), dtype=float)  # type: ignore[operator]
+
+    def _polynomial(self, nu: int):
+        """The fitted polynomial's derivative ``nu`` (0, 1 or 2), formed once."""
+        cached = self.__dict__.get("_polynomial_cache")
+        if cached is None:
+            fit = self._fit
+            cached = (fit, fit.deriv(1), fit.deriv(2))  # type: ignore[attr-defined]
+            object.__setattr__(self, "_polynomial_cache", cached)
+        return cached[nu]
 
     def _tail_constants(self) -> tuple[float, float, float]:
         cached = self.__dict__.get("_tail_cache")
