@@ -87,6 +87,30 @@ def test_zero_shear_is_constant_above_the_top_bin():
     assert np.all(np.abs(np.diff(t.profile.dU(ztap))) < 0.01)
 
 
+@pytest.mark.parametrize(("slope", "curvature"), [(0.037, -0.013), (-0.21, 0.4), (0.0, 0.05)])
+def test_zero_shear_taper_is_the_hermite_blend(slope, curvature):
+    """The taper layer's ``U, U', U''`` against the class docstring's polynomials, and
+    ``U' = U'' = 0`` exactly from the layer's top up (the surface included)."""
+    base = profiles.exponential(0.3, 0.0)
+    taper, z_top = 0.7, -1.35
+    prof = ex.ZeroSurfaceShearProfile(base, z_top, taper)
+    object.__setattr__(prof, "_top_cache", (slope, curvature, 0.25))
+    z = np.linspace(z_top, 0.0, 401)[1:]  # above the top bin (the base's own below)
+    xi = np.clip((z - z_top) / taper, 0.0, 1.0)
+    s, qt = slope, curvature * taper
+    du = s * (1 - 3 * xi**2 + 2 * xi**3) + qt * (xi - 2 * xi**2 + xi**3)
+    d2u = (s * (6 * xi**2 - 6 * xi) + qt * (1 - 4 * xi + 3 * xi**2)) / taper
+    u = 0.25 + taper * (s * (xi - xi**3 + xi**4 / 2) + qt * (xi**2 / 2 - 2 * xi**3 / 3
+                                                             + xi**4 / 4))
+    got = prof.derivatives(z)
+    for value, expected in zip(got, (u, du, d2u), strict=True):
+        np.testing.assert_allclose(value, expected, rtol=0, atol=1e-14)
+    above = z >= z_top + taper
+    assert above.sum() > 100
+    assert np.all(got[1][above] == 0.0) and np.all(got[2][above] == 0.0)
+    assert np.all(got[0][above] == got[0][-1])
+
+
 def test_methods_differ_as_expected():
     # opposing shear strongest near the top: U' grows towards the surface
     u = 0.8 * np.exp(Z / 4.0)

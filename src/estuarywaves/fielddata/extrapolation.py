@@ -176,9 +176,10 @@ class ZeroSurfaceShearProfile(Profile):
                                                                + xi * (0.5 * s + 0.25 * qt))))
         if tau <= 0:
             return np.zeros_like(xi)
+        rest = 1.0 - xi  # factored, so that U' and U'' are exactly 0 from the layer's top up
         if nu == 1:
-            return s + xi * (qt + xi * (-3.0 * s - 2.0 * qt + xi * (2.0 * s + qt)))
-        return (qt + xi * (-6.0 * s - 4.0 * qt + xi * (6.0 * s + 3.0 * qt))) / tau
+            return rest * rest * (s * (1.0 + 2.0 * xi) + qt * xi)
+        return rest * (qt * (1.0 - 3.0 * xi) - 6.0 * s * xi) / tau
 
     def _join(self, z: NDArray, xi: NDArray, below: NDArray, nu: int) -> NDArray:
         """``below`` (the base's derivative ``nu``) up to ``z_top``, the layer's above it."""
