@@ -16,6 +16,7 @@ from estuarywaves.fielddata.jonswap_fit import (
     fit_jonswap_1d,
     flag_legend,
     jonswap_f,
+    jonswap_f_jacobian,
 )
 from estuarywaves.seas import spectra
 
@@ -31,6 +32,25 @@ def test_jonswap_f_matches_engine_spectrum():
     m0 = np.sum(0.5 * (e[1:] + e[:-1]) * np.diff(F))
     assert 4 * np.sqrt(m0) == pytest.approx(TRUE["hs"], rel=1e-12)
     assert F[np.argmax(e)] == pytest.approx(TRUE["fp"])
+
+
+@pytest.mark.parametrize("params", [(2.1, 0.1, 3.3, 0.07, 0.09), (0.6, 0.23, 1.4, 0.11, 0.05),
+                                    (4.0, 0.071, 7.0, 0.05, 0.13)])
+def test_jonswap_f_jacobian_matches_central_differences(params):
+    """Every column of the closed-form Jacobian against a central difference of
+    ``jonswap_f`` (relative step 1e-6: truncation about 1e-12, round-off about 1e-10)."""
+    f = np.linspace(0.04, 0.45, 64)
+    jac = jonswap_f_jacobian(f, *params)
+    assert jac.shape == (f.size, 5)
+    scale = np.max(np.abs(jonswap_f(f, *params)))
+    for j in range(5):
+        h = 1e-6 * params[j]
+        up, down = list(params), list(params)
+        up[j] += h
+        down[j] -= h
+        fd = (jonswap_f(f, *up) - jonswap_f(f, *down)) / (2 * h)
+        np.testing.assert_allclose(jac[:, j] * params[j], fd * params[j], rtol=0,
+                                   atol=1e-7 * scale, err_msg=f"parameter {j}")
 
 
 def test_recovers_parameters_within_reported_uncertainty():

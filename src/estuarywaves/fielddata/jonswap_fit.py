@@ -57,6 +57,7 @@ __all__ = [
     "flag_legend",
     "JonswapFit",
     "jonswap_f",
+    "jonswap_f_jacobian",
     "fit_jonswap_1d",
     "fit_jonswap",
 ]
@@ -122,6 +123,67 @@ def jonswap_f(
     """
     f = np.asarray(freq, dtype=float)
     return 2.0 * np.pi * jonswap(2.0 * np.pi * f, hs, 2.0 * np.pi * fp, gamma, sigma_a, sigma_b)
+
+
+def jonswap_f_jacobian(
+    freq: ArrayLike,
+    hs: float,
+    fp: float,
+    gamma: float = 3.3,
+    sigma_a: float = 0.07,
+    sigma_b: float = 0.09,
+) -> NDArray[np.float64]:
+    r"""Derivatives of :func:`jonswap_f` with respect to ``(hs, fp, γ, σ_a, σ_b)``.
+
+    With ``E = (hs²/16) F/m_F``, ``F = f⁻⁵ exp[−(5/4)(f_p/f)⁴] γ^b`` and ``m_F``
+    the trapezoidal integral of ``F`` over ``freq`` (the normalisation of
+    :func:`jonswap_f`), ``∂E/∂hs = 2E/hs`` and, for the shape parameters,
+    ``∂E/∂p = E (∂_p ln F − m_F⁻¹ ∫ F ∂_p ln F df)``, with
+
+    .. math::
+
+        ∂_{f_p} \ln F = −5 f_p^3/f^4 + \ln γ\, b\, (f − f_p) f/(σ^2 f_p^3),\quad
+        ∂_γ \ln F = b/γ,\quad
+        ∂_{σ} \ln F = \ln γ\, b\, (f − f_p)^2/(σ^3 f_p^2)
+
+    (``σ = σ_a`` at ``f ≤ f_p``, ``σ_b`` above; the derivative by the other is 0).
+
+    Parameters
+    ----------
+    freq : array_like, shape (n,)
+        Frequencies, Hz, > 0 and increasing.
+    hs, fp, gamma, sigma_a, sigma_b : float
+        As in :func:`jonswap_f` (m, Hz and nondimensional).
+
+    Returns
+    -------
+    ndarray, shape (n, 5)
+        ``∂E/∂p`` in m²/Hz per unit of each parameter.
+    """
+    f = np.asarray(freq, dtype=float)
+    e = jonswap_f(f, hs, fp, gamma, sigma_a, sigma_b)
+    below = f <= fp
+    sig = np.where(below, sigma_a, sigma_b)
+    b = np.exp(-((f - fp) ** 2) / (2.0 * sig**2 * fp**2))
+    log_gamma = np.log(gamma)
+    peak = log_gamma * b * (f - fp) ** 2 / (sig**3 * fp**2)
+    shape = np.stack([
+        -5.0 * fp**3 / f**4 + log_gamma * b * (f - fp) * f / (sig**2 * fp**3),
+        b / gamma,
+        np.where(below, peak, 0.0),
+        np.where(below, 0.0, peak),
+    ], axis=1)
+    # the normalisation's share: the E-weighted mean of ∂ ln F (E ∝ F, same trapezoid)
+    weights = np.zeros_like(f)
+    if f.size > 1:
+        d = np.diff(f)
+        weights[:-1] += 0.5 * d
+        weights[1:] += 0.5 * d
+    mean = (weights * e) @ shape / float(weights @ e)
+    out = np.empty((f.size, 5))
+    out[:, 0] = 2.0 * e / hs
+    out[:, 1:] = e[:, None] * (shape - mean[None, :])
+    return out
 
 
 @dataclass(frozen=True)
@@ -272,9 +334,7 @@ def fit_jonswap_1d(
     if weighting == "relative":
         sigma = np.maximum(ev, 1e-3 * ev.max())
 
-    def model(_: NDArray[np.float64], *p: float) -> NDArray[np.float64]:
-        # the model is normalised on the full band grid, then sampled at the valid bins
-        return jonswap_f(fb, *p)[valid]
+    model = _BandModel(fb, valid)
 
     ss_tot = float(np.sum((ev - ev.mean()) ** 2))
     gammas = [start["gamma"]] if p0 and "gamma" in p0 else list(gamma_starts or (3.3,))
@@ -413,6 +473,21 @@ def fit_jonswap(
     return ds
 
 
+@dataclass(frozen=True, eq=False)
+class _BandModel:
+    """:func:`jonswap_f` normalised on the band's grid ``freq``, sampled at its ``valid``
+    bins, and its Jacobian (:func:`jonswap_f_jacobian`), in the form ``curve_fit`` calls."""
+
+    freq: NDArray[np.float64]
+    valid: NDArray[np.bool_]
+
+    def __call__(self, _: NDArray[np.float64], *p: float) -> NDArray[np.float64]:
+        return jonswap_f(self.freq, *p)[self.valid]
+
+    def jacobian(self, _: NDArray[np.float64], *p: float) -> NDArray[np.float64]:
+        return jonswap_f_jacobian(self.freq, *p)[self.valid]
+
+
 def _check_inputs(f: NDArray[np.float64], e: NDArray[np.float64], weighting: str) -> None:
     """Raise :class:`ValueError` unless ``f`` (Hz) is 1-D, finite, > 0 and strictly
     increasing, ``e`` has its shape, and ``weighting`` is ``"uniform"`` or ``"relative"``."""
@@ -430,7 +505,7 @@ def _check_inputs(f: NDArray[np.float64], e: NDArray[np.float64], weighting: str
 
 
 def _best_fit(
-    model: Callable[..., NDArray[np.float64]],
+    model: _BandModel,
     fv: NDArray[np.float64],
     ev: NDArray[np.float64],
     sigma: NDArray[np.float64] | None,
@@ -468,6 +543,7 @@ def _best_fit(
                     sigma=sigma,
                     bounds=(lower, upper),
                     method="trf",
+                    jac=model.jacobian,
                     x_scale="jac",
                     max_nfev=2000,
                 )
