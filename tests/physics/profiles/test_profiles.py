@@ -200,6 +200,23 @@ def test_delta_closed_form_for_exponential(alpha: float, beta: float, g: float) 
     np.testing.assert_allclose(got, exact, rtol=1e-12)
 
 
+@pytest.mark.parametrize(("alpha", "beta"), [(2.5, 0.3), (0.7, -1.2), (10.0, 0.05)])
+def test_delta_of_the_guess_order_is_within_its_stated_accuracy(alpha: float, beta: float,
+                                                                  ) -> None:
+    """The starting guesses' quadrature (GUESS_ORDER nodes per panel) against the closed
+    form: within 1e-5, and not as close as the accurate order (it is a different rule)."""
+    from estuarywaves.physics.profiles.shear_integrals import GUESS_ORDER
+
+    k = np.geomspace(0.01, 50.0, 40)
+    prof = P.exponential(alpha, beta)
+    exact = np.sqrt(k / 9.81) * alpha * beta / (alpha + 2 * k)
+    guess = P.weak_shear_delta(k, prof, order=GUESS_ORDER)
+    np.testing.assert_allclose(guess, exact, rtol=1e-5)
+    assert np.max(np.abs(guess / exact - 1)) > 1e-11
+    with pytest.raises(ValueError, match="order must be one of"):
+        P.weak_shear_delta(k, prof, order=5)
+
+
 @pytest.mark.parametrize("shear", [-0.5, -0.1, 0.2, 0.5])
 def test_delta_omega_for_linear_shear(shear: float) -> None:
     omega = np.linspace(0.3, 3.0, 20)

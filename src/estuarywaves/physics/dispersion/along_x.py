@@ -54,6 +54,7 @@ from estuarywaves.physics.profiles import (
     require_surface_frame,
     weak_shear_delta_omega,
 )
+from estuarywaves.physics.profiles.shear_integrals import GUESS_ORDER
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import water_column
 from estuarywaves.runtime.chunking import chunked_over
@@ -160,7 +161,8 @@ def solve(
             critical=np.zeros(shape, bool), z_critical=np.full(shape, np.nan),
             converged=np.ones(shape, bool))
     try:
-        dw = weak_shear_delta_omega(om, profile, g, column.depth)
+        dw = weak_shear_delta_omega(om, profile, g, column.depth,
+                                            order=GUESS_ORDER)
         guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
     except Exception:  # pragma: no cover - exotic user profiles
         guess = k0

@@ -56,6 +56,7 @@ from estuarywaves.physics.profiles import (
     weak_shear_delta_omega,
 )
 from estuarywaves.physics.profiles.horizontal import ZERO_WEIGHT
+from estuarywaves.physics.profiles.shear_integrals import GUESS_ORDER
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.physics.water_column import water_column
 
@@ -139,8 +140,10 @@ def solve_towards(
         s = np.where(np.abs(s) > ZERO_WEIGHT * big, s, 0.0)
         k0 = no_current_wavenumber(w, g, column.depth)
         try:
-            dw = (c * weak_shear_delta_omega(w, vec.u_x, g, column.depth)
-                  + s * weak_shear_delta_omega(w, vec.u_y, g, column.depth))
+            dw = (c * weak_shear_delta_omega(w, vec.u_x, g, column.depth,
+                                              order=GUESS_ORDER)
+                  + s * weak_shear_delta_omega(w, vec.u_y, g, column.depth,
+                                              order=GUESS_ORDER))
             guess = k0 * np.clip(1.0 + dw, 0.3, 3.0)
         except Exception:  # pragma: no cover - exotic user profiles
             guess = k0

@@ -26,10 +26,15 @@ from estuarywaves.physics.profiles.measured import SampledProfile
 from estuarywaves.physics.profiles.structure import breakpoints, derived, profile_tree
 from estuarywaves.physics.still_water import no_current_wavenumber, phase_to_group_ratio
 
-__all__ = ["weighted_shear", "weak_shear_delta", "weak_shear_delta_omega"]
+__all__ = ["ACCURATE_ORDER", "GUESS_ORDER", "weighted_shear", "weak_shear_delta",
+           "weak_shear_delta_omega"]
 
 
-_GAUSS_16 = np.polynomial.legendre.leggauss(16)
+#: Gauss-Legendre nodes per panel of :func:`weighted_shear` (the default, about 1e-14
+#: relative), and of the starting guesses of the dispersion solves (about 1e-6).
+ACCURATE_ORDER = 16
+GUESS_ORDER = 4
+_GAUSS = {n: np.polynomial.legendre.leggauss(n) for n in (GUESS_ORDER, ACCURATE_ORDER)}
 
 
 #: Wavenumbers per block of :func:`weighted_shear` (bounds the weight matrix's memory).
@@ -72,6 +77,8 @@ def weighted_shear(
     lower: float = -np.inf,
     upper: float = 0.0,
     depth: float | None = None,
+    *,
+    order: int = ACCURATE_ORDER,
 ) -> NDArray[np.float64]:
     """``∫_lower^upper U'(z) w(z) dz`` for each ``k`` (the wave-weighted shear).
 
@@ -79,7 +86,8 @@ def weighted_shear(
     ``w = sinh 2k(z + h)/sinh 2kh`` on depth ``h`` (the first-order Doppler
     weight of Kirby & Chen 1989, written for ``U'``; it tends to ``e^{2kz}``),
     taken as ``e^{2kz}`` where ``2kh > 700``.  The integral is
-    taken on Gauss-Legendre panels (16 nodes) shared by all ``k`` of the call:
+    taken on Gauss-Legendre panels (``order`` nodes, 16 by default) shared by all ``k``
+    of the call:
     edges at ``z = −0.25·2^j/(2k_max)``, ``j = −20, −19, …`` (in ``s = −2kz``
     the edges ``0.25·2^j`` of the largest ``k``, finer for the others:
     resolving shear confined to a layer much thinner than the wavelength) and
@@ -88,7 +96,8 @@ def weighted_shear(
     deepest sample of a sampled profile (its exponential tail), truncated at
     ``z = −40/k_min`` (``s = 80`` of the longest wave) and at the profile's
     uniform level ``z_min``.  ``U'`` is evaluated
-    once, on the shared nodes.  About 1e-14 relative for smooth ``U'``.
+    once, on the shared nodes.  About 1e-14 relative for smooth ``U'`` with 16
+    nodes; :data:`GUESS_ORDER` nodes give a starting guess.
 
     Parameters
     ----------
@@ -100,6 +109,8 @@ def weighted_shear(
         ``max(z_min, −40/k_min, −h)``).
     depth : float or None
         Water depth ``h`` (``None``: deep water).
+    order : int
+        Gauss-Legendre nodes per panel: :data:`ACCURATE_ORDER` or :data:`GUESS_ORDER`.
 
     Returns
     -------
@@ -124,7 +135,9 @@ def weighted_shear(
     if not z_bot < z_top:
         return out.reshape(k.shape)
     edges = _panel_edges(k_min, k_max, z_bot, z_top, _tail_edges(profile))
-    nodes, weights = _GAUSS_16
+    if order not in _GAUSS:
+        raise ValueError(f"weighted_shear: order must be one of {sorted(_GAUSS)}, got {order!r}")
+    nodes, weights = _GAUSS[order]
     a, b = edges[:-1, None], edges[1:, None]
     zq = (0.5 * (a + b) + 0.5 * (b - a) * nodes[None, :]).ravel()
     wq = (0.5 * (b - a) * weights[None, :]).ravel() * np.asarray(profile.dU(zq), dtype=float)
@@ -152,7 +165,8 @@ def weighted_shear(
 
 
 def weak_shear_delta(
-    k: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None
+    k: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None, *,
+    order: int = ACCURATE_ORDER,
 ) -> NDArray[np.float64]:
     """Weak-shear parameter ``δ(k)``.
 
@@ -187,21 +201,24 @@ def weak_shear_delta(
     if np.any(~(k > 0)):
         raise ValueError("weak_shear_delta: k must be > 0")
     tanh = 1.0 if depth is None else np.tanh(k * float(depth))
-    return np.sqrt(k / (g * tanh)) * weighted_shear(k, profile, depth=depth)
+    return np.sqrt(k / (g * tanh)) * weighted_shear(k, profile, depth=depth, order=order)
 
 
 def weak_shear_delta_omega(
-    omega: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None
+    omega: ArrayLike, profile: Profile, g: float = 9.81, depth: float | None = None, *,
+    order: int = ACCURATE_ORDER,
 ) -> NDArray[np.float64]:
     """Frequency form ``δ_ω(ω) = (c/c_g) δ(k₀)`` (``2 δ(ω²/g)`` in deep water).
 
     To first order, ``k(ω) ≈ k₀ (1 + δ_ω)`` with ``k₀`` the still-water
     wavenumber (``ω²/g`` in deep water, paper appendix D): at fixed ω a phase
     speed change ``−c₀δ`` changes ``k`` by ``k c₀ δ/c_g``.  Opposing shear
-    (``U' > 0``) gives ``δ_ω > 0`` and a shorter wave.
+    (``U' > 0``) gives ``δ_ω > 0`` and a shorter wave.  ``order``: that of
+    :func:`weighted_shear`.
     """
     omega = np.asarray(omega, dtype=float)
     if np.any(~(omega > 0)):
         raise ValueError("weak_shear_delta_omega: omega must be > 0")
     k0 = no_current_wavenumber(omega, g, depth)
-    return phase_to_group_ratio(k0, depth) * weak_shear_delta(k0, profile, g, depth)
+    return phase_to_group_ratio(k0, depth) * weak_shear_delta(k0, profile, g, depth,
+                                                              order=order)
