@@ -38,6 +38,8 @@ the kernel's support.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 import scipy.fft
 from numba import njit
@@ -127,6 +129,21 @@ def _deconvolve(modes, inverse, n, first, second):
         second[j] = v.imag * inverse[j]
 
 
+@functools.lru_cache(maxsize=8)
+def _kernel_transform(n_modes: int, n_fine: int, width: int, beta: float) -> NDArray[np.float64]:
+    """``φ̂(k)`` of the output modes, by Gauss–Legendre quadrature over ``|y| < w/2``; the
+    same for every transform of a record length (kept for the next, read-only)."""
+    q, wq = roots_legendre(4 * width + 40)
+    y = 0.5 * width * q
+    phi = np.exp(beta * (np.sqrt(1.0 - q * q) - 1.0)) * wq * (0.5 * width)
+    h = n_modes // 2
+    k = np.arange(max(h, n_modes - 1 - h) + 1)
+    half = np.cos((2.0 * np.pi / n_fine) * np.outer(k, y)) @ phi
+    out = half[np.abs(np.arange(n_modes) - h)]
+    out.flags.writeable = False
+    return out
+
+
 class _Points:
     """Start cells and kernel values of a fixed point set, sorted by cell."""
 
@@ -186,15 +203,8 @@ class RealTransform:
         self._grid = np.zeros(self.n_fine + 2 * (self.width + 1), dtype=complex)
 
     def _kernel_transform(self) -> NDArray[np.float64]:
-        """``φ̂(k)`` of the output modes, by Gauss–Legendre quadrature over ``|y| < w/2``."""
-        w = self.width
-        q, wq = roots_legendre(4 * w + 40)
-        y = 0.5 * w * q
-        phi = np.exp(self.beta * (np.sqrt(1.0 - q * q) - 1.0)) * wq * (0.5 * w)
-        h = self.n_modes // 2
-        k = np.arange(max(h, self.n_modes - 1 - h) + 1)
-        half = np.cos((2.0 * np.pi / self.n_fine) * np.outer(k, y)) @ phi
-        return half[np.abs(np.arange(self.n_modes) - h)]
+        """``φ̂(k)`` of the output modes (:func:`_kernel_transform`)."""
+        return _kernel_transform(self.n_modes, self.n_fine, self.width, self.beta)
 
     def sorted_order(self, which: int) -> NDArray[np.intp]:
         """The permutation from the given points to the stored order of set ``which``."""
