@@ -510,6 +510,7 @@ def _solve_bracketed(omega_abs: NDArray, u0: float, profile: Profile, g: float,
     """
     n = omega_abs.size
     omega = np.full(n, np.nan)
+    k_root = np.full(n, np.nan)
     status = np.zeros(n, dtype=np.int8)
     if u0 == 0.0:
         k, st = _wavenumbers(omega_abs, profile, g, depth)
@@ -544,16 +545,16 @@ def _solve_bracketed(omega_abs: NDArray, u0: float, profile: Profile, g: float,
             break
         x = np.where(fb != fa, b - fb * (b - a) / (fb - fa), 0.5 * (a + b))
         x = np.clip(x, a, b)
-        fx, _, stx = G(x)
+        fx, kx, stx = G(x)
         nan = ~np.isfinite(fx)
         if nan.any():  # a critical layer inside the bracket: try its midpoint
             x = np.where(nan, 0.5 * (a + b), x)
-            fx, _, stx = G(x)
+            fx, kx, stx = G(x)
         failed = ~np.isfinite(fx)
         status[idx[failed]] = np.where(stx[failed] == 2, 2, 3)
         done = ~failed & ((np.abs(fx) <= _ROOT_RTOL * omega_abs[idx])
                           | (b - a <= _ROOT_RTOL * b))
-        omega[idx[done]] = x[done]
+        omega[idx[done]], k_root[idx[done]] = x[done], kx[done]
         left = fx < 0
         a, b = np.where(left, x, a), np.where(left, b, x)
         fa, fb = (np.where(left, fx, np.where(side == 1, 0.5 * fa, fa)),
@@ -562,10 +563,10 @@ def _solve_bracketed(omega_abs: NDArray, u0: float, profile: Profile, g: float,
         keep = ~(done | failed)
         idx, a, b, fa, fb, side = idx[keep], a[keep], b[keep], fa[keep], fb[keep], side[keep]
     status[idx] = 3  # not converged (never seen; reported, not kept)
-    k, st = _wavenumbers(omega, profile, g, depth)
-    status = np.where((status == 0) & (st != 0), st, status)
+    # k of each root is that of its last iterate's solve
+    status = np.where((status == 0) & ~np.isfinite(k_root), 3, status)
     omega = np.where(status == 0, omega, np.nan)
-    return omega, np.where(status == 0, k, np.nan), status
+    return omega, np.where(status == 0, k_root, np.nan), status
 
 
 _REASONS = np.array(["", "blocked", "critical layer", "no wave"])
