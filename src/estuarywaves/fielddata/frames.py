@@ -133,6 +133,7 @@ BLOCKED_LIMIT = 0.05
 _DERIVATIVE_STEP = 1e-6
 #: Points of the scan for the blocking frequency's bracket (geometric over 4.3 decades).
 _BLOCKING_SCAN = 161
+_BLOCKING_NEWTON_STEPS = 12
 _ROOT_RTOL = 1e-13
 _MAX_ITER = 200
 #: Chebyshev nodes (in ``ln k₀``) of the interpolant of the roots on a sheared current.
@@ -306,6 +307,10 @@ def blocking_frequency(
     i = int(np.argmax(wa))
     lo, hi = grid[max(i - 1, 0)], grid[min(i + 1, grid.size - 1)]
 
+    found = _blocking_newton(float(grid[i]), (float(lo), float(hi)), u0, profile, g, depth)
+    if found is not None:
+        return found
+
     def f(x):
         kk, _ = _wavenumbers(np.array([x]), profile, g, depth)
         return -float(x + u0 * kk[0]) if np.isfinite(kk[0]) else np.inf
@@ -317,6 +322,38 @@ def blocking_frequency(
     w_star = float(res.x)
     k_star, _ = _wavenumbers(np.array([w_star]), profile, g, depth)
     return w_star + u0 * float(k_star[0]), w_star, float(k_star[0])
+
+
+def _blocking_newton(start: float, bracket: tuple[float, float], u0: float, profile: Profile,
+                     g: float, depth: float | None) -> tuple[float, float, float] | None:
+    """``(ω_a,max, ω*, k*)`` of :func:`blocking_frequency` by Newton's method on
+    ``dω_a/dω = 1 + u₀ dk/dω = 0`` from the scan's best ``start`` inside ``bracket``.
+
+    Each step is one dispersion solve of ``ω`` and ``ω(1 ± 10⁻⁴)``, whose central
+    differences give ``dω_a/dω`` and ``d²ω_a/dω²``; it ends when the step is below
+    ``10⁻¹¹ ω`` (the differences' round-off puts ``ω*`` within about 1e-10 of
+    itself; ``ω_a,max`` is stationary there, so its error is of the order of that
+    squared).  None when a step leaves the bracket, the curvature is not negative
+    or a solve fails: the caller falls back on Brent's method.
+    """
+    lo, hi = bracket
+    w = start
+    for _ in range(_BLOCKING_NEWTON_STEPS):
+        h = 1e-4 * w
+        k3, st = _wavenumbers(np.array([w - h, w, w + h]), profile, g, depth)
+        if np.any(st != 0):
+            return None
+        slope = 1.0 + u0 * (k3[2] - k3[0]) / (2.0 * h)
+        curvature = u0 * (k3[2] - 2.0 * k3[1] + k3[0]) / (h * h)
+        if not curvature < 0:
+            return None
+        step = -slope / curvature
+        if abs(step) <= 1e-11 * w:
+            return w + u0 * float(k3[1]), w, float(k3[1])
+        w += step
+        if not lo <= w <= hi:
+            return None
+    return None
 
 
 def _solve_intrinsic(omega_abs: NDArray, u0: float, profile: Profile, g: float,
