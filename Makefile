@@ -14,6 +14,8 @@ STAMP  := $(VENV)/.installed
 LOCK   := requirements/lock.txt
 TOOLS  := .venv-tools
 UV     := $(TOOLS)/bin/uv
+# The extras of the lock.
+EXTRAS := test parallel adcp docs
 # One resolution for the machine the lock is for; $(1) the extras.
 COMPILE = $(UV) pip compile pyproject.toml $(foreach e,$(1),--extra $(e)) \
           --python-version 3.11 --python-platform x86_64-unknown-linux-gnu --quiet
@@ -53,10 +55,10 @@ $(UV):
 	$(TOOLS)/bin/python -m pip install --quiet uv
 
 lock: $(UV)
-	$(call COMPILE,test parallel adcp) -o $(LOCK)
+	$(call COMPILE,$(EXTRAS)) -o $(LOCK)
 
 upgrade: $(UV)
-	$(call COMPILE,test parallel adcp) --upgrade -o $(LOCK)
+	$(call COMPILE,$(EXTRAS)) --upgrade -o $(LOCK)
 	rm -rf $(VENV)
 	$(MAKE) test
 
