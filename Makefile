@@ -20,7 +20,8 @@ EXTRAS := test parallel adcp docs
 COMPILE = $(UV) pip compile pyproject.toml $(foreach e,$(1),--extra $(e)) \
           --python-version 3.11 --python-platform x86_64-unknown-linux-gnu --quiet
 
-.PHONY: venv test slow demo paper bench lint lock upgrade lowest lowest-core lowest-adcp clean
+.PHONY: venv test slow demo paper bench lint docs docs-nogallery lock upgrade lowest lowest-core \
+        lowest-adcp clean
 
 $(STAMP): pyproject.toml $(LOCK)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -48,7 +49,17 @@ bench: $(STAMP)
 	$(PY) benchmarks/run_benchmarks.py
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests examples benchmarks
+	$(VENV)/bin/ruff check src tests examples benchmarks docs
+
+# The site, into docs/_build/html: warnings are errors, internal links are checked.  `docs`
+# executes the gallery (each example in its quick mode, docs/_ext/ew_docs/gallery.py);
+# `docs-nogallery` builds every page without running the examples.
+SPHINXBUILD := $(VENV)/bin/sphinx-build -W --keep-going -q -j auto
+docs: $(STAMP)
+	MPLBACKEND=Agg $(SPHINXBUILD) -b html docs docs/_build/html
+
+docs-nogallery: $(STAMP)
+	$(SPHINXBUILD) -b html -D plot_gallery=0 docs docs/_build/html-nogallery
 
 $(UV):
 	$(PYTHON) -m venv $(TOOLS)
@@ -85,5 +96,5 @@ lowest-core lowest-adcp: $(UV)
 	.venv-$@/bin/python -m pytest -q
 
 clean:
-	rm -rf $(VENV) .venv-lowest-core .venv-lowest-adcp $(TOOLS) build *.egg-info src/*.egg-info \
+	rm -rf docs/_build docs/auto_examples docs/api $(VENV) .venv-lowest-core .venv-lowest-adcp $(TOOLS) build *.egg-info src/*.egg-info \
 	       .pytest_cache

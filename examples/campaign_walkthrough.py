@@ -1,24 +1,24 @@
-# %% [markdown]
-# # A field campaign in ten steps
-#
-# This walkthrough takes one wave spectrum and two current profiles from the
-# files in `sample_data/` through the whole chain: read, fit, classify the
-# tide, project the current on the wave direction, continue it to the
-# surface, and see what the vertical shear does to the second-order wave
-# statistics.  Each `# %%` cell runs on its own in an editor that knows cells
-# (VS Code, Spyder, Jupytext); as a script it runs in well under a minute:
-#
-#     python examples/campaign_walkthrough.py [--output DIR] [--realisations R]
-#
-# **Demonstration only.**  The wave spectra (CDIP 036, Grays Harbor, WA,
-# February 2020) and the ADCP record (CMAR, Long Beach, St. Mary's Bay, Nova
-# Scotia, January 2019) come from different sites and different years (see
-# `sample_data/README.md`).  Putting one of these spectra on one of these
-# profiles shows how the toolkit is used; it is not a statement about either
-# site.  A real campaign pairs spectra and profiles measured at the same place
-# and time (`estuarywaves.fielddata.pairing.pair`).
+"""A field campaign in ten steps
+=============================
 
-# %%
+This walkthrough takes one wave spectrum and two current profiles from the
+files in ``sample_data/`` through the whole chain: read, fit, classify the
+tide, project the current on the wave direction, continue it to the
+surface, and see what the vertical shear does to the second-order wave
+statistics.  Each ``# %%`` cell runs on its own in an editor that knows cells
+(VS Code, Spyder, Jupytext); as a script it runs in well under a minute::
+
+    python examples/campaign_walkthrough.py [--output DIR] [--realisations R]
+
+**Demonstration only.**  The wave spectra (CDIP 036, Grays Harbor, WA,
+February 2020) and the ADCP record (CMAR, Long Beach, St. Mary's Bay, Nova
+Scotia, January 2019) come from different sites and different years (see
+``sample_data/README.md``).  Putting one of these spectra on one of these
+profiles shows how the toolkit is used; it is not a statement about either
+site.  A real campaign pairs spectra and profiles measured at the same place
+and time (:func:`estuarywaves.fielddata.pairing.pair`).
+"""
+
 from __future__ import annotations
 
 import argparse

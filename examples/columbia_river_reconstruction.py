@@ -1,4 +1,5 @@
 """RECONSTRUCTION of the Mouth of the Columbia River case (Zheng, Li & Ellingsen 2023, §5.5).
+==========================================================================================
 
 This is *not* the measured data.  The paper used a wave spectrum and two
 drifter-ADCP current profiles measured by Zippel & Thomson (2017); neither is

@@ -1,4 +1,5 @@
 """Convergence of short-crested statistics with the number of components.
+======================================================================
 
 The paper's JONSWAP sea (γ = 3.3, ω_p = 1, Hs = 0.28, g = 1) with a cos-2s
 spread (s = 8 about θ = 0) on two currents: none, and a curved current that

@@ -1,4 +1,5 @@
 """The paper's model-current study (Zheng, Li & Ellingsen 2023, §4-5).
+===================================================================
 
 JONSWAP spectrum (γ = 3.3, ω_p = 1, Hs = 0.28 so that ε = k_p Hs/2 = 0.14
 without current, truncated at 0.01-2.6 ω_p), g = 1, surface frame; exponential

@@ -1,4 +1,5 @@
 """The exact second-order rogue probability, checked: limits, its unbiased reference, N and cut-off.
+=================================================================================================
 
 Prints four tables (Markdown) for the deep-water JONSWAP sea of the paper's
 units (``g = 1``, ``ω_p = 1``, ``k_p Hs/2 = 0.1``) without current and on the

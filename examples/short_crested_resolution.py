@@ -1,4 +1,5 @@
 """How the short-crested statistics of the sample campaign depend on the frequency bins.
+=====================================================================================
 
 The campaign's short-crested Monte Carlo sea has, by default, one frequency bin
 per frequency of the buoy's spectrum in the band (``[simulation]

@@ -1,4 +1,5 @@
 r"""A moored buoy at an inlet on a strong opposing current: blocking and the Doppler step.
+======================================================================================
 
 A moored buoy reports the spectrum in the Earth frame, at absolute frequencies
 ``ω_a = ω + k U(0)``.  On an opposing surface current the intrinsic waves of a
