@@ -37,7 +37,9 @@ from estuarywaves.io import ReadWarning
 from estuarywaves.physics import dispersion
 from estuarywaves.seas import spectra
 
-SAMPLE = pathlib.Path(__file__).resolve().parent.parent / "sample_data"
+# the folder of this script (the gallery runs it from there, without __file__)
+HERE = pathlib.Path(globals().get("__file__", "")).resolve().parent
+SAMPLE = HERE.parent / "sample_data"
 SPECTRA_FILE = SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc"
 ADCP_FILE = SAMPLE / "2019-01-17_Long_Beach.txt"
 G = 9.81

@@ -81,7 +81,8 @@ from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.seas import ensemble, spectra, spreading
 from estuarywaves.theory import narrow_band
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+# the folder of this script (the gallery runs it from there, without __file__)
+sys.path.insert(0, str(pathlib.Path(globals().get("__file__", "")).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
 
 LABEL = "RECONSTRUCTION (synthetic profiles and spectrum, not the measured data)"
@@ -978,4 +979,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

@@ -30,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import pathlib
-import sys
 import time
 import warnings
 
@@ -98,7 +97,7 @@ def _row(method, n_freq, n_dir, seed, current, prof):
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        description=__doc__.splitlines()[0],
+        description=(__doc__ or "").partition("\n")[0],
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="smaller sizes (a smoke run)")
     parser.add_argument("--output", type=pathlib.Path,
@@ -129,4 +128,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -24,7 +24,7 @@ Writes ``short_crested_resolution.csv`` and ``.md`` into the output folder
 
 Usage::
 
-    python examples/short_crested_resolution.py [--output DIR] [--states N]
+    python examples/short_crested_resolution.py [--quick] [--output DIR] [--states N]
 """
 
 from __future__ import annotations
@@ -46,7 +46,8 @@ from estuarywaves.runtime.atomic import atomic_write_bytes
 from estuarywaves.seas import spectra
 from estuarywaves.theory.narrow_band import second_order_skewness
 
-ROOT = pathlib.Path(__file__).resolve().parents[1]
+# the folder of this script (the gallery runs it from there, without __file__)
+ROOT = pathlib.Path(globals().get("__file__", "")).resolve().parent.parent
 FACTORS = (0.5, 1.0, 2.0)
 
 
@@ -68,11 +69,14 @@ def _exact(sea) -> float:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser = argparse.ArgumentParser(description=(__doc__ or "").partition("\n")[0])
     parser.add_argument("--output", type=pathlib.Path,
                         default=ROOT / "output" / "short_crested_resolution")
     parser.add_argument("--states", type=int, default=1, help="sea states per tidal phase")
+    parser.add_argument("--quick", action="store_true",
+                        help="half and once the file's resolution only (no doubling)")
     args = parser.parse_args(argv)
+    factors = FACTORS[:2] if args.quick else FACTORS
     cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
     rows = []
     for s in _states(cfg, args.states):
@@ -84,7 +88,7 @@ def main(argv: list[str] | None = None) -> int:
                                             frames.uniform_vector(np.zeros(2)))
         om, dens = resample(*spectra.check_density(s.omega, s.density), 16 * cfg.n_components)
         params = spectra.spectral_parameters(om, dens)
-        for factor in FACTORS:
+        for factor in factors:
             n_f = max(2, int(round(factor * n_file)))
             t0 = time.perf_counter()
             with warnings.catch_warnings():
@@ -129,4 +133,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

@@ -48,7 +48,8 @@ from estuarywaves.io.tables import write_csv
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+# the folder of this script (the gallery runs it from there, without __file__)
+sys.path.insert(0, str(pathlib.Path(globals().get("__file__", "")).resolve().parent))
 from model_currents import markdown_table  # noqa: E402
 
 G = 9.81
@@ -119,7 +120,7 @@ def analyse(u0: float, settings: shear_effect.SimulationSettings,
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+    ap = argparse.ArgumentParser(description=(__doc__ or "").partition("\n")[0],
                                  formatter_class=HelpFormatter)
     ap.add_argument("--quick", action="store_true",
                     help="a short run: 64 components, 12 realisations of 200 T_p "
@@ -185,4 +186,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

@@ -28,7 +28,7 @@ ARGUMENTS: dict[str, list[str]] = {
     "directional_convergence": ["--quick", "--output", "{output}"],
     "model_currents": ["--quick", "--output", "{output}"],
     "rogue_probability_checks": ["--quick"],
-    "short_crested_resolution": ["--output", "{output}", "--states", "1"],
+    "short_crested_resolution": ["--quick", "--output", "{output}", "--states", "1"],
     "strong_opposing_current": ["--quick", "--output", "{output}"],
 }
 

@@ -128,15 +128,22 @@ FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
 class _Section(BaseModel):
-    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+    # the docstring under each field is its description, and the configuration page's
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True,
+                              use_attribute_docstrings=True)
 
 
 class CampaignSection(_Section):
     """``[campaign]``: name, output folder (relative to the config file), seed."""
 
     name: str = "campaign"
+    """The campaign's name, in the tables, the figures and the provenance."""
     output: str = "output/campaign"
+    """Output folder, relative to the config file; written complete or left untouched."""
     seed: int = Field(0, ge=0)
+    """Seed of every random number of the run; each sea state's own seed is derived from it and the
+    sea state's index.
+    """
 
 
 def _check_timezone(value: object) -> str | None:
@@ -164,7 +171,13 @@ class SiteSection(_Section):
     """
 
     depth: Depth = None
+    """Water depth in m, or ``"deep"`` (the deep-water limit); absent: from the data (the ADCP's
+    depth, then the buoy file's).
+    """
     depth_source: Literal["data", "config"] = "data"
+    """``"data"``: the ADCP's depth, then the buoy file's, then ``depth``; ``"config"``: a numeric
+    ``depth`` overrides the data.
+    """
 
     @model_validator(mode="after")
     def _check(self) -> SiteSection:
@@ -184,14 +197,32 @@ class SpectraSection(_Section):
     """
 
     files: list[str] | str
+    """Spectra files, relative to the config file, in any format
+    :func:`estuarywaves.io.read_spectra` knows; concatenated in time (they must share a
+    frequency grid).
+    """
     time_offset: Duration = _dt.timedelta(0)
+    """Added to the spectra's times (a duration with its unit, such as ``"-390days"``)."""
     start: Timestamp = None
+    """Start of the window on the (offset) spectra times; absent: from the first spectrum."""
     end: Timestamp = None
+    """End of the window on the (offset) spectra times; absent: to the last spectrum."""
     band_hz: list[FiniteFloat] = Field(default_factory=lambda: [0.04, 0.45], min_length=2,
                                        max_length=2)
+    """Frequency band used, low and high, Hz."""
     timezone: TimeZone = None
+    """Zone of the files' clock where the files do not state it: ``"UTC"``, ``"UTC-04:00"`` or an
+    IANA name.
+    """
     frame: Frame | None = None
+    """``"earth"`` (a moored buoy: absolute frequencies) or ``"surface"`` (a sensor drifting with
+    the surface current: SWIFT, a drifting Spotter); absent: what the file says (CDIP and NDBC:
+    ``"earth"``), else ``"earth"``.
+    """
     file_frames: dict[str, Frame] = Field(default_factory=dict)
+    """The frame per file (keys as in ``files``), where a campaign mixes them: ``{ "swift.csv" =
+    "surface" }``.
+    """
 
     @model_validator(mode="after")
     def _check(self) -> SpectraSection:
@@ -210,18 +241,39 @@ class AdcpSection(_Section):
     """``[adcp]``: files, bin geometry, flood direction, slack speed, top bins to drop."""
 
     files: list[str] | str
+    """ADCP files, relative to the config file, in any format :func:`estuarywaves.io.read_adcp`
+    knows.
+    """
     geometry: dict[str, FiniteFloat | str] = Field(default_factory=dict)
+    """Keywords of the ADCP reader: for a CMAR export ``instrument_height``, ``first_bin_range``
+    and ``bin_size`` (m; required, the export does not carry them), for the others
+    ``orientation``, ``transducer_depth``, ``instrument_height``, ``beam_angle``.
+    """
     flood_direction: FiniteFloat | None = None
+    """Direction the flood goes to, degrees clockwise from north; absent: the sense of the
+    principal axis that correlates with the rising water level.
+    """
     slack_speed: FiniteFloat = Field(0.05, ge=0.0)
+    """Depth-mean speed (m/s) below which an ensemble is slack."""
     drop_top_bins: int = Field(0, ge=0)
+    """Good bins to discard at the top of each profile (surface contamination)."""
     timezone: TimeZone = None
+    """Zone of the ADCP clock where the file does not state it (``"UTC-04:00"`` for AST); a zone
+    neither stated nor configured is an error.
+    """
 
 
 class PairingSection(_Section):
     """``[pairing]``: time tolerance and wave direction (``"measured"`` or degrees from)."""
 
     tolerance: Duration = _dt.timedelta(minutes=30)
+    """Largest time between a spectrum and the ADCP ensemble it is paired with (never across a
+    gap).
+    """
     wave_direction: Literal["measured"] | FiniteFloat = "measured"
+    """``"measured"`` (the energy-weighted mean direction of each spectrum) or a number: the
+    degrees the waves come from, clockwise from north.
+    """
 
     @model_validator(mode="after")
     def _check(self) -> PairingSection:
@@ -234,9 +286,17 @@ class ProfilesSection(_Section):
     """``[profiles]``: surface continuations and their parameters."""
 
     methods: list[Method] = Field(default_factory=lambda: list(METHOD_NAMES), min_length=1)
+    """The surface continuations of each profile (:mod:`estuarywaves.fielddata.extrapolation`):
+    ``polynomial``, ``shifted``, ``zero_shear``.
+    """
     primary: Method | None = None
+    """The continuation of the per-phase risk table; absent: the first of ``methods``."""
     polynomial_degree: int = Field(7, ge=1, le=20)
+    """Degree of the least-squares polynomial continuation (lowered for profiles with few bins)."""
     noise_m_s: FiniteFloat = Field(0.01, ge=0.0)
+    """Velocity noise σ (m/s) of the bins: the shifted and zero-shear continuations smooth with ``s
+    = n σ²`` (0: interpolate).
+    """
 
     @model_validator(mode="after")
     def _check(self) -> ProfilesSection:
@@ -249,19 +309,41 @@ class SimulationSection(_Section):
     """``[simulation]``: the Monte Carlo ensembles."""
 
     spectrum: Literal["measured", "jonswap"] = "measured"
+    """``"measured"`` (the measured spectrum) or ``"jonswap"`` (its JONSWAP fit) for the random
+    seas.
+    """
     n_components: int = Field(128, ge=8, le=MAX_COMPONENTS)
+    """Random-sea components of each Monte Carlo realisation."""
     realisations: int = Field(100, ge=0)
+    """Monte Carlo records per prediction and sea state (0: no ensembles)."""
     duration_peak_periods: FiniteFloat = Field(897.0, ge=10.0)
+    """Length of each record, in peak periods."""
     steps_per_peak_period: FiniteFloat | None = Field(None, ge=8.0)
+    """Samples per peak period; absent: 8 samples per period of twice the highest frequency."""
     max_ensembles: int = Field(12, ge=0)
+    """Sea states given a Monte Carlo ensemble: those where the shear matters most, the tidal
+    phases taking turns.
+    """
     short_crested: bool = True
+    """Also the short-crested sea, with the buoy's directional spread, on the east-north current."""
     directions: int = Field(8, ge=1, le=64)
+    """Short-crested: equal-probability directions per frequency bin."""
     short_crested_frequencies: Literal["file"] | Annotated[int, Field(ge=2, le=512)] = "file"
+    """Short-crested frequency bins: ``"file"`` (one per frequency of the file in the band) or
+    their number.
+    """
     spreading: Literal["mem", "cos2s"] = "mem"
+    """D(θ; f) from the moments a1 … b2: ``"mem"`` (maximum entropy) or ``"cos2s"``."""
     spread_s: FiniteFloat | None = Field(None, gt=0.0)
+    """The cos-2s exponent s where the spectra carry no spread; absent: the short-crested
+    analysis of such sea states is skipped.
+    """
     exact_tails: bool = True
+    """Exact second-order rogue probabilities and largest crests of every prediction."""
     exact_components: int = Field(32, ge=8, le=MAX_COMPONENTS)
+    """Components of the exact second-order statistics."""
     reference_samples: int = Field(0, ge=0)
+    """Above 0: line samples of an unbiased check of each exact rogue probability."""
 
 
 class UncertaintySection(_Section):
@@ -276,25 +358,42 @@ class UncertaintySection(_Section):
     """
 
     spectrum_dof: FiniteFloat = Field(32.0, gt=0.0)
+    """Degrees of freedom of each band density of the spectra."""
     velocity_std_m_s: FiniteFloat = Field(0.02, ge=0.0)
+    """Standard deviation (m/s) of the ensemble-mean velocity of an ADCP bin."""
     bin_depth_m: FiniteFloat = Field(0.1, ge=0.0)
+    """Standard deviation (m) of the height of the bins below the surface."""
     depth_adcp_m: FiniteFloat = Field(0.1, ge=0.0)
+    """Standard deviation (m) of a water depth taken from the ADCP."""
     depth_buoy_m: FiniteFloat = Field(0.5, ge=0.0)
+    """Standard deviation (m) of a water depth taken from the buoy file."""
     depth_config_m: FiniteFloat = Field(1.0, ge=0.0)
+    """Standard deviation (m) of a configured water depth."""
     direction_deg: FiniteFloat = Field(5.0, ge=0.0, le=90.0)
+    """Standard deviation (degrees) of the mean wave direction against the current."""
     pairing: bool = True
+    """Include the current's change over the pairing offset."""
     scale: FiniteFloat = Field(1.0, ge=0.0)
+    """Multiplies every standard deviation (0: the inputs are exact)."""
     spectrum_draws: int = Field(4, ge=2, le=1000)
+    """Draws of the spectrum's chi-squared noise per sea state."""
     adcp_shapes: Literal["response", "profile"] = "response"
+    """The ADCP noise's modes: ``"response"`` (the continuation's linear response to the bins) or
+    ``"profile"`` (principal components of the continued profile under the noise).
+    """
     enabled: bool = True
+    """Propagate the input uncertainties (false: no input intervals)."""
 
 
 class RunSection(_Section):
     """``[run]``: workers and dask scheduler."""
 
     workers: int = Field(1, ge=1)
+    """Worker processes; more than 1 runs the tasks on local workers."""
     scheduler: str = ""
+    """Address of an existing dask scheduler (``"tcp://host:8786"``); empty: none."""
     force: bool = False
+    """Run even when the estimated memory exceeds the limit."""
 
 
 def _check_start(value: object) -> str | None:
@@ -317,12 +416,25 @@ class ElevationSection(_Section):
     """
 
     files: list[str] | str = Field(default_factory=list)
+    """Surface-elevation records measured beside the spectra, in any format
+    :func:`estuarywaves.io.read_elevation` knows; empty: none.
+    """
     sensor: Literal["fixed", "surface_following", "waverider", "spotter"] | None = None
+    """The sensor that measured them: ``"fixed"``, ``"surface_following"``, ``"waverider"``,
+    ``"spotter"``; absent: the kind the format implies.
+    """
     units: Literal["m", "cm", "mm", "ft"] | None = None
+    """Elevation unit of a text record that does not state it."""
     timezone: TimeZone = None
+    """Zone of the records' clock where the file does not state it."""
     start: Annotated[str | None, BeforeValidator(_check_start)] = None
+    """Time of t = 0 of a record timed in seconds (UTC, or with its offset)."""
     block: Duration | None = None
+    """Length of the block of record matched with each spectrum; absent: the spectra's interval,
+    else 30 min.
+    """
     align: Literal["start", "centre", "end"] = "start"
+    """Where the spectrum time sits in its block: ``"start"``, ``"centre"`` or ``"end"``."""
 
     @model_validator(mode="after")
     def _check(self) -> ElevationSection:
