@@ -38,7 +38,7 @@ from estuarywaves.physics import dispersion
 from estuarywaves.seas import spectra
 
 # the folder of this script (the gallery runs it from there, without __file__)
-HERE = pathlib.Path(globals().get("__file__", "")).resolve().parent
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
 SAMPLE = HERE.parent / "sample_data"
 SPECTRA_FILE = SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc"
 ADCP_FILE = SAMPLE / "2019-01-17_Long_Beach.txt"

@@ -82,7 +82,8 @@ from estuarywaves.seas import ensemble, spectra, spreading
 from estuarywaves.theory import narrow_band
 
 # the folder of this script (the gallery runs it from there, without __file__)
-sys.path.insert(0, str(pathlib.Path(globals().get("__file__", "")).resolve().parent))
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
+sys.path.insert(0, str(HERE))
 from model_currents import markdown_table  # noqa: E402
 
 LABEL = "RECONSTRUCTION (synthetic profiles and spectrum, not the measured data)"

@@ -47,7 +47,8 @@ from estuarywaves.seas import spectra
 from estuarywaves.theory.narrow_band import second_order_skewness
 
 # the folder of this script (the gallery runs it from there, without __file__)
-ROOT = pathlib.Path(globals().get("__file__", "")).resolve().parent.parent
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
+ROOT = HERE.parent
 FACTORS = (0.5, 1.0, 2.0)
 
 

@@ -49,7 +49,8 @@ from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
 
 # the folder of this script (the gallery runs it from there, without __file__)
-sys.path.insert(0, str(pathlib.Path(globals().get("__file__", "")).resolve().parent))
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
+sys.path.insert(0, str(HERE))
 from model_currents import markdown_table  # noqa: E402
 
 G = 9.81
