@@ -378,6 +378,13 @@ def load_config(
     """Read and validate a TOML campaign file (paths relative to its folder).
 
     ``overrides`` are command-line values, see :func:`config_from_dict`.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> cfg = ew.load_config(sample_data / "demo_campaign.toml")
+    >>> cfg.methods, cfg.n_components, str(cfg.time_offset)
+    (('zero_shear', 'shifted', 'polynomial'), 128, '-390 days +00:00:00')
     """
     path = Path(path)
     if path.is_dir():

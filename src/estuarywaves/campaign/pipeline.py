@@ -481,6 +481,46 @@ def run_campaign(
     campaign uses: each process runs its compiled kernel solves and its BLAS
     on one thread (:func:`estuarywaves.runtime.threads.single_threaded`, unless the
     caller set :data:`estuarywaves.runtime.threads.solver_threads`).
+
+    Examples
+    --------
+    One sea state of the sample data, screened without Monte Carlo ensembles:
+
+    >>> import pathlib
+    >>> import tempfile
+    >>> import warnings
+    >>> import estuarywaves as ew
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> spectra = sample_data / "cdip.036.c1.20200210.180000_first10days.nc"
+    >>> adcp = sample_data / "2019-01-17_Long_Beach.txt"
+    >>> _ = (folder / "one.toml").write_text(f'''
+    ... [spectra]
+    ... files = ["{spectra.as_posix()}"]
+    ... time_offset = "-390days"
+    ... start = "2019-01-18T11:30"
+    ... end = "2019-01-18T11:30"
+    ... [adcp]
+    ... files = ["{adcp.as_posix()}"]
+    ... timezone = "UTC-04:00"
+    ... geometry = {{ instrument_height = 0.5, first_bin_range = 1.0, bin_size = 1.0 }}
+    ... drop_top_bins = 1
+    ... [profiles]
+    ... methods = ["zero_shear"]
+    ... [simulation]
+    ... realisations = 0
+    ... short_crested = false
+    ... exact_tails = false
+    ... [uncertainty]
+    ... enabled = false
+    ... ''')
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore")
+    ...     result = ew.run_campaign(ew.load_config(folder / "one.toml"))
+    >>> result.per_sea_state["profile"].tolist()
+    ['no_current', 'no_shear', 'zero_shear', 'no_shear@deep', 'zero_shear@deep']
+    >>> row = result.per_sea_state.set_index("profile").loc["zero_shear"]
+    >>> row["phase"], round(float(row["hs_m"]), 3), round(float(row["nb_skewness"]), 4)
+    ('flood', 2.746, 0.0799)
     """
     if solver_threads.get() is not None:
         return _run_campaign(cfg, progress, before_ensembles)

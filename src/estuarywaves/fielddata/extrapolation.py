@@ -430,7 +430,20 @@ def zero_shear(
 def extrapolate(
     z: ArrayLike, u: ArrayLike, method: str = "polynomial", **kwargs: object
 ) -> Extrapolation:
-    """Dispatch to :func:`polynomial`, :func:`shifted` or :func:`zero_shear` by name."""
+    """Dispatch to :func:`polynomial`, :func:`shifted` or :func:`zero_shear` by name.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> z = np.array([-2.0, -3.0, -4.0, -5.0, -6.0, -8.0, -10.0])  # ADCP bins, m
+    >>> u = 0.5 + 0.05 * z  # along the waves, m/s
+    >>> ext = ew.extrapolate(z, u, method="zero_shear")
+    >>> ext.method, round(float(ext.surface_current), 4)  # the top bin's value, plus the taper
+    ('zero_shear', 0.4125)
+    >>> round(float(ext.profile.U(0.0)), 6), round(float(ext.profile.dU(0.0)), 6)  # surface frame
+    (0.0, 0.0)
+    """
     funcs = {"polynomial": polynomial, "shifted": shifted, "zero_shear": zero_shear}
     if method not in funcs:
         raise ValueError(
@@ -643,6 +656,17 @@ def extrapolate_vector(
     ValueError
         Mismatched lengths, no bin with all three finite, or an error of the
         method (too few bins, ...).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> z = np.array([-2.0, -3.0, -4.0, -5.0, -6.0, -8.0, -10.0])
+    >>> ext = ew.extrapolate_vector(z, 0.5 + 0.05 * z, np.full(z.size, 0.2), method="zero_shear")
+    >>> round(float(ext.east.surface_current), 4), round(float(ext.north.surface_current), 4)
+    (0.4125, 0.2)
+    >>> round(float(ext.profile.along(0.0).U(-4.0)), 4)  # east component, surface frame
+    -0.1125
     """
     z = np.asarray(z, dtype=float).ravel()
     ue = np.asarray(u_east, dtype=float).ravel()

@@ -338,6 +338,19 @@ def fit_jonswap(
     ------
     ValueError
         ``var`` missing or not (time, freq).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import xarray as xr
+    >>> import estuarywaves as ew
+    >>> f = np.linspace(0.04, 0.45, 83)  # Hz
+    >>> efth = 2 * np.pi * ew.jonswap(2 * np.pi * f, hs=1.5, omega_p=2 * np.pi * 0.1)  # m²/Hz
+    >>> spec = xr.Dataset({"efth": (("time", "freq"), efth[None, :])},
+    ...                   coords={"time": [np.datetime64("2020-01-01")], "freq": f})
+    >>> fit = ew.fit_jonswap(spec)
+    >>> [round(float(fit[name][0]), 3) for name in ("hs", "fp", "gamma")], bool(fit["ok"][0])
+    ([1.5, 0.1, 3.3], True)
     """
     if var not in spectra:
         raise ValueError(f"fit_jonswap: the Dataset has no variable {var!r}")

@@ -129,6 +129,16 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     ReadError
         The format is not recognised (the message lists the known formats),
         or the chosen reader rejects the file.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> from estuarywaves.io import hm0
+    >>> spec = ew.read_spectra(sample_data / "cdip.036.c1.20200210.180000_first10days.nc")
+    >>> dict(spec.sizes), spec["efth"].attrs["units"]
+    ({'time': 480, 'freq': 64}, 'm2 Hz-1')
+    >>> round(float(hm0(spec).isel(time=0)), 3)  # Hm0 = 4 sqrt(m0), m
+    2.074
     """
     kind = sniff(path)
     if kind == "ndbc_swden" and historical_kind(path) is not None:
@@ -185,6 +195,16 @@ def read_adcp(path: PathLike, *, timezone: str | None = None, **geometry: object
         Unrecognised format (lists the known ones) or the reader rejects the file.
     ImportError
         A binary format and ``mhkit`` is not installed.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> adcp = ew.read_adcp(sample_data / "2019-01-17_Long_Beach.txt", timezone="UTC-04:00",
+    ...                     instrument_height=0.5, first_bin_range=1.0, bin_size=1.0)
+    >>> dict(adcp.sizes), adcp["u_east"].attrs["units"]
+    ({'time': 2096, 'bin': 59}, 'm s-1')
+    >>> round(float(adcp["water_depth"].median()), 2)  # m
+    30.01
     """
     kind = sniff(path)
     if kind == "empty":

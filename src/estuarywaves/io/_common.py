@@ -52,6 +52,15 @@ class ReadError(DataError):
         The file.
     line : int or None
         1-based line number in the (decompressed) text, when the problem is on a line.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> try:
+    ...     ew.read_spectra(sample_data / "README.md")
+    ... except ew.ReadError as err:
+    ...     print(err.path.endswith("README.md"), err.line, isinstance(err, ValueError))
+    True None True
     """
 
     def __init__(self, path: PathLike, message: str, line: int | None = None) -> None:

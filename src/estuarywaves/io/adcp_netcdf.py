@@ -401,6 +401,15 @@ def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
     -------
     xarray.Dataset
         See :mod:`estuarywaves.io.adcp_common`.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import read_adcp_netcdf
+    >>> adcp = read_adcp_netcdf(sample_data / "Sig1000_tidal.nc")
+    >>> dict(adcp.sizes), adcp["u_east"].attrs["units"]
+    ({'time': 100, 'bin': 28}, 'm s-1')
+    >>> round(float(adcp["water_depth"].median()), 2)
+    10.16
     """
     ds = open_netcdf(path)
     if "vel" not in ds.variables and {"u_east", "u_north"} <= set(ds.variables):

@@ -125,6 +125,15 @@ def read_cdip(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     ------
     ReadError
         Not a CDIP layout, missing variables, or bad frequency axis.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import hm0, read_cdip
+    >>> spec = read_cdip(sample_data / "cdip.036.c1.20200210.180000_first10days.nc")
+    >>> dict(spec.sizes), spec.attrs["time_zone"]
+    ({'time': 480, 'freq': 64}, 'UTC')
+    >>> round(float(hm0(spec).isel(time=0)), 3), round(float(spec["hs_file"].isel(time=0)), 3)
+    (2.074, 2.06)
     """
     layout, ds, meta = _layout(path)
     v_e, v_f, v_t, v_bw, v_dir, v_hs = _NAMES[layout]

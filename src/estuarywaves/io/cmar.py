@@ -92,6 +92,16 @@ def read_cmar(
     ReadError
         Missing geometry (names the keyword), bad header, broken triplets,
         inconsistent bin counts, or text in numeric fields (names the line).
+
+    Examples
+    --------
+    >>> from estuarywaves.io import read_cmar
+    >>> adcp = read_cmar(sample_data / "2019-01-17_Long_Beach.txt", instrument_height=0.5,
+    ...                  first_bin_range=1.0, bin_size=1.0, timezone="UTC-04:00")
+    >>> dict(adcp.sizes), str(adcp["time"].values[0])[:16]
+    ({'time': 2096, 'bin': 59}, '2019-01-17T14:40')
+    >>> round(float(adcp["water_depth"].median()), 2), int(adcp["good"].sum())
+    (30.01, 47904)
     """
     _check_geometry(path, instrument_height, first_bin_range, bin_size)
     assert instrument_height is not None and first_bin_range is not None and bin_size is not None

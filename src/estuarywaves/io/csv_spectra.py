@@ -341,6 +341,23 @@ def read_csv(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
         Empty file, missing columns, wrong number of fields, text in numeric
         fields, unparsable times, or frequencies that differ between times or
         do not increase; the message names the file and line.
+
+    Examples
+    --------
+    A long-form CSV, one row per time and frequency:
+
+    >>> import pathlib
+    >>> import tempfile
+    >>> from estuarywaves.io import hm0, read_csv
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "spectra.csv"
+    >>> _ = path.write_text("time,frequency [Hz],density [m^2/Hz]\\n"
+    ...                     "2020-01-01T00:00Z,0.1,2.0\\n2020-01-01T00:00Z,0.2,1.0\\n"
+    ...                     "2020-01-01T00:00Z,0.3,0.5\\n")
+    >>> spec = read_csv(path)
+    >>> dict(spec.sizes), spec["freq"].values.tolist(), spec.attrs["time_zone"]
+    ({'time': 1, 'freq': 3}, [0.1, 0.2, 0.3], 'UTC')
+    >>> round(float(hm0(spec).isel(time=0)), 6)  # 4 sqrt(Σ efth df) = 4 sqrt(0.35)
+    2.366432
     """
     lines = open_text(path)
     rows = [

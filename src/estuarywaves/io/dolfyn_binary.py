@@ -65,6 +65,15 @@ def read_dolfyn(path: PathLike, **geometry: object) -> xr.Dataset:
     ReadError
         dolfyn cannot parse the file, or the velocities cannot be put in
         earth coordinates.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import read_dolfyn
+    >>> adcp = read_dolfyn(sample_data / "RDI_test01.000", timezone="UTC")  # TRDI PD0
+    >>> dict(adcp.sizes), adcp["u_east"].attrs["units"]
+    ({'time': 22, 'bin': 36}, 'm s-1')
+    >>> round(float(adcp["z"].max()), 2)  # z of the shallowest bin, m
+    -194.76
     """
     dolfyn = _dolfyn()
     try:

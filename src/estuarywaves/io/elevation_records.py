@@ -119,6 +119,15 @@ def read_elevation(
     ------
     ReadError
         Unrecognised format (lists the known ones) or the reader rejects the file.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import read_elevation
+    >>> record = read_elevation(sample_data / "067.20201225_1200.20201225_1600.nc")  # CDIP xyz
+    >>> dict(record.sizes), record.attrs["sensor_kind"], record.attrs["sample_rate_hz"]
+    ({'time': 20480}, 'waverider', 1.28)
+    >>> round(4 * float(record["eta"].where(record["good"]).std()), 3)  # 4σ of η, m
+    1.17
     """
     if source not in ELEVATION_SOURCES:
         raise ValueError(f"source must be one of {', '.join(ELEVATION_SOURCES)}, got {source!r}")

@@ -151,6 +151,15 @@ def read_ndbc_directional_companion(path: PathLike, kind: str | None = None) -> 
         directions outside 0-360° and r outside 0-1 (with a warning); all are
         counted in ``attrs["missing_values_replaced"]``.  The historical ``j``
         and ``k`` files give r in hundredths (integers 0-100), scaled by 0.01 here.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import read_ndbc_directional_companion
+    >>> alpha1 = read_ndbc_directional_companion(sample_data / "41010.swdir")
+    >>> alpha1.name, dict(alpha1.sizes), alpha1.attrs.get("units")
+    ('dir', {'time': 149, 'freq': 46}, 'degree')
+    >>> round(float(alpha1.isel(time=0, freq=10)), 1)
+    72.0
     """
     if kind is None:
         kind = _companion_kind(path)

@@ -77,6 +77,15 @@ def read_ndbc_swden(
         numeric field; the message names the file and line.  A companion that
         cannot be read, or whose times or frequencies differ from the
         spectrum's (the message names it).
+
+    Examples
+    --------
+    >>> from estuarywaves.io import hm0, read_ndbc_swden
+    >>> spec = read_ndbc_swden(sample_data / "41010w2019part.txt.gz")  # with its d, i, j, k files
+    >>> dict(spec.sizes), sorted(v for v in ("a1", "b1", "dir") if v in spec)
+    ({'time': 99, 'freq': 47}, ['a1', 'b1', 'dir'])
+    >>> round(float(hm0(spec).isel(time=0)), 3)
+    1.902
     """
     raw_time, freq, vals, skipped = parse_historical(path, "spectral density")
     time, zone = apply_time_zone(path, raw_time, timezone, NDBC_UTC)

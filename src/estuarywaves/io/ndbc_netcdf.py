@@ -76,6 +76,15 @@ def read_ndbc_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Datas
     ReadError
         Not netCDF, no ``spectral_wave_density``/``frequency``, more than one
         station, or invalid frequencies.
+
+    Examples
+    --------
+    >>> from estuarywaves.io import hm0, read_ndbc_netcdf
+    >>> spec = read_ndbc_netcdf(sample_data / "42098w9999.nc")
+    >>> dict(spec.sizes), spec.attrs["time_zone"]
+    ({'time': 100, 'freq': 64}, 'UTC')
+    >>> round(float(hm0(spec).isel(time=0)), 3)
+    0.179
     """
     ds = open_netcdf(path)
     dens = _squeeze(

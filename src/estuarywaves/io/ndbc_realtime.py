@@ -72,6 +72,15 @@ def read_ndbc_realtime(
         fields, non-increasing or changing frequencies; names file and line.
         A companion that cannot be read, or whose times or frequencies differ
         from the spectrum's (the message names it).
+
+    Examples
+    --------
+    >>> from estuarywaves.io import hm0, read_ndbc_realtime
+    >>> spec = read_ndbc_realtime(sample_data / "41010.data_spec")  # with .swdir, .swr1, ...
+    >>> dict(spec.sizes), bool(spec["time"].to_index().is_monotonic_increasing)
+    ({'time': 149, 'freq': 46}, True)
+    >>> round(float(hm0(spec).isel(time=0)), 3)
+    0.818
     """
     time, freq, efth, sep, n_missing, skipped = parse_realtime(
         path, with_sep=True, what="spectral density", sentinels=NDBC_DENSITY_SENTINELS

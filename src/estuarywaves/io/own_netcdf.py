@@ -34,6 +34,21 @@ def read_spectra_netcdf(path: PathLike, *, timezone: str | None = None) -> xr.Da
     ------
     ReadError
         The file cannot be opened, or ``efth`` is not ``(time, freq)``.
+
+    Examples
+    --------
+    Spectra written as netCDF (``estuarywaves read --netcdf``) read back as they were:
+
+    >>> import pathlib
+    >>> import tempfile
+    >>> import numpy as np
+    >>> from estuarywaves.io import read_cdip, read_spectra_netcdf
+    >>> spec = read_cdip(sample_data / "cdip.036.c1.20200210.180000_first10days.nc")
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "spectra.nc"
+    >>> spec.isel(time=slice(0, 3)).to_netcdf(path)
+    >>> back = read_spectra_netcdf(path)
+    >>> dict(back.sizes), bool(np.allclose(back["efth"], spec["efth"].isel(time=slice(0, 3))))
+    ({'time': 3, 'freq': 64}, True)
     """
     try:
         with xr.open_dataset(path) as nc:

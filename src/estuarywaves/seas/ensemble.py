@@ -432,6 +432,19 @@ def run_ensemble(
     Returns
     -------
     EnsembleResult
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.3, 4.0, 400)
+    >>> sea = ew.sea_state(omega, ew.jonswap(omega, 0.28, 1.0), ew.uniform(), n_components=16,
+    ...                    g=1.0)
+    >>> result = ew.run_ensemble(sea, n_realisations=4, duration=500.0, dt=0.5, seed=1, workers=1)
+    >>> result.n_realisations, result.linear.moments["records"], result.linear.moments["samples"]
+    (4, 4, 4004)
+    >>> round(result.linear.moments["std"], 3)  # of ζ₁/σ
+    1.063
     """
     t_start = time.perf_counter()
     if progress is None:

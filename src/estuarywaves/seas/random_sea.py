@@ -304,6 +304,20 @@ def sea_state(
     Returns
     -------
     SeaState
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.3, 4.0, 400)
+    >>> density = ew.jonswap(omega, 0.28, 1.0)
+    >>> sea = ew.sea_state(omega, density, ew.uniform(), n_components=16, g=1.0)
+    >>> sea.omega.shape, sea.a_plus.shape
+    ((16,), (16, 16))
+    >>> round(4 * float(np.sqrt(sea.energy.sum())), 4)  # the components keep Hs
+    0.28
+    >>> round(float(sea.a_plus[3, 3] / (sea.omega[3] ** 2 / 2)), 6)  # Stokes: A⁺_ii = k_i/2
+    1.0
     """
     params = spectra.spectral_parameters(omega, density)
     if int(n_components) < 2:
@@ -528,6 +542,13 @@ def elevation(
     -------
     zeta1, zeta2 : ndarray, shape (Nt,)
         Elevations, m.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> zeta1, zeta2 = ew.elevation([0.0], [1.0], [0.1], [0.0], ew.uniform(), g=1.0)
+    >>> round(float(zeta1[0]), 6), round(float(zeta2[0]), 6)  # a and a² k/2 (Stokes)
+    (0.1, 0.005)
     """
     omega, amplitude, phase = check_components(omega, amplitude, phase)
     t = np.asarray(t, dtype=float)

@@ -159,6 +159,16 @@ def jonswap(
     -------
     ndarray, shape (n,)
         ``S(ω)`` in m²·s.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.3, 3.0, 400)
+    >>> s = ew.jonswap(omega, hs=2.0, omega_p=0.8)
+    >>> m0 = np.sum(0.5 * (s[1:] + s[:-1]) * np.diff(omega))  # trapezoidal ∫ S dω
+    >>> round(4 * float(np.sqrt(m0)), 6), round(float(omega[np.argmax(s)]), 2)
+    (2.0, 0.8)
     """
     omega = np.asarray(omega, dtype=float)
     if not (np.isfinite(hs) and hs > 0):
@@ -241,6 +251,17 @@ def spectral_parameters(omega: ArrayLike, density: ArrayLike) -> SpectralParamet
     """Moments, ``Hs``, ``ω_m``, ``ν`` and ``ν_L`` of a sampled spectrum.
 
     See :class:`SpectralParameters` for the definitions.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.3, 3.0, 400)
+    >>> params = ew.spectral_parameters(omega, ew.jonswap(omega, hs=2.0, omega_p=0.8))
+    >>> round(float(params.hs), 6), round(params.m0, 6), round(params.omega_m, 4)
+    (2.0, 0.25, 0.9462)
+    >>> round(params.nu, 4), round(params.nu_l, 4)
+    (0.6435, 0.3228)
     """
     omega, density = check_density(omega, density)
     m = moments(omega, density, (0, 1, 2, 4))

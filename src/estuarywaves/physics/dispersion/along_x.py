@@ -235,6 +235,17 @@ def wavenumber(
         shear ``U = S z``, ``S < 0``), or for invalid input.
     CriticalLayerError
         Where a critical level exists and ``on_critical="raise"``.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> round(float(ew.wavenumber(1.0, ew.uniform())), 6)  # deep water, no current: ω²/g
+    0.101937
+    >>> k = ew.wavenumber([1.0, 2.0], ew.linear(0.1), g=1.0)  # U = S z: ω² + S ω = g k
+    >>> [round(float(x), 6) for x in k]
+    [1.1, 4.2]
+    >>> round(float(ew.wavenumber(1.0, ew.uniform(), depth=5.0)), 6)  # ω² = g k tanh(k h)
+    0.156104
     """
     if on_critical not in ("raise", "nan"):
         raise ValueError(f"on_critical must be 'raise' or 'nan', got {on_critical!r}")

@@ -26,11 +26,38 @@ __all__ = ["CriticalLayerError", "CriticalLayerWarning", "highest_sign_change",
 
 
 class CriticalLayerError(DataError):
-    """A critical level ``ω = kU(z)`` with ``U'' ≠ 0`` lies in the water column."""
+    """A critical level ``ω = kU(z)`` with ``U'' ≠ 0`` lies in the water column.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.5, 2.6, 8)
+    >>> try:
+    ...     ew.kernels(omega, ew.exponential(2.5, -0.3), g=1.0, on_critical="raise")
+    ... except ew.CriticalLayerError as err:
+    ...     print(str(err).split(":")[0])
+    4 frequency pair(s) have a critical layer (W/K = U(z) where U'' ≠ 0)
+    """
 
 
 class CriticalLayerWarning(EstuaryWavesWarning, RuntimeWarning):
-    """Critical levels were found and treated as documented."""
+    """Critical levels were found and treated as documented.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega = np.linspace(0.5, 2.6, 8)
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     a_plus, a_minus = ew.kernels(omega, ew.exponential(2.5, -0.3), g=1.0)
+    >>> [w.category.__name__ for w in caught]
+    ['CriticalLayerWarning']
+    >>> int((a_minus == 0).sum()) - omega.size  # the omitted entries, off the diagonal
+    8
+    """
 
 
 def highest_sign_change(values: NDArray, curved: NDArray, z: NDArray) -> NDArray:

@@ -179,17 +179,43 @@ class ShiftedProfile(Profile):
 
 
 def linear(shear: float) -> LinearProfile:
-    """Uniform shear ``U(z) = shear * z``; see :class:`LinearProfile`."""
+    """Uniform shear ``U(z) = shear * z``; see :class:`LinearProfile`.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> p = ew.linear(0.1)
+    >>> [float(u) for u in p.U([0.0, -2.0])], float(p.dU(-2.0)), float(p.d2U(-2.0))
+    ([0.0, -0.2], 0.1, 0.0)
+    """
     return LinearProfile(float(shear))
 
 
 def exponential(alpha: float, beta: float) -> ExponentialProfile:
-    """``U(z) = beta * (exp(alpha * z) - 1)``; see :class:`ExponentialProfile`."""
+    """``U(z) = beta * (exp(alpha * z) - 1)``; see :class:`ExponentialProfile`.
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> p = ew.exponential(alpha=2.5, beta=0.3)
+    >>> round(float(p.U(-1.0)), 6), round(float(p.dU(0.0)), 6)  # β(e^(−α) − 1), α β
+    (-0.275375, 0.75)
+    """
     return ExponentialProfile(float(alpha), float(beta))
 
 
 def uniform() -> LinearProfile:
-    """No current (``U = 0``)."""
+    """No current (``U = 0``).
+
+    Examples
+    --------
+    >>> import estuarywaves as ew
+    >>> p = ew.uniform()
+    >>> abs(float(p.U(-3.0))), abs(float(p.dU(-3.0)))
+    (0.0, 0.0)
+    >>> round(float(ew.wavenumber(2.0, p)), 6)  # ω²/g
+    0.407747
+    """
     return LinearProfile(0.0)
 
 

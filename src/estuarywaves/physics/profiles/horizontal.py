@@ -260,6 +260,16 @@ def vector(u_x: Profile, u_y: Profile) -> VectorProfile:
     ------
     TypeError
         A component is not a scalar :class:`Profile`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> current = ew.vector(ew.linear(0.1), ew.linear(0.3))  # u_x, u_y
+    >>> round(float(current.along(0.0).U(-1.0)), 6)
+    -0.1
+    >>> round(float(current.along(np.pi / 4).U(-1.0)), 6)  # (u_x + u_y)/√2
+    -0.282843
     """
     return VectorProfile(u_x, u_y)
 

@@ -725,6 +725,15 @@ def sampled(
     ValueError
         NaN or infinite samples, ``z > 0``, non-monotonic or repeated ``z``,
         mismatched lengths, or fewer samples than the fit needs.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> z = np.array([0.0, -2.0, -4.0, -6.0, -8.0])
+    >>> p = ew.sampled(z, 0.05 * z)  # a linear profile, sampled
+    >>> round(float(p.U(-3.0)), 6), round(float(p.dU(-3.0)), 6)
+    (-0.15, 0.05)
     """
     z, u = _checked_samples(z, u, name, overshoot)
     span = float(np.ptp(u)) if u.size else 0.0

@@ -809,6 +809,18 @@ def directional_kernels(
         :func:`~estuarywaves.physics.second_order.kernels` (for a vector profile, on
         its component along +x).
     info : DirectionalKernelInfo, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> omega, profile = [1.0, 1.2], ew.exponential(2.5, 0.2)
+    >>> a_plus, a_minus = ew.directional_kernels(omega, [0.0, 0.0], profile, g=1.0)
+    >>> bool(np.allclose(a_plus, ew.kernels(omega, profile, g=1.0)[0]))  # all along +x
+    True
+    >>> a_plus, _ = ew.directional_kernels(omega, [0.0, np.pi / 2], ew.uniform(), g=1.0)
+    >>> round(float(a_plus[0, 0]), 6), round(float(a_plus[0, 1]), 6)  # k/2; crossing waves
+    (0.5, -0.030771)
     """
     _check_options(on_critical, method, tolerance, n_steps)
     om, th = check_directions(omega, theta)

@@ -281,6 +281,18 @@ def kernels(
         Real symmetric kernels (1/m) in the convention of the module
         docstring; ``A_minus`` has a zero diagonal.
     info : KernelInfo, optional
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import estuarywaves as ew
+    >>> a_plus, a_minus = ew.kernels([1.0, 1.2], ew.uniform(), g=1.0)
+    >>> np.round(a_plus, 6)  # (k_i + k_j)/4 with k = ω²/g
+    array([[0.5 , 0.61],
+           [0.61, 0.72]])
+    >>> np.round(a_minus, 6)  # −|k_i − k_j|/4, and 0 on the diagonal
+    array([[ 0.  , -0.11],
+           [-0.11,  0.  ]])
     """
     if on_critical not in ("omit", "raise"):
         raise ValueError(f"on_critical must be 'omit' or 'raise', got {on_critical!r}")
