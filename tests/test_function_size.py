@@ -1,7 +1,8 @@
 """Functions a reader can hold in mind.
 
 Outside compiled kernels (functions decorated with numba's ``njit``/``jit``),
-no function of the package is longer than :data:`MAX_LINES` lines or takes more
+no function of the package is longer than :data:`MAX_LINES` lines (its docstring's
+``Examples`` section, which runs as a test, apart) or takes more
 than :data:`MAX_POSITIONAL` positional parameters, and no private helper (a name
 with one leading underscore) takes more than :data:`MAX_PARAMETERS` parameters
 in all. Keyword-only options on a public function are allowed. The source is
@@ -31,6 +32,19 @@ def _is_compiled(node: ast.FunctionDef | ast.AsyncFunctionDef) -> bool:
         if name in COMPILED:
             return True
     return False
+
+
+def example_lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    """Lines of the ``Examples`` section of the function's docstring (0 without one)."""
+    body = node.body
+    if not (body and isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant)
+            and isinstance(body[0].value.value, str)):
+        return 0
+    lines = body[0].value.value.splitlines()
+    for i, (line, under) in enumerate(zip(lines, lines[1:], strict=False)):
+        if line.strip() == "Examples" and set(under.strip()) == {"-"}:
+            return len(lines) - i
+    return 0
 
 
 def offenders(source: str, module: str) -> list[str]:
@@ -64,7 +78,7 @@ def offenders(source: str, module: str) -> list[str]:
                     if prefix and positional[:1] in (["self"], ["cls"]):
                         positional = positional[1:]
                     total = len(positional) + len(args.kwonlyargs)
-                    lines = child.end_lineno - child.lineno + 1
+                    lines = child.end_lineno - child.lineno + 1 - example_lines(child)
                     private = child.name.startswith("_") and not child.name.startswith("__")
                     reasons = []
                     if lines > MAX_LINES:
@@ -102,6 +116,20 @@ def _long_function(n_lines: int) -> str:
 def test_planted_long_function_is_found():
     assert offenders(_long_function(MAX_LINES), "m") == []
     assert offenders(_long_function(MAX_LINES + 1), "m") == [f"m:planted: {MAX_LINES + 1} lines"]
+
+
+def _documented(n_lines: int, examples: int) -> str:
+    """A function of ``n_lines`` lines whose docstring ends with ``examples`` lines of Examples."""
+    doc = ["    \"\"\"Planted.", "", "    Examples", "    --------",
+           *[f"    >>> {i}" for i in range(examples - 3)], "    \"\"\""]
+    body = "".join(f"    x{i} = {i}\n" for i in range(n_lines - len(doc) - 2))
+    return "def planted():\n" + "\n".join(doc) + "\n" + body + "    return 0\n"
+
+
+def test_examples_section_does_not_count_but_the_rest_of_the_docstring_does():
+    assert offenders(_documented(MAX_LINES + 30, 30), "m") == []
+    assert offenders(_documented(MAX_LINES + 31, 30), "m") == [f"m:planted: {MAX_LINES + 1} lines"]
+    assert example_lines(ast.parse(_documented(40, 10)).body[0]) == 10
 
 
 @pytest.mark.parametrize(("source", "expected"), [

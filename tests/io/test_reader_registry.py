@@ -1,8 +1,9 @@
 """Every file format is declared in one place and known everywhere it must be.
 
 A format is declared by the module of its reader (``FORMATS``).  It must be in
-the registry (:data:`estuarywaves.io.registry.REGISTRY`), in the table of
-formats of ``docs/field_data.md``, and its reader in its module's ``__all__``
+the registry (:data:`estuarywaves.io.registry.REGISTRY`), on the file formats
+page of the documentation (generated from the registry by
+``docs/_ext/ew_docs/formats_page.py``), and its reader in its module's ``__all__``
 (and, for spectra and ADCP readers, in ``estuarywaves.io.__all__``).
 """
 
@@ -11,16 +12,13 @@ from __future__ import annotations
 import importlib
 import pkgutil
 import re
-from pathlib import Path
 
 import pytest
 
 import estuarywaves.io as eio
 from estuarywaves.io import registry
 from estuarywaves.io.formats import FAMILIES, Format
-
-DOCS_TABLE = Path(__file__).resolve().parents[2] / "docs" / "field_data.md"
-SECTION = "## Formats known to the readers"
+from ew_docs.formats_page import declared_formats, render_formats
 
 
 def _declared() -> dict[str, tuple[str, Format]]:
@@ -36,11 +34,15 @@ def _declared() -> dict[str, tuple[str, Format]]:
 DECLARED = _declared()
 
 
-def _docs_rows(text: str) -> dict[str, str]:
-    """Key → the row of the table of formats (the section "Formats known to the readers")."""
-    section = text.partition(SECTION)[2].partition("\n## ")[0]
-    return {m.group(1): m.group(0)
-            for m in re.finditer(r"^\| `([a-z0-9_]+)` \|.*$", section, re.M)}
+def _page_rows(text: str) -> dict[str, str]:
+    """Key → the row of the formats page (its reStructuredText list tables)."""
+    rows = re.split(r"^   \* - ", text, flags=re.M)[1:]
+    return {m.group(1): row for row in rows if (m := re.match(r"``([a-z0-9_]+)``", row))}
+
+
+def _page(reg: tuple[Format, ...] = registry.REGISTRY) -> str:
+    """The formats page generated from ``reg``, as the documentation build renders it."""
+    return render_formats(reg, {f.key: f for f in reg}, eio.__all__)
 
 
 def problems(key: str, module: str, fmt: Format, reg: tuple[Format, ...], docs: str,
@@ -51,11 +53,11 @@ def problems(key: str, module: str, fmt: Format, reg: tuple[Format, ...], docs: 
         out.append(f"{key}: family {fmt.family!r} is not one of {FAMILIES}")
     if fmt not in reg:
         out.append(f"{key} ({module}.FORMATS) is not in estuarywaves.io.registry.REGISTRY")
-    row = _docs_rows(docs).get(key)
+    row = _page_rows(docs).get(key)
     if row is None:
-        out.append(f"{key} has no row in the table of formats of docs/field_data.md")
+        out.append(f"{key} has no row on the file formats page")
     elif fmt.reader is not None and fmt.reader.__name__ not in row:
-        out.append(f"{key}: the row of docs/field_data.md does not name {fmt.reader.__name__}")
+        out.append(f"{key}: the row of the file formats page does not name {fmt.reader.__name__}")
     if fmt.reader is not None:
         name = fmt.reader.__name__
         reader_module = importlib.import_module(fmt.reader.__module__)
@@ -73,8 +75,7 @@ def problems(key: str, module: str, fmt: Format, reg: tuple[Format, ...], docs: 
 @pytest.mark.parametrize("key", sorted(DECLARED))
 def test_every_format_is_known_everywhere(key: str) -> None:
     module, fmt = DECLARED[key]
-    found = problems(key, module, fmt, registry.REGISTRY, DOCS_TABLE.read_text("utf-8"),
-                     eio.__all__)
+    found = problems(key, module, fmt, registry.REGISTRY, _page(), eio.__all__)
     assert found == [], "; ".join(found)
 
 
@@ -83,8 +84,9 @@ def test_the_registry_holds_only_declared_formats_once() -> None:
     assert len(keys) == len(set(keys)), "a key is registered twice"
     assert set(keys) == set(DECLARED), (
         f"registered but declared by no module: {sorted(set(keys) - set(DECLARED))}")
-    docs = set(_docs_rows(DOCS_TABLE.read_text("utf-8")))
-    assert docs == set(keys), f"docs/field_data.md rows for no format: {sorted(docs - set(keys))}"
+    page = set(_page_rows(_page()))
+    assert page == set(keys), f"formats page rows for no format: {sorted(page - set(keys))}"
+    assert set(declared_formats()) == set(DECLARED)
 
 
 def test_the_families_lists_are_the_registry() -> None:
@@ -99,14 +101,13 @@ def test_the_families_lists_are_the_registry() -> None:
 
 
 def test_the_check_fails_on_a_planted_omission() -> None:
-    """A format left out of the registry, the docs table or ``__all__`` is reported."""
+    """A format left out of the registry, the formats page or ``__all__`` is reported."""
     module, fmt = DECLARED["cmar"]
-    docs = DOCS_TABLE.read_text("utf-8")
+    docs = _page()
     reg = tuple(f for f in registry.REGISTRY if f.key != "cmar")
     assert any("REGISTRY" in p for p in problems("cmar", module, fmt, reg, docs, eio.__all__))
-    no_row = "\n".join(ln for ln in docs.splitlines() if not ln.startswith("| `cmar`"))
-    assert any("docs/field_data.md" in p
-               for p in problems("cmar", module, fmt, registry.REGISTRY, no_row, eio.__all__))
+    assert any("formats page" in p
+               for p in problems("cmar", module, fmt, registry.REGISTRY, _page(reg), eio.__all__))
     io_all = [n for n in eio.__all__ if n != "read_cmar"]
     assert any("estuarywaves.io.__all__" in p
                for p in problems("cmar", module, fmt, registry.REGISTRY, docs, io_all))

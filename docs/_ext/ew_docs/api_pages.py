@@ -139,5 +139,6 @@ def write_pages(folder: Path) -> list[Path]:
 
 
 def on_builder_inited(app: Sphinx) -> None:
-    """Sphinx hook: write the API pages into ``<source>/api``."""
-    write_pages(Path(app.srcdir) / "api")
+    """Sphinx hook: write the API pages into ``<source>/api`` (unless ``ew_api_pages`` is off)."""
+    if app.config.ew_api_pages:
+        write_pages(Path(app.srcdir) / "api")
