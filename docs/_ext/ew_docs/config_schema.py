@@ -77,7 +77,9 @@ def toml_type(annotation: object, metadata: typing.Sequence[object] = ()) -> str
         named = [toml_type(a) for a in args if a is not type(None)]
         text = " or ".join(named)
     elif origin is list:
-        text = f"list of {toml_type(args[0])}s" if args else "list"
+        inner = toml_type(args[0]) if args else ""
+        text = (f"list of {inner.removeprefix('one of ')}" if inner.startswith("one of ")
+                else f"list of {inner}s" if inner else "list")
         extent = _lengths(metadata)
         text += f" ({extent})" if extent else ""
         return text

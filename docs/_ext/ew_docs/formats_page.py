@@ -80,6 +80,8 @@ def render_formats(registry: Sequence[Format], declared: dict[str, Format],
         rows = [(literal(f.key), f.description, reader_reference(f, public),
                  ", ".join(literal(o) for o in f.options))
                 for f in registry if f.family == family]
+        if not rows:
+            continue
         out += [heading(_TITLES.get(family, family), "-"),
                 list_table(("key", "format", "reader", "options"), rows, (16, 44, 26, 14)), ""]
     return "\n".join(out)
