@@ -1,7 +1,7 @@
 # Set-up and entry points.  Every target creates or reuses .venv and installs the package.
 #
 # .venv is installed from requirements/lock.txt, the versions the test suite passed on (Python
-# 3.11, linux x86_64, extras test, parallel and adcp), and the package on top without
+# 3.11, linux x86_64, extras test, parallel, adcp and docs), and the package on top without
 # dependencies.  The lock is written by uv (`uv pip compile`), kept in a venv of its own,
 # .venv-tools, outside the locked set:
 #   make lock      re-resolve after a change in pyproject.toml, keeping the pins that still fit
