@@ -1,6 +1,8 @@
 """Campaign configuration: a small TOML file, validated before any long computation.
 
-Example (every key but the two file lists has a default)::
+Every key, with its type, default and meaning, is on the documentation's
+configuration page, generated from :mod:`estuarywaves.campaign.schema`.  Example
+(every key but the two file lists has a default)::
 
     [campaign]
     name = "Long Beach demo"
@@ -12,7 +14,7 @@ Example (every key but the two file lists has a default)::
     depth_source = "data"            # "config": the numeric depth overrides the data
 
     [spectra]
-    files = ["waves.nc"]             # any format estuarywaves.io.read_spectra knows
+    files = ["waves.nc", "swift.csv"]  # any format estuarywaves.io.read_spectra knows
     time_offset = "0s"               # added to the spectra's times; durations need a unit
     timezone = "UTC"                 # zone of the file's clock where the file does not say
     start = "2020-02-12"             # optional window on the (offset) spectra times
