@@ -27,7 +27,6 @@ extensions = [
     "sphinx.ext.autodoc",
     "sphinx.ext.autosummary",
     "sphinx.ext.mathjax",
-    "sphinx.ext.intersphinx",
     "numpydoc",
     "myst_parser",
     "sphinx_copybutton",
@@ -38,7 +37,7 @@ extensions = [
 
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 root_doc = "index"
-exclude_patterns = ["_build", "_ext", "**/README.md", "auto_examples/*.ipynb",
+exclude_patterns = ["_build", "_ext", "auto_examples/*.ipynb",
                     "auto_examples/*.py", "auto_examples/*.zip"]
 
 # Markdown: the existing pages, their equations and their section anchors.
@@ -52,10 +51,6 @@ autosummary_generate = False
 numpydoc_show_class_members = False
 numpydoc_class_members_toctree = False
 numpydoc_xref_param_type = False
-
-# Links to other projects resolve from the inventories when the network is open;
-# a closed network leaves them as plain text, never as a warning.
-intersphinx_mapping = {}
 
 html_theme = "pydata_sphinx_theme"
 html_title = f"estuarywaves {release}"
