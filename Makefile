@@ -49,7 +49,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/run_benchmarks.py
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests examples benchmarks docs
+	$(VENV)/bin/ruff check src tests examples benchmarks docs conftest.py
 
 # The site, into docs/_build/html: warnings are errors, internal links are checked.  `docs`
 # executes the gallery (each example in its quick mode, docs/_ext/ew_docs/gallery.py);

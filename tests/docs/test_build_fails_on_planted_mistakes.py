@@ -10,6 +10,8 @@ broken internal links (to a missing page, a missing section and a missing file).
 from __future__ import annotations
 
 import pytest
+
+pytest.importorskip("sphinx", reason="the docs extra is not installed")
 from tiny_site import build
 
 SCHEMA = '''

@@ -11,6 +11,8 @@ import importlib
 import types
 
 import pytest
+
+pytest.importorskip("sphinx", reason="the docs extra is not installed")
 from pydantic import BaseModel, ConfigDict, Field
 
 import estuarywaves

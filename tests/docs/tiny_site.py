@@ -11,8 +11,6 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
-from sphinx.cmd.build import build_main
-
 EXT = Path(__file__).resolve().parents[2] / "docs" / "_ext"
 
 CONF = f"""
@@ -53,6 +51,8 @@ def build(folder: Path, pages: dict[str, str], modules: dict[str, str] | None = 
         path.parent.mkdir(parents=True, exist_ok=True)
         path.write_text(text, encoding="utf-8")
         planted.add(Path(name).parts[0].removesuffix(".py"))
+    from sphinx.cmd.build import build_main  # the docs extra
+
     log = folder / "warnings.txt"
     try:
         status = build_main(["-W", "--keep-going", "-q", "-E", "-b", "html", "-w", str(log),

@@ -16,12 +16,10 @@ failed build.
 
 from __future__ import annotations
 
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from sphinx.application import Sphinx
-
-from ew_docs import api_pages, internal_links
-from ew_docs.directives import ConfigSchema, FileFormats, MovedNames
+if TYPE_CHECKING:
+    from sphinx.application import Sphinx
 
 __all__ = ["setup"]
 
@@ -32,6 +30,10 @@ def setup(app: Sphinx) -> dict[str, Any]:
     ``ew_api_pages`` (default True) writes the API pages into ``<source>/api``;
     ``ew_check_links`` (default True) checks the internal links of an HTML build.
     """
+    # Sphinx is imported here, so that the generators can be used (and tested) without it
+    from ew_docs import api_pages, internal_links
+    from ew_docs.directives import ConfigSchema, FileFormats, MovedNames
+
     app.add_config_value("ew_api_pages", True, "env", bool)
     app.add_config_value("ew_check_links", True, "html", bool)
     app.add_directive("config-schema", ConfigSchema)
