@@ -20,7 +20,8 @@ and compares three predictions per current
 It prints, per current, the blocked share of the buoy's variance, the Doppler
 shift at the peak ``k_p U(0)/ω_p``, the peak wavenumber against the engine's
 ``ω_a²/g``, the narrow-band and Monte Carlo skewness and ``P(crest > 1.25 Hs)``,
-and the error of skipping the Doppler step.  Its numbers are in
+and the error of skipping the Doppler step; a figure shows the skewness and the
+blocked share of each prediction.  Its numbers are in
 docs/columbia_river.md ("A strong opposing current").
 
 Usage::
@@ -137,6 +138,32 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     return ap.parse_args(argv)
 
 
+def plot(df: pd.DataFrame, path: pathlib.Path) -> None:
+    """The skewness of each prediction against the surface current, and the blocked share."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from estuarywaves.plotting.common import save_figure
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    for i, (name, rows) in enumerate(df.groupby("prediction", sort=False)):
+        u0 = rows["surface_current_m_s"].to_numpy() + 0.04 * (i - 1)
+        left.errorbar(u0, rows["mc_skewness"], yerr=2 * rows["mc_skewness_se"], fmt="o",
+                      color=f"C{i}", label=f"{name}, Monte Carlo (±2 SE)")
+        left.plot(u0, rows["nb_skewness"], "x", color=f"C{i}", label=f"{name}, narrow band")
+        right.bar(u0, 100 * rows["blocked_share"], width=0.04, color=f"C{i}", label=name)
+    left.set(xlabel="surface current U(0) along the waves (m/s)", ylabel="skewness",
+             title="skewness of the buoy's sea")
+    right.set(xlabel="surface current U(0) along the waves (m/s)",
+              ylabel="blocked share of the variance (%)", title="blocked components")
+    left.legend(fontsize=7)
+    right.legend(fontsize=8)
+    save_figure(fig, path)
+    plt.close(fig)
+
+
 def main(argv: list[str] | None = None) -> int:
     """Run the example; returns the exit code."""
     args = parse_args(argv)
@@ -168,6 +195,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     df = pd.DataFrame(rows, columns=COLUMNS)
     write_csv(out / "strong_current.csv", df, units=UNITS, float_format="%.6g")
+    plot(df, out / "fig_strong_current.png")
     md = ["# A moored buoy on a strong opposing current", "",
           "`skip_error_*`: the skewness of `no_current` (the buoy's spectrum taken as "
           "intrinsic) against each prediction; `kp_over_engine`: the wavenumber of the "
