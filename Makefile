@@ -1,7 +1,7 @@
 # Set-up and entry points.  Every target creates or reuses .venv and installs the package.
 #
 # .venv is installed from requirements/lock.txt, the versions the test suite passed on (Python
-# 3.11, linux x86_64, extras test, parallel and adcp), and the package on top without
+# 3.11, linux x86_64, extras test, parallel, adcp and docs), and the package on top without
 # dependencies.  The lock is written by uv (`uv pip compile`), kept in a venv of its own,
 # .venv-tools, outside the locked set:
 #   make lock      re-resolve after a change in pyproject.toml, keeping the pins that still fit
@@ -14,11 +14,14 @@ STAMP  := $(VENV)/.installed
 LOCK   := requirements/lock.txt
 TOOLS  := .venv-tools
 UV     := $(TOOLS)/bin/uv
+# The extras of the lock.
+EXTRAS := test parallel adcp docs
 # One resolution for the machine the lock is for; $(1) the extras.
 COMPILE = $(UV) pip compile pyproject.toml $(foreach e,$(1),--extra $(e)) \
           --python-version 3.11 --python-platform x86_64-unknown-linux-gnu --quiet
 
-.PHONY: venv test slow demo paper bench lint lock upgrade lowest lowest-core lowest-adcp clean
+.PHONY: venv test slow demo paper bench lint docs docs-nogallery lock upgrade lowest lowest-core \
+        lowest-adcp clean
 
 $(STAMP): pyproject.toml $(LOCK)
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -46,17 +49,27 @@ bench: $(STAMP)
 	$(PY) benchmarks/run_benchmarks.py
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests examples benchmarks
+	$(VENV)/bin/ruff check src tests examples benchmarks docs conftest.py
+
+# The site, into docs/_build/html: warnings are errors, internal links are checked.  `docs`
+# executes the gallery (each example in its quick mode, docs/_ext/ew_docs/gallery.py);
+# `docs-nogallery` builds every page without running the examples.
+SPHINXBUILD := $(VENV)/bin/sphinx-build -W --keep-going -q -j auto
+docs: $(STAMP)
+	MPLBACKEND=Agg $(SPHINXBUILD) -b html docs docs/_build/html
+
+docs-nogallery: $(STAMP)
+	$(SPHINXBUILD) -b html -D plot_gallery=0 docs docs/_build/html-nogallery
 
 $(UV):
 	$(PYTHON) -m venv $(TOOLS)
 	$(TOOLS)/bin/python -m pip install --quiet uv
 
 lock: $(UV)
-	$(call COMPILE,test parallel adcp) -o $(LOCK)
+	$(call COMPILE,$(EXTRAS)) -o $(LOCK)
 
 upgrade: $(UV)
-	$(call COMPILE,test parallel adcp) --upgrade -o $(LOCK)
+	$(call COMPILE,$(EXTRAS)) --upgrade -o $(LOCK)
 	rm -rf $(VENV)
 	$(MAKE) test
 
@@ -83,5 +96,5 @@ lowest-core lowest-adcp: $(UV)
 	.venv-$@/bin/python -m pytest -q
 
 clean:
-	rm -rf $(VENV) .venv-lowest-core .venv-lowest-adcp $(TOOLS) build *.egg-info src/*.egg-info \
+	rm -rf docs/_build docs/auto_examples docs/api $(VENV) .venv-lowest-core .venv-lowest-adcp $(TOOLS) build *.egg-info src/*.egg-info \
 	       .pytest_cache

@@ -1,4 +1,5 @@
 """RECONSTRUCTION of the Mouth of the Columbia River case (Zheng, Li & Ellingsen 2023, §5.5).
+==========================================================================================
 
 This is *not* the measured data.  The paper used a wave spectrum and two
 drifter-ADCP current profiles measured by Zippel & Thomson (2017); neither is
@@ -80,7 +81,9 @@ from estuarywaves.plotting.common import atomic_write_bytes, save_figure
 from estuarywaves.seas import ensemble, spectra, spreading
 from estuarywaves.theory import narrow_band
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+# the folder of this script (the gallery runs it from there, without __file__)
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
+sys.path.insert(0, str(HERE))
 from model_currents import markdown_table  # noqa: E402
 
 LABEL = "RECONSTRUCTION (synthetic profiles and spectrum, not the measured data)"
@@ -977,4 +980,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

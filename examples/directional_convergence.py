@@ -1,4 +1,5 @@
 """Convergence of short-crested statistics with the number of components.
+======================================================================
 
 The paper's JONSWAP sea (γ = 3.3, ω_p = 1, Hs = 0.28, g = 1) with a cos-2s
 spread (s = 8 about θ = 0) on two currents: none, and a curved current that
@@ -29,7 +30,6 @@ from __future__ import annotations
 
 import argparse
 import pathlib
-import sys
 import time
 import warnings
 
@@ -97,7 +97,7 @@ def _row(method, n_freq, n_dir, seed, current, prof):
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        description=__doc__.splitlines()[0],
+        description=(__doc__ or "").partition("\n")[0],
         formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="smaller sizes (a smoke run)")
     parser.add_argument("--output", type=pathlib.Path,
@@ -128,4 +128,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()

@@ -1,4 +1,5 @@
 """The exact second-order rogue probability, checked: limits, its unbiased reference, N and cut-off.
+=================================================================================================
 
 Prints four tables (Markdown) for the deep-water JONSWAP sea of the paper's
 units (``g = 1``, ``ω_p = 1``, ``k_p Hs/2 = 0.1``) without current and on the
@@ -121,7 +122,7 @@ def cutoff_table() -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = argparse.ArgumentParser(description=(__doc__ or "").partition("\n")[0])
     parser.add_argument("--quick", action="store_true", help="fewer draws and sizes")
     args = parser.parse_args(argv)
     t0 = time.perf_counter()
@@ -137,4 +138,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()

@@ -1,4 +1,5 @@
 r"""A moored buoy at an inlet on a strong opposing current: blocking and the Doppler step.
+======================================================================================
 
 A moored buoy reports the spectrum in the Earth frame, at absolute frequencies
 ``ω_a = ω + k U(0)``.  On an opposing surface current the intrinsic waves of a
@@ -19,7 +20,8 @@ and compares three predictions per current
 It prints, per current, the blocked share of the buoy's variance, the Doppler
 shift at the peak ``k_p U(0)/ω_p``, the peak wavenumber against the engine's
 ``ω_a²/g``, the narrow-band and Monte Carlo skewness and ``P(crest > 1.25 Hs)``,
-and the error of skipping the Doppler step.  Its numbers are in
+and the error of skipping the Doppler step; a figure shows the skewness and the
+blocked share of each prediction.  Its numbers are in
 docs/columbia_river.md ("A strong opposing current").
 
 Usage::
@@ -47,7 +49,9 @@ from estuarywaves.io.tables import write_csv
 from estuarywaves.physics import profiles
 from estuarywaves.seas import spectra
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+# the folder of this script (the gallery runs it from there, without __file__)
+HERE = pathlib.Path(__file__).resolve().parent if "__file__" in globals() else pathlib.Path.cwd()
+sys.path.insert(0, str(HERE))
 from model_currents import markdown_table  # noqa: E402
 
 G = 9.81
@@ -118,7 +122,7 @@ def analyse(u0: float, settings: shear_effect.SimulationSettings,
 
 
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0],
+    ap = argparse.ArgumentParser(description=(__doc__ or "").partition("\n")[0],
                                  formatter_class=HelpFormatter)
     ap.add_argument("--quick", action="store_true",
                     help="a short run: 64 components, 12 realisations of 200 T_p "
@@ -132,6 +136,32 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--depth", type=float, default=None,
                     help="water depth in m (default: deep water)")
     return ap.parse_args(argv)
+
+
+def plot(df: pd.DataFrame, path: pathlib.Path) -> None:
+    """The skewness of each prediction against the surface current, and the blocked share."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from estuarywaves.plotting.common import save_figure
+
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)
+    for i, (name, rows) in enumerate(df.groupby("prediction", sort=False)):
+        u0 = rows["surface_current_m_s"].to_numpy() + 0.04 * (i - 1)
+        left.errorbar(u0, rows["mc_skewness"], yerr=2 * rows["mc_skewness_se"], fmt="o",
+                      color=f"C{i}", label=f"{name}, Monte Carlo (±2 SE)")
+        left.plot(u0, rows["nb_skewness"], "x", color=f"C{i}", label=f"{name}, narrow band")
+        right.bar(u0, 100 * rows["blocked_share"], width=0.04, color=f"C{i}", label=name)
+    left.set(xlabel="surface current U(0) along the waves (m/s)", ylabel="skewness",
+             title="skewness of the buoy's sea")
+    right.set(xlabel="surface current U(0) along the waves (m/s)",
+              ylabel="blocked share of the variance (%)", title="blocked components")
+    left.legend(fontsize=7)
+    right.legend(fontsize=8)
+    save_figure(fig, path)
+    plt.close(fig)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -165,6 +195,7 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     df = pd.DataFrame(rows, columns=COLUMNS)
     write_csv(out / "strong_current.csv", df, units=UNITS, float_format="%.6g")
+    plot(df, out / "fig_strong_current.png")
     md = ["# A moored buoy on a strong opposing current", "",
           "`skip_error_*`: the skewness of `no_current` (the buoy's spectrum taken as "
           "intrinsic) against each prediction; `kp_over_engine`: the wavenumber of the "
@@ -184,4 +215,4 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    raise SystemExit(main())
+    main()
