@@ -16,6 +16,7 @@ from estuarywaves.campaign import predictions, uncertainty, uncertainty_summary
 from estuarywaves.campaign.config import replace as config_replace
 from estuarywaves.campaign.inputs import G, continue_profile
 from estuarywaves.campaign.pipeline import screen
+from estuarywaves.physics.still_water import no_current_wavenumber
 from support import synthetic_campaign as synthetic
 
 
@@ -236,6 +237,17 @@ def test_moment_matched_adcp_noise_has_exact_moments_and_is_reproducible() -> No
         uncertainty.adcp_noise(7, 8, seed=3)
 
 
+def test_antithetic_adcp_noise_has_exact_moments_and_mirrored_pairs() -> None:
+    eps = uncertainty.adcp_antithetic_noise(7, 8, seed=3)
+    assert eps.shape == (16, 7)
+    np.testing.assert_array_equal(eps[8:], -eps[:8])
+    np.testing.assert_allclose(eps.mean(axis=0), 0.0, atol=1e-14)
+    np.testing.assert_allclose(eps.T @ eps / 15, np.eye(7), atol=1e-12)
+    np.testing.assert_array_equal(eps, uncertainty.adcp_antithetic_noise(7, 8, seed=3))
+    with pytest.raises(ValueError, match="whiten"):
+        uncertainty.adcp_antithetic_noise(7, 6, seed=3)
+
+
 def test_profile_modes_of_a_polynomial_continuation_are_its_exact_linear_propagation(
         monkeypatch) -> None:
     """A polynomial continuation is linear in the bins, U = J u: with moment-matched draws the
@@ -293,6 +305,68 @@ def test_profile_moves_are_twice_differentiable_continuations() -> None:
         assert e1b <= 0.3 * e1a + 1e-12 and e2b <= 0.3 * e2a + 1e-10
 
 
+def test_bound_wave_currents_are_the_effective_current_of_known_profiles() -> None:
+    """Row ``i`` over its weight is the effective current at ``κ_i = 2 k_i``: 1 for a uniform
+    current, on finite depth (``∫ cosh 2κ(z + h) dz = sinh(2κh)/2κ``) and in deep water, to
+    round-off (the kernel is integrated exactly); ``2κ/(2κ + a)`` for ``U = e^{a z}`` in deep
+    water and ``2κ (cosh(a h) − …)`` closed form on finite depth, to the interpolation error
+    of ``U`` on the levels; the weights are the bands' amplitudes, of unit norm."""
+    state = synthetic.truth(0, 0)
+    kp = (2 * np.pi / state.tp) ** 2 / G
+    amp = np.sqrt(state.density * np.abs(np.gradient(state.omega)))
+    w = amp / np.sqrt(np.sum(amp**2))
+    a = 0.3
+    for depth in (20.0, 8.0, None):
+        s = replace(state, depth=depth)
+        zg, _ = uncertainty._levels(s, kp)
+        rows = uncertainty.bound_wave_currents(s, zg)
+        np.testing.assert_allclose(rows.sum(axis=1) / w, 1.0, rtol=1e-10)
+        kappa = 2.0 * no_current_wavenumber(s.omega, G, depth)
+        c = 2.0 * kappa
+        if depth is None:
+            exact = c / (c + a)
+        else:
+            # 2κ/sinh(2κh) ∫_{-h}^0 e^{az} cosh(c(z + h))/… with c = 2κ
+            num = (np.exp(c * depth) * (1 - np.exp(-(a + c) * depth)) / (a + c)
+                   + np.exp(-c * depth) * (1 - np.exp(-(a - c) * depth)) / (a - c)) / 2
+            exact = c * num / np.sinh(c * depth)
+        np.testing.assert_allclose(rows @ np.exp(a * zg) / w, exact, rtol=2e-3)
+
+
+def test_effective_modes_of_a_polynomial_continuation_are_its_exact_linear_propagation(
+        ) -> None:
+    """A polynomial continuation of degree 2 is linear in the bins, U = J u, and in the surface
+    frame of rank 2: with moment-matched draws the two components' effective currents
+    ``K φ_m`` give ``K J diag(σ²) Jᵀ Kᵀ`` to round-off, they hold all of it, and the moves are
+    symmetric about the measured continuation."""
+    cfg = config_replace(synthetic.config(8), methods=("polynomial",), primary="polynomial",
+                         polynomial_degree=2)
+    state = synthetic.truth(0, 0)
+    std = np.linspace(0.01, 0.04, state.z.size)
+    moves, held = uncertainty.adcp_effective_modes(cfg, state, std, seed=5)
+    assert len(moves) == 2 and held == pytest.approx(1.0, abs=1e-12)
+    kp = (2 * np.pi / state.tp) ** 2 / G
+    zg, _ = uncertainty._levels(state, kp)
+    rows = uncertainty.bound_wave_currents(state, zg)
+
+    def effective(u):
+        p = continue_profile(state.z, u, state.tp, ("polynomial",), 2, cfg.noise_m_s)
+        return rows @ np.asarray(p["polynomial"].profile.U(zg))
+
+    base = effective(state.u)
+    jac = np.stack([effective(state.u + np.eye(state.z.size)[j] * std[j]) - base
+                    for j in range(state.z.size)], axis=1)
+    exact = jac @ jac.T
+    phi = [0.5 * rows @ (np.asarray(p.profile.U(zg)) - np.asarray(m.profile.U(zg)))
+           for p, m in moves]
+    approx = sum(np.outer(f, f) for f in phi)
+    np.testing.assert_allclose(approx, exact, atol=1e-9 * np.abs(exact).max())
+    mid = 0.5 * (np.asarray(moves[0][0].profile.U(zg)) + np.asarray(moves[0][1].profile.U(zg)))
+    np.testing.assert_allclose(mid, np.asarray(continue_profile(
+        state.z, state.u, state.tp, ("polynomial",), 2, cfg.noise_m_s)["polynomial"].profile.U(zg)),
+        atol=1e-12)
+
+
 def test_the_adcp_shapes_key_is_read_and_checked(tmp_path):
     from estuarywaves.campaign import config
     from estuarywaves.runtime.errors import ConfigError
@@ -303,8 +377,9 @@ def test_the_adcp_shapes_key_is_read_and_checked(tmp_path):
     for name in ("cdip.036.c1.20200210.180000_first10days.nc", "2019-01-17_Long_Beach.txt"):
         text = text.replace(f'"{name}"', f'"{(data / name).as_posix()}"')
     assert config.load_config(root / "sample_data" / "demo_campaign.toml"
-                              ).uncertainty_adcp_shapes == "response"
-    for value, ok in (("profile", True), ("svd", False)):
+                              ).uncertainty_adcp_shapes == "effective"
+    for value, ok in (("profile", True), ("response", True), ("effective", True),
+                      ("svd", False)):
         path = tmp_path / f"{value}.toml"
         path.write_text(text.replace("[uncertainty]", f'[uncertainty]\nadcp_shapes = "{value}"')
                         if "[uncertainty]" in text else

@@ -1,6 +1,6 @@
 """Coverage of the input intervals on 400 synthetic sea states and of the ebb − flood
 difference over 100 synthetic campaigns, and the linearised propagation against a
-parametric bootstrap on the demo (``make slow``)."""
+parametric bootstrap on five demo sea states (``make slow``)."""
 
 from __future__ import annotations
 
@@ -97,26 +97,51 @@ def test_ebb_flood_intervals_cover_the_true_difference_in_93_to_97_percent(campa
         assert 0.93 <= np.mean(covered[e]) <= 0.97, e
 
 
-@pytest.mark.xfail(strict=True, reason="demo sea state 40: the shear effect on the skewness's "
-                   "modal standard deviation is 0.80 of the bootstrap's (docs/uncertainty.md)")
-def test_linearised_propagation_agrees_with_the_bootstrap_on_the_demo() -> None:
-    """On demo sea states, the modes' standard deviation of every effect (ADCP noise, bins'
-    height, depth, direction, pairing) against that of 200 bootstrap draws of the same
-    inputs: within 10 % of it (the draws' own standard error: 5 %)."""
+#: Draws of the reference bootstrap.  The effects' response to the ADCP noise is heavy-tailed
+#: (the continuation chooses its knots and limits its slopes from the noisy bins; kurtosis up
+#: to 4.5 on the demo), so the relative standard error of a bootstrap standard deviation,
+#: sqrt((κ − 1)/(4 B)), is 4.5-6.5 % at 200 draws and was measured at 3.5-9 % over ten seeds:
+#: too coarse for a 10 % check.  At 800 it is 2.3-3.3 %.
+BOOTSTRAP_DRAWS = 800
+
+#: The demo's sea states of the check (two of them, and three more spread over the record in
+#: ``test_linearised_propagation_agrees_with_the_bootstrap_on_more_demo_sea_states``).
+DEMO_STATES, MORE_DEMO_STATES = (5, 40), (15, 55, 70)
+
+
+def _agreement(picked: tuple[int, ...]) -> None:
     cfg = config.load_config(ROOT / "sample_data" / "demo_campaign.toml")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         inputs = load_inputs(cfg)
         states, _ = build_sea_states(cfg, inputs)
-    picked = [states[i] for i in (5, 40)]
+    chosen = [states[i] for i in picked]
     modal = tuple(k for k in uncertainty.INPUTS if k not in uncertainty.DRAWN)
     with ProcessPoolExecutor(2) as pool:
-        found = list(pool.map(_compare, [(cfg, s, inputs) for s in picked],
-                              [modal] * len(picked)))
-    for delta, boot in found:
+        found = list(pool.map(_compare, [(cfg, s, inputs) for s in chosen],
+                              [modal] * len(chosen)))
+    bad = []
+    for i, (delta, boot) in zip(picked, found, strict=True):
         for e, d, b in zip(uncertainty.EFFECTS, delta, boot, strict=True):
-            print(f"{e}: delta {d:.4g}, bootstrap {b:.4g}, ratio {d / b:.3f}")
-            assert abs(d / b - 1.0) <= 0.10, e
+            print(f"sea state {i}, {e}: delta {d:.4g}, bootstrap {b:.4g}, ratio {d / b:.3f}")
+            if abs(d / b - 1.0) > 0.10:
+                bad.append((i, e, round(d / b, 3)))
+    assert not bad, bad
+
+
+def test_linearised_propagation_agrees_with_the_bootstrap_on_the_demo() -> None:
+    """On demo sea states 5 and 40, the modes' standard deviation of every effect (ADCP noise,
+    bins' height, depth, direction, pairing) against that of a parametric bootstrap of the
+    same inputs: within 10 % of it.  Neither side is exact: the bootstrap's standard
+    deviation has a relative standard error of 2.3-3.3 % at :data:`BOOTSTRAP_DRAWS`, and
+    the ADCP modes come from ``2 n + 2`` moment-matched continuations of noisy bins, whose
+    own sampling error is of a few per cent (docs/uncertainty.md, section 5)."""
+    _agreement(DEMO_STATES)
+
+
+def test_linearised_propagation_agrees_with_the_bootstrap_on_more_demo_sea_states() -> None:
+    """The same check on three more sea states, spread over the record."""
+    _agreement(MORE_DEMO_STATES)
 
 
 def _compare(payload, modal):
@@ -126,6 +151,7 @@ def _compare(payload, modal):
         unc = uncertainty.sea_state_uncertainty(cfg, state, inputs.spectra,
                                                 inputs.adcp[state.adcp_file])
         p = uncertainty.propagate_sea_state(cfg, state, unc, seed=1)
-        draws = uncertainty.bootstrap_effects(cfg, state, unc, 200, seed=2, inputs=modal)
+        draws = uncertainty.bootstrap_effects(cfg, state, unc, BOOTSTRAP_DRAWS, seed=2,
+                                              inputs=modal)
     delta = [np.sqrt(sum(p.variance(e, k) for k in modal)) for e in uncertainty.EFFECTS]
     return delta, list(draws.std(axis=0, ddof=1))

@@ -67,7 +67,7 @@ Example (every key but the two file lists has a default)::
     pairing = true                   # the current's change over the pairing offset
     scale = 1.0                      # multiplies every standard deviation (0: exact inputs)
     spectrum_draws = 4               # draws of the spectrum's chi-squared noise per sea state
-    adcp_shapes = "response"         # ADCP modes: "response" or "profile" (docs/uncertainty.md)
+    adcp_shapes = "effective"        # ADCP modes: effective, profile, response (docs/uncertainty)
     enabled = true                   # false: no input intervals
 
     [run]
@@ -179,7 +179,7 @@ class CampaignConfig:
     uncertainty: UncertaintyDefaults = field(default_factory=UncertaintyDefaults)
     input_uncertainty: bool = True
     uncertainty_draws: int = 4
-    uncertainty_adcp_shapes: str = "response"
+    uncertainty_adcp_shapes: str = "effective"
 
     def spectra_frame(self, i: int, file_frame: str | None = None) -> str:
         """Frame of spectra file ``i``: the configuration's, else the file's, else ``"earth"``."""

@@ -270,9 +270,11 @@ class UncertaintySection(_Section):
     See :class:`estuarywaves.fielddata.input_uncertainty.UncertaintyDefaults`
     (the defaults and their sources in docs/uncertainty.md).  ``scale``
     multiplies every standard deviation (0: the inputs are exact).
-    ``adcp_shapes``: the ADCP noise's modes, ``"response"`` (the continuation's
-    linear response to the bins) or ``"profile"`` (principal components of the
-    continued profile under the noise; docs/uncertainty.md).
+    ``adcp_shapes``: the ADCP noise's modes, ``"effective"`` (the leading
+    components of the bound waves' effective current under the noise, the
+    default), ``"profile"`` (principal components of the continued profile under
+    the noise) or ``"response"`` (the continuation's linear response to the bins
+    at the measured profile; docs/uncertainty.md).
     """
 
     spectrum_dof: FiniteFloat = Field(32.0, gt=0.0)
@@ -285,7 +287,7 @@ class UncertaintySection(_Section):
     pairing: bool = True
     scale: FiniteFloat = Field(1.0, ge=0.0)
     spectrum_draws: int = Field(4, ge=2, le=1000)
-    adcp_shapes: Literal["response", "profile"] = "response"
+    adcp_shapes: Literal["effective", "profile", "response"] = "effective"
     enabled: bool = True
 
 

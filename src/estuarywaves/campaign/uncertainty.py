@@ -22,8 +22,11 @@ Satterthwaite degrees of freedom of ``σ²`` (:meth:`Propagated.quantile`;
   ``cfg.uncertainty_draws`` spectra with every band density times
   ``χ²_ν/ν``; ``σ²`` is the draws' mean square change, an estimate with as
   many degrees of freedom as draws, which the t-quantile accounts for;
-* ``adcp``: the leading shapes of the bins' noise in the continuation's
-  response (:func:`adcp_modes`);
+* ``adcp``: the continued profile moved along the two leading components of the
+  bound waves' effective current under the bins' noise, from continuations of
+  noisy bins (:func:`adcp_effective_modes`; the continuation chooses its knots
+  and limits its slopes from the bins, so its response to the noise is taken
+  from the noisy bins themselves, not from a linearisation at the measured ones);
 * ``bin_depth``: every bin shifted in height; ``depth``: the water depth;
   ``direction``: the mean wave direction (the along-wave current of the same
   bins); ``pairing``: the current's change over the pairing offset.
@@ -53,9 +56,16 @@ from estuarywaves.campaign import predictions, shear_effect
 from estuarywaves.campaign.config import CampaignConfig
 from estuarywaves.campaign.inputs import G, SeaStateInput, continue_profile, continued_profile
 from estuarywaves.fielddata import input_uncertainty, pairing
-from estuarywaves.fielddata.extrapolation import Extrapolation, combine_continued
+from estuarywaves.fielddata.extrapolation import (
+    Extrapolation,
+    ZeroSurfaceShearProfile,
+    combine_continued,
+    continued_many,
+)
 from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
 from estuarywaves.physics import profiles
+from estuarywaves.physics.profiles import Profile
+from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.theory.validity import validity_flags
 
@@ -73,7 +83,10 @@ __all__ = [
     "modes",
     "adcp_modes",
     "adcp_noise",
+    "adcp_antithetic_noise",
     "adcp_profile_modes",
+    "adcp_effective_modes",
+    "bound_wave_currents",
     "ProfileMove",
     "effects_of",
     "propagate_sea_state",
@@ -248,10 +261,15 @@ def adcp_modes(
     return [sd * vt[m] for m in keep], held
 
 
-#: Continuations of noisy bins whose covariance gives the ADCP's shapes (at least four per
-#: bin).  The standard deviation of an effect from ``B`` independent draws has a relative
-#: standard error ``1/sqrt(2(B − 1))`` (5 % at 200); the draws are moment-matched
-#: (:func:`adcp_noise`), so the part of the response linear in the bins carries none.
+#: Antithetic pairs of draws of the bins' noise whose continuations give the ADCP's shapes
+#: of :func:`adcp_effective_modes` (at least ``n + 1`` for ``n`` bins, to whiten them).
+ADCP_PAIRS = 100
+
+#: Continuations of noisy bins whose covariance gives the ADCP's shapes of
+#: :func:`adcp_profile_modes` (at least four per bin).  The standard deviation of an effect
+#: from ``B`` independent draws has a relative standard error ``1/sqrt(2(B − 1))`` (5 % at
+#: 200, for normal draws); the draws are moment-matched (:func:`adcp_noise`), so the part
+#: of the response linear in the bins carries none.
 ADCP_DRAWS = 200
 
 #: The kept principal components hold at least this share of the weighted variance of
@@ -295,10 +313,32 @@ def adcp_noise(bins: int, draws: int, seed: int) -> NDArray[np.float64]:
     return np.linalg.solve(chol, z.T).T
 
 
-def _grid(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
+def adcp_antithetic_noise(bins: int, pairs: int, seed: int) -> NDArray[np.float64]:
+    r"""Antithetic, moment-matched standard normal draws of the bins' noise, shape
+    (2 pairs, bins): ``[E; −E]``.
+
+    ``Z`` (pairs × bins) from ``SeedSequence(seed, spawn_key=(ADCP_STREAM,))``,
+    ``E = Z L^{-T}`` with ``L Lᵀ = 2 ZᵀZ/(2·pairs − 1)``: the draws' mean is
+    exactly 0 and their sample covariance ``εᵀε/(2·pairs − 1)`` exactly the
+    identity.  Each draw comes with its mirror image, so in a sample covariance
+    the product of a part of the response odd in the noise (the linear one)
+    with a part even in it (the continuation's knots and limiter respond to
+    the noise's size, not its sign) cancels pair by pair.  Needs
+    ``pairs ≥ bins``.
+    """
+    if pairs < bins:
+        raise ValueError(f"adcp_antithetic_noise: {pairs} pairs cannot whiten {bins} bins")
+    rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(ADCP_STREAM,)))
+    z = rng.standard_normal((pairs, bins))
+    chol = np.linalg.cholesky(2.0 * z.T @ z / (2 * pairs - 1))
+    e = np.linalg.solve(chol, z.T).T
+    return np.concatenate([e, -e])
+
+
+def _levels(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
     """Levels from the bed (deep water: ``min(z_b − 10 h, −3/k_p)``) to the surface,
     :data:`GRID_PER_SPACING` per bin spacing ``h`` and every bin, and their trapezoid
-    weights times ``exp(2 k_p z)``."""
+    weights (m)."""
     zb = float(state.z[0])
     h = float(np.median(np.diff(state.z))) if state.z.size > 1 else 1.0
     lo = -float(state.depth) if state.depth is not None else min(zb - 10.0 * h, -3.0 / kp)
@@ -308,7 +348,80 @@ def _grid(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
     q = np.zeros(zg.size)
     q[:-1] += 0.5 * dz
     q[1:] += 0.5 * dz
+    return zg, q
+
+
+def _grid(state: SeaStateInput, kp: float) -> tuple[NDArray, NDArray]:
+    """The levels of :func:`_levels` and their trapezoid weights times ``exp(2 k_p z)``."""
+    zg, q = _levels(state, kp)
     return zg, q * np.exp(2.0 * kp * zg)
+
+
+def _noisy_continuations(cfg: CampaignConfig, state: SeaStateInput, sd: NDArray, eps: NDArray
+                         ) -> tuple[Extrapolation, Profile, list[Profile]]:
+    """The primary continuation of the bins (with its diagnostics), its profile in the bins'
+    frame, and the continuations of the bins plus ``sd ⊙ ε_b`` for every row of ``eps``
+    (without diagnostics, in the bins' frame; all at once:
+    :func:`~estuarywaves.fielddata.extrapolation.continued_many`)."""
+    method = cfg.primary
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        e0 = continue_profile(state.z, state.u, state.tp, (method,), cfg.polynomial_degree,
+                              cfg.noise_m_s)[method]
+        base = continued_profile(state.z, state.u, method, cfg.polynomial_degree, cfg.noise_m_s)
+        parts = continued_many(state.z, state.u + sd * eps, method, degree=cfg.polynomial_degree,
+                               smoothing=state.z.size * cfg.noise_m_s**2)
+    return e0, base, parts
+
+
+def _with_taper(profile: Profile, ell: float) -> Profile:
+    """``profile`` (a sampled profile, or a zero-shear one over a sampled profile) with the
+    tail below its deepest bin tapered over ``ell`` (m) instead of its own length."""
+    if isinstance(profile, ZeroSurfaceShearProfile):
+        return replace(profile, base=_with_taper(profile.base, ell))
+    return replace(profile, taper=float(ell))
+
+
+def _tail_length(profile: Profile) -> float:
+    """The tail length below the deepest bin of a continuation of :func:`_noisy_continuations`."""
+    inner = profile.base if isinstance(profile, ZeroSurfaceShearProfile) else profile
+    return float(inner.taper)
+
+
+def _component_moves(e0: Extrapolation, base: Profile, parts: list[Profile], pm: NDArray,
+                     kept: int) -> list[tuple[Extrapolation, Extrapolation]]:
+    r"""``(U_0 + φ_m, U_0 − φ_m)`` for the first ``kept`` columns of ``pm``, ``φ_m = Σ_b a_{bm}
+    U_b`` with ``a_{bm} = (P_{bm} − \bar P_m)/sqrt(B − 1)``, in the surface frame.
+
+    Every continuation shares the bins and so the fit's breakpoints; below the deepest
+    bin each tapers to a uniform current over a length it chose from its own bins.  The
+    parts are taken with the tail length of the measured bins' continuation ``U_0``, so
+    that a move is one continuation (one fit, one tail, C²:
+    :func:`~estuarywaves.fielddata.extrapolation.combine_continued`): exactly the
+    combination above the deepest bin, and its own tail below it.
+    """
+    draws = len(parts)
+    ell = _tail_length(base)
+    same = [base, *(_with_taper(p, ell) for p in parts)]
+    moves = []
+    for m in range(kept):
+        a = (pm[:, m] - pm[:, m].mean()) / np.sqrt(draws - 1)
+        pair = []
+        for sign in (1.0, -1.0):
+            raw = combine_continued(same, np.concatenate([[1.0], sign * a]))
+            pair.append(replace(e0, profile=profiles.to_surface_frame(raw),
+                                surface_current=float(raw.surface_value),
+                                omega=np.empty(0), delta_k=np.empty(0),
+                                delta_omega=np.empty(0), shear_fraction_above=np.empty(0)))
+        moves.append((pair[0], pair[1]))
+    return moves
+
+
+def _continued_values(state: SeaStateInput, parts: list[Profile], zg: NDArray) -> NDArray:
+    """The continued currents on ``zg``, shape (draws, levels); in the surface frame less
+    their value at the surface (``zg[-1] = 0``)."""
+    v = np.stack([np.asarray(p.U(zg), dtype=float) for p in parts])
+    return v if state.frame == "earth" else v - v[:, -1:]
 
 
 def adcp_profile_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, seed: int = 0
@@ -344,21 +457,11 @@ def adcp_profile_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, 
     sd = np.asarray(std, dtype=float)
     if not np.any(sd > 0):
         return [], 1.0
-    method = cfg.primary
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        e0 = continue_profile(state.z, state.u, state.tp, (method,), cfg.polynomial_degree,
-                              cfg.noise_m_s)[method]
-        base = continued_profile(state.z, state.u, method, cfg.polynomial_degree, cfg.noise_m_s)
-        draws = max(ADCP_DRAWS, 4 * state.z.size)
-        eps = adcp_noise(state.z.size, draws, seed)
-        parts = [continued_profile(state.z, state.u + sd * e, method, cfg.polynomial_degree,
-                                   cfg.noise_m_s) for e in eps]
+    draws = max(ADCP_DRAWS, 4 * state.z.size)
+    e0, base, parts = _noisy_continuations(cfg, state, sd, adcp_noise(state.z.size, draws, seed))
     kp = (2 * np.pi / state.tp) ** 2 / G
     zg, q = _grid(state, kp)
-    v = np.stack([np.asarray(p.U(zg), dtype=float) for p in parts])
-    if state.frame != "earth":
-        v = v - v[:, -1:]
+    v = _continued_values(state, parts, zg)
     x = (v - v.mean(axis=0)) * np.sqrt(q) / np.sqrt(draws - 1)
     pm, sv, _ = np.linalg.svd(x, full_matrices=False)
     total = float(np.sum(sv**2))
@@ -366,38 +469,162 @@ def adcp_profile_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, 
         return [], 1.0
     share = np.cumsum(sv**2) / total
     kept = int(np.searchsorted(share, ADCP_SHARE - 1e-12)) + 1
-    moves = []
-    for m in range(kept):
-        a = (pm[:, m] - pm[:, m].mean()) / np.sqrt(draws - 1)
-        pair = []
-        for sign in (1.0, -1.0):
-            raw = combine_continued([base, *parts], np.concatenate([[1.0], sign * a]))
-            pair.append(replace(e0, profile=profiles.to_surface_frame(raw),
-                                surface_current=float(raw.surface_value),
-                                omega=np.empty(0), delta_k=np.empty(0),
-                                delta_omega=np.empty(0), shear_fraction_above=np.empty(0)))
-        moves.append((pair[0], pair[1]))
-    return moves, float(share[kept - 1])
+    return _component_moves(e0, base, parts, pm, kept), float(share[kept - 1])
+
+
+#: ``|c Δ|`` below which :func:`_exponential_hat_weights` takes the series (the closed form
+#: loses ``1e-16/x²`` to cancellation, the five-term series ``x⁵/5040``).
+_SERIES_BELOW = 0.02
+
+
+def _exponential_hat_weights(zg: NDArray, c: NDArray) -> NDArray:
+    r"""``W_{ig} = ∫ e^{c_i z} φ_g(z) dz`` over ``[zg_0, zg_{-1}]``, ``φ_g`` the hat functions
+    of the levels ``zg`` (so that ``W f(zg)`` integrates ``e^{c z}`` against the
+    piecewise-linear interpolant of ``f`` exactly), shape (rates, levels).
+
+    On ``[a, b]``, ``Δ = b − a``: ``∫ e^{cz}(b − z)/Δ dz = (e^{cb} − e^{ca}(1 + cΔ))/(c²Δ)``
+    and ``∫ e^{cz}(z − a)/Δ dz = (e^{cb}(cΔ − 1) + e^{ca})/(c²Δ)``; ``|c Δ|`` below
+    :data:`_SERIES_BELOW` takes their series ``e^{ca}Δ Σ_n x^n/(n!(n + 1)(n + 2))`` and
+    ``e^{ca}Δ Σ_n x^n/(n!(n + 2))``, ``x = cΔ``, ``n ≤ 4``.
+    """
+    z = np.asarray(zg, dtype=float)
+    cc = np.asarray(c, dtype=float)[:, None]
+    lo, hi = z[None, :-1], z[None, 1:]
+    dz = hi - lo
+    x = cc * dz
+    ea, eb = np.exp(cc * lo), np.exp(cc * hi)
+    small = np.abs(x) < _SERIES_BELOW
+    n = np.arange(5)
+    fact = np.cumprod(np.concatenate([[1.0], np.arange(1.0, 5.0)]))
+    powers = x[..., None] ** n
+    with np.errstate(divide="ignore", invalid="ignore"):
+        left = np.where(small, ea * dz * (powers @ (1.0 / (fact * (n + 1) * (n + 2)))),
+                        (eb - ea * (1.0 + x)) / (cc**2 * dz))
+        right = np.where(small, ea * dz * (powers @ (1.0 / (fact * (n + 2)))),
+                         (eb * (x - 1.0) + ea) / (cc**2 * dz))
+    w = np.zeros((cc.shape[0], z.size))
+    w[:, :-1] += left
+    w[:, 1:] += right
+    return w
+
+
+def bound_wave_currents(state: SeaStateInput, zg: NDArray) -> NDArray:
+    r"""The rows ``w_i K(κ_i, ·)`` that give the bound waves' effective currents from a current
+    on the levels ``zg`` (ascending, from the bed or below the bins to 0), shape
+    (components, levels).
+
+    For each band ``ω_i`` of the sea state's spectrum, ``k_i`` the still-water
+    wavenumber of ``ω_i² = g k tanh(k h)`` and ``κ_i = 2 k_i`` that of the
+    sum-frequency bound wave of the band with itself, the effective current
+    (the depth-weighted current that shifts the dispersion of a wave ``κ``:
+    Stewart & Joy 1974, Kirby & Chen 1989 on finite depth) is
+
+    .. math::
+
+        \tilde U(κ) = \frac{2 κ}{\sinh 2 κ h} \int_{-h}^{0} U(z) \cosh 2κ(z + h)\, dz
+        \quad (\text{deep water: } 2κ \int_{-∞}^{0} U e^{2κ z} dz),
+
+    a weighted mean of ``U`` (1 for a uniform current), integrated exactly
+    against the piecewise-linear interpolant of ``U`` on ``zg``
+    (:func:`_exponential_hat_weights`; in deep water ``U(zg_0)`` below the
+    levels).  Each row is times the band's amplitude ``sqrt(S_i Δω_i)`` over
+    that of the whole band (``w_i``, of unit norm), so that a band counts as
+    much as its waves.
+    """
+    z = np.asarray(zg, dtype=float)
+    kappa = 2.0 * no_current_wavenumber(state.omega, G, state.depth)
+    if state.depth is None:
+        rows = 2.0 * kappa[:, None] * _exponential_hat_weights(z, 2.0 * kappa)
+        rows[:, 0] += np.exp(2.0 * kappa * z[0])
+    else:
+        h = float(state.depth)
+        # cosh(2κ(z + h))/sinh(2κh) = (e^{2κz} + e^{−2κ(z + 2h)})/(1 − e^{−4κh})
+        up = _exponential_hat_weights(z, 2.0 * kappa)
+        down = np.exp(-4.0 * kappa * h)[:, None] * _exponential_hat_weights(z, -2.0 * kappa)
+        rows = 2.0 * kappa[:, None] * (up + down) / (1.0 - np.exp(-4.0 * kappa * h))[:, None]
+    amp = np.sqrt(np.maximum(np.asarray(state.density, dtype=float), 0.0)
+                  * np.abs(np.gradient(np.asarray(state.omega, dtype=float))))
+    norm = float(np.sqrt(np.sum(amp**2)))
+    w = amp / norm if norm > 0 else np.full(amp.size, 1.0 / np.sqrt(max(amp.size, 1)))
+    return w[:, None] * rows
+
+
+def adcp_effective_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, seed: int = 0
+                         ) -> tuple[list[tuple[Extrapolation, Extrapolation]], float]:
+    r"""The leading components of the bound waves' effective current under the bins' noise, ±1 σ.
+
+    ``B = 2 max(ADCP_PAIRS, n + 1)`` continuations ``U_b`` of the ``n`` bins
+    plus ``σ ⊙ ε_b`` (antithetic and moment-matched: :func:`adcp_antithetic_noise`)
+    sample the continued
+    profile under the noise, with the continuation's own response to it (its
+    smoothing spline's knots, the shape-preserving limiter and the bounded tail
+    all chosen from the noisy bins, as in a bootstrap draw).  Each is reduced
+    to the effective currents ``f_b = K U_b`` at the bound waves' wavenumbers
+    (:func:`bound_wave_currents`, on the levels of :func:`_levels`; the
+    functionals through which the second-order statistics feel the current);
+    with ``X = (F − \bar F)/sqrt(B − 1) = P S Qᵀ`` the components are
+
+    .. math::
+
+        φ_m(z) = \sum_b a_{bm} U_b(z), \qquad a_{bm} = (P_{bm} − \bar P_m)/\sqrt{B − 1},
+
+    the continued profiles whose effective currents are the principal
+    components of their sample covariance (``K φ_m = S_m Q_m``).  The
+    :data:`ADCP_MODES` leading ones are kept, and each move is the continued
+    profile of the measured bins plus or minus one component, ``U_0 ± φ_m``
+    (one exact continuation, C²:
+    :func:`~estuarywaves.fielddata.extrapolation.combine_continued`).
+
+    Returns
+    -------
+    moves : list of (Extrapolation, Extrapolation)
+        ``(U_0 + φ_m, U_0 − φ_m)`` per kept component.
+    held : float
+        The share ``Σ_{m ≤ M} S_m² / Σ S²`` of the effective currents' variance
+        they hold (1 without noise).
+    """
+    sd = np.asarray(std, dtype=float)
+    if not np.any(sd > 0):
+        return [], 1.0
+    pairs = max(ADCP_PAIRS, state.z.size + 1)
+    draws = 2 * pairs
+    e0, base, parts = _noisy_continuations(cfg, state, sd,
+                                           adcp_antithetic_noise(state.z.size, pairs, seed))
+    kp = (2 * np.pi / state.tp) ** 2 / G
+    zg, _ = _levels(state, kp)
+    f = _continued_values(state, parts, zg) @ bound_wave_currents(state, zg).T
+    x = (f - f.mean(axis=0)) / np.sqrt(draws - 1)
+    pm, sv, _ = np.linalg.svd(x, full_matrices=False)
+    total = float(np.sum(sv**2))
+    if not total > 0:
+        return [], 1.0
+    kept = min(ADCP_MODES, int(np.sum(sv > 1e-12 * sv[0])))
+    return (_component_moves(e0, base, parts, pm, kept),
+            float(np.sum(sv[:kept] ** 2) / total))
 
 
 def modes(cfg: CampaignConfig, state: SeaStateInput, unc: InputUncertainty, seed: int = 0,
-          held: dict | None = None, adcp_shapes: str = "response"
+          held: dict | None = None, adcp_shapes: str = "effective"
           ) -> dict[str, list[SeaStateInput | ProfileMove]]:
     """``{input: [moved sea state, ...]}``: the draws of :data:`DRAWN` inputs
     (``cfg.uncertainty_draws`` of them, draw ``b`` from ``SeedSequence(seed,
     spawn_key=(b,))``), one sea state per one-standard-deviation mode of the others
     (two, +1 and −1, for :data:`CENTRAL` inputs).  ``held``, if given, receives the
-    share of the ADCP response the modes hold.  ``adcp_shapes``: ``"response"``
-    (:func:`adcp_modes`, the default) or ``"profile"`` (:func:`adcp_profile_modes`:
-    the continued profile moved along its principal components)."""
+    share of the ADCP response the modes hold.  ``adcp_shapes``: ``"effective"``
+    (:func:`adcp_effective_modes`, the default: the continued profile moved along the
+    leading components of the bound waves' effective current under the noise),
+    ``"profile"`` (:func:`adcp_profile_modes`: along the principal components of the
+    continued profile) or ``"response"`` (:func:`adcp_modes`: the bins moved along the
+    leading shapes of the continuation's linear response at the measured bins)."""
     s = unc.scale
     out: dict[str, list[SeaStateInput]] = {name: [] for name in INPUTS}
     if s == 0:
         return out
     out["spectrum"] = [_density_draw(state, unc, np.random.default_rng(
         np.random.SeedSequence(int(seed), spawn_key=(b,)))) for b in range(cfg.uncertainty_draws)]
-    if adcp_shapes == "profile":
-        moves, share = adcp_profile_modes(cfg, state, s * unc.velocity_std, seed)
+    if adcp_shapes in ("profile", "effective"):
+        fn = adcp_profile_modes if adcp_shapes == "profile" else adcp_effective_modes
+        moves, share = fn(cfg, state, s * unc.velocity_std, seed)
         out["adcp"] = [ProfileMove(state, m) for pair in moves for m in pair]
     else:
         shapes, share = adcp_modes(cfg, state, s * unc.velocity_std)
@@ -490,7 +717,7 @@ def _kinds(flags: str) -> set[str]:
 
 
 def propagate_sea_state(cfg: CampaignConfig, state: SeaStateInput, unc: InputUncertainty,
-                        seed: int = 0, adcp_shapes: str = "response") -> Propagated:
+                        seed: int = 0, adcp_shapes: str = "effective") -> Propagated:
     """The effects of one sea state and their change under every input draw and mode
     (the draws from ``seed``, :func:`modes` with ``adcp_shapes``)."""
     base = _screen(cfg, state)

@@ -62,6 +62,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from estuarywaves.physics import profiles
 from estuarywaves.physics.profiles import Profile, VectorProfile
+from estuarywaves.physics.profiles.measured_batch import sampled_many
 
 __all__ = [
     "METHODS",
@@ -72,6 +73,7 @@ __all__ = [
     "zero_shear",
     "extrapolate",
     "continued",
+    "continued_many",
     "combine_continued",
     "compare_methods",
     "surface_shear_fraction",
@@ -498,6 +500,58 @@ def continued(
     base = profiles.sampled(z, u, method="monotone", degree=k, smoothing=smoothing, warn=False,
                             report=False)
     return ZeroSurfaceShearProfile(base, z_top, taper)
+
+
+def continued_many(
+    z: ArrayLike,
+    u: ArrayLike,
+    method: str = "polynomial",
+    *,
+    degree: int = 7,
+    smoothing: float = 0.0,
+    taper: float | None = None,
+) -> list[Profile]:
+    """:func:`continued` of every row of ``u`` on the same bins ``z``.
+
+    The shifted and zero-shear continuations fit every row at once
+    (:func:`~estuarywaves.physics.profiles.measured_batch.sampled_many`: the
+    same fits to round-off); the polynomial, linear in the bins, row by row.
+
+    Parameters
+    ----------
+    z : array_like, shape (n,)
+        Bin heights (m, < 0), all finite.
+    u : array_like, shape (rows, n)
+        Along-wave currents of the copies (m/s), all finite.
+    method, degree, smoothing, taper
+        As :func:`continued`.
+
+    Returns
+    -------
+    list of Profile
+        ``[continued(z, u_b, method, ...) for u_b in u]``.
+    """
+    uu = np.atleast_2d(np.asarray(u, dtype=float))
+    zz = np.asarray(z, dtype=float).ravel()
+    order = np.argsort(zz)
+    zz, uu = zz[order], uu[:, order]
+    if method == "polynomial" or zz.size < 4 or method not in METHODS:
+        return [continued(zz, row, method, degree=degree, smoothing=smoothing, taper=taper)
+                for row in uu]
+    if np.any(zz >= 0) or np.any(np.diff(zz) <= 0) or not np.all(np.isfinite(uu)):
+        raise ValueError("extrapolation: continued_many needs distinct bins below the surface "
+                         "and finite currents")
+    k = 5 if zz.size >= 6 else 3
+    z_top = float(zz[-1])
+    if method == "shifted":
+        zs = zz - z_top
+        zs[-1] = 0.0
+        return list(sampled_many(zs, uu, degree=k, smoothing=smoothing))
+    if taper is None:
+        taper = 0.5 * float(np.median(np.diff(zz))) if zz.size > 1 else 0.0
+    taper = float(min(max(taper, 0.0), abs(z_top)))
+    return [ZeroSurfaceShearProfile(b, z_top, taper)
+            for b in sampled_many(zz, uu, degree=k, smoothing=smoothing)]
 
 
 def combine_continued(parts: list[Profile], weights: ArrayLike) -> Profile:
