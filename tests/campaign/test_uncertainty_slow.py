@@ -100,8 +100,9 @@ def test_ebb_flood_intervals_cover_the_true_difference_in_93_to_97_percent(campa
 #: Draws of the reference bootstrap.  The effects' response to the ADCP noise is heavy-tailed
 #: (the continuation chooses its knots and limits its slopes from the noisy bins; kurtosis up
 #: to 4.5 on the demo), so the relative standard error of a bootstrap standard deviation,
-#: sqrt((κ − 1)/(4 B)), is 4.5-6.5 % at 200 draws and was measured at 3.5-9 % over ten seeds:
-#: too coarse for a 10 % check.  At 800 it is 2.3-3.3 %.
+#: sqrt((κ − 1)/(4 B)), is 4.5-6.5 % at 200 draws, and its spread over ten seeds of 200 draws
+#: (docs/uncertainty.md, section 5) 3.5-9 %: too coarse for a 10 % check.  At 800 it is
+#: 2.3-3.3 %.
 BOOTSTRAP_DRAWS = 800
 
 #: The demo's sea states of the check (two of them, and three more spread over the record in
@@ -134,8 +135,8 @@ def test_linearised_propagation_agrees_with_the_bootstrap_on_the_demo() -> None:
     bins' height, depth, direction, pairing) against that of a parametric bootstrap of the
     same inputs: within 10 % of it.  Neither side is exact: the bootstrap's standard
     deviation has a relative standard error of 2.3-3.3 % at :data:`BOOTSTRAP_DRAWS`, and
-    the ADCP modes come from ``2 n + 2`` moment-matched continuations of noisy bins, whose
-    own sampling error is of a few per cent (docs/uncertainty.md, section 5)."""
+    the ADCP modes come from 100 continuations of noisy bins (antithetic, moment-matched
+    pairs), whose own sampling error is 0.3-6.3 % (docs/uncertainty.md, section 5)."""
     _agreement(DEMO_STATES)
 
 

@@ -50,7 +50,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import stats
+from scipy import interpolate, stats
 
 from estuarywaves.campaign import predictions, shear_effect
 from estuarywaves.campaign.config import CampaignConfig
@@ -64,7 +64,7 @@ from estuarywaves.fielddata.extrapolation import (
 )
 from estuarywaves.fielddata.input_uncertainty import INPUTS, InputUncertainty
 from estuarywaves.physics import profiles
-from estuarywaves.physics.profiles import Profile
+from estuarywaves.physics.profiles import Profile, SampledProfile
 from estuarywaves.physics.still_water import no_current_wavenumber
 from estuarywaves.runtime.scaleout import map_tasks
 from estuarywaves.theory.validity import validity_flags
@@ -263,7 +263,7 @@ def adcp_modes(
 
 #: Antithetic pairs of draws of the bins' noise whose continuations give the ADCP's shapes
 #: of :func:`adcp_effective_modes` (at least ``n + 1`` for ``n`` bins, to whiten them).
-ADCP_PAIRS = 100
+ADCP_PAIRS = 50
 
 #: Continuations of noisy bins whose covariance gives the ADCP's shapes of
 #: :func:`adcp_profile_modes` (at least four per bin).  The standard deviation of an effect
@@ -388,6 +388,68 @@ def _tail_length(profile: Profile) -> float:
     return float(inner.taper)
 
 
+def _combinations(parts: list[Profile], weights: list[NDArray]) -> list[Profile]:
+    """``[combine_continued(parts, w) for w in weights]``, the parts' fits stacked once when
+    they are zero-shear continuations over piecewise polynomials of one tail length (the
+    same profiles: :func:`~estuarywaves.fielddata.extrapolation.combine_continued` of one
+    group)."""
+    inner = [p.base if isinstance(p, ZeroSurfaceShearProfile) else None for p in parts]
+    first = parts[0]
+    if not (all(isinstance(q, SampledProfile) and isinstance(q._fit, interpolate.PPoly)
+                and q.taper == inner[0].taper and np.array_equal(q._fit.x, inner[0]._fit.x)
+                for q in inner)
+            and all(p.z_top == first.z_top and p.taper == first.taper for p in parts)):
+        return [combine_continued(parts, w) for w in weights]
+    coef = np.stack([q._fit.c for q in inner])
+    vals = np.stack([q.u for q in inner])
+    q0 = inner[0]
+    out = []
+    for w in weights:
+        fit = interpolate.PPoly(np.tensordot(w, coef, axes=1), q0._fit.x, extrapolate=True)
+        comb = SampledProfile(q0.z, np.tensordot(w, vals, axes=1), q0.method, q0.degree,
+                              q0.smoothing, fit, q0.taper)
+        out.append(ZeroSurfaceShearProfile(comb, first.z_top, first.taper))
+    return out
+
+
+def _values_many(parts: list[Profile], zg: NDArray) -> NDArray | None:
+    """``U_b(zg)`` of every part, shape (parts, levels), in one evaluation of their stacked
+    fits, when they are zero-shear continuations over piecewise polynomials on the same
+    breakpoints (the fit between the bins, the tail of each part's own length below the
+    deepest bin and the taper layer above the shallowest: the profiles' own formulas,
+    :class:`~estuarywaves.physics.profiles.SampledProfile`,
+    :class:`~estuarywaves.fielddata.extrapolation.ZeroSurfaceShearProfile`); None
+    otherwise."""
+    inner = [p.base if isinstance(p, ZeroSurfaceShearProfile) else None for p in parts]
+    first = parts[0]
+    if not (all(isinstance(q, SampledProfile) and isinstance(q._fit, interpolate.PPoly)
+                and np.array_equal(q._fit.x, inner[0]._fit.x) for q in inner)
+            and all(p.z_top == first.z_top and p.taper == first.taper for p in parts)):
+        return None
+    pp = interpolate.PPoly(np.stack([q._fit.c for q in inner], axis=-1), inner[0]._fit.x,
+                           extrapolate=True)
+    z = np.asarray(zg, dtype=float)
+    zb, zt, tau = inner[0].z_bottom, float(first.z_top), float(first.taper)
+    out = np.asarray(pp(np.maximum(np.minimum(z, zt), zb)), dtype=float)
+    low = z < zb
+    if np.any(low):
+        ell = np.array([q.taper for q in inner])
+        ub, dub, d2ub = (np.asarray(pp(np.array(zb), nu), dtype=float) for nu in range(3))
+        sd = (zb - z[low])[:, None]
+        c = d2ub - dub / ell
+        decay = np.exp(-sd / ell)
+        out[low] = ub - dub * ell * (1.0 - decay) + c * (ell**2 - ell * (sd + ell) * decay)
+    up = z > zt
+    if np.any(up):
+        s_, u0 = (np.asarray(pp(np.array(zt), nu), dtype=float) for nu in (1, 0))
+        q_ = np.asarray(pp(np.array(zt), 2), dtype=float) if tau > 0 else np.zeros_like(u0)
+        xi = (np.clip((z[up] - zt) / tau, 0.0, 1.0) if tau > 0 else np.ones(int(up.sum())))
+        xi = xi[:, None]
+        out[up] = u0 + tau * (s_ * (xi - xi**3 + 0.5 * xi**4)
+                              + q_ * tau * (0.5 * xi**2 - 2.0 * xi**3 / 3.0 + 0.25 * xi**4))
+    return out.T
+
+
 def _component_moves(e0: Extrapolation, base: Profile, parts: list[Profile], pm: NDArray,
                      kept: int) -> list[tuple[Extrapolation, Extrapolation]]:
     r"""``(U_0 + φ_m, U_0 − φ_m)`` for the first ``kept`` columns of ``pm``, ``φ_m = Σ_b a_{bm}
@@ -403,12 +465,16 @@ def _component_moves(e0: Extrapolation, base: Profile, parts: list[Profile], pm:
     draws = len(parts)
     ell = _tail_length(base)
     same = [base, *(_with_taper(p, ell) for p in parts)]
-    moves = []
+    weights = []
     for m in range(kept):
         a = (pm[:, m] - pm[:, m].mean()) / np.sqrt(draws - 1)
+        weights += [np.concatenate([[1.0], a]), np.concatenate([[1.0], -a])]
+    raws = iter(_combinations(same, weights))
+    moves = []
+    for _ in range(kept):
         pair = []
-        for sign in (1.0, -1.0):
-            raw = combine_continued(same, np.concatenate([[1.0], sign * a]))
+        for _sign in (1.0, -1.0):
+            raw = next(raws)
             pair.append(replace(e0, profile=profiles.to_surface_frame(raw),
                                 surface_current=float(raw.surface_value),
                                 omega=np.empty(0), delta_k=np.empty(0),
@@ -420,7 +486,9 @@ def _component_moves(e0: Extrapolation, base: Profile, parts: list[Profile], pm:
 def _continued_values(state: SeaStateInput, parts: list[Profile], zg: NDArray) -> NDArray:
     """The continued currents on ``zg``, shape (draws, levels); in the surface frame less
     their value at the surface (``zg[-1] = 0``)."""
-    v = np.stack([np.asarray(p.U(zg), dtype=float) for p in parts])
+    v = _values_many(parts, zg)
+    if v is None:
+        v = np.stack([np.asarray(p.U(zg), dtype=float) for p in parts])
     return v if state.frame == "earth" else v - v[:, -1:]
 
 
