@@ -511,9 +511,9 @@ def adcp_profile_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray, 
     of weighted variance ``S_m²`` (``Σ_m φ_m φ_mᵀ = C``).  The kept components
     are the fewest whose ``Σ S_m² / Σ S²`` reaches :data:`ADCP_SHARE`.  Each
     move is the continued profile of the measured bins ``U_0`` plus or minus
-    one component, ``U_0 ± φ_m`` (exactly, as one continuation:
-    :func:`~estuarywaves.fielddata.extrapolation.combine_continued`; C² as the
-    continuations are), shifted to the surface frame.
+    one component, ``U_0 ± φ_m`` (one continuation, C² as the continuations are,
+    exactly the combination above the deepest bin and with ``U_0``'s tail below
+    it: :func:`_component_moves`), shifted to the surface frame.
 
     Returns
     -------
@@ -621,9 +621,9 @@ def adcp_effective_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray
                          ) -> tuple[list[tuple[Extrapolation, Extrapolation]], float]:
     r"""The leading components of the bound waves' effective current under the bins' noise, ±1 σ.
 
-    ``B = 2 max(ADCP_PAIRS, n + 1)`` continuations ``U_b`` of the ``n`` bins
-    plus ``σ ⊙ ε_b`` (antithetic and moment-matched: :func:`adcp_antithetic_noise`)
-    sample the continued
+    ``B = 2 max(ADCP_PAIRS, n + 1)`` continuations ``U_b`` (m/s) of the ``n`` bins
+    plus ``σ ⊙ ε_b`` (``σ`` the bins' noise, m/s; ``ε_b`` antithetic and
+    moment-matched: :func:`adcp_antithetic_noise`) sample the continued
     profile under the noise, with the continuation's own response to it (its
     smoothing spline's knots, the shape-preserving limiter and the bounded tail
     all chosen from the noisy bins, as in a bootstrap draw).  Each is reduced
@@ -640,8 +640,8 @@ def adcp_effective_modes(cfg: CampaignConfig, state: SeaStateInput, std: NDArray
     components of their sample covariance (``K φ_m = S_m Q_m``).  The
     :data:`ADCP_MODES` leading ones are kept, and each move is the continued
     profile of the measured bins plus or minus one component, ``U_0 ± φ_m``
-    (one exact continuation, C²:
-    :func:`~estuarywaves.fielddata.extrapolation.combine_continued`).
+    (one continuation, C², exactly the combination above the deepest bin and
+    with ``U_0``'s tail below it: :func:`_component_moves`).
 
     Returns
     -------
