@@ -56,7 +56,7 @@ __all__ = [
 DEFAULT_OVERSHOOT = 0.02
 
 #: Points per sample interval at which a fit is checked against its samples.
-_CHECK_POINTS = 64
+CHECK_POINTS = 64
 
 
 class ProfileFitWarning(EstuaryWavesWarning):
@@ -369,11 +369,11 @@ def _hermite_quintic(
 def _between_excess(fn, z: NDArray, y: NDArray) -> tuple[NDArray, NDArray]:
     """Per interval: how far ``fn`` leaves ``[min(y_i, y_{i+1}), max(y_i, y_{i+1})]``, and where.
 
-    ``fn(z, nu)`` is evaluated at :data:`_CHECK_POINTS` points per interval and,
+    ``fn(z, nu)`` is evaluated at :data:`CHECK_POINTS` points per interval and,
     for a piecewise polynomial, also at the zeros of its derivative (then the
     extremes are exact).
     """
-    t = np.linspace(0.0, 1.0, _CHECK_POINTS + 1)
+    t = np.linspace(0.0, 1.0, CHECK_POINTS + 1)
     zz = z[:-1, None] + np.diff(z)[:, None] * t[None, :]
     vals = fn(zz, 0)
     extra_z = np.empty(0)
@@ -556,7 +556,7 @@ def _fit_samples(
     return fit, deg, limited
 
 
-def _bounded_taper(
+def bounded_taper(
     prof: SampledProfile, u: NDArray, tol: float, ell0: float
 ) -> tuple[float, float]:
     """The taper length below the deepest sample, halved until the tail stays in range.
@@ -632,7 +632,7 @@ def _fit_report(
     ir = int(np.argmax(res))
     above_excess, above_z = 0.0, 0.0
     if z[-1] < 0:
-        za = np.linspace(z[-1], 0.0, 4 * _CHECK_POINTS + 1)
+        za = np.linspace(z[-1], 0.0, 4 * CHECK_POINTS + 1)
         ua = prof._fitted(za, 0)
         ea = np.maximum(ua - float(u.max()), float(u.min()) - ua)
         ia = int(np.argmax(ea))
@@ -751,7 +751,7 @@ def sampled(
     if not (np.isfinite(ell0) and ell0 > 0):
         raise ValueError(f"sampled profile: taper must be > 0, got {taper!r}")
     prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell0)
-    ell, tail_excess = _bounded_taper(prof, u, tol, ell0)
+    ell, tail_excess = bounded_taper(prof, u, tol, ell0)
     if not report:
         prof = SampledProfile(z, u, method, deg, float(smoothing), fit, ell)
         return to_surface_frame(prof) if surface_frame else prof  # type: ignore[return-value]

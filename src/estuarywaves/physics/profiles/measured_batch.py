@@ -23,10 +23,10 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import interpolate
 
 from estuarywaves.physics.profiles.measured import (
-    _CHECK_POINTS,
+    CHECK_POINTS,
     DEFAULT_OVERSHOOT,
     SampledProfile,
-    _bounded_taper,
+    bounded_taper,
 )
 
 __all__ = ["sampled_many"]
@@ -95,7 +95,7 @@ def _bad_intervals(c: NDArray, z: NDArray, y: NDArray, tol: NDArray) -> NDArray:
     tolerance is within it.
     """
     h = np.diff(z)
-    t = np.linspace(0.0, 1.0, _CHECK_POINTS + 1)
+    t = np.linspace(0.0, 1.0, CHECK_POINTS + 1)
     x = np.broadcast_to(h[None, :, None] * t[None, None, :], (c.shape[0], h.size, t.size))
     vals = _local_values(c, x)
     lo = np.minimum(y[:, :-1], y[:, 1:])
@@ -107,7 +107,7 @@ def _bad_intervals(c: NDArray, z: NDArray, y: NDArray, tol: NDArray) -> NDArray:
     m = np.arange(4)
     curv = np.sum(np.abs(c[:, :4, :]) * ((5 - m) * (4 - m))[None, :, None]
                   * h[None, None, :] ** (3 - m)[None, :, None], axis=1)
-    unsure = ~bad & (excess + curv * (h[None, :] / _CHECK_POINTS) ** 2 / 8.0 > tl)
+    unsure = ~bad & (excess + curv * (h[None, :] / CHECK_POINTS) ** 2 / 8.0 > tl)
     if np.any(unsure):
         rows, ints = np.nonzero(unsure)
         p = c[rows, :5, ints] * np.arange(5, 0, -1)[None, :]
@@ -190,6 +190,6 @@ def sampled_many(z: ArrayLike, u: ArrayLike, *, degree: int = 5, smoothing: floa
     for b in range(u.shape[0]):
         fit = interpolate.PPoly(coef[b], z, extrapolate=True)
         prof = SampledProfile(z, u[b], "monotone", degree, float(smoothing), fit, ell0)
-        ell, _ = _bounded_taper(prof, u[b], float(tol[b]), ell0)
+        ell, _ = bounded_taper(prof, u[b], float(tol[b]), ell0)
         out.append(SampledProfile(z, u[b], "monotone", degree, float(smoothing), fit, ell))
     return out
