@@ -458,7 +458,7 @@ def analyse_profile(
         exact_sea = sea
         if not ensemble or settings.exact_components != settings.n_components:
             exact_sea, _ = prediction_sea(om, dens, profile, settings.exact_components, g, depth,
-                                          surface_current)
+                                          surface_current, interpolant=interpolant)
         largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
         for key, value in exact_statistics.tail_columns(exact_sea, largest_n,
                                                         settings.exact_levels).items():
@@ -512,20 +512,23 @@ def exact_sensitivity(
 
 def prediction_sea(
     omega: NDArray, density: NDArray, profile: Profile, n_components: int, g: float,
-    depth: float | None, surface_current: float = 0.0,
+    depth: float | None, surface_current: float = 0.0, *,
+    interpolant: dispersion.InterpolatedDispersion | None = None,
 ) -> tuple[random_sea.SeaState, second_order.KernelInfo]:
     """The long-crested sea state of a prediction on ``n_components`` components, and its
     kernels' :class:`~estuarywaves.physics.second_order.KernelInfo`.
 
     Kernels with critical-layer entries omitted (counted in the info); recorded at
     a point fixed in the Earth frame when ``surface_current`` is not 0
-    (:func:`~estuarywaves.fielddata.frames.earth_fixed`).
+    (:func:`~estuarywaves.fielddata.frames.earth_fixed`).  ``interpolant``: ``k(ω)``
+    of the spectrum's mapping, the components' wavenumbers where it covers them.
     """
     w, _, _ = random_sea.equal_energy_components(omega, density, n_components)
+    known = (interpolant(w) if interpolant is not None and interpolant.covers(w) else None)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
-                                                     estimate_error=False)
+                                                     estimate_error=False, wavenumbers=known)
         sea = random_sea.sea_state(omega, density, profile, n_components, g, depth,
                                    kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:

@@ -461,3 +461,20 @@ def test_bad_options():
         second_order.kernels(np.array([1.0]), profiles.uniform(), on_critical="ignore")
     with pytest.raises(ValueError, match="n_steps"):
         second_order.kernels(np.array([1.0]), profiles.uniform(), n_steps=7)
+
+
+def test_kernels_take_known_wavenumbers():
+    """Given the wavenumbers the dispersion solve finds, the kernels are those it gives to
+    the last bit; other wavenumbers change them (the argument is used); bad ones raise."""
+    om = np.linspace(0.5, 1.6, 9)
+    prof = profiles.exponential(1.5, -0.2)
+    k = dispersion.wavenumber(om, prof, 9.81, 20.0)
+    ap, am = second_order.kernels(om, prof, 9.81, 20.0, estimate_error=False)
+    bp, bm = second_order.kernels(om, prof, 9.81, 20.0, estimate_error=False, wavenumbers=k)
+    np.testing.assert_array_equal(ap, bp)
+    np.testing.assert_array_equal(am, bm)
+    cp, _ = second_order.kernels(om, prof, 9.81, 20.0, estimate_error=False,
+                                 wavenumbers=k * (1 + 1e-3))
+    assert np.max(np.abs(cp - ap)) > 1e-6 * np.max(np.abs(ap))
+    with pytest.raises(ValueError, match="wavenumbers must be 9 finite values"):
+        second_order.kernels(om, prof, 9.81, 20.0, wavenumbers=k[:-1])

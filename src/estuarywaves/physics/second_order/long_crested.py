@@ -230,6 +230,7 @@ def kernels(
     progress: Callable[[int, int], None] | None = None,
     workers: int | None = None,
     compiled: bool | None = None,
+    wavenumbers: ArrayLike | None = None,
 ) -> tuple[NDArray, NDArray] | tuple[NDArray, NDArray, KernelInfo]:
     """Second-order kernels ``(A_plus, A_minus)`` for the given component frequencies.
 
@@ -274,6 +275,11 @@ def kernels(
         the same coefficients in the same order and run the same RK4 steps;
         they agree to round-off.  Profiles
         without curvature have the closed form either way.
+    wavenumbers : array_like, shape (N,), optional
+        ``k`` of ``omega`` (1/m) where already known, e.g. from the interpolant of a
+        spectrum's mapping (:class:`~estuarywaves.physics.dispersion.InterpolatedDispersion`,
+        to about 1e-12 of the dispersion solve); else solved
+        (:func:`~estuarywaves.physics.dispersion.wavenumber`).
 
     Returns
     -------
@@ -302,7 +308,13 @@ def kernels(
     om = check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
-    k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
+    if wavenumbers is None:
+        k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
+    else:
+        k = np.asarray(wavenumbers, dtype=float)
+        if k.shape != om.shape or not np.all(np.isfinite(k) & (k > 0)):
+            raise ValueError(f"kernels: wavenumbers must be {om.size} finite values > 0, "
+                             "one per frequency")
     curved = is_curved(profile)
     grids = _grids(om, k, profile, column, n_steps, curved, estimate_error)
     engine = compiled_engine() if curved and compiled is not False else None
