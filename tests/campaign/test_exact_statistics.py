@@ -66,3 +66,22 @@ def test_a_prediction_with_its_reference_and_sensitivity():
     off = shear_effect.analyse_profile(w, s, ew.uniform(), "u", shear_effect.SimulationSettings(
         realisations=0, exact_tails=False))
     assert np.isnan(off.exact_rogue) and off.exact_components == 0
+
+
+def test_a_prediction_without_its_narrow_band_references_keeps_its_exact_statistics():
+    """``narrowband=False`` leaves the exact statistics as they are, to the last bit, and the
+    narrow-band references NaN with a note that says why."""
+    from estuarywaves.campaign import shear_effect
+
+    w = np.linspace(0.3, 2.0, 400)
+    s = ew.jonswap(w, 2.0, 0.7)
+    prof = ew.exponential(0.3, 0.2)
+    full = shear_effect.analyse_profile(w, s, prof, "exp", shear_effect.SimulationSettings(
+        realisations=0), depth=25.0)
+    lean = shear_effect.analyse_profile(w, s, prof, "exp", shear_effect.SimulationSettings(
+        realisations=0, narrowband=False), depth=25.0)
+    assert np.isfinite(full.nb_rogue) and np.isfinite(full.a_plus_mm)
+    assert np.isnan(lean.nb_rogue) and np.isnan(lean.a_plus_mm) and not lean.valid
+    assert "narrow-band references not computed" in lean.validity_note
+    for key in ("exact_rogue", "exact_skewness", "exact_largest_crest_1000", "steepness"):
+        assert getattr(lean, key) == getattr(full, key), key

@@ -103,6 +103,11 @@ class SimulationSettings:
     exact_levels : tuple of float
         Crest levels of the exact tails, in Hs
         (:func:`estuarywaves.campaign.exact_statistics.tail_columns`).
+    narrowband : bool
+        Compute the narrow-band references (default).  ``False``, for a
+        prediction that needs only its exact statistics, leaves ``a_plus_mm``,
+        ``a_minus_mm``, ``nb_skewness`` and ``nb_rogue`` NaN and the Stokes-ratio
+        check undone (``valid`` False, the note says so).
     """
 
     n_components: int = 128
@@ -117,6 +122,7 @@ class SimulationSettings:
     exact_sensitivity: bool = False
     reference_samples: int = 0
     exact_levels: tuple[float, ...] = exact_statistics.EXACT_LEVELS
+    narrowband: bool = True
 
     def __post_init__(self) -> None:
         if self.n_components < 2:
@@ -426,7 +432,10 @@ def analyse_profile(
     params = spectra.spectral_parameters(om, dens)
     band = band or (float(om[0]), float(om[-1]))
     diag = shear_summary(params, band, profile, g, depth, interpolant)
-    a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth, interpolant)
+    if settings.narrowband:
+        a_mm, a0_mm, lam_nb, rogue_nb = narrowband(params, profile, g, depth, interpolant)
+    else:
+        a_mm = a0_mm = lam_nb = rogue_nb = np.nan
     out = ProfileResult(
         profile=name,
         kp_shift=diag["kp_shift"],
@@ -444,7 +453,9 @@ def analyse_profile(
     out.ursell = validity.ursell
     out.stokes_ratio = validity.stokes_ratio
     reasons = list(validity.reasons)
-    if not (np.isfinite(a_mm) and np.isfinite(a0_mm)):
+    if not settings.narrowband:
+        reasons = ["narrow-band references not computed (no Stokes-ratio check)"]
+    elif not (np.isfinite(a_mm) and np.isfinite(a0_mm)):
         reasons.insert(0, "narrow-band coefficients undefined: a bound component of the "
                           "spectral-mean wave meets a critical layer or the free-wave resonance")
     out.valid = bool(validity.valid) and not reasons

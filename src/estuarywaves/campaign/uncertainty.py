@@ -731,7 +731,7 @@ LEVELS = (1.25, 1.8)
 def _settings(cfg) -> shear_effect.SimulationSettings:
     return shear_effect.SimulationSettings(realisations=0, exact_tails=True,
                                                exact_components=cfg.exact_components,
-                                               exact_levels=LEVELS)
+                                               exact_levels=LEVELS, narrowband=False)
 
 
 def _screen(cfg: CampaignConfig, state: SeaStateInput, keep: dict | None = None,
