@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike, NDArray
-from scipy import optimize
+from scipy import integrate, optimize
 
 from estuarywaves.seas.spectra import jonswap
 
@@ -174,12 +174,7 @@ def jonswap_f_jacobian(
         np.where(below, 0.0, peak),
     ], axis=1)
     # the normalisation's share: the E-weighted mean of ∂ ln F (E ∝ F, same trapezoid)
-    weights = np.zeros_like(f)
-    if f.size > 1:
-        d = np.diff(f)
-        weights[:-1] += 0.5 * d
-        weights[1:] += 0.5 * d
-    mean = (weights * e) @ shape / float(weights @ e)
+    mean = integrate.trapezoid(e[:, None] * shape, f, axis=0) / integrate.trapezoid(e, f)
     out = np.empty((f.size, 5))
     out[:, 0] = 2.0 * e / hs
     out[:, 1:] = e[:, None] * (shape - mean[None, :])

@@ -96,13 +96,7 @@ def kernel_entries(
     om = solver.check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
-    if wavenumbers is None:
-        k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
-    else:
-        k = np.asarray(wavenumbers, dtype=float)
-        if k.shape != om.shape or not np.all(np.isfinite(k) & (k > 0)):
-            raise ValueError(f"kernel_entries: wavenumbers must be {om.size} finite values "
-                             "> 0, one per frequency")
+    k = solver.component_wavenumbers(om, profile, g, h, wavenumbers, "kernel_entries")
     curved = solver.is_curved(profile)
     if curved:
         z = solver.pair_grid(column, k, n_steps)

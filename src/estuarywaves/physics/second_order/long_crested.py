@@ -125,6 +125,7 @@ from estuarywaves.physics.second_order.solver import (
     CompiledGrid,
     check_component_frequencies,
     compiled_engine,
+    component_wavenumbers,
     is_curved,
     neighbourhood_estimate,
     pair_grid,
@@ -308,13 +309,7 @@ def kernels(
     om = check_component_frequencies(omega)
     column = water_column(profile, depth)
     h = column.depth
-    if wavenumbers is None:
-        k = np.asarray(dispersion.wavenumber(om, profile, g, h), dtype=float)
-    else:
-        k = np.asarray(wavenumbers, dtype=float)
-        if k.shape != om.shape or not np.all(np.isfinite(k) & (k > 0)):
-            raise ValueError(f"kernels: wavenumbers must be {om.size} finite values > 0, "
-                             "one per frequency")
+    k = component_wavenumbers(om, profile, g, h, wavenumbers, "kernels")
     curved = is_curved(profile)
     grids = _grids(om, k, profile, column, n_steps, curved, estimate_error)
     engine = compiled_engine() if curved and compiled is not False else None

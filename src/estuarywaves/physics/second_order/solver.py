@@ -32,7 +32,8 @@ __all__ = [
     "surface_terms", "pair_grid", "geometric_levels", "grid_levels", "integrate", "pair_surface",
     "kernel_values",
     "wave_fields", "solve_pairs", "CompiledGrid", "solve_pairs_compiled", "run_blocks",
-    "compiled_engine", "check_component_frequencies", "neighbourhood_estimate",
+    "compiled_engine", "check_component_frequencies", "component_wavenumbers",
+    "neighbourhood_estimate",
     "free_wave_residual",
 ]
 
@@ -414,3 +415,17 @@ def check_component_frequencies(omega: ArrayLike, name: str = "omega") -> NDArra
             f"{int(np.flatnonzero(d < 0)[0]) + 1})"
         )
     return om
+
+
+def component_wavenumbers(om: NDArray, profile: Profile, g: float, depth: float | None,
+                          wavenumbers: ArrayLike | None, name: str) -> NDArray[np.float64]:
+    """``k`` of the component frequencies ``om`` (1/m): ``wavenumbers`` where given (checked:
+    one finite value > 0 per frequency, else ``ValueError`` naming ``name``), else
+    solved (:func:`~estuarywaves.physics.dispersion.wavenumber`)."""
+    if wavenumbers is None:
+        return np.asarray(dispersion.wavenumber(om, profile, g, depth), dtype=float)
+    k = np.asarray(wavenumbers, dtype=float)
+    if k.shape != om.shape or not np.all(np.isfinite(k) & (k > 0)):
+        raise ValueError(f"{name}: wavenumbers must be {om.size} finite values > 0, one per "
+                         "frequency")
+    return k
