@@ -85,3 +85,43 @@ def test_a_prediction_without_its_narrow_band_references_keeps_its_exact_statist
     assert "narrow-band references not computed" in lean.validity_note
     for key in ("exact_rogue", "exact_skewness", "exact_largest_crest_1000", "steepness"):
         assert getattr(lean, key) == getattr(full, key), key
+
+
+def _kinked_continuation():
+    """A zero-shear continuation like a measured ebb profile's: a noisy top bin, so the
+    taper above it carries |U''| of about 2 /s over half a metre."""
+    from estuarywaves.fielddata import extrapolation
+
+    z = np.arange(-28.5, -6.0, 1.0)
+    u = -0.1 - 0.1 * (z + 28.5) / 22.0
+    u[-1] += 0.2
+    return extrapolation.zero_shear(z, u).profile
+
+
+@pytest.mark.parametrize(("case", "rtol"), [("exponential", 1e-6), ("zero_shear", 1e-4)])
+def test_the_exact_statistics_kernels_are_converged_in_their_steps(case, rtol, monkeypatch):
+    """The exact rogue probability and skewness on ``EXACT_PAIR_STEPS`` against four times
+    the steps.  On the smooth profile RK4 converges as h⁴ (32 steps would miss by 6e-6);
+    the continuation's taper is a kink in U''', where the error is a few 1e-5."""
+    from estuarywaves.campaign import shear_effect
+
+    w = np.linspace(0.25, 2.8, 2000)
+    s = ew.jonswap(w, 2.3, 2 * np.pi / 12.5) if case == "zero_shear" else ew.jonswap(
+        w, 2.0, 2 * np.pi / 8)
+    prof, depth = ((_kinked_continuation(), 29.7) if case == "zero_shear"
+                   else (ew.exponential(0.4, 0.6), None))
+    steps = exact_statistics.EXACT_PAIR_STEPS
+    found = {}
+    for n in (steps, 4 * steps):
+        sea, _ = shear_effect.prediction_sea(w, s, prof, 32, 9.81, depth, n_steps=n)
+        found[n] = (second_order_tails(sea, [1.25], hs=sea.hs).crest[0],
+                    leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus))
+    for got, ref in zip(found[steps], found[4 * steps], strict=True):
+        assert got == pytest.approx(ref, rel=rtol)
+    # the prediction's exact statistics take their steps from EXACT_PAIR_STEPS
+    settings = shear_effect.SimulationSettings(realisations=0, exact_components=32)
+    r = shear_effect.analyse_profile(w, s, prof, case, settings, depth=depth)
+    monkeypatch.setattr(exact_statistics, "EXACT_PAIR_STEPS", 4 * steps)
+    fine = shear_effect.analyse_profile(w, s, prof, case, settings, depth=depth)
+    assert fine.exact_rogue != r.exact_rogue
+    assert fine.exact_rogue == pytest.approx(r.exact_rogue, rel=rtol)

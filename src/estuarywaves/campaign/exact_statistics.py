@@ -32,7 +32,8 @@ from estuarywaves.theory import exact_tails
 from estuarywaves.theory.narrow_band import leading_order_skewness
 from estuarywaves.theory.quadratic_sea import sea_quadratic_form
 
-__all__ = ["EXACT_LEVELS", "LARGEST_WAVES", "tail_columns", "count_z_score"]
+__all__ = ["EXACT_LEVELS", "EXACT_PAIR_STEPS", "LARGEST_WAVES", "tail_columns",
+           "count_z_score"]
 
 #: Crest levels of the exact exceedance, in Hs: the exceedance figure's range, then the
 #: levels the largest crest among 1000 waves needs (interpolated between them in log ν⁺).
@@ -44,6 +45,12 @@ LARGEST_STEP = 0.3
 
 #: Waves of the tabulated expected largest crest.
 LARGEST_WAVES = 1000
+
+#: RK4 steps of the pair grid of the exact statistics' kernels on a curved profile (the
+#: Monte Carlo seas keep :data:`~estuarywaves.physics.second_order.PAIR_STEPS`); its
+#: discretisation error in the exact statistics is far below the saddlepoint's stated
+#: error (docs/rogue_probability.md).
+EXACT_PAIR_STEPS = 128
 
 #: Relative accuracy of the tails' quadratures (far below the saddlepoint's own error).
 RTOL = 1e-7

@@ -469,7 +469,8 @@ def analyse_profile(
         exact_sea = sea
         if not ensemble or settings.exact_components != settings.n_components:
             exact_sea, _ = prediction_sea(om, dens, profile, settings.exact_components, g, depth,
-                                          surface_current, interpolant=interpolant)
+                                          surface_current, interpolant=interpolant,
+                                          n_steps=exact_statistics.EXACT_PAIR_STEPS)
         largest_n = settings.largest_n if ensemble else ()  # beside the ensemble's own
         for key, value in exact_statistics.tail_columns(exact_sea, largest_n,
                                                         settings.exact_levels).items():
@@ -516,7 +517,8 @@ def exact_sensitivity(
                 continue
             keep = om <= cut * omega_peak
             om, dens = om[keep], dens[keep]
-        sea, _ = prediction_sea(om, dens, profile, comps, g, depth, surface_current)
+        sea, _ = prediction_sea(om, dens, profile, comps, g, depth, surface_current,
+                                n_steps=exact_statistics.EXACT_PAIR_STEPS)
         setattr(out, name, float(theory.second_order_tails(sea, [ROGUE_THRESHOLD],
                                                            hs=sea.hs).crest[0]))
 
@@ -525,6 +527,7 @@ def prediction_sea(
     omega: NDArray, density: NDArray, profile: Profile, n_components: int, g: float,
     depth: float | None, surface_current: float = 0.0, *,
     interpolant: dispersion.InterpolatedDispersion | None = None,
+    n_steps: int = second_order.PAIR_STEPS,
 ) -> tuple[random_sea.SeaState, second_order.KernelInfo]:
     """The long-crested sea state of a prediction on ``n_components`` components, and its
     kernels' :class:`~estuarywaves.physics.second_order.KernelInfo`.
@@ -532,14 +535,16 @@ def prediction_sea(
     Kernels with critical-layer entries omitted (counted in the info); recorded at
     a point fixed in the Earth frame when ``surface_current`` is not 0
     (:func:`~estuarywaves.fielddata.frames.earth_fixed`).  ``interpolant``: ``k(ω)``
-    of the spectrum's mapping, the components' wavenumbers where it covers them.
+    of the spectrum's mapping, the components' wavenumbers where it covers them;
+    ``n_steps``: RK4 steps of the kernels' pair grid on a curved profile.
     """
     w, _, _ = random_sea.equal_energy_components(omega, density, n_components)
     known = (interpolant(w) if interpolant is not None and interpolant.covers(w) else None)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         a_plus, a_minus, info = second_order.kernels(w, profile, g, depth, return_info=True,
-                                                     estimate_error=False, wavenumbers=known)
+                                                     estimate_error=False, wavenumbers=known,
+                                                     n_steps=n_steps)
         sea = random_sea.sea_state(omega, density, profile, n_components, g, depth,
                                    kernels=(a_plus, a_minus), wavenumbers=info.k)
     if surface_current:

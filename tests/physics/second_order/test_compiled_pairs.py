@@ -1,8 +1,9 @@
 """The compiled long-crested kernel solve against the numpy reference (``compiled=False``).
 
-Both solve the same RK4 problem on the same levels; the compiled loop forms
-the coefficients with the numpy solve's order of operations
-(``compiled_pairs.solve(..., divide=True)``), and on the development machine the
+Both solve the same RK4 problem on the same levels; the compiled loop
+(``compiled_pairs.solve_along_x``, the directional ``solve(..., divide=True)``
+without its vanishing terms) forms the coefficients with the numpy solve's order
+of operations, and on the development machine the
 two gave the same numbers to the last bit in every case below (measured
 maximum difference 0).  The tolerances are the required agreement, far below
 any real defect: dropping a forcing term or a sign changes the kernels by
@@ -161,3 +162,33 @@ def test_bad_workers():
     with pytest.raises(ValueError, match="workers"):
         second_order.kernels(np.array([1.0, 1.5]), profiles.exponential(2.5, 0.3), 1.0,
                              workers=0)
+
+
+@pytest.mark.parametrize("sign", [1.0, -1.0])
+def test_the_long_crested_loop_is_the_directional_one_along_x(sign):
+    """``solve_along_x`` against the directional ``solve`` with every direction along +x, to
+    the last bit, on random fields over a current whose ``Ω₂`` changes sign for some pairs
+    (critical levels) and vanishes on a level for one."""
+    from estuarywaves.physics.second_order import compiled_pairs
+
+    rng = np.random.default_rng(7)
+    n, nl = 9, 2 * 40 + 1
+    z = -np.geomspace(30.0, 0.01, nl)
+    z[-1] = 0.0
+    ux, xy, wr = (rng.standard_normal((n, nl)) for _ in range(3))
+    U = 0.8 * np.exp(z / 4.0) - 0.8
+    cur = np.stack([U, 0.2 * np.exp(z / 4.0), 0.05 * np.exp(z / 4.0)])
+    ia, ib = np.triu_indices(n, 1)
+    K = rng.uniform(0.05, 2.0, ia.size)
+    W = K * rng.uniform(-0.8, 0.2, ia.size) + 0.3
+    W[0] = K[0] * U[nl // 2]  # Ω₂ = 0 on a level
+    yh0, vh0 = rng.standard_normal(ia.size), rng.standard_normal(ia.size)
+    zero, one = np.zeros((n, nl)), np.ones(ia.size)
+    tol = 1e-8 * float(np.max(np.abs(cur[2])))
+    full = compiled_pairs.solve(z, ia, ib, sign, K, one, 0 * one, W, ux, zero, zero, xy, wr,
+                                zero, np.zeros((n, nl), dtype=bool),
+                                np.concatenate([cur, np.zeros((3, nl))]), tol, yh0, vh0, True)
+    along = compiled_pairs.solve_along_x(z, ia, ib, sign, K, W, ux, xy, wr, cur, tol, yh0, vh0)
+    assert np.isfinite(full[4]).sum() > 3 and np.isnan(full[4]).sum() > 3
+    for a, b in zip(along, full, strict=True):
+        np.testing.assert_array_equal(a, b)

@@ -45,10 +45,55 @@ from numba import njit
 
 from estuarywaves.physics.vertical import rk4_forced_step, rk4_homogeneous_step
 
-__all__ = ["solve", "critical_scan", "LANES"]
+__all__ = ["solve", "solve_along_x", "critical_scan", "LANES"]
 
 #: pairs integrated side by side (the vector width the RK4 recurrence is spread over)
 LANES = 16
+
+
+@njit(inline="always", error_model="numpy")
+def _highest_sign_change(z, omv, acv):  # pragma: no cover - compiled
+    """``(z_c, active)`` of one pair from ``Ω₂`` (``omv``) and the active flags (``acv``) on
+    the levels ``z``: the upper level of the highest sign change between consecutive
+    levels with either active, or of a zero at an active level (NaN: none), and whether
+    any level is active."""
+    n = (z.size - 1) // 2
+    any_active = acv[0]
+    zc = np.nan
+    prev_om, prev_ac = omv[0], acv[0]
+    for i in range(n):
+        lm, l1 = 2 * i + 1, 2 * i + 2
+        omm, acm, om1, ac1 = omv[lm], acv[lm], omv[l1], acv[l1]
+        if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
+                omm == 0.0 and acm):
+            zc = z[lm]
+        if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (
+                om1 == 0.0 and ac1):
+            zc = z[l1]
+        any_active = any_active or acm or ac1
+        prev_om, prev_ac = om1, ac1
+    return zc, any_active
+
+
+@njit(inline="always", error_model="numpy")
+def _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk):  # pragma: no cover - compiled
+    """The RK4 steps of a group's pairs side by side, in place on ``Y, V`` (forced, from
+    their start) and ``w, dw`` (homogeneous, rescaled by ``kk``): each pair's arithmetic
+    is the same as alone, and the lanes fill the vector units the recurrence would
+    leave idle.  ``cc, s1, s2``, shape (nl, LANES): ``c, s₁, s₂`` on the levels ``z``."""
+    n = (z.size - 1) // 2
+    for i in range(n):
+        l0, lm, l1 = 2 * i, 2 * i + 1, 2 * i + 2
+        hh = z[l1] - z[l0]
+        for lane in range(Y.size):
+            c0, cm, c1 = cc[l0, lane], cc[lm, lane], cc[l1, lane]
+            # forced: Y' = V − s₁, V' = cY + s₂
+            Y[lane], V[lane] = rk4_forced_step(
+                Y[lane], V[lane], hh, c0, cm, c1, s1[l0, lane], s1[lm, lane],
+                s1[l1, lane], s2[l0, lane], s2[lm, lane], s2[l1, lane])
+            wl, dwl = w[lane], dw[lane]
+            # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
+            w[lane], dw[lane], _ = rk4_homogeneous_step(wl, dwl, hh, c0, cm, c1, kk[lane])
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -95,7 +140,6 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
     """
     m = K.size
     nl = z.size
-    n = (nl - 1) // 2
     L = LANES
     Y_out = np.empty(m)
     dY_out = np.empty(m)
@@ -156,43 +200,97 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
                 s1[lev, lane] = arow[lev]
                 s2[lev, lane] = brow[lev]
             if lane < nlane:
-                # critical levels: a sign change between consecutive levels, one of them
-                # active, or a zero at an active level (the upper level is recorded)
-                any_active = acv[0]
-                zc = np.nan
-                prev_om, prev_ac = omv[0], acv[0]
-                for i in range(n):
-                    lm, l1 = 2 * i + 1, 2 * i + 2
-                    omm, acm, om1, ac1 = omv[lm], acv[lm], omv[l1], acv[l1]
-                    if ((np.sign(prev_om) != np.sign(omm)) and (prev_ac or acm)) or (
-                            omm == 0.0 and acm):
-                        zc = z[lm]
-                    if ((np.sign(omm) != np.sign(om1)) and (acm or ac1)) or (
-                            om1 == 0.0 and ac1):
-                        zc = z[l1]
-                    any_active = any_active or acm or ac1
-                    prev_om, prev_ac = om1, ac1
-                zc_out[p] = zc
-                act_out[p] = any_active
+                zc_out[p], act_out[p] = _highest_sign_change(z, omv, acv)
             Y[lane] = 0.0
             V[lane] = 0.0
             w[lane] = yh0[p]
             dw[lane] = vh0[p]
             kk[lane] = k_p
-        # the RK4 steps of the group's pairs side by side: each pair's arithmetic is the
-        # same as alone, and the lanes fill the vector units the recurrence would leave idle
-        for i in range(n):
-            l0, lm, l1 = 2 * i, 2 * i + 1, 2 * i + 2
-            hh = z[l1] - z[l0]
-            for lane in range(L):
-                c0, cm, c1 = cc[l0, lane], cc[lm, lane], cc[l1, lane]
-                # forced: Y' = V − s₁, V' = cY + s₂
-                Y[lane], V[lane] = rk4_forced_step(
-                    Y[lane], V[lane], hh, c0, cm, c1, s1[l0, lane], s1[lm, lane],
-                    s1[l1, lane], s2[l0, lane], s2[lm, lane], s2[l1, lane])
-                wl, dwl = w[lane], dw[lane]
-                # homogeneous: Yh' = Vh, Vh' = c Yh, rescaled to stay O(1)
-                w[lane], dw[lane], _ = rk4_homogeneous_step(wl, dwl, hh, c0, cm, c1, kk[lane])
+        _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk)
+        for lane in range(nlane):
+            p = p0 + lane
+            Y_out[p] = Y[lane]
+            dY_out[p] = V[lane] - s1[nl - 1, lane]
+            Yh_out[p] = w[lane]
+            dYh_out[p] = dw[lane]
+    return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def solve_along_x(z, ia, ib, sign, K, W, ux, xy, wr, cur, tol, yh0, vh0):
+    """:func:`solve` of a long-crested sea (every wave and bound component along +x), to
+    the last bit of ``solve(..., divide=True)`` with ``cos Θ = 1``, ``sin Θ = 0``,
+    ``u_y = ξ_x = ξ_z = 0`` and no wave active: the terms that vanish are not formed.
+
+    Parameters
+    ----------
+    z, ia, ib, sign, K, W, tol, yh0, vh0
+        As for :func:`solve`.
+    ux, xy, wr : ndarray, shape (N, nl)
+        Horizontal velocity, vorticity and vertical velocity fields of the waves.
+    cur : ndarray, shape (3, nl)
+        ``U, U', U''`` of the current.
+
+    Returns
+    -------
+    Y, dY, Yh, dYh, zc, active
+        As for :func:`solve`.
+    """
+    m = K.size
+    nl = z.size
+    L = LANES
+    Y_out = np.empty(m)
+    dY_out = np.empty(m)
+    Yh_out = np.empty(m)
+    dYh_out = np.empty(m)
+    zc_out = np.empty(m)
+    act_out = np.empty(m, dtype=np.bool_)
+    crow = np.empty(nl)
+    arow = np.empty(nl)
+    brow = np.empty(nl)
+    omv = np.empty(nl)
+    acv = np.empty(nl, dtype=np.bool_)
+    cc = np.empty((nl, L))
+    s1 = np.empty((nl, L))
+    s2 = np.empty((nl, L))
+    Y = np.empty(L)
+    V = np.empty(L)
+    w = np.empty(L)
+    dw = np.empty(L)
+    kk = np.empty(L)
+    u, du, d2u = cur[0], cur[1], cur[2]
+    for p0 in range(0, m, L):
+        nlane = min(L, m - p0)
+        for lane in range(L):
+            # the spare lanes of the last group repeat its first pair (and are dropped)
+            p = p0 + lane if lane < nlane else p0
+            a = ia[p]
+            b = ib[p]
+            k_p, w_p = K[p], W[p]
+            uxa, xya, wra = ux[a], xy[a], wr[a]
+            uxb, xyb, wrb = ux[b], xy[b], wr[b]
+            for lev in range(nl):
+                # solve's H, G and U_K with the vanishing products left out: the same bits
+                H = 0.25 * (uxa[lev] * xyb[lev] + uxb[lev] * xya[lev])
+                G = 0.25 * (wra[lev] * xyb[lev] + sign * (wrb[lev] * xya[lev]))
+                om = w_p - k_p * u[lev]
+                crow[lev] = k_p * k_p - k_p * d2u[lev] / om
+                arow[lev] = k_p * G / om
+                brow[lev] = k_p * k_p * H / om + k_p * k_p * du[lev] * G / (om * om)
+                omv[lev] = om
+                acv[lev] = abs(d2u[lev]) > tol
+            for lev in range(nl):
+                cc[lev, lane] = crow[lev]
+                s1[lev, lane] = arow[lev]
+                s2[lev, lane] = brow[lev]
+            if lane < nlane:
+                zc_out[p], act_out[p] = _highest_sign_change(z, omv, acv)
+            Y[lane] = 0.0
+            V[lane] = 0.0
+            w[lane] = yh0[p]
+            dw[lane] = vh0[p]
+            kk[lane] = k_p
+        _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk)
         for lane in range(nlane):
             p = p0 + lane
             Y_out[p] = Y[lane]

@@ -274,7 +274,7 @@ def solve_pairs(
 
 @dataclass(frozen=True)
 class CompiledGrid:
-    """The linear fields of one grid as :func:`.compiled_pairs.solve` takes them.
+    """The linear fields of one grid as :func:`.compiled_pairs.solve_along_x` takes them.
 
     A long-crested sea is the directional problem with every wave and bound
     component along +x (``cos Θ = 1``, ``sin Θ = 0``): the horizontal
@@ -287,19 +287,16 @@ class CompiledGrid:
     """
 
     z: NDArray
-    rows: tuple[NDArray, ...]   # ux, uy, xx, xy, wr, zr, act, each (N, nl)
-    cur: NDArray                # (6, nl): U, U', U'', 0, 0, 0
+    rows: tuple[NDArray, ...]   # u_x, ξ_y, w̃, each (N, nl)
+    cur: NDArray                # (3, nl): U, U', U''
     still: NDArray              # cur with U = 0: Ω₂ ≡ 1 when W = 1
     tol: float
 
     @classmethod
     def of(cls, modes: dispersion.LinearModes, z: NDArray) -> CompiledGrid:
         U, dU, d2U, wr, ur, qr = wave_fields(modes)
-        zero = np.zeros((modes.omega.size, z.size))
-        rows = tuple(np.ascontiguousarray(x) for x in (ur.T, zero, zero, qr.T, wr.T, zero))
-        rows += (np.zeros(zero.shape, dtype=np.bool_),)
-        flat = np.zeros_like(U)
-        cur = np.ascontiguousarray(np.stack([U, dU, d2U, flat, flat, flat]))
+        rows = tuple(np.ascontiguousarray(x) for x in (ur.T, qr.T, wr.T))
+        cur = np.ascontiguousarray(np.stack([U, dU, d2U]))
         still = cur.copy()
         still[0] = 0.0
         return cls(np.ascontiguousarray(z), rows, cur, still,
@@ -311,7 +308,8 @@ def solve_pairs_compiled(
     grid: CompiledGrid, column: WaterColumn, g: float, *, ia: NDArray, ib: NDArray, sign: int,
     critical_residual: bool,
 ) -> tuple[NDArray, NDArray, NDArray]:
-    """:func:`solve_pairs` on a curved profile by the compiled per-pair solver.
+    """:func:`solve_pairs` on a curved profile by the compiled per-pair solver
+    (:func:`.compiled_pairs.solve_along_x`).
 
     With ``critical_residual`` the pairs found critical are solved again with
     ``Ω₂`` replaced by 1, as :func:`solve_pairs` does, for their free-wave
@@ -320,12 +318,12 @@ def solve_pairs_compiled(
     K, W, ck, rhs, beta0 = pair_surface(om, k, modes, column.profile, g, ia, ib, sign)
     Yh0, Vh0 = column.bed_state(K, grid.z[0])
     Yh0, Vh0 = np.ascontiguousarray(Yh0), np.ascontiguousarray(Vh0)
-    one, zero = np.ones(K.shape), np.zeros(K.shape)
+    one = np.ones(K.shape)
     ia, ib = np.ascontiguousarray(ia), np.ascontiguousarray(ib)
 
     def solve(sel, W_, cur):
-        return engine.solve(grid.z, ia[sel], ib[sel], float(sign), K[sel], one[sel], zero[sel],
-                            W_[sel], *grid.rows, cur, grid.tol, Yh0[sel], Vh0[sel], True)
+        return engine.solve_along_x(grid.z, ia[sel], ib[sel], float(sign), K[sel], W_[sel],
+                                    *grid.rows, cur, grid.tol, Yh0[sel], Vh0[sel])
 
     Yp, dYp, Yh, dYh, zc, _ = solve(slice(None), W, grid.cur)
     crit = np.isfinite(zc)
