@@ -411,7 +411,7 @@ def test_weighted_shear_of_a_measured_profile_equals_fine_quadrature(depth) -> N
     np.testing.assert_allclose(alone, ref, rtol=0, atol=1e-13 * scale)
 
 
-@pytest.mark.parametrize("method", ["monotone", "spline"])
+@pytest.mark.parametrize("method", ["monotone", "spline", "polynomial"])
 def test_derivatives_in_one_pass_are_the_three_methods(method) -> None:
     """``derivatives(z)`` of a sampled profile (and of one shifted to the surface frame)
     gives the bits of ``U``, ``dU`` and ``d2U``: between, at and beyond the samples, in the
@@ -419,7 +419,8 @@ def test_derivatives_in_one_pass_are_the_three_methods(method) -> None:
     rng = np.random.default_rng(3)
     z = -np.arange(1.35, 25.0, 0.5)[::-1]
     u = 0.6 * (0.3 + 0.7 * np.exp(z / 6.0)) + 0.005 * rng.standard_normal(z.size)
-    base = P.sampled(z, u, method=method, smoothing=z.size * 0.01**2, warn=False)
+    smoothing = {} if method == "polynomial" else {"smoothing": z.size * 0.01**2}
+    base = P.sampled(z, u, method=method, warn=False, **smoothing)
     grid = np.sort(rng.uniform(-60.0, 1.0, (300, 7)), axis=0)
     points = np.concatenate([grid.ravel(), z, [0.0, z[0], np.nan]])
     for prof in (base, P.to_surface_frame(base)):
@@ -428,3 +429,19 @@ def test_derivatives_in_one_pass_are_the_three_methods(method) -> None:
             for value, ref in zip(got, (prof.U(zz), prof.dU(zz), prof.d2U(zz)), strict=True):
                 assert value.shape == np.shape(zz)
                 np.testing.assert_array_equal(value, ref)
+
+
+@pytest.mark.parametrize("degree", [1, 2, 3, 5])
+def test_a_polynomial_fit_has_the_values_of_numpy_polynomial(degree) -> None:
+    """The compiled evaluation of a polynomial fit gives the bits of
+    ``numpy.polynomial.Polynomial.__call__`` (domain map and Horner's rule) for the
+    fit and its two derivatives, at and above the deepest sample."""
+    rng = np.random.default_rng(degree)
+    z = -np.arange(1.5, 20.0, 1.0)[::-1]
+    u = 0.4 * np.exp(z / 5.0) + 0.01 * rng.standard_normal(z.size)
+    prof = P.sampled(z, u, method="polynomial", degree=degree, warn=False)
+    fit = np.polynomial.Polynomial.fit(z, u, degree)
+    zz = np.concatenate([np.sort(rng.uniform(z[0], 0.0, 500)), z, [0.0]])
+    for nu, got in enumerate(prof.derivatives(zz)):
+        np.testing.assert_array_equal(got, fit.deriv(nu)(zz) if nu else fit(zz))
+    assert prof.U(np.array(-3.3)).shape == ()

@@ -187,8 +187,17 @@ class SampledProfile(Profile):
 
     def _fitted(self, z: NDArray, nu: int) -> NDArray[np.float64]:
         if self.method == "polynomial":
-            return np.asarray(self._polynomial(nu)(z), dtype=float)
+            return self._polynomial_values(np.asarray(z, dtype=float), nu)
         return np.asarray(self._fit(z, nu=nu), dtype=float)  # type: ignore[operator]
+
+    def _polynomial_values(self, z: NDArray, nu: int) -> NDArray[np.float64]:
+        """Derivative ``nu`` of the fitted polynomial at ``z``: the values of
+        ``Polynomial.__call__`` (:func:`_polynomial_horner`), any shape."""
+        poly = self._polynomial(nu)
+        off, scl = np.polynomial.polyutils.mapparms(poly.domain, poly.window)
+        flat = np.ascontiguousarray(z, dtype=float).ravel()
+        return _polynomial_horner(np.asarray(poly.coef, dtype=float), float(off), float(scl),
+                                  flat).reshape(z.shape)
 
     def _polynomial(self, nu: int):
         """The fitted polynomial's derivative ``nu`` (0, 1 or 2), formed once."""
@@ -234,19 +243,23 @@ class SampledProfile(Profile):
         return out
 
     def derivatives(self, z: ArrayLike) -> tuple[NDArray, NDArray, NDArray]:
-        """``(U, U', U'')`` in one pass over ``z`` for a piecewise-polynomial fit on
+        """``(U, U', U'')`` at ``z``: in one pass for a piecewise-polynomial fit on
         ascending breakpoints (:func:`_ppoly_derivatives`: the values of
-        ``PPoly.__call__``), else by the three methods."""
+        ``PPoly.__call__``), compiled for a polynomial fit, else by the three methods."""
         fit = self._fit
-        if not (isinstance(fit, interpolate.PPoly) and fit.c.ndim == 2 and fit.extrapolate
-                and fit.c.shape[0] >= 3 and fit.x[-1] > fit.x[0]):
-            return self.U(z), self.dU(z), self.d2U(z)
         z = np.asarray(z, dtype=float)
         zb = self.z_bottom
-        # column by column (Fortran order): a grid's levels ascend down its columns, and the
-        # interval search starts from the last interval found
-        values = _ppoly_derivatives(fit.c, fit.x, np.maximum(z, zb).ravel(order="F"))
-        out = [v.reshape(z.shape, order="F") for v in values]
+        if self.method == "polynomial":
+            top = np.maximum(z, zb)
+            out = [self._polynomial_values(top, nu) for nu in range(3)]
+        elif (isinstance(fit, interpolate.PPoly) and fit.c.ndim == 2 and fit.extrapolate
+              and fit.c.shape[0] >= 3 and fit.x[-1] > fit.x[0]):
+            # column by column (Fortran order): a grid's levels ascend down its columns, and
+            # the interval search starts from the last interval found
+            values = _ppoly_derivatives(fit.c, fit.x, np.maximum(z, zb).ravel(order="F"))
+            out = [v.reshape(z.shape, order="F") for v in values]
+        else:
+            return self.U(z), self.dU(z), self.d2U(z)
         below = z < zb
         if np.any(below):
             sd = zb - z[below]
@@ -271,6 +284,22 @@ class SampledProfile(Profile):
         zz = np.linspace(self.z_min, 0.0, 201)
         scale = max(np.max(np.abs(self.dU(zz))), 1e-300) / max(abs(self.z_min), 1e-300)
         return bool(np.max(np.abs(self.d2U(zz))) <= 1e-12 * scale)
+
+
+@njit(nogil=True, cache=True, error_model="numpy")
+def _polynomial_horner(c, off, scl, z):  # pragma: no cover - compiled
+    """``Polynomial.__call__`` of the coefficients ``c`` (lowest degree first) with the
+    domain-to-window map ``x = off + scl z`` at ``z`` (1-D): the operations of
+    ``numpy.polynomial.polynomial.polyval`` in the same order, so the same values."""
+    n = c.size
+    out = np.empty(z.size)
+    for p in range(z.size):
+        x = off + scl * z[p]
+        v = c[n - 1] + x * 0.0
+        for i in range(2, n + 1):
+            v = c[n - i] + v * x
+        out[p] = v
+    return out
 
 
 @njit(nogil=True, cache=True, error_model="numpy")

@@ -33,11 +33,16 @@ def to_surface_frame(profile: Profile) -> Profile:
 def require_surface_frame(profile: Profile, *, rtol: float = 1e-10) -> None:
     """Raise ``ValueError`` unless ``U(0) = 0`` (relative to the profile's velocity scale).
 
-    A :class:`VectorProfile` is checked component by component.
+    A :class:`VectorProfile` is checked component by component.  Profiles are
+    immutable: a profile that passed is not checked again at the same ``rtol``.
     """
     if isinstance(profile, VectorProfile):
         for part in profile.components:
             require_surface_frame(part, rtol=rtol)
+        return
+    store = getattr(profile, "__dict__", None)
+    key = f"_surface_frame_within_{rtol!r}"
+    if store is not None and store.get(key):
         return
     u0 = profile.surface_value
     zz = np.linspace(max(profile.z_min, -50.0), 0.0, 101)
@@ -47,3 +52,5 @@ def require_surface_frame(profile: Profile, *, rtol: float = 1e-10) -> None:
             f"profile is not in the surface frame: U(0) = {u0:g}, expected 0; "
             "use estuarywaves.physics.profiles.to_surface_frame(profile)"
         )
+    if store is not None:
+        store[key] = True
