@@ -382,3 +382,29 @@ def test_the_mapping_interpolant_is_the_dispersion_relation(depth):
     vec = P.vector(cur, P.ShiftedProfile(P.uniform(), 0.0))
     assert frames.intrinsic_spectrum(wa, sa, vec, theta=np.zeros(wa.size), g=G,
                                      depth=depth).dispersion is None
+
+
+def test_a_following_jet_widens_the_interpolant_below_its_estimate(monkeypatch):
+    """A following surface jet (8 m/s at the surface, e-folding over 2 m) carries the long
+    waves far less than the uniform current of its surface value, so their roots lie
+    above that estimate and the first nodes do not reach the lowest ω_a: the nodes are
+    widened once, and the roots are those of the bracketed iteration."""
+    z = -np.arange(1.35, 29.0, 0.5)[::-1]
+    cur = P.sampled(z, 8.0 * np.exp(z / 2.0), smoothing=z.size * 0.01**2, warn=False)
+    f = np.linspace(0.045, 0.45, 47)
+    wa, sa = 2 * np.pi * f, _jonswap_f(f)
+    node_solves = []
+    nodes = frames._interpolant_nodes
+
+    def counted(*args):
+        node_solves.append(1)
+        return nodes(*args)
+
+    monkeypatch.setattr(frames, "_interpolant_nodes", counted)
+    fast, ref, calls = _both_paths(monkeypatch, wa, sa, cur, 30.0)
+    assert calls == 0 and len(node_solves) == 2
+    assert not fast.blocked.any() and not ref.blocked.any()
+    np.testing.assert_allclose(fast.omega, ref.omega, rtol=1e-11)
+    np.testing.assert_allclose(fast.k, ref.k, rtol=1e-10)
+    np.testing.assert_allclose(fast.omega + fast.doppler, wa, rtol=1e-13)
+    np.testing.assert_allclose(fast.density, ref.density, rtol=1e-8, atol=1e-9 * sa.max())

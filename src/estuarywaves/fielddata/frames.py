@@ -434,13 +434,31 @@ def _uniform_roots(omega_abs: NDArray, u0: float, g: float, depth: float | None)
     return np.sqrt(g * k * (1.0 if depth is None else np.tanh(k * depth)))
 
 
+def _interpolant_nodes(lo: float, hi: float, u0: float, profile: Profile, g: float,
+                       depth: float | None):
+    """The nodes of :func:`_solve_interpolated` on ``[lo, hi]`` (rad/s): ``(x, ω, k, ω_a)``
+    at ``_GRID_NODES`` Chebyshev nodes ``x`` in ``ln k₀``, ends at ``lo`` and ``hi``, with
+    ``ω_a = ω + u₀k``; None where a node has a critical layer or no wave."""
+    x = _chebyshev_nodes(*np.log(no_current_wavenumber(np.array([lo, hi]), g, depth)),
+                         _GRID_NODES)
+    k0_nodes = np.exp(x)
+    nodes = np.sqrt(g * k0_nodes * (1.0 if depth is None else np.tanh(k0_nodes * depth)))
+    nodes[0], nodes[-1] = lo, hi
+    k_nodes, st = _wavenumbers(nodes, profile, g, depth)
+    if np.any(st != 0):
+        return None
+    return x, nodes, k_nodes, nodes + u0 * k_nodes
+
+
 def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: float,
                         depth: float | None):
     r"""The roots of :func:`_solve_intrinsic` from an interpolant of ``k(ω)``.
 
     One dispersion solve on ``_GRID_NODES`` Chebyshev nodes in ``ln k₀`` (over
     the uniform-current roots widened by ``_GRID_MARGIN``; ``k₀(ω)`` the
-    still-water wavenumber) gives the polynomial interpolant ``r̃(ln k₀)`` of
+    still-water wavenumber; on a following current whose nodes do not reach the
+    lowest ``ω_a``, once more from a lower start, :func:`_interpolant_nodes`)
+    gives the polynomial interpolant ``r̃(ln k₀)`` of
     ``r = k/k₀``.  Newton's method on ``ω + u₀ k₀(ω) r̃ = ω_a`` gives the
     roots.  Where ``r̃`` is converged (its last two coefficients sum to at
     most ``_INTERPOLANT_RTOL``), ``k = k₀ r̃`` and ``dk/dω = k₀'(r̃ + dr̃/d ln
@@ -469,15 +487,17 @@ def _solve_interpolated(omega_abs: NDArray, u0: float, profile: Profile, g: floa
         hi = float(omega_abs.max())             # ω < ω_a: the top is covered
     if not hi > lo:
         return None
-    x = _chebyshev_nodes(*np.log(no_current_wavenumber(np.array([lo, hi]), g, depth)),
-                         _GRID_NODES)
-    k0_nodes = np.exp(x)
-    nodes = np.sqrt(g * k0_nodes * (1.0 if depth is None else np.tanh(k0_nodes * depth)))
-    nodes[0], nodes[-1] = lo, hi
-    k_nodes, st = _wavenumbers(nodes, profile, g, depth)
-    if np.any(st != 0):
+    found = _interpolant_nodes(lo, hi, u0, profile, g, depth)
+    if found is None:
         return None                       # a critical layer or no wave among the nodes
-    wa_nodes = nodes + u0 * k_nodes
+    if u0 > 0 and np.all(np.diff(found[3]) > 0) and found[3][0] > omega_abs.min():
+        # a following current that weakens with depth: the long waves' roots lie above
+        # the uniform current's, so the nodes start below them; widened once
+        lo *= float(omega_abs.min() / found[3][0]) / _GRID_MARGIN
+        found = _interpolant_nodes(lo, hi, u0, profile, g, depth)
+        if found is None:
+            return None
+    x, nodes, k_nodes, wa_nodes = found
     if not (np.all(np.diff(wa_nodes) > 0) and wa_nodes[0] <= omega_abs.min()
             and wa_nodes[-1] >= omega_abs.max()):
         return None
