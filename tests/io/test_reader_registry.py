@@ -9,14 +9,16 @@ page of the documentation (generated from the registry by
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
+import inspect
 import pkgutil
 import re
 
 import pytest
 
 import estuarywaves.io as eio
-from estuarywaves.io import registry
+from estuarywaves.io import elevation_records, registry
 from estuarywaves.io.formats import FAMILIES, Format
 from ew_docs.formats_page import declared_formats, render_formats
 
@@ -32,6 +34,10 @@ def _declared() -> dict[str, tuple[str, Format]]:
 
 
 DECLARED = _declared()
+
+#: The dispatcher of each family, whose keywords a format's ``options`` name.
+DISPATCHERS = {"spectra": eio.read_spectra, "adcp": eio.read_adcp,
+               "elevation": elevation_records.read_elevation}
 
 
 def _page_rows(text: str) -> dict[str, str]:
@@ -67,6 +73,14 @@ def problems(key: str, module: str, fmt: Format, reg: tuple[Format, ...], docs: 
             out.append(f"{key}: {name} is not in estuarywaves.io.__all__")
         if fmt.description != registry.descriptions(fmt.family).get(key):
             out.append(f"{key}: not in the list of known {fmt.family} formats")
+        takes = inspect.signature(fmt.reader).parameters
+        gives = inspect.signature(DISPATCHERS.get(fmt.family, eio.read_spectra)).parameters
+        for option in fmt.options:
+            if option not in takes:
+                out.append(f"{key}: option {option!r} is not a keyword of {name}")
+            if option not in gives:
+                out.append(f"{key}: option {option!r} is not a keyword of the {fmt.family} "
+                           "dispatcher")
     elif not fmt.refusal:
         out.append(f"{key}: a format without a reader needs a refusal message")
     return out
@@ -111,3 +125,8 @@ def test_the_check_fails_on_a_planted_omission() -> None:
     io_all = [n for n in eio.__all__ if n != "read_cmar"]
     assert any("estuarywaves.io.__all__" in p
                for p in problems("cmar", module, fmt, registry.REGISTRY, docs, io_all))
+    # an option the reader does not take, or the dispatcher does not give
+    for option, where in (("bin_size", "the adcp dispatcher"), ("sample_rate", "read_cmar")):
+        planted = dataclasses.replace(fmt, options=(*fmt.options, option))
+        found = problems("cmar", module, planted, registry.REGISTRY, docs, eio.__all__)
+        assert any(option in p and where in p for p in found), found

@@ -154,7 +154,7 @@ def read_spectra(path: PathLike, *, timezone: str | None = None) -> xr.Dataset:
     if fmt is not None and fmt.reader is None:
         raise ReadError(path, fmt.refusal)
     if fmt is not None:
-        return fmt.reader(path, timezone=timezone)
+        return fmt.read(path, {"timezone": timezone})
     if kind in ADCP_FORMATS:
         raise WrongKindError(path, "adcp", ADCP_FORMATS[kind])
     raise ReadError(
@@ -211,7 +211,7 @@ def read_adcp(path: PathLike, *, timezone: str | None = None, **geometry: object
         raise ReadError(path, "empty file")
     fmt = formats("adcp").get(kind)
     if fmt is not None:
-        return fmt.reader(path, timezone=timezone, **geometry)
+        return fmt.read(path, {"timezone": timezone}, **geometry)
     if kind in SPECTRA_FORMATS:
         raise WrongKindError(path, "spectra", SPECTRA_FORMATS[kind])
     raise ReadError(

@@ -384,18 +384,22 @@ def from_dolfyn_dataset(
     )
 
 
-def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
+def read_adcp_netcdf(path: PathLike, *, timezone: str | None = None,
+                     **geometry: object) -> xr.Dataset:
     """Read a netCDF ADCP profile file in the dolfyn layout.
 
     Parameters
     ----------
     path : path
         The file (e.g. written by ``dolfyn.save``).
+    timezone : str, optional
+        Zone of the times where the file does not state it: see
+        :func:`from_dolfyn_dataset`.
     **geometry
         ``orientation``, ``transducer_depth``, ``beam_angle``, ``cell_size``,
-        ``instrument_height``, ``timezone``, ``atmospheric_pressure``,
-        ``min_corr``, ``min_depth``, ``max_speed``: see :func:`from_dolfyn_dataset`.
-        A file in this package's own layout takes only ``timezone``.
+        ``instrument_height``, ``atmospheric_pressure``, ``min_corr``,
+        ``min_depth``, ``max_speed``: see :func:`from_dolfyn_dataset`.
+        A file in this package's own layout takes none of them.
 
     Returns
     -------
@@ -413,14 +417,14 @@ def read_adcp_netcdf(path: PathLike, **geometry: object) -> xr.Dataset:
     """
     ds = open_netcdf(path)
     if "vel" not in ds.variables and {"u_east", "u_north"} <= set(ds.variables):
-        return _from_common_layout(path, ds, geometry)
-    return from_dolfyn_dataset(path, ds, fmt="adcp_netcdf", **geometry)  # type: ignore[arg-type]
+        return _from_common_layout(path, ds, timezone, geometry)
+    return from_dolfyn_dataset(path, ds, fmt="adcp_netcdf", timezone=timezone,
+                               **geometry)  # type: ignore[arg-type]
 
 
-def _from_common_layout(path: PathLike, ds: xr.Dataset, geometry: dict[str, object]) -> xr.Dataset:
+def _from_common_layout(path: PathLike, ds: xr.Dataset, timezone: str | None,
+                        geometry: dict[str, object]) -> xr.Dataset:
     """A file written from this package's own ADCP Dataset (``ds.to_netcdf``): validate it."""
-    geometry = dict(geometry)
-    timezone = geometry.pop("timezone", None)
     if geometry:
         raise ReadError(
             path,

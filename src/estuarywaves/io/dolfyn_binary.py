@@ -42,13 +42,17 @@ def _dolfyn():  # type: ignore[no-untyped-def]
     return dolfyn
 
 
-def read_dolfyn(path: PathLike, **geometry: object) -> xr.Dataset:
+def read_dolfyn(path: PathLike, *, timezone: str | None = None,
+                **geometry: object) -> xr.Dataset:
     """Read a TRDI PD0, Nortek AD2CP or Nortek AWAC binary with ``mhkit.dolfyn``.
 
     Parameters
     ----------
     path : path
         The binary file.  Reading an ``.ad2cp`` file writes an index file next to it.
+    timezone : str, optional
+        Zone of the instrument clock: see
+        :func:`estuarywaves.io.adcp_netcdf.from_dolfyn_dataset`.
     **geometry
         As for :func:`estuarywaves.io.adcp_netcdf.from_dolfyn_dataset`
         (``orientation``, ``transducer_depth``, ``beam_angle``, ...).
@@ -98,7 +102,8 @@ def read_dolfyn(path: PathLike, **geometry: object) -> xr.Dataset:
                 f"to earth coordinates ({type(exc).__name__}: {exc})",
             ) from exc
     kind = {"Nortek": "nortek", "TRDI": "trdi"}.get(str(ds.attrs.get("inst_make")), "dolfyn")
-    return from_dolfyn_dataset(path, ds, fmt=f"{kind}_binary", **geometry)  # type: ignore[arg-type]
+    return from_dolfyn_dataset(path, ds, fmt=f"{kind}_binary", timezone=timezone,
+                               **geometry)  # type: ignore[arg-type]
 
 
 def _is_trdi_pd0(probe: Probe) -> bool:

@@ -173,7 +173,7 @@ def read_elevation(
                         f"{known}")
     given = {"units": units, "start": start, "sample_rate": sample_rate, "timezone": timezone,
              "qc": qc, "apply_filter_delay": apply_filter_delay}
-    ds = fmt.reader(path, **{name: given[name] for name in fmt.options})
+    ds = fmt.read(path, given)
     return _override_kind(ds, sensor_kind)
 
 

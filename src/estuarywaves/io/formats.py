@@ -14,7 +14,7 @@ variables or its first lines.  The formats of one family are tried by increasing
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 import xarray as xr
@@ -97,4 +97,12 @@ class Format:
     order: int = 100
     options: tuple[str, ...] = ()
     refusal: str | None = None
+
+    def read(self, path: PathLike, given: Mapping[str, object], **extra: object) -> xr.Dataset:
+        """Read ``path`` with the dispatcher's keywords ``given`` that the reader takes
+        (:attr:`options`; every one of them must be in ``given``) and the keywords
+        ``extra`` meant for the reader itself (an ADCP export's geometry)."""
+        if self.reader is None:
+            raise ValueError(f"format {self.key!r} has no reader: {self.refusal}")
+        return self.reader(path, **{name: given[name] for name in self.options}, **extra)
 
