@@ -1,6 +1,6 @@
 """Each mistake the documentation must not drift into fails a ``-W`` build, naming it.
 
-A tiny project with the documentation's extension (:mod:`tiny_site`) is built
+A tiny project with the documentation's extension (:mod:`support.tiny_site`) is built
 once clean, as the control, and once per planted mistake: a configuration key
 without a description, a reader's format left out of the registry that the
 formats page is generated from, a registered format without a description, and
@@ -12,7 +12,7 @@ from __future__ import annotations
 import pytest
 
 pytest.importorskip("sphinx", reason="the docs extra is not installed")
-from tiny_site import build
+from support.tiny_site import build
 
 SCHEMA = '''
 from pydantic import BaseModel, ConfigDict, Field

@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from test_long_crested import potential_flow_kernels
 
 from estuarywaves.physics import profiles
 from references.finite_depth import (
@@ -17,6 +16,7 @@ from references.finite_depth import (
     wavenumber_linear_shear,
     wavenumber_no_current,
 )
+from references.linear_shear import potential_flow_kernels
 
 G = 9.81
 
