@@ -9,9 +9,11 @@ import numpy as np
 import pytest
 
 import estuarywaves.io as eio
+from estuarywaves.fielddata import extrapolate, extrapolation
 from estuarywaves.fielddata import extrapolation as ex
 from estuarywaves.fielddata.pairing import along_wave_profile
 from estuarywaves.physics import profiles
+from estuarywaves.physics.profiles import measured
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 G = 9.81
@@ -207,3 +209,75 @@ def test_combined_continuations_are_the_combination_of_their_values(method) -> N
         want = sum(wi * np.asarray(getattr(p, name)(zz)) for wi, p in zip(w, parts, strict=True))
         np.testing.assert_allclose(getattr(comb, name)(zz), want, rtol=1e-10,
                                    atol=1e-12 * np.abs(want).max())
+
+
+def test_continuations_differ_where_they_should():
+    # a linear profile measured from −10 m to −2 m: U = 0.3 + 0.05 z
+    z = np.linspace(-10.0, -2.0, 9)
+    u = 0.3 + 0.05 * z
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        poly = extrapolate(z, u, "polynomial", degree=1)
+        shift = extrapolate(z, u, "shifted")
+        flat = extrapolate(z, u, "zero_shear", taper=0.0)
+    for e in (poly, shift, flat):
+        assert e.z_top == -2.0
+        assert e.profile.U(0.0) == pytest.approx(0.0, abs=1e-12)
+    # polynomial: the line continued to the surface
+    assert poly.surface_current == pytest.approx(0.3, abs=1e-9)
+    assert poly.profile.dU(0.0) == pytest.approx(0.05, rel=1e-6)
+    # shifted: the top bin's value moved to z = 0, the shear kept
+    assert shift.surface_current == pytest.approx(0.2, abs=1e-9)
+    assert shift.profile.dU(0.0) == pytest.approx(0.05, rel=1e-6)
+    assert shift.profile.U(-3.0) == pytest.approx(-0.15, abs=1e-9)
+    # zero shear: the top bin's value held constant above it
+    assert flat.surface_current == pytest.approx(0.2, abs=1e-9)
+    assert flat.profile.dU(0.0) == pytest.approx(0.0, abs=1e-12)
+    assert flat.profile.U(-1.0) == pytest.approx(0.0, abs=1e-9)
+    assert flat.profile.U(-4.0) == pytest.approx(-0.1, abs=1e-9)
+
+
+def _copies(rows: int, seed: int):
+    z = np.linspace(-24.0, -5.0, 20)
+    u = -0.4 * np.exp(z / 8.0) + 0.05
+    rng = np.random.default_rng(seed)
+    return z, u + 0.02 * rng.standard_normal((rows, z.size))
+
+
+@pytest.mark.parametrize(("method", "smoothing"), [("zero_shear", 20 * 0.01**2),
+                                                   ("zero_shear", 0.0), ("shifted", 0.002)])
+def test_continued_many_is_continued_row_by_row(method: str, smoothing: float,
+                                                monkeypatch) -> None:
+    """Every row's profile, its slope and curvature (above and below the bins, and across the
+    taper layer) and its tail length are those of :func:`continued` to round-off, on noisy
+    copies where the shape-preserving limiter works on most rows."""
+    z, us = _copies(40, 3)
+    limited = []
+    real = measured._shape_preserving
+
+    def counting(*args):
+        fit, n = real(*args)
+        limited.append(n)
+        return fit, n
+
+    monkeypatch.setattr(measured, "_shape_preserving", counting)
+    one = [extrapolation.continued(z, row, method, smoothing=smoothing) for row in us]
+    many = extrapolation.continued_many(z, us, method, smoothing=smoothing)
+    assert sum(n > 0 for n in limited) >= 20
+    zs = np.linspace(-30.0, 0.0, 301) if method == "zero_shear" else np.linspace(-12, 0, 301)
+    for a, b in zip(one, many, strict=True):
+        inner_a = a.base if method == "zero_shear" else a
+        inner_b = b.base if method == "zero_shear" else b
+        assert inner_a.taper == inner_b.taper
+        for f in ("U", "dU", "d2U"):
+            np.testing.assert_allclose(getattr(b, f)(zs), getattr(a, f)(zs), rtol=0,
+                                       atol=1e-12)
+
+
+def test_continued_many_of_a_polynomial_is_row_by_row() -> None:
+    z, us = _copies(3, 4)
+    one = [extrapolation.continued(z, row, "polynomial", degree=5) for row in us]
+    many = extrapolation.continued_many(z, us, "polynomial", degree=5)
+    zs = np.linspace(-30.0, 0.0, 50)
+    for a, b in zip(one, many, strict=True):
+        np.testing.assert_array_equal(a.U(zs), b.U(zs))

@@ -10,7 +10,9 @@ import pytest
 import xarray as xr
 
 import estuarywaves.io as eio
-from estuarywaves.fielddata import pairing
+from estuarywaves.fielddata import mean_wave_direction, pair, pairing
+from estuarywaves.fielddata.pairing import along_wave_component, pair_indices, propagation_direction
+from support.field_times import minutes as _minutes
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 T0 = np.datetime64("2020-01-01T00:00", "ns")
@@ -126,3 +128,75 @@ def test_along_wave_profile_on_cmar():
     np.testing.assert_allclose(u, -e["u_north"].values[good])
     with pytest.raises(ValueError, match="no bin that passes QC"):
         pairing.along_wave_profile(ds, 0, 0.0)  # out of the water
+
+
+def test_current_along_waves_at_thirty_degrees():
+    # waves from 30° travel towards 210°
+    assert propagation_direction(30.0) == pytest.approx(210.0)
+    th = np.deg2rad(210.0)
+    # a current of 1 m/s going to 210° (compass) follows the waves at full speed
+    assert along_wave_component(np.sin(th), np.cos(th), 30.0) == pytest.approx(1.0)
+    # going to 30° it opposes them
+    assert along_wave_component(np.sin(np.deg2rad(30)), np.cos(np.deg2rad(30)), 30.0) == (
+        pytest.approx(-1.0)
+    )
+    # going to 120° (across) it has none
+    assert along_wave_component(np.sin(np.deg2rad(120)), np.cos(np.deg2rad(120)), 30.0) == (
+        pytest.approx(0.0, abs=1e-12)
+    )
+    # a pure eastward current on waves from 30°: u_E sin 210° = −0.5
+    assert along_wave_component(1.0, 0.0, 30.0) == pytest.approx(-0.5)
+    assert along_wave_component(0.0, 1.0, 30.0) == pytest.approx(-np.sqrt(3) / 2)
+
+
+def test_mean_wave_direction_is_a_compass_bearing_coming_from():
+    ds = xr.Dataset(
+        {
+            "efth": (("time", "freq"), [[1.0, 1.0], [1.0, 0.0]]),
+            "dir": (("time", "freq"), [[20.0, 40.0], [300.0, 100.0]]),
+        },
+        coords={"time": _minutes([0, 30]), "freq": [0.1, 0.2]},
+    )
+    md = mean_wave_direction(ds)
+    np.testing.assert_allclose(md.values, [30.0, 300.0], atol=1e-9)
+    assert md.attrs["standard_name"] == "sea_surface_wave_from_direction"
+
+
+def test_pairing_tie_goes_to_the_earlier_profile():
+    src = _minutes([0, 10, 20, 30])
+    idx = pair_indices(_minutes([5, 15, 25]), src, tolerance="10min")
+    np.testing.assert_array_equal(idx, [0, 1, 2])
+
+
+def test_pairing_tolerance_is_inclusive():
+    src = _minutes(np.arange(0, 120, 20))
+    idx = pair_indices(_minutes([3, 7, 103]), src, tolerance="3min")
+    np.testing.assert_array_equal(idx, [0, -1, 5])
+    # floats are seconds
+    idx = pair_indices(_minutes([3, 3.01]), src, tolerance=180.0)
+    np.testing.assert_array_equal(idx, [0, -1])
+
+
+def test_pairing_past_the_record_ends_within_exactly_half_the_spacing():
+    src = _minutes(np.arange(0, 60, 10))  # nominal spacing 10 min, last at 50
+    idx = pair_indices(_minutes([-5, -5.01, 55, 55.01]), src, tolerance="1h")
+    np.testing.assert_array_equal(idx, [0, -1, 5, -1])
+
+
+def test_pairing_gap_threshold_is_three_spacings_and_exclusive():
+    # a 30 min interval is exactly 3 × the 10 min spacing: not a gap
+    src = _minutes([0, 10, 20, 50, 60, 70])
+    idx = pair_indices(_minutes([35]), src, tolerance="1h")
+    np.testing.assert_array_equal(idx, [2])
+    # a 31 min interval is a gap
+    src = _minutes([0, 10, 20, 51, 61, 71])
+    idx = pair_indices(_minutes([35]), src, tolerance="1h")
+    np.testing.assert_array_equal(idx, [-1])
+
+
+def test_pair_dt_is_profile_minus_spectrum():
+    spec = xr.Dataset(coords={"time": _minutes([4, 16])}, attrs={"time_zone": "UTC"})
+    adcp = xr.Dataset(coords={"time": _minutes([0, 10, 20])}, attrs={"time_zone": "UTC"})
+    p = pair(spec, adcp, tolerance="10min")
+    np.testing.assert_array_equal(p["profile_index"].values, [0, 2])
+    np.testing.assert_allclose(p["dt"].values, [-240.0, 240.0])

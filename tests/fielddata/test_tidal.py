@@ -10,7 +10,8 @@ import pytest
 import xarray as xr
 
 import estuarywaves.io as eio
-from estuarywaves.fielddata import tidal
+from estuarywaves.fielddata import tidal, tidal_phase
+from support.field_times import minutes as _minutes
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 M2_HOURS = 12.4206
@@ -109,3 +110,84 @@ def test_errors():
         tidal.tidal_phase(ds)
     with pytest.raises(ValueError, match="no variable 'u_east'"):
         tidal.tidal_phase(ds.drop_vars("u_east"))
+
+
+def _tide(flood_to: float, *, n_bins: int = 4, amplitude: float = 0.8) -> xr.Dataset:
+    """A rectilinear tidal current along ``flood_to`` (compass, going to), no water level."""
+    t = _minutes(np.arange(0, 30 * 60, 15))
+    h = (t - t[0]) / np.timedelta64(1, "h")
+    u = amplitude * np.cos(2 * np.pi * h / M2_HOURS)  # > 0: towards flood_to
+    th = np.deg2rad(flood_to)
+    ue = np.repeat((u * np.sin(th))[:, None], n_bins, 1)
+    un = np.repeat((u * np.cos(th))[:, None], n_bins, 1)
+    return xr.Dataset(
+        {
+            "u_east": (("time", "bin"), ue),
+            "u_north": (("time", "bin"), un),
+            "good": (("time", "bin"), np.ones(ue.shape, bool)),
+        },
+        coords={"time": t},
+    )
+
+
+@pytest.mark.parametrize("bearing", [30.0, 120.0, 300.0])
+def test_flood_direction_is_a_compass_bearing_going_to(bearing):
+    # the flood goes to `bearing` (clockwise from north); the user says so
+    ds = _tide(bearing)
+    ph = tidal_phase(ds, flood_direction=bearing)
+    along = ds["u_east"].values[:, 0] * np.sin(np.deg2rad(bearing)) + ds["u_north"].values[
+        :, 0
+    ] * np.cos(np.deg2rad(bearing))
+    np.testing.assert_allclose(ph["u_major"].values, along, atol=1e-12)
+    assert ph.attrs["flood_axis_direction_deg"] == pytest.approx(bearing, abs=1e-9)
+    # the first ensemble flows towards the bearing at full strength: flood
+    assert ph["phase"].values[0] == "flood"
+
+
+@pytest.mark.parametrize("bearing", [30.0, 120.0, 300.0])
+def test_flood_direction_opposite_the_flow_makes_it_ebb(bearing):
+    ds = _tide(bearing)
+    ph = tidal_phase(ds, flood_direction=(bearing + 180.0) % 360.0)
+    assert ph["phase"].values[0] == "ebb"
+    assert ph.attrs["flood_axis_direction_deg"] == pytest.approx((bearing + 180.0) % 360.0,
+                                                                 abs=1e-9)
+
+
+def test_minor_component_is_ninety_degrees_clockwise_of_the_flood():
+    # flood to 30°; a cross current towards 120° (90° clockwise) is a positive u_minor
+    ds = _tide(30.0)
+    th = np.deg2rad(120.0)
+    ds["u_east"] = ds["u_east"] + 0.1 * np.sin(th)
+    ds["u_north"] = ds["u_north"] + 0.1 * np.cos(th)
+    ph = tidal_phase(ds, flood_direction=30.0)
+    np.testing.assert_allclose(ph["u_minor"].values, 0.1, atol=1e-9)
+
+
+def test_slack_threshold_is_inclusive_for_flood_and_ebb():
+    # an eastward flood on one bin: u_major is the east current exactly
+    u = np.array([0.25, -0.25, 0.2499999, -0.2499999, 0.5, -0.5, 0.0])
+    ds = xr.Dataset(
+        {
+            "u_east": (("time", "bin"), u[:, None]),
+            "u_north": (("time", "bin"), np.zeros((u.size, 1))),
+            "good": (("time", "bin"), np.ones((u.size, 1), bool)),
+        },
+        coords={"time": _minutes(np.arange(u.size) * 10.0)},
+    )
+    ph = tidal_phase(ds, flood_direction=90.0, slack_speed=0.25, min_good_bins=1)
+    np.testing.assert_array_equal(ph["u_major"].values, u)
+    assert list(ph["phase"].values) == [
+        "flood", "ebb", "slack", "slack", "flood", "ebb", "slack",
+    ]
+    np.testing.assert_array_equal(ph["phase_code"].values, [1, -1, 0, 0, 1, -1, 0])
+
+
+def test_min_good_bins_is_inclusive():
+    ds = _tide(30.0, n_bins=3)
+    good = ds["good"].values.copy()
+    good[0, 2] = False  # ensemble 0 keeps 2 good bins, the others 3
+    ds["good"] = (("time", "bin"), good)
+    ph = tidal_phase(ds, flood_direction=30.0, min_good_bins=3)
+    assert ph["phase"].values[0] == "unknown"
+    assert ph["phase"].values[1] != "unknown"
+    assert int(ph["n_good_bins"].values[1]) == 3

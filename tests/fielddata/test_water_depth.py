@@ -18,6 +18,7 @@ from estuarywaves.fielddata.water_depth import (
     sea_state_depth,
     select_depth,
 )
+from support.field_times import minutes as _minutes
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 T = np.datetime64("2019-01-18T06:00", "ns")
@@ -136,3 +137,48 @@ def test_pairing_and_depth_on_the_demo_inputs(cmar):
     d = np.array([g.depth for g in got if g.source == "adcp"])
     assert d.size > 0.95 * paired.size
     assert 26.6 < d.min() and d.max() < 33.4
+
+
+def _depth_inputs(adcp_depth, buoy_depth):
+    adcp = xr.Dataset(
+        {
+            "z": (("time", "bin"), [[-8.0, -6.0, -4.0]]),
+            "good": (("time", "bin"), [[True, True, True]]),
+        },
+        coords={"time": _minutes([0])},
+    )
+    if adcp_depth is not None:
+        adcp["water_depth"] = ("time", [adcp_depth])
+    spectra = xr.Dataset(coords={"time": _minutes([0])})
+    if buoy_depth is not None:
+        spectra["water_depth"] = buoy_depth
+    return adcp, spectra
+
+
+@pytest.mark.parametrize(
+    ("adcp_depth", "buoy_depth", "config", "source", "expected"),
+    [
+        (12.5, 20.0, 30.0, "data", ("adcp", 12.5)),
+        (np.nan, 20.0, 30.0, "data", ("buoy", 20.0)),
+        (None, 20.0, 30.0, "data", ("buoy", 20.0)),
+        (0.0, None, 30.0, "data", ("config", 30.0)),
+        (12.5, 20.0, 30.0, "config", ("config", 30.0)),
+        (12.5, 20.0, "deep", "data", ("deep", None)),
+    ],
+)
+def test_water_depth_precedence(adcp_depth, buoy_depth, config, source, expected):
+    adcp, spectra = _depth_inputs(adcp_depth, buoy_depth)
+    d = sea_state_depth(adcp, 0, spectra, 0, config, depth_source=source)
+    assert (d.source, d.depth) == expected
+
+
+def test_water_depth_equal_to_the_deepest_bin_is_allowed():
+    assert select_depth(8.0, None, deepest_bin=8.0).depth == 8.0
+    with pytest.raises(ValueError, match="shallower than the deepest good ADCP bin"):
+        select_depth(7.99, None, deepest_bin=8.0)
+    # the deepest good bin of an ensemble is its lowest z
+    adcp, spectra = _depth_inputs(8.0, None)
+    assert sea_state_depth(adcp, 0, spectra, 0).depth == 8.0
+    adcp, spectra = _depth_inputs(7.5, None)
+    with pytest.raises(ValueError, match="8.00 m below the surface"):
+        sea_state_depth(adcp, 0, spectra, 0)

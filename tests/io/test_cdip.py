@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -9,10 +10,13 @@ import pytest
 import xarray as xr
 
 import estuarywaves.io as eio
+from support.ndbc_moments import MOMENTS
+from support.sentinel_files import cdip_archive as _cdip_archive
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 GROUPED = SAMPLE / "067.20201225_1200.20201225_1600.nc"
 FLAT = SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc"
+CDIP_067 = GROUPED
 
 
 def test_grouped_file():
@@ -100,3 +104,46 @@ def test_truncated_netcdf(tmp_path):
     p.write_bytes(GROUPED.read_bytes()[:100_000])
     with pytest.raises(eio.ReadError, match=str(p)):
         eio.read_spectra(p)
+
+
+def test_cdip_grouped_moments_and_conventions():
+    ds = eio.read_spectra(CDIP_067)
+    for v in MOMENTS:
+        assert ds[v].dims == ("time", "freq")
+        assert ds[v].attrs["direction_convention"] == "nautical_coming_from"
+        assert "come from" in ds[v].attrs["comment"]
+    raw = xr.open_dataset(CDIP_067, group="Wave")
+    assert ds["a1"].values == pytest.approx(raw["A1"].values.astype(float))
+    assert ds["b2"].values == pytest.approx(raw["B2"].values.astype(float))
+    # CDIP's MeanDirection (degrees true, coming from) is atan2(b1, a1): the moments are
+    # in the nautical coming-from angle
+    dm = np.rad2deg(np.arctan2(ds["b1"], ds["a1"])) % 360
+    assert np.max(np.abs((dm - ds["dir"] + 180) % 360 - 180)) < 1e-3
+    # and Spread is Kuik's sqrt(2 (1 − r1)) in degrees
+    r1 = np.hypot(ds["a1"], ds["b1"])
+    assert ds["spread"].values == pytest.approx(np.rad2deg(np.sqrt(2 * (1 - r1))).values,
+                                                abs=1e-3)
+    assert ds["spread"].attrs["units"] == "degree"
+
+
+def test_cdip_tsdat_has_spread_no_moments():
+    ds = eio.read_spectra(SAMPLE / "cdip.036.c1.20200210.180000_first10days.nc")
+    assert "spread" in ds and not any(v in ds for v in MOMENTS)
+
+
+@pytest.mark.parametrize("bad", [-999.99, -999.0])
+def test_cdip_fill_values_in_every_variable(tmp_path, bad):
+    p = _cdip_archive(tmp_path / "cdip.nc", bad)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        ds = eio.read_cdip(p)
+    assert np.isnan(ds["efth"].values[0, 1])
+    assert np.isnan(ds["dir"].values[1, 2])
+    for i, k in enumerate(("a1", "b1", "a2", "b2")):
+        assert np.isnan(ds[k].values[i % 3, (i + 1) % 4]), k
+    assert np.isnan(ds["spread"].values[2, 3])
+    assert np.isnan(ds["hs_file"].values[1])
+    assert ds.attrs["missing_values_replaced"] == 8
+    # everything else is kept as it is: directions coming from, not turned
+    assert ds["dir"].values[0, 0] == pytest.approx(30.0)
+    assert np.isfinite(ds["a1"].values).sum() == 11

@@ -2,14 +2,18 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
 
+import estuarywaves.io as eio
 from estuarywaves.io import ReadError, read_elevation
 from estuarywaves.io.cf_elevation import read_cf_elevation
 from estuarywaves.io.elevation_records import sniff_elevation
+from support.qc_flags import flags as _flags
 
 N = 4 * 1800
 pytestmark = pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
@@ -113,3 +117,41 @@ def test_ambiguous_unitless_and_timeless_files_are_one_line_errors(tmp_path):
     other.to_netcdf(tmp_path / "other.nc")
     with pytest.raises(ReadError, match=r"unrecognised elevation-record format"):
         read_elevation(tmp_path / "other.nc")
+
+
+def test_cf_elevation_fill_values_and_valid_range_in_file_units(tmp_path):
+    n = 128
+    eta = 30.0 * np.sin(2 * np.pi * np.arange(n) / 32.0)  # cm
+    eta[10] = -9999.0  # _FillValue
+    eta[20] = -8888.0  # missing_value
+    eta[30], eta[31] = 50.5, 50.0  # valid_max 50 (cm): out, and on the limit
+    eta[40], eta[41] = -50.5, -50.0  # valid_min −50 (cm): out, and on the limit
+    t = np.datetime64("2020-06-01T00:00", "ns") + np.arange(n) * np.timedelta64(500, "ms")
+    import netCDF4
+
+    p = tmp_path / "eta.nc"
+    with netCDF4.Dataset(p, "w") as nc:
+        nc.createDimension("time", n)
+        tv = nc.createVariable("time", "f8", ("time",))
+        tv.units = "seconds since 2020-06-01 00:00:00"
+        tv[:] = (t - t[0]) / np.timedelta64(1, "s")
+        v = nc.createVariable("eta", "f8", ("time",), fill_value=-9999.0)
+        v.units = "cm"
+        v.standard_name = "sea_surface_height"
+        v.missing_value = -8888.0
+        v.valid_min = -50.0
+        v.valid_max = 50.0
+        v.set_auto_mask(False)
+        v[:] = eta
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        out = eio.read_elevation(p, qc=False)
+    missing, bad_range = _flags(out, "missing"), _flags(out, "range")
+    assert missing[10] and missing[20]
+    assert bad_range[30] and bad_range[40]
+    assert not (bad_range[31] or bad_range[41] or missing[31] or missing[41])
+    assert missing.sum() == 2 and bad_range.sum() == 2
+    assert out["eta"].values[31] == pytest.approx(0.5)
+    assert out["eta"].values[41] == pytest.approx(-0.5)
+    good = out["good"].values
+    np.testing.assert_array_equal(np.flatnonzero(~good), [10, 20, 30, 40])

@@ -147,3 +147,30 @@ def test_wrong_family_is_explained():
         eio.read_adcp(SAMPLE / "ndbc_swden_data.txt")
     with pytest.raises(ReadError, match="no such file"):
         eio.read_spectra(SAMPLE / "does_not_exist.txt")
+
+
+CSV_HEAD = "time,frequency,density,a1,b1,a2,b2"
+
+
+def test_csv_moment_columns(tmp_path):
+    p = tmp_path / "s.csv"
+    rows = [CSV_HEAD]
+    for t in ("2020-01-01T00:00Z", "2020-01-01T01:00Z"):
+        for f, (a1, b1) in zip((0.1, 0.2), ((0.5, -0.2), (0.1, 0.3)), strict=True):
+            rows.append(f"{t},{f},1.0,{a1},{b1},0.2,")
+    p.write_text("\n".join(rows) + "\n")
+    with pytest.warns(ReadWarning, match="4 empty or NaN directional moment"):
+        ds = eio.read_spectra(p)
+    assert ds["a1"].values.tolist() == [[0.5, 0.1], [0.5, 0.1]]
+    assert ds["b1"].values.tolist() == [[-0.2, 0.3], [-0.2, 0.3]]
+    assert np.isnan(ds["b2"].values).all()
+    assert ds["a1"].attrs["direction_convention"] == "nautical_coming_from"
+    p.write_text("time,frequency,density,a1\n2020-01-01T00:00Z,0.1,1.0,0.5\n")
+    with pytest.raises(ReadError, match="a1 column but no b1"):
+        eio.read_spectra(p)
+    p.write_text(CSV_HEAD + "\n2020-01-01T00:00Z,0.1,1.0,0.5,0.1,1.5,0.0\n")
+    with pytest.raises(ReadError, match=r"line 2: a2: a directional moment must lie in -1...1"):
+        eio.read_spectra(p)
+    # without the columns: no moments
+    p.write_text("time,frequency,density\n2020-01-01T00:00Z,0.1,1.0\n2020-01-01T00:00Z,0.2,1\n")
+    assert "a1" not in eio.read_spectra(p)

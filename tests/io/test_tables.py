@@ -1,4 +1,5 @@
-"""Every table a command writes has units in its column names and reads back with pandas."""
+"""The CSV tables (``io.tables``): units in the column names, the unit system, and every table a
+command writes reading back with pandas."""
 
 from __future__ import annotations
 
@@ -13,7 +14,14 @@ from estuarywaves import cli, io
 from estuarywaves.cli.kernels import kernel_pairs
 from estuarywaves.cli.read import spectra_table
 from estuarywaves.fielddata import jonswap_fit
-from estuarywaves.io.tables import read_table, strip_units, unit_of, unit_system, with_units
+from estuarywaves.io.tables import (
+    read_table,
+    strip_units,
+    unit_of,
+    unit_system,
+    with_units,
+    write_csv,
+)
 from estuarywaves.physics import profiles, second_order
 from estuarywaves.seas import random_sea, spectra
 from support.table_readback import assert_reads_back
@@ -159,3 +167,56 @@ def test_fit_summary_counts_every_spectrum_of_a_long_file(tmp_path: Path, capsys
         jonswap_fit.fit_jonswap(io.read_spectra(path).isel(time=slice(0, 3)),
                                 progress=lambda d, t: calls.append((d, t)))
     assert calls == [(1, 3), (2, 3), (3, 3)]
+
+
+def test_unit_system_threshold():
+    assert unit_system(9.81) == ("m", "s")
+    assert unit_system(9.7801) == ("m", "s")  # 0.0299 m/s² from 9.81: still metres
+    assert unit_system(9.85) == ("m", "s")
+    assert unit_system(9.75) == ("L", "T")
+    assert unit_system(9.87) == ("L", "T")
+    assert unit_system(1.0) == ("L", "T")
+
+
+@pytest.mark.parametrize(
+    ("name", "unit"),
+    [
+        ("hs_m", "{L}"),
+        ("hs_m_lo", "{L}"),
+        ("deep_hs_mean_m", "{L}"),
+        ("sc_mc_rogue_ratio_hi", "-"),
+        ("current_exact_rogue_ratio_input_lo", "-"),
+        ("surface_current_along_mean_m_s", "{L}/{T}"),
+        ("deep_surface_shear_mean_1_s_lo", "1/{T}"),
+        ("tp_s_std", "{T}"),
+        ("omega_p", "rad/{T}"),
+        ("no_such_column", None),
+        ("_lo", None),
+    ],
+)
+def test_unit_of_qualified_names(name, unit):
+    assert unit_of(name) == unit
+
+
+def test_header_units_and_exact_read_back(tmp_path):
+    df = pd.DataFrame({
+        "time": pd.to_datetime(["2020-06-02T00:15:00"]),
+        "hs_m": [0.1 + 0.2],
+        "surface_current_m_s": [1 / 3],
+        "omega_p": [np.pi],
+        "phase": ["flood"],
+        "valid": [np.nan],
+    })
+    header = list(with_units(df, length="L", time="T").columns)
+    assert header == ["time [UTC]", "hs_m [L]", "surface_current_m_s [L/T]", "omega_p [rad/T]",
+                      "phase", "valid"]
+    path = write_csv(tmp_path / "t.csv", df)
+    assert path.read_text().splitlines()[0] == (
+        "time [UTC],hs_m [m],surface_current_m_s [m/s],omega_p [rad/s],phase,valid")
+    back = read_table(path)
+    assert back["hs_m"].iloc[0] == 0.1 + 0.2
+    assert back["surface_current_m_s"].iloc[0] == 1 / 3
+    assert back["omega_p"].iloc[0] == np.pi
+    assert back["time"].iloc[0] == pd.Timestamp("2020-06-02T00:15:00")
+    rounded = write_csv(tmp_path / "r.csv", df, float_format="%.6g")
+    assert rounded.read_text().splitlines()[1].split(",")[1:4] == ["0.3", "0.333333", "3.14159"]

@@ -84,3 +84,30 @@ def test_zones_stated_in_files():
     same, attrs = apply_time_zone("f", T, "UTC-07:00", ("UTC-07:00", "file comment"))
     np.testing.assert_array_equal(same, T + np.timedelta64(7, "h"))
     assert attrs["time_zone_method"] == "file comment"
+
+
+@pytest.mark.parametrize(
+    ("zone", "utc"),
+    [
+        ("UTC−03:30", "2020-06-02T00:15"),
+        ("UTC-03:30", "2020-06-02T00:15"),
+        ("-0330", "2020-06-02T00:15"),
+        ("UTC+05:30", "2020-06-01T15:15"),
+        ("UTC+05:45", "2020-06-01T15:00"),
+        ("UTC-09:30", "2020-06-02T06:15"),
+    ],
+)
+def test_half_hour_offsets_against_known_instants(zone, utc):
+    local = np.array(["2020-06-01T20:45"], dtype="datetime64[ns]")
+    out, attrs = apply_time_zone("f", local, zone)
+    assert out[0] == np.datetime64(utc, "ns")
+    assert attrs["time_zone"] == "UTC"
+
+
+def test_zone_stated_in_a_file_with_a_half_hour():
+    assert zone_from_text("clock times NST") == ("UTC-03:30", "NST")
+    assert zone_from_text("times are NDT") == ("UTC-02:30", "NDT")
+    local = np.array(["2020-01-15T22:00"], dtype="datetime64[ns]")
+    out, attrs = apply_time_zone("f", local, None, ("UTC-03:30", "file comment: 'times NST'"))
+    assert out[0] == np.datetime64("2020-01-16T01:30", "ns")
+    assert attrs["source_time_zone"] == "UTC-03:30"

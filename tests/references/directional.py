@@ -48,7 +48,7 @@ def kernels_sharma_dean_directional(
 
     and ``A± = K±/4``; ``h = inf`` is deep water (``tanh → 1``).  Without
     spreading this is the collinear transcription of
-    ``finite_depth_reference.kernels_sharma_dean``.
+    ``references.finite_depth.kernels_sharma_dean``.
     """
     om = np.asarray(omega, dtype=float).ravel()
     th = np.asarray(theta, dtype=float).ravel()

@@ -232,7 +232,7 @@ def kernels_linear_shear(
     it vanishes only at free-wave resonance.  The expression is invariant
     under ``(K, W) → (−K, −W)``, hence symmetric in ``a, b``.
 
-    Checks (``tests/physics/second_order/test_finite_depth_reference.py``): ``h → ∞`` reproduces
+    Checks (``tests/references/test_finite_depth.py``): ``h → ∞`` reproduces
     the deep-water potential-flow kernels of ``tests/physics/second_order/test_long_crested.py``;
     ``S = 0`` gives :func:`kernels_no_current`; a Chebyshev collocation of the
     rotational ``ŵ``-formulation on the finite depth agrees.

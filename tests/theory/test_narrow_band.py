@@ -1,11 +1,17 @@
+"""Narrow-band and leading-order statistics (``theory.narrow_band``) against closed forms,
+limits and the exact kernel sums."""
+
 import numpy as np
 import pytest
 from scipy import integrate
 from scipy.integrate import trapezoid
 
 from estuarywaves import theory
-from estuarywaves.seas import ensemble, random_sea
-from estuarywaves.theory import no_current, validity
+from estuarywaves.campaign import shear_effect
+from estuarywaves.physics import profiles
+from estuarywaves.seas import ensemble, random_sea, spectra
+from estuarywaves.theory import narrow_band, no_current, validity
+from support.gravity import G
 
 
 def test_gram_charlier_integrates_to_one_with_stated_skewness():
@@ -414,3 +420,108 @@ def test_long_wave_resonance_ratio():
                                          np.sqrt(g * 2.0) * 0.97, 2.0, g)
     assert shallow.near_resonance.tolist() == [True, True]
     assert not theory.long_wave_resonance(big_k, big_w, None, g).near_resonance
+
+
+def gaussian_spectrum(wp, rel_width, hs, n=4001):
+    om = np.linspace(wp * (1 - 6 * rel_width), wp * (1 + 6 * rel_width), n)
+    dens = np.exp(-0.5 * ((om - wp) / (rel_width * wp)) ** 2)
+    m0 = trapezoid(dens, om)
+    return om, dens * (hs / 4) ** 2 / m0
+
+
+def kernel_skewness(sea):
+    return narrow_band.leading_order_skewness(sea.energy, sea.a_plus, sea.a_minus)
+
+
+@pytest.mark.parametrize("profile", [profiles.uniform(), profiles.exponential(0.4, 0.4)])
+def test_narrowband_limit_of_kernel_skewness(profile):
+    # 12 s waves on 15 m (k_p h ≈ 0.8), where the set-down is a large part of λ₃
+    wp, h, hs = 2 * np.pi / 12.0, 15.0, 0.5
+    n = 48
+    gaps = []
+    for width in (0.04, 0.02):
+        om, dens = gaussian_spectrum(wp, width, hs)
+        params = spectra.spectral_parameters(om, dens)
+        sea = random_sea.sea_state(om, dens, profile, n, G, h)
+        a, a0, lam_nb, _ = shear_effect.narrowband(params, profile, G, h)
+        assert a0 < 0 and abs(a0) > 0.2 * a  # the set-down matters at this depth
+        assert lam_nb == narrow_band.narrowband_skewness(params.sigma, a + a0)
+        lam_discrete = narrow_band.narrowband_skewness(params.sigma, a + (1 - 1 / n) * a0)
+        gaps.append(kernel_skewness(sea) / lam_discrete - 1.0)
+    # the narrow-band value is the zero-width limit: the gap shrinks as width²
+    assert abs(gaps[1]) < 0.003
+    assert 3.0 < gaps[0] / gaps[1] < 5.0
+
+
+def test_narrowband_skewness_against_monte_carlo_on_finite_depth():
+    wp, h, hs = 2 * np.pi / 12.0, 15.0, 0.4
+    om, dens = gaussian_spectrum(wp, 0.03, hs)
+    params = spectra.spectral_parameters(om, dens)
+    prof = profiles.uniform()
+    sea = random_sea.sea_state(om, dens, prof, 64, G, h)
+    a, a0, lam_nb, _ = shear_effect.narrowband(params, prof, G, h)
+    lam_deep_formula = narrow_band.narrowband_skewness(params.sigma, a)  # no set-down
+    tp = 2 * np.pi / wp
+    res = ensemble.run_ensemble(sea, 48, 400 * tp, tp / 16, seed=3, workers=1)
+    mom = res.nonlinear.moments
+    lam_mc, se = float(mom["skewness"]), float(mom["skewness_se"])
+    lam_k = kernel_skewness(sea)
+    lam_discrete = narrow_band.narrowband_skewness(params.sigma, a + (1 - 1 / 64) * a0)
+    # small steepness (k_p Hs/2 ≈ 0.01): the Monte Carlo skewness is the leading-order one
+    assert abs(lam_mc - lam_k) < 4 * se
+    assert abs(lam_mc - lam_discrete) < 4 * se
+    # and the set-down is resolved: leaving it out (λ₃ ≈ 6.5 λ₃ here) is far off
+    assert abs(lam_mc - lam_deep_formula) > 20 * se
+    assert abs(lam_nb - lam_discrete) < 0.1 * lam_discrete
+
+
+def test_crest_exceedance_with_setdown():
+    # ζ_c = η + (A⁺ + A⁻₀) η² − 2σ²A⁻₀ with Rayleigh η: direct sampling
+    rng = np.random.default_rng(0)
+    sigma, a, a0 = 1.0, 0.06, -0.03
+    eta = sigma * np.sqrt(-2 * np.log(rng.uniform(size=400_000)))
+    crest = eta + (a + a0) * eta**2 - 2 * sigma**2 * a0
+    hs = 4 * sigma
+    x = np.array([0.2, 0.5, 0.8, 1.0])
+    emp = np.array([(crest > xi * hs).mean() for xi in x])
+    th = narrow_band.crest_exceedance(x, a * sigma, a0 * sigma)
+    se = np.sqrt(th * (1 - th) / eta.size)
+    assert np.all(np.abs(emp - th) < 4 * se + 1e-12)
+    # below the minimum crest height the exceedance is 1
+    assert narrow_band.crest_exceedance(np.array([0.01]), a * sigma, a0 * sigma)[0] == 1.0
+    # zero set-down is the deep-water form
+    assert np.allclose(narrow_band.crest_exceedance(x, a * sigma, 0.0),
+                       narrow_band.crest_exceedance(x, a * sigma))
+
+
+def test_narrowband_spread_skewness_limits_and_closed_form():
+    from references.directional import kernels_sharma_dean_directional
+
+    sigma, k = 0.02, 1.0
+    # one direction: the long-crested narrow-band value 3kσ
+    assert narrow_band.narrowband_skewness_spread(sigma, [1.0], [[k / 2]]) == 3 * k * sigma
+    # the closed form of the kernel sum against the published directional kernels
+    for delta in (0.3, 1.0, 2.0, 3.0):
+        ap, am = kernels_sharma_dean_directional(np.array([1.0, 1.0]), np.array([0.0, delta]),
+                                                 np.inf, 1.0)
+        assert abs(ap[0, 1] + am[0, 1] - narrow_band.spread_kernel_deep_water(delta, k)) < 1e-14
+    # a cos-2s spread: the value falls as the spread widens and tends to 3kσ as s → ∞
+    theta = np.linspace(-np.pi, np.pi, 361)[:-1]
+    values = []
+    for s in (2.0, 10.0, 1000.0):
+        w = np.cos(0.5 * theta) ** (2 * s)
+        kern = narrow_band.spread_kernel_deep_water(theta[:, None] - theta[None, :], k)
+        values.append(narrow_band.narrowband_skewness_spread(sigma, w, kern))
+    assert values[0] < values[1] < values[2] < 3 * k * sigma
+    assert abs(values[2] / (3 * k * sigma) - 1) < 2e-3
+
+
+def test_leading_order_skewness_single_component_closed_forms():
+    # one component of variance v and kernel A: λ₃ = 6 sqrt(v) A (Rayleigh) and
+    # 3 sqrt(v) A (fixed amplitude, a Stokes wave a cos ψ + A a² cos 2ψ with a = sqrt(2v))
+    v, a = np.array([0.01]), np.array([[0.5]])
+    assert narrow_band.leading_order_skewness(v, a, np.zeros((1, 1))) == pytest.approx(
+        6 * 0.1 * 0.5)
+    assert narrow_band.leading_order_skewness(v, a, np.zeros((1, 1)), random_amplitudes=False) == (
+        pytest.approx(3 * 0.1 * 0.5)
+    )

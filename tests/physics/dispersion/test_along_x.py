@@ -6,9 +6,13 @@ import warnings
 
 import numpy as np
 import pytest
+from scipy.integrate import solve_ivp
+from scipy.optimize import brentq
 
 from estuarywaves.physics import dispersion as D
 from estuarywaves.physics import profiles as P
+from estuarywaves.physics.dispersion import CriticalLayerError
+from support.finite_depth_dispersion import k_no_current
 
 G1 = 1.0
 OMEGA = np.linspace(0.3, 3.0, 28)
@@ -368,3 +372,109 @@ def test_modes_reject_bad_grid() -> None:
         D.linear_modes([1.0], [1.0], P.uniform(), np.array([-2.0, -1.0]))
     with pytest.raises(ValueError, match="must match"):
         D.linear_modes([1.0, 2.0], [1.0], P.uniform(), np.array([-2.0, -1.0, 0.0]))
+
+
+def k_ivp(omega, profile, h, g=G1):
+    """Independent dispersion: DOP853 from the bed, brentq on the surface condition."""
+
+    def residual(k, w):
+        def rhs(z, y):
+            om_int = w - k * profile.U(z)
+            return [y[1], (k**2 - k * profile.d2U(z) / om_int) * y[0]]
+
+        sol = solve_ivp(rhs, (-h, 0.0), [0.0, 1.0], method="DOP853", rtol=1e-12, atol=1e-14)
+        wv, dw = sol.y[:, -1]
+        du0 = float(profile.dU(0.0))
+        return (w**2 * dw - (g * k**2 - w * k * du0) * wv) / (w**2 * abs(dw) + g * k**2 * abs(wv))
+
+    out = []
+    for w in np.atleast_1d(omega):
+        k0 = k_no_current([w], h, g)[0]
+        out.append(brentq(residual, 0.5 * k0, 2.0 * k0, args=(w,), xtol=1e-15, rtol=1e-13))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("h", [0.05, 0.3, 1.0, 3.0, 10.0])
+def test_no_current_dispersion(h):
+    omega = np.linspace(0.2, 3.0, 15)
+    k = D.wavenumber(omega, P.uniform(), G1, depth=h)
+    assert np.max(rel(k, k_no_current(omega, h))) < 1e-13
+    assert np.max(np.abs(omega**2 - G1 * k * np.tanh(k * h)) / omega**2) < 1e-14
+    assert np.max(rel(D.no_current_wavenumber(omega, G1, h), k_no_current(omega, h))) < 1e-14
+
+
+def test_dimensional_no_current():
+    # 13 s swell on 20 m: the wavenumber from ω² = g k tanh kh
+    omega = np.array([2 * np.pi / 13.0])
+    k = D.wavenumber(omega, P.uniform(), 9.81, 20.0)
+    assert rel(k, k_no_current(omega, 20.0, 9.81))[0] < 1e-13
+    assert k[0] > 1.3 * omega[0] ** 2 / 9.81  # shoaling shortens the wave by > 30 % here
+
+
+def test_shallow_water_limit():
+    # kh → 0: ω/k → sqrt(gh), with c/sqrt(gh) = sqrt(tanh(kh)/kh) = 1 − (kh)²/6 + ...
+    h = 1.0
+    omega = np.array([1e-3, 3e-3, 1e-2, 3e-2])
+    k = D.wavenumber(omega, P.uniform(), G1, depth=h)
+    c = omega / k / np.sqrt(G1 * h)
+    kh = k * h
+    assert np.all(np.abs(c - 1.0) < kh**2 / 6 * 1.01)
+    assert np.allclose(1.0 - c, kh**2 / 6, rtol=0.02)
+
+
+@pytest.mark.parametrize("beta", [0.3, -0.3])
+@pytest.mark.parametrize("h", [0.4, 1.5])
+def test_curved_profile_against_independent_integrator(beta, h):
+    p = P.exponential(2.5, beta)
+    omega = np.array([0.8, 1.0, 1.6, 2.2]) if beta > 0 else np.array([0.8, 1.0, 1.6])
+    k, err = D.wavenumber(omega, p, G1, depth=h, return_error=True)
+    ref = k_ivp(omega, p, h)
+    assert np.max(rel(k, ref)) < 1e-9
+    assert np.all(np.abs(k - ref) <= err + 1e-12 * k)
+
+
+def test_sampled_profile_on_finite_depth_converges():
+    z = np.linspace(-12.0, -1.0, 23)
+    u = 0.4 * np.exp(z / 4.0)
+    prof = P.to_surface_frame(P.sampled(z, u))
+    omega = 2 * np.pi / np.array([6.0, 9.0, 13.0])
+    ref = k_ivp(omega, prof, 15.0, 9.81)
+    k = D.wavenumber(omega, prof, 9.81, 15.0)
+    assert np.max(rel(k, ref)) < 1e-8
+
+
+@pytest.mark.parametrize("profile", [P.exponential(2.5, 0.3), P.exponential(2.5, -0.3)])
+def test_deep_limit(profile):
+    omega = np.array([0.7, 1.0, 1.5])
+    kd = D.wavenumber(omega, profile, G1)
+    # kh >= 12: tanh differs from 1 by 2e-11 and the bed is below z_u = ln(1e-17)/α
+    h = 12.0 / kd.min()
+    assert np.max(rel(D.wavenumber(omega, profile, G1, depth=h), kd)) < 1e-10
+    # a shallower bed really changes k (the test can fail)
+    assert rel(D.wavenumber(omega, profile, G1, depth=1.0 / kd.min()), kd)[0] > 0.1
+
+
+def test_critical_layer_on_finite_depth():
+    p = P.exponential(2.5, -0.3)
+    with pytest.raises(CriticalLayerError):
+        D.wavenumber([5.0], p, G1, depth=2.0)
+    res = D.solve([5.0, 1.0], p, G1, depth=2.0)
+    assert res.critical.tolist() == [True, False]
+    assert -2.0 <= res.z_critical[0] < 0
+
+
+def test_sampled_profile_continued_to_the_bed():
+    # ADCP bins from 2 m to 14 m on a 20 m column: the profile between the deepest
+    # bin and the bed is the profile's own bounded continuation, cut by the bed
+    z = -np.linspace(14.0, 2.0, 13)
+    u = 0.5 * np.exp(z / 5.0)
+    prof = P.to_surface_frame(P.sampled(z, u))
+    zz = np.linspace(-20.0, -14.0, 61)
+    span = np.ptp(prof.U(z))
+    assert np.all(np.abs(prof.U(zz) - prof.U(-14.0)) <= span)
+    # short waves do not feel the last metres, long waves do
+    short, long_ = 2 * np.pi / 4.0, 2 * np.pi / 14.0
+    k20 = D.wavenumber([short, long_], prof, 9.81, depth=20.0)
+    k25 = D.wavenumber([short, long_], prof, 9.81, depth=25.0)
+    assert abs(k25[0] / k20[0] - 1) < 1e-4
+    assert abs(k25[1] / k20[1] - 1) > 0.02

@@ -16,10 +16,12 @@ import warnings
 import numpy as np
 import pytest
 
-from estuarywaves.physics import profiles, second_order
+from estuarywaves.physics import dispersion, profiles, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
-from estuarywaves.physics.second_order import entries
+from estuarywaves.physics.second_order import compiled_pairs, directional, entries
 from estuarywaves.seas import random_sea, spectra
+from support.veering_current import component_grid as _grid
+from support.veering_current import veering_current
 
 pytest.importorskip("numba")
 
@@ -192,3 +194,37 @@ def test_the_long_crested_loop_is_the_directional_one_along_x(sign):
     assert np.isfinite(full[4]).sum() > 3 and np.isnan(full[4]).sum() > 3
     for a, b in zip(along, full, strict=True):
         np.testing.assert_array_equal(a, b)
+
+
+@pytest.fixture(scope="module")
+def veer():
+    return veering_current()
+
+
+def test_critical_scan_finds_the_levels_of_the_full_solve(veer):
+    om, th = _grid(8, 5)
+    order = np.lexsort((th, om))
+    om_s, th_s = om[order], th[order]
+    k = dispersion.wavenumber_towards(om_s, th_s, veer, 1.0, 3.0)
+    z = directional._levels(veer, 3.0, k, 128)
+    f = directional._fields(om_s, th_s, k, veer, 3.0, z)
+    scale = max(float(np.max(np.abs(f.cur[2]))), float(np.max(np.abs(f.cur[5]))))
+    cur = np.ascontiguousarray(np.stack(f.cur))
+    rows = f.rows()
+    column = directional.water_column(veer.components[0], 3.0)
+    found = 0
+    for sign, first in ((1, 0), (-1, 1)):
+        ia, ib = np.triu_indices(om.size, first)
+        if sign == -1:
+            ia, ib = ib, ia
+        K, Theta, W = directional._pair_geometry(om_s, th_s, k, ia, ib, sign)
+        Yh0, Vh0 = column.bed_state(K, z[0])
+        tol = directional._ACTIVE_TOL * scale
+        full = compiled_pairs.solve(z, ia, ib, float(sign), K, np.cos(Theta), np.sin(Theta), W,
+                                    *rows, cur, tol, np.ascontiguousarray(Yh0),
+                                    np.ascontiguousarray(Vh0), False)
+        scan = compiled_pairs.critical_scan(z, ia, ib, K, np.cos(Theta), np.sin(Theta), W,
+                                            rows[6], cur, tol)
+        found += int(np.isfinite(full[4]).sum())
+        assert np.array_equal(full[4], scan, equal_nan=True)
+    assert found > 0

@@ -7,8 +7,20 @@ import pytest
 from scipy import optimize
 
 from estuarywaves.physics import dispersion, profiles, second_order
+from estuarywaves.physics import profiles as P
+from estuarywaves.physics import second_order as S
 from estuarywaves.physics.dispersion import CriticalLayerError, CriticalLayerWarning
+from estuarywaves.physics.profiles import exponential, linear, uniform
+from estuarywaves.physics.second_order import kernels
+from estuarywaves.seas import random_sea, spectra
+from references.finite_depth import (
+    kernels_linear_shear,
+    kernels_no_current,
+    setdown_coefficient,
+)
 from references.linear_shear import potential_flow_kernels
+from support.finite_depth_dispersion import G1, rel
+from support.gravity import G
 
 # ---------------------------------------------------------------- references
 
@@ -437,3 +449,200 @@ def test_kernels_take_known_wavenumbers():
     assert np.max(np.abs(cp - ap)) > 1e-6 * np.max(np.abs(ap))
     with pytest.raises(ValueError, match="wavenumbers must be 9 finite values"):
         second_order.kernels(om, prof, 9.81, 20.0, wavenumbers=k[:-1])
+
+
+def stokes_fd(k, h):
+    return k / 4 * np.cosh(k * h) * (2 + np.cosh(2 * k * h)) / np.sinh(k * h) ** 3
+
+
+@pytest.mark.parametrize("h", [0.3, 0.8, 2.0, 6.0])
+def test_finite_depth_stokes_no_current(h):
+    om = np.linspace(0.7, 2.0, 9)
+    ap, am, info = S.kernels(om, P.uniform(), G1, h, return_info=True)
+    assert np.max(rel(np.diag(ap), stokes_fd(info.k, h))) < 1e-12
+    assert np.allclose(ap, ap.T) and np.allclose(am, am.T)
+    assert np.all(np.diag(am) == 0)
+
+
+@pytest.mark.parametrize("profile", [P.exponential(2.5, 0.3), P.exponential(2.5, -0.3)])
+def test_kernels_deep_limit(profile):
+    om = np.linspace(0.7, 1.8, 10)
+    apd, amd, info = S.kernels(om, profile, G1, return_info=True)
+    # the smallest difference wavenumber sets the depth where the bed stops mattering
+    kmin = np.min(np.diff(info.k))
+    h = 12.0 / kmin
+    ap, am = S.kernels(om, profile, G1, h)
+    scale = np.max(np.abs(apd))
+    assert np.max(np.abs(ap - apd)) < 1e-8 * scale
+    assert np.max(np.abs(am - amd)) < 1e-8 * scale
+    ap1, am1 = S.kernels(om, profile, G1, 1.0)
+    assert np.max(np.abs(am1 - amd)) > 1e-2 * scale
+
+
+def sampled_exponential():
+    z = np.linspace(-9.0, -0.5, 35)
+    return P.to_surface_frame(P.sampled(z, 0.35 * np.exp(z / 3.0)))
+
+
+@pytest.mark.parametrize("case", ["exponential", "sampled"])
+def test_kernels_two_discretisations_finite_depth(case):
+    if case == "exponential":
+        prof, om, h, g = P.exponential(2.5, 0.3), np.linspace(0.6, 2.2, 10), 1.2, G1
+    else:
+        prof, om, h, g = sampled_exponential(), 2 * np.pi / np.linspace(14.0, 4.0, 10), 12.0, 9.81
+    ap, am, info = S.kernels(om, prof, g, h, return_info=True)
+    rp, rm = S.kernels(om, prof, g, h, n_steps=1024)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-6 * scale
+    assert np.max(np.abs(am - rm)) < 1e-6 * scale
+    # the Richardson estimate bounds the difference
+    assert np.all(np.abs(ap - rp) <= info.error_plus + 1e-12 * scale)
+    assert np.all(np.abs(am - rm) <= info.error_minus + 1e-12 * scale)
+    # and the bed matters for these waves
+    dp, _ = S.kernels(om, prof, g)
+    assert np.max(np.abs(dp - ap)) > 1e-2 * scale
+
+
+def test_long_wave_resonance_detected_and_omitted():
+    # kh ≈ 0.1-0.2: difference components travel at nearly sqrt(gh)
+    h = 1.0
+    om = np.linspace(0.08, 0.2, 8)
+    with pytest.warns(CriticalLayerWarning, match="resonance"):
+        ap, am, info = S.kernels(om, P.uniform(), G1, h, return_info=True)
+    assert info.n_resonant > 0
+    assert np.all(am[info.resonant_minus] == 0.0)
+    # this shallow, sum components are near-resonant too (the Ursell regime)
+    assert np.all(ap[info.resonant_plus] == 0.0)
+    # the flag is the free-wave residual: near 1 - (W/K)/sqrt(gh) small
+    i, j = np.argwhere(info.resonant_minus)[0]
+    K = abs(info.k[i] - info.k[j])
+    W = abs(om[i] - om[j])
+    assert W / K / np.sqrt(G1 * h) > 0.9
+    with pytest.raises(CriticalLayerError, match="resonance"):
+        S.kernels(om, P.uniform(), G1, h, on_critical="raise")
+    share = S.critical_energy_fraction(info, np.ones(om.size))
+    assert share["resonant_pairs"] == info.n_resonant
+    assert 0 < share["resonant_difference"] <= 1
+
+
+def test_intermediate_depth_has_no_resonance():
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _, _, info = S.kernels(np.linspace(0.6, 2.0, 12), P.uniform(), G1, 1.0,
+                               return_info=True)
+    assert info.n_resonant == 0
+
+
+@pytest.mark.parametrize("h", [0.4, 1.0, 3.0])
+def test_kernels_no_current_against_sharma_dean(h):
+    om = np.linspace(0.6, 2.4, 12)
+    ap, am = S.kernels(om, P.uniform(), G1, h)
+    rp, rm = kernels_no_current(om, h, G1)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-12 * scale
+    assert np.max(np.abs(am - rm)) < 1e-12 * scale
+
+
+@pytest.mark.parametrize("shear", [-0.3, 0.25])
+@pytest.mark.parametrize("h", [0.5, 2.0])
+def test_kernels_linear_shear_against_potential_route(shear, h):
+    om = np.linspace(0.7, 2.2, 10)
+    ap, am = S.kernels(om, P.linear(shear), G1, h)
+    rp, rm = kernels_linear_shear(om, shear, h, G1)
+    scale = np.max(np.abs(rp))
+    assert np.max(np.abs(ap - rp)) < 1e-11 * scale
+    assert np.max(np.abs(am - rm)) < 1e-11 * scale
+    a0 = S.setdown_coefficient(1.0, P.linear(shear), G1, h)
+    assert abs(a0 / setdown_coefficient(1.0, h, G1, shear=shear) - 1) < 1e-7
+
+
+def test_resonance_flags_match_the_shear_free_diagnostic():
+    from estuarywaves import theory
+
+    h = 1.0
+    om = np.linspace(0.08, 0.6, 14)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        _, _, info = S.kernels(om, P.uniform(), G1, h, return_info=True)
+    i, j = np.triu_indices(om.size, 1)
+    diag = theory.long_wave_resonance(info.k[j] - info.k[i], om[j] - om[i], h, G1)
+    assert 0 < diag.near_resonance.sum() < i.size
+    # near the diagonal (|W| <= ω_i) the kernels' residual is the diagnostic's; for a
+    # long-short pair it is the mismatch in units of the lower frequency, larger by |W|/ω_i
+    near = (om[j] - om[i]) <= om[i]
+    assert near.sum() > 10
+    assert np.array_equal(diag.near_resonance[near], info.resonant_minus[i, j][near])
+    assert not np.any(info.resonant_minus[i, j][~near] & ~diag.near_resonance[~near])
+
+
+@pytest.mark.parametrize("ratio", [2.0, 10.0, 19.0, 20.0, 21.0, 30.0, 50.0])
+def test_deep_water_long_short_pairs_equal_the_closed_forms(ratio):
+    omega = np.array([1.0, ratio])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CriticalLayerWarning)
+        ap, am = kernels(omega, uniform(), g=G, depth=None)
+    k = omega**2 / G
+    np.testing.assert_allclose(ap[0, 1], (k[0] + k[1]) / 4.0, rtol=1e-10, atol=0)
+    np.testing.assert_allclose(am[0, 1], -abs(k[0] - k[1]) / 4.0, rtol=1e-10, atol=0)
+    np.testing.assert_allclose(np.diag(ap), k / 2.0, rtol=1e-10, atol=0)
+
+
+def test_wide_spectrum_in_deep_water_has_no_resonant_pair():
+    omega = np.geomspace(0.2, 10.0, 40)        # frequency ratios up to 50
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CriticalLayerWarning)
+        ap, am = kernels(omega, uniform(), g=G, depth=None)
+    k = omega**2 / G
+    ref_p = (k[:, None] + k[None, :]) / 4.0
+    ref_m = -np.abs(k[:, None] - k[None, :]) / 4.0
+    np.testing.assert_allclose(ap, ref_p, rtol=1e-10, atol=0)
+    np.testing.assert_allclose(am, ref_m, rtol=1e-10, atol=1e-300)
+
+
+def test_shallow_water_long_wave_resonance_is_still_flagged():
+    # kh ≈ 0.1-0.2: near-diagonal difference components travel at nearly sqrt(gh)
+    om = np.linspace(0.08, 0.2, 8)
+    with pytest.warns(CriticalLayerWarning, match="resonance"):
+        _, am, info = kernels(om, uniform(), 1.0, 1.0, return_info=True)
+    i, j = np.argwhere(np.triu(info.resonant_minus, 1))[0]
+    assert am[i, j] == 0.0
+    assert abs(om[i] - om[j]) <= min(om[i], om[j])
+
+
+@pytest.mark.parametrize("ratio", [30.0, 50.0])
+@pytest.mark.parametrize("shear", [-0.05, 0.05])
+def test_linear_shear_long_short_pairs_equal_the_closed_form(ratio, shear):
+    omega = np.array([0.3, 0.3 * ratio])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CriticalLayerWarning)
+        ap, am = kernels(omega, linear(shear), g=G, depth=None)
+    rp, rm = kernels_linear_shear(omega, shear, np.inf, G)
+    np.testing.assert_allclose(ap, rp, rtol=1e-10)
+    np.testing.assert_allclose(am[0, 1], rm[0, 1], rtol=1e-10)
+
+
+def test_curved_profile_long_short_pairs_are_kept():
+    # a following exponential profile, pair 1:30: far from any free wave
+    omega = np.array([0.4, 12.0])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", CriticalLayerWarning)
+        ap, am, info = kernels(omega, exponential(2.0, 0.2), g=G, depth=None,
+                               return_info=True)
+    assert info.resonance_plus[0, 1] > 0.5 and info.resonance_minus[0, 1] > 0.5
+    assert ap[0, 1] != 0.0 and am[0, 1] != 0.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("beta", [0.3, -0.3])
+def test_production_kernels_accurate_to_1e_6(beta: float) -> None:
+    om = spectra.omega_grid(1.0)
+    dens = spectra.jonswap(om, 0.28, 1.0)
+    w, _, _ = random_sea.equal_energy_components(om, dens, 128)
+    prof = profiles.exponential(2.5, beta)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CriticalLayerWarning)
+        ap, am = second_order.kernels(w, prof, 1.0)
+        rp, rm = second_order.kernels(w, prof, 1.0, n_steps=1024)
+    scale = np.abs(rp).max()
+    assert np.abs(ap - rp).max() < 1e-6 * scale
+    assert np.abs(am - rm).max() < 1e-6 * scale

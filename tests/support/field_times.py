@@ -1,0 +1,11 @@
+"""Instants of the synthetic field records: minutes after a fixed start, in nanoseconds."""
+
+from __future__ import annotations
+
+import numpy as np
+
+T0 = np.datetime64("2021-03-01T00:00", "ns")
+
+
+def minutes(m):
+    return T0 + (np.asarray(m, dtype=float) * 60e9).astype("timedelta64[ns]")

@@ -1,0 +1,9 @@
+"""The lines of a text sample file, to edit into variants."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+
+def lines(path: Path) -> list[str]:
+    return path.read_text().splitlines()
