@@ -12,9 +12,7 @@ from estuarywaves.campaign.validation import _spectrum_omega, validate_block
 from estuarywaves.io import read_elevation
 from estuarywaves.records.block_statistics import block_edges, block_statistics
 from estuarywaves.seas import spectra
-from support.set_down_sea import DEPTH, FS, HI, HS, LO, TP, band_sea
-from support.set_down_sea import low_pairs as _low_pairs
-from support.set_down_sea import records as _records
+from support.set_down_sea import DEPTH, FS, HI, HS, LO, TP, band_sea, low_pairs, set_down_records
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 RECORDS = {"cdip_067": SAMPLE / "067.20201225_1200.20201225_1600.nc",
@@ -32,9 +30,9 @@ def test_validate_block_reports_both_bands(sea):
     the set-up.  From the block's own Welch spectrum (200-s segments: the peak smeared over
     0.005 Hz, a tenth of the band's lower edge) the prediction is lower in magnitude."""
     v = sea.energy
-    low = _low_pairs(sea)
+    low = low_pairs(sea)
     c = 2.0 * float(np.abs(sea.a_minus[low]).mean())
-    _, lifted = _records(sea, c)
+    _, lifted = set_down_records(sea, c)
     gap = np.full(8, np.nan)
     eta = np.concatenate([x for s in lifted for x in (s, gap)])
     om = np.linspace(2 * np.pi * 0.055, 2 * np.pi * 0.44, 2000)

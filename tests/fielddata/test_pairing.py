@@ -12,7 +12,7 @@ import xarray as xr
 import estuarywaves.io as eio
 from estuarywaves.fielddata import mean_wave_direction, pair, pairing
 from estuarywaves.fielddata.pairing import along_wave_component, pair_indices, propagation_direction
-from support.field_times import minutes as _minutes
+from support.field_times import minutes_after_t0
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 T0 = np.datetime64("2020-01-01T00:00", "ns")
@@ -155,7 +155,7 @@ def test_mean_wave_direction_is_a_compass_bearing_coming_from():
             "efth": (("time", "freq"), [[1.0, 1.0], [1.0, 0.0]]),
             "dir": (("time", "freq"), [[20.0, 40.0], [300.0, 100.0]]),
         },
-        coords={"time": _minutes([0, 30]), "freq": [0.1, 0.2]},
+        coords={"time": minutes_after_t0([0, 30]), "freq": [0.1, 0.2]},
     )
     md = mean_wave_direction(ds)
     np.testing.assert_allclose(md.values, [30.0, 300.0], atol=1e-9)
@@ -163,40 +163,40 @@ def test_mean_wave_direction_is_a_compass_bearing_coming_from():
 
 
 def test_pairing_tie_goes_to_the_earlier_profile():
-    src = _minutes([0, 10, 20, 30])
-    idx = pair_indices(_minutes([5, 15, 25]), src, tolerance="10min")
+    src = minutes_after_t0([0, 10, 20, 30])
+    idx = pair_indices(minutes_after_t0([5, 15, 25]), src, tolerance="10min")
     np.testing.assert_array_equal(idx, [0, 1, 2])
 
 
 def test_pairing_tolerance_is_inclusive():
-    src = _minutes(np.arange(0, 120, 20))
-    idx = pair_indices(_minutes([3, 7, 103]), src, tolerance="3min")
+    src = minutes_after_t0(np.arange(0, 120, 20))
+    idx = pair_indices(minutes_after_t0([3, 7, 103]), src, tolerance="3min")
     np.testing.assert_array_equal(idx, [0, -1, 5])
     # floats are seconds
-    idx = pair_indices(_minutes([3, 3.01]), src, tolerance=180.0)
+    idx = pair_indices(minutes_after_t0([3, 3.01]), src, tolerance=180.0)
     np.testing.assert_array_equal(idx, [0, -1])
 
 
 def test_pairing_past_the_record_ends_within_exactly_half_the_spacing():
-    src = _minutes(np.arange(0, 60, 10))  # nominal spacing 10 min, last at 50
-    idx = pair_indices(_minutes([-5, -5.01, 55, 55.01]), src, tolerance="1h")
+    src = minutes_after_t0(np.arange(0, 60, 10))  # nominal spacing 10 min, last at 50
+    idx = pair_indices(minutes_after_t0([-5, -5.01, 55, 55.01]), src, tolerance="1h")
     np.testing.assert_array_equal(idx, [0, -1, 5, -1])
 
 
 def test_pairing_gap_threshold_is_three_spacings_and_exclusive():
     # a 30 min interval is exactly 3 × the 10 min spacing: not a gap
-    src = _minutes([0, 10, 20, 50, 60, 70])
-    idx = pair_indices(_minutes([35]), src, tolerance="1h")
+    src = minutes_after_t0([0, 10, 20, 50, 60, 70])
+    idx = pair_indices(minutes_after_t0([35]), src, tolerance="1h")
     np.testing.assert_array_equal(idx, [2])
     # a 31 min interval is a gap
-    src = _minutes([0, 10, 20, 51, 61, 71])
-    idx = pair_indices(_minutes([35]), src, tolerance="1h")
+    src = minutes_after_t0([0, 10, 20, 51, 61, 71])
+    idx = pair_indices(minutes_after_t0([35]), src, tolerance="1h")
     np.testing.assert_array_equal(idx, [-1])
 
 
 def test_pair_dt_is_profile_minus_spectrum():
-    spec = xr.Dataset(coords={"time": _minutes([4, 16])}, attrs={"time_zone": "UTC"})
-    adcp = xr.Dataset(coords={"time": _minutes([0, 10, 20])}, attrs={"time_zone": "UTC"})
+    spec = xr.Dataset(coords={"time": minutes_after_t0([4, 16])}, attrs={"time_zone": "UTC"})
+    adcp = xr.Dataset(coords={"time": minutes_after_t0([0, 10, 20])}, attrs={"time_zone": "UTC"})
     p = pair(spec, adcp, tolerance="10min")
     np.testing.assert_array_equal(p["profile_index"].values, [0, 2])
     np.testing.assert_allclose(p["dt"].values, [-240.0, 240.0])

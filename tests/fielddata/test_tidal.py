@@ -11,7 +11,7 @@ import xarray as xr
 
 import estuarywaves.io as eio
 from estuarywaves.fielddata import tidal, tidal_phase
-from support.field_times import minutes as _minutes
+from support.field_times import minutes_after_t0
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 M2_HOURS = 12.4206
@@ -114,7 +114,7 @@ def test_errors():
 
 def _tide(flood_to: float, *, n_bins: int = 4, amplitude: float = 0.8) -> xr.Dataset:
     """A rectilinear tidal current along ``flood_to`` (compass, going to), no water level."""
-    t = _minutes(np.arange(0, 30 * 60, 15))
+    t = minutes_after_t0(np.arange(0, 30 * 60, 15))
     h = (t - t[0]) / np.timedelta64(1, "h")
     u = amplitude * np.cos(2 * np.pi * h / M2_HOURS)  # > 0: towards flood_to
     th = np.deg2rad(flood_to)
@@ -172,7 +172,7 @@ def test_slack_threshold_is_inclusive_for_flood_and_ebb():
             "u_north": (("time", "bin"), np.zeros((u.size, 1))),
             "good": (("time", "bin"), np.ones((u.size, 1), bool)),
         },
-        coords={"time": _minutes(np.arange(u.size) * 10.0)},
+        coords={"time": minutes_after_t0(np.arange(u.size) * 10.0)},
     )
     ph = tidal_phase(ds, flood_direction=90.0, slack_speed=0.25, min_good_bins=1)
     np.testing.assert_array_equal(ph["u_major"].values, u)

@@ -18,7 +18,7 @@ from estuarywaves.fielddata.water_depth import (
     sea_state_depth,
     select_depth,
 )
-from support.field_times import minutes as _minutes
+from support.field_times import minutes_after_t0
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 T = np.datetime64("2019-01-18T06:00", "ns")
@@ -145,11 +145,11 @@ def _depth_inputs(adcp_depth, buoy_depth):
             "z": (("time", "bin"), [[-8.0, -6.0, -4.0]]),
             "good": (("time", "bin"), [[True, True, True]]),
         },
-        coords={"time": _minutes([0])},
+        coords={"time": minutes_after_t0([0])},
     )
     if adcp_depth is not None:
         adcp["water_depth"] = ("time", [adcp_depth])
-    spectra = xr.Dataset(coords={"time": _minutes([0])})
+    spectra = xr.Dataset(coords={"time": minutes_after_t0([0])})
     if buoy_depth is not None:
         spectra["water_depth"] = buoy_depth
     return adcp, spectra

@@ -7,9 +7,7 @@ import pytest
 
 from estuarywaves.records.band_split import band_moments
 from estuarywaves.theory.band_skewness import band_skewness
-from support.set_down_sea import FS, HI, LO, band_sea
-from support.set_down_sea import low_pairs as _low_pairs
-from support.set_down_sea import records as _records
+from support.set_down_sea import FS, HI, LO, band_sea, low_pairs, set_down_records
 
 
 @pytest.fixture(scope="module")
@@ -19,9 +17,9 @@ def sea():
 
 def test_set_down_and_set_up_each_at_their_known_value(sea):
     v = sea.energy
-    low = _low_pairs(sea)
+    low = low_pairs(sea)
     c = 2.0 * float(np.abs(sea.a_minus[low]).mean())
-    plain, lifted = _records(sea, c)
+    plain, lifted = set_down_records(sea, c)
     m0 = band_moments(plain, FS, LO, HI)
     m1 = band_moments(lifted, FS, LO, HI)
     setdown = 6.0 * float(np.sum(np.outer(v, v) * np.where(low, sea.a_minus, 0.0))) / m0.sigma**3

@@ -5,18 +5,17 @@ from __future__ import annotations
 import warnings
 
 import estuarywaves.io as eio
-from support.sentinel_files import cdip_archive as _cdip_archive
-from support.sentinel_files import ndbc_realtime as _ndbc_realtime
+from support.sentinel_files import write_cdip_archive, write_ndbc_realtime
 
 
 def test_sentinels_are_missing_values_not_out_of_range_values(tmp_path):
     # a documented sentinel is counted as missing; it is not reported as a value out of range
-    p = _cdip_archive(tmp_path / "cdip.nc", -999.99)
+    p = write_cdip_archive(tmp_path / "cdip.nc", -999.99)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         eio.read_cdip(p)
     assert not [w for w in caught if "outside its range" in str(w.message)]
-    _ndbc_realtime(tmp_path)
+    write_ndbc_realtime(tmp_path)
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         da = eio.read_ndbc_directional_companion(tmp_path / "99999.swdir")

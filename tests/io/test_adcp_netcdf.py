@@ -11,8 +11,7 @@ import xarray as xr
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError
-from support.adcp_samples import below_surface as _below_surface
-from support.adcp_samples import read_cmar_sample
+from support.adcp_samples import below_surface, read_cmar_sample
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 
@@ -31,7 +30,7 @@ def test_dolfyn_netcdf():
     assert r[0] == pytest.approx(0.6) and r[-1] == pytest.approx(14.1)
     d = ds["transducer_depth"].values
     assert np.median(d) == pytest.approx(9.72 * 1e4 / (1025 * 9.81), abs=0.02)
-    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
+    np.testing.assert_allclose(ds["z"].values, below_surface(-(d[:, None] - r[None, :])))
     good = ds["good"].values
     limit = d[:, None] * np.cos(np.deg2rad(25)) - 0.5
     assert np.array_equal(good, r[None, :] <= limit)
@@ -75,7 +74,7 @@ def test_dolfyn_netcdf_orientation_override():
     ds = eio.read_adcp(SAMPLE / "Sig1000_tidal.nc", orientation="down")
     d = ds["transducer_depth"].values
     np.testing.assert_allclose(
-        ds["z"].values, _below_surface(-(d[:, None] + ds["range"].values[None, :]))
+        ds["z"].values, below_surface(-(d[:, None] + ds["range"].values[None, :]))
     )
 
 

@@ -11,7 +11,7 @@ import xarray as xr
 
 import estuarywaves.io as eio
 from support.ndbc_moments import MOMENTS
-from support.sentinel_files import cdip_archive as _cdip_archive
+from support.sentinel_files import write_cdip_archive
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 GROUPED = SAMPLE / "067.20201225_1200.20201225_1600.nc"
@@ -133,7 +133,7 @@ def test_cdip_tsdat_has_spread_no_moments():
 
 @pytest.mark.parametrize("bad", [-999.99, -999.0])
 def test_cdip_fill_values_in_every_variable(tmp_path, bad):
-    p = _cdip_archive(tmp_path / "cdip.nc", bad)
+    p = write_cdip_archive(tmp_path / "cdip.nc", bad)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         ds = eio.read_cdip(p)

@@ -13,7 +13,7 @@ import estuarywaves.io as eio
 from estuarywaves.io import ReadError, read_elevation
 from estuarywaves.io.cf_elevation import read_cf_elevation
 from estuarywaves.io.elevation_records import sniff_elevation
-from support.qc_flags import flags as _flags
+from support.qc_flags import qc_flags_of
 
 N = 4 * 1800
 pytestmark = pytest.mark.filterwarnings("ignore::estuarywaves.io.ReadWarning")
@@ -146,7 +146,7 @@ def test_cf_elevation_fill_values_and_valid_range_in_file_units(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         out = eio.read_elevation(p, qc=False)
-    missing, bad_range = _flags(out, "missing"), _flags(out, "range")
+    missing, bad_range = qc_flags_of(out, "missing"), qc_flags_of(out, "range")
     assert missing[10] and missing[20]
     assert bad_range[30] and bad_range[40]
     assert not (bad_range[31] or bad_range[41] or missing[31] or missing[41])

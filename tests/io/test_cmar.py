@@ -11,8 +11,7 @@ import xarray as xr
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
-from support.adcp_samples import CMAR, GEOM, read_cmar_sample
-from support.adcp_samples import below_surface as _below_surface
+from support.adcp_samples import CMAR, GEOM, below_surface, read_cmar_sample
 
 
 @pytest.fixture(scope="module")
@@ -34,7 +33,7 @@ def test_cmar_shape_time_and_geometry(cmar):
     np.testing.assert_allclose(ds["height_above_bed"].values, 1.5 + np.arange(59))
     depth = ds["transducer_depth"].values
     np.testing.assert_allclose(
-        ds["z"].values, _below_surface(-depth[:, None] + 1.0 + np.arange(59)[None, :])
+        ds["z"].values, below_surface(-depth[:, None] + 1.0 + np.arange(59)[None, :])
     )
     wet = depth > 1
     # the provenance checks of the field-data README for this record: sensor depth

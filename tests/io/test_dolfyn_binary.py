@@ -11,7 +11,7 @@ import pytest
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
-from support.adcp_samples import below_surface as _below_surface
+from support.adcp_samples import below_surface
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 HAVE_MHKIT = importlib.util.find_spec("mhkit") is not None
@@ -33,7 +33,7 @@ def test_trdi_up_looking_beam_coordinates():
     assert r[0] == pytest.approx(2.0) and r[-1] == pytest.approx(19.5)
     d = ds["transducer_depth"].values
     assert np.median(d) == pytest.approx(215.5 * 1e4 / (1025 * 9.81), abs=0.1)
-    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
+    np.testing.assert_allclose(ds["z"].values, below_surface(-(d[:, None] - r[None, :])))
     assert str(ds.time.values[0])[:19] == "2011-02-10T18:00:00"
 
 
@@ -46,7 +46,7 @@ def test_trdi_down_looking_bottom_track():
     assert ds.sizes == {"time": 1721, "bin": 17}
     assert ds.attrs["orientation"] == "down"
     r = ds["range"].values
-    np.testing.assert_allclose(ds["z"].values, _below_surface(-(0.3 + r)[None, :].repeat(1721, 0)))
+    np.testing.assert_allclose(ds["z"].values, below_surface(-(0.3 + r)[None, :].repeat(1721, 0)))
     bed = (ds["qc_flag"].values & 16) > 0
     bt = ds["bottom_range"].values
     has_bt = np.isfinite(bt)
@@ -76,7 +76,7 @@ def test_nortek_awac_up_looking_mooring():
     r = ds["range"].values
     assert r[0] == pytest.approx(1.4) and r[-1] == pytest.approx(20.4)
     d = ds["transducer_depth"].values
-    np.testing.assert_allclose(ds["z"].values, _below_surface(-(d[:, None] - r[None, :])))
+    np.testing.assert_allclose(ds["z"].values, below_surface(-(d[:, None] - r[None, :])))
     wet = d > 50
     # the file's comment says "times PDT": 12:07:27 PDT is 19:07:27 UTC
     assert ds.attrs["time_zone"] == "UTC" and ds.attrs["source_time_zone"] == "UTC-07:00"

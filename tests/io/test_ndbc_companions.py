@@ -16,8 +16,7 @@ from hypothesis import strategies as st
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
-from support.ndbc_moments import MOMENTS
-from support.ndbc_moments import ndbc_quadrature_moments as _ndbc_quadrature_moments
+from support.ndbc_moments import MOMENTS, ndbc_quadrature_moments
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 REALTIME = SAMPLE / "41010.data_spec"
@@ -45,7 +44,7 @@ def test_realtime_moments_from_companions():
     assert float(ds["b2"][-1, 6]) == pytest.approx(0.50 * np.sin(2 * np.deg2rad(32.0)))
     # the derivation equals the moments of NDBC's documented D(α), by quadrature
     ok = np.isfinite(ds["r2"].values) & np.isfinite(ds["r1"].values)
-    q = _ndbc_quadrature_moments(ds["dir"].values[ok], ds["r1"].values[ok],
+    q = ndbc_quadrature_moments(ds["dir"].values[ok], ds["r1"].values[ok],
                                  ds["dir2"].values[ok], ds["r2"].values[ok])
     got = np.array([ds[v].values[ok] for v in MOMENTS])
     assert np.max(np.abs(got - q)) < 1e-12

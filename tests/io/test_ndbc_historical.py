@@ -11,7 +11,7 @@ import pytest
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
-from support.text_lines import lines as _lines
+from support.text_lines import file_lines
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 SWDEN = SAMPLE / "ndbc_swden_data.txt"
@@ -45,7 +45,7 @@ def test_swden_gzip_and_header_variants(tmp_path):
     ds = eio.read_spectra(gz)
     np.testing.assert_array_equal(ds.efth.values, ref.efth.values)
 
-    lines = _lines(SWDEN)
+    lines = file_lines(SWDEN)
     freqs = lines[0].split()[5:]
     # 2-digit year, no minute column (pre-1999 layout)
     old = ["YY MM DD hh " + " ".join(freqs)]
@@ -63,7 +63,7 @@ def test_swden_gzip_and_header_variants(tmp_path):
 
 
 def test_swden_missing_values_counted(tmp_path):
-    lines = _lines(SWDEN)
+    lines = file_lines(SWDEN)
     parts = lines[3].split()
     # 999.00 (and 999 in older files) is NDBC's missing density; 99.00 m²/Hz is a
     # real (storm) value and is kept
@@ -116,7 +116,7 @@ def test_swden_truncated_last_line_warns(tmp_path):
 )
 def test_swden_bad_input_names_file_and_line(tmp_path, mangle, match):
     p = tmp_path / "bad.txt"
-    p.write_text("\n".join(mangle(_lines(SWDEN))) + "\n")
+    p.write_text("\n".join(mangle(file_lines(SWDEN))) + "\n")
     with pytest.raises(ReadError, match=match) as exc:
         eio.read_ndbc_swden(p)
     assert str(p) in str(exc.value)

@@ -9,8 +9,7 @@ import pytest
 import xarray as xr
 
 import estuarywaves.io as eio
-from support.ndbc_moments import MOMENTS
-from support.ndbc_moments import ndbc_quadrature_moments as _ndbc_quadrature_moments
+from support.ndbc_moments import MOMENTS, ndbc_quadrature_moments
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 NDBC_NC = SAMPLE / "42098w9999.nc"
@@ -34,7 +33,7 @@ def test_ndbc_netcdf():
 def test_ndbc_netcdf_moments():
     ds = eio.read_spectra(NDBC_NC)
     ok = np.isfinite(ds["r2"].values) & np.isfinite(ds["dir2"].values)
-    q = _ndbc_quadrature_moments(ds["dir"].values[ok], ds["r1"].values[ok],
+    q = ndbc_quadrature_moments(ds["dir"].values[ok], ds["r1"].values[ok],
                                  ds["dir2"].values[ok], ds["r2"].values[ok])
     assert np.max(np.abs(np.array([ds[v].values[ok] for v in MOMENTS]) - q)) < 1e-12
     raw = xr.open_dataset(NDBC_NC)

@@ -11,8 +11,8 @@ import pytest
 
 import estuarywaves.io as eio
 from estuarywaves.io import ReadError, ReadWarning
-from support.sentinel_files import ndbc_realtime as _ndbc_realtime
-from support.text_lines import lines as _lines
+from support.sentinel_files import write_ndbc_realtime
+from support.text_lines import file_lines
 
 SAMPLE = Path(__file__).resolve().parents[2] / "sample_data"
 REALTIME = SAMPLE / "41010.data_spec"
@@ -21,7 +21,7 @@ REALTIME = SAMPLE / "41010.data_spec"
 def test_realtime_density_sentinel_only(tmp_path):
     # in a .data_spec record a 99.000 density is data, 999.000 is missing, and
     # 9.999 is the missing separation frequency
-    lines = _lines(REALTIME)
+    lines = file_lines(REALTIME)
     parts = lines[1].split()
     parts[5] = "9.999"
     parts[6], parts[8] = "99.000", "999.000"
@@ -69,7 +69,7 @@ def test_realtime_without_companions(tmp_path):
 
 
 def test_realtime_bad_pairs(tmp_path):
-    lines = _lines(REALTIME)
+    lines = file_lines(REALTIME)
     lines[4] = lines[4].replace("(0.038)", "(0.038", 1)
     p = tmp_path / "x.data_spec"
     p.write_text("\n".join(lines) + "\n")
@@ -80,7 +80,7 @@ def test_realtime_bad_pairs(tmp_path):
 def test_ndbc_realtime_sentinels_in_every_variable(tmp_path):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        ds = eio.read_spectra(_ndbc_realtime(tmp_path))
+        ds = eio.read_spectra(write_ndbc_realtime(tmp_path))
     ds = ds.sortby("time")  # the file runs backwards in time
     assert np.isnan(ds["efth"].values[1, 1])
     assert np.isnan(ds["sep_freq"].values[0])  # 9.999 at 02:50

@@ -7,5 +7,5 @@ import numpy as np
 T0 = np.datetime64("2021-03-01T00:00", "ns")
 
 
-def minutes(m):
+def minutes_after_t0(m):
     return T0 + (np.asarray(m, dtype=float) * 60e9).astype("timedelta64[ns]")

@@ -9,7 +9,7 @@ import numpy as np
 import xarray as xr
 
 
-def cdip_archive(path: Path, bad: float) -> Path:
+def write_cdip_archive(path: Path, bad: float) -> Path:
     nt, nf = 3, 4
     f = np.array([0.05, 0.1, 0.15, 0.2])
     efth = np.full((nt, nf), 0.5)
@@ -42,7 +42,7 @@ def cdip_archive(path: Path, bad: float) -> Path:
     return path
 
 
-def ndbc_realtime(tmp_path: Path) -> Path:
+def write_ndbc_realtime(tmp_path: Path) -> Path:
     f = [0.05, 0.1, 0.15]
     head = "#YY  MM DD hh mm Sep_Freq  < spec_1 (freq_1) spec_2 (freq_2) spec_3 (freq_3) ... >"
     rows = [("2020 06 08 03 50", "0.225", ["0.100", "999.00", "0.300"]),

@@ -37,7 +37,7 @@ def low_pairs(sea):
     return low
 
 
-def records(sea, setup_kernel: float):
+def set_down_records(sea, setup_kernel: float):
     """Half-hour segments of ζ₁ + ζ₂, and of ζ₁ + ζ₂ + a set-up of constant kernel."""
     t = np.arange(int(1800 * FS)) / FS
     setup = np.where(low_pairs(sea), setup_kernel, 0.0)

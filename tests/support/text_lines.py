@@ -5,5 +5,5 @@ from __future__ import annotations
 from pathlib import Path
 
 
-def lines(path: Path) -> list[str]:
+def file_lines(path: Path) -> list[str]:
     return path.read_text().splitlines()

@@ -20,8 +20,7 @@ from estuarywaves.physics import dispersion, profiles, second_order
 from estuarywaves.physics.dispersion import CriticalLayerWarning
 from estuarywaves.physics.second_order import compiled_pairs, directional, entries
 from estuarywaves.seas import random_sea, spectra
-from support.veering_current import component_grid as _grid
-from support.veering_current import veering_current
+from support.veering_current import component_grid, veering_current
 
 pytest.importorskip("numba")
 
@@ -202,7 +201,7 @@ def veer():
 
 
 def test_critical_scan_finds_the_levels_of_the_full_solve(veer):
-    om, th = _grid(8, 5)
+    om, th = component_grid(8, 5)
     order = np.lexsort((th, om))
     om_s, th_s = om[order], th[order]
     k = dispersion.wavenumber_towards(om_s, th_s, veer, 1.0, 3.0)

@@ -22,9 +22,7 @@ from estuarywaves.physics.second_order import refinement
 from estuarywaves.physics.second_order.directional import DirectionalKernelInfo, directional_kernels
 from references.directional import collocation_directional_kernels, kernels_sharma_dean_directional
 from support.gravity import G
-from support.veering_current import VEER
-from support.veering_current import component_grid as _grid
-from support.veering_current import quiet_directional_kernels as _kernels
+from support.veering_current import VEER, component_grid, quiet_directional_kernels
 
 OM = np.repeat(np.linspace(0.7, 2.0, 5), 4)
 TH = np.tile(np.array([-1.0, -0.3, 0.4, 2.5]), 5)
@@ -301,7 +299,7 @@ def veer():
 
 
 def test_adaptive_matches_direct_on_a_veering_current_on_finite_depth(veer):
-    om, th = _grid(12, 6)
+    om, th = component_grid(12, 6)
     d, a = _both(om, th, veer, 3.0)
     _check_contract(d, a)
     info = a[2]
@@ -324,7 +322,7 @@ def test_adaptive_with_critical_layers_among_the_difference_components():
     # a strong following current: the deep current outruns the difference components of
     # high-frequency pairs, whose critical layers lie inside the column
     prof = profiles.vector(profiles.exponential(2.0, 0.6), profiles.exponential(1.0, 0.35))
-    om, th = _grid(14, 5, lo=0.8, hi=3.0, spread=0.9, mean=0.2)
+    om, th = component_grid(14, 5, lo=0.8, hi=3.0, spread=0.9, mean=0.2)
     d, a = _both(om, th, prof, 2.5)
     assert d[2].n_critical > 20
     _check_contract(d, a)
@@ -346,7 +344,7 @@ def test_the_comparison_fails_when_the_coarse_grid_is_kept_everywhere(monkeypatc
                         lambda estimate, omitted, threshold: np.zeros_like(omitted))
     monkeypatch.setattr(refinement, "SAMPLE_EVERY", 10**9)
     prof = profiles.vector(profiles.exponential(2.0, 0.6), profiles.exponential(1.0, 0.35))
-    om, th = _grid(14, 5, lo=0.8, hi=3.0, spread=0.9, mean=0.2)
+    om, th = component_grid(14, 5, lo=0.8, hi=3.0, spread=0.9, mean=0.2)
     d, a = _both(om, th, prof, 2.5)
     with pytest.raises(AssertionError):
         _check_contract(d, a)
@@ -356,13 +354,13 @@ def test_adaptive_on_a_sampled_41_bin_veering_profile(veer):
     z = np.linspace(-3.0, 0.0, 41)
     ux, uy = veer.components
     prof = profiles.vector(profiles.sampled(z, ux.U(z)), profiles.sampled(z, uy.U(z)))
-    om, th = _grid(10, 6)
+    om, th = component_grid(10, 6)
     d, a = _both(om, th, prof, 3.0)
     _check_contract(d, a)
 
 
 def test_a_tiny_tolerance_refines_every_pair_to_the_direct_kernels(veer):
-    om, th = _grid(6, 4)
+    om, th = component_grid(6, 4)
     d, a = _both(om, th, veer, 3.0, tolerance=1e-14)
     scale = np.abs(d[0]).max()
     assert np.abs(a[0] - d[0]).max() <= 1e-13 * scale
@@ -376,7 +374,7 @@ def test_failed_checks_send_their_neighbourhood_to_the_full_grid(veer, monkeypat
     monkeypatch.setattr(refinement, "refine_mask",
                         lambda estimate, omitted, threshold: np.zeros_like(omitted))
     monkeypatch.setattr(refinement, "SAMPLE_EVERY", 3)
-    om, th = _grid(12, 6)
+    om, th = component_grid(12, 6)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         d = second_order.directional_kernels(om, th, veer, 1.0, 3.0, return_info=True)
@@ -404,7 +402,7 @@ def test_bad_method_or_tolerance(kwargs, match, veer):
 
 
 def test_without_curvature_the_adaptive_method_is_the_closed_form():
-    om, th = _grid(5, 3)
+    om, th = component_grid(5, 3)
     d, a = _both(om, th, profiles.linear(0.0), 4.0)
     assert a[2].method == "direct"
     assert np.array_equal(a[0], d[0]) and np.array_equal(a[1], d[1])
@@ -418,7 +416,8 @@ VEER_TH = np.array([0.0, 0.5, -0.3, 0.9])
 def test_veering_current_against_three_dimensional_collocation(depth):
     # the collocation forms (V·∇)V directly in complex form, with its own wavenumbers
     ref_p, ref_m = collocation_directional_kernels(VEER_OM, VEER_TH, *VEER, depth, 1.0, n=64)
-    a_p, a_m, info = _kernels(VEER_OM, VEER_TH, profiles.vector(*VEER), 1.0, depth, n_steps=512)
+    a_p, a_m, info = quiet_directional_kernels(VEER_OM, VEER_TH, profiles.vector(*VEER), 1.0,
+                                               depth, n_steps=512)
     assert info.n_critical == 0 and info.n_resonant == 0
     scale = np.abs(ref_p).max()
     assert _rel(a_p, ref_p, scale) < 1e-9
@@ -428,8 +427,8 @@ def test_veering_current_against_three_dimensional_collocation(depth):
 @pytest.mark.parametrize("angle", [0.4, -2.3])
 def test_common_rotation_of_waves_and_current(angle):
     prof = profiles.vector(*VEER)
-    a = _kernels(VEER_OM, VEER_TH, prof, 1.0, 3.0)
-    b = _kernels(VEER_OM, VEER_TH + angle, prof.rotated(angle), 1.0, 3.0)
+    a = quiet_directional_kernels(VEER_OM, VEER_TH, prof, 1.0, 3.0)
+    b = quiet_directional_kernels(VEER_OM, VEER_TH + angle, prof.rotated(angle), 1.0, 3.0)
     scale = np.abs(a[0]).max()
     assert _rel(b[0], a[0], scale) < 1e-12
     assert _rel(b[1], a[1], scale) < 1e-12
@@ -440,8 +439,8 @@ def test_two_discretisations_agree_on_a_curved_veering_profile_on_finite_depth()
     om = np.repeat(np.linspace(0.6, 2.4, 8), 3)
     th = np.tile([-0.6, 0.1, 0.8], 8)
     prof = profiles.vector(*VEER)
-    a = _kernels(om, th, prof, 1.0, 3.0, n_steps=256)
-    b = _kernels(om, th, prof, 1.0, 3.0, n_steps=1024, estimate_error=False)
+    a = quiet_directional_kernels(om, th, prof, 1.0, 3.0, n_steps=256)
+    b = quiet_directional_kernels(om, th, prof, 1.0, 3.0, n_steps=1024, estimate_error=False)
     scale = np.abs(b[0]).max()
     keep = ~a[2].omitted_minus
     assert _rel(a[0], b[0], scale) < 1e-6
@@ -458,9 +457,9 @@ def test_reflection_about_the_direction_of_a_current_that_does_not_turn():
                            profiles.exponential(2.5, 0.3 * np.sin(phi)))
     delta = np.array([-0.9, 0.2, 0.6, 1.4])
     om = np.array([0.8, 1.0, 1.3, 1.7])
-    a = _kernels(om, phi + delta, prof, 1.0, 2.5)
-    b = _kernels(om, phi - delta, prof, 1.0, 2.5)
-    c = _kernels(om, delta, base, 1.0, 2.5)
+    a = quiet_directional_kernels(om, phi + delta, prof, 1.0, 2.5)
+    b = quiet_directional_kernels(om, phi - delta, prof, 1.0, 2.5)
+    c = quiet_directional_kernels(om, delta, base, 1.0, 2.5)
     scale = np.abs(a[0]).max()
     for x, y in ((a, b), (a, c)):
         assert _rel(x[0], y[0], scale) < 1e-10
@@ -471,8 +470,8 @@ def test_vector_profile_along_x_equals_the_scalar_profile():
     base = profiles.exponential(2.5, 0.3)
     om = np.repeat(np.linspace(0.7, 2.0, 4), 3)
     th = np.tile([-1.0, 0.2, 0.9], 4)
-    a = _kernels(om, th, base, 1.0, 4.0)
-    b = _kernels(om, th, profiles.vector(base, profiles.uniform()), 1.0, 4.0)
+    a = quiet_directional_kernels(om, th, base, 1.0, 4.0)
+    b = quiet_directional_kernels(om, th, profiles.vector(base, profiles.uniform()), 1.0, 4.0)
     scale = np.abs(a[0]).max()
     assert _rel(a[0], b[0], scale) < 1e-13 and _rel(a[1], b[1], scale) < 1e-13
 
@@ -481,7 +480,7 @@ def test_all_directions_equal_on_a_veering_current_is_the_projected_long_crested
     theta = 0.35
     prof = profiles.vector(*VEER)
     om = np.linspace(0.6, 2.2, 10)
-    a_p, a_m, info = _kernels(om, np.full(om.size, theta), prof, 1.0, 3.0)
+    a_p, a_m, info = quiet_directional_kernels(om, np.full(om.size, theta), prof, 1.0, 3.0)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CriticalLayerWarning)
         r_p, r_m, r_info = second_order.kernels(om, prof.along(theta), 1.0, 3.0,
@@ -495,8 +494,8 @@ def test_compiled_and_vectorised_solvers_agree():
     om = np.repeat(np.linspace(0.6, 2.4, 6), 4)
     th = np.tile([-1.0, -0.2, 0.6, 2.0], 6)
     prof = profiles.vector(*VEER)
-    a = _kernels(om, th, prof, 1.0, 3.0, compiled=True)
-    b = _kernels(om, th, prof, 1.0, 3.0, compiled=False)
+    a = quiet_directional_kernels(om, th, prof, 1.0, 3.0, compiled=True)
+    b = quiet_directional_kernels(om, th, prof, 1.0, 3.0, compiled=False)
     scale = np.abs(b[0]).max()
     assert _rel(a[0], b[0], scale) < 1e-13 and _rel(a[1], b[1], scale) < 1e-13
     assert np.array_equal(a[2].critical_plus, b[2].critical_plus)
