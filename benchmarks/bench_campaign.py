@@ -146,7 +146,7 @@ def _screening_earth(n: int, depth: float) -> None:
     change = _largest_change(out[NEW_SUB], out[REF_SUB])
     ref = times[REF_SUB]
     print(f"   narrow-band screening of {n} sea states measured in the Earth frame, depth "
-          f"{depth:g} m, {len(payloads[0][2])} predictions each (no_current, no_shear, one "
+          f"{depth:g} m, {len(payloads[0].plan)} predictions each (no_current, no_shear, one "
           "sampled profile, the deep-water references of both), 2 workers:")
     print(f"     all {n}: {times['new']:.1f} s (CPU {1e3 * cpu['new'] / n:.0f} ms per sea "
           f"state; aim for 1000: 10 s); {blocked} predictions with blocked components")
