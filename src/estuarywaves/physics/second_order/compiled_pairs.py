@@ -96,6 +96,61 @@ def _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk):  # pragma: no cover - comp
             w[lane], dw[lane], _ = rk4_homogeneous_step(wl, dwl, hh, c0, cm, c1, kk[lane])
 
 
+@njit(inline="always", error_model="numpy")
+def _buffers(m, nl):  # pragma: no cover - compiled
+    """The arrays of a solve of ``m`` pairs on ``nl`` levels: the outputs ``(Y, dY, Yh,
+    dYh, zc, active)`` (m,), one pair's rows ``(c, s₁, s₂, Ω₂, active)`` (nl,), the
+    group's coefficients ``(c, s₁, s₂)`` (nl, LANES) and its state ``(Y, V, Yh, Vh, K)``
+    (LANES,)."""
+    out = (np.empty(m), np.empty(m), np.empty(m), np.empty(m), np.empty(m),
+           np.empty(m, dtype=np.bool_))
+    rows = (np.empty(nl), np.empty(nl), np.empty(nl), np.empty(nl),
+            np.empty(nl, dtype=np.bool_))
+    lanes = (np.empty((nl, LANES)), np.empty((nl, LANES)), np.empty((nl, LANES)))
+    state = (np.empty(LANES), np.empty(LANES), np.empty(LANES), np.empty(LANES),
+             np.empty(LANES))
+    return out, rows, lanes, state
+
+
+@njit(inline="always", error_model="numpy")
+def _enter_lane(z, lane, p, record, k_p, yh0, vh0, rows, lanes, state, out):  # pragma: no cover
+    """Put pair ``p``'s rows (:func:`_buffers`) in its ``lane`` of the group, with its critical
+    level and active flag in ``out`` when ``record`` (not a spare lane), and start its
+    state: the forced solution from rest, the homogeneous one from the bed state."""
+    crow, arow, brow, omv, acv = rows
+    cc, s1, s2 = lanes
+    for lev in range(z.size):
+        cc[lev, lane] = crow[lev]
+        s1[lev, lane] = arow[lev]
+        s2[lev, lane] = brow[lev]
+    if record:
+        zc_out, act_out = out[4], out[5]
+        zc_out[p], act_out[p] = _highest_sign_change(z, omv, acv)
+    Y, V, w, dw, kk = state
+    Y[lane] = 0.0
+    V[lane] = 0.0
+    w[lane] = yh0
+    dw[lane] = vh0
+    kk[lane] = k_p
+
+
+@njit(inline="always", error_model="numpy")
+def _finish_group(z, p0, nlane, lanes, state, out):  # pragma: no cover - compiled
+    """Integrate the group that starts at pair ``p0`` and store the top values of its
+    ``nlane`` pairs in ``out`` (``Y' = V − s₁`` at the top)."""
+    cc, s1, s2 = lanes
+    Y, V, w, dw, kk = state
+    _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk)
+    y_out, dy_out, yh_out, dyh_out = out[0], out[1], out[2], out[3]
+    top = z.size - 1
+    for lane in range(nlane):
+        p = p0 + lane
+        y_out[p] = Y[lane]
+        dy_out[p] = V[lane] - s1[top, lane]
+        yh_out[p] = w[lane]
+        dyh_out[p] = dw[lane]
+
+
 @njit(nogil=True, cache=True, error_model="numpy")
 def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, yh0, vh0,
           divide=False):
@@ -141,25 +196,8 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
     m = K.size
     nl = z.size
     L = LANES
-    Y_out = np.empty(m)
-    dY_out = np.empty(m)
-    Yh_out = np.empty(m)
-    dYh_out = np.empty(m)
-    zc_out = np.empty(m)
-    act_out = np.empty(m, dtype=np.bool_)
-    crow = np.empty(nl)
-    arow = np.empty(nl)
-    brow = np.empty(nl)
-    omv = np.empty(nl)
-    acv = np.empty(nl, dtype=np.bool_)
-    cc = np.empty((nl, L))
-    s1 = np.empty((nl, L))
-    s2 = np.empty((nl, L))
-    Y = np.empty(L)
-    V = np.empty(L)
-    w = np.empty(L)
-    dw = np.empty(L)
-    kk = np.empty(L)
+    out, rows, lanes, state = _buffers(m, nl)
+    crow, arow, brow, omv, acv = rows
     u, du, d2u, v, dv, d2v = cur[0], cur[1], cur[2], cur[3], cur[4], cur[5]
     for p0 in range(0, m, L):
         nlane = min(L, m - p0)
@@ -195,25 +233,9 @@ def solve(z, ia, ib, sign, K, cK, sK, W, ux, uy, xx, xy, wr, zr, act, cur, tol, 
                     brow[lev] = k_p * k_p * H * inv + k_p * k_p * duk * G * inv * inv
                 omv[lev] = om
                 acv[lev] = aca[lev] or acb[lev] or abs(d2uk) > tol
-            for lev in range(nl):
-                cc[lev, lane] = crow[lev]
-                s1[lev, lane] = arow[lev]
-                s2[lev, lane] = brow[lev]
-            if lane < nlane:
-                zc_out[p], act_out[p] = _highest_sign_change(z, omv, acv)
-            Y[lane] = 0.0
-            V[lane] = 0.0
-            w[lane] = yh0[p]
-            dw[lane] = vh0[p]
-            kk[lane] = k_p
-        _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk)
-        for lane in range(nlane):
-            p = p0 + lane
-            Y_out[p] = Y[lane]
-            dY_out[p] = V[lane] - s1[nl - 1, lane]
-            Yh_out[p] = w[lane]
-            dYh_out[p] = dw[lane]
-    return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
+            _enter_lane(z, lane, p, lane < nlane, k_p, yh0[p], vh0[p], rows, lanes, state, out)
+        _finish_group(z, p0, nlane, lanes, state, out)
+    return out
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
@@ -239,25 +261,8 @@ def solve_along_x(z, ia, ib, sign, K, W, ux, xy, wr, cur, tol, yh0, vh0):
     m = K.size
     nl = z.size
     L = LANES
-    Y_out = np.empty(m)
-    dY_out = np.empty(m)
-    Yh_out = np.empty(m)
-    dYh_out = np.empty(m)
-    zc_out = np.empty(m)
-    act_out = np.empty(m, dtype=np.bool_)
-    crow = np.empty(nl)
-    arow = np.empty(nl)
-    brow = np.empty(nl)
-    omv = np.empty(nl)
-    acv = np.empty(nl, dtype=np.bool_)
-    cc = np.empty((nl, L))
-    s1 = np.empty((nl, L))
-    s2 = np.empty((nl, L))
-    Y = np.empty(L)
-    V = np.empty(L)
-    w = np.empty(L)
-    dw = np.empty(L)
-    kk = np.empty(L)
+    out, rows, lanes, state = _buffers(m, nl)
+    crow, arow, brow, omv, acv = rows
     u, du, d2u = cur[0], cur[1], cur[2]
     for p0 in range(0, m, L):
         nlane = min(L, m - p0)
@@ -279,25 +284,9 @@ def solve_along_x(z, ia, ib, sign, K, W, ux, xy, wr, cur, tol, yh0, vh0):
                 brow[lev] = k_p * k_p * H / om + k_p * k_p * du[lev] * G / (om * om)
                 omv[lev] = om
                 acv[lev] = abs(d2u[lev]) > tol
-            for lev in range(nl):
-                cc[lev, lane] = crow[lev]
-                s1[lev, lane] = arow[lev]
-                s2[lev, lane] = brow[lev]
-            if lane < nlane:
-                zc_out[p], act_out[p] = _highest_sign_change(z, omv, acv)
-            Y[lane] = 0.0
-            V[lane] = 0.0
-            w[lane] = yh0[p]
-            dw[lane] = vh0[p]
-            kk[lane] = k_p
-        _integrate_group(z, cc, s1, s2, Y, V, w, dw, kk)
-        for lane in range(nlane):
-            p = p0 + lane
-            Y_out[p] = Y[lane]
-            dY_out[p] = V[lane] - s1[nl - 1, lane]
-            Yh_out[p] = w[lane]
-            dYh_out[p] = dw[lane]
-    return Y_out, dY_out, Yh_out, dYh_out, zc_out, act_out
+            _enter_lane(z, lane, p, lane < nlane, k_p, yh0[p], vh0[p], rows, lanes, state, out)
+        _finish_group(z, p0, nlane, lanes, state, out)
+    return out
 
 
 @njit(nogil=True, cache=True, error_model="numpy")
