@@ -193,19 +193,22 @@ class SampledProfile(Profile):
     def _polynomial_values(self, z: NDArray, nu: int) -> NDArray[np.float64]:
         """Derivative ``nu`` of the fitted polynomial at ``z``: the values of
         ``Polynomial.__call__`` (:func:`_polynomial_horner`), any shape."""
-        poly = self._polynomial(nu)
-        off, scl = np.polynomial.polyutils.mapparms(poly.domain, poly.window)
+        coef, off, scl = self._polynomial(nu)
         flat = np.ascontiguousarray(z, dtype=float).ravel()
-        return _polynomial_horner(np.asarray(poly.coef, dtype=float), float(off), float(scl),
-                                  flat).reshape(z.shape)
+        return _polynomial_horner(coef, off, scl, flat).reshape(z.shape)
 
-    def _polynomial(self, nu: int):
-        """The fitted polynomial's derivative ``nu`` (0, 1 or 2), formed once."""
+    def _polynomial(self, nu: int) -> tuple[NDArray[np.float64], float, float]:
+        """The fitted polynomial's derivative ``nu`` (0, 1 or 2), formed once: its
+        coefficients and the domain-to-window map ``x = off + scl z`` of
+        ``Polynomial.__call__``."""
         cached = self.__dict__.get("_polynomial_cache")
         if cached is None:
             fit = self._fit
-            cached = (fit, fit.deriv(1), fit.deriv(2))  # type: ignore[attr-defined]
-            object.__setattr__(self, "_polynomial_cache", cached)
+            cached = []
+            for poly in (fit, fit.deriv(1), fit.deriv(2)):  # type: ignore[attr-defined]
+                off, scl = np.polynomial.polyutils.mapparms(poly.domain, poly.window)
+                cached.append((np.asarray(poly.coef, dtype=float), float(off), float(scl)))
+            object.__setattr__(self, "_polynomial_cache", tuple(cached))
         return cached[nu]
 
     def _tail_constants(self) -> tuple[float, float, float]:
